@@ -1,0 +1,85 @@
+//! The one error type of grasp2d: every public function returns `Result<_, Error>`.
+//!
+//! Errors name the input field that is wrong (a JSON-pointer-like path such as
+//! `polygon[3]` or `fingers[1].alpha`) and say what is wrong with it, so that a
+//! user of the CLI or the Python API can fix the document without reading code.
+
+use std::fmt;
+
+/// What went wrong, with the field it concerns.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum Error {
+    /// The input is malformed or violates a documented precondition.
+    #[error("{field}: {reason}")]
+    InvalidInput {
+        /// Path of the offending field, e.g. `fingers[2].tau`.
+        field: String,
+        /// Human-readable description of the problem.
+        reason: String,
+    },
+    /// A numerical routine (LP solver, root finder) failed on valid input.
+    #[error("solver failure: {0}")]
+    Solver(String),
+}
+
+impl Error {
+    /// An [`Error::InvalidInput`] for `field`.
+    pub fn invalid(field: impl fmt::Display, reason: impl fmt::Display) -> Self {
+        Error::InvalidInput {
+            field: field.to_string(),
+            reason: reason.to_string(),
+        }
+    }
+
+    /// Prefix the field path, e.g. `fingers[1]` + `alpha` → `fingers[1].alpha`.
+    pub fn within(self, parent: impl fmt::Display) -> Self {
+        match self {
+            Error::InvalidInput { field, reason } => {
+                let field = if field.is_empty() {
+                    parent.to_string()
+                } else if field.starts_with('[') {
+                    format!("{parent}{field}")
+                } else {
+                    format!("{parent}.{field}")
+                };
+                Error::InvalidInput { field, reason }
+            }
+            other => other,
+        }
+    }
+}
+
+/// Shorthand used throughout the crate.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Check that `value` is finite; the error names `field`.
+pub fn finite(field: impl fmt::Display, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::invalid(
+            field,
+            format!("must be a finite number, got {value}"),
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn within_builds_paths() {
+        let e = Error::invalid("alpha", "bad").within("fingers[1]");
+        assert_eq!(e.to_string(), "fingers[1].alpha: bad");
+        let e = Error::invalid("[2]", "bad").within("polygon");
+        assert_eq!(e.to_string(), "polygon[2]: bad");
+    }
+
+    #[test]
+    fn finite_rejects_nan_and_inf() {
+        assert!(finite("x", f64::NAN).is_err());
+        assert!(finite("x", f64::INFINITY).is_err());
+        assert_eq!(finite("x", 1.5), Ok(1.5));
+    }
+}

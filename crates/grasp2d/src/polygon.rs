@@ -1,0 +1,401 @@
+//! Planar polygonal objects and their edges (paper 000, section 2.1; paper 001, section 2.1).
+//!
+//! A [`Polygon`] keeps the vertices in the order the user gave them, clockwise or
+//! counter-clockwise: edge `i` runs from vertex `i` to vertex `i + 1` (mod n), so edge
+//! indices never move. Orientation is detected once and used to pick the **inward**
+//! normal of every edge, which is the direction α of a frictionless contact force.
+//!
+//! Along an edge the torque τ = (p − c) × f of the unit inward force changes by exactly
+//! the distance travelled, so τ is the natural arc coordinate of a contact point
+//! (NOTES.md, "Conventions"): [`Edge`] converts between the edge parameter `t ∈ [0, 1]`,
+//! the point and τ.
+
+use crate::error::{finite, Error, Result};
+use std::f64::consts::TAU;
+
+/// A point or vector of the plane, `[x, y]`.
+pub type Point = [f64; 2];
+
+/// A validated simple polygon with its centre of mass.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Polygon {
+    vertices: Vec<Point>,
+    center_of_mass: Point,
+    counter_clockwise: bool,
+}
+
+/// One edge of a [`Polygon`], from vertex `index` to vertex `index + 1`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Edge {
+    /// Index of the edge (and of its first vertex).
+    pub index: usize,
+    /// First vertex.
+    pub start: Point,
+    /// Second vertex.
+    pub end: Point,
+    /// Length of the edge.
+    pub length: f64,
+    /// Direction of the inward normal, in `[0, 2π)`: the force direction of a frictionless contact.
+    pub alpha: f64,
+    /// Torque of the unit inward force applied at `start`, about the centre of mass.
+    pub tau_start: f64,
+    /// Torque of the unit inward force applied at `end`.
+    pub tau_end: f64,
+    /// Distance from the centre of mass to the edge's supporting line.
+    pub line_distance: f64,
+}
+
+fn sub(a: Point, b: Point) -> Point {
+    [a[0] - b[0], a[1] - b[1]]
+}
+
+fn cross(a: Point, b: Point) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+
+fn norm(a: Point) -> f64 {
+    a[0].hypot(a[1])
+}
+
+/// Torque about `center` of the unit force of direction `alpha` applied at `p`:
+/// τ = (p − c)ₓ·f_y − (p − c)_y·f_x (NOTES.md, "Conventions").
+pub fn torque(p: Point, center: Point, alpha: f64) -> f64 {
+    cross(sub(p, center), [alpha.cos(), alpha.sin()])
+}
+
+/// Whether the closed segments `ab` and `cd` intersect (touching counts).
+fn segments_intersect(a: Point, b: Point, c: Point, d: Point, eps: f64) -> bool {
+    let d1 = cross(sub(b, a), sub(c, a));
+    let d2 = cross(sub(b, a), sub(d, a));
+    let d3 = cross(sub(d, c), sub(a, c));
+    let d4 = cross(sub(d, c), sub(b, c));
+    let straddles = |x: f64, y: f64| (x > eps && y < -eps) || (x < -eps && y > eps);
+    if straddles(d1, d2) && straddles(d3, d4) {
+        return true;
+    }
+    let on_segment = |p: Point, q: Point, r: Point, dd: f64| {
+        dd.abs() <= eps
+            && r[0] >= p[0].min(q[0]) - eps.sqrt()
+            && r[0] <= p[0].max(q[0]) + eps.sqrt()
+            && r[1] >= p[1].min(q[1]) - eps.sqrt()
+            && r[1] <= p[1].max(q[1]) + eps.sqrt()
+    };
+    on_segment(a, b, c, d1) || on_segment(a, b, d, d2) || on_segment(c, d, a, d3) || on_segment(c, d, b, d4)
+}
+
+impl Polygon {
+    /// Validate `vertices` (clockwise or counter-clockwise) and build the polygon.
+    ///
+    /// The centre of mass defaults to the area centroid. Rejected, with an error naming
+    /// the vertex: fewer than 3 vertices, non-finite coordinates, repeated vertices,
+    /// zero-length edges, a vertex collinear with its two neighbours (merge the edges),
+    /// self-intersection, zero area, and a non-finite centre of mass.
+    pub fn new(vertices: Vec<Point>, center_of_mass: Option<Point>) -> Result<Self> {
+        let n = vertices.len();
+        if n < 3 {
+            return Err(Error::invalid(
+                "polygon",
+                format!("needs at least 3 vertices, got {n}"),
+            ));
+        }
+        for (i, v) in vertices.iter().enumerate() {
+            finite(format!("polygon[{i}][0]"), v[0])?;
+            finite(format!("polygon[{i}][1]"), v[1])?;
+        }
+        let scale = vertices
+            .iter()
+            .map(|v| v[0].abs().max(v[1].abs()))
+            .fold(0.0_f64, f64::max)
+            .max(f64::MIN_POSITIVE);
+        let (mut min_x, mut max_x, mut min_y, mut max_y) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for v in &vertices {
+            min_x = min_x.min(v[0]);
+            max_x = max_x.max(v[0]);
+            min_y = min_y.min(v[1]);
+            max_y = max_y.max(v[1]);
+        }
+        let extent = (max_x - min_x).max(max_y - min_y);
+        // Lengths below this are indistinguishable from rounding of coordinates of size `scale`.
+        let len_tol = scale * 1e-12;
+        if extent <= len_tol {
+            return Err(Error::invalid("polygon", "all vertices coincide"));
+        }
+        for i in 0..n {
+            for j in (i + 1)..n {
+                if norm(sub(vertices[i], vertices[j])) <= len_tol {
+                    return Err(Error::invalid(
+                        format!("polygon[{j}]"),
+                        format!("repeats vertex {i} ({:?})", vertices[i]),
+                    ));
+                }
+            }
+        }
+        for i in 0..n {
+            let prev = vertices[(i + n - 1) % n];
+            let cur = vertices[i];
+            let next = vertices[(i + 1) % n];
+            let a = sub(cur, prev);
+            let b = sub(next, cur);
+            if cross(a, b).abs() <= 1e-12 * norm(a) * norm(b) {
+                return Err(Error::invalid(
+                    format!("polygon[{i}]"),
+                    "is collinear with its two neighbours (a straight or folded-back corner); merge the two edges",
+                ));
+            }
+        }
+        let area_eps = extent * extent * 1e-24;
+        for i in 0..n {
+            for j in (i + 1)..n {
+                // Adjacent edges share a vertex and are checked by the collinearity test above.
+                if j == i + 1 || (i == 0 && j == n - 1) {
+                    continue;
+                }
+                if segments_intersect(
+                    vertices[i],
+                    vertices[(i + 1) % n],
+                    vertices[j],
+                    vertices[(j + 1) % n],
+                    area_eps,
+                ) {
+                    return Err(Error::invalid(
+                        "polygon",
+                        format!("is not simple: edge {i} intersects edge {j}"),
+                    ));
+                }
+            }
+        }
+        let twice_area: f64 = (0..n)
+            .map(|i| cross(vertices[i], vertices[(i + 1) % n]))
+            .sum();
+        if twice_area.abs() <= extent * extent * 1e-12 {
+            return Err(Error::invalid("polygon", "has zero area"));
+        }
+        let center_of_mass = match center_of_mass {
+            Some(c) => [
+                finite("center_of_mass[0]", c[0])?,
+                finite("center_of_mass[1]", c[1])?,
+            ],
+            None => area_centroid(&vertices, twice_area),
+        };
+        Ok(Polygon {
+            vertices,
+            center_of_mass,
+            counter_clockwise: twice_area > 0.0,
+        })
+    }
+
+    /// The vertices, in the order given.
+    pub fn vertices(&self) -> &[Point] {
+        &self.vertices
+    }
+
+    /// Number of vertices (= number of edges).
+    pub fn len(&self) -> usize {
+        self.vertices.len()
+    }
+
+    /// Always false: a polygon has at least three vertices.
+    pub fn is_empty(&self) -> bool {
+        false
+    }
+
+    /// The centre of mass torques are taken about.
+    pub fn center_of_mass(&self) -> Point {
+        self.center_of_mass
+    }
+
+    /// Whether the vertices were given counter-clockwise.
+    pub fn is_counter_clockwise(&self) -> bool {
+        self.counter_clockwise
+    }
+
+    /// Unsigned area.
+    pub fn area(&self) -> f64 {
+        let n = self.vertices.len();
+        0.5 * (0..n)
+            .map(|i| cross(self.vertices[i], self.vertices[(i + 1) % n]))
+            .sum::<f64>()
+            .abs()
+    }
+
+    /// Edge `index` (from vertex `index` to `index + 1`); the error names `field`.
+    pub fn edge_checked(&self, index: i64, field: &str) -> Result<Edge> {
+        let n = self.vertices.len();
+        if index < 0 || index as usize >= n {
+            return Err(Error::invalid(
+                field,
+                format!("edge index {index} is out of range 0..{}", n - 1),
+            ));
+        }
+        Ok(self.edge(index as usize))
+    }
+
+    /// Edge `index` (taken modulo the number of edges).
+    pub fn edge(&self, index: usize) -> Edge {
+        let n = self.vertices.len();
+        let index = index % n;
+        let start = self.vertices[index];
+        let end = self.vertices[(index + 1) % n];
+        let d = sub(end, start);
+        let length = norm(d);
+        let dir = [d[0] / length, d[1] / length];
+        // Interior is on the left of a counter-clockwise boundary, on the right of a clockwise one.
+        let inward = if self.counter_clockwise {
+            [-dir[1], dir[0]]
+        } else {
+            [dir[1], -dir[0]]
+        };
+        let alpha = inward[1].atan2(inward[0]).rem_euclid(TAU);
+        let c = self.center_of_mass;
+        Edge {
+            index,
+            start,
+            end,
+            length,
+            alpha,
+            tau_start: torque(start, c, alpha),
+            tau_end: torque(end, c, alpha),
+            line_distance: cross(sub(start, c), dir).abs(),
+        }
+    }
+
+    /// All edges, in order.
+    pub fn edges(&self) -> Vec<Edge> {
+        (0..self.vertices.len()).map(|i| self.edge(i)).collect()
+    }
+}
+
+fn area_centroid(v: &[Point], twice_area: f64) -> Point {
+    let n = v.len();
+    // Shift to the first vertex for accuracy with large coordinates.
+    let o = v[0];
+    let (mut cx, mut cy) = (0.0, 0.0);
+    for i in 0..n {
+        let p = sub(v[i], o);
+        let q = sub(v[(i + 1) % n], o);
+        let w = cross(p, q);
+        cx += (p[0] + q[0]) * w;
+        cy += (p[1] + q[1]) * w;
+    }
+    [o[0] + cx / (3.0 * twice_area), o[1] + cy / (3.0 * twice_area)]
+}
+
+impl Edge {
+    /// The torque range `[τ_min, τ_max]` of the unit inward force along the edge.
+    pub fn tau_range(&self) -> [f64; 2] {
+        [self.tau_start.min(self.tau_end), self.tau_start.max(self.tau_end)]
+    }
+
+    /// The point at parameter `t ∈ [0, 1]` (0 = start vertex, 1 = end vertex).
+    pub fn point_at(&self, t: f64) -> Point {
+        [
+            self.start[0] + t * (self.end[0] - self.start[0]),
+            self.start[1] + t * (self.end[1] - self.start[1]),
+        ]
+    }
+
+    /// τ at parameter `t`: τ moves linearly from `tau_start` to `tau_end`.
+    pub fn tau_at(&self, t: f64) -> f64 {
+        self.tau_start + t * (self.tau_end - self.tau_start)
+    }
+
+    /// The parameter `t` of the contact whose torque is `tau` (may fall outside `[0, 1]`).
+    pub fn t_at_tau(&self, tau: f64) -> f64 {
+        (tau - self.tau_start) / (self.tau_end - self.tau_start)
+    }
+
+    /// The point of the edge's line whose torque is `tau`.
+    pub fn point_at_tau(&self, tau: f64) -> Point {
+        self.point_at(self.t_at_tau(tau))
+    }
+
+    /// Validate a contact parameter given by the user; the error names `field`.
+    pub fn check_t(&self, t: f64, field: &str) -> Result<f64> {
+        finite(field, t)?;
+        if !(0.0..=1.0).contains(&t) {
+            return Err(Error::invalid(
+                field,
+                format!("contact parameter must lie in [0, 1] (0 = vertex {}, 1 = the next vertex), got {t}", self.index),
+            ));
+        }
+        Ok(t)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::examples::paper_object;
+
+    #[test]
+    fn paper_object_matches_the_edge_table() {
+        // NOTES.md: torque ranges to 0.001 and α to 0.001 rad except L23 and L34 (≈0.05 rad off).
+        let table = crate::examples::PAPER_EDGES;
+        let poly = paper_object();
+        for (i, row) in table.iter().enumerate() {
+            let e = poly.edge(i);
+            // The table's τ ranges come with the table's α (NOTES.md).
+            let t0 = torque(e.start, poly.center_of_mass(), row.alpha);
+            let t1 = torque(e.end, poly.center_of_mass(), row.alpha);
+            let (lo, hi) = (t0.min(t1), t0.max(t1));
+            assert!((lo - row.tau_min).abs() < 2e-3, "edge {i}: {lo} vs {}", row.tau_min);
+            assert!((hi - row.tau_max).abs() < 2e-3, "edge {i}: {hi} vs {}", row.tau_max);
+            let tol = if i == 1 || i == 2 { 0.06 } else { 2e-3 };
+            let da = (e.alpha - row.alpha + std::f64::consts::PI).rem_euclid(TAU) - std::f64::consts::PI;
+            assert!(da.abs() < tol, "edge {i}: alpha {} vs {}", e.alpha, row.alpha);
+            let [elo, ehi] = e.tau_range();
+            assert!((e.length - (ehi - elo)).abs() < 1e-9, "τ is the arc coordinate");
+        }
+        assert!(!poly.is_counter_clockwise());
+        let c = area_centroid(poly.vertices(), -2.0 * poly.area());
+        assert!(c[0].hypot(c[1]) < 0.02);
+    }
+
+    #[test]
+    fn orientation_does_not_change_normals() {
+        let sq = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let ccw = Polygon::new(sq.clone(), None).unwrap();
+        let mut rev = sq.clone();
+        rev.reverse();
+        let cw = Polygon::new(rev, None).unwrap();
+        // Edge 0 of ccw is the bottom edge: inward normal points up.
+        assert!((ccw.edge(0).alpha - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        // Edge 0 of the reversed square runs from (0,1) to (1,1): the top edge, normal −y.
+        assert!((cw.edge(0).alpha - 1.5 * std::f64::consts::PI).abs() < 1e-12);
+        assert_eq!(ccw.center_of_mass(), [0.5, 0.5]);
+    }
+
+    #[test]
+    fn conversions_round_trip() {
+        let poly = paper_object();
+        for e in poly.edges() {
+            for &t in &[0.0, 0.3, 1.0] {
+                let tau = e.tau_at(t);
+                assert!((e.t_at_tau(tau) - t).abs() < 1e-12);
+                let p = e.point_at(t);
+                assert!((torque(p, poly.center_of_mass(), e.alpha) - tau).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn bad_polygons_are_rejected_with_the_field() {
+        let err = |v: Vec<Point>| Polygon::new(v, None).unwrap_err().to_string();
+        assert!(err(vec![[0.0, 0.0], [1.0, 0.0]]).contains("at least 3"));
+        assert!(err(vec![[0.0, 0.0], [1.0, 0.0], [f64::NAN, 1.0]]).starts_with("polygon[2][0]"));
+        assert!(err(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [1.0, 0.0]]).contains("repeats vertex 1"));
+        assert!(err(vec![[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [1.0, 1.0]]).contains("collinear"));
+        // A bow tie.
+        assert!(err(vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]).contains("not simple"));
+        let e = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], Some([f64::INFINITY, 0.0]));
+        assert!(e.unwrap_err().to_string().starts_with("center_of_mass[0]"));
+    }
+
+    #[test]
+    fn edge_index_is_checked() {
+        let poly = paper_object();
+        assert!(poly.edge_checked(8, "fourth_edge").is_err());
+        assert!(poly.edge_checked(-1, "fourth_edge").is_err());
+        assert_eq!(poly.edge_checked(7, "fourth_edge").unwrap().index, 7);
+    }
+}
