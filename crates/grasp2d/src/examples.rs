@@ -32,15 +32,60 @@ pub const PAPER_VERTICES: [Point; 8] = [
 ];
 
 /// The edge table of paper 000, edge `i` from V(i+1) to V(i+2).
+///
+/// The paper truncates its printed values: L78's α "1.570" is π/2 (the edge is
+/// horizontal), and only the exact value reproduces the degenerate example's
+/// τ4opt = 0.088 (1.570 gives 0.0894). The other α are kept as printed (L81's 0.785
+/// rather than π/4 reproduces the case-2 example's D₁ = 0.093; π/4 gives 0.094).
 pub const PAPER_EDGES: [EdgeRow; 8] = [
-    EdgeRow { label: "L12", alpha: 0.0, tau_min: -0.647, tau_max: 0.352 },
-    EdgeRow { label: "L23", alpha: 4.957, tau_min: 0.032, tau_max: 1.204 },
-    EdgeRow { label: "L34", alpha: 5.916, tau_min: -2.204, tau_max: -0.811 },
-    EdgeRow { label: "L45", alpha: 3.700, tau_min: 0.805, tau_max: 1.749 },
-    EdgeRow { label: "L56", alpha: 2.774, tau_min: 0.244, tau_max: 1.637 },
-    EdgeRow { label: "L67", alpha: 4.112, tau_min: -2.463, tau_max: -0.160 },
-    EdgeRow { label: "L78", alpha: 1.570, tau_min: -0.603, tau_max: 2.196 },
-    EdgeRow { label: "L81", alpha: 0.785, tau_min: -0.743, tau_max: 0.387 },
+    EdgeRow {
+        label: "L12",
+        alpha: 0.0,
+        tau_min: -0.647,
+        tau_max: 0.352,
+    },
+    EdgeRow {
+        label: "L23",
+        alpha: 4.957,
+        tau_min: 0.032,
+        tau_max: 1.204,
+    },
+    EdgeRow {
+        label: "L34",
+        alpha: 5.916,
+        tau_min: -2.204,
+        tau_max: -0.811,
+    },
+    EdgeRow {
+        label: "L45",
+        alpha: 3.700,
+        tau_min: 0.805,
+        tau_max: 1.749,
+    },
+    EdgeRow {
+        label: "L56",
+        alpha: 2.774,
+        tau_min: 0.244,
+        tau_max: 1.637,
+    },
+    EdgeRow {
+        label: "L67",
+        alpha: 4.112,
+        tau_min: -2.463,
+        tau_max: -0.160,
+    },
+    EdgeRow {
+        label: "L78",
+        alpha: std::f64::consts::FRAC_PI_2,
+        tau_min: -0.603,
+        tau_max: 2.196,
+    },
+    EdgeRow {
+        label: "L81",
+        alpha: 0.785,
+        tau_min: -0.743,
+        tau_max: 0.387,
+    },
 ];
 
 /// The built-in example object: the octagon of the papers, centre of mass at the origin.

@@ -1,1 +1,284 @@
-//! (being written)
+//! The distance D(τ) from the origin to a face of P₁ as a function of one torque
+//! (paper 000, section 2.1, eq. 3–11, with the constants corrected in NOTES.md).
+//!
+//! The face is the plane through ω₁ = (cos α₁, sin α₁, λτ₁), ω₂ = (cos α₂, sin α₂, λτ₂)
+//! and ω₃ = (cos α₃, sin α₃, λτ₃), with τ₃ free:
+//!
+//! D(τ₃) = |k₁ + k₂z| / √((k₃ + k₄z)² + (k₅ + k₆z)² + k₇²),  z = λτ₃   (eq. 3)
+//!
+//! The numerator k₁ + k₂z is det[ω₁ ω₂ ω₃], the denominator the norm of the face normal
+//! (ω₂ − ω₁) × (ω₃ − ω₁). Properties used by the fourth-finger solver: D is continuous,
+//! vanishes at z = −k₁/k₂, tends to L = |k₂|/√(k₄² + k₆²) as τ₃ → ±∞ (property 3,
+//! Proposition 1) and has a single maximum τ_M (eq. 11).
+
+/// D(τ) for one face; the constants are those of eq. 4–10 (NOTES.md).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FaceDistance {
+    /// k₁ … k₇ of eq. 4–10, in wrench units (torques multiplied by λ).
+    pub k: [f64; 7],
+    /// The metric factor λ: the free torque enters as z = λτ.
+    pub lambda: f64,
+}
+
+/// A polynomial a₀ + a₁z + a₂z² + … (lowest degree first).
+pub(crate) type Poly = [f64; 5];
+
+impl FaceDistance {
+    /// The face through the fixed wrenches (α₁, τ₁), (α₂, τ₂) and the free one of direction α₃.
+    pub fn new(alpha1: f64, tau1: f64, alpha2: f64, tau2: f64, alpha3: f64, lambda: f64) -> Self {
+        let (z1, z2) = (lambda * tau1, lambda * tau2);
+        let (s1, c1) = alpha1.sin_cos();
+        let (s2, c2) = alpha2.sin_cos();
+        let (s3, c3) = alpha3.sin_cos();
+        let k = [
+            (alpha3 - alpha2).sin() * z1 + (alpha1 - alpha3).sin() * z2, // eq. 4
+            (alpha2 - alpha1).sin(),                                     // eq. 5
+            (s2 - s3) * z1 + (s3 - s1) * z2,                             // eq. 6
+            s1 - s2,                                                     // eq. 7
+            (c3 - c2) * z1 + (c1 - c3) * z2,                             // eq. 8
+            c2 - c1,                                                     // eq. 9
+            (alpha2 - alpha3).sin() + (alpha3 - alpha1).sin() + (alpha1 - alpha2).sin(), // eq. 10
+        ];
+        FaceDistance { k, lambda }
+    }
+
+    /// Signed numerator k₁ + k₂z = det[ω₁ ω₂ ω₃] at torque `tau`.
+    pub fn numerator(&self, tau: f64) -> f64 {
+        self.k[0] + self.k[1] * self.lambda * tau
+    }
+
+    /// The squared denominator as a quadratic in z: (A, 2B, C) with
+    /// A = k₄² + k₆², B = k₃k₄ + k₅k₆, C = k₃² + k₅² + k₇².
+    fn quadratic(&self) -> (f64, f64, f64) {
+        let k = &self.k;
+        (
+            k[3] * k[3] + k[5] * k[5],
+            k[2] * k[3] + k[4] * k[5],
+            k[2] * k[2] + k[4] * k[4] + k[6] * k[6],
+        )
+    }
+
+    /// D at torque `tau` (eq. 3). Where the face degenerates (two of its wrenches
+    /// coincide, possible only when the free force is parallel to a fixed one) the value
+    /// is the continuous extension, which is then the constant [`FaceDistance::limit`].
+    pub fn eval(&self, tau: f64) -> f64 {
+        let z = self.lambda * tau;
+        let (a, b, c) = self.quadratic();
+        let den2 = (a * z + 2.0 * b) * z + c;
+        let num = (self.k[0] + self.k[1] * z).abs();
+        if den2 > 1e-28 * (a * z * z + c).max(f64::MIN_POSITIVE) && den2 > 0.0 {
+            num / den2.sqrt()
+        } else {
+            self.limit()
+        }
+    }
+
+    /// The torque where D vanishes, −k₁/k₂ (property 2); `None` when k₂ = 0.
+    pub fn zero(&self) -> Option<f64> {
+        if self.k[1] == 0.0 {
+            None
+        } else {
+            Some(-self.k[0] / (self.k[1] * self.lambda))
+        }
+    }
+
+    /// L = lim_{τ→±∞} D(τ) = |k₂| / √(k₄² + k₆²) (property 3). When k₄ = k₆ = 0 the free
+    /// force is parallel to both fixed ones and D is the constant |k₁| / √(k₃² + k₅² + k₇²).
+    pub fn limit(&self) -> f64 {
+        let (a, _, c) = self.quadratic();
+        if a > 0.0 {
+            self.k[1].abs() / a.sqrt()
+        } else if c > 0.0 {
+            self.k[0].abs() / c.sqrt()
+        } else {
+            0.0
+        }
+    }
+
+    /// Whether D does not depend on τ: the face plane contains the τ axis direction
+    /// (two of its wrenches have the same force), e.g. two fingers on one edge.
+    pub fn is_constant(&self) -> bool {
+        // D constant ⇔ the numerator and the denominator's square root are proportional:
+        // the quadratic is a perfect square A(z − z₀)² whose root z₀ is the numerator's zero,
+        // or both the numerator slope and A vanish.
+        let (a, b, c) = self.quadratic();
+        let scale = a.abs() + b.abs() + c.abs();
+        if a <= 1e-24 * scale.max(1.0) {
+            return self.k[1].abs() <= 1e-12;
+        }
+        let disc = b * b - a * c;
+        if disc.abs() > 1e-12 * (b * b).max(a * c).max(f64::MIN_POSITIVE) {
+            return false;
+        }
+        let z0 = -b / a;
+        (self.k[0] + self.k[1] * z0).abs()
+            <= 1e-9 * (self.k[0].abs() + self.k[1].abs() * z0.abs()).max(1e-300)
+    }
+
+    /// The torque τ_M of the single maximum of D (eq. 11):
+    /// τ_M = [(k₃² + k₇² + k₅²)k₂ − (k₃k₄ + k₅k₆)k₁] / [−k₂(k₃k₄ + k₅k₆) + k₁(k₄² + k₆²)],
+    /// `None` when D has no finite maximum (denominator 0: D monotone or constant).
+    pub fn maximum(&self) -> Option<f64> {
+        let (a, b, c) = self.quadratic();
+        let (k1, k2) = (self.k[0], self.k[1]);
+        let num = c * k2 - b * k1;
+        let den = -k2 * b + k1 * a;
+        let scale = (c * k2).abs() + (b * k1).abs() + (k2 * b).abs() + (k1 * a).abs();
+        if den.abs() <= 1e-13 * scale || den == 0.0 {
+            None
+        } else {
+            Some(num / den / self.lambda)
+        }
+    }
+
+    /// The polynomial (in z = λτ) whose roots are where D_self = D_other: squaring the two
+    /// non-negative sides of eq. 20–22 gives N_a² Den_b − N_b² Den_a = 0, of degree four.
+    pub(crate) fn crossing_poly(&self, other: &FaceDistance) -> Poly {
+        let sq_num = |f: &FaceDistance| [f.k[0] * f.k[0], 2.0 * f.k[0] * f.k[1], f.k[1] * f.k[1]];
+        let den = |f: &FaceDistance| {
+            let (a, b, c) = f.quadratic();
+            [c, 2.0 * b, a]
+        };
+        let lhs = mul2(sq_num(self), den(other));
+        let rhs = mul2(sq_num(other), den(self));
+        let mut p = [0.0; 5];
+        for i in 0..5 {
+            p[i] = lhs[i] - rhs[i];
+        }
+        p
+    }
+}
+
+fn mul2(a: [f64; 3], b: [f64; 3]) -> Poly {
+    let mut p = [0.0; 5];
+    for i in 0..3 {
+        for j in 0..3 {
+            p[i + j] += a[i] * b[j];
+        }
+    }
+    p
+}
+
+fn poly_eval(p: &Poly, z: f64) -> (f64, f64) {
+    let mut v = 0.0;
+    let mut d = 0.0;
+    for &c in p.iter().rev() {
+        d = d * z + v;
+        v = v * z + c;
+    }
+    (v, d)
+}
+
+/// The real roots of `p` (degree ≤ 4), each polished by two Newton steps. Leading
+/// coefficients negligible against the others are dropped; an identically zero
+/// polynomial has no isolated roots and gives none.
+pub(crate) fn real_roots(p: &Poly) -> Vec<f64> {
+    let scale = p.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+    if scale == 0.0 || !scale.is_finite() {
+        return Vec::new();
+    }
+    let q: Vec<f64> = p.iter().map(|c| c / scale).collect();
+    let mut deg = 4;
+    while deg > 0 && q[deg].abs() < 1e-13 {
+        deg -= 1;
+    }
+    let found: Vec<f64> = match deg {
+        0 => Vec::new(),
+        1 => roots::find_roots_linear(q[1], q[0]).as_ref().to_vec(),
+        2 => roots::find_roots_quadratic(q[2], q[1], q[0])
+            .as_ref()
+            .to_vec(),
+        3 => roots::find_roots_cubic(q[3], q[2], q[1], q[0])
+            .as_ref()
+            .to_vec(),
+        _ => roots::find_roots_quartic(q[4], q[3], q[2], q[1], q[0])
+            .as_ref()
+            .to_vec(),
+    };
+    let qp: Poly = [q[0], q[1], q[2], q[3], q[4]];
+    found
+        .into_iter()
+        .filter(|r| r.is_finite())
+        .map(|mut r| {
+            for _ in 0..2 {
+                let (v, d) = poly_eval(&qp, r);
+                if d != 0.0 {
+                    let step = v / d;
+                    if step.is_finite() && step.abs() < 1e-3 * (1.0 + r.abs()) {
+                        r -= step;
+                    }
+                }
+            }
+            r
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wrench::{plane_distance, wrench};
+
+    #[test]
+    fn matches_the_plane_distance() {
+        let f = FaceDistance::new(0.3, -0.4, 2.5, 1.1, 4.4, 1.7);
+        for &t in &[-3.0, -0.5, 0.0, 0.7, 5.0] {
+            let d = plane_distance(
+                wrench(0.3, -0.4, 1.7),
+                wrench(2.5, 1.1, 1.7),
+                wrench(4.4, t, 1.7),
+            )
+            .unwrap();
+            assert!((f.eval(t) - d).abs() < 1e-12, "{t}: {} vs {d}", f.eval(t));
+        }
+    }
+
+    #[test]
+    fn zero_limit_and_maximum() {
+        let f = FaceDistance::new(0.0, -0.2, 2.774, 1.0, 4.112, 1.0);
+        let z = f.zero().unwrap();
+        assert!(f.eval(z) < 1e-12);
+        assert!((f.eval(1e9) - f.limit()).abs() < 1e-6);
+        assert!((f.eval(-1e9) - f.limit()).abs() < 1e-6);
+        let m = f.maximum().unwrap();
+        let dm = f.eval(m);
+        for i in -400..400 {
+            let t = m + i as f64 * 0.01;
+            assert!(f.eval(t) <= dm + 1e-12);
+        }
+        assert!(dm > f.limit());
+    }
+
+    #[test]
+    fn two_parallel_fixed_forces_give_a_constant() {
+        // Fingers 1 and 3 of the degenerate example share edge L78.
+        let f = FaceDistance::new(1.570, -0.4, 1.570, 1.0, 4.957, 1.0);
+        assert!(f.is_constant());
+        assert!((f.eval(-3.0) - f.eval(2.0)).abs() < 1e-12);
+        assert!((f.eval(0.0) - 0.122).abs() < 1e-3);
+        assert!(f.maximum().is_none());
+    }
+
+    #[test]
+    fn free_force_parallel_to_a_fixed_one_is_constant_with_a_removable_point() {
+        let f = FaceDistance::new(1.0, 0.5, 3.0, -0.2, 1.0, 1.0);
+        assert!(f.is_constant());
+        let v = f.eval(2.0);
+        assert!(
+            (f.eval(0.5) - v).abs() < 1e-9,
+            "continuous extension at the coincident wrench"
+        );
+        assert!((f.eval(-7.0) - v).abs() < 1e-12);
+    }
+
+    #[test]
+    fn crossing_roots_are_crossings() {
+        let a = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 4.112, 1.0);
+        let b = FaceDistance::new(0.0, 0.2, 1.570, 0.4, 4.112, 1.0);
+        let roots = real_roots(&a.crossing_poly(&b));
+        assert!(!roots.is_empty());
+        for r in roots {
+            assert!((a.eval(r) - b.eval(r)).abs() < 1e-9, "{r}");
+        }
+    }
+}

@@ -1,1 +1,127 @@
-//! (being written)
+//! The force subspace: the polygon P_f, the bound Q_f and the internal bounds
+//! (paper 000, section 2.2: eq. 12, Lemma 1, Definition 1).
+//!
+//! Contact forces are unit vectors, so the vertices of P_f lie on the unit circle and
+//! every distance here is that of the origin to a chord: a chord joining directions
+//! that are Δ apart lies at |cos(Δ/2)| from the origin.
+
+use std::f64::consts::{PI, TAU};
+
+/// Distance from the origin to the chord joining the unit forces of directions `a` and `b`.
+pub fn chord_distance(a: f64, b: f64) -> f64 {
+    ((a - b) * 0.5).cos().abs()
+}
+
+/// Angular order of the forces: indices sorted by direction in `[0, 2π)`, ties by index.
+pub fn angular_order(alphas: &[f64]) -> Vec<usize> {
+    let mut idx: Vec<usize> = (0..alphas.len()).collect();
+    idx.sort_by(|&i, &j| {
+        let (a, b) = (alphas[i].rem_euclid(TAU), alphas[j].rem_euclid(TAU));
+        a.total_cmp(&b).then(i.cmp(&j))
+    });
+    idx
+}
+
+/// The angular gaps between consecutive forces of the angular order (they add up to 2π).
+fn gaps(alphas: &[f64], order: &[usize]) -> Vec<f64> {
+    let n = order.len();
+    (0..n)
+        .map(|m| {
+            let a = alphas[order[m]].rem_euclid(TAU);
+            let b = alphas[order[(m + 1) % n]].rem_euclid(TAU);
+            let g = (b - a).rem_euclid(TAU);
+            if n == 1 {
+                TAU
+            } else {
+                g
+            }
+        })
+        .collect()
+}
+
+/// Q_f = min over ∂P_f of ‖f‖ (eq. 12): the smallest chord distance of consecutive
+/// forces, or 0 when the forces do not positively span the plane (some gap ≥ π, so the
+/// origin is not strictly inside P_f).
+pub fn q_f(alphas: &[f64]) -> f64 {
+    if alphas.len() < 3 {
+        return 0.0;
+    }
+    let order = angular_order(alphas);
+    let gaps = gaps(alphas, &order);
+    if gaps.iter().any(|&g| g >= PI) {
+        return 0.0;
+    }
+    gaps.iter()
+        .map(|g| (g * 0.5).cos())
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The pair of forces that realises Q_f (1-based finger numbers), when Q_f > 0.
+pub fn q_f_edge(alphas: &[f64]) -> Option<(usize, usize)> {
+    if q_f(alphas) <= 0.0 {
+        return None;
+    }
+    let order = angular_order(alphas);
+    let gaps = gaps(alphas, &order);
+    let m = (0..gaps.len()).max_by(|&i, &j| gaps[i].total_cmp(&gaps[j]))?;
+    let (a, b) = (order[m] + 1, order[(m + 1) % order.len()] + 1);
+    Some((a.min(b), a.max(b)))
+}
+
+/// The internal bounds C_ij of four forces (Definition 1): distances from the origin to
+/// the two diagonals of P_f, i.e. the segments joining non-consecutive vertices in
+/// angular order. With two parallel forces P_f is a triangle and the diagonals become
+/// two of its sides, as the paper states. Finger numbers are 1-based.
+pub fn internal_bounds(alphas: &[f64; 4]) -> [((usize, usize), f64); 2] {
+    let o = angular_order(alphas);
+    let pair = |a: usize, b: usize| {
+        let (i, j) = (o[a].min(o[b]), o[a].max(o[b]));
+        ((i + 1, j + 1), chord_distance(alphas[i], alphas[j]))
+    };
+    [pair(0, 2), pair(1, 3)]
+}
+
+/// The two fingers (0-based, among the first three) adjacent to the fourth force in
+/// angular order, and the remaining one: (i, j, k) of Proposition 3, where C_ij is the
+/// internal bound that does not involve f₄.
+pub fn fourth_neighbours(alphas: &[f64; 4]) -> (usize, usize, usize) {
+    let o = angular_order(alphas);
+    let p = o.iter().position(|&m| m == 3).unwrap_or(3);
+    let before = o[(p + 3) % 4];
+    let after = o[(p + 1) % 4];
+    let opposite = o[(p + 2) % 4];
+    (before.min(after), before.max(after), opposite)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_case_1_bounds() {
+        // Case 1 example: Q_f = 0.183 by f1f3, C23 = 0.461 (NOTES.md).
+        let a = [0.0, 4.957, 2.774, 4.112];
+        assert!((q_f(&a) - 0.183).abs() < 1e-3, "{}", q_f(&a));
+        assert_eq!(q_f_edge(&a), Some((1, 3)));
+        let (i, j, k) = fourth_neighbours(&a);
+        assert_eq!((i, j, k), (1, 2, 0));
+        assert!((chord_distance(a[i], a[j]) - 0.461).abs() < 1e-3);
+    }
+
+    #[test]
+    fn no_positive_span_gives_zero() {
+        assert_eq!(q_f(&[0.0, 0.5, 1.0, 1.5]), 0.0);
+        assert_eq!(q_f(&[0.0, PI]), 0.0);
+    }
+
+    #[test]
+    fn square_of_forces() {
+        let a = [0.0, PI / 2.0, PI, 1.5 * PI];
+        assert!((q_f(&a) - (PI / 4.0).cos()).abs() < 1e-15);
+        let ib = internal_bounds(&a);
+        assert!(
+            ib.iter().all(|(_, v)| v.abs() < 1e-15),
+            "diagonals through the origin"
+        );
+    }
+}

@@ -1,8 +1,36 @@
 //! The optimal fourth finger (paper 000, section 3: Proposition 3, sections 3.3 and 3.4).
 //!
-//! (API fixed; the solver body is being written.)
+//! Given three frictionless fingers ω₁, ω₂, ω₃ and the edge of a fourth (direction α₄,
+//! torque range R₄), find τ₄ maximising the Ferrari–Canny quality Q of the tetrahedron
+//! conv{ω₁..ω₄} — analytically, from at most four candidates:
+//!
+//! 1. R_fc4 and its type ([`crate::fc_range`], section 3.1, Proposition 2);
+//! 2. Q_f and the internal bound C_ij not involving f₄ ([`crate::force_space`]) give the
+//!    case of Proposition 3: Infinite/Limited × C_ij ≥ Q_f or C_ij < Q_f;
+//! 3. the efficient procedure of section 3.4: τ' from D_j = D_k (the two faces that close
+//!    the range, or in case 4 the closing face and the face D_k whose limit is C_ij), then
+//!    τ'' and τ''' from the third face only when it undercuts τ', and in cases 3–4 the
+//!    maximum τ'''' of D_k (eq. 11, 23, 26);
+//! 4. section 3.3: if the optimum lies outside R₄ ∩ R_fc4, the nearest end of it, because
+//!    Q rises monotonically towards the optimum inside R_fc4; an empty intersection means
+//!    no force-closure position on that edge (an answer, not an error).
+//!
+//! Q(τ₄) is reported with **all four** faces: the face {ω₁, ω₂, ω₃} does not move with τ₄
+//! but may cap Q, which then is flat around the optimum; the τ₄ chosen is still the one
+//! that maximises the three moving faces (NOTES.md), the paper's own tie-break in the
+//! degenerate example.
+//!
+//! Degenerate configurations (two forces with the same direction: two fingers on one
+//! edge, or the fourth finger on a known finger's edge) make a face distance constant and
+//! P_f a triangle. There the candidates are all crossings and maxima of the non-constant
+//! faces, and ties of Q are broken by maximising the non-constant faces, which is the
+//! paper's choice of τ₄' in its degenerate example.
 
-use crate::error::{Error, Result};
+use crate::error::{finite, Error, Result};
+use crate::face_distance::{real_roots, FaceDistance};
+use crate::fc_range::{fc_range, FcRange};
+use crate::force_space::{chord_distance, fourth_neighbours, internal_bounds, q_f};
+use crate::wrench::{check_lambda, plane_distance, wrench, Wrench};
 
 /// A frictionless finger given at wrench level: force direction α and torque τ.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -20,7 +48,7 @@ pub struct Problem {
     pub fingers: [Finger; 3],
     /// Force direction α4 of the fourth finger (the inward normal of its edge).
     pub alpha4: f64,
-    /// Torque range R4 = [τ_min, τ_max] of the fourth edge (ends may be infinite: nominal range).
+    /// Torque range R4 = [τ_min, τ_max] of the fourth edge (finite, τ_min < τ_max).
     pub tau_range: [f64; 2],
     /// Metric factor λ of section 2.1 (1 in the papers).
     pub lambda: f64,
@@ -51,9 +79,9 @@ pub struct InternalBound {
 /// A candidate optimum of Proposition 3 with its quality.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Candidate {
-    /// τ4 of the candidate (after the section 3.3 clamp to R4 ∩ R_fc4).
+    /// τ4 of the candidate, before the section 3.3 clamp to R4 (may lie off the edge).
     pub tau: f64,
-    /// Q at that τ4.
+    /// Q at that τ4 (the nominal value, ignoring the edge's ends).
     pub quality: f64,
     /// Which equation produced it, e.g. `"D1=D3 (eq. 21)"`.
     pub source: &'static str,
@@ -86,8 +114,379 @@ pub struct Solution {
     pub candidates: Vec<Candidate>,
 }
 
-/// Solve one problem.
+impl Problem {
+    /// A problem with λ = 1 and no margin, as in the paper's examples.
+    pub fn new(fingers: [(f64, f64); 3], alpha4: f64, tau_range: [f64; 2]) -> Self {
+        Problem {
+            fingers: fingers.map(|(alpha, tau)| Finger { alpha, tau }),
+            alpha4,
+            tau_range,
+            lambda: 1.0,
+            margin: 0.0,
+        }
+    }
+
+    /// Check every field; errors name it (`fingers[1].alpha`, `fourth.tau_min`, …).
+    pub fn validate(&self) -> Result<()> {
+        for (i, f) in self.fingers.iter().enumerate() {
+            finite(format!("fingers[{i}].alpha"), f.alpha)?;
+            finite(format!("fingers[{i}].tau"), f.tau)?;
+        }
+        finite("fourth.alpha", self.alpha4)?;
+        let [lo, hi] = self.tau_range;
+        finite("fourth.tau_min", lo)?;
+        finite("fourth.tau_max", hi)?;
+        if lo > hi {
+            return Err(Error::invalid(
+                "fourth",
+                format!("inverted range: tau_min {lo} > tau_max {hi}"),
+            ));
+        }
+        if lo == hi {
+            return Err(Error::invalid(
+                "fourth",
+                "zero-length edge: tau_min equals tau_max",
+            ));
+        }
+        check_lambda(self.lambda)?;
+        finite("margin", self.margin)?;
+        if self.margin < 0.0 {
+            return Err(Error::invalid(
+                "margin",
+                format!("must be non-negative, got {}", self.margin),
+            ));
+        }
+        if 2.0 * self.margin > hi - lo {
+            return Err(Error::invalid(
+                "margin",
+                format!(
+                    "{} leaves no room on an edge of length {}",
+                    self.margin,
+                    hi - lo
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Labels of the crossing equations, by the pair of faces (0-based ρ).
+fn crossing_label(a: usize, b: usize) -> &'static str {
+    match (a.min(b), a.max(b)) {
+        (0, 1) => "D1=D2 (eq. 20-22)",
+        (0, 2) => "D1=D3 (eq. 20-22)",
+        _ => "D2=D3 (eq. 20-22)",
+    }
+}
+
+/// The geometry of one problem: wrenches, the three moving faces, the fixed face.
+struct Setup {
+    alphas: [f64; 4],
+    known: [Wrench; 3],
+    /// D_ρ(τ₄), ρ = 0..3: the face through ω₄ and the two known fingers other than ρ.
+    faces: [FaceDistance; 3],
+    /// Which faces do not depend on τ₄.
+    constant: [bool; 3],
+    /// Distance to the fixed face {ω₁, ω₂, ω₃} (does not depend on τ₄).
+    d0: f64,
+    lambda: f64,
+}
+
+impl Setup {
+    fn new(p: &Problem) -> Self {
+        let f = p.fingers;
+        let known = f.map(|x| wrench(x.alpha, x.tau, p.lambda));
+        let faces = [0usize, 1, 2].map(|rho| {
+            let (nu, sigma) = match rho {
+                0 => (1, 2),
+                1 => (0, 2),
+                _ => (0, 1),
+            };
+            FaceDistance::new(
+                f[nu].alpha,
+                f[nu].tau,
+                f[sigma].alpha,
+                f[sigma].tau,
+                p.alpha4,
+                p.lambda,
+            )
+        });
+        Setup {
+            alphas: [f[0].alpha, f[1].alpha, f[2].alpha, p.alpha4],
+            known,
+            faces,
+            constant: faces.map(|x| x.is_constant()),
+            d0: plane_distance(known[0], known[1], known[2]).unwrap_or(0.0),
+            lambda: p.lambda,
+        }
+    }
+
+    /// min of the moving faces that depend on τ₄ (the function the optimum maximises).
+    fn moving(&self, tau: f64) -> f64 {
+        (0..3)
+            .filter(|&r| !self.constant[r])
+            .map(|r| self.faces[r].eval(tau))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Q(τ₄): the smallest distance to the four faces, 0 outside R_fc4.
+    fn quality(&self, range: &FcRange, tau: f64) -> f64 {
+        if !range.contains(tau) {
+            return 0.0;
+        }
+        self.faces
+            .iter()
+            .map(|f| f.eval(tau))
+            .fold(self.d0, f64::min)
+    }
+
+    /// Roots of D_a = D_b inside R_fc4.
+    fn crossings(&self, a: usize, b: usize, range: &FcRange) -> Vec<f64> {
+        real_roots(&self.faces[a].crossing_poly(&self.faces[b]))
+            .into_iter()
+            .map(|z| z / self.lambda)
+            .filter(|&t| range.contains(t))
+            .collect()
+    }
+
+    /// The crossing of faces a and b inside R_fc4 where the moving faces are largest.
+    fn best_crossing(&self, a: usize, b: usize, range: &FcRange) -> Option<f64> {
+        self.crossings(a, b, range)
+            .into_iter()
+            .max_by(|x, y| self.moving(*x).total_cmp(&self.moving(*y)))
+    }
+
+    /// lim of the moving faces at an open end of R_fc4 (Proposition 1).
+    fn moving_limit(&self) -> f64 {
+        (0..3)
+            .filter(|&r| !self.constant[r])
+            .map(|r| self.faces[r].limit())
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+/// Whether two force directions coincide (two fingers on one edge, or on parallel
+/// edges facing the same way).
+fn same_direction(a: f64, b: f64) -> bool {
+    (a - b).sin().abs() < 1e-9 && (a - b).cos() > 0.0
+}
+
+/// The nominal optimum on the infinite edge: a finite candidate or ±∞.
+struct Nominal {
+    tau: f64,
+    candidates: Vec<(f64, &'static str)>,
+}
+
+/// Section 3.4, the efficient procedure, for a non-degenerate configuration.
+/// `None` when a step the paper takes for granted is impossible (then the caller falls
+/// back to [`exhaustive`]).
+fn paper_procedure(s: &Setup, range: &FcRange, case: u8, k: usize) -> Option<Nominal> {
+    let open_end = if range.lo.is_infinite() {
+        f64::NEG_INFINITY
+    } else {
+        f64::INFINITY
+    };
+    if case == 1 {
+        // Proposition 3, case 1: every piece of Q is monotone, τ4opt = ±∞ towards the open end.
+        return Some(Nominal {
+            tau: open_end,
+            candidates: Vec::new(),
+        });
+    }
+    // Step 2: the faces D_j, D_k whose crossing is τ'.
+    let (j, kk) = match case {
+        2 | 3 => (range.lo_face?, range.hi_face?),
+        _ => {
+            let closing = range.lo_face.or(range.hi_face)?;
+            if closing == k {
+                return None;
+            }
+            (closing, k)
+        }
+    };
+    let i = 3 - j - kk;
+    let mut candidates: Vec<(f64, &'static str)> = Vec::new();
+    match s.best_crossing(j, kk, range) {
+        // Step 3a: the third face lies above: τ' is the candidate.
+        Some(t) if s.faces[i].eval(t) >= s.faces[j].eval(t) => {
+            candidates.push((t, crossing_label(j, kk)))
+        }
+        // Step 3b: it undercuts τ': τ'' from D_i = D_j and τ''' from D_i = D_k.
+        other => {
+            if let Some(t) = other {
+                candidates.push((t, crossing_label(j, kk)));
+            }
+            if let Some(t) = s.best_crossing(i, j, range) {
+                candidates.push((t, crossing_label(i, j)));
+            }
+            if let Some(t) = s.best_crossing(i, kk, range) {
+                candidates.push((t, crossing_label(i, kk)));
+            }
+        }
+    }
+    if case == 3 || case == 4 {
+        // Step 4: the maximum of D_k (eq. 23 and 26, solved by eq. 11).
+        if let Some(t) = s.faces[k].maximum().filter(|&t| range.contains(t)) {
+            candidates.push((t, "max D_k (eq. 11, 23, 26)"));
+        }
+    }
+    // Step 5: the candidate with the largest minimum.
+    let best = candidates
+        .iter()
+        .map(|c| c.0)
+        .max_by(|a, b| s.moving(*a).total_cmp(&s.moving(*b)));
+    let tau = match (case, best) {
+        (4, None) => open_end,
+        // Case 4 also keeps τ4opt = ±∞ when Q still rises towards the open end.
+        (4, Some(t)) if s.moving_limit() > s.moving(t) => open_end,
+        (_, Some(t)) => t,
+        (_, None) => return None,
+    };
+    Some(Nominal { tau, candidates })
+}
+
+/// All crossings and maxima of the non-constant moving faces inside R_fc4, plus the open
+/// ends. Q restricted to R_fc4 is quasi-concave (each D_ρ is single-peaked away from its
+/// zero, and its zero is never inside R_fc4), so its maximum is one of these points.
+fn exhaustive(s: &Setup, range: &FcRange, r4: [f64; 2]) -> Nominal {
+    let moving: Vec<usize> = (0..3).filter(|&r| !s.constant[r]).collect();
+    let middle = 0.5 * (r4[0].max(range.lo) + r4[1].min(range.hi));
+    if moving.is_empty() {
+        // Q does not depend on τ4: every position is optimal; take the middle.
+        return Nominal {
+            tau: middle,
+            candidates: vec![(middle, "constant Q")],
+        };
+    }
+    let mut candidates: Vec<(f64, &'static str)> = Vec::new();
+    for (x, &a) in moving.iter().enumerate() {
+        for &b in &moving[x + 1..] {
+            for t in s.crossings(a, b, range) {
+                candidates.push((t, crossing_label(a, b)));
+            }
+        }
+        if let Some(t) = s.faces[a].maximum().filter(|&t| range.contains(t)) {
+            candidates.push((t, "max D (eq. 11)"));
+        }
+    }
+    let mut best = middle;
+    let mut best_value = f64::NEG_INFINITY;
+    for &(t, _) in &candidates {
+        let v = s.moving(t);
+        if v > best_value {
+            best = t;
+            best_value = v;
+        }
+    }
+    for end in [range.lo, range.hi] {
+        if end.is_infinite() && s.moving_limit() > best_value {
+            best = end;
+            best_value = s.moving_limit();
+        }
+    }
+    Nominal {
+        tau: best,
+        candidates,
+    }
+}
+
+/// Solve one problem (paper 000, section 3). Errors only for invalid input.
 pub fn solve(problem: &Problem) -> Result<Solution> {
-    let _ = problem;
-    Err(Error::Solver("the fourth-finger solver is being written".into()))
+    problem.validate()?;
+    let s = Setup::new(problem);
+    let q_f = q_f(&s.alphas);
+    let bounds = internal_bounds(&s.alphas)
+        .map(|(fingers, value)| InternalBound { fingers, value })
+        .to_vec();
+    let degenerate = (0..4).any(|a| (a + 1..4).any(|b| same_direction(s.alphas[a], s.alphas[b])));
+    let r4 = [
+        problem.tau_range[0] + problem.margin,
+        problem.tau_range[1] - problem.margin,
+    ];
+    let empty = Solution {
+        feasible: false,
+        tau_opt: None,
+        quality: 0.0,
+        case: 0,
+        degenerate,
+        fc_range: None,
+        fc_range_type: RangeType::Empty,
+        q_f,
+        internal_bounds: bounds,
+        face_distances: None,
+        candidates: Vec::new(),
+    };
+    let Some(range) = fc_range(&s.known, problem.alpha4, s.lambda) else {
+        return Ok(empty);
+    };
+    let range_type = range.range_type();
+    let (i, j, k) = fourth_neighbours(&s.alphas);
+    let c_ij = chord_distance(s.alphas[i], s.alphas[j]);
+    let case = match (range_type, c_ij >= q_f) {
+        (RangeType::Infinite, true) => 1,
+        (RangeType::Limited, true) => 2,
+        (RangeType::Limited, false) => 3,
+        _ => 4,
+    };
+    let mut solution = Solution {
+        case,
+        fc_range: Some([range.lo, range.hi]),
+        fc_range_type: range_type,
+        ..empty
+    };
+    // Section 3.3: R4 ∩ R_fc4 must be non-empty (R_fc4 is open: Q = 0 at its ends).
+    if !(r4[0] < range.hi && range.lo < r4[1]) {
+        return Ok(solution);
+    }
+    let nominal = if degenerate || s.constant.iter().any(|&c| c) {
+        exhaustive(&s, &range, r4)
+    } else {
+        paper_procedure(&s, &range, case, k).unwrap_or_else(|| exhaustive(&s, &range, r4))
+    };
+    // Section 3.3: the nearest end of R4 ∩ R_fc4 when the optimum lies off the edge.
+    let tau_opt = nominal.tau.clamp(r4[0], r4[1]);
+    solution.feasible = true;
+    solution.tau_opt = Some(tau_opt);
+    solution.quality = s.quality(&range, tau_opt);
+    solution.face_distances = Some(s.faces.map(|f| f.eval(tau_opt)));
+    solution.candidates = nominal
+        .candidates
+        .iter()
+        .map(|&(tau, source)| Candidate {
+            tau,
+            quality: s.quality(&range, tau),
+            source,
+        })
+        .collect();
+    if nominal.tau != tau_opt {
+        solution.candidates.push(Candidate {
+            tau: tau_opt,
+            quality: solution.quality,
+            source: "nearest end of R4 ∩ R_fc4 (section 3.3)",
+        });
+    }
+    Ok(solution)
+}
+
+/// Q(τ₄) at every τ of `taus` (0 outside R_fc4): for plots and brute-force checks.
+pub fn quality_profile(problem: &Problem, taus: &[f64]) -> Result<Vec<f64>> {
+    problem.validate()?;
+    let s = Setup::new(problem);
+    let Some(range) = fc_range(&s.known, problem.alpha4, s.lambda) else {
+        return Ok(vec![0.0; taus.len()]);
+    };
+    Ok(taus.iter().map(|&t| s.quality(&range, t)).collect())
+}
+
+/// D₁, D₂, D₃ and the fixed face D₀ at every τ of `taus` (the curves of Figures 4–8).
+pub fn face_profiles(problem: &Problem, taus: &[f64]) -> Result<Vec<[f64; 4]>> {
+    problem.validate()?;
+    let s = Setup::new(problem);
+    Ok(taus
+        .iter()
+        .map(|&t| {
+            let d = s.faces.map(|f| f.eval(t));
+            [d[0], d[1], d[2], s.d0]
+        })
+        .collect())
 }

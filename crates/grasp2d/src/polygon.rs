@@ -80,7 +80,10 @@ fn segments_intersect(a: Point, b: Point, c: Point, d: Point, eps: f64) -> bool 
             && r[1] >= p[1].min(q[1]) - eps.sqrt()
             && r[1] <= p[1].max(q[1]) + eps.sqrt()
     };
-    on_segment(a, b, c, d1) || on_segment(a, b, d, d2) || on_segment(c, d, a, d3) || on_segment(c, d, b, d4)
+    on_segment(a, b, c, d1)
+        || on_segment(a, b, d, d2)
+        || on_segment(c, d, a, d3)
+        || on_segment(c, d, b, d4)
 }
 
 impl Polygon {
@@ -277,13 +280,19 @@ fn area_centroid(v: &[Point], twice_area: f64) -> Point {
         cx += (p[0] + q[0]) * w;
         cy += (p[1] + q[1]) * w;
     }
-    [o[0] + cx / (3.0 * twice_area), o[1] + cy / (3.0 * twice_area)]
+    [
+        o[0] + cx / (3.0 * twice_area),
+        o[1] + cy / (3.0 * twice_area),
+    ]
 }
 
 impl Edge {
     /// The torque range `[τ_min, τ_max]` of the unit inward force along the edge.
     pub fn tau_range(&self) -> [f64; 2] {
-        [self.tau_start.min(self.tau_end), self.tau_start.max(self.tau_end)]
+        [
+            self.tau_start.min(self.tau_end),
+            self.tau_start.max(self.tau_end),
+        ]
     }
 
     /// The point at parameter `t ∈ [0, 1]` (0 = start vertex, 1 = end vertex).
@@ -338,13 +347,30 @@ mod tests {
             let t0 = torque(e.start, poly.center_of_mass(), row.alpha);
             let t1 = torque(e.end, poly.center_of_mass(), row.alpha);
             let (lo, hi) = (t0.min(t1), t0.max(t1));
-            assert!((lo - row.tau_min).abs() < 2e-3, "edge {i}: {lo} vs {}", row.tau_min);
-            assert!((hi - row.tau_max).abs() < 2e-3, "edge {i}: {hi} vs {}", row.tau_max);
+            assert!(
+                (lo - row.tau_min).abs() < 2e-3,
+                "edge {i}: {lo} vs {}",
+                row.tau_min
+            );
+            assert!(
+                (hi - row.tau_max).abs() < 2e-3,
+                "edge {i}: {hi} vs {}",
+                row.tau_max
+            );
             let tol = if i == 1 || i == 2 { 0.06 } else { 2e-3 };
-            let da = (e.alpha - row.alpha + std::f64::consts::PI).rem_euclid(TAU) - std::f64::consts::PI;
-            assert!(da.abs() < tol, "edge {i}: alpha {} vs {}", e.alpha, row.alpha);
+            let da =
+                (e.alpha - row.alpha + std::f64::consts::PI).rem_euclid(TAU) - std::f64::consts::PI;
+            assert!(
+                da.abs() < tol,
+                "edge {i}: alpha {} vs {}",
+                e.alpha,
+                row.alpha
+            );
             let [elo, ehi] = e.tau_range();
-            assert!((e.length - (ehi - elo)).abs() < 1e-9, "τ is the arc coordinate");
+            assert!(
+                (e.length - (ehi - elo)).abs() < 1e-9,
+                "τ is the arc coordinate"
+            );
         }
         assert!(!poly.is_counter_clockwise());
         let c = area_centroid(poly.vertices(), -2.0 * poly.area());
@@ -383,11 +409,16 @@ mod tests {
         let err = |v: Vec<Point>| Polygon::new(v, None).unwrap_err().to_string();
         assert!(err(vec![[0.0, 0.0], [1.0, 0.0]]).contains("at least 3"));
         assert!(err(vec![[0.0, 0.0], [1.0, 0.0], [f64::NAN, 1.0]]).starts_with("polygon[2][0]"));
-        assert!(err(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [1.0, 0.0]]).contains("repeats vertex 1"));
+        assert!(
+            err(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [1.0, 0.0]]).contains("repeats vertex 1")
+        );
         assert!(err(vec![[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [1.0, 1.0]]).contains("collinear"));
         // A bow tie.
         assert!(err(vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]).contains("not simple"));
-        let e = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], Some([f64::INFINITY, 0.0]));
+        let e = Polygon::new(
+            vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]],
+            Some([f64::INFINITY, 0.0]),
+        );
         assert!(e.unwrap_err().to_string().starts_with("center_of_mass[0]"));
     }
 
