@@ -102,7 +102,17 @@ pub fn fc_range(w: &[Wrench; 3], alpha4: f64, lambda: f64) -> Option<FcRange> {
 /// β_σ = sin(α₄ − α_ν)/sin(α_σ − α_ν) (eq. 18) and β_ν = sin(α_σ − α₄)/sin(α_σ − α_ν),
 /// which equals eq. 19 but stays defined when cos α_ν = 0. Parallel f_ν, f_σ give no
 /// candidate. One valid candidate: Infinite; two: Limited; none: no force closure.
-pub fn range_type_from_directions(alphas: [f64; 3], alpha4: f64) -> RangeType {
+///
+/// `None` when two of the four forces are antiparallel: eq. 15–16 then have no solution
+/// for that pair although the plane {ω_ν, ω_σ, 0} still bounds R_fc4 through the τ of
+/// the fingers, so the directions alone do not decide (found by the property tests; the
+/// paper's proof assumes it away). [`fc_range`] is exact in every case.
+pub fn range_type_from_directions(alphas: [f64; 3], alpha4: f64) -> Option<RangeType> {
+    let all = [alphas[0], alphas[1], alphas[2], alpha4];
+    let antiparallel = |a: f64, b: f64| (a - b).sin().abs() < 1e-9 && (a - b).cos() < 0.0;
+    if (0..4).any(|a| (a + 1..4).any(|b| antiparallel(all[a], all[b]))) {
+        return None;
+    }
     let mut valid = 0;
     for m in 0..3 {
         let (nu, sigma) = match m {
@@ -120,11 +130,11 @@ pub fn range_type_from_directions(alphas: [f64; 3], alpha4: f64) -> RangeType {
             valid += 1;
         }
     }
-    match valid {
+    Some(match valid {
         0 => RangeType::Empty,
         1 => RangeType::Infinite,
         _ => RangeType::Limited,
-    }
+    })
 }
 
 #[cfg(test)]
@@ -193,7 +203,7 @@ mod tests {
             ([1.570, 4.112, 1.570], 4.957, RangeType::Limited),
         ];
         for (a, a4, t) in cases {
-            assert_eq!(range_type_from_directions(a, a4), t, "{a:?} {a4}");
+            assert_eq!(range_type_from_directions(a, a4), Some(t), "{a:?} {a4}");
         }
     }
 
