@@ -31,11 +31,12 @@ impl Error {
         }
     }
 
-    /// Prefix the field path, e.g. `fingers[1]` + `alpha` → `fingers[1].alpha`.
+    /// Prefix the field path, e.g. `fingers[1]` + `alpha` → `fingers[1].alpha`. The root
+    /// name `document` is replaced by the parent (`[3]` rather than `[3].document`).
     pub fn within(self, parent: impl fmt::Display) -> Self {
         match self {
             Error::InvalidInput { field, reason } => {
-                let field = if field.is_empty() {
+                let field = if field.is_empty() || field == "document" {
                     parent.to_string()
                 } else if field.starts_with('[') {
                     format!("{parent}{field}")

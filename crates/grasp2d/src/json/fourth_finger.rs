@@ -1,0 +1,223 @@
+//! `grasp2d fourth-finger`: documents for [`crate::fourth_finger`].
+//!
+//! Wrench-level input (the paper's tables):
+//! `{"fingers": [{"alpha": 0, "tau": -0.2}, …3], "fourth": {"alpha": 4.112, "tau_min": -2.463,
+//! "tau_max": -0.160}, "lambda": 1, "margin": 0}`.
+//! Geometric input: `{"polygon": [[x, y], …], "center_of_mass": [x, y], "fingers": [{"edge": i,
+//! "t": 0.5}, …3], "fourth_edge": j, "margin": 0}`; the answer then adds `point` and `t`.
+
+use super::fields::{array, index, join, number, object, only_keys, optional_number, out, polygon};
+use crate::error::{Error, Result};
+use crate::fourth_finger::{solve, Finger, Problem, RangeType, Solution};
+use serde_json::{json, Map, Value};
+
+const WRENCH_KEYS: &[&str] = &["fingers", "fourth", "lambda", "margin"];
+const GEOMETRIC_KEYS: &[&str] = &[
+    "polygon",
+    "center_of_mass",
+    "fingers",
+    "fourth_edge",
+    "lambda",
+    "margin",
+];
+
+fn common(map: &Map<String, Value>, p: &mut Problem) -> Result<()> {
+    if let Some(l) = optional_number(map, "lambda", "")? {
+        p.lambda = l;
+    }
+    if let Some(m) = optional_number(map, "margin", "")? {
+        p.margin = m;
+    }
+    Ok(())
+}
+
+fn three_fingers(map: &Map<String, Value>) -> Result<&Vec<Value>> {
+    let fingers = array(map, "fingers", "")?;
+    if fingers.len() != 3 {
+        return Err(Error::invalid(
+            "fingers",
+            format!("needs exactly 3 known fingers, got {}", fingers.len()),
+        ));
+    }
+    Ok(fingers)
+}
+
+/// Solve one fourth-finger document.
+pub fn solve_document(doc: &Value) -> Result<Value> {
+    let map = object(doc, "")?;
+    if map.contains_key("polygon") {
+        return solve_geometric(map);
+    }
+    only_keys(map, WRENCH_KEYS, "")?;
+    let mut fingers = [Finger { alpha: 0.0, tau: 0.0 }; 3];
+    for (i, f) in three_fingers(map)?.iter().enumerate() {
+        let path = format!("fingers[{i}]");
+        let fm = object(f, &path)?;
+        only_keys(fm, &["alpha", "tau"], &path)?;
+        fingers[i] = Finger {
+            alpha: number(fm, "alpha", &path)?,
+            tau: number(fm, "tau", &path)?,
+        };
+    }
+    let fourth = map
+        .get("fourth")
+        .ok_or_else(|| Error::invalid("fourth", "is missing (or give a polygon)"))?;
+    let fm = object(fourth, "fourth")?;
+    only_keys(fm, &["alpha", "tau_min", "tau_max"], "fourth")?;
+    let mut p = Problem {
+        fingers,
+        alpha4: number(fm, "alpha", "fourth")?,
+        tau_range: [number(fm, "tau_min", "fourth")?, number(fm, "tau_max", "fourth")?],
+        lambda: 1.0,
+        margin: 0.0,
+    };
+    common(map, &mut p)?;
+    Ok(answer(&solve(&p)?))
+}
+
+fn solve_geometric(map: &Map<String, Value>) -> Result<Value> {
+    only_keys(map, GEOMETRIC_KEYS, "")?;
+    let poly = polygon(map, "")?;
+    let mut fingers = [Finger { alpha: 0.0, tau: 0.0 }; 3];
+    for (i, f) in three_fingers(map)?.iter().enumerate() {
+        let path = format!("fingers[{i}]");
+        let fm = object(f, &path)?;
+        only_keys(fm, &["edge", "t"], &path)?;
+        let edge = poly.edge_checked(index(fm, "edge", &path)?, &join(&path, "edge"))?;
+        let t = edge.check_t(number(fm, "t", &path)?, &join(&path, "t"))?;
+        fingers[i] = Finger {
+            alpha: edge.alpha,
+            tau: edge.tau_at(t),
+        };
+    }
+    let e4 = poly.edge_checked(index(map, "fourth_edge", "")?, "fourth_edge")?;
+    let mut p = Problem {
+        fingers,
+        alpha4: e4.alpha,
+        tau_range: e4.tau_range(),
+        lambda: 1.0,
+        margin: 0.0,
+    };
+    common(map, &mut p)?;
+    let s = solve(&p)?;
+    let mut v = answer(&s);
+    if let Value::Object(m) = &mut v {
+        let (point, t) = match s.tau_opt {
+            Some(tau) => (json!(e4.point_at_tau(tau)), out(e4.t_at_tau(tau))),
+            None => (Value::Null, Value::Null),
+        };
+        m.insert("point".into(), point);
+        m.insert("t".into(), t);
+        m.insert("fourth_edge".into(), json!(e4.index));
+    }
+    Ok(v)
+}
+
+/// The answer document for one solution (infinite range ends as `null`).
+pub fn answer(s: &Solution) -> Value {
+    let range_type = match s.fc_range_type {
+        RangeType::Infinite => "infinite",
+        RangeType::Limited => "limited",
+        RangeType::Empty => "empty",
+    };
+    let reason = if s.feasible {
+        Value::Null
+    } else if s.fc_range.is_none() {
+        json!("R_fc4 is empty: no position of the fourth finger on this edge's line gives force closure")
+    } else {
+        json!("R4 ∩ R_fc4 is empty: the force-closure range lies off this edge")
+    };
+    json!({
+        "feasible": s.feasible,
+        "tau_opt": s.tau_opt.map(out),
+        "quality": out(s.quality),
+        "case": s.case,
+        "degenerate": s.degenerate,
+        "fc_range": s.fc_range.map(|[lo, hi]| json!([out(lo), out(hi)])),
+        "fc_range_type": range_type,
+        "q_f": out(s.q_f),
+        "internal_bounds": s.internal_bounds.iter().map(|b| json!({
+            "fingers": [b.fingers.0, b.fingers.1],
+            "value": out(b.value),
+        })).collect::<Vec<_>>(),
+        "face_distances": s.face_distances.map(|d| d.map(out).to_vec()),
+        "candidates": s.candidates.iter().map(|c| json!({
+            "tau": out(c.tau),
+            "quality": out(c.quality),
+            "source": c.source,
+        })).collect::<Vec<_>>(),
+        "reason": reason,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::json::run;
+    use serde_json::Value;
+
+    fn run_ok(doc: &str) -> Value {
+        serde_json::from_str(&run("fourth-finger", doc).unwrap()).unwrap()
+    }
+
+    fn run_err(doc: &str) -> String {
+        run("fourth-finger", doc).unwrap_err().to_string()
+    }
+
+    const CASE1: &str = r#"{"fingers": [{"alpha": 0, "tau": -0.2}, {"alpha": 4.957, "tau": 0.5},
+        {"alpha": 2.774, "tau": 1.0}], "fourth": {"alpha": 4.112, "tau_min": -2.463, "tau_max": -0.160}}"#;
+
+    #[test]
+    fn paper_case_1_through_json() {
+        let v = run_ok(CASE1);
+        assert!((v["tau_opt"].as_f64().unwrap() + 2.463).abs() < 1e-9);
+        assert!((v["quality"].as_f64().unwrap() - 0.038).abs() < 1e-3);
+        assert_eq!(v["case"], 1);
+        assert_eq!(v["fc_range"][0], Value::Null);
+        assert_eq!(v["fc_range_type"], "infinite");
+        assert_eq!(v["feasible"], true);
+    }
+
+    #[test]
+    fn arrays_give_arrays() {
+        let v = run_ok(&format!("[{CASE1}, {CASE1}]"));
+        assert_eq!(v.as_array().unwrap().len(), 2);
+    }
+
+    #[test]
+    fn geometric_input_on_the_paper_object() {
+        let poly: Vec<[f64; 2]> = crate::examples::PAPER_VERTICES.to_vec();
+        let doc = serde_json::json!({
+            "polygon": poly, "center_of_mass": [0.0, 0.0],
+            "fingers": [{"edge": 0, "t": 0.5}, {"edge": 1, "t": 0.5}, {"edge": 4, "t": 0.5}],
+            "fourth_edge": 5, "margin": 0.05
+        });
+        let v = run_ok(&doc.to_string());
+        assert_eq!(v["feasible"], true);
+        let t = v["t"].as_f64().unwrap();
+        assert!((0.0..=1.0).contains(&t));
+        assert_eq!(v["point"].as_array().unwrap().len(), 2);
+    }
+
+    #[test]
+    fn bad_documents_name_the_field() {
+        assert!(run_err("{").starts_with("document: is not valid JSON"));
+        assert!(run_err("[]").contains("empty array"));
+        assert!(run_err("3").starts_with("document: must be an object"));
+        let bad_alpha = CASE1.replace("\"alpha\": 4.957", "\"alpha\": \"x\"");
+        assert!(run_err(&bad_alpha).starts_with("fingers[1].alpha: must be a number"));
+        let inverted = CASE1.replace("-2.463", "0.5");
+        assert!(run_err(&inverted).starts_with("fourth: inverted range"));
+        let typo = CASE1.replace("tau_min", "tau_mni");
+        assert!(run_err(&typo).starts_with("fourth.tau_mni: unknown field"));
+        let two = r#"{"fingers": [{"alpha": 0, "tau": 0}, {"alpha": 1, "tau": 0}], "fourth": {"alpha": 2, "tau_min": 0, "tau_max": 1}}"#;
+        assert!(run_err(two).starts_with("fingers: needs exactly 3"));
+        assert!(run_err(&format!("[{CASE1}, 5]")).starts_with("[1]: must be an object"));
+        let margin = CASE1.replace("}}", "}, \"margin\": -1}");
+        assert!(run_err(&margin).starts_with("margin: must be non-negative"), "{}", run_err(&margin));
+        let big = r#"{"polygon": [[0,0],[1,0],[0,1]], "fingers": [{"edge": 0, "t": 0.5}, {"edge": 1, "t": 0.5}, {"edge": 2, "t": 1.5}], "fourth_edge": 0}"#;
+        assert!(run_err(big).starts_with("fingers[2].t: contact parameter must lie in [0, 1]"));
+        let out_of_range = big.replace("1.5", "0.5").replace("\"fourth_edge\": 0", "\"fourth_edge\": 3");
+        assert!(run_err(&out_of_range).starts_with("fourth_edge: edge index 3 is out of range"));
+        assert!(run("no-such", CASE1).unwrap_err().to_string().starts_with("command: unknown command"));
+    }
+}
