@@ -6,6 +6,9 @@
 //! an array of answers. Errors name the field (`[3].fingers[1].alpha: …`) and nothing is
 //! returned for a document with any error (no partial output).
 
+pub mod fields;
+pub mod fourth_finger;
+
 use crate::error::{Error, Result};
 use serde_json::Value;
 
@@ -30,6 +33,7 @@ pub fn run(command: &str, input: &str) -> Result<String> {
     let doc: Value = serde_json::from_str(input)
         .map_err(|e| Error::invalid("document", format!("is not valid JSON: {e}")))?;
     let solve: fn(&Value) -> Result<Value> = match command {
+        "fourth-finger" => fourth_finger::solve_document,
         other => {
             return Err(Error::invalid(
                 "command",
