@@ -1,1 +1,398 @@
-//! (being written)
+//! Force-closure tests (paper 001, section 3.2, eq. 17–20; and a general test for N wrenches).
+//!
+//! Three tests, independent of one another so that each can check the others:
+//!
+//! * [`Condition`]: the paper's necessary and sufficient condition for four frictionless
+//!   contacts, sign(δ) ≠ sign(ε) (eq. 17) with δ = β_{j,h}τ_j + β_{k,h}τ_k − τ_h (eq. 18) and
+//!   ε = β_{j,i}τ_j + β_{k,i}τ_k − τ_i (eq. 19), τ_j, τ_k the Limited and τ_h, τ_i the Infinite
+//!   torques of [`crate::nominal::split`]. δ and ε are linear forms in the four torques whose
+//!   coefficients depend on the directions only; with friction (eq. 21–22) they become affine
+//!   in the normal torques ([`crate::decomposition`]).
+//! * [`cofactors`] / [`cofactor_sign`]: four wrenches are force-closure iff their four signed
+//!   3×3 cofactors c_m = (−1)^m det(ω without m) share one strict sign (then Σ c_m ω_m = 0 with
+//!   all c_m of one sign and rank 3, i.e. the origin is strictly inside the tetrahedron P₁,
+//!   eq. 9). Note δ = det(ω_j, ω_k, ω_h)/sin(θ_j − θ_k) and ε likewise: eq. 17 says that two of
+//!   the cofactors agree, and the directions guarantee the other two then agree as well.
+//! * [`closure_lp`]: any number of wrenches, by linear programming: maximize t subject to
+//!   Σ β_i ω_i = 0, Σ β_i = 1, β_i ≥ t. The origin is strictly inside conv{ω_i} (force
+//!   closure, [7] of the paper) iff t* > 0 and the wrenches have rank 3; t* is the margin.
+
+use crate::error::{finite, Error, Result};
+use crate::nominal::{self, Split};
+use crate::wrench::{det3, norm3, Wrench};
+use microlp::{ComparisonOp, OptimizationDirection, Problem};
+
+/// Largest number of wrenches [`closure_lp`] accepts (the LP has one variable per wrench).
+pub const MAX_WRENCHES: usize = 10_000;
+
+/// The LP margin t* must exceed this for force closure (weights sum to 1, so t* ≤ 1/N).
+pub const MARGIN_TOL: f64 = 1e-9;
+
+/// The four signed cofactors c_m = (−1)^m det(ω without ω_m) (m = 0..3), so that
+/// Σ c_m ω_m = 0. Each is linear in the three torques it involves.
+pub fn cofactors(w: &[Wrench; 4]) -> [f64; 4] {
+    [
+        det3(w[1], w[2], w[3]),
+        -det3(w[0], w[2], w[3]),
+        det3(w[0], w[1], w[3]),
+        -det3(w[0], w[1], w[2]),
+    ]
+}
+
+/// +1 or −1 when the four signed cofactors share that strict sign (force closure), else 0.
+///
+/// "Strict" means each |c_m| exceeds 10⁻¹² times the product of the norms of its three wrenches
+/// (the largest a 3×3 determinant of them can be), so configurations on ∂P₁ up to rounding are
+/// not force-closure. Non-finite input gives 0.
+pub fn cofactor_sign(w: &[Wrench; 4]) -> i8 {
+    if w.iter().flatten().any(|x| !x.is_finite()) {
+        return 0;
+    }
+    let c = cofactors(w);
+    let n: Vec<f64> = w.iter().map(|&x| norm3(x)).collect();
+    let total: f64 = n.iter().product();
+    let mut sign = 0i8;
+    for (m, &cm) in c.iter().enumerate() {
+        let scale = if n[m] > 0.0 { total / n[m] } else { 0.0 };
+        if !(cm.abs() > 1e-12 * scale) {
+            return 0;
+        }
+        let s = if cm > 0.0 { 1 } else { -1 };
+        if sign == 0 {
+            sign = s;
+        } else if sign != s {
+            return 0;
+        }
+    }
+    sign
+}
+
+/// Cofactor test for four wrenches; errors on non-finite components.
+pub fn is_force_closure_4(w: &[Wrench; 4]) -> Result<bool> {
+    for (i, x) in w.iter().enumerate() {
+        for (c, v) in x.iter().enumerate() {
+            finite(format!("wrenches[{i}][{c}]"), *v)?;
+        }
+    }
+    Ok(cofactor_sign(w) != 0)
+}
+
+/// The condition of eq. 17–19 for four frictionless contacts of directions θ₀..θ₃.
+///
+/// `delta` and `epsilon` are the coefficients of δ (eq. 18) and ε (eq. 19) on the four torques
+/// (in the order given): δ = Σ delta[m]·τ_m. The contacts are force-closure iff δ·ε < 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Condition {
+    /// The Limited pair (j, k) and the Infinite pair (h, i).
+    pub split: Split,
+    /// Coefficients of δ: β_{j,h} at j, β_{k,h} at k, −1 at h, 0 at i.
+    pub delta: [f64; 4],
+    /// Coefficients of ε: β_{j,i} at j, β_{k,i} at k, −1 at i, 0 at h.
+    pub epsilon: [f64; 4],
+}
+
+impl Condition {
+    /// Build the condition from the directions; `Ok(None)` when the forces do not positively
+    /// span the plane (no torques give force closure).
+    pub fn new(thetas: &[f64; 4]) -> Result<Option<Self>> {
+        let Some(split) = nominal::split(thetas)? else {
+            return Ok(None);
+        };
+        let [j, k] = split.limited;
+        let [h, i] = split.infinite;
+        let form = |target: usize| -> Result<[f64; 4]> {
+            let [bj, bk] = nominal::beta(thetas[target], thetas[j], thetas[k])?;
+            let mut f = [0.0; 4];
+            f[j] = bj;
+            f[k] = bk;
+            f[target] = -1.0;
+            Ok(f)
+        };
+        Ok(Some(Condition {
+            split,
+            delta: form(h)?,
+            epsilon: form(i)?,
+        }))
+    }
+
+    /// δ at the torques `tau` (eq. 18).
+    pub fn delta_at(&self, tau: &[f64; 4]) -> f64 {
+        dot4(&self.delta, tau)
+    }
+
+    /// ε at the torques `tau` (eq. 19).
+    pub fn epsilon_at(&self, tau: &[f64; 4]) -> f64 {
+        dot4(&self.epsilon, tau)
+    }
+
+    /// sign(δ) ≠ sign(ε) with both nonzero (eq. 17): force closure.
+    pub fn holds(&self, tau: &[f64; 4]) -> bool {
+        self.delta_at(tau) * self.epsilon_at(tau) < 0.0
+    }
+}
+
+fn dot4(a: &[f64; 4], b: &[f64; 4]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// Numerical rank of a set of wrenches (Gaussian elimination with full pivoting, relative
+/// tolerance 10⁻⁹ of the largest entry).
+pub fn rank(w: &[Wrench]) -> usize {
+    let mut rows: Vec<Wrench> = w.to_vec();
+    let max = rows.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if !(max > 0.0) || !max.is_finite() {
+        return 0;
+    }
+    let tol = 1e-9 * max;
+    let mut cols = [0usize, 1, 2];
+    let mut r = 0;
+    while r < 3 && r < rows.len() {
+        // Pivot: largest |entry| in the remaining block.
+        let mut best = (0.0, r, r);
+        for (ri, row) in rows.iter().enumerate().skip(r) {
+            for (ci, &c) in cols.iter().enumerate().skip(r) {
+                if row[c].abs() > best.0 {
+                    best = (row[c].abs(), ri, ci);
+                }
+            }
+        }
+        if best.0 <= tol {
+            break;
+        }
+        rows.swap(r, best.1);
+        cols.swap(r, best.2);
+        let pc = cols[r];
+        let pivot = rows[r];
+        for row in rows.iter_mut().skip(r + 1) {
+            let f = row[pc] / pivot[pc];
+            for c in 0..3 {
+                row[c] -= f * pivot[c];
+            }
+        }
+        r += 1;
+    }
+    r
+}
+
+/// Result of the LP force-closure test.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClosureLp {
+    /// t* > [`MARGIN_TOL`] and rank 3.
+    pub force_closure: bool,
+    /// t* = max min_i β_i over Σβ_i ω_i = 0, Σβ_i = 1 (−∞ when the origin is not even in the
+    /// affine hull of the wrenches, i.e. the LP is infeasible).
+    pub margin: f64,
+    /// Rank of the wrenches.
+    pub rank: usize,
+}
+
+/// The general force-closure test by LP, with its margin (module docs).
+pub fn closure_lp(w: &[Wrench]) -> Result<ClosureLp> {
+    if w.is_empty() {
+        return Err(Error::invalid("wrenches", "is empty"));
+    }
+    if w.len() > MAX_WRENCHES {
+        return Err(Error::invalid(
+            "wrenches",
+            format!(
+                "has {} wrenches, above the limit of {MAX_WRENCHES}",
+                w.len()
+            ),
+        ));
+    }
+    for (i, x) in w.iter().enumerate() {
+        for (c, v) in x.iter().enumerate() {
+            finite(format!("wrenches[{i}][{c}]"), *v)?;
+        }
+    }
+    let rank = rank(w);
+    let mut p = Problem::new(OptimizationDirection::Maximize);
+    let t = p.add_var(1.0, (f64::NEG_INFINITY, 1.0));
+    let beta: Vec<_> = w
+        .iter()
+        .map(|_| p.add_var(0.0, (f64::NEG_INFINITY, f64::INFINITY)))
+        .collect();
+    for c in 0..3 {
+        let row: Vec<_> = beta.iter().zip(w).map(|(&b, x)| (b, x[c])).collect();
+        p.add_constraint(row.as_slice(), ComparisonOp::Eq, 0.0);
+    }
+    let ones: Vec<_> = beta.iter().map(|&b| (b, 1.0)).collect();
+    p.add_constraint(ones.as_slice(), ComparisonOp::Eq, 1.0);
+    for &b in &beta {
+        p.add_constraint([(b, 1.0), (t, -1.0)].as_slice(), ComparisonOp::Ge, 0.0);
+    }
+    let margin = match p.solve() {
+        Ok(outcome) => match outcome.solution() {
+            Some(sol) => sol.var_value(t),
+            None => return Err(Error::Solver("force-closure LP was interrupted".into())),
+        },
+        Err(microlp::Error::Infeasible) => f64::NEG_INFINITY,
+        Err(e) => return Err(Error::Solver(format!("force-closure LP: {e}"))),
+    };
+    if margin.is_nan() {
+        return Err(Error::Solver("force-closure LP returned NaN".into()));
+    }
+    Ok(ClosureLp {
+        force_closure: rank == 3 && margin > MARGIN_TOL,
+        margin,
+        rank,
+    })
+}
+
+/// Whether the wrenches are force-closure (origin strictly inside their convex hull).
+pub fn is_force_closure(wrenches: &[Wrench]) -> Result<bool> {
+    Ok(closure_lp(wrenches)?.force_closure)
+}
+
+/// The LP margin t* of [`closure_lp`] (positive for force closure, −∞ if infeasible).
+pub fn force_closure_margin(wrenches: &[Wrench]) -> Result<f64> {
+    Ok(closure_lp(wrenches)?.margin)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wrench::wrench;
+
+    /// xorshift for deterministic tests without dependencies.
+    pub(crate) struct Rng(u64);
+    impl Rng {
+        pub(crate) fn new(seed: u64) -> Self {
+            Rng(seed.max(1))
+        }
+        pub(crate) fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+        pub(crate) fn range(&mut self, a: f64, b: f64) -> f64 {
+            a + (b - a) * self.next()
+        }
+    }
+
+    #[test]
+    fn cofactors_give_a_null_vector() {
+        let w = [
+            wrench(0.1, 0.3, 1.0),
+            wrench(2.0, -0.4, 1.0),
+            wrench(3.5, 0.9, 1.0),
+            wrench(5.0, 0.2, 1.0),
+        ];
+        let c = cofactors(&w);
+        for comp in 0..3 {
+            let s: f64 = (0..4).map(|m| c[m] * w[m][comp]).sum();
+            assert!(s.abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn square_grasp() {
+        // Four fingers at the middles of a unit square's edges: force closure? No: all torques 0
+        // puts all wrenches in the plane τ = 0 (rank 2).
+        let w: Vec<Wrench> = (0..4)
+            .map(|m| wrench(m as f64 * std::f64::consts::FRAC_PI_2, 0.0, 1.0))
+            .collect();
+        assert!(!is_force_closure(&w).unwrap());
+        assert_eq!(cofactor_sign(&[w[0], w[1], w[2], w[3]]), 0);
+        // Facing pairs (0, 2) and (1, 3): force closure iff (τ0 + τ2)(τ1 + τ3) < 0.
+        let w2 = [
+            wrench(0.0, 0.2, 1.0),
+            wrench(1.5707963, 0.2, 1.0),
+            wrench(3.1415926, 0.2, 1.0),
+            wrench(4.712389, -0.6, 1.0),
+        ];
+        let w3 = [w2[0], w2[1], w2[2], wrench(4.712389, 0.1, 1.0)];
+        assert!(!is_force_closure(&w3).unwrap());
+        assert_eq!(cofactor_sign(&w3), 0);
+        assert!(is_force_closure(&w2).unwrap());
+        assert_ne!(cofactor_sign(&w2), 0);
+    }
+
+    #[test]
+    fn three_tests_agree_on_random_quadruples() {
+        let mut rng = Rng::new(7);
+        let (mut fc, mut not) = (0, 0);
+        for _ in 0..400 {
+            let th: [f64; 4] = std::array::from_fn(|_| rng.range(0.0, std::f64::consts::TAU));
+            let tau: [f64; 4] = std::array::from_fn(|_| rng.range(-2.0, 2.0));
+            let w: [Wrench; 4] = std::array::from_fn(|m| wrench(th[m], tau[m], 1.0));
+            let cof = cofactor_sign(&w) != 0;
+            let lp = is_force_closure(&w).unwrap();
+            assert_eq!(cof, lp, "{th:?} {tau:?}");
+            match Condition::new(&th).unwrap() {
+                Some(c) => assert_eq!(c.holds(&tau), cof, "{th:?} {tau:?}"),
+                None => assert!(!cof),
+            }
+            if cof {
+                fc += 1
+            } else {
+                not += 1
+            }
+        }
+        assert!(fc > 30 && not > 30, "{fc} {not}");
+    }
+
+    #[test]
+    fn delta_is_a_scaled_cofactor() {
+        let th = [
+            0.0,
+            100f64.to_radians(),
+            190f64.to_radians(),
+            270f64.to_radians(),
+        ];
+        let c = Condition::new(&th).unwrap().unwrap();
+        let [j, k] = c.split.limited;
+        let [h, _] = c.split.infinite;
+        let tau = [0.3, -0.7, 1.1, 0.4];
+        let w: [Wrench; 4] = std::array::from_fn(|m| wrench(th[m], tau[m], 1.0));
+        let d = det3(w[j], w[k], w[h]) / (th[j] - th[k]).sin();
+        assert!((c.delta_at(&tau) - d).abs() < 1e-12);
+    }
+
+    #[test]
+    fn lp_margin_and_errors() {
+        // A regular grasp of a triangle-like set with friction-free wrenches spanning R³.
+        let w = [
+            wrench(0.0, 1.0, 1.0),
+            wrench(0.0, -1.0, 1.0),
+            wrench(2.1, 0.0, 1.0),
+            wrench(4.2, 0.0, 1.0),
+        ];
+        let r = closure_lp(&w).unwrap();
+        assert!(r.force_closure && r.margin > 0.0 && r.margin <= 0.25 + 1e-12);
+        assert_eq!(r.rank, 3);
+        assert!(closure_lp(&[]).is_err());
+        assert!(closure_lp(&[[f64::NAN, 0.0, 0.0]]).is_err());
+        // One wrench: the origin is not in its affine hull.
+        let one = closure_lp(&[[1.0, 0.0, 0.0]]).unwrap();
+        assert!(!one.force_closure && one.margin == f64::NEG_INFINITY);
+        // Five contacts with no force-closure 4-subset (two collinear opposite forces through the
+        // centre of mass): the LP still finds force closure (paper 001's decomposition would not).
+        let w5 = [
+            [1.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, 1.0, 1.0],
+            [0.0, 1.0, -1.0],
+            [0.0, -1.0, 0.0],
+        ];
+        assert!(is_force_closure(&w5).unwrap());
+        for skip in 0..5 {
+            let four: Vec<Wrench> = (0..5).filter(|&m| m != skip).map(|m| w5[m]).collect();
+            assert!(!is_force_closure(&four).unwrap());
+        }
+    }
+
+    #[test]
+    fn rank_counts() {
+        assert_eq!(rank(&[[1.0, 0.0, 0.0], [2.0, 0.0, 0.0]]), 1);
+        assert_eq!(
+            rank(&[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]]),
+            2
+        );
+        assert_eq!(
+            rank(&[[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 1e-3]]),
+            3
+        );
+    }
+}

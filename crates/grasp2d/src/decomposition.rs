@@ -1,1 +1,374 @@
-//! (being written)
+//! Decomposition of an N-contact grasp into non-redundant grasps (paper 001, section 4).
+//!
+//! Every contact contributes primitive wrenches ([`crate::friction::Primitive`]: one for a
+//! frictionless contact, two for a friction contact) whose torques are affine in that contact's
+//! normal torque τ_n. As in the paper, the primitive wrenches are first taken as independent:
+//!
+//! 1. for each pair (j, k) of primitive wrenches (O(N²) pairs), take their nominal ranges as
+//!    Limited and collect, in O(N), the other wrenches whose forces lie in the closed cone of
+//!    −f_j and −f_k — the ones with Infinite nominal ranges ([`crate::nominal::cone_position`],
+//!    Fig. 2);
+//! 2. with fewer than two such wrenches the pair is rejected (2.1); otherwise each couple
+//!    (h, i) of them forms, with j and k, a non-redundant grasp (2.2);
+//! 3. its condition is δ = β_{j,h}τ_j + β_{k,h}τ_k − τ_h, ε = β_{j,i}τ_j + β_{k,i}τ_k − τ_i
+//!    (eq. 18–19), force closure iff sign(δ) ≠ sign(ε) (eq. 17);
+//! 4. substituting τ = a·τ_n + b (eq. 6–7, 21–22) makes δ and ε affine in the normal torques,
+//!    one variable per contact; the two primitive wrenches of one contact share it.
+//!
+//! The classification costs O(N³). With parallel edges one set of four wrenches can arise from
+//! several pairs (Proposition 1's special cases); it is kept once. Note that the *number* of
+//! non-redundant grasps can itself grow as N⁴ (a constant fraction of all 4-subsets), which
+//! bounds any method that lists them.
+//!
+//! Every 4-subset whose forces positively span the plane is found ([`spanning_subsets`] is the
+//! brute-force check used by the tests). In degenerate configurations (e.g. two collinear
+//! opposite forces through the centre of mass) an N-contact grasp can be force-closure while no
+//! 4-subset is; [`crate::closure::closure_lp`] decides those exactly.
+
+use crate::error::{finite, Error, Result};
+use crate::friction::Primitive;
+use crate::nominal::{self, ConePosition};
+use std::collections::BTreeSet;
+
+/// Largest number of primitive wrenches accepted (64 friction contacts).
+pub const MAX_PRIMITIVES: usize = 128;
+
+/// An affine function of the contacts' normal torques: Σ coef[c]·τ_n[c] + constant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Affine {
+    /// One coefficient per contact.
+    pub coef: Vec<f64>,
+    /// The constant term (from the τ_t of friction contacts, eq. 32–33).
+    pub constant: f64,
+}
+
+impl Affine {
+    /// Value at the normal torques `tau_n` (one per contact; missing ones count as 0).
+    pub fn eval(&self, tau_n: &[f64]) -> f64 {
+        self.constant + self.coef.iter().zip(tau_n).map(|(c, t)| c * t).sum::<f64>()
+    }
+}
+
+/// One non-redundant grasp: four primitive wrenches and their force-closure condition.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grasp {
+    /// Indices of the four primitive wrenches, ascending.
+    pub wrenches: [usize; 4],
+    /// The Limited pair (j, k) (primitive indices).
+    pub limited: [usize; 2],
+    /// The Infinite pair (h, i): h appears in δ, i in ε (primitive indices).
+    pub infinite: [usize; 2],
+    /// δ over the primitive torques (eq. 18, eq. 30): (primitive index, coefficient) for j, k, h.
+    pub delta_torques: [(usize, f64); 3],
+    /// ε over the primitive torques (eq. 19, eq. 31): for j, k, i.
+    pub epsilon_torques: [(usize, f64); 3],
+    /// δ in the contacts' normal torques (eq. 21, eq. 32).
+    pub delta: Affine,
+    /// ε in the contacts' normal torques (eq. 22, eq. 33).
+    pub epsilon: Affine,
+}
+
+impl Grasp {
+    /// The contacts the grasp involves, ascending, without repeats.
+    pub fn contacts(&self, primitives: &[Primitive]) -> Vec<usize> {
+        let mut c: Vec<usize> = self
+            .wrenches
+            .iter()
+            .filter_map(|&w| primitives.get(w).map(|p| p.contact))
+            .collect();
+        c.sort_unstable();
+        c.dedup();
+        c
+    }
+
+    /// The paper's labels of its wrenches, e.g. `["1r", "1l", "2l", "3r"]`.
+    pub fn labels(&self, primitives: &[Primitive]) -> Vec<String> {
+        self.wrenches
+            .iter()
+            .filter_map(|&w| primitives.get(w).map(|p| p.label()))
+            .collect()
+    }
+
+    /// Whether the condition sign(δ) ≠ sign(ε) (eq. 17) holds at the normal torques `tau_n`.
+    pub fn holds(&self, tau_n: &[f64]) -> bool {
+        self.delta.eval(tau_n) * self.epsilon.eval(tau_n) < 0.0
+    }
+}
+
+fn validate(primitives: &[Primitive], n_contacts: usize) -> Result<()> {
+    if primitives.len() > MAX_PRIMITIVES {
+        return Err(Error::invalid(
+            "contacts",
+            format!(
+                "give {} primitive wrenches, above the limit of {MAX_PRIMITIVES}",
+                primitives.len()
+            ),
+        ));
+    }
+    for (w, p) in primitives.iter().enumerate() {
+        finite(format!("primitives[{w}].theta"), p.theta)?;
+        finite(format!("primitives[{w}].scale"), p.scale)?;
+        finite(format!("primitives[{w}].offset"), p.offset)?;
+        if p.contact >= n_contacts {
+            return Err(Error::invalid(
+                format!("primitives[{w}].contact"),
+                format!("is {} but there are {n_contacts} contacts", p.contact),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Build the grasp (j, k | h, i) with its δ/ε, in primitive torques and in normal torques.
+fn make_grasp(
+    p: &[Primitive],
+    n_contacts: usize,
+    j: usize,
+    k: usize,
+    h: usize,
+    i: usize,
+) -> Result<Grasp> {
+    let form = |target: usize| -> Result<[(usize, f64); 3]> {
+        let [bj, bk] = nominal::beta(p[target].theta, p[j].theta, p[k].theta)?;
+        Ok([(j, bj), (k, bk), (target, -1.0)])
+    };
+    let to_affine = |terms: &[(usize, f64); 3]| {
+        let mut a = Affine {
+            coef: vec![0.0; n_contacts],
+            constant: 0.0,
+        };
+        for &(w, c) in terms {
+            a.coef[p[w].contact] += c * p[w].scale;
+            a.constant += c * p[w].offset;
+        }
+        a
+    };
+    let d = form(h)?;
+    let e = form(i)?;
+    let mut wrenches = [j, k, h, i];
+    wrenches.sort_unstable();
+    Ok(Grasp {
+        wrenches,
+        limited: [j, k],
+        infinite: [h, i],
+        delta: to_affine(&d),
+        epsilon: to_affine(&e),
+        delta_torques: d,
+        epsilon_torques: e,
+    })
+}
+
+/// All non-redundant grasps of the primitive wrenches `primitives` of `n_contacts` contacts
+/// (section 4, steps 1–4 in the module docs), in ascending order of their wrench indices.
+pub fn decompose(primitives: &[Primitive], n_contacts: usize) -> Result<Vec<Grasp>> {
+    validate(primitives, n_contacts)?;
+    let n = primitives.len();
+    let mut seen = BTreeSet::new();
+    let mut out = Vec::new();
+    for j in 0..n {
+        for k in (j + 1)..n {
+            let (tj, tk) = (primitives[j].theta, primitives[k].theta);
+            if (tj - tk).sin().abs() <= nominal::PARALLEL_TOL {
+                continue;
+            }
+            // Step 1: the wrenches with Infinite nominal ranges for this Limited pair.
+            let infinite: Vec<(usize, ConePosition)> = (0..n)
+                .filter(|&h| h != j && h != k)
+                .filter_map(|h| {
+                    nominal::cone_position(primitives[h].theta, tj, tk).map(|pos| (h, pos))
+                })
+                .collect();
+            // Step 2.1: at most one: rejected (the loops below are empty).
+            for (a, &(h, ph)) in infinite.iter().enumerate() {
+                for &(i, pi) in &infinite[a + 1..] {
+                    // Both on the same boundary ray: the forces do not positively span the plane.
+                    if ph == pi && ph != ConePosition::Inside {
+                        continue;
+                    }
+                    let mut key = [j, k, h, i];
+                    key.sort_unstable();
+                    if seen.insert(key) {
+                        out.push(make_grasp(primitives, n_contacts, j, k, h, i)?);
+                    }
+                }
+            }
+        }
+    }
+    out.sort_by_key(|g| g.wrenches);
+    Ok(out)
+}
+
+/// Brute force: every 4-subset (ascending indices) whose force directions positively span the
+/// plane, i.e. whose largest angular gap is below π − `CONE_TOL`. O(N⁴); used to check
+/// [`decompose`].
+pub fn spanning_subsets(primitives: &[Primitive]) -> Vec<[usize; 4]> {
+    let n = primitives.len();
+    let mut out = Vec::new();
+    for a in 0..n {
+        for b in (a + 1)..n {
+            for c in (b + 1)..n {
+                for d in (c + 1)..n {
+                    let idx = [a, b, c, d];
+                    if positively_spans(&idx.map(|w| primitives[w].theta)) {
+                        out.push(idx);
+                    }
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Whether unit vectors of these directions positively span the plane (largest gap < π).
+pub fn positively_spans(thetas: &[f64]) -> bool {
+    let tau = std::f64::consts::TAU;
+    let mut t: Vec<f64> = thetas.iter().map(|x| x.rem_euclid(tau)).collect();
+    if t.len() < 3 || t.iter().any(|x| !x.is_finite()) {
+        return false;
+    }
+    t.sort_by(f64::total_cmp);
+    let mut max_gap = t[0] + tau - t[t.len() - 1];
+    for w in t.windows(2) {
+        max_gap = max_gap.max(w[1] - w[0]);
+    }
+    max_gap < std::f64::consts::PI - nominal::CONE_TOL
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::closure::cofactor_sign;
+    use crate::friction::{primitives, Convention};
+    use crate::wrench::Wrench;
+
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    fn paper_primitives() -> Vec<Primitive> {
+        let rows = [(1.570, 0.331), (4.112, 0.083), (4.957, 0.278)];
+        rows.iter()
+            .enumerate()
+            .flat_map(|(c, &(th, tt))| primitives(c, th, tt, 0.3, Convention::Paper).unwrap())
+            .collect()
+    }
+
+    #[test]
+    fn paper_example_has_the_twelve_printed_combinations() {
+        let p = paper_primitives();
+        let g = decompose(&p, 3).unwrap();
+        let mut labels: Vec<Vec<String>> = g.iter().map(|x| x.labels(&p)).collect();
+        labels.sort();
+        let printed = [
+            ["1r", "2r", "3r", "3l"],
+            ["1r", "2l", "3r", "3l"],
+            ["1r", "1l", "2r", "3r"],
+            ["1r", "1l", "2l", "3r"],
+            ["1r", "2r", "2l", "3r"],
+            ["1r", "2r", "2l", "3l"],
+            ["1r", "1l", "3r", "3l"],
+            ["1l", "2r", "2l", "3l"],
+            ["1l", "2r", "3r", "3l"],
+            ["1l", "2l", "3r", "3l"],
+            ["1r", "1l", "2r", "3l"],
+            ["1r", "1l", "2l", "3l"],
+        ];
+        // Our wrench order is 1r, 1l, 2r, 2l, 3r, 3l: sort each printed set the same way.
+        let order = |s: &str| p.iter().position(|q| q.label() == s).unwrap();
+        let mut want: Vec<Vec<String>> = printed
+            .iter()
+            .map(|c| {
+                let mut v: Vec<&str> = c.to_vec();
+                v.sort_by_key(|s| order(s));
+                v.iter().map(|s| s.to_string()).collect()
+            })
+            .collect();
+        want.sort();
+        assert_eq!(labels, want);
+    }
+
+    #[test]
+    fn matches_brute_force_and_cofactors_on_random_sets() {
+        let mut rng = Rng(0x9e3779b97f4a7c15);
+        for case in 0..60 {
+            let friction = case % 2 == 1;
+            let n_contacts = if friction { 2 + case % 4 } else { 4 + case % 5 };
+            let mut prims = Vec::new();
+            for c in 0..n_contacts {
+                let th = rng.next() * std::f64::consts::TAU;
+                if friction {
+                    let tt = rng.next() - 0.5;
+                    prims.extend(
+                        primitives(c, th, tt, 0.2 + rng.next(), Convention::Exact).unwrap(),
+                    );
+                } else {
+                    prims.push(Primitive::frictionless(c, th));
+                }
+            }
+            let g = decompose(&prims, n_contacts).unwrap();
+            let got: Vec<[usize; 4]> = g.iter().map(|x| x.wrenches).collect();
+            assert_eq!(got, spanning_subsets(&prims), "case {case}");
+            // The affine δ/ε condition agrees with the cofactor test at random normal torques.
+            for grasp in &g {
+                for _ in 0..20 {
+                    let tau_n: Vec<f64> = (0..n_contacts).map(|_| 4.0 * rng.next() - 2.0).collect();
+                    let w: [Wrench; 4] = grasp
+                        .wrenches
+                        .map(|i| prims[i].wrench(tau_n[prims[i].contact], 1.0));
+                    let d = grasp.delta.eval(&tau_n);
+                    let e = grasp.epsilon.eval(&tau_n);
+                    if (d * e).abs() < 1e-9 {
+                        continue;
+                    }
+                    assert_eq!(grasp.holds(&tau_n), cofactor_sign(&w) != 0, "case {case}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn parallel_edges_are_kept_once() {
+        use std::f64::consts::PI;
+        // A rectangle-like set: two pairs of facing edges plus a fifth direction.
+        let th = [0.0, PI / 2.0, PI, 1.5 * PI, 0.3];
+        let prims: Vec<Primitive> = th
+            .iter()
+            .enumerate()
+            .map(|(c, &t)| Primitive::frictionless(c, t))
+            .collect();
+        let g = decompose(&prims, 5).unwrap();
+        let got: Vec<[usize; 4]> = g.iter().map(|x| x.wrenches).collect();
+        assert_eq!(got, spanning_subsets(&prims));
+        assert!(got.contains(&[0, 1, 2, 3]));
+        let mut rng = Rng(42);
+        for grasp in &g {
+            for _ in 0..50 {
+                let tau_n: Vec<f64> = (0..5).map(|_| 4.0 * rng.next() - 2.0).collect();
+                let w: [Wrench; 4] = grasp.wrenches.map(|i| prims[i].wrench(tau_n[i], 1.0));
+                assert_eq!(grasp.holds(&tau_n), cofactor_sign(&w) != 0);
+            }
+        }
+    }
+
+    #[test]
+    fn bad_input() {
+        let p = vec![Primitive::frictionless(3, 0.0)];
+        assert!(decompose(&p, 2)
+            .unwrap_err()
+            .to_string()
+            .contains("contact"));
+        let p = vec![Primitive::frictionless(0, f64::NAN)];
+        assert!(decompose(&p, 1).is_err());
+        let p: Vec<Primitive> = (0..200)
+            .map(|c| Primitive::frictionless(c, c as f64))
+            .collect();
+        assert!(decompose(&p, 200).is_err());
+        assert!(decompose(&[], 0).unwrap().is_empty());
+    }
+}
