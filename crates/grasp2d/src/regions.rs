@@ -1,1 +1,793 @@
-//! (being written)
+//! Maximal independent regions (paper 001, section 3.4: Proposition 2, eq. 23–29; section 4).
+//!
+//! An *independent region* is a segment of each contact's edge such that a finger anywhere in
+//! each segment gives force closure; the criterion, as in the paper, is to maximise the shortest
+//! one, L. Regions are intervals [τ_p⁻, τ_p⁺] of the normal torque τ_n (the arc coordinate of the
+//! edge), so a set of regions is a box in τ_n-space.
+//!
+//! For one non-redundant grasp the force-closure set is {δε < 0} with δ, ε affine in τ_n
+//! ([`crate::decomposition`]). Proposition 2: the box is inside it iff all its vertices v satisfy
+//! (δ_v ≥ 0 and ε_v ≤ 0) or (δ_v ≤ 0 and ε_v ≥ 0) with the *same* choice for every vertex
+//! (eq. 23): the set is the union of two convex sets, and a convex box lies in the union only by
+//! lying in one of them (the boundary δ = 0 or ε = 0 is included, as in the paper; the open
+//! interior of the box is force-closure).
+//!
+//! **Shipped formulation.** Each branch (δ ≥ 0 & ε ≤ 0, or δ ≤ 0 & ε ≥ 0) is convex, and because
+//! δ is affine, "δ ≥ 0 at all 2^m vertices" is the single linear constraint that its minimum over
+//! the box is ≥ 0: δ₀ + Σ_p (c_p > 0 ? c_p τ_p⁻ : c_p τ_p⁺) ≥ 0. So each branch is one small exact
+//! LP (max L s.t. L ≤ τ_p⁺ − τ_p⁻, τ_min ≤ τ_p⁻ ≤ τ_p⁺ ≤ τ_max, two constraints); the better
+//! branch wins. The paper's own formulation, If-Then constraints (eq. 24–27) encoded with big-M
+//! (eq. 28–29) over all vertices, is [`milp_max_min_length`], kept as a cross-check and for the
+//! benchmark.
+//!
+//! **Beyond the paper.** Only the shortest region is fixed by "max L" (NOTES.md: the table's
+//! other regions are one optimum among many). After L is found, the regions that are not binding
+//! are grown as far as force closure allows, lexicographically (max-min fairness): the next
+//! shortest is maximised with the first held, and so on. Contacts the grasp does not involve get
+//! their whole edge. A contact whose edge has zero length (τ_min = τ_max, a fixed finger) keeps
+//! that point and does not count in L.
+//!
+//! [`solve`] applies this to every non-redundant grasp of the decomposition (section 4, last
+//! paragraph) and ranks them by L. The answer is the best box inside *one* non-redundant grasp's
+//! force-closure set, as in the paper; a larger box covered only by the union of several could
+//! exist.
+
+use crate::closure::cofactor_sign;
+use crate::decomposition::{self, Affine, Grasp};
+use crate::error::{finite, Error, Result};
+use crate::friction::{self, Convention, Primitive};
+use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp, Variable};
+
+/// Largest number of contacts accepted by [`RegionProblem::new`] (also at most
+/// [`decomposition::MAX_PRIMITIVES`] primitive wrenches).
+pub const MAX_CONTACTS: usize = 64;
+
+/// A region problem: each contact's normal-torque range (its edge) and the primitive wrenches.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RegionProblem {
+    ranges: Vec<[f64; 2]>,
+    primitives: Vec<Primitive>,
+}
+
+impl RegionProblem {
+    /// Validate and build. `ranges[c] = [τ_min, τ_max]` of contact c (finite, τ_min ≤ τ_max);
+    /// every primitive must name a contact in range. Errors name `contacts[c].tau_min` etc.
+    pub fn new(ranges: Vec<[f64; 2]>, primitives: Vec<Primitive>) -> Result<Self> {
+        if ranges.is_empty() {
+            return Err(Error::invalid("contacts", "is empty"));
+        }
+        if ranges.len() > MAX_CONTACTS {
+            return Err(Error::invalid(
+                "contacts",
+                format!(
+                    "has {} contacts, above the limit of {MAX_CONTACTS}",
+                    ranges.len()
+                ),
+            ));
+        }
+        for (c, r) in ranges.iter().enumerate() {
+            finite(format!("contacts[{c}].tau_min"), r[0])?;
+            finite(format!("contacts[{c}].tau_max"), r[1])?;
+            if r[0] > r[1] {
+                return Err(Error::invalid(
+                    format!("contacts[{c}].tau_min"),
+                    format!(
+                        "is {} but tau_max is {} (tau_min must not exceed tau_max)",
+                        r[0], r[1]
+                    ),
+                ));
+            }
+        }
+        if primitives.len() > decomposition::MAX_PRIMITIVES {
+            return Err(Error::invalid(
+                "contacts",
+                format!(
+                    "give {} primitive wrenches, above the limit of {}",
+                    primitives.len(),
+                    decomposition::MAX_PRIMITIVES
+                ),
+            ));
+        }
+        for (w, p) in primitives.iter().enumerate() {
+            if p.contact >= ranges.len() {
+                return Err(Error::invalid(
+                    format!("primitives[{w}].contact"),
+                    format!("is {} but there are {} contacts", p.contact, ranges.len()),
+                ));
+            }
+            for (name, v) in [("theta", p.theta), ("scale", p.scale), ("offset", p.offset)] {
+                finite(format!("contacts[{}].{name}", p.contact), v)?;
+            }
+        }
+        Ok(RegionProblem { ranges, primitives })
+    }
+
+    /// Frictionless contacts given as (θ, [τ_min, τ_max]).
+    pub fn frictionless(contacts: &[(f64, [f64; 2])]) -> Result<Self> {
+        let prims = contacts
+            .iter()
+            .enumerate()
+            .map(|(c, &(th, _))| Primitive::frictionless(c, th))
+            .collect();
+        Self::new(contacts.iter().map(|c| c.1).collect(), prims)
+    }
+
+    /// Friction contacts given at wrench level as (θ, [τ_min, τ_max], τ_t) with μ > 0, in the
+    /// chosen convention ([`Convention::Paper`] reproduces the paper's table).
+    pub fn with_friction(
+        contacts: &[(f64, [f64; 2], f64)],
+        mu: f64,
+        convention: Convention,
+    ) -> Result<Self> {
+        let mut prims = Vec::with_capacity(2 * contacts.len());
+        for (c, &(th, _, tt)) in contacts.iter().enumerate() {
+            prims.extend(
+                friction::primitives(c, th, tt, mu, convention)
+                    .map_err(|e| e.within(format!("contacts[{c}]")))?,
+            );
+        }
+        Self::new(contacts.iter().map(|c| c.1).collect(), prims)
+    }
+
+    /// The contacts' normal-torque ranges.
+    pub fn ranges(&self) -> &[[f64; 2]] {
+        &self.ranges
+    }
+
+    /// The primitive wrenches.
+    pub fn primitives(&self) -> &[Primitive] {
+        &self.primitives
+    }
+
+    fn length(&self, c: usize) -> f64 {
+        self.ranges[c][1] - self.ranges[c][0]
+    }
+
+    /// Largest |τ| of any edge end, for tolerances.
+    fn scale(&self) -> f64 {
+        1.0 + self
+            .ranges
+            .iter()
+            .flatten()
+            .fold(0.0_f64, |m, x| m.max(x.abs()))
+    }
+}
+
+/// Which convex branch of eq. 23 a box lies in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Branch {
+    /// δ ≥ 0 and ε ≤ 0 at every vertex (S_h⁺ ∩ S_i⁻ of eq. 20).
+    DeltaPositive,
+    /// δ ≤ 0 and ε ≥ 0 at every vertex (S_h⁻ ∩ S_i⁺).
+    DeltaNegative,
+}
+
+/// The regions of one non-redundant grasp.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GraspRegions {
+    /// The grasp and its δ/ε.
+    pub grasp: Grasp,
+    /// Labels of its primitive wrenches (1-based contact index, `r`/`l` with friction).
+    pub labels: Vec<String>,
+    /// The contacts it involves.
+    pub contacts: Vec<usize>,
+    /// L: the shortest region over the involved contacts of positive edge length.
+    pub min_length: f64,
+    /// One region [τ⁻, τ⁺] per contact (whole edge for contacts not involved).
+    pub regions: Vec<[f64; 2]>,
+    /// The branch of eq. 23 the box lies in.
+    pub branch: Branch,
+}
+
+/// All regions of a problem: every non-redundant grasp with a force-closure box, best first.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Regions {
+    /// The grasp with the largest L (`None` if no grasp admits force closure).
+    pub best: Option<GraspRegions>,
+    /// Every grasp that admits force closure, by L descending (ties keep decomposition order).
+    pub grasps: Vec<GraspRegions>,
+    /// Why `best` is `None`.
+    pub reason: Option<String>,
+}
+
+/// What an LP over the box maximises.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Objective {
+    /// t, with every free positive-length contact's length ≥ t.
+    Common,
+    /// The length of one involved contact (index into `contacts`).
+    Length(usize),
+    /// The sum of the lengths.
+    Total,
+}
+
+/// δ or ε restricted to the involved contacts, scaled to unit largest coefficient.
+#[derive(Debug, Clone)]
+struct Row {
+    coef: Vec<f64>,
+    constant: f64,
+}
+
+fn row(a: &Affine, contacts: &[usize]) -> Row {
+    let mut coef: Vec<f64> = contacts
+        .iter()
+        .map(|&c| a.coef.get(c).copied().unwrap_or(0.0))
+        .collect();
+    let m = coef.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let mut constant = a.constant;
+    if m > 0.0 {
+        for x in coef.iter_mut() {
+            *x /= m;
+            if x.abs() < 1e-12 {
+                *x = 0.0;
+            }
+        }
+        constant /= m;
+    }
+    Row { coef, constant }
+}
+
+struct Ctx<'a> {
+    problem: &'a RegionProblem,
+    contacts: Vec<usize>,
+    delta: Row,
+    epsilon: Row,
+}
+
+impl<'a> Ctx<'a> {
+    fn new(problem: &'a RegionProblem, grasp: &Grasp) -> Self {
+        let contacts = grasp.contacts(&problem.primitives);
+        Ctx {
+            delta: row(&grasp.delta, &contacts),
+            epsilon: row(&grasp.epsilon, &contacts),
+            contacts,
+            problem,
+        }
+    }
+
+    fn positive(&self, q: usize) -> bool {
+        self.problem.length(self.contacts[q]) > 0.0
+    }
+
+    /// Add "min over the box of sign·r ≥ 0" (sign = +1) or "max ≤ 0" (sign = −1 on r).
+    fn add_vertex_bound(lp: &mut Lp, r: &Row, sign: f64, lo: &[Variable], hi: &[Variable]) -> bool {
+        // min over the box of sign·(r₀ + Σ c_p τ_p) ≥ 0.
+        let mut terms = Vec::new();
+        for (q, &c) in r.coef.iter().enumerate() {
+            let c = sign * c;
+            if c > 0.0 {
+                terms.push((lo[q], c));
+            } else if c < 0.0 {
+                terms.push((hi[q], c));
+            }
+        }
+        let rhs = -sign * r.constant;
+        if terms.is_empty() {
+            return rhs <= 0.0;
+        }
+        lp.add_constraint(terms.as_slice(), ComparisonOp::Ge, rhs);
+        true
+    }
+
+    /// One LP of the shipped formulation. `floor[q]`: `Some(v)` holds contact q's length ≥ v,
+    /// `None` makes it take part in the common t. Returns (objective, box of involved contacts).
+    fn solve_box(
+        &self,
+        branch: Branch,
+        floor: &[Option<f64>],
+        objective: Objective,
+    ) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
+        let m = self.contacts.len();
+        let ranges: Vec<[f64; 2]> = self
+            .contacts
+            .iter()
+            .map(|&c| self.problem.ranges[c])
+            .collect();
+        let mut lp = Lp::new(OptimizationDirection::Maximize);
+        let free: Vec<usize> = (0..m)
+            .filter(|&q| self.positive(q) && floor[q].is_none())
+            .collect();
+        let t_max = free
+            .iter()
+            .map(|&q| ranges[q][1] - ranges[q][0])
+            .fold(f64::INFINITY, f64::min);
+        let t_max = if t_max.is_finite() { t_max } else { 0.0 };
+        let t_obj = if objective == Objective::Common {
+            1.0
+        } else {
+            0.0
+        };
+        let t = lp.add_var(t_obj, (0.0, t_max));
+        let mut lo = Vec::with_capacity(m);
+        let mut hi = Vec::with_capacity(m);
+        for (q, r) in ranges.iter().enumerate() {
+            let w = match objective {
+                Objective::Length(x) if x == q => 1.0,
+                Objective::Total => 1.0,
+                _ => 0.0,
+            };
+            lo.push(lp.add_var(-w, (r[0], r[1])));
+            hi.push(lp.add_var(w, (r[0], r[1])));
+        }
+        for q in 0..m {
+            lp.add_constraint(
+                [(hi[q], 1.0), (lo[q], -1.0)].as_slice(),
+                ComparisonOp::Ge,
+                0.0,
+            );
+            if !self.positive(q) {
+                continue;
+            }
+            match floor[q] {
+                None => lp.add_constraint(
+                    [(hi[q], 1.0), (lo[q], -1.0), (t, -1.0)].as_slice(),
+                    ComparisonOp::Ge,
+                    0.0,
+                ),
+                Some(v) => {
+                    let v = (v - 1e-9 * (1.0 + v.abs())).max(0.0);
+                    lp.add_constraint(
+                        [(hi[q], 1.0), (lo[q], -1.0)].as_slice(),
+                        ComparisonOp::Ge,
+                        v,
+                    )
+                }
+            }
+        }
+        let (sd, se) = match branch {
+            Branch::DeltaPositive => (1.0, -1.0),
+            Branch::DeltaNegative => (-1.0, 1.0),
+        };
+        if !Self::add_vertex_bound(&mut lp, &self.delta, sd, &lo, &hi)
+            || !Self::add_vertex_bound(&mut lp, &self.epsilon, se, &lo, &hi)
+        {
+            return Ok(None);
+        }
+        let sol = match lp.solve() {
+            Ok(outcome) => match outcome.into_solution() {
+                Ok(s) => s,
+                Err(_) => return Err(Error::Solver("region LP was interrupted".into())),
+            },
+            Err(microlp::Error::Infeasible) => return Ok(None),
+            Err(e) => return Err(Error::Solver(format!("region LP: {e}"))),
+        };
+        let mut boxes = Vec::with_capacity(m);
+        for (q, r) in ranges.iter().enumerate() {
+            let a = sol.var_value(lo[q]).clamp(r[0], r[1]);
+            let b = sol.var_value(hi[q]).clamp(r[0], r[1]);
+            if !(a.is_finite() && b.is_finite()) {
+                return Err(Error::Solver(
+                    "region LP returned a non-finite value".into(),
+                ));
+            }
+            boxes.push([a.min(b), b.max(a)]);
+        }
+        let value = match objective {
+            Objective::Common => sol.var_value(t),
+            Objective::Length(q) => boxes[q][1] - boxes[q][0],
+            Objective::Total => boxes.iter().map(|b| b[1] - b[0]).sum(),
+        };
+        if !value.is_finite() {
+            return Err(Error::Solver(
+                "region LP returned a non-finite value".into(),
+            ));
+        }
+        Ok(Some((value, boxes)))
+    }
+
+    /// Lexicographic max-min growth after L (module docs). Returns the levels and the box.
+    fn grow(&self, branch: Branch, l1: f64) -> Result<Option<(Vec<f64>, Vec<[f64; 2]>)>> {
+        let m = self.contacts.len();
+        let tol = 1e-7 * self.problem.scale();
+        let mut level: Vec<Option<f64>> = (0..m)
+            .map(|q| if self.positive(q) { None } else { Some(0.0) })
+            .collect();
+        let mut t = l1;
+        while level.iter().any(Option::is_none) {
+            let free: Vec<usize> = (0..m).filter(|&q| level[q].is_none()).collect();
+            let floors: Vec<Option<f64>> = level.iter().map(|l| Some(l.unwrap_or(t))).collect();
+            let mut blocked = Vec::new();
+            for &q in &free {
+                match self.solve_box(branch, &floors, Objective::Length(q))? {
+                    Some((len, _)) if len > t + tol => {}
+                    _ => blocked.push(q),
+                }
+            }
+            if blocked.is_empty() {
+                // Every free contact can grow alone but (numerically) not together: stop here.
+                blocked = free.clone();
+            }
+            for q in blocked {
+                level[q] = Some(t);
+            }
+            if level.iter().all(Option::is_some) {
+                break;
+            }
+            match self.solve_box(branch, &level, Objective::Common)? {
+                Some((next, _)) => t = next.max(t),
+                None => break,
+            }
+        }
+        let floors: Vec<Option<f64>> = level.iter().map(|l| Some(l.unwrap_or(t))).collect();
+        let Some((_, boxes)) = self.solve_box(branch, &floors, Objective::Total)? else {
+            return Ok(None);
+        };
+        Ok(Some((
+            floors.iter().map(|l| l.unwrap_or(0.0)).collect(),
+            boxes,
+        )))
+    }
+}
+
+/// Stage one for one branch: the largest L and a box reaching it (involved contacts, in the
+/// order of [`Grasp::contacts`]). `Ok(None)` when the branch admits no box.
+pub fn max_min_box(
+    problem: &RegionProblem,
+    grasp: &Grasp,
+    branch: Branch,
+) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
+    let ctx = Ctx::new(problem, grasp);
+    let floor = vec![None; ctx.contacts.len()];
+    ctx.solve_box(branch, &floor, Objective::Common)
+}
+
+fn full_regions(problem: &RegionProblem, contacts: &[usize], boxes: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let mut regions = problem.ranges.clone();
+    for (q, &c) in contacts.iter().enumerate() {
+        if let (Some(slot), Some(b)) = (regions.get_mut(c), boxes.get(q)) {
+            *slot = *b;
+        }
+    }
+    regions
+}
+
+/// The maximal independent regions of one non-redundant grasp: max L over both branches, then
+/// the lexicographic growth. `Ok(None)` when the grasp admits no force-closure box.
+pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<GraspRegions>> {
+    let ctx = Ctx::new(problem, grasp);
+    let floor = vec![None; ctx.contacts.len()];
+    let tol = 1e-9 * problem.scale();
+    let any_positive = (0..ctx.contacts.len()).any(|q| ctx.positive(q));
+    let mut candidates = Vec::new();
+    for branch in [Branch::DeltaPositive, Branch::DeltaNegative] {
+        if let Some((l, _)) = ctx.solve_box(branch, &floor, Objective::Common)? {
+            if l > tol || !any_positive {
+                candidates.push((l, branch));
+            }
+        }
+    }
+    candidates.sort_by(|a, b| b.0.total_cmp(&a.0));
+    if candidates.len() == 2 && candidates[0].0 - candidates[1].0 > tol {
+        candidates.truncate(1);
+    }
+    let mut best: Option<(Vec<f64>, Vec<[f64; 2]>, Branch)> = None;
+    for (l, branch) in candidates {
+        let Some((mut levels, boxes)) = ctx.grow(branch, l)? else {
+            continue;
+        };
+        // The center of a box inside one branch is force-closure unless δ or ε vanishes on it.
+        let center: Vec<f64> = full_regions(problem, &ctx.contacts, &boxes)
+            .iter()
+            .map(|r| 0.5 * (r[0] + r[1]))
+            .collect();
+        let w: Vec<_> = grasp
+            .wrenches
+            .iter()
+            .filter_map(|&i| problem.primitives.get(i))
+            .map(|p| p.wrench(center[p.contact], 1.0))
+            .collect();
+        let Ok(w4) = <[_; 4]>::try_from(w) else {
+            continue;
+        };
+        if cofactor_sign(&w4) == 0 {
+            continue;
+        }
+        levels.sort_by(f64::total_cmp);
+        let better = match &best {
+            None => true,
+            Some((old, _, _)) => levels
+                .iter()
+                .zip(old)
+                .find(|(a, b)| (*a - *b).abs() > tol)
+                .is_some_and(|(a, b)| a > b),
+        };
+        if better {
+            best = Some((levels, boxes, branch));
+        }
+    }
+    let Some((_, boxes, branch)) = best else {
+        return Ok(None);
+    };
+    let min_length = (0..ctx.contacts.len())
+        .filter(|&q| ctx.positive(q))
+        .map(|q| boxes[q][1] - boxes[q][0])
+        .fold(f64::INFINITY, f64::min);
+    let min_length = if min_length.is_finite() {
+        min_length
+    } else {
+        0.0
+    };
+    Ok(Some(GraspRegions {
+        labels: grasp.labels(&problem.primitives),
+        regions: full_regions(problem, &ctx.contacts, &boxes),
+        contacts: ctx.contacts.clone(),
+        grasp: grasp.clone(),
+        min_length,
+        branch,
+    }))
+}
+
+/// Decompose (section 4) and solve every non-redundant grasp; rank by L (section 4, last
+/// paragraph: the best set of independent regions is the one with the largest L).
+pub fn solve(problem: &RegionProblem) -> Result<Regions> {
+    let grasps = decomposition::decompose(&problem.primitives, problem.ranges.len())?;
+    let mut solved = Vec::new();
+    for g in &grasps {
+        if let Some(r) = solve_grasp(problem, g)? {
+            solved.push(r);
+        }
+    }
+    solved.sort_by(|a, b| b.min_length.total_cmp(&a.min_length));
+    let reason = if grasps.is_empty() {
+        Some("no four primitive wrenches of these contacts positively span the force plane, so no non-redundant grasp exists (the edges' normals, with friction cones, all lie in one half-plane or are otherwise degenerate)".to_string())
+    } else if solved.is_empty() {
+        Some(format!(
+            "none of the {} non-redundant grasps admits force closure with the fingers on these edges",
+            grasps.len()
+        ))
+    } else {
+        None
+    };
+    Ok(Regions {
+        best: solved.first().cloned(),
+        grasps: solved,
+        reason,
+    })
+}
+
+/// The paper's formulation (eq. 24–29): max L with the If-Then constraints on all 2^m box
+/// vertices, encoded with big-M and binary variables, solved as a MILP.
+///
+/// Eq. 24 and 27 have the same consequent (all δ_v ≥ 0, all ε_v ≤ 0), as do eq. 25 and 26, so
+/// each pair shares one binary: z_A = 0 enforces the consequent of eq. 24/27 and z_A = 1 forbids
+/// their antecedents (δ_v ≤ 0 and ε_v ≥ 0 for every v), which is exactly eq. 28–29 with one y per
+/// consequent; likewise z_B. Independent of the shipped LPs (vertices enumerated, no sign
+/// picking); used to check them and to time them. Returns L and the box of the involved contacts.
+pub fn milp_max_min_length(
+    problem: &RegionProblem,
+    grasp: &Grasp,
+) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
+    let ctx = Ctx::new(problem, grasp);
+    let m = ctx.contacts.len();
+    let ranges: Vec<[f64; 2]> = ctx.contacts.iter().map(|&c| problem.ranges[c]).collect();
+    let bound = |r: &Row| {
+        r.constant.abs()
+            + r.coef
+                .iter()
+                .zip(&ranges)
+                .map(|(c, rg)| c.abs() * rg[0].abs().max(rg[1].abs()))
+                .sum::<f64>()
+    };
+    let big_m = 1.0 + 2.0 * bound(&ctx.delta).max(bound(&ctx.epsilon));
+    let mut lp = Lp::new(OptimizationDirection::Maximize);
+    let t_max = (0..m)
+        .filter(|&q| ctx.positive(q))
+        .map(|q| ranges[q][1] - ranges[q][0])
+        .fold(f64::INFINITY, f64::min);
+    let t_max = if t_max.is_finite() { t_max } else { 0.0 };
+    let l = lp.add_var(1.0, (0.0, t_max));
+    let lo: Vec<Variable> = ranges
+        .iter()
+        .map(|r| lp.add_var(0.0, (r[0], r[1])))
+        .collect();
+    let hi: Vec<Variable> = ranges
+        .iter()
+        .map(|r| lp.add_var(0.0, (r[0], r[1])))
+        .collect();
+    for q in 0..m {
+        lp.add_constraint(
+            [(hi[q], 1.0), (lo[q], -1.0)].as_slice(),
+            ComparisonOp::Ge,
+            0.0,
+        );
+        if ctx.positive(q) {
+            lp.add_constraint(
+                [(hi[q], 1.0), (lo[q], -1.0), (l, -1.0)].as_slice(),
+                ComparisonOp::Ge,
+                0.0,
+            );
+        }
+    }
+    let za = lp.add_binary_var(0.0);
+    let zb = lp.add_binary_var(0.0);
+    // value_v(r) = r₀ + Σ c_p·(vertex bit p ? τ_p⁺ : τ_p⁻): terms and the constant.
+    let at_vertex = |r: &Row, v: usize| -> Vec<(Variable, f64)> {
+        (0..m)
+            .filter(|&q| r.coef[q] != 0.0)
+            .map(|q| (if v >> q & 1 == 1 { hi[q] } else { lo[q] }, r.coef[q]))
+            .collect()
+    };
+    // Add  s·value + k·z  ≤ rhs  (the constant of value moved to the right-hand side).
+    let add = |lp: &mut Lp, r: &Row, v: usize, s: f64, z: Variable, k: f64, rhs: f64| {
+        let mut terms: Vec<(Variable, f64)> = at_vertex(r, v)
+            .into_iter()
+            .map(|(x, c)| (x, s * c))
+            .collect();
+        terms.push((z, k));
+        lp.add_constraint(terms.as_slice(), ComparisonOp::Le, rhs - s * r.constant);
+    };
+    let (d, e) = (&ctx.delta, &ctx.epsilon);
+    for v in 0..(1usize << m) {
+        // Eq. 24: F = δ_v ≤ M(1 − z_A); eq. 27: F = −ε_v ≤ M(1 − z_A).
+        add(&mut lp, d, v, 1.0, za, big_m, big_m);
+        add(&mut lp, e, v, -1.0, za, big_m, big_m);
+        // Consequent of 24/27 (eq. 29): −δ_v ≤ M z_A, ε_v ≤ M z_A.
+        add(&mut lp, d, v, -1.0, za, -big_m, 0.0);
+        add(&mut lp, e, v, 1.0, za, -big_m, 0.0);
+        // Eq. 25: F = −δ_v ≤ M(1 − z_B); eq. 26: F = ε_v ≤ M(1 − z_B).
+        add(&mut lp, d, v, -1.0, zb, big_m, big_m);
+        add(&mut lp, e, v, 1.0, zb, big_m, big_m);
+        // Consequent of 25/26: δ_v ≤ M z_B, −ε_v ≤ M z_B.
+        add(&mut lp, d, v, 1.0, zb, -big_m, 0.0);
+        add(&mut lp, e, v, -1.0, zb, -big_m, 0.0);
+    }
+    let sol = match lp.solve() {
+        Ok(outcome) => match outcome.into_solution() {
+            Ok(s) => s,
+            Err(_) => return Err(Error::Solver("region MILP was interrupted".into())),
+        },
+        Err(microlp::Error::Infeasible) => return Ok(None),
+        Err(e) => return Err(Error::Solver(format!("region MILP: {e}"))),
+    };
+    let boxes: Vec<[f64; 2]> = (0..m)
+        .map(|q| [sol.var_value(lo[q]), sol.var_value(hi[q])])
+        .collect();
+    let value = sol.var_value(l);
+    if !value.is_finite() || boxes.iter().flatten().any(|x| !x.is_finite()) {
+        return Err(Error::Solver(
+            "region MILP returned a non-finite value".into(),
+        ));
+    }
+    Ok(Some((value, boxes)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::friction::Convention;
+
+    fn paper() -> RegionProblem {
+        RegionProblem::with_friction(
+            &[
+                (1.570, [-0.603, 2.196], 0.331),
+                (4.112, [-2.463, -0.160], 0.083),
+                (4.957, [0.032, 1.204], 0.278),
+            ],
+            0.3,
+            Convention::Paper,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn paper_best_is_combination_4() {
+        let r = solve(&paper()).unwrap();
+        let best = r.best.unwrap();
+        assert_eq!(best.labels, ["1r", "1l", "2l", "3r"]);
+        assert!(
+            (best.min_length - 1.172).abs() < 3e-3,
+            "{}",
+            best.min_length
+        );
+        assert_eq!(r.grasps.len(), 12);
+    }
+
+    #[test]
+    fn milp_agrees_with_the_two_lps_on_the_paper() {
+        let p = paper();
+        for g in decomposition::decompose(p.primitives(), 3).unwrap() {
+            let a = max_min_box(&p, &g, Branch::DeltaPositive)
+                .unwrap()
+                .map(|x| x.0)
+                .unwrap_or(0.0);
+            let b = max_min_box(&p, &g, Branch::DeltaNegative)
+                .unwrap()
+                .map(|x| x.0)
+                .unwrap_or(0.0);
+            let milp = milp_max_min_length(&p, &g)
+                .unwrap()
+                .map(|x| x.0)
+                .unwrap_or(0.0);
+            assert!(
+                (a.max(b) - milp).abs() < 1e-5,
+                "{:?}: {a} {b} {milp}",
+                g.labels(p.primitives())
+            );
+        }
+    }
+
+    #[test]
+    fn growth_keeps_the_box_force_closure_and_l() {
+        let p = paper();
+        let r = solve(&p).unwrap();
+        for g in &r.grasps {
+            let stage1 = [Branch::DeltaPositive, Branch::DeltaNegative]
+                .iter()
+                .filter_map(|&b| max_min_box(&p, &g.grasp, b).unwrap())
+                .map(|x| x.0)
+                .fold(0.0, f64::max);
+            assert!((g.min_length - stage1).abs() < 1e-6);
+            // Every vertex of the box satisfies eq. 23 with one branch.
+            let c = &g.contacts;
+            for v in 0..(1usize << c.len()) {
+                let mut tau: Vec<f64> = g.regions.iter().map(|r| r[0]).collect();
+                for (q, &cc) in c.iter().enumerate() {
+                    tau[cc] = if v >> q & 1 == 1 {
+                        g.regions[cc][1]
+                    } else {
+                        g.regions[cc][0]
+                    };
+                }
+                let d = g.grasp.delta.eval(&tau);
+                let e = g.grasp.epsilon.eval(&tau);
+                match g.branch {
+                    Branch::DeltaPositive => assert!(d >= -1e-6 && e <= 1e-6),
+                    Branch::DeltaNegative => assert!(d <= 1e-6 && e >= -1e-6),
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn validation() {
+        assert!(RegionProblem::frictionless(&[]).is_err());
+        let e = RegionProblem::frictionless(&[(0.0, [1.0, 0.0])]).unwrap_err();
+        assert!(e.to_string().starts_with("contacts[0].tau_min"));
+        let e =
+            RegionProblem::frictionless(&[(0.0, [0.0, 1.0]), (1.0, [f64::NAN, 1.0])]).unwrap_err();
+        assert!(e.to_string().starts_with("contacts[1].tau_min"));
+        let many: Vec<(f64, [f64; 2])> = (0..65).map(|i| (i as f64, [0.0, 1.0])).collect();
+        assert!(RegionProblem::frictionless(&many).is_err());
+        assert!(
+            RegionProblem::with_friction(&[(0.0, [0.0, 1.0], 0.1)], -1.0, Convention::Paper)
+                .is_err()
+        );
+    }
+
+    #[test]
+    fn no_force_closure_is_an_answer() {
+        // All normals in one half-plane.
+        let p = RegionProblem::frictionless(&[
+            (0.0, [0.0, 1.0]),
+            (0.5, [0.0, 1.0]),
+            (1.0, [0.0, 1.0]),
+            (1.5, [0.0, 1.0]),
+        ])
+        .unwrap();
+        let r = solve(&p).unwrap();
+        assert!(r.best.is_none() && r.grasps.is_empty() && r.reason.is_some());
+    }
+
+    #[test]
+    fn fixed_finger_keeps_its_point() {
+        // A square, three fixed fingers and one free edge: the fourth-finger setting.
+        use std::f64::consts::FRAC_PI_2;
+        let p = RegionProblem::frictionless(&[
+            (0.0, [0.2, 0.2]),
+            (FRAC_PI_2, [0.2, 0.2]),
+            (2.0 * FRAC_PI_2, [0.2, 0.2]),
+            (3.0 * FRAC_PI_2, [-0.5, 0.5]),
+        ])
+        .unwrap();
+        let r = solve(&p).unwrap();
+        let best = r.best.unwrap();
+        // (τ0 + τ2)(τ1 + τ3) < 0 ⇔ τ3 < −0.2: region [−0.5, −0.2].
+        assert!(
+            (best.regions[3][0] + 0.5).abs() < 1e-6 && (best.regions[3][1] + 0.2).abs() < 1e-6,
+            "{:?}",
+            best.regions
+        );
+        assert!((best.min_length - 0.3).abs() < 1e-6);
+        assert_eq!(best.regions[0], [0.2, 0.2]);
+    }
+}
