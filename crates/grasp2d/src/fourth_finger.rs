@@ -390,6 +390,15 @@ fn exhaustive(s: &Setup, range: &FcRange, r4: [f64; 2]) -> Nominal {
     }
 }
 
+/// The moving faces at a nominal optimum (their limit at an open end).
+fn value_at(s: &Setup, tau: f64) -> f64 {
+    if tau.is_infinite() {
+        s.moving_limit()
+    } else {
+        s.moving(tau)
+    }
+}
+
 /// Solve one problem (paper 000, section 3). Errors only for invalid input.
 pub fn solve(problem: &Problem) -> Result<Solution> {
     problem.validate()?;
@@ -441,7 +450,14 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
     let nominal = if degenerate || s.constant.iter().any(|&c| c) {
         exhaustive(&s, &range, r4)
     } else {
-        paper_procedure(&s, &range, case, k).unwrap_or_else(|| exhaustive(&s, &range, r4))
+        match paper_procedure(&s, &range, case, k) {
+            // Q is capped by the fixed face {ω1, ω2, ω3} at the paper's optimum: Q is flat
+            // there and every τ with moving faces ≥ D0 is optimal. Proposition 3 assumes the
+            // moving faces stay below Q_f, which need not hold then, so the tie-break (the
+            // largest moving faces, as in the degenerate example) takes every candidate.
+            Some(n) if value_at(&s, n.tau) < s.d0 => n,
+            _ => exhaustive(&s, &range, r4),
+        }
     };
     // Section 3.3: the nearest end of R4 ∩ R_fc4 when the optimum lies off the edge.
     let tau_opt = nominal.tau.clamp(r4[0], r4[1]);
@@ -489,4 +505,150 @@ pub fn face_profiles(problem: &Problem, taus: &[f64]) -> Result<Vec<[f64; 4]>> {
             [d[0], d[1], d[2], s.d0]
         })
         .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::TAU;
+
+    /// A tiny deterministic generator (xorshift), enough for a unit test.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    #[test]
+    fn paper_procedure_reaches_the_exhaustive_optimum() {
+        // Proposition 3 with section 3.4 picks from at most four candidates; the exhaustive
+        // set (every crossing and maximum) must not find anything better.
+        let mut rng = Rng(0x9e3779b97f4a7c15);
+        let mut by_case = [0usize; 5];
+        let mut fallbacks = 0;
+        for _ in 0..20000 {
+            let a: Vec<f64> = (0..4).map(|_| rng.next() * TAU).collect();
+            let t: Vec<f64> = (0..3).map(|_| rng.next() * 4.0 - 2.0).collect();
+            let p = Problem::new(
+                [(a[0], t[0]), (a[1], t[1]), (a[2], t[2])],
+                a[3],
+                [-50.0, 50.0],
+            );
+            let s = Setup::new(&p);
+            let Some(range) = fc_range(&s.known, p.alpha4, 1.0) else {
+                continue;
+            };
+            let sol = solve(&p).unwrap();
+            if sol.degenerate || !sol.feasible {
+                continue;
+            }
+            let (_, _, k) = fourth_neighbours(&s.alphas);
+            let r4 = p.tau_range;
+            let Some(paper) = paper_procedure(&s, &range, sol.case, k) else {
+                fallbacks += 1;
+                continue;
+            };
+            by_case[sol.case as usize] += 1;
+            let full = exhaustive(&s, &range, r4);
+            // Q with the fixed face: the paper's candidates must reach the optimum.
+            let q = |tau: f64| value_at(&s, tau).min(s.d0);
+            assert!(
+                q(paper.tau) >= q(full.tau) - 1e-9,
+                "case {}: paper τ {} ({}) vs exhaustive τ {} ({}) for {p:?}",
+                sol.case,
+                paper.tau,
+                q(paper.tau),
+                full.tau,
+                q(full.tau)
+            );
+            // The tie-break: among equal Q, the largest moving faces.
+            let chosen = value_at(&s, sol.tau_opt.unwrap());
+            let ideal = value_at(&s, full.tau.clamp(r4[0], r4[1]));
+            if full.tau.is_finite() {
+                assert!(
+                    chosen >= ideal - 1e-9,
+                    "tie-break: {chosen} < {ideal} for {p:?}"
+                );
+            }
+        }
+        assert!(
+            by_case[1..].iter().all(|&n| n > 100),
+            "cases seen: {by_case:?}"
+        );
+        assert!(fallbacks < 200, "{fallbacks} fallbacks");
+    }
+
+    #[test]
+    fn validation_names_fields() {
+        let ok = Problem::new([(0.0, 0.0), (2.0, 0.5), (4.0, -0.5)], 5.0, [0.0, 1.0]);
+        assert!(ok.validate().is_ok());
+        let mut p = ok;
+        p.fingers[1].tau = f64::NAN;
+        assert!(p
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .starts_with("fingers[1].tau"));
+        let mut p = ok;
+        p.tau_range = [1.0, 0.0];
+        assert!(p.validate().unwrap_err().to_string().contains("inverted"));
+        let mut p = ok;
+        p.tau_range = [1.0, 1.0];
+        assert!(p
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("zero-length"));
+        let mut p = ok;
+        p.lambda = -1.0;
+        assert!(p.validate().unwrap_err().to_string().starts_with("lambda"));
+        let mut p = ok;
+        p.margin = 0.6;
+        assert!(p
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("leaves no room"));
+    }
+
+    #[test]
+    fn no_force_closure_is_an_answer() {
+        // All forces in one half-plane: R_fc4 is empty.
+        let p = Problem::new([(0.0, 0.0), (0.5, 0.5), (1.0, -0.5)], 1.5, [0.0, 1.0]);
+        let s = solve(&p).unwrap();
+        assert!(!s.feasible);
+        assert_eq!(s.case, 0);
+        assert_eq!(s.fc_range_type, RangeType::Empty);
+        assert_eq!(s.quality, 0.0);
+    }
+
+    #[test]
+    fn an_edge_off_the_range_is_infeasible_with_the_range_reported() {
+        // Case 1 example with the fourth edge moved above R_fc4 = (−∞, −1.755).
+        let p = Problem::new(
+            [(0.0, -0.2), (4.957, 0.5), (2.774, 1.0)],
+            4.112,
+            [-1.0, 0.0],
+        );
+        let s = solve(&p).unwrap();
+        assert!(!s.feasible);
+        assert_eq!(s.case, 1);
+        assert!(s.fc_range.is_some());
+    }
+
+    #[test]
+    fn margin_moves_an_edge_end_optimum_inwards() {
+        let mut p = Problem::new(
+            [(0.0, -0.2), (4.957, 0.5), (2.774, 1.0)],
+            4.112,
+            [-2.463, -0.160],
+        );
+        p.margin = 0.05;
+        let s = solve(&p).unwrap();
+        assert!((s.tau_opt.unwrap() - (-2.413)).abs() < 1e-12);
+    }
 }

@@ -20,7 +20,9 @@ fn brute_quality(w: &[[f64; 3]; 4]) -> f64 {
     }
     m[3] = [1.0, 1.0, 1.0, 1.0, 1.0];
     for col in 0..4 {
-        let piv = (col..4).max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs())).unwrap();
+        let piv = (col..4)
+            .max_by(|&a, &b| m[a][col].abs().total_cmp(&m[b][col].abs()))
+            .unwrap();
         if m[piv][col].abs() < 1e-12 {
             return 0.0;
         }
@@ -43,7 +45,11 @@ fn brute_quality(w: &[[f64; 3]; 4]) -> f64 {
         let p: Vec<[f64; 3]> = (0..4).filter(|&i| i != skip).map(|i| w[i]).collect();
         let u = [p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]];
         let v = [p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]];
-        let n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+        let n = [
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
+        ];
         let nn = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
         let d = (n[0] * p[0][0] + n[1] * p[0][1] + n[2] * p[0][2]).abs() / nn;
         q = q.min(d);
@@ -107,7 +113,10 @@ fn runner(cases: u32, seed: u8) -> TestRunner {
         failure_persistence: None,
         ..Config::default()
     };
-    TestRunner::new_with_rng(config, TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]))
+    TestRunner::new_with_rng(
+        config,
+        TestRng::from_seed(RngAlgorithm::ChaCha, &[seed; 32]),
+    )
 }
 
 #[test]
@@ -126,25 +135,56 @@ fn optimum_beats_a_dense_search_and_matches_an_independent_quality() {
             if s.feasible {
                 feasible.set(feasible.get() + 1);
                 let t = s.tau_opt.unwrap();
-                prop_assert!(t >= lo && t <= hi, "τ_opt {} off the edge {:?}", t, p.tau_range);
+                prop_assert!(
+                    t >= lo && t <= hi,
+                    "τ_opt {} off the edge {:?}",
+                    t,
+                    p.tau_range
+                );
                 let q = brute_quality(&wrenches(&p, t));
-                prop_assert!((q - s.quality).abs() < 1e-9, "reported Q {} vs independent {}", s.quality, q);
-                prop_assert!(best_dense <= s.quality + 1e-9, "dense search finds {} > {}", best_dense, s.quality);
-                let analytic = s.candidates.iter().filter(|c| !c.source.contains("section 3.3")).count();
+                prop_assert!(
+                    (q - s.quality).abs() < 1e-9,
+                    "reported Q {} vs independent {}",
+                    s.quality,
+                    q
+                );
+                prop_assert!(
+                    best_dense <= s.quality + 1e-9,
+                    "dense search finds {} > {}",
+                    best_dense,
+                    s.quality
+                );
+                let analytic = s
+                    .candidates
+                    .iter()
+                    .filter(|c| !c.source.contains("section 3.3"))
+                    .count();
                 prop_assert!(analytic <= 4 || s.degenerate, "{} candidates", analytic);
             } else {
-                prop_assert!(best_dense < 1e-9, "infeasible but dense search finds Q = {}", best_dense);
+                prop_assert!(
+                    best_dense < 1e-9,
+                    "infeasible but dense search finds Q = {}",
+                    best_dense
+                );
                 prop_assert_eq!(s.quality, 0.0);
             }
             // Lemma 1.
             prop_assert!(s.quality <= s.q_f + 1e-12);
-            let alphas = [p.fingers[0].alpha, p.fingers[1].alpha, p.fingers[2].alpha, p.alpha4];
+            let alphas = [
+                p.fingers[0].alpha,
+                p.fingers[1].alpha,
+                p.fingers[2].alpha,
+                p.alpha4,
+            ];
             prop_assert!((s.q_f - q_f(&alphas)).abs() < 1e-15);
             Ok(())
         })
         .unwrap();
     let feasible = feasible.get();
-    assert!(feasible > 300, "only {feasible} feasible cases: the generator is too narrow");
+    assert!(
+        feasible > 300,
+        "only {feasible} feasible cases: the generator is too narrow"
+    );
 }
 
 #[test]
@@ -160,7 +200,14 @@ fn fc_range_matches_a_brute_force_scan() {
                     Some([lo, hi]) => {
                         let near_end = (t - lo).abs() < 1e-6 || (t - hi).abs() < 1e-6;
                         if !near_end {
-                            prop_assert_eq!(fc, lo < t && t < hi, "τ = {} vs R_fc4 [{}, {}]", t, lo, hi);
+                            prop_assert_eq!(
+                                fc,
+                                lo < t && t < hi,
+                                "τ = {} vs R_fc4 [{}, {}]",
+                                t,
+                                lo,
+                                hi
+                            );
                         }
                     }
                 }
@@ -191,7 +238,14 @@ fn optimum_on_the_open_interval_is_where_q_peaks() {
                 for d in [-1e-3, 1e-3] {
                     let u = (t + d).clamp(-6.0, 6.0);
                     let q = brute_quality(&wrenches(&p, u));
-                    prop_assert!(q <= s.quality + 1e-9, "Q({}) = {} > Q({}) = {}", u, q, t, s.quality);
+                    prop_assert!(
+                        q <= s.quality + 1e-9,
+                        "Q({}) = {} > Q({}) = {}",
+                        u,
+                        q,
+                        t,
+                        s.quality
+                    );
                 }
             }
             Ok(())

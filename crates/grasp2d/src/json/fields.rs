@@ -99,7 +99,10 @@ pub fn array<'a>(map: &'a Map<String, Value>, key: &str, path: &str) -> Result<&
     match map.get(key) {
         None => Err(Error::invalid(p, "is missing")),
         Some(Value::Array(a)) => Ok(a),
-        Some(v) => Err(Error::invalid(p, format!("must be an array, got {}", kind(v)))),
+        Some(v) => Err(Error::invalid(
+            p,
+            format!("must be an array, got {}", kind(v)),
+        )),
     }
 }
 

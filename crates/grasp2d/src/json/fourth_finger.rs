@@ -49,7 +49,10 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         return solve_geometric(map);
     }
     only_keys(map, WRENCH_KEYS, "")?;
-    let mut fingers = [Finger { alpha: 0.0, tau: 0.0 }; 3];
+    let mut fingers = [Finger {
+        alpha: 0.0,
+        tau: 0.0,
+    }; 3];
     for (i, f) in three_fingers(map)?.iter().enumerate() {
         let path = format!("fingers[{i}]");
         let fm = object(f, &path)?;
@@ -67,7 +70,10 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
     let mut p = Problem {
         fingers,
         alpha4: number(fm, "alpha", "fourth")?,
-        tau_range: [number(fm, "tau_min", "fourth")?, number(fm, "tau_max", "fourth")?],
+        tau_range: [
+            number(fm, "tau_min", "fourth")?,
+            number(fm, "tau_max", "fourth")?,
+        ],
         lambda: 1.0,
         margin: 0.0,
     };
@@ -78,7 +84,10 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
 fn solve_geometric(map: &Map<String, Value>) -> Result<Value> {
     only_keys(map, GEOMETRIC_KEYS, "")?;
     let poly = polygon(map, "")?;
-    let mut fingers = [Finger { alpha: 0.0, tau: 0.0 }; 3];
+    let mut fingers = [Finger {
+        alpha: 0.0,
+        tau: 0.0,
+    }; 3];
     for (i, f) in three_fingers(map)?.iter().enumerate() {
         let path = format!("fingers[{i}]");
         let fm = object(f, &path)?;
@@ -213,11 +222,20 @@ mod tests {
         assert!(run_err(two).starts_with("fingers: needs exactly 3"));
         assert!(run_err(&format!("[{CASE1}, 5]")).starts_with("[1]: must be an object"));
         let margin = CASE1.replace("}}", "}, \"margin\": -1}");
-        assert!(run_err(&margin).starts_with("margin: must be non-negative"), "{}", run_err(&margin));
+        assert!(
+            run_err(&margin).starts_with("margin: must be non-negative"),
+            "{}",
+            run_err(&margin)
+        );
         let big = r#"{"polygon": [[0,0],[1,0],[0,1]], "fingers": [{"edge": 0, "t": 0.5}, {"edge": 1, "t": 0.5}, {"edge": 2, "t": 1.5}], "fourth_edge": 0}"#;
         assert!(run_err(big).starts_with("fingers[2].t: contact parameter must lie in [0, 1]"));
-        let out_of_range = big.replace("1.5", "0.5").replace("\"fourth_edge\": 0", "\"fourth_edge\": 3");
+        let out_of_range = big
+            .replace("1.5", "0.5")
+            .replace("\"fourth_edge\": 0", "\"fourth_edge\": 3");
         assert!(run_err(&out_of_range).starts_with("fourth_edge: edge index 3 is out of range"));
-        assert!(run("no-such", CASE1).unwrap_err().to_string().starts_with("command: unknown command"));
+        assert!(run("no-such", CASE1)
+            .unwrap_err()
+            .to_string()
+            .starts_with("command: unknown command"));
     }
 }
