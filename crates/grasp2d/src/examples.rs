@@ -214,9 +214,30 @@ pub const REGIONS_MU: f64 = 0.3;
 
 /// The three contacts of paper 001's example (section 5 table).
 pub const REGIONS_CONTACTS: [FrictionContactRow; 3] = [
-    FrictionContactRow { theta: 1.570, theta_r: 1.279, theta_l: 1.862, tau_min: -0.603, tau_max: 2.196, tau_t: 0.331 },
-    FrictionContactRow { theta: 4.112, theta_r: 3.820, theta_l: 4.403, tau_min: -2.463, tau_max: -0.160, tau_t: 0.083 },
-    FrictionContactRow { theta: 4.957, theta_r: 4.665, theta_l: 5.248, tau_min: 0.032, tau_max: 1.204, tau_t: 0.278 },
+    FrictionContactRow {
+        theta: 1.570,
+        theta_r: 1.279,
+        theta_l: 1.862,
+        tau_min: -0.603,
+        tau_max: 2.196,
+        tau_t: 0.331,
+    },
+    FrictionContactRow {
+        theta: 4.112,
+        theta_r: 3.820,
+        theta_l: 4.403,
+        tau_min: -2.463,
+        tau_max: -0.160,
+        tau_t: 0.083,
+    },
+    FrictionContactRow {
+        theta: 4.957,
+        theta_r: 4.665,
+        theta_l: 5.248,
+        tau_min: 0.032,
+        tau_max: 1.204,
+        tau_t: 0.278,
+    },
 ];
 
 /// The edges of the rebuilt object ([`PAPER_VERTICES`]) the three contacts lie on: L78, L67, L23.
@@ -237,25 +258,87 @@ pub struct RegionsRow {
 
 /// Paper 001's 12-row table, in the printed (ranked) order.
 pub const REGIONS_TABLE: [RegionsRow; 12] = [
-    RegionsRow { combination: 4, wrenches: ["1r", "1l", "2l", "3r"], min_length: 1.172, regions: [[-0.349, 0.856], [-2.463, -1.290], [0.032, 1.204]] },
-    RegionsRow { combination: 5, wrenches: ["1r", "2r", "2l", "3r"], min_length: 0.978, regions: [[0.059, 1.038], [-2.463, -1.484], [0.226, 1.204]] },
-    RegionsRow { combination: 1, wrenches: ["1r", "2r", "3r", "3l"], min_length: 0.636, regions: [[-0.198, 0.437], [-2.463, -1.826], [0.568, 1.204]] },
-    RegionsRow { combination: 12, wrenches: ["1r", "1l", "2l", "3l"], min_length: 0.619, regions: [[0.925, 1.544], [-2.463, -1.843], [0.585, 1.204]] },
-    RegionsRow { combination: 10, wrenches: ["1l", "2l", "3r", "3l"], min_length: 0.565, regions: [[-0.290, 0.274], [-2.463, -1.897], [0.639, 1.204]] },
-    RegionsRow { combination: 6, wrenches: ["1r", "2r", "2l", "3l"], min_length: 0.486, regions: [[1.189, 1.675], [-2.463, -1.976], [0.718, 1.204]] },
-    RegionsRow { combination: 9, wrenches: ["1l", "2r", "3r", "3l"], min_length: 0.405, regions: [[-0.457, -0.051], [-2.463, -2.057], [0.799, 1.204]] },
-    RegionsRow { combination: 7, wrenches: ["1r", "1l", "3r", "3l"], min_length: 0.338, regions: [[-0.349, -0.010], [-2.463, -0.160], [0.032, 0.370]] },
-    RegionsRow { combination: 11, wrenches: ["1r", "1l", "2r", "3l"], min_length: 0.322, regions: [[0.349, 0.671], [-2.463, -2.140], [0.882, 1.204]] },
-    RegionsRow { combination: 3, wrenches: ["1r", "1l", "2r", "3r"], min_length: 0.293, regions: [[-0.603, -0.310], [-2.463, -2.169], [0.297, 0.590]] },
-    RegionsRow { combination: 8, wrenches: ["1l", "2r", "2l", "3l"], min_length: 0.181, regions: [[0.217, 0.398], [-2.463, -2.281], [1.023, 1.204]] },
-    RegionsRow { combination: 2, wrenches: ["1r", "2l", "3r", "3l"], min_length: 0.097, regions: [[1.961, 2.058], [-2.463, -2.365], [1.107, 1.204]] },
+    RegionsRow {
+        combination: 4,
+        wrenches: ["1r", "1l", "2l", "3r"],
+        min_length: 1.172,
+        regions: [[-0.349, 0.856], [-2.463, -1.290], [0.032, 1.204]],
+    },
+    RegionsRow {
+        combination: 5,
+        wrenches: ["1r", "2r", "2l", "3r"],
+        min_length: 0.978,
+        regions: [[0.059, 1.038], [-2.463, -1.484], [0.226, 1.204]],
+    },
+    RegionsRow {
+        combination: 1,
+        wrenches: ["1r", "2r", "3r", "3l"],
+        min_length: 0.636,
+        regions: [[-0.198, 0.437], [-2.463, -1.826], [0.568, 1.204]],
+    },
+    RegionsRow {
+        combination: 12,
+        wrenches: ["1r", "1l", "2l", "3l"],
+        min_length: 0.619,
+        regions: [[0.925, 1.544], [-2.463, -1.843], [0.585, 1.204]],
+    },
+    RegionsRow {
+        combination: 10,
+        wrenches: ["1l", "2l", "3r", "3l"],
+        min_length: 0.565,
+        regions: [[-0.290, 0.274], [-2.463, -1.897], [0.639, 1.204]],
+    },
+    RegionsRow {
+        combination: 6,
+        wrenches: ["1r", "2r", "2l", "3l"],
+        min_length: 0.486,
+        regions: [[1.189, 1.675], [-2.463, -1.976], [0.718, 1.204]],
+    },
+    RegionsRow {
+        combination: 9,
+        wrenches: ["1l", "2r", "3r", "3l"],
+        min_length: 0.405,
+        regions: [[-0.457, -0.051], [-2.463, -2.057], [0.799, 1.204]],
+    },
+    RegionsRow {
+        combination: 7,
+        wrenches: ["1r", "1l", "3r", "3l"],
+        min_length: 0.338,
+        regions: [[-0.349, -0.010], [-2.463, -0.160], [0.032, 0.370]],
+    },
+    RegionsRow {
+        combination: 11,
+        wrenches: ["1r", "1l", "2r", "3l"],
+        min_length: 0.322,
+        regions: [[0.349, 0.671], [-2.463, -2.140], [0.882, 1.204]],
+    },
+    RegionsRow {
+        combination: 3,
+        wrenches: ["1r", "1l", "2r", "3r"],
+        min_length: 0.293,
+        regions: [[-0.603, -0.310], [-2.463, -2.169], [0.297, 0.590]],
+    },
+    RegionsRow {
+        combination: 8,
+        wrenches: ["1l", "2r", "2l", "3l"],
+        min_length: 0.181,
+        regions: [[0.217, 0.398], [-2.463, -2.281], [1.023, 1.204]],
+    },
+    RegionsRow {
+        combination: 2,
+        wrenches: ["1r", "2l", "3r", "3l"],
+        min_length: 0.097,
+        regions: [[1.961, 2.058], [-2.463, -2.365], [1.107, 1.204]],
+    },
 ];
 
 /// Eq. 30–31 of paper 001 (combination 4): δ and ε over the primitive torques, as
 /// (label, coefficient) pairs.
-pub const COMBINATION_4_DELTA_TORQUES: [(&str, f64); 3] = [("1r", -1.3670), ("1l", -1.0), ("3r", -2.2696)];
+pub const COMBINATION_4_DELTA_TORQUES: [(&str, f64); 3] =
+    [("1r", -1.3670), ("1l", -1.0), ("3r", -2.2696)];
 /// Eq. 31.
-pub const COMBINATION_4_EPSILON_TORQUES: [(&str, f64); 3] = [("1r", -1.0682), ("2l", -1.0), ("3r", -0.0705)];
+pub const COMBINATION_4_EPSILON_TORQUES: [(&str, f64); 3] =
+    [("1r", -1.0682), ("2l", -1.0), ("3r", -0.0705)];
 /// Eq. 32: δ in the normal torques, coefficients of τ_{1,n}, τ_{2,n}, τ_{3,n} and the constant.
 pub const COMBINATION_4_DELTA: ([f64; 3], f64) = ([-2.3670, 0.0, -2.2696], -0.7536);
 /// Eq. 33: ε in the normal torques.

@@ -6,8 +6,10 @@
 //! an array of answers. Errors name the field (`[3].fingers[1].alpha: …`) and nothing is
 //! returned for a document with any error (no partial output).
 
+pub mod check;
 pub mod fields;
 pub mod fourth_finger;
+pub mod regions;
 
 use crate::error::{Error, Result};
 use serde_json::Value;
@@ -34,6 +36,8 @@ pub fn run(command: &str, input: &str) -> Result<String> {
         .map_err(|e| Error::invalid("document", format!("is not valid JSON: {e}")))?;
     let solve: fn(&Value) -> Result<Value> = match command {
         "fourth-finger" => fourth_finger::solve_document,
+        "regions" => regions::solve_document,
+        "check" => check::solve_document,
         other => {
             return Err(Error::invalid(
                 "command",

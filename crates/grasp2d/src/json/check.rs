@@ -1,0 +1,160 @@
+//! `grasp2d check`: is a given grasp force-closure, and how good is it?
+//!
+//! Same contact descriptions as `regions` ([`super::regions`]), with one contact point each:
+//! wrench-level `{"mu": 0.3, "contacts": [{"theta": 1.570, "tau": 0.2, "tau_t": 0.331}, …],
+//! "lambda": 1}` (paper convention unless `"convention": "exact"`), or polygon
+//! `{"polygon": [[x, y], …], "center_of_mass": [x, y], "mu": 0.3, "contacts": [{"edge": i,
+//! "t": 0.5}, …]}` (exact convention unless `"convention": "paper"`).
+//!
+//! Answer: `{"force_closure": bool, "quality": Q, "margin": t*, "rank": r, "wrenches": [[f_x,
+//! f_y, λτ], …]}`: force closure by the LP test of [`crate::closure::closure_lp`] (any number of
+//! contacts, exact even where no four primitive wrenches are force-closure), Q the Ferrari–Canny
+//! quality of the primitive wrenches ([`crate::quality::quality`], 0 when not force-closure),
+//! t* the LP margin (`null` when the origin is not even in the wrenches' affine hull).
+
+use super::fields::{index, number, object, only_keys, out, polygon};
+use super::regions::{
+    contact_list, polygon_primitives, read_convention, read_lambda, read_mu,
+    wrench_level_primitives,
+};
+use crate::closure::closure_lp;
+use crate::error::Result;
+use crate::friction::Convention;
+use crate::wrench::Wrench;
+use serde_json::{json, Map, Value};
+
+const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention"];
+const POLYGON_KEYS: &[&str] = &[
+    "polygon",
+    "center_of_mass",
+    "mu",
+    "contacts",
+    "lambda",
+    "convention",
+];
+
+fn answer(wrenches: &[Wrench]) -> Result<Value> {
+    let lp = closure_lp(wrenches)?;
+    let quality = if lp.force_closure {
+        crate::quality::quality(wrenches)?
+    } else {
+        0.0
+    };
+    Ok(json!({
+        "force_closure": lp.force_closure,
+        "quality": out(quality),
+        "margin": out(lp.margin),
+        "rank": lp.rank,
+        "wrenches": wrenches.iter().map(|w| json!([out(w[0]), out(w[1]), out(w[2])])).collect::<Vec<_>>(),
+    }))
+}
+
+/// Solve one `check` document.
+pub fn solve_document(doc: &Value) -> Result<Value> {
+    let map = object(doc, "")?;
+    if map.contains_key("polygon") {
+        return solve_polygon(map);
+    }
+    only_keys(map, WRENCH_KEYS, "")?;
+    let mu = read_mu(map)?;
+    let lambda = read_lambda(map)?;
+    let convention = read_convention(map, Convention::Paper)?;
+    let mut wrenches = Vec::new();
+    for (c, item) in contact_list(map, "contacts")?.iter().enumerate() {
+        let path = format!("contacts[{c}]");
+        let cm = object(item, &path)?;
+        only_keys(cm, &["theta", "tau", "tau_t"], &path)?;
+        let theta = number(cm, "theta", &path)?;
+        let tau = number(cm, "tau", &path)?;
+        for p in wrench_level_primitives(cm, c, theta, mu, convention, &path)? {
+            wrenches.push(p.wrench(tau, lambda));
+        }
+    }
+    answer(&wrenches)
+}
+
+fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
+    only_keys(map, POLYGON_KEYS, "")?;
+    let poly = polygon(map, "")?;
+    let mu = read_mu(map)?;
+    let lambda = read_lambda(map)?;
+    let convention = read_convention(map, Convention::Exact)?;
+    let mut wrenches = Vec::new();
+    for (c, item) in contact_list(map, "contacts")?.iter().enumerate() {
+        let path = format!("contacts[{c}]");
+        let cm = object(item, &path)?;
+        only_keys(cm, &["edge", "t"], &path)?;
+        let e = poly.edge_checked(index(cm, "edge", &path)?, &format!("{path}.edge"))?;
+        let t = e.check_t(number(cm, "t", &path)?, &format!("{path}.t"))?;
+        let tau_n = e.tau_at(t);
+        for p in polygon_primitives(&e, c, poly.center_of_mass(), mu, convention)? {
+            wrenches.push(p.wrench(tau_n, lambda));
+        }
+    }
+    answer(&wrenches)
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::json::run;
+    use serde_json::Value;
+
+    fn check(doc: &str) -> Value {
+        serde_json::from_str(&run("check", doc).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn paper_combination_4_inside_its_regions() {
+        // Centres of combination 4's printed regions: force-closure with friction.
+        let v = check(
+            r#"{"mu": 0.3, "contacts": [
+            {"theta": 1.570, "tau": 0.25, "tau_t": 0.331},
+            {"theta": 4.112, "tau": -1.9, "tau_t": 0.083},
+            {"theta": 4.957, "tau": 0.6, "tau_t": 0.278}]}"#,
+        );
+        assert_eq!(v["force_closure"], true);
+        assert!(v["quality"].as_f64().unwrap() > 0.0);
+        assert!(v["margin"].as_f64().unwrap() > 0.0);
+        assert_eq!(v["wrenches"].as_array().unwrap().len(), 6);
+        // Without friction three contacts can never be force-closure.
+        let v = check(
+            r#"{"contacts": [{"theta": 1.570, "tau": 0.25}, {"theta": 4.112, "tau": -1.9},
+            {"theta": 4.957, "tau": 0.6}]}"#,
+        );
+        assert_eq!(v["force_closure"], false);
+        assert_eq!(v["quality"], 0.0);
+    }
+
+    #[test]
+    fn polygon_square() {
+        // Midpoints of a square's four edges: all torques 0, not force-closure; with friction
+        // two opposite midpoints are.
+        let sq = r#""polygon": [[0,0],[1,0],[1,1],[0,1]]"#;
+        let v = check(&format!(
+            r#"{{{sq}, "contacts": [{{"edge":0,"t":0.5}},{{"edge":1,"t":0.5}},{{"edge":2,"t":0.5}},{{"edge":3,"t":0.5}}]}}"#
+        ));
+        assert_eq!(v["force_closure"], false);
+        let v = check(&format!(
+            r#"{{{sq}, "mu": 0.5, "contacts": [{{"edge":0,"t":0.5}},{{"edge":2,"t":0.5}}]}}"#
+        ));
+        assert_eq!(v["force_closure"], true, "{v}");
+    }
+
+    #[test]
+    fn errors_name_the_field() {
+        let err = |doc: &str| run("check", doc).unwrap_err().to_string();
+        assert!(err(r#"{"contacts": [{"theta": 0}]}"#).starts_with("contacts[0].tau"));
+        assert!(
+            err(r#"{"polygon": [[0,0],[1,0],[1,1]], "contacts": [{"edge": 0, "t": 2}]}"#)
+                .starts_with("contacts[0].t")
+        );
+        assert!(
+            err(r#"{"polygon": [[0,0],[1,0],[1,1]], "contacts": [{"edge": 5, "t": 0}]}"#)
+                .starts_with("contacts[0].edge")
+        );
+        assert!(err(r#"{"contacts": []}"#).starts_with("contacts"));
+        assert!(err(r#"{"mu": "x", "contacts": [{"theta": 0, "tau": 0}]}"#).starts_with("mu"));
+        assert!(err(r#"{"contacts": [{"theta": 0, "tau": 0, "extra": 1}]}"#)
+            .starts_with("contacts[0].extra"));
+    }
+}

@@ -1,0 +1,344 @@
+//! `grasp2d regions`: documents for [`crate::regions`] (paper 001).
+//!
+//! Wrench-level input (the paper's table; torques in the [`Convention::Paper`] convention unless
+//! `"convention": "exact"`):
+//! `{"mu": 0.3, "contacts": [{"theta": 1.570, "tau_min": -0.603, "tau_max": 2.196, "tau_t": 0.331},
+//! …], "lambda": 1}`. With `mu` 0 or absent the contacts are frictionless and `tau_t` is not needed.
+//!
+//! Polygon input (physically exact primitive wrenches, [`Convention::Exact`], unless
+//! `"convention": "paper"`): `{"polygon": [[x, y], …], "center_of_mass": [x, y], "mu": 0.3,
+//! "edges": [i, j, k]}`; edge i runs from vertex i to vertex i + 1 (0-based) and may repeat.
+//!
+//! Answer: `{"best": {"grasp": ["1r", …], "min_length": L, "regions": [[lo, hi], …]} | null,
+//! "reason": "…" (only when best is null), "grasps": [every non-redundant grasp with a
+//! force-closure box, by min_length descending], "convention": …}`. Regions are in τ_n, one per
+//! contact (a contact the grasp does not use gets its whole edge). Each grasp also carries its
+//! condition `"delta"`/`"epsilon"` (`{"coef": [one per contact], "constant": c}`, eq. 21–22) and,
+//! for polygon input, `"points"` (the end points [[x, y], [x, y]] of each region) and `"t"` (their
+//! edge parameters). At most [`MAX_CONTACTS`] contacts.
+
+use super::fields::{
+    array, as_number, join, number, object, only_keys, optional_number, out, polygon,
+};
+use crate::decomposition::Affine;
+use crate::error::{Error, Result};
+use crate::friction::{self, Convention, Primitive};
+use crate::polygon::Edge;
+use crate::regions::{solve, GraspRegions, RegionProblem, MAX_CONTACTS};
+use serde_json::{json, Map, Value};
+
+const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention"];
+const POLYGON_KEYS: &[&str] = &[
+    "polygon",
+    "center_of_mass",
+    "mu",
+    "edges",
+    "lambda",
+    "convention",
+];
+
+/// `mu` (absent: 0), checked non-negative.
+pub(crate) fn read_mu(map: &Map<String, Value>) -> Result<f64> {
+    let mu = optional_number(map, "mu", "")?.unwrap_or(0.0);
+    friction::half_angle(mu)?;
+    Ok(mu)
+}
+
+/// `lambda` (absent: 1), checked positive.
+pub(crate) fn read_lambda(map: &Map<String, Value>) -> Result<f64> {
+    match optional_number(map, "lambda", "")? {
+        Some(l) => crate::wrench::check_lambda(l),
+        None => Ok(1.0),
+    }
+}
+
+/// `convention` (absent: `default`).
+pub(crate) fn read_convention(map: &Map<String, Value>, default: Convention) -> Result<Convention> {
+    match map.get("convention") {
+        None | Some(Value::Null) => Ok(default),
+        Some(Value::String(s)) => Convention::parse(s, "convention"),
+        Some(v) => Err(Error::invalid(
+            "convention",
+            format!("must be a string, got {v}"),
+        )),
+    }
+}
+
+/// The contact list, checked non-empty and within [`MAX_CONTACTS`].
+pub(crate) fn contact_list<'a>(map: &'a Map<String, Value>, key: &str) -> Result<&'a Vec<Value>> {
+    let list = array(map, key, "")?;
+    if list.is_empty() {
+        return Err(Error::invalid(key, "is empty"));
+    }
+    if list.len() > MAX_CONTACTS {
+        return Err(Error::invalid(
+            key,
+            format!(
+                "has {} contacts, above the limit of {MAX_CONTACTS}",
+                list.len()
+            ),
+        ));
+    }
+    Ok(list)
+}
+
+/// The primitive wrenches of wrench-level contact `c` with direction θ and (if μ > 0) `tau_t`.
+pub(crate) fn wrench_level_primitives(
+    cm: &Map<String, Value>,
+    c: usize,
+    theta: f64,
+    mu: f64,
+    convention: Convention,
+    path: &str,
+) -> Result<Vec<Primitive>> {
+    if mu == 0.0 {
+        // Validated if given, unused without friction.
+        optional_number(cm, "tau_t", path)?;
+        return Ok(vec![Primitive::frictionless(c, theta)]);
+    }
+    let tau_t = number(cm, "tau_t", path)?;
+    Ok(friction::primitives(c, theta, tau_t, mu, convention)
+        .map_err(|e| e.within(path))?
+        .to_vec())
+}
+
+/// The primitive wrenches of a contact on polygon edge `edge`.
+pub(crate) fn polygon_primitives(
+    edge: &Edge,
+    c: usize,
+    center: [f64; 2],
+    mu: f64,
+    convention: Convention,
+) -> Result<Vec<Primitive>> {
+    friction::edge_primitives(c, edge, center, mu, convention)
+}
+
+fn affine(a: &Affine) -> Value {
+    json!({"coef": a.coef.iter().map(|&x| out(x)).collect::<Vec<_>>(), "constant": out(a.constant)})
+}
+
+fn grasp_value(g: &GraspRegions, edges: Option<&[Edge]>) -> Value {
+    let mut m = Map::new();
+    m.insert("grasp".into(), json!(g.labels));
+    m.insert("min_length".into(), out(g.min_length));
+    m.insert(
+        "regions".into(),
+        Value::Array(
+            g.regions
+                .iter()
+                .map(|r| json!([out(r[0]), out(r[1])]))
+                .collect(),
+        ),
+    );
+    m.insert(
+        "branch".into(),
+        json!(match g.branch {
+            crate::regions::Branch::DeltaPositive => "delta>=0,epsilon<=0",
+            crate::regions::Branch::DeltaNegative => "delta<=0,epsilon>=0",
+        }),
+    );
+    m.insert("delta".into(), affine(&g.grasp.delta));
+    m.insert("epsilon".into(), affine(&g.grasp.epsilon));
+    if let Some(edges) = edges {
+        let pts: Vec<Value> = g
+            .regions
+            .iter()
+            .zip(edges)
+            .map(|(r, e)| {
+                let (a, b) = (e.point_at_tau(r[0]), e.point_at_tau(r[1]));
+                json!([[out(a[0]), out(a[1])], [out(b[0]), out(b[1])]])
+            })
+            .collect();
+        let ts: Vec<Value> = g
+            .regions
+            .iter()
+            .zip(edges)
+            .map(|(r, e)| json!([out(e.t_at_tau(r[0])), out(e.t_at_tau(r[1]))]))
+            .collect();
+        m.insert("points".into(), Value::Array(pts));
+        m.insert("t".into(), Value::Array(ts));
+    }
+    Value::Object(m)
+}
+
+fn answer(problem: &RegionProblem, edges: Option<&[Edge]>, convention: &str) -> Result<Value> {
+    let r = solve(problem)?;
+    let mut m = Map::new();
+    m.insert(
+        "best".into(),
+        r.best
+            .as_ref()
+            .map_or(Value::Null, |g| grasp_value(g, edges)),
+    );
+    if let Some(reason) = &r.reason {
+        m.insert("reason".into(), json!(reason));
+    }
+    m.insert(
+        "grasps".into(),
+        Value::Array(r.grasps.iter().map(|g| grasp_value(g, edges)).collect()),
+    );
+    m.insert("convention".into(), json!(convention));
+    Ok(Value::Object(m))
+}
+
+fn convention_name(mu: f64, c: Convention) -> &'static str {
+    if mu == 0.0 {
+        "frictionless"
+    } else {
+        c.name()
+    }
+}
+
+/// Solve one `regions` document.
+pub fn solve_document(doc: &Value) -> Result<Value> {
+    let map = object(doc, "")?;
+    if map.contains_key("polygon") {
+        return solve_polygon(map);
+    }
+    only_keys(map, WRENCH_KEYS, "")?;
+    let mu = read_mu(map)?;
+    read_lambda(map)?;
+    let convention = read_convention(map, Convention::Paper)?;
+    let list = contact_list(map, "contacts")?;
+    let mut ranges = Vec::with_capacity(list.len());
+    let mut prims = Vec::with_capacity(2 * list.len());
+    for (c, item) in list.iter().enumerate() {
+        let path = format!("contacts[{c}]");
+        let cm = object(item, &path)?;
+        only_keys(cm, &["theta", "tau_min", "tau_max", "tau_t"], &path)?;
+        let theta = number(cm, "theta", &path)?;
+        let lo = number(cm, "tau_min", &path)?;
+        let hi = number(cm, "tau_max", &path)?;
+        if lo > hi {
+            return Err(Error::invalid(
+                join(&path, "tau_min"),
+                format!("is {lo} but tau_max is {hi} (tau_min must not exceed tau_max)"),
+            ));
+        }
+        ranges.push([lo, hi]);
+        prims.extend(wrench_level_primitives(
+            cm, c, theta, mu, convention, &path,
+        )?);
+    }
+    let problem = RegionProblem::new(ranges, prims)?;
+    answer(&problem, None, convention_name(mu, convention))
+}
+
+fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
+    only_keys(map, POLYGON_KEYS, "")?;
+    let poly = polygon(map, "")?;
+    let mu = read_mu(map)?;
+    read_lambda(map)?;
+    let convention = read_convention(map, Convention::Exact)?;
+    let list = contact_list(map, "edges")?;
+    let mut edges = Vec::with_capacity(list.len());
+    let mut prims = Vec::new();
+    for (c, item) in list.iter().enumerate() {
+        let path = format!("edges[{c}]");
+        let idx = match item.as_i64() {
+            Some(i) => i,
+            None => {
+                as_number(item, &path)?;
+                return Err(Error::invalid(
+                    &path,
+                    format!("must be an integer edge index, got {item}"),
+                ));
+            }
+        };
+        let e = poly.edge_checked(idx, &path)?;
+        prims.extend(polygon_primitives(
+            &e,
+            c,
+            poly.center_of_mass(),
+            mu,
+            convention,
+        )?);
+        edges.push(e);
+    }
+    let ranges = edges.iter().map(|e| e.tau_range()).collect();
+    let problem = RegionProblem::new(ranges, prims)?;
+    answer(&problem, Some(&edges), convention_name(mu, convention))
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::json::run;
+    use serde_json::Value;
+
+    const PAPER: &str = r#"{"mu": 0.3, "contacts": [
+        {"theta": 1.570, "tau_min": -0.603, "tau_max": 2.196, "tau_t": 0.331},
+        {"theta": 4.112, "tau_min": -2.463, "tau_max": -0.160, "tau_t": 0.083},
+        {"theta": 4.957, "tau_min": 0.032, "tau_max": 1.204, "tau_t": 0.278}]}"#;
+
+    #[test]
+    fn paper_document() {
+        let v: Value = serde_json::from_str(&run("regions", PAPER).unwrap()).unwrap();
+        let best = &v["best"];
+        assert!((best["min_length"].as_f64().unwrap() - 1.172).abs() < 3e-3);
+        assert_eq!(best["grasp"], serde_json::json!(["1r", "1l", "2l", "3r"]));
+        assert_eq!(best["regions"].as_array().unwrap().len(), 3);
+        let grasps = v["grasps"].as_array().unwrap();
+        assert_eq!(grasps.len(), 12);
+        let ls: Vec<f64> = grasps
+            .iter()
+            .map(|g| g["min_length"].as_f64().unwrap())
+            .collect();
+        assert!(ls.windows(2).all(|w| w[0] >= w[1]));
+        assert_eq!(v["convention"], "paper");
+    }
+
+    #[test]
+    fn polygon_document() {
+        let doc = r#"{"polygon": [[-1.403, -0.352], [-1.402, 0.647], [-0.276, 0.975], [0.296, 2.247],
+            [0.797, 1.447], [0.295, 0.148], [2.195, -1.154], [-0.604, -1.151]],
+            "center_of_mass": [0, 0], "mu": 0.3, "edges": [6, 5, 1]}"#;
+        let v: Value = serde_json::from_str(&run("regions", doc).unwrap()).unwrap();
+        let best = &v["best"];
+        assert!(best["min_length"].as_f64().unwrap() > 0.5);
+        let pts = best["points"].as_array().unwrap();
+        assert_eq!(pts.len(), 3);
+        assert_eq!(v["convention"], "exact");
+        // Frictionless, one edge repeated: an answer either way.
+        let doc = r#"{"polygon": [[0,0],[1,0],[1,1],[0,1]], "edges": [0, 1, 2, 3, 3]}"#;
+        let v: Value = serde_json::from_str(&run("regions", doc).unwrap()).unwrap();
+        assert!(v["best"].is_object(), "{v}");
+        // Four edges whose normals lie in a half-plane: no force closure is an answer.
+        let doc = r#"{"polygon": [[0,0],[1,0],[1,1],[0,1]], "edges": [0, 0, 1, 1]}"#;
+        let v: Value = serde_json::from_str(&run("regions", doc).unwrap()).unwrap();
+        assert!(v["best"].is_null() && v["reason"].is_string());
+    }
+
+    #[test]
+    fn errors_name_the_field() {
+        let err = |doc: &str| run("regions", doc).unwrap_err().to_string();
+        assert!(err(r#"{"contacts": []}"#).starts_with("contacts"));
+        assert!(
+            err(r#"{"mu": -1, "contacts": [{"theta": 0, "tau_min": 0, "tau_max": 1}]}"#)
+                .starts_with("mu")
+        );
+        assert!(
+            err(r#"{"mu": 0.3, "contacts": [{"theta": 0, "tau_min": 0, "tau_max": 1}]}"#)
+                .starts_with("contacts[0].tau_t")
+        );
+        assert!(err(r#"{"contacts": [{"theta": 0, "tau_min": 0, "tau_max": 1}, {"theta": 1, "tau_min": 2, "tau_max": 1}]}"#).starts_with("contacts[1].tau_min"));
+        assert!(
+            err(r#"{"contacts": [{"theta": "x", "tau_min": 0, "tau_max": 1}]}"#)
+                .starts_with("contacts[0].theta")
+        );
+        assert!(
+            err(r#"{"contacts": [{"theta": 0, "tau_max": 1}]}"#).starts_with("contacts[0].tau_min")
+        );
+        assert!(err(r#"{"polygon": [[0,0],[1,0],[1,1]], "edges": [3]}"#).starts_with("edges[0]"));
+        assert!(err(r#"{"polygon": [[0,0],[1,0],[1,1]], "edges": [0.5]}"#).starts_with("edges[0]"));
+        assert!(err(r#"{"polygon": [[0,0],[1,0],[1,1]], "edges": []}"#).starts_with("edges"));
+        assert!(
+            err(r#"{"contacts": [{"theta": 0, "tau_min": 0, "tau_max": 1}], "lambda": 0}"#)
+                .starts_with("lambda")
+        );
+        let many: Vec<String> = (0..65)
+            .map(|i| format!(r#"{{"theta": {i}, "tau_min": 0, "tau_max": 1}}"#))
+            .collect();
+        assert!(err(&format!(r#"{{"contacts": [{}]}}"#, many.join(","))).starts_with("contacts"));
+        assert!(err(r#"{"contacts": [{"theta": 1e999, "tau_min": 0, "tau_max": 1}]}"#).len() > 0);
+    }
+}
