@@ -1,0 +1,46 @@
+//! The Ferrari–Canny quality (paper 000, eq. 1–2) on raw f64s.
+//!
+//! The bytes are read as little-endian f64 triples (any bit pattern: NaN, inf,
+//! subnormals, ±0). Properties: no panic; `Err` exactly when some component is not
+//! finite, and then it names that wrench; otherwise 0 ≤ Q ≤ max |component|, and for
+//! four wrenches `tetrahedron_quality` agrees with `quality` bit for bit.
+#![no_main]
+
+use grasp2d::quality::{force_space_quality, quality, tetrahedron_faces, tetrahedron_quality};
+use grasp2d::Wrench;
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let floats: Vec<f64> = data
+        .chunks_exact(8)
+        .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
+        .collect();
+    let wrenches: Vec<Wrench> = floats
+        .chunks_exact(3)
+        .map(|c| [c[0], c[1], c[2]])
+        .collect();
+    let first_bad = wrenches
+        .iter()
+        .position(|w| !w.iter().all(|x| x.is_finite()));
+    match (quality(&wrenches), first_bad) {
+        (Ok(q), None) => {
+            let m = wrenches.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+            assert!(q.is_finite() && q >= 0.0 && q <= m, "Q = {q}, max |x| = {m}");
+            if let Ok(t) = <[Wrench; 4]>::try_from(wrenches.as_slice()) {
+                assert_eq!(tetrahedron_quality(&t).to_bits(), q.to_bits());
+                let faces = tetrahedron_faces(&t);
+                assert!(faces.iter().all(|d| *d >= 0.0 && !d.is_nan()));
+                if q > 0.0 {
+                    assert_eq!(faces.iter().copied().fold(m, f64::min), q);
+                }
+            }
+        }
+        (Err(e), Some(i)) => {
+            let msg = e.to_string();
+            assert!(msg.starts_with(&format!("wrenches[{i}]")), "{msg}");
+        }
+        (r, bad) => panic!("quality returned {r:?} with first non-finite wrench {bad:?}"),
+    }
+    let q_f = force_space_quality(&floats);
+    assert!((0.0..=1.0).contains(&q_f), "Q_f = {q_f}");
+});
