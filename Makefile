@@ -1,0 +1,58 @@
+# grasp2d: the README's Quick start is `make demo` and `make test`.
+#
+# Needs only python3 (>= 3.11, with venv), cargo and make: pip fetches maturin (the build
+# backend) and the Python dependencies from PyPI, cargo the crates from crates.io. The
+# package is installed from source into .venv (a release build, like `pip install .`) and
+# re-installed only when a source file changes (stamp files in .venv).
+
+PYTHON ?= python3
+VENV ?= .venv
+BIN := $(VENV)/bin
+PIP := $(BIN)/python -m pip --disable-pip-version-check
+
+# Everything the installed package is built from.
+SOURCES := pyproject.toml Cargo.toml Cargo.lock README.md \
+	$(shell find crates python -type f \( -name '*.rs' -o -name '*.py' -o -name '*.toml' \) \
+		-not -path '*/__pycache__/*' 2>/dev/null)
+
+.PHONY: demo test lint install clean
+
+## demo: install the package into .venv and solve the papers' worked examples
+demo: $(VENV)/.installed
+	$(BIN)/grasp2d demo
+
+## test: install (with the test extras), then the Rust tests and the Python tests
+test: $(VENV)/.installed $(VENV)/.test-deps
+	cargo test --workspace --exclude grasp2d-py
+	$(BIN)/pytest
+
+## lint: rustfmt, clippy (warnings are errors) and ruff
+lint: $(VENV)/.test-deps
+	cargo fmt --all --check
+	cargo clippy --workspace --all-targets -- -D warnings
+	$(BIN)/ruff check .
+
+## install: only the install step of demo and test
+install: $(VENV)/.installed
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+
+# The build runs in pip's isolated environment with maturin from PyPI; cargo keeps its
+# work in target/, so a re-install after a change is an incremental build.
+$(VENV)/.installed: $(BIN)/python $(SOURCES)
+	$(PIP) install .
+	touch $@
+
+# The `test` extra of pyproject.toml (pytest, hypothesis, scipy, ruff), read from the file
+# itself so the list lives in one place.
+$(VENV)/.test-deps: $(BIN)/python pyproject.toml
+	$(BIN)/python -c "import tomllib; \
+		deps = tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']; \
+		print('\n'.join(deps['test']))" > $(VENV)/test-requirements.txt
+	$(PIP) install -r $(VENV)/test-requirements.txt
+	touch $@
+
+## clean: remove .venv and cargo's target/
+clean:
+	rm -rf $(VENV) target

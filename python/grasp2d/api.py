@@ -1,0 +1,267 @@
+"""The Python API: functions over simple objects (lists, dicts, numpy arrays).
+
+Every function builds the same JSON document the command line reads and runs it through
+the Rust core (``grasp2d._core.run``), so the Python API and the CLI give the same answer.
+Invalid input raises :class:`grasp2d.Grasp2dError` (a ``ValueError``) whose message starts
+with the offending field, e.g. ``fingers[1].alpha: must be a finite number, got nan``.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from grasp2d import _core
+from grasp2d._answer import Answer, wrap
+from grasp2d._document import dumps, invalid, record, records
+
+__all__ = [
+    "Answer",
+    "BatchResult",
+    "check",
+    "fourth_finger",
+    "fourth_finger_batch",
+    "paper_object",
+    "regions",
+    "run",
+]
+
+Document = Mapping[str, Any] | Sequence[Mapping[str, Any]] | str
+
+
+def run(command: str, document: Document) -> Answer | list:
+    """Run a command of the command line on a document and return the answer.
+
+    ``command`` is ``"fourth-finger"``, ``"regions"`` or ``"check"``; ``document`` is a dict
+    (one problem), a list of dicts (one answer per problem) or the JSON text itself. This is
+    exactly what ``grasp2d COMMAND FILE`` does.
+
+    >>> doc = {"fingers": [{"alpha": 0.0, "tau": 0.2}, {"alpha": 2.774, "tau": 1.0},
+    ...                    {"alpha": 1.570, "tau": 0.4}],
+    ...        "fourth": {"alpha": 4.112, "tau_min": -2.463, "tau_max": -0.160}}
+    >>> round(run("fourth-finger", doc).tau_opt, 3)
+    -0.938
+    """
+    text = document if isinstance(document, str) else dumps(document)
+    return wrap(json.loads(_core.run(command, text)))
+
+
+def _options(lambda_: Any, margin: Any) -> dict:
+    return {"lambda": lambda_, "margin": margin}
+
+
+def fourth_finger(
+    *,
+    fingers: Sequence[Any],
+    fourth: Any | None = None,
+    polygon: Any | None = None,
+    fourth_edge: int | None = None,
+    center_of_mass: Sequence[float] | None = None,
+    lambda_: float = 1.0,
+    margin: float = 0.0,
+) -> Answer:
+    """The optimal position of a fourth frictionless finger (paper 000, Proposition 3).
+
+    Two forms, as in the JSON documents of ``grasp2d fourth-finger``:
+
+    * wrench level: ``fingers`` = three ``{"alpha": α, "tau": τ}`` (or ``(α, τ)`` pairs) and
+      ``fourth`` = ``{"alpha": α4, "tau_min": τmin, "tau_max": τmax}`` (or a triple), the
+      force direction and torque range of the fourth finger's edge;
+    * geometric: ``polygon`` (n×2 vertices; edge i runs from vertex i to i + 1), ``fingers`` =
+      three ``{"edge": i, "t": t}`` (or ``(i, t)``; t ∈ [0, 1] along the edge) and
+      ``fourth_edge`` = j; ``center_of_mass`` defaults to the area centroid.
+
+    ``lambda_`` is the metric factor λ of the wrench (cos α, sin α, λτ); ``margin`` keeps the
+    fourth finger that far (in τ units = length) from the edge's ends.
+
+    Returns an :class:`Answer` with the fields of the JSON answer: ``tau_opt``, ``quality``,
+    ``case``, ``degenerate``, ``feasible``, ``fc_range`` (``None`` when empty; an infinite end
+    is ``None``), ``fc_range_type``, ``q_f``, ``internal_bounds``, ``face_distances``,
+    ``candidates`` and, for geometric input, ``point``.
+
+    Example 3 of paper 000 (fingers on L12, L56, L78; the fourth on L67):
+
+    >>> r = fourth_finger(fingers=[(0.0, 0.2), (2.774, 1.0), (1.570, 0.4)],
+    ...                   fourth=(4.112, -2.463, -0.160))
+    >>> round(r.tau_opt, 3), round(r.quality, 3), r.case
+    (-0.938, 0.167, 3)
+    """
+    if polygon is None:
+        if fourth is None:
+            raise invalid("fourth", "is required (or give polygon and fourth_edge)")
+        if fourth_edge is not None or center_of_mass is not None:
+            raise invalid(
+                "fourth_edge" if fourth_edge is not None else "center_of_mass",
+                "only applies with polygon",
+            )
+        document = {
+            "fingers": records(fingers, "fingers", ("alpha", "tau")),
+            "fourth": record(fourth, "fourth", ("alpha", "tau_min", "tau_max")),
+            **_options(lambda_, margin),
+        }
+    else:
+        if fourth is not None:
+            raise invalid("fourth", "give either fourth (wrench level) or polygon with fourth_edge")
+        if fourth_edge is None:
+            raise invalid("fourth_edge", "is required with polygon")
+        document = {
+            "polygon": polygon,
+            "fingers": records(fingers, "fingers", ("edge", "t")),
+            "fourth_edge": fourth_edge,
+            **_options(lambda_, margin),
+        }
+        if center_of_mass is not None:
+            document["center_of_mass"] = center_of_mass
+    return run("fourth-finger", document)
+
+
+def regions(
+    *,
+    mu: float,
+    contacts: Sequence[Any] | None = None,
+    polygon: Any | None = None,
+    edges: Sequence[int] | None = None,
+    center_of_mass: Sequence[float] | None = None,
+) -> Answer:
+    """Maximal force-closure independent regions (paper 001), as ``grasp2d regions``.
+
+    Two forms:
+
+    * wrench level (the paper's convention): ``contacts`` = one
+      ``{"theta": θ, "tau_min": τmin, "tau_max": τmax, "tau_t": τt}`` (or a 4-tuple) per
+      friction contact — θ the normal direction, [τmin, τmax] the torque range of a unit
+      normal force, τt the tangential torque term;
+    * geometric: ``polygon`` and ``edges`` = the edge index of each contact (exact primitive
+      wrenches of the friction cone).
+
+    ``mu`` is the friction coefficient. Returns an :class:`Answer` with ``best``
+    (``None`` when no combination is force-closure; else ``min_length``, ``regions``,
+    ``grasp``) and ``grasps`` (every non-redundant grasp considered).
+    """
+    if polygon is None:
+        if contacts is None:
+            raise invalid("contacts", "is required (or give polygon and edges)")
+        if edges is not None or center_of_mass is not None:
+            raise invalid(
+                "edges" if edges is not None else "center_of_mass", "only applies with polygon"
+            )
+        document = {
+            "mu": mu,
+            "contacts": records(contacts, "contacts", ("theta", "tau_min", "tau_max", "tau_t")),
+        }
+    else:
+        if contacts is not None:
+            raise invalid("contacts", "give either contacts (wrench level) or polygon with edges")
+        if edges is None:
+            raise invalid("edges", "is required with polygon")
+        document = {"polygon": polygon, "mu": mu, "edges": edges}
+        if center_of_mass is not None:
+            document["center_of_mass"] = center_of_mass
+    return run("regions", document)
+
+
+def check(**document: Any) -> Answer:
+    """Force-closure test and Ferrari-Canny quality of a grasp, as ``grasp2d check``.
+
+    The keyword arguments are the fields of the ``check`` document (see the README,
+    "Command line"); the answer has ``force_closure`` (bool) and ``quality`` (Q, 0 when
+    not force-closure). A ``lambda_`` keyword is sent as the document's ``lambda``.
+    """
+    if "lambda_" in document:
+        document["lambda"] = document.pop("lambda_")
+    return run("check", document)
+
+
+@dataclass(frozen=True)
+class BatchResult:
+    """Answers of :func:`fourth_finger_batch`: one read-only numpy array per field.
+
+    ``tau_opt`` (NaN where infeasible), ``quality``, ``case`` (int64, 0 when R_fc4 is empty),
+    ``feasible`` and ``degenerate`` (bool), ``fc_range`` (n×2: the ends of R_fc4, ±inf for an
+    infinite end, NaN when empty) and ``q_f``.
+    """
+
+    tau_opt: np.ndarray
+    quality: np.ndarray
+    case: np.ndarray
+    feasible: np.ndarray
+    degenerate: np.ndarray
+    fc_range: np.ndarray
+    q_f: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.tau_opt)
+
+    def to_dict(self) -> dict[str, np.ndarray]:
+        """The fields as a dict of (writable) copies of the arrays."""
+        return {name: getattr(self, name).copy() for name in self.__dataclass_fields__}
+
+
+def _float_array(value: Any, name: str) -> np.ndarray:
+    try:
+        array = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as e:
+        raise invalid(name, f"cannot be converted to a float64 array ({e})") from None
+    return array
+
+
+def _float(value: Any, name: str) -> float:
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise invalid(name, f"must be a number, got {value!r}") from None
+
+
+def fourth_finger_batch(
+    alpha: Any, tau: Any, tau4_range: Any, lambda_: float = 1.0, margin: float = 0.0
+) -> BatchResult:
+    """Solve n wrench-level fourth-finger problems at once (loop in Rust, GIL released).
+
+    ``alpha`` is (n, 4): α1, α2, α3 of the known fingers and α4 of the fourth finger's edge;
+    ``tau`` is (n, 3): τ1, τ2, τ3; ``tau4_range`` is (n, 2): [τ_min, τ_max] of the fourth
+    edge. Every entry must be finite. Row i is the same problem as
+    ``fourth_finger(fingers=list(zip(alpha[i, :3], tau[i])),
+    fourth=(alpha[i, 3], *tau4_range[i]))``.
+    Errors name the argument and row, e.g. ``alpha[12, 3]: must be finite, got nan``.
+
+    >>> import numpy as np
+    >>> b = fourth_finger_batch(np.array([[0.0, 2.774, 1.570, 4.112]]), np.array([[0.2, 1.0, 0.4]]),
+    ...                         np.array([[-2.463, -0.160]]))
+    >>> np.round(b.tau_opt, 3).tolist(), b.case.tolist()
+    ([-0.938], [3])
+    """
+    out = _core.fourth_finger_batch(
+        _float_array(alpha, "alpha"),
+        _float_array(tau, "tau"),
+        _float_array(tau4_range, "tau4_range"),
+        _float(lambda_, "lambda_"),
+        _float(margin, "margin"),
+    )
+    fields = {
+        "tau_opt": out["tau_opt"],
+        "quality": out["quality"],
+        "case": out["case"],
+        "feasible": out["feasible"],
+        "degenerate": out["degenerate"],
+        "fc_range": np.column_stack([out["fc_lo"], out["fc_hi"]]),
+        "q_f": out["q_f"],
+    }
+    for array in fields.values():
+        array.flags.writeable = False
+    return BatchResult(**fields)
+
+
+def paper_object() -> np.ndarray:
+    """The object of the papers' examples as an (8, 2) array of vertices V1..V8.
+
+    Clockwise, centre of mass at the origin, edge i from vertex i to vertex i + 1
+    (edge 0 is the paper's L12). Rebuilt from paper 000's edge table (its figure is lost).
+
+    >>> paper_object().shape
+    (8, 2)
+    """
+    return _core.paper_object()

@@ -1,0 +1,218 @@
+"""``grasp2d demo``: the worked examples of paper 000, computed and beside the printed values.
+
+The examples (three known fingers and the edge of the fourth, at wrench level) and the
+values the paper prints come from the Rust core (``grasp2d._core.paper_examples()``);
+each is solved through the public API, :func:`grasp2d.fourth_finger`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from grasp2d import _core
+from grasp2d._document import invalid
+from grasp2d.api import fourth_finger
+
+#: Tolerance of the comparisons with the paper (it truncates in places; NOTES.md).
+TOLERANCE = 1e-3
+#: Tolerance of the ends of R_fc4: they move by up to 0.006 when the α of the paper's edge
+#: table are rounded to its 3 decimals, and the printed ends lie within that spread.
+RANGE_TOLERANCE = 3e-3
+
+PAPER = "paper 000 (Cornellà & Suárez, 2D 4-finger frictionless optimal grasps), section 4"
+
+
+@dataclass
+class Row:
+    """One example: its problem, the computed answer, the printed values and the checks."""
+
+    name: str
+    problem: dict
+    computed: dict
+    printed: dict
+    checks: dict = field(default_factory=dict)
+
+    @property
+    def ok(self) -> bool:
+        return all(self.checks.values())
+
+
+def example_problems(data: dict | None = None) -> list:
+    """(example, problem) pairs: the examples of paper 000 as fourth-finger documents."""
+    data = _core.paper_examples() if data is None else data
+    edges = data["edges"]
+    out = []
+    for ex in data["examples"]:
+        fingers = [
+            {"alpha": edges[e]["alpha"], "tau": t}
+            for e, t in zip(ex["finger_edges"], ex["tau"], strict=False)
+        ]
+        f = edges[ex["fourth_edge"]]
+        fourth = {"alpha": f["alpha"], "tau_min": f["tau_min"], "tau_max": f["tau_max"]}
+        out.append((ex, {"fingers": fingers, "fourth": fourth}))
+    return out
+
+
+def _close(a: float | None, b: float | None, tolerance: float = TOLERANCE) -> bool:
+    """Equal to ±tolerance; None (an infinite end) only matches None or ±inf."""
+    if a is None or b is None or math.isinf(a) or math.isinf(b):
+        return (a is None or math.isinf(a)) and (b is None or math.isinf(b))
+    return abs(a - b) <= tolerance
+
+
+def _range_close(computed: list | None, printed: list) -> bool:
+    return computed is not None and all(
+        _close(c, p, RANGE_TOLERANCE) for c, p in zip(computed, printed, strict=True)
+    )
+
+
+def solve_examples() -> list:
+    """Solve the five examples; one :class:`Row` each, with the checks done."""
+    rows = []
+    for ex, problem in example_problems():
+        answer = fourth_finger(**problem).to_dict()
+        printed = {
+            "tau_opt": ex["tau_opt"],
+            "quality": ex["quality"],
+            "case": ex["case"],
+            "degenerate": ex["degenerate"],
+            "fc_range": ex["fc_range"],
+            "q_f": ex["q_f"],
+        }
+        checks = {
+            "tau_opt": answer.get("tau_opt") is not None
+            and _close(answer["tau_opt"], ex["tau_opt"]),
+            "quality": _close(answer.get("quality"), ex["quality"]),
+            "case": answer.get("case") == ex["case"],
+            "degenerate": answer.get("degenerate") == ex["degenerate"],
+            "fc_range": _range_close(answer.get("fc_range"), ex["fc_range"]),
+            "q_f": _close(answer.get("q_f"), ex["q_f"]),
+        }
+        rows.append(Row(ex["name"], problem, answer, printed, checks))
+    return rows
+
+
+def _num(x: float | None, digits: int = 4) -> str:
+    if x is None:
+        return "—"
+    if math.isinf(x):
+        return "∞" if x > 0 else "−∞"
+    return f"{x:.{digits}f}".replace("-", "−")
+
+
+def _end(x: float | None, lower: bool) -> str:
+    if x is None or math.isinf(x):
+        return "−∞" if lower else "∞"
+    return _num(x, 3)
+
+
+def _range(r: list | None) -> str:
+    if r is None:
+        return "empty"
+    return f"({_end(r[0], True)}, {_end(r[1], False)})"
+
+
+def _yes(b: Any) -> str:
+    return {True: "yes", False: "no"}.get(b, "—")
+
+
+HEADER = ("example", "", "case", "degen.", "τ_opt", "Q", "R_fc4", "Q_f", "")
+
+
+def table(rows: list) -> str:
+    """The rows as a text table: computed line, then the paper's line with ✓/✗."""
+    lines = []
+    for r in rows:
+        c, p = r.computed, r.printed
+        qf_label = " (C_max)" if p["degenerate"] else ""
+        lines.append(
+            (
+                r.name,
+                "grasp2d",
+                str(c.get("case", "—")),
+                _yes(c.get("degenerate")),
+                _num(c.get("tau_opt")),
+                _num(c.get("quality")),
+                _range(c.get("fc_range")),
+                _num(c.get("q_f")) + qf_label,
+                "✓" if r.ok else "✗ " + ", ".join(k for k, v in r.checks.items() if not v),
+            )
+        )
+        lines.append(
+            (
+                "",
+                "paper",
+                str(p["case"]),
+                _yes(p["degenerate"]),
+                _num(p["tau_opt"], 3),
+                _num(p["quality"], 4 if round(p["quality"], 3) != p["quality"] else 3),
+                _range(p["fc_range"]),
+                _num(p["q_f"], 3) + qf_label,
+                "",
+            )
+        )
+    widths = [max(len(x[i]) for x in [HEADER, *lines]) for i in range(len(HEADER))]
+
+    def fmt(cells: tuple) -> str:
+        return "  ".join(c.ljust(w) for c, w in zip(cells, widths, strict=False)).rstrip()
+
+    out = [fmt(HEADER), "  ".join("─" * w for w in widths[:-1])]
+    for i, line in enumerate(lines):
+        out.append(fmt(line))
+        if i % 2 == 1 and i != len(lines) - 1:
+            out.append("")
+    return "\n".join(out)
+
+
+def main(out: str | None = None, write: Callable[[str], None] = print) -> int:
+    """Run the demo; exit status 0 when every example matches the paper, else 1."""
+    start = time.perf_counter()
+    rows = solve_examples()
+    elapsed = time.perf_counter() - start
+    matched = sum(r.ok for r in rows)
+    text = [
+        f"grasp2d {_core.__version__} — the optimal fourth finger, {PAPER}",
+        "",
+        table(rows),
+        "",
+        f"{matched} of {len(rows)} examples match the paper (τ_opt, Q, Q_f to ±{TOLERANCE:g}; "
+        f"R_fc4 to ±{RANGE_TOLERANCE:g}, as its",
+        "ends move by up to 0.006 when the table's α are rounded to 3 decimals; case and "
+        "degenerate exactly).",
+        f"Ran: {len(rows)} fourth-finger problems of paper 000 at wrench level (α, τ from its "
+        "edge table),",
+        f"solved by grasp2d.fourth_finger (Rust core) in {elapsed * 1000:.1f} ms.",
+    ]
+    if out is not None:
+        path = os.path.join(out, "paper000_examples.json")
+        record = [
+            {
+                "name": r.name,
+                "problem": r.problem,
+                "computed": r.computed,
+                "printed": r.printed,
+                "matches": r.checks,
+            }
+            for r in rows
+        ]
+        try:
+            os.makedirs(out, exist_ok=True)
+            with open(path, "w", encoding="utf-8") as f:
+                json.dump(record, f, indent=2, ensure_ascii=False)
+                f.write("\n")
+        except OSError as e:
+            raise invalid("--out", f"cannot write {path}: {e.strerror or e}") from None
+        text.append(f"Wrote {path}.")
+    write("\n".join(text))
+    return 0 if matched == len(rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
