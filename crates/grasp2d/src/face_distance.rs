@@ -26,18 +26,37 @@ pub(crate) type Poly = [f64; 5];
 impl FaceDistance {
     /// The face through the fixed wrenches (α₁, τ₁), (α₂, τ₂) and the free one of direction α₃.
     pub fn new(alpha1: f64, tau1: f64, alpha2: f64, tau2: f64, alpha3: f64, lambda: f64) -> Self {
+        Self::from_unit_forces(
+            alpha1.sin_cos(),
+            tau1,
+            alpha2.sin_cos(),
+            tau2,
+            alpha3.sin_cos(),
+            lambda,
+        )
+    }
+
+    /// As [`FaceDistance::new`] with each direction given as `(sin α, cos α)`, so a caller
+    /// that builds several faces of the same forces computes each sine and cosine once
+    /// (sin(a − b) = sin a cos b − cos a sin b).
+    pub fn from_unit_forces(
+        (s1, c1): (f64, f64),
+        tau1: f64,
+        (s2, c2): (f64, f64),
+        tau2: f64,
+        (s3, c3): (f64, f64),
+        lambda: f64,
+    ) -> Self {
         let (z1, z2) = (lambda * tau1, lambda * tau2);
-        let (s1, c1) = alpha1.sin_cos();
-        let (s2, c2) = alpha2.sin_cos();
-        let (s3, c3) = alpha3.sin_cos();
+        let sin_diff = |sa: f64, ca: f64, sb: f64, cb: f64| sa * cb - ca * sb;
         let k = [
-            (alpha3 - alpha2).sin() * z1 + (alpha1 - alpha3).sin() * z2, // eq. 4
-            (alpha2 - alpha1).sin(),                                     // eq. 5
-            (s2 - s3) * z1 + (s3 - s1) * z2,                             // eq. 6
-            s1 - s2,                                                     // eq. 7
-            (c3 - c2) * z1 + (c1 - c3) * z2,                             // eq. 8
-            c2 - c1,                                                     // eq. 9
-            (alpha2 - alpha3).sin() + (alpha3 - alpha1).sin() + (alpha1 - alpha2).sin(), // eq. 10
+            sin_diff(s3, c3, s2, c2) * z1 + sin_diff(s1, c1, s3, c3) * z2, // eq. 4
+            sin_diff(s2, c2, s1, c1),                                      // eq. 5
+            (s2 - s3) * z1 + (s3 - s1) * z2,                               // eq. 6
+            s1 - s2,                                                       // eq. 7
+            (c3 - c2) * z1 + (c1 - c3) * z2,                               // eq. 8
+            c2 - c1,                                                       // eq. 9
+            sin_diff(s2, c2, s3, c3) + sin_diff(s3, c3, s1, c1) + sin_diff(s1, c1, s2, c2), // eq. 10
         ];
         FaceDistance { k, lambda }
     }

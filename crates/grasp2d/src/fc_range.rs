@@ -60,7 +60,11 @@ pub fn fc_range(w: &[Wrench; 3], alpha4: f64, lambda: f64) -> Option<FcRange> {
     let (mut lo_face, mut hi_face) = (None, None);
     for m in 0..3 {
         // Columns in order with ω4 last; the sign (−1)^m makes Σ d_m ω_m = 0.
-        let others: Vec<Wrench> = (0..3).filter(|&q| q != m).map(|q| w[q]).collect();
+        let others = match m {
+            0 => [w[1], w[2]],
+            1 => [w[0], w[2]],
+            _ => [w[0], w[1]],
+        };
         let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
         let a = sign * det3(others[0], others[1], f4);
         let b = sign * det3(others[0], others[1], e3);

@@ -15,28 +15,38 @@ pub fn chord_distance(a: f64, b: f64) -> f64 {
 /// Angular order of the forces: indices sorted by direction in `[0, 2π)`, ties by index.
 pub fn angular_order(alphas: &[f64]) -> Vec<usize> {
     let mut idx: Vec<usize> = (0..alphas.len()).collect();
-    idx.sort_by(|&i, &j| {
+    sort_by_angle(alphas, &mut idx);
+    idx
+}
+
+fn sort_by_angle(alphas: &[f64], idx: &mut [usize]) {
+    idx.sort_unstable_by(|&i, &j| {
         let (a, b) = (alphas[i].rem_euclid(TAU), alphas[j].rem_euclid(TAU));
         a.total_cmp(&b).then(i.cmp(&j))
     });
+}
+
+/// [`angular_order`] of four forces, without allocating.
+fn order4(alphas: &[f64; 4]) -> [usize; 4] {
+    let mut idx = [0, 1, 2, 3];
+    sort_by_angle(alphas, &mut idx);
     idx
 }
 
 /// The angular gaps between consecutive forces of the angular order (they add up to 2π).
 fn gaps(alphas: &[f64], order: &[usize]) -> Vec<f64> {
     let n = order.len();
-    (0..n)
-        .map(|m| {
-            let a = alphas[order[m]].rem_euclid(TAU);
-            let b = alphas[order[(m + 1) % n]].rem_euclid(TAU);
-            let g = (b - a).rem_euclid(TAU);
-            if n == 1 {
-                TAU
-            } else {
-                g
-            }
-        })
-        .collect()
+    (0..n).map(|m| gap(alphas, order, m)).collect()
+}
+
+fn gap(alphas: &[f64], order: &[usize], m: usize) -> f64 {
+    let n = order.len();
+    if n == 1 {
+        return TAU;
+    }
+    let a = alphas[order[m]].rem_euclid(TAU);
+    let b = alphas[order[(m + 1) % n]].rem_euclid(TAU);
+    (b - a).rem_euclid(TAU)
 }
 
 /// Q_f = min over ∂P_f of ‖f‖ (eq. 12): the smallest chord distance of consecutive
@@ -46,14 +56,22 @@ pub fn q_f(alphas: &[f64]) -> f64 {
     if alphas.len() < 3 {
         return 0.0;
     }
-    let order = angular_order(alphas);
-    let gaps = gaps(alphas, &order);
-    if gaps.iter().any(|&g| g >= PI) {
-        return 0.0;
+    let mut largest: f64 = 0.0;
+    if let Ok(four) = <&[f64; 4]>::try_from(alphas) {
+        let order = order4(four);
+        for m in 0..4 {
+            largest = largest.max(gap(alphas, &order, m));
+        }
+    } else {
+        let order = angular_order(alphas);
+        largest = gaps(alphas, &order).into_iter().fold(0.0, f64::max);
     }
-    gaps.iter()
-        .map(|g| (g * 0.5).cos())
-        .fold(f64::INFINITY, f64::min)
+    // The nearest edge of P_f is the chord across the largest gap.
+    if largest >= PI {
+        0.0
+    } else {
+        (largest * 0.5).cos()
+    }
 }
 
 /// The pair of forces that realises Q_f (1-based finger numbers), when Q_f > 0.
@@ -73,7 +91,7 @@ pub fn q_f_edge(alphas: &[f64]) -> Option<(usize, usize)> {
 /// angular order. With two parallel forces P_f is a triangle and the diagonals become
 /// two of its sides, as the paper states. Finger numbers are 1-based.
 pub fn internal_bounds(alphas: &[f64; 4]) -> [((usize, usize), f64); 2] {
-    let o = angular_order(alphas);
+    let o = order4(alphas);
     let pair = |a: usize, b: usize| {
         let (i, j) = (o[a].min(o[b]), o[a].max(o[b]));
         ((i + 1, j + 1), chord_distance(alphas[i], alphas[j]))
@@ -85,7 +103,7 @@ pub fn internal_bounds(alphas: &[f64; 4]) -> [((usize, usize), f64); 2] {
 /// angular order, and the remaining one: (i, j, k) of Proposition 3, where C_ij is the
 /// internal bound that does not involve f₄.
 pub fn fourth_neighbours(alphas: &[f64; 4]) -> (usize, usize, usize) {
-    let o = angular_order(alphas);
+    let o = order4(alphas);
     let p = o.iter().position(|&m| m == 3).unwrap_or(3);
     let before = o[(p + 3) % 4];
     let after = o[(p + 1) % 4];

@@ -30,7 +30,7 @@ use crate::error::{finite, Error, Result};
 use crate::face_distance::{real_roots, FaceDistance};
 use crate::fc_range::{fc_range, FcRange};
 use crate::force_space::{chord_distance, fourth_neighbours, internal_bounds, q_f};
-use crate::wrench::{check_lambda, plane_distance, wrench, Wrench};
+use crate::wrench::{check_lambda, plane_distance, Wrench};
 
 /// A frictionless finger given at wrench level: force direction α and torque τ.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -195,19 +195,20 @@ struct Setup {
 impl Setup {
     fn new(p: &Problem) -> Self {
         let f = p.fingers;
-        let known = f.map(|x| wrench(x.alpha, x.tau, p.lambda));
+        let sc = [f[0].alpha, f[1].alpha, f[2].alpha, p.alpha4].map(f64::sin_cos);
+        let known = [0, 1, 2].map(|m| [sc[m].1, sc[m].0, p.lambda * f[m].tau]);
         let faces = [0usize, 1, 2].map(|rho| {
             let (nu, sigma) = match rho {
                 0 => (1, 2),
                 1 => (0, 2),
                 _ => (0, 1),
             };
-            FaceDistance::new(
-                f[nu].alpha,
+            FaceDistance::from_unit_forces(
+                sc[nu],
                 f[nu].tau,
-                f[sigma].alpha,
+                sc[sigma],
                 f[sigma].tau,
-                p.alpha4,
+                sc[3],
                 p.lambda,
             )
         });
