@@ -8,10 +8,15 @@
 
 use super::fields::{array, index, join, number, object, only_keys, optional_number, out, polygon};
 use crate::error::{Error, Result};
-use crate::fourth_finger::{solve, Finger, Problem, RangeType, Solution};
+use crate::fourth_finger::{
+    face_profiles, quality_profile, solve, Finger, Problem, RangeType, Solution,
+};
 use serde_json::{json, Map, Value};
 
-const WRENCH_KEYS: &[&str] = &["fingers", "fourth", "lambda", "margin"];
+const WRENCH_KEYS: &[&str] = &["fingers", "fourth", "lambda", "margin", "samples"];
+
+/// Largest `samples` accepted (points of the optional profile).
+pub const MAX_SAMPLES: u64 = 100_000;
 const GEOMETRIC_KEYS: &[&str] = &[
     "polygon",
     "center_of_mass",
@@ -19,16 +24,56 @@ const GEOMETRIC_KEYS: &[&str] = &[
     "fourth_edge",
     "lambda",
     "margin",
+    "samples",
 ];
 
-fn common(map: &Map<String, Value>, p: &mut Problem) -> Result<()> {
+fn common(map: &Map<String, Value>, p: &mut Problem) -> Result<Option<usize>> {
     if let Some(l) = optional_number(map, "lambda", "")? {
         p.lambda = l;
     }
     if let Some(m) = optional_number(map, "margin", "")? {
         p.margin = m;
     }
-    Ok(())
+    match map.get("samples") {
+        None | Some(Value::Null) => Ok(None),
+        Some(v) => match v.as_u64() {
+            Some(n) if (2..=MAX_SAMPLES).contains(&n) => Ok(Some(n as usize)),
+            _ => Err(Error::invalid(
+                "samples",
+                format!("must be an integer from 2 to {MAX_SAMPLES}, got {v}"),
+            )),
+        },
+    }
+}
+
+/// Solve, and add the wrenches at the optimum and, when asked, the sampled curves
+/// D₁…D₃, D₀ and Q over the whole edge (Figures 4–8 of the paper).
+fn solve_with_extras(p: &Problem, samples: Option<usize>) -> Result<(Solution, Value)> {
+    let s = solve(p)?;
+    let mut v = answer(&s);
+    if let (Value::Object(m), Some(tau4)) = (&mut v, s.tau_opt) {
+        let w = |alpha: f64, tau: f64| json!([alpha.cos(), alpha.sin(), p.lambda * tau]);
+        let mut ws: Vec<Value> = p.fingers.iter().map(|f| w(f.alpha, f.tau)).collect();
+        ws.push(w(p.alpha4, tau4));
+        m.insert("wrenches".into(), Value::Array(ws));
+    }
+    if let (Value::Object(m), Some(n)) = (&mut v, samples) {
+        let [lo, hi] = p.tau_range;
+        let taus: Vec<f64> = (0..n)
+            .map(|i| lo + (hi - lo) * i as f64 / (n - 1) as f64)
+            .collect();
+        let faces = face_profiles(p, &taus)?;
+        let q = quality_profile(p, &taus)?;
+        m.insert(
+            "profile".into(),
+            json!({
+                "tau": taus.iter().map(|&t| out(t)).collect::<Vec<_>>(),
+                "faces": faces.iter().map(|d| d.map(out).to_vec()).collect::<Vec<_>>(),
+                "quality": q.iter().map(|&x| out(x)).collect::<Vec<_>>(),
+            }),
+        );
+    }
+    Ok((s, v))
 }
 
 fn three_fingers(map: &Map<String, Value>) -> Result<&Vec<Value>> {
@@ -77,8 +122,8 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         lambda: 1.0,
         margin: 0.0,
     };
-    common(map, &mut p)?;
-    Ok(answer(&solve(&p)?))
+    let samples = common(map, &mut p)?;
+    Ok(solve_with_extras(&p, samples)?.1)
 }
 
 fn solve_geometric(map: &Map<String, Value>) -> Result<Value> {
@@ -107,9 +152,8 @@ fn solve_geometric(map: &Map<String, Value>) -> Result<Value> {
         lambda: 1.0,
         margin: 0.0,
     };
-    common(map, &mut p)?;
-    let s = solve(&p)?;
-    let mut v = answer(&s);
+    let samples = common(map, &mut p)?;
+    let (s, mut v) = solve_with_extras(&p, samples)?;
     if let Value::Object(m) = &mut v {
         let (point, t) = match s.tau_opt {
             Some(tau) => (json!(e4.point_at_tau(tau)), out(e4.t_at_tau(tau))),
@@ -184,6 +228,22 @@ mod tests {
         assert_eq!(v["fc_range"][0], Value::Null);
         assert_eq!(v["fc_range_type"], "infinite");
         assert_eq!(v["feasible"], true);
+    }
+
+    #[test]
+    fn profile_and_wrenches_on_request() {
+        let doc = CASE1.replace("}}", "}, \"samples\": 11}");
+        let v = run_ok(&doc);
+        let prof = &v["profile"];
+        assert_eq!(prof["tau"].as_array().unwrap().len(), 11);
+        assert_eq!(prof["faces"][0].as_array().unwrap().len(), 4);
+        // The first sample is the edge end, which is the optimum of case 1.
+        assert!(
+            (prof["quality"][0].as_f64().unwrap() - v["quality"].as_f64().unwrap()).abs() < 1e-12
+        );
+        assert_eq!(v["wrenches"].as_array().unwrap().len(), 4);
+        let bad = CASE1.replace("}}", "}, \"samples\": 1}");
+        assert!(run_err(&bad).starts_with("samples: must be an integer"));
     }
 
     #[test]
