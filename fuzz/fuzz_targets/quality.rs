@@ -15,17 +15,20 @@ fuzz_target!(|data: &[u8]| {
         .chunks_exact(8)
         .map(|c| f64::from_le_bytes([c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]]))
         .collect();
-    let wrenches: Vec<Wrench> = floats
-        .chunks_exact(3)
-        .map(|c| [c[0], c[1], c[2]])
-        .collect();
+    let wrenches: Vec<Wrench> = floats.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
     let first_bad = wrenches
         .iter()
         .position(|w| !w.iter().all(|x| x.is_finite()));
     match (quality(&wrenches), first_bad) {
         (Ok(q), None) => {
-            let m = wrenches.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-            assert!(q.is_finite() && q >= 0.0 && q <= m, "Q = {q}, max |x| = {m}");
+            let m = wrenches
+                .iter()
+                .flatten()
+                .fold(0.0f64, |m, x| m.max(x.abs()));
+            assert!(
+                q.is_finite() && q >= 0.0 && q <= m,
+                "Q = {q}, max |x| = {m}"
+            );
             if let Ok(t) = <[Wrench; 4]>::try_from(wrenches.as_slice()) {
                 assert_eq!(tetrahedron_quality(&t).to_bits(), q.to_bits());
                 let faces = tetrahedron_faces(&t);
