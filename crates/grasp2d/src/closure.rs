@@ -54,7 +54,8 @@ pub fn cofactor_sign(w: &[Wrench; 4]) -> i8 {
     let mut sign = 0i8;
     for (m, &cm) in c.iter().enumerate() {
         let scale = if n[m] > 0.0 { total / n[m] } else { 0.0 };
-        if !(cm.abs() > 1e-12 * scale) {
+        // NaN-safe: a NaN cofactor is not a strict sign.
+        if cm.is_nan() || cm.abs() <= 1e-12 * scale {
             return 0;
         }
         let s = if cm > 0.0 { 1 } else { -1 };
@@ -140,7 +141,7 @@ fn dot4(a: &[f64; 4], b: &[f64; 4]) -> f64 {
 pub fn rank(w: &[Wrench]) -> usize {
     let mut rows: Vec<Wrench> = w.to_vec();
     let max = rows.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
-    if !(max > 0.0) || !max.is_finite() {
+    if max.is_nan() || max <= 0.0 || !max.is_finite() {
         return 0;
     }
     let tol = 1e-9 * max;
@@ -253,6 +254,7 @@ pub fn force_closure_margin(wrenches: &[Wrench]) -> Result<f64> {
 mod tests {
     use super::*;
     use crate::wrench::wrench;
+    use std::f64::consts::{FRAC_PI_2, PI};
 
     /// xorshift for deterministic tests without dependencies.
     pub(crate) struct Rng(u64);
@@ -281,7 +283,7 @@ mod tests {
         ];
         let c = cofactors(&w);
         for comp in 0..3 {
-            let s: f64 = (0..4).map(|m| c[m] * w[m][comp]).sum();
+            let s: f64 = c.iter().zip(&w).map(|(cm, wm)| cm * wm[comp]).sum();
             assert!(s.abs() < 1e-12);
         }
     }
@@ -298,11 +300,11 @@ mod tests {
         // Facing pairs (0, 2) and (1, 3): force closure iff (τ0 + τ2)(τ1 + τ3) < 0.
         let w2 = [
             wrench(0.0, 0.2, 1.0),
-            wrench(1.5707963, 0.2, 1.0),
-            wrench(3.1415926, 0.2, 1.0),
-            wrench(4.712389, -0.6, 1.0),
+            wrench(FRAC_PI_2, 0.2, 1.0),
+            wrench(PI, 0.2, 1.0),
+            wrench(3.0 * FRAC_PI_2, -0.6, 1.0),
         ];
-        let w3 = [w2[0], w2[1], w2[2], wrench(4.712389, 0.1, 1.0)];
+        let w3 = [w2[0], w2[1], w2[2], wrench(3.0 * FRAC_PI_2, 0.1, 1.0)];
         assert!(!is_force_closure(&w3).unwrap());
         assert_eq!(cofactor_sign(&w3), 0);
         assert!(is_force_closure(&w2).unwrap());

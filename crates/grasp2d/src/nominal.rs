@@ -283,8 +283,8 @@ pub fn range_types(thetas: &[f64; 4]) -> Result<Option<[RangeType; 4]>> {
             .iter_mut()
             .find(|(e, _)| e.iter().zip(eq.iter()).all(|(x, y)| (x - y).abs() <= 1e-9))
         {
-            for m in 0..4 {
-                existing.1[m] |= members[m];
+            for (have, new) in existing.1.iter_mut().zip(members) {
+                *have |= new;
             }
         } else {
             equations.push((eq, members));

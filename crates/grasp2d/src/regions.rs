@@ -227,6 +227,9 @@ fn row(a: &Affine, contacts: &[usize]) -> Row {
     Row { coef, constant }
 }
 
+/// Levels reached by the lexicographic growth and the box reaching them.
+type Grown = (Vec<f64>, Vec<[f64; 2]>);
+
 struct Ctx<'a> {
     problem: &'a RegionProblem,
     contacts: Vec<usize>,
@@ -376,7 +379,7 @@ impl<'a> Ctx<'a> {
     }
 
     /// Lexicographic max-min growth after L (module docs). Returns the levels and the box.
-    fn grow(&self, branch: Branch, l1: f64) -> Result<Option<(Vec<f64>, Vec<[f64; 2]>)>> {
+    fn grow(&self, branch: Branch, l1: f64) -> Result<Option<Grown>> {
         let m = self.contacts.len();
         let tol = 1e-7 * self.problem.scale();
         let mut level: Vec<Option<f64>> = (0..m)

@@ -152,13 +152,9 @@ fn eq_30_to_33_for_combination_4() {
         (&g.delta, COMBINATION_4_DELTA),
         (&g.epsilon, COMBINATION_4_EPSILON),
     ] {
-        for c in 0..3 {
-            assert!(
-                (aff.coef[c] - coef[c]).abs() < 6e-3,
-                "{c}: {} vs {}",
-                aff.coef[c],
-                coef[c]
-            );
+        assert_eq!(aff.coef.len(), 3);
+        for (c, (got, want)) in aff.coef.iter().zip(coef).enumerate() {
+            assert!((got - want).abs() < 6e-3, "{c}: {got} vs {want}");
         }
         // Same rounding for the constants (printed −0.7536 and −0.2902).
         assert!(

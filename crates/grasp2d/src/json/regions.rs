@@ -339,6 +339,6 @@ mod tests {
             .map(|i| format!(r#"{{"theta": {i}, "tau_min": 0, "tau_max": 1}}"#))
             .collect();
         assert!(err(&format!(r#"{{"contacts": [{}]}}"#, many.join(","))).starts_with("contacts"));
-        assert!(err(r#"{"contacts": [{"theta": 1e999, "tau_min": 0, "tau_max": 1}]}"#).len() > 0);
+        assert!(!err(r#"{"contacts": [{"theta": 1e999, "tau_min": 0, "tau_max": 1}]}"#).is_empty());
     }
 }
