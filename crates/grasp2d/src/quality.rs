@@ -421,12 +421,12 @@ impl Hull {
                     let seen = if mark[nb].0 == round {
                         mark[nb].1
                     } else {
-                        let s = hull.sees(nb, pts, p);
-                        mark[nb] = (round, s);
-                        if s {
+                        let sees = hull.sees(nb, pts, p);
+                        mark[nb] = (round, sees);
+                        if sees {
                             visible.push(nb);
                         }
-                        s
+                        sees
                     };
                     if !seen {
                         horizon.push((s, t));

@@ -274,6 +274,17 @@ proptest! {
         prop_assert!((qf - b).abs() <= 1e-12 || (qf == 0.0 && b < 1e-12), "Q_f {qf} brute {b}");
     }
 
+    /// The two implementations of eq. 12 (this module's and `force_space::q_f`, used by
+    /// the fourth finger) agree.
+    #[test]
+    fn force_space_quality_matches_force_space_module(
+        alphas in prop::collection::vec(-10.0..10.0f64, 0..=12),
+    ) {
+        let a = force_space_quality(&alphas);
+        let b = grasp2d::force_space::q_f(&alphas);
+        prop_assert!((a - b).abs() <= 1e-12, "{a} vs {b}");
+    }
+
     #[test]
     fn permutation_invariant(
         (p, perm) in any_set().prop_flat_map(|p| {
