@@ -22,9 +22,15 @@ demo: $(VENV)/.installed
 	$(BIN)/grasp2d demo
 
 ## test: install (with the test extras), then the Rust tests and the Python tests
+# Both suites run even if the first fails; the target fails if either does.
+# (grasp2d-py is a cdylib for Python, tested through pytest, so cargo skips it.)
 test: $(VENV)/.installed $(VENV)/.test-deps
-	cargo test --workspace --exclude grasp2d-py
-	$(BIN)/pytest
+	@status=0; \
+	echo "cargo test --workspace --exclude grasp2d-py"; \
+	cargo test --workspace --exclude grasp2d-py || status=1; \
+	echo "$(BIN)/pytest"; \
+	$(BIN)/pytest || status=1; \
+	exit $$status
 
 ## lint: rustfmt, clippy (warnings are errors) and ruff
 lint: $(VENV)/.test-deps

@@ -9,8 +9,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from grasp2d import _core
 from hypothesis import HealthCheck, settings
+
+from grasp2d import _core
 
 # Fixed seeds everywhere: the same examples on every run and in CI.
 settings.register_profile(

@@ -7,9 +7,10 @@ import json
 import math
 from pathlib import Path
 
-import grasp2d
 import numpy as np
 import pytest
+
+import grasp2d
 from conftest import paper_problems, run_script
 from grasp2d import Grasp2dError, api
 

@@ -4,14 +4,15 @@ from __future__ import annotations
 
 import math
 
-import grasp2d
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+import grasp2d
 from baseline import best_fourth, quality
 from conftest import batch_arrays, paper_problems
 from grasp2d import Grasp2dError
-from hypothesis import given
-from hypothesis import strategies as st
 
 angle = st.floats(0.0, 2 * math.pi, allow_nan=False)
 torque = st.floats(-2.0, 2.0, allow_nan=False)

@@ -5,8 +5,9 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import grasp2d
 import pytest
+
+import grasp2d
 from conftest import paper_problems, run_script
 from grasp2d import _core, cli
 

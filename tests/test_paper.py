@@ -10,9 +10,10 @@ from __future__ import annotations
 
 import itertools
 
-import grasp2d
 import numpy as np
 import pytest
+
+import grasp2d
 from baseline import quality
 from conftest import batch_arrays, paper_problems
 

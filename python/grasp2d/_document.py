@@ -58,25 +58,28 @@ def dumps(document: Any) -> str:
     return json.dumps(to_json_value(document, ""), allow_nan=False)
 
 
-def records(items: Any, field: str, keys: Sequence[str]) -> list:
+def records(items: Any, field: str, keys: Sequence[str], required: int | None = None) -> list:
     """Normalise a list of records given as mappings or as sequences in ``keys`` order."""
     if isinstance(items, np.ndarray):
         items = items.tolist()
     if isinstance(items, (str, bytes, Mapping)) or not isinstance(items, Sequence):
         raise invalid(field, f"must be a list of objects with keys {', '.join(keys)}")
-    return [record(item, f"{field}[{i}]", keys) for i, item in enumerate(items)]
+    return [record(item, f"{field}[{i}]", keys, required) for i, item in enumerate(items)]
 
 
-def record(item: Any, field: str, keys: Sequence[str]) -> dict:
-    """One record given as a mapping or as a sequence in ``keys`` order."""
+def record(item: Any, field: str, keys: Sequence[str], required: int | None = None) -> dict:
+    """One record given as a mapping or as a sequence in ``keys`` order.
+
+    A sequence has all the keys' values, or at least the first ``required`` of them.
+    """
     if isinstance(item, np.ndarray):
         item = item.tolist()
     if isinstance(item, Mapping):
         return dict(item)
     if isinstance(item, Sequence) and not isinstance(item, (str, bytes)):
-        if len(item) != len(keys):
-            raise invalid(
-                field, f"expected {len(keys)} values ({', '.join(keys)}), got {len(item)}"
-            )
+        least = len(keys) if required is None else required
+        if not least <= len(item) <= len(keys):
+            count = f"{len(keys)}" if least == len(keys) else f"{least} to {len(keys)}"
+            raise invalid(field, f"expected {count} values ({', '.join(keys)}), got {len(item)}")
         return dict(zip(keys, item, strict=False))
     raise invalid(field, f"must be an object with keys {', '.join(keys)} or a sequence")

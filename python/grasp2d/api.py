@@ -50,8 +50,11 @@ def run(command: str, document: Document) -> Answer | list:
     return wrap(json.loads(_core.run(command, text)))
 
 
-def _options(lambda_: Any, margin: Any) -> dict:
-    return {"lambda": lambda_, "margin": margin}
+def _options(lambda_: Any, margin: Any, samples: Any = None) -> dict:
+    options = {"lambda": lambda_, "margin": margin}
+    if samples is not None:
+        options["samples"] = samples
+    return options
 
 
 def fourth_finger(
@@ -63,6 +66,7 @@ def fourth_finger(
     center_of_mass: Sequence[float] | None = None,
     lambda_: float = 1.0,
     margin: float = 0.0,
+    samples: int | None = None,
 ) -> Answer:
     """The optimal position of a fourth frictionless finger (paper 000, Proposition 3).
 
@@ -76,7 +80,8 @@ def fourth_finger(
       ``fourth_edge`` = j; ``center_of_mass`` defaults to the area centroid.
 
     ``lambda_`` is the metric factor λ of the wrench (cos α, sin α, λτ); ``margin`` keeps the
-    fourth finger that far (in τ units = length) from the edge's ends.
+    fourth finger that far (in τ units = length) from the edge's ends; ``samples`` = n adds
+    the face distances and Q at n points over the edge (for plots).
 
     Returns an :class:`Answer` with the fields of the JSON answer: ``tau_opt``, ``quality``,
     ``case``, ``degenerate``, ``feasible``, ``fc_range`` (``None`` when empty; an infinite end
@@ -93,15 +98,11 @@ def fourth_finger(
     if polygon is None:
         if fourth is None:
             raise invalid("fourth", "is required (or give polygon and fourth_edge)")
-        if fourth_edge is not None or center_of_mass is not None:
-            raise invalid(
-                "fourth_edge" if fourth_edge is not None else "center_of_mass",
-                "only applies with polygon",
-            )
+        _no_polygon_options(fourth_edge=fourth_edge, center_of_mass=center_of_mass)
         document = {
             "fingers": records(fingers, "fingers", ("alpha", "tau")),
             "fourth": record(fourth, "fourth", ("alpha", "tau_min", "tau_max")),
-            **_options(lambda_, margin),
+            **_options(lambda_, margin, samples),
         }
     else:
         if fourth is not None:
@@ -112,68 +113,117 @@ def fourth_finger(
             "polygon": polygon,
             "fingers": records(fingers, "fingers", ("edge", "t")),
             "fourth_edge": fourth_edge,
-            **_options(lambda_, margin),
+            **_options(lambda_, margin, samples),
         }
         if center_of_mass is not None:
             document["center_of_mass"] = center_of_mass
     return run("fourth-finger", document)
 
 
+def _friction_options(
+    document: dict, mu: Any, lambda_: Any, convention: Any, center_of_mass: Any
+) -> dict:
+    for key, value in (
+        ("mu", mu),
+        ("lambda", lambda_),
+        ("convention", convention),
+        ("center_of_mass", center_of_mass),
+    ):
+        if value is not None:
+            document[key] = value
+    return document
+
+
+def _no_polygon_options(**given: Any) -> None:
+    for name, value in given.items():
+        if value is not None:
+            raise invalid(name, "only applies with polygon")
+
+
 def regions(
     *,
-    mu: float,
     contacts: Sequence[Any] | None = None,
     polygon: Any | None = None,
     edges: Sequence[int] | None = None,
+    mu: float | None = None,
     center_of_mass: Sequence[float] | None = None,
+    lambda_: float | None = None,
+    convention: str | None = None,
 ) -> Answer:
     """Maximal force-closure independent regions (paper 001), as ``grasp2d regions``.
 
     Two forms:
 
-    * wrench level (the paper's convention): ``contacts`` = one
-      ``{"theta": θ, "tau_min": τmin, "tau_max": τmax, "tau_t": τt}`` (or a 4-tuple) per
-      friction contact — θ the normal direction, [τmin, τmax] the torque range of a unit
-      normal force, τt the tangential torque term;
-    * geometric: ``polygon`` and ``edges`` = the edge index of each contact (exact primitive
-      wrenches of the friction cone).
+    * wrench level: ``contacts`` = one ``{"theta": θ, "tau_min": τmin, "tau_max": τmax,
+      "tau_t": τt}`` (or a tuple in that order; ``tau_t`` may be left out when ``mu`` is 0)
+      per contact — θ the direction of the normal force, [τmin, τmax] the torque range of a
+      unit normal force on the contact's edge, τt the torque of the tangential force. The
+      torques follow paper 001's convention unless ``convention="exact"``;
+    * geometric: ``polygon`` and ``edges`` = the edge index of each contact (may repeat);
+      the primitive wrenches are the physically exact ones unless ``convention="paper"``.
 
-    ``mu`` is the friction coefficient. Returns an :class:`Answer` with ``best``
-    (``None`` when no combination is force-closure; else ``min_length``, ``regions``,
-    ``grasp``) and ``grasps`` (every non-redundant grasp considered).
+    ``mu`` is the friction coefficient (absent or 0: frictionless contacts). Returns an
+    :class:`Answer` with ``best`` (``None`` when no grasp is force-closure, with ``reason``;
+    else ``grasp``, ``min_length`` and ``regions``, one [lo, hi] of τ per contact) and
+    ``grasps`` (every non-redundant grasp with a force-closure box, best first).
+
+    The example of paper 001 (three friction contacts, μ = 0.3):
+
+    >>> r = regions(mu=0.3, contacts=[(1.570, -0.603, 2.196, 0.331),
+    ...                               (4.112, -2.463, -0.160, 0.083),
+    ...                               (4.957, 0.032, 1.204, 0.278)])
+    >>> r.best.grasp, round(r.best.min_length, 3)
+    (['1r', '1l', '2l', '3r'], 1.172)
     """
     if polygon is None:
         if contacts is None:
             raise invalid("contacts", "is required (or give polygon and edges)")
-        if edges is not None or center_of_mass is not None:
-            raise invalid(
-                "edges" if edges is not None else "center_of_mass", "only applies with polygon"
-            )
+        _no_polygon_options(edges=edges, center_of_mass=center_of_mass)
         document = {
-            "mu": mu,
-            "contacts": records(contacts, "contacts", ("theta", "tau_min", "tau_max", "tau_t")),
+            "contacts": records(
+                contacts, "contacts", ("theta", "tau_min", "tau_max", "tau_t"), required=3
+            )
         }
     else:
         if contacts is not None:
             raise invalid("contacts", "give either contacts (wrench level) or polygon with edges")
         if edges is None:
             raise invalid("edges", "is required with polygon")
-        document = {"polygon": polygon, "mu": mu, "edges": edges}
-        if center_of_mass is not None:
-            document["center_of_mass"] = center_of_mass
-    return run("regions", document)
+        document = {"polygon": polygon, "edges": edges}
+    return run("regions", _friction_options(document, mu, lambda_, convention, center_of_mass))
 
 
-def check(**document: Any) -> Answer:
+def check(
+    *,
+    contacts: Sequence[Any],
+    polygon: Any | None = None,
+    mu: float | None = None,
+    center_of_mass: Sequence[float] | None = None,
+    lambda_: float | None = None,
+    convention: str | None = None,
+) -> Answer:
     """Force-closure test and Ferrari-Canny quality of a grasp, as ``grasp2d check``.
 
-    The keyword arguments are the fields of the ``check`` document (see the README,
-    "Command line"); the answer has ``force_closure`` (bool) and ``quality`` (Q, 0 when
-    not force-closure). A ``lambda_`` keyword is sent as the document's ``lambda``.
+    ``contacts`` are, at wrench level, ``{"theta": θ, "tau": τ, "tau_t": τt}`` (or tuples;
+    ``tau_t`` may be left out when ``mu`` is 0) — θ the direction of the normal force, τ its
+    torque; with ``polygon``, ``{"edge": i, "t": t}`` (or ``(i, t)``). ``mu``, ``lambda_`` and
+    ``convention`` are as in :func:`regions`. Any number of contacts.
+
+    Returns an :class:`Answer` with ``force_closure`` (bool), ``quality`` (Q of the primitive
+    wrenches, 0 when not force-closure), ``margin`` (of the LP test), ``rank`` and ``wrenches``.
+
+    The optimal grasp of example 3 of paper 000, frictionless:
+
+    >>> c = check(contacts=[(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4), (4.112, -0.9384)])
+    >>> c.force_closure, round(c.quality, 3)
+    (True, 0.167)
     """
-    if "lambda_" in document:
-        document["lambda"] = document.pop("lambda_")
-    return run("check", document)
+    if polygon is None:
+        _no_polygon_options(center_of_mass=center_of_mass)
+        document = {"contacts": records(contacts, "contacts", ("theta", "tau", "tau_t"), 2)}
+    else:
+        document = {"polygon": polygon, "contacts": records(contacts, "contacts", ("edge", "t"))}
+    return run("check", _friction_options(document, mu, lambda_, convention, center_of_mass))
 
 
 @dataclass(frozen=True)

@@ -10,7 +10,10 @@
 //! message starts with the field; `grasp2d::Error::Solver` becomes `grasp2d.SolverError`
 //! (a `RuntimeError`). Both carry the attributes `field` and `reason`.
 
-use grasp2d::examples::{fourth_finger_examples, PAPER_EDGES, PAPER_VERTICES};
+use grasp2d::examples::{
+    fourth_finger_examples, PAPER_EDGES, PAPER_VERTICES, REGIONS_CONTACTS, REGIONS_EDGES,
+    REGIONS_MU, REGIONS_TABLE,
+};
 use grasp2d::fourth_finger::{self, Finger, Problem, Solution};
 use grasp2d::Error;
 use numpy::{PyArray1, PyArray2, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
@@ -73,7 +76,8 @@ fn run(py: Python<'_>, command: &str, document: &str) -> PyResult<String> {
 /// (list of [x, y]; edge i runs from vertex i to i + 1; centre of mass at the origin) and
 /// `examples` (list of dicts: name, finger_edges, tau, fourth_edge, case, degenerate,
 /// fc_range with None for an infinite end, tau_opt, quality, q_f, internal_bound as
-/// (label, value)).
+/// (label, value)); and `regions_example`, paper 001's example (mu, contacts with theta,
+/// theta_r, theta_l, tau_min, tau_max, tau_t; their edges; the printed 12-row table).
 #[pyfunction]
 fn paper_examples(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     let edges = PyList::empty(py);
@@ -110,6 +114,40 @@ fn paper_examples(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
     out.set_item("vertices", vertices)?;
     out.set_item("center_of_mass", vec![0.0, 0.0])?;
     out.set_item("examples", examples)?;
+    out.set_item("regions_example", regions_example(py)?)?;
+    Ok(out)
+}
+
+/// Paper 001's example: μ, the three contacts as printed, their edges and the 12-row table.
+fn regions_example(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
+    let contacts = PyList::empty(py);
+    for c in REGIONS_CONTACTS.iter() {
+        let d = PyDict::new(py);
+        d.set_item("theta", c.theta)?;
+        d.set_item("theta_r", c.theta_r)?;
+        d.set_item("theta_l", c.theta_l)?;
+        d.set_item("tau_min", c.tau_min)?;
+        d.set_item("tau_max", c.tau_max)?;
+        d.set_item("tau_t", c.tau_t)?;
+        contacts.append(d)?;
+    }
+    let table = PyList::empty(py);
+    for row in REGIONS_TABLE.iter() {
+        let d = PyDict::new(py);
+        d.set_item("combination", row.combination)?;
+        d.set_item("wrenches", row.wrenches.to_vec())?;
+        d.set_item("min_length", row.min_length)?;
+        d.set_item(
+            "regions",
+            row.regions.iter().map(|r| r.to_vec()).collect::<Vec<_>>(),
+        )?;
+        table.append(d)?;
+    }
+    let out = PyDict::new(py);
+    out.set_item("mu", REGIONS_MU)?;
+    out.set_item("contacts", contacts)?;
+    out.set_item("edges", REGIONS_EDGES.to_vec())?;
+    out.set_item("table", table)?;
     Ok(out)
 }
 
