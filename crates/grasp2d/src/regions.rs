@@ -197,8 +197,8 @@ enum Objective {
     Common,
     /// The length of one involved contact (index into `contacts`).
     Length(usize),
-    /// The sum of the lengths.
-    Total,
+    /// The sum of the lengths of the contacts in the bit mask (bit q = `contacts[q]`).
+    Sum(u32),
 }
 
 /// δ or ε restricted to the involved contacts, scaled to unit largest coefficient.
@@ -306,7 +306,7 @@ impl<'a> Ctx<'a> {
         for (q, r) in ranges.iter().enumerate() {
             let w = match objective {
                 Objective::Length(x) if x == q => 1.0,
-                Objective::Total => 1.0,
+                Objective::Sum(mask) if mask >> q & 1 == 1 => 1.0,
                 _ => 0.0,
             };
             lo.push(lp.add_var(-w, (r[0], r[1])));
@@ -346,7 +346,9 @@ impl<'a> Ctx<'a> {
         {
             return Ok(None);
         }
-        let sol = match lp.solve() {
+        let mut options = microlp::SolveOptions::default();
+        options.presolve = false;
+        let sol = match lp.solve_with(options) {
             Ok(outcome) => match outcome.into_solution() {
                 Ok(s) => s,
                 Err(_) => return Err(Error::Solver("region LP was interrupted".into())),
@@ -368,7 +370,12 @@ impl<'a> Ctx<'a> {
         let value = match objective {
             Objective::Common => sol.var_value(t),
             Objective::Length(q) => boxes[q][1] - boxes[q][0],
-            Objective::Total => boxes.iter().map(|b| b[1] - b[0]).sum(),
+            Objective::Sum(mask) => boxes
+                .iter()
+                .enumerate()
+                .filter(|(q, _)| mask >> q & 1 == 1)
+                .map(|(_, b)| b[1] - b[0])
+                .sum(),
         };
         if !value.is_finite() {
             return Err(Error::Solver(
@@ -378,47 +385,94 @@ impl<'a> Ctx<'a> {
         Ok(Some((value, boxes)))
     }
 
-    /// Lexicographic max-min growth after L (module docs). Returns the levels and the box.
-    fn grow(&self, branch: Branch, l1: f64) -> Result<Option<Grown>> {
+    /// Lexicographic max-min growth after L (module docs), from the stage-one box `boxes`.
+    /// Returns the levels and the box reaching them.
+    ///
+    /// Progressive filling: with the blocked contacts held at their levels and the others at
+    /// ≥ t, a free contact is blocked when even alone it cannot exceed t. One LP maximising the
+    /// free contacts' total length shows most contacts that can grow; only those it leaves at t
+    /// get their own LP. By convexity the contacts that can each exceed t can do so together,
+    /// so the next level comes from one more LP.
+    fn grow(&self, branch: Branch, l1: f64, mut boxes: Vec<[f64; 2]>) -> Result<Grown> {
         let m = self.contacts.len();
         let tol = 1e-7 * self.problem.scale();
+        let full: Vec<f64> = self
+            .contacts
+            .iter()
+            .map(|&c| self.problem.length(c))
+            .collect();
         let mut level: Vec<Option<f64>> = (0..m)
             .map(|q| if self.positive(q) { None } else { Some(0.0) })
             .collect();
         let mut t = l1;
-        while level.iter().any(Option::is_none) {
+        loop {
+            // A contact whose whole edge is no longer than t cannot grow.
+            for q in 0..m {
+                if level[q].is_none() && full[q] <= t + tol {
+                    level[q] = Some(t.min(full[q]));
+                }
+            }
             let free: Vec<usize> = (0..m).filter(|&q| level[q].is_none()).collect();
+            if free.is_empty() {
+                break;
+            }
             let floors: Vec<Option<f64>> = level.iter().map(|l| Some(l.unwrap_or(t))).collect();
+            let mask = free.iter().fold(0u32, |acc, &q| acc | 1 << q);
+            let Some((_, summed)) = self.solve_box(branch, &floors, Objective::Sum(mask))? else {
+                break;
+            };
+            boxes = summed;
             let mut blocked = Vec::new();
             for &q in &free {
+                if boxes[q][1] - boxes[q][0] > t + tol {
+                    continue;
+                }
                 match self.solve_box(branch, &floors, Objective::Length(q))? {
                     Some((len, _)) if len > t + tol => {}
                     _ => blocked.push(q),
                 }
             }
-            if blocked.is_empty() {
-                // Every free contact can grow alone but (numerically) not together: stop here.
-                blocked = free.clone();
-            }
-            for q in blocked {
+            for &q in &blocked {
                 level[q] = Some(t);
             }
             if level.iter().all(Option::is_some) {
                 break;
             }
             match self.solve_box(branch, &level, Objective::Common)? {
-                Some((next, _)) => t = next.max(t),
-                None => break,
+                Some((next, b)) if next > t + tol => {
+                    t = next;
+                    boxes = b;
+                }
+                // Numerically stalled: hold the rest at t (the current box reaches it).
+                _ => {
+                    for l in level.iter_mut().filter(|l| l.is_none()) {
+                        *l = Some(t);
+                    }
+                    break;
+                }
             }
         }
-        let floors: Vec<Option<f64>> = level.iter().map(|l| Some(l.unwrap_or(t))).collect();
-        let Some((_, boxes)) = self.solve_box(branch, &floors, Objective::Total)? else {
-            return Ok(None);
+        Ok((level.iter().map(|l| l.unwrap_or(t)).collect(), boxes))
+    }
+
+    /// Whether the whole edges already satisfy the branch (then every region is its edge).
+    fn whole_edges_fit(&self, branch: Branch) -> bool {
+        let (sd, se) = match branch {
+            Branch::DeltaPositive => (1.0, -1.0),
+            Branch::DeltaNegative => (-1.0, 1.0),
         };
-        Ok(Some((
-            floors.iter().map(|l| l.unwrap_or(0.0)).collect(),
-            boxes,
-        )))
+        let min_over_box = |r: &Row, sign: f64| {
+            sign * r.constant
+                + r.coef
+                    .iter()
+                    .zip(&self.contacts)
+                    .map(|(&c, &contact)| {
+                        let [a, b] = self.problem.ranges[contact];
+                        (sign * c * a).min(sign * c * b)
+                    })
+                    .sum::<f64>()
+        };
+        min_over_box(&self.delta, sd) >= 0.0 && min_over_box(&self.epsilon, se) >= 0.0
     }
 }
 
@@ -453,9 +507,20 @@ pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<Gras
     let any_positive = (0..ctx.contacts.len()).any(|q| ctx.positive(q));
     let mut candidates = Vec::new();
     for branch in [Branch::DeltaPositive, Branch::DeltaNegative] {
-        if let Some((l, _)) = ctx.solve_box(branch, &floor, Objective::Common)? {
+        // Fast path: whole edges inside the branch need no LP.
+        let stage1 = if ctx.whole_edges_fit(branch) {
+            let boxes: Vec<[f64; 2]> = ctx.contacts.iter().map(|&c| problem.ranges[c]).collect();
+            let l = (0..ctx.contacts.len())
+                .filter(|&q| ctx.positive(q))
+                .map(|q| boxes[q][1] - boxes[q][0])
+                .fold(f64::INFINITY, f64::min);
+            Some((if l.is_finite() { l } else { 0.0 }, boxes))
+        } else {
+            ctx.solve_box(branch, &floor, Objective::Common)?
+        };
+        if let Some((l, boxes)) = stage1 {
             if l > tol || !any_positive {
-                candidates.push((l, branch));
+                candidates.push((l, branch, boxes));
             }
         }
     }
@@ -464,10 +529,8 @@ pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<Gras
         candidates.truncate(1);
     }
     let mut best: Option<(Vec<f64>, Vec<[f64; 2]>, Branch)> = None;
-    for (l, branch) in candidates {
-        let Some((mut levels, boxes)) = ctx.grow(branch, l)? else {
-            continue;
-        };
+    for (l, branch, start) in candidates {
+        let (mut levels, boxes) = ctx.grow(branch, l, start)?;
         // The center of a box inside one branch is force-closure unless δ or ε vanishes on it.
         let center: Vec<f64> = full_regions(problem, &ctx.contacts, &boxes)
             .iter()

@@ -98,6 +98,48 @@ fn check_problem(p: &RegionProblem, seed: u64) -> Result<(), TestCaseError> {
                 .collect();
             prop_assert!(cofactor_sign(&wrenches_at(p, g, &tau)) != 0);
         }
+        // Growth (lexicographic max-min): no region can be lengthened at either end with the
+        // others (shrunk by a hair) kept, unless it already is its whole edge there.
+        let eta = |r: [f64; 2]| 1e-3 * (r[1] - r[0]) + 1e-6;
+        for (q, &c) in g.contacts.iter().enumerate() {
+            let reg = g.regions[c];
+            let edge = p.ranges()[c];
+            for end in 0..2 {
+                let room = if end == 0 {
+                    reg[0] - edge[0]
+                } else {
+                    edge[1] - reg[1]
+                };
+                if room <= eta(reg) {
+                    continue;
+                }
+                let mut b: Vec<[f64; 2]> = g
+                    .regions
+                    .iter()
+                    .map(|r| {
+                        let d = 1e-9 * (r[1] - r[0]);
+                        [r[0] + d, r[1] - d]
+                    })
+                    .collect();
+                b[c] = reg;
+                b[c][end] += if end == 0 { -eta(reg) } else { eta(reg) };
+                let all_fc = (0..(1usize << m)).all(|v| {
+                    let mut tau: Vec<f64> = b.iter().map(|r| r[0]).collect();
+                    for (qq, &cc) in g.contacts.iter().enumerate() {
+                        tau[cc] = b[cc][v >> qq & 1];
+                    }
+                    cofactor_sign(&wrenches_at(p, g, &tau)) != 0
+                });
+                prop_assert!(
+                    !all_fc,
+                    "{:?}: region {} of {:?} can grow at end {}",
+                    g.labels,
+                    q,
+                    g.regions,
+                    end
+                );
+            }
+        }
         // Optimality of L for this grasp, by the independent big-M MILP.
         let milp = milp_max_min_length(p, &g.grasp)
             .unwrap()
