@@ -150,9 +150,13 @@ impl FaceDistance {
         }
     }
 
-    /// The polynomial (in z = λτ) whose roots are where D_self = D_other: squaring the two
-    /// non-negative sides of eq. 20–22 gives N_a² Den_b − N_b² Den_a = 0, of degree four.
-    pub(crate) fn crossing_poly(&self, other: &FaceDistance) -> Poly {
+    /// The polynomial in u = τ / `unit` whose roots are where D_self = D_other: squaring the
+    /// two non-negative sides of eq. 20–22 gives N_a² Den_b − N_b² Den_a = 0, of degree four.
+    /// It is built in z = λτ and rescaled so that its roots are of order one when `unit` is
+    /// the size of the problem's torques: the coefficients in z spread over (λ·unit)⁴ and
+    /// would lose the roots to rounding for λ far from 1 or coordinates of 10⁶. Both faces
+    /// must share λ.
+    pub(crate) fn crossing_poly(&self, other: &FaceDistance, unit: f64) -> Poly {
         let sq_num = |f: &FaceDistance| [f.k[0] * f.k[0], 2.0 * f.k[0] * f.k[1], f.k[1] * f.k[1]];
         let den = |f: &FaceDistance| {
             let (a, b, c) = f.quadratic();
@@ -161,8 +165,10 @@ impl FaceDistance {
         let lhs = mul2(sq_num(self), den(other));
         let rhs = mul2(sq_num(other), den(self));
         let mut p = [0.0; 5];
+        let mut scale = 1.0;
         for i in 0..5 {
-            p[i] = lhs[i] - rhs[i];
+            p[i] = (lhs[i] - rhs[i]) * scale;
+            scale *= self.lambda * unit;
         }
         p
     }
@@ -188,49 +194,74 @@ fn poly_eval(p: &Poly, z: f64) -> (f64, f64) {
     (v, d)
 }
 
-/// The real roots of `p` (degree ≤ 4), each polished by two Newton steps. Leading
-/// coefficients negligible against the others are dropped; an identically zero
-/// polynomial has no isolated roots and gives none.
+/// The real roots of `p` (degree ≤ 4), in closed form (the `roots` crate), each polished
+/// by Newton steps on `p` and kept only if its residual is at rounding level.
+///
+/// When the leading coefficients are tiny against the others (λ ≪ 1 makes the quartic of
+/// eq. 20–22 nearly quadratic, with two roots far away) the closed form loses the small
+/// roots to cancellation, so the roots of the truncated polynomials are added as starting
+/// points too. An identically zero polynomial has no isolated roots and gives none.
 pub(crate) fn real_roots(p: &Poly) -> Vec<f64> {
     let scale = p.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
     if scale == 0.0 || !scale.is_finite() {
         return Vec::new();
     }
-    let q: Vec<f64> = p.iter().map(|c| c / scale).collect();
+    let q: Poly = p.map(|c| c / scale);
     let mut deg = 4;
-    while deg > 0 && q[deg].abs() < 1e-13 {
+    while deg > 0 && q[deg].abs() < 1e-15 {
         deg -= 1;
     }
-    let found: Vec<f64> = match deg {
-        0 => Vec::new(),
-        1 => roots::find_roots_linear(q[1], q[0]).as_ref().to_vec(),
-        2 => roots::find_roots_quadratic(q[2], q[1], q[0])
-            .as_ref()
-            .to_vec(),
-        3 => roots::find_roots_cubic(q[3], q[2], q[1], q[0])
-            .as_ref()
-            .to_vec(),
-        _ => roots::find_roots_quartic(q[4], q[3], q[2], q[1], q[0])
-            .as_ref()
-            .to_vec(),
+    let closed_form = |d: usize| -> Vec<f64> {
+        match d {
+            1 => roots::find_roots_linear(q[1], q[0]).as_ref().to_vec(),
+            2 => roots::find_roots_quadratic(q[2], q[1], q[0])
+                .as_ref()
+                .to_vec(),
+            3 => roots::find_roots_cubic(q[3], q[2], q[1], q[0])
+                .as_ref()
+                .to_vec(),
+            4 => roots::find_roots_quartic(q[4], q[3], q[2], q[1], q[0])
+                .as_ref()
+                .to_vec(),
+            _ => Vec::new(),
+        }
     };
-    let qp: Poly = [q[0], q[1], q[2], q[3], q[4]];
-    found
-        .into_iter()
-        .filter(|r| r.is_finite())
-        .map(|mut r| {
-            for _ in 0..2 {
-                let (v, d) = poly_eval(&qp, r);
-                if d != 0.0 {
-                    let step = v / d;
-                    if step.is_finite() && step.abs() < 1e-3 * (1.0 + r.abs()) {
-                        r -= step;
-                    }
-                }
+    let mut starts = closed_form(deg);
+    for d in 1..deg {
+        if q[d + 1..=deg].iter().all(|c| c.abs() < 1e-6) && q[d] != 0.0 {
+            starts.extend(closed_form(d));
+        }
+    }
+    let mut found: Vec<f64> = Vec::new();
+    for mut r in starts.into_iter().filter(|r| r.is_finite()) {
+        for _ in 0..8 {
+            let (v, d) = poly_eval(&q, r);
+            if d == 0.0 {
+                break;
             }
-            r
-        })
-        .collect()
+            let step = v / d;
+            if !step.is_finite() || step.abs() > 1e-2 * (1.0 + r.abs()) {
+                break;
+            }
+            r -= step;
+            if step.abs() <= 1e-15 * (1.0 + r.abs()) {
+                break;
+            }
+        }
+        let magnitude: f64 = q
+            .iter()
+            .enumerate()
+            .map(|(k, c)| c.abs() * r.abs().powi(k as i32))
+            .sum();
+        let (v, _) = poly_eval(&q, r);
+        let duplicate = found
+            .iter()
+            .any(|&x| (x - r).abs() <= 1e-12 * (1.0 + r.abs()));
+        if v.abs() <= 1e-9 * magnitude && !duplicate {
+            found.push(r);
+        }
+    }
+    found
 }
 
 #[cfg(test)]
@@ -294,7 +325,7 @@ mod tests {
     fn crossing_roots_are_crossings() {
         let a = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 4.112, 1.0);
         let b = FaceDistance::new(0.0, 0.2, 1.570, 0.4, 4.112, 1.0);
-        let roots = real_roots(&a.crossing_poly(&b));
+        let roots = real_roots(&a.crossing_poly(&b, 1.0));
         assert!(!roots.is_empty());
         for r in roots {
             assert!((a.eval(r) - b.eval(r)).abs() < 1e-9, "{r}");

@@ -110,9 +110,21 @@ pub struct Solution {
     pub internal_bounds: Vec<InternalBound>,
     /// D1, D2, D3 at the optimum (face through ω4 and the two fingers other than ρ).
     pub face_distances: Option<[f64; 3]>,
-    /// The candidates evaluated (at most four).
+    /// The candidates evaluated: at most four from Proposition 3, plus the section 3.3 edge
+    /// end and the tie-break position where they apply; every crossing and maximum when
+    /// `method` is not [`METHOD_PAPER`].
     pub candidates: Vec<Candidate>,
+    /// How the optimum was found: [`METHOD_PAPER`], [`METHOD_DEGENERATE`] or [`METHOD_FALLBACK`].
+    pub method: &'static str,
 }
+
+/// Proposition 3 with the efficient procedure of section 3.4.
+pub const METHOD_PAPER: &str = "proposition 3";
+/// Two parallel forces: every crossing and maximum of the non-constant faces.
+pub const METHOD_DEGENERATE: &str = "degenerate: all crossings and maxima";
+/// A step of section 3.4 was impossible (e.g. D_j and D_k do not cross inside R_fc4, which
+/// happens with antiparallel forces): every crossing and maximum.
+pub const METHOD_FALLBACK: &str = "fallback: all crossings and maxima";
 
 impl Problem {
     /// A problem with λ = 1 and no margin, as in the paper's examples.
@@ -189,7 +201,8 @@ struct Setup {
     constant: [bool; 3],
     /// Distance to the fixed face {ω₁, ω₂, ω₃} (does not depend on τ₄).
     d0: f64,
-    lambda: f64,
+    /// The size of the problem's torques, the unit the crossing quartics are solved in.
+    unit: f64,
 }
 
 impl Setup {
@@ -218,7 +231,10 @@ impl Setup {
             faces,
             constant: faces.map(|x| x.is_constant()),
             d0: plane_distance(known[0], known[1], known[2]).unwrap_or(0.0),
-            lambda: p.lambda,
+            unit: [f[0].tau, f[1].tau, f[2].tau, p.tau_range[0], p.tau_range[1]]
+                .iter()
+                .fold(0.0_f64, |m, t| m.max(t.abs()))
+                .max(f64::MIN_POSITIVE.sqrt()),
         }
     }
 
@@ -243,9 +259,9 @@ impl Setup {
 
     /// Roots of D_a = D_b inside R_fc4.
     fn crossings(&self, a: usize, b: usize, range: &FcRange) -> Vec<f64> {
-        real_roots(&self.faces[a].crossing_poly(&self.faces[b]))
+        real_roots(&self.faces[a].crossing_poly(&self.faces[b], self.unit))
             .into_iter()
-            .map(|z| z / self.lambda)
+            .map(|u| u * self.unit)
             .filter(|&t| range.contains(t))
             .collect()
     }
@@ -391,6 +407,9 @@ fn exhaustive(s: &Setup, range: &FcRange, r4: [f64; 2]) -> Nominal {
     }
 }
 
+/// Source of the candidate added when the fixed face caps Q (see [`solve`]).
+const TIE_BREAK: &str = "tie-break: largest moving faces where D0 caps Q";
+
 /// The moving faces at a nominal optimum (their limit at an open end).
 fn value_at(s: &Setup, tau: f64) -> f64 {
     if tau.is_infinite() {
@@ -425,8 +444,9 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
         internal_bounds: bounds,
         face_distances: None,
         candidates: Vec::new(),
+        method: METHOD_PAPER,
     };
-    let Some(range) = fc_range(&s.known, problem.alpha4, s.lambda) else {
+    let Some(range) = fc_range(&s.known, problem.alpha4, problem.lambda) else {
         return Ok(empty);
     };
     let range_type = range.range_type();
@@ -448,7 +468,9 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
     if !(r4[0] < range.hi && range.lo < r4[1]) {
         return Ok(solution);
     }
+    let mut method = METHOD_PAPER;
     let nominal = if degenerate || s.constant.iter().any(|&c| c) {
+        method = METHOD_DEGENERATE;
         exhaustive(&s, &range, r4)
     } else {
         match paper_procedure(&s, &range, case, k) {
@@ -457,12 +479,24 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
             // moving faces stay below Q_f, which need not hold then, so the tie-break (the
             // largest moving faces, as in the degenerate example) takes every candidate.
             Some(n) if value_at(&s, n.tau) < s.d0 => n,
-            _ => exhaustive(&s, &range, r4),
+            Some(mut n) => {
+                let tie = exhaustive(&s, &range, r4);
+                n.tau = tie.tau;
+                if tie.tau.is_finite() {
+                    n.candidates.push((tie.tau, TIE_BREAK));
+                }
+                n
+            }
+            None => {
+                method = METHOD_FALLBACK;
+                exhaustive(&s, &range, r4)
+            }
         }
     };
     // Section 3.3: the nearest end of R4 ∩ R_fc4 when the optimum lies off the edge.
     let tau_opt = nominal.tau.clamp(r4[0], r4[1]);
     solution.feasible = true;
+    solution.method = method;
     solution.tau_opt = Some(tau_opt);
     solution.quality = s.quality(&range, tau_opt);
     solution.face_distances = Some(s.faces.map(|f| f.eval(tau_opt)));
@@ -489,7 +523,7 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
 pub fn quality_profile(problem: &Problem, taus: &[f64]) -> Result<Vec<f64>> {
     problem.validate()?;
     let s = Setup::new(problem);
-    let Some(range) = fc_range(&s.known, problem.alpha4, s.lambda) else {
+    let Some(range) = fc_range(&s.known, problem.alpha4, problem.lambda) else {
         return Ok(vec![0.0; taus.len()]);
     };
     Ok(taus.iter().map(|&t| s.quality(&range, t)).collect())

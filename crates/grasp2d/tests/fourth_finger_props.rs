@@ -3,7 +3,7 @@
 
 use grasp2d::fc_range::range_type_from_directions;
 use grasp2d::force_space::q_f;
-use grasp2d::fourth_finger::{solve, Problem, RangeType};
+use grasp2d::fourth_finger::{solve, Problem, RangeType, METHOD_PAPER};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use std::f64::consts::{PI, TAU};
@@ -157,9 +157,15 @@ fn optimum_beats_a_dense_search_and_matches_an_independent_quality() {
                 let analytic = s
                     .candidates
                     .iter()
-                    .filter(|c| !c.source.contains("section 3.3"))
+                    .filter(|c| {
+                        !c.source.contains("section 3.3") && !c.source.starts_with("tie-break")
+                    })
                     .count();
-                prop_assert!(analytic <= 4 || s.degenerate, "{} candidates", analytic);
+                prop_assert!(
+                    analytic <= 4 || s.method != METHOD_PAPER,
+                    "{} candidates",
+                    analytic
+                );
             } else {
                 prop_assert!(
                     best_dense < 1e-9,

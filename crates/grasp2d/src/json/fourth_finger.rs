@@ -200,6 +200,7 @@ pub fn answer(s: &Solution) -> Value {
             "source": c.source,
         })).collect::<Vec<_>>(),
         "reason": reason,
+        "method": s.method,
     })
 }
 
