@@ -26,7 +26,7 @@ TOLERANCE = 1e-3
 #: table are rounded to its 3 decimals, and the printed ends lie within that spread.
 RANGE_TOLERANCE = 3e-3
 
-PAPER = "paper 000 (Cornellà & Suárez, 2D 4-finger frictionless optimal grasps), section 4"
+PAPER = "paper 000 (Cornellà & Suárez, 2D 4-finger frictionless optimal grasps)"
 
 
 @dataclass
@@ -178,7 +178,9 @@ def main(out: str | None = None, write: Callable[[str], None] = print) -> int:
     elapsed = time.perf_counter() - start
     matched = sum(r.ok for r in rows)
     text = [
-        f"grasp2d {_core.__version__} — the optimal fourth finger, {PAPER}",
+        f"grasp2d {_core.__version__} demo — {PAPER}:",
+        "the optimal fourth finger in the five worked examples of section 4, computed by grasp2d",
+        "and as printed in the paper.",
         "",
         table(rows),
         "",
