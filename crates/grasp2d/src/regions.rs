@@ -42,6 +42,10 @@ use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp, Variable};
 /// [`decomposition::MAX_PRIMITIVES`] primitive wrenches).
 pub const MAX_CONTACTS: usize = 64;
 
+/// Relative size below which a δ/ε coefficient is folded into the constant (see
+/// `add_vertex_bound`): keeps each LP row within the 10⁶ coefficient span microlp recommends.
+const TINY_COEF: f64 = 1e-7;
+
 /// A region problem: each contact's normal-torque range (its edge) and the primitive wrenches.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RegionProblem {
@@ -253,18 +257,34 @@ impl<'a> Ctx<'a> {
     }
 
     /// Add "min over the box of sign·r ≥ 0" (sign = +1) or "max ≤ 0" (sign = −1 on r).
-    fn add_vertex_bound(lp: &mut Lp, r: &Row, sign: f64, lo: &[Variable], hi: &[Variable]) -> bool {
+    ///
+    /// A coefficient below [`TINY_COEF`] of the row's largest (rows are scaled to 1) would put
+    /// the LP outside the solver's recommended coefficient range (nearly parallel edges make
+    /// eq. 12–13 blow up); its term is replaced by its worst case over the whole edge, which only
+    /// shrinks the feasible set, so every box found still satisfies eq. 23.
+    fn add_vertex_bound(
+        lp: &mut Lp,
+        r: &Row,
+        sign: f64,
+        lo: &[Variable],
+        hi: &[Variable],
+        ranges: &[[f64; 2]],
+    ) -> bool {
         // min over the box of sign·(r₀ + Σ c_p τ_p) ≥ 0.
         let mut terms = Vec::new();
+        let mut rhs = -sign * r.constant;
         for (q, &c) in r.coef.iter().enumerate() {
             let c = sign * c;
-            if c > 0.0 {
+            if c.abs() <= TINY_COEF {
+                if let Some(&[a, b]) = ranges.get(q) {
+                    rhs -= (c * a).min(c * b);
+                }
+            } else if c > 0.0 {
                 terms.push((lo[q], c));
-            } else if c < 0.0 {
+            } else {
                 terms.push((hi[q], c));
             }
         }
-        let rhs = -sign * r.constant;
         if terms.is_empty() {
             return rhs <= 0.0;
         }
@@ -341,8 +361,8 @@ impl<'a> Ctx<'a> {
             Branch::DeltaPositive => (1.0, -1.0),
             Branch::DeltaNegative => (-1.0, 1.0),
         };
-        if !Self::add_vertex_bound(&mut lp, &self.delta, sd, &lo, &hi)
-            || !Self::add_vertex_bound(&mut lp, &self.epsilon, se, &lo, &hi)
+        if !Self::add_vertex_bound(&mut lp, &self.delta, sd, &lo, &hi, &ranges)
+            || !Self::add_vertex_bound(&mut lp, &self.epsilon, se, &lo, &hi, &ranges)
         {
             return Ok(None);
         }
