@@ -366,6 +366,7 @@ impl<'a> Ctx<'a> {
         {
             return Ok(None);
         }
+        // These LPs have a handful of rows; presolve costs more than it saves (about 30 %).
         let mut options = microlp::SolveOptions::default();
         options.presolve = false;
         let sol = match lp.solve_with(options) {

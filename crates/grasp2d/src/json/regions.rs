@@ -297,6 +297,23 @@ mod tests {
         assert!(best["min_length"].as_f64().unwrap() > 0.5);
         let pts = best["points"].as_array().unwrap();
         assert_eq!(pts.len(), 3);
+        // End points lie on their edges, at the region's τ_n (τ is the arc coordinate).
+        let poly = crate::examples::paper_object();
+        for (c, &edge) in [6usize, 5, 1].iter().enumerate() {
+            let e = poly.edge(edge);
+            let t = best["t"][c].as_array().unwrap();
+            let r = best["regions"][c].as_array().unwrap();
+            for end in 0..2 {
+                let tt = t[end].as_f64().unwrap();
+                assert!((-1e-9..=1.0 + 1e-9).contains(&tt));
+                let p = [
+                    pts[c][end][0].as_f64().unwrap(),
+                    pts[c][end][1].as_f64().unwrap(),
+                ];
+                let tau = crate::polygon::torque(p, poly.center_of_mass(), e.alpha);
+                assert!((tau - r[end].as_f64().unwrap()).abs() < 1e-9);
+            }
+        }
         assert_eq!(v["convention"], "exact");
         // Frictionless, one edge repeated: an answer either way.
         let doc = r#"{"polygon": [[0,0],[1,0],[1,1],[0,1]], "edges": [0, 1, 2, 3, 3]}"#;
