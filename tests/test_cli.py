@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import grasp2d
 from conftest import paper_problems, run_script
@@ -213,3 +217,83 @@ def test_demo_out_unwritable_is_bad_input(capsys, tmp_path: Path):
     blocker.write_text("")
     code, out, err = run_main(capsys, "demo", "--out", str(blocker / "sub"))
     assert_bad_input(code, out, err, "--out")
+
+
+# --- any document: an answer or one named error, never a crash ----------------------------
+
+json_values = st.recursive(
+    st.none()
+    | st.booleans()
+    | st.integers(-(2**70), 2**70)
+    | st.floats(allow_nan=False, allow_infinity=False)
+    | st.text(max_size=8),
+    lambda children: (
+        st.lists(children, max_size=5)
+        | st.dictionaries(
+            st.sampled_from(
+                [
+                    "fingers",
+                    "fourth",
+                    "alpha",
+                    "tau",
+                    "tau_min",
+                    "tau_max",
+                    "polygon",
+                    "edge",
+                    "t",
+                    "fourth_edge",
+                    "lambda",
+                    "margin",
+                    "mu",
+                    "contacts",
+                    "edges",
+                    "theta",
+                    "tau_t",
+                    "center_of_mass",
+                    "convention",
+                    "samples",
+                    "x",
+                ]
+            ),
+            children,
+            max_size=6,
+        )
+    ),
+    max_leaves=30,
+)
+
+
+def _document_near(doc: dict):
+    """Documents that are valid ones with one field replaced by an arbitrary value."""
+    keys = sorted(doc)
+    return st.tuples(st.sampled_from(keys), json_values).map(lambda kv: {**doc, kv[0]: kv[1]})
+
+
+@settings(max_examples=150)
+@given(
+    command=st.sampled_from(COMMANDS),
+    doc=json_values | _document_near(paper_problems()[0][1]),
+)
+def test_any_document_gives_an_answer_or_a_named_error(command: str, doc, tmp_path_factory):
+    path = tmp_path_factory.mktemp("doc") / "doc.json"
+    path.write_text(json.dumps(doc))
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = cli.main([command, str(path)])
+    if code == 0:
+        json.loads(out.getvalue())
+        assert err.getvalue() == ""
+    else:
+        assert_bad_input(code, out.getvalue(), err.getvalue())
+
+
+@settings(max_examples=100)
+@given(data=st.binary(max_size=200))
+def test_any_bytes_give_an_answer_or_a_named_error(data: bytes, tmp_path_factory):
+    path = tmp_path_factory.mktemp("doc") / "doc.json"
+    path.write_bytes(data)
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = cli.main(["fourth-finger", str(path)])
+    if code != 0:
+        assert_bad_input(code, out.getvalue(), err.getvalue())
