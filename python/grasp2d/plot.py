@@ -302,18 +302,25 @@ def plot_object(
     ax.plot(*com, marker="+", color="k", ms=10, mew=1.5, ls="none", zorder=4, gid="com")
     ax.plot(*com, marker="o", mfc="none", mec="k", ms=7, ls="none", zorder=4)
     ax.annotate("CM", com, xytext=(5, -11), textcoords="offset points", fontsize=8)
+    drawn = [_contact(v, c, com) for c in contacts or []]
     if edge_labels:
         names = edge_labels_for(v) if edge_labels is True else list(edge_labels)
+        # Outside the edge, at the middle unless a contact's arrow is there.
+        avoid = [c["point"] for c in drawn]
         for i, name in enumerate(names[: len(v)]):
             a, b = _edge(v, i)
-            m = 0.5 * (a + b) - 0.06 * size * inward_normal(v, i)
+            out = -0.06 * size * inward_normal(v, i)
+            spots = [a + t * (b - a) + out for t in (0.5, 0.3, 0.7, 0.15, 0.85)]
+            m = spots[0]
+            if avoid:
+                clear = [min(np.hypot(*(q - x)) for x in avoid) for q in spots]
+                m = spots[0] if clear[0] > 0.12 * size else spots[int(np.argmax(clear))]
             ax.text(*m, name, ha="center", va="center", fontsize=8, color="0.3", zorder=3)
-    for i, c in enumerate(contacts or []):
-        cc = _contact(v, c, com)
+    for i, (c, cc) in enumerate(zip(contacts or [], drawn, strict=True)):
         color = c.get("color") if isinstance(c, Mapping) else None
         _draw_contact(ax, cc, cc["label"] or str(i + 1), color or COLORS[i % len(COLORS)], size, mu)
-    ax.set_aspect("equal", adjustable="datalim")
-    pad = 0.12 * size
+    ax.set_aspect("equal", adjustable="box")
+    pad = 0.22 * size  # room for the arrows and their labels
     ax.set_xlim(v[:, 0].min() - pad, v[:, 0].max() + pad)
     ax.set_ylim(v[:, 1].min() - pad, v[:, 1].max() + pad)
     ax.set_xlabel(f"x ({TAU_UNIT})")
@@ -321,10 +328,16 @@ def plot_object(
     return ax
 
 
+def _legend_room(ax: Axes, size: float) -> None:
+    """Extend the top of an object plot so that a legend fits above the object."""
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(lo, hi + 0.3 * size)
+
+
 def _draw_contact(ax: Axes, c: dict, label: str, color: str, size: float, mu: float | None):
     p, alpha = c["point"], c["alpha"]
     f = np.array([math.cos(alpha), math.sin(alpha)])
-    length = 0.16 * size
+    length = 0.13 * size
     start = p - length * f
     ax.annotate(
         "",
@@ -393,13 +406,16 @@ def plot_face_distances(answer: Any, ax: Axes | None = None, title: str | None =
     quality = np.asarray(profile["quality"], float)
     ax = _new_axes(ax)
     for k in range(3):
-        ax.plot(tau, faces[:, k], color=COLORS[k], lw=1.3, label=f"D{k + 1}", gid=f"D{k + 1}")
+        ax.plot(
+            tau, faces[:, k], color=COLORS[k], lw=1.3, label=f"D{k + 1}", gid=f"D{k + 1}", zorder=3
+        )
     ax.plot(tau, faces[:, 3], color="0.45", lw=1.2, ls="--", label="D0 (fingers 1-3)", gid="D0")
-    ax.plot(tau, quality, color="k", lw=2.4, alpha=0.8, label="Q(τ4)", gid="Q", zorder=3)
+    # Under the D curves, as a halo: Q is one of them wherever it is not 0.
+    ax.plot(tau, quality, color="k", lw=5, alpha=0.35, label="Q(τ4) = min D", gid="Q", zorder=2)
     feasible = feasible_range(answer, (tau[0], tau[-1]))
     if feasible is not None:
         lo, hi = feasible
-        ax.axvspan(lo, hi, color="0.85", zorder=0, lw=0)
+        ax.axvspan(lo, hi, color="0.92", zorder=0, lw=0)
         ax.plot(
             [lo, hi],
             [0, 0],
@@ -422,6 +438,7 @@ def plot_face_distances(answer: Any, ax: Axes | None = None, title: str | None =
             mew=1.5,
             ms=10,
             zorder=6,
+            clip_on=False,
             label=f"optimum τ4 = {_fmt(tau_opt)}, Q = {_fmt(q)}",
             gid="optimum",
         )
@@ -475,12 +492,22 @@ def plot_fourth_finger_object(
         c = dict(f) if isinstance(f, Mapping) else {"edge": int(f[0]), "t": float(f[1])}
         c.setdefault("label", str(i + 1))
         contacts.append(c)
-    ax = plot_object(v, ax, com, contacts, edge_labels=edge_labels)
-    size = _size(v)
 
     def point(tau: float) -> np.ndarray:
         return tau_to_point(v, edge4, tau, com, tau_range)
 
+    tau_opt = _get(answer_geometric, "tau_opt")
+    p = None
+    if tau_opt is not None:
+        p = _get(answer_geometric, "point")
+        p = np.asarray(p, float) if p is not None else point(tau_opt)
+        w = _get(answer_geometric, "wrenches")
+        n = np.asarray(w[3][:2], float) if w is not None else inward_normal(v, edge4)
+        contacts.append(
+            {"point": p, "alpha": math.atan2(n[1], n[0]), "label": "4", "color": "tab:red"}
+        )
+    ax = plot_object(v, ax, com, contacts, edge_labels=edge_labels)
+    size = _size(v)
     a, b = _edge(v, edge4)
     ax.plot(*np.array([a, b]).T, color="tab:red", lw=1.0, alpha=0.6, zorder=2)
     r4 = tau_range if tau_range is not None else edge_torques(v, edge4, com)
@@ -496,12 +523,7 @@ def plot_fourth_finger_object(
             gid="feasible",
             label=f"R4 ∩ R_fc4, τ4 ∈ {_interval(*feasible)}",
         )
-    tau_opt = _get(answer_geometric, "tau_opt")
-    if tau_opt is not None:
-        p = _get(answer_geometric, "point")
-        p = np.asarray(p, float) if p is not None else point(tau_opt)
-        n = inward_normal(v, edge4)
-        _draw_contact(ax, {"point": p, "alpha": math.atan2(n[1], n[0])}, "4", "tab:red", size, None)
+    if p is not None:
         ax.plot(
             *p,
             "o",
@@ -510,10 +532,12 @@ def plot_fourth_finger_object(
             mew=1.5,
             ms=10,
             zorder=7,
+            clip_on=False,
             gid="optimum-point",
             label=f"optimal 4th finger ({_fmt(p[0])}, {_fmt(p[1])})",
         )
-    ax.legend(fontsize=7.5, loc="best", framealpha=0.9)
+    _legend_room(ax, size)
+    ax.legend(fontsize=7.5, loc="upper right", framealpha=0.9)
     ax.set_title("Fingers and the optimal fourth finger", fontsize=10)
     return ax
 
@@ -579,15 +603,23 @@ def plot_wrench_space(answer: Any, ax: Axes | None = None, ball_resolution: int 
     ax.set_xlim(lo[0], hi[0])
     ax.set_ylim(lo[1], hi[1])
     ax.set_zlim(lo[2], hi[2])
-    ax.set_box_aspect(tuple(np.maximum(hi - lo, 1e-9)))
-    ax.set_xlabel("f_x", fontsize=8, labelpad=-6)
-    ax.set_ylabel("f_y", fontsize=8, labelpad=-6)
-    ax.set_zlabel("λτ", fontsize=8, labelpad=-6)
-    ax.tick_params(labelsize=6, pad=-2)
+    ax.set_box_aspect(tuple(np.maximum(hi - lo, 1e-9)), zoom=0.8)
+    _style_3d(ax, ("f_x", "f_y", "λτ"))
     ax.set_title(f"Wrench space: P1 and its inscribed ball (Q = {_fmt(q)})", fontsize=10)
     if q > 0:
         ax.legend(fontsize=7.5, loc="upper left")
     return ax
+
+
+def _style_3d(ax: Axes, labels: Sequence[str]) -> None:
+    """Few ticks, small tick labels and axis labels clear of them, on a 3D Axes."""
+    from matplotlib.ticker import MaxNLocator
+
+    for axis, label in zip((ax.xaxis, ax.yaxis, ax.zaxis), labels, strict=True):
+        axis.set_major_locator(MaxNLocator(4))
+        axis.set_label_text(label, fontsize=8)
+        axis.labelpad = 0
+    ax.tick_params(labelsize=6, pad=0)
 
 
 def _segment_distance(a: np.ndarray, b: np.ndarray) -> tuple[float, np.ndarray]:
@@ -658,11 +690,14 @@ def plot_force_space(answer: Any, ax: Axes | None = None) -> Axes:
             gid=f"C{i}{j}-distance",
             label=f"C{i}{j} = {_fmt(b['value'])}",
         )
+        u = p / max(float(np.hypot(*p)), 1e-12)
         ax.annotate(
             f"C{i}{j}",
             p,
-            xytext=(4, 4),
+            xytext=(12 * u[0], 12 * u[1]),
             textcoords="offset points",
+            ha="center",
+            va="center",
             fontsize=9,
             color=color,
             fontweight="bold",
@@ -680,11 +715,16 @@ def plot_force_space(answer: Any, ax: Axes | None = None) -> Axes:
                 "shrinkB": 0,
             },
         )
+        same = [k for k in range(len(forces)) if np.allclose(forces[k], f, atol=1e-9)]
+        if same[0] != i:
+            continue  # parallel forces share a vertex of P_f: one label "f1 = f3"
         ax.annotate(
-            f"f{i + 1}",
+            " = ".join(f"f{k + 1}" for k in same),
             f,
-            xytext=(8 * f[0] - 3, 8 * f[1] - 3),
+            xytext=(12 * f[0], 12 * f[1]),
             textcoords="offset points",
+            ha="center",
+            va="center",
             color=COLORS[i],
             fontsize=9,
             fontweight="bold",
@@ -696,7 +736,7 @@ def plot_force_space(answer: Any, ax: Axes | None = None) -> Axes:
     ax.set_xlabel("f_x (unit forces)")
     ax.set_ylabel("f_y")
     ax.set_title("Force subspace: P_f, Q_f and the internal bounds", fontsize=10)
-    ax.legend(fontsize=7.5, loc="upper right", framealpha=0.9)
+    ax.legend(fontsize=7.5, loc="best", framealpha=0.9)
     ax.grid(alpha=0.3)
     return ax
 
@@ -801,7 +841,8 @@ def plot_regions(
             gid=f"region-{i + 1}",
             label=f"region {i + 1}: τ{i + 1},n ∈ {_interval(*r)}",
         )
-    ax.legend(fontsize=7.5, loc="best", framealpha=0.9)
+    _legend_room(ax, _size(v))
+    ax.legend(fontsize=7.5, loc="upper right", framealpha=0.9)
     ax.set_title(
         f"Independent regions of {_grasp_name(g)}, L = {_fmt(g['min_length'])}", fontsize=10
     )
@@ -880,11 +921,9 @@ def plot_region_box(
         for d, setter in enumerate((ax.set_xlim, ax.set_ylim, ax.set_zlim)):
             pad = 0.05 * max(span[d, 1] - span[d, 0], 1e-9)
             setter(span[d, 0] - pad, span[d, 1] + pad)
-        ax.set_box_aspect(tuple(np.maximum(span[:, 1] - span[:, 0], 1e-9)))
-        ax.set_xlabel("τ1,n", fontsize=8, labelpad=-4)
-        ax.set_ylabel("τ2,n", fontsize=8, labelpad=-4)
-        ax.set_zlabel("τ3,n", fontsize=8, labelpad=-4)
-        ax.tick_params(labelsize=6, pad=-2)
+        # A cube, not true proportions: the three ranges stay readable.
+        ax.set_box_aspect((1, 1, 1), zoom=0.9)
+        _style_3d(ax, ("τ1,n", "τ2,n", "τ3,n"))
         ax.legend(fontsize=7.5, loc="upper left")
         ax.set_title(title + f"\n(τ in {TAU_UNIT})", fontsize=9)
         return ax
@@ -1008,20 +1047,22 @@ def plot_primitive_wrenches(
         ax.annotate(
             f"ω{label}",
             f,
-            xytext=(10 * f[0] - 6, 10 * f[1] - 4),
+            xytext=(13 * f[0], 13 * f[1]),
             textcoords="offset points",
+            ha="center",
+            va="center",
             fontsize=8.5,
             color=color,
             fontweight="bold" if used else "normal",
         )
     ax.plot(0, 0, "k+", ms=8)
     ax.set_aspect("equal")
-    ax.set_xlim(-1.4, 1.4)
-    ax.set_ylim(-1.4, 1.4)
+    ax.set_xlim(-1.45, 1.45)
+    ax.set_ylim(-1.45, 1.45)
     ax.set_xlabel("f_x (unit forces)")
     ax.set_ylabel("f_y")
     ax.set_title(f"Primitive forces (μ = {mu:g}); grasp {_grasp_name(g)}", fontsize=10)
-    ax.legend(fontsize=7.5, loc="lower left", framealpha=0.9)
+    ax.legend(fontsize=7.5, loc="best", framealpha=0.9)
     ax.grid(alpha=0.3)
     return ax
 
@@ -1031,36 +1072,67 @@ def plot_primitive_wrenches(
 # --------------------------------------------------------------------------------------
 
 
-def fourth_finger_figure(document: Mapping, answer: Any, title: str | None = None) -> Figure:
-    """The figure of one fourth-finger problem: D(τ4) and Q (if the answer has a
-    ``profile``), the object (geometric documents), the force space and the wrench space.
+def _grid(n: int, cols: int, size: tuple) -> tuple[Figure, int, int]:
+    """A figure for n panels of ``size`` inches in rows of ``cols``, with fixed margins in
+    inches (a layout engine would double the drawing time)."""
+    cols = min(n, cols)
+    rows = math.ceil(n / cols)
+    top, bottom, left, right = 0.75, 0.55, 0.75, 0.25
+    width, height = size[0] * cols, size[1] * rows + top
+    fig = Figure(figsize=(width, height))
+    fig.subplots_adjust(
+        left=left / width,
+        right=1 - right / width,
+        bottom=bottom / height,
+        top=1 - top / height,
+        wspace=0.28,
+        hspace=0.4,
+    )
+    return fig, rows, cols
+
+
+def _suptitle(fig: Figure, text: str) -> None:
+    fig.suptitle(text, fontsize=12, y=1 - 0.15 / fig.get_figheight(), va="top")
+
+
+def fourth_finger_figure(
+    document: Mapping,
+    answer: Any,
+    title: str | None = None,
+    geometry: Mapping | None = None,
+) -> Figure:
+    """The figure of one fourth-finger problem, one panel each: D(τ4) and Q (when the
+    answer has a ``profile``), the object (a geometric document, or ``geometry``), the
+    force subspace and the wrench space (when the answer has ``wrenches``).
+
+    ``geometry`` = keyword arguments of :func:`plot_fourth_finger_object` (``polygon``,
+    ``fingers``, ``fourth_edge``, ``tau_range``, ``center_of_mass``) to draw a
+    wrench-level problem on an object, e.g. a paper example on the paper object.
     """
+    if geometry is None and "polygon" in document:
+        geometry = {
+            "polygon": document["polygon"],
+            "fingers": document.get("fingers", []),
+            "center_of_mass": document.get("center_of_mass"),
+        }
     panels = []
     if _get(answer, "profile") is not None:
         panels.append("faces")
-    if "polygon" in document:
+    if geometry is not None:
         panels.append("object")
     if _get(answer, "wrenches") is not None:
         panels += ["force", "wrench"]
     if not panels:
         panels = ["empty"]
-    cols = 2 if len(panels) > 1 else 1
-    rows = math.ceil(len(panels) / cols)
-    fig = Figure(figsize=(6.0 * cols, 4.6 * rows), layout="constrained")
+    fig, rows, cols = _grid(len(panels), 2 if len(panels) == 4 else 3, (6.0, 4.6))
     for k, name in enumerate(panels):
         proj = "3d" if name == "wrench" else None
         ax = fig.add_subplot(rows, cols, k + 1, projection=proj)
         if name == "faces":
             plot_face_distances(answer, ax)
         elif name == "object":
-            fingers = document.get("fingers", [])
-            plot_fourth_finger_object(
-                document["polygon"],
-                answer,
-                ax,
-                fingers=fingers,
-                center_of_mass=document.get("center_of_mass"),
-            )
+            geo = dict(geometry)
+            plot_fourth_finger_object(geo.pop("polygon"), answer, ax, **geo)
         elif name == "force":
             plot_force_space(answer, ax)
         elif name == "wrench":
@@ -1075,7 +1147,7 @@ def fourth_finger_figure(document: Mapping, answer: Any, title: str | None = Non
                 va="center",
                 wrap=True,
             )
-    fig.suptitle(title or _fourth_finger_title(answer), fontsize=11)
+    _suptitle(fig, title or _fourth_finger_title(answer))
     return fig
 
 
@@ -1088,12 +1160,23 @@ def _fourth_finger_title(answer: Any) -> str:
     )
 
 
-def regions_figure(document: Mapping, answer: Any, title: str | None = None) -> Figure:
-    """The figure of one regions problem: the regions on the object (polygon documents),
-    the box in τ_n space and, with friction, the primitive forces of the best grasp."""
+def regions_figure(
+    document: Mapping,
+    answer: Any,
+    title: str | None = None,
+    geometry: Mapping | None = None,
+) -> Figure:
+    """The figure of one regions problem: the regions on the object (a polygon document,
+    or ``geometry``), the box in τ_n space and, with friction, the primitive forces of the
+    best grasp.
+
+    ``geometry`` = keyword arguments of :func:`plot_regions` (``polygon``, ``edges``,
+    ``tau_ranges``, ``center_of_mass``) to draw a wrench-level problem on an object.
+    """
     mu = float(document.get("mu", 0.0) or 0.0)
-    if _get(answer, "best") is None:
-        fig = Figure(figsize=(6, 2.5), layout="constrained")
+    best = _get(answer, "best")
+    if best is None:
+        fig = Figure(figsize=(6, 2.5))
         ax = fig.add_subplot()
         ax.set_axis_off()
         ax.text(
@@ -1105,38 +1188,43 @@ def regions_figure(document: Mapping, answer: Any, title: str | None = None) -> 
             wrap=True,
         )
         return fig
-    panels = ["box"]
-    if "polygon" in document:
-        panels.insert(0, "object")
+    if geometry is None and "polygon" in document:
+        geometry = {
+            "polygon": document["polygon"],
+            "edges": list(document["edges"]),
+            "center_of_mass": document.get("center_of_mass"),
+        }
+    if geometry is not None and geometry.get("tau_ranges") is None:
+        com = geometry.get("center_of_mass")
+        ranges = [sorted(edge_torques(geometry["polygon"], e, com)) for e in geometry["edges"]]
+    elif geometry is not None:
+        ranges = geometry["tau_ranges"]
+    else:
+        ranges = [[c["tau_min"], c["tau_max"]] for c in document["contacts"]]
+    panels = (["object"] if geometry is not None else []) + ["box"]
     if mu > 0:
         panels.append("primitives")
-    fig = Figure(figsize=(5.2 * len(panels), 4.8), layout="constrained")
-    n = len(_get(answer, "best")["regions"])
-    polygon = document.get("polygon")
-    com = document.get("center_of_mass")
-    if polygon is not None:
-        edges = list(document["edges"])
-        ranges = [sorted(edge_torques(polygon, e, com)) for e in edges]
-    else:
-        edges = None
-        ranges = [[c["tau_min"], c["tau_max"]] for c in document["contacts"]]
+    fig, rows, cols = _grid(len(panels), 3, (5.4, 4.8))
+    n = len(best["regions"])
     for k, name in enumerate(panels):
         proj = "3d" if name == "box" and n == 3 else None
-        ax = fig.add_subplot(1, len(panels), k + 1, projection=proj)
+        ax = fig.add_subplot(rows, cols, k + 1, projection=proj)
         if name == "object":
-            plot_regions(polygon, answer, ax, edges=edges, center_of_mass=com, mu=mu or None)
+            geo = dict(geometry)
+            plot_regions(geo.pop("polygon"), answer, ax, mu=mu or None, **geo)
         elif name == "box":
             plot_region_box(answer, ax, tau_ranges=ranges)
-        else:
+        elif geometry is not None and "contacts" not in document:
             plot_primitive_wrenches(
-                answer, mu, contacts=document.get("contacts"), polygon=polygon, edges=edges, ax=ax
+                answer, mu, polygon=geometry["polygon"], edges=geometry["edges"], ax=ax
             )
-    best = _get(answer, "best")
-    fig.suptitle(
+        else:
+            plot_primitive_wrenches(answer, mu, contacts=document["contacts"], ax=ax)
+    _suptitle(
+        fig,
         title
         or f"Independent regions: best grasp {_grasp_name(best)}, "
         f"L = {_fmt(best['min_length'])} ({TAU_UNIT})",
-        fontsize=11,
     )
     return fig
 
