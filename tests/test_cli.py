@@ -185,9 +185,14 @@ def test_unknown_command_in_core_is_bad_input(capsys, tmp_path: Path, monkeypatc
     assert_bad_input(code, out, err, "command")
 
 
-def test_a_bug_gives_a_short_message_and_exit_1(capsys, tmp_path: Path, monkeypatch):
+class FakePanic(BaseException):
+    """Stands for pyo3's PanicException (a BaseException) raised by a Rust panic."""
+
+
+@pytest.mark.parametrize("error", [KeyError("oops"), FakePanic("index out of bounds")])
+def test_a_bug_gives_a_short_message_and_exit_1(capsys, tmp_path: Path, monkeypatch, error):
     def broken(command: str, document: str) -> str:
-        raise KeyError("oops")
+        raise error
 
     monkeypatch.setattr(_core, "run", broken)
     path = tmp_path / "doc.json"
@@ -195,7 +200,7 @@ def test_a_bug_gives_a_short_message_and_exit_1(capsys, tmp_path: Path, monkeypa
     code, out, err = run_main(capsys, "check", str(path))
     assert code == 1
     assert out == ""
-    assert err.startswith("grasp2d: error: internal error: KeyError")
+    assert err.startswith(f"grasp2d: error: internal error: {type(error).__name__}")
     assert "Traceback" not in err and len(err.splitlines()) == 1
 
 

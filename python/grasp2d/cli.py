@@ -129,7 +129,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_FAILURE
     except KeyboardInterrupt:
         return 130
-    except Exception as e:  # a bug in grasp2d: short message, no traceback
+    except (SystemExit, GeneratorExit):
+        raise
+    except BaseException as e:  # a bug in grasp2d: short message, no traceback
+        # BaseException too: a Rust panic reaches Python as pyo3's PanicException, which
+        # derives from BaseException.
         _error(f"internal error: {type(e).__name__}: {e} (please report this)")
         return EXIT_FAILURE
 
