@@ -437,6 +437,17 @@ impl<'a> Ctx<'a> {
             if free.is_empty() {
                 break;
             }
+            if let [q] = free[..] {
+                // The last free contact: its level is simply its largest length.
+                match self.solve_box(branch, &level, Objective::Common)? {
+                    Some((next, b)) if next >= t => {
+                        level[q] = Some(next);
+                        boxes = b;
+                    }
+                    _ => level[q] = Some(t),
+                }
+                break;
+            }
             let floors: Vec<Option<f64>> = level.iter().map(|l| Some(l.unwrap_or(t))).collect();
             let mask = free.iter().fold(0u32, |acc, &q| acc | 1 << q);
             let Some((_, summed)) = self.solve_box(branch, &floors, Objective::Sum(mask))? else {
@@ -458,6 +469,9 @@ impl<'a> Ctx<'a> {
             }
             if level.iter().all(Option::is_some) {
                 break;
+            }
+            if level.iter().filter(|l| l.is_none()).count() == 1 {
+                continue;
             }
             match self.solve_box(branch, &level, Objective::Common)? {
                 Some((next, b)) if next > t + tol => {
