@@ -65,6 +65,15 @@ pub fn finite(field: impl fmt::Display, value: f64) -> Result<f64> {
     }
 }
 
+/// [`finite`] with the field name built only on failure (no allocation on the hot path).
+pub fn finite_lazy<F: fmt::Display>(field: impl FnOnce() -> F, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        finite(field(), value)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -201,67 +201,105 @@ fn poly_eval(p: &Poly, z: f64) -> (f64, f64) {
 /// eq. 20–22 nearly quadratic, with two roots far away) the closed form loses the small
 /// roots to cancellation, so the roots of the truncated polynomials are added as starting
 /// points too. An identically zero polynomial has no isolated roots and gives none.
-pub(crate) fn real_roots(p: &Poly) -> Vec<f64> {
+pub(crate) fn real_roots(p: &Poly) -> Roots {
+    let mut found = Roots::default();
     let scale = p.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
     if scale == 0.0 || !scale.is_finite() {
-        return Vec::new();
+        return found;
     }
     let q: Poly = p.map(|c| c / scale);
     let mut deg = 4;
     while deg > 0 && q[deg].abs() < 1e-15 {
         deg -= 1;
     }
-    let closed_form = |d: usize| -> Vec<f64> {
+    let closed_form = |d: usize| -> roots::Roots<f64> {
         match d {
-            1 => roots::find_roots_linear(q[1], q[0]).as_ref().to_vec(),
-            2 => roots::find_roots_quadratic(q[2], q[1], q[0])
-                .as_ref()
-                .to_vec(),
-            3 => roots::find_roots_cubic(q[3], q[2], q[1], q[0])
-                .as_ref()
-                .to_vec(),
-            4 => roots::find_roots_quartic(q[4], q[3], q[2], q[1], q[0])
-                .as_ref()
-                .to_vec(),
-            _ => Vec::new(),
+            1 => roots::find_roots_linear(q[1], q[0]),
+            2 => roots::find_roots_quadratic(q[2], q[1], q[0]),
+            3 => roots::find_roots_cubic(q[3], q[2], q[1], q[0]),
+            4 => roots::find_roots_quartic(q[4], q[3], q[2], q[1], q[0]),
+            _ => roots::Roots::No([]),
         }
     };
-    let mut starts = closed_form(deg);
+    let mut accept = |start: f64| {
+        if let Some(r) = polish(&q, start) {
+            found.push(r);
+        }
+    };
+    for &r in closed_form(deg).as_ref() {
+        accept(r);
+    }
     for d in 1..deg {
         if q[d + 1..=deg].iter().all(|c| c.abs() < 1e-6) && q[d] != 0.0 {
-            starts.extend(closed_form(d));
-        }
-    }
-    let mut found: Vec<f64> = Vec::new();
-    for mut r in starts.into_iter().filter(|r| r.is_finite()) {
-        for _ in 0..8 {
-            let (v, d) = poly_eval(&q, r);
-            if d == 0.0 {
-                break;
+            for &r in closed_form(d).as_ref() {
+                accept(r);
             }
-            let step = v / d;
-            if !step.is_finite() || step.abs() > 1e-2 * (1.0 + r.abs()) {
-                break;
-            }
-            r -= step;
-            if step.abs() <= 1e-15 * (1.0 + r.abs()) {
-                break;
-            }
-        }
-        let magnitude: f64 = q
-            .iter()
-            .enumerate()
-            .map(|(k, c)| c.abs() * r.abs().powi(k as i32))
-            .sum();
-        let (v, _) = poly_eval(&q, r);
-        let duplicate = found
-            .iter()
-            .any(|&x| (x - r).abs() <= 1e-12 * (1.0 + r.abs()));
-        if v.abs() <= 1e-9 * magnitude && !duplicate {
-            found.push(r);
         }
     }
     found
+}
+
+/// Newton steps on `q` from `start`; the root if its residual is at rounding level.
+fn polish(q: &Poly, start: f64) -> Option<f64> {
+    if !start.is_finite() {
+        return None;
+    }
+    let mut r = start;
+    for _ in 0..8 {
+        let (v, d) = poly_eval(q, r);
+        if d == 0.0 {
+            break;
+        }
+        let step = v / d;
+        if !step.is_finite() || step.abs() > 1e-2 * (1.0 + r.abs()) {
+            break;
+        }
+        r -= step;
+        if step.abs() <= 1e-15 * (1.0 + r.abs()) {
+            break;
+        }
+    }
+    let magnitude = q.iter().rev().fold(0.0, |m, c| m * r.abs() + c.abs());
+    let (v, _) = poly_eval(q, r);
+    (v.abs() <= 1e-9 * magnitude).then_some(r)
+}
+
+/// The distinct real roots found by [`real_roots`]: at most four, kept inline.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct Roots {
+    values: [f64; 4],
+    len: usize,
+}
+
+impl Roots {
+    fn push(&mut self, r: f64) {
+        let duplicate = self
+            .as_slice()
+            .iter()
+            .any(|&x| (x - r).abs() <= 1e-12 * (1.0 + r.abs()));
+        if !duplicate && self.len < self.values.len() {
+            self.values[self.len] = r;
+            self.len += 1;
+        }
+    }
+
+    /// The roots, in the order found.
+    pub(crate) fn as_slice(&self) -> &[f64] {
+        &self.values[..self.len]
+    }
+
+    /// Keep the roots satisfying `keep`, each mapped by `f` first.
+    pub(crate) fn map_filter(&self, f: impl Fn(f64) -> f64, keep: impl Fn(f64) -> bool) -> Roots {
+        let mut out = Roots::default();
+        for &r in self.as_slice() {
+            let x = f(r);
+            if keep(x) {
+                out.values[out.len] = x;
+                out.len += 1;
+            }
+        }
+        out
+    }
 }
 
 #[cfg(test)]
@@ -326,8 +364,8 @@ mod tests {
         let a = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 4.112, 1.0);
         let b = FaceDistance::new(0.0, 0.2, 1.570, 0.4, 4.112, 1.0);
         let roots = real_roots(&a.crossing_poly(&b, 1.0));
-        assert!(!roots.is_empty());
-        for r in roots {
+        assert!(!roots.as_slice().is_empty());
+        for &r in roots.as_slice() {
             assert!((a.eval(r) - b.eval(r)).abs() < 1e-9, "{r}");
         }
     }

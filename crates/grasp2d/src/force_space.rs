@@ -7,6 +7,15 @@
 
 use std::f64::consts::{PI, TAU};
 
+/// `a` in `[0, 2π)`; the fmod of `rem_euclid` only for angles outside it.
+fn normalized(a: f64) -> f64 {
+    if (0.0..TAU).contains(&a) {
+        a
+    } else {
+        a.rem_euclid(TAU)
+    }
+}
+
 /// Distance from the origin to the chord joining the unit forces of directions `a` and `b`.
 pub fn chord_distance(a: f64, b: f64) -> f64 {
     ((a - b) * 0.5).cos().abs()
@@ -20,16 +29,19 @@ pub fn angular_order(alphas: &[f64]) -> Vec<usize> {
 }
 
 fn sort_by_angle(alphas: &[f64], idx: &mut [usize]) {
-    idx.sort_unstable_by(|&i, &j| {
-        let (a, b) = (alphas[i].rem_euclid(TAU), alphas[j].rem_euclid(TAU));
-        a.total_cmp(&b).then(i.cmp(&j))
-    });
+    // Normalise once: rem_euclid is an fmod, too slow to repeat in every comparison.
+    let mut keyed: Vec<(f64, usize)> = idx.iter().map(|&i| (normalized(alphas[i]), i)).collect();
+    keyed.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    for (slot, (_, i)) in idx.iter_mut().zip(keyed) {
+        *slot = i;
+    }
 }
 
 /// [`angular_order`] of four forces, without allocating.
 fn order4(alphas: &[f64; 4]) -> [usize; 4] {
+    let key = alphas.map(normalized);
     let mut idx = [0, 1, 2, 3];
-    sort_by_angle(alphas, &mut idx);
+    idx.sort_unstable_by(|&i, &j| key[i].total_cmp(&key[j]).then(i.cmp(&j)));
     idx
 }
 
@@ -44,9 +56,14 @@ fn gap(alphas: &[f64], order: &[usize], m: usize) -> f64 {
     if n == 1 {
         return TAU;
     }
-    let a = alphas[order[m]].rem_euclid(TAU);
-    let b = alphas[order[(m + 1) % n]].rem_euclid(TAU);
-    (b - a).rem_euclid(TAU)
+    let a = normalized(alphas[order[m]]);
+    let b = normalized(alphas[order[(m + 1) % n]]);
+    let d = b - a;
+    if d < 0.0 {
+        d + TAU
+    } else {
+        d
+    }
 }
 
 /// Q_f = min over ∂P_f of ‖f‖ (eq. 12): the smallest chord distance of consecutive

@@ -26,11 +26,12 @@
 //! faces, and ties of Q are broken by maximising the non-constant faces, which is the
 //! paper's choice of τ₄' in its degenerate example.
 
-use crate::error::{finite, Error, Result};
-use crate::face_distance::{real_roots, FaceDistance};
+use crate::error::{finite, finite_lazy, Error, Result};
+use crate::face_distance::{real_roots, FaceDistance, Roots};
 use crate::fc_range::{fc_range, FcRange};
 use crate::force_space::{chord_distance, fourth_neighbours, internal_bounds, q_f};
 use crate::wrench::{check_lambda, plane_distance, Wrench};
+use std::cell::OnceCell;
 
 /// A frictionless finger given at wrench level: force direction α and torque τ.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -141,8 +142,8 @@ impl Problem {
     /// Check every field; errors name it (`fingers[1].alpha`, `fourth.tau_min`, …).
     pub fn validate(&self) -> Result<()> {
         for (i, f) in self.fingers.iter().enumerate() {
-            finite(format!("fingers[{i}].alpha"), f.alpha)?;
-            finite(format!("fingers[{i}].tau"), f.tau)?;
+            finite_lazy(|| format!("fingers[{i}].alpha"), f.alpha)?;
+            finite_lazy(|| format!("fingers[{i}].tau"), f.tau)?;
         }
         finite("fourth.alpha", self.alpha4)?;
         let [lo, hi] = self.tau_range;
@@ -203,6 +204,8 @@ struct Setup {
     d0: f64,
     /// The size of the problem's torques, the unit the crossing quartics are solved in.
     unit: f64,
+    /// Roots of D_a = D_b inside R_fc4 per pair (0,1), (0,2), (1,2), once computed.
+    crossing_cache: [OnceCell<Roots>; 3],
 }
 
 impl Setup {
@@ -235,6 +238,7 @@ impl Setup {
                 .iter()
                 .fold(0.0_f64, |m, t| m.max(t.abs()))
                 .max(f64::MIN_POSITIVE.sqrt()),
+            crossing_cache: Default::default(),
         }
     }
 
@@ -257,19 +261,21 @@ impl Setup {
             .fold(self.d0, f64::min)
     }
 
-    /// Roots of D_a = D_b inside R_fc4.
-    fn crossings(&self, a: usize, b: usize, range: &FcRange) -> Vec<f64> {
-        real_roots(&self.faces[a].crossing_poly(&self.faces[b], self.unit))
-            .into_iter()
-            .map(|u| u * self.unit)
-            .filter(|&t| range.contains(t))
-            .collect()
+    /// Roots of D_a = D_b inside R_fc4, solved once per pair (the tie-break reuses them).
+    fn crossings(&self, a: usize, b: usize, range: &FcRange) -> Roots {
+        let pair = a + b - 1; // (0,1) → 0, (0,2) → 1, (1,2) → 2
+        *self.crossing_cache[pair].get_or_init(|| {
+            real_roots(&self.faces[a].crossing_poly(&self.faces[b], self.unit))
+                .map_filter(|u| u * self.unit, |t| range.contains(t))
+        })
     }
 
     /// The crossing of faces a and b inside R_fc4 where the moving faces are largest.
     fn best_crossing(&self, a: usize, b: usize, range: &FcRange) -> Option<f64> {
         self.crossings(a, b, range)
-            .into_iter()
+            .as_slice()
+            .iter()
+            .copied()
             .max_by(|x, y| self.moving(*x).total_cmp(&self.moving(*y)))
     }
 
@@ -366,7 +372,13 @@ fn paper_procedure(s: &Setup, range: &FcRange, case: u8, k: usize) -> Option<Nom
 /// ends. Q restricted to R_fc4 is quasi-concave (each D_ρ is single-peaked away from its
 /// zero, and its zero is never inside R_fc4), so its maximum is one of these points.
 fn exhaustive(s: &Setup, range: &FcRange, r4: [f64; 2]) -> Nominal {
-    let moving: Vec<usize> = (0..3).filter(|&r| !s.constant[r]).collect();
+    let mut moving = [0usize; 3];
+    let mut n_moving = 0;
+    for r in (0..3).filter(|&r| !s.constant[r]) {
+        moving[n_moving] = r;
+        n_moving += 1;
+    }
+    let moving = &moving[..n_moving];
     let middle = 0.5 * (r4[0].max(range.lo) + r4[1].min(range.hi));
     if moving.is_empty() {
         // Q does not depend on τ4: every position is optimal; take the middle.
@@ -378,7 +390,7 @@ fn exhaustive(s: &Setup, range: &FcRange, r4: [f64; 2]) -> Nominal {
     let mut candidates: Vec<(f64, &'static str)> = Vec::new();
     for (x, &a) in moving.iter().enumerate() {
         for &b in &moving[x + 1..] {
-            for t in s.crossings(a, b, range) {
+            for &t in s.crossings(a, b, range).as_slice() {
                 candidates.push((t, crossing_label(a, b)));
             }
         }
