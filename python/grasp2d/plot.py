@@ -562,9 +562,10 @@ def plot_wrench_space(answer: Any, ax: Axes | None = None, ball_resolution: int 
     if getattr(ax, "name", "") != "3d":
         raise ValueError("ax: plot_wrench_space needs a 3D Axes (projection='3d')")
     faces = [[w[j] for j in range(4) if j != k] for k in range(4)]
-    ax.add_collection3d(
-        Poly3DCollection(faces, facecolor="tab:blue", alpha=0.12, edgecolor="tab:blue", lw=0.8)
-    )
+    ax.add_collection3d(Poly3DCollection(faces, facecolor="tab:blue", alpha=0.12, lw=0))
+    for i in range(4):
+        for j in range(i + 1, 4):
+            ax.plot(*np.array([w[i], w[j]]).T, color="tab:blue", lw=0.8, gid="P1-edge")
     for i, wi in enumerate(w):
         ax.scatter(*wi, color=COLORS[i], s=22, depthshade=False)
         ax.text(*(wi * 1.08), f"ω{i + 1}", color=COLORS[i], fontsize=9)
