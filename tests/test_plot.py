@@ -72,14 +72,21 @@ def test_face_distances_mark_the_computed_optimum(paper_answers):
         assert opt.get_ydata().tolist() == [answer["quality"]], ex["name"]
         profile = answer["profile"]
         faces = np.array(profile["faces"])
+        tau_opt = answer["tau_opt"]
+        # The curves are the solver's samples plus its values at the optimum.
+        (q,) = by_gid(ax, "Q")
+        x = q.get_xdata()
+        sampled = x != tau_opt if tau_opt not in profile["tau"] else np.ones(len(x), bool)
+        assert np.array_equal(x[sampled], profile["tau"]) and np.all(np.diff(x) >= 0)
+        assert np.array_equal(q.get_ydata()[sampled], profile["quality"])
+        assert q.get_ydata()[x == tau_opt][0] == answer["quality"]
         for k in range(3):
             (line,) = by_gid(ax, f"D{k + 1}")
-            assert np.array_equal(line.get_xdata(), profile["tau"])
-            assert np.array_equal(line.get_ydata(), faces[:, k])
+            assert np.array_equal(line.get_xdata(), x)
+            assert np.array_equal(line.get_ydata()[sampled], faces[:, k])
+            assert line.get_ydata()[x == tau_opt][0] == answer["face_distances"][k]
         (d0,) = by_gid(ax, "D0")
-        assert np.array_equal(d0.get_ydata(), faces[:, 3])
-        (q,) = by_gid(ax, "Q")
-        assert np.array_equal(q.get_ydata(), profile["quality"])
+        assert np.array_equal(d0.get_ydata()[sampled], faces[:, 3])
         # R4 ∩ R_fc4: the fc range clipped to the edge.
         (seg,) = by_gid(ax, "feasible")
         lo, hi = answer["fc_range"]

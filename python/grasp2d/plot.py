@@ -219,6 +219,8 @@ def _fmt(x: float | None, digits: int = 3) -> str:
         return "∞"
     if math.isinf(x):
         return "∞" if x > 0 else "−∞"
+    if abs(x) < 0.5 * 10.0**-digits:
+        x = 0.0  # no "−0.000"
     return f"{x:.{digits}f}".replace("-", "−")
 
 
@@ -404,6 +406,14 @@ def plot_face_distances(answer: Any, ax: Axes | None = None, title: str | None =
     tau = np.asarray(profile["tau"], float)
     faces = np.asarray(profile["faces"], float)
     quality = np.asarray(profile["quality"], float)
+    tau_opt, q = _get(answer, "tau_opt"), _get(answer, "quality")
+    at_opt = _get(answer, "face_distances")
+    if tau_opt is not None and at_opt is not None and tau_opt not in tau:
+        # The solver's own values at the optimum, so that coarse curves pass through it.
+        k = int(np.searchsorted(tau, tau_opt))  # τ increases along the profile
+        tau = np.insert(tau, k, tau_opt)
+        faces = np.insert(faces, k, [*at_opt, faces[0, 3]], axis=0)
+        quality = np.insert(quality, k, q)
     ax = _new_axes(ax)
     for k in range(3):
         ax.plot(
@@ -427,7 +437,6 @@ def plot_face_distances(answer: Any, ax: Axes | None = None, title: str | None =
             gid="feasible",
             zorder=4,
         )
-    tau_opt, q = _get(answer, "tau_opt"), _get(answer, "quality")
     if tau_opt is not None:
         ax.plot(
             [tau_opt],
@@ -1037,7 +1046,6 @@ def plot_primitive_wrenches(
             lw=1.8 if used else 0.9,
             ls="-" if used else "--",
             gid=f"primitive-{label}",
-            label=f"ω{label}: direction {_fmt(a)} rad" if used else None,
         )
         ax.annotate(
             "",
@@ -1063,7 +1071,16 @@ def plot_primitive_wrenches(
     ax.set_xlabel("f_x (unit forces)")
     ax.set_ylabel("f_y")
     ax.set_title(f"Primitive forces (μ = {mu:g}); grasp {_grasp_name(g)}", fontsize=10)
-    ax.legend(fontsize=7.5, loc="best", framealpha=0.9)
+    # No legend: it would hide the arrows' labels, which carry the same names.
+    ax.text(
+        0.02,
+        0.02,
+        "solid: the grasp's primitive wrenches\ndashed: the others; shaded: friction cones",
+        transform=ax.transAxes,
+        fontsize=7,
+        va="bottom",
+        bbox={"facecolor": "white", "alpha": 0.85, "edgecolor": "0.8"},
+    )
     ax.grid(alpha=0.3)
     return ax
 

@@ -88,6 +88,8 @@ def fmt(x: Any, digits: int = 4) -> str:
         return str(x)
     if math.isinf(x):
         return "∞" if x > 0 else "-∞"
+    if abs(x) < 0.5 * 10.0**-digits:
+        x = 0.0  # no "-0.0000"
     return f"{x:.{digits}f}"
 
 
