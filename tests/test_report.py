@@ -70,7 +70,7 @@ def test_report_is_one_valid_self_contained_file(written):
     assert ids == SECTIONS
     # No external resources: every image is embedded, no URL is fetched.
     images = [a["src"] for t, a in parser.tags if t == "img"]
-    assert len(images) == len(SECTIONS)
+    assert len(images) == len(SECTIONS) + 1  # and the object
     for src in images:
         assert src.startswith("data:image/png;base64,")
         assert base64.b64decode(src.split(",", 1)[1]).startswith(PNG_SIGNATURE)
@@ -81,13 +81,14 @@ def test_report_is_one_valid_self_contained_file(written):
 
 def test_report_writes_png_and_svg_next_to_it(written):
     out, _, parser = written
-    for key in SECTIONS:
+    for key in [*SECTIONS, "paper_object"]:
         png = (out / f"{key}.png").read_bytes()
         assert png.startswith(PNG_SIGNATURE) and len(png) > 1000
         root = ET.parse(out / f"{key}.svg").getroot()
         assert root.tag.endswith("svg")
     links = {a["href"] for t, a in parser.tags if t == "a" and not a["href"].startswith("#")}
-    assert links == {f"{k}.{e}" for k in SECTIONS for e in ("png", "svg")}
+    keys = [*SECTIONS, "paper_object"]
+    assert links == {f"{k}.{e}" for k in keys for e in ("png", "svg")}
 
 
 def test_report_holds_every_computed_number(written):

@@ -284,6 +284,7 @@ def plot_object(
     contacts: Sequence[Any] | None = None,
     mu: float | None = None,
     edge_labels: bool | Sequence[str] = True,
+    vertex_labels: bool = False,
 ) -> Axes:
     """The polygon, its centre of mass, edge labels and contacts with their forces.
 
@@ -295,6 +296,8 @@ def plot_object(
 
     ``edge_labels``: True for the papers' L12, L23, … on the paper object and e0, e1, …
     otherwise (see :func:`edge_labels_for`), False for none, or a list of names.
+    ``vertex_labels``: name the vertices V1, V2, … with their coordinates (as the papers'
+    Figure 3 does).
     """
     v = _vertices(polygon)
     com = _com(v, center_of_mass)
@@ -304,6 +307,20 @@ def plot_object(
     ax.plot(*com, marker="+", color="k", ms=10, mew=1.5, ls="none", zorder=4, gid="com")
     ax.plot(*com, marker="o", mfc="none", mec="k", ms=7, ls="none", zorder=4)
     ax.annotate("CM", com, xytext=(5, -11), textcoords="offset points", fontsize=8)
+    if vertex_labels:
+        middle = v.mean(axis=0)
+        for i, p in enumerate(v):
+            d = (p - middle) / max(float(np.hypot(*(p - middle))), 1e-12)
+            ax.annotate(
+                f"V{i + 1} ({p[0]:.3f}, {p[1]:.3f})".replace("-", "−"),
+                p,
+                xytext=(14 * d[0], 10 * d[1]),
+                textcoords="offset points",
+                ha="left" if d[0] > 0.2 else ("right" if d[0] < -0.2 else "center"),
+                va="center",
+                fontsize=7.5,
+                color="0.15",
+            )
     drawn = [_contact(v, c, com) for c in contacts or []]
     if edge_labels:
         names = edge_labels_for(v) if edge_labels is True else list(edge_labels)
@@ -323,7 +340,8 @@ def plot_object(
         _draw_contact(ax, cc, cc["label"] or str(i + 1), color or COLORS[i % len(COLORS)], size, mu)
     ax.set_aspect("equal", adjustable="box")
     pad = 0.22 * size  # room for the arrows and their labels
-    ax.set_xlim(v[:, 0].min() - pad, v[:, 0].max() + pad)
+    xpad = 0.45 * size if vertex_labels else pad
+    ax.set_xlim(v[:, 0].min() - xpad, v[:, 0].max() + xpad)
     ax.set_ylim(v[:, 1].min() - pad, v[:, 1].max() + pad)
     ax.set_xlabel(f"x ({TAU_UNIT})")
     ax.set_ylabel("y")

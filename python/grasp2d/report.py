@@ -30,6 +30,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from matplotlib.figure import Figure
+
 from grasp2d import _core, plot
 from grasp2d.api import regions, run
 from grasp2d.demo import RANGE_TOLERANCE, TOLERANCE, solve_examples
@@ -342,10 +344,38 @@ img { max-width: 100%; height: auto; border: 1px solid #eee; }
 """
 
 
-def _png_data(fig: Any, dpi: int) -> bytes:
+def _save(fig: Any, key: str, out: Path, formats: Sequence[str], dpi: int) -> tuple:
+    """Render ``fig`` as PNG (for embedding) and write it as ``key.<ext>`` per format."""
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
-    return buf.getvalue()
+    png = buf.getvalue()
+    files = []
+    for ext in formats:
+        name = f"{key}.{ext}"
+        if ext == "png":
+            (out / name).write_bytes(png)
+        else:
+            fig.savefig(out / name, format=ext, dpi=dpi)
+        files.append(name)
+    return png, files
+
+
+def _object_figure() -> Any:
+    data = _core.paper_examples()
+    fig = Figure(figsize=(6.4, 4.6), layout="constrained")
+    ax = plot.plot_object(
+        data["vertices"], fig.add_subplot(), data["center_of_mass"], vertex_labels=True
+    )
+    ax.set_title("The object of the examples (paper 000, Figure 3, rebuilt)", fontsize=10)
+    return fig
+
+
+def _b64(png: bytes) -> str:
+    return base64.b64encode(png).decode()
+
+
+def _links(files: Sequence[str]) -> str:
+    return " · ".join(f"<a href='{html.escape(f)}'>{html.escape(f)}</a>" for f in files)
 
 
 def _check(ok: bool | None) -> str:
@@ -366,8 +396,8 @@ def _section_html(s: Section, png: bytes, files: list[str]) -> str:
     )
     answer = {k: v for k, v in s.answer.items() if k not in ("profile",)}
     mark = f"<span class='{'ok' if s.ok else 'bad'}'>{'✓' if s.ok else '✗'}</span>"
-    image = base64.b64encode(png).decode()
-    links = " · ".join(f"<a href='{html.escape(f)}'>{html.escape(f)}</a>" for f in files)
+    image = _b64(png)
+    links = _links(files)
     return f"""
 <section id="{s.key}">
 <h2>{html.escape(s.title)} {mark}</h2>
@@ -405,16 +435,9 @@ def write_report(
     sections = build_sections(samples)
     progress = plot.Progress(len(sections), "grasp2d: drawing the figures")
     parts = []
+    obj_png, obj_files = _save(_object_figure(), "paper_object", out, formats, dpi)
     for k, s in enumerate(sections):
-        png = _png_data(s.figure, dpi)
-        files = []
-        for ext in formats:
-            name = f"{s.key}.{ext}"
-            if ext == "png":
-                (out / name).write_bytes(png)
-            else:
-                s.figure.savefig(out / name, format=ext, dpi=dpi)
-            files.append(name)
+        png, files = _save(s.figure, s.key, out, formats, dpi)
         parts.append(_section_html(s, png, files))
         progress.update(k + 1)
     progress.close()
@@ -436,6 +459,11 @@ in the object's length unit; Q, Q_f, C_ij and the face distances D are distances
 space (f_x, f_y, λτ), λ = 1. Generated in {time.perf_counter() - start:.1f} s.</p>
 <table><thead><tr><th>example</th><th>matches the paper</th></tr></thead>
 <tbody>{summary}</tbody></table>
+<h2>The object of the examples</h2>
+<p>The papers' octagon (paper 000, Figure 3; its figure is lost, so it is rebuilt from the
+edge table: NOTES.md), clockwise, centre of mass at the origin; edge Lij runs from Vi to Vj.</p>
+<figure><img alt="The paper object" src="data:image/png;base64,{_b64(obj_png)}">
+<figcaption class="src">Files: {_links(obj_files)}</figcaption></figure>
 {"".join(parts)}
 </body></html>
 """
