@@ -425,6 +425,14 @@ impl<'a> Ctx<'a> {
         let mut level: Vec<Option<f64>> = (0..m)
             .map(|q| if self.positive(q) { None } else { Some(0.0) })
             .collect();
+        if self.whole_edges_fit(branch) {
+            let edges = self
+                .contacts
+                .iter()
+                .map(|&c| self.problem.ranges[c])
+                .collect();
+            return Ok((full, edges));
+        }
         let mut t = l1;
         loop {
             // A contact whose whole edge is no longer than t cannot grow.
@@ -490,6 +498,52 @@ impl<'a> Ctx<'a> {
         Ok((level.iter().map(|l| l.unwrap_or(t)).collect(), boxes))
     }
 
+    /// Whether no single point of the edges satisfies the branch, so no LP is needed.
+    ///
+    /// With f₁ = ±δ and f₂ = ∓ε (both must be ≥ 0), by the minimax theorem some point x of the
+    /// edges' box has min(f₁, f₂) ≥ 0 iff φ(λ) = max_x (λ f₁ + (1 − λ) f₂)(x) ≥ 0 for every
+    /// λ ∈ [0, 1]; φ is convex and piecewise linear with breaks where a coefficient of
+    /// λ f₁ + (1 − λ) f₂ changes sign, so checking λ = 0, 1 and the breaks is exact. Only a clear
+    /// negative (beyond rounding) skips the LP.
+    fn surely_infeasible(&self, branch: Branch) -> bool {
+        let (sd, se) = match branch {
+            Branch::DeltaPositive => (1.0, -1.0),
+            Branch::DeltaNegative => (-1.0, 1.0),
+        };
+        let ranges: Vec<[f64; 2]> = self
+            .contacts
+            .iter()
+            .map(|&c| self.problem.ranges[c])
+            .collect();
+        let g1: Vec<f64> = self.delta.coef.iter().map(|c| sd * c).collect();
+        let g2: Vec<f64> = self.epsilon.coef.iter().map(|c| se * c).collect();
+        let (k1, k2) = (sd * self.delta.constant, se * self.epsilon.constant);
+        let phi = |l: f64| {
+            let mut v = l * k1 + (1.0 - l) * k2;
+            let mut mag = v.abs();
+            for (q, r) in ranges.iter().enumerate() {
+                let g = l * g1[q] + (1.0 - l) * g2[q];
+                v += (g * r[0]).max(g * r[1]);
+                mag += (g * r[0]).abs().max((g * r[1]).abs());
+            }
+            (v, mag)
+        };
+        let mut lambdas = vec![0.0, 1.0];
+        for q in 0..ranges.len() {
+            let d = g2[q] - g1[q];
+            if d != 0.0 {
+                let l = g2[q] / d;
+                if l > 0.0 && l < 1.0 {
+                    lambdas.push(l);
+                }
+            }
+        }
+        lambdas.into_iter().any(|l| {
+            let (v, mag) = phi(l);
+            v < -1e-9 * (1.0 + mag)
+        })
+    }
+
     /// Whether the whole edges already satisfy the branch (then every region is its edge).
     fn whole_edges_fit(&self, branch: Branch) -> bool {
         let (sd, se) = match branch {
@@ -543,7 +597,9 @@ pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<Gras
     let mut candidates = Vec::new();
     for branch in [Branch::DeltaPositive, Branch::DeltaNegative] {
         // Fast path: whole edges inside the branch need no LP.
-        let stage1 = if ctx.whole_edges_fit(branch) {
+        let stage1 = if ctx.surely_infeasible(branch) {
+            None
+        } else if ctx.whole_edges_fit(branch) {
             let boxes: Vec<[f64; 2]> = ctx.contacts.iter().map(|&c| problem.ranges[c]).collect();
             let l = (0..ctx.contacts.len())
                 .filter(|&q| ctx.positive(q))
@@ -805,6 +861,27 @@ mod tests {
                 g.labels(p.primitives())
             );
         }
+    }
+
+    #[test]
+    fn pruning_only_skips_infeasible_branches() {
+        let p = paper();
+        let mut pruned = 0;
+        let mut none = 0;
+        for g in decomposition::decompose(p.primitives(), 3).unwrap() {
+            let ctx = Ctx::new(&p, &g);
+            for b in [Branch::DeltaPositive, Branch::DeltaNegative] {
+                let lp = max_min_box(&p, &g, b).unwrap();
+                none += lp.is_none() as usize;
+                if ctx.surely_infeasible(b) {
+                    pruned += 1;
+                    assert!(lp.is_none(), "{:?} {b:?}", g.labels(p.primitives()));
+                }
+            }
+        }
+        // The exact test finds every infeasible branch of the example.
+        assert_eq!(pruned, none);
+        assert!(pruned > 0);
     }
 
     #[test]
