@@ -17,9 +17,9 @@
 //! the box is ≥ 0: δ₀ + Σ_p (c_p > 0 ? c_p τ_p⁻ : c_p τ_p⁺) ≥ 0. So each branch is one small exact
 //! LP (max L s.t. L ≤ τ_p⁺ − τ_p⁻, τ_min ≤ τ_p⁻ ≤ τ_p⁺ ≤ τ_max, two constraints); the better
 //! branch wins (a branch that no point of the edges satisfies is recognised exactly without an
-//! LP, and one the whole edges satisfy needs none). The paper's own formulation, If-Then constraints (eq. 24–27) encoded with big-M
-//! (eq. 28–29) over all vertices, is [`milp_max_min_length`], kept as a cross-check and for the
-//! benchmark.
+//! LP, and one the whole edges satisfy needs none). The paper's own formulation, If-Then
+//! constraints (eq. 24–27) encoded with big-M (eq. 28–29) over all vertices, is
+//! [`milp_max_min_length`], kept as a cross-check and for the benchmark.
 //!
 //! **Beyond the paper.** Only the shortest region is fixed by "max L" (NOTES.md: the table's
 //! other regions are one optimum among many). After L is found, the regions that are not binding
