@@ -15,7 +15,7 @@
 //!   the cofactors agree, and the directions guarantee the other two then agree as well.
 //! * [`closure_lp`]: any number of wrenches, by linear programming: maximize t subject to
 //!   Σ β_i ω_i = 0, Σ β_i = 1, β_i ≥ t. The origin is strictly inside conv{ω_i} (force
-//!   closure, [7] of the paper) iff t* > 0 and the wrenches have rank 3; t* is the margin.
+//!   closure, ref. 7 of the paper) iff t* > 0 and the wrenches have rank 3; t* is the margin.
 
 use crate::error::{finite, Error, Result};
 use crate::nominal::{self, Split};
@@ -81,7 +81,7 @@ pub fn is_force_closure_4(w: &[Wrench; 4]) -> Result<bool> {
 /// The condition of eq. 17–19 for four frictionless contacts of directions θ₀..θ₃.
 ///
 /// `delta` and `epsilon` are the coefficients of δ (eq. 18) and ε (eq. 19) on the four torques
-/// (in the order given): δ = Σ delta[m]·τ_m. The contacts are force-closure iff δ·ε < 0.
+/// (in the order given): δ = Σ `delta[m]`·τ_m. The contacts are force-closure iff δ·ε < 0.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Condition {
     /// The Limited pair (j, k) and the Infinite pair (h, i).

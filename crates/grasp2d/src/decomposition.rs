@@ -33,7 +33,7 @@ use std::collections::BTreeSet;
 /// Largest number of primitive wrenches accepted (64 friction contacts).
 pub const MAX_PRIMITIVES: usize = 128;
 
-/// An affine function of the contacts' normal torques: Σ coef[c]·τ_n[c] + constant.
+/// An affine function of the contacts' normal torques: Σ `coef[c]`·`τ_n[c]` + constant.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Affine {
     /// One coefficient per contact.
