@@ -112,8 +112,10 @@ def test_report_holds_every_computed_number(written):
         assert report.fmt(g["min_length"]) in text
         for r in g["regions"]:
             assert report._range(r, 3) in text
-    for _, _, length, _ in report.PAPER001_TABLE:
-        assert report.fmt(length, 3) in text
+    table = report.paper001_example()["table"]
+    assert len(table) == 12
+    for row in table:
+        assert report.fmt(row["min_length"], 3) in text
     # Every example matches the paper, and the report says so.
     assert "6 of 6 match" in text
     assert "✗" not in text

@@ -37,41 +37,23 @@ from grasp2d.api import regions, run
 from grasp2d.demo import RANGE_TOLERANCE, TOLERANCE, solve_examples
 
 __all__ = [
-    "PAPER001_CONTACTS",
-    "PAPER001_EDGES",
-    "PAPER001_MU",
-    "PAPER001_TABLE",
+    "L_TOLERANCE",
     "Section",
     "build_sections",
     "fmt",
+    "paper001_example",
     "write_report",
 ]
 
-#: Paper 001, section 5: the friction coefficient and the three contacts (θ_i, the range of
-#: τ_{i,n} and τ_{i,t}) exactly as printed; the paper's torque convention (NOTES.md).
-PAPER001_MU = 0.3
-PAPER001_CONTACTS = (
-    {"theta": 1.570, "tau_min": -0.603, "tau_max": 2.196, "tau_t": 0.331},
-    {"theta": 4.112, "tau_min": -2.463, "tau_max": -0.160, "tau_t": 0.083},
-    {"theta": 4.957, "tau_min": 0.032, "tau_max": 1.204, "tau_t": 0.278},
-)
-#: The paper object's edges of the three contacts: L78, L67, L23 (0-based edge indices).
-PAPER001_EDGES = (6, 5, 1)
-#: The printed table: (combination, primitive wrenches, L, regions of contacts 1–3).
-PAPER001_TABLE = (
-    (4, ("1r", "1l", "2l", "3r"), 1.172, ((-0.349, 0.856), (-2.463, -1.290), (0.032, 1.204))),
-    (5, ("1r", "2r", "2l", "3r"), 0.978, ((0.059, 1.038), (-2.463, -1.484), (0.226, 1.204))),
-    (1, ("1r", "2r", "3r", "3l"), 0.636, ((-0.198, 0.437), (-2.463, -1.826), (0.568, 1.204))),
-    (12, ("1r", "1l", "2l", "3l"), 0.619, ((0.925, 1.544), (-2.463, -1.843), (0.585, 1.204))),
-    (10, ("1l", "2l", "3r", "3l"), 0.565, ((-0.290, 0.274), (-2.463, -1.897), (0.639, 1.204))),
-    (6, ("1r", "2r", "2l", "3l"), 0.486, ((1.189, 1.675), (-2.463, -1.976), (0.718, 1.204))),
-    (9, ("1l", "2r", "3r", "3l"), 0.405, ((-0.457, -0.051), (-2.463, -2.057), (0.799, 1.204))),
-    (7, ("1r", "1l", "3r", "3l"), 0.338, ((-0.349, -0.010), (-2.463, -0.160), (0.032, 0.370))),
-    (11, ("1r", "1l", "2r", "3l"), 0.322, ((0.349, 0.671), (-2.463, -2.140), (0.882, 1.204))),
-    (3, ("1r", "1l", "2r", "3r"), 0.293, ((-0.603, -0.310), (-2.463, -2.169), (0.297, 0.590))),
-    (8, ("1l", "2r", "2l", "3l"), 0.181, ((0.217, 0.398), (-2.463, -2.281), (1.023, 1.204))),
-    (2, ("1r", "2l", "3r", "3l"), 0.097, ((1.961, 2.058), (-2.463, -2.365), (1.107, 1.204))),
-)
+
+def paper001_example() -> dict:
+    """Paper 001's worked example as the core holds it (``_core.paper_examples()``): ``mu``,
+    the three ``contacts`` as printed (θ, the range of τ_n, τ_t: the paper's convention),
+    their ``edges`` on the paper object (L78, L67, L23) and the printed 12-row ``table``
+    (combination, primitive wrenches, L, regions), ranked by L."""
+    return _core.paper_examples()["regions_example"]
+
+
 #: L of the table is reproduced to within 0.003 (the printed data are rounded; NOTES.md).
 L_TOLERANCE = 3e-3
 
@@ -232,9 +214,13 @@ def _paper000_sections(samples: int) -> list[Section]:
 def _paper001_section() -> Section:
     data = _core.paper_examples()
     edges = data["edges"]
-    contacts = [dict(c) for c in PAPER001_CONTACTS]
-    document = {"mu": PAPER001_MU, "contacts": contacts}
-    answer = regions(mu=PAPER001_MU, contacts=contacts).to_dict()
+    example = paper001_example()
+    mu, table_rows = example["mu"], example["table"]
+    contacts = [
+        {k: c[k] for k in ("theta", "tau_min", "tau_max", "tau_t")} for c in example["contacts"]
+    ]
+    document = {"mu": mu, "contacts": contacts}
+    answer = regions(mu=mu, contacts=contacts).to_dict()
     by_labels = {tuple(sorted(g["grasp"])): g for g in answer["grasps"]}
     rows = []
     table = [
@@ -243,7 +229,9 @@ def _paper001_section() -> Section:
         "<th>regions printed</th></tr></thead><tbody>"
     ]
     matched = 0
-    for comb, labels, length, printed_regions in PAPER001_TABLE:
+    for printed in table_rows:
+        comb, labels = printed["combination"], printed["wrenches"]
+        length, printed_regions = printed["min_length"], printed["regions"]
         g = by_labels.get(tuple(sorted(labels)))
         ok = g is not None and _close(g["min_length"], length, L_TOLERANCE)
         computed_regions = "—" if g is None else ", ".join(_range(r, 3) for r in g["regions"])
@@ -256,7 +244,7 @@ def _paper001_section() -> Section:
         )
         matched += ok
     table.append("</tbody></table>")
-    n = len(PAPER001_TABLE)
+    n = len(table_rows)
     rows.append(
         (
             "L of the combinations (table below)",
@@ -267,14 +255,14 @@ def _paper001_section() -> Section:
     )
     best = answer["best"]
     best_ok = best is not None and tuple(sorted(best["grasp"])) == tuple(
-        sorted(PAPER001_TABLE[0][1])
+        sorted(table_rows[0]["wrenches"])
     )
     rows.insert(
         0,
         (
             "best grasp",
             "{" + ", ".join(best["grasp"]) + "}" if best else "—",
-            "{" + ", ".join(PAPER001_TABLE[0][1]) + "}",
+            "{" + ", ".join(table_rows[0]["wrenches"]) + "}",
             best_ok,
         ),
     )
@@ -283,15 +271,15 @@ def _paper001_section() -> Section:
         (
             "non-redundant grasps",
             str(len(answer["grasps"])),
-            str(len(PAPER001_TABLE)),
-            len(answer["grasps"]) == len(PAPER001_TABLE),
+            str(len(table_rows)),
+            len(answer["grasps"]) == len(table_rows),
         ),
     )
     geometry = {
         "polygon": data["vertices"],
-        "edges": list(PAPER001_EDGES),
+        "edges": list(example["edges"]),
         "center_of_mass": data["center_of_mass"],
-        "tau_ranges": [[edges[e]["tau_min"], edges[e]["tau_max"]] for e in PAPER001_EDGES],
+        "tau_ranges": [[edges[e]["tau_min"], edges[e]["tau_max"]] for e in example["edges"]],
     }
     fig = plot.regions_figure(
         document,
