@@ -5,6 +5,8 @@ from __future__ import annotations
 import contextlib
 import io
 import json
+import os
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -12,7 +14,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import grasp2d
-from conftest import paper_problems, run_script
+from conftest import GRASP2D, paper_problems, run_script
 from grasp2d import _core, cli
 
 COMMANDS = ["fourth-finger", "regions", "check"]
@@ -78,6 +80,36 @@ def test_script_answers_a_file_and_stdin(paper_document: Path):
 def test_script_bad_input_exit_2_nothing_on_stdout(stdin: bytes):
     r = run_script("fourth-finger", "-", stdin=stdin)
     assert_bad_input(r.returncode, r.stdout.decode(), r.stderr.decode())
+
+
+@pytest.mark.parametrize("encoding", ["ascii", "latin-1"])
+def test_output_is_utf8_whatever_the_locale(paper_document: Path, encoding: str):
+    env = dict(os.environ, PYTHONIOENCODING=encoding, LC_ALL="C", PYTHONUTF8="0")
+    r = subprocess.run(
+        [str(GRASP2D), "demo"], capture_output=True, timeout=120, check=False, env=env
+    )
+    assert r.returncode == 0, r.stderr
+    assert "✓" in r.stdout.decode("utf-8")
+    r = subprocess.run(
+        [str(GRASP2D), "fourth-finger", str(paper_document)],
+        capture_output=True,
+        timeout=120,
+        check=False,
+        env=env,
+    )
+    assert r.returncode == 0, r.stderr
+    json.loads(r.stdout.decode("utf-8"))
+    # Errors too: a file name that is not ASCII.
+    r = subprocess.run(
+        [str(GRASP2D), "check", str(paper_document.parent / "τ.json")],
+        capture_output=True,
+        timeout=120,
+        check=False,
+        env=env,
+    )
+    assert r.returncode == 2 and r.stdout == b""
+    assert r.stderr.decode("utf-8").startswith("grasp2d: error: ")
+    assert "τ.json" in r.stderr.decode("utf-8")
 
 
 def test_script_missing_file(tmp_path: Path):

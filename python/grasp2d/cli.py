@@ -71,9 +71,21 @@ def run_demo(args: argparse.Namespace) -> int:
 
 
 def write_stdout(text: str) -> None:
-    """Print ``text`` (with a final newline) in one write."""
-    sys.stdout.write(text if text.endswith("\n") else text + "\n")
+    """Print ``text`` (with a final newline) in one write, as UTF-8 whatever the locale.
+
+    JSON is UTF-8 by definition, and the demo's table uses τ, ∞ and ✓; an ASCII or Latin-1
+    locale must not turn them into an encoding error.
+    """
+    if not text.endswith("\n"):
+        text += "\n"
+    buffer = getattr(sys.stdout, "buffer", None)
+    if buffer is None:  # a text-only stream, e.g. io.StringIO
+        sys.stdout.write(text)
+        sys.stdout.flush()
+        return
     sys.stdout.flush()
+    buffer.write(_utf8(text))
+    buffer.flush()
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -105,8 +117,23 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _error(message: str) -> None:
-    # One line, whatever the message holds.
-    print(f"grasp2d: error: {' '.join(message.split())}", file=sys.stderr)
+    """One line on stderr, whatever the message holds, in UTF-8 like the answers."""
+    line = f"grasp2d: error: {' '.join(message.split())}\n"
+    buffer = getattr(sys.stderr, "buffer", None)
+    if buffer is None:
+        sys.stderr.write(line)
+    else:
+        sys.stderr.flush()
+        buffer.write(_utf8(line))
+    sys.stderr.flush()
+
+
+def _utf8(text: str) -> bytes:
+    """UTF-8 bytes; a file name undecodable in the locale gets its own bytes back."""
+    try:
+        return text.encode("utf-8", "surrogateescape")
+    except UnicodeEncodeError:
+        return text.encode("utf-8", "backslashreplace")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
