@@ -28,7 +28,7 @@ pub struct FcRange {
 impl FcRange {
     /// The type of the range.
     pub fn range_type(&self) -> RangeType {
-        if !(self.lo < self.hi) {
+        if self.lo >= self.hi || self.lo.is_nan() || self.hi.is_nan() {
             RangeType::Empty
         } else if self.lo.is_finite() && self.hi.is_finite() {
             RangeType::Limited

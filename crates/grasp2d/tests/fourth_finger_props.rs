@@ -10,6 +10,8 @@ use std::f64::consts::{PI, TAU};
 
 /// Independent Q of four wrenches: barycentric coordinates by Gaussian elimination decide
 /// whether the origin is strictly inside, then the smallest distance to the face planes.
+// Gaussian elimination reads as the textbook with indices (two rows are in use at once).
+#[allow(clippy::needless_range_loop)]
 fn brute_quality(w: &[[f64; 3]; 4]) -> f64 {
     // Solve [ω1..ω4; 1 1 1 1] λ = (0, 0, 0, 1).
     let mut m = [[0.0f64; 5]; 4];
