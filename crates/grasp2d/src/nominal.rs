@@ -150,80 +150,22 @@ impl NominalRange {
 /// The nominal range of τ₄ given three known wrenches (θ, τ) and the direction θ₄ (section 3.1,
 /// the two steps around eq. 10).
 ///
-/// Step 1: three candidates from the planes {ω₁,ω₂,0}, {ω₁,ω₃,0}, {ω₂,ω₃,0}; step 2: keep those
-/// with β ≤ 0. Two valid candidates give a Limited range, one an Infinite range on the side that
-/// does not contain the other candidates. When no other candidate exists (parallel forces) the
-/// side is the one where the four signed cofactors agree ([`crate::closure::cofactors`]).
-/// `Ok(None)` when no τ₄ gives force closure.
+/// Section 3.1 of paper 001 restates section 3.1 of paper 000, so there is one implementation:
+/// [`crate::fc_range::fc_range`], exact in every case (the candidates of eq. 10 with the β ≤ 0
+/// test are the zeros and sign conditions of the tetrahedron's signed cofactors, parallel and
+/// antiparallel forces included; see [`candidate`] for a single candidate). `Ok(None)` when no
+/// τ₄ gives force closure.
 pub fn nominal_range(known: [(f64, f64); 3], theta4: f64) -> Result<Option<NominalRange>> {
     for (i, &(t, tau)) in known.iter().enumerate() {
         finite(format!("known[{i}].theta"), t)?;
         finite(format!("known[{i}].tau"), tau)?;
     }
     finite("theta4", theta4)?;
-    // c₄ ∝ det(ω₁, ω₂, ω₃) does not depend on τ₄: if it vanishes no τ₄ gives force closure.
-    let w = |(t, tau): (f64, f64)| crate::wrench::wrench(t, tau, 1.0);
-    let d123 = crate::wrench::det3(w(known[0]), w(known[1]), w(known[2]));
-    let scale = 1.0 + known.iter().map(|k| k.1.abs()).fold(0.0, f64::max);
-    if d123.abs() <= 1e-12 * scale {
-        return Ok(None);
-    }
-    let mut all = Vec::new();
-    let mut valid = Vec::new();
-    for (j, k) in [(0, 1), (0, 2), (1, 2)] {
-        if (known[j].0 - known[k].0).sin().abs() <= PARALLEL_TOL {
-            continue;
-        }
-        let c = candidate(theta4, known[j], known[k])?;
-        all.push(c.tau);
-        if c.valid {
-            valid.push(c.tau);
-        }
-    }
-    let fc_at = |tau4: f64| {
-        let ws = [w(known[0]), w(known[1]), w(known[2]), w((theta4, tau4))];
-        crate::closure::cofactor_sign(&ws) != 0
-    };
-    let range = match valid.as_slice() {
-        [] => return Ok(None),
-        [a] => {
-            let a = *a;
-            let others: Vec<f64> = all
-                .iter()
-                .copied()
-                .filter(|t| (t - a).abs() > 1e-12 * scale)
-                .collect();
-            let upper_side = if !others.is_empty() && others.iter().all(|&t| t < a) {
-                true
-            } else if !others.is_empty() && others.iter().all(|&t| t > a) {
-                false
-            } else {
-                fc_at(a + scale)
-            };
-            if upper_side {
-                NominalRange {
-                    lo: Some(a),
-                    hi: None,
-                }
-            } else {
-                NominalRange {
-                    lo: None,
-                    hi: Some(a),
-                }
-            }
-        }
-        [a, b, ..] => NominalRange {
-            lo: Some(a.min(*b)),
-            hi: Some(a.max(*b)),
-        },
-    };
-    // An empty Limited range (both ends equal) allows nothing.
-    if let (Some(lo), Some(hi)) = (range.lo, range.hi) {
-        if hi - lo <= 1e-12 * scale {
-            return Ok(None);
-        }
-    }
-    Ok(Some(range))
+    let w = known.map(|(t, tau)| crate::wrench::wrench(t, tau, 1.0));
+    Ok(crate::fc_range::fc_range(&w, theta4, 1.0).map(|r| NominalRange {
+        lo: r.lo.is_finite().then_some(r.lo),
+        hi: r.hi.is_finite().then_some(r.hi),
+    }))
 }
 
 /// The torque-plane equation det(ω_a, ω_b, ω_c) = 0 of a triple, as coefficients over the four
