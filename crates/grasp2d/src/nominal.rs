@@ -162,10 +162,12 @@ pub fn nominal_range(known: [(f64, f64); 3], theta4: f64) -> Result<Option<Nomin
     }
     finite("theta4", theta4)?;
     let w = known.map(|(t, tau)| crate::wrench::wrench(t, tau, 1.0));
-    Ok(crate::fc_range::fc_range(&w, theta4, 1.0).map(|r| NominalRange {
-        lo: r.lo.is_finite().then_some(r.lo),
-        hi: r.hi.is_finite().then_some(r.hi),
-    }))
+    Ok(
+        crate::fc_range::fc_range(&w, theta4, 1.0).map(|r| NominalRange {
+            lo: r.lo.is_finite().then_some(r.lo),
+            hi: r.hi.is_finite().then_some(r.hi),
+        }),
+    )
 }
 
 /// The torque-plane equation det(ω_a, ω_b, ω_c) = 0 of a triple, as coefficients over the four
