@@ -48,8 +48,12 @@ for target in json_front_end quality; do
     mkdir -p "work/$target"
     cargo "${toolchain[@]}" fuzz build "${flags[@]}" "$target"
     log="work/$target.log"
+    dict=()
+    if [[ -f "$target.dict" ]]; then
+        dict=(-dict="$target.dict")
+    fi
     if cargo "${toolchain[@]}" fuzz run "${flags[@]}" "$target" "work/$target" "corpus/$target" -- \
-        -max_total_time="$secs" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+        -max_total_time="$secs" -max_len=4096 -timeout=10 -rss_limit_mb=2048 "${dict[@]}" \
         -print_final_stats=1 >"$log" 2>&1; then
         result=ok
     else
