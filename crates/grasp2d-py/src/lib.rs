@@ -186,16 +186,21 @@ fn rows<const N: usize>(
     let readonly = array
         .try_readonly()
         .map_err(|e| invalid(py, name, e.to_string()))?;
-    let view = readonly.as_array();
-    let mut out = Vec::with_capacity(shape[0]);
-    for row in view.outer_iter() {
-        let mut r = [0.0; N];
-        for (slot, value) in r.iter_mut().zip(row.iter()) {
-            *slot = *value;
-        }
-        out.push(r);
+    // C-contiguous input (the usual case) is read as one slice; any other layout by index.
+    if let Ok(flat) = readonly.as_slice() {
+        return Ok(flat
+            .chunks_exact(N)
+            .map(|row| {
+                let mut r = [0.0; N];
+                r.copy_from_slice(row);
+                r
+            })
+            .collect());
     }
-    Ok(out)
+    let view = readonly.as_array();
+    Ok((0..shape[0])
+        .map(|i| std::array::from_fn(|j| view[[i, j]]))
+        .collect())
 }
 
 fn check_finite(py: Python<'_>, name: &str, rows: &[impl AsRef<[f64]>]) -> PyResult<()> {
