@@ -187,6 +187,9 @@ def test_non_contiguous_and_integer_input():
     b1 = grasp2d.fourth_finger_batch(wide[:, ::2], tau, rng)
     b2 = grasp2d.fourth_finger_batch(alpha, tau, rng)
     np.testing.assert_array_equal(b1.quality, b2.quality)
+    b3 = grasp2d.fourth_finger_batch(np.asfortranarray(alpha), np.asfortranarray(tau), rng)
+    np.testing.assert_array_equal(b3.tau_opt, b2.tau_opt)
+    np.testing.assert_array_equal(b3.quality, b2.quality)
     ints = grasp2d.fourth_finger_batch(
         np.array([[0, 2, 3, 4]]), np.array([[0, 1, -1]]), np.array([[-1, 1]])
     )
