@@ -186,8 +186,9 @@ fn rows<const N: usize>(
     let readonly = array
         .try_readonly()
         .map_err(|e| invalid(py, name, e.to_string()))?;
-    // C-contiguous input (the usual case) is read as one slice; any other layout by index.
-    if let Ok(flat) = readonly.as_slice() {
+    // C-contiguous input (the usual case) is read as one slice; any other layout (strided,
+    // Fortran order: `as_slice` accepts both contiguous orders) by index.
+    if let (true, Ok(flat)) = (array.is_c_contiguous(), readonly.as_slice()) {
         return Ok(flat
             .chunks_exact(N)
             .map(|row| {
