@@ -16,6 +16,8 @@ SOURCES := pyproject.toml Cargo.toml Cargo.lock README.md \
 		-not -path '*/__pycache__/*' 2>/dev/null)
 
 .PHONY: demo test lint install clean
+# The install steps share one venv and pip must not run twice at once, even under make -j.
+.NOTPARALLEL:
 
 ## demo: install the package into .venv and solve the papers' worked examples
 demo: $(VENV)/.installed
