@@ -194,3 +194,15 @@ def test_non_contiguous_and_integer_input():
         np.array([[0, 2, 3, 4]]), np.array([[0, 1, -1]]), np.array([[-1, 1]])
     )
     assert ints.quality.dtype == np.float64
+
+
+def test_a_solver_error_names_the_row():
+    alpha, tau, rng = batch_arrays([d for _, d in paper_problems()])
+    # A margin of 0.6 leaves no room on row 1's edge (L81, length 1.13), but fits row 0's.
+    with pytest.raises(Grasp2dError, match=r"^row 1: margin: ") as info:
+        grasp2d.fourth_finger_batch(alpha, tau, rng, margin=0.6)
+    assert info.value.field == "row 1"
+    # The same problem alone gives the same message without the row.
+    with pytest.raises(Grasp2dError, match=r"^margin: ") as single:
+        grasp2d.fourth_finger(**paper_problems()[1][1], margin=0.6)
+    assert str(info.value) == f"row 1: {single.value}"
