@@ -35,6 +35,7 @@ use crate::wrench::Wrench;
 use robust::{orient2d, orient3d, Coord, Coord3D};
 use std::collections::HashMap;
 use std::f64::consts::{PI, TAU};
+use std::hash::{BuildHasherDefault, Hasher};
 
 /// The Ferrari–Canny quality Q of a grasp with contact wrenches `wrenches` (eq. 1–2).
 ///
@@ -334,10 +335,34 @@ struct Face {
     outside: Vec<usize>,
 }
 
+/// A multiplicative hash for the edge map: the keys are small vertex indices, so
+/// SipHash's protection against adversarial keys buys nothing and costs half the time.
+#[derive(Default)]
+struct EdgeHasher(u64);
+
+impl Hasher for EdgeHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_usize(&mut self, i: usize) {
+        self.write_u64(i as u64);
+    }
+    fn write_u64(&mut self, i: u64) {
+        self.0 = (self.0.rotate_left(5) ^ i).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+type EdgeMap = HashMap<(usize, usize), usize, BuildHasherDefault<EdgeHasher>>;
+
 /// The hull surface: triangles and the map from each directed edge to its triangle.
 struct Hull {
     faces: Vec<Face>,
-    edges: HashMap<(usize, usize), usize>,
+    edges: EdgeMap,
 }
 
 fn inconsistent(what: &str) -> Error {
@@ -355,7 +380,7 @@ impl Hull {
         let [i0, i1, i2, i3] = simplex;
         let mut hull = Hull {
             faces: Vec::with_capacity(2 * pts.len()),
-            edges: HashMap::with_capacity(6 * pts.len()),
+            edges: EdgeMap::with_capacity_and_hasher(6 * pts.len(), Default::default()),
         };
         // Orient each face of the tetrahedron so the opposite vertex is below it.
         for (face, opp) in [
