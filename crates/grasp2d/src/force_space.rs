@@ -68,9 +68,11 @@ fn gap(alphas: &[f64], order: &[usize], m: usize) -> f64 {
 
 /// Q_f = min over ∂P_f of ‖f‖ (eq. 12): the smallest chord distance of consecutive
 /// forces, or 0 when the forces do not positively span the plane (some gap ≥ π, so the
-/// origin is not strictly inside P_f).
+/// origin is not strictly inside P_f). P_f is the projection of P₁ on the force plane, so
+/// Q ≤ Q_f for any torques (Lemma 1). Duplicated directions are harmless; fewer than three
+/// directions or a non-finite one give 0 (no closure can be certified).
 pub fn q_f(alphas: &[f64]) -> f64 {
-    if alphas.len() < 3 {
+    if alphas.len() < 3 || !alphas.iter().all(|a| a.is_finite()) {
         return 0.0;
     }
     let mut largest: f64 = 0.0;
@@ -158,5 +160,22 @@ mod tests {
             ib.iter().all(|(_, v)| v.abs() < 1e-15),
             "diagonals through the origin"
         );
+    }
+
+    #[test]
+    fn q_f_of_regular_polygons() {
+        for n in 3..12 {
+            let a: Vec<f64> = (0..n).map(|i| i as f64 * TAU / n as f64 - 1.0).collect();
+            let q = q_f(&a);
+            assert!((q - (PI / n as f64).cos()).abs() < 1e-12, "{n}: {q}");
+        }
+        // A half-plane of directions, a gap of exactly π, duplicates, wrap-around.
+        assert_eq!(q_f(&[0.0, 1.0, 2.0, 3.0]), 0.0);
+        assert_eq!(q_f(&[0.0, PI / 2.0, PI]), 0.0);
+        assert_eq!(q_f(&[0.0, 0.0]), 0.0);
+        assert_eq!(q_f(&[]), 0.0);
+        assert_eq!(q_f(&[0.0, 1.0, f64::NAN]), 0.0);
+        let q = q_f(&[0.0, 2.1, 4.2, 4.2, -2.0 * TAU, 2.1 + TAU]);
+        assert!((q - 1.05f64.cos()).abs() < 1e-14, "{q}");
     }
 }

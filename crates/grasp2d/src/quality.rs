@@ -34,7 +34,6 @@ use crate::error::{Error, Result};
 use crate::wrench::Wrench;
 use robust::{orient2d, orient3d, Coord, Coord3D};
 use std::collections::HashMap;
-use std::f64::consts::{PI, TAU};
 use std::hash::{BuildHasherDefault, Hasher};
 
 /// The Ferrari–Canny quality Q of a grasp with contact wrenches `wrenches` (eq. 1–2).
@@ -133,31 +132,6 @@ pub fn tetrahedron_quality(w: &[Wrench; 4]) -> f64 {
         q = q.min(facet_distance(p[a], p[b], p[c]));
     }
     scaled.unscale(q).min(scaled.max_abs)
-}
-
-/// The quality in the force subspace, Q_f (eq. 12), of unit contact forces of
-/// directions `alphas` (radians).
-///
-/// The forces are unit vectors, so P_f (the projection of P1 on the force plane,
-/// section 2.2) is the polygon of the directions on the unit circle. Its edges are the
-/// chords between angularly consecutive directions, at distance cos(Δ/2) from the origin
-/// for an angular gap Δ, so Q_f = min cos(Δ/2) over the gaps — and 0 if some gap is
-/// ≥ π (the origin is then not strictly inside P_f). Duplicated directions are harmless.
-/// Lemma 1: Q ≤ Q_f for any torques. An empty list or a non-finite direction gives 0
-/// (no closure can be certified).
-pub fn force_space_quality(alphas: &[f64]) -> f64 {
-    if alphas.is_empty() || !alphas.iter().all(|a| a.is_finite()) {
-        return 0.0;
-    }
-    let mut a: Vec<f64> = alphas.iter().map(|x| x.rem_euclid(TAU)).collect();
-    a.sort_by(f64::total_cmp);
-    let wrap = a[0] + TAU - a[a.len() - 1];
-    let max_gap = a.windows(2).map(|p| p[1] - p[0]).fold(wrap, f64::max);
-    if max_gap >= PI {
-        0.0
-    } else {
-        (max_gap / 2.0).cos()
-    }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -566,6 +540,7 @@ mod tests {
     use super::*;
     use crate::examples::{fourth_finger_examples, PAPER_EDGES};
     use crate::wrench::wrench;
+    use std::f64::consts::PI;
 
     /// Check the surface: closed (every directed edge has its twin), Euler V − E + F = 2,
     /// every input point below or on every face.
@@ -773,23 +748,6 @@ mod tests {
         assert!(tetrahedron_faces(&nan).iter().all(|d| d.is_nan()));
     }
 
-    #[test]
-    fn force_space_quality_of_regular_polygons() {
-        for n in 3..12 {
-            let a: Vec<f64> = (0..n).map(|i| i as f64 * TAU / n as f64 - 1.0).collect();
-            let q = force_space_quality(&a);
-            assert!((q - (PI / n as f64).cos()).abs() < 1e-12, "{n}: {q}");
-        }
-        // A half-plane of directions, a gap of exactly π, duplicates, wrap-around.
-        assert_eq!(force_space_quality(&[0.0, 1.0, 2.0, 3.0]), 0.0);
-        assert_eq!(force_space_quality(&[0.0, PI / 2.0, PI]), 0.0);
-        assert_eq!(force_space_quality(&[0.0, 0.0]), 0.0);
-        assert_eq!(force_space_quality(&[]), 0.0);
-        assert_eq!(force_space_quality(&[0.0, 1.0, f64::NAN]), 0.0);
-        let q = force_space_quality(&[0.0, 2.1, 4.2, 4.2, -2.0 * TAU, 2.1 + TAU]);
-        assert!((q - 1.05f64.cos()).abs() < 1e-14, "{q}");
-    }
-
     /// Paper 000, section 4: Q at the printed optimum, and Lemma 1 (Q ≤ Q_f) with the printed Q_f.
     #[test]
     fn paper_examples() {
@@ -810,7 +768,7 @@ mod tests {
                 ex.name,
                 ex.quality
             );
-            let qf = force_space_quality(&alphas);
+            let qf = crate::force_space::q_f(&alphas);
             assert!(q <= qf);
             if !ex.degenerate {
                 assert!(

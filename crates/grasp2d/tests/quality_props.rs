@@ -6,7 +6,8 @@
 //! Sets are small (N = 4..12) and include integer-grid points, which make duplicates,
 //! coplanar subsets and an origin exactly on a face common. Seeds are fixed.
 
-use grasp2d::quality::{force_space_quality, quality, tetrahedron_faces, tetrahedron_quality};
+use grasp2d::force_space::q_f;
+use grasp2d::quality::{quality, tetrahedron_faces, tetrahedron_quality};
 use grasp2d::wrench::wrench;
 use grasp2d::Wrench;
 use proptest::prelude::*;
@@ -268,21 +269,10 @@ proptest! {
         let alphas: Vec<f64> = fingers.iter().map(|f| f.0).collect();
         let w: Vec<Wrench> = fingers.iter().map(|&(a, t)| wrench(a, t, lambda)).collect();
         let q = quality(&w).unwrap();
-        let qf = force_space_quality(&alphas);
+        let qf = q_f(&alphas);
         prop_assert!(q <= qf + 1e-12, "Q {q} > Q_f {qf}");
         let b = brute_force_space(&alphas);
         prop_assert!((qf - b).abs() <= 1e-12 || (qf == 0.0 && b < 1e-12), "Q_f {qf} brute {b}");
-    }
-
-    /// The two implementations of eq. 12 (this module's and `force_space::q_f`, used by
-    /// the fourth finger) agree.
-    #[test]
-    fn force_space_quality_matches_force_space_module(
-        alphas in prop::collection::vec(-10.0..10.0f64, 0..=12),
-    ) {
-        let a = force_space_quality(&alphas);
-        let b = grasp2d::force_space::q_f(&alphas);
-        prop_assert!((a - b).abs() <= 1e-12, "{a} vs {b}");
     }
 
     #[test]
