@@ -407,6 +407,7 @@ def write_report(
     formats: Sequence[str] = ("png", "svg"),
     samples: int = plot.PROFILE_SAMPLES,
     dpi: int = 80,
+    sections: Sequence[Section] | None = None,
 ) -> Path:
     """Solve the papers' worked examples and write ``report.html`` into ``out_dir``.
 
@@ -414,13 +415,14 @@ def write_report(
     each figure is also written next to it, once per format of ``formats`` (``"png"``,
     ``"svg"``), named after its section (``paper000_case_1.png``, …,
     ``paper001_regions.svg``). ``samples`` is the number of points of the D(τ4) curves.
-    Returns the path of ``report.html``. A progress bar is shown on a terminal's stderr
-    when this takes more than a second.
+    ``sections`` are those of :func:`build_sections` if already built. Returns the path of
+    ``report.html``. A progress bar is shown on a terminal's stderr when this takes more
+    than a second.
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
-    sections = build_sections(samples)
+    sections = build_sections(samples) if sections is None else list(sections)
     progress = plot.Progress(len(sections), "grasp2d: drawing the figures")
     parts = []
     obj_png, obj_files = _save(_object_figure(), "paper_object", out, formats, dpi)
