@@ -53,10 +53,22 @@ impl Error {
 /// Shorthand used throughout the crate.
 pub type Result<T> = std::result::Result<T, Error>;
 
-/// Check that `value` is finite; the error names `field`.
+/// Largest magnitude accepted for any input number (coordinates, torques, angles, λ).
+///
+/// Beyond it the closed-form solvers would square and cube values towards overflow; use
+/// smaller units instead (a polygon of 10⁶ m is fine, one of 10¹⁵ m is refused).
+pub const MAX_MAGNITUDE: f64 = 1e12;
+
+/// Check that `value` is finite and at most [`MAX_MAGNITUDE`] in magnitude; the error names
+/// `field`.
 pub fn finite(field: impl fmt::Display, value: f64) -> Result<f64> {
-    if value.is_finite() {
+    if value.is_finite() && value.abs() <= MAX_MAGNITUDE {
         Ok(value)
+    } else if value.is_finite() {
+        Err(Error::invalid(
+            field,
+            format!("magnitude {value} exceeds the limit of {MAX_MAGNITUDE:e}; use smaller units"),
+        ))
     } else {
         Err(Error::invalid(
             field,
@@ -67,7 +79,7 @@ pub fn finite(field: impl fmt::Display, value: f64) -> Result<f64> {
 
 /// [`finite`] with the field name built only on failure (no allocation on the hot path).
 pub fn finite_lazy<F: fmt::Display>(field: impl FnOnce() -> F, value: f64) -> Result<f64> {
-    if value.is_finite() {
+    if value.is_finite() && value.abs() <= MAX_MAGNITUDE {
         Ok(value)
     } else {
         finite(field(), value)
@@ -91,5 +103,9 @@ mod tests {
         assert!(finite("x", f64::NAN).is_err());
         assert!(finite("x", f64::INFINITY).is_err());
         assert_eq!(finite("x", 1.5), Ok(1.5));
+        assert!(finite("x", 1e13)
+            .unwrap_err()
+            .to_string()
+            .contains("exceeds the limit"));
     }
 }

@@ -16,13 +16,18 @@ pub fn wrench(alpha: f64, tau: f64, lambda: f64) -> Wrench {
     [alpha.cos(), alpha.sin(), lambda * tau]
 }
 
-/// Validate the metric factor λ of section 2.1 (finite and strictly positive).
+/// Smallest and largest metric factor λ accepted: λ scales torques in the wrench, and
+/// outside this range the torque coordinate underflows or dominates the forces completely.
+pub const LAMBDA_RANGE: [f64; 2] = [1e-9, 1e9];
+
+/// Validate the metric factor λ of section 2.1 (finite, within [`LAMBDA_RANGE`]).
 pub fn check_lambda(lambda: f64) -> Result<f64> {
     finite("lambda", lambda)?;
-    if lambda <= 0.0 {
+    let [lo, hi] = LAMBDA_RANGE;
+    if !(lo..=hi).contains(&lambda) {
         return Err(Error::invalid(
             "lambda",
-            format!("must be positive, got {lambda}"),
+            format!("must lie in [{lo:e}, {hi:e}], got {lambda}"),
         ));
     }
     Ok(lambda)

@@ -50,11 +50,10 @@ pub fn only_keys(map: &Map<String, Value>, allowed: &[&str], path: &str) -> Resu
     Ok(())
 }
 
-/// The value as a finite number.
+/// The value as a finite number of magnitude at most [`crate::error::MAX_MAGNITUDE`].
 pub fn as_number(v: &Value, path: &str) -> Result<f64> {
     match v.as_f64() {
-        Some(x) if x.is_finite() => Ok(x),
-        Some(x) => Err(Error::invalid(path, format!("must be finite, got {x}"))),
+        Some(x) => crate::error::finite(path, x),
         None => Err(Error::invalid(
             path,
             format!("must be a number, got {}", kind(v)),
