@@ -38,6 +38,7 @@ use crate::decomposition::{self, Affine, Grasp};
 use crate::error::{finite, Error, Result};
 use crate::friction::{self, Convention, Primitive};
 use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp, Variable};
+use rayon::prelude::*;
 
 /// Largest number of contacts accepted by [`RegionProblem::new`] (also at most
 /// [`decomposition::MAX_PRIMITIVES`] primitive wrenches).
@@ -679,12 +680,12 @@ pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<Gras
 /// paragraph: the best set of independent regions is the one with the largest L).
 pub fn solve(problem: &RegionProblem) -> Result<Regions> {
     let grasps = decomposition::decompose(&problem.primitives, problem.ranges.len())?;
-    let mut solved = Vec::new();
-    for g in &grasps {
-        if let Some(r) = solve_grasp(problem, g)? {
-            solved.push(r);
-        }
-    }
+    // Each non-redundant grasp is its own set of LPs (section 4): solve them in parallel.
+    let per_grasp: Vec<Option<GraspRegions>> = grasps
+        .par_iter()
+        .map(|g| solve_grasp(problem, g))
+        .collect::<Result<_>>()?;
+    let mut solved: Vec<GraspRegions> = per_grasp.into_iter().flatten().collect();
     solved.sort_by(|a, b| b.min_length.total_cmp(&a.min_length));
     let reason = if grasps.is_empty() {
         Some("no four primitive wrenches of these contacts positively span the force plane, so no non-redundant grasp exists (the edges' normals, with friction cones, all lie in one half-plane or are otherwise degenerate)".to_string())
