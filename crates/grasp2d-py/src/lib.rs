@@ -255,12 +255,9 @@ fn batch_problems(
             ));
         }
     }
-    if !lambda.is_finite() || lambda <= 0.0 {
-        return Err(invalid(
-            py,
-            "lambda_",
-            format!("must be finite and positive, got {lambda}"),
-        ));
+    // The core's own rule for λ (finite, within LAMBDA_RANGE), under the Python name.
+    if let Err(Error::InvalidInput { reason, .. }) = grasp2d::wrench::check_lambda(lambda) {
+        return Err(invalid(py, "lambda_", reason));
     }
     if !margin.is_finite() || margin < 0.0 {
         return Err(invalid(
