@@ -33,6 +33,10 @@ const POLYGON_KEYS: &[&str] = &[
     "convention",
 ];
 
+/// Most contacts `check` accepts: one LP and one convex hull of 2N primitive wrenches
+/// (about a millisecond at N = 1000), unlike `regions`, whose grasp count grows as N⁴.
+pub const MAX_CHECK_CONTACTS: usize = 1000;
+
 fn answer(wrenches: &[Wrench]) -> Result<Value> {
     let lp = closure_lp(wrenches)?;
     let quality = if lp.force_closure {
@@ -60,7 +64,10 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
     let lambda = read_lambda(map)?;
     let convention = read_convention(map, Convention::Paper)?;
     let mut wrenches = Vec::new();
-    for (c, item) in contact_list(map, "contacts")?.iter().enumerate() {
+    for (c, item) in contact_list(map, "contacts", MAX_CHECK_CONTACTS)?
+        .iter()
+        .enumerate()
+    {
         let path = format!("contacts[{c}]");
         let cm = object(item, &path)?;
         only_keys(cm, &["theta", "tau", "tau_t"], &path)?;
@@ -80,7 +87,10 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     let lambda = read_lambda(map)?;
     let convention = read_convention(map, Convention::Exact)?;
     let mut wrenches = Vec::new();
-    for (c, item) in contact_list(map, "contacts")?.iter().enumerate() {
+    for (c, item) in contact_list(map, "contacts", MAX_CHECK_CONTACTS)?
+        .iter()
+        .enumerate()
+    {
         let path = format!("contacts[{c}]");
         let cm = object(item, &path)?;
         only_keys(cm, &["edge", "t"], &path)?;

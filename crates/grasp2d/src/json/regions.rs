@@ -64,19 +64,20 @@ pub(crate) fn read_convention(map: &Map<String, Value>, default: Convention) -> 
     }
 }
 
-/// The contact list, checked non-empty and within [`MAX_CONTACTS`].
-pub(crate) fn contact_list<'a>(map: &'a Map<String, Value>, key: &str) -> Result<&'a Vec<Value>> {
+/// The contact list, checked non-empty and within `limit` contacts.
+pub(crate) fn contact_list<'a>(
+    map: &'a Map<String, Value>,
+    key: &str,
+    limit: usize,
+) -> Result<&'a Vec<Value>> {
     let list = array(map, key, "")?;
     if list.is_empty() {
         return Err(Error::invalid(key, "is empty"));
     }
-    if list.len() > MAX_CONTACTS {
+    if list.len() > limit {
         return Err(Error::invalid(
             key,
-            format!(
-                "has {} contacts, above the limit of {MAX_CONTACTS}",
-                list.len()
-            ),
+            format!("has {} contacts, above the limit of {limit}", list.len()),
         ));
     }
     Ok(list)
@@ -199,7 +200,7 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
     let mu = read_mu(map)?;
     read_lambda(map)?;
     let convention = read_convention(map, Convention::Paper)?;
-    let list = contact_list(map, "contacts")?;
+    let list = contact_list(map, "contacts", MAX_CONTACTS)?;
     let mut ranges = Vec::with_capacity(list.len());
     let mut prims = Vec::with_capacity(2 * list.len());
     for (c, item) in list.iter().enumerate() {
@@ -230,7 +231,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     let mu = read_mu(map)?;
     read_lambda(map)?;
     let convention = read_convention(map, Convention::Exact)?;
-    let list = contact_list(map, "edges")?;
+    let list = contact_list(map, "edges", MAX_CONTACTS)?;
     let mut edges = Vec::with_capacity(list.len());
     let mut prims = Vec::new();
     for (c, item) in list.iter().enumerate() {
