@@ -139,12 +139,18 @@ fn dot4(a: &[f64; 4], b: &[f64; 4]) -> f64 {
 /// Numerical rank of a set of wrenches (Gaussian elimination with full pivoting, relative
 /// tolerance 10⁻⁹ of the largest entry).
 pub fn rank(w: &[Wrench]) -> usize {
+    rank_with_tolerance(w, 1e-9)
+}
+
+/// [`rank`] with pivots below `relative` × the largest entry taken as zero. Comparing two
+/// tolerances tells whether rounding decides the rank (a nearly flat set of wrenches).
+pub fn rank_with_tolerance(w: &[Wrench], relative: f64) -> usize {
     let mut rows: Vec<Wrench> = w.to_vec();
     let max = rows.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
     if max.is_nan() || max <= 0.0 || !max.is_finite() {
         return 0;
     }
-    let tol = 1e-9 * max;
+    let tol = relative * max;
     let mut cols = [0usize, 1, 2];
     let mut r = 0;
     while r < 3 && r < rows.len() {

@@ -117,7 +117,14 @@ pub struct Solution {
     pub candidates: Vec<Candidate>,
     /// How the optimum was found: [`METHOD_PAPER`], [`METHOD_DEGENERATE`] or [`METHOD_FALLBACK`].
     pub method: &'static str,
+    /// Floating point decides the force-closure answer: Q at the optimum, the gap between R4
+    /// and R_fc4, or det[ω₁ ω₂ ω₃] is within [`UNCERTAIN`] (relative) of zero, so a
+    /// perturbation of the input at rounding level could flip `feasible`.
+    pub uncertain: bool,
 }
+
+/// Relative size below which a force-closure decision is reported as `uncertain`.
+pub const UNCERTAIN: f64 = 1e-9;
 
 /// Proposition 3 with the efficient procedure of section 3.4.
 pub const METHOD_PAPER: &str = "proposition 3";
@@ -457,9 +464,17 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
         face_distances: None,
         candidates: Vec::new(),
         method: METHOD_PAPER,
+        uncertain: false,
     };
+    // The sizes decisions are measured against: torques (τ units) and wrenches.
+    let tau_scale = s.unit.max(1.0);
+    let wrench_scale = 1.0 + problem.lambda * s.unit;
     let Some(range) = fc_range(&s.known, problem.alpha4, problem.lambda) else {
-        return Ok(empty);
+        let d123 = crate::wrench::det3(s.known[0], s.known[1], s.known[2]);
+        return Ok(Solution {
+            uncertain: d123.abs() < UNCERTAIN * wrench_scale,
+            ..empty
+        });
     };
     let range_type = range.range_type();
     let (i, j, k) = fourth_neighbours(&s.alphas);
@@ -478,6 +493,8 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
     };
     // Section 3.3: R4 ∩ R_fc4 must be non-empty (R_fc4 is open: Q = 0 at its ends).
     if !(r4[0] < range.hi && range.lo < r4[1]) {
+        let gap = (range.lo - r4[1]).max(r4[0] - range.hi);
+        solution.uncertain = gap < UNCERTAIN * tau_scale;
         return Ok(solution);
     }
     let mut method = METHOD_PAPER;
@@ -511,6 +528,7 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
     solution.method = method;
     solution.tau_opt = Some(tau_opt);
     solution.quality = s.quality(&range, tau_opt);
+    solution.uncertain = solution.quality < UNCERTAIN * wrench_scale;
     solution.face_distances = Some(s.faces.map(|f| f.eval(tau_opt)));
     solution.candidates = nominal
         .candidates

@@ -44,3 +44,30 @@ fn above_the_limit_is_refused() {
         "{e}"
     );
 }
+
+#[test]
+fn rounding_level_closure_is_flagged_uncertain() {
+    let contacts = |eps: f64| {
+        json!([
+            {"theta": 0.0, "tau": eps}, {"theta": std::f64::consts::FRAC_PI_2, "tau": -eps},
+            {"theta": std::f64::consts::PI, "tau": eps}, {"theta": 1.5 * std::f64::consts::PI, "tau": -eps}
+        ])
+    };
+    let answer = |eps: f64| -> Value {
+        let doc = json!({"contacts": contacts(eps)});
+        serde_json::from_str(&run("check", &doc.to_string()).unwrap()).unwrap()
+    };
+    // Torques of ±0.5: a clear force-closure grasp.
+    let v = answer(0.5);
+    assert_eq!(
+        (v["force_closure"].as_bool(), v["uncertain"].as_bool()),
+        (Some(true), Some(false)),
+        "{v}"
+    );
+    // Torques of ±1e-13: the wrenches nearly span only the force plane.
+    let v = answer(1e-13);
+    assert_eq!(v["uncertain"], true, "{v}");
+    // All torques zero: rank 2, not force closure, and nothing uncertain about it.
+    let v = answer(0.0);
+    assert_eq!(v["force_closure"], false, "{v}");
+}

@@ -10,7 +10,10 @@
 //! f_y, λτ], …]}`: force closure by the LP test of [`crate::closure::closure_lp`] (any number of
 //! contacts, exact even where no four primitive wrenches are force-closure), Q the Ferrari–Canny
 //! quality of the primitive wrenches ([`crate::quality::quality`], 0 when not force-closure),
-//! t* the LP margin (`null` when the origin is not even in the wrenches' affine hull).
+//! t* the LP margin (`null` when the origin is not even in the wrenches' affine hull), and
+//! `uncertain` when the margin or Q is within 1e-9 (relative) of zero, or the wrenches are
+//! flat only within the rank tolerance, where a rounding-level change of the input could flip
+//! `force_closure`.
 
 use super::fields::{index, number, object, only_keys, out, polygon};
 use super::regions::{
@@ -44,10 +47,21 @@ fn answer(wrenches: &[Wrench]) -> Result<Value> {
     } else {
         0.0
     };
+    // Floating point decides when the LP margin or Q is at rounding level, or when the LP
+    // and the exact hull disagree (the origin on a face): say so rather than flip silently.
+    let scale = wrenches.iter().fold(1.0_f64, |m, w| m.max(w[2].abs()));
+    let tiny = crate::fourth_finger::UNCERTAIN * scale;
+    // A set flat only within the rank tolerance is another rounding-level decision.
+    let flat_by_tolerance =
+        lp.rank < 3 && crate::closure::rank_with_tolerance(wrenches, 1e-15) == 3;
+    let uncertain = (lp.margin.is_finite() && lp.margin.abs() < tiny)
+        || (lp.force_closure && quality < tiny)
+        || (lp.margin > 0.0 && flat_by_tolerance);
     Ok(json!({
         "force_closure": lp.force_closure,
         "quality": out(quality),
         "margin": out(lp.margin),
+        "uncertain": uncertain,
         "rank": lp.rank,
         "wrenches": wrenches.iter().map(|w| json!([out(w[0]), out(w[1]), out(w[2])])).collect::<Vec<_>>(),
     }))

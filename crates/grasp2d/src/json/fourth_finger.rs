@@ -201,6 +201,7 @@ pub fn answer(s: &Solution) -> Value {
         })).collect::<Vec<_>>(),
         "reason": reason,
         "method": s.method,
+        "uncertain": s.uncertain,
     })
 }
 
@@ -245,6 +246,19 @@ mod tests {
         assert_eq!(v["wrenches"].as_array().unwrap().len(), 4);
         let bad = CASE1.replace("}}", "}, \"samples\": 1}");
         assert!(run_err(&bad).starts_with("samples: must be an integer"));
+    }
+
+    #[test]
+    fn uncertain_near_the_boundary_of_force_closure() {
+        assert_eq!(run_ok(CASE1)["uncertain"], false);
+        // An edge [end − 1e-12, end − 1e-13] just inside R_fc4 = (−∞, end): Q ≈ 1e-13.
+        let end = -1.754_489_759_865_223_4;
+        let doc = CASE1
+            .replace("-2.463", &format!("{}", end - 1e-12))
+            .replace("-0.160", &format!("{}", end - 1e-13));
+        let v = run_ok(&doc);
+        assert_eq!(v["feasible"], true, "{v}");
+        assert_eq!(v["uncertain"], true, "{v}");
     }
 
     #[test]
