@@ -16,7 +16,7 @@ matplotlib.use("Agg")  # no display; grasp2d.plot itself never touches pyplot
 from matplotlib.figure import Figure
 
 import grasp2d
-from conftest import paper_problems
+from conftest import paper_problems, run_script
 from grasp2d import plot
 
 SAMPLES = 41
@@ -335,3 +335,33 @@ def test_save_plots_one_file_per_problem(tmp_path: Path):
         plot.save_plots("regions", PAPER001, str(tmp_path / "r.jpg"))
     with pytest.raises(grasp2d.Grasp2dError, match=r"^--plot"):
         plot.save_plots("check", {}, str(tmp_path / "c.png"))
+
+
+# --- the command line: --plot and the demo's report ---------------------------------------
+
+
+def test_cli_plot_writes_the_figure_and_prints_the_answer(tmp_path: Path):
+    doc = tmp_path / "geo.json"
+    doc.write_text(json.dumps(GEOMETRIC))
+    r = run_script("fourth-finger", str(doc), "--plot", str(tmp_path / "geo.png"))
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout) == solve(GEOMETRIC, samples=None)  # the answer, no profile
+    assert_png(tmp_path / "geo.png")
+    doc = tmp_path / "regions.json"
+    doc.write_text(json.dumps([PAPER001, PAPER001]))
+    r = run_script("regions", str(doc), "--plot", str(tmp_path / "r.svg"))
+    assert r.returncode == 0, r.stderr
+    assert len(json.loads(r.stdout)) == 2
+    for k in (1, 2):
+        assert_svg(tmp_path / f"r-{k}.svg")
+    assert not (tmp_path / "r.svg").exists()
+
+
+def test_cli_plot_errors_are_bad_input(tmp_path: Path):
+    doc = tmp_path / "regions.json"
+    doc.write_text(json.dumps(PAPER001))
+    for path in (tmp_path / "r.jpg", tmp_path / "missing" / "r.png"):
+        r = run_script("regions", str(doc), "--plot", str(path))
+        assert r.returncode == 2 and r.stdout == b"", r.stderr
+        assert r.stderr.decode().startswith("grasp2d: error: --plot"), r.stderr
+        assert len(r.stderr.decode().splitlines()) == 1

@@ -2,8 +2,9 @@
 
 ``grasp2d fourth-finger FILE``, ``grasp2d regions FILE`` and ``grasp2d check FILE`` read one
 JSON document (FILE, or ``-`` for standard input) and print the JSON answer; a document that
-is an array of problems gives an array of answers. ``grasp2d demo`` solves the worked
-examples of the papers and compares them with the printed values.
+is an array of problems gives an array of answers; ``--plot FILE`` (fourth-finger, regions)
+also draws it with :mod:`grasp2d.plot`. ``grasp2d demo`` solves the worked examples of the
+papers, compares them with the printed values and writes a report with their figures.
 
 Exit status: 0 on success; 2 for bad input (unreadable file, malformed JSON, invalid
 fields) or bad usage, with a one-line ``grasp2d: error: <field>: <problem>`` on stderr and
@@ -32,6 +33,10 @@ DOCUMENT_COMMANDS = {
 }
 
 
+# The commands with a figure (``--plot FILE``, drawn by grasp2d.plot).
+PLOT_COMMANDS = ("fourth-finger", "regions")
+
+
 class InputError(Exception):
     """Bad input found by the CLI itself (e.g. an unreadable file); message is 'field: problem'."""
 
@@ -57,8 +62,14 @@ def read_document(path: str) -> str:
 
 def run_document(args: argparse.Namespace) -> int:
     """``grasp2d COMMAND FILE``: the answer of the Rust front end, printed as it comes."""
-    answer = _core.run(args.command, read_document(args.file))
-    # Plot options of later issues hook in here: they receive `args` and the answer text.
+    text = read_document(args.file)
+    answer = _core.run(args.command, text)
+    if getattr(args, "plot", None):
+        # Drawn before the answer is printed: a plot that cannot be written is bad input,
+        # with nothing on stdout.
+        from grasp2d import plot
+
+        plot.save_plots(args.command, text, args.plot)
     write_stdout(answer)
     return EXIT_OK
 
@@ -100,17 +111,26 @@ def build_parser() -> argparse.ArgumentParser:
     for name, help_text in DOCUMENT_COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
         p.add_argument("file", metavar="FILE", help="JSON document, or - for standard input")
+        if name in PLOT_COMMANDS:
+            p.add_argument(
+                "--plot",
+                metavar="FILE",
+                help="also draw the answer into FILE (.png or .svg); an array of problems "
+                "gives one file per problem, FILE-1.png, FILE-2.png, …",
+            )
         p.set_defaults(handler=run_document)
     p = sub.add_parser(
         "demo",
         help="solve the worked examples of the papers and compare with the printed values",
         description="Solve the five worked examples of paper 000 and print them beside the "
-        "paper's values (each checked to ±0.001).",
+        "paper's values (each checked to ±0.001), check paper 001's example, and write a "
+        "self-contained HTML report of all of them with their figures.",
     )
     p.add_argument(
         "--out",
         metavar="DIR",
-        help="also write the computed and printed values to DIR/paper000_examples.json",
+        help="write the report (DIR/report.html, its figures as PNG and SVG) and the values "
+        "(DIR/paper000_examples.json) into DIR; default: a new temporary directory",
     )
     p.set_defaults(handler=run_demo)
     return parser

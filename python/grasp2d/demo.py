@@ -2,7 +2,9 @@
 
 The examples (three known fingers and the edge of the fourth, at wrench level) and the
 values the paper prints come from the Rust core (``grasp2d._core.paper_examples()``);
-each is solved through the public API, :func:`grasp2d.fourth_finger`.
+each is solved through the public API, :func:`grasp2d.fourth_finger`. The demo then checks
+paper 001's example and writes the report of :mod:`grasp2d.report` (``report.html`` with
+the figures of every example) into ``--out DIR`` or a new temporary directory.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ import json
 import math
 import os
 import sys
+import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -192,28 +195,49 @@ def main(out: str | None = None, write: Callable[[str], None] = print) -> int:
         "edge table),",
         f"solved by grasp2d.fourth_finger (Rust core) in {elapsed * 1000:.1f} ms.",
     ]
-    if out is not None:
-        path = os.path.join(out, "paper000_examples.json")
-        record = [
-            {
-                "name": r.name,
-                "problem": r.problem,
-                "computed": r.computed,
-                "printed": r.printed,
-                "matches": r.checks,
-            }
-            for r in rows
-        ]
-        try:
-            os.makedirs(out, exist_ok=True)
-            with open(path, "w", encoding="utf-8") as f:
-                json.dump(record, f, indent=2, ensure_ascii=False)
-                f.write("\n")
-        except OSError as e:
-            raise invalid("--out", f"cannot write {path}: {e.strerror or e}") from None
-        text.append(f"Wrote {path}.")
+    # Paper 001's example and the report (figures of every example), into `out`.
+    from grasp2d import report
+
+    start = time.perf_counter()
+    sections = report.build_sections()
+    regions = sections[-1]
+    best = regions.answer["best"]
+    printed = report.paper001_example()["table"][0]
+    text += [
+        "",
+        f"Paper 001, section 5 (independent regions, μ = {report.paper001_example()['mu']:g}): "
+        f"best grasp {{{', '.join(best['grasp'])}}}, L = {best['min_length']:.4f} "
+        f"(paper: {printed['min_length']:.3f});",
+        f"L of its 12-row table: {regions.rows[-1][1]} {'✓' if regions.ok else '✗'}.",
+        "",
+    ]
+    out = tempfile.mkdtemp(prefix="grasp2d-demo-") if out is None else out
+    path = os.path.join(out, "paper000_examples.json")
+    record = [
+        {
+            "name": r.name,
+            "problem": r.problem,
+            "computed": r.computed,
+            "printed": r.printed,
+            "matches": r.checks,
+        }
+        for r in rows
+    ]
+    try:
+        os.makedirs(out, exist_ok=True)
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump(record, f, indent=2, ensure_ascii=False)
+            f.write("\n")
+        page = report.write_report(out, sections=sections)
+    except OSError as e:
+        raise invalid("--out", f"cannot write into {out}: {e.strerror or e}") from None
+    text += [
+        f"Wrote {path}",
+        f"and the report {page} (self-contained HTML, open it in a browser;",
+        f"its figures are beside it as PNG and SVG) in {time.perf_counter() - start:.1f} s.",
+    ]
     write("\n".join(text))
-    return 0 if matched == len(rows) else 1
+    return 0 if matched == len(rows) and regions.ok else 1
 
 
 if __name__ == "__main__":
