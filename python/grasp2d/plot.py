@@ -595,7 +595,7 @@ def plot_wrench_space(answer: Any, ax: Axes | None = None, ball_resolution: int 
             ax.plot(*np.array([w[i], w[j]]).T, color="tab:blue", lw=0.8, gid="P1-edge")
     for i, wi in enumerate(w):
         ax.scatter(*wi, color=COLORS[i], s=22, depthshade=False)
-        ax.text(*(wi * 1.08), f"ω{i + 1}", color=COLORS[i], fontsize=9)
+        ax.text(*wi, f"  ω{i + 1}", color=COLORS[i], fontsize=9, ha="left", va="bottom")
     if q > 0:
         u, s = np.meshgrid(
             np.linspace(0, 2 * np.pi, ball_resolution), np.linspace(0, np.pi, ball_resolution // 2)
