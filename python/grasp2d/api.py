@@ -86,7 +86,8 @@ def fourth_finger(
     Returns an :class:`Answer` with the fields of the JSON answer: ``tau_opt``, ``quality``,
     ``case``, ``degenerate``, ``feasible``, ``fc_range`` (``None`` when empty; an infinite end
     is ``None``), ``fc_range_type``, ``q_f``, ``internal_bounds``, ``face_distances``,
-    ``candidates`` and, for geometric input, ``point``.
+    ``candidates``, ``method``, ``reason``, ``uncertain``, ``wrenches`` and, for geometric
+    input, ``point``, ``t`` and ``fourth_edge`` (see the README for each).
 
     Example 3 of paper 000 (fingers on L12, L56, L78; the fourth on L67):
 
@@ -207,10 +208,11 @@ def check(
     ``contacts`` are, at wrench level, ``{"theta": θ, "tau": τ, "tau_t": τt}`` (or tuples;
     ``tau_t`` may be left out when ``mu`` is 0) — θ the direction of the normal force, τ its
     torque; with ``polygon``, ``{"edge": i, "t": t}`` (or ``(i, t)``). ``mu``, ``lambda_`` and
-    ``convention`` are as in :func:`regions`. Any number of contacts.
+    ``convention`` are as in :func:`regions`. Up to 1000 contacts.
 
     Returns an :class:`Answer` with ``force_closure`` (bool), ``quality`` (Q of the primitive
-    wrenches, 0 when not force-closure), ``margin`` (of the LP test), ``rank`` and ``wrenches``.
+    wrenches, 0 when not force-closure), ``margin`` (of the LP test), ``rank``, ``uncertain``
+    (floating point decides force closure) and ``wrenches``.
 
     The optimal grasp of example 3 of paper 000, frictionless:
 
