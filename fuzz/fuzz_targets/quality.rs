@@ -6,7 +6,8 @@
 //! four wrenches `tetrahedron_quality` agrees with `quality` bit for bit.
 #![no_main]
 
-use grasp2d::quality::{force_space_quality, quality, tetrahedron_faces, tetrahedron_quality};
+use grasp2d::force_space::q_f;
+use grasp2d::quality::{quality, tetrahedron_faces, tetrahedron_quality};
 use grasp2d::Wrench;
 use libfuzzer_sys::fuzz_target;
 
@@ -44,6 +45,6 @@ fuzz_target!(|data: &[u8]| {
         }
         (r, bad) => panic!("quality returned {r:?} with first non-finite wrench {bad:?}"),
     }
-    let q_f = force_space_quality(&floats);
-    assert!((0.0..=1.0).contains(&q_f), "Q_f = {q_f}");
+    let force_bound = q_f(&floats);
+    assert!((0.0..=1.0).contains(&force_bound), "Q_f = {force_bound}");
 });
