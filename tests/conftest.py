@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, settings
 
-from grasp2d import _core
+from grasp2d.demo import example_problems
 
 # Fixed seeds everywhere: the same examples on every run and in CI.
 settings.register_profile(
@@ -39,18 +39,7 @@ def run_script(*args: str, stdin: bytes | None = None) -> subprocess.CompletedPr
 
 def paper_problems() -> list:
     """(example, wrench-level document) for the five examples of paper 000."""
-    data = _core.paper_examples()
-    edges = data["edges"]
-    out = []
-    for ex in data["examples"]:
-        fingers = [
-            {"alpha": edges[e]["alpha"], "tau": t}
-            for e, t in zip(ex["finger_edges"], ex["tau"], strict=False)
-        ]
-        f = edges[ex["fourth_edge"]]
-        fourth = {"alpha": f["alpha"], "tau_min": f["tau_min"], "tau_max": f["tau_max"]}
-        out.append((ex, {"fingers": fingers, "fourth": fourth}))
-    return out
+    return example_problems()
 
 
 def batch_arrays(problems: list) -> tuple:

@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 import grasp2d
 from conftest import GRASP2D, paper_problems, run_script
 from grasp2d import _core, cli
+from strategies import json_values
 
 COMMANDS = ["fourth-finger", "regions", "check"]
 
@@ -257,47 +258,6 @@ def test_demo_out_unwritable_is_bad_input(capsys, tmp_path: Path):
 
 
 # --- any document: an answer or one named error, never a crash ----------------------------
-
-json_values = st.recursive(
-    st.none()
-    | st.booleans()
-    | st.integers(-(2**70), 2**70)
-    | st.floats(allow_nan=False, allow_infinity=False)
-    | st.text(max_size=8),
-    lambda children: (
-        st.lists(children, max_size=5)
-        | st.dictionaries(
-            st.sampled_from(
-                [
-                    "fingers",
-                    "fourth",
-                    "alpha",
-                    "tau",
-                    "tau_min",
-                    "tau_max",
-                    "polygon",
-                    "edge",
-                    "t",
-                    "fourth_edge",
-                    "lambda",
-                    "margin",
-                    "mu",
-                    "contacts",
-                    "edges",
-                    "theta",
-                    "tau_t",
-                    "center_of_mass",
-                    "convention",
-                    "samples",
-                    "x",
-                ]
-            ),
-            children,
-            max_size=6,
-        )
-    ),
-    max_leaves=30,
-)
 
 
 def _document_near(doc: dict):

@@ -25,6 +25,7 @@ from hypothesis import strategies as st
 
 import grasp2d
 from grasp2d import _core, cli
+from strategies import json_values, keys, numbers
 
 COMMANDS = ("fourth-finger", "regions", "check")
 
@@ -81,45 +82,6 @@ VALID = {
         {"polygon": OCTAGON, "contacts": [{"edge": i, "t": 0.3} for i in range(8)]},
     ],
 }
-
-# Any JSON value, with numbers from every corner of f64 (no NaN/inf: JSON has none).
-numbers = st.one_of(
-    st.integers(min_value=-(2**63), max_value=2**63),
-    st.floats(allow_nan=False, allow_infinity=False),
-    st.sampled_from([0.0, -0.0, 1e-300, 5e-324, 1e12, 1e13, 1.7976931348623157e308, math.pi]),
-)
-json_values = st.recursive(
-    st.one_of(st.none(), st.booleans(), numbers, st.text(max_size=8)),
-    lambda children: st.one_of(
-        st.lists(children, max_size=5),
-        st.dictionaries(st.text(max_size=10), children, max_size=5),
-    ),
-    max_leaves=25,
-)
-keys = st.sampled_from(
-    [
-        "fingers",
-        "fourth",
-        "alpha",
-        "tau",
-        "tau_min",
-        "tau_max",
-        "polygon",
-        "edge",
-        "t",
-        "fourth_edge",
-        "margin",
-        "lambda",
-        "samples",
-        "mu",
-        "contacts",
-        "theta",
-        "tau_t",
-        "edges",
-        "center_of_mass",
-        "convention",
-    ]
-)
 
 
 def finite_everywhere(value) -> bool:
