@@ -76,13 +76,29 @@ fn solve_with_extras(p: &Problem, samples: Option<usize>) -> Result<(Solution, V
     Ok((s, v))
 }
 
-fn three_fingers(map: &Map<String, Value>) -> Result<&Vec<Value>> {
-    let fingers = array(map, "fingers", "")?;
-    if fingers.len() != 3 {
+/// The three known fingers, each an object with exactly the keys `keys`, read by `finger`
+/// (which gets the object and its path, e.g. `fingers[1]`).
+fn three_fingers(
+    map: &Map<String, Value>,
+    keys: &[&str],
+    finger: impl Fn(&Map<String, Value>, &str) -> Result<Finger>,
+) -> Result<[Finger; 3]> {
+    let list = array(map, "fingers", "")?;
+    if list.len() != 3 {
         return Err(Error::invalid(
             "fingers",
-            format!("needs exactly 3 known fingers, got {}", fingers.len()),
+            format!("needs exactly 3 known fingers, got {}", list.len()),
         ));
+    }
+    let mut fingers = [Finger {
+        alpha: 0.0,
+        tau: 0.0,
+    }; 3];
+    for (i, (slot, f)) in fingers.iter_mut().zip(list).enumerate() {
+        let path = format!("fingers[{i}]");
+        let fm = object(f, &path)?;
+        only_keys(fm, keys, &path)?;
+        *slot = finger(fm, &path)?;
     }
     Ok(fingers)
 }
@@ -94,19 +110,12 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         return solve_geometric(map);
     }
     only_keys(map, WRENCH_KEYS, "")?;
-    let mut fingers = [Finger {
-        alpha: 0.0,
-        tau: 0.0,
-    }; 3];
-    for (i, f) in three_fingers(map)?.iter().enumerate() {
-        let path = format!("fingers[{i}]");
-        let fm = object(f, &path)?;
-        only_keys(fm, &["alpha", "tau"], &path)?;
-        fingers[i] = Finger {
-            alpha: number(fm, "alpha", &path)?,
-            tau: number(fm, "tau", &path)?,
-        };
-    }
+    let fingers = three_fingers(map, &["alpha", "tau"], |fm, path| {
+        Ok(Finger {
+            alpha: number(fm, "alpha", path)?,
+            tau: number(fm, "tau", path)?,
+        })
+    })?;
     let fourth = map
         .get("fourth")
         .ok_or_else(|| Error::invalid("fourth", "is missing (or give a polygon)"))?;
@@ -129,21 +138,14 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
 fn solve_geometric(map: &Map<String, Value>) -> Result<Value> {
     only_keys(map, GEOMETRIC_KEYS, "")?;
     let poly = polygon(map, "")?;
-    let mut fingers = [Finger {
-        alpha: 0.0,
-        tau: 0.0,
-    }; 3];
-    for (i, f) in three_fingers(map)?.iter().enumerate() {
-        let path = format!("fingers[{i}]");
-        let fm = object(f, &path)?;
-        only_keys(fm, &["edge", "t"], &path)?;
-        let edge = poly.edge_checked(index(fm, "edge", &path)?, &join(&path, "edge"))?;
-        let t = edge.check_t(number(fm, "t", &path)?, &join(&path, "t"))?;
-        fingers[i] = Finger {
+    let fingers = three_fingers(map, &["edge", "t"], |fm, path| {
+        let edge = poly.edge_checked(index(fm, "edge", path)?, &join(path, "edge"))?;
+        let t = edge.check_t(number(fm, "t", path)?, &join(path, "t"))?;
+        Ok(Finger {
             alpha: edge.alpha,
             tau: edge.tau_at(t),
-        };
-    }
+        })
+    })?;
     let e4 = poly.edge_checked(index(map, "fourth_edge", "")?, "fourth_edge")?;
     let mut p = Problem {
         fingers,
