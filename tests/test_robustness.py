@@ -37,16 +37,7 @@ FOURTH = {
     ],
     "fourth": {"alpha": 4.112, "tau_min": -2.463, "tau_max": -0.160},
 }
-OCTAGON = [
-    [-1.403, -0.352],
-    [-1.402, 0.647],
-    [-0.276, 0.975],
-    [0.296, 2.247],
-    [0.797, 1.447],
-    [0.295, 0.148],
-    [2.195, -1.154],
-    [-0.604, -1.151],
-]
+OCTAGON = grasp2d.paper_object().tolist()
 VALID = {
     "fourth-finger": [
         FOURTH,

@@ -241,15 +241,7 @@ mod tests {
     use crate::friction::{primitives, Convention};
     use crate::wrench::Wrench;
 
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use crate::test_rng::Rng;
 
     fn paper_primitives() -> Vec<Primitive> {
         let rows = [(1.570, 0.331), (4.112, 0.083), (4.957, 0.278)];

@@ -577,16 +577,7 @@ mod tests {
     use super::*;
     use std::f64::consts::TAU;
 
-    /// A tiny deterministic generator (xorshift), enough for a unit test.
-    struct Rng(u64);
-    impl Rng {
-        fn next(&mut self) -> f64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
+    use crate::test_rng::Rng;
 
     #[test]
     fn paper_procedure_reaches_the_exhaustive_optimum() {

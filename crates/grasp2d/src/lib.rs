@@ -35,6 +35,8 @@ pub mod nominal;
 pub mod polygon;
 pub mod quality;
 pub mod regions;
+#[cfg(test)]
+mod test_rng;
 pub mod wrench;
 
 pub use error::{Error, Result};

@@ -1,0 +1,13 @@
+//! A tiny deterministic generator (xorshift64) for the unit tests: fixed seeds, no dependency.
+
+/// xorshift64; `next` gives a uniform f64 in [0, 1).
+pub(crate) struct Rng(pub(crate) u64);
+
+impl Rng {
+    pub(crate) fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
