@@ -479,12 +479,13 @@ def plot_face_distances(answer: Any, ax: Axes | None = None, title: str | None =
             va="center",
         )
     top = float(np.nanmax(faces[:, :3])) if faces.size else 1.0
-    ax.set_ylim(0, 1.12 * max(top, float(faces[0, 3]) if faces.size else 0.0, 1e-9))
+    # Headroom above the curves holds the legend, so it never covers D or Q.
+    ax.set_ylim(0, 1.6 * max(top, float(faces[0, 3]) if faces.size else 0.0, 1e-9))
     ax.set_xlim(tau[0], tau[-1]) if tau[0] < tau[-1] else None
     ax.set_xlabel(f"τ4 ({TAU_UNIT})")
     ax.set_ylabel(f"D, Q ({WRENCH_UNIT})")
     ax.set_title(title or "Face distances of P1 along the fourth edge", fontsize=10)
-    ax.legend(fontsize=7.5, loc="best", framealpha=0.9)
+    ax.legend(fontsize=7, loc="upper center", ncol=3, framealpha=0.9)
     ax.grid(alpha=0.3)
     return ax
 
