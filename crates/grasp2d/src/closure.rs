@@ -262,22 +262,7 @@ mod tests {
     use crate::wrench::wrench;
     use std::f64::consts::{FRAC_PI_2, PI};
 
-    /// xorshift for deterministic tests without dependencies.
-    pub(crate) struct Rng(u64);
-    impl Rng {
-        pub(crate) fn new(seed: u64) -> Self {
-            Rng(seed.max(1))
-        }
-        pub(crate) fn next(&mut self) -> f64 {
-            self.0 ^= self.0 << 13;
-            self.0 ^= self.0 >> 7;
-            self.0 ^= self.0 << 17;
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
-        }
-        pub(crate) fn range(&mut self, a: f64, b: f64) -> f64 {
-            a + (b - a) * self.next()
-        }
-    }
+    use crate::test_rng::Rng;
 
     #[test]
     fn cofactors_give_a_null_vector() {

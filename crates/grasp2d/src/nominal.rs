@@ -401,13 +401,8 @@ mod tests {
 
     #[test]
     fn nominal_range_matches_a_dense_cofactor_scan() {
-        let mut seed = 0x2545f4914f6cdd1du64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::test_rng::Rng(0x2545f4914f6cdd1d);
+        let mut next = move || rng.next();
         let mut checked = 0;
         for _ in 0..200 {
             let th: [f64; 4] = std::array::from_fn(|_| next() * std::f64::consts::TAU);
