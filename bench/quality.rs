@@ -5,7 +5,7 @@
 //! giving its two friction-cone edge wrenches (μ = 0.3), so most points are hull vertices.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use grasp2d::quality::{quality, tetrahedron_quality};
+use grasp2d::metrics::quality::{quality, tetrahedron_quality};
 use grasp2d::Wrench;
 use std::f64::consts::TAU;
 use std::hint::black_box;

@@ -9,9 +9,9 @@
 //!   The ratio MILP / two-LP is printed to stderr.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use grasp2d::decomposition::{decompose, Grasp};
 use grasp2d::examples::{REGIONS_CONTACTS, REGIONS_MU};
-use grasp2d::friction::Convention;
+use grasp2d::regions::decomposition::{decompose, Grasp};
+use grasp2d::regions::friction::Convention;
 use grasp2d::regions::{max_min_box, milp_max_min_length, solve, Branch, RegionProblem};
 use std::hint::black_box;
 use std::time::Instant;

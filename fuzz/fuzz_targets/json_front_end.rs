@@ -1,4 +1,4 @@
-//! The JSON front end (`grasp2d::json::run`) on arbitrary bytes, for every command.
+//! The JSON front end (`grasp2d_json::run`) on arbitrary bytes, for every command.
 //!
 //! Properties: no panic on any input; an `Ok` answer is valid JSON whose numbers are all
 //! finite. (serde_json prints a NaN or inf `f64` as `null`, which this cannot tell from a
@@ -22,8 +22,8 @@ fn check_finite(v: &Value) {
 
 fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);
-    for &command in grasp2d::json::COMMANDS {
-        if let Ok(answer) = grasp2d::json::run(command, &text) {
+    for &command in grasp2d_json::COMMANDS {
+        if let Ok(answer) = grasp2d_json::run(command, &text) {
             let parsed: Value = serde_json::from_str(&answer)
                 .unwrap_or_else(|e| panic!("{command}: answer is not JSON ({e}): {answer}"));
             check_finite(&parsed);

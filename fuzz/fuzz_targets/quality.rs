@@ -6,8 +6,8 @@
 //! four wrenches `tetrahedron_quality` agrees with `quality` bit for bit.
 #![no_main]
 
-use grasp2d::force_space::q_f;
-use grasp2d::quality::{quality, tetrahedron_faces, tetrahedron_quality};
+use grasp2d::fourth_finger::force_space::q_f;
+use grasp2d::metrics::quality::{quality, tetrahedron_faces, tetrahedron_quality};
 use grasp2d::Wrench;
 use libfuzzer_sys::fuzz_target;
 

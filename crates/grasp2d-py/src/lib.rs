@@ -1,7 +1,7 @@
 //! Python bindings: the module `grasp2d._core`. The user-facing API is the Python package
 //! `grasp2d` (python/grasp2d), which wraps these functions.
 //!
-//! * [`run`] — the JSON front end of the core (`grasp2d::json::run`), shared with the CLI;
+//! * [`run`] — the JSON front end of the core (`grasp2d_json::run`), shared with the CLI;
 //! * [`fourth_finger_batch`] — many fourth-finger problems from numpy arrays, solved in Rust
 //!   with the GIL released;
 //! * [`paper_examples`] — the worked examples of paper 000 and the papers' object, for the demo.
@@ -65,7 +65,7 @@ fn invalid(py: Python<'_>, field: impl Into<String>, reason: impl Into<String>) 
 fn run(py: Python<'_>, command: &str, document: &str) -> PyResult<String> {
     let command = command.to_owned();
     let document = document.to_owned();
-    py.detach(move || grasp2d::json::run(&command, &document))
+    py.detach(move || grasp2d_json::run(&command, &document))
         .map_err(|e| to_py_err(py, e))
 }
 
@@ -256,7 +256,8 @@ fn batch_problems(
         }
     }
     // The core's own rule for λ (finite, within LAMBDA_RANGE), under the Python name.
-    if let Err(Error::InvalidInput { reason, .. }) = grasp2d::wrench::check_lambda(lambda) {
+    if let Err(Error::InvalidInput { reason, .. }) = grasp2d::geometry::wrench::check_lambda(lambda)
+    {
         return Err(invalid(py, "lambda_", reason));
     }
     if !margin.is_finite() || margin < 0.0 {
@@ -370,8 +371,8 @@ fn paper_object(py: Python<'_>) -> PyResult<Bound<'_, PyArray2<f64>>> {
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
-    m.add("MAX_DOCUMENT_BYTES", grasp2d::json::MAX_DOCUMENT_BYTES)?;
-    m.add("COMMANDS", grasp2d::json::COMMANDS.to_vec())?;
+    m.add("MAX_DOCUMENT_BYTES", grasp2d_json::MAX_DOCUMENT_BYTES)?;
+    m.add("COMMANDS", grasp2d_json::COMMANDS.to_vec())?;
     m.add("Grasp2dError", py.get_type::<Grasp2dError>())?;
     m.add("SolverError", py.get_type::<SolverError>())?;
     m.add_function(wrap_pyfunction!(run, m)?)?;

@@ -4,7 +4,7 @@
 //! The object of Figure 3 of paper 000 (also Figure 4 of paper 001) is lost from the
 //! OCR text; NOTES.md rebuilds it from the edge table (centre of mass at the origin).
 
-use crate::polygon::{Point, Polygon};
+use crate::geometry::polygon::{Point, Polygon};
 
 /// One row of the edge table of paper 000 (section 4).
 #[derive(Debug, Clone, Copy, PartialEq)]

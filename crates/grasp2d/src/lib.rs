@@ -2,43 +2,48 @@
 //!
 //! Force-closure grasps of planar polygonal objects, after Cornellà & Suárez.
 //!
-//! Paper 000, *On 2D 4-finger frictionless optimal grasps* (one module per section):
-//! * [`wrench`] — wrenches ω = (cos α, sin α, λτ) (section 2.1);
-//! * [`quality`] — the Ferrari–Canny quality Q (eq. 1–2);
-//! * [`face_distance`] — the face distance D(τ), its zero, limit and maximum (eq. 3–11);
-//! * [`force_space`] — Q_f and the internal bounds C_ij (eq. 12, Definition 1, Lemma 1);
-//! * [`fc_range`] — the force-closure range R_fc4 and its type (eq. 13–19, Proposition 2);
-//! * [`fourth_finger`] — the optimal fourth finger (Proposition 3, sections 3.3–3.4).
+//! The crate is laid out like the two papers, over shared machinery:
 //!
-//! Paper 001, *Computation of force-closure independent regions through grasp decomposition*:
-//! * [`nominal`] — nominal ranges and their types (Definition 2, Proposition 1, eq. 10–16);
-//! * [`closure`] — force-closure tests: sign(δ) ≠ sign(ε) (eq. 17–19) and an LP test for N contacts;
-//! * [`friction`] — friction contacts as primitive wrenches (eq. 2–7, 21–22);
-//! * [`decomposition`] — non-redundant grasps of an N-contact grasp (section 4);
-//! * [`regions`] — maximal independent regions (section 3.4, Proposition 2, eq. 23–29).
+//! * [`geometry`] — the plain data: [`Polygon`] and its [`Edge`]s, [`Wrench`] and the
+//!   3-vector helpers, the exact convex hull and the polynomial root finder;
+//! * [`metrics`] — what is measured on a set of wrenches: the Ferrari–Canny quality Q
+//!   (paper 000, eq. 1–2), the force-closure tests (cofactors, rank, LP) and [`metrics::check`];
+//! * [`fourth_finger`] — paper 000, *On 2D 4-finger frictionless optimal grasps*: the face
+//!   distances (eq. 3–11), Q_f and the internal bounds (eq. 12, Lemma 1), the force-closure
+//!   range R_fc4 (eq. 13–19, Proposition 2) and the optimal fourth finger (Proposition 3,
+//!   sections 3.3–3.4);
+//! * [`regions`] — paper 001, *Computation of force-closure independent regions through
+//!   grasp decomposition*: nominal ranges (Definition 2, eq. 10–16), the force-closure
+//!   condition sign(δ) ≠ sign(ε) (eq. 17–19), friction primitives (eq. 2–7, 21–22), the
+//!   decomposition (section 4) and the maximal independent regions (section 3.4, eq. 23–29);
+//! * [`examples`] — the papers' worked examples, as data;
+//! * [`tolerances`] — every numerical tolerance, named once.
 //!
-//! [`json`] is the document front end shared by the CLI and the Python bindings, and
-//! [`polygon`] the object model. Every public function returns [`Result`]; no input makes
-//! grasp2d panic.
+//! The core knows no JSON and no Python: the document front end is the `grasp2d-json`
+//! crate and the bindings are `grasp2d-py`. Every public function returns [`Result`]; no
+//! input makes grasp2d panic.
+//!
+//! ```
+//! use grasp2d::fourth_finger::{solve, Problem};
+//!
+//! // Paper 000, example 3: three fingers (α, τ) and the fourth finger's edge.
+//! let problem = Problem::new([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112, [-2.463, -0.160]);
+//! let best = solve(&problem)?;
+//! assert!((best.tau_opt.unwrap() - (-0.938)).abs() < 1e-3);
+//! assert!((best.quality - 0.167).abs() < 1e-3);
+//! # Ok::<(), grasp2d::Error>(())
+//! ```
 
-pub mod closure;
-pub mod decomposition;
 pub mod error;
 pub mod examples;
-pub mod face_distance;
-pub mod fc_range;
-pub mod force_space;
 pub mod fourth_finger;
-pub mod friction;
-pub mod json;
-pub mod nominal;
-pub mod polygon;
-pub mod quality;
+pub mod geometry;
+pub mod metrics;
 pub mod regions;
 #[cfg(test)]
 mod test_rng;
-pub mod wrench;
+pub mod tolerances;
 
 pub use error::{Error, Result};
-pub use polygon::{Edge, Point, Polygon};
-pub use wrench::Wrench;
+pub use geometry::polygon::{Edge, Point, Polygon};
+pub use geometry::wrench::Wrench;

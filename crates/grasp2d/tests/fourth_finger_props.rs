@@ -1,8 +1,8 @@
 //! Property tests of the fourth-finger solver against brute force (fixed seeds):
 //! an independent tetrahedron quality, a dense search over the edge, and a scan of R_fc4.
 
-use grasp2d::fc_range::range_type_from_directions;
-use grasp2d::force_space::q_f;
+use grasp2d::fourth_finger::fc_range::range_type_from_directions;
+use grasp2d::fourth_finger::force_space::q_f;
 use grasp2d::fourth_finger::{solve, Problem, RangeType, METHOD_PAPER};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};

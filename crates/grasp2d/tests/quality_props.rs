@@ -6,9 +6,9 @@
 //! Sets are small (N = 4..12) and include integer-grid points, which make duplicates,
 //! coplanar subsets and an origin exactly on a face common. Seeds are fixed.
 
-use grasp2d::force_space::q_f;
-use grasp2d::quality::{quality, tetrahedron_faces, tetrahedron_quality};
-use grasp2d::wrench::wrench;
+use grasp2d::fourth_finger::force_space::q_f;
+use grasp2d::geometry::wrench::wrench;
+use grasp2d::metrics::quality::{quality, tetrahedron_faces, tetrahedron_quality};
 use grasp2d::Wrench;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};

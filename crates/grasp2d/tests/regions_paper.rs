@@ -1,11 +1,11 @@
 //! Paper 001's worked example (section 5): the 12-row table, its ranking, and eq. 30–33.
 
-use grasp2d::decomposition::decompose;
 use grasp2d::examples::{
     COMBINATION_4_DELTA, COMBINATION_4_DELTA_TORQUES, COMBINATION_4_EPSILON,
     COMBINATION_4_EPSILON_TORQUES, REGIONS_CONTACTS, REGIONS_MU, REGIONS_TABLE,
 };
-use grasp2d::friction::Convention;
+use grasp2d::regions::decomposition::decompose;
+use grasp2d::regions::friction::Convention;
 use grasp2d::regions::{solve, RegionProblem};
 
 fn problem() -> RegionProblem {

@@ -1,13 +1,8 @@
-//! Force-closure tests (paper 001, section 3.2, eq. 17–20; and a general test for N wrenches).
+//! Force-closure tests of a set of wrenches (paper 001, eq. 9 and ref. 7).
 //!
-//! Three tests, independent of one another so that each can check the others:
+//! Two tests, independent of each other and of paper 001's condition sign(δ) ≠ sign(ε)
+//! ([`crate::regions::condition`]), so that each can check the others:
 //!
-//! * [`Condition`]: the paper's necessary and sufficient condition for four frictionless
-//!   contacts, sign(δ) ≠ sign(ε) (eq. 17) with δ = β_{j,h}τ_j + β_{k,h}τ_k − τ_h (eq. 18) and
-//!   ε = β_{j,i}τ_j + β_{k,i}τ_k − τ_i (eq. 19), τ_j, τ_k the Limited and τ_h, τ_i the Infinite
-//!   torques of [`crate::nominal::split`]. δ and ε are linear forms in the four torques whose
-//!   coefficients depend on the directions only; with friction (eq. 21–22) they become affine
-//!   in the normal torques ([`crate::decomposition`]).
 //! * [`cofactors`] / [`cofactor_sign`]: four wrenches are force-closure iff their four signed
 //!   3×3 cofactors c_m = (−1)^m det(ω without m) share one strict sign (then Σ c_m ω_m = 0 with
 //!   all c_m of one sign and rank 3, i.e. the origin is strictly inside the tetrahedron P₁,
@@ -18,15 +13,13 @@
 //!   closure, ref. 7 of the paper) iff t* > 0 and the wrenches have rank 3; t* is the margin.
 
 use crate::error::{finite, Error, Result};
-use crate::nominal::{self, Split};
-use crate::wrench::{det3, norm3, Wrench};
-use microlp::{ComparisonOp, OptimizationDirection, Problem};
+use crate::geometry::wrench::{det3, norm3, Wrench};
+use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp};
 
 /// Largest number of wrenches [`closure_lp`] accepts (the LP has one variable per wrench).
 pub const MAX_WRENCHES: usize = 10_000;
 
-/// The LP margin t* must exceed this for force closure (weights sum to 1, so t* ≤ 1/N).
-pub const MARGIN_TOL: f64 = 1e-9;
+pub use crate::tolerances::LP_MARGIN as MARGIN_TOL;
 
 /// The four signed cofactors c_m = (−1)^m det(ω without ω_m) (m = 0..3), so that
 /// Σ c_m ω_m = 0. Each is linear in the three torques it involves.
@@ -55,7 +48,7 @@ pub fn cofactor_sign(w: &[Wrench; 4]) -> i8 {
     for (m, &cm) in c.iter().enumerate() {
         let scale = if n[m] > 0.0 { total / n[m] } else { 0.0 };
         // NaN-safe: a NaN cofactor is not a strict sign.
-        if cm.is_nan() || cm.abs() <= 1e-12 * scale {
+        if cm.is_nan() || cm.abs() <= crate::tolerances::COFACTOR * scale {
             return 0;
         }
         let s = if cm > 0.0 { 1 } else { -1 };
@@ -78,68 +71,10 @@ pub fn is_force_closure_4(w: &[Wrench; 4]) -> Result<bool> {
     Ok(cofactor_sign(w) != 0)
 }
 
-/// The condition of eq. 17–19 for four frictionless contacts of directions θ₀..θ₃.
-///
-/// `delta` and `epsilon` are the coefficients of δ (eq. 18) and ε (eq. 19) on the four torques
-/// (in the order given): δ = Σ `delta[m]`·τ_m. The contacts are force-closure iff δ·ε < 0.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Condition {
-    /// The Limited pair (j, k) and the Infinite pair (h, i).
-    pub split: Split,
-    /// Coefficients of δ: β_{j,h} at j, β_{k,h} at k, −1 at h, 0 at i.
-    pub delta: [f64; 4],
-    /// Coefficients of ε: β_{j,i} at j, β_{k,i} at k, −1 at i, 0 at h.
-    pub epsilon: [f64; 4],
-}
-
-impl Condition {
-    /// Build the condition from the directions; `Ok(None)` when the forces do not positively
-    /// span the plane (no torques give force closure).
-    pub fn new(thetas: &[f64; 4]) -> Result<Option<Self>> {
-        let Some(split) = nominal::split(thetas)? else {
-            return Ok(None);
-        };
-        let [j, k] = split.limited;
-        let [h, i] = split.infinite;
-        let form = |target: usize| -> Result<[f64; 4]> {
-            let [bj, bk] = nominal::beta(thetas[target], thetas[j], thetas[k])?;
-            let mut f = [0.0; 4];
-            f[j] = bj;
-            f[k] = bk;
-            f[target] = -1.0;
-            Ok(f)
-        };
-        Ok(Some(Condition {
-            split,
-            delta: form(h)?,
-            epsilon: form(i)?,
-        }))
-    }
-
-    /// δ at the torques `tau` (eq. 18).
-    pub fn delta_at(&self, tau: &[f64; 4]) -> f64 {
-        dot4(&self.delta, tau)
-    }
-
-    /// ε at the torques `tau` (eq. 19).
-    pub fn epsilon_at(&self, tau: &[f64; 4]) -> f64 {
-        dot4(&self.epsilon, tau)
-    }
-
-    /// sign(δ) ≠ sign(ε) with both nonzero (eq. 17): force closure.
-    pub fn holds(&self, tau: &[f64; 4]) -> bool {
-        self.delta_at(tau) * self.epsilon_at(tau) < 0.0
-    }
-}
-
-fn dot4(a: &[f64; 4], b: &[f64; 4]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
 /// Numerical rank of a set of wrenches (Gaussian elimination with full pivoting, relative
 /// tolerance 10⁻⁹ of the largest entry).
 pub fn rank(w: &[Wrench]) -> usize {
-    rank_with_tolerance(w, 1e-9)
+    rank_with_tolerance(w, crate::tolerances::RANK)
 }
 
 /// [`rank`] with pivots below `relative` × the largest entry taken as zero. Comparing two
@@ -213,7 +148,7 @@ pub fn closure_lp(w: &[Wrench]) -> Result<ClosureLp> {
         }
     }
     let rank = rank(w);
-    let mut p = Problem::new(OptimizationDirection::Maximize);
+    let mut p = Lp::new(OptimizationDirection::Maximize);
     let t = p.add_var(1.0, (f64::NEG_INFINITY, 1.0));
     let beta: Vec<_> = w
         .iter()
@@ -259,10 +194,8 @@ pub fn force_closure_margin(wrenches: &[Wrench]) -> Result<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::wrench::wrench;
+    use crate::geometry::wrench::wrench;
     use std::f64::consts::{FRAC_PI_2, PI};
-
-    use crate::test_rng::Rng;
 
     #[test]
     fn cofactors_give_a_null_vector() {
@@ -300,47 +233,6 @@ mod tests {
         assert_eq!(cofactor_sign(&w3), 0);
         assert!(is_force_closure(&w2).unwrap());
         assert_ne!(cofactor_sign(&w2), 0);
-    }
-
-    #[test]
-    fn three_tests_agree_on_random_quadruples() {
-        let mut rng = Rng::new(7);
-        let (mut fc, mut not) = (0, 0);
-        for _ in 0..400 {
-            let th: [f64; 4] = std::array::from_fn(|_| rng.range(0.0, std::f64::consts::TAU));
-            let tau: [f64; 4] = std::array::from_fn(|_| rng.range(-2.0, 2.0));
-            let w: [Wrench; 4] = std::array::from_fn(|m| wrench(th[m], tau[m], 1.0));
-            let cof = cofactor_sign(&w) != 0;
-            let lp = is_force_closure(&w).unwrap();
-            assert_eq!(cof, lp, "{th:?} {tau:?}");
-            match Condition::new(&th).unwrap() {
-                Some(c) => assert_eq!(c.holds(&tau), cof, "{th:?} {tau:?}"),
-                None => assert!(!cof),
-            }
-            if cof {
-                fc += 1
-            } else {
-                not += 1
-            }
-        }
-        assert!(fc > 30 && not > 30, "{fc} {not}");
-    }
-
-    #[test]
-    fn delta_is_a_scaled_cofactor() {
-        let th = [
-            0.0,
-            100f64.to_radians(),
-            190f64.to_radians(),
-            270f64.to_radians(),
-        ];
-        let c = Condition::new(&th).unwrap().unwrap();
-        let [j, k] = c.split.limited;
-        let [h, _] = c.split.infinite;
-        let tau = [0.3, -0.7, 1.1, 0.4];
-        let w: [Wrench; 4] = std::array::from_fn(|m| wrench(th[m], tau[m], 1.0));
-        let d = det3(w[j], w[k], w[h]) / (th[j] - th[k]).sin();
-        assert!((c.delta_at(&tau) - d).abs() < 1e-12);
     }
 
     #[test]

@@ -25,8 +25,8 @@
 //! a region maps to the torques of the two primitive wrenches.
 
 use crate::error::{finite, Error, Result};
-use crate::polygon::{Edge, Point};
-use crate::wrench::Wrench;
+use crate::geometry::polygon::{Edge, Point};
+use crate::geometry::wrench::Wrench;
 use std::f64::consts::FRAC_PI_2;
 
 /// Which torque convention a friction contact uses (module docs).
@@ -117,7 +117,7 @@ impl Primitive {
 
     /// The wrench for normal torque `tau_n` and metric factor λ.
     pub fn wrench(&self, tau_n: f64, lambda: f64) -> Wrench {
-        crate::wrench::wrench(self.theta, self.torque(tau_n), lambda)
+        crate::geometry::wrench::wrench(self.theta, self.torque(tau_n), lambda)
     }
 
     /// The paper's label: 1-based contact index plus `r`/`l` (e.g. `"2l"`).
@@ -204,7 +204,7 @@ pub fn edge_primitives(
 mod tests {
     use super::*;
     use crate::examples::paper_object;
-    use crate::polygon::torque;
+    use crate::geometry::polygon::torque;
 
     #[test]
     fn paper_table_tau_t_on_the_rebuilt_object() {

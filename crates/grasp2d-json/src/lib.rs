@@ -11,7 +11,7 @@ pub mod fields;
 pub mod fourth_finger;
 pub mod regions;
 
-use crate::error::{Error, Result};
+use grasp2d::error::{Error, Result};
 use serde_json::Value;
 
 /// Largest document accepted, in bytes (documented in the README).

@@ -6,7 +6,7 @@
 //! edge), so a set of regions is a box in τ_n-space.
 //!
 //! For one non-redundant grasp the force-closure set is {δε < 0} with δ, ε affine in τ_n
-//! ([`crate::decomposition`]). Proposition 2: the box is inside it iff all its vertices v satisfy
+//! ([`crate::regions::decomposition`]). Proposition 2: the box is inside it iff all its vertices v satisfy
 //! (δ_v ≥ 0 and ε_v ≤ 0) or (δ_v ≤ 0 and ε_v ≥ 0) with the *same* choice for every vertex
 //! (eq. 23): the set is the union of two convex sets, and a convex box lies in the union only by
 //! lying in one of them (the boundary δ = 0 or ε = 0 is included, as in the paper; the open
@@ -33,10 +33,10 @@
 //! force-closure set, as in the paper; a larger box covered only by the union of several could
 //! exist.
 
-use crate::closure::cofactor_sign;
-use crate::decomposition::{self, Affine, Grasp};
 use crate::error::{finite, Error, Result};
-use crate::friction::{self, Convention, Primitive};
+use crate::metrics::closure::cofactor_sign;
+use crate::regions::decomposition::{self, Affine, Grasp};
+use crate::regions::friction::{self, Convention, Primitive};
 use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp, Variable};
 use rayon::prelude::*;
 
@@ -813,7 +813,7 @@ pub fn milp_max_min_length(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::friction::Convention;
+    use crate::regions::friction::Convention;
 
     fn paper() -> RegionProblem {
         RegionProblem::with_friction(

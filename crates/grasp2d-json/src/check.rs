@@ -1,29 +1,24 @@
 //! `grasp2d check`: is a given grasp force-closure, and how good is it?
 //!
-//! Same contact descriptions as `regions` ([`super::regions`]), with one contact point each:
+//! Same contact descriptions as `regions` ([`crate::regions`]), with one contact point each:
 //! wrench-level `{"mu": 0.3, "contacts": [{"theta": 1.570, "tau": 0.2, "tau_t": 0.331}, …],
 //! "lambda": 1}` (paper convention unless `"convention": "exact"`), or polygon
 //! `{"polygon": [[x, y], …], "center_of_mass": [x, y], "mu": 0.3, "contacts": [{"edge": i,
 //! "t": 0.5}, …]}` (exact convention unless `"convention": "paper"`).
 //!
-//! Answer: `{"force_closure": bool, "quality": Q, "margin": t*, "rank": r, "wrenches": [[f_x,
-//! f_y, λτ], …]}`: force closure by the LP test of [`crate::closure::closure_lp`] (any number of
-//! contacts, exact even where no four primitive wrenches are force-closure), Q the Ferrari–Canny
-//! quality of the primitive wrenches ([`crate::quality::quality`], 0 when not force-closure),
-//! t* the LP margin (`null` when the origin is not even in the wrenches' affine hull), and
-//! `uncertain` when the margin or Q is within 1e-9 (relative) of zero, or the wrenches are
-//! flat only within the rank tolerance, where a rounding-level change of the input could flip
-//! `force_closure`.
+//! Answer: `{"force_closure": bool, "quality": Q, "margin": t*, "uncertain": bool, "rank": r,
+//! "wrenches": [[f_x, f_y, λτ], …]}`, the fields of [`grasp2d::metrics::check::Check`] (t* is
+//! `null` when the origin is not even in the wrenches' affine hull).
 
-use super::fields::{index, number, object, only_keys, out, polygon};
-use super::regions::{
+use crate::fields::{index, number, object, only_keys, out, polygon};
+use crate::regions::{
     contact_list, polygon_primitives, read_convention, read_lambda, read_mu,
     wrench_level_primitives,
 };
-use crate::closure::closure_lp;
-use crate::error::Result;
-use crate::friction::Convention;
-use crate::wrench::Wrench;
+use grasp2d::error::Result;
+use grasp2d::geometry::wrench::Wrench;
+use grasp2d::metrics::check::check;
+use grasp2d::regions::friction::Convention;
 use serde_json::{json, Map, Value};
 
 const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention"];
@@ -41,28 +36,13 @@ const POLYGON_KEYS: &[&str] = &[
 pub const MAX_CHECK_CONTACTS: usize = 1000;
 
 fn answer(wrenches: &[Wrench]) -> Result<Value> {
-    let lp = closure_lp(wrenches)?;
-    let quality = if lp.force_closure {
-        crate::quality::quality(wrenches)?
-    } else {
-        0.0
-    };
-    // Floating point decides when the LP margin or Q is at rounding level, or when the LP
-    // and the exact hull disagree (the origin on a face): say so rather than flip silently.
-    let scale = wrenches.iter().fold(1.0_f64, |m, w| m.max(w[2].abs()));
-    let tiny = crate::fourth_finger::UNCERTAIN * scale;
-    // A set flat only within the rank tolerance is another rounding-level decision.
-    let flat_by_tolerance =
-        lp.rank < 3 && crate::closure::rank_with_tolerance(wrenches, 1e-15) == 3;
-    let uncertain = (lp.margin.is_finite() && lp.margin.abs() < tiny)
-        || (lp.force_closure && quality < tiny)
-        || (lp.margin > 0.0 && flat_by_tolerance);
+    let c = check(wrenches)?;
     Ok(json!({
-        "force_closure": lp.force_closure,
-        "quality": out(quality),
-        "margin": out(lp.margin),
-        "uncertain": uncertain,
-        "rank": lp.rank,
+        "force_closure": c.force_closure,
+        "quality": out(c.quality),
+        "margin": out(c.margin),
+        "uncertain": c.uncertain,
+        "rank": c.rank,
         "wrenches": wrenches.iter().map(|w| json!([out(w[0]), out(w[1]), out(w[2])])).collect::<Vec<_>>(),
     }))
 }
@@ -120,7 +100,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
 
 #[cfg(test)]
 mod tests {
-    use crate::json::run;
+    use crate::run;
     use serde_json::Value;
 
     fn check(doc: &str) -> Value {

@@ -1,4 +1,4 @@
-//! `grasp2d regions`: documents for [`crate::regions`] (paper 001).
+//! `grasp2d regions`: documents for [`grasp2d::regions`] (paper 001).
 //!
 //! Wrench-level input (the paper's table; torques in the [`Convention::Paper`] convention unless
 //! `"convention": "exact"`):
@@ -17,14 +17,14 @@
 //! for polygon input, `"points"` (the end points [[x, y], [x, y]] of each region) and `"t"` (their
 //! edge parameters). At most [`MAX_CONTACTS`] contacts.
 
-use super::fields::{
+use crate::fields::{
     array, as_number, join, number, object, only_keys, optional_number, out, polygon,
 };
-use crate::decomposition::Affine;
-use crate::error::{Error, Result};
-use crate::friction::{self, Convention, Primitive};
-use crate::polygon::Edge;
-use crate::regions::{solve, GraspRegions, RegionProblem, MAX_CONTACTS};
+use grasp2d::error::{Error, Result};
+use grasp2d::geometry::polygon::Edge;
+use grasp2d::regions::decomposition::Affine;
+use grasp2d::regions::friction::{self, Convention, Primitive};
+use grasp2d::regions::{solve, GraspRegions, RegionProblem, MAX_CONTACTS};
 use serde_json::{json, Map, Value};
 
 const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention"];
@@ -47,7 +47,7 @@ pub(crate) fn read_mu(map: &Map<String, Value>) -> Result<f64> {
 /// `lambda` (absent: 1), checked positive.
 pub(crate) fn read_lambda(map: &Map<String, Value>) -> Result<f64> {
     match optional_number(map, "lambda", "")? {
-        Some(l) => crate::wrench::check_lambda(l),
+        Some(l) => grasp2d::geometry::wrench::check_lambda(l),
         None => Ok(1.0),
     }
 }
@@ -134,8 +134,8 @@ fn grasp_value(g: &GraspRegions, edges: Option<&[Edge]>) -> Value {
     m.insert(
         "branch".into(),
         json!(match g.branch {
-            crate::regions::Branch::DeltaPositive => "delta>=0,epsilon<=0",
-            crate::regions::Branch::DeltaNegative => "delta<=0,epsilon>=0",
+            grasp2d::regions::Branch::DeltaPositive => "delta>=0,epsilon<=0",
+            grasp2d::regions::Branch::DeltaNegative => "delta<=0,epsilon>=0",
         }),
     );
     m.insert("delta".into(), affine(&g.grasp.delta));
@@ -263,7 +263,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
 
 #[cfg(test)]
 mod tests {
-    use crate::json::run;
+    use crate::run;
     use serde_json::Value;
 
     const PAPER: &str = r#"{"mu": 0.3, "contacts": [
@@ -299,7 +299,7 @@ mod tests {
         let pts = best["points"].as_array().unwrap();
         assert_eq!(pts.len(), 3);
         // End points lie on their edges, at the region's τ_n (τ is the arc coordinate).
-        let poly = crate::examples::paper_object();
+        let poly = grasp2d::examples::paper_object();
         for (c, &edge) in [6usize, 5, 1].iter().enumerate() {
             let e = poly.edge(edge);
             let t = best["t"][c].as_array().unwrap();
@@ -311,7 +311,7 @@ mod tests {
                     pts[c][end][0].as_f64().unwrap(),
                     pts[c][end][1].as_f64().unwrap(),
                 ];
-                let tau = crate::polygon::torque(p, poly.center_of_mass(), e.alpha);
+                let tau = grasp2d::geometry::polygon::torque(p, poly.center_of_mass(), e.alpha);
                 assert!((tau - r[end].as_f64().unwrap()).abs() < 1e-9);
             }
         }

@@ -21,15 +21,9 @@
 //! section 4 are built on.
 
 use crate::error::{finite, Error, Result};
+pub use crate::fourth_finger::fc_range::RangeType;
 
-/// Below this |sin(θ_j − θ_k)| two forces count as parallel (or anti-parallel): the plane
-/// through {ω_j, ω_k, 0} is vertical and eq. 12–13 are undefined.
-pub const PARALLEL_TOL: f64 = 1e-9;
-
-/// Slack of the sign tests β ≤ 0 (on the sines, in radians for small angles). It is inclusive,
-/// so that exactly parallel edges, which sit on the boundary of a cone, are never lost to
-/// rounding (Proposition 1's parallel cases).
-pub const CONE_TOL: f64 = 1e-11;
+use crate::tolerances::{CONE as CONE_TOL, PARALLEL as PARALLEL_TOL};
 
 /// The coefficients (β_j, β_k) of eq. 12–13: f_i = β_j f_j + β_k f_k.
 ///
@@ -87,7 +81,7 @@ pub fn cone_position(theta_h: f64, theta_j: f64, theta_k: f64) -> Option<ConePos
 
 /// A candidate extreme of a nominal range (eq. 10–11).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Candidate {
+pub struct Extreme {
     /// τ_{i_m} = β_j τ_j + β_k τ_k (eq. 11).
     pub tau: f64,
     /// (β_j, β_k) of eq. 12–13.
@@ -101,24 +95,15 @@ pub fn candidate(
     theta_i: f64,
     (theta_j, tau_j): (f64, f64),
     (theta_k, tau_k): (f64, f64),
-) -> Result<Candidate> {
+) -> Result<Extreme> {
     finite("tau_j", tau_j)?;
     finite("tau_k", tau_k)?;
     let b = beta(theta_i, theta_j, theta_k)?;
-    Ok(Candidate {
+    Ok(Extreme {
         tau: b[0] * tau_j + b[1] * tau_k,
         beta: b,
         valid: cone_position(theta_i, theta_j, theta_k).is_some(),
     })
-}
-
-/// Type of a nominal range (section 3.1).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RangeType {
-    /// Two finite ends.
-    Limited,
-    /// One finite end, the other at ±∞.
-    Infinite,
 }
 
 /// A nominal range R_fc: the open interval of τ that gives force closure (ends excluded, since
@@ -151,7 +136,7 @@ impl NominalRange {
 /// the two steps around eq. 10).
 ///
 /// Section 3.1 of paper 001 restates section 3.1 of paper 000, so there is one implementation:
-/// [`crate::fc_range::fc_range`], exact in every case (the candidates of eq. 10 with the β ≤ 0
+/// [`crate::fourth_finger::fc_range::fc_range`], exact in every case (the candidates of eq. 10 with the β ≤ 0
 /// test are the zeros and sign conditions of the tetrahedron's signed cofactors, parallel and
 /// antiparallel forces included; see [`candidate`] for a single candidate). `Ok(None)` when no
 /// τ₄ gives force closure.
@@ -161,9 +146,9 @@ pub fn nominal_range(known: [(f64, f64); 3], theta4: f64) -> Result<Option<Nomin
         finite(format!("known[{i}].tau"), tau)?;
     }
     finite("theta4", theta4)?;
-    let w = known.map(|(t, tau)| crate::wrench::wrench(t, tau, 1.0));
+    let w = known.map(|(t, tau)| crate::geometry::wrench::wrench(t, tau, 1.0));
     Ok(
-        crate::fc_range::fc_range(&w, theta4, 1.0).map(|r| NominalRange {
+        crate::fourth_finger::fc_range::fc_range(&w, theta4, 1.0).map(|r| NominalRange {
             lo: r.lo.is_finite().then_some(r.lo),
             hi: r.hi.is_finite().then_some(r.hi),
         }),
@@ -376,10 +361,10 @@ mod tests {
         // Generic directions: h, i Infinite with opposite directions once j, k are fixed (Lemma 1).
         let t = [deg(0.0), deg(100.0), deg(190.0), deg(270.0)];
         let tau = [0.3, -0.2, 0.5, 0.1];
-        let w: [crate::wrench::Wrench; 4] =
-            std::array::from_fn(|m| crate::wrench::wrench(t[m], tau[m], 1.0));
+        let w: [crate::geometry::wrench::Wrench; 4] =
+            std::array::from_fn(|m| crate::geometry::wrench::wrench(t[m], tau[m], 1.0));
         // Lemma 1 is about a force-closure configuration.
-        assert_ne!(crate::closure::cofactor_sign(&w), 0);
+        assert_ne!(crate::metrics::closure::cofactor_sign(&w), 0);
         let known = |skip: usize| {
             let v: Vec<(f64, f64)> = (0..4)
                 .filter(|&m| m != skip)
@@ -412,12 +397,12 @@ mod tests {
             for s in 0..=400 {
                 let t4 = -6.0 + 12.0 * s as f64 / 400.0;
                 let w = [
-                    crate::wrench::wrench(th[0], tau[0], 1.0),
-                    crate::wrench::wrench(th[1], tau[1], 1.0),
-                    crate::wrench::wrench(th[2], tau[2], 1.0),
-                    crate::wrench::wrench(th[3], t4, 1.0),
+                    crate::geometry::wrench::wrench(th[0], tau[0], 1.0),
+                    crate::geometry::wrench::wrench(th[1], tau[1], 1.0),
+                    crate::geometry::wrench::wrench(th[2], tau[2], 1.0),
+                    crate::geometry::wrench::wrench(th[3], t4, 1.0),
                 ];
-                let fc = crate::closure::cofactor_sign(&w) != 0;
+                let fc = crate::metrics::closure::cofactor_sign(&w) != 0;
                 let near_end = r.is_some_and(|r| {
                     r.lo.is_some_and(|x| (x - t4).abs() < 1e-6)
                         || r.hi.is_some_and(|x| (x - t4).abs() < 1e-6)

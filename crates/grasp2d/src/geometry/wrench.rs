@@ -53,6 +53,11 @@ pub fn sub3(a: Wrench, b: Wrench) -> Wrench {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
+/// Dot product.
+pub fn dot3(a: Wrench, b: Wrench) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
 /// Euclidean norm.
 pub fn norm3(a: Wrench) -> f64 {
     (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()

@@ -305,7 +305,7 @@ impl Roots {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::wrench::{plane_distance, wrench};
+    use crate::geometry::wrench::{plane_distance, wrench};
 
     #[test]
     fn matches_the_plane_distance() {

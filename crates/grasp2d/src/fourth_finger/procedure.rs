@@ -4,8 +4,8 @@
 //! torque range R₄), find τ₄ maximising the Ferrari–Canny quality Q of the tetrahedron
 //! conv{ω₁..ω₄} — analytically, from at most four candidates:
 //!
-//! 1. R_fc4 and its type ([`crate::fc_range`], section 3.1, Proposition 2);
-//! 2. Q_f and the internal bound C_ij not involving f₄ ([`crate::force_space`]) give the
+//! 1. R_fc4 and its type ([`crate::fourth_finger::fc_range`], section 3.1, Proposition 2);
+//! 2. Q_f and the internal bound C_ij not involving f₄ ([`crate::fourth_finger::force_space`]) give the
 //!    case of Proposition 3: Infinite/Limited × C_ij ≥ Q_f or C_ij < Q_f;
 //! 3. the efficient procedure of section 3.4: τ' from D_j = D_k (the two faces that close
 //!    the range, or in case 4 the closing face and the face D_k whose limit is C_ij), then
@@ -27,10 +27,11 @@
 //! paper's choice of τ₄' in its degenerate example.
 
 use crate::error::{finite, finite_lazy, Error, Result};
-use crate::face_distance::{real_roots, FaceDistance, Roots};
-use crate::fc_range::{fc_range, FcRange};
-use crate::force_space::{chord_distance, fourth_neighbours, internal_bounds, q_f};
-use crate::wrench::{check_lambda, plane_distance, Wrench};
+use crate::fourth_finger::face_distance::{real_roots, FaceDistance, Roots};
+use crate::fourth_finger::fc_range::{fc_range, FcRange, RangeType};
+use crate::fourth_finger::force_space::{chord_distance, fourth_neighbours, internal_bounds, q_f};
+use crate::geometry::wrench::{check_lambda, plane_distance, Wrench};
+use crate::tolerances::PARALLEL;
 use std::cell::OnceCell;
 
 /// A frictionless finger given at wrench level: force direction α and torque τ.
@@ -55,17 +56,6 @@ pub struct Problem {
     pub lambda: f64,
     /// Safety distance kept from the edge's vertices (section 3.3, note), in τ units (= length).
     pub margin: f64,
-}
-
-/// Type of the force-closure range R_fc4 (section 3.1).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RangeType {
-    /// One finite end: (−∞, a) or (a, ∞).
-    Infinite,
-    /// Two finite ends: (a, b).
-    Limited,
-    /// No τ4 gives force closure.
-    Empty,
 }
 
 /// An internal bound C_ij (Definition 1): distance from the origin to the segment f_i f_j of P_f.
@@ -123,8 +113,7 @@ pub struct Solution {
     pub uncertain: bool,
 }
 
-/// Relative size below which a force-closure decision is reported as `uncertain`.
-pub const UNCERTAIN: f64 = 1e-9;
+pub use crate::tolerances::UNCERTAIN;
 
 /// Proposition 3 with the efficient procedure of section 3.4.
 pub const METHOD_PAPER: &str = "proposition 3";
@@ -298,7 +287,7 @@ impl Setup {
 /// Whether two force directions coincide (two fingers on one edge, or on parallel
 /// edges facing the same way).
 fn same_direction(a: f64, b: f64) -> bool {
-    (a - b).sin().abs() < 1e-9 && (a - b).cos() > 0.0
+    (a - b).sin().abs() < PARALLEL && (a - b).cos() > 0.0
 }
 
 /// The nominal optimum on the infinite edge: a finite candidate or ±∞.
@@ -470,7 +459,7 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
     let tau_scale = s.unit.max(1.0);
     let wrench_scale = 1.0 + problem.lambda * s.unit;
     let Some(range) = fc_range(&s.known, problem.alpha4, problem.lambda) else {
-        let d123 = crate::wrench::det3(s.known[0], s.known[1], s.known[2]);
+        let d123 = crate::geometry::wrench::det3(s.known[0], s.known[1], s.known[2]);
         return Ok(Solution {
             uncertain: d123.abs() < UNCERTAIN * wrench_scale,
             ..empty

@@ -1,4 +1,4 @@
-//! `grasp2d fourth-finger`: documents for [`crate::fourth_finger`].
+//! `grasp2d fourth-finger`: documents for [`grasp2d::fourth_finger`].
 //!
 //! Wrench-level input (the paper's tables):
 //! `{"fingers": [{"alpha": 0, "tau": -0.2}, …3], "fourth": {"alpha": 4.112, "tau_min": -2.463,
@@ -6,9 +6,9 @@
 //! Geometric input: `{"polygon": [[x, y], …], "center_of_mass": [x, y], "fingers": [{"edge": i,
 //! "t": 0.5}, …3], "fourth_edge": j, "margin": 0}`; the answer then adds `point` and `t`.
 
-use super::fields::{array, index, join, number, object, only_keys, optional_number, out, polygon};
-use crate::error::{Error, Result};
-use crate::fourth_finger::{
+use crate::fields::{array, index, join, number, object, only_keys, optional_number, out, polygon};
+use grasp2d::error::{Error, Result};
+use grasp2d::fourth_finger::{
     face_profiles, quality_profile, solve, Finger, Problem, RangeType, Solution,
 };
 use serde_json::{json, Map, Value};
@@ -209,7 +209,7 @@ pub fn answer(s: &Solution) -> Value {
 
 #[cfg(test)]
 mod tests {
-    use crate::json::run;
+    use crate::run;
     use serde_json::Value;
 
     fn run_ok(doc: &str) -> Value {
@@ -271,7 +271,7 @@ mod tests {
 
     #[test]
     fn geometric_input_on_the_paper_object() {
-        let poly: Vec<[f64; 2]> = crate::examples::PAPER_VERTICES.to_vec();
+        let poly: Vec<[f64; 2]> = grasp2d::examples::PAPER_VERTICES.to_vec();
         let doc = serde_json::json!({
             "polygon": poly, "center_of_mass": [0.0, 0.0],
             "fingers": [{"edge": 0, "t": 0.5}, {"edge": 1, "t": 0.5}, {"edge": 4, "t": 0.5}],

@@ -1,7 +1,7 @@
 //! `check` on many contacts: N = 200 friction contacts on a regular 200-gon (a documented
 //! limit of 1000), and the refusal above the limit.
 
-use grasp2d::json::run;
+use grasp2d_json::run;
 use serde_json::{json, Value};
 
 fn polygon(n: usize) -> Vec<[f64; 2]> {

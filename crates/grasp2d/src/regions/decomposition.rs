@@ -1,12 +1,12 @@
 //! Decomposition of an N-contact grasp into non-redundant grasps (paper 001, section 4).
 //!
-//! Every contact contributes primitive wrenches ([`crate::friction::Primitive`]: one for a
+//! Every contact contributes primitive wrenches ([`crate::regions::friction::Primitive`]: one for a
 //! frictionless contact, two for a friction contact) whose torques are affine in that contact's
 //! normal torque τ_n. As in the paper, the primitive wrenches are first taken as independent:
 //!
 //! 1. for each pair (j, k) of primitive wrenches (O(N²) pairs), take their nominal ranges as
 //!    Limited and collect, in O(N), the other wrenches whose forces lie in the closed cone of
-//!    −f_j and −f_k — the ones with Infinite nominal ranges ([`crate::nominal::cone_position`],
+//!    −f_j and −f_k — the ones with Infinite nominal ranges ([`crate::regions::nominal::cone_position`],
 //!    Fig. 2);
 //! 2. with fewer than two such wrenches the pair is rejected (2.1); otherwise each couple
 //!    (h, i) of them forms, with j and k, a non-redundant grasp (2.2);
@@ -23,11 +23,11 @@
 //! Every 4-subset whose forces positively span the plane is found ([`spanning_subsets`] is the
 //! brute-force check used by the tests). In degenerate configurations (e.g. two collinear
 //! opposite forces through the centre of mass) an N-contact grasp can be force-closure while no
-//! 4-subset is; [`crate::closure::closure_lp`] decides those exactly.
+//! 4-subset is; [`crate::metrics::closure::closure_lp`] decides those exactly.
 
 use crate::error::{finite, Error, Result};
-use crate::friction::Primitive;
-use crate::nominal::{self, ConePosition};
+use crate::regions::friction::Primitive;
+use crate::regions::nominal::{self, ConePosition};
 use std::collections::BTreeSet;
 
 /// Largest number of primitive wrenches accepted (64 friction contacts).
@@ -168,7 +168,7 @@ pub fn decompose(primitives: &[Primitive], n_contacts: usize) -> Result<Vec<Gras
     for j in 0..n {
         for k in (j + 1)..n {
             let (tj, tk) = (primitives[j].theta, primitives[k].theta);
-            if (tj - tk).sin().abs() <= nominal::PARALLEL_TOL {
+            if (tj - tk).sin().abs() <= crate::tolerances::PARALLEL {
                 continue;
             }
             // Step 1: the wrenches with Infinite nominal ranges for this Limited pair.
@@ -199,7 +199,7 @@ pub fn decompose(primitives: &[Primitive], n_contacts: usize) -> Result<Vec<Gras
 }
 
 /// Brute force: every 4-subset (ascending indices) whose force directions positively span the
-/// plane, i.e. whose largest angular gap is below π − `CONE_TOL`. O(N⁴); used to check
+/// plane, i.e. whose largest angular gap is below π − [`crate::tolerances::CONE`]. O(N⁴); used to check
 /// [`decompose`].
 pub fn spanning_subsets(primitives: &[Primitive]) -> Vec<[usize; 4]> {
     let n = primitives.len();
@@ -231,15 +231,15 @@ pub fn positively_spans(thetas: &[f64]) -> bool {
     for w in t.windows(2) {
         max_gap = max_gap.max(w[1] - w[0]);
     }
-    max_gap < std::f64::consts::PI - nominal::CONE_TOL
+    max_gap < std::f64::consts::PI - crate::tolerances::CONE
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::closure::cofactor_sign;
-    use crate::friction::{primitives, Convention};
-    use crate::wrench::Wrench;
+    use crate::geometry::wrench::Wrench;
+    use crate::metrics::closure::cofactor_sign;
+    use crate::regions::friction::{primitives, Convention};
 
     use crate::test_rng::Rng;
 

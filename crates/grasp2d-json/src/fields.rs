@@ -4,7 +4,7 @@
 //! `fingers[1].alpha: must be a number, got "x"`. Unknown keys are rejected (a typo such
 //! as `"tau_mni"` must not silently fall back to a default).
 
-use crate::error::{Error, Result};
+use grasp2d::error::{Error, Result};
 use serde_json::{Map, Value};
 
 /// Join a parent path and a key.
@@ -50,10 +50,10 @@ pub fn only_keys(map: &Map<String, Value>, allowed: &[&str], path: &str) -> Resu
     Ok(())
 }
 
-/// The value as a finite number of magnitude at most [`crate::error::MAX_MAGNITUDE`].
+/// The value as a finite number of magnitude at most [`grasp2d::error::MAX_MAGNITUDE`].
 pub fn as_number(v: &Value, path: &str) -> Result<f64> {
     match v.as_f64() {
-        Some(x) => crate::error::finite(path, x),
+        Some(x) => grasp2d::error::finite(path, x),
         None => Err(Error::invalid(
             path,
             format!("must be a number, got {}", kind(v)),
@@ -120,7 +120,7 @@ pub fn point(v: &Value, path: &str) -> Result<[f64; 2]> {
 }
 
 /// The polygon of a document: `polygon` and the optional `center_of_mass`.
-pub fn polygon(map: &Map<String, Value>, path: &str) -> Result<crate::Polygon> {
+pub fn polygon(map: &Map<String, Value>, path: &str) -> Result<grasp2d::Polygon> {
     let p = join(path, "polygon");
     let vertices = array(map, "polygon", path)?
         .iter()
@@ -131,7 +131,7 @@ pub fn polygon(map: &Map<String, Value>, path: &str) -> Result<crate::Polygon> {
         None | Some(Value::Null) => None,
         Some(v) => Some(point(v, &join(path, "center_of_mass"))?),
     };
-    crate::Polygon::new(vertices, com)
+    grasp2d::Polygon::new(vertices, com)
 }
 
 /// A number for output: finite values as numbers, infinite ends as `null`.

@@ -9,8 +9,19 @@
 //! β ≤ 0 test of eq. 14, so R_fc4 is the intersection of three half-lines: an open
 //! interval, bounded (Limited), half-infinite (Infinite) or empty.
 
-use crate::fourth_finger::RangeType;
-use crate::wrench::{det3, Wrench};
+use crate::geometry::wrench::{det3, Wrench};
+
+/// Type of a force-closure range: R_fc4 of paper 000 (section 3.1, Proposition 2) and the
+/// nominal ranges of paper 001 (section 3.1, which restates it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RangeType {
+    /// One finite end: (−∞, a) or (a, ∞).
+    Infinite,
+    /// Two finite ends: (a, b).
+    Limited,
+    /// No τ4 gives force closure.
+    Empty,
+}
 
 /// R_fc4 with the face that vanishes at each finite end.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -113,7 +124,8 @@ pub fn fc_range(w: &[Wrench; 3], alpha4: f64, lambda: f64) -> Option<FcRange> {
 /// paper's proof assumes it away). [`fc_range`] is exact in every case.
 pub fn range_type_from_directions(alphas: [f64; 3], alpha4: f64) -> Option<RangeType> {
     let all = [alphas[0], alphas[1], alphas[2], alpha4];
-    let antiparallel = |a: f64, b: f64| (a - b).sin().abs() < 1e-9 && (a - b).cos() < 0.0;
+    let antiparallel =
+        |a: f64, b: f64| (a - b).sin().abs() < crate::tolerances::PARALLEL && (a - b).cos() < 0.0;
     if (0..4).any(|a| (a + 1..4).any(|b| antiparallel(all[a], all[b]))) {
         return None;
     }
@@ -144,7 +156,7 @@ pub fn range_type_from_directions(alphas: [f64; 3], alpha4: f64) -> Option<Range
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::wrench::wrench;
+    use crate::geometry::wrench::wrench;
 
     fn ws(f: [(f64, f64); 3]) -> [Wrench; 3] {
         [

@@ -1,0 +1,10 @@
+//! What is measured on a set of contact wrenches, whichever paper asks.
+//!
+//! * [`quality`] — the Ferrari–Canny quality Q (paper 000, eq. 1–2);
+//! * [`closure`] — force-closure tests: the four cofactors, the rank, the LP test;
+//! * [`check`] — the full verdict on a grasp: force closure, Q and whether floating
+//!   point decided it.
+
+pub mod check;
+pub mod closure;
+pub mod quality;
