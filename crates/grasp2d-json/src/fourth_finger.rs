@@ -292,7 +292,7 @@ mod tests {
         let bad_alpha = CASE1.replace("\"alpha\": 4.957", "\"alpha\": \"x\"");
         assert!(run_err(&bad_alpha).starts_with("fingers[1].alpha: must be a number"));
         let inverted = CASE1.replace("-2.463", "0.5");
-        assert!(run_err(&inverted).starts_with("fourth: inverted range"));
+        assert!(run_err(&inverted).starts_with("fourth: tau_min"));
         let typo = CASE1.replace("tau_min", "tau_mni");
         assert!(run_err(&typo).starts_with("fourth.tau_mni: unknown field"));
         let two = r#"{"fingers": [{"alpha": 0, "tau": 0}, {"alpha": 1, "tau": 0}], "fourth": {"alpha": 2, "tau_min": 0, "tau_max": 1}}"#;
@@ -300,7 +300,7 @@ mod tests {
         assert!(run_err(&format!("[{CASE1}, 5]")).starts_with("[1]: must be an object"));
         let margin = CASE1.replace("}}", "}, \"margin\": -1}");
         assert!(
-            run_err(&margin).starts_with("margin: must be non-negative"),
+            run_err(&margin).starts_with("margin: must be finite and non-negative"),
             "{}",
             run_err(&margin)
         );

@@ -77,6 +77,28 @@ pub fn finite(field: impl fmt::Display, value: f64) -> Result<f64> {
     }
 }
 
+/// A distance that may be zero but not negative (a margin, a tolerance): [`finite`] and ≥ 0.
+pub fn non_negative(field: impl fmt::Display, value: f64) -> Result<f64> {
+    if value.is_finite() && value < 0.0 {
+        return Err(Error::invalid(
+            field,
+            format!("must be finite and non-negative, got {value}"),
+        ));
+    }
+    finite(field, value)
+}
+
+/// An interval `[lo, hi]` of finite ends with `lo ≤ hi` (a torque range, an edge).
+pub fn ordered(field: impl fmt::Display, [lo, hi]: [f64; 2]) -> Result<[f64; 2]> {
+    if lo > hi {
+        return Err(Error::invalid(
+            field,
+            format!("tau_min {lo} is above tau_max {hi}"),
+        ));
+    }
+    Ok([lo, hi])
+}
+
 /// [`finite`] with the field name built only on failure (no allocation on the hot path).
 pub fn finite_lazy<F: fmt::Display>(field: impl FnOnce() -> F, value: f64) -> Result<f64> {
     if value.is_finite() && value.abs() <= MAX_MAGNITUDE {

@@ -26,7 +26,7 @@
 //! faces, and ties of Q are broken by maximising the non-constant faces, which is the
 //! paper's choice of τ₄' in its degenerate example.
 
-use crate::error::{finite, finite_lazy, Error, Result};
+use crate::error::{finite, finite_lazy, non_negative, ordered, Error, Result};
 use crate::fourth_finger::face_distance::{real_roots, FaceDistance, Roots};
 use crate::fourth_finger::fc_range::{fc_range, FcRange, RangeType};
 use crate::fourth_finger::force_space::{chord_distance, fourth_neighbours, internal_bounds, q_f};
@@ -145,12 +145,7 @@ impl Problem {
         let [lo, hi] = self.tau_range;
         finite("fourth.tau_min", lo)?;
         finite("fourth.tau_max", hi)?;
-        if lo > hi {
-            return Err(Error::invalid(
-                "fourth",
-                format!("inverted range: tau_min {lo} > tau_max {hi}"),
-            ));
-        }
+        ordered("fourth", [lo, hi])?;
         if lo == hi {
             return Err(Error::invalid(
                 "fourth",
@@ -158,13 +153,7 @@ impl Problem {
             ));
         }
         check_lambda(self.lambda)?;
-        finite("margin", self.margin)?;
-        if self.margin < 0.0 {
-            return Err(Error::invalid(
-                "margin",
-                format!("must be non-negative, got {}", self.margin),
-            ));
-        }
+        non_negative("margin", self.margin)?;
         if 2.0 * self.margin > hi - lo {
             return Err(Error::invalid(
                 "margin",
@@ -640,7 +629,11 @@ mod tests {
             .starts_with("fingers[1].tau"));
         let mut p = ok;
         p.tau_range = [1.0, 0.0];
-        assert!(p.validate().unwrap_err().to_string().contains("inverted"));
+        assert!(p
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("is above tau_max"));
         let mut p = ok;
         p.tau_range = [1.0, 1.0];
         assert!(p
