@@ -10,6 +10,8 @@
 //! message starts with the field; `grasp2d::Error::Solver` becomes `grasp2d.SolverError`
 //! (a `RuntimeError`). Both carry the attributes `field` and `reason`.
 
+mod geometry;
+
 use grasp2d::examples::{
     fourth_finger_examples, PAPER_EDGES, PAPER_VERTICES, REGIONS_CONTACTS, REGIONS_EDGES,
     REGIONS_MU, REGIONS_TABLE,
@@ -35,7 +37,7 @@ pyo3::create_exception!(
 );
 
 /// Build the Python exception for `err`, with `field` and `reason` attributes.
-fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
+pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
     let message = err.to_string();
     let (pyerr, field, reason) = match err {
         Error::InvalidInput { field, reason } => (Grasp2dError::new_err(message), field, reason),
@@ -163,7 +165,7 @@ fn shape_text(shape: &[usize]) -> String {
 }
 
 /// A 2-D float64 array argument of shape (n, `cols`), copied into rows.
-fn rows<const N: usize>(
+pub(crate) fn rows<const N: usize>(
     py: Python<'_>,
     name: &str,
     array: &Bound<'_, PyAny>,
@@ -378,5 +380,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(paper_examples, m)?)?;
     m.add_function(wrap_pyfunction!(paper_object, m)?)?;
     m.add_function(wrap_pyfunction!(fourth_finger_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(geometry::polygon_edges, m)?)?;
     Ok(())
 }
