@@ -423,13 +423,13 @@ def write_report(
     out.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     sections = build_sections(samples) if sections is None else list(sections)
-    progress = plot.Progress(len(sections), "grasp2d: drawing the figures")
+    progress = plot.progress(len(sections), "grasp2d: drawing the figures")
     parts = []
     obj_png, obj_files = _save(_object_figure(), "paper_object", out, formats, dpi)
-    for k, s in enumerate(sections):
+    for s in sections:
         png, files = _save(s.figure, s.key, out, formats, dpi)
         parts.append(_section_html(s, png, files))
-        progress.update(k + 1)
+        progress.update(1)
     progress.close()
     matched = sum(s.ok for s in sections)
     summary = "".join(
