@@ -16,90 +16,32 @@ import sys
 import tempfile
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from typing import Any
 
-from grasp2d import _core
+from grasp2d import _core, report
 from grasp2d._document import invalid
-from grasp2d.api import fourth_finger
 
-#: Tolerance of the comparisons with the paper (it truncates in places; NOTES.md).
-TOLERANCE = 1e-3
-#: Tolerance of the ends of R_fc4: they move by up to 0.006 when the α of the paper's edge
-#: table are rounded to its 3 decimals, and the printed ends lie within that spread.
-RANGE_TOLERANCE = 3e-3
+# The examples, their solving and the tolerances live in grasp2d.paper (shared with the
+# report); their names stay importable from here.
+from grasp2d.paper import (
+    RANGE_TOLERANCE,
+    TOLERANCE,
+    Row,
+    example_problems,
+    solve_examples,
+)
+
+__all__ = [
+    "RANGE_TOLERANCE",
+    "TOLERANCE",
+    "Row",
+    "example_problems",
+    "main",
+    "solve_examples",
+    "table",
+]
 
 PAPER = "paper 000 (Cornellà & Suárez, 2D 4-finger frictionless optimal grasps)"
-
-
-@dataclass
-class Row:
-    """One example: its problem, the computed answer, the printed values and the checks."""
-
-    name: str
-    problem: dict
-    computed: dict
-    printed: dict
-    checks: dict = field(default_factory=dict)
-
-    @property
-    def ok(self) -> bool:
-        return all(self.checks.values())
-
-
-def example_problems(data: dict | None = None) -> list:
-    """(example, problem) pairs: the examples of paper 000 as fourth-finger documents."""
-    data = _core.paper_examples() if data is None else data
-    edges = data["edges"]
-    out = []
-    for ex in data["examples"]:
-        fingers = [
-            {"alpha": edges[e]["alpha"], "tau": t}
-            for e, t in zip(ex["finger_edges"], ex["tau"], strict=False)
-        ]
-        f = edges[ex["fourth_edge"]]
-        fourth = {"alpha": f["alpha"], "tau_min": f["tau_min"], "tau_max": f["tau_max"]}
-        out.append((ex, {"fingers": fingers, "fourth": fourth}))
-    return out
-
-
-def _close(a: float | None, b: float | None, tolerance: float = TOLERANCE) -> bool:
-    """Equal to ±tolerance; None (an infinite end) only matches None or ±inf."""
-    if a is None or b is None or math.isinf(a) or math.isinf(b):
-        return (a is None or math.isinf(a)) and (b is None or math.isinf(b))
-    return abs(a - b) <= tolerance
-
-
-def _range_close(computed: list | None, printed: list) -> bool:
-    return computed is not None and all(
-        _close(c, p, RANGE_TOLERANCE) for c, p in zip(computed, printed, strict=True)
-    )
-
-
-def solve_examples() -> list:
-    """Solve the five examples; one :class:`Row` each, with the checks done."""
-    rows = []
-    for ex, problem in example_problems():
-        answer = fourth_finger(**problem).to_dict()
-        printed = {
-            "tau_opt": ex["tau_opt"],
-            "quality": ex["quality"],
-            "case": ex["case"],
-            "degenerate": ex["degenerate"],
-            "fc_range": ex["fc_range"],
-            "q_f": ex["q_f"],
-        }
-        checks = {
-            "tau_opt": answer.get("tau_opt") is not None
-            and _close(answer["tau_opt"], ex["tau_opt"]),
-            "quality": _close(answer.get("quality"), ex["quality"]),
-            "case": answer.get("case") == ex["case"],
-            "degenerate": answer.get("degenerate") == ex["degenerate"],
-            "fc_range": _range_close(answer.get("fc_range"), ex["fc_range"]),
-            "q_f": _close(answer.get("q_f"), ex["q_f"]),
-        }
-        rows.append(Row(ex["name"], problem, answer, printed, checks))
-    return rows
 
 
 def _num(x: float | None, digits: int = 4) -> str:
@@ -196,8 +138,6 @@ def main(out: str | None = None, write: Callable[[str], None] = print) -> int:
         f"solved by grasp2d.fourth_finger (Rust core) in {elapsed * 1000:.1f} ms.",
     ]
     # Paper 001's example and the report (figures of every example), into `out`.
-    from grasp2d import report
-
     start = time.perf_counter()
     sections = report.build_sections()
     regions = sections[-1]

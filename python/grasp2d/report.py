@@ -34,7 +34,13 @@ from matplotlib.figure import Figure
 
 from grasp2d import _core, plot
 from grasp2d.api import regions, run
-from grasp2d.demo import RANGE_TOLERANCE, TOLERANCE, solve_examples
+from grasp2d.paper import (
+    L_TOLERANCE,
+    RANGE_TOLERANCE,
+    TOLERANCE,
+    paper001_example,
+    solve_examples,
+)
 
 __all__ = [
     "L_TOLERANCE",
@@ -45,17 +51,6 @@ __all__ = [
     "write_report",
 ]
 
-
-def paper001_example() -> dict:
-    """Paper 001's worked example as the core holds it (``_core.paper_examples()``): ``mu``,
-    the three ``contacts`` as printed (θ, the range of τ_n, τ_t: the paper's convention),
-    their ``edges`` on the paper object (L78, L67, L23) and the printed 12-row ``table``
-    (combination, primitive wrenches, L, regions), ranked by L."""
-    return _core.paper_examples()["regions_example"]
-
-
-#: L of the table is reproduced to within 0.003 (the printed data are rounded; NOTES.md).
-L_TOLERANCE = 3e-3
 
 PAPER000 = "Cornellà & Suárez, optimal 2D 4-finger frictionless grasps (paper 000), section 4"
 PAPER001 = "Cornellà & Suárez, force-closure independent regions (paper 001), section 5"
