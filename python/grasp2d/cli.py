@@ -63,13 +63,14 @@ def read_document(path: str) -> str:
 def run_document(args: argparse.Namespace) -> int:
     """``grasp2d COMMAND FILE``: the answer of the Rust front end, printed as it comes."""
     text = read_document(args.file)
-    answer = _core.run(args.command, text)
     if getattr(args, "plot", None):
-        # Drawn before the answer is printed: a plot that cannot be written is bad input,
-        # with nothing on stdout.
+        # One solve for the answer and the figures, drawn before the answer is printed: a
+        # plot that cannot be written is bad input, with nothing on stdout.
         from grasp2d import plot
 
-        plot.save_plots(args.command, text, args.plot)
+        answer = plot.solve_and_plot(args.command, text, args.plot)
+    else:
+        answer = _core.run(args.command, text)
     write_stdout(answer)
     return EXIT_OK
 
