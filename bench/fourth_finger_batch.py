@@ -1,6 +1,6 @@
 """Benchmark: grasp2d.fourth_finger_batch against the numerical baseline a user would write.
 
-The baseline (bench/baseline.py) computes Q of the four wrenches with
+The baseline (tests/baseline.py, the tests' helper) computes Q of the four wrenches with
 scipy.spatial.ConvexHull and finds the best τ4 by a grid over the edge refined with
 scipy.optimize.minimize_scalar (bounded). Both run on the same random problems in one run;
 the script prints both times, their ratio, the machine, and whether grasp2d's Q is ever
@@ -15,6 +15,7 @@ scaled per problem).
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import os
 import platform
 import sys
@@ -23,10 +24,17 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-
 import grasp2d
-from baseline import best_fourth
+
+# The scipy baseline is the tests' helper (tests/baseline.py); loaded from its file, so that
+# neither directory has to be on sys.path.
+_spec = importlib.util.spec_from_file_location(
+    "baseline", Path(__file__).resolve().parents[1] / "tests" / "baseline.py"
+)
+assert _spec is not None and _spec.loader is not None
+baseline = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(baseline)
+best_fourth = baseline.best_fourth
 
 
 def random_problems(n: int, seed: int) -> tuple:

@@ -23,9 +23,6 @@ settings.register_profile(
 )
 settings.load_profile("grasp2d")
 
-# The scipy baseline lives with the benchmark (bench/baseline.py); the tests use it too.
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "bench"))
-
 # The console script installed beside this interpreter (the venv's bin/).
 GRASP2D = Path(sys.executable).with_name("grasp2d")
 

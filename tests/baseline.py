@@ -1,4 +1,5 @@
-"""The numerical baseline a user would write without grasp2d (scipy), shared by tests and bench.
+"""The numerical baseline a user would write without grasp2d (scipy), a helper of the tests
+(loaded by bench/fourth_finger_batch.py too).
 
 Q of four frictionless wrenches ω_i = (cos α_i, sin α_i, λτ_i) is the distance from the origin
 to the nearest face of their convex hull (0 unless the origin is strictly inside); the best
