@@ -34,11 +34,13 @@ test: $(VENV)/.installed $(VENV)/.test-deps
 	$(BIN)/pytest || status=1; \
 	exit $$status
 
-## lint: rustfmt, clippy (warnings are errors) and ruff
+## lint: rustfmt, clippy (warnings are errors), ruff and mypy (the package with the stubs of
+## grasp2d._core, the tests, the bench; configured in pyproject.toml)
 lint: $(VENV)/.test-deps
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	$(BIN)/ruff check .
+	$(BIN)/mypy python/grasp2d tests bench/*.py
 
 ## install: only the install step of demo and test
 install: $(VENV)/.installed

@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -118,7 +118,7 @@ def fourth_finger(
         }
         if center_of_mass is not None:
             document["center_of_mass"] = center_of_mass
-    return run("fourth-finger", document)
+    return cast(Answer, run("fourth-finger", document))
 
 
 def _friction_options(
@@ -180,7 +180,7 @@ def regions(
         if contacts is None:
             raise invalid("contacts", "is required (or give polygon and edges)")
         _no_polygon_options(edges=edges, center_of_mass=center_of_mass)
-        document = {
+        document: dict[str, Any] = {
             "contacts": records(
                 contacts, "contacts", ("theta", "tau_min", "tau_max", "tau_t"), required=3
             )
@@ -191,7 +191,9 @@ def regions(
         if edges is None:
             raise invalid("edges", "is required with polygon")
         document = {"polygon": polygon, "edges": edges}
-    return run("regions", _friction_options(document, mu, lambda_, convention, center_of_mass))
+    return cast(
+        Answer, run("regions", _friction_options(document, mu, lambda_, convention, center_of_mass))
+    )
 
 
 def check(
@@ -225,7 +227,9 @@ def check(
         document = {"contacts": records(contacts, "contacts", ("theta", "tau", "tau_t"), 2)}
     else:
         document = {"polygon": polygon, "contacts": records(contacts, "contacts", ("edge", "t"))}
-    return run("check", _friction_options(document, mu, lambda_, convention, center_of_mass))
+    return cast(
+        Answer, run("check", _friction_options(document, mu, lambda_, convention, center_of_mass))
+    )
 
 
 @dataclass(frozen=True)

@@ -28,12 +28,12 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from matplotlib.figure import Figure
 
 from grasp2d import _core, plot
-from grasp2d.api import regions, run
+from grasp2d.api import Answer, regions, run
 from grasp2d.paper import (
     L_TOLERANCE,
     RANGE_TOLERANCE,
@@ -113,7 +113,7 @@ def _paper000_sections(samples: int) -> list[Section]:
     examples = {ex["name"]: ex for ex in data["examples"]}
     for k, row in enumerate(solve_examples()):
         ex = examples[row.name]
-        answer = run("fourth-finger", {**row.problem, "samples": samples}).to_dict()
+        answer = cast(Answer, run("fourth-finger", {**row.problem, "samples": samples})).to_dict()
         computed = row.computed
         p = row.printed
         geometry = {

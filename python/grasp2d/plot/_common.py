@@ -40,7 +40,9 @@ def _require(answer: Any, key: str, hint: str) -> Any:
     return value
 
 
-def _new_axes(ax: Axes | None, projection: str | None = None, size=(6.4, 4.8)) -> Axes:
+def _new_axes(
+    ax: Axes | None, projection: str | None = None, size: tuple[float, float] = (6.4, 4.8)
+) -> Axes:
     if ax is not None:
         return ax
     fig = Figure(figsize=size, layout="constrained")

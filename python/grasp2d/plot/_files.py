@@ -109,7 +109,9 @@ def save_plots(command: str, document: str | Mapping | Sequence, path: str) -> l
     if command == "fourth-finger":
         problems = _with_samples(problems)
     answers = run(command, problems if many else problems[0])
-    return write_plots(command, problems, answers if many else [answers], path, many)
+    return write_plots(
+        command, problems, answers if isinstance(answers, list) else [answers], path, many
+    )
 
 
 # --- the command line's --plot: one solve for the printed answer and the figures ---------

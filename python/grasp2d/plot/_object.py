@@ -121,7 +121,9 @@ def edge_labels_for(polygon: Any) -> list[str]:
     return [f"e{i}" for i in range(n)]
 
 
-def _contact(v: np.ndarray, c: Any, com: np.ndarray, tau_range=None) -> dict:
+def _contact(
+    v: np.ndarray, c: Any, com: np.ndarray, tau_range: Sequence[float] | None = None
+) -> dict:
     """A contact as {point, alpha, label, edge}: from a dict or an (edge, t) pair."""
     c = dict(c) if isinstance(c, Mapping) else {"edge": int(c[0]), "t": float(c[1])}
     if "point" in c:
@@ -224,7 +226,7 @@ def _legend_room(ax: Axes, size: float) -> None:
     ax.set_ylim(lo, hi + 0.3 * size)
 
 
-def _draw_contact(ax: Axes, c: dict, label: str, color: str, size: float, mu: float | None):
+def _draw_contact(ax: Axes, c: dict, label: str, color: str, size: float, mu: float | None) -> None:
     p, alpha = c["point"], c["alpha"]
     f = np.array([math.cos(alpha), math.sin(alpha)])
     length = 0.13 * size

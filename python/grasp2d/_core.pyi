@@ -1,0 +1,55 @@
+"""Type stubs of the extension module ``grasp2d._core`` (crates/grasp2d-py, built by maturin).
+
+The user-facing API is the package :mod:`grasp2d`, which wraps these functions.
+"""
+
+from typing import Any, Final
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: Final[str]
+#: Largest JSON document (bytes) that :func:`run` and the command line accept.
+MAX_DOCUMENT_BYTES: Final[int]
+#: The commands of :func:`run`: "fourth-finger", "regions", "check".
+COMMANDS: Final[list[str]]
+
+class Grasp2dError(ValueError):
+    """Invalid input: the message starts with the offending field (``fingers[1].alpha: ...``)."""
+
+    field: str
+    reason: str
+
+class SolverError(RuntimeError):
+    """A numerical routine failed on valid input (please report it with the input)."""
+
+    field: str
+    reason: str
+
+def run(command: str, document: str) -> str:
+    """Run ``command`` on the JSON text ``document``; the pretty-printed JSON answer."""
+
+def paper_examples() -> dict[str, Any]:
+    """The papers' data: ``edges``, ``vertices``, ``center_of_mass``, ``examples`` (paper 000's
+    five worked examples with the printed values) and ``regions_example`` (paper 001's)."""
+
+def paper_object() -> npt.NDArray[np.float64]:
+    """The papers' object as an (8, 2) float64 array (clockwise)."""
+
+def fourth_finger_batch(
+    alpha: npt.NDArray[np.float64],
+    tau: npt.NDArray[np.float64],
+    tau4_range: npt.NDArray[np.float64],
+    lambda_: float = 1.0,
+    margin: float = 0.0,
+) -> dict[str, npt.NDArray[Any]]:
+    """n fourth-finger problems from float64 arrays (n, 4), (n, 3), (n, 2): a dict of arrays
+    tau_opt, quality, case (int64), degenerate, feasible (bool), fc_lo, fc_hi, q_f."""
+
+def polygon_edges(
+    vertices: npt.NDArray[np.float64],
+    center_of_mass: tuple[float, float] | list[float] | None = None,
+) -> dict[str, Any]:
+    """The core's edges of the polygon ``vertices`` ((n, 2) float64): arrays starts, ends
+    (n, 2), length, alpha, tau_start, tau_end (n,), normal (n, 2), and center_of_mass (2,)
+    and counter_clockwise (bool)."""
