@@ -28,13 +28,19 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from matplotlib.figure import Figure
 
 from grasp2d import _core, plot
-from grasp2d.api import regions, run
-from grasp2d.demo import RANGE_TOLERANCE, TOLERANCE, solve_examples
+from grasp2d.api import Answer, regions, run
+from grasp2d.paper import (
+    L_TOLERANCE,
+    RANGE_TOLERANCE,
+    TOLERANCE,
+    paper001_example,
+    solve_examples,
+)
 
 __all__ = [
     "L_TOLERANCE",
@@ -45,17 +51,6 @@ __all__ = [
     "write_report",
 ]
 
-
-def paper001_example() -> dict:
-    """Paper 001's worked example as the core holds it (``_core.paper_examples()``): ``mu``,
-    the three ``contacts`` as printed (θ, the range of τ_n, τ_t: the paper's convention),
-    their ``edges`` on the paper object (L78, L67, L23) and the printed 12-row ``table``
-    (combination, primitive wrenches, L, regions), ranked by L."""
-    return _core.paper_examples()["regions_example"]
-
-
-#: L of the table is reproduced to within 0.003 (the printed data are rounded; NOTES.md).
-L_TOLERANCE = 3e-3
 
 PAPER000 = "Cornellà & Suárez, optimal 2D 4-finger frictionless grasps (paper 000), section 4"
 PAPER001 = "Cornellà & Suárez, force-closure independent regions (paper 001), section 5"
@@ -118,7 +113,7 @@ def _paper000_sections(samples: int) -> list[Section]:
     examples = {ex["name"]: ex for ex in data["examples"]}
     for k, row in enumerate(solve_examples()):
         ex = examples[row.name]
-        answer = run("fourth-finger", {**row.problem, "samples": samples}).to_dict()
+        answer = cast(Answer, run("fourth-finger", {**row.problem, "samples": samples})).to_dict()
         computed = row.computed
         p = row.printed
         geometry = {
@@ -423,13 +418,13 @@ def write_report(
     out.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     sections = build_sections(samples) if sections is None else list(sections)
-    progress = plot.Progress(len(sections), "grasp2d: drawing the figures")
+    progress = plot.progress(len(sections), "grasp2d: drawing the figures")
     parts = []
     obj_png, obj_files = _save(_object_figure(), "paper_object", out, formats, dpi)
-    for k, s in enumerate(sections):
+    for s in sections:
         png, files = _save(s.figure, s.key, out, formats, dpi)
         parts.append(_section_html(s, png, files))
-        progress.update(k + 1)
+        progress.update(1)
     progress.close()
     matched = sum(s.ok for s in sections)
     summary = "".join(

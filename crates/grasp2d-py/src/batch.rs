@@ -22,7 +22,7 @@ fn shape_text(shape: &[usize]) -> String {
 }
 
 /// A 2-D float64 array argument of shape (n, `cols`), copied into rows.
-fn rows<const N: usize>(
+pub(crate) fn rows<const N: usize>(
     py: Python<'_>,
     name: &str,
     array: &Bound<'_, PyAny>,

@@ -4,6 +4,7 @@
 //! * [`run`] — the JSON front end of the core (`grasp2d_json::run`), shared with the CLI;
 //! * [`batch::fourth_finger_batch`] — many fourth-finger problems from numpy arrays, solved in Rust
 //!   with the GIL released;
+//! * [`geometry::polygon_edges`] — the core's edges, normals and torques of a polygon, for the figures;
 //! * [`examples::paper_examples`] — the worked examples of paper 000 and the papers' object, for the demo.
 //!
 //! One module per job: [`errors`] (the exception types), [`batch`] (numpy batches),
@@ -12,6 +13,7 @@
 mod batch;
 mod errors;
 mod examples;
+mod geometry;
 
 pub(crate) use errors::{to_py_err, Grasp2dError, SolverError};
 use pyo3::prelude::*;
@@ -39,5 +41,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(examples::paper_examples, m)?)?;
     m.add_function(wrap_pyfunction!(examples::paper_object, m)?)?;
     m.add_function(wrap_pyfunction!(batch::fourth_finger_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(geometry::polygon_edges, m)?)?;
     Ok(())
 }
