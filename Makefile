@@ -34,11 +34,13 @@ test: $(VENV)/.installed $(VENV)/.test-deps
 	$(BIN)/pytest || status=1; \
 	exit $$status
 
-## lint: rustfmt, clippy (warnings are errors), ruff and mypy (the package with the stubs of
-## grasp2d._core, the tests, the bench; configured in pyproject.toml)
+## lint: rustfmt, clippy and rustdoc (warnings are errors), ruff and mypy (the package with the
+## stubs of grasp2d._core, the tests, the bench; configured in pyproject.toml). The doc tests
+## (each module's example) run with `make test`.
 lint: $(VENV)/.test-deps
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets -- -D warnings
+	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps
 	$(BIN)/ruff check .
 	$(BIN)/mypy python/grasp2d tests bench/*.py
 

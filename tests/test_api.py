@@ -183,7 +183,7 @@ def test_paper_object():
     assert p.shape == (8, 2) and p.dtype == np.float64
     vertices = np.array(grasp2d._core.paper_examples()["vertices"])
     np.testing.assert_array_equal(p, vertices)
-    # Clockwise (negative signed area), centroid within 0.02 of the origin (NOTES.md).
+    # Clockwise (negative signed area), centroid within 0.02 of the origin (docs/conventions.md).
     x, y = p[:, 0], p[:, 1]
     cross = x * np.roll(y, -1) - np.roll(x, -1) * y
     area2 = cross.sum()

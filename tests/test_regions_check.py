@@ -16,7 +16,7 @@ EXAMPLE = _core.paper_examples()["regions_example"]
 CONTACTS = [
     {k: c[k] for k in ("theta", "tau_min", "tau_max", "tau_t")} for c in EXAMPLE["contacts"]
 ]
-# NOTES.md: the paper's convention reproduces all 12 rows, L to within 0.003.
+# docs/conventions.md: the paper's convention reproduces all 12 rows, L to within 0.003.
 L_TOL = 3e-3
 
 
@@ -52,7 +52,7 @@ def test_regions_on_the_polygon_uses_the_exact_convention():
         center_of_mass=(0.0, 0.0),
     )
     assert r.convention == "exact"
-    # The exact primitive wrenches differ from the paper's by about 4 % in τ_n (NOTES.md),
+    # The exact primitive wrenches differ from the paper's by about 4 % in τ_n (docs/conventions.md),
     # so the optimum is close to, but not exactly, the table's.
     assert r.best.grasp == EXAMPLE["table"][0]["wrenches"]
     assert r.best.min_length == pytest.approx(EXAMPLE["table"][0]["min_length"], abs=0.05)

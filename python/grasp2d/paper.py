@@ -32,13 +32,13 @@ __all__ = [
     "solve_examples",
 ]
 
-#: Tolerance of the comparisons with the paper (it truncates in places; NOTES.md).
+#: Tolerance of the comparisons with the paper (it truncates in places; docs/conventions.md).
 TOLERANCE = 1e-3
 #: Tolerance of the ends of R_fc4: they move by up to 0.006 when the α of the paper's edge
 #: table are rounded to its 3 decimals, and the printed ends lie within that spread.
 RANGE_TOLERANCE = 3e-3
 #: L of paper 001's table is reproduced to within 0.003 (the printed data are rounded;
-#: NOTES.md).
+#: docs/conventions.md).
 L_TOLERANCE = 3e-3
 
 

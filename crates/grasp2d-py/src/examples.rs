@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 /// The data of the demo: the edge table and object of paper 000 and its five worked examples
-/// with the values the paper prints (as NOTES.md confirms them).
+/// with the values the paper prints (as docs/conventions.md confirms them).
 ///
 /// Returns a dict with keys `edges` (list of dicts label/alpha/tau_min/tau_max), `vertices`
 /// (list of [x, y]; edge i runs from vertex i to i + 1; centre of mass at the origin) and

@@ -1,14 +1,14 @@
 //! Python bindings: the module `grasp2d._core`. The user-facing API is the Python package
 //! `grasp2d` (python/grasp2d), which wraps these functions.
 //!
-//! * [`run`] — the JSON front end of the core (`grasp2d_json::run`), shared with the CLI;
-//! * [`batch::fourth_finger_batch`] — many fourth-finger problems from numpy arrays, solved in Rust
+//! * `run` — the JSON front end of the core (`grasp2d_json::run`), shared with the CLI;
+//! * `batch::fourth_finger_batch` — many fourth-finger problems from numpy arrays, solved in Rust
 //!   with the GIL released;
-//! * [`geometry::polygon_edges`] — the core's edges, normals and torques of a polygon, for the figures;
-//! * [`examples::paper_examples`] — the worked examples of paper 000 and the papers' object, for the demo.
+//! * `geometry::polygon_edges` — the core's edges, normals and torques of a polygon, for the figures;
+//! * `examples::paper_examples` — the worked examples of paper 000 and the papers' object, for the demo.
 //!
-//! One module per job: [`errors`] (the exception types), [`batch`] (numpy batches),
-//! [`examples`] (the papers' data); this file registers them.
+//! One module per job: `errors` (the exception types), `batch` (numpy batches),
+//! `examples` (the papers' data); this file registers them.
 
 mod batch;
 mod errors;

@@ -1,8 +1,8 @@
 //! The worked examples of both papers, with the values they print.
 //!
-//! Copied from `shared/papers/NOTES.md` so the project builds and tests without it.
+//! The values are those of the papers as checked in `docs/conventions.md` ("The printed values").
 //! The object of Figure 3 of paper 000 (also Figure 4 of paper 001) is lost from the
-//! OCR text; NOTES.md rebuilds it from the edge table (centre of mass at the origin).
+//! OCR text; it is rebuilt from the edge table (docs/conventions.md, "The papers' object").
 
 use crate::geometry::polygon::{Point, Polygon};
 
@@ -19,7 +19,7 @@ pub struct EdgeRow {
     pub tau_max: f64,
 }
 
-/// The rebuilt vertices V1..V8 of the papers' object, clockwise (NOTES.md).
+/// The rebuilt vertices V1..V8 of the papers' object, clockwise (docs/conventions.md).
 pub const PAPER_VERTICES: [Point; 8] = [
     [-1.403, -0.352],
     [-1.402, 0.647],
@@ -121,7 +121,7 @@ pub struct FourthFingerExample {
     pub internal_bound: (&'static str, f64),
 }
 
-/// The five examples of paper 000 with the values NOTES.md confirms.
+/// The five examples of paper 000 with the values docs/conventions.md confirms.
 pub fn fourth_finger_examples() -> Vec<FourthFingerExample> {
     vec![
         FourthFingerExample {
@@ -205,7 +205,7 @@ pub struct FrictionContactRow {
     pub tau_min: f64,
     /// Maximum torque of the unit normal force on the edge.
     pub tau_max: f64,
-    /// Torque τ_{i,t} of the tangential force (paper convention, NOTES.md).
+    /// Torque τ_{i,t} of the tangential force (paper convention, docs/conventions.md).
     pub tau_t: f64,
 }
 

@@ -3,7 +3,7 @@
 use grasp2d::examples::{fourth_finger_examples, FourthFingerExample, PAPER_EDGES};
 use grasp2d::fourth_finger::{solve, Problem, RangeType, Solution};
 
-/// The paper truncates rather than rounds in places (NOTES.md): compare to ±0.001.
+/// The paper truncates rather than rounds in places (docs/conventions.md): compare to ±0.001.
 const TOL: f64 = 1e-3;
 /// R_fc4 ends move by up to 0.0025 with the 3-decimal rounding of the printed α.
 const RANGE_TOL: f64 = 3e-3;

@@ -1,5 +1,5 @@
 //! The distance D(τ) from the origin to a face of P₁ as a function of one torque
-//! (paper 000, section 2.1, eq. 3–11, with the constants corrected in NOTES.md).
+//! (paper 000, section 2.1, eq. 3–11, with the constants corrected in docs/conventions.md).
 //!
 //! The face is the plane through ω₁ = (cos α₁, sin α₁, λτ₁), ω₂ = (cos α₂, sin α₂, λτ₂)
 //! and ω₃ = (cos α₃, sin α₃, λτ₃), with τ₃ free:
@@ -11,7 +11,7 @@
 //! vanishes at z = −k₁/k₂, tends to L = |k₂|/√(k₄² + k₆²) as τ₃ → ±∞ (property 3,
 //! Proposition 1) and has a single maximum τ_M (eq. 11).
 
-/// D(τ) for one face; the constants are those of eq. 4–10 (NOTES.md).
+/// D(τ) for one face; the constants are those of eq. 4–10 (docs/conventions.md).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FaceDistance {
     /// k₁ … k₇ of eq. 4–10, in wrench units (torques multiplied by λ).

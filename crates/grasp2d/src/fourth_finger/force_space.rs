@@ -136,7 +136,7 @@ mod tests {
 
     #[test]
     fn paper_case_1_bounds() {
-        // Case 1 example: Q_f = 0.183 by f1f3, C23 = 0.461 (NOTES.md).
+        // Case 1 example: Q_f = 0.183 by f1f3, C23 = 0.461 (docs/conventions.md).
         let a = [0.0, 4.957, 2.774, 4.112];
         assert!((q_f(&a) - 0.183).abs() < 1e-3, "{}", q_f(&a));
         assert_eq!(q_f_edge(&a), Some((1, 3)));

@@ -17,7 +17,7 @@
 //!
 //! Q(τ₄) is reported with **all four** faces: the face {ω₁, ω₂, ω₃} does not move with τ₄
 //! but may cap Q, which then is flat around the optimum; the τ₄ chosen is still the one
-//! that maximises the three moving faces (NOTES.md), the paper's own tie-break in the
+//! that maximises the three moving faces (docs/conventions.md), the paper's own tie-break in the
 //! degenerate example.
 //!
 //! Degenerate configurations (two forces with the same direction: two fingers on one

@@ -7,7 +7,7 @@
 //!
 //! Along an edge the torque τ = (p − c) × f of the unit inward force changes by exactly
 //! the distance travelled, so τ is the natural arc coordinate of a contact point
-//! (NOTES.md, "Conventions"): [`Edge`] converts between the edge parameter `t ∈ [0, 1]`,
+//! (docs/conventions.md, "Conventions"): [`Edge`] converts between the edge parameter `t ∈ [0, 1]`,
 //! the point and τ.
 
 use crate::error::{finite, Error, Result};
@@ -58,7 +58,7 @@ fn norm(a: Point) -> f64 {
 }
 
 /// Torque about `center` of the unit force of direction `alpha` applied at `p`:
-/// τ = (p − c)ₓ·f_y − (p − c)_y·f_x (NOTES.md, "Conventions").
+/// τ = (p − c)ₓ·f_y − (p − c)_y·f_x (docs/conventions.md, "Conventions").
 pub fn torque(p: Point, center: Point, alpha: f64) -> f64 {
     cross(sub(p, center), [alpha.cos(), alpha.sin()])
 }
@@ -338,12 +338,12 @@ mod tests {
 
     #[test]
     fn paper_object_matches_the_edge_table() {
-        // NOTES.md: torque ranges to 0.001 and α to 0.001 rad except L23 and L34 (≈0.05 rad off).
+        // docs/conventions.md: torque ranges to 0.001 and α to 0.001 rad except L23 and L34 (≈0.05 rad off).
         let table = crate::examples::PAPER_EDGES;
         let poly = paper_object();
         for (i, row) in table.iter().enumerate() {
             let e = poly.edge(i);
-            // The table's τ ranges come with the table's α (NOTES.md).
+            // The table's τ ranges come with the table's α (docs/conventions.md).
             let t0 = torque(e.start, poly.center_of_mass(), row.alpha);
             let t1 = torque(e.end, poly.center_of_mass(), row.alpha);
             let (lo, hi) = (t0.min(t1), t0.max(t1));

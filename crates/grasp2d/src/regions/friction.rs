@@ -6,7 +6,7 @@
 //! the left one at θ + φ (eq. 5). For force closure a friction contact is therefore two
 //! frictionless "contacts" whose torques are tied to one normal torque τ_n, and every torque in
 //! this crate is written τ = a·τ_n + b ([`Primitive`]): affine in τ_n, which is the arc
-//! coordinate of the contact point along its edge (NOTES.md, "Conventions").
+//! coordinate of the contact point along its edge (docs/conventions.md, "Conventions").
 //!
 //! Two conventions are offered, and every entry point says which one it uses:
 //!
@@ -208,9 +208,9 @@ mod tests {
 
     #[test]
     fn paper_table_tau_t_on_the_rebuilt_object() {
-        // NOTES.md: τ_t = 0.331, 0.083, 0.278 for edges L78, L67, L23 at μ = 0.3.
+        // docs/conventions.md: τ_t = 0.331, 0.083, 0.278 for edges L78, L67, L23 at μ = 0.3.
         let poly = paper_object();
-        // L23's rebuilt normal is 0.04 rad off the table's (NOTES.md), hence its wider tolerance.
+        // L23's rebuilt normal is 0.04 rad off the table's (docs/conventions.md), hence its wider tolerance.
         for (edge, want, tol) in [(6, 0.331, 2e-3), (5, 0.083, 2e-3), (1, 0.278, 0.015)] {
             let t = tangential_torque(&poly.edge(edge), poly.center_of_mass(), 0.3).unwrap();
             assert!((t - want).abs() < tol, "edge {edge}: {t} vs {want}");

@@ -21,7 +21,7 @@
 //! constraints (eq. 24–27) encoded with big-M (eq. 28–29) over all vertices, is
 //! [`milp_max_min_length`], kept as a cross-check and for the benchmark.
 //!
-//! **Beyond the paper.** Only the shortest region is fixed by "max L" (NOTES.md: the table's
+//! **Beyond the paper.** Only the shortest region is fixed by "max L" (docs/conventions.md: the table's
 //! other regions are one optimum among many). After L is found, the regions that are not binding
 //! are grown as far as force closure allows, lexicographically (max-min fairness): the next
 //! shortest is maximised with the first held, and so on. Contacts the grasp does not involve get
