@@ -1,3 +1,6 @@
+// The paper prints its angles to four decimals, π/2 among them.
+#![allow(clippy::approx_constant)]
+
 use grasp2d::fourth_finger::{solve, Problem};
 
 fn main() -> grasp2d::Result<()> {
