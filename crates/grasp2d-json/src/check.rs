@@ -10,11 +10,11 @@
 //! "wrenches": [[f_x, f_y, λτ], …]}`, the fields of [`grasp2d::metrics::check::Check`] (t* is
 //! `null` when the origin is not even in the wrenches' affine hull).
 
-use crate::fields::{index, number, object, only_keys, out, polygon};
-use crate::regions::{
+use crate::contacts::{
     contact_list, polygon_primitives, read_convention, read_lambda, read_mu,
     wrench_level_primitives,
 };
+use crate::fields::{index, number, object, only_keys, out, polygon};
 use grasp2d::error::Result;
 use grasp2d::geometry::wrench::Wrench;
 use grasp2d::metrics::check::check;

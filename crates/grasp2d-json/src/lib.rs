@@ -7,6 +7,7 @@
 //! returned for a document with any error (no partial output).
 
 pub mod check;
+pub mod contacts;
 pub mod fields;
 pub mod fourth_finger;
 pub mod regions;

@@ -17,13 +17,15 @@
 //! for polygon input, `"points"` (the end points [[x, y], [x, y]] of each region) and `"t"` (their
 //! edge parameters). At most [`MAX_CONTACTS`] contacts.
 
-use crate::fields::{
-    array, as_number, join, number, object, only_keys, optional_number, out, polygon,
+use crate::contacts::{
+    contact_list, polygon_primitives, read_convention, read_lambda, read_mu,
+    wrench_level_primitives,
 };
+use crate::fields::{as_number, join, number, object, only_keys, out, polygon};
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::polygon::Edge;
 use grasp2d::regions::decomposition::Affine;
-use grasp2d::regions::friction::{self, Convention, Primitive};
+use grasp2d::regions::friction::Convention;
 use grasp2d::regions::{solve, GraspRegions, RegionProblem, MAX_CONTACTS};
 use serde_json::{json, Map, Value};
 
@@ -36,83 +38,6 @@ const POLYGON_KEYS: &[&str] = &[
     "lambda",
     "convention",
 ];
-
-/// `mu` (absent: 0), checked non-negative.
-pub(crate) fn read_mu(map: &Map<String, Value>) -> Result<f64> {
-    let mu = optional_number(map, "mu", "")?.unwrap_or(0.0);
-    friction::half_angle(mu)?;
-    Ok(mu)
-}
-
-/// `lambda` (absent: 1), checked positive.
-pub(crate) fn read_lambda(map: &Map<String, Value>) -> Result<f64> {
-    match optional_number(map, "lambda", "")? {
-        Some(l) => grasp2d::geometry::wrench::check_lambda(l),
-        None => Ok(1.0),
-    }
-}
-
-/// `convention` (absent: `default`).
-pub(crate) fn read_convention(map: &Map<String, Value>, default: Convention) -> Result<Convention> {
-    match map.get("convention") {
-        None | Some(Value::Null) => Ok(default),
-        Some(Value::String(s)) => Convention::parse(s, "convention"),
-        Some(v) => Err(Error::invalid(
-            "convention",
-            format!("must be a string, got {v}"),
-        )),
-    }
-}
-
-/// The contact list, checked non-empty and within `limit` contacts.
-pub(crate) fn contact_list<'a>(
-    map: &'a Map<String, Value>,
-    key: &str,
-    limit: usize,
-) -> Result<&'a Vec<Value>> {
-    let list = array(map, key, "")?;
-    if list.is_empty() {
-        return Err(Error::invalid(key, "is empty"));
-    }
-    if list.len() > limit {
-        return Err(Error::invalid(
-            key,
-            format!("has {} contacts, above the limit of {limit}", list.len()),
-        ));
-    }
-    Ok(list)
-}
-
-/// The primitive wrenches of wrench-level contact `c` with direction θ and (if μ > 0) `tau_t`.
-pub(crate) fn wrench_level_primitives(
-    cm: &Map<String, Value>,
-    c: usize,
-    theta: f64,
-    mu: f64,
-    convention: Convention,
-    path: &str,
-) -> Result<Vec<Primitive>> {
-    if mu == 0.0 {
-        // Validated if given, unused without friction.
-        optional_number(cm, "tau_t", path)?;
-        return Ok(vec![Primitive::frictionless(c, theta)]);
-    }
-    let tau_t = number(cm, "tau_t", path)?;
-    Ok(friction::primitives(c, theta, tau_t, mu, convention)
-        .map_err(|e| e.within(path))?
-        .to_vec())
-}
-
-/// The primitive wrenches of a contact on polygon edge `edge`.
-pub(crate) fn polygon_primitives(
-    edge: &Edge,
-    c: usize,
-    center: [f64; 2],
-    mu: f64,
-    convention: Convention,
-) -> Result<Vec<Primitive>> {
-    friction::edge_primitives(c, edge, center, mu, convention)
-}
 
 fn affine(a: &Affine) -> Value {
     json!({"coef": a.coef.iter().map(|&x| out(x)).collect::<Vec<_>>(), "constant": out(a.constant)})
