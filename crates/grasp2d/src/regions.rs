@@ -32,6 +32,17 @@
 //! paragraph) and ranks them by L. The answer is the best box inside *one* non-redundant grasp's
 //! force-closure set, as in the paper; a larger box covered only by the union of several could
 //! exist.
+//!
+//! **Scale invariance.** Force closure does not depend on the unit of length: multiplying every
+//! torque (every τ_n range and τ_t) by s > 0 multiplies δ and ε by s and leaves the force-closure
+//! set, scaled, the same. The LPs, their tolerances and the cofactor check of a box's centre do
+//! not share that invariance (microlp's tolerances are absolute, and a unit force next to a
+//! torque of 10⁶ makes a wrench nearly parallel to the torque axis). So every entry point
+//! ([`solve`], [`solve_grasp`], [`max_min_box`], [`milp_max_min_length`]) first divides every
+//! torque by the problem's characteristic length, the largest |τ| of any edge end or τ_t, solves
+//! there (all torques in [−1, 1]), and multiplies the regions and L back; an end of a region at
+//! its edge's end is returned as that end exactly. The answer for s·P is s times the answer for
+//! P up to rounding.
 
 use crate::closure::cofactor_sign;
 use crate::decomposition::{self, Affine, Grasp};
@@ -149,7 +160,44 @@ impl RegionProblem {
         self.ranges[c][1] - self.ranges[c][0]
     }
 
-    /// Largest |τ| of any edge end, for tolerances.
+    /// The unit of length of the internal computations (module docs, "Scale invariance"): the
+    /// largest |τ| of any edge end or primitive offset τ_t, or 1 when every one is 0.
+    fn unit(&self) -> f64 {
+        let m = self
+            .ranges
+            .iter()
+            .flatten()
+            .chain(self.primitives.iter().map(|p| &p.offset))
+            .fold(0.0_f64, |m, x| m.max(x.abs()));
+        if m > 0.0 && m.is_finite() {
+            m
+        } else {
+            1.0
+        }
+    }
+
+    /// The same problem with every torque divided by `unit` (force directions and the factors a
+    /// of τ = a·τ_n + b are dimensionless and stay).
+    fn in_unit(&self, unit: f64) -> RegionProblem {
+        RegionProblem {
+            ranges: self
+                .ranges
+                .iter()
+                .map(|r| [r[0] / unit, r[1] / unit])
+                .collect(),
+            primitives: self
+                .primitives
+                .iter()
+                .map(|p| Primitive {
+                    offset: p.offset / unit,
+                    ..*p
+                })
+                .collect(),
+        }
+    }
+
+    /// Largest |τ| of any edge end, for tolerances (plus 1: only used on problems in the
+    /// internal unit, where it lies in [1, 2]).
     fn scale(&self) -> f64 {
         1.0 + self
             .ranges
@@ -568,15 +616,20 @@ impl<'a> Ctx<'a> {
 }
 
 /// Stage one for one branch: the largest L and a box reaching it (involved contacts, in the
-/// order of [`Grasp::contacts`]). `Ok(None)` when the branch admits no box.
+/// order of [`Grasp::contacts`]), in the problem's unit. `Ok(None)` when the branch admits no
+/// box.
 pub fn max_min_box(
     problem: &RegionProblem,
     grasp: &Grasp,
     branch: Branch,
 ) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
-    let ctx = Ctx::new(problem, grasp);
+    let scaled = Scaled::new(problem);
+    let g = scaled.grasp(grasp);
+    let ctx = Ctx::new(&scaled.problem, &g);
     let floor = vec![None; ctx.contacts.len()];
-    ctx.solve_box(branch, &floor, Objective::Common)
+    Ok(ctx
+        .solve_box(branch, &floor, Objective::Common)?
+        .map(|(l, b)| scaled.boxes(&ctx.contacts, l, b)))
 }
 
 fn full_regions(problem: &RegionProblem, contacts: &[usize], boxes: &[[f64; 2]]) -> Vec<[f64; 2]> {
@@ -589,9 +642,102 @@ fn full_regions(problem: &RegionProblem, contacts: &[usize], boxes: &[[f64; 2]])
     regions
 }
 
+/// A problem in its internal unit: the original, the unit, the problem in that unit.
+struct Scaled<'a> {
+    original: &'a RegionProblem,
+    unit: f64,
+    problem: RegionProblem,
+}
+
+impl<'a> Scaled<'a> {
+    fn new(original: &'a RegionProblem) -> Self {
+        let unit = original.unit();
+        Scaled {
+            original,
+            unit,
+            problem: original.in_unit(unit),
+        }
+    }
+
+    /// A grasp of the original problem with its δ, ε in the internal unit: they are linear in
+    /// the primitive torques, so only the constants (from τ_t) change.
+    fn grasp(&self, g: &Grasp) -> Grasp {
+        let mut g = g.clone();
+        g.delta.constant /= self.unit;
+        g.epsilon.constant /= self.unit;
+        g
+    }
+
+    /// An interval of contact c back in the original unit: an end at the edge's end is that end
+    /// exactly, any other is multiplied by the unit and kept within the edge.
+    fn interval(&self, c: usize, r: [f64; 2]) -> [f64; 2] {
+        let (Some(&edge), Some(&scaled)) =
+            (self.original.ranges.get(c), self.problem.ranges.get(c))
+        else {
+            return r;
+        };
+        let back = |v: f64| {
+            if v == scaled[0] {
+                edge[0]
+            } else if v == scaled[1] {
+                edge[1]
+            } else {
+                (v * self.unit).clamp(edge[0], edge[1])
+            }
+        };
+        let (a, b) = (back(r[0]), back(r[1]));
+        [a.min(b), a.max(b)]
+    }
+
+    /// The boxes of the involved `contacts` and L back in the original unit.
+    fn boxes(&self, contacts: &[usize], l: f64, boxes: Vec<[f64; 2]>) -> (f64, Vec<[f64; 2]>) {
+        let boxes = boxes
+            .into_iter()
+            .zip(contacts)
+            .map(|(b, &c)| self.interval(c, b))
+            .collect();
+        (l * self.unit, boxes)
+    }
+
+    /// One grasp's regions back in the original unit; L is recomputed from the mapped regions
+    /// so that it is exactly the shortest of them.
+    fn regions(&self, grasp: &Grasp, g: GraspRegions) -> GraspRegions {
+        let regions: Vec<[f64; 2]> = g
+            .regions
+            .iter()
+            .enumerate()
+            .map(|(c, &r)| self.interval(c, r))
+            .collect();
+        let min_length = g
+            .contacts
+            .iter()
+            .filter(|&&c| self.original.length(c) > 0.0)
+            .filter_map(|&c| regions.get(c).map(|r| r[1] - r[0]))
+            .fold(f64::INFINITY, f64::min);
+        GraspRegions {
+            grasp: grasp.clone(),
+            min_length: if min_length.is_finite() {
+                min_length
+            } else {
+                0.0
+            },
+            regions,
+            ..g
+        }
+    }
+}
+
 /// The maximal independent regions of one non-redundant grasp: max L over both branches, then
-/// the lexicographic growth. `Ok(None)` when the grasp admits no force-closure box.
+/// the lexicographic growth. `Ok(None)` when the grasp admits no force-closure box. Solved in
+/// the internal unit (module docs, "Scale invariance"); the answer is in the problem's unit.
 pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<GraspRegions>> {
+    let scaled = Scaled::new(problem);
+    Ok(solve_grasp_in_unit(&scaled.problem, &scaled.grasp(grasp))?
+        .map(|g| scaled.regions(grasp, g)))
+}
+
+/// [`solve_grasp`] on a problem already in the internal unit.
+fn solve_grasp_in_unit(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<GraspRegions>> {
     let ctx = Ctx::new(problem, grasp);
     let floor = vec![None; ctx.contacts.len()];
     let tol = 1e-9 * problem.scale();
@@ -679,11 +825,17 @@ pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<Gras
 /// Decompose (section 4) and solve every non-redundant grasp; rank by L (section 4, last
 /// paragraph: the best set of independent regions is the one with the largest L).
 pub fn solve(problem: &RegionProblem) -> Result<Regions> {
+    // The decomposition depends on the force directions only; δ, ε are mapped to the internal
+    // unit per grasp.
     let grasps = decomposition::decompose(&problem.primitives, problem.ranges.len())?;
+    let scaled = Scaled::new(problem);
     // Each non-redundant grasp is its own set of LPs (section 4): solve them in parallel.
     let per_grasp: Vec<Option<GraspRegions>> = grasps
         .par_iter()
-        .map(|g| solve_grasp(problem, g))
+        .map(|g| {
+            Ok(solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g))?
+                .map(|r| scaled.regions(g, r)))
+        })
         .collect::<Result<_>>()?;
     let mut solved: Vec<GraspRegions> = per_grasp.into_iter().flatten().collect();
     solved.sort_by(|a, b| b.min_length.total_cmp(&a.min_length));
@@ -711,11 +863,20 @@ pub fn solve(problem: &RegionProblem) -> Result<Regions> {
 /// each pair shares one binary: z_A = 0 enforces the consequent of eq. 24/27 and z_A = 1 forbids
 /// their antecedents (δ_v ≤ 0 and ε_v ≥ 0 for every v), which is exactly eq. 28–29 with one y per
 /// consequent; likewise z_B. Independent of the shipped LPs (vertices enumerated, no sign
-/// picking); used to check them and to time them. Returns L and the box of the involved contacts.
+/// picking); used to check them and to time them. Returns L and the box of the involved contacts
+/// (solved in the internal unit like [`solve`], returned in the problem's unit).
 pub fn milp_max_min_length(
     problem: &RegionProblem,
     grasp: &Grasp,
 ) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
+    let scaled = Scaled::new(problem);
+    let g = scaled.grasp(grasp);
+    Ok(milp_in_unit(&scaled.problem, &g)?
+        .map(|(l, b)| scaled.boxes(&g.contacts(&problem.primitives), l, b)))
+}
+
+/// [`milp_max_min_length`] on a problem already in the internal unit.
+fn milp_in_unit(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
     let ctx = Ctx::new(problem, grasp);
     let m = ctx.contacts.len();
     let ranges: Vec<[f64; 2]> = ctx.contacts.iter().map(|&c| problem.ranges[c]).collect();
