@@ -763,9 +763,14 @@ fn solve_grasp_in_unit(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<
             }
         }
     }
-    candidates.sort_by(|a, b| b.0.total_cmp(&a.0));
-    if candidates.len() == 2 && candidates[0].0 - candidates[1].0 > tol {
-        candidates.truncate(1);
+    // A branch clearly shorter than the other is dropped; within `tol` both are grown and kept
+    // in branch order, so that rounding noise in L does not pick the branch.
+    if let [(a, ..), (b, ..)] = candidates[..] {
+        if a - b > tol {
+            candidates.truncate(1);
+        } else if b - a > tol {
+            candidates.remove(0);
+        }
     }
     let mut best: Option<(Vec<f64>, Vec<[f64; 2]>, Branch)> = None;
     for (l, branch, start) in candidates {
