@@ -39,10 +39,14 @@
 //! not share that invariance (microlp's tolerances are absolute, and a unit force next to a
 //! torque of 10⁶ makes a wrench nearly parallel to the torque axis). So every entry point
 //! ([`solve`], [`solve_grasp`], [`max_min_box`], [`milp_max_min_length`]) first divides every
-//! torque by the problem's characteristic length, the largest |τ| of any edge end or τ_t, solves
-//! there (all torques in [−1, 1]), and multiplies the regions and L back; an end of a region at
-//! its edge's end is returned as that end exactly. The answer for s·P is s times the answer for
-//! P up to rounding.
+//! torque by an internal unit, the power of ten nearest to the problem's characteristic length
+//! (the largest |τ| of any edge end or τ_t), solves there (every |τ| below 3.2), and multiplies
+//! the regions and L back; an end of a region at its edge's end is returned as that end exactly.
+//! A power of ten, not the length itself: a change of unit by 10^k (mm, m, km) gives the same
+//! internal problem up to rounding, so the answer for 10^k·P is 10^k times the answer for P up
+//! to rounding, and a problem already of size ~1 (unit 1, like the paper's) is solved exactly as
+//! before. Any other factor s gives an internal problem scaled by s/10^k ∈ [0.32, 3.2], whose
+//! answer agrees to the solver's tolerances (~10⁻⁹ of the size in L).
 
 use crate::closure::cofactor_sign;
 use crate::decomposition::{self, Affine, Grasp};
@@ -161,7 +165,8 @@ impl RegionProblem {
     }
 
     /// The unit of length of the internal computations (module docs, "Scale invariance"): the
-    /// largest |τ| of any edge end or primitive offset τ_t, or 1 when every one is 0.
+    /// power of ten nearest (in ratio) to the characteristic length, the largest |τ| of any
+    /// edge end or primitive offset τ_t; 1 when every one is 0.
     fn unit(&self) -> f64 {
         let m = self
             .ranges
@@ -169,10 +174,15 @@ impl RegionProblem {
             .flatten()
             .chain(self.primitives.iter().map(|p| &p.offset))
             .fold(0.0_f64, |m, x| m.max(x.abs()));
-        if m > 0.0 && m.is_finite() {
-            m
+        if !(m > 0.0 && m.is_finite()) {
+            return 1.0;
+        }
+        // |log10 m| ≤ 324, so the cast is exact; 10^k is exact for |k| ≤ 22.
+        let u = 10f64.powi(m.log10().round() as i32);
+        if u.is_normal() {
+            u
         } else {
-            1.0
+            m
         }
     }
 
@@ -197,7 +207,7 @@ impl RegionProblem {
     }
 
     /// Largest |τ| of any edge end, for tolerances (plus 1: only used on problems in the
-    /// internal unit, where it lies in [1, 2]).
+    /// internal unit, where it lies in [1, 4.2]).
     fn scale(&self) -> f64 {
         1.0 + self
             .ranges
