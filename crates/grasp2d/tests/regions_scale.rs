@@ -32,9 +32,19 @@ fn config(cases: u32, seed: u64) -> Config {
     }
 }
 
-fn scales() -> impl Iterator<Item = (i32, f64)> {
-    (-9..=9).map(|k| (k, 10f64.powi(k)))
+fn scales() -> impl Iterator<Item = (String, f64)> {
+    (-9..=9).map(|k| (format!("×10^{k}"), 10f64.powi(k)))
 }
+
+/// Changes of unit that are not powers of ten (inch, foot, mile, and two arbitrary factors).
+const OTHER_FACTORS: [f64; 6] = [0.0254, 0.3048, 1609.344, 2.54e-7, 3.7e8, 0.5];
+
+/// With a factor that is not a power of ten the internal problem is the original one scaled by
+/// a factor in [0.32, 3.2] (module docs of `grasp2d::regions`), so the answers agree to the
+/// solver's tolerances rather than to rounding: L within 10⁻⁹ of the unit (the floors of the
+/// growth are relaxed by that much), the ends of grown regions within 10⁻⁷ (the growth's own
+/// tolerance), times the 3.2 of the ratio and a margin of 3.
+const REL_OTHER: f64 = 1e-6;
 
 /// Every torque of `p` multiplied by `s`.
 fn scaled(p: &RegionProblem, s: f64) -> RegionProblem {
@@ -67,41 +77,51 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 
 /// The answer for `p` scaled by every 10^k equals the answer for `p`, scaled.
 fn check_wrench_level(p: &RegionProblem) -> Result<(), TestCaseError> {
+    check_wrench_level_at(p, scales(), REL)
+}
+
+/// The answer for `p` scaled by each factor equals the answer for `p`, scaled, within `rel` of
+/// the problem's size.
+fn check_wrench_level_at(
+    p: &RegionProblem,
+    factors: impl Iterator<Item = (String, f64)>,
+    rel: f64,
+) -> Result<(), TestCaseError> {
     let n = p.ranges().len();
     let base = solve(p).map_err(|e| TestCaseError::fail(e.to_string()))?;
     let base_grasps = decompose(p.primitives(), n).unwrap().len();
-    let tol = REL * size(p);
-    for (k, s) in scales() {
+    let tol = rel * size(p);
+    for (k, s) in factors {
         let q = scaled(p, s);
-        let r = solve(&q).map_err(|e| TestCaseError::fail(format!("10^{k}: {e}")))?;
+        let r = solve(&q).map_err(|e| TestCaseError::fail(format!("{k}: {e}")))?;
         prop_assert_eq!(
             decompose(q.primitives(), n).unwrap().len(),
             base_grasps,
-            "10^{}",
+            "{}",
             k
         );
         prop_assert_eq!(
             r.grasps.len(),
             base.grasps.len(),
-            "10^{}: force-closure grasps",
+            "{}: force-closure grasps",
             k
         );
-        prop_assert_eq!(&r.reason, &base.reason, "10^{}", k);
-        prop_assert_eq!(r.best.is_some(), base.best.is_some(), "10^{}", k);
+        prop_assert_eq!(&r.reason, &base.reason, "{}", k);
+        prop_assert_eq!(r.best.is_some(), base.best.is_some(), "{}", k);
         if let (Some(a), Some(b)) = (&base.best, &r.best) {
             // The same best L; the best grasp itself only differs between grasps tied in L.
-            prop_assert!(close(b.min_length / s, a.min_length, tol), "10^{}: best", k);
+            prop_assert!(close(b.min_length / s, a.min_length, tol), "{}: best", k);
         }
         // The ranking is by L; grasps tied in L up to rounding may swap, so match them by name.
         for a in &base.grasps {
             let b = r.grasps.iter().find(|b| b.labels == a.labels);
             let Some(b) = b else {
-                return Err(TestCaseError::fail(format!("10^{k}: {:?} lost", a.labels)));
+                return Err(TestCaseError::fail(format!("{k}: {:?} lost", a.labels)));
             };
-            prop_assert_eq!(a.branch, b.branch, "10^{}: {:?}", k, a.labels);
+            prop_assert_eq!(a.branch, b.branch, "{}: {:?}", k, a.labels);
             prop_assert!(
                 close(b.min_length / s, a.min_length, tol),
-                "10^{}: {:?} L/s = {} vs {}",
+                "{}: {:?} L/s = {} vs {}",
                 k,
                 a.labels,
                 b.min_length / s,
@@ -110,7 +130,7 @@ fn check_wrench_level(p: &RegionProblem) -> Result<(), TestCaseError> {
             for (ra, rb) in a.regions.iter().zip(&b.regions) {
                 prop_assert!(
                     close(rb[0] / s, ra[0], tol) && close(rb[1] / s, ra[1], tol),
-                    "10^{}: {:?} region/s {:?} vs {:?}",
+                    "{}: {:?} region/s {:?} vs {:?}",
                     k,
                     a.labels,
                     rb.map(|x| x / s),
@@ -142,6 +162,17 @@ fn paper(convention: Convention) -> RegionProblem {
 fn paper_example_is_scale_invariant() {
     for convention in [Convention::Paper, Convention::Exact] {
         check_wrench_level(&paper(convention)).unwrap();
+    }
+}
+
+fn other_factors() -> impl Iterator<Item = (String, f64)> {
+    OTHER_FACTORS.into_iter().map(|s| (format!("×{s:e}"), s))
+}
+
+#[test]
+fn paper_example_other_units_agree_to_the_tolerances() {
+    for convention in [Convention::Paper, Convention::Exact] {
+        check_wrench_level_at(&paper(convention), other_factors(), REL_OTHER).unwrap();
     }
 }
 
@@ -308,10 +339,10 @@ fn check_polygon(vertices: &[[f64; 2]], edges: &[usize], mu: f64, convention: &s
     let tol = REL * 2.0 * size;
     for (k, s) in scales() {
         let r = grasp2d::json::run("regions", &doc(s).to_string())
-            .unwrap_or_else(|e| panic!("10^{k}: {e} ({vertices:?}, {edges:?}, μ {mu})"));
+            .unwrap_or_else(|e| panic!("{k}: {e} ({vertices:?}, {edges:?}, μ {mu})"));
         let r: Value = serde_json::from_str(&r).unwrap();
         if let Err(e) = compare_answers(&base, &r, s, tol) {
-            panic!("10^{k}: {e} ({vertices:?}, {edges:?}, μ {mu}, {convention})");
+            panic!("{k}: {e} ({vertices:?}, {edges:?}, μ {mu}, {convention})");
         }
     }
 }
@@ -374,6 +405,15 @@ proptest! {
     #[test]
     fn frictionless_problems_are_scale_invariant(p in frictionless_problem()) {
         check_wrench_level(&p)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(config(8, 0x5ca1_0004))]
+    #[test]
+    fn other_units_agree_to_the_tolerances(p in frictionless_problem(), q in friction_problem()) {
+        check_wrench_level_at(&p, other_factors(), REL_OTHER)?;
+        check_wrench_level_at(&q, other_factors(), REL_OTHER)?;
     }
 }
 
