@@ -2,15 +2,18 @@
 //!
 //! Force closure does not depend on the unit of length: multiplying every torque of a problem
 //! (its τ_n ranges and τ_t, or the polygon's coordinates) by s > 0 must give the same
-//! non-redundant grasps, the same force-closure grasps in the same order, and regions s times as
-//! long. Checked for s = 10^k, k = −9..=9, on the paper's example and on random problems (fixed
-//! seeds) at wrench level and in polygon form, frictionless and with friction, plus the three
-//! reproducers of the issue.
+//! non-redundant grasps, the same force-closure grasps (matched by name: grasps whose L agree to
+//! the last bits may swap places in the ranking) with the same branch, the same best L, and
+//! regions s times as long. Checked for s = 10^k, k = −9..=9, on the paper's example and on
+//! random problems (fixed seeds) at wrench level and in polygon form, frictionless and with
+//! friction, plus the three reproducers of the issue; and, more loosely, for six factors that are
+//! not powers of ten.
 //!
 //! Tolerance: lengths and end points, divided by s, agree with the unscaled answer within 10⁻⁹
 //! times the problem's characteristic length (its largest |τ|). Relative to each length would be
-//! meaningless for L near 0. The LPs are solved in that unit, so only the rounding of the input
-//! differs between scales: on these seeds every check also passes at 10⁻¹⁴; 10⁻⁹ leaves margin.
+//! meaningless for L near 0. The LPs are solved in a power-of-ten unit, so between decimal scales
+//! only the rounding of the input differs: on these seeds every such check also passes at 10⁻¹³;
+//! 10⁻⁹ leaves margin.
 
 use grasp2d::decomposition::decompose;
 use grasp2d::examples::{PAPER_VERTICES, REGIONS_CONTACTS, REGIONS_EDGES, REGIONS_MU};
@@ -36,7 +39,7 @@ fn scales() -> impl Iterator<Item = (String, f64)> {
     (-9..=9).map(|k| (format!("×10^{k}"), 10f64.powi(k)))
 }
 
-/// Changes of unit that are not powers of ten (inch, foot, mile, and two arbitrary factors).
+/// Changes of unit that are not powers of ten (inch, foot, mile, and three arbitrary factors).
 const OTHER_FACTORS: [f64; 6] = [0.0254, 0.3048, 1609.344, 2.54e-7, 3.7e8, 0.5];
 
 /// With a factor that is not a power of ten the internal problem is the original one scaled by
