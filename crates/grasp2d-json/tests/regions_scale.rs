@@ -15,9 +15,9 @@
 //! only the rounding of the input differs: on these seeds every such check also passes at 10⁻¹³;
 //! 10⁻⁹ leaves margin.
 
-use grasp2d::decomposition::decompose;
 use grasp2d::examples::{PAPER_VERTICES, REGIONS_CONTACTS, REGIONS_EDGES, REGIONS_MU};
-use grasp2d::friction::{Convention, Primitive};
+use grasp2d::regions::decomposition::decompose;
+use grasp2d::regions::friction::{Convention, Primitive};
 use grasp2d::regions::{solve, RegionProblem};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};
@@ -221,7 +221,7 @@ fn heptagon(s: f64) -> Vec<[f64; 2]> {
 }
 
 fn run(doc: &Value) -> Value {
-    serde_json::from_str(&grasp2d::json::run("regions", &doc.to_string()).unwrap()).unwrap()
+    serde_json::from_str(&grasp2d_json::run("regions", &doc.to_string()).unwrap()).unwrap()
 }
 
 /// Reproducer 3: a 7-gon scaled by 10⁶ lost force-closure grasps (before the fix: 1 → 0 grasps
@@ -330,7 +330,7 @@ fn check_polygon(vertices: &[[f64; 2]], edges: &[usize], mu: f64, convention: &s
         let v: Vec<[f64; 2]> = vertices.iter().map(|p| [p[0] * s, p[1] * s]).collect();
         json!({"polygon": v, "edges": edges, "mu": mu, "convention": convention})
     };
-    let Ok(base) = grasp2d::json::run("regions", &doc(1.0).to_string()) else {
+    let Ok(base) = grasp2d_json::run("regions", &doc(1.0).to_string()) else {
         return;
     };
     let base: Value = serde_json::from_str(&base).unwrap();
@@ -341,7 +341,7 @@ fn check_polygon(vertices: &[[f64; 2]], edges: &[usize], mu: f64, convention: &s
     // Torques are up to twice the polygon's extent from the centre of mass.
     let tol = REL * 2.0 * size;
     for (k, s) in scales() {
-        let r = grasp2d::json::run("regions", &doc(s).to_string())
+        let r = grasp2d_json::run("regions", &doc(s).to_string())
             .unwrap_or_else(|e| panic!("{k}: {e} ({vertices:?}, {edges:?}, μ {mu})"));
         let r: Value = serde_json::from_str(&r).unwrap();
         if let Err(e) = compare_answers(&base, &r, s, tol) {
