@@ -92,7 +92,11 @@ impl Polygon {
     /// The centre of mass defaults to the area centroid. Rejected, with an error naming
     /// the vertex: fewer than 3 vertices, non-finite coordinates, repeated vertices,
     /// zero-length edges, a vertex collinear with its two neighbours (merge the edges),
-    /// self-intersection, zero area, and a non-finite centre of mass.
+    /// self-intersection, zero area, vertices so far apart that their extent overflows, and a
+    /// non-finite centre of mass. Area, centroid and orientation are computed relative to
+    /// vertex 0 and every tolerance is relative to the polygon's extent, so moving a polygon
+    /// away from the origin changes the answers only by the rounding of its coordinates
+    /// (docs/robustness.md, "Far from the origin").
     pub fn new(vertices: Vec<Point>, center_of_mass: Option<Point>) -> Result<Self> {
         let n = vertices.len();
         if n < 3 {
@@ -105,11 +109,6 @@ impl Polygon {
             finite(format!("polygon[{i}][0]"), v[0])?;
             finite(format!("polygon[{i}][1]"), v[1])?;
         }
-        let scale = vertices
-            .iter()
-            .map(|v| v[0].abs().max(v[1].abs()))
-            .fold(0.0_f64, f64::max)
-            .max(f64::MIN_POSITIVE);
         let (mut min_x, mut max_x, mut min_y, mut max_y) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
         for v in &vertices {
             min_x = min_x.min(v[0]);
@@ -118,11 +117,20 @@ impl Polygon {
             max_y = max_y.max(v[1]);
         }
         let extent = (max_x - min_x).max(max_y - min_y);
-        // Lengths below this are indistinguishable from rounding of coordinates of size `scale`.
-        let len_tol = scale * 1e-12;
-        if extent <= len_tol {
+        if !extent.is_finite() {
+            return Err(Error::invalid(
+                "polygon",
+                "the vertices are too far apart: their extent overflows a float",
+            ));
+        }
+        if extent <= 0.0 {
             return Err(Error::invalid("polygon", "all vertices coincide"));
         }
+        // Tolerances are relative to the polygon's own size, not to the size of its
+        // coordinates: differences of nearby coordinates are exact (Sterbenz), so a polygon far
+        // from the origin is as well resolved as its coordinates allow (docs/robustness.md,
+        // "Far from the origin"). Vertices closer than this count as repeated.
+        let len_tol = extent * 1e-12;
         for i in 0..n {
             for j in (i + 1)..n {
                 if norm(sub(vertices[i], vertices[j])) <= len_tol {
@@ -167,9 +175,7 @@ impl Polygon {
                 }
             }
         }
-        let twice_area: f64 = (0..n)
-            .map(|i| cross(vertices[i], vertices[(i + 1) % n]))
-            .sum();
+        let twice_area = twice_signed_area(&vertices);
         if twice_area.abs() <= extent * extent * 1e-12 {
             return Err(Error::invalid("polygon", "has zero area"));
         }
@@ -214,11 +220,7 @@ impl Polygon {
 
     /// Unsigned area.
     pub fn area(&self) -> f64 {
-        let n = self.vertices.len();
-        0.5 * (0..n)
-            .map(|i| cross(self.vertices[i], self.vertices[(i + 1) % n]))
-            .sum::<f64>()
-            .abs()
+        0.5 * twice_signed_area(&self.vertices).abs()
     }
 
     /// Edge `index` (from vertex `index` to `index + 1`); the error names `field`.
@@ -268,9 +270,22 @@ impl Polygon {
     }
 }
 
+/// Twice the signed area (positive counter-clockwise), by the shoelace formula on the
+/// vertices minus vertex 0: the products are of the polygon's size, not of its coordinates',
+/// so nothing cancels when the polygon lies far from the origin.
+fn twice_signed_area(v: &[Point]) -> f64 {
+    let o = v[0];
+    let n = v.len();
+    (0..n)
+        .map(|i| cross(sub(v[i], o), sub(v[(i + 1) % n], o)))
+        .sum()
+}
+
+/// The area centroid; `twice_area` is [`twice_signed_area`] of `v`.
 fn area_centroid(v: &[Point], twice_area: f64) -> Point {
     let n = v.len();
-    // Shift to the first vertex for accuracy with large coordinates.
+    // Relative to the first vertex, like `twice_signed_area`: the moments are of the
+    // polygon's size and only the final sum `o + …` rounds to the coordinates' resolution.
     let o = v[0];
     let (mut cx, mut cy) = (0.0, 0.0);
     for i in 0..n {
