@@ -86,6 +86,98 @@ fn segments_intersect(a: Point, b: Point, c: Point, d: Point, eps: f64) -> bool 
         || on_segment(c, d, b, d4)
 }
 
+/// The first pair `(i, j)`, `i < j` (in the order of a double loop over `i` then `j`), of
+/// vertices at most `tol` apart, or `None`. Vertices are hashed into square cells of side
+/// `2·tol`, so only the 3 × 3 cells around a vertex can hold its close neighbours: O(n) expected.
+fn first_repeated_vertex(v: &[Point], tol: f64, min: Point) -> Option<(usize, usize)> {
+    use std::collections::HashMap;
+    // Cells of 2·tol: two close vertices are half a cell apart, so the rounding of the cell
+    // coordinates below (relative 2ε of at most 10¹²) cannot put them two cells apart. A `tol`
+    // that underflowed to 0 (subnormal extent) only has exact repeats to find.
+    let cell_size = if tol > 0.0 {
+        2.0 * tol
+    } else {
+        f64::MIN_POSITIVE
+    };
+    // (x − min)/cell ≤ extent/(2·tol) = 5·10¹¹ (or saturates for a subnormal extent): fits in i64.
+    let cell = |p: Point| {
+        (
+            ((p[0] - min[0]) / cell_size).floor() as i64,
+            ((p[1] - min[1]) / cell_size).floor() as i64,
+        )
+    };
+    let mut cells: HashMap<(i64, i64), Vec<usize>> = HashMap::with_capacity(v.len());
+    for (i, &p) in v.iter().enumerate() {
+        cells.entry(cell(p)).or_default().push(i); // indices ascending in every cell
+    }
+    for (i, &p) in v.iter().enumerate() {
+        let (cx, cy) = cell(p);
+        let mut best: Option<usize> = None;
+        for dx in -1..=1_i64 {
+            for dy in -1..=1_i64 {
+                let key = (cx.saturating_add(dx), cy.saturating_add(dy));
+                let Some(list) = cells.get(&key) else {
+                    continue;
+                };
+                let start = list.partition_point(|&j| j <= i);
+                if let Some(&j) = list[start..].iter().find(|&&j| norm(sub(p, v[j])) <= tol) {
+                    best = Some(best.map_or(j, |b| b.min(j)));
+                }
+            }
+        }
+        if let Some(j) = best {
+            return Some((i, j));
+        }
+    }
+    None
+}
+
+/// The first pair `(i, j)`, `i < j`, of non-adjacent edges that [`segments_intersect`] flags,
+/// or `None`: the answer of the double loop over all pairs, found by a sweep over the edges'
+/// bounding boxes (sorted by their left side; only boxes that overlap, inflated by `pad`, are
+/// tested). `pad` must cover what `segments_intersect` counts as touching.
+fn first_intersecting_edges(v: &[Point], eps: f64, pad: f64) -> Option<(usize, usize)> {
+    let n = v.len();
+    let boxes: Vec<[f64; 4]> = (0..n)
+        .map(|i| {
+            let (a, b) = (v[i], v[(i + 1) % n]);
+            [
+                a[0].min(b[0]) - pad,
+                a[0].max(b[0]) + pad,
+                a[1].min(b[1]) - pad,
+                a[1].max(b[1]) + pad,
+            ]
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| boxes[a][0].total_cmp(&boxes[b][0]));
+    let mut active: Vec<usize> = Vec::new();
+    let mut best: Option<(usize, usize)> = None;
+    for &k in &order {
+        let bk = boxes[k];
+        active.retain(|&a| boxes[a][1] >= bk[0]);
+        for &a in &active {
+            let ba = boxes[a];
+            if ba[2] > bk[3] || bk[2] > ba[3] {
+                continue;
+            }
+            let (i, j) = (a.min(k), a.max(k));
+            // Adjacent edges share a vertex and are checked by the collinearity test.
+            if j == i + 1 || (i == 0 && j == n - 1) {
+                continue;
+            }
+            if best.is_some_and(|b| b <= (i, j)) {
+                continue;
+            }
+            if segments_intersect(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps) {
+                best = Some((i, j));
+            }
+        }
+        active.push(k);
+    }
+    best
+}
+
 impl Polygon {
     /// Validate `vertices` (clockwise or counter-clockwise) and build the polygon.
     ///
@@ -131,15 +223,11 @@ impl Polygon {
         // from the origin is as well resolved as its coordinates allow (docs/robustness.md,
         // "Far from the origin"). Vertices closer than this count as repeated.
         let len_tol = extent * 1e-12;
-        for i in 0..n {
-            for j in (i + 1)..n {
-                if norm(sub(vertices[i], vertices[j])) <= len_tol {
-                    return Err(Error::invalid(
-                        format!("polygon[{j}]"),
-                        format!("repeats vertex {i} ({:?})", vertices[i]),
-                    ));
-                }
-            }
+        if let Some((i, j)) = first_repeated_vertex(&vertices, len_tol, [min_x, min_y]) {
+            return Err(Error::invalid(
+                format!("polygon[{j}]"),
+                format!("repeats vertex {i} ({:?})", vertices[i]),
+            ));
         }
         for i in 0..n {
             let prev = vertices[(i + n - 1) % n];
@@ -155,25 +243,12 @@ impl Polygon {
             }
         }
         let area_eps = extent * extent * 1e-24;
-        for i in 0..n {
-            for j in (i + 1)..n {
-                // Adjacent edges share a vertex and are checked by the collinearity test above.
-                if j == i + 1 || (i == 0 && j == n - 1) {
-                    continue;
-                }
-                if segments_intersect(
-                    vertices[i],
-                    vertices[(i + 1) % n],
-                    vertices[j],
-                    vertices[(j + 1) % n],
-                    area_eps,
-                ) {
-                    return Err(Error::invalid(
-                        "polygon",
-                        format!("is not simple: edge {i} intersects edge {j}"),
-                    ));
-                }
-            }
+        // Boxes padded well beyond what `segments_intersect` counts as touching (√area_eps).
+        if let Some((i, j)) = first_intersecting_edges(&vertices, area_eps, extent * 1e-10) {
+            return Err(Error::invalid(
+                "polygon",
+                format!("is not simple: edge {i} intersects edge {j}"),
+            ));
         }
         let twice_area = twice_signed_area(&vertices);
         if twice_area.abs() <= extent * extent * 1e-12 {
@@ -443,5 +518,75 @@ mod tests {
         assert!(poly.edge_checked(8, "fourth_edge").is_err());
         assert!(poly.edge_checked(-1, "fourth_edge").is_err());
         assert_eq!(poly.edge_checked(7, "fourth_edge").unwrap().index, 7);
+    }
+
+    type Pair = Option<(usize, usize)>;
+
+    /// The double loops the sweeps replaced: the reference for the first pair reported.
+    fn brute_pairs(v: &[Point], tol: f64, eps: f64) -> (Pair, Pair) {
+        let n = v.len();
+        let rep = (0..n)
+            .flat_map(|i| ((i + 1)..n).map(move |j| (i, j)))
+            .find(|&(i, j)| norm(sub(v[i], v[j])) <= tol);
+        let int = (0..n)
+            .flat_map(|i| ((i + 1)..n).map(move |j| (i, j)))
+            .filter(|&(i, j)| !(j == i + 1 || (i == 0 && j == n - 1)))
+            .find(|&(i, j)| segments_intersect(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps));
+        (rep, int)
+    }
+
+    #[test]
+    fn sweeps_report_the_pairs_of_the_double_loops() {
+        let mut rng = crate::test_rng::Rng::new(2024);
+        for case in 0..400 {
+            let n = 3 + (rng.next() * 40.0) as usize;
+            let size = 10f64.powf(rng.range(-3.0, 3.0));
+            let shift = 10f64.powf(rng.range(0.0, 9.0));
+            let grid = rng.next() < 0.5; // grid points: many exact repeats and touches
+            let mut v: Vec<Point> = (0..n)
+                .map(|_| {
+                    let (x, y) = if grid {
+                        ((rng.next() * 4.0).floor(), (rng.next() * 4.0).floor())
+                    } else {
+                        (rng.next(), rng.next())
+                    };
+                    [shift + size * x, shift + size * y]
+                })
+                .collect();
+            if rng.next() < 0.3 {
+                // A star-shaped (simple) polygon, sometimes with a near-repeat.
+                v = (0..n)
+                    .map(|k| {
+                        let a = std::f64::consts::TAU * k as f64 / n as f64;
+                        let r = size * rng.range(0.5, 1.0);
+                        [shift + r * a.cos(), shift + r * a.sin()]
+                    })
+                    .collect();
+                if rng.next() < 0.3 {
+                    let k = (rng.next() * (n - 1) as f64) as usize;
+                    v[k + 1] = [v[k][0] + size * 1e-13, v[k][1]];
+                }
+            }
+            let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
+            for p in &v {
+                for k in 0..2 {
+                    lo[k] = lo[k].min(p[k]);
+                    hi[k] = hi[k].max(p[k]);
+                }
+            }
+            let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+            let (tol, eps) = (extent * 1e-12, extent * extent * 1e-24);
+            let (rep, int) = brute_pairs(&v, tol, eps);
+            assert_eq!(
+                first_repeated_vertex(&v, tol, lo),
+                rep,
+                "case {case}: {v:?}"
+            );
+            assert_eq!(
+                first_intersecting_edges(&v, eps, extent * 1e-10),
+                int,
+                "case {case}: {v:?}"
+            );
+        }
     }
 }
