@@ -132,6 +132,94 @@ fn first_repeated_vertex(v: &[Point], tol: f64, min: Point) -> Option<(usize, us
     None
 }
 
+/// Whether a Shamos–Hoey sweep finds two non-adjacent edges that [`segments_intersect`] flags
+/// (O(n log n) comparisons; the status is a sorted `Vec`, so inserting moves its tail). The
+/// status is ordered with exact orientations (`robust::orient2d`); until two edges cross, the
+/// leftmost crossing pair is neighbours in it at some event, so a simple polygon sweeps
+/// through with nothing flagged. `true` also when the sweep cannot decide (a zero-length
+/// edge): the caller then finds the pair with [`first_intersecting_edges`].
+fn sweep_flags_an_intersection(v: &[Point], eps: f64) -> bool {
+    use robust::{orient2d, Coord};
+    use std::cmp::Ordering;
+    let n = v.len();
+    let lex = |p: Point, q: Point| p[0].total_cmp(&q[0]).then(p[1].total_cmp(&q[1]));
+    // Each edge from its lexicographically smaller ("left") end to its larger one.
+    let mut seg: Vec<(Point, Point)> = Vec::with_capacity(n);
+    for i in 0..n {
+        let (a, b) = (v[i], v[(i + 1) % n]);
+        match lex(a, b) {
+            Ordering::Less => seg.push((a, b)),
+            Ordering::Greater => seg.push((b, a)),
+            Ordering::Equal => return true,
+        }
+    }
+    let c = |p: Point| Coord { x: p[0], y: p[1] };
+    let orient = |s: (Point, Point), p: Point| orient2d(c(s.0), c(s.1), c(p));
+    // Whether edge `b` lies above edge `a` where both are under the sweep line.
+    let above = |a: usize, b: usize| -> bool {
+        let (sa, sb) = (seg[a], seg[b]);
+        let (o1, o2) = (orient(sa, sb.0), orient(sa, sb.1));
+        if o1 >= 0.0 && o2 >= 0.0 && (o1 > 0.0 || o2 > 0.0) {
+            return true;
+        }
+        if o1 <= 0.0 && o2 <= 0.0 && (o1 < 0.0 || o2 < 0.0) {
+            return false;
+        }
+        if o1 == 0.0 && o2 == 0.0 {
+            return b > a; // collinear: any fixed order (they overlap or are flagged anyway)
+        }
+        // `b` straddles `a`'s line: decide by the side of `a` relative to `b`'s line.
+        let (o3, o4) = (orient(sb, sa.0), orient(sb, sa.1));
+        if o3 <= 0.0 && o4 <= 0.0 {
+            return true;
+        }
+        if o3 >= 0.0 && o4 >= 0.0 {
+            return false;
+        }
+        o1 > 0.0 // a crossing: flagged by its neighbours' test, any answer will do
+    };
+    let flagged = |a: usize, b: usize| {
+        let (i, j) = (a.min(b), a.max(b));
+        !(j == i + 1 || (i == 0 && j == n - 1))
+            && segments_intersect(v[i], v[(i + 1) % n], v[j], v[(j + 1) % n], eps)
+    };
+    // Events: (point, 0 = insert / 1 = delete, edge); inserts first at a common point.
+    let mut events: Vec<(Point, u8, usize)> = Vec::with_capacity(2 * n);
+    for (k, s) in seg.iter().enumerate() {
+        events.push((s.0, 0, k));
+        events.push((s.1, 1, k));
+    }
+    events.sort_by(|x, y| lex(x.0, y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
+    let mut status: Vec<usize> = Vec::new();
+    for &(_, kind, k) in &events {
+        if kind == 0 {
+            let pos = status.partition_point(|&a| above(a, k));
+            status.insert(pos, k);
+            if pos > 0 && flagged(status[pos - 1], k) {
+                return true;
+            }
+            if pos + 1 < status.len() && flagged(status[pos + 1], k) {
+                return true;
+            }
+        } else {
+            let guess = status.partition_point(|&a| a != k && above(a, k));
+            let pos = match status.get(guess) {
+                Some(&a) if a == k => guess,
+                // The order is inconsistent (an unflagged crossing): find the edge directly.
+                _ => match status.iter().position(|&a| a == k) {
+                    Some(p) => p,
+                    None => return true,
+                },
+            };
+            status.remove(pos);
+            if pos > 0 && pos < status.len() && flagged(status[pos - 1], status[pos]) {
+                return true;
+            }
+        }
+    }
+    false
+}
+
 /// The first pair `(i, j)`, `i < j`, of non-adjacent edges that [`segments_intersect`] flags,
 /// or `None`: the answer of the double loop over all pairs, found by a sweep over the edges'
 /// bounding boxes (sorted by their left side; only boxes that overlap, inflated by `pad`, are
@@ -244,11 +332,15 @@ impl Polygon {
         }
         let area_eps = extent * extent * 1e-24;
         // Boxes padded well beyond what `segments_intersect` counts as touching (√area_eps).
-        if let Some((i, j)) = first_intersecting_edges(&vertices, area_eps, extent * 1e-10) {
-            return Err(Error::invalid(
-                "polygon",
-                format!("is not simple: edge {i} intersects edge {j}"),
-            ));
+        // The sweep clears simple polygons in O(n log n); when it flags a pair, the box sweep
+        // names the first pair of all.
+        if sweep_flags_an_intersection(&vertices, area_eps) {
+            if let Some((i, j)) = first_intersecting_edges(&vertices, area_eps, extent * 1e-10) {
+                return Err(Error::invalid(
+                    "polygon",
+                    format!("is not simple: edge {i} intersects edge {j}"),
+                ));
+            }
         }
         let twice_area = twice_signed_area(&vertices);
         if twice_area.abs() <= extent * extent * 1e-12 {
@@ -537,12 +629,14 @@ mod tests {
 
     #[test]
     fn sweeps_report_the_pairs_of_the_double_loops() {
+        const CASES: usize = 2000;
+        let (mut checked, mut crossing) = (0, 0);
         let mut rng = crate::test_rng::Rng::new(2024);
-        for case in 0..400 {
+        for case in 0..CASES {
             let n = 3 + (rng.next() * 40.0) as usize;
             let size = 10f64.powf(rng.range(-3.0, 3.0));
             let shift = 10f64.powf(rng.range(0.0, 9.0));
-            let grid = rng.next() < 0.5; // grid points: many exact repeats and touches
+            let grid = rng.next() < 0.5; // grid points (4 × 4): many exact repeats and touches
             let mut v: Vec<Point> = (0..n)
                 .map(|_| {
                     let (x, y) = if grid {
@@ -553,7 +647,19 @@ mod tests {
                     [shift + size * x, shift + size * y]
                 })
                 .collect();
-            if rng.next() < 0.3 {
+            if grid && rng.next() < 0.5 {
+                // Distinct grid points: touching and collinear overlapping edges, no repeats.
+                let mut distinct: Vec<Point> = Vec::new();
+                for p in v {
+                    if !distinct.contains(&p) {
+                        distinct.push(p);
+                    }
+                }
+                v = distinct;
+                if v.len() < 3 {
+                    continue;
+                }
+            } else if rng.next() < 0.3 {
                 // A star-shaped (simple) polygon, sometimes with a near-repeat.
                 v = (0..n)
                     .map(|k| {
@@ -587,6 +693,25 @@ mod tests {
                 int,
                 "case {case}: {v:?}"
             );
+            // On what `Polygon::new` gives it (no repeated vertex, no collinear corner), the
+            // O(n log n) sweep flags exactly the polygons with a flagged pair.
+            let n = v.len();
+            let corner = (0..n).any(|i| {
+                let a = sub(v[i], v[(i + n - 1) % n]);
+                let b = sub(v[(i + 1) % n], v[i]);
+                cross(a, b).abs() <= 1e-12 * norm(a) * norm(b)
+            });
+            if rep.is_none() && !corner {
+                checked += 1;
+                crossing += usize::from(int.is_some());
+                let sweep = sweep_flags_an_intersection(&v, eps);
+                assert_eq!(sweep, int.is_some(), "case {case}: {int:?} in {v:?}");
+            }
         }
+        // Both kinds are exercised.
+        assert!(
+            crossing > CASES / 20 && checked - crossing > CASES / 20,
+            "{checked} {crossing}"
+        );
     }
 }
