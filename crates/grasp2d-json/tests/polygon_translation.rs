@@ -18,10 +18,10 @@
 //! (wrong orientation, "has zero area", centroids off by more than the object).
 //! Coordinates stay within the documents' bound |x| ≤ 10¹² (README, "Limits").
 
-use grasp2d::json::run;
-use grasp2d::quality::quality;
-use grasp2d::wrench::wrench;
+use grasp2d::geometry::wrench::wrench;
+use grasp2d::metrics::quality::quality;
 use grasp2d::{Point, Polygon};
+use grasp2d_json::run;
 use serde_json::{json, Value};
 use std::f64::consts::{PI, TAU};
 
