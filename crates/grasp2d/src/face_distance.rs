@@ -236,7 +236,123 @@ pub(crate) fn real_roots(p: &Poly) -> Roots {
             }
         }
     }
+    // The closed form also loses real roots whose size differs much from that of the
+    // other roots, with no tiny coefficient to warn (a long edge with small λ: two real
+    // roots of order 10⁻⁴ beside a complex pair of order 1, see docs/paper000.md). Every
+    // sign change of `q` between its critical points is a root, found by bisection.
+    // The coefficients dropped above `deg` are dropped here too: the intervals of
+    // monotony are those of the polynomial of degree `deg`.
+    let mut truncated = q;
+    truncated[deg + 1..].fill(0.0);
+    for &r in isolated_roots(&truncated, deg).as_slice() {
+        found.push(r);
+    }
     found
+}
+
+/// The real roots of `q` (degree `deg`, q[deg] ≠ 0) by isolation: the critical points
+/// (the roots of q′, recursively) split the line into intervals where `q` is monotone, and
+/// each interval with a sign change holds one root, found by safeguarded bisection. A
+/// critical point where `q` vanishes to rounding is a root too (a tangency). Independent of
+/// the relative size of the roots, unlike the closed form.
+fn isolated_roots(q: &Poly, deg: usize) -> Roots {
+    let mut out = Roots::default();
+    if deg == 0 || q[deg] == 0.0 {
+        return out;
+    }
+    if deg == 1 {
+        out.push(-q[0] / q[1]);
+        return out;
+    }
+    let mut dq: Poly = [0.0; 5];
+    for i in 1..=deg {
+        dq[i - 1] = i as f64 * q[i];
+    }
+    let critical = isolated_roots(&dq, deg - 1);
+    // Cauchy's bound: every root has |u| < 1 + max |q_i / q_deg|.
+    let bound = 1.0
+        + q[..deg]
+            .iter()
+            .fold(0.0_f64, |m, c| m.max((c / q[deg]).abs()));
+    let mut points = [0.0; 10];
+    let mut n = 0;
+    points[n] = -bound;
+    n += 1;
+    let mut inner = [0.0; 8];
+    let m = critical.as_slice().len();
+    inner[..m].copy_from_slice(critical.as_slice());
+    inner[..m].sort_by(f64::total_cmp);
+    for &c in inner[..m].iter().filter(|c| c.abs() < bound) {
+        points[n] = c;
+        n += 1;
+    }
+    points[n] = bound;
+    n += 1;
+    let eval = |u: f64| poly_eval(q, u).0;
+    for w in points[..n].windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let (fa, fb) = (eval(a), eval(b));
+        if fa == 0.0 {
+            out.push(a);
+        } else if fa.signum() != fb.signum() && fb != 0.0 {
+            out.push(bisect(q, a, b, fa));
+        }
+    }
+    if eval(points[n - 1]) == 0.0 {
+        out.push(points[n - 1]);
+    }
+    for &c in &inner[..m] {
+        let magnitude = q.iter().rev().fold(0.0, |s, x| s * c.abs() + x.abs());
+        if eval(c).abs() <= 1e-12 * magnitude {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// The root of `q` in [a, b] where `q` is monotone with q(a) = `fa` and q(b) of the other
+/// sign: Newton steps while they stay inside the bracket, otherwise its middle — geometric
+/// when both ends have one sign and very different sizes, so that a bracket from Cauchy's
+/// bound down to a root of 10⁻⁶ takes a few dozen steps, not a few hundred.
+fn bisect(q: &Poly, mut a: f64, mut b: f64, mut fa: f64) -> f64 {
+    let middle = |a: f64, b: f64| {
+        // Ends of one sign, far apart in size: the geometric mean (0 counts as 10⁻³⁰⁰).
+        if a >= 0.0 && b > 16.0 * a.max(1e-300) {
+            (a.max(1e-300) * b).sqrt()
+        } else if b <= 0.0 && a < 16.0 * b.min(-1e-300) {
+            -(a * b.min(-1e-300)).sqrt()
+        } else {
+            0.5 * (a + b)
+        }
+    };
+    let mut x = middle(a, b);
+    for _ in 0..400 {
+        if !(x > a && x < b) {
+            break;
+        }
+        let (v, d) = poly_eval(q, x);
+        if v == 0.0 {
+            return x;
+        }
+        if v.signum() == fa.signum() {
+            a = x;
+            fa = v;
+        } else {
+            b = x;
+        }
+        let newton = x - v / d;
+        x = if newton > a && newton < b {
+            newton
+        } else {
+            middle(a, b)
+        };
+    }
+    // The end of the final bracket where |q| is smaller.
+    if poly_eval(q, a).0.abs() <= poly_eval(q, b).0.abs() {
+        a
+    } else {
+        b
+    }
 }
 
 /// Newton steps on `q` from `start`; the root if its residual is at rounding level.
@@ -264,10 +380,12 @@ fn polish(q: &Poly, start: f64) -> Option<f64> {
     (v.abs() <= 1e-9 * magnitude).then_some(r)
 }
 
-/// The distinct real roots found by [`real_roots`]: at most four, kept inline.
+/// The distinct real roots found by [`real_roots`], kept inline: a quartic has at most
+/// four, and room for eight keeps a true root when two finders return one root a few
+/// ulps apart.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(crate) struct Roots {
-    values: [f64; 4],
+    values: [f64; 8],
     len: usize,
 }
 
