@@ -239,49 +239,55 @@ pub(crate) fn real_roots(p: &Poly) -> Roots {
     // The closed form also loses real roots whose size differs much from that of the
     // other roots, with no tiny coefficient to warn (a long edge with small λ: two real
     // roots of order 10⁻⁴ beside a complex pair of order 1, see docs/paper000.md). Every
-    // sign change of `q` between its critical points is a root, found by bisection.
+    // sign change of `q` between its critical points is a root: bisection finds those that
+    // no root found so far accounts for.
     // The coefficients dropped above `deg` are dropped here too: the intervals of
     // monotony are those of the polynomial of degree `deg`.
     let mut truncated = q;
     truncated[deg + 1..].fill(0.0);
-    for &r in isolated_roots(&truncated, deg).as_slice() {
-        found.push(r);
-    }
+    complete_roots(&truncated, deg, &mut found);
     found
 }
 
-/// The real roots of `q` (degree `deg`, q[deg] ≠ 0) by isolation: the critical points
-/// (the roots of q′, recursively) split the line into intervals where `q` is monotone, and
-/// each interval with a sign change holds one root, found by safeguarded bisection. A
-/// critical point where `q` vanishes to rounding is a root too (a tangency). Independent of
-/// the relative size of the roots, unlike the closed form.
-fn isolated_roots(q: &Poly, deg: usize) -> Roots {
-    let mut out = Roots::default();
+/// Add to `found` the real roots of `q` (degree `deg`, q[deg] ≠ 0, nothing above) that it
+/// lacks, by isolation: the critical points (the real roots of q′, see [`exact_roots`])
+/// split the line, out to Cauchy's bound, into intervals where `q` is monotone; an
+/// interval with a sign change holds exactly one root, and when none of `found` lies in
+/// it, safeguarded bisection finds it. A critical point where `q` vanishes to rounding is
+/// a root too (a tangency). Independent of the relative size of the roots, unlike the
+/// closed form, and cheap when the closed form was complete (no bisection at all).
+fn complete_roots(q: &Poly, deg: usize, found: &mut Roots) {
     if deg == 0 || q[deg] == 0.0 {
-        return out;
+        return;
     }
     if deg == 1 {
-        out.push(-q[0] / q[1]);
-        return out;
+        found.push(-q[0] / q[1]);
+        return;
     }
     let mut dq: Poly = [0.0; 5];
     for i in 1..=deg {
         dq[i - 1] = i as f64 * q[i];
     }
-    let critical = isolated_roots(&dq, deg - 1);
+    let critical = exact_roots(&dq, deg - 1);
+    let mut inner = [0.0; 8];
+    let m = critical.as_slice().len();
+    inner[..m].copy_from_slice(critical.as_slice());
+    // Insertion sort: at most three points, where the library sort's set-up dominates.
+    for i in 1..m {
+        let mut j = i;
+        while j > 0 && inner[j - 1] > inner[j] {
+            inner.swap(j - 1, j);
+            j -= 1;
+        }
+    }
     // Cauchy's bound: every root has |u| < 1 + max |q_i / q_deg|.
     let bound = 1.0
         + q[..deg]
             .iter()
-            .fold(0.0_f64, |m, c| m.max((c / q[deg]).abs()));
+            .fold(0.0_f64, |s, c| s.max((c / q[deg]).abs()));
     let mut points = [0.0; 10];
-    let mut n = 0;
-    points[n] = -bound;
-    n += 1;
-    let mut inner = [0.0; 8];
-    let m = critical.as_slice().len();
-    inner[..m].copy_from_slice(critical.as_slice());
-    inner[..m].sort_by(f64::total_cmp);
+    points[0] = -bound;
+    let mut n = 1;
     for &c in inner[..m].iter().filter(|c| c.abs() < bound) {
         points[n] = c;
         n += 1;
@@ -293,18 +299,60 @@ fn isolated_roots(q: &Poly, deg: usize) -> Roots {
         let (a, b) = (w[0], w[1]);
         let (fa, fb) = (eval(a), eval(b));
         if fa == 0.0 {
-            out.push(a);
+            found.push(a);
         } else if fa.signum() != fb.signum() && fb != 0.0 {
-            out.push(bisect(q, a, b, fa));
+            let known = found.as_slice().iter().any(|&r| a <= r && r <= b);
+            if !known {
+                found.push(bisect(q, a, b, fa));
+            }
         }
-    }
-    if eval(points[n - 1]) == 0.0 {
-        out.push(points[n - 1]);
     }
     for &c in &inner[..m] {
         let magnitude = q.iter().rev().fold(0.0, |s, x| s * c.abs() + x.abs());
         if eval(c).abs() <= 1e-12 * magnitude {
-            out.push(c);
+            found.push(c);
+        }
+    }
+}
+
+/// The real roots of `q` of exact degree `deg` (q[deg] ≠ 0, nothing above): a quadratic
+/// by the cancellation-free formula, a cubic in closed form polished and then completed
+/// by [`complete_roots`].
+fn exact_roots(q: &Poly, deg: usize) -> Roots {
+    let mut out = Roots::default();
+    match deg {
+        0 => {}
+        1 => out.push(-q[0] / q[1]),
+        2 => {
+            let (a, b, c) = (q[2], q[1], q[0]);
+            let disc = b * b - 4.0 * a * c;
+            if disc >= 0.0 {
+                // t = −(b + sign(b)√disc)/2 gives the larger root t/a and the smaller c/t.
+                let t = -0.5 * (b + b.signum() * disc.sqrt());
+                if t != 0.0 {
+                    out.push(t / a);
+                    out.push(c / t);
+                } else {
+                    out.push(0.0);
+                }
+            } else {
+                // A double root lost to rounding: the vertex, if q vanishes there.
+                let v = -b / (2.0 * a);
+                let magnitude = a.abs() * v * v + b.abs() * v.abs() + c.abs();
+                if poly_eval(q, v).0.abs() <= 1e-12 * magnitude {
+                    out.push(v);
+                }
+            }
+        }
+        _ => {
+            if deg == 3 {
+                for &r in roots::find_roots_cubic(q[3], q[2], q[1], q[0]).as_ref() {
+                    if let Some(r) = polish(q, r) {
+                        out.push(r);
+                    }
+                }
+            }
+            complete_roots(q, deg, &mut out);
         }
     }
     out
