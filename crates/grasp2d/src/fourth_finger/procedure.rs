@@ -27,9 +27,10 @@
 //! paper's choice of τ₄' in its degenerate example.
 
 use crate::error::{finite, finite_lazy, non_negative, ordered, Error, Result};
-use crate::fourth_finger::face_distance::{real_roots, FaceDistance, Roots};
+use crate::fourth_finger::face_distance::FaceDistance;
 use crate::fourth_finger::fc_range::{fc_range, FcRange, RangeType};
 use crate::fourth_finger::force_space::{chord_distance, fourth_neighbours, internal_bounds, q_f};
+use crate::geometry::roots::{real_roots, Roots};
 use crate::geometry::wrench::{check_lambda, plane_distance, Wrench};
 use crate::tolerances::PARALLEL;
 use std::cell::OnceCell;

@@ -3,8 +3,11 @@
 //! * [`polygon`] — the object: vertices, edges, inward normals, torques (paper 000 §2.1);
 //! * [`wrench`] — points of wrench space (f_x, f_y, λτ) and the only 3-vector helpers;
 //! * [`hull`] — the exact convex hull of wrenches (Quickhull with exact predicates);
+//! * [`simplicity`] — is a vertex list a simple polygon, in O(n log n);
+//! * [`roots`] — real roots of polynomials up to degree 4, none lost to scale;
 
 pub mod hull;
 pub mod polygon;
-
+pub mod roots;
+pub mod simplicity;
 pub mod wrench;
