@@ -141,19 +141,10 @@ fn solve_geometric(map: &Map<String, Value>) -> Result<Value> {
     let fingers = three_fingers(map, &["edge", "t"], |fm, path| {
         let edge = poly.edge_checked(index(fm, "edge", path)?, &join(path, "edge"))?;
         let t = edge.check_t(number(fm, "t", path)?, &join(path, "t"))?;
-        Ok(Finger {
-            alpha: edge.alpha,
-            tau: edge.tau_at(t),
-        })
+        Ok(Finger::on_edge(&edge, t))
     })?;
     let e4 = poly.edge_checked(index(map, "fourth_edge", "")?, "fourth_edge")?;
-    let mut p = Problem {
-        fingers,
-        alpha4: e4.alpha,
-        tau_range: e4.tau_range(),
-        lambda: 1.0,
-        margin: 0.0,
-    };
+    let mut p = Problem::on_edge(fingers, &e4);
     let samples = common(map, &mut p)?;
     let (s, mut v) = solve_with_extras(&p, samples)?;
     if let Value::Object(m) = &mut v {
