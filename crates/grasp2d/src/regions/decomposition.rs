@@ -95,7 +95,10 @@ impl Grasp {
     }
 }
 
-fn validate(primitives: &[Primitive], n_contacts: usize) -> Result<()> {
+/// The one check of a list of primitive wrenches, shared by [`decompose`] and
+/// [`crate::regions::RegionProblem::new`]: at most [`MAX_PRIMITIVES`], each naming one of the
+/// `n_contacts` contacts, with finite direction, scale and offset (errors name the contact).
+pub fn validate_primitives(primitives: &[Primitive], n_contacts: usize) -> Result<()> {
     if primitives.len() > MAX_PRIMITIVES {
         return Err(Error::invalid(
             "contacts",
@@ -106,14 +109,14 @@ fn validate(primitives: &[Primitive], n_contacts: usize) -> Result<()> {
         ));
     }
     for (w, p) in primitives.iter().enumerate() {
-        finite(format!("primitives[{w}].theta"), p.theta)?;
-        finite(format!("primitives[{w}].scale"), p.scale)?;
-        finite(format!("primitives[{w}].offset"), p.offset)?;
         if p.contact >= n_contacts {
             return Err(Error::invalid(
                 format!("primitives[{w}].contact"),
                 format!("is {} but there are {n_contacts} contacts", p.contact),
             ));
+        }
+        for (name, v) in [("theta", p.theta), ("scale", p.scale), ("offset", p.offset)] {
+            finite(format!("contacts[{}].{name}", p.contact), v)?;
         }
     }
     Ok(())
@@ -161,7 +164,7 @@ fn make_grasp(
 /// All non-redundant grasps of the primitive wrenches `primitives` of `n_contacts` contacts
 /// (section 4, steps 1–4 in the module docs), in ascending order of their wrench indices.
 pub fn decompose(primitives: &[Primitive], n_contacts: usize) -> Result<Vec<Grasp>> {
-    validate(primitives, n_contacts)?;
+    validate_primitives(primitives, n_contacts)?;
     let n = primitives.len();
     let mut seen = BTreeSet::new();
     let mut out = Vec::new();

@@ -4,15 +4,20 @@
 //! * [`condition`] — the force-closure condition sign(δ) ≠ sign(ε) (eq. 17–19);
 //! * [`friction`] — friction contacts as primitive wrenches (eq. 2–7, 21–22);
 //! * [`decomposition`] — the non-redundant grasps of an N-contact grasp (section 4);
-//! * [`independent`] — the maximal independent regions (section 3.4, Proposition 2, eq. 23–29).
+//! * [`problem`] — region problems, their answers and the internal unit (scale invariance);
+//! * [`box_lp`] — the box of one grasp as two exact LPs, and the growth (Proposition 2, eq. 23);
+//! * [`milp`] — the paper's big-M formulation (eq. 24–29), the cross-check;
+//! * [`independent`] — the maximal independent regions of every grasp, ranked (section 3.4).
 
+pub mod box_lp;
 pub mod condition;
 pub mod decomposition;
 pub mod friction;
 pub mod independent;
+pub mod milp;
 pub mod nominal;
+pub mod problem;
 
-pub use independent::{
-    max_min_box, milp_max_min_length, solve, solve_grasp, Branch, GraspRegions, RegionProblem,
-    Regions, MAX_CONTACTS,
-};
+pub use independent::{max_min_box, solve, solve_grasp};
+pub use milp::milp_max_min_length;
+pub use problem::{Branch, GraspRegions, RegionProblem, Regions, MAX_CONTACTS};
