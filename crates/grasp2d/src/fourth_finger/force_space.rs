@@ -75,21 +75,25 @@ pub fn q_f(alphas: &[f64]) -> f64 {
     if alphas.len() < 3 || !alphas.iter().all(|a| a.is_finite()) {
         return 0.0;
     }
-    let mut largest: f64 = 0.0;
-    if let Ok(four) = <&[f64; 4]>::try_from(alphas) {
-        let order = order4(four);
-        for m in 0..4 {
-            largest = largest.max(gap(alphas, &order, m));
-        }
-    } else {
-        let order = angular_order(alphas);
-        largest = gaps(alphas, &order).into_iter().fold(0.0, f64::max);
-    }
+    let largest = largest_gap(alphas);
     // The nearest edge of P_f is the chord across the largest gap.
     if largest >= PI {
         0.0
     } else {
         (largest * 0.5).cos()
+    }
+}
+
+/// The largest angular gap between consecutive force directions (2π for one, 0 for none):
+/// the forces positively span the plane iff it is below π. The one implementation of the
+/// test, for Q_f here and for paper 001's decomposition.
+pub fn largest_gap(alphas: &[f64]) -> f64 {
+    if let Ok(four) = <&[f64; 4]>::try_from(alphas) {
+        let order = order4(four);
+        (0..4).fold(0.0, |m: f64, k| m.max(gap(alphas, &order, k)))
+    } else {
+        let order = angular_order(alphas);
+        gaps(alphas, &order).into_iter().fold(0.0, f64::max)
     }
 }
 

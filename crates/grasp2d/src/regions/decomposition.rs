@@ -26,6 +26,7 @@
 //! 4-subset is; [`crate::metrics::closure::closure_lp`] decides those exactly.
 
 use crate::error::{finite, Error, Result};
+use crate::fourth_finger::force_space::largest_gap;
 use crate::regions::friction::Primitive;
 use crate::regions::nominal::{self, ConePosition};
 use std::collections::BTreeSet;
@@ -224,17 +225,9 @@ pub fn spanning_subsets(primitives: &[Primitive]) -> Vec<[usize; 4]> {
 
 /// Whether unit vectors of these directions positively span the plane (largest gap < π).
 pub fn positively_spans(thetas: &[f64]) -> bool {
-    let tau = std::f64::consts::TAU;
-    let mut t: Vec<f64> = thetas.iter().map(|x| x.rem_euclid(tau)).collect();
-    if t.len() < 3 || t.iter().any(|x| !x.is_finite()) {
-        return false;
-    }
-    t.sort_by(f64::total_cmp);
-    let mut max_gap = t[0] + tau - t[t.len() - 1];
-    for w in t.windows(2) {
-        max_gap = max_gap.max(w[1] - w[0]);
-    }
-    max_gap < std::f64::consts::PI - crate::tolerances::CONE
+    thetas.len() >= 3
+        && thetas.iter().all(|x| x.is_finite())
+        && largest_gap(thetas) < std::f64::consts::PI - crate::tolerances::CONE
 }
 
 #[cfg(test)]
