@@ -3,14 +3,87 @@
 //! Every accessor takes the path of the object it reads from, so an error reads
 //! `fingers[1].alpha: must be a number, got "x"`. Unknown keys are rejected (a typo such
 //! as `"tau_mni"` must not silently fall back to a default).
+//!
+//! Keys and values quoted in an error are shown through [`printable`] and [`shown`]: control
+//! characters escaped, cut to [`SHOWN_CHARS`] characters, so that a document cannot write
+//! escape sequences to a terminal nor make an error line as long as itself.
 
 use grasp2d::error::{Error, Result};
 use serde_json::{Map, Value};
+use std::fmt::Write as _;
+use std::io;
 
-/// Join a parent path and a key.
+/// Longest key or value, in characters, that an error message quotes; a longer one is cut
+/// there and ends in `…` (documented in docs/robustness.md).
+pub const SHOWN_CHARS: usize = 64;
+
+/// Whether `c` must not reach a terminal raw: the C0 and C1 control characters, DEL, and the
+/// bidirectional controls (which reorder what a terminal shows).
+fn unsafe_char(c: char) -> bool {
+    c.is_control()
+        || matches!(c, '\u{200e}' | '\u{200f}' | '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}')
+}
+
+/// `text` safe to print: unsafe characters (see above) escaped as in JSON (`\u001b`), and
+/// cut after `max` characters with `…`. Reads no further than the cut.
+pub fn printable(text: &str, max: usize) -> String {
+    let mut out = String::new();
+    for (n, c) in text.chars().enumerate() {
+        if n == max {
+            out.push('…');
+            break;
+        }
+        if unsafe_char(c) {
+            let _ = write!(out, "\\u{:04x}", u32::from(c));
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// Whether `text` is already what [`printable`] makes of it (nothing to escape, not too long).
+fn is_printable(text: &str, max: usize) -> bool {
+    text.len() <= max && !text.chars().any(unsafe_char)
+}
+
+/// A writer that keeps the first `cap` bytes and then refuses more.
+struct Capped(Vec<u8>, usize);
+
+impl io::Write for Capped {
+    fn write(&mut self, bytes: &[u8]) -> io::Result<usize> {
+        let room = self.1 - self.0.len();
+        if room == 0 {
+            return Err(io::ErrorKind::WriteZero.into());
+        }
+        let n = bytes.len().min(room);
+        self.0.extend_from_slice(&bytes[..n]);
+        Ok(n)
+    }
+
+    fn flush(&mut self) -> io::Result<()> {
+        Ok(())
+    }
+}
+
+/// A JSON value as an error message quotes it: its JSON text, at most [`SHOWN_CHARS`]
+/// characters (never serialising more than that), made [`printable`].
+pub fn shown(v: &Value) -> String {
+    let mut w = Capped(Vec::new(), 4 * SHOWN_CHARS + 4);
+    // Stopping early is the point: the error only says the text was cut.
+    let _ = serde_json::to_writer(&mut w, v);
+    printable(&String::from_utf8_lossy(&w.0), SHOWN_CHARS)
+}
+
+/// Join a parent path and a key (the key [`printable`], cut to [`SHOWN_CHARS`]).
 pub fn join(path: &str, key: &str) -> String {
-    if path.is_empty() {
+    let key = if is_printable(key, SHOWN_CHARS) {
         key.to_string()
+    } else {
+        printable(key, SHOWN_CHARS)
+    };
+    if path.is_empty() {
+        key
     } else {
         format!("{path}.{key}")
     }
@@ -86,7 +159,7 @@ pub fn index(map: &Map<String, Value>, key: &str, path: &str) -> Result<i64> {
             Some(i) => Ok(i),
             None => Err(Error::invalid(
                 p,
-                format!("must be an integer edge index, got {v}"),
+                format!("must be an integer edge index, got {}", shown(v)),
             )),
         },
     }
@@ -114,7 +187,7 @@ pub fn point(v: &Value, path: &str) -> Result<[f64; 2]> {
         ]),
         _ => Err(Error::invalid(
             path,
-            format!("must be a point [x, y], got {v}"),
+            format!("must be a point [x, y], got {}", shown(v)),
         )),
     }
 }

@@ -6,7 +6,9 @@
 //! Geometric input: `{"polygon": [[x, y], …], "center_of_mass": [x, y], "fingers": [{"edge": i,
 //! "t": 0.5}, …3], "fourth_edge": j, "margin": 0}`; the answer then adds `point` and `t`.
 
-use crate::fields::{array, index, join, number, object, only_keys, optional_number, out, polygon};
+use crate::fields::{
+    array, index, join, number, object, only_keys, optional_number, out, polygon, shown,
+};
 use grasp2d::error::{Error, Result};
 use grasp2d::fourth_finger::{
     face_profiles, quality_profile, solve, Finger, Problem, RangeType, Solution,
@@ -40,7 +42,10 @@ fn common(map: &Map<String, Value>, p: &mut Problem) -> Result<Option<usize>> {
             Some(n) if (2..=MAX_SAMPLES).contains(&n) => Ok(Some(n as usize)),
             _ => Err(Error::invalid(
                 "samples",
-                format!("must be an integer from 2 to {MAX_SAMPLES}, got {v}"),
+                format!(
+                    "must be an integer from 2 to {MAX_SAMPLES}, got {}",
+                    shown(v)
+                ),
             )),
         },
     }
