@@ -154,7 +154,7 @@ impl Problem {
         }
         check_lambda(self.lambda)?;
         non_negative("margin", self.margin)?;
-        if 2.0 * self.margin > hi - lo {
+        if 2.0 * self.margin >= hi - lo {
             return Err(Error::invalid(
                 "margin",
                 format!(
