@@ -20,36 +20,94 @@ def invalid(field: str, reason: str) -> Grasp2dError:
     return err
 
 
-def to_json_value(value: Any, field: str) -> Any:
+#: Deepest nesting of lists and dicts a document may have (the Rust parser's own limit is
+#: 128; no document of grasp2d needs more than 4).
+MAX_DEPTH = 100
+
+#: Longest key quoted in a field name, in characters (as the JSON front end).
+SHOWN_CHARS = 64
+
+
+def _unsafe(c: str) -> bool:
+    """A control character (C0, DEL, C1) or a lone surrogate: escaped in field names."""
+    n = ord(c)
+    return n < 0x20 or 0x7F <= n < 0xA0 or 0xD800 <= n < 0xE000
+
+
+def _key(key: str) -> str:
+    """A key as a field name shows it: control characters escaped, cut to SHOWN_CHARS."""
+    shown = "".join(f"\\u{ord(c):04x}" if _unsafe(c) else c for c in key[:SHOWN_CHARS])
+    return shown + "…" if len(key) > SHOWN_CHARS else shown
+
+
+def _text(value: str, field: str) -> str:
+    """``value`` if it can be UTF-8 (the JSON text); a lone surrogate is an error."""
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError as e:
+        raise invalid(
+            field, f"is not valid Unicode text (a lone surrogate at index {e.start})"
+        ) from None
+    return value
+
+
+def _int(value: int, field: str) -> int | float:
+    """An int as JSON: exactly when it fits 64 bits, else as the float it is near (the core
+    reads numbers as f64 and names the field if it is too large); beyond a float, an error."""
+    if -(2**63) <= value < 2**64:
+        return value
+    try:
+        return float(value)
+    except OverflowError:
+        raise invalid(field, "is too large a number (beyond a float64)") from None
+
+
+def to_json_value(value: Any, field: str, _depth: int = 0, _open: frozenset = frozenset()) -> Any:
     """Convert ``value`` to plain JSON data, naming ``field`` in any error.
 
     numpy scalars and arrays become numbers and lists; tuples become lists. NaN and
     infinities are rejected here (JSON has no token for them, and the Rust parser rejects
-    Python's ``NaN``/``Infinity`` extensions), so that the error names the field.
+    Python's ``NaN``/``Infinity`` extensions), so that the error names the field; so are
+    strings with lone surrogates (not UTF-8), ints beyond a float, lists or dicts that
+    contain themselves or are nested more than :data:`MAX_DEPTH` deep.
     """
-    if value is None or isinstance(value, (bool, str)):
+    if value is None or isinstance(value, bool):
         return value
+    if isinstance(value, str):
+        return _text(value, field)
     if isinstance(value, np.generic):
         value = value.item()
-        if isinstance(value, (bool, str)):
+        if isinstance(value, bool):
             return value
+        if isinstance(value, str):
+            return _text(value, field)
     if isinstance(value, int):
-        return value
+        return _int(value, field)
     if isinstance(value, float):
         if not math.isfinite(value):
             raise invalid(field, f"must be a finite number, got {value}")
         return value
-    if isinstance(value, Mapping):
-        out = {}
-        for key, item in value.items():
-            if not isinstance(key, str):
-                raise invalid(field, f"keys must be strings, got {key!r}")
-            out[key] = to_json_value(item, f"{field}.{key}" if field else key)
-        return out
-    if isinstance(value, np.ndarray):
-        value = value.tolist()
-    if isinstance(value, Sequence):
-        return [to_json_value(item, f"{field}[{i}]") for i, item in enumerate(value)]
+    if isinstance(value, (Mapping, Sequence, np.ndarray)) and not isinstance(value, bytes):
+        name = field or "document"
+        if id(value) in _open:
+            raise invalid(name, "contains itself (a list or dict that holds itself)")
+        if _depth >= MAX_DEPTH:
+            raise invalid(name, f"is nested more than {MAX_DEPTH} levels deep")
+        inner = _open | {id(value)}
+        if isinstance(value, Mapping):
+            out = {}
+            for key, item in value.items():
+                if not isinstance(key, str):
+                    raise invalid(name, f"keys must be strings, got {type(key).__name__}")
+                sub = f"{field}.{_key(key)}" if field else _key(key)
+                out[_text(key, sub)] = to_json_value(item, sub, _depth + 1, inner)
+            return out
+        items = value.tolist() if isinstance(value, np.ndarray) else value
+        if not isinstance(items, list | Sequence):  # a 0-d array's tolist() is a scalar
+            return to_json_value(items, field, _depth + 1, inner)
+        return [
+            to_json_value(item, f"{field}[{i}]", _depth + 1, inner) for i, item in enumerate(items)
+        ]
     raise invalid(field, f"cannot be converted to JSON (type {type(value).__name__})")
 
 

@@ -9,6 +9,7 @@ with the offending field, e.g. ``fingers[1].alpha: must be a finite number, got 
 from __future__ import annotations
 
 import json
+import numbers
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, cast
@@ -258,18 +259,43 @@ class BatchResult:
 
 
 def _float_array(value: Any, name: str) -> np.ndarray:
+    """``value`` as a float64 array; only real numbers are accepted: a bool, complex, str,
+    date or object entry, or a masked array (whose mask would be dropped), is an error."""
+    if isinstance(value, np.ma.MaskedArray):
+        raise invalid(name, "must not be a masked array (fill or drop the masked entries)")
     try:
-        array = np.asarray(value, dtype=np.float64)
-    except (TypeError, ValueError) as e:
+        array = np.asarray(value)
+    except (TypeError, ValueError, OverflowError, RecursionError) as e:
         raise invalid(name, f"cannot be converted to a float64 array ({e})") from None
-    return array
+    kind = array.dtype.kind
+    if kind == "O":  # e.g. Python ints beyond int64: real numbers only, each as a float
+        if not all(isinstance(x, numbers.Real) and not isinstance(x, bool) for x in array.flat):
+            raise invalid(
+                name,
+                "cannot be converted to a float64 array (only real numbers are accepted, "
+                "not bool, complex, str or other objects)",
+            )
+        try:
+            return array.astype(np.float64)
+        except (TypeError, ValueError, OverflowError) as e:
+            raise invalid(name, f"cannot be converted to a float64 array ({e})") from None
+    if kind not in "fiu":
+        raise invalid(
+            name,
+            f"cannot be converted to a float64 array (it holds {array.dtype} entries; only "
+            "real numbers are accepted)",
+        )
+    return np.asarray(array, dtype=np.float64)
 
 
 def _float(value: Any, name: str) -> float:
+    """A real number (int or float, also numpy's, not bool) as a float."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise invalid(name, f"must be a number, got {type(value).__name__}")
     try:
         return float(value)
-    except (TypeError, ValueError):
-        raise invalid(name, f"must be a number, got {value!r}") from None
+    except (TypeError, ValueError, OverflowError):
+        raise invalid(name, "is too large a number (beyond a float64)") from None
 
 
 def fourth_finger_batch(

@@ -8,7 +8,7 @@ use grasp2d::geometry::wrench::check_lambda;
 use grasp2d::Error;
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBool, PyDict};
 
 /// A shape as Python prints it: `(3,)`, `(5, 4)`.
 fn shape_text(shape: &[usize]) -> String {
@@ -140,6 +140,40 @@ fn batch_problems(
         .collect())
 }
 
+/// A real-number argument (a Python or numpy int or float, not a bool) as f64, or a
+/// `Grasp2dError` naming it (a str, a complex, an int too large for a float).
+fn real(
+    py: Python<'_>,
+    name: &str,
+    value: Option<&Bound<'_, PyAny>>,
+    default: f64,
+) -> PyResult<f64> {
+    let Some(value) = value else {
+        return Ok(default);
+    };
+    let kind = || {
+        value
+            .get_type()
+            .name()
+            .map_or_else(|_| "?".to_string(), |n| n.to_string())
+    };
+    let real = py.import("numbers")?.getattr("Real")?;
+    let numpy_bool = py.import("numpy")?.getattr("bool_")?;
+    if value.is_instance_of::<PyBool>()
+        || value.is_instance(&numpy_bool)?
+        || !value.is_instance(&real)?
+    {
+        return Err(invalid(
+            py,
+            name,
+            format!("must be a number, got {}", kind()),
+        ));
+    }
+    value
+        .extract::<f64>()
+        .map_err(|_| invalid(py, name, "is too large for a float64"))
+}
+
 /// Solve every problem; the first failing row is reported with its index.
 fn solve_all(problems: &[Problem]) -> Result<Vec<Solution>, (usize, Error)> {
     problems
@@ -157,15 +191,17 @@ fn solve_all(problems: &[Problem]) -> Result<Vec<Solution>, (usize, Error)> {
 /// degenerate (bool), feasible (bool), fc_lo and fc_hi (ends of R_fc4, ±inf for infinite ends,
 /// NaN when empty) and q_f. The GIL is released while the rows are solved.
 #[pyfunction]
-#[pyo3(signature = (alpha, tau, tau4_range, lambda_ = 1.0, margin = 0.0))]
+#[pyo3(signature = (alpha, tau, tau4_range, lambda_ = None, margin = None))]
 pub(crate) fn fourth_finger_batch<'py>(
     py: Python<'py>,
     alpha: &Bound<'py, PyAny>,
     tau: &Bound<'py, PyAny>,
     tau4_range: &Bound<'py, PyAny>,
-    lambda_: f64,
-    margin: f64,
+    lambda_: Option<&Bound<'py, PyAny>>,
+    margin: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let lambda_ = real(py, "lambda_", lambda_, 1.0)?;
+    let margin = real(py, "margin", margin, 0.0)?;
     let problems = batch_problems(py, alpha, tau, tau4_range, lambda_, margin)?;
     let solutions = py.detach(move || solve_all(&problems)).map_err(|(i, e)| {
         let reason = e.to_string();

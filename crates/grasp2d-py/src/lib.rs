@@ -17,16 +17,45 @@ mod geometry;
 
 pub(crate) use errors::{to_py_err, Grasp2dError, SolverError};
 use pyo3::prelude::*;
+use pyo3::types::PyString;
 
 /// Run `command` ("fourth-finger", "regions" or "check") on the JSON text `document` and
 /// return the pretty-printed JSON answer. A document may be one problem or an array of
-/// problems. The GIL is released while the core works.
+/// problems. The GIL is released while the core works. An argument that is not a str, or a
+/// str that is not valid Unicode (a lone surrogate), is a `Grasp2dError` naming it.
 #[pyfunction]
-fn run(py: Python<'_>, command: &str, document: &str) -> PyResult<String> {
-    let command = command.to_owned();
-    let document = document.to_owned();
+fn run(
+    py: Python<'_>,
+    command: &Bound<'_, PyAny>,
+    document: &Bound<'_, PyAny>,
+) -> PyResult<String> {
+    let command = text_argument(py, "command", command)?;
+    let document = text_argument(py, "document", document)?;
     py.detach(move || grasp2d_json::run(&command, &document))
         .map_err(|e| to_py_err(py, e))
+}
+
+/// A str argument as UTF-8, or a `Grasp2dError` naming it.
+fn text_argument(py: Python<'_>, name: &str, value: &Bound<'_, PyAny>) -> PyResult<String> {
+    let Ok(text) = value.cast::<PyString>() else {
+        let kind = value
+            .get_type()
+            .name()
+            .map_or_else(|_| "?".to_string(), |n| n.to_string());
+        return Err(errors::invalid(
+            py,
+            name,
+            format!("must be a str, got {kind}"),
+        ));
+    };
+    match text.to_str() {
+        Ok(s) => Ok(s.to_owned()),
+        Err(_) => Err(errors::invalid(
+            py,
+            name,
+            "is not valid Unicode text (it holds a lone surrogate)",
+        )),
+    }
 }
 
 #[pymodule]
