@@ -7,16 +7,22 @@ also draws it with :mod:`grasp2d.plot`. ``grasp2d demo`` solves the worked examp
 papers, compares them with the printed values and writes a report with their figures.
 
 Exit status: 0 on success; 2 for bad input (unreadable file, malformed JSON, invalid
-fields) or bad usage, with a one-line ``grasp2d: error: <field>: <problem>`` on stderr and
-nothing on stdout; 1 for a failure that is grasp2d's fault (a short message, no traceback).
+fields), bad usage or an output that cannot be written (standard output closed or full, an
+unwritable ``--plot`` or ``--out``), with a one-line ``grasp2d: error: <field>: <problem>`` on
+stderr and nothing on stdout; 1 for a failure that is grasp2d's fault (a short message, no
+traceback); 141 (128 + SIGPIPE, as a shell reports a tool killed by SIGPIPE) when the reader
+of standard output goes away (``| head``), quietly; 130 on Ctrl-C. Error lines are printable:
+control characters are escaped and a line is cut to :data:`MAX_ERROR_CHARS` characters.
 """
 
 from __future__ import annotations
 
 import argparse
+import codecs
 import os
 import sys
 from collections.abc import Callable, Sequence
+from typing import NoReturn
 
 from grasp2d import _core
 from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError
@@ -24,6 +30,12 @@ from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError
 EXIT_OK = 0
 EXIT_FAILURE = 1
 EXIT_BAD_INPUT = 2
+EXIT_BROKEN_PIPE = 128 + 13  # SIGPIPE
+EXIT_INTERRUPTED = 130
+
+#: Longest error message printed, in characters (the JSON front end already cuts each key
+#: and value it quotes to 64 characters); a longer one ends in ``…``.
+MAX_ERROR_CHARS = 1000
 
 # The commands that take a JSON document, with their one-line help.
 DOCUMENT_COMMANDS = {
@@ -41,29 +53,55 @@ class InputError(Exception):
     """Bad input found by the CLI itself (e.g. an unreadable file); message is 'field: problem'."""
 
 
+class OutputError(Exception):
+    """An output that cannot be written (standard output closed or full); 'field: problem'."""
+
+
+class ArgumentParser(argparse.ArgumentParser):
+    """argparse with grasp2d's one-line errors: ``grasp2d: error: <field>: <problem>``, exit 2."""
+
+    def error(self, message: str) -> NoReturn:
+        # argparse says "argument --plot: expected one argument" or "the following arguments
+        # are required: FILE"; the first names its field, the other is about the usage.
+        head, sep, rest = message.partition(": ")
+        if head.startswith("argument ") and sep:
+            message = f"{head.removeprefix('argument ')}: {rest}"
+        else:
+            message = f"usage: {message}"
+        _error(f"{message} (see {self.prog} --help)")
+        raise SystemExit(EXIT_BAD_INPUT)
+
+
 def read_document(path: str) -> str:
-    """The text of FILE (``-`` = standard input), at most MAX_DOCUMENT_BYTES, as UTF-8."""
+    """The text of FILE (``-`` = standard input), at most MAX_DOCUMENT_BYTES, as UTF-8.
+
+    A leading UTF-8 byte order mark is skipped (byte offsets in errors still count it).
+    """
     label = "<stdin>" if path == "-" else path
     try:
         if path == "-":
-            data = sys.stdin.buffer.read(MAX_DOCUMENT_BYTES + 1)
+            stdin = getattr(sys.stdin, "buffer", None)
+            if stdin is None:  # closed (`<&-`): Python sets sys.stdin to None
+                raise InputError(f"{label}: cannot read: standard input is closed")
+            data = stdin.read(MAX_DOCUMENT_BYTES + 1)
         else:
             with open(path, "rb") as f:
                 data = f.read(MAX_DOCUMENT_BYTES + 1)
-    except OSError as e:
-        raise InputError(f"{label}: cannot read: {e.strerror or e}") from None
+    except (OSError, ValueError) as e:  # ValueError: a closed file object
+        raise InputError(f"{label}: cannot read: {getattr(e, 'strerror', None) or e}") from None
     if len(data) > MAX_DOCUMENT_BYTES:
         raise InputError(f"{label}: is larger than the limit of {MAX_DOCUMENT_BYTES} bytes")
+    skip = len(codecs.BOM_UTF8) if data.startswith(codecs.BOM_UTF8) else 0
     try:
-        return data.decode("utf-8")
+        return data[skip:].decode("utf-8")
     except UnicodeDecodeError as e:
-        raise InputError(f"{label}: is not UTF-8 text (byte {e.start})") from None
+        raise InputError(f"{label}: is not UTF-8 text (byte {e.start + skip})") from None
 
 
 def run_document(args: argparse.Namespace) -> int:
     """``grasp2d COMMAND FILE``: the answer of the Rust front end, printed as it comes."""
     text = read_document(args.file)
-    if getattr(args, "plot", None):
+    if getattr(args, "plot", None) is not None:
         # One solve for the answer and the figures, drawn before the answer is printed: a
         # plot that cannot be written is bad input, with nothing on stdout.
         from grasp2d import plot
@@ -79,30 +117,60 @@ def run_demo(args: argparse.Namespace) -> int:
     """``grasp2d demo``: the worked examples of the papers beside their printed values."""
     from grasp2d import demo
 
-    return demo.main(out=args.out, write=write_stdout)
+    return demo.main(out=args.out, write=write_stdout, force=args.force)
 
 
 def write_stdout(text: str) -> None:
     """Print ``text`` (with a final newline) in one write, as UTF-8 whatever the locale.
 
     JSON is UTF-8 by definition, and the demo's table uses τ, ∞ and ✓; an ASCII or Latin-1
-    locale must not turn them into an encoding error.
+    locale must not turn them into an encoding error. A closed or failing standard output
+    (``>&-``, ``> /dev/full``) raises :class:`OutputError`; a reader that went away
+    (``| head``) raises :class:`BrokenPipeError`.
     """
     if not text.endswith("\n"):
         text += "\n"
-    buffer = getattr(sys.stdout, "buffer", None)
-    if buffer is None:  # a text-only stream, e.g. io.StringIO
-        sys.stdout.write(text)
+    if sys.stdout is None:
+        raise OutputError("<stdout>: cannot write: standard output is closed")
+    try:
+        buffer = getattr(sys.stdout, "buffer", None)
+        if buffer is None:  # a text-only stream, e.g. io.StringIO
+            sys.stdout.write(text)
+            sys.stdout.flush()
+            return
         sys.stdout.flush()
-        return
-    sys.stdout.flush()
-    buffer.write(_utf8(text))
-    buffer.flush()
+        # A binary stream may take only part of a large write (it does when the reader of
+        # a pipe goes away mid-way: the rest would be dropped silently); write it all, so
+        # that a reader gone away is the BrokenPipeError of the next write.
+        data = memoryview(_utf8(text))
+        while data:
+            written = buffer.write(data)
+            if not written:
+                raise OSError(f"wrote nothing of the last {len(data)} bytes")
+            data = data[written:]
+        buffer.flush()
+    except BrokenPipeError:
+        raise
+    except (OSError, ValueError) as e:  # ValueError: a closed file object
+        _discard_stdout()
+        reason = getattr(e, "strerror", None) or e
+        raise OutputError(f"<stdout>: cannot write: {reason}") from None
+
+
+def _discard_stdout() -> None:
+    """Point standard output at /dev/null, so that Python's final flush of what is left in
+    its buffer cannot fail again (and print a traceback) at exit."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):
+        pass
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser; each subcommand sets ``handler``."""
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="grasp2d",
         description="Force-closure grasps of planar polygons (Cornellà & Suárez). "
         "JSON in, JSON out; see the README for the document formats.",
@@ -117,7 +185,9 @@ def build_parser() -> argparse.ArgumentParser:
                 "--plot",
                 metavar="FILE",
                 help="also draw the answer into FILE (.png or .svg); an array of problems "
-                "gives one file per problem, FILE-1.png, FILE-2.png, …",
+                "gives one file per problem, FILE-1.png, FILE-2.png, … (zero-padded to the "
+                "width of the count: FILE-01.png … FILE-12.png); nothing is written unless "
+                "every figure is",
             )
         p.set_defaults(handler=run_document)
     p = sub.add_parser(
@@ -131,22 +201,55 @@ def build_parser() -> argparse.ArgumentParser:
         "--out",
         metavar="DIR",
         help="write the report (DIR/report.html, its figures as PNG and SVG) and the values "
-        "(DIR/paper000_examples.json) into DIR; default: a new temporary directory",
+        "(DIR/paper000_examples.json) into DIR, which must be new or empty unless --force; "
+        "default: a new temporary directory",
+    )
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="write into --out DIR even if it is not empty (overwriting the demo's files)",
     )
     p.set_defaults(handler=run_demo)
     return parser
 
 
+# Characters that must not reach a terminal raw: the C0 and C1 controls and DEL (escape
+# sequences, BEL, NUL) and the bidirectional controls (which reorder what is shown).
+_UNSAFE = {
+    *range(0x00, 0x20),
+    *range(0x7F, 0xA0),
+    0x200E,
+    0x200F,
+    *range(0x202A, 0x202F),
+    *range(0x2066, 0x206A),
+}
+
+
+def printable(text: str, limit: int = MAX_ERROR_CHARS) -> str:
+    """``text`` on one line and safe to print: runs of whitespace become one space, the
+    other control characters are escaped as in JSON (``\\u001b``), and it is cut after
+    ``limit`` characters with ``…``."""
+    text = " ".join(text[: 4 * limit].split())
+    out = "".join(f"\\u{ord(c):04x}" if ord(c) in _UNSAFE else c for c in text[:limit])
+    return out + "…" if len(text) > limit else out
+
+
 def _error(message: str) -> None:
-    """One line on stderr, whatever the message holds, in UTF-8 like the answers."""
-    line = f"grasp2d: error: {' '.join(message.split())}\n"
-    buffer = getattr(sys.stderr, "buffer", None)
-    if buffer is None:
-        sys.stderr.write(line)
-    else:
+    """One line on stderr, whatever the message holds, in UTF-8 like the answers (nothing
+    when standard error is closed or failing: there is nowhere left to say it)."""
+    line = f"grasp2d: error: {printable(message)}\n"
+    if sys.stderr is None:
+        return
+    try:
+        buffer = getattr(sys.stderr, "buffer", None)
+        if buffer is None:
+            sys.stderr.write(line)
+        else:
+            sys.stderr.flush()
+            buffer.write(_utf8(line))
         sys.stderr.flush()
-        buffer.write(_utf8(line))
-    sys.stderr.flush()
+    except (OSError, ValueError):
+        pass
 
 
 def _utf8(text: str) -> bytes:
@@ -163,20 +266,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     handler: Callable[[argparse.Namespace], int] = args.handler
     try:
+        if sys.stdout is None:  # closed (`>&-`): say so before any work or file is written
+            raise OutputError("<stdout>: cannot write: standard output is closed")
         return handler(args)
-    except (Grasp2dError, InputError) as e:
+    except (Grasp2dError, InputError, OutputError) as e:
         _error(str(e))
         return EXIT_BAD_INPUT
     except SolverError as e:
         _error(f"{e} (please report this with the input)")
         return EXIT_FAILURE
     except BrokenPipeError:
-        # The reader went away (e.g. `| head`); don't let Python complain at exit.
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        return EXIT_FAILURE
+        # The reader went away (e.g. `| head`): end quietly with the status of a tool killed
+        # by SIGPIPE, and don't let Python's final flush complain at exit.
+        _discard_stdout()
+        return EXIT_BROKEN_PIPE
     except KeyboardInterrupt:
-        return 130
+        return EXIT_INTERRUPTED
     except (SystemExit, GeneratorExit):
         raise
     except BaseException as e:  # a bug in grasp2d: short message, no traceback

@@ -116,8 +116,30 @@ def table(rows: list) -> str:
     return "\n".join(out)
 
 
-def main(out: str | None = None, write: Callable[[str], None] = print) -> int:
-    """Run the demo; exit status 0 when every example matches the paper, else 1."""
+def check_out(out: str, force: bool = False) -> None:
+    """Refuse an ``--out`` the demo must not write into: an empty name, or a directory that
+    already holds files (the user's, which the report's would overwrite) unless ``force``."""
+    if out == "":
+        raise invalid("--out", "is empty; give a directory name")
+    try:
+        entries = os.listdir(out) if os.path.isdir(out) else []
+    except OSError as e:
+        raise invalid("--out", f"cannot read {out}: {e.strerror or e}") from None
+    if entries and not force:
+        raise invalid(
+            "--out",
+            f"{out} is not empty; give a new or empty directory, "
+            "or add --force to write into it (overwriting the demo's files there)",
+        )
+
+
+def main(out: str | None = None, write: Callable[[str], None] = print, force: bool = False) -> int:
+    """Run the demo; exit status 0 when every example matches the paper, else 1.
+
+    ``out`` must be a new or empty directory unless ``force`` (see :func:`check_out`).
+    """
+    if out is not None:
+        check_out(out, force)
     start = time.perf_counter()
     rows = solve_examples()
     elapsed = time.perf_counter() - start

@@ -4,8 +4,10 @@ figures) and the progress bar of long runs (tqdm)."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
+import secrets
 import sys
 from collections.abc import Callable, Mapping, Sequence
 from typing import IO, Any
@@ -32,6 +34,9 @@ PLOT_FORMATS = (".png", ".svg")
 
 
 def _numbered(path: str, k: int, n: int) -> str:
+    """The file of problem ``k`` (from 0) of ``n``: ``plot.png`` → ``plot-1.png``, numbered
+    from 1 and zero-padded to the width of ``n`` (``plot-01.png`` … ``plot-12.png``), so
+    that the files sort in the order of the problems."""
     root, ext = os.path.splitext(path)
     return f"{root}-{k + 1:0{len(str(n))}d}{ext}"
 
@@ -57,9 +62,25 @@ def progress(total: int, label: str, stream: IO[str] | None = None, delay: float
 def _check_target(command: str, path: str) -> None:
     if command not in FIGURES:
         raise invalid("--plot", f"is not available for {command}")
+    if path == "":
+        raise invalid("--plot", "is empty; give a file name ending in .png or .svg")
     ext = os.path.splitext(path)[1].lower()
     if ext not in PLOT_FORMATS:
         raise invalid("--plot", f"{path}: the file name must end in .png or .svg")
+
+
+def _temporary(path: str) -> str:
+    """A new hidden file beside ``path`` (same directory, so a rename is atomic)."""
+    head, name = os.path.split(path)
+    ext = os.path.splitext(name)[1]
+    for _ in range(100):
+        tmp = os.path.join(head, f".{name}.{secrets.token_hex(4)}.tmp{ext}")
+        try:
+            with open(tmp, "xb"):
+                return tmp
+        except FileExistsError:
+            continue
+    raise FileExistsError(f"no free temporary name beside {path}")
 
 
 def write_plots(
@@ -67,20 +88,42 @@ def write_plots(
 ) -> list[str]:
     """Draw the figure of each (problem, answer) and write it: to ``path``, or with
     ``numbered`` (a document that is an array) to ``path`` numbered from 1 before the
-    extension. Returns the paths written; an unwritable file raises :class:`Grasp2dError`."""
+    extension (see :func:`_numbered`). Returns the paths written; an unwritable file raises
+    :class:`Grasp2dError`.
+
+    All or nothing: every figure is drawn into a temporary file beside its target, and the
+    files are renamed into place only once all of them are written; on any failure the
+    temporary files are removed (and the targets left as they were)."""
     _check_target(command, path)
     paths = (
         [_numbered(path, k, len(problems)) for k in range(len(problems))] if numbered else [path]
     )
+    for out in paths:  # a rename onto a directory would fail only after the others
+        if os.path.isdir(out):
+            raise invalid("--plot", f"cannot write {out}: is a directory")
+    temporary: list[str] = []
+    renamed: list[str] = []
     bar = progress(len(problems), f"grasp2d: plotting to {path}")
     try:
         for problem, answer, out in zip(problems, answers, paths, strict=True):
             fig = FIGURES[command](problem, answer)
             try:
-                fig.savefig(out, dpi=100)
+                temporary.append(_temporary(out))
+                fig.savefig(temporary[-1], dpi=100, format=os.path.splitext(out)[1][1:].lower())
             except OSError as e:
                 raise invalid("--plot", f"cannot write {out}: {e.strerror or e}") from None
             bar.update(1)
+        for tmp, out in zip(temporary, paths, strict=True):
+            try:
+                os.replace(tmp, out)
+            except OSError as e:
+                raise invalid("--plot", f"cannot write {out}: {e.strerror or e}") from None
+            renamed.append(out)
+    except BaseException:
+        for leftover in [*temporary[len(renamed) :], *renamed]:
+            with contextlib.suppress(OSError):
+                os.unlink(leftover)
+        raise
     finally:
         bar.close()
     return paths
@@ -97,10 +140,12 @@ def save_plots(command: str, document: str | Mapping | Sequence, path: str) -> l
     """Solve ``document`` with ``command`` and write its figure to ``path``.
 
     The format follows the extension (``.png`` or ``.svg``). A document that is an array
-    of problems gives one file per problem, numbered from 1 before the extension
-    (``plot.png`` → ``plot-1.png``, ``plot-2.png``, …). For ``fourth-finger`` the document
-    is solved with ``"samples"`` (:data:`PROFILE_SAMPLES` unless it sets its own) to draw
-    the D(τ4) curves. Returns the paths written. Bad input raises :class:`Grasp2dError`.
+    of problems gives one file per problem, numbered from 1 before the extension and
+    zero-padded to the width of the count (``plot.png`` → ``plot-1.png``, ``plot-2.png``, …;
+    ``plot-01.png`` … ``plot-12.png`` for 12 problems); nothing is written unless all are.
+    For ``fourth-finger`` the document is solved with ``"samples"`` (:data:`PROFILE_SAMPLES`
+    unless it sets its own) to draw the D(τ4) curves. Returns the paths written. Bad input
+    raises :class:`Grasp2dError`.
     """
     _check_target(command, path)
     doc = json.loads(document) if isinstance(document, str) else document
