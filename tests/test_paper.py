@@ -1,8 +1,8 @@
 """The five worked examples of paper 000 through the Python API, against the printed values.
 
 Tolerances: ±0.001 (the paper truncates in places; docs/conventions.md). Q of case 2 and case 4 is
-0.0935 and 0.0995 (docs/conventions.md's dense search; the paper prints 0.093 and 0.099). The ends of
-R_fc4 are compared to ±0.003: they move by up to 0.006 when the table's α are rounded to 3
+0.0935 and 0.0995 (docs/conventions.md's dense search; the paper prints 0.093 and 0.099). The ends
+of R_fc4 are compared to ±0.003: they move by up to 0.006 when the table's α are rounded to 3
 decimals, and the printed ends lie inside that spread (checked below).
 """
 
@@ -78,8 +78,8 @@ def test_printed_range_is_within_the_rounding_of_alpha(ex: dict, doc: dict):
 
 
 def test_degenerate_example_breaks_the_tie_as_the_paper():
-    # docs/conventions.md: fingers 1 and 3 share L78, so D2 = 0.122 does not depend on τ4 and every τ4
-    # in [0.032, 0.320] reaches Q = 0.122; the paper takes the τ4 where D1 = D3 (0.088).
+    # docs/conventions.md: fingers 1 and 3 share L78, so D2 = 0.122 does not depend on τ4 and every
+    # τ4 in [0.032, 0.320] reaches Q = 0.122; the paper takes the τ4 where D1 = D3 (0.088).
     _ex, doc = EXAMPLES[4]
     r = grasp2d.fourth_finger(**doc)
     d1, d2, d3 = r.face_distances

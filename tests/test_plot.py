@@ -175,7 +175,8 @@ def test_tau_to_point_agrees_with_the_core():
         a, b = np.array(OCTAGON[e]), np.array(OCTAGON[(e + 1) % 8])
         ta, tb = plot.edge_torques(OCTAGON, e, (0, 0))
         assert math.isclose(abs(tb - ta), np.linalg.norm(b - a), rel_tol=1e-9)
-    # The paper's edge table reproduces the torque ranges (docs/conventions.md): L12 = [-0.647, 0.352].
+    # The paper's edge table reproduces the torque ranges (docs/conventions.md):
+    # L12 = [-0.647, 0.352].
     assert np.allclose(sorted(plot.edge_torques(OCTAGON, 0, (0, 0))), [-0.647, 0.352], atol=2e-3)
     # Clipped to the edge.
     assert np.allclose(plot.tau_to_point(OCTAGON, 0, 99.0, (0, 0)), OCTAGON[0]) or np.allclose(

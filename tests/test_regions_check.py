@@ -52,8 +52,8 @@ def test_regions_on_the_polygon_uses_the_exact_convention():
         center_of_mass=(0.0, 0.0),
     )
     assert r.convention == "exact"
-    # The exact primitive wrenches differ from the paper's by about 4 % in τ_n (docs/conventions.md),
-    # so the optimum is close to, but not exactly, the table's.
+    # The exact primitive wrenches differ from the paper's by about 4 % in τ_n
+    # (docs/conventions.md), so the optimum is close to, but not exactly, the table's.
     assert r.best.grasp == EXAMPLE["table"][0]["wrenches"]
     assert r.best.min_length == pytest.approx(EXAMPLE["table"][0]["min_length"], abs=0.05)
     for points in r.best.points:

@@ -446,7 +446,8 @@ space (f_x, f_y, λτ), λ = 1. Generated in {time.perf_counter() - start:.1f} s
 <tbody>{summary}</tbody></table>
 <h2>The object of the examples</h2>
 <p>The papers' octagon (paper 000, Figure 3; its figure is lost, so it is rebuilt from the
-edge table: docs/conventions.md), clockwise, centre of mass at the origin; edge Lij runs from Vi to Vj.</p>
+edge table: docs/conventions.md), clockwise, centre of mass at the origin; edge Lij runs
+from Vi to Vj.</p>
 <figure><img alt="The paper object" src="data:image/png;base64,{_b64(obj_png)}">
 <figcaption class="src">Files: {_links(obj_files)}</figcaption></figure>
 {"".join(parts)}
