@@ -34,3 +34,24 @@ pub const RANK_STRICT: f64 = 1e-15;
 /// A signed cofactor of four wrenches counts as nonzero only above this fraction of the
 /// largest value a 3×3 determinant of them can take (the product of their norms).
 pub const COFACTOR: f64 = 1e-12;
+
+/// Polygon validation, relative to the polygon's extent E (its bounding box's larger side):
+/// vertices closer than `VERTEX * E` are repeated, twice the area below `VERTEX * E²` is zero.
+pub const VERTEX: f64 = 1e-12;
+
+/// A corner whose edge vectors a, b have |a × b| ≤ `COLLINEAR`·|a||b| is straight or folded back
+/// (its sine is below this).
+pub const COLLINEAR: f64 = 1e-12;
+
+/// Two edges closer than √`TOUCH`·E count as touching (self-intersection).
+pub const TOUCH: f64 = 1e-24;
+
+/// Region LPs (paper 001), on problems in the internal unit (|τ| ≤ 3.2): a held region length
+/// is relaxed by this (relative, plus absolute) before it constrains the next LP, two branches
+/// whose L differ by less than this times the problem's scale tie, and an exact vertex test
+/// rejects a branch only when δ or ε is below −`REGION_LP`·(1 + magnitude).
+pub const REGION_LP: f64 = 1e-9;
+
+/// A region counts as grown only by more than this times the problem's scale (the lexicographic
+/// growth stops below it).
+pub const REGION_GROWTH: f64 = 1e-7;

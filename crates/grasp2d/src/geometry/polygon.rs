@@ -14,6 +14,7 @@ use crate::error::{finite, Error, Result};
 use crate::geometry::simplicity::{
     first_intersecting_edges, first_repeated_vertex, sweep_flags_an_intersection,
 };
+use crate::tolerances::{COLLINEAR, TOUCH, VERTEX};
 use std::f64::consts::TAU;
 
 /// A point or vector of the plane, `[x, y]`.
@@ -110,7 +111,7 @@ impl Polygon {
         // coordinates: differences of nearby coordinates are exact (Sterbenz), so a polygon far
         // from the origin is as well resolved as its coordinates allow (docs/robustness.md,
         // "Far from the origin"). Vertices closer than this count as repeated.
-        let len_tol = extent * 1e-12;
+        let len_tol = extent * VERTEX;
         if let Some((i, j)) = first_repeated_vertex(&vertices, len_tol, [min_x, min_y]) {
             return Err(Error::invalid(
                 format!("polygon[{j}]"),
@@ -123,14 +124,14 @@ impl Polygon {
             let next = vertices[(i + 1) % n];
             let a = sub(cur, prev);
             let b = sub(next, cur);
-            if cross(a, b).abs() <= 1e-12 * norm(a) * norm(b) {
+            if cross(a, b).abs() <= COLLINEAR * norm(a) * norm(b) {
                 return Err(Error::invalid(
                     format!("polygon[{i}]"),
                     "is collinear with its two neighbours (a straight or folded-back corner); merge the two edges",
                 ));
             }
         }
-        let area_eps = extent * extent * 1e-24;
+        let area_eps = extent * extent * TOUCH;
         // Boxes padded well beyond what `segments_intersect` counts as touching (√area_eps).
         // The sweep clears simple polygons in O(n log n); when it flags a pair, the box sweep
         // names the first pair of all.
@@ -143,7 +144,7 @@ impl Polygon {
             }
         }
         let twice_area = twice_signed_area(&vertices);
-        if twice_area.abs() <= extent * extent * 1e-12 {
+        if twice_area.abs() <= extent * extent * VERTEX {
             return Err(Error::invalid("polygon", "has zero area"));
         }
         let center_of_mass = match center_of_mass {

@@ -16,6 +16,7 @@ use crate::error::{Error, Result};
 use crate::regions::decomposition::{Affine, Grasp};
 use crate::regions::problem::Branch;
 use crate::regions::problem::RegionProblem;
+use crate::tolerances::{REGION_GROWTH, REGION_LP};
 use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp, Variable};
 
 /// Relative size below which a δ/ε coefficient is folded into the constant (see
@@ -176,7 +177,7 @@ impl<'a> Ctx<'a> {
                     0.0,
                 ),
                 Some(v) => {
-                    let v = (v - 1e-9 * (1.0 + v.abs())).max(0.0);
+                    let v = (v - REGION_LP * (1.0 + v.abs())).max(0.0);
                     lp.add_constraint(
                         [(hi[q], 1.0), (lo[q], -1.0)].as_slice(),
                         ComparisonOp::Ge,
@@ -244,7 +245,7 @@ impl<'a> Ctx<'a> {
     /// so the next level comes from one more LP.
     pub(crate) fn grow(&self, branch: Branch, l1: f64, mut boxes: Vec<[f64; 2]>) -> Result<Grown> {
         let m = self.contacts.len();
-        let tol = 1e-7 * self.problem.scale();
+        let tol = REGION_GROWTH * self.problem.scale();
         let full: Vec<f64> = self
             .contacts
             .iter()
@@ -368,7 +369,7 @@ impl<'a> Ctx<'a> {
         }
         lambdas.into_iter().any(|l| {
             let (v, mag) = phi(l);
-            v < -1e-9 * (1.0 + mag)
+            v < -REGION_LP * (1.0 + mag)
         })
     }
 

@@ -80,7 +80,7 @@ pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<Gras
 fn solve_grasp_in_unit(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<GraspRegions>> {
     let ctx = Ctx::new(problem, grasp);
     let floor = vec![None; ctx.contacts.len()];
-    let tol = 1e-9 * problem.scale();
+    let tol = crate::tolerances::REGION_LP * problem.scale();
     let any_positive = (0..ctx.contacts.len()).any(|q| ctx.positive(q));
     let mut candidates = Vec::new();
     for branch in [Branch::DeltaPositive, Branch::DeltaNegative] {
