@@ -1,5 +1,6 @@
 //! The plain data of the plane and of wrench space, and the machinery that both papers use.
 //!
+//! * [`point`] — points and vectors of the plane;
 //! * [`polygon`] — the object: vertices, edges, inward normals, torques (paper 000 §2.1);
 //! * [`wrench`] — points of wrench space (f_x, f_y, λτ) and the only 3-vector helpers;
 //! * [`hull`] — the exact convex hull of wrenches (Quickhull with exact predicates);
@@ -7,6 +8,7 @@
 //! * [`roots`] — real roots of polynomials up to degree 4, none lost to scale;
 
 pub mod hull;
+pub mod point;
 pub mod polygon;
 pub mod roots;
 pub mod simplicity;

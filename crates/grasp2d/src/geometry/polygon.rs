@@ -17,8 +17,8 @@ use crate::geometry::simplicity::{
 use crate::tolerances::{COLLINEAR, TOUCH, VERTEX};
 use std::f64::consts::TAU;
 
-/// A point or vector of the plane, `[x, y]`.
-pub type Point = [f64; 2];
+pub use crate::geometry::point::Point;
+use crate::geometry::point::{cross, norm, sub};
 
 /// A validated simple polygon with its centre of mass.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,18 +47,6 @@ pub struct Edge {
     pub tau_end: f64,
     /// Distance from the centre of mass to the edge's supporting line.
     pub line_distance: f64,
-}
-
-pub(crate) fn sub(a: Point, b: Point) -> Point {
-    [a[0] - b[0], a[1] - b[1]]
-}
-
-pub(crate) fn cross(a: Point, b: Point) -> f64 {
-    a[0] * b[1] - a[1] * b[0]
-}
-
-pub(crate) fn norm(a: Point) -> f64 {
-    a[0].hypot(a[1])
 }
 
 /// Torque about `center` of the unit force of direction `alpha` applied at `p`:

@@ -2,7 +2,7 @@
 //! O(n log n) (a grid hash and a Shamos–Hoey sweep), reporting the same first offending
 //! pair as the double loops over all pairs would, so that errors name the same vertices.
 
-use crate::geometry::polygon::{cross, norm, sub, Point};
+use crate::geometry::point::{cross, norm, sub, Point};
 
 /// Whether the closed segments `ab` and `cd` intersect (touching counts).
 pub(crate) fn segments_intersect(a: Point, b: Point, c: Point, d: Point, eps: f64) -> bool {
