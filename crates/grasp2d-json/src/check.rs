@@ -40,7 +40,7 @@ fn answer(wrenches: &[Wrench]) -> Result<Value> {
     Ok(json!({
         "force_closure": c.force_closure,
         "quality": out(c.quality),
-        "margin": out(c.margin),
+        "margin": c.margin.map_or(Value::Null, out),
         "uncertain": c.uncertain,
         "rank": c.rank,
         "wrenches": wrenches.iter().map(|w| json!([out(w[0]), out(w[1]), out(w[2])])).collect::<Vec<_>>(),

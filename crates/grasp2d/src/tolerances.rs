@@ -1,9 +1,11 @@
 //! Every numerical tolerance of grasp2d, named once, with what it decides.
 //!
-//! Exact predicates decide the convex hull and Q's "origin strictly inside"
-//! ([`crate::geometry::hull`]); the tolerances below are for the tests that are not exact
-//! (yet): parallel directions, cone membership, the rank, the LP margin, and when an answer
-//! is flagged `uncertain`. They are relative to the natural scale of what they compare.
+//! Exact predicates decide the convex hull, Q's "origin strictly inside" and the force-closure
+//! decision of `check` ([`crate::geometry::hull`], [`crate::metrics::exact`]) and the cofactor
+//! signs of paper 001 ([`crate::metrics::closure::cofactor_sign`]); the tolerances below are for
+//! the tests that are not exact (yet): parallel directions, cone membership, the rank, the LP
+//! margin, and when an answer is flagged `uncertain`. They are relative to the natural scale of
+//! what they compare.
 
 /// Below this |sin(θ_a − θ_b)| two force directions count as parallel or antiparallel:
 /// the plane through {ω_a, ω_b, 0} is vertical, eq. 12–13 of paper 001 are undefined and
@@ -20,6 +22,12 @@ pub const CONE: f64 = 1e-11;
 /// wrench scale, where a rounding-level change of the input could flip the answer.
 pub const UNCERTAIN: f64 = 1e-9;
 
+/// `check`'s one meaning of `uncertain` ([`crate::metrics::exact`]): the origin is within this
+/// fraction of the largest wrench norm s of the boundary of P1 (Q < 10⁻¹² s for a force-closure
+/// grasp, else the distance from the origin to P1 below 10⁻¹² s), so that moving each wrench by
+/// less than 10⁻¹² s can change the (exact) decision. It never decides `force_closure`.
+pub const DECISION_PERTURBATION: f64 = 1e-12;
+
 /// The LP margin t* of the force-closure LP must exceed this for force closure (the weights
 /// sum to 1, so t* ≤ 1/N).
 pub const LP_MARGIN: f64 = 1e-9;
@@ -30,7 +38,3 @@ pub const RANK: f64 = 1e-9;
 /// A second, stricter rank tolerance: a set of wrenches flat under [`RANK`] but of rank 3
 /// under this one is flat only by tolerance, which makes the answer `uncertain`.
 pub const RANK_STRICT: f64 = 1e-15;
-
-/// A signed cofactor of four wrenches counts as nonzero only above this fraction of the
-/// largest value a 3×3 determinant of them can take (the product of their norms).
-pub const COFACTOR: f64 = 1e-12;

@@ -342,6 +342,12 @@ impl Hull {
         self.faces.iter().filter(|f| f.alive)
     }
 
+    /// The facets as vertex indices, counter-clockwise seen from outside (a point `p` is
+    /// strictly outside the facet's plane exactly when `orient(a, b, c, p) < 0`).
+    pub(crate) fn facets(&self) -> Vec<[usize; 3]> {
+        self.alive_faces().map(|f| f.v).collect()
+    }
+
     /// Distance from the origin to the nearest facet, `None` unless the origin is
     /// strictly below every face (strictly inside the hull; decided exactly).
     pub(crate) fn origin_distance(&self, pts: &[Wrench]) -> Option<f64> {

@@ -1,31 +1,36 @@
 //! The verdict on a grasp given by its contact wrenches: force closure, the Ferrari–Canny
-//! quality Q (paper 000, eq. 1–2) and whether floating point decided the answer.
+//! quality Q (paper 000, eq. 1–2) and whether the decision is fragile.
 //!
-//! Force closure is the LP test of [`crate::metrics::closure::closure_lp`] (any number of
-//! wrenches, rank and margin); Q is [`crate::metrics::quality::quality`], computed only for a
-//! force-closure grasp. The answer is `uncertain` when the LP margin or Q is within
-//! [`UNCERTAIN`] of zero (relative to the largest torque coordinate, at least 1), or the
-//! wrenches are flat only by the rank tolerance ([`crate::tolerances::RANK_STRICT`]): there a
-//! rounding-level change of the input could flip `force_closure`.
+//! Force closure is decided exactly by [`crate::metrics::exact::decide`] (the origin strictly
+//! inside the convex hull of the wrenches, exact predicates, no tolerance, no LP), so
+//! `force_closure` is true exactly when `quality > 0`. `uncertain` has one meaning: the origin
+//! is within [`crate::tolerances::DECISION_PERTURBATION`] (10⁻¹²) of the largest wrench norm
+//! from the boundary of the hull, so a relative perturbation of the wrenches that small could
+//! change the decision.
+//!
+//! Two informative fields do not take part in the decision: the LP margin t* of
+//! [`crate::metrics::closure::closure_lp`] (`None` when the origin is not in the wrenches'
+//! affine hull, or when the LP solver fails — a failure never becomes an error here) and the
+//! numerical rank ([`crate::metrics::closure::rank`], tolerance [`crate::tolerances::RANK`]).
 
 use crate::error::Result;
 use crate::geometry::wrench::Wrench;
-use crate::metrics::closure::{closure_lp, rank_with_tolerance};
-use crate::metrics::quality::quality;
-use crate::tolerances::{RANK_STRICT, UNCERTAIN};
+use crate::metrics::closure::{closure_lp, rank};
+use crate::metrics::exact::decide;
 
 /// What [`check`] finds about a set of contact wrenches.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Check {
-    /// The origin is strictly inside the convex hull of the wrenches.
+    /// The origin is strictly inside the convex hull of the wrenches (exact).
     pub force_closure: bool,
-    /// The Ferrari–Canny quality Q (0 when not force-closure).
+    /// The Ferrari–Canny quality Q (0 when not force-closure; positive exactly when it is).
     pub quality: f64,
-    /// The LP margin t* (−∞ when the origin is not in the wrenches' affine hull).
-    pub margin: f64,
-    /// Rounding decides `force_closure` (module docs).
+    /// The LP margin t* = max min_i β_i over Σβ_i ω_i = 0, Σβ_i = 1; `None` when the LP is
+    /// infeasible (the origin is not in the affine hull) or its solver fails. Informative only.
+    pub margin: Option<f64>,
+    /// The decision would change under a relative perturbation of 10⁻¹² (module docs).
     pub uncertain: bool,
-    /// The numerical rank of the wrenches.
+    /// The numerical rank of the wrenches (informative).
     pub rank: usize,
 }
 
@@ -48,25 +53,19 @@ pub struct Check {
 ///
 /// # Errors
 /// An empty set, more than [`crate::metrics::closure::MAX_WRENCHES`] wrenches or a
-/// non-finite component give [`crate::Error::InvalidInput`] naming the wrench.
+/// non-finite component give [`crate::Error::InvalidInput`] naming the wrench. No input gives
+/// [`crate::Error::Solver`].
 pub fn check(wrenches: &[Wrench]) -> Result<Check> {
-    let lp = closure_lp(wrenches)?;
-    let quality = if lp.force_closure {
-        quality(wrenches)?
-    } else {
-        0.0
+    let d = decide(wrenches)?;
+    let margin = match closure_lp(wrenches) {
+        Ok(lp) if lp.margin.is_finite() => Some(lp.margin),
+        _ => None,
     };
-    let scale = wrenches.iter().fold(1.0_f64, |m, w| m.max(w[2].abs()));
-    let tiny = UNCERTAIN * scale;
-    let flat_by_tolerance = lp.rank < 3 && rank_with_tolerance(wrenches, RANK_STRICT) == 3;
-    let uncertain = (lp.margin.is_finite() && lp.margin.abs() < tiny)
-        || (lp.force_closure && quality < tiny)
-        || (lp.margin > 0.0 && flat_by_tolerance);
     Ok(Check {
-        force_closure: lp.force_closure,
-        quality,
-        margin: lp.margin,
-        uncertain,
-        rank: lp.rank,
+        force_closure: d.force_closure,
+        quality: d.quality,
+        margin,
+        uncertain: d.uncertain,
+        rank: rank(wrenches),
     })
 }

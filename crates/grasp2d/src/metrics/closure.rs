@@ -13,7 +13,8 @@
 //!   closure, ref. 7 of the paper) iff t* > 0 and the wrenches have rank 3; t* is the margin.
 
 use crate::error::{finite, Error, Result};
-use crate::geometry::wrench::{det3, norm3, Wrench};
+use crate::geometry::hull::{orient, Scaled};
+use crate::geometry::wrench::{det3, Wrench};
 use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp};
 
 /// Largest number of wrenches [`closure_lp`] accepts (the LP has one variable per wrench).
@@ -34,31 +35,34 @@ pub fn cofactors(w: &[Wrench; 4]) -> [f64; 4] {
 
 /// +1 or −1 when the four signed cofactors share that strict sign (force closure), else 0.
 ///
-/// "Strict" means each |c_m| exceeds 10⁻¹² times the product of the norms of its three wrenches
-/// (the largest a 3×3 determinant of them can be), so configurations on ∂P₁ up to rounding are
-/// not force-closure. Non-finite input gives 0.
+/// Each sign is exact for the given doubles: sign det[a b c] = sign orient3d(a, b, c, 0)
+/// (Shewchuk's adaptive predicate) on the wrenches scaled by a power of two onto the grid of
+/// [`crate::geometry::hull`], so no tolerance and no choice of unit enters (a torque in other
+/// units gives the same answer; components below about 2⁻¹⁹⁷ of the largest are rounded to
+/// that grid first). A configuration exactly on ∂P₁ (some cofactor exactly zero)
+/// is not force-closure. Non-finite input gives 0.
 pub fn cofactor_sign(w: &[Wrench; 4]) -> i8 {
     if w.iter().flatten().any(|x| !x.is_finite()) {
         return 0;
     }
-    let c = cofactors(w);
-    let n: Vec<f64> = w.iter().map(|&x| norm3(x)).collect();
-    let total: f64 = n.iter().product();
-    let mut sign = 0i8;
-    for (m, &cm) in c.iter().enumerate() {
-        let scale = if n[m] > 0.0 { total / n[m] } else { 0.0 };
-        // NaN-safe: a NaN cofactor is not a strict sign.
-        if cm.is_nan() || cm.abs() <= crate::tolerances::COFACTOR * scale {
-            return 0;
-        }
-        let s = if cm > 0.0 { 1 } else { -1 };
-        if sign == 0 {
-            sign = s;
-        } else if sign != s {
-            return 0;
-        }
+    let Some(scaled) = Scaled::new(w) else {
+        return 0; // all zero
+    };
+    let p = &scaled.points;
+    // c_m = (−1)^m det(ω without ω_m), as in [`cofactors`].
+    let c = [
+        orient(p[1], p[2], p[3], [0.0; 3]),
+        -orient(p[0], p[2], p[3], [0.0; 3]),
+        orient(p[0], p[1], p[3], [0.0; 3]),
+        -orient(p[0], p[1], p[2], [0.0; 3]),
+    ];
+    if c.iter().all(|&x| x > 0.0) {
+        1
+    } else if c.iter().all(|&x| x < 0.0) {
+        -1
+    } else {
+        0
     }
-    sign
 }
 
 /// Cofactor test for four wrenches; errors on non-finite components.

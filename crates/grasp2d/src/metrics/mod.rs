@@ -2,9 +2,11 @@
 //!
 //! * [`quality`] — the Ferrari–Canny quality Q (paper 000, eq. 1–2);
 //! * [`closure`] — force-closure tests: the four cofactors, the rank, the LP test;
+//! * [`exact`] — the exact decision "origin strictly inside the hull of these wrenches";
 //! * [`check`] — the full verdict on a grasp: force closure, Q and whether floating
 //!   point decided it.
 
 pub mod check;
 pub mod closure;
+pub mod exact;
 pub mod quality;
