@@ -11,7 +11,8 @@
 //!
 //! Answer: `{"best": {"grasp": ["1r", …], "min_length": L, "regions": [[lo, hi], …]} | null,
 //! "reason": "…" (only when best is null), "grasps": [every non-redundant grasp with a
-//! force-closure box, by min_length descending], "convention": …}`. Regions are in τ_n, one per
+//! force-closure box, by min_length descending], "convention": …}`, plus `"unsolved_grasps": n`
+//! when the LP solver failed on n grasps (left out; an answer, never an error). Regions are in τ_n, one per
 //! contact (a contact the grasp does not use gets its whole edge). Each grasp also carries its
 //! condition `"delta"`/`"epsilon"` (`{"coef": [one per contact], "constant": c}`, eq. 21–22) and,
 //! for polygon input, `"points"` (the end points [[x, y], [x, y]] of each region) and `"t"` (their
@@ -98,6 +99,9 @@ fn answer(problem: &RegionProblem, edges: Option<&[Edge]>, convention: &str) -> 
     );
     if let Some(reason) = &r.reason {
         m.insert("reason".into(), json!(reason));
+    }
+    if r.unsolved > 0 {
+        m.insert("unsolved_grasps".into(), json!(r.unsolved));
     }
     m.insert(
         "grasps".into(),

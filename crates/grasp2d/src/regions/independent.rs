@@ -252,6 +252,9 @@ pub struct Regions {
     pub grasps: Vec<GraspRegions>,
     /// Why `best` is `None`.
     pub reason: Option<String>,
+    /// Non-redundant grasps left out because the LP solver failed on them (with and without
+    /// presolve): an answer, never an error. 0 on every problem of the tests.
+    pub unsolved: usize,
 }
 
 /// What an LP over the box maximises.
@@ -427,9 +430,18 @@ impl<'a> Ctx<'a> {
             return Ok(None);
         }
         // These LPs have a handful of rows; presolve costs more than it saves (about 30 %).
-        let mut options = microlp::SolveOptions::default();
-        options.presolve = false;
-        let sol = match lp.solve_with(options) {
+        // A solver failure (not infeasibility) is retried once with presolve, which starts
+        // from another basis; a second failure is the caller's to turn into an answer.
+        let attempt = |presolve: bool| {
+            let mut options = microlp::SolveOptions::default();
+            options.presolve = presolve;
+            lp.solve_with(options)
+        };
+        let solved = match attempt(false) {
+            Err(e) if !matches!(e, microlp::Error::Infeasible) => attempt(true),
+            other => other,
+        };
+        let sol = match solved {
             Ok(outcome) => match outcome.into_solution() {
                 Ok(s) => s,
                 Err(_) => return Err(Error::Solver("region LP was interrupted".into())),
@@ -845,17 +857,28 @@ pub fn solve(problem: &RegionProblem) -> Result<Regions> {
     let grasps = decomposition::decompose(&problem.primitives, problem.ranges.len())?;
     let scaled = Scaled::new(problem);
     // Each non-redundant grasp is its own set of LPs (section 4): solve them in parallel.
-    let per_grasp: Vec<Option<GraspRegions>> = grasps
+    // A grasp whose LPs the solver cannot solve is counted in `unsolved`, not an error.
+    let per_grasp: Vec<std::result::Result<Option<GraspRegions>, ()>> = grasps
         .par_iter()
         .map(|g| {
-            Ok(solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g))?
-                .map(|r| scaled.regions(g, r)))
+            match solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g)) {
+                Ok(r) => Ok(Ok(r.map(|r| scaled.regions(g, r)))),
+                Err(Error::Solver(_)) => Ok(Err(())),
+                Err(e) => Err(e),
+            }
         })
         .collect::<Result<_>>()?;
+    let unsolved = per_grasp.iter().filter(|r| r.is_err()).count();
+    let per_grasp: Vec<Option<GraspRegions>> = per_grasp.into_iter().flatten().collect();
     let mut solved: Vec<GraspRegions> = per_grasp.into_iter().flatten().collect();
     solved.sort_by(|a, b| b.min_length.total_cmp(&a.min_length));
     let reason = if grasps.is_empty() {
         Some("no four primitive wrenches of these contacts positively span the force plane, so no non-redundant grasp exists (the edges' normals, with friction cones, all lie in one half-plane or are otherwise degenerate)".to_string())
+    } else if solved.is_empty() && unsolved > 0 {
+        Some(format!(
+            "no force-closure box found; the LP solver failed on {unsolved} of the {} non-redundant grasps",
+            grasps.len()
+        ))
     } else if solved.is_empty() {
         Some(format!(
             "none of the {} non-redundant grasps admits force closure with the fingers on these edges",
@@ -868,6 +891,7 @@ pub fn solve(problem: &RegionProblem) -> Result<Regions> {
         best: solved.first().cloned(),
         grasps: solved,
         reason,
+        unsolved,
     })
 }
 
