@@ -157,6 +157,11 @@ impl Scaled {
     pub(crate) fn unscale(&self, d: f64) -> f64 {
         times_pow2(d, self.exponent)
     }
+
+    /// Back to the input's units for a quantity of degree `k` (a volume: 3).
+    pub(crate) fn unscale_degree(&self, d: f64, k: u32) -> f64 {
+        (0..k).fold(d, |x, _| times_pow2(x, self.exponent))
+    }
 }
 
 /// A triangle of the hull surface, vertices counter-clockwise seen from outside.

@@ -69,3 +69,91 @@ pub fn check(wrenches: &[Wrench]) -> Result<Check> {
         rank: rank(wrenches),
     })
 }
+
+/// A metric [`metrics`] can report beside the decision (`docs/metrics.md`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Metric {
+    /// The Ferrari–Canny Q (Σ f_i ≤ 1): [`Check::quality`].
+    L1,
+    /// Q∞ (each |f_i| ≤ 1): [`crate::metrics::linf`].
+    Linf,
+    /// The volume of P1: [`crate::metrics::volume`].
+    Volume,
+    /// σ_min of the grasp matrix: [`crate::metrics::singular`].
+    MinSingular,
+    /// σ_min / σ_max: [`crate::metrics::singular`].
+    Isotropy,
+    /// The largest multiple of a task wrench resisted: [`crate::metrics::task`].
+    Task,
+}
+
+impl Metric {
+    /// Every metric, in the order of the docs.
+    pub const ALL: [Metric; 6] = [
+        Metric::L1,
+        Metric::Linf,
+        Metric::Volume,
+        Metric::MinSingular,
+        Metric::Isotropy,
+        Metric::Task,
+    ];
+
+    /// The name in documents and in Python.
+    pub fn name(self) -> &'static str {
+        match self {
+            Metric::L1 => "l1",
+            Metric::Linf => "linf",
+            Metric::Volume => "volume",
+            Metric::MinSingular => "min_singular",
+            Metric::Isotropy => "isotropy",
+            Metric::Task => "task",
+        }
+    }
+
+    /// The metric of a name; the error names `field` and lists the names.
+    pub fn from_name(name: &str, field: &str) -> Result<Metric> {
+        Metric::ALL
+            .into_iter()
+            .find(|m| m.name() == name)
+            .ok_or_else(|| {
+                let names: Vec<_> = Metric::ALL.iter().map(|m| m.name()).collect();
+                crate::Error::invalid(
+                    field,
+                    format!("unknown metric {name:?}; expected one of {names:?}"),
+                )
+            })
+    }
+}
+
+/// The selected metrics of a grasp given by each contact's primitive wrenches (one per
+/// frictionless contact, the cone's edges with friction; a raw wrench is its own contact),
+/// in the order asked. `task` is the task wrench of [`Metric::Task`].
+///
+/// # Errors
+/// The metrics' own ([`crate::metrics::exact::validate`]'s, Q∞'s size limit), and
+/// [`Metric::Task`] without a task wrench (field `task_wrench`).
+pub fn metrics(
+    contacts: &[Vec<Wrench>],
+    selected: &[Metric],
+    task: Option<Wrench>,
+) -> Result<Vec<(Metric, f64)>> {
+    let all: Vec<Wrench> = contacts.iter().flatten().copied().collect();
+    let mut out = Vec::with_capacity(selected.len());
+    for &m in selected {
+        let v = match m {
+            Metric::L1 => decide(&all)?.quality,
+            Metric::Linf => crate::metrics::linf::linf_quality(contacts)?,
+            Metric::Volume => crate::metrics::volume::volume(&all)?,
+            Metric::MinSingular => crate::metrics::singular::min_singular(&all)?,
+            Metric::Isotropy => crate::metrics::singular::isotropy(&all)?,
+            Metric::Task => {
+                let t = task.ok_or_else(|| {
+                    crate::Error::invalid("task_wrench", "is required by the metric \"task\"")
+                })?;
+                crate::metrics::task::task_resistance(&all, t)?
+            }
+        };
+        out.push((m, v));
+    }
+    Ok(out)
+}

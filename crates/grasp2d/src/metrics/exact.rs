@@ -267,9 +267,8 @@ fn cross_term(a: f64, b: f64, c: f64, d: f64) -> Expansion<4> {
     e
 }
 
-/// Distance from the origin to the plane of the triangle `a, b, c` (not collinear), from the
-/// exact det[a b c] and the exact normal a×b + b×c + c×a, each rounded once.
-pub(crate) fn exact_plane_distance(a: Wrench, b: Wrench, c: Wrench) -> f64 {
+/// det[a b c] computed exactly and rounded once (points of the scaled grid).
+pub(crate) fn exact_det(a: Wrench, b: Wrench, c: Wrench) -> f64 {
     // b × c, exactly, component by component.
     let bc = [
         cross_term(b[1], c[2], b[2], c[1]),
@@ -282,6 +281,12 @@ pub(crate) fn exact_plane_distance(a: Wrench, b: Wrench, c: Wrench) -> f64 {
             det.add_product(a[k], x);
         }
     }
+    det.estimate()
+}
+
+/// The normal (b−a)×(c−a) = a×b + b×c + c×a, each component exact and rounded once. For a
+/// facet of [`Hull::facets`] it points outwards: p is outside exactly when p·n > det[a b c].
+pub(crate) fn exact_normal(a: Wrench, b: Wrench, c: Wrench) -> Wrench {
     let mut n = [0.0; 3];
     for (k, nk) in n.iter_mut().enumerate() {
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
@@ -292,9 +297,15 @@ pub(crate) fn exact_plane_distance(a: Wrench, b: Wrench, c: Wrench) -> f64 {
         }
         *nk = e.estimate();
     }
-    let nn = norm(n);
+    n
+}
+
+/// Distance from the origin to the plane of the triangle `a, b, c` (not collinear), from the
+/// exact det[a b c] and the exact normal, each rounded once.
+pub(crate) fn exact_plane_distance(a: Wrench, b: Wrench, c: Wrench) -> f64 {
+    let nn = norm(exact_normal(a, b, c));
     if nn > 0.0 {
-        det.estimate().abs() / nn
+        exact_det(a, b, c).abs() / nn
     } else {
         0.0
     }
