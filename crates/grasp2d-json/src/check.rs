@@ -6,22 +6,38 @@
 //! `{"polygon": [[x, y], …], "center_of_mass": [x, y], "mu": 0.3, "contacts": [{"edge": i,
 //! "t": 0.5}, …]}` (exact convention unless `"convention": "paper"`).
 //!
+//! or raw wrenches `{"wrenches": [[f_x, f_y, τ], …]}` — points of wrench space as given (no λ,
+//! no friction; each wrench counts as one frictionless contact for `linf`), for users with a
+//! grasp matrix.
+//!
 //! Answer: `{"force_closure": bool, "quality": Q, "margin": t*, "uncertain": bool, "rank": r,
-//! "wrenches": [[f_x, f_y, λτ], …]}`, the fields of [`grasp2d::metrics::check::Check`] (t* is
-//! `null` when the origin is not even in the wrenches' affine hull).
+//! "wrenches": [[f_x, f_y, λτ], …]}`, the fields of [`grasp2d::metrics::check::Check`]
+//! (force closure decided exactly, true exactly when Q > 0; t* is `null` when the origin is not
+//! even in the wrenches' affine hull or the LP solver fails — it is informative only).
+//!
+//! Any form may add `"metrics": ["l1", "linf", "volume", "min_singular", "isotropy", "task"]`
+//! (any subset, in any order; `docs/metrics.md`) and, for `"task"`, `"task_wrench": [f_x, f_y,
+//! τ]`; the answer then has `"metrics": {"l1": …, …}`. Without `metrics` it is unchanged.
 
 use crate::contacts::{
     contact_list, polygon_primitives, read_convention, read_lambda, read_mu,
     wrench_level_primitives,
 };
-use crate::fields::{index, number, object, only_keys, out, polygon};
-use grasp2d::error::Result;
+use crate::fields::{array, as_number, index, number, object, only_keys, out, polygon};
+use grasp2d::error::{Error, Result};
 use grasp2d::geometry::wrench::Wrench;
-use grasp2d::metrics::check::check;
+use grasp2d::metrics::check::{check, metrics, Metric};
 use grasp2d::regions::friction::Convention;
 use serde_json::{json, Map, Value};
 
-const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention"];
+const WRENCH_KEYS: &[&str] = &[
+    "mu",
+    "contacts",
+    "lambda",
+    "convention",
+    "metrics",
+    "task_wrench",
+];
 const POLYGON_KEYS: &[&str] = &[
     "polygon",
     "center_of_mass",
@@ -29,22 +45,113 @@ const POLYGON_KEYS: &[&str] = &[
     "contacts",
     "lambda",
     "convention",
+    "metrics",
+    "task_wrench",
 ];
+const RAW_KEYS: &[&str] = &["wrenches", "metrics", "task_wrench"];
 
 /// Most contacts `check` accepts: one LP and one convex hull of 2N primitive wrenches
 /// (about a millisecond at N = 1000), unlike `regions`, whose grasp count grows as N⁴.
 pub const MAX_CHECK_CONTACTS: usize = 1000;
 
-fn answer(wrenches: &[Wrench]) -> Result<Value> {
-    let c = check(wrenches)?;
-    Ok(json!({
+/// Most raw wrenches `check` accepts: as many as 1000 friction contacts give.
+pub const MAX_CHECK_WRENCHES: usize = 2 * MAX_CHECK_CONTACTS;
+
+/// A wrench `[f_x, f_y, τ]` at `path`.
+fn wrench3(v: &Value, path: &str) -> Result<Wrench> {
+    match v.as_array() {
+        Some(a) if a.len() == 3 => Ok([
+            as_number(&a[0], &format!("{path}[0]"))?,
+            as_number(&a[1], &format!("{path}[1]"))?,
+            as_number(&a[2], &format!("{path}[2]"))?,
+        ]),
+        _ => Err(Error::invalid(
+            path,
+            format!("must be a wrench [f_x, f_y, tau], got {v}"),
+        )),
+    }
+}
+
+/// The optional `metrics` list and `task_wrench` of a document.
+fn read_metrics(map: &Map<String, Value>) -> Result<Option<(Vec<Metric>, Option<Wrench>)>> {
+    let task = map
+        .get("task_wrench")
+        .map(|v| wrench3(v, "task_wrench"))
+        .transpose()?;
+    if !map.contains_key("metrics") {
+        if task.is_some() {
+            return Err(Error::invalid(
+                "task_wrench",
+                "is only read with \"metrics\": [\"task\"]",
+            ));
+        }
+        return Ok(None);
+    }
+    let mut selected = Vec::new();
+    for (i, v) in array(map, "metrics", "")?.iter().enumerate() {
+        let path = format!("metrics[{i}]");
+        let name = v
+            .as_str()
+            .ok_or_else(|| Error::invalid(&path, format!("must be a metric name, got {v}")))?;
+        let m = Metric::from_name(name, &path)?;
+        if selected.contains(&m) {
+            return Err(Error::invalid(path, format!("repeats {name:?}")));
+        }
+        selected.push(m);
+    }
+    if task.is_some() && !selected.contains(&Metric::Task) {
+        return Err(Error::invalid(
+            "task_wrench",
+            "is only read with \"metrics\": [\"task\"]",
+        ));
+    }
+    Ok(Some((selected, task)))
+}
+
+/// The answer of one grasp: each contact's primitive wrenches (a raw wrench is its own contact).
+fn answer(contacts: &[Vec<Wrench>], map: &Map<String, Value>) -> Result<Value> {
+    let chosen = read_metrics(map)?;
+    let wrenches: Vec<Wrench> = contacts.iter().flatten().copied().collect();
+    let c = check(&wrenches)?;
+    let mut v = json!({
         "force_closure": c.force_closure,
         "quality": out(c.quality),
         "margin": c.margin.map_or(Value::Null, out),
         "uncertain": c.uncertain,
         "rank": c.rank,
         "wrenches": wrenches.iter().map(|w| json!([out(w[0]), out(w[1]), out(w[2])])).collect::<Vec<_>>(),
-    }))
+    });
+    if let Some((selected, task)) = chosen {
+        let mut m = Map::new();
+        for (metric, x) in metrics(contacts, &selected, task)? {
+            m.insert(metric.name().into(), out(x));
+        }
+        v["metrics"] = Value::Object(m);
+    }
+    Ok(v)
+}
+
+fn solve_raw(map: &Map<String, Value>) -> Result<Value> {
+    only_keys(map, RAW_KEYS, "")?;
+    let list = array(map, "wrenches", "")?;
+    if list.is_empty() {
+        return Err(Error::invalid("wrenches", "is empty"));
+    }
+    if list.len() > MAX_CHECK_WRENCHES {
+        return Err(Error::invalid(
+            "wrenches",
+            format!(
+                "has {} wrenches, above the limit of {MAX_CHECK_WRENCHES}",
+                list.len()
+            ),
+        ));
+    }
+    let contacts = list
+        .iter()
+        .enumerate()
+        .map(|(i, v)| wrench3(v, &format!("wrenches[{i}]")).map(|w| vec![w]))
+        .collect::<Result<Vec<_>>>()?;
+    answer(&contacts, map)
 }
 
 /// Solve one `check` document.
@@ -53,11 +160,14 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
     if map.contains_key("polygon") {
         return solve_polygon(map);
     }
+    if map.contains_key("wrenches") {
+        return solve_raw(map);
+    }
     only_keys(map, WRENCH_KEYS, "")?;
     let mu = read_mu(map)?;
     let lambda = read_lambda(map)?;
     let convention = read_convention(map, Convention::Paper)?;
-    let mut wrenches = Vec::new();
+    let mut wrenches: Vec<Vec<Wrench>> = Vec::new();
     for (c, item) in contact_list(map, "contacts", MAX_CHECK_CONTACTS)?
         .iter()
         .enumerate()
@@ -67,11 +177,10 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         only_keys(cm, &["theta", "tau", "tau_t"], &path)?;
         let theta = number(cm, "theta", &path)?;
         let tau = number(cm, "tau", &path)?;
-        for p in wrench_level_primitives(cm, c, theta, mu, convention, &path)? {
-            wrenches.push(p.wrench(tau, lambda));
-        }
+        let prims = wrench_level_primitives(cm, c, theta, mu, convention, &path)?;
+        wrenches.push(prims.iter().map(|p| p.wrench(tau, lambda)).collect());
     }
-    answer(&wrenches)
+    answer(&wrenches, map)
 }
 
 fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
@@ -80,7 +189,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     let mu = read_mu(map)?;
     let lambda = read_lambda(map)?;
     let convention = read_convention(map, Convention::Exact)?;
-    let mut wrenches = Vec::new();
+    let mut wrenches: Vec<Vec<Wrench>> = Vec::new();
     for (c, item) in contact_list(map, "contacts", MAX_CHECK_CONTACTS)?
         .iter()
         .enumerate()
@@ -91,11 +200,10 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
         let e = poly.edge_checked(index(cm, "edge", &path)?, &format!("{path}.edge"))?;
         let t = e.check_t(number(cm, "t", &path)?, &format!("{path}.t"))?;
         let tau_n = e.tau_at(t);
-        for p in polygon_primitives(&e, c, poly.center_of_mass(), mu, convention)? {
-            wrenches.push(p.wrench(tau_n, lambda));
-        }
+        let prims = polygon_primitives(&e, c, poly.center_of_mass(), mu, convention)?;
+        wrenches.push(prims.iter().map(|p| p.wrench(tau_n, lambda)).collect());
     }
-    answer(&wrenches)
+    answer(&wrenches, map)
 }
 
 #[cfg(test)]
@@ -145,6 +253,33 @@ mod tests {
     }
 
     #[test]
+    fn raw_wrenches_and_metrics() {
+        // The cube's eight corners: Q = 1, volume 8, Q∞ of eight segments, task t = 1/|w|.
+        let cube = r#"[[-1,-1,-1],[1,-1,-1],[-1,1,-1],[1,1,-1],[-1,-1,1],[1,-1,1],[-1,1,1],[1,1,1]]"#;
+        let v = check(&format!(r#"{{"wrenches": {cube}}}"#));
+        assert_eq!(v["force_closure"], true);
+        assert_eq!(v["quality"], 1.0);
+        assert!(v.get("metrics").is_none());
+        let v = check(&format!(
+            r#"{{"wrenches": {cube}, "metrics": ["volume", "l1", "task", "isotropy"],
+                "task_wrench": [0, -0.5, 0]}}"#
+        ));
+        let m = &v["metrics"];
+        assert!((m["volume"].as_f64().unwrap() - 8.0).abs() < 1e-12, "{v}");
+        assert_eq!(m["l1"], 1.0);
+        assert!((m["task"].as_f64().unwrap() - 2.0).abs() < 1e-12);
+        assert!((m["isotropy"].as_f64().unwrap() - 1.0).abs() < 1e-12);
+        // Same contacts, wrench level and raw: the same decision and Q.
+        let a = check(r#"{"contacts": [{"theta": 0.0, "tau": 0.2}, {"theta": 1.5708, "tau": 0.2},
+            {"theta": 3.1416, "tau": 0.2}, {"theta": 4.7124, "tau": -0.6}], "metrics": ["linf"]}"#);
+        let raw: Vec<Value> = a["wrenches"].as_array().unwrap().clone();
+        let b = check(&serde_json::json!({"wrenches": raw, "metrics": ["linf"]}).to_string());
+        assert_eq!(a["quality"], b["quality"]);
+        assert_eq!(a["metrics"], b["metrics"]);
+        assert!(a["metrics"]["linf"].as_f64().unwrap() >= a["quality"].as_f64().unwrap());
+    }
+
+    #[test]
     fn errors_name_the_field() {
         let err = |doc: &str| run("check", doc).unwrap_err().to_string();
         assert!(err(r#"{"contacts": [{"theta": 0}]}"#).starts_with("contacts[0].tau"));
@@ -160,5 +295,20 @@ mod tests {
         assert!(err(r#"{"mu": "x", "contacts": [{"theta": 0, "tau": 0}]}"#).starts_with("mu"));
         assert!(err(r#"{"contacts": [{"theta": 0, "tau": 0, "extra": 1}]}"#)
             .starts_with("contacts[0].extra"));
+        assert!(err(r#"{"wrenches": [[1, 0]]}"#).starts_with("wrenches[0]"));
+        assert!(err(r#"{"wrenches": [[1, 0, "x"]]}"#).starts_with("wrenches[0][2]"));
+        assert!(err(r#"{"wrenches": []}"#).starts_with("wrenches"));
+        assert!(err(r#"{"wrenches": [[1, 0, 0]], "lambda": 1}"#).starts_with("lambda"));
+        assert!(err(r#"{"wrenches": [[1, 0, 0]], "metrics": ["l2"]}"#).starts_with("metrics[0]"));
+        assert!(err(r#"{"wrenches": [[1, 0, 0]], "metrics": ["l1", "l1"]}"#)
+            .starts_with("metrics[1]"));
+        assert!(err(r#"{"wrenches": [[1, 0, 0]], "metrics": ["task"]}"#)
+            .starts_with("task_wrench"));
+        assert!(err(r#"{"wrenches": [[1, 0, 0]], "task_wrench": [0, 1, 0]}"#)
+            .starts_with("task_wrench"));
+        assert!(
+            err(r#"{"wrenches": [[1, 0, 0]], "metrics": ["task"], "task_wrench": [0, 0, 0]}"#)
+                .starts_with("task_wrench")
+        );
     }
 }
