@@ -194,7 +194,95 @@ impl Hasher for EdgeHasher {
     }
 }
 
-type EdgeMap = HashMap<(usize, usize), usize, BuildHasherDefault<EdgeHasher>>;
+/// The map from a directed edge (s, t) to the face it bounds. Up to [`DENSE_EDGES`] points it
+/// is a dense n × n table (no hashing, no allocation per insert: most of the time of a small
+/// hull went to the hash map); above, a hash map.
+enum EdgeMap {
+    Dense { n: usize, slots: Vec<usize>, len: usize },
+    Sparse(HashMap<(usize, usize), usize, BuildHasherDefault<EdgeHasher>>),
+}
+
+/// Largest point count with the dense edge table (64² slots of 8 bytes: 32 KiB).
+const DENSE_EDGES: usize = 64;
+const EMPTY: usize = usize::MAX;
+
+impl EdgeMap {
+    fn new(n: usize) -> Self {
+        if n <= DENSE_EDGES {
+            EdgeMap::Dense {
+                n,
+                slots: vec![EMPTY; n * n],
+                len: 0,
+            }
+        } else {
+            EdgeMap::Sparse(HashMap::with_capacity_and_hasher(6 * n, Default::default()))
+        }
+    }
+
+    fn get(&self, e: &(usize, usize)) -> Option<&usize> {
+        match self {
+            EdgeMap::Dense { n, slots, .. } => slots.get(e.0 * n + e.1).filter(|&&f| f != EMPTY),
+            EdgeMap::Sparse(m) => m.get(e),
+        }
+    }
+
+    /// Insert; the previous face of the edge, if any.
+    fn insert(&mut self, e: (usize, usize), face: usize) -> Option<usize> {
+        match self {
+            EdgeMap::Dense { n, slots, len } => {
+                let slot = slots.get_mut(e.0 * *n + e.1)?;
+                let old = std::mem::replace(slot, face);
+                if old == EMPTY {
+                    *len += 1;
+                    None
+                } else {
+                    Some(old)
+                }
+            }
+            EdgeMap::Sparse(m) => m.insert(e, face),
+        }
+    }
+
+    fn remove(&mut self, e: &(usize, usize)) {
+        match self {
+            EdgeMap::Dense { n, slots, len } => {
+                if let Some(slot) = slots.get_mut(e.0 * *n + e.1) {
+                    if *slot != EMPTY {
+                        *slot = EMPTY;
+                        *len -= 1;
+                    }
+                }
+            }
+            EdgeMap::Sparse(m) => {
+                m.remove(e);
+            }
+        }
+    }
+
+    #[cfg(test)]
+    fn len(&self) -> usize {
+        match self {
+            EdgeMap::Dense { len, .. } => *len,
+            EdgeMap::Sparse(m) => m.len(),
+        }
+    }
+
+    #[cfg(test)]
+    fn keys(&self) -> Vec<(usize, usize)> {
+        match self {
+            EdgeMap::Dense { n, slots, .. } => (0..n * n)
+                .filter(|&i| slots[i] != EMPTY)
+                .map(|i| (i / n, i % n))
+                .collect(),
+            EdgeMap::Sparse(m) => m.keys().copied().collect(),
+        }
+    }
+
+    #[cfg(test)]
+    fn contains_key(&self, e: &(usize, usize)) -> bool {
+        self.get(e).is_some()
+    }
+}
 
 /// The hull surface: triangles and the map from each directed edge to its triangle.
 pub(crate) struct Hull {
@@ -217,7 +305,7 @@ impl Hull {
         let [i0, i1, i2, i3] = simplex;
         let mut hull = Hull {
             faces: Vec::with_capacity(2 * pts.len()),
-            edges: EdgeMap::with_capacity_and_hasher(6 * pts.len(), Default::default()),
+            edges: EdgeMap::new(pts.len()),
         };
         // Orient each face of the tetrahedron so the opposite vertex is below it.
         for (face, opp) in [
@@ -246,6 +334,10 @@ impl Hull {
         let mut pending: Vec<usize> = (0..4).collect();
         // Per-face marks for the visibility walk: (round, visible).
         let mut mark: Vec<(usize, bool)> = Vec::new();
+        // Work lists of one step, kept across steps (no allocation per added point).
+        let mut visible: Vec<usize> = Vec::new();
+        let mut horizon: Vec<(usize, usize)> = Vec::new();
+        let mut orphans: Vec<usize> = Vec::new();
         let mut round = 0;
         while let Some(f) = pending.pop() {
             if !hull.faces[f].alive || hull.faces[f].outside.is_empty() {
@@ -267,8 +359,9 @@ impl Hull {
             // Walk the faces that see the apex; the boundary of that region is the horizon.
             mark.resize(hull.faces.len(), (0, false));
             mark[f] = (round, true);
-            let mut visible = vec![f];
-            let mut horizon: Vec<(usize, usize)> = Vec::new();
+            visible.clear();
+            visible.push(f);
+            horizon.clear();
             let mut k = 0;
             while k < visible.len() {
                 let g = visible[k];
@@ -297,7 +390,7 @@ impl Hull {
             }
 
             // Replace the visible region by the cone from the apex over the horizon.
-            let mut orphans: Vec<usize> = Vec::new();
+            orphans.clear();
             for &g in &visible {
                 let v = hull.faces[g].v;
                 for e in 0..3 {
@@ -312,7 +405,7 @@ impl Hull {
             }
             let new_faces = first_new..hull.faces.len();
             // A point above a removed face is inside the new hull or above a new face.
-            for i in orphans {
+            for &i in &orphans {
                 if let Some(g) = new_faces.clone().find(|&g| hull.sees(g, pts, pts[i])) {
                     hull.faces[g].outside.push(i);
                 }
@@ -386,21 +479,36 @@ fn initial_simplex(pts: &[Wrench]) -> Option<[usize; 4]> {
     })?;
     let p1 = pts[i1];
     let d01 = sub(p1, p0);
-    let i2 = (0..n)
-        .filter(|&i| !collinear(p0, p1, pts[i]))
-        .max_by(|&i, &j| {
-            let ci = norm(cross(d01, sub(pts[i], p0)));
-            let cj = norm(cross(d01, sub(pts[j], p0)));
-            ci.total_cmp(&cj)
-        })?;
+    // Each predicate once per point, and never on the chosen points themselves (an exact zero
+    // is the adaptive predicates' slowest case).
+    let mut i2 = None;
+    let mut best = f64::NEG_INFINITY;
+    for (i, &p) in pts.iter().enumerate() {
+        if i == i0 || i == i1 || collinear(p0, p1, p) {
+            continue;
+        }
+        // `>=`: the last of equal candidates, as `max_by` picked before.
+        let c = norm(cross(d01, sub(p, p0)));
+        if c >= best || i2.is_none() {
+            best = c;
+            i2 = Some(i);
+        }
+    }
+    let i2 = i2?;
     let p2 = pts[i2];
-    let i3 = (0..n)
-        .filter(|&i| orient(p0, p1, p2, pts[i]) != 0.0)
-        .max_by(|&i, &j| {
-            let oi = orient(p0, p1, p2, pts[i]).abs();
-            let oj = orient(p0, p1, p2, pts[j]).abs();
-            oi.total_cmp(&oj)
-        })?;
+    let mut i3 = None;
+    let mut best = 0.0;
+    for (i, &p) in pts.iter().enumerate() {
+        if i == i0 || i == i1 || i == i2 {
+            continue;
+        }
+        let o = orient(p0, p1, p2, p).abs();
+        if o > 0.0 && o >= best {
+            best = o;
+            i3 = Some(i);
+        }
+    }
+    let i3 = i3?;
     Some([i0, i1, i2, i3])
 }
 
@@ -413,7 +521,7 @@ pub(crate) fn assert_valid_hull(pts: &[Wrench]) {
     let hull = Hull::build(p).unwrap().unwrap();
     let faces: Vec<_> = hull.alive_faces().collect();
     assert_eq!(hull.edges.len(), 3 * faces.len());
-    for &(s, t) in hull.edges.keys() {
+    for (s, t) in hull.edges.keys() {
         assert!(hull.edges.contains_key(&(t, s)));
     }
     let mut verts: Vec<usize> = faces.iter().flat_map(|f| f.v).collect();

@@ -37,7 +37,7 @@
 //! it is the distance from the origin to P1 (0 on its boundary). Fewer than four wrenches can
 //! never be force closure, whatever the perturbation: never uncertain.
 
-use crate::error::{finite, Error, Result};
+use crate::error::{finite, Error, Result, MAX_MAGNITUDE};
 use crate::geometry::hull::{collinear, orient, Hull, Scaled};
 use crate::geometry::wrench::{dot3 as dot, norm3 as norm, sub3 as sub, Wrench};
 use crate::metrics::closure::MAX_WRENCHES;
@@ -78,7 +78,10 @@ pub fn validate(w: &[Wrench]) -> Result<()> {
     }
     for (i, x) in w.iter().enumerate() {
         for (c, v) in x.iter().enumerate() {
-            finite(format!("wrenches[{i}][{c}]"), *v)?;
+            // The field name is only formatted for the error (it cost a tenth of a small check).
+            if !(v.is_finite() && v.abs() <= MAX_MAGNITUDE) {
+                finite(format!("wrenches[{i}][{c}]"), *v)?;
+            }
         }
     }
     Ok(())
@@ -267,8 +270,28 @@ fn cross_term(a: f64, b: f64, c: f64, d: f64) -> Expansion<4> {
     e
 }
 
-/// det[a b c] computed exactly and rounded once (points of the scaled grid).
+/// Relative size below which a floating-point sum of products is recomputed exactly: with a
+/// plain evaluation's error below 8ε times the sum of the products' magnitudes (the permanent
+/// P), a result of at least `FAST * P` is within 8ε/FAST ≈ 1.8·10⁻¹² of the exact value —
+/// well inside the 10⁻⁹ Q is promised to; anything smaller (a thin facet, cancellation) takes
+/// the exact path.
+const FAST: f64 = 1e-3;
+
+/// det[a b c], within 2·10⁻¹² relative of the exact value (exact and rounded once whenever
+/// the plain evaluation cannot guarantee that); points of the scaled grid.
 pub(crate) fn exact_det(a: Wrench, b: Wrench, c: Wrench) -> f64 {
+    let m = [
+        b[1] * c[2] - b[2] * c[1],
+        b[2] * c[0] - b[0] * c[2],
+        b[0] * c[1] - b[1] * c[0],
+    ];
+    let det = a[0] * m[0] + a[1] * m[1] + a[2] * m[2];
+    let permanent = a[0].abs() * ((b[1] * c[2]).abs() + (b[2] * c[1]).abs())
+        + a[1].abs() * ((b[2] * c[0]).abs() + (b[0] * c[2]).abs())
+        + a[2].abs() * ((b[0] * c[1]).abs() + (b[1] * c[0]).abs());
+    if det.abs() >= FAST * permanent {
+        return det;
+    }
     // b × c, exactly, component by component.
     let bc = [
         cross_term(b[1], c[2], b[2], c[1]),
@@ -284,12 +307,24 @@ pub(crate) fn exact_det(a: Wrench, b: Wrench, c: Wrench) -> f64 {
     det.estimate()
 }
 
-/// The normal (b−a)×(c−a) = a×b + b×c + c×a, each component exact and rounded once. For a
-/// facet of [`Hull::facets`] it points outwards: p is outside exactly when p·n > det[a b c].
+/// The normal (b−a)×(c−a) = a×b + b×c + c×a, each component within 2·10⁻¹² relative of the
+/// exact value (exact and rounded once when cancellation could hide it). For a facet of
+/// [`Hull::facets`] it points outwards: p is outside exactly when p·n > det[a b c].
 pub(crate) fn exact_normal(a: Wrench, b: Wrench, c: Wrench) -> Wrench {
     let mut n = [0.0; 3];
     for (k, nk) in n.iter_mut().enumerate() {
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+        let mut sum = 0.0;
+        let mut permanent = 0.0;
+        for (p, q) in [(a, b), (b, c), (c, a)] {
+            let (x, y) = (p[i] * q[j], p[j] * q[i]);
+            sum += x - y;
+            permanent += x.abs() + y.abs();
+        }
+        if sum.abs() >= FAST * permanent {
+            *nk = sum;
+            continue;
+        }
         let mut e: Expansion<12> = Expansion::new();
         for (p, q) in [(a, b), (b, c), (c, a)] {
             e.add_product(p[i], q[j]);
