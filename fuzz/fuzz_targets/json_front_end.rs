@@ -1,7 +1,9 @@
 //! The JSON front end (`grasp2d_json::run`) on arbitrary bytes, for every command.
 //!
-//! Properties: no panic on any input; an `Ok` answer is valid JSON whose numbers are all
-//! finite. (serde_json prints a NaN or inf `f64` as `null`, which this cannot tell from a
+//! Properties: no panic on any input; no `Error::Solver` on any input (a solver failure on a
+//! document is a bug of grasp2d, whatever the document: invalid input must be refused as
+//! `InvalidInput` naming the field, valid input answered); an `Ok` answer is valid JSON whose
+//! numbers are all finite. (serde_json prints a NaN or inf `f64` as `null`, which this cannot tell from a
 //! legitimate `null`; the modules' own property tests cover that.)
 #![no_main]
 
@@ -23,10 +25,16 @@ fn check_finite(v: &Value) {
 fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);
     for &command in grasp2d_json::COMMANDS {
-        if let Ok(answer) = grasp2d_json::run(command, &text) {
-            let parsed: Value = serde_json::from_str(&answer)
-                .unwrap_or_else(|e| panic!("{command}: answer is not JSON ({e}): {answer}"));
-            check_finite(&parsed);
+        match grasp2d_json::run(command, &text) {
+            Ok(answer) => {
+                let parsed: Value = serde_json::from_str(&answer)
+                    .unwrap_or_else(|e| panic!("{command}: answer is not JSON ({e}): {answer}"));
+                check_finite(&parsed);
+            }
+            Err(grasp2d::Error::Solver(msg)) => {
+                panic!("{command}: solver error on a document: {msg}\n{text}")
+            }
+            Err(_) => {}
         }
     }
 });

@@ -3,12 +3,18 @@
 //! The bytes are read as little-endian f64 triples (any bit pattern: NaN, inf,
 //! subnormals, ±0). Properties: no panic; `Err` exactly when some component is not
 //! finite, and then it names that wrench; otherwise 0 ≤ Q ≤ max |component|, and for
-//! four wrenches `tetrahedron_quality` agrees with `quality` bit for bit.
+//! four wrenches `tetrahedron_quality` agrees with `quality` bit for bit. The exact decision
+//! (`metrics::exact::decide`) never fails on finite input, has `force_closure` exactly when
+//! its Q > 0, agrees with the cofactor signs on four wrenches, and is force closure whenever
+//! `quality` is positive.
 #![no_main]
 
 use grasp2d::fourth_finger::force_space::q_f;
+use grasp2d::metrics::closure::cofactor_sign;
+use grasp2d::metrics::exact::decide;
 use grasp2d::metrics::quality::{quality, tetrahedron_faces, tetrahedron_quality};
-use grasp2d::Wrench;
+use grasp2d::error::MAX_MAGNITUDE;
+use grasp2d::{Error, Wrench};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
@@ -30,6 +36,21 @@ fuzz_target!(|data: &[u8]| {
                 q.is_finite() && q >= 0.0 && q <= m,
                 "Q = {q}, max |x| = {m}"
             );
+            if !wrenches.is_empty() && wrenches.len() <= 10_000 {
+                match decide(&wrenches) {
+                    Ok(d) => {
+                        assert_eq!(d.force_closure, d.quality > 0.0, "{d:?}");
+                        assert!(d.quality <= m && d.quality.is_finite(), "{d:?}");
+                        assert!(q == 0.0 || d.force_closure, "quality {q} but {d:?}");
+                        if let Ok(t) = <[Wrench; 4]>::try_from(wrenches.as_slice()) {
+                            assert_eq!(cofactor_sign(&t) != 0, d.force_closure, "{d:?}");
+                        }
+                    }
+                    // The documented input limit |x| ≤ MAX_MAGNITUDE (quality has none).
+                    Err(Error::InvalidInput { .. }) if m > MAX_MAGNITUDE => {}
+                    Err(e) => panic!("decide: {e}"),
+                }
+            }
             if let Ok(t) = <[Wrench; 4]>::try_from(wrenches.as_slice()) {
                 assert_eq!(tetrahedron_quality(&t).to_bits(), q.to_bits());
                 let faces = tetrahedron_faces(&t);
