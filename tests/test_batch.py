@@ -174,8 +174,10 @@ def test_bad_ranges_are_named_by_row():
         grasp2d.fourth_finger_batch(alpha, tau, r)
     r = rng.copy()
     r[1] = [1.0, 0.0]
-    with pytest.raises(Grasp2dError, match=r"^tau4_range\[1\]: tau_min 1 is above tau_max 0"):
-        grasp2d.fourth_finger_batch(alpha, tau, r)
+    # An unordered range is the row's own problem: a status and reason, not an aborted batch.
+    b = grasp2d.fourth_finger_batch(alpha, tau, r)
+    assert b.status[1] == 2
+    assert b.reason[1].startswith("tau4_range[1]: tau_min 1 is above tau_max 0")
     r = rng.copy()
     r[4, 1] = math.inf
     with pytest.raises(Grasp2dError, match=r"^tau4_range\[4, 1\]: must be finite"):
@@ -198,13 +200,24 @@ def test_non_contiguous_and_integer_input():
     assert ints.quality.dtype == np.float64
 
 
-def test_a_solver_error_names_the_row():
+def test_a_refused_row_gets_a_status_and_the_others_are_answered():
     alpha, tau, rng = batch_arrays([d for _, d in paper_problems()])
     # A margin of 0.6 leaves no room on row 1's edge (L81, length 1.13), but fits row 0's.
-    with pytest.raises(Grasp2dError, match=r"^row 1: margin: ") as info:
-        grasp2d.fourth_finger_batch(alpha, tau, rng, margin=0.6)
-    assert info.value.field == "row 1"
-    # The same problem alone gives the same message without the row.
+    b = grasp2d.fourth_finger_batch(alpha, tau, rng, margin=0.6)
+    assert b.status[1] == 2 and b.reason[1].startswith("margin: ")
+    assert math.isnan(b.tau_opt[1]) and math.isnan(b.quality[1]) and b.case[1] == -1
+    assert not b.feasible[1]
+    # The same problem alone raises the same message.
     with pytest.raises(Grasp2dError, match=r"^margin: ") as single:
         grasp2d.fourth_finger(**paper_problems()[1][1], margin=0.6)
-    assert str(info.value) == f"row 1: {single.value}"
+    assert b.reason[1] == str(single.value)
+    # Row 0 is answered as if alone.
+    check_row(b, 0, grasp2d.fourth_finger(**paper_problems()[0][1], margin=0.6))
+    assert b.status[0] in (0, 1) and b.reason[0] == ""
+    assert ((b.status == 0) == b.feasible).all()
+    # An unordered range is a refused row too, not an aborted batch.
+    rng2 = rng.copy()
+    rng2[2] = rng2[2][::-1]
+    b2 = grasp2d.fourth_finger_batch(alpha, tau, rng2)
+    assert b2.status[2] == 2 and b2.reason[2].startswith("tau4_range[2]")
+    assert (b2.status[[0, 1, 3, 4]] != 2).all()

@@ -5,7 +5,8 @@ Functions over simple objects — lists, dicts, numpy arrays — backed by a Rus
 * :func:`fourth_finger` — the optimal position of a fourth frictionless finger;
 * :func:`fourth_finger_batch` — the same for n problems given as numpy arrays;
 * :func:`regions` — maximal force-closure independent regions of friction contacts;
-* :func:`check` — force-closure test and Ferrari-Canny quality of a grasp;
+* :func:`check` — exact force-closure test, Ferrari-Canny quality and other metrics of a grasp;
+* :func:`check_batch` — the same for n grasps of raw wrenches given as an (n, k, 3) array;
 * :func:`run` — any command of the ``grasp2d`` command line on a JSON document;
 * :func:`paper_object` — the octagon of the papers' examples.
 
@@ -19,6 +20,7 @@ from grasp2d.api import (
     Answer,
     BatchResult,
     check,
+    check_batch,
     fourth_finger,
     fourth_finger_batch,
     paper_object,
@@ -34,6 +36,7 @@ __all__ = [
     "SolverError",
     "__version__",
     "check",
+    "check_batch",
     "fourth_finger",
     "fourth_finger_batch",
     "paper_object",

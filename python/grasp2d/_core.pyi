@@ -44,7 +44,16 @@ def fourth_finger_batch(
     margin: float = 0.0,
 ) -> dict[str, npt.NDArray[Any]]:
     """n fourth-finger problems from float64 arrays (n, 4), (n, 3), (n, 2): a dict of arrays
-    tau_opt, quality, case (int64), degenerate, feasible (bool), fc_lo, fc_hi, q_f."""
+    tau_opt, quality, case (int64), degenerate, feasible (bool), fc_lo, fc_hi, q_f, status
+    (int8: 0 solved, 1 infeasible, 2 invalid row, 3 solver failure) and reason (list of str)."""
+
+def check_batch(
+    wrenches: npt.NDArray[np.float64],
+    metrics: list[str] | None = None,
+    task_wrench: list[float] | None = None,
+) -> dict[str, npt.NDArray[Any]]:
+    """n grasps of k raw wrenches ((n, k, 3) float64): a dict of arrays force_closure and
+    uncertain (bool), quality, and one float64 array per metric asked for."""
 
 def polygon_edges(
     vertices: npt.NDArray[np.float64],

@@ -23,6 +23,7 @@ __all__ = [
     "Answer",
     "BatchResult",
     "check",
+    "check_batch",
     "fourth_finger",
     "fourth_finger_batch",
     "paper_object",
@@ -198,38 +199,107 @@ def regions(
 
 def check(
     *,
-    contacts: Sequence[Any],
+    contacts: Sequence[Any] | None = None,
+    wrenches: Any | None = None,
     polygon: Any | None = None,
     mu: float | None = None,
     center_of_mass: Sequence[float] | None = None,
     lambda_: float | None = None,
     convention: str | None = None,
+    metrics: Sequence[str] | None = None,
+    task_wrench: Sequence[float] | None = None,
 ) -> Answer:
     """Force-closure test and Ferrari-Canny quality of a grasp, as ``grasp2d check``.
 
     ``contacts`` are, at wrench level, ``{"theta": θ, "tau": τ, "tau_t": τt}`` (or tuples;
     ``tau_t`` may be left out when ``mu`` is 0) — θ the direction of the normal force, τ its
     torque; with ``polygon``, ``{"edge": i, "t": t}`` (or ``(i, t)``). ``mu``, ``lambda_`` and
-    ``convention`` are as in :func:`regions`. Up to 1000 contacts.
+    ``convention`` are as in :func:`regions`. Up to 1000 contacts. Instead of contacts,
+    ``wrenches`` gives the points of wrench space themselves, ``[[fx, fy, τ], …]`` or a (k, 3)
+    array (no λ, no friction: the columns of a grasp matrix; up to 2000).
 
-    Returns an :class:`Answer` with ``force_closure`` (bool), ``quality`` (Q of the primitive
-    wrenches, 0 when not force-closure), ``margin`` (of the LP test), ``rank``, ``uncertain``
-    (floating point decides force closure) and ``wrenches``.
+    Returns an :class:`Answer` with ``force_closure`` (bool, decided exactly: the origin
+    strictly inside the hull of the primitive wrenches; true exactly when ``quality > 0``),
+    ``quality`` (Q, 0 when not force-closure), ``uncertain`` (the origin within 1e-12 of the
+    largest wrench norm from the hull's boundary, so a perturbation that small could change the
+    answer), ``margin`` (of the LP test, informative only; None when it has none), ``rank`` and
+    ``wrenches``. ``metrics`` (any of ``"l1"``, ``"linf"``, ``"volume"``, ``"min_singular"``,
+    ``"isotropy"``, ``"task"``; docs/metrics.md) adds ``metrics``, a dict of their values;
+    ``"task"`` needs ``task_wrench``, the disturbance ``[fx, fy, τ]``.
 
     The optimal grasp of example 3 of paper 000, frictionless:
 
     >>> c = check(contacts=[(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4), (4.112, -0.9384)])
     >>> c.force_closure, round(c.quality, 3)
     (True, 0.167)
+    >>> cube = [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+    >>> check(wrenches=cube, metrics=["l1", "volume"]).metrics.to_dict()
+    {'l1': 1.0, 'volume': 8.0}
     """
-    if polygon is None:
+    document: dict[str, Any]
+    if wrenches is not None:
+        if contacts is not None:
+            raise invalid("wrenches", "give either contacts or wrenches")
+        _no_polygon_options(
+            polygon=polygon,
+            mu=mu,
+            center_of_mass=center_of_mass,
+            lambda_=lambda_,
+            convention=convention,
+        )
+        document = {"wrenches": wrenches}
+    elif contacts is None:
+        raise invalid("contacts", "is required (or give wrenches)")
+    elif polygon is None:
         _no_polygon_options(center_of_mass=center_of_mass)
         document = {"contacts": records(contacts, "contacts", ("theta", "tau", "tau_t"), 2)}
     else:
         document = {"polygon": polygon, "contacts": records(contacts, "contacts", ("edge", "t"))}
+    if metrics is not None:
+        document["metrics"] = list(metrics) if not isinstance(metrics, str) else metrics
+    if task_wrench is not None:
+        document["task_wrench"] = task_wrench
     return cast(
         Answer, run("check", _friction_options(document, mu, lambda_, convention, center_of_mass))
     )
+
+
+def check_batch(
+    wrenches: Any,
+    *,
+    metrics: Sequence[str] | None = None,
+    task_wrench: Sequence[float] | None = None,
+) -> dict[str, np.ndarray]:
+    """The exact force-closure decision and Q of n grasps at once (loop in Rust, GIL released,
+    rows spread over the cores; no JSON and no LP).
+
+    ``wrenches`` is an (n, k, 3) float64 array: grasp i is the k points ``wrenches[i]`` of wrench
+    space, as in ``check(wrenches=wrenches[i])``. Returns a dict of arrays of length n:
+    ``force_closure`` and ``uncertain`` (bool) and ``quality`` (float64), equal to
+    :func:`check`'s, plus one float64 array per name in ``metrics`` (as in :func:`check`, each
+    wrench its own frictionless contact for ``"linf"``; ``task_wrench`` for ``"task"``). Errors
+    name the argument, e.g. ``wrenches[3, 1, 2]: must be finite, got nan``.
+
+    >>> import numpy as np
+    >>> cube = np.array([[[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]], float)
+    >>> out = check_batch(np.concatenate([cube, cube + 1.0]), metrics=["volume"])
+    >>> out["force_closure"].tolist(), out["quality"].tolist(), out["volume"].tolist()
+    ([True, False], [1.0, 0.0], [8.0, 8.0])
+    """
+    names = None
+    if metrics is not None:
+        if isinstance(metrics, str) or not isinstance(metrics, Sequence):
+            raise invalid("metrics", "must be a list of metric names")
+        names = []
+        for i, name in enumerate(metrics):
+            if not isinstance(name, str):
+                raise invalid(f"metrics[{i}]", f"must be a metric name, got {name!r}")
+            names.append(name)
+    task = None
+    if task_wrench is not None:
+        task = [_float(x, f"task_wrench[{i}]") for i, x in enumerate(task_wrench)]
+    array = np.ascontiguousarray(_float_array(wrenches, "wrenches"))
+    return _core.check_batch(array, names, task)
 
 
 @dataclass(frozen=True)
@@ -238,7 +308,10 @@ class BatchResult:
 
     ``tau_opt`` (NaN where infeasible), ``quality``, ``case`` (int64, 0 when R_fc4 is empty),
     ``feasible`` and ``degenerate`` (bool), ``fc_range`` (n×2: the ends of R_fc4, ±inf for an
-    infinite end, NaN when empty) and ``q_f``.
+    infinite end, NaN when empty), ``q_f``, ``status`` (int8: 0 solved, 1 infeasible, 2 the row
+    was refused — e.g. its edge is too short for the margin —, 3 a solver failure on the row) and
+    ``reason`` (str array: why, for status 2 and 3; empty otherwise). A refused row has NaN
+    answers and ``case`` −1; the other rows are answered as if alone.
     """
 
     tau_opt: np.ndarray
@@ -248,6 +321,8 @@ class BatchResult:
     degenerate: np.ndarray
     fc_range: np.ndarray
     q_f: np.ndarray
+    status: np.ndarray
+    reason: np.ndarray
 
     def __len__(self) -> int:
         return len(self.tau_opt)
@@ -282,7 +357,9 @@ def fourth_finger_batch(
     edge. Every entry must be finite. Row i is the same problem as
     ``fourth_finger(fingers=list(zip(alpha[i, :3], tau[i])),
     fourth=(alpha[i, 3], *tau4_range[i]))``.
-    Errors name the argument and row, e.g. ``alpha[12, 3]: must be finite, got nan``.
+    Errors name the argument and row, e.g. ``alpha[12, 3]: must be finite, got nan``; a row the
+    core refuses (``margin`` leaves no room on its edge, an unordered range) does not abort the
+    batch: it gets ``status`` 2 and its ``reason``.
 
     >>> import numpy as np
     >>> b = fourth_finger_batch(np.array([[0.0, 2.774, 1.570, 4.112]]), np.array([[0.2, 1.0, 0.4]]),
@@ -305,6 +382,8 @@ def fourth_finger_batch(
         "degenerate": out["degenerate"],
         "fc_range": np.column_stack([out["fc_lo"], out["fc_hi"]]),
         "q_f": out["q_f"],
+        "status": out["status"],
+        "reason": np.array(out["reason"], dtype=str),
     }
     for array in fields.values():
         array.flags.writeable = False

@@ -1,5 +1,7 @@
 //! Many fourth-finger problems from numpy arrays, validated with the argument and row in every
-//! error, solved in Rust with the GIL released.
+//! error, solved in Rust with the GIL released. A row the core refuses (an edge too short for
+//! the margin, an unordered range) or fails on gets a per-row status and reason; only arguments
+//! that are not arrays of finite numbers of the right shape abort the batch.
 
 use crate::errors::{invalid, to_py_err};
 use grasp2d::error::{non_negative, ordered};
@@ -105,10 +107,7 @@ fn batch_problems(
     check_finite(py, "alpha", &alpha)?;
     check_finite(py, "tau", &tau)?;
     check_finite(py, "tau4_range", &range)?;
-    // The core's own rules, under the Python names.
-    for (i, r) in range.iter().enumerate() {
-        ordered(format!("tau4_range[{i}]"), *r).map_err(|e| to_py_err(py, e))?;
-    }
+    // The core's own rules, under the Python names (per row: `row_status`).
     if let Err(Error::InvalidInput { reason, .. }) = check_lambda(lambda) {
         return Err(invalid(py, "lambda_", reason));
     }
@@ -140,12 +139,21 @@ fn batch_problems(
         .collect())
 }
 
-/// Solve every problem; the first failing row is reported with its index.
-fn solve_all(problems: &[Problem]) -> Result<Vec<Solution>, (usize, Error)> {
+/// Row status codes of `fourth_finger_batch` (also in python/grasp2d/api.py).
+const STATUS_OK: i8 = 0;
+const STATUS_INFEASIBLE: i8 = 1;
+const STATUS_INVALID: i8 = 2;
+const STATUS_SOLVER: i8 = 3;
+
+/// Solve every problem; a row's error is its own answer, not the batch's.
+fn solve_all(problems: &[Problem]) -> Vec<Result<Solution, Error>> {
     problems
         .iter()
         .enumerate()
-        .map(|(i, p)| fourth_finger::solve(p).map_err(|e| (i, e)))
+        .map(|(i, p)| {
+            ordered(format!("tau4_range[{i}]"), p.tau_range)?;
+            fourth_finger::solve(p)
+        })
         .collect()
 }
 
@@ -155,7 +163,9 @@ fn solve_all(problems: &[Problem]) -> Result<Vec<Solution>, (usize, Error)> {
 /// τ1, τ2, τ3; `tau4_range` (n, 2): [τ_min, τ_max] of the fourth edge. Every entry must be finite.
 /// Returns a dict of arrays of length n: tau_opt (NaN where infeasible), quality, case (int64),
 /// degenerate (bool), feasible (bool), fc_lo and fc_hi (ends of R_fc4, ±inf for infinite ends,
-/// NaN when empty) and q_f. The GIL is released while the rows are solved.
+/// NaN when empty), q_f, status (int8: 0 solved, 1 infeasible, 2 invalid row, 3 solver failure)
+/// and reason (a list of str, empty unless status is 2 or 3; a refused row has NaN answers and
+/// case −1). The GIL is released while the rows are solved.
 #[pyfunction]
 #[pyo3(signature = (alpha, tau, tau4_range, lambda_ = 1.0, margin = 0.0))]
 pub(crate) fn fourth_finger_batch<'py>(
@@ -167,13 +177,7 @@ pub(crate) fn fourth_finger_batch<'py>(
     margin: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let problems = batch_problems(py, alpha, tau, tau4_range, lambda_, margin)?;
-    let solutions = py.detach(move || solve_all(&problems)).map_err(|(i, e)| {
-        let reason = e.to_string();
-        match e {
-            Error::InvalidInput { .. } => invalid(py, format!("row {i}"), reason),
-            Error::Solver(_) => to_py_err(py, Error::Solver(format!("row {i}: {reason}"))),
-        }
-    })?;
+    let solutions = py.detach(move || solve_all(&problems));
     let n = solutions.len();
     let mut tau_opt = Vec::with_capacity(n);
     let mut quality = Vec::with_capacity(n);
@@ -183,16 +187,43 @@ pub(crate) fn fourth_finger_batch<'py>(
     let mut fc_lo = Vec::with_capacity(n);
     let mut fc_hi = Vec::with_capacity(n);
     let mut q_f = Vec::with_capacity(n);
-    for s in &solutions {
-        tau_opt.push(s.tau_opt.unwrap_or(f64::NAN));
-        quality.push(s.quality);
-        case.push(i64::from(s.case));
-        degenerate.push(s.degenerate);
-        feasible.push(s.feasible);
-        let [lo, hi] = s.fc_range.unwrap_or([f64::NAN, f64::NAN]);
-        fc_lo.push(lo);
-        fc_hi.push(hi);
-        q_f.push(s.q_f);
+    let mut status = Vec::with_capacity(n);
+    let mut reason: Vec<String> = Vec::with_capacity(n);
+    for r in &solutions {
+        match r {
+            Ok(s) => {
+                tau_opt.push(s.tau_opt.unwrap_or(f64::NAN));
+                quality.push(s.quality);
+                case.push(i64::from(s.case));
+                degenerate.push(s.degenerate);
+                feasible.push(s.feasible);
+                let [lo, hi] = s.fc_range.unwrap_or([f64::NAN, f64::NAN]);
+                fc_lo.push(lo);
+                fc_hi.push(hi);
+                q_f.push(s.q_f);
+                status.push(if s.feasible {
+                    STATUS_OK
+                } else {
+                    STATUS_INFEASIBLE
+                });
+                reason.push(String::new());
+            }
+            Err(e) => {
+                tau_opt.push(f64::NAN);
+                quality.push(f64::NAN);
+                case.push(-1);
+                degenerate.push(false);
+                feasible.push(false);
+                fc_lo.push(f64::NAN);
+                fc_hi.push(f64::NAN);
+                q_f.push(f64::NAN);
+                status.push(match e {
+                    Error::InvalidInput { .. } => STATUS_INVALID,
+                    Error::Solver(_) => STATUS_SOLVER,
+                });
+                reason.push(e.to_string());
+            }
+        }
     }
     let out = PyDict::new(py);
     out.set_item("tau_opt", PyArray1::from_vec(py, tau_opt))?;
@@ -203,5 +234,7 @@ pub(crate) fn fourth_finger_batch<'py>(
     out.set_item("fc_lo", PyArray1::from_vec(py, fc_lo))?;
     out.set_item("fc_hi", PyArray1::from_vec(py, fc_hi))?;
     out.set_item("q_f", PyArray1::from_vec(py, q_f))?;
+    out.set_item("status", PyArray1::from_vec(py, status))?;
+    out.set_item("reason", reason)?;
     Ok(out)
 }

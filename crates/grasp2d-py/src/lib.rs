@@ -4,6 +4,8 @@
 //! * `run` — the JSON front end of the core (`grasp2d_json::run`), shared with the CLI;
 //! * `batch::fourth_finger_batch` — many fourth-finger problems from numpy arrays, solved in Rust
 //!   with the GIL released;
+//! * `check_batch::check_batch` — the exact force-closure decision, Q and metrics of n grasps
+//!   of k raw wrenches from an (n, k, 3) array, GIL released, rows over the cores;
 //! * `geometry::polygon_edges` — the core's edges, normals and torques of a polygon, for the figures;
 //! * `examples::paper_examples` — the worked examples of paper 000 and the papers' object, for the demo.
 //!
@@ -11,6 +13,7 @@
 //! `examples` (the papers' data); this file registers them.
 
 mod batch;
+mod check_batch;
 mod errors;
 mod examples;
 mod geometry;
@@ -41,6 +44,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(examples::paper_examples, m)?)?;
     m.add_function(wrap_pyfunction!(examples::paper_object, m)?)?;
     m.add_function(wrap_pyfunction!(batch::fourth_finger_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(check_batch::check_batch, m)?)?;
     m.add_function(wrap_pyfunction!(geometry::polygon_edges, m)?)?;
     Ok(())
 }
