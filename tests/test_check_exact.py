@@ -3,7 +3,7 @@
 Each metric is checked against an independent computation on random grasps (fixed seeds):
 scipy.spatial.ConvexHull (qhull) for Q (its facet offsets), the volume, the task resistance
 (its facet equations) and Q∞ (the hull of the Minkowski sum's vertex sums, enumerated), and
-numpy.linalg.svd for σ_min and the isotropy.
+numpy.linalg.svd for the smallest singular value and the isotropy.
 """
 
 from __future__ import annotations

@@ -255,7 +255,8 @@ mod tests {
     #[test]
     fn raw_wrenches_and_metrics() {
         // The cube's eight corners: Q = 1, volume 8, Q∞ of eight segments, task t = 1/|w|.
-        let cube = r#"[[-1,-1,-1],[1,-1,-1],[-1,1,-1],[1,1,-1],[-1,-1,1],[1,-1,1],[-1,1,1],[1,1,1]]"#;
+        let cube =
+            r#"[[-1,-1,-1],[1,-1,-1],[-1,1,-1],[1,1,-1],[-1,-1,1],[1,-1,1],[-1,1,1],[1,1,1]]"#;
         let v = check(&format!(r#"{{"wrenches": {cube}}}"#));
         assert_eq!(v["force_closure"], true);
         assert_eq!(v["quality"], 1.0);
@@ -270,8 +271,10 @@ mod tests {
         assert!((m["task"].as_f64().unwrap() - 2.0).abs() < 1e-12);
         assert!((m["isotropy"].as_f64().unwrap() - 1.0).abs() < 1e-12);
         // Same contacts, wrench level and raw: the same decision and Q.
-        let a = check(r#"{"contacts": [{"theta": 0.0, "tau": 0.2}, {"theta": 1.5708, "tau": 0.2},
-            {"theta": 3.1416, "tau": 0.2}, {"theta": 4.7124, "tau": -0.6}], "metrics": ["linf"]}"#);
+        let a = check(
+            r#"{"contacts": [{"theta": 0.0, "tau": 0.2}, {"theta": 1.5708, "tau": 0.2},
+            {"theta": 3.1416, "tau": 0.2}, {"theta": 4.7124, "tau": -0.6}], "metrics": ["linf"]}"#,
+        );
         let raw: Vec<Value> = a["wrenches"].as_array().unwrap().clone();
         let b = check(&serde_json::json!({"wrenches": raw, "metrics": ["linf"]}).to_string());
         assert_eq!(a["quality"], b["quality"]);
@@ -300,12 +303,14 @@ mod tests {
         assert!(err(r#"{"wrenches": []}"#).starts_with("wrenches"));
         assert!(err(r#"{"wrenches": [[1, 0, 0]], "lambda": 1}"#).starts_with("lambda"));
         assert!(err(r#"{"wrenches": [[1, 0, 0]], "metrics": ["l2"]}"#).starts_with("metrics[0]"));
-        assert!(err(r#"{"wrenches": [[1, 0, 0]], "metrics": ["l1", "l1"]}"#)
-            .starts_with("metrics[1]"));
-        assert!(err(r#"{"wrenches": [[1, 0, 0]], "metrics": ["task"]}"#)
-            .starts_with("task_wrench"));
-        assert!(err(r#"{"wrenches": [[1, 0, 0]], "task_wrench": [0, 1, 0]}"#)
-            .starts_with("task_wrench"));
+        assert!(
+            err(r#"{"wrenches": [[1, 0, 0]], "metrics": ["l1", "l1"]}"#).starts_with("metrics[1]")
+        );
+        assert!(err(r#"{"wrenches": [[1, 0, 0]], "metrics": ["task"]}"#).starts_with("task_wrench"));
+        assert!(
+            err(r#"{"wrenches": [[1, 0, 0]], "task_wrench": [0, 1, 0]}"#)
+                .starts_with("task_wrench")
+        );
         assert!(
             err(r#"{"wrenches": [[1, 0, 0]], "metrics": ["task"], "task_wrench": [0, 0, 0]}"#)
                 .starts_with("task_wrench")

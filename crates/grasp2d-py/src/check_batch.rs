@@ -18,13 +18,9 @@ use rayon::prelude::*;
 /// The (n, k, 3) argument as n rows of k wrenches, every entry checked finite.
 fn grasps(py: Python<'_>, array: &Bound<'_, PyAny>) -> PyResult<Vec<Vec<Wrench>>> {
     let name = "wrenches";
-    let array = array.cast::<PyArrayDyn<f64>>().map_err(|_| {
-        invalid(
-            py,
-            name,
-            "must be a float64 numpy array of shape (n, k, 3)",
-        )
-    })?;
+    let array = array
+        .cast::<PyArrayDyn<f64>>()
+        .map_err(|_| invalid(py, name, "must be a float64 numpy array of shape (n, k, 3)"))?;
     let shape = array.shape().to_vec();
     if shape.len() != 3 || shape[2] != 3 {
         return Err(invalid(
@@ -67,11 +63,7 @@ fn grasps(py: Python<'_>, array: &Bound<'_, PyAny>) -> PyResult<Vec<Vec<Wrench>>
 /// One row's answers: force closure, Q, uncertain, the metrics' values.
 type RowAnswer = (bool, f64, bool, Vec<f64>);
 
-fn solve_row(
-    w: &[Wrench],
-    selected: &[Metric],
-    task: Option<Wrench>,
-) -> Result<RowAnswer, Error> {
+fn solve_row(w: &[Wrench], selected: &[Metric], task: Option<Wrench>) -> Result<RowAnswer, Error> {
     let d = decide(w)?;
     let values = if selected.is_empty() {
         Vec::new()
@@ -101,7 +93,11 @@ pub(crate) fn check_batch<'py>(
     for (i, name) in metrics.iter().flatten().enumerate() {
         let m = Metric::from_name(name, &format!("metrics[{i}]")).map_err(|e| to_py_err(py, e))?;
         if selected.contains(&m) {
-            return Err(invalid(py, format!("metrics[{i}]"), format!("repeats {name:?}")));
+            return Err(invalid(
+                py,
+                format!("metrics[{i}]"),
+                format!("repeats {name:?}"),
+            ));
         }
         selected.push(m);
     }
@@ -134,7 +130,9 @@ pub(crate) fn check_batch<'py>(
     });
     let answers = answers.map_err(|(i, e)| match e {
         // A task wrench or a metric's limit is the same for every row: name the argument.
-        Error::InvalidInput { field, reason } if field.starts_with("task_wrench") || field == "metrics" => {
+        Error::InvalidInput { field, reason }
+            if field.starts_with("task_wrench") || field == "metrics" =>
+        {
             invalid(py, field, reason)
         }
         Error::InvalidInput { field, reason } => invalid(py, format!("row {i}: {field}"), reason),

@@ -198,7 +198,11 @@ impl Hasher for EdgeHasher {
 /// is a dense n × n table (no hashing, no allocation per insert: most of the time of a small
 /// hull went to the hash map); above, a hash map.
 enum EdgeMap {
-    Dense { n: usize, slots: Vec<usize>, len: usize },
+    Dense {
+        n: usize,
+        slots: Vec<usize>,
+        len: usize,
+    },
     Sparse(HashMap<(usize, usize), usize, BuildHasherDefault<EdgeHasher>>),
 }
 

@@ -397,7 +397,7 @@ fn triangle_distance(a: Wrench, b: Wrench, c: Wrench) -> f64 {
         return segment_distance(b, c);
     }
     let s = va + vb + vc;
-    if !(s > 0.0) || !s.is_finite() {
+    if s.is_nan() || s <= 0.0 || !s.is_finite() {
         return segment_distance(a, b)
             .min(segment_distance(b, c))
             .min(segment_distance(a, c));
@@ -422,8 +422,10 @@ fn flat_distance(p: &[Wrench]) -> f64 {
             .then(x[1].total_cmp(&y[1]))
             .then(x[2].total_cmp(&y[2]))
     };
-    let (Some(lo), Some(hi)) = (p.iter().min_by(|x, y| lex(x, y)), p.iter().max_by(|x, y| lex(x, y)))
-    else {
+    let (Some(lo), Some(hi)) = (
+        p.iter().min_by(|x, y| lex(x, y)),
+        p.iter().max_by(|x, y| lex(x, y)),
+    ) else {
         return f64::INFINITY;
     };
     let (lo, hi) = (*lo, *hi);
@@ -440,10 +442,7 @@ fn flat_distance(p: &[Wrench]) -> f64 {
     };
     let q = |w: &Wrench| Coord { x: w[i], y: w[j] };
     let mut pts: Vec<Wrench> = p.to_vec();
-    pts.sort_by(|x, y| {
-        x[i].total_cmp(&y[i])
-            .then(x[j].total_cmp(&y[j]))
-    });
+    pts.sort_by(|x, y| x[i].total_cmp(&y[i]).then(x[j].total_cmp(&y[j])));
     pts.dedup();
     // Andrew's monotone chain with exact orientation.
     let mut hull: Vec<Wrench> = Vec::with_capacity(pts.len() + 1);
@@ -508,7 +507,12 @@ mod tests {
     #[test]
     fn flat_sets() {
         // A square in the plane z = 0 around the origin: flat, uncertain.
-        let sq = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]];
+        let sq = [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, -1.0, 0.0],
+        ];
         let d = decide(&sq).unwrap();
         assert!(!d.force_closure && d.uncertain && d.boundary_distance == 0.0);
         // The same square lifted to z = 2: two away.
@@ -519,7 +523,12 @@ mod tests {
         let side: Vec<Wrench> = sq.iter().map(|w| [w[0] + 3.0, w[1], w[2]]).collect();
         assert!((decide(&side).unwrap().boundary_distance - 2.0).abs() < 1e-15);
         // Collinear and coincident points; three points are never uncertain.
-        let line = [[1.0, 1.0, 1.0], [2.0, 2.0, 2.0], [3.0, 3.0, 3.0], [4.0, 4.0, 4.0]];
+        let line = [
+            [1.0, 1.0, 1.0],
+            [2.0, 2.0, 2.0],
+            [3.0, 3.0, 3.0],
+            [4.0, 4.0, 4.0],
+        ];
         assert!((decide(&line).unwrap().boundary_distance - 3f64.sqrt()).abs() < 1e-15);
         let zero = [[0.0; 3]; 4];
         assert!(decide(&zero).unwrap().uncertain);

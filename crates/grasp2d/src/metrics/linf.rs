@@ -83,7 +83,7 @@ pub fn linf_quality(contacts: &[Vec<Wrench>]) -> Result<f64> {
             let n = cross3(edges[i], edges[j]);
             let nn = norm3(n);
             // Parallel edges span no facet; a cross product at rounding level is one too.
-            if !(nn > 1e-12 * norm3(edges[i]) * norm3(edges[j])) {
+            if nn.is_nan() || nn <= 1e-12 * norm3(edges[i]) * norm3(edges[j]) {
                 continue;
             }
             let u = n.map(|x| x / nn);

@@ -20,7 +20,10 @@ use crate::metrics::exact::validate;
 pub fn singular_values(wrenches: &[Wrench]) -> Result<[f64; 3]> {
     validate(wrenches)?;
     // Scale by the largest |component| so that squares neither overflow nor underflow.
-    let m = wrenches.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let m = wrenches
+        .iter()
+        .flatten()
+        .fold(0.0_f64, |m, x| m.max(x.abs()));
     if m == 0.0 {
         return Ok([0.0; 3]);
     }
@@ -80,15 +83,15 @@ fn jacobi_eigenvalues(mut a: [[f64; 3]; 3]) -> [f64; 3] {
             let c = 1.0 / (t * t + 1.0).sqrt();
             let s = t * c;
             // A ← Jᵀ A J with the rotation in the (p, q) plane.
-            for k in 0..3 {
-                let (akp, akq) = (a[k][p], a[k][q]);
-                a[k][p] = c * akp - s * akq;
-                a[k][q] = s * akp + c * akq;
+            for row in a.iter_mut() {
+                let (akp, akq) = (row[p], row[q]);
+                row[p] = c * akp - s * akq;
+                row[q] = s * akp + c * akq;
             }
+            let (rp, rq) = (a[p], a[q]);
             for k in 0..3 {
-                let (apk, aqk) = (a[p][k], a[q][k]);
-                a[p][k] = c * apk - s * aqk;
-                a[q][k] = s * apk + c * aqk;
+                a[p][k] = c * rp[k] - s * rq[k];
+                a[q][k] = s * rp[k] + c * rq[k];
             }
         }
     }

@@ -860,13 +860,13 @@ pub fn solve(problem: &RegionProblem) -> Result<Regions> {
     // A grasp whose LPs the solver cannot solve is counted in `unsolved`, not an error.
     let per_grasp: Vec<std::result::Result<Option<GraspRegions>, ()>> = grasps
         .par_iter()
-        .map(|g| {
-            match solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g)) {
+        .map(
+            |g| match solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g)) {
                 Ok(r) => Ok(Ok(r.map(|r| scaled.regions(g, r)))),
                 Err(Error::Solver(_)) => Ok(Err(())),
                 Err(e) => Err(e),
-            }
-        })
+            },
+        )
         .collect::<Result<_>>()?;
     let unsolved = per_grasp.iter().filter(|r| r.is_err()).count();
     let per_grasp: Vec<Option<GraspRegions>> = per_grasp.into_iter().flatten().collect();
