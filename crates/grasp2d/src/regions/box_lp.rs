@@ -196,9 +196,18 @@ impl<'a> Ctx<'a> {
             return Ok(None);
         }
         // These LPs have a handful of rows; presolve costs more than it saves (about 30 %).
-        let mut options = microlp::SolveOptions::default();
-        options.presolve = false;
-        let sol = match lp.solve_with(options) {
+        // A solver failure (not infeasibility) is retried once with presolve, which starts
+        // from another basis; a second failure is the caller's to turn into an answer.
+        let attempt = |presolve: bool| {
+            let mut options = microlp::SolveOptions::default();
+            options.presolve = presolve;
+            lp.solve_with(options)
+        };
+        let solved = match attempt(false) {
+            Err(e) if !matches!(e, microlp::Error::Infeasible) => attempt(true),
+            other => other,
+        };
+        let sol = match solved {
             Ok(outcome) => match outcome.into_solution() {
                 Ok(s) => s,
                 Err(_) => return Err(Error::Solver("region LP was interrupted".into())),

@@ -32,7 +32,7 @@
 //! **Scale invariance.** Every entry point solves in the problem's internal unit and scales
 //! the answer back ([`crate::regions::problem`], "Scale invariance").
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::metrics::closure::cofactor_sign;
 use crate::regions::box_lp::{Ctx, Objective};
 use crate::regions::decomposition::{self, Grasp};
@@ -175,17 +175,28 @@ pub fn solve(problem: &RegionProblem) -> Result<Regions> {
     let grasps = decomposition::decompose(&problem.primitives, problem.ranges.len())?;
     let scaled = Scaled::new(problem);
     // Each non-redundant grasp is its own set of LPs (section 4): solve them in parallel.
-    let per_grasp: Vec<Option<GraspRegions>> = grasps
+    // A grasp whose LPs the solver cannot solve is counted in `unsolved`, not an error.
+    let per_grasp: Vec<std::result::Result<Option<GraspRegions>, ()>> = grasps
         .par_iter()
-        .map(|g| {
-            Ok(solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g))?
-                .map(|r| scaled.regions(g, r)))
-        })
+        .map(
+            |g| match solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g)) {
+                Ok(r) => Ok(Ok(r.map(|r| scaled.regions(g, r)))),
+                Err(Error::Solver(_)) => Ok(Err(())),
+                Err(e) => Err(e),
+            },
+        )
         .collect::<Result<_>>()?;
+    let unsolved = per_grasp.iter().filter(|r| r.is_err()).count();
+    let per_grasp: Vec<Option<GraspRegions>> = per_grasp.into_iter().flatten().collect();
     let mut solved: Vec<GraspRegions> = per_grasp.into_iter().flatten().collect();
     solved.sort_by(|a, b| b.min_length.total_cmp(&a.min_length));
     let reason = if grasps.is_empty() {
         Some("no four primitive wrenches of these contacts positively span the force plane, so no non-redundant grasp exists (the edges' normals, with friction cones, all lie in one half-plane or are otherwise degenerate)".to_string())
+    } else if solved.is_empty() && unsolved > 0 {
+        Some(format!(
+            "no force-closure box found; the LP solver failed on {unsolved} of the {} non-redundant grasps",
+            grasps.len()
+        ))
     } else if solved.is_empty() {
         Some(format!(
             "none of the {} non-redundant grasps admits force closure with the fingers on these edges",
@@ -198,6 +209,7 @@ pub fn solve(problem: &RegionProblem) -> Result<Regions> {
         best: solved.first().cloned(),
         grasps: solved,
         reason,
+        unsolved,
     })
 }
 

@@ -193,6 +193,9 @@ pub struct Regions {
     pub grasps: Vec<GraspRegions>,
     /// Why `best` is `None`.
     pub reason: Option<String>,
+    /// Non-redundant grasps left out because the LP solver failed on them (with and without
+    /// presolve): an answer, never an error. 0 on every problem of the tests.
+    pub unsolved: usize,
 }
 
 /// A problem in its internal unit: the original, the unit, the problem in that unit.
