@@ -34,3 +34,16 @@ pub const RANK_STRICT: f64 = 1e-15;
 /// A signed cofactor of four wrenches counts as nonzero only above this fraction of the
 /// largest value a 3×3 determinant of them can take (the product of their norms).
 pub const COFACTOR: f64 = 1e-12;
+
+/// Cleaning an outline ([`crate::geometry::outline::clean`]): a vertex where the boundary
+/// goes straight on, |sin(turn)| at most this, is merged away (its two edges become one). Above
+/// the 1e-12 under which [`crate::Polygon::new`] refuses a collinear vertex, so that what
+/// cleaning keeps is never refused as collinear; small enough that a merge moves the
+/// boundary by at most 1e-9 × the longer edge.
+pub const COLLINEAR_MERGE: f64 = 1e-9;
+
+/// Contacts given as points ([`crate::Polygon::nearest_edge`]): the default largest
+/// distance from a point to the nearest edge it is snapped to, as a fraction of the
+/// polygon's extent (the larger side of its bounding box). A document may set its own
+/// (`snap_tolerance`, in length units).
+pub const SNAP: f64 = 1e-6;

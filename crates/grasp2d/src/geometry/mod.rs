@@ -5,8 +5,10 @@
 //! * [`hull`] — the exact convex hull of wrenches (Quickhull with exact predicates);
 //! * [`simplicity`] — is a vertex list a simple polygon, in O(n log n);
 //! * [`roots`] — real roots of polynomials up to degree 4, none lost to scale;
+//! * [`outline`] — cleaning an outline (closing repeats, collinear edges, simplification);
 
 pub mod hull;
+pub mod outline;
 pub mod polygon;
 pub mod roots;
 pub mod simplicity;

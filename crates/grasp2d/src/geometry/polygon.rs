@@ -126,7 +126,7 @@ impl Polygon {
             if cross(a, b).abs() <= 1e-12 * norm(a) * norm(b) {
                 return Err(Error::invalid(
                     format!("polygon[{i}]"),
-                    "is collinear with its two neighbours (a straight or folded-back corner); merge the two edges",
+                    "is collinear with its two neighbours (a folded-back corner: the boundary turns back on itself)",
                 ));
             }
         }
@@ -234,6 +234,62 @@ impl Polygon {
     /// All edges, in order.
     pub fn edges(&self) -> Vec<Edge> {
         (0..self.vertices.len()).map(|i| self.edge(i)).collect()
+    }
+
+    /// The larger side of the bounding box: the length scale of the polygon's tolerances.
+    pub fn extent(&self) -> f64 {
+        let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
+        for v in &self.vertices {
+            for a in 0..2 {
+                lo[a] = lo[a].min(v[a]);
+                hi[a] = hi[a].max(v[a]);
+            }
+        }
+        (hi[0] - lo[0]).max(hi[1] - lo[1])
+    }
+
+    /// The edge nearest to `p`, the parameter `t ∈ [0, 1]` of the nearest point on it and the
+    /// distance: `(edge, t, distance)`. A point nearest to a vertex (t = 1 on the edge ending
+    /// there) is given as t = 0 on the edge that starts there, so that a vertex always has one
+    /// answer. Ties between edges go to the lower index. O(n).
+    pub fn nearest_edge(&self, p: Point) -> (usize, f64, f64) {
+        let n = self.vertices.len();
+        let (mut best, mut best_t, mut best_d) = (0, 0.0, f64::INFINITY);
+        for i in 0..n {
+            let (a, b) = (self.vertices[i], self.vertices[(i + 1) % n]);
+            let d = sub(b, a);
+            let w = sub(p, a);
+            let t = ((w[0] * d[0] + w[1] * d[1]) / (d[0] * d[0] + d[1] * d[1])).clamp(0.0, 1.0);
+            let dist = norm(sub(p, [a[0] + t * d[0], a[1] + t * d[1]]));
+            if dist < best_d {
+                (best, best_t, best_d) = (i, t, dist);
+            }
+        }
+        if best_t == 1.0 {
+            (best, best_t) = ((best + 1) % n, 0.0);
+        }
+        (best, best_t, best_d)
+    }
+
+    /// The contact at point `p`: the nearest edge and the parameter there ([`Self::nearest_edge`]),
+    /// if `p` is within `tolerance` of it (`None`: [`crate::tolerances::SNAP`] × the extent);
+    /// else an error naming `field`.
+    pub fn snap(&self, p: Point, tolerance: Option<f64>, field: &str) -> Result<(Edge, f64)> {
+        finite(format!("{field}[0]"), p[0])?;
+        finite(format!("{field}[1]"), p[1])?;
+        let tol = tolerance.unwrap_or(crate::tolerances::SNAP * self.extent());
+        let (i, t, d) = self.nearest_edge(p);
+        if !(d <= tol) {
+            return Err(Error::invalid(
+                field,
+                format!(
+                    "{p:?} is {d:.6e} from the nearest edge (edge {i}), farther than the snap \
+                     tolerance {tol:.3e} (default 1e-6 × the polygon's extent; set \
+                     snap_tolerance to allow more)"
+                ),
+            ));
+        }
+        Ok((self.edge(i), t))
     }
 }
 
@@ -402,6 +458,21 @@ mod tests {
             Some([f64::INFINITY, 0.0]),
         );
         assert!(e.unwrap_err().to_string().starts_with("center_of_mass[0]"));
+    }
+
+    #[test]
+    fn points_snap_to_the_nearest_edge() {
+        let sq = Polygon::new(vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], None).unwrap();
+        assert_eq!(sq.nearest_edge([0.5, 0.0]), (0, 0.25, 0.0));
+        assert_eq!(sq.nearest_edge([2.0, 1.5]), (1, 0.75, 0.0));
+        // A vertex is t = 0 on the edge that starts there.
+        assert_eq!(sq.nearest_edge([2.0, 0.0]), (1, 0.0, 0.0));
+        assert_eq!(sq.nearest_edge([0.0, 0.0]), (0, 0.0, 0.0));
+        let (e, t) = sq.snap([1.0, 2.0 + 1e-7], None, "contacts[0].point").unwrap();
+        assert_eq!((e.index, t), (2, 0.5));
+        let err = sq.snap([1.0, 1.9], None, "contacts[0].point").unwrap_err().to_string();
+        assert!(err.starts_with("contacts[0].point: [1.0, 1.9] is 1.0"), "{err}");
+        assert!(sq.snap([1.0, 1.9], Some(0.2), "p").is_ok());
     }
 
     #[test]
