@@ -14,7 +14,7 @@ use crate::contacts::{
     contact_list, polygon_primitives, read_convention, read_lambda, read_mu,
     wrench_level_primitives,
 };
-use crate::fields::{index, number, object, only_keys, out, polygon};
+use crate::fields::{number, object, only_keys, out};
 use grasp2d::error::Result;
 use grasp2d::geometry::wrench::Wrench;
 use grasp2d::metrics::check::check;
@@ -25,6 +25,8 @@ const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention"];
 const POLYGON_KEYS: &[&str] = &[
     "polygon",
     "center_of_mass",
+    "simplify",
+    "snap_tolerance",
     "mu",
     "contacts",
     "lambda",
@@ -76,26 +78,30 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
 
 fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     only_keys(map, POLYGON_KEYS, "")?;
-    let poly = polygon(map, "")?;
+    let outline = crate::outline::read(map, "")?;
+    let poly = &outline.polygon;
     let mu = read_mu(map)?;
     let lambda = read_lambda(map)?;
     let convention = read_convention(map, Convention::Exact)?;
     let mut wrenches = Vec::new();
+    let mut contacts = Vec::new();
     for (c, item) in contact_list(map, "contacts", MAX_CHECK_CONTACTS)?
         .iter()
         .enumerate()
     {
-        let path = format!("contacts[{c}]");
-        let cm = object(item, &path)?;
-        only_keys(cm, &["edge", "t"], &path)?;
-        let e = poly.edge_checked(index(cm, "edge", &path)?, &format!("{path}.edge"))?;
-        let t = e.check_t(number(cm, "t", &path)?, &format!("{path}.t"))?;
+        // {"edge", "t"} or {"point"} (crate::outline::contact).
+        let (e, t) = crate::outline::contact(&outline, item, &format!("contacts[{c}]"))?;
+        contacts.push(crate::outline::contact_answer(&e, t));
         let tau_n = e.tau_at(t);
         for p in polygon_primitives(&e, c, poly.center_of_mass(), mu, convention)? {
             wrenches.push(p.wrench(tau_n, lambda));
         }
     }
-    answer(&wrenches)
+    let mut v = answer(&wrenches)?;
+    if let Value::Object(m) = &mut v {
+        m.insert("contacts".into(), Value::Array(contacts));
+    }
+    Ok(v)
 }
 
 #[cfg(test)]

@@ -192,19 +192,10 @@ pub fn point(v: &Value, path: &str) -> Result<[f64; 2]> {
     }
 }
 
-/// The polygon of a document: `polygon` and the optional `center_of_mass`.
+/// The polygon of a document: `polygon` in any of its forms, cleaned, with the optional
+/// `center_of_mass` and `simplify` ([`crate::outline::read`]).
 pub fn polygon(map: &Map<String, Value>, path: &str) -> Result<grasp2d::Polygon> {
-    let p = join(path, "polygon");
-    let vertices = array(map, "polygon", path)?
-        .iter()
-        .enumerate()
-        .map(|(i, v)| point(v, &format!("{p}[{i}]")))
-        .collect::<Result<Vec<_>>>()?;
-    let com = match map.get("center_of_mass") {
-        None | Some(Value::Null) => None,
-        Some(v) => Some(point(v, &join(path, "center_of_mass"))?),
-    };
-    grasp2d::Polygon::new(vertices, com)
+    Ok(crate::outline::read(map, path)?.polygon)
 }
 
 /// A number for output: finite values as numbers, infinite ends as `null`.

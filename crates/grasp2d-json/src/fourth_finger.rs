@@ -6,9 +6,7 @@
 //! Geometric input: `{"polygon": [[x, y], …], "center_of_mass": [x, y], "fingers": [{"edge": i,
 //! "t": 0.5}, …3], "fourth_edge": j, "margin": 0}`; the answer then adds `point` and `t`.
 
-use crate::fields::{
-    array, index, join, number, object, only_keys, optional_number, out, polygon, shown,
-};
+use crate::fields::{array, index, number, object, only_keys, optional_number, out, shown};
 use grasp2d::error::{Error, Result};
 use grasp2d::fourth_finger::{
     face_profiles, quality_profile, solve, Finger, Problem, RangeType, Solution,
@@ -22,6 +20,8 @@ pub const MAX_SAMPLES: u64 = 100_000;
 const GEOMETRIC_KEYS: &[&str] = &[
     "polygon",
     "center_of_mass",
+    "simplify",
+    "snap_tolerance",
     "fingers",
     "fourth_edge",
     "lambda",
@@ -86,7 +86,7 @@ fn solve_with_extras(p: &Problem, samples: Option<usize>) -> Result<(Solution, V
 fn three_fingers(
     map: &Map<String, Value>,
     keys: &[&str],
-    finger: impl Fn(&Map<String, Value>, &str) -> Result<Finger>,
+    mut finger: impl FnMut(&Map<String, Value>, &str) -> Result<Finger>,
 ) -> Result<[Finger; 3]> {
     let list = array(map, "fingers", "")?;
     if list.len() != 3 {
@@ -142,10 +142,13 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
 
 fn solve_geometric(map: &Map<String, Value>) -> Result<Value> {
     only_keys(map, GEOMETRIC_KEYS, "")?;
-    let poly = polygon(map, "")?;
-    let fingers = three_fingers(map, &["edge", "t"], |fm, path| {
-        let edge = poly.edge_checked(index(fm, "edge", path)?, &join(path, "edge"))?;
-        let t = edge.check_t(number(fm, "t", path)?, &join(path, "t"))?;
+    let outline = crate::outline::read(map, "")?;
+    let poly = &outline.polygon;
+    let mut contacts = Vec::new();
+    // Each finger {"edge", "t"} or {"point"} (crate::outline::contact).
+    let fingers = three_fingers(map, &["edge", "t", "point"], |fm, path| {
+        let (edge, t) = crate::outline::contact(&outline, &Value::Object(fm.clone()), path)?;
+        contacts.push(crate::outline::contact_answer(&edge, t));
         Ok(Finger::on_edge(&edge, t))
     })?;
     let e4 = poly.edge_checked(index(map, "fourth_edge", "")?, "fourth_edge")?;
@@ -160,6 +163,7 @@ fn solve_geometric(map: &Map<String, Value>) -> Result<Value> {
         m.insert("point".into(), point);
         m.insert("t".into(), t);
         m.insert("fourth_edge".into(), json!(e4.index));
+        m.insert("fingers".into(), Value::Array(contacts));
     }
     Ok(v)
 }

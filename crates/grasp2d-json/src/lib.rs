@@ -12,7 +12,9 @@ pub mod check;
 pub mod contacts;
 pub mod fields;
 pub mod fourth_finger;
+pub mod outline;
 pub mod parse;
+pub mod polygon;
 pub mod regions;
 
 use grasp2d::error::{Error, Result};
@@ -29,7 +31,7 @@ pub const MAX_REASON_CHARS: usize = 500;
 pub const MAX_DOCUMENT_BYTES: usize = 64 * 1024 * 1024;
 
 /// The commands that take a document.
-pub const COMMANDS: &[&str] = &["fourth-finger", "regions", "check"];
+pub const COMMANDS: &[&str] = &["fourth-finger", "regions", "check", "polygon"];
 
 /// Run `command` on the JSON text `input` and return the JSON answer.
 ///
@@ -66,6 +68,7 @@ fn run_unchecked(command: &str, input: &str) -> Result<String> {
         "fourth-finger" => fourth_finger::solve_document,
         "regions" => regions::solve_document,
         "check" => check::solve_document,
+        "polygon" => polygon::solve_document,
         other => {
             return Err(Error::invalid(
                 "command",

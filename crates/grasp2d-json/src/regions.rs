@@ -33,6 +33,7 @@ const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention"];
 const POLYGON_KEYS: &[&str] = &[
     "polygon",
     "center_of_mass",
+    "simplify",
     "mu",
     "edges",
     "lambda",

@@ -110,7 +110,8 @@ pub fn clean(input: &[Point], simplify: Option<f64>) -> Result<Cleaned> {
         });
     }
     let len_tol = extent * 1e-12;
-    let same = |a: Point, b: Point| (a[0] - b[0]).abs() <= len_tol && (a[1] - b[1]).abs() <= len_tol;
+    let same =
+        |a: Point, b: Point| (a[0] - b[0]).abs() <= len_tol && (a[1] - b[1]).abs() <= len_tol;
     // 1. Repeats of the previous kept vertex, then of the first at the end.
     let mut kept: Vec<usize> = Vec::with_capacity(n);
     let mut repeat_of = vec![None; n];
@@ -254,7 +255,10 @@ mod tests {
             [0.0, 0.0],
         ];
         let c = clean(&v, None).unwrap();
-        assert_eq!(c.vertices, vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
+        assert_eq!(
+            c.vertices,
+            vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+        );
         assert_eq!(c.kept, vec![0, 1, 3, 5]);
         assert_eq!(
             c.vertex_map(),
@@ -286,16 +290,13 @@ mod tests {
     #[test]
     fn douglas_peucker_keeps_vertices_beyond_the_tolerance() {
         // A square with a bump of 0.01 on its bottom edge.
-        let v = [
-            [0.0, 0.0],
-            [0.5, -0.01],
-            [1.0, 0.0],
-            [1.0, 1.0],
-            [0.0, 1.0],
-        ];
+        let v = [[0.0, 0.0], [0.5, -0.01], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
         assert_eq!(clean(&v, Some(0.02)).unwrap().kept, vec![0, 2, 3, 4]);
         assert_eq!(clean(&v, Some(0.005)).unwrap().kept, vec![0, 1, 2, 3, 4]);
-        assert!(clean(&v, Some(-1.0)).unwrap_err().to_string().starts_with("simplify"));
+        assert!(clean(&v, Some(-1.0))
+            .unwrap_err()
+            .to_string()
+            .starts_with("simplify"));
         // Every dropped vertex within the tolerance of the polygon that replaces it.
         let ring: Vec<Point> = (0..200)
             .map(|i| {
@@ -316,6 +317,9 @@ mod tests {
     #[test]
     fn non_finite_input_names_the_vertex() {
         let v = [[0.0, 0.0], [1.0, f64::NAN], [0.0, 1.0]];
-        assert!(clean(&v, None).unwrap_err().to_string().starts_with("polygon[1][1]"));
+        assert!(clean(&v, None)
+            .unwrap_err()
+            .to_string()
+            .starts_with("polygon[1][1]"));
     }
 }

@@ -468,10 +468,18 @@ mod tests {
         // A vertex is t = 0 on the edge that starts there.
         assert_eq!(sq.nearest_edge([2.0, 0.0]), (1, 0.0, 0.0));
         assert_eq!(sq.nearest_edge([0.0, 0.0]), (0, 0.0, 0.0));
-        let (e, t) = sq.snap([1.0, 2.0 + 1e-7], None, "contacts[0].point").unwrap();
+        let (e, t) = sq
+            .snap([1.0, 2.0 + 1e-7], None, "contacts[0].point")
+            .unwrap();
         assert_eq!((e.index, t), (2, 0.5));
-        let err = sq.snap([1.0, 1.9], None, "contacts[0].point").unwrap_err().to_string();
-        assert!(err.starts_with("contacts[0].point: [1.0, 1.9] is 1.0"), "{err}");
+        let err = sq
+            .snap([1.0, 1.9], None, "contacts[0].point")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.starts_with("contacts[0].point: [1.0, 1.9] is 1.0"),
+            "{err}"
+        );
         assert!(sq.snap([1.0, 1.9], Some(0.2), "p").is_ok());
     }
 

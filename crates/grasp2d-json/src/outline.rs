@@ -1,0 +1,327 @@
+//! The `polygon` field of every polygon-form document, in any of its forms, cleaned; and
+//! contacts on it given as `{"edge", "t"}` or as `{"point"}`.
+//!
+//! `polygon` is one of:
+//! - an array of `[x, y]` (a closing repeat of the first vertex is dropped);
+//! - a WKT string, `"POLYGON ((x y, …))"` (or a `MULTIPOLYGON` of one polygon), read by the
+//!   `wkt` crate; z and m values are ignored;
+//! - a GeoJSON Polygon `{"type": "Polygon", "coordinates": [[[x, y], …]]}`, or a Feature or a
+//!   MultiPolygon holding one (a third coordinate, the altitude, is ignored);
+//! - `{"exterior": [[x, y], …]}`.
+//!
+//! Holes (a WKT or GeoJSON interior ring, a non-empty `"holes"`) are refused: "holes are not
+//! supported yet". `{"file": PATH}` is read by the Python package and the command line,
+//! which hand this crate what the file holds; here it is an error (this crate reads no files).
+//!
+//! The vertices are then cleaned by [`grasp2d::geometry::outline::clean`] (closing repeats,
+//! collinear edges merged, `"simplify": tol` if given) and built into a [`Polygon`]; edge
+//! indices in the document and the answer are those of the cleaned polygon, which
+//! `grasp2d polygon` lists with the input vertices along each edge.
+
+use crate::fields::{as_number, join, number, object, only_keys, optional_number, point, shown};
+use grasp2d::error::{Error, Result};
+use grasp2d::geometry::outline::{clean, Cleaned};
+use grasp2d::geometry::polygon::{Edge, Point};
+use grasp2d::Polygon;
+use serde_json::{json, Map, Value};
+
+/// The keys of a document that describe its polygon (each command adds its own).
+pub const POLYGON_KEYS: &[&str] = &["polygon", "center_of_mass", "simplify"];
+
+/// A document's polygon, cleaned, and how it was cleaned.
+#[derive(Debug, Clone)]
+pub struct Outline {
+    /// The polygon built from the cleaned vertices.
+    pub polygon: Polygon,
+    /// The cleaning: which input vertex each polygon vertex is.
+    pub cleaned: Cleaned,
+    /// Largest distance of a contact point from its edge (`snap_tolerance`), if given.
+    pub snap_tolerance: Option<f64>,
+}
+
+fn kind(v: &Value) -> &'static str {
+    match v {
+        Value::Null => "null",
+        Value::Bool(_) => "a boolean",
+        Value::Number(_) => "a number",
+        Value::String(_) => "a string",
+        Value::Array(_) => "an array",
+        Value::Object(_) => "an object",
+    }
+}
+
+const HOLES: &str = "holes are not supported yet (give the outer boundary only)";
+
+/// A list of `[x, y]` points (GeoJSON positions may have a third coordinate, ignored).
+fn points(v: &Value, path: &str, geojson: bool) -> Result<Vec<Point>> {
+    let list = v.as_array().ok_or_else(|| {
+        Error::invalid(
+            path,
+            format!("must be an array of [x, y] points, got {}", kind(v)),
+        )
+    })?;
+    list.iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let field = format!("{path}[{i}]");
+            match p.as_array() {
+                Some(a) if geojson && a.len() == 3 => Ok([
+                    as_number(&a[0], &format!("{field}[0]"))?,
+                    as_number(&a[1], &format!("{field}[1]"))?,
+                ]),
+                _ => point(p, &field),
+            }
+        })
+        .collect()
+}
+
+/// The outer ring of a GeoJSON Polygon's `coordinates`.
+fn geojson_rings(coords: &Value, path: &str) -> Result<Vec<Point>> {
+    let rings = coords.as_array().ok_or_else(|| {
+        Error::invalid(
+            path,
+            format!("must be an array of linear rings, got {}", kind(coords)),
+        )
+    })?;
+    match rings.len() {
+        0 => Err(Error::invalid(
+            path,
+            "is empty: a Polygon needs its outer ring",
+        )),
+        1 => points(&rings[0], &format!("{path}[0]"), true),
+        n => Err(Error::invalid(
+            path,
+            format!("has {} interior rings: {HOLES}", n - 1),
+        )),
+    }
+}
+
+/// A GeoJSON object (`"type"` given): a Polygon, or a Feature or MultiPolygon of one.
+fn geojson(map: &Map<String, Value>, path: &str) -> Result<Vec<Point>> {
+    let ty = map
+        .get("type")
+        .and_then(Value::as_str)
+        .ok_or_else(|| Error::invalid(join(path, "type"), "must be a string (a GeoJSON type)"))?;
+    match ty {
+        "Polygon" => {
+            only_keys(map, &["type", "coordinates", "bbox"], path)?;
+            let coords = map
+                .get("coordinates")
+                .ok_or_else(|| Error::invalid(join(path, "coordinates"), "is missing"))?;
+            geojson_rings(coords, &join(path, "coordinates"))
+        }
+        "MultiPolygon" => {
+            only_keys(map, &["type", "coordinates", "bbox"], path)?;
+            let field = join(path, "coordinates");
+            let polys = map
+                .get("coordinates")
+                .and_then(Value::as_array)
+                .ok_or_else(|| Error::invalid(&field, "must be an array of polygons"))?;
+            if polys.len() != 1 {
+                return Err(Error::invalid(
+                    &field,
+                    format!(
+                        "holds {} polygons; give one polygon (one object)",
+                        polys.len()
+                    ),
+                ));
+            }
+            geojson_rings(&polys[0], &format!("{field}[0]"))
+        }
+        "Feature" => {
+            only_keys(map, &["type", "geometry", "properties", "id", "bbox"], path)?;
+            let field = join(path, "geometry");
+            let g = map
+                .get("geometry")
+                .ok_or_else(|| Error::invalid(&field, "is missing"))?;
+            geojson(object(g, &field)?, &field)
+        }
+        other => Err(Error::invalid(
+            join(path, "type"),
+            format!(
+                "is the GeoJSON type {}; expected \"Polygon\" (or a Feature or a MultiPolygon of one polygon)",
+                shown(&Value::from(other))
+            ),
+        )),
+    }
+}
+
+/// A WKT string: a POLYGON, or a MULTIPOLYGON of one polygon.
+fn wkt(text: &str, path: &str) -> Result<Vec<Point>> {
+    use wkt::Wkt;
+    let geometry: Wkt<f64> = text.trim().parse().map_err(|e| {
+        Error::invalid(
+            path,
+            format!(
+                "is a string but not valid WKT ({e}); expected \"POLYGON ((x y, …))\", an array of [x, y], a GeoJSON Polygon or {{\"exterior\": […]}}"
+            ),
+        )
+    })?;
+    let polygon = match geometry {
+        Wkt::Polygon(p) => p,
+        Wkt::MultiPolygon(m) => {
+            let (mut polys, _) = m.into_inner();
+            if polys.len() != 1 {
+                return Err(Error::invalid(
+                    path,
+                    format!(
+                        "is a WKT MULTIPOLYGON of {} polygons; give one polygon",
+                        polys.len()
+                    ),
+                ));
+            }
+            polys.remove(0)
+        }
+        other => {
+            let name = format!("{other}");
+            let name = name.split(['(', ' ']).next().unwrap_or("").to_string();
+            return Err(Error::invalid(
+                path,
+                format!("is a WKT {name}; expected a POLYGON"),
+            ));
+        }
+    };
+    let rings = polygon.rings();
+    match rings.len() {
+        0 => Err(Error::invalid(path, "is an empty WKT POLYGON")),
+        1 => Ok(rings[0].coords().iter().map(|c| [c.x, c.y]).collect()),
+        n => Err(Error::invalid(
+            path,
+            format!("has {} interior rings: {HOLES}", n - 1),
+        )),
+    }
+}
+
+/// The vertices of `polygon` in any of its forms (see the module docs), uncleaned.
+pub fn vertices(v: &Value, path: &str) -> Result<Vec<Point>> {
+    match v {
+        Value::Array(_) => points(v, path, false),
+        Value::String(s) => wkt(s, path),
+        Value::Object(map) => {
+            if map.contains_key("type") {
+                return geojson(map, path);
+            }
+            if map.contains_key("file") {
+                return Err(Error::invalid(
+                    join(path, "file"),
+                    "files are read by the grasp2d command line and Python package; this \
+                     front end takes the polygon itself (an array of [x, y], WKT or GeoJSON)",
+                ));
+            }
+            only_keys(map, &["exterior", "holes"], path)?;
+            if let Some(h) = map.get("holes") {
+                match h {
+                    Value::Array(a) if a.is_empty() => {}
+                    Value::Null => {}
+                    _ => return Err(Error::invalid(join(path, "holes"), HOLES)),
+                }
+            }
+            let ext = map
+                .get("exterior")
+                .ok_or_else(|| Error::invalid(join(path, "exterior"), "is missing"))?;
+            points(ext, &join(path, "exterior"), false)
+        }
+        other => Err(Error::invalid(
+            path,
+            format!(
+                "must be an array of [x, y], a WKT string, a GeoJSON Polygon or {{\"exterior\": […]}}, got {}",
+                kind(other)
+            ),
+        )),
+    }
+}
+
+/// The polygon of a document (`polygon`, `center_of_mass`, `simplify`, and
+/// `snap_tolerance` when the document has contacts), cleaned and validated.
+pub fn read(map: &Map<String, Value>, path: &str) -> Result<Outline> {
+    let p = join(path, "polygon");
+    let raw = map
+        .get("polygon")
+        .ok_or_else(|| Error::invalid(&p, "is missing"))?;
+    let input = vertices(raw, &p)?;
+    let simplify = optional_number(map, "simplify", path)?;
+    let cleaned = clean(&input, simplify).map_err(|e| rename(e, path, None))?;
+    let com = match map.get("center_of_mass") {
+        None | Some(Value::Null) => None,
+        Some(v) => Some(point(v, &join(path, "center_of_mass"))?),
+    };
+    let polygon = cleaned
+        .polygon(com)
+        .map_err(|e| rename(e, path, Some(&cleaned)))?;
+    let snap_tolerance = match optional_number(map, "snap_tolerance", path)? {
+        Some(t) => Some(grasp2d::error::non_negative(
+            join(path, "snap_tolerance"),
+            t,
+        )?),
+        None => None,
+    };
+    Ok(Outline {
+        polygon,
+        cleaned,
+        snap_tolerance,
+    })
+}
+
+/// The core's errors name `polygon[j]` (for [`Polygon::new`], `j` a cleaned vertex) and
+/// `simplify`: the vertex is renamed to the input vertex it is (and so is a vertex a reason
+/// says it repeats), and the field is put under the document's path.
+fn rename(e: Error, path: &str, cleaned: Option<&Cleaned>) -> Error {
+    let e = match (e, cleaned) {
+        (Error::InvalidInput { field, reason }, Some(c)) => {
+            let input_index =
+                |j: &str| j.parse::<usize>().ok().and_then(|j| c.kept.get(j).copied());
+            let field = match field
+                .strip_prefix("polygon[")
+                .and_then(|r| r.split_once(']'))
+                .and_then(|(j, rest)| Some((input_index(j)?, rest)))
+            {
+                Some((i, rest)) => format!("polygon[{i}]{rest}"),
+                None => field,
+            };
+            let reason = match reason
+                .strip_prefix("repeats vertex ")
+                .and_then(|r| r.split_once(' '))
+                .and_then(|(j, rest)| Some((input_index(j)?, rest)))
+            {
+                Some((i, rest)) => format!("repeats vertex {i} {rest}"),
+                None => reason,
+            };
+            Error::InvalidInput { field, reason }
+        }
+        (e, _) => e,
+    };
+    if path.is_empty() {
+        e
+    } else {
+        e.within(path)
+    }
+}
+
+/// One contact on the polygon: `{"edge": i, "t": t}` or `{"point": [x, y]}` (snapped to
+/// the nearest edge, within `snap_tolerance`, default [`grasp2d::tolerances::SNAP`] × the
+/// polygon's extent). `path` names the contact, e.g. `contacts[2]`.
+pub fn contact(outline: &Outline, item: &Value, path: &str) -> Result<(Edge, f64)> {
+    let cm = object(item, path)?;
+    only_keys(cm, &["edge", "t", "point"], path)?;
+    if let Some(p) = cm.get("point") {
+        if cm.contains_key("edge") || cm.contains_key("t") {
+            return Err(Error::invalid(
+                path,
+                "give either point or edge and t, not both",
+            ));
+        }
+        let field = join(path, "point");
+        let p = point(p, &field)?;
+        return outline.polygon.snap(p, outline.snap_tolerance, &field);
+    }
+    let e = outline
+        .polygon
+        .edge_checked(crate::fields::index(cm, "edge", path)?, &join(path, "edge"))?;
+    let t = e.check_t(number(cm, "t", path)?, &join(path, "t"))?;
+    Ok((e, t))
+}
+
+/// A contact in an answer: `{"edge", "t", "point"}`.
+pub fn contact_answer(edge: &Edge, t: f64) -> Value {
+    json!({"edge": edge.index, "t": t, "point": edge.point_at(t)})
+}

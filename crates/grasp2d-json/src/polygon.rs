@@ -1,0 +1,145 @@
+//! `grasp2d polygon`: import and clean a polygon only, and say what became of it.
+//!
+//! Document: `{"polygon": …, "center_of_mass"?: [x, y], "simplify"?: tol}` (`polygon` in any
+//! form of [`crate::outline`]). Answer: `{"polygon": the cleaned vertices, "holes": [],
+//! "center_of_mass", "area", "lambda": 1, "counter_clockwise", "input_vertices": n,
+//! "vertex_map": [for each input vertex, the polygon vertex it became, or null when merged or
+//! simplified away], "edges": [{"index", "from", "to", "length", "normal" (inward, unit),
+//! "alpha" (its direction), "from_vertices" (the input vertices along the edge, both ends
+//! included)}]}`. The edge indices are the ones every other polygon-form document uses.
+
+use crate::fields::{object, only_keys};
+use crate::outline::{read, POLYGON_KEYS};
+use grasp2d::error::Result;
+use serde_json::{json, Value};
+
+/// Solve one `polygon` document.
+pub fn solve_document(doc: &Value) -> Result<Value> {
+    let map = object(doc, "")?;
+    only_keys(map, POLYGON_KEYS, "")?;
+    let outline = read(map, "")?;
+    let poly = &outline.polygon;
+    let inputs = outline.cleaned.edge_inputs();
+    let edges: Vec<Value> = poly
+        .edges()
+        .iter()
+        .zip(inputs)
+        .map(|(e, from)| {
+            json!({
+                "index": e.index,
+                "from": e.start,
+                "to": e.end,
+                "length": e.length,
+                "normal": [e.alpha.cos(), e.alpha.sin()],
+                "alpha": e.alpha,
+                "from_vertices": from,
+            })
+        })
+        .collect();
+    Ok(json!({
+        "polygon": poly.vertices(),
+        "holes": [],
+        "center_of_mass": poly.center_of_mass(),
+        "area": poly.area(),
+        "lambda": 1.0,
+        "counter_clockwise": poly.is_counter_clockwise(),
+        "input_vertices": outline.cleaned.input_len,
+        "vertex_map": outline.cleaned.vertex_map(),
+        "edges": edges,
+    }))
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::run;
+    use serde_json::{json, Value};
+
+    fn polygon(doc: Value) -> Value {
+        serde_json::from_str(&run("polygon", &doc.to_string()).unwrap()).unwrap()
+    }
+
+    fn err(doc: Value) -> String {
+        run("polygon", &doc.to_string()).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn every_form_gives_the_same_polygon() {
+        let ring = json!([[0, 0], [4, 0], [4, 3], [2, 3], [0, 3], [0, 0]]);
+        let forms = [
+            ring.clone(),
+            json!("POLYGON ((0 0, 4 0, 4 3, 2 3, 0 3, 0 0))"),
+            json!("MULTIPOLYGON (((0 0, 4 0, 4 3, 2 3, 0 3, 0 0)))"),
+            json!({"type": "Polygon", "coordinates": [ring]}),
+            json!({"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [ring]}}),
+            json!({"exterior": ring, "holes": []}),
+        ];
+        let first = polygon(json!({"polygon": forms[0]}));
+        assert_eq!(
+            first["polygon"],
+            json!([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]])
+        );
+        assert_eq!(first["vertex_map"], json!([0, 1, 2, null, 3, 0]));
+        assert_eq!(first["edges"][2]["from_vertices"], json!([2, 3, 4]));
+        let n = &first["edges"][0]["normal"];
+        assert!(n[0].as_f64().unwrap().abs() < 1e-15 && n[1] == 1.0, "{n}");
+        assert_eq!(first["area"], 12.0);
+        assert_eq!(first["center_of_mass"], json!([2.0, 1.5]));
+        for f in &forms[1..] {
+            assert_eq!(polygon(json!({"polygon": f})), first, "{f}");
+        }
+    }
+
+    #[test]
+    fn holes_and_bad_forms_are_named() {
+        let hole = "POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 2 1, 2 2, 1 1))";
+        assert!(err(json!({"polygon": hole}))
+            .starts_with("polygon: has 1 interior rings: holes are not supported yet"));
+        assert!(err(json!({"polygon": {"exterior": [[0, 0], [1, 0], [0, 1]], "holes": [[[0.1, 0.1], [0.2, 0.1], [0.1, 0.2]]]}}))
+            .starts_with("polygon.holes: holes are not supported yet"));
+        assert!(err(json!({"polygon": {"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [0, 1]], [[0.1, 0.1], [0.2, 0.1], [0.1, 0.2]]]}}))
+            .starts_with("polygon.coordinates: has 1 interior rings: holes"));
+        assert!(err(json!({"polygon": "POLYGON ((0 0, 1 0"}))
+            .starts_with("polygon: is a string but not valid WKT"));
+        assert!(err(json!({"polygon": "LINESTRING (0 0, 1 0, 0 1)"}))
+            .starts_with("polygon: is a WKT LINESTRING"));
+        assert!(
+            err(json!({"polygon": {"type": "Point", "coordinates": [0, 0]}}))
+                .starts_with("polygon.type: is the GeoJSON type \"Point\"")
+        );
+        assert!(err(json!({"polygon": {"file": "x.svg"}}))
+            .starts_with("polygon.file: files are read by"));
+        assert!(err(json!({"polygon": [[0, 0], [1, 0], [0, "x"]]}))
+            .starts_with("polygon[2][1]: must be a number"));
+        assert!(err(
+            json!({"polygon": {"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [0, null]]]}})
+        )
+        .starts_with("polygon.coordinates[0][2][1]"));
+        assert!(err(json!({"polygon": 5}))
+            .starts_with("polygon: must be an array of [x, y], a WKT string"));
+        assert!(
+            err(json!({"polygon": [[0, 0], [1, 0], [0, 1]], "simplify": -1}))
+                .starts_with("simplify: must be finite and non-negative")
+        );
+        assert!(
+            err(json!({"polygon": [[0, 0], [1, 0], [0, 1]], "snap_tolerance": 1}))
+                .starts_with("snap_tolerance: unknown field")
+        );
+        // Polygon::new's vertex numbers are the input's: vertex 5 repeats vertex 1.
+        let e =
+            err(json!({"polygon": [[0, 0], [0.5, 0], [1, 0], [1, 1], [0, 1], [1, 0], [0.5, 0.5]]}));
+        assert!(e.starts_with("polygon[5]: repeats vertex 2"), "{e}");
+    }
+
+    #[test]
+    fn simplify_drops_vertices_within_the_tolerance() {
+        let doc =
+            json!({"polygon": [[0, 0], [0.5, -0.01], [1, 0], [1, 1], [0, 1]], "simplify": 0.02});
+        let v = polygon(doc);
+        assert_eq!(v["polygon"].as_array().unwrap().len(), 4);
+        assert_eq!(v["vertex_map"], json!([0, null, 1, 2, 3]));
+        assert_eq!(v["edges"][0]["from_vertices"], json!([0, 1, 2]));
+        let doc =
+            json!({"polygon": [[0, 0], [0.5, -0.01], [1, 0], [1, 1], [0, 1]], "simplify": 100});
+        assert!(err(doc).starts_with("simplify: 100 leaves"));
+    }
+}
