@@ -52,16 +52,17 @@ $(BIN)/python:
 
 # The build runs in pip's isolated environment with maturin from PyPI; cargo keeps its
 # work in target/, so a re-install after a change is an incremental build.
+# With the `io` extra (files: SVG, DXF; shapely), which the tests use.
 $(VENV)/.installed: $(BIN)/python $(SOURCES)
-	$(PIP) install .
+	$(PIP) install '.[io]'
 	touch $@
 
-# The `test` extra of pyproject.toml (pytest, hypothesis, scipy, ruff), read from the file
-# itself so the list lives in one place.
+# The `test` and `io` extras of pyproject.toml (pytest, hypothesis, scipy, ruff; shapely,
+# ezdxf, svgelements), read from the file itself so the lists live in one place.
 $(VENV)/.test-deps: $(BIN)/python pyproject.toml
 	$(BIN)/python -c "import tomllib; \
 		deps = tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']; \
-		print('\n'.join(deps['test']))" > $(VENV)/test-requirements.txt
+		print('\n'.join(deps['test'] + deps['io']))" > $(VENV)/test-requirements.txt
 	$(PIP) install -r $(VENV)/test-requirements.txt
 	touch $@
 

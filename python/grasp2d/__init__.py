@@ -6,6 +6,8 @@ Functions over simple objects — lists, dicts, numpy arrays — backed by a Rus
 * :func:`fourth_finger_batch` — the same for n problems given as numpy arrays;
 * :func:`regions` — maximal force-closure independent regions of friction contacts;
 * :func:`check` — force-closure test and Ferrari-Canny quality of a grasp;
+* :func:`polygon`, :func:`load_polygon` — a polygon from an array, WKT, GeoJSON, shapely, or
+  an SVG, DXF, WKT or GeoJSON file, cleaned (closing repeats, collinear edges), with its edges;
 * :func:`run` — any command of the ``grasp2d`` command line on a JSON document;
 * :func:`paper_object` — the octagon of the papers' examples.
 
@@ -18,10 +20,13 @@ from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError, __versi
 from grasp2d.api import (
     Answer,
     BatchResult,
+    CleanPolygon,
     check,
     fourth_finger,
     fourth_finger_batch,
+    load_polygon,
     paper_object,
+    polygon,
     regions,
     run,
 )
@@ -30,13 +35,16 @@ __all__ = [
     "MAX_DOCUMENT_BYTES",
     "Answer",
     "BatchResult",
+    "CleanPolygon",
     "Grasp2dError",
     "SolverError",
     "__version__",
     "check",
     "fourth_finger",
     "fourth_finger_batch",
+    "load_polygon",
     "paper_object",
+    "polygon",
     "regions",
     "run",
 ]

@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from grasp2d import _polygon_io
 from grasp2d._core import Grasp2dError
 
 
@@ -108,12 +109,17 @@ def to_json_value(value: Any, field: str, _depth: int = 0, _open: frozenset = fr
         return [
             to_json_value(item, f"{field}[{i}]", _depth + 1, inner) for i, item in enumerate(items)
         ]
+    if hasattr(value, "__geo_interface__"):  # shapely, geopandas, …: GeoJSON or a ring
+        return to_json_value(_polygon_io.geo_value(value, field or "document"), field, _depth + 1)
     raise invalid(field, f"cannot be converted to JSON (type {type(value).__name__})")
 
 
-def dumps(document: Any) -> str:
-    """The JSON text of ``document`` (a dict, or a list of dicts for several problems)."""
-    return json.dumps(to_json_value(document, ""), allow_nan=False)
+def dumps(document: Any, base: str | None = None) -> str:
+    """The JSON text of ``document`` (a dict, or a list of dicts for several problems), with
+    each ``"polygon": {"file": PATH}`` read (PATH relative to ``base``, default the working
+    directory; :mod:`grasp2d._polygon_io`)."""
+    doc = _polygon_io.resolve_document(to_json_value(document, ""), base)
+    return json.dumps(doc, allow_nan=False)
 
 
 def records(items: Any, field: str, keys: Sequence[str], required: int | None = None) -> list:

@@ -10,23 +10,27 @@ from __future__ import annotations
 
 import json
 import numbers
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, cast
 
 import numpy as np
 
-from grasp2d import _core
+from grasp2d import _core, _polygon_io
 from grasp2d._answer import Answer, wrap
 from grasp2d._document import dumps, invalid, record, records
 
 __all__ = [
     "Answer",
     "BatchResult",
+    "CleanPolygon",
     "check",
     "fourth_finger",
     "fourth_finger_batch",
+    "load_polygon",
     "paper_object",
+    "polygon",
     "regions",
     "run",
 ]
@@ -37,9 +41,10 @@ Document = Mapping[str, Any] | Sequence[Mapping[str, Any]] | str
 def run(command: str, document: Document) -> Answer | list:
     """Run a command of the command line on a document and return the answer.
 
-    ``command`` is ``"fourth-finger"``, ``"regions"`` or ``"check"``; ``document`` is a dict
-    (one problem), a list of dicts (one answer per problem) or the JSON text itself. This is
-    exactly what ``grasp2d COMMAND FILE`` does.
+    ``command`` is ``"fourth-finger"``, ``"regions"``, ``"check"`` or ``"polygon"``;
+    ``document`` is a dict (one problem), a list of dicts (one answer per problem) or the JSON
+    text itself. This is exactly what ``grasp2d COMMAND FILE`` does. A ``"polygon": {"file":
+    PATH}`` is read here (PATH relative to the working directory).
 
     >>> doc = {"fingers": [{"alpha": 0.0, "tau": 0.2}, {"alpha": 2.774, "tau": 1.0},
     ...                    {"alpha": 1.570, "tau": 0.4}],
@@ -47,7 +52,7 @@ def run(command: str, document: Document) -> Answer | list:
     >>> round(run("fourth-finger", doc).tau_opt, 3)
     -0.938
     """
-    text = document if isinstance(document, str) else dumps(document)
+    text = _polygon_io.resolve_text(document, None) if isinstance(document, str) else dumps(document)
     return wrap(json.loads(_core.run(command, text)))
 
 
@@ -230,6 +235,83 @@ def check(
         document = {"polygon": polygon, "contacts": records(contacts, "contacts", ("edge", "t"))}
     return cast(
         Answer, run("check", _friction_options(document, mu, lambda_, convention, center_of_mass))
+    )
+
+
+def polygon(
+    polygon: Any, *, center_of_mass: Sequence[float] | None = None, simplify: float | None = None
+) -> Answer:
+    """Import and clean a polygon only, as ``grasp2d polygon``.
+
+    ``polygon`` is any form a document takes: an (n, 2) array (a closing repeat of the first
+    vertex is dropped), WKT text, a GeoJSON Polygon, ``{"exterior": …}``, ``{"file": PATH}``
+    (.svg, .dxf, .wkt, .geojson, .json; needs ``grasp2d[io]`` for SVG and DXF) or a shapely
+    geometry. Collinear vertices are merged; ``simplify`` = tol drops vertices within tol
+    (Douglas–Peucker). Returns an :class:`Answer` with ``polygon`` (the cleaned vertices),
+    ``holes`` (empty), ``center_of_mass``, ``area``, ``lambda``, ``counter_clockwise``,
+    ``input_vertices``, ``vertex_map`` (per input vertex, the polygon vertex it became, or
+    ``None``) and ``edges`` (``index``, ``from``, ``to``, ``length``, ``normal``, ``alpha``,
+    ``from_vertices``).
+
+    >>> p = polygon([[0, 0], [2, 0], [4, 0], [4, 3], [0, 3], [0, 0]])
+    >>> p.polygon, p.area, p.vertex_map
+    ([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]], 12.0, [0, None, 1, 2, 3, 0])
+    """
+    document: dict[str, Any] = {"polygon": polygon}
+    if center_of_mass is not None:
+        document["center_of_mass"] = center_of_mass
+    if simplify is not None:
+        document["simplify"] = simplify
+    return cast(Answer, run("polygon", document))
+
+
+@dataclass(frozen=True)
+class CleanPolygon:
+    """A polygon as grasp2d uses it (:func:`load_polygon`): ``vertices`` (n×2, read-only),
+    ``center_of_mass``, ``area``, ``edges`` (one :class:`Answer` per edge: ``index``,
+    ``from``, ``to``, ``length``, ``normal``, ``alpha``, ``from_vertices``), ``vertex_map``
+    and ``answer`` (the whole answer of ``grasp2d polygon``). It can be given as
+    ``polygon`` to every function (through ``__geo_interface__``, like a shapely Polygon)."""
+
+    vertices: np.ndarray
+    center_of_mass: np.ndarray
+    area: float
+    edges: list
+    vertex_map: list
+    answer: Answer
+
+    @property
+    def __geo_interface__(self) -> dict:
+        ring = [*self.vertices.tolist(), self.vertices[0].tolist()]
+        return {"type": "Polygon", "coordinates": [ring]}
+
+
+def load_polygon(
+    source: Any, simplify: float | None = None, center_of_mass: Sequence[float] | None = None
+) -> CleanPolygon:
+    """Read and clean a polygon: a file name (str or path: .svg, .dxf, .wkt, .geojson, .json),
+    WKT text (a str starting with ``POLYGON`` or ``MULTIPOLYGON``), a shapely geometry, an
+    (n, 2) array or any other form of :func:`polygon`.
+
+    >>> sq = load_polygon("POLYGON ((0 0, 1 0, 1 1, 0.5 1, 0 1, 0 0))")
+    >>> sq.vertices.tolist(), sq.area, [e.from_vertices for e in sq.edges][2]
+    ([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], 1.0, [2, 3, 4])
+    """
+    if isinstance(source, os.PathLike) or (
+        isinstance(source, str)
+        and not source.lstrip().upper().startswith(("POLYGON", "MULTIPOLYGON"))
+    ):
+        source = {"file": os.fspath(source)}
+    a = polygon(source, center_of_mass=center_of_mass, simplify=simplify)
+    vertices = np.asarray(a.polygon, dtype=float)
+    vertices.flags.writeable = False
+    return CleanPolygon(
+        vertices=vertices,
+        center_of_mass=np.asarray(a.center_of_mass, dtype=float),
+        area=float(a.area),
+        edges=list(a.edges),
+        vertex_map=list(a.vertex_map),
+        answer=a,
     )
 
 

@@ -24,7 +24,7 @@ import sys
 from collections.abc import Callable, Sequence
 from typing import NoReturn
 
-from grasp2d import _core
+from grasp2d import _core, _polygon_io
 from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError
 
 EXIT_OK = 0
@@ -42,11 +42,13 @@ DOCUMENT_COMMANDS = {
     "fourth-finger": "optimal position of a fourth frictionless finger (paper 000)",
     "regions": "maximal force-closure independent regions of friction contacts (paper 001)",
     "check": "force-closure test and Ferrari-Canny quality of a grasp",
+    "polygon": "import and clean a polygon (array, WKT, GeoJSON, or an SVG/DXF/WKT/GeoJSON "
+    "file): its edges, normals, centre of mass and area",
 }
 
 
 # The commands with a figure (``--plot FILE``, drawn by grasp2d.plot).
-PLOT_COMMANDS = ("fourth-finger", "regions")
+PLOT_COMMANDS = ("fourth-finger", "regions", "polygon")
 
 
 class InputError(Exception):
@@ -101,6 +103,8 @@ def read_document(path: str) -> str:
 def run_document(args: argparse.Namespace) -> int:
     """``grasp2d COMMAND FILE``: the answer of the Rust front end, printed as it comes."""
     text = read_document(args.file)
+    # "polygon": {"file": PATH} is read here, PATH relative to the document's directory.
+    text = _polygon_io.resolve_text(text, None if args.file == "-" else os.path.dirname(args.file))
     if getattr(args, "plot", None) is not None:
         # One solve for the answer and the figures, drawn before the answer is printed: a
         # plot that cannot be written is bad input, with nothing on stdout.

@@ -17,10 +17,11 @@ from tqdm import tqdm
 
 from grasp2d import _core
 from grasp2d._answer import wrap
-from grasp2d._document import invalid
+from grasp2d._document import dumps, invalid
 from grasp2d.api import run
 from grasp2d.plot.paper000 import fourth_finger_figure
 from grasp2d.plot.paper001 import regions_figure
+from grasp2d.plot.polygon import polygon_figure
 
 #: Points of the D(τ4) curves the combined figures ask the solver for.
 PROFILE_SAMPLES = 401
@@ -28,6 +29,7 @@ PROFILE_SAMPLES = 401
 FIGURES: dict[str, Callable[[Mapping, Any], Figure]] = {
     "fourth-finger": fourth_finger_figure,
     "regions": regions_figure,
+    "polygon": polygon_figure,
 }
 
 PLOT_FORMATS = (".png", ".svg")
@@ -106,7 +108,7 @@ def write_plots(
     bar = progress(len(problems), f"grasp2d: plotting to {path}")
     try:
         for problem, answer, out in zip(problems, answers, paths, strict=True):
-            fig = FIGURES[command](problem, answer)
+            fig = FIGURES[command](_plain_problem(command, problem, answer), answer)
             try:
                 temporary.append(_temporary(out))
                 fig.savefig(temporary[-1], dpi=100, format=os.path.splitext(out)[1][1:].lower())
@@ -127,6 +129,24 @@ def write_plots(
     finally:
         bar.close()
     return paths
+
+
+def _plain_problem(command: str, problem: Any, answer: Any) -> Any:
+    """The problem as the figures read it: its polygon as the cleaned vertex array (any form
+    of ``polygon``: WKT, GeoJSON, a closed ring, collinear vertices; the edge numbers of the
+    answer are the cleaned polygon's) and, for fourth-finger, its fingers as the answer's
+    ``{"edge", "t", "point"}`` (a finger may be given as a point)."""
+    if command == "polygon" or not isinstance(problem, Mapping) or "polygon" not in problem:
+        return problem
+    plain = dict(problem)
+    request = {"polygon": problem["polygon"]}
+    if problem.get("simplify") is not None:
+        request["simplify"] = problem["simplify"]
+    plain["polygon"] = json.loads(_core.run("polygon", dumps(request)))["polygon"]
+    fingers = answer.get("fingers") if isinstance(answer, Mapping) else None
+    if command == "fourth-finger" and fingers is not None:
+        plain["fingers"] = [{"edge": f["edge"], "t": f["t"]} for f in fingers]
+    return plain
 
 
 def _with_samples(problems: list) -> list:

@@ -268,7 +268,8 @@ impl Polygon {
         if best_t == 1.0 {
             (best, best_t) = ((best + 1) % n, 0.0);
         }
-        (best, best_t, best_d)
+        // + 0.0: a clamped −0.0 is written as 0.
+        (best, best_t + 0.0, best_d)
     }
 
     /// The contact at point `p`: the nearest edge and the parameter there ([`Self::nearest_edge`]),

@@ -1,0 +1,64 @@
+"""The figure of ``grasp2d polygon``: the cleaned polygon with its edge numbers, inward
+normals and centre of mass, legible for large outlines."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.patches import Polygon
+
+from grasp2d.plot._common import _get
+
+#: At most this many edges are numbered; beyond it every k-th edge is (k the smallest that
+#: keeps the count below), and the numbered edges are marked with a tick.
+MAX_LABELS = 60
+
+
+def label_step(n: int, most: int = MAX_LABELS) -> int:
+    """Number every k-th edge of ``n``: k = 1 up to ``most`` edges, then ⌈n / most⌉."""
+    return 1 if n <= most else math.ceil(n / most)
+
+
+def polygon_figure(document: Mapping, answer: Any, title: str | None = None) -> Figure:
+    """The polygon of a ``polygon`` answer: its edges, each numbered (every k-th one beyond
+    :data:`MAX_LABELS` edges, see :func:`label_step`) beside its middle, outside, with a
+    short inward normal; its vertices and centre of mass. An SVG file of it zooms."""
+    v = np.asarray(_get(answer, "polygon"), dtype=float)
+    edges = _get(answer, "edges")
+    com = np.asarray(_get(answer, "center_of_mass"), dtype=float)
+    n = len(v)
+    size = float(np.max(np.ptp(v, axis=0)))
+    big = n > MAX_LABELS
+    fig = Figure(figsize=(9, 8) if big else (7, 6))
+    ax = fig.add_subplot()
+    ax.add_patch(Polygon(v, closed=True, facecolor="0.93", edgecolor="0.2", lw=0.8 if big else 1.2))
+    ax.plot(v[:, 0], v[:, 1], "o", ms=1.5 if big else 3, color="0.25")
+    ax.plot(*com, marker="+", color="k", ms=10, mew=1.5, ls="none")
+    ax.annotate("CM", com, xytext=(5, -11), textcoords="offset points", fontsize=8)
+    step = label_step(n)
+    font = 8 if n <= MAX_LABELS // 2 else 6
+    for e in edges[::step]:
+        a, b = np.asarray(e["from"]), np.asarray(e["to"])
+        normal = np.asarray(e["normal"])
+        mid = (a + b) / 2
+        ax.plot(*np.c_[mid, mid + 0.03 * size * normal], color="tab:blue", lw=0.8)
+        ax.text(*(mid - 0.035 * size * normal), str(e["index"]), ha="center", va="center",
+                fontsize=font, color="0.15")
+    note = f", numbered in steps of {step}" if step > 1 else ""
+    ax.set_title(
+        title
+        or f"{n} edges (from {_get(answer, 'input_vertices')} input vertices){note}; "
+        f"area {_get(answer, 'area'):.6g}",
+        fontsize=10,
+    )
+    pad = 0.08 * size
+    ax.set_xlim(v[:, 0].min() - pad, v[:, 0].max() + pad)
+    ax.set_ylim(v[:, 1].min() - pad, v[:, 1].max() + pad)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    return fig
