@@ -226,7 +226,9 @@ def _read_svg(path: str, field: str, tol: float | None) -> Any:
     for element in svg.elements():
         if not isinstance(element, se.Shape) or isinstance(element, se.SimpleLine):
             continue
-        p = element if isinstance(element, se.Path) else se.Path(element)
+        # A shape as a path, with its transform applied (reify: the coordinates it is drawn at).
+        p = se.Path(element)
+        p.reify()
         for sub in p.as_subpaths():
             segs = [s for s in sub if not isinstance(s, se.Move)]
             if not segs:
