@@ -13,7 +13,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import baseline
 import ezdxf
 import numpy as np
 import pytest
@@ -21,6 +20,7 @@ import shapely
 from shapely.geometry import LinearRing, LineString, Point
 from shapely.geometry import Polygon as ShapelyPolygon
 
+import baseline
 import grasp2d
 from grasp2d import _polygon_io
 
@@ -80,7 +80,11 @@ def independent_quality(vertices, points) -> float:
     ring = np.array(poly.exterior.coords)
     alpha, tau = [], []
     for p in points:
-        k = int(np.argmin([LineString(ring[i : i + 2]).distance(Point(p)) for i in range(len(ring) - 1)]))
+        k = int(
+            np.argmin(
+                [LineString(ring[i : i + 2]).distance(Point(p)) for i in range(len(ring) - 1)]
+            )
+        )
         d = ring[k + 1] - ring[k]
         n = np.array([-d[1], d[0]]) / np.hypot(*d)  # inward: left of a counter-clockwise edge
         alpha.append(math.atan2(n[1], n[0]))
@@ -122,8 +126,9 @@ def test_some_outline_is_force_closure():
 def test_every_form_gives_the_same_fourth_finger(name, tmp_path):
     vertices = OUTLINES[name]
     exterior = ShapelyPolygon(vertices).exterior
-    fingers = [{"point": list(exterior.interpolate(f, normalized=True).coords[0])}
-               for f in FRACTIONS[:3]]
+    fingers = [
+        {"point": list(exterior.interpolate(f, normalized=True).coords[0])} for f in FRACTIONS[:3]
+    ]
     target = ShapelyPolygon(vertices).exterior.interpolate(0.7, normalized=True)
     first = None
     for form, polygon in forms(vertices, tmp_path).items():
@@ -149,7 +154,9 @@ def test_points_and_edges_give_the_same_answer():
         polygon=v, fingers=[(0, 0.5), (4, 0.5), (6, 0.4)], fourth_edge=5, center_of_mass=[0, 0]
     )
     points = [{"point": f.point} for f in by_edge.fingers]
-    by_point = grasp2d.fourth_finger(polygon=v, fingers=points, fourth_edge=5, center_of_mass=[0, 0])
+    by_point = grasp2d.fourth_finger(
+        polygon=v, fingers=points, fourth_edge=5, center_of_mass=[0, 0]
+    )
     assert by_point.quality == pytest.approx(by_edge.quality, rel=1e-12)
     assert by_point.point == pytest.approx(by_edge.point, rel=1e-12)
     assert [f.t for f in by_point.fingers] == pytest.approx([0.5, 0.5, 0.4], rel=1e-12)
@@ -158,10 +165,18 @@ def test_points_and_edges_give_the_same_answer():
 
 def test_a_point_off_the_polygon_is_refused_with_the_tolerance():
     sq = [[0, 0], [1, 0], [1, 1], [0, 1]]
-    with pytest.raises(grasp2d.Grasp2dError, match=r"^contacts\[1\]\.point: .* farther than the snap tolerance"):
+    with pytest.raises(
+        grasp2d.Grasp2dError, match=r"^contacts\[1\]\.point: .* farther than the snap tolerance"
+    ):
         grasp2d.check(polygon=sq, contacts=[{"point": [0.5, 0]}, {"point": [0.5, 0.5]}])
-    a = grasp2d.run("check", {"polygon": sq, "snap_tolerance": 0.01,
-                              "contacts": [{"point": [0.5, -0.005]}, {"point": [0.5, 1.0]}]})
+    a = grasp2d.run(
+        "check",
+        {
+            "polygon": sq,
+            "snap_tolerance": 0.01,
+            "contacts": [{"point": [0.5, -0.005]}, {"point": [0.5, 1.0]}],
+        },
+    )
     assert [c.edge for c in a.contacts] == [0, 2]
     assert a.contacts[0].point == [0.5, 0.0]
     with pytest.raises(grasp2d.Grasp2dError, match=r"^contacts\[0\]: give either point or edge"):
@@ -175,7 +190,9 @@ def test_collinear_vertices_are_merged_and_mapped():
     assert a.edges[0].from_vertices == [0, 1, 2]
     assert a.edges[0].length == 60
     assert a.area == pytest.approx(ShapelyPolygon(OUTLINES["bracket"]).area)
-    assert a.center_of_mass == pytest.approx(list(ShapelyPolygon(OUTLINES["bracket"]).centroid.coords[0]))
+    assert a.center_of_mass == pytest.approx(
+        list(ShapelyPolygon(OUTLINES["bracket"]).centroid.coords[0])
+    )
     assert a.holes == [] and a.input_vertices == 7 and a["lambda"] == 1
 
 
@@ -244,11 +261,17 @@ def test_svg_circle_and_ellipse_within_the_tolerance(tmp_path, tolerance):
 
 def test_svg_beziers_within_the_tolerance(tmp_path):
     d = "M 0 0 L 100 0 C 130 30 70 70 100 100 Q 50 160 0 100 Z"
-    (tmp_path / "q.svg").write_text(f'<svg xmlns="http://www.w3.org/2000/svg"><path d="{d}"/></svg>')
+    (tmp_path / "q.svg").write_text(
+        f'<svg xmlns="http://www.w3.org/2000/svg"><path d="{d}"/></svg>'
+    )
     p = grasp2d.load_polygon({"file": str(tmp_path / "q.svg"), "tolerance": 0.01})
     t = np.linspace(0, 1, 3000)[:, None]
-    cubic = ((1 - t) ** 3 * [100, 0] + 3 * (1 - t) ** 2 * t * [130, 30]
-             + 3 * (1 - t) * t**2 * [70, 70] + t**3 * [100, 100])
+    cubic = (
+        (1 - t) ** 3 * [100, 0]
+        + 3 * (1 - t) ** 2 * t * [130, 30]
+        + 3 * (1 - t) * t**2 * [70, 70]
+        + t**3 * [100, 100]
+    )
     quad = (1 - t) ** 2 * [100, 100] + 2 * (1 - t) * t * [50, 160] + t**2 * [0, 100]
     assert _ring_error(p.vertices, np.r_[cubic, quad]) <= 0.01 * (1 + 1e-6)
     # Vertices lie on the curves (a flattening, not a fit).
@@ -281,14 +304,20 @@ def test_holes_are_refused_clearly(tmp_path):
     inner = [(4, 4), (6, 4), (6, 6), (4, 6)]
     with_hole = ShapelyPolygon(outer, [inner])
     (tmp_path / "h.svg").write_text(
-        '<svg xmlns="http://www.w3.org/2000/svg"><path d="M 0 0 H 10 V 10 H 0 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
+        '<svg xmlns="http://www.w3.org/2000/svg">'
+        '<path d="M 0 0 H 10 V 10 H 0 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
     )
     doc = ezdxf.new()
     doc.modelspace().add_lwpolyline(outer, close=True)
     doc.modelspace().add_lwpolyline(inner, close=True)
     doc.saveas(tmp_path / "h.dxf")
-    for polygon in (with_hole, with_hole.wkt, {"exterior": outer, "holes": [inner]},
-                    {"file": str(tmp_path / "h.svg")}, {"file": str(tmp_path / "h.dxf")}):
+    for polygon in (
+        with_hole,
+        with_hole.wkt,
+        {"exterior": outer, "holes": [inner]},
+        {"file": str(tmp_path / "h.svg")},
+        {"file": str(tmp_path / "h.dxf")},
+    ):
         with pytest.raises(grasp2d.Grasp2dError, match="holes are not supported yet") as e:
             grasp2d.polygon(polygon)
         assert e.value.field.startswith("polygon")
@@ -308,11 +337,16 @@ def test_file_errors_name_the_field(tmp_path):
     (tmp_path / "x.txt").write_text("")
     for name, pattern in cases.items():
         with pytest.raises(grasp2d.Grasp2dError, match=pattern):
-            grasp2d.run("polygon", json.dumps({"polygon": {"file": name}})) if False else \
-                _polygon_io.read_file({"file": name}, "polygon", str(tmp_path))
+            grasp2d.run(
+                "polygon", json.dumps({"polygon": {"file": name}})
+            ) if False else _polygon_io.read_file({"file": name}, "polygon", str(tmp_path))
     with pytest.raises(grasp2d.Grasp2dError, match=r"^\[1\]\.polygon\.file: cannot read"):
-        grasp2d.run("polygon", [{"polygon": [[0, 0], [1, 0], [0, 1]]}, {"polygon": {"file": "nope.dxf"}}])
-    with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.tolerance: must be a positive number"):
+        grasp2d.run(
+            "polygon", [{"polygon": [[0, 0], [1, 0], [0, 1]]}, {"polygon": {"file": "nope.dxf"}}]
+        )
+    with pytest.raises(
+        grasp2d.Grasp2dError, match=r"^polygon\.tolerance: must be a positive number"
+    ):
         grasp2d.polygon({"file": "a.svg", "tolerance": -1})
     (tmp_path / "bad.svg").write_text("<svg")
     with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.file: bad\.svg: "):
@@ -324,7 +358,9 @@ def test_file_errors_name_the_field(tmp_path):
 def test_a_missing_extra_is_named(monkeypatch, tmp_path):
     (tmp_path / "a.svg").write_text(_svg([[0, 0], [1, 0], [0, 1]]))
     monkeypatch.setitem(sys.modules, "svgelements", None)  # import fails
-    with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.file: reading SVG files needs .*grasp2d\[io\]"):
+    with pytest.raises(
+        grasp2d.Grasp2dError, match=r"^polygon\.file: reading SVG files needs .*grasp2d\[io\]"
+    ):
         grasp2d.polygon({"file": str(tmp_path / "a.svg")})
 
 
@@ -332,8 +368,15 @@ def test_a_missing_extra_is_named(monkeypatch, tmp_path):
 
 
 def _cli(*args: str, cwd: Path, stdin: str | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "grasp2d", *args], cwd=cwd, input=stdin,
-                          capture_output=True, text=True, timeout=120, check=False)
+    return subprocess.run(
+        [sys.executable, "-m", "grasp2d", *args],
+        cwd=cwd,
+        input=stdin,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
 
 
 def test_cli_polygon_with_a_file_relative_to_the_document(tmp_path):
@@ -350,7 +393,9 @@ def test_cli_polygon_with_a_file_relative_to_the_document(tmp_path):
     r = _cli("polygon", "-", cwd=sub, stdin='{"polygon": {"file": "b.svg"}}')
     assert r.returncode == 0 and json.loads(r.stdout) == a
     # Bad input: exit 2, one line naming the field, nothing on stdout, no plot.
-    r = _cli("polygon", "-", "--plot", "x.png", cwd=tmp_path, stdin='{"polygon": {"file": "no.dxf"}}')
+    r = _cli(
+        "polygon", "-", "--plot", "x.png", cwd=tmp_path, stdin='{"polygon": {"file": "no.dxf"}}'
+    )
     assert r.returncode == 2 and r.stdout == ""
     assert r.stderr.startswith("grasp2d: error: polygon.file: cannot read no.dxf")
     assert not (tmp_path / "x.png").exists()

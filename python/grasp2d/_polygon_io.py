@@ -63,8 +63,7 @@ def _need(module: str, field: str, what: str) -> Any:
     except ImportError:
         raise _invalid(
             field,
-            f"reading {what} needs the optional dependency {module}: "
-            f"pip install '{IO_EXTRA}'",
+            f"reading {what} needs the optional dependency {module}: pip install '{IO_EXTRA}'",
         ) from None
 
 
@@ -88,8 +87,9 @@ def geo_value(value: Any, field: str) -> Any:
             )
         return coords
     raise _invalid(
-        field, f"is a {kind or type(value).__name__}; expected a Polygon, LinearRing or a "
-        "closed LineString"
+        field,
+        f"is a {kind or type(value).__name__}; expected a Polygon, LinearRing or a "
+        "closed LineString",
     )
 
 
@@ -136,8 +136,9 @@ def read_file(spec: Mapping, field: str, base: str | None = None) -> Any:
     }
     if ext not in readers:
         raise _invalid(
-            ffield, f"{path}: unknown file type {ext or '(none)'!r}; expected one of "
-            f"{', '.join(FILE_TYPES)}"
+            ffield,
+            f"{path}: unknown file type {ext or '(none)'!r}; expected one of "
+            f"{', '.join(FILE_TYPES)}",
         )
     if not os.path.isfile(full):
         reason = "is a directory" if os.path.isdir(full) else "no such file"
@@ -188,8 +189,8 @@ def _pick(rings: list[np.ndarray], field: str, name: str, what: str) -> np.ndarr
     for i, r in enumerate(rings):
         if i != k and mpl.contains_point(tuple(r[0])):
             raise _invalid(
-                field, f"{name}: a closed {what} lies inside the largest one: "
-                "holes are not supported yet"
+                field,
+                f"{name}: a closed {what} lies inside the largest one: holes are not supported yet",
             )
     return outer
 
@@ -287,20 +288,20 @@ def _read_dxf(path: str, field: str, tol: float | None) -> Any:
         raise _invalid(field, f"{os.path.basename(path)}: is not a readable DXF ({e})") from None
     # (vertices with bulges, OCS → WCS) of each closed polyline.
     polylines: list[tuple[np.ndarray, Any]] = []
-    for e in doc.modelspace().query("LWPOLYLINE POLYLINE"):
-        if e.dxftype() == "LWPOLYLINE":
-            if not e.closed:
+    for entity in doc.modelspace().query("LWPOLYLINE POLYLINE"):
+        if entity.dxftype() == "LWPOLYLINE":
+            if not entity.closed:
                 continue
-            xyb = np.array([(x, y, b) for x, y, b in e.get_points("xyb")], dtype=float)
+            xyb = np.array([(x, y, b) for x, y, b in entity.get_points("xyb")], dtype=float)
         else:
-            if not e.is_closed or not (e.is_2d_polyline):
+            if not entity.is_closed or not entity.is_2d_polyline:
                 continue
             xyb = np.array(
-                [(v.dxf.location.x, v.dxf.location.y, v.dxf.bulge) for v in e.vertices],
+                [(v.dxf.location.x, v.dxf.location.y, v.dxf.bulge) for v in entity.vertices],
                 dtype=float,
             )
         if len(xyb) >= 2:
-            polylines.append((xyb, e.ocs()))
+            polylines.append((xyb, entity.ocs()))
     if not polylines:
         raise _invalid(field, f"{os.path.basename(path)}: has no closed LWPOLYLINE or POLYLINE")
 
@@ -386,13 +387,12 @@ def resolve_text(text: str, base: str | None) -> str:
     if '"file"' not in text:
         return text
     try:
-        doc = json.loads(text.lstrip("\ufeff"), object_pairs_hook=_pairs,
-                         parse_constant=_constant)
+        doc = json.loads(text.lstrip("\ufeff"), object_pairs_hook=_pairs, parse_constant=_constant)
     except (ValueError, _Unsure, RecursionError):
         return text
     resolved = resolve_document(doc, base)
-    if resolved is doc or (isinstance(doc, list) and all(
-        a is b for a, b in zip(resolved, doc, strict=True)
-    )):
+    if resolved is doc or (
+        isinstance(doc, list) and all(a is b for a, b in zip(resolved, doc, strict=True))
+    ):
         return text
     return json.dumps(resolved, allow_nan=False)

@@ -52,7 +52,10 @@ def run(command: str, document: Document) -> Answer | list:
     >>> round(run("fourth-finger", doc).tau_opt, 3)
     -0.938
     """
-    text = _polygon_io.resolve_text(document, None) if isinstance(document, str) else dumps(document)
+    if isinstance(document, str):
+        text = _polygon_io.resolve_text(document, None)
+    else:
+        text = dumps(document)
     return wrap(json.loads(_core.run(command, text)))
 
 

@@ -46,8 +46,14 @@ def polygon_figure(document: Mapping, answer: Any, title: str | None = None) -> 
         normal = np.asarray(e["normal"])
         mid = (a + b) / 2
         ax.plot(*np.c_[mid, mid + 0.03 * size * normal], color="tab:blue", lw=0.8)
-        ax.text(*(mid - 0.035 * size * normal), str(e["index"]), ha="center", va="center",
-                fontsize=font, color="0.15")
+        ax.text(
+            *(mid - 0.035 * size * normal),
+            str(e["index"]),
+            ha="center",
+            va="center",
+            fontsize=font,
+            color="0.15",
+        )
     note = f", numbered in steps of {step}" if step > 1 else ""
     ax.set_title(
         title

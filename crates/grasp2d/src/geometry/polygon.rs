@@ -280,7 +280,7 @@ impl Polygon {
         finite(format!("{field}[1]"), p[1])?;
         let tol = tolerance.unwrap_or(crate::tolerances::SNAP * self.extent());
         let (i, t, d) = self.nearest_edge(p);
-        if !(d <= tol) {
+        if d.is_nan() || d > tol {
             return Err(Error::invalid(
                 field,
                 format!(
