@@ -396,3 +396,18 @@ def resolve_text(text: str, base: str | None) -> str:
     ):
         return text
     return json.dumps(resolved, allow_nan=False)
+
+
+#: What ``grasp2d polygon FILE`` reads as a geometry file rather than a JSON document.
+GEOMETRY_FILES = (".svg", ".dxf", ".wkt", ".geojson")
+
+
+def cli_text(command: str, path: str, read_document: Callable[[str], str]) -> str:
+    """The document the command line runs for ``grasp2d COMMAND FILE``: ``FILE``'s text with
+    its ``{"file": …}`` polygons read (relative to ``FILE``'s directory; to the working
+    directory for ``-``); for ``grasp2d polygon`` a geometry file (.svg, .dxf, .wkt,
+    .geojson) stands for ``{"polygon": {"file": FILE}}``."""
+    if command == "polygon" and os.path.splitext(path)[1].lower() in GEOMETRY_FILES:
+        return json.dumps({"polygon": read_file({"file": path}, "polygon")})
+    text = read_document(path)
+    return resolve_text(text, None if path == "-" else os.path.dirname(path))

@@ -102,9 +102,8 @@ def read_document(path: str) -> str:
 
 def run_document(args: argparse.Namespace) -> int:
     """``grasp2d COMMAND FILE``: the answer of the Rust front end, printed as it comes."""
-    text = read_document(args.file)
-    # "polygon": {"file": PATH} is read here, PATH relative to the document's directory.
-    text = _polygon_io.resolve_text(text, None if args.file == "-" else os.path.dirname(args.file))
+    # With "polygon": {"file": PATH} read (grasp2d._polygon_io; `polygon` also takes the file).
+    text = _polygon_io.cli_text(args.command, args.file, read_document)
     if getattr(args, "plot", None) is not None:
         # One solve for the answer and the figures, drawn before the answer is printed: a
         # plot that cannot be written is bad input, with nothing on stdout.
