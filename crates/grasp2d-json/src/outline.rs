@@ -50,6 +50,9 @@ fn kind(v: &Value) -> &'static str {
     }
 }
 
+/// Deepest parenthesis nesting of a WKT polygon read (a MULTIPOLYGON needs 3).
+pub const MAX_WKT_DEPTH: usize = 8;
+
 const HOLES: &str = "holes are not supported yet (give the outer boundary only)";
 
 /// A list of `[x, y]` points (GeoJSON positions may have a third coordinate, ignored).
@@ -149,6 +152,25 @@ fn geojson(map: &Map<String, Value>, path: &str) -> Result<Vec<Point>> {
 /// A WKT string: a POLYGON, or a MULTIPOLYGON of one polygon.
 fn wkt(text: &str, path: &str) -> Result<Vec<Point>> {
     use wkt::Wkt;
+    // The wkt parser recurses per parenthesis (GEOMETRYCOLLECTION in GEOMETRYCOLLECTION …):
+    // a polygon needs 2 levels, a multipolygon 3, so anything deeper is refused before it
+    // can exhaust the stack.
+    let mut depth = 0usize;
+    for c in text.chars() {
+        match c {
+            '(' => {
+                depth += 1;
+                if depth > MAX_WKT_DEPTH {
+                    return Err(Error::invalid(
+                        path,
+                        format!("is WKT nested more than {MAX_WKT_DEPTH} parentheses deep; expected a POLYGON"),
+                    ));
+                }
+            }
+            ')' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
     let geometry: Wkt<f64> = text.trim().parse().map_err(|e| {
         Error::invalid(
             path,

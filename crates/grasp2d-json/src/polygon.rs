@@ -100,6 +100,14 @@ mod tests {
             .starts_with("polygon.coordinates: has 1 interior rings: holes"));
         assert!(err(json!({"polygon": "POLYGON ((0 0, 1 0"}))
             .starts_with("polygon: is a string but not valid WKT"));
+        let deep = format!(
+            "{}{}",
+            "GEOMETRYCOLLECTION (".repeat(100_000),
+            ")".repeat(100_000)
+        );
+        assert!(err(json!({"polygon": deep})).starts_with("polygon: is WKT nested more than 8"));
+        assert!(err(json!({"polygon": "GEOMETRYCOLLECTION (POINT (0 0))"}))
+            .starts_with("polygon: is a WKT GEOMETRYCOLLECTION"));
         assert!(err(json!({"polygon": "LINESTRING (0 0, 1 0, 0 1)"}))
             .starts_with("polygon: is a WKT LINESTRING"));
         assert!(
