@@ -5,9 +5,11 @@ order mark, ``demo --out`` into a user's directory, a margin of half the edge.""
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
+
 import pytest
 
 import grasp2d
@@ -210,7 +212,9 @@ def test_margin_of_half_the_edge_is_refused():
     length = FOURTH[2] - FOURTH[1]
     with pytest.raises(grasp2d.Grasp2dError, match=r"^margin: .* leaves no room"):
         grasp2d.fourth_finger(fingers=FINGERS, fourth=FOURTH, margin=length / 2)
-    with pytest.raises(grasp2d.Grasp2dError, match=r"^row 0: margin: .* leaves no room"):
-        grasp2d.fourth_finger_batch(ALPHA, TAU, RANGE, margin=length / 2)
+    # In a batch the refused row is its own answer (issue 11): status 2 and the reason.
+    b = grasp2d.fourth_finger_batch(ALPHA, TAU, RANGE, margin=length / 2)
+    assert b.status.tolist() == [2] * len(b.status)
+    assert all(re.match(r"^margin: .* leaves no room", r) for r in b.reason)
     r = grasp2d.fourth_finger(fingers=FINGERS, fourth=FOURTH, margin=length / 2 * 0.999)
     assert r.quality >= 0

@@ -7,6 +7,8 @@ Functions over simple objects — lists, dicts, numpy arrays — backed by a Rus
 * :func:`regions` — maximal force-closure independent regions of friction contacts;
 * :func:`check` — exact force-closure test, Ferrari-Canny quality and other metrics of a grasp;
 * :func:`check_batch` — the same for n grasps of raw wrenches given as an (n, k, 3) array;
+* :func:`polygon`, :func:`load_polygon` — a polygon from an array, WKT, GeoJSON, shapely, or
+  an SVG, DXF, WKT or GeoJSON file, cleaned (closing repeats, collinear edges), with its edges;
 * :func:`run` — any command of the ``grasp2d`` command line on a JSON document;
 * :func:`paper_object` — the octagon of the papers' examples.
 
@@ -19,11 +21,14 @@ from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError, __versi
 from grasp2d.api import (
     Answer,
     BatchResult,
+    CleanPolygon,
     check,
     check_batch,
     fourth_finger,
     fourth_finger_batch,
+    load_polygon,
     paper_object,
+    polygon,
     regions,
     run,
 )
@@ -32,6 +37,7 @@ __all__ = [
     "MAX_DOCUMENT_BYTES",
     "Answer",
     "BatchResult",
+    "CleanPolygon",
     "Grasp2dError",
     "SolverError",
     "__version__",
@@ -39,7 +45,9 @@ __all__ = [
     "check_batch",
     "fourth_finger",
     "fourth_finger_batch",
+    "load_polygon",
     "paper_object",
+    "polygon",
     "regions",
     "run",
 ]

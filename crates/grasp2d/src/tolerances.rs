@@ -35,7 +35,6 @@ pub const LP_MARGIN: f64 = 1e-9;
 /// Pivots below this fraction of the largest entry count as zero in the numerical rank.
 pub const RANK: f64 = 1e-9;
 
-
 /// Polygon validation, relative to the polygon's extent E (its bounding box's larger side):
 /// vertices closer than `VERTEX * E` are repeated, twice the area below `VERTEX * E²` is zero.
 pub const VERTEX: f64 = 1e-12;
@@ -56,3 +55,16 @@ pub const REGION_LP: f64 = 1e-9;
 /// A region counts as grown only by more than this times the problem's scale (the lexicographic
 /// growth stops below it).
 pub const REGION_GROWTH: f64 = 1e-7;
+
+/// Cleaning an outline ([`crate::geometry::outline::clean`]): a vertex where the boundary
+/// goes straight on, |sin(turn)| at most this, is merged away (its two edges become one). Above
+/// [`COLLINEAR`], under which [`crate::Polygon::new`] refuses a collinear vertex, so that what
+/// cleaning keeps is never refused as collinear; small enough that a merge moves the
+/// boundary by at most 1e-9 × the longer edge.
+pub const COLLINEAR_MERGE: f64 = 1e-9;
+
+/// Contacts given as points ([`crate::Polygon::nearest_edge`]): the default largest
+/// distance from a point to the nearest edge it is snapped to, as a fraction of the
+/// polygon's extent (the larger side of its bounding box). A document may set its own
+/// (`snap_tolerance`, in length units).
+pub const SNAP: f64 = 1e-6;
