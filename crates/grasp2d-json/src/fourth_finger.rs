@@ -19,6 +19,21 @@ const WRENCH_KEYS: &[&str] = &["fingers", "fourth", "lambda", "margin", "samples
 
 /// Largest `samples` accepted (points of the optional profile).
 pub const MAX_SAMPLES: u64 = 100_000;
+
+/// Largest total of `samples` over the problems of one document (issue 8, item 4: 100
+/// problems of 100 000 samples asked for 2 GB at once). A profile point costs about 200
+/// bytes of answer (six numbers, pretty-printed) and its `Value`s while it is written, so the
+/// budget keeps a document's profiles near 200 MB of text: ten problems at [`MAX_SAMPLES`].
+pub const MAX_DOCUMENT_SAMPLES: u64 = 1_000_000;
+
+/// The `samples` a fourth-finger problem asks for, when it is a valid count (an invalid one
+/// is the problem's own error, reported when it is solved); 0 otherwise.
+pub fn requested_samples(doc: &Value) -> u64 {
+    doc.get("samples")
+        .and_then(Value::as_u64)
+        .filter(|n| (2..=MAX_SAMPLES).contains(n))
+        .unwrap_or(0)
+}
 const GEOMETRIC_KEYS: &[&str] = &[
     "polygon",
     "center_of_mass",

@@ -22,10 +22,12 @@ enum Segment {
     Index(usize),
 }
 
-/// The value at one place of the document.
+/// The value at one place of the document; with `build` false the text is only checked
+/// (syntax, duplicate keys) and every value is read as `Null`, so no tree is kept.
 #[derive(Clone, Copy)]
 struct Node<'a> {
     trail: &'a Trail,
+    build: bool,
 }
 
 impl Node<'_> {
@@ -68,11 +70,19 @@ impl<'de> Visitor<'de> for Node<'_> {
     }
 
     fn visit_str<E>(self, v: &str) -> std::result::Result<Value, E> {
-        Ok(Value::String(v.to_owned()))
+        Ok(if self.build {
+            Value::String(v.to_owned())
+        } else {
+            Value::Null
+        })
     }
 
     fn visit_string<E>(self, v: String) -> std::result::Result<Value, E> {
-        Ok(Value::String(v))
+        Ok(if self.build {
+            Value::String(v)
+        } else {
+            Value::Null
+        })
     }
 
     fn visit_unit<E>(self) -> std::result::Result<Value, E> {
@@ -84,10 +94,12 @@ impl<'de> Visitor<'de> for Node<'_> {
     }
 
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<Value, A::Error> {
+        // Unbuilt, an array keeps one `Null` (no heap) per item, for its index in errors.
         let mut items = Vec::with_capacity(seq.size_hint().unwrap_or(0).min(4096));
         loop {
             match seq.next_element_seed(self) {
-                Ok(Some(v)) => items.push(v),
+                Ok(Some(v)) if self.build => items.push(v),
+                Ok(Some(_)) => items.push(Value::Null),
                 Ok(None) => return Ok(Value::Array(items)),
                 Err(e) => {
                     self.push(Segment::Index(items.len()));
@@ -106,7 +118,7 @@ impl<'de> Visitor<'de> for Node<'_> {
             }
             match map.next_value_seed(self) {
                 Ok(v) => {
-                    out.insert(key, v);
+                    out.insert(key, if self.build { v } else { Value::Null });
                 }
                 Err(e) => {
                     self.push(Segment::Key(key));
@@ -134,12 +146,19 @@ fn path(segments: &[Segment]) -> String {
 /// malformed JSON is `document: is not valid JSON: …`, a repeated key in an object is an
 /// error naming that key's path.
 pub fn document(input: &str) -> Result<Value> {
+    parse(input, true)
+}
+
+fn parse(input: &str, build: bool) -> Result<Value> {
     let input = input.strip_prefix('\u{feff}').unwrap_or(input);
     let trail: Trail = RefCell::new(None);
     let mut de = serde_json::Deserializer::from_str(input);
-    let parsed = Node { trail: &trail }
-        .deserialize(&mut de)
-        .and_then(|v| de.end().map(|()| v));
+    let parsed = Node {
+        trail: &trail,
+        build,
+    }
+    .deserialize(&mut de)
+    .and_then(|v| de.end().map(|()| v));
     parsed.map_err(|e| match trail.borrow().as_deref() {
         Some(segments) => Error::invalid(
             path(segments),
@@ -151,6 +170,75 @@ pub fn document(input: &str) -> Result<Value> {
         ),
         None => Error::invalid("document", format!("is not valid JSON: {e}")),
     })
+}
+
+/// The problems of a document, one at a time (issue 8, item 4: the tree of a 64 MiB array
+/// of 450 000 problems took 1.7 GB). The whole text is first checked without building it
+/// ([`document`]'s errors, in the same order); then each problem is built, given to `each`
+/// (with its index when the document is an array) and dropped before the next is read.
+/// Returns the number of problems (0 for an empty array); the first error of `each` stops
+/// the reading and is returned.
+pub fn each_problem(
+    input: &str,
+    mut each: impl FnMut(Option<usize>, Value) -> Result<()>,
+) -> Result<usize> {
+    parse(input, false)?;
+    let text = input.strip_prefix('\u{feff}').unwrap_or(input);
+    if !text.trim_start().starts_with('[') {
+        each(None, document(input)?)?;
+        return Ok(1);
+    }
+    let trail: Trail = RefCell::new(None);
+    let stopped: RefCell<Option<Error>> = RefCell::new(None);
+    let mut de = serde_json::Deserializer::from_str(text);
+    let read = Problems {
+        node: Node {
+            trail: &trail,
+            build: true,
+        },
+        each: &mut each,
+        stopped: &stopped,
+    }
+    .deserialize(&mut de);
+    if let Some(e) = stopped.into_inner() {
+        return Err(e);
+    }
+    read.map_err(|e| Error::Solver(format!("document: checked, then not read again: {e}")))
+}
+
+/// The items of a top-level array, each built by `node` and handed to `each`.
+struct Problems<'a, F> {
+    node: Node<'a>,
+    each: &'a mut F,
+    stopped: &'a RefCell<Option<Error>>,
+}
+
+impl<'de, F: FnMut(Option<usize>, Value) -> Result<()>> DeserializeSeed<'de> for Problems<'_, F> {
+    type Value = usize;
+
+    fn deserialize<D: de::Deserializer<'de>>(self, d: D) -> std::result::Result<usize, D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+impl<'de, F: FnMut(Option<usize>, Value) -> Result<()>> Visitor<'de> for Problems<'_, F> {
+    type Value = usize;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("an array of problems")
+    }
+
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> std::result::Result<usize, A::Error> {
+        let mut n = 0;
+        while let Some(v) = seq.next_element_seed(self.node)? {
+            if let Err(e) = (self.each)(Some(n), v) {
+                *self.stopped.borrow_mut() = Some(e);
+                return Err(de::Error::custom("stopped"));
+            }
+            n += 1;
+        }
+        Ok(n)
+    }
 }
 
 #[cfg(test)]

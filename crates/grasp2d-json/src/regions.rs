@@ -26,8 +26,9 @@ use grasp2d::error::{Error, Result};
 use grasp2d::geometry::polygon::Edge;
 use grasp2d::regions::decomposition::Affine;
 use grasp2d::regions::friction::Convention;
-use grasp2d::regions::{solve, GraspRegions, RegionProblem, MAX_CONTACTS};
+use grasp2d::regions::{solve_cancellable, GraspRegions, RegionProblem, MAX_CONTACTS};
 use serde_json::{json, Map, Value};
+use std::sync::atomic::AtomicBool;
 
 const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention"];
 const POLYGON_KEYS: &[&str] = &[
@@ -87,8 +88,13 @@ fn grasp_value(g: &GraspRegions, edges: Option<&[Edge]>) -> Value {
     Value::Object(m)
 }
 
-fn answer(problem: &RegionProblem, edges: Option<&[Edge]>, convention: &str) -> Result<Value> {
-    let r = solve(problem)?;
+fn answer(
+    problem: &RegionProblem,
+    edges: Option<&[Edge]>,
+    convention: &str,
+    cancel: &AtomicBool,
+) -> Result<Value> {
+    let r = solve_cancellable(problem, cancel)?;
     let mut m = Map::new();
     m.insert(
         "best".into(),
@@ -117,9 +123,15 @@ fn convention_name(mu: f64, c: Convention) -> &'static str {
 
 /// Solve one `regions` document.
 pub fn solve_document(doc: &Value) -> Result<Value> {
+    solve_document_cancellable(doc, &grasp2d::cancel::NEVER)
+}
+
+/// [`solve_document`], stopping with `Error::Interrupted` once `cancel` is set (polled
+/// between grasps: [`grasp2d::regions::solve_cancellable`]).
+pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Value> {
     let map = object(doc, "")?;
     if map.contains_key("polygon") {
-        return solve_polygon(map);
+        return solve_polygon(map, cancel);
     }
     only_keys(map, WRENCH_KEYS, "")?;
     let mu = read_mu(map)?;
@@ -147,10 +159,10 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         )?);
     }
     let problem = RegionProblem::new(ranges, prims)?;
-    answer(&problem, None, convention_name(mu, convention))
+    answer(&problem, None, convention_name(mu, convention), cancel)
 }
 
-fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
+fn solve_polygon(map: &Map<String, Value>, cancel: &AtomicBool) -> Result<Value> {
     only_keys(map, POLYGON_KEYS, "")?;
     let poly = polygon(map, "")?;
     let mu = read_mu(map)?;
@@ -183,7 +195,12 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     }
     let ranges = edges.iter().map(|e| e.tau_range()).collect();
     let problem = RegionProblem::new(ranges, prims)?;
-    answer(&problem, Some(&edges), convention_name(mu, convention))
+    answer(
+        &problem,
+        Some(&edges),
+        convention_name(mu, convention),
+        cancel,
+    )
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 //! `grasp2d.SolverError` (a `RuntimeError`). Both carry the attributes `field` and `reason`.
 
 use grasp2d::Error;
-use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 
 pyo3::create_exception!(
@@ -25,6 +25,8 @@ pub(crate) fn to_py_err(py: Python<'_>, err: Error) -> PyErr {
     let (pyerr, field, reason) = match err {
         Error::InvalidInput { field, reason } => (Grasp2dError::new_err(message), field, reason),
         Error::Solver(reason) => (SolverError::new_err(message), String::new(), reason),
+        // Only a set cancellation flag gives this (crate::interrupt): Ctrl-C.
+        Error::Interrupted => return PyKeyboardInterrupt::new_err(message),
     };
     let value = pyerr.value(py);
     // Attributes are a convenience; failing to set them must not hide the error itself.

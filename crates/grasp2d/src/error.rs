@@ -20,6 +20,10 @@ pub enum Error {
     /// A numerical routine (LP solver, root finder) failed on valid input.
     #[error("solver failure: {0}")]
     Solver(String),
+    /// The caller asked the work to stop ([`crate::cancel`]: Ctrl-C in the CLI or Python);
+    /// nothing was answered.
+    #[error("interrupted")]
+    Interrupted,
 }
 
 impl Error {

@@ -34,6 +34,7 @@
 //! # Ok::<(), grasp2d::Error>(())
 //! ```
 
+pub mod cancel;
 pub mod error;
 pub mod examples;
 pub mod fourth_finger;

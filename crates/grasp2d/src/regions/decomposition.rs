@@ -164,11 +164,25 @@ fn make_grasp(
 
 /// All non-redundant grasps of the primitive wrenches `primitives` of `n_contacts` contacts
 /// (section 4, steps 1–4 in the module docs), in ascending order of their wrench indices.
+/// No limit on their number (up to C(N, 4)); [`crate::regions::solve`] uses
+/// [`decompose_at_most`] with [`crate::regions::MAX_GRASPS`].
 pub fn decompose(primitives: &[Primitive], n_contacts: usize) -> Result<Vec<Grasp>> {
+    decompose_at_most(primitives, n_contacts, usize::MAX)
+}
+
+/// [`decompose`], refused with an error naming `contacts` and the limit when there are more
+/// than `max_grasps` non-redundant grasps. They are counted (as sets of four wrench indices,
+/// O(N³) work and at most `max_grasps` of them in memory) before any grasp and its δ, ε are
+/// built: a grasp costs O(N) memory and its LPs, and their number grows as N⁴.
+pub fn decompose_at_most(
+    primitives: &[Primitive],
+    n_contacts: usize,
+    max_grasps: usize,
+) -> Result<Vec<Grasp>> {
     validate_primitives(primitives, n_contacts)?;
     let n = primitives.len();
     let mut seen = BTreeSet::new();
-    let mut out = Vec::new();
+    let mut found = Vec::new();
     for j in 0..n {
         for k in (j + 1)..n {
             let (tj, tk) = (primitives[j].theta, primitives[k].theta);
@@ -192,14 +206,34 @@ pub fn decompose(primitives: &[Primitive], n_contacts: usize) -> Result<Vec<Gras
                     let mut key = [j, k, h, i];
                     key.sort_unstable();
                     if seen.insert(key) {
-                        out.push(make_grasp(primitives, n_contacts, j, k, h, i)?);
+                        if found.len() == max_grasps {
+                            return Err(too_many_grasps(max_grasps, n));
+                        }
+                        found.push([j, k, h, i]);
                     }
                 }
             }
         }
     }
+    drop(seen);
+    let mut out = found
+        .into_iter()
+        .map(|[j, k, h, i]| make_grasp(primitives, n_contacts, j, k, h, i))
+        .collect::<Result<Vec<_>>>()?;
     out.sort_by_key(|g| g.wrenches);
     Ok(out)
+}
+
+fn too_many_grasps(max_grasps: usize, n_primitives: usize) -> Error {
+    Error::invalid(
+        "contacts",
+        format!(
+            "give more than {max_grasps} non-redundant grasps (counted before solving; \
+             {n_primitives} primitive wrenches), above the limit of {max_grasps} \
+             (grasp2d::regions::MAX_GRASPS): use fewer contacts, or fewer whose normals \
+             (and friction cones) face opposite ways"
+        ),
+    )
 }
 
 /// Brute force: every 4-subset (ascending indices) whose force directions positively span the

@@ -32,13 +32,17 @@
 //! **Scale invariance.** Every entry point solves in the problem's internal unit and scales
 //! the answer back ([`crate::regions::problem`], "Scale invariance").
 
+use crate::cancel;
 use crate::error::Result;
 use crate::metrics::closure::cofactor_sign;
 use crate::regions::box_lp::{Ctx, Objective};
 use crate::regions::decomposition::{self, Grasp};
 use crate::regions::problem::Scaled;
-pub use crate::regions::problem::{Branch, GraspRegions, RegionProblem, Regions, MAX_CONTACTS};
+pub use crate::regions::problem::{
+    Branch, GraspRegions, RegionProblem, Regions, MAX_CONTACTS, MAX_GRASPS,
+};
 use rayon::prelude::*;
+use std::sync::atomic::AtomicBool;
 
 /// Stage one for one branch: the largest L and a box reaching it (involved contacts, in the
 /// order of [`Grasp::contacts`]), in the problem's unit. `Ok(None)` when the branch admits no
@@ -169,15 +173,25 @@ fn solve_grasp_in_unit(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<
 
 /// Decompose (section 4) and solve every non-redundant grasp; rank by L (section 4, last
 /// paragraph: the best set of independent regions is the one with the largest L).
+/// At most [`MAX_GRASPS`] non-redundant grasps: more is an error naming `contacts`.
 pub fn solve(problem: &RegionProblem) -> Result<Regions> {
+    solve_cancellable(problem, &cancel::NEVER)
+}
+
+/// [`solve`], stopping with [`crate::Error::Interrupted`] once `cancel` is set: it is polled
+/// after the decomposition and before each grasp ([`crate::cancel`]).
+pub fn solve_cancellable(problem: &RegionProblem, cancel: &AtomicBool) -> Result<Regions> {
     // The decomposition depends on the force directions only; δ, ε are mapped to the internal
     // unit per grasp.
-    let grasps = decomposition::decompose(&problem.primitives, problem.ranges.len())?;
+    let grasps =
+        decomposition::decompose_at_most(&problem.primitives, problem.ranges.len(), MAX_GRASPS)?;
+    cancel::check(cancel)?;
     let scaled = Scaled::new(problem);
     // Each non-redundant grasp is its own set of LPs (section 4): solve them in parallel.
     let per_grasp: Vec<Option<GraspRegions>> = grasps
         .par_iter()
         .map(|g| {
+            cancel::check(cancel)?;
             Ok(solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g))?
                 .map(|r| scaled.regions(g, r)))
         })

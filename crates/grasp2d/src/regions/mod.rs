@@ -18,6 +18,6 @@ pub mod milp;
 pub mod nominal;
 pub mod problem;
 
-pub use independent::{max_min_box, solve, solve_grasp};
+pub use independent::{max_min_box, solve, solve_cancellable, solve_grasp};
 pub use milp::milp_max_min_length;
-pub use problem::{Branch, GraspRegions, RegionProblem, Regions, MAX_CONTACTS};
+pub use problem::{Branch, GraspRegions, RegionProblem, Regions, MAX_CONTACTS, MAX_GRASPS};

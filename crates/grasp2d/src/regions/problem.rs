@@ -24,6 +24,14 @@ use crate::regions::friction::{self, Convention, Primitive};
 /// [`decomposition::MAX_PRIMITIVES`] primitive wrenches).
 pub const MAX_CONTACTS: usize = 64;
 
+/// Largest number of non-redundant grasps [`crate::regions::solve`] enumerates and solves
+/// (issue 8, item 4). They are counted before solving
+/// ([`decomposition::decompose_at_most`]): their number grows as N⁴ (64 friction contacts
+/// can give millions), each costs two small LPs and its answer lists every contact. Near the
+/// limit a problem takes 5–7 s on two cores, about 120 MB, and answers with 20–35 MB of
+/// JSON (docs/robustness.md, "Largest inputs"); the paper's example has 12 grasps.
+pub const MAX_GRASPS: usize = 10_000;
+
 /// A region problem: each contact's normal-torque range (its edge) and the primitive wrenches.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RegionProblem {
