@@ -47,21 +47,37 @@ pub(crate) fn rows<const N: usize>(
         .map_err(|e| invalid(py, name, e.to_string()))?;
     // C-contiguous input (the usual case) is read as one slice; any other layout (strided,
     // Fortran order: `as_slice` accepts both contiguous orders) by index.
+    let mut out = vec_with_capacity(name, shape[0])?;
     if let (true, Ok(flat)) = (array.is_c_contiguous(), readonly.as_slice()) {
-        return Ok(flat
-            .chunks_exact(N)
-            .map(|row| {
-                let mut r = [0.0; N];
-                r.copy_from_slice(row);
-                r
-            })
-            .collect());
+        out.extend(flat.chunks_exact(N).map(|row| {
+            let mut r = [0.0; N];
+            r.copy_from_slice(row);
+            r
+        }));
+        return Ok(out);
     }
     let view = readonly.as_array();
-    Ok((0..shape[0])
-        .map(|i| std::array::from_fn(|j| view[[i, j]]))
-        .collect())
+    out.extend((0..shape[0]).map(|i| std::array::from_fn(|j| view[[i, j]])));
+    Ok(out)
 }
+
+/// An empty Vec with room for `n` items, or `MemoryError` naming the array (issue 8, item 4:
+/// n = 10⁷ killed the interpreter). Linux's overcommit accepts most requests it cannot back,
+/// so the real guard is to need little: about 130 bytes per row in all (the copied input
+/// rows and the eight output arrays), never a `Solution` per row.
+fn vec_with_capacity<T>(name: &str, n: usize) -> PyResult<Vec<T>> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(n).map_err(|_| {
+        pyo3::exceptions::PyMemoryError::new_err(format!(
+            "{name}: cannot allocate {n} rows of {} bytes",
+            std::mem::size_of::<T>()
+        ))
+    })?;
+    Ok(v)
+}
+
+/// Rows solved between two checks for Ctrl-C (`py.check_signals`): about 20 ms of work.
+const CHUNK: usize = 4096;
 
 fn check_finite(py: Python<'_>, name: &str, rows: &[impl AsRef<[f64]>]) -> PyResult<()> {
     for (i, row) in rows.iter().enumerate() {
@@ -86,7 +102,7 @@ fn batch_problems(
     tau4_range: &Bound<'_, PyAny>,
     lambda: f64,
     margin: f64,
-) -> PyResult<Vec<Problem>> {
+) -> PyResult<Rows> {
     let alpha = rows::<4>(py, "alpha", alpha)?;
     let tau = rows::<3>(py, "tau", tau)?;
     let range = rows::<2>(py, "tau4_range", tau4_range)?;
@@ -113,31 +129,86 @@ fn batch_problems(
         return Err(invalid(py, "lambda_", reason));
     }
     non_negative("margin", margin).map_err(|e| to_py_err(py, e))?;
-    Ok(alpha
-        .iter()
-        .zip(&tau)
-        .zip(&range)
-        .map(|((a, t), r)| Problem {
-            fingers: [
-                Finger {
-                    alpha: a[0],
-                    tau: t[0],
-                },
-                Finger {
-                    alpha: a[1],
-                    tau: t[1],
-                },
-                Finger {
-                    alpha: a[2],
-                    tau: t[2],
-                },
-            ],
+    Ok(Rows {
+        alpha,
+        tau,
+        range,
+        lambda,
+        margin,
+    })
+}
+
+/// The validated input of a batch, one problem per row (built when it is solved).
+struct Rows {
+    alpha: Vec<[f64; 4]>,
+    tau: Vec<[f64; 3]>,
+    range: Vec<[f64; 2]>,
+    lambda: f64,
+    margin: f64,
+}
+
+impl Rows {
+    fn problem(&self, i: usize) -> Problem {
+        let (a, t) = (self.alpha[i], self.tau[i]);
+        Problem {
+            fingers: [0, 1, 2].map(|k| Finger {
+                alpha: a[k],
+                tau: t[k],
+            }),
             alpha4: a[3],
-            tau_range: *r,
-            lambda,
-            margin,
+            tau_range: self.range[i],
+            lambda: self.lambda,
+            margin: self.margin,
+        }
+    }
+}
+
+/// The eight output arrays, filled row by row.
+struct Outputs {
+    tau_opt: Vec<f64>,
+    quality: Vec<f64>,
+    case: Vec<i64>,
+    degenerate: Vec<bool>,
+    feasible: Vec<bool>,
+    fc_lo: Vec<f64>,
+    fc_hi: Vec<f64>,
+    q_f: Vec<f64>,
+}
+
+impl Outputs {
+    fn new(n: usize) -> PyResult<Self> {
+        Ok(Outputs {
+            tau_opt: vec_with_capacity("tau_opt", n)?,
+            quality: vec_with_capacity("quality", n)?,
+            case: vec_with_capacity("case", n)?,
+            degenerate: vec_with_capacity("degenerate", n)?,
+            feasible: vec_with_capacity("feasible", n)?,
+            fc_lo: vec_with_capacity("fc_lo", n)?,
+            fc_hi: vec_with_capacity("fc_hi", n)?,
+            q_f: vec_with_capacity("q_f", n)?,
         })
-        .collect())
+    }
+
+    fn push(&mut self, s: &Solution) {
+        self.tau_opt.push(s.tau_opt.unwrap_or(f64::NAN));
+        self.quality.push(s.quality);
+        self.case.push(i64::from(s.case));
+        self.degenerate.push(s.degenerate);
+        self.feasible.push(s.feasible);
+        let [lo, hi] = s.fc_range.unwrap_or([f64::NAN, f64::NAN]);
+        self.fc_lo.push(lo);
+        self.fc_hi.push(hi);
+        self.q_f.push(s.q_f);
+    }
+
+    /// Solve rows `range` into the outputs; the first failing row is reported with its index.
+    fn solve(&mut self, rows: &Rows, range: std::ops::Range<usize>) -> Result<(), (usize, Error)> {
+        for i in range {
+            let s = fourth_finger::solve(&rows.problem(i)).map_err(|e| (i, e))?;
+            self.push(&s);
+        }
+        Ok(())
+    }
 }
 
 /// A real-number argument (a Python or numpy int or float, not a bool) as f64, or a
@@ -174,22 +245,15 @@ fn real(
         .map_err(|_| invalid(py, name, "is too large for a float64"))
 }
 
-/// Solve every problem; the first failing row is reported with its index.
-fn solve_all(problems: &[Problem]) -> Result<Vec<Solution>, (usize, Error)> {
-    problems
-        .iter()
-        .enumerate()
-        .map(|(i, p)| fourth_finger::solve(p).map_err(|e| (i, e)))
-        .collect()
-}
-
 /// Solve n fourth-finger problems given as float64 arrays.
 ///
 /// `alpha` (n, 4): α1, α2, α3 of the known fingers and α4 of the fourth edge; `tau` (n, 3):
 /// τ1, τ2, τ3; `tau4_range` (n, 2): [τ_min, τ_max] of the fourth edge. Every entry must be finite.
 /// Returns a dict of arrays of length n: tau_opt (NaN where infeasible), quality, case (int64),
 /// degenerate (bool), feasible (bool), fc_lo and fc_hi (ends of R_fc4, ±inf for infinite ends,
-/// NaN when empty) and q_f. The GIL is released while the rows are solved.
+/// NaN when empty) and q_f. The GIL is released while the rows are solved, in chunks of
+/// [`CHUNK`] rows with a check for Ctrl-C between them; arrays that cannot be allocated raise
+/// `MemoryError`.
 #[pyfunction]
 #[pyo3(signature = (alpha, tau, tau4_range, lambda_ = None, margin = None))]
 pub(crate) fn fourth_finger_batch<'py>(
@@ -202,42 +266,32 @@ pub(crate) fn fourth_finger_batch<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let lambda_ = real(py, "lambda_", lambda_, 1.0)?;
     let margin = real(py, "margin", margin, 0.0)?;
-    let problems = batch_problems(py, alpha, tau, tau4_range, lambda_, margin)?;
-    let solutions = py.detach(move || solve_all(&problems)).map_err(|(i, e)| {
-        let reason = e.to_string();
-        match e {
-            Error::InvalidInput { .. } => invalid(py, format!("row {i}"), reason),
-            Error::Solver(_) => to_py_err(py, Error::Solver(format!("row {i}: {reason}"))),
-        }
-    })?;
-    let n = solutions.len();
-    let mut tau_opt = Vec::with_capacity(n);
-    let mut quality = Vec::with_capacity(n);
-    let mut case = Vec::with_capacity(n);
-    let mut degenerate = Vec::with_capacity(n);
-    let mut feasible = Vec::with_capacity(n);
-    let mut fc_lo = Vec::with_capacity(n);
-    let mut fc_hi = Vec::with_capacity(n);
-    let mut q_f = Vec::with_capacity(n);
-    for s in &solutions {
-        tau_opt.push(s.tau_opt.unwrap_or(f64::NAN));
-        quality.push(s.quality);
-        case.push(i64::from(s.case));
-        degenerate.push(s.degenerate);
-        feasible.push(s.feasible);
-        let [lo, hi] = s.fc_range.unwrap_or([f64::NAN, f64::NAN]);
-        fc_lo.push(lo);
-        fc_hi.push(hi);
-        q_f.push(s.q_f);
+    let rows = batch_problems(py, alpha, tau, tau4_range, lambda_, margin)?;
+    let n = rows.alpha.len();
+    let mut out = Outputs::new(n)?;
+    for start in (0..n).step_by(CHUNK) {
+        let chunk = start..(start + CHUNK).min(n);
+        let (rows_ref, out_ref) = (&rows, &mut out);
+        py.detach(move || out_ref.solve(rows_ref, chunk))
+            .map_err(|(i, e)| {
+                let reason = e.to_string();
+                match e {
+                    Error::InvalidInput { .. } => invalid(py, format!("row {i}"), reason),
+                    Error::Solver(_) => to_py_err(py, Error::Solver(format!("row {i}: {reason}"))),
+                    Error::Interrupted => to_py_err(py, Error::Interrupted),
+                }
+            })?;
+        // Ctrl-C between chunks (issue 8, item 5): KeyboardInterrupt, no answer.
+        py.check_signals()?;
     }
-    let out = PyDict::new(py);
-    out.set_item("tau_opt", PyArray1::from_vec(py, tau_opt))?;
-    out.set_item("quality", PyArray1::from_vec(py, quality))?;
-    out.set_item("case", PyArray1::from_vec(py, case))?;
-    out.set_item("degenerate", PyArray1::from_vec(py, degenerate))?;
-    out.set_item("feasible", PyArray1::from_vec(py, feasible))?;
-    out.set_item("fc_lo", PyArray1::from_vec(py, fc_lo))?;
-    out.set_item("fc_hi", PyArray1::from_vec(py, fc_hi))?;
-    out.set_item("q_f", PyArray1::from_vec(py, q_f))?;
-    Ok(out)
+    let dict = PyDict::new(py);
+    dict.set_item("tau_opt", PyArray1::from_vec(py, out.tau_opt))?;
+    dict.set_item("quality", PyArray1::from_vec(py, out.quality))?;
+    dict.set_item("case", PyArray1::from_vec(py, out.case))?;
+    dict.set_item("degenerate", PyArray1::from_vec(py, out.degenerate))?;
+    dict.set_item("feasible", PyArray1::from_vec(py, out.feasible))?;
+    dict.set_item("fc_lo", PyArray1::from_vec(py, out.fc_lo))?;
+    dict.set_item("fc_hi", PyArray1::from_vec(py, out.fc_hi))?;
+    dict.set_item("q_f", PyArray1::from_vec(py, out.q_f))?;
+    Ok(dict)
 }

@@ -14,6 +14,7 @@ mod batch;
 mod errors;
 mod examples;
 mod geometry;
+mod interrupt;
 
 pub(crate) use errors::{to_py_err, Grasp2dError, SolverError};
 use pyo3::prelude::*;
@@ -21,7 +22,9 @@ use pyo3::types::PyString;
 
 /// Run `command` ("fourth-finger", "regions" or "check") on the JSON text `document` and
 /// return the pretty-printed JSON answer. A document may be one problem or an array of
-/// problems. The GIL is released while the core works. An argument that is not a str, or a
+/// problems. The GIL is released while the core works on a worker thread, and Ctrl-C
+/// (`KeyboardInterrupt`) stops it between problems and grasps (`interrupt`). An argument that
+/// is not a str, or a
 /// str that is not valid Unicode (a lone surrogate), is a `Grasp2dError` naming it.
 #[pyfunction]
 fn run(
@@ -31,8 +34,10 @@ fn run(
 ) -> PyResult<String> {
     let command = text_argument(py, "command", command)?;
     let document = text_argument(py, "document", document)?;
-    py.detach(move || grasp2d_json::run(&command, &document))
-        .map_err(|e| to_py_err(py, e))
+    interrupt::run(py, |cancel| {
+        grasp2d_json::run_cancellable(&command, &document, cancel)
+    })?
+    .map_err(|e| to_py_err(py, e))
 }
 
 /// A str argument as UTF-8, or a `Grasp2dError` naming it.
