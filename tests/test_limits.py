@@ -1,0 +1,146 @@
+"""The work a document or a batch may ask for, and Ctrl-C (issue 8, items 4 and 5).
+
+Reproducers of the issue: a 16.6 KB document of 100 problems with ``"samples": 100000``
+(aborted asking for 2 GB), ``regions`` at the contact limit (aborted at 3.8 GB),
+``fourth_finger_batch`` with arrays that cannot be allocated (killed the interpreter instead
+of raising MemoryError), and Ctrl-C, which waited for the Rust work (exit 130 only 90 s after
+SIGINT).
+
+No assertion on performance. The interrupt tests have one liveness bound: the work stops
+within ``INTERRUPT_BOUND`` seconds of the signal (it polls between problems, grasps and
+batch chunks, each well under a second; uninterrupted, the same work takes over 30 s).
+"""
+
+from __future__ import annotations
+
+import _thread
+import json
+import math
+import signal
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import grasp2d
+from grasp2d import Grasp2dError, _core
+
+#: Seconds within which an interrupted run must end (a liveness bound, not a timing).
+INTERRUPT_BOUND = 10.0
+
+GRASP2D = Path(sys.executable).with_name("grasp2d")
+
+CASE3 = {
+    "fingers": [
+        {"alpha": 0.0, "tau": 0.2},
+        {"alpha": 2.774, "tau": 1.0},
+        {"alpha": 1.5708, "tau": 0.4},
+    ],
+    "fourth": {"alpha": 4.112, "tau_min": -2.463, "tau_max": -0.160},
+}
+
+
+def spread(n: int, mu: float | None = None) -> dict:
+    """``n`` contacts with evenly spread normals: about C(n, 4)/2 non-redundant grasps."""
+    contacts = []
+    for i in range(n):
+        c = {"theta": 2 * math.pi * i / n + 0.01, "tau_min": -1 + 0.01 * i, "tau_max": 0.5}
+        if mu is not None:
+            c["tau_t"] = 0.1
+        contacts.append(c)
+    return {"contacts": contacts} | ({"mu": mu} if mu is not None else {})
+
+
+#: A regions document of about 30 s or more: 20 problems of about 1 500 grasps each.
+LONG_REGIONS = [spread(18)] * 20
+
+
+def test_samples_over_a_document_are_refused_naming_the_limit():
+    doc = [dict(CASE3, samples=100_000)] * 100
+    with pytest.raises(Grasp2dError) as e:
+        grasp2d.run("fourth-finger", doc)
+    assert e.value.field == "[10].samples"
+    assert "MAX_DOCUMENT_SAMPLES" in e.value.reason and "1000000" in e.value.reason
+
+
+@pytest.mark.parametrize(("n", "mu"), [(64, None), (64, 0.3), (24, 0.3)])
+def test_regions_at_the_contact_limit_are_refused_by_their_grasp_count(n, mu):
+    with pytest.raises(Grasp2dError) as e:
+        grasp2d.run("regions", spread(n, mu))
+    assert e.value.field == "contacts"
+    assert "MAX_GRASPS" in e.value.reason and "10000" in e.value.reason
+
+
+def test_a_batch_that_cannot_be_allocated_raises_memory_error():
+    # Zero-stride views: 2**40 rows take no memory in numpy but 32 TB once copied.
+    n = 2**40
+    alpha = np.broadcast_to(np.array([[0.0, 2.774, 1.570, 4.112]]), (n, 4))
+    tau = np.broadcast_to(np.array([[0.2, 1.0, 0.4]]), (n, 3))
+    rng = np.broadcast_to(np.array([[-2.463, -0.160]]), (n, 2))
+    with pytest.raises(MemoryError, match="alpha: cannot allocate"):
+        grasp2d.fourth_finger_batch(alpha, tau, rng)
+    # The interpreter is still there, and a normal batch works.
+    b = grasp2d.fourth_finger_batch(alpha[:3], tau[:3], rng[:3])
+    assert np.round(b.tau_opt, 3).tolist() == [-0.938] * 3
+
+
+def interrupt_after(seconds: float) -> threading.Timer:
+    """SIGINT's effect in this process (KeyboardInterrupt in the main thread) after a delay."""
+    timer = threading.Timer(seconds, _thread.interrupt_main)
+    timer.start()
+    return timer
+
+
+def test_run_is_interrupted_by_ctrl_c():
+    text = json.dumps(LONG_REGIONS)
+    timer = interrupt_after(0.5)
+    start = time.monotonic()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            _core.run("regions", text)
+    finally:
+        timer.cancel()
+    assert time.monotonic() - start < 0.5 + INTERRUPT_BOUND
+    # The module is usable afterwards.
+    assert grasp2d.run("fourth-finger", CASE3).case == 3
+
+
+def test_batch_is_interrupted_by_ctrl_c():
+    n = 2_000_000
+    alpha = np.broadcast_to(np.array([[0.0, 2.774, 1.570, 4.112]]), (n, 4))
+    tau = np.broadcast_to(np.array([[0.2, 1.0, 0.4]]), (n, 3))
+    rng = np.broadcast_to(np.array([[-2.463, -0.160]]), (n, 2))
+    timer = interrupt_after(0.5)
+    start = time.monotonic()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            grasp2d.fourth_finger_batch(alpha, tau, rng)
+    finally:
+        timer.cancel()
+    assert time.monotonic() - start < 0.5 + INTERRUPT_BOUND
+
+
+def test_cli_ends_with_130_soon_after_sigint(tmp_path: Path):
+    doc = tmp_path / "long.json"
+    doc.write_text(json.dumps(LONG_REGIONS))
+    proc = subprocess.Popen(
+        [str(GRASP2D), "regions", str(doc)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
+    time.sleep(1.0)
+    assert proc.poll() is None, "the document should take longer than a second"
+    proc.send_signal(signal.SIGINT)
+    try:
+        stdout, stderr = proc.communicate(timeout=INTERRUPT_BOUND)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        pytest.fail(f"no exit within {INTERRUPT_BOUND} s of SIGINT")
+    assert proc.returncode == 130, stderr
+    assert stdout == b""
+    assert b"Traceback" not in stderr
