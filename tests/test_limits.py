@@ -106,7 +106,7 @@ def test_run_is_interrupted_by_ctrl_c():
         timer.cancel()
     assert time.monotonic() - start < 0.5 + INTERRUPT_BOUND
     # The module is usable afterwards.
-    assert grasp2d.run("fourth-finger", CASE3).case == 3
+    assert json.loads(_core.run("fourth-finger", json.dumps(CASE3)))["case"] == 3
 
 
 def test_batch_is_interrupted_by_ctrl_c():

@@ -185,7 +185,11 @@ struct Answer {
 impl Answer {
     fn push(&mut self, text: &str, array: bool) -> Result<()> {
         let lines = text.bytes().filter(|&b| b == b'\n').count() + 1;
-        let needed = if array { text.len() + 2 * lines + 4 } else { text.len() };
+        let needed = if array {
+            text.len() + 2 * lines + 4
+        } else {
+            text.len()
+        };
         self.array = array;
         if self.text.len() + needed > self.limit {
             return Err(Error::invalid(
@@ -210,7 +214,8 @@ impl Answer {
             self.text.push_str(text);
             return Ok(());
         }
-        self.text.push_str(if self.text.is_empty() { "[\n" } else { ",\n" });
+        self.text
+            .push_str(if self.text.is_empty() { "[\n" } else { ",\n" });
         for (n, line) in text.split('\n').enumerate() {
             if n > 0 {
                 self.text.push('\n');

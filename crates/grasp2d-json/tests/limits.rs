@@ -27,6 +27,8 @@ use serde_json::{json, Value};
 use std::f64::consts::TAU;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+/// Example 3 of paper 000 (the README's document; 1.5708 as printed in the paper).
+#[allow(clippy::approx_constant)]
 fn example3() -> Value {
     json!({"fingers": [{"alpha": 0.0, "tau": 0.2}, {"alpha": 2.774, "tau": 1.0},
                        {"alpha": 1.5708, "tau": 0.4}],
@@ -134,12 +136,12 @@ fn answers_are_streamed_exactly_as_the_whole_array_and_capped() {
         .collect();
     assert_eq!(streamed, format!("[\n{}\n]", indented.join(",\n")));
     let small = json!([{"a": [1, {"b": []}], "c": {}}, 2]);
+    let first = serde_json::to_string_pretty(&small[0])
+        .unwrap()
+        .replace('\n', "\n  ");
     assert_eq!(
         serde_json::to_string_pretty(&small).unwrap(),
-        format!(
-            "[\n{},\n  2\n]",
-            format!("  {}", serde_json::to_string_pretty(&small[0]).unwrap().replace('\n', "\n  "))
-        )
+        format!("[\n  {first},\n  2\n]")
     );
     // The budget names the problem that crosses it; within it, the same text.
     let limit = streamed.len() / 2;
@@ -158,11 +160,14 @@ fn answers_are_streamed_exactly_as_the_whole_array_and_capped() {
         run_limited("fourth-finger", &doc, &NEVER, streamed.len()).unwrap(),
         streamed
     );
-    assert!(MAX_ANSWER_BYTES >= 200 * 1024 * 1024);
+    const { assert!(MAX_ANSWER_BYTES >= 200 * 1024 * 1024) };
     // Errors keep their order: malformed JSON anywhere before any problem's own error.
     let (field, _) = err("fourth-finger", r#"[{"fingers": 1}, {"#);
     assert_eq!(field, "document");
-    let (field, reason) = err("fourth-finger", r#"[{"lambda": 1}, {"lambda": 1, "lambda": 2}]"#);
+    let (field, reason) = err(
+        "fourth-finger",
+        r#"[{"lambda": 1}, {"lambda": 1, "lambda": 2}]"#,
+    );
     assert_eq!(field, "[1].lambda", "{reason}");
     let (field, _) = err("fourth-finger", "[]");
     assert_eq!(field, "document");
