@@ -36,11 +36,12 @@ pub const COMMANDS: &[&str] = &["fourth-finger", "regions", "check"];
 /// Largest answer written, in bytes (issue 8, item 4): an array's answers are written one by
 /// one into the answer text (each problem's `Value` dropped once written) and the document
 /// is refused, naming the problem that crosses the limit, rather than growing without bound.
-/// The largest answers the other limits allow are well below it: a document of
-/// [`fourth_finger::MAX_DOCUMENT_SAMPLES`] profile points (about 200 MB), `regions` at
-/// [`grasp2d::regions::MAX_GRASPS`] with 64 contacts (about 80 MB); a 64 MiB array of small
-/// fourth-finger problems answers with about 640 MB and is refused (split it: the answers
-/// are independent).
+/// Every single answer the other limits allow is below it: a document of
+/// [`fourth_finger::MAX_DOCUMENT_SAMPLES`] profile points (about 200 MB), one `regions`
+/// problem at [`grasp2d::regions::MAX_GRASPS`] with 64 contacts (about 60 MB). Arrays are
+/// what it bounds: a 64 MiB array of small fourth-finger problems answers with about 640 MB
+/// and is refused at its problem 217 709 (split it: the answers are independent); an array
+/// of `regions` problems near the grasp limit, after about ten of them (a minute of work).
 pub const MAX_ANSWER_BYTES: usize = 256 * 1024 * 1024;
 
 /// Run `command` on the JSON text `input` and return the JSON answer.
