@@ -137,6 +137,7 @@ pub(crate) fn check_batch<'py>(
         }
         Error::InvalidInput { field, reason } => invalid(py, format!("row {i}: {field}"), reason),
         Error::Solver(r) => to_py_err(py, Error::Solver(format!("row {i}: {r}"))),
+        Error::Interrupted => to_py_err(py, Error::Interrupted),
     })?;
     let out = PyDict::new(py);
     let fc: Vec<bool> = answers.iter().map(|a| a.0).collect();
