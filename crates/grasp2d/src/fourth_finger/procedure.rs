@@ -372,7 +372,19 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
         }
     };
     // Section 3.3: the nearest end of R4 ∩ R_fc4 when the optimum lies off the edge.
-    let tau_opt = nominal.tau.clamp(r4[0], r4[1]);
+    let mut nominal = nominal;
+    let mut tau_opt = nominal.tau.clamp(r4[0], r4[1]);
+    // The nearest end is right because Q is unimodal on R_fc4. Where the directions make the
+    // paper's candidates unreliable (two forces antiparallel to rounding: C_ij ≈ 0), the far
+    // end can be better, which disproves the premise: then every crossing and maximum decide.
+    if method == METHOD_PAPER && nominal.tau != tau_opt {
+        let far = if tau_opt == r4[0] { r4[1] } else { r4[0] };
+        if s.quality(&range, far) > s.quality(&range, tau_opt) {
+            method = METHOD_FALLBACK;
+            nominal = exhaustive(&s, &range, r4);
+            tau_opt = nominal.tau.clamp(r4[0], r4[1]);
+        }
+    }
     solution.feasible = true;
     solution.method = method;
     solution.tau_opt = Some(tau_opt);
