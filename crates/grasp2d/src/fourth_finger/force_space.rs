@@ -59,7 +59,9 @@ fn gap(alphas: &[f64], order: &[usize], m: usize) -> f64 {
     let a = normalized(alphas[order[m]]);
     let b = normalized(alphas[order[(m + 1) % n]]);
     let d = b - a;
-    if d < 0.0 {
+    // The last gap wraps around the circle: from the largest direction to the smallest, plus
+    // 2π — the whole circle when every direction is the same (d = 0 there, not a gap of 0).
+    if m + 1 == n {
         d + TAU
     } else {
         d
@@ -137,6 +139,21 @@ pub fn fourth_neighbours(alphas: &[f64; 4]) -> (usize, usize, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn coincident_directions_do_not_span() {
+        // Four (or three, or many) fingers pushing the same way: the one gap is the whole
+        // circle, so Q_f = 0 and the decomposition's spanning test says no.
+        for n in [3, 4, 7] {
+            let same = vec![1.25; n];
+            assert_eq!(largest_gap(&same), TAU, "{n}");
+            assert_eq!(q_f(&same), 0.0, "{n}");
+            assert!(
+                !crate::regions::decomposition::positively_spans(&same),
+                "{n}"
+            );
+        }
+    }
 
     #[test]
     fn paper_case_1_bounds() {
