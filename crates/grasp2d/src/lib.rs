@@ -40,6 +40,7 @@ pub mod fourth_finger;
 pub mod geometry;
 pub mod metrics;
 pub mod regions;
+pub mod synthesis;
 #[cfg(test)]
 mod test_rng;
 pub mod tolerances;

@@ -34,3 +34,13 @@ pub const RANK_STRICT: f64 = 1e-15;
 /// A signed cofactor of four wrenches counts as nonzero only above this fraction of the
 /// largest value a 3×3 determinant of them can take (the product of their norms).
 pub const COFACTOR: f64 = 1e-12;
+
+/// Relative inflation of every upper bound of the synthesis search
+/// ([`crate::synthesis`]): the bounds are sums and products of a few rounded terms, and this
+/// covers their rounding many times over, so a reported `upper_bound` is never below the true
+/// optimum by rounding.
+pub const BOUND_SLACK: f64 = 1e-12;
+
+/// A box of the synthesis search whose half-widths are all below this fraction of the torque
+/// scale is not split further: its bound is kept in the reported `upper_bound` as it is.
+pub const MIN_BOX: f64 = 1e-10;

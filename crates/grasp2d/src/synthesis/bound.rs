@@ -1,0 +1,174 @@
+//! Upper bounds on Q over a box of torques, from support functions (docs/synthesis.md,
+//! "The bounds").
+//!
+//! For any unit vector u of wrench space and any four wrenches W, Q(W) ≤ max(0, max_i ⟨u, ω_i⟩):
+//! when the origin is strictly inside conv W, the ball of radius Q about it lies in conv W, so
+//! Q·u ∈ conv W and Q = ⟨u, Q·u⟩ ≤ max_i ⟨u, ω_i⟩; otherwise Q = 0. Over a box of torques
+//! τ_i ∈ [c_i − h_i, c_i + h_i] the right-hand side is maximised exactly, since ⟨u, ω_i⟩ is
+//! affine in τ_i with slope λu_z: max_i (⟨u, ω_i(c)⟩ + λ|u_z|h_i). Any set of directions gives a
+//! valid bound (its minimum); the face normals of the tetrahedron at a point of the box make it
+//! tight as the box shrinks, and the horizontal directions give Q_f (Lemma 1).
+
+use crate::geometry::wrench::{cross3, dot3, norm3, sub3, Wrench};
+use crate::tolerances::BOUND_SLACK;
+
+/// The four faces' outward unit normals of the tetrahedron `w` (outward: away from the
+/// opposite vertex); faces too flat to have a normal are skipped.
+pub fn face_normals(w: &[Wrench; 4], out: &mut Vec<Wrench>) {
+    const FACES: [[usize; 4]; 4] = [[1, 2, 3, 0], [0, 2, 3, 1], [0, 1, 3, 2], [0, 1, 2, 3]];
+    for [a, b, c, opp] in FACES {
+        let e1 = sub3(w[b], w[a]);
+        let e2 = sub3(w[c], w[a]);
+        let n = cross3(e1, e2);
+        let nn = norm3(n);
+        if !(nn > 1e-14 * norm3(e1) * norm3(e2)) || !nn.is_finite() {
+            continue;
+        }
+        let s = if dot3(n, sub3(w[opp], w[a])) > 0.0 {
+            -1.0 / nn
+        } else {
+            1.0 / nn
+        };
+        out.push([n[0] * s, n[1] * s, n[2] * s]);
+    }
+}
+
+/// The box of four frictionless contacts: force directions (cos α, sin α), centre torques
+/// and half-widths (physical units), and λ.
+#[derive(Debug, Clone, Copy)]
+pub struct TorqueBox {
+    /// (cos α_i, sin α_i).
+    pub forces: [[f64; 2]; 4],
+    /// Centre torques c_i.
+    pub centre: [f64; 4],
+    /// Half-widths h_i ≥ 0.
+    pub half: [f64; 4],
+    /// λ.
+    pub lambda: f64,
+}
+
+impl TorqueBox {
+    /// max over the box of ⟨u, ω_i⟩, for each finger i (exact for the box).
+    pub fn supports(&self, u: Wrench) -> [f64; 4] {
+        std::array::from_fn(|i| {
+            let [fx, fy] = self.forces[i];
+            u[0] * fx
+                + u[1] * fy
+                + self.lambda * (u[2] * self.centre[i] + u[2].abs() * self.half[i])
+        })
+    }
+
+    /// max over the box of max_i ⟨u, ω_i⟩ (exact for the box).
+    pub fn support(&self, u: Wrench) -> f64 {
+        self.supports(u)
+            .into_iter()
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// The torque to halve next: the widest interval. (Halving the finger that attains the
+    /// bound's maximum was tried and stalls: the upper half keeps the same exact support, so
+    /// only new normals lower it.)
+    pub fn split_dimension(&self) -> usize {
+        (0..4).fold(0, |m, i| if self.half[i] > self.half[m] { i } else { m })
+    }
+
+    /// Upper bound on Q over the box: min over `normals` of [`TorqueBox::support`], never
+    /// below 0, inflated by [`BOUND_SLACK`], then capped by `cap` (Q_f or the bound of a box
+    /// containing this one, already inflated).
+    pub fn bound(&self, normals: &[Wrench], cap: f64) -> f64 {
+        let b = normals
+            .iter()
+            .map(|&u| self.support(u))
+            .fold(f64::INFINITY, f64::min)
+            .max(0.0);
+        let scale = 1.0
+            + self
+                .centre
+                .iter()
+                .zip(self.half)
+                .fold(0.0_f64, |m, (c, h)| m.max(c.abs() + h))
+                * self.lambda;
+        (b + BOUND_SLACK * scale).min(cap)
+    }
+}
+
+/// Q_f of four force directions (eq. 12), inflated by [`BOUND_SLACK`]: the cap of every
+/// box of an edge set. Four equal directions span a ray, not the plane: 0.
+pub fn q_f_cap(alphas: &[f64; 4]) -> f64 {
+    if alphas.iter().all(|&a| a == alphas[0]) {
+        return 0.0;
+    }
+    let q = crate::fourth_finger::force_space::q_f(alphas);
+    if q > 0.0 {
+        q + BOUND_SLACK
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::wrench::wrench;
+    use crate::metrics::quality::tetrahedron_quality;
+
+    /// A small deterministic generator (the tests' own, xorshift).
+    fn next(s: &mut u64) -> f64 {
+        *s ^= *s << 13;
+        *s ^= *s >> 7;
+        *s ^= *s << 17;
+        (*s >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    #[test]
+    fn bound_holds_on_random_boxes() {
+        let mut s = 0x9e3779b97f4a7c15u64;
+        for _ in 0..3000 {
+            let alphas: [f64; 4] = std::array::from_fn(|_| next(&mut s) * std::f64::consts::TAU);
+            let centre: [f64; 4] = std::array::from_fn(|_| next(&mut s) * 2.0 - 1.0);
+            let half: [f64; 4] = std::array::from_fn(|_| next(&mut s) * 0.3);
+            let lambda = 0.5 + next(&mut s);
+            let b = TorqueBox {
+                forces: alphas.map(|a| [a.cos(), a.sin()]),
+                centre,
+                half,
+                lambda,
+            };
+            let wc: [Wrench; 4] = std::array::from_fn(|i| wrench(alphas[i], centre[i], lambda));
+            let mut normals = Vec::new();
+            face_normals(&wc, &mut normals);
+            let ub = b.bound(&normals, f64::INFINITY);
+            assert!(ub + 1e-12 >= tetrahedron_quality(&wc));
+            for _ in 0..20 {
+                let w: [Wrench; 4] = std::array::from_fn(|i| {
+                    let t = centre[i] + half[i] * (2.0 * next(&mut s) - 1.0);
+                    wrench(alphas[i], t, lambda)
+                });
+                let q = tetrahedron_quality(&w);
+                assert!(q <= ub, "Q {q} above the box bound {ub}");
+                // The corollary: 1-Lipschitz in the largest displacement.
+                let qc = tetrahedron_quality(&wc);
+                let hmax = half.iter().fold(0.0_f64, |m, &h| m.max(h));
+                assert!(q <= qc + lambda * hmax + 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn a_point_box_is_tight() {
+        let alphas = [0.0, 1.7, 3.3, 4.8];
+        let centre = [0.3, -0.2, 0.4, -0.1];
+        let wc: [Wrench; 4] = std::array::from_fn(|i| wrench(alphas[i], centre[i], 1.0));
+        let mut normals = Vec::new();
+        face_normals(&wc, &mut normals);
+        let b = TorqueBox {
+            forces: alphas.map(|a| [a.cos(), a.sin()]),
+            centre,
+            half: [0.0; 4],
+            lambda: 1.0,
+        };
+        let q = tetrahedron_quality(&wc);
+        assert!(q > 0.0);
+        assert!((b.bound(&normals, f64::INFINITY) - q).abs() < 1e-9);
+    }
+}

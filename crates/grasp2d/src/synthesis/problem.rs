@@ -1,0 +1,129 @@
+//! The synthesis problem and its answer, as data: the rules (λ, margin, tolerance, top k,
+//! time limit), validated once, and everything the search reports.
+
+use crate::error::{finite, non_negative, Error, Result};
+use crate::geometry::polygon::Point;
+use crate::geometry::wrench::{check_lambda, Wrench};
+
+/// The rules of a synthesis: frictionless fingers, four of them, objective Q.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rules {
+    /// Metric factor λ of section 2.1 (1 in the papers).
+    pub lambda: f64,
+    /// Every contact keeps this distance from its edge's ends (τ units = length).
+    pub margin: f64,
+    /// Relative optimality gap to certify, in (0, 1).
+    pub tolerance: f64,
+    /// How many grasps on distinct edge sets to report (≥ 1).
+    pub top: usize,
+    /// Stop after this many seconds (finite, > 0), with the honest bound reached so far.
+    pub time_limit: Option<f64>,
+}
+
+impl Default for Rules {
+    fn default() -> Self {
+        Rules {
+            lambda: 1.0,
+            margin: 0.0,
+            tolerance: 1e-3,
+            top: 1,
+            time_limit: None,
+        }
+    }
+}
+
+impl Rules {
+    /// Check every field; errors name it (`lambda`, `margin`, `tolerance`, `top`, `time_limit`).
+    pub fn validate(&self) -> Result<()> {
+        check_lambda(self.lambda)?;
+        non_negative("margin", self.margin)?;
+        finite("tolerance", self.tolerance)?;
+        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
+            return Err(Error::invalid(
+                "tolerance",
+                format!(
+                    "must lie strictly between 0 and 1 (a relative gap), got {}",
+                    self.tolerance
+                ),
+            ));
+        }
+        if self.top == 0 {
+            return Err(Error::invalid("top", "must be at least 1, got 0"));
+        }
+        if let Some(t) = self.time_limit {
+            finite("time_limit", t)?;
+            if t <= 0.0 {
+                return Err(Error::invalid(
+                    "time_limit",
+                    format!("must be positive (seconds), got {t}"),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// One frictionless contact of a synthesized grasp.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    /// Index of the edge (from vertex `edge` to vertex `edge + 1`).
+    pub edge: usize,
+    /// Parameter along the edge, 0 at its start vertex, 1 at its end vertex.
+    pub t: f64,
+    /// Torque of the unit inward force there (physical units, not λτ).
+    pub tau: f64,
+    /// The contact point.
+    pub point: Point,
+}
+
+/// A grasp: four contacts, their wrenches (f_x, f_y, λτ) and their Q.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grasp {
+    /// Q of these four wrenches, by [`crate::metrics::quality::tetrahedron_quality`].
+    pub quality: f64,
+    /// The contacts, edges in non-decreasing order.
+    pub contacts: [Contact; 4],
+    /// Their wrenches.
+    pub wrenches: [Wrench; 4],
+}
+
+/// How much work the search did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Stats {
+    /// Edge multisets of size 4 over the edges with room for a contact.
+    pub edge_sets: usize,
+    /// Edge sets never opened: their bound from the force directions alone (Q_f, 0 when the
+    /// directions do not positively span the plane) was below the certified threshold.
+    pub pruned_by_bound: usize,
+    /// Edge sets whose torque boxes were searched.
+    pub solved: usize,
+    /// Edge sets neither opened nor pruned because the time limit stopped the search.
+    pub unexplored: usize,
+    /// Torque boxes evaluated (a fourth-finger solve and a bound each).
+    pub boxes: usize,
+    /// Wall-clock seconds of the search.
+    pub seconds: f64,
+}
+
+/// The answer of [`crate::synthesis::synthesize`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Synthesis {
+    /// Q of the best grasp found (0 when there is none).
+    pub quality: f64,
+    /// No grasp of the polygon under the rules has a larger Q.
+    pub upper_bound: f64,
+    /// (upper_bound − quality) / upper_bound, 0 when upper_bound is 0.
+    pub gap: f64,
+    /// gap ≤ tolerance.
+    pub certified: bool,
+    /// The best grasp (None when quality is 0).
+    pub best: Option<Grasp>,
+    /// The `top` best grasps found on distinct edge sets, best first (the first is `best`).
+    pub grasps: Vec<Grasp>,
+    /// Work done.
+    pub stats: Stats,
+    /// The time limit stopped the search before the gap closed.
+    pub timed_out: bool,
+    /// Why the quality is 0, when it is.
+    pub reason: Option<String>,
+}

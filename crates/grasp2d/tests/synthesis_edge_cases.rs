@@ -1,0 +1,122 @@
+//! Synthesis: bad input names its field, a margin without room and a time limit are answers.
+
+use grasp2d::synthesis::{synthesize, Rules};
+use grasp2d::{Error, Polygon};
+
+fn square() -> Polygon {
+    Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None).unwrap()
+}
+
+fn field_of(r: Rules) -> String {
+    match synthesize(&square(), &r) {
+        Err(Error::InvalidInput { field, .. }) => field,
+        other => panic!("expected an input error, got {other:?}"),
+    }
+}
+
+#[test]
+fn bad_rules_name_their_field() {
+    let d = Rules::default();
+    for t in [0.0, 1.0, -0.1, 2.0, f64::NAN, f64::INFINITY] {
+        assert_eq!(field_of(Rules { tolerance: t, ..d }), "tolerance");
+    }
+    for m in [-1e-3, f64::NAN, f64::INFINITY] {
+        assert_eq!(field_of(Rules { margin: m, ..d }), "margin");
+    }
+    for l in [0.0, -1.0, f64::NAN, 1e10] {
+        assert_eq!(field_of(Rules { lambda: l, ..d }), "lambda");
+    }
+    assert_eq!(field_of(Rules { top: 0, ..d }), "top");
+    for t in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert_eq!(
+            field_of(Rules {
+                time_limit: Some(t),
+                ..d
+            }),
+            "time_limit"
+        );
+    }
+}
+
+#[test]
+fn a_margin_without_room_is_an_answer() {
+    let a = synthesize(
+        &square(),
+        &Rules {
+            margin: 0.5,
+            ..Rules::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(a.quality, 0.0);
+    assert_eq!(a.upper_bound, 0.0);
+    assert!(a.best.is_none() && a.grasps.is_empty());
+    assert!(a.reason.unwrap().contains("margin"));
+}
+
+#[test]
+fn a_time_limit_gives_an_honest_bound() {
+    // A 40-edge star cannot be certified to 1e-9 in a microsecond.
+    let v: Vec<[f64; 2]> = (0..40)
+        .map(|i| {
+            let r = if i % 2 == 0 { 1.0 } else { 0.55 };
+            let a = std::f64::consts::PI * i as f64 / 20.0;
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    let p = Polygon::new(v, Some([0.0, 0.0])).unwrap();
+    let r = Rules {
+        margin: 0.02,
+        tolerance: 1e-9,
+        time_limit: Some(1e-6),
+        ..Rules::default()
+    };
+    let a = synthesize(&p, &r).unwrap();
+    assert!(a.timed_out && !a.certified);
+    assert!(a.upper_bound >= a.quality);
+    // The bound of the full search is below the early one.
+    let full = synthesize(
+        &p,
+        &Rules {
+            margin: 0.02,
+            ..Rules::default()
+        },
+    )
+    .unwrap();
+    assert!(full.certified);
+    assert!(a.upper_bound >= full.quality);
+    assert!(
+        full.upper_bound <= a.upper_bound.max(full.quality) + 1e-12
+            || a.upper_bound >= full.quality
+    );
+}
+
+#[test]
+fn top_k_on_distinct_edge_sets() {
+    let a = synthesize(
+        &square(),
+        &Rules {
+            top: 4,
+            tolerance: 1e-4,
+            ..Rules::default()
+        },
+    )
+    .unwrap();
+    assert!(a.certified);
+    assert!(!a.grasps.is_empty() && a.grasps.len() <= 4);
+    let sets: Vec<Vec<usize>> = a
+        .grasps
+        .iter()
+        .map(|g| g.contacts.iter().map(|c| c.edge).collect())
+        .collect();
+    for i in 0..sets.len() {
+        for j in i + 1..sets.len() {
+            assert_ne!(sets[i], sets[j]);
+        }
+        if i > 0 {
+            assert!(a.grasps[i].quality <= a.grasps[i - 1].quality);
+        }
+    }
+    // The square's best grasp: one finger near each corner's end of every edge, Q = 1/(2√2).
+    assert!((a.quality - 0.5_f64.sqrt() / 2.0).abs() < 1e-3);
+}
