@@ -6,6 +6,7 @@ Functions over simple objects — lists, dicts, numpy arrays — backed by a Rus
 * :func:`fourth_finger_batch` — the same for n problems given as numpy arrays;
 * :func:`regions` — maximal force-closure independent regions of friction contacts;
 * :func:`check` — force-closure test and Ferrari-Canny quality of a grasp;
+* :func:`synthesize` — the certified best four-finger frictionless grasp of a polygon;
 * :func:`run` — any command of the ``grasp2d`` command line on a JSON document;
 * :func:`paper_object` — the octagon of the papers' examples.
 
@@ -24,6 +25,7 @@ from grasp2d.api import (
     paper_object,
     regions,
     run,
+    synthesize,
 )
 
 __all__ = [
@@ -39,4 +41,5 @@ __all__ = [
     "paper_object",
     "regions",
     "run",
+    "synthesize",
 ]

@@ -29,6 +29,7 @@ __all__ = [
     "paper_object",
     "regions",
     "run",
+    "synthesize",
 ]
 
 Document = Mapping[str, Any] | Sequence[Mapping[str, Any]] | str
@@ -231,6 +232,48 @@ def check(
     return cast(
         Answer, run("check", _friction_options(document, mu, lambda_, convention, center_of_mass))
     )
+
+
+def synthesize(
+    polygon: Any,
+    *,
+    center_of_mass: Sequence[float] | None = None,
+    fingers: int = 4,
+    mu: float = 0.0,
+    lambda_: float = 1.0,
+    margin: float = 0.0,
+    tolerance: float = 1e-3,
+    top: int = 1,
+    time_limit: float | None = None,
+) -> Answer:
+    """The certified best grasp of a polygon, as ``grasp2d synthesize`` (docs/synthesis.md).
+
+    Four frictionless fingers anywhere on the boundary (``fingers`` 2–3 and ``mu`` > 0 are
+    refused for now), each keeping ``margin`` from its edge's ends, objective the
+    Ferrari-Canny Q. Returns an :class:`Answer` with ``quality`` (Q of ``contacts``),
+    ``upper_bound`` (no grasp has a larger Q), ``gap``, ``certified`` (gap ≤ ``tolerance``),
+    ``contacts`` (``edge``, ``t``, ``point``, ``tau``), ``wrenches``, ``grasps`` (the ``top``
+    best on distinct edge sets), ``stats``, ``timed_out`` and ``reason`` (when Q is 0).
+    ``time_limit`` (seconds) stops early with the bound reached, ``certified`` false.
+
+    >>> a = synthesize([[0, 0], [1, 0], [1, 1], [0, 1]])
+    >>> a.certified, round(a.quality, 3)
+    (True, 0.353)
+    """
+    document: dict[str, Any] = {
+        "polygon": polygon,
+        "fingers": fingers,
+        "mu": mu,
+        "lambda": lambda_,
+        "margin": margin,
+        "tolerance": tolerance,
+        "top": top,
+    }
+    if center_of_mass is not None:
+        document["center_of_mass"] = center_of_mass
+    if time_limit is not None:
+        document["time_limit"] = time_limit
+    return cast(Answer, run("synthesize", document))
 
 
 @dataclass(frozen=True)

@@ -42,6 +42,7 @@ DOCUMENT_COMMANDS = {
     "fourth-finger": "optimal position of a fourth frictionless finger (paper 000)",
     "regions": "maximal force-closure independent regions of friction contacts (paper 001)",
     "check": "force-closure test and Ferrari-Canny quality of a grasp",
+    "synthesize": "the certified best four-finger frictionless grasp of a polygon (issue 9)",
 }
 
 

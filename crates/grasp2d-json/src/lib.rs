@@ -14,6 +14,7 @@ pub mod fields;
 pub mod fourth_finger;
 pub mod parse;
 pub mod regions;
+pub mod synthesize;
 
 use grasp2d::error::{Error, Result};
 use serde_json::Value;
@@ -29,7 +30,7 @@ pub const MAX_REASON_CHARS: usize = 500;
 pub const MAX_DOCUMENT_BYTES: usize = 64 * 1024 * 1024;
 
 /// The commands that take a document.
-pub const COMMANDS: &[&str] = &["fourth-finger", "regions", "check"];
+pub const COMMANDS: &[&str] = &["fourth-finger", "regions", "check", "synthesize"];
 
 /// Run `command` on the JSON text `input` and return the JSON answer.
 ///
@@ -66,6 +67,7 @@ fn run_unchecked(command: &str, input: &str) -> Result<String> {
         "fourth-finger" => fourth_finger::solve_document,
         "regions" => regions::solve_document,
         "check" => check::solve_document,
+        "synthesize" => synthesize::solve_document,
         other => {
             return Err(Error::invalid(
                 "command",

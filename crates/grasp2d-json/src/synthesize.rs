@@ -1,0 +1,128 @@
+//! `grasp2d synthesize`: documents for [`grasp2d::synthesis`].
+//!
+//! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "fingers": 4, "mu": 0, "lambda"?: 1,
+//! "margin": 0, "tolerance": 1e-3, "top": 1, "time_limit"?: seconds}`. Only four frictionless
+//! fingers are searched so far: `fingers` 2 or 3 and `mu` > 0 are refused, naming the field.
+//! The answer: `quality`, `upper_bound`, `gap`, `certified`, `contacts` (`edge`, `t`, `point`,
+//! `tau`), `wrenches`, `grasps` (the `top` best on distinct edge sets), `stats`, and `reason`
+//! when the quality is 0.
+
+use crate::fields::{only_keys, optional_number, out, polygon, shown};
+use grasp2d::error::{Error, Result};
+use grasp2d::synthesis::{synthesize, Contact, Grasp, Rules};
+use serde_json::{json, Map, Value};
+
+const KEYS: &[&str] = &[
+    "polygon",
+    "center_of_mass",
+    "fingers",
+    "mu",
+    "lambda",
+    "margin",
+    "tolerance",
+    "top",
+    "time_limit",
+];
+
+/// Largest `top` accepted.
+pub const MAX_TOP: u64 = 1000;
+
+fn integer(map: &Map<String, Value>, key: &str, lo: u64, hi: u64) -> Result<Option<u64>> {
+    match map.get(key) {
+        None | Some(Value::Null) => Ok(None),
+        Some(v) => match v.as_u64() {
+            Some(n) if (lo..=hi).contains(&n) => Ok(Some(n)),
+            _ => Err(Error::invalid(
+                key,
+                format!("must be an integer from {lo} to {hi}, got {}", shown(v)),
+            )),
+        },
+    }
+}
+
+fn contact(c: &Contact) -> Value {
+    json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau)})
+}
+
+fn grasp(g: &Grasp) -> Value {
+    json!({
+        "quality": out(g.quality),
+        "contacts": g.contacts.iter().map(contact).collect::<Vec<_>>(),
+        "wrenches": g.wrenches.iter().map(|w| w.map(out).to_vec()).collect::<Vec<_>>(),
+    })
+}
+
+/// Read one synthesis document, search, and write the answer.
+pub fn solve_document(doc: &Value) -> Result<Value> {
+    let map = crate::fields::object(doc, "")?;
+    only_keys(map, KEYS, "")?;
+    let poly = polygon(map, "")?;
+    match integer(map, "fingers", 2, 4)? {
+        None | Some(4) => {}
+        Some(n) => {
+            return Err(Error::invalid(
+                "fingers",
+                format!("{n} fingers: not yet supported (only 4); see issue 9"),
+            ))
+        }
+    }
+    if let Some(mu) = optional_number(map, "mu", "")? {
+        if mu < 0.0 {
+            return Err(Error::invalid(
+                "mu",
+                format!("must be non-negative, got {mu}"),
+            ));
+        }
+        if mu > 0.0 {
+            return Err(Error::invalid(
+                "mu",
+                format!("{mu}: friction is not yet supported (only mu = 0); see issue 9"),
+            ));
+        }
+    }
+    let mut rules = Rules::default();
+    if let Some(l) = optional_number(map, "lambda", "")? {
+        rules.lambda = l;
+    }
+    if let Some(m) = optional_number(map, "margin", "")? {
+        rules.margin = m;
+    }
+    if let Some(t) = optional_number(map, "tolerance", "")? {
+        rules.tolerance = t;
+    }
+    if let Some(k) = integer(map, "top", 1, MAX_TOP)? {
+        rules.top = k as usize;
+    }
+    rules.time_limit = optional_number(map, "time_limit", "")?;
+    let a = synthesize(&poly, &rules)?;
+    let (contacts, wrenches) = match &a.best {
+        Some(g) => (
+            g.contacts.iter().map(contact).collect::<Vec<_>>(),
+            g.wrenches
+                .iter()
+                .map(|w| Value::from(w.map(out).to_vec()))
+                .collect::<Vec<_>>(),
+        ),
+        None => (Vec::new(), Vec::new()),
+    };
+    let s = a.stats;
+    Ok(json!({
+        "quality": out(a.quality),
+        "upper_bound": out(a.upper_bound),
+        "gap": out(a.gap),
+        "certified": a.certified,
+        "contacts": contacts,
+        "wrenches": wrenches,
+        "grasps": a.grasps.iter().map(grasp).collect::<Vec<_>>(),
+        "stats": {
+            "edge_sets": s.edge_sets,
+            "pruned_by_bound": s.pruned_by_bound,
+            "solved": s.solved,
+            "unexplored": s.unexplored,
+            "boxes": s.boxes,
+            "seconds": out(s.seconds),
+        },
+        "timed_out": a.timed_out,
+        "reason": a.reason,
+    }))
+}
