@@ -74,7 +74,7 @@ fn a_time_limit_gives_an_honest_bound() {
     let a = synthesize(&p, &r).unwrap();
     assert!(a.timed_out && !a.certified);
     assert!(a.upper_bound >= a.quality);
-    // The bound of the full search is below the early one.
+    // The early bound is still a bound: the full search cannot certify more than it.
     let full = synthesize(
         &p,
         &Rules {
@@ -85,10 +85,6 @@ fn a_time_limit_gives_an_honest_bound() {
     .unwrap();
     assert!(full.certified);
     assert!(a.upper_bound >= full.quality);
-    assert!(
-        full.upper_bound <= a.upper_bound.max(full.quality) + 1e-12
-            || a.upper_bound >= full.quality
-    );
 }
 
 #[test]
