@@ -21,7 +21,7 @@ pub fn face_normals(w: &[Wrench; 4], out: &mut Vec<Wrench>) {
         let e2 = sub3(w[c], w[a]);
         let n = cross3(e1, e2);
         let nn = norm3(n);
-        if !(nn > 1e-14 * norm3(e1) * norm3(e2)) || !nn.is_finite() {
+        if !nn.is_finite() || nn <= 1e-14 * norm3(e1) * norm3(e2) {
             continue;
         }
         let s = if dot3(n, sub3(w[opp], w[a])) > 0.0 {
