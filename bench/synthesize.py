@@ -1,0 +1,188 @@
+"""Benchmark: grasp2d.synthesize (certified to 1e-3) against the numerical search a user writes.
+
+On a 30-edge star (outer radius 1, inner 0.55, λ = 1, margin 0.02, issue 9) and two more
+outlines (a 20-edge cross-like gear and a 32-edge blob), in one run:
+
+* grasp2d.synthesize(tolerance=1e-3): seconds, Q, the certified upper bound;
+* "sampling + Nelder-Mead": uniform random 4-tuples of boundary points (arc length, the
+  margin kept), Q of each by numpy (face distances of the tetrahedron), then scipy's
+  Nelder-Mead on the best starts;
+* "annealing": scipy.optimize.dual_annealing over the four arc-length positions.
+
+Both numerical searches use the same vectorised Q; neither knows how far it is from the
+optimum. Then a scaling table of synthesize on stars of 8, 16, 32 and 64 edges. Not a test:
+
+    .venv/bin/python bench/synthesize.py [--samples 20000] [--starts 20] [--seed 1]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+
+import numpy as np
+from scipy.optimize import dual_annealing, minimize
+
+import grasp2d
+
+
+def star(edges: int, inner: float = 0.55) -> np.ndarray:
+    k = np.arange(edges)
+    r = np.where(k % 2 == 0, 1.0, inner)
+    a = np.pi * k / (edges // 2)
+    return np.column_stack([r * np.cos(a), r * np.sin(a)])
+
+
+def gear(teeth: int = 5) -> np.ndarray:
+    """A cross-like outline of 4·teeth edges: square teeth on a disc, counter-clockwise."""
+    pts = []
+    for i in range(teeth):
+        a0 = 2 * np.pi * i / teeth
+        w = np.pi / teeth / 2
+        for a, r in ((a0 - w, 0.6), (a0 - w * 0.6, 1.0), (a0 + w * 0.6, 1.0), (a0 + w, 0.6)):
+            pts.append((r * np.cos(a), r * np.sin(a)))
+    return np.array(pts)
+
+
+def blob(edges: int = 32, seed: int = 3) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    a = np.linspace(0, 2 * np.pi, edges, endpoint=False)
+    c = rng.normal(0, 0.12, 4)
+    r = 1 + c[0] * np.cos(2 * a) + c[1] * np.sin(3 * a) + c[2] * np.cos(5 * a) + c[3] * np.sin(a)
+    return np.column_stack([r * np.cos(a), r * np.sin(a)])
+
+
+class Boundary:
+    """Arc-length parametrisation of the boundary with the margin cut off each edge end."""
+
+    def __init__(self, v: np.ndarray, margin: float, lam: float = 1.0):
+        n = len(v)
+        a, b = v, np.roll(v, -1, axis=0)
+        d = b - a
+        length = np.hypot(d[:, 0], d[:, 1])
+        area = np.sum(a[:, 0] * b[:, 1] - b[:, 0] * a[:, 1]) / 2
+        cross = a[:, 0] * b[:, 1] - b[:, 0] * a[:, 1]
+        c = np.array([np.sum((a[:, 0] + b[:, 0]) * cross), np.sum((a[:, 1] + b[:, 1]) * cross)])
+        c /= 6 * area
+        u = d / length[:, None]
+        self.normal = np.column_stack([-u[:, 1], u[:, 0]]) * (1 if area > 0 else -1)
+        usable = np.maximum(length - 2 * margin, 0)
+        self.cum = np.concatenate([[0], np.cumsum(usable)])
+        self.total = self.cum[-1]
+        self.a, self.u, self.c, self.margin, self.lam, self.n = a, u, c, margin, lam, n
+
+    def wrenches(self, s: np.ndarray) -> np.ndarray:
+        """s (..., 4) arc positions in [0, total) → wrenches (..., 4, 3)."""
+        s = np.mod(s, self.total)
+        e = np.clip(np.searchsorted(self.cum, s, side="right") - 1, 0, self.n - 1)
+        p = self.a[e] + self.u[e] * (self.margin + s - self.cum[e])[..., None]
+        f = self.normal[e]
+        r = p - self.c
+        tau = r[..., 0] * f[..., 1] - r[..., 1] * f[..., 0]
+        return np.concatenate([f, (self.lam * tau)[..., None]], axis=-1)
+
+
+FACES = [(1, 2, 3, 0), (0, 2, 3, 1), (0, 1, 3, 2), (0, 1, 2, 3)]
+
+
+def quality(w: np.ndarray) -> np.ndarray:
+    """Q of tetrahedra w (..., 4, 3): origin strictly inside, min face distance; else 0."""
+    q = np.full(w.shape[:-2], np.inf)
+    inside = np.ones(w.shape[:-2], bool)
+    for i, j, k, o in FACES:
+        n = np.cross(w[..., j, :] - w[..., i, :], w[..., k, :] - w[..., i, :])
+        nn = np.linalg.norm(n, axis=-1)
+        side_o = -np.einsum("...k,...k", n, w[..., i, :])
+        side_v = np.einsum("...k,...k", n, w[..., o, :] - w[..., i, :])
+        inside &= (side_o * side_v > 0) & (nn > 1e-14)
+        q = np.minimum(q, np.abs(side_o) / np.where(nn > 0, nn, 1))
+    return np.where(inside, q, 0.0)
+
+
+def sampling_nelder_mead(b: Boundary, samples: int, starts: int, rng) -> float:
+    s = rng.uniform(0, b.total, (samples, 4))
+    q = quality(b.wrenches(s))
+    best = float(q.max())
+    for x0 in s[np.argsort(q)[-starts:]]:
+        r = minimize(
+            lambda x: -float(quality(b.wrenches(x[None, :]))[0]),
+            x0,
+            method="Nelder-Mead",
+            options={"xatol": 1e-7, "fatol": 1e-10, "maxiter": 4000},
+        )
+        best = max(best, -float(r.fun))
+    return best
+
+
+def annealing(b: Boundary, seed: int) -> float:
+    r = dual_annealing(
+        lambda x: -float(quality(b.wrenches(x[None, :]))[0]),
+        [(0, b.total)] * 4,
+        seed=seed,
+        maxfun=40000,
+    )
+    return -float(r.fun)
+
+
+def timed(f):
+    t = time.perf_counter()
+    v = f()
+    return v, time.perf_counter() - t
+
+
+def machine() -> str:
+    model = platform.processor() or "unknown CPU"
+    try:
+        with open("/proc/cpuinfo") as fh:
+            for line in fh:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return f"{model}, {os.cpu_count()} logical cores, {platform.system()} {platform.machine()}"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--samples", type=int, default=20000)
+    ap.add_argument("--starts", type=int, default=20)
+    ap.add_argument("--seed", type=int, default=1)
+    args = ap.parse_args()
+    margin = 0.02
+    print(f"machine: {machine()}")
+    print(f"grasp2d {grasp2d.__version__}; margin {margin}, λ 1, tolerance 1e-3\n")
+    head = "| outline | edges | method | seconds | Q | Q / synthesize | time / synthesize |"
+    print(head)
+    print("|---|---|---|---|---|---|---|")
+    for name, v in (("star", star(30)), ("gear", gear(5)), ("blob", blob(32))):
+        a, t_syn = timed(lambda v=v: grasp2d.synthesize(v.tolist(), margin=margin))
+        q_syn = a.quality
+        print(
+            f"| {name} | {len(v)} | synthesize (certified {a.certified}, bound "
+            f"{a.upper_bound:.6f}) | {t_syn:.3f} | {q_syn:.6f} | 1 | 1 |"
+        )
+        b = Boundary(v, margin)
+        rng = np.random.default_rng(args.seed)
+        for label, f in (
+            (f"sampling {args.samples} + Nelder-Mead x{args.starts}",
+             lambda b=b, rng=rng: sampling_nelder_mead(b, args.samples, args.starts, rng)),
+            ("dual annealing (40000 evaluations)", lambda b=b: annealing(b, args.seed)),
+        ):
+            q, t = timed(f)
+            print(f"| {name} | {len(v)} | {label} | {t:.3f} | {q:.6f} | "
+                  f"{q / q_syn:.4f} | {t / t_syn:.1f} |")
+    print("\nscaling (stars, inner radius 0.55):\n")
+    print("| edges | edge sets | solved | boxes | seconds | Q | upper bound |")
+    print("|---|---|---|---|---|---|---|")
+    for n in (8, 16, 32, 64):
+        a, t = timed(lambda n=n: grasp2d.synthesize(star(n).tolist(), margin=margin))
+        s = a.stats
+        print(f"| {n} | {s['edge_sets']} | {s['solved']} | {s['boxes']} | {t:.3f} | "
+              f"{a.quality:.6f} | {a.upper_bound:.6f} |")
+
+
+if __name__ == "__main__":
+    main()
