@@ -253,7 +253,8 @@ def synthesize(
     Ferrari-Canny Q. Returns an :class:`Answer` with ``quality`` (Q of ``contacts``),
     ``upper_bound`` (no grasp has a larger Q), ``gap``, ``certified`` (gap ≤ ``tolerance``),
     ``contacts`` (``edge``, ``t``, ``point``, ``tau``), ``wrenches``, ``grasps`` (the ``top``
-    best on distinct edge sets), ``stats``, ``timed_out`` and ``reason`` (when Q is 0).
+    best on distinct edge sets), ``stats``, ``timed_out``, ``box_limit_reached`` and ``reason``
+    (when Q is 0).
     ``time_limit`` (seconds) stops early with the bound reached, ``certified`` false.
 
     >>> a = synthesize([[0, 0], [1, 0], [1, 1], [0, 1]])

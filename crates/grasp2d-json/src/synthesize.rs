@@ -123,6 +123,7 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
             "seconds": out(s.seconds),
         },
         "timed_out": a.timed_out,
+        "box_limit_reached": a.box_limit_reached,
         "reason": a.reason,
     }))
 }

@@ -191,7 +191,10 @@ fn brute_force(v: &[[f64; 2]], margin: f64, lambda: f64, k: usize, starts: usize
 fn check_answer(v: &[[f64; 2]], rules: &Rules, a: &Synthesis) {
     assert!(a.upper_bound >= a.quality);
     assert!(a.gap >= 0.0 && a.gap <= 1.0);
-    assert_eq!(a.certified, a.gap <= rules.tolerance && !a.timed_out);
+    assert_eq!(
+        a.certified,
+        a.gap <= rules.tolerance && !a.timed_out && !a.box_limit_reached
+    );
     let es = brute_edges(v, area_centroid(v), 0.0, rules.lambda);
     let all: Vec<E> = es;
     for g in &a.grasps {

@@ -124,6 +124,9 @@ pub struct Synthesis {
     pub stats: Stats,
     /// The time limit stopped the search before the gap closed.
     pub timed_out: bool,
+    /// The search stopped at [`crate::synthesis::search::MAX_BOXES`] boxes before the gap
+    /// closed (a tolerance too tight for the polygon).
+    pub box_limit_reached: bool,
     /// Why the quality is 0, when it is.
     pub reason: Option<String>,
 }

@@ -159,6 +159,10 @@ fn mirrored(set: &[u32; 4], lo: &[f64; 4], hi: &[f64; 4]) -> bool {
 /// 4.4 million for 100 edges) in memory.
 pub const MAX_EDGES: usize = 100;
 
+/// Most boxes one search evaluates (each keeps about 90 bytes in the queue): past it the search
+/// stops as a time limit would, with its honest bound, `certified` false and `box_limit_reached`.
+pub const MAX_BOXES: usize = 5_000_000;
+
 /// The certified best four-finger frictionless grasp of `polygon` (objective Q).
 ///
 /// Returns the best grasp found, an upper bound no grasp under the rules exceeds, and
@@ -196,6 +200,7 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
         grasps: Vec::new(),
         stats,
         timed_out: false,
+        box_limit_reached: false,
         reason: Some(reason),
     };
     if n == 0 {
@@ -256,6 +261,7 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
     let mut opened = vec![false; search.sets.len()];
     let mut closed_ub = 0.0_f64;
     let mut timed_out = false;
+    let mut box_limit = false;
     let mut pops = 0usize;
     let upper_bound;
     loop {
@@ -269,6 +275,12 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
             break;
         }
         pops += 1;
+        if search.boxes >= MAX_BOXES {
+            upper_bound = node.ub.max(closed_ub).max(search.best);
+            heap.push(node);
+            box_limit = true;
+            break;
+        }
         if let Some(limit) = rules.time_limit {
             if pops % 32 == 0 && start.elapsed().as_secs_f64() > limit {
                 upper_bound = node.ub.max(closed_ub).max(search.best);
@@ -330,7 +342,7 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
         }
     }
     stats.solved = opened.iter().filter(|&&o| o).count();
-    if timed_out {
+    if timed_out || box_limit {
         stats.unexplored = heap.iter().filter(|x| x.fresh).count();
     }
     stats.pruned_by_bound = stats.edge_sets - stats.solved - stats.unexplored;
@@ -372,11 +384,12 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
         quality,
         upper_bound,
         gap,
-        certified: !timed_out && gap <= tol,
+        certified: !timed_out && !box_limit && gap <= tol,
         best,
         grasps,
         stats,
         timed_out,
+        box_limit_reached: box_limit,
         reason,
     })
 }
