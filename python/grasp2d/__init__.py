@@ -9,6 +9,7 @@ Functions over simple objects — lists, dicts, numpy arrays — backed by a Rus
 * :func:`check_batch` — the same for n grasps of raw wrenches given as an (n, k, 3) array;
 * :func:`polygon`, :func:`load_polygon` — a polygon from an array, WKT, GeoJSON, shapely, or
   an SVG, DXF, WKT or GeoJSON file, cleaned (closing repeats, collinear edges), with its edges;
+* :func:`synthesize` — the certified best four-finger frictionless grasp of a polygon;
 * :func:`run` — any command of the ``grasp2d`` command line on a JSON document;
 * :func:`paper_object` — the octagon of the papers' examples.
 
@@ -31,6 +32,7 @@ from grasp2d.api import (
     polygon,
     regions,
     run,
+    synthesize,
 )
 
 __all__ = [
@@ -50,4 +52,5 @@ __all__ = [
     "polygon",
     "regions",
     "run",
+    "synthesize",
 ]

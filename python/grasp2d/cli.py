@@ -44,6 +44,7 @@ DOCUMENT_COMMANDS = {
     "check": "force-closure test and Ferrari-Canny quality of a grasp",
     "polygon": "import and clean a polygon (array, WKT, GeoJSON, or an SVG/DXF/WKT/GeoJSON "
     "file): its edges, normals, centre of mass and area",
+    "synthesize": "the certified best four-finger frictionless grasp of a polygon (issue 9)",
 }
 
 

@@ -16,6 +16,7 @@ pub mod outline;
 pub mod parse;
 pub mod polygon;
 pub mod regions;
+pub mod synthesize;
 
 use grasp2d::cancel;
 use grasp2d::error::{Error, Result};
@@ -33,7 +34,7 @@ pub const MAX_REASON_CHARS: usize = 500;
 pub const MAX_DOCUMENT_BYTES: usize = 64 * 1024 * 1024;
 
 /// The commands that take a document.
-pub const COMMANDS: &[&str] = &["fourth-finger", "regions", "check", "polygon"];
+pub const COMMANDS: &[&str] = &["fourth-finger", "regions", "check", "polygon", "synthesize"];
 
 /// Largest answer written, in bytes (issue 8, item 4): an array's answers are written one by
 /// one into the answer text (each problem's `Value` dropped once written) and the document
@@ -107,6 +108,7 @@ fn run_unchecked(
         "regions" => regions::solve_document_cancellable,
         "check" => |v, _| check::solve_document(v),
         "polygon" => |v, _| polygon::solve_document(v),
+        "synthesize" => |v, _| synthesize::solve_document(v),
         other => {
             // The document's own errors come first, as they always have.
             parse::each_problem(input, |_, _| Ok(()))?;

@@ -68,3 +68,13 @@ pub const COLLINEAR_MERGE: f64 = 1e-9;
 /// polygon's extent (the larger side of its bounding box). A document may set its own
 /// (`snap_tolerance`, in length units).
 pub const SNAP: f64 = 1e-6;
+
+/// Relative inflation of every upper bound of the synthesis search
+/// ([`crate::synthesis`]): the bounds are sums and products of a few rounded terms, and this
+/// covers their rounding many times over, so a reported `upper_bound` is never below the true
+/// optimum by rounding.
+pub const BOUND_SLACK: f64 = 1e-12;
+
+/// A box of the synthesis search whose half-widths are all below this fraction of the torque
+/// scale is not split further: its bound is kept in the reported `upper_bound` as it is.
+pub const MIN_BOX: f64 = 1e-10;
