@@ -50,3 +50,30 @@ fn nearly_antiparallel_forces_take_the_better_end() {
     assert_eq!(s.method, METHOD_FALLBACK);
     assert!((s.tau_opt.unwrap() - 1.1438718846717282).abs() < 1e-12);
 }
+
+/// The same family, found next (CI's fuzz run, from the seed above): the answer was a point
+/// with Q 0.06 % below the edge's best. Q is flat there (the fixed face caps it); the answer
+/// must reach the dense search's best.
+#[test]
+fn antiparallel_forces_reach_the_best_q_on_the_edge() {
+    let mut p = Problem::new(
+        [
+            (0.0, -1.6696116578927291),
+            (std::f64::consts::PI, -0.24997329671168078),
+            (3.141640591220885, 1.9873655298695354),
+        ],
+        2.248754274508235,
+        [-1.5543525955194788, 2.816576275854434],
+    );
+    p.lambda = 7.632347255454764e-5;
+    let s = solve(&p).unwrap();
+    let (best_q, best_tau) = dense_best(&p);
+    assert!(
+        s.quality >= best_q * (1.0 - 1e-9),
+        "Q {} at {:?}, dense search {} at {}",
+        s.quality,
+        s.tau_opt,
+        best_q,
+        best_tau
+    );
+}

@@ -385,6 +385,40 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
             tau_opt = nominal.tau.clamp(r4[0], r4[1]);
         }
     }
+    // Two antiparallel forces (|sin| below PARALLEL, opposite ways) put the origin on a chord of
+    // P_f (C_ij = 0), where Proposition 3's case analysis and the unimodality of Q on R_fc4 no
+    // longer hold to rounding (the fuzz target found both). There the optimum on the edge is
+    // taken directly: Q = min of faces that each have one maximum, so its maximum over R4 lies
+    // at a crossing, a face's maximum or an end of R4 — every one of them is compared by Q.
+    let antiparallel = (0..4).any(|a| {
+        (a + 1..4).any(|b| {
+            let d = s.alphas[a] - s.alphas[b];
+            d.sin().abs() < PARALLEL && d.cos() < 0.0
+        })
+    });
+    if antiparallel {
+        let all = exhaustive(&s, &range, r4);
+        let on_edge = all
+            .candidates
+            .iter()
+            .map(|&(t, _)| t)
+            .chain([r4[0], r4[1]])
+            .filter(|&t| t >= r4[0] && t <= r4[1]);
+        let key = |t: f64| (s.quality(&range, t), value_at(&s, t));
+        let mut best = (tau_opt, key(tau_opt));
+        for t in on_edge {
+            let k = key(t);
+            if k.0 > best.1 .0 || (k.0 == best.1 .0 && k.1 > best.1 .1) {
+                best = (t, k);
+            }
+        }
+        if best.0 != tau_opt {
+            method = METHOD_FALLBACK;
+            nominal.candidates.extend(all.candidates);
+            nominal.tau = best.0;
+            tau_opt = best.0;
+        }
+    }
     solution.feasible = true;
     solution.method = method;
     solution.tau_opt = Some(tau_opt);
