@@ -192,12 +192,6 @@ pub fn point(v: &Value, path: &str) -> Result<[f64; 2]> {
     }
 }
 
-/// The polygon of a document: `polygon` in any of its forms, cleaned, with the optional
-/// `center_of_mass` and `simplify` ([`crate::outline::read`]).
-pub fn polygon(map: &Map<String, Value>, path: &str) -> Result<grasp2d::Polygon> {
-    Ok(crate::outline::read(map, path)?.polygon)
-}
-
 /// A number for output: finite values as numbers, infinite ends as `null`.
 pub fn out(x: f64) -> Value {
     if x.is_finite() {

@@ -22,7 +22,7 @@ use crate::contacts::{
     contact_list, polygon_primitives, read_convention, read_lambda, read_mu,
     wrench_level_primitives,
 };
-use crate::fields::{as_number, join, number, object, only_keys, out, polygon};
+use crate::fields::{as_number, join, number, object, only_keys, out};
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::polygon::Edge;
 use grasp2d::regions::decomposition::Affine;
@@ -169,7 +169,7 @@ pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Va
 
 fn solve_polygon(map: &Map<String, Value>, cancel: &AtomicBool) -> Result<Value> {
     only_keys(map, POLYGON_KEYS, "")?;
-    let poly = polygon(map, "")?;
+    let poly = crate::outline::read(map, "")?.polygon;
     let mu = read_mu(map)?;
     read_lambda(map)?;
     let convention = read_convention(map, Convention::Exact)?;

@@ -7,7 +7,7 @@
 //! `tau`), `wrenches`, `grasps` (the `top` best on distinct edge sets), `stats`, and `reason`
 //! when the quality is 0.
 
-use crate::fields::{only_keys, optional_number, out, polygon, shown};
+use crate::fields::{only_keys, optional_number, out, shown};
 use grasp2d::error::{Error, Result};
 use grasp2d::synthesis::{synthesize, Contact, Grasp, Rules};
 use serde_json::{json, Map, Value};
@@ -56,7 +56,7 @@ fn grasp(g: &Grasp) -> Value {
 pub fn solve_document(doc: &Value) -> Result<Value> {
     let map = crate::fields::object(doc, "")?;
     only_keys(map, KEYS, "")?;
-    let poly = polygon(map, "")?;
+    let poly = crate::outline::read(map, "")?.polygon;
     match integer(map, "fingers", 2, 4)? {
         None | Some(4) => {}
         Some(n) => {

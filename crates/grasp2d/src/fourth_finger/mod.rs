@@ -4,6 +4,7 @@
 //! * [`force_space`] — Q_f and the internal bounds C_ij (eq. 12, Definition 1, Lemma 1);
 //! * [`fc_range`] — the force-closure range R_fc4 and its type (eq. 13–19, Proposition 2);
 //! * [`problem`] — the problem and its solution, as data;
+//! * `setup` — the faces, Q(τ₄) and the crossings of one problem (shared by the procedure);
 //! * [`procedure`] — the optimal fourth finger (Proposition 3, sections 3.3–3.4).
 //!
 //! The solver's types and entry points are re-exported here: `fourth_finger::solve`.
@@ -13,6 +14,7 @@ pub mod fc_range;
 pub mod force_space;
 pub mod problem;
 pub mod procedure;
+mod setup;
 
 pub use fc_range::RangeType;
 pub use problem::{

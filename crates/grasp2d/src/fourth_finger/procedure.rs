@@ -27,122 +27,14 @@
 //! paper's choice of τ₄' in its degenerate example.
 
 use crate::error::Result;
-use crate::fourth_finger::face_distance::FaceDistance;
 use crate::fourth_finger::fc_range::{fc_range, FcRange, RangeType};
 use crate::fourth_finger::force_space::{chord_distance, fourth_neighbours, internal_bounds, q_f};
 pub use crate::fourth_finger::problem::{
     Candidate, Finger, InternalBound, Problem, Solution, METHOD_DEGENERATE, METHOD_FALLBACK,
     METHOD_PAPER,
 };
-use crate::geometry::roots::{real_roots, Roots};
-use crate::geometry::wrench::{plane_distance, Wrench};
+use crate::fourth_finger::setup::{crossing_label, Setup};
 use crate::tolerances::{PARALLEL, UNCERTAIN};
-use std::cell::OnceCell;
-
-/// Labels of the crossing equations, by the pair of faces (0-based ρ).
-fn crossing_label(a: usize, b: usize) -> &'static str {
-    match (a.min(b), a.max(b)) {
-        (0, 1) => "D1=D2 (eq. 20-22)",
-        (0, 2) => "D1=D3 (eq. 20-22)",
-        _ => "D2=D3 (eq. 20-22)",
-    }
-}
-
-/// The geometry of one problem: wrenches, the three moving faces, the fixed face.
-struct Setup {
-    alphas: [f64; 4],
-    known: [Wrench; 3],
-    /// D_ρ(τ₄), ρ = 0..3: the face through ω₄ and the two known fingers other than ρ.
-    faces: [FaceDistance; 3],
-    /// Which faces do not depend on τ₄.
-    constant: [bool; 3],
-    /// Distance to the fixed face {ω₁, ω₂, ω₃} (does not depend on τ₄).
-    d0: f64,
-    /// The size of the problem's torques, the unit the crossing quartics are solved in.
-    unit: f64,
-    /// Roots of D_a = D_b inside R_fc4 per pair (0,1), (0,2), (1,2), once computed.
-    crossing_cache: [OnceCell<Roots>; 3],
-}
-
-impl Setup {
-    fn new(p: &Problem) -> Self {
-        let f = p.fingers;
-        let sc = [f[0].alpha, f[1].alpha, f[2].alpha, p.alpha4].map(f64::sin_cos);
-        let known = [0, 1, 2].map(|m| [sc[m].1, sc[m].0, p.lambda * f[m].tau]);
-        let faces = [0usize, 1, 2].map(|rho| {
-            let (nu, sigma) = match rho {
-                0 => (1, 2),
-                1 => (0, 2),
-                _ => (0, 1),
-            };
-            FaceDistance::from_unit_forces(
-                sc[nu],
-                f[nu].tau,
-                sc[sigma],
-                f[sigma].tau,
-                sc[3],
-                p.lambda,
-            )
-        });
-        Setup {
-            alphas: [f[0].alpha, f[1].alpha, f[2].alpha, p.alpha4],
-            known,
-            faces,
-            constant: faces.map(|x| x.is_constant()),
-            d0: plane_distance(known[0], known[1], known[2]).unwrap_or(0.0),
-            unit: [f[0].tau, f[1].tau, f[2].tau, p.tau_range[0], p.tau_range[1]]
-                .iter()
-                .fold(0.0_f64, |m, t| m.max(t.abs()))
-                .max(f64::MIN_POSITIVE.sqrt()),
-            crossing_cache: Default::default(),
-        }
-    }
-
-    /// min of the moving faces that depend on τ₄ (the function the optimum maximises).
-    fn moving(&self, tau: f64) -> f64 {
-        (0..3)
-            .filter(|&r| !self.constant[r])
-            .map(|r| self.faces[r].eval(tau))
-            .fold(f64::INFINITY, f64::min)
-    }
-
-    /// Q(τ₄): the smallest distance to the four faces, 0 outside R_fc4.
-    fn quality(&self, range: &FcRange, tau: f64) -> f64 {
-        if !range.contains(tau) {
-            return 0.0;
-        }
-        self.faces
-            .iter()
-            .map(|f| f.eval(tau))
-            .fold(self.d0, f64::min)
-    }
-
-    /// Roots of D_a = D_b inside R_fc4, solved once per pair (the tie-break reuses them).
-    fn crossings(&self, a: usize, b: usize, range: &FcRange) -> Roots {
-        let pair = a + b - 1; // (0,1) → 0, (0,2) → 1, (1,2) → 2
-        *self.crossing_cache[pair].get_or_init(|| {
-            real_roots(&self.faces[a].crossing_poly(&self.faces[b], self.unit))
-                .map_filter(|u| u * self.unit, |t| range.contains(t))
-        })
-    }
-
-    /// The crossing of faces a and b inside R_fc4 where the moving faces are largest.
-    fn best_crossing(&self, a: usize, b: usize, range: &FcRange) -> Option<f64> {
-        self.crossings(a, b, range)
-            .as_slice()
-            .iter()
-            .copied()
-            .max_by(|x, y| self.moving(*x).total_cmp(&self.moving(*y)))
-    }
-
-    /// lim of the moving faces at an open end of R_fc4 (Proposition 1).
-    fn moving_limit(&self) -> f64 {
-        (0..3)
-            .filter(|&r| !self.constant[r])
-            .map(|r| self.faces[r].limit())
-            .fold(f64::INFINITY, f64::min)
-    }
-}
 
 /// Whether two force directions coincide (two fingers on one edge, or on parallel
 /// edges facing the same way).
