@@ -12,7 +12,7 @@
 //!   Σ β_i ω_i = 0, Σ β_i = 1, β_i ≥ t. The origin is strictly inside conv{ω_i} (force
 //!   closure, ref. 7 of the paper) iff t* > 0 and the wrenches have rank 3; t* is the margin.
 
-use crate::error::{finite, Error, Result};
+use crate::error::{finite, Error, Result, MAX_MAGNITUDE};
 use crate::geometry::hull::{orient, Scaled};
 use crate::geometry::wrench::{det3, Wrench};
 use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp};
@@ -132,8 +132,9 @@ pub struct ClosureLp {
     pub rank: usize,
 }
 
-/// The general force-closure test by LP, with its margin (module docs).
-pub fn closure_lp(w: &[Wrench]) -> Result<ClosureLp> {
+/// Check a set of wrenches: non-empty, at most [`MAX_WRENCHES`], finite components (errors
+/// name `wrenches` or `wrenches[i][c]`).
+pub fn validate(w: &[Wrench]) -> Result<()> {
     if w.is_empty() {
         return Err(Error::invalid("wrenches", "is empty"));
     }
@@ -148,9 +149,18 @@ pub fn closure_lp(w: &[Wrench]) -> Result<ClosureLp> {
     }
     for (i, x) in w.iter().enumerate() {
         for (c, v) in x.iter().enumerate() {
-            finite(format!("wrenches[{i}][{c}]"), *v)?;
+            // The field name is only formatted for the error (it cost a tenth of a small check).
+            if !(v.is_finite() && v.abs() <= MAX_MAGNITUDE) {
+                finite(format!("wrenches[{i}][{c}]"), *v)?;
+            }
         }
     }
+    Ok(())
+}
+
+/// The general force-closure test by LP, with its margin (module docs).
+pub fn closure_lp(w: &[Wrench]) -> Result<ClosureLp> {
+    validate(w)?;
     let rank = rank(w);
     let mut p = Lp::new(OptimizationDirection::Maximize);
     let t = p.add_var(1.0, (f64::NEG_INFINITY, 1.0));

@@ -37,10 +37,9 @@
 //! it is the distance from the origin to P1 (0 on its boundary). Fewer than four wrenches can
 //! never be force closure, whatever the perturbation: never uncertain.
 
-use crate::error::{finite, Error, Result, MAX_MAGNITUDE};
+use crate::error::Result;
 use crate::geometry::hull::{collinear, orient, Hull, Scaled};
 use crate::geometry::wrench::{dot3 as dot, norm3 as norm, sub3 as sub, Wrench};
-use crate::metrics::closure::MAX_WRENCHES;
 use crate::tolerances::DECISION_PERTURBATION;
 use robust::{orient2d, Coord};
 
@@ -61,31 +60,8 @@ pub struct Decision {
     pub uncertain: bool,
 }
 
-/// Check a set of wrenches: non-empty, at most [`MAX_WRENCHES`], finite components (errors
-/// name `wrenches` or `wrenches[i][c]`).
-pub fn validate(w: &[Wrench]) -> Result<()> {
-    if w.is_empty() {
-        return Err(Error::invalid("wrenches", "is empty"));
-    }
-    if w.len() > MAX_WRENCHES {
-        return Err(Error::invalid(
-            "wrenches",
-            format!(
-                "has {} wrenches, above the limit of {MAX_WRENCHES}",
-                w.len()
-            ),
-        ));
-    }
-    for (i, x) in w.iter().enumerate() {
-        for (c, v) in x.iter().enumerate() {
-            // The field name is only formatted for the error (it cost a tenth of a small check).
-            if !(v.is_finite() && v.abs() <= MAX_MAGNITUDE) {
-                finite(format!("wrenches[{i}][{c}]"), *v)?;
-            }
-        }
-    }
-    Ok(())
-}
+/// Check a set of wrenches (the one rule, [`crate::metrics::closure::validate`]).
+pub use crate::metrics::closure::validate;
 
 /// The exact hull of a validated set of wrenches, on its scaled points: `None` when flat.
 pub(crate) struct WrenchHull {
@@ -157,7 +133,7 @@ impl WrenchHull {
 ///
 /// # Errors
 /// [`validate`]'s; an internal inconsistency of the hull (ruled out by the exact predicates)
-/// would be [`Error::Solver`].
+/// would be [`crate::Error::Solver`].
 pub fn decide(w: &[Wrench]) -> Result<Decision> {
     validate(w)?;
     let scale = w.iter().fold(0.0_f64, |m, &x| m.max(norm(x)));
