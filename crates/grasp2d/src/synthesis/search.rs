@@ -12,7 +12,9 @@ use crate::synthesis::problem::{Contact, Grasp, Rules, Stats, Synthesis};
 use crate::tolerances::MIN_BOX;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
-use std::time::Instant;
+// web_time: std::time on native targets; in the browser (wasm32, where std::time::Instant
+// panics) the clock of performance.now(), so the time limit works in the playground too.
+use web_time::Instant;
 
 /// One box of one edge set, ordered by its upper bound.
 #[derive(Debug, Clone, Copy)]
