@@ -1,0 +1,326 @@
+// The playground: state, events and the panel. Every number shown is an answer of
+// grasp2d.run (the CLI's JSON front end in WebAssembly); the page only draws.
+import grasp2d from "./grasp2d.js";
+import { boundary, nearest, along } from "./geometry.js";
+import { ObjectView } from "./view.js";
+import { drawChart } from "./chart.js";
+
+// The papers' octagon (crates/grasp2d/src/examples.rs, PAPER_VERTICES; centre of mass at the
+// origin) with the README's geometric example: fingers on E0, E4, E6, the fourth on E5.
+const OCTAGON = {
+  polygon: [[-1.403, -0.352], [-1.402, 0.647], [-0.276, 0.975], [0.296, 2.247],
+    [0.797, 1.447], [0.295, 0.148], [2.195, -1.154], [-0.604, -1.151]],
+  center_of_mass: [0, 0],
+};
+const DEFAULT_FINGERS = [{ edge: 0, t: 0.5 }, { edge: 4, t: 0.5 }, { edge: 6, t: 0.4 }];
+const SAMPLES = 161;
+
+const $ = (id) => document.getElementById(id);
+const state = {
+  polygonAnswer: null,
+  b: null,
+  fingers: DEFAULT_FINGERS.map((f) => ({ ...f })),
+  fourthEdge: 5,
+  mode: "frictionless",
+  mu: 0.3,
+  answers: {},
+  regionsKey: null,
+  timings: [],
+};
+let view;
+
+function call(command, doc) {
+  return JSON.parse(grasp2d.run(command, JSON.stringify(doc)));
+}
+
+function polygonDoc() {
+  return { polygon: state.b.vertices, center_of_mass: state.b.com };
+}
+
+function fmt(x, digits = 5) {
+  if (x === null || x === undefined) return "—";
+  if (x === Infinity) return "+∞";
+  if (x === -Infinity) return "−∞";
+  return Number(x).toPrecision(digits).replace(/^-/, "−");
+}
+
+function setStatus(text, isError = false) {
+  const s = $("status");
+  s.textContent = text;
+  s.classList.toggle("error", isError);
+}
+
+/** Solve for the current state: the fourth finger (frictionless) or check + regions (friction). */
+function solve() {
+  const fingers = state.fingers.map(({ edge, t }) => ({ edge, t }));
+  if (state.mode === "frictionless") {
+    state.answers.fourth = call("fourth-finger", {
+      ...polygonDoc(), fingers, fourth_edge: state.fourthEdge, samples: SAMPLES,
+    });
+  } else {
+    state.answers.check = call("check", { ...polygonDoc(), mu: state.mu, contacts: fingers });
+    const edges = fingers.map((f) => f.edge);
+    const key = JSON.stringify([edges, state.mu]);
+    if (key !== state.regionsKey) {
+      state.answers.regions = call("regions", { ...polygonDoc(), mu: state.mu, edges });
+      state.regionsKey = key;
+    }
+  }
+}
+
+function row(name, value, unit = "", title = "") {
+  return `<tr${title ? ` title="${title}"` : ""}><th scope="row">${name}</th><td>${value}</td><td class="unit">${unit}</td></tr>`;
+}
+
+function drawNumbers() {
+  const out = $("readout");
+  const rows = [];
+  const fingersText = state.fingers.map((f, i) => `${i + 1}: E${f.edge}, t = ${f.t.toFixed(3)}`).join("; ");
+  let q = null;
+  if (state.mode === "frictionless") {
+    const a = state.answers.fourth;
+    q = a.quality;
+    rows.push(row("Q", fmt(a.quality), "× F", "Ferrari–Canny quality of the four fingers, finger 4 at its optimum"));
+    rows.push(row("τ₄ optimal", fmt(a.tau_opt), "u"));
+    rows.push(row("finger 4 at", a.t === null ? "—" : `E${a.fourth_edge}, t = ${fmt(a.t, 4)}`, ""));
+    rows.push(row("case", a.feasible ? `${a.case}${a.degenerate ? " (degenerate)" : ""}` : "infeasible", "", "Proposition 3"));
+    rows.push(row("R_fc4", a.fc_range ? `[${fmt(a.fc_range[0] ?? -Infinity)}, ${fmt(a.fc_range[1] ?? Infinity)}]` : "empty", "u", a.fc_range_type));
+    rows.push(row("Q_f", fmt(a.q_f), "× F", "bound of the force subspace (eq. 12)"));
+    for (const c of a.internal_bounds) rows.push(row(`C${c.fingers[0]}${c.fingers[1]}`, fmt(c.value), "× F", "internal bound (Definition 1)"));
+    if (a.face_distances) rows.push(row("D₁, D₂, D₃", a.face_distances.map((d) => fmt(d, 4)).join(", "), "× F"));
+    if (a.reason) rows.push(row("why", a.reason, ""));
+    out.dataset.tauOpt = JSON.stringify(a.tau_opt);
+    out.dataset.tOpt = JSON.stringify(a.t);
+    delete out.dataset.forceClosure;
+  } else {
+    const c = state.answers.check;
+    const r = state.answers.regions;
+    q = c.quality;
+    rows.push(row("force closure", c.force_closure ? "yes" : "no", "", "exact decision (check)"));
+    rows.push(row("Q", fmt(c.quality), "× F", "quality of the primitive wrenches of the three friction contacts"));
+    rows.push(row("μ", state.mu.toFixed(2), ""));
+    if (r && r.best) {
+      rows.push(row("best grasp", r.best.grasp.join(" "), "", "primitive wrenches: r/l = right/left edge of a friction cone"));
+      rows.push(row("shortest region", fmt(r.best.min_length), "u", "the best grasp's shortest independent region, as τ length"));
+      r.best.regions.forEach((reg, k) => rows.push(row(`region ${k + 1}`, `[${fmt(reg[0])}, ${fmt(reg[1])}]`, "u")));
+      rows.push(row("grasps", String(r.grasps.length), "", "non-redundant force-closure grasps"));
+    } else if (r) {
+      rows.push(row("regions", r.reason || "none", ""));
+    }
+    out.dataset.forceClosure = String(c.force_closure);
+    delete out.dataset.tauOpt;
+    delete out.dataset.tOpt;
+  }
+  rows.push(row("fingers", fingersText, ""));
+  $("numbers").innerHTML = rows.join("");
+  out.dataset.mode = state.mode;
+  out.dataset.q = JSON.stringify(q);
+  out.dataset.fingers = JSON.stringify(state.fingers);
+  out.dataset.fourthEdge = String(state.fourthEdge);
+  out.dataset.mu = String(state.mu);
+}
+
+function redraw() {
+  state.fingers.forEach((f, i) => view.placeFinger(i, f));
+  view.drawLayer(state, state.answers);
+  drawChart($("chart"), state.mode === "frictionless" ? state.answers.fourth : null);
+  $("chart-box").hidden = state.mode !== "frictionless";
+  drawNumbers();
+}
+
+function update() {
+  try {
+    solve();
+    redraw();
+    setStatus("");
+  } catch (e) {
+    setStatus(e.message, true);
+  }
+}
+
+/** One drag or key event: solve + redraw, timed with performance.now(). */
+function moveFinger(i, contact) {
+  const t0 = performance.now();
+  state.fingers[i] = contact;
+  update();
+  const ms = performance.now() - t0;
+  state.timings.push(ms);
+  const sorted = [...state.timings].sort((a, b) => a - b);
+  const median = sorted[Math.floor(sorted.length / 2)];
+  const max = sorted[sorted.length - 1];
+  $("timing").textContent = `event (solve + redraw): ${ms.toFixed(2)} ms; median ${median.toFixed(2)} ms, ` +
+    `max ${max.toFixed(2)} ms over ${sorted.length}`;
+  const out = $("readout");
+  out.dataset.eventMs = ms.toFixed(3);
+  out.dataset.eventCount = String(sorted.length);
+  out.dataset.eventMedianMs = median.toFixed(3);
+  out.dataset.eventMaxMs = max.toFixed(3);
+}
+
+function fillEdgeSelect() {
+  const sel = $("fourth-edge");
+  sel.innerHTML = state.b.edges.map((e) => `<option value="${e.index}">E${e.index}</option>`).join("");
+  sel.value = String(state.fourthEdge);
+}
+
+/** A new polygon: the `polygon` command cleans it and numbers its edges. */
+function loadPolygon(doc, fingers = null, fourthEdge = null) {
+  const answer = call("polygon", doc);
+  state.polygonAnswer = answer;
+  state.b = boundary(answer);
+  const n = state.b.edges.length;
+  state.fingers = fingers || [0, Math.floor(n / 3), Math.floor((2 * n) / 3)].map((edge) => ({ edge, t: 0.5 }));
+  const used = new Set(state.fingers.map((f) => f.edge));
+  state.fourthEdge = fourthEdge ?? [...Array(n).keys()].find((e) => !used.has(e)) ?? 0;
+  state.regionsKey = null;
+  view.setBoundary(state.b);
+  fillEdgeSelect();
+  update();
+}
+
+/** Pasted or dropped text: a JSON polygon (vertex array or a document with `polygon`) or WKT. */
+function polygonFromText(text) {
+  const s = text.trim();
+  if (s.startsWith("{")) {
+    const doc = JSON.parse(s);
+    const out = { polygon: doc.polygon ?? doc };
+    if (doc.center_of_mass) out.center_of_mass = doc.center_of_mass;
+    return out;
+  }
+  if (s.startsWith("[")) return { polygon: JSON.parse(s) };
+  return { polygon: s };
+}
+
+function tryLoad(text) {
+  try {
+    loadPolygon(polygonFromText(text));
+    setStatus(`loaded a polygon of ${state.b.edges.length} edges`);
+  } catch (e) {
+    setStatus(e instanceof SyntaxError ? `not JSON: ${e.message}` : e.message, true);
+  }
+}
+
+function synthesize() {
+  setStatus("synthesizing…");
+  $("synthesize").disabled = true;
+  // Let the status paint before the (blocking) search.
+  setTimeout(() => {
+    try {
+      const t0 = performance.now();
+      const a = call("synthesize", { ...polygonDoc(), time_limit: 30 });
+      const ms = performance.now() - t0;
+      if (!a.contacts || a.contacts.length !== 4) {
+        setStatus(`synthesize: ${a.reason || "no grasp"}`);
+      } else {
+        state.mode = "frictionless";
+        $("mode-frictionless").checked = true;
+        state.fingers = a.contacts.slice(0, 3).map((c) => ({ edge: c.edge, t: c.t }));
+        state.fourthEdge = a.contacts[3].edge;
+        $("fourth-edge").value = String(state.fourthEdge);
+        update();
+        setStatus(`synthesize: Q = ${fmt(a.quality)} × F (bound ${fmt(a.upper_bound)}, ` +
+          `${a.certified ? "certified" : "not certified"}, gap ${fmt(a.gap, 2)}) in ${ms.toFixed(0)} ms`);
+        $("readout").dataset.synthesizedQ = String(a.quality);
+      }
+    } catch (e) {
+      setStatus(e.message, true);
+    } finally {
+      $("synthesize").disabled = false;
+    }
+  }, 20);
+}
+
+/** Friction: each finger to the middle of its independent region (best grasp): force closure
+ * follows for any contacts inside the regions (paper 001). */
+function intoRegions() {
+  const best = state.answers.regions && state.answers.regions.best;
+  if (!best) {
+    setStatus("no independent regions on these edges", true);
+    return;
+  }
+  state.fingers = state.fingers.map((f, k) => ({ edge: f.edge, t: (best.t[k][0] + best.t[k][1]) / 2 }));
+  update();
+}
+
+function wire() {
+  const svg = $("view");
+  const fingers = view.makeFingers(3);
+  fingers.forEach((g, i) => {
+    g.addEventListener("pointerdown", (ev) => {
+      ev.preventDefault();
+      g.setPointerCapture(ev.pointerId);
+      g.focus();
+      g.classList.add("dragging");
+    });
+    g.addEventListener("pointermove", (ev) => {
+      if (!g.hasPointerCapture(ev.pointerId)) return;
+      const pt = new DOMPoint(ev.clientX, ev.clientY).matrixTransform(svg.getScreenCTM().inverse());
+      moveFinger(i, nearest(state.b, view.toWorld([pt.x, pt.y])));
+    });
+    const end = (ev) => {
+      if (g.hasPointerCapture(ev.pointerId)) g.releasePointerCapture(ev.pointerId);
+      g.classList.remove("dragging");
+    };
+    g.addEventListener("pointerup", end);
+    g.addEventListener("pointercancel", end);
+    g.addEventListener("keydown", (ev) => {
+      const step = (ev.shiftKey ? 0.001 : 0.01) * state.b.perimeter;
+      const dir = { ArrowRight: 1, ArrowUp: 1, ArrowLeft: -1, ArrowDown: -1 }[ev.key];
+      if (!dir) return;
+      ev.preventDefault();
+      moveFinger(i, along(state.b, state.fingers[i], dir * step));
+    });
+  });
+  $("fourth-edge").addEventListener("change", (ev) => {
+    state.fourthEdge = Number(ev.target.value);
+    update();
+  });
+  for (const id of ["mode-frictionless", "mode-friction"]) {
+    $(id).addEventListener("change", (ev) => {
+      state.mode = ev.target.value;
+      document.body.dataset.mode = state.mode;
+      update();
+    });
+  }
+  $("mu").addEventListener("input", (ev) => {
+    state.mu = Number(ev.target.value);
+    $("mu-value").textContent = state.mu.toFixed(2);
+    update();
+  });
+  $("synthesize").addEventListener("click", synthesize);
+  $("into-regions").addEventListener("click", intoRegions);
+  $("load").addEventListener("click", () => tryLoad($("polygon-text").value));
+  $("reset").addEventListener("click", () => {
+    loadPolygon(OCTAGON, DEFAULT_FINGERS.map((f) => ({ ...f })), 5);
+    setStatus("the papers' octagon");
+  });
+  const drop = $("object-pane");
+  drop.addEventListener("dragover", (ev) => {
+    ev.preventDefault();
+    drop.classList.add("drop");
+  });
+  drop.addEventListener("dragleave", () => drop.classList.remove("drop"));
+  drop.addEventListener("drop", async (ev) => {
+    ev.preventDefault();
+    drop.classList.remove("drop");
+    const file = ev.dataTransfer.files[0];
+    if (file) tryLoad(await file.text());
+  });
+}
+
+async function main() {
+  view = new ObjectView($("view"));
+  try {
+    await grasp2d.ready;
+  } catch (e) {
+    setStatus(`the WebAssembly module did not load: ${e.message}`, true);
+    throw e;
+  }
+  wire();
+  document.body.dataset.mode = state.mode;
+  loadPolygon(OCTAGON, state.fingers, state.fourthEdge);
+  $("version").textContent = `grasp2d ${grasp2d.version()} · WebAssembly ready in ${grasp2d.loadMs.toFixed(0)} ms`;
+  document.body.dataset.ready = "true";
+}
+
+main();

@@ -1,0 +1,42 @@
+// globalThis.grasp2d: the Rust core's JSON front end in the browser (docs/playground.md).
+//
+//   await grasp2d.ready;                       // the WebAssembly module is compiled and started
+//   const answer = grasp2d.run("fourth-finger", documentText);   // answer text, as the CLI prints
+//
+// A document the front end refuses throws an Error whose message is the CLI's line
+// ("grasp2d: error: <field>: <problem>"), with `field`, `reason` and `status` (2: bad input,
+// 1: a solver failure) — the same answers as `grasp2d COMMAND FILE`, from the same Rust code.
+import init, * as core from "./grasp2d_wasm.js";
+
+let started = false;
+
+function run(command, documentText) {
+  if (!started) {
+    throw new Error("grasp2d: error: the WebAssembly module is not ready yet (await grasp2d.ready)");
+  }
+  if (typeof command !== "string" || typeof documentText !== "string") {
+    throw new TypeError("grasp2d.run(command, documentText) takes two strings");
+  }
+  return core.run(command, documentText);
+}
+
+const api = {
+  run,
+  /** The commands that take a document, as the CLI's. */
+  commands: () => (started ? core.commands() : []),
+  /** The crate version. */
+  version: () => (started ? core.version() : null),
+  /** Milliseconds from this script's start to the module being ready (performance.now()). */
+  loadMs: null,
+  ready: null,
+};
+
+const t0 = performance.now();
+api.ready = init({ module_or_path: new URL("grasp2d_wasm_bg.wasm", import.meta.url) }).then(() => {
+  started = true;
+  api.loadMs = performance.now() - t0;
+  return api;
+});
+
+globalThis.grasp2d = api;
+export default api;
