@@ -15,7 +15,7 @@ SOURCES := pyproject.toml Cargo.toml Cargo.lock README.md \
 	$(shell find crates python -type f \( -name '*.rs' -o -name '*.py' -o -name '*.toml' \) \
 		-not -path '*/__pycache__/*' 2>/dev/null)
 
-.PHONY: demo test lint install clean
+.PHONY: demo test lint install clean web web-test web-screenshots
 # The install steps share one venv and pip must not run twice at once, even under make -j.
 .NOTPARALLEL:
 
@@ -66,6 +66,27 @@ $(VENV)/.test-deps: $(BIN)/python pyproject.toml
 	$(PIP) install -r $(VENV)/test-requirements.txt
 	touch $@
 
+## web: build the browser playground into web/dist/ (web/build.sh): the JSON front end in
+## WebAssembly, its glue and the page. Installs what is missing: Debian's rustc-web, cargo-web,
+## rust-web-src (and lld) with apt-get, as root; wasm-bindgen-cli with cargo, once.
+web:
+	bash web/build.sh
+
+## web-test: the playground in Debian's headless chromium (installed if missing, as root)
+## against the native CLI of .venv (web/test/playground.test.mjs).
+web-test: web $(VENV)/.installed web/test/node_modules/.installed
+	cd web/test && node --test --test-concurrency=1 playground.test.mjs
+
+## web-screenshots: web-test, writing the screenshots of the main states into docs/images/
+web-screenshots: web $(VENV)/.installed web/test/node_modules/.installed
+	cd web/test && GRASP2D_SCREENSHOTS=$(CURDIR)/target/web-screenshots \
+		node --test --test-concurrency=1 playground.test.mjs
+	bash web/test/shrink.sh target/web-screenshots docs/images
+
+web/test/node_modules/.installed: web/test/package.json web/test/package-lock.json web/test/setup.sh
+	bash web/test/setup.sh
+	touch $@
+
 ## clean: remove .venv and cargo's target/
 clean:
-	rm -rf $(VENV) target
+	rm -rf $(VENV) target web/dist web/test/node_modules
