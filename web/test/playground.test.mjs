@@ -1,0 +1,305 @@
+// The playground in a real headless Chromium (Debian's /usr/bin/chromium, driven by
+// playwright-core): web/dist served on 127.0.0.1, grasp2d.run against the native CLI on
+// documents of every command (numbers equal to 1e-12, errors the same line), a finger
+// dragged with pointer events and moved with the keyboard (the shown Q against the native Q
+// for the new position), friction mode, synthesize, loading a polygon; any console error,
+// page error or request off 127.0.0.1 fails it. `make web-test` runs it.
+// GRASP2D_SCREENSHOTS=DIR also writes the screenshots of the main states into DIR.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { spawnSync } from "node:child_process";
+import { mkdtempSync, rmSync, mkdirSync } from "node:fs";
+import os from "node:os";
+import path from "node:path";
+import { fileURLToPath } from "node:url";
+import { chromium } from "playwright-core";
+import { serve } from "./serve.mjs";
+import { GOOD, BAD, OCTAGON } from "./documents.mjs";
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "../..");
+const DIST = path.join(ROOT, "web/dist");
+const CLI = process.env.GRASP2D_CLI ?? path.join(ROOT, ".venv/bin/grasp2d");
+const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
+const SHOTS = process.env.GRASP2D_SCREENSHOTS;
+const TOL = 1e-12;
+
+let server;
+let context;
+let page;
+let profile;
+let url;
+const problems = [];
+const offsite = [];
+const report = {};
+
+/** The native CLI's answer (stdout parsed), or its status and error line. */
+function native(command, text) {
+  const r = spawnSync(CLI, [command, "-"], { input: text, encoding: "utf8" });
+  if (r.error) throw r.error;
+  return { status: r.status, stdout: r.stdout, stderr: r.stderr.trim() };
+}
+
+function nativeAnswer(command, doc) {
+  const r = native(command, JSON.stringify(doc));
+  assert.equal(r.status, 0, `native ${command} failed: ${r.stderr}`);
+  return JSON.parse(r.stdout);
+}
+
+/** Deep equality with numbers equal to TOL (relative above 1); wall-clock seconds skipped. */
+function assertClose(a, b, where = "answer") {
+  if (typeof a === "number" && typeof b === "number") {
+    const scale = Math.max(1, Math.abs(a), Math.abs(b));
+    assert.ok(Math.abs(a - b) <= TOL * scale, `${where}: ${a} (browser) vs ${b} (native)`);
+  } else if (Array.isArray(a) && Array.isArray(b)) {
+    assert.equal(a.length, b.length, `${where}: lengths`);
+    a.forEach((x, i) => assertClose(x, b[i], `${where}[${i}]`));
+  } else if (a && b && typeof a === "object" && typeof b === "object") {
+    assert.deepEqual(Object.keys(a).sort(), Object.keys(b).sort(), `${where}: keys`);
+    for (const k of Object.keys(a)) {
+      if (k === "seconds") continue;
+      assertClose(a[k], b[k], `${where}.${k}`);
+    }
+  } else {
+    assert.deepEqual(a, b, where);
+  }
+}
+
+/** What the page shows: the readout's data attributes. */
+async function shown() {
+  return page.$eval("#readout", (el) => ({ ...el.dataset }));
+}
+
+async function screenshot(name) {
+  if (!SHOTS) return;
+  mkdirSync(SHOTS, { recursive: true });
+  await page.screenshot({ path: path.join(SHOTS, `${name}.png`) });
+}
+
+/** The shown Q against the native fourth-finger answer for the shown fingers (frictionless). */
+async function assertShownQuality(polygon, centerOfMass) {
+  const s = await shown();
+  assert.equal(s.mode, "frictionless");
+  const doc = { polygon, fingers: JSON.parse(s.fingers), fourth_edge: Number(s.fourthEdge) };
+  if (centerOfMass) doc.center_of_mass = centerOfMass;
+  const a = nativeAnswer("fourth-finger", doc);
+  assertClose(JSON.parse(s.q), a.quality, "shown Q");
+  assertClose(JSON.parse(s.tauOpt), a.tau_opt, "shown τ4");
+  return { s, a };
+}
+
+before(async () => {
+  server = await serve(DIST);
+  url = `http://127.0.0.1:${server.address().port}/`;
+  profile = mkdtempSync(path.join(os.tmpdir(), "grasp2d-chromium-"));
+  context = await chromium.launchPersistentContext(profile, {
+    executablePath: CHROMIUM,
+    headless: true,
+    viewport: { width: 1180, height: 860 },
+    args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+      "--disable-background-networking", "--disable-component-update", "--disable-sync"],
+  });
+  // Nothing but the local server: the page must work offline.
+  await context.route("**/*", (route) => {
+    const u = new URL(route.request().url());
+    if (u.hostname === "127.0.0.1" || u.protocol === "data:") return route.continue();
+    offsite.push(u.href);
+    return route.abort();
+  });
+  page = context.pages()[0] ?? (await context.newPage());
+  page.on("console", (m) => {
+    if (m.type() === "error") problems.push(`console error: ${m.text()}`);
+  });
+  page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
+  const t0 = Date.now();
+  await page.goto(url);
+  report.loadMs = await page.evaluate(() => globalThis.grasp2d.ready.then((g) => g.loadMs));
+  await page.waitForFunction(() => document.body.dataset.ready === "true");
+  report.navigationToPageReadyMs = Date.now() - t0;
+});
+
+after(async () => {
+  console.log(`playground measurements: ${JSON.stringify(report)}`);
+  await context?.close();
+  server?.close();
+  if (profile) rmSync(profile, { recursive: true, force: true });
+});
+
+test("grasp2d.run answers every command as the native CLI does", async () => {
+  const commands = await page.evaluate(() => grasp2d.commands());
+  assert.deepEqual(commands, ["fourth-finger", "regions", "check", "polygon", "synthesize"]);
+  assert.deepEqual(new Set(GOOD.map(([c]) => c)), new Set(commands));
+  report.perCallMs = {};
+  for (const [i, [command, doc]] of GOOD.entries()) {
+    const text = JSON.stringify(doc);
+    const { answer, ms } = await page.evaluate(([c, t]) => {
+      const reps = c === "synthesize" ? 1 : 20;
+      const t0 = performance.now();
+      let answer;
+      for (let i = 0; i < reps; i += 1) answer = grasp2d.run(c, t);
+      return { answer, ms: (performance.now() - t0) / reps };
+    }, [command, text]);
+    const n = native(command, text);
+    assert.equal(n.status, 0, `native ${command}: ${n.stderr}`);
+    assertClose(JSON.parse(answer), JSON.parse(n.stdout), `${command} ${text.slice(0, 60)}`);
+    report.perCallMs[`${i + 1} ${command}${doc.polygon ? " (polygon)" : ""}${Array.isArray(doc) ? " (array)" : ""}`] = Number(ms.toFixed(4));
+  }
+});
+
+test("bad documents throw the CLI's error line and status", async () => {
+  for (const [command, text] of BAD) {
+    const e = await page.evaluate(([c, t]) => {
+      try {
+        grasp2d.run(c, t);
+        return null;
+      } catch (err) {
+        return { message: err.message, name: err.name, field: err.field, reason: err.reason, status: err.status };
+      }
+    }, [command, text]);
+    assert.ok(e, `${command} ${text} answered`);
+    const n = native(command, text);
+    assert.equal(e.message, n.stderr, `${command} ${text}`);
+    assert.equal(e.status, n.status);
+    assert.equal(e.name, "Grasp2dError");
+    assert.ok(e.message.includes(e.reason));
+  }
+  const typeError = await page.evaluate(() => {
+    try {
+      grasp2d.run("check", { contacts: [] });
+    } catch (err) {
+      return err instanceof TypeError;
+    }
+    return false;
+  });
+  assert.ok(typeError, "a non-string document is a TypeError");
+});
+
+test("the default page: the octagon, Q of the README's example", async () => {
+  const { s } = await assertShownQuality(OCTAGON, [0, 0]);
+  assert.deepEqual(JSON.parse(s.fingers), [{ edge: 0, t: 0.5 }, { edge: 4, t: 0.5 }, { edge: 6, t: 0.4 }]);
+  assert.equal(s.fourthEdge, "5");
+  assert.ok(Math.abs(Number(s.q) - 0.06356240120467184) < 1e-12);
+  assert.ok(await page.isVisible("#chart path.curve.q"), "the D curves are drawn");
+  await screenshot("playground-default");
+});
+
+test("dragging finger 1 with pointer events: the shown Q is the native Q there", async () => {
+  const before = await shown();
+  const box = await page.locator('[data-finger="1"] circle').boundingBox();
+  const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  // Down E0 (the left edge) to V1, then round the corner along E7, where Q > 0 again.
+  await page.mouse.move(x, y + 67, { steps: 30 });
+  await page.mouse.move(x + 75, y + 142, { steps: 30 });
+  await page.mouse.up();
+  const { s, a } = await assertShownQuality(OCTAGON, [0, 0]);
+  assert.notEqual(s.fingers, before.fingers, "the finger moved");
+  assert.equal(JSON.parse(s.fingers)[0].edge, 7, `round the corner onto E7: ${s.fingers}`);
+  assert.ok(a.quality > 0, "a force-closure position");
+  report.dragEnd = { fingers: JSON.parse(s.fingers), q: a.quality };
+  assert.ok(Number(s.eventCount) >= 50, `drag events counted: ${s.eventCount}`);
+  report.dragEvents = Number(s.eventCount);
+  report.dragMedianMs = Number(s.eventMedianMs);
+  report.dragMaxMs = Number(s.eventMaxMs);
+});
+
+test("a touch drag (real touch input through the DevTools protocol) moves finger 3", async () => {
+  const before = JSON.parse((await shown()).fingers);
+  const cdp = await context.newCDPSession(page);
+  await cdp.send("Emulation.setTouchEmulationEnabled", { enabled: true, maxTouchPoints: 1 });
+  const box = await page.locator('[data-finger="3"] circle').boundingBox();
+  const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x, y }] });
+  for (let i = 1; i <= 10; i += 1) {
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x: x - 6 * i, y }] });
+  }
+  await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  await cdp.send("Emulation.setTouchEmulationEnabled", { enabled: false });
+  await cdp.detach();
+  const { s } = await assertShownQuality(OCTAGON, [0, 0]);
+  const after = JSON.parse(s.fingers);
+  assert.equal(after[2].edge, 6);
+  assert.ok(after[2].t > before[2].t + 0.05, `finger 3 moved along E6: ${before[2].t} → ${after[2].t}`);
+});
+
+test("keyboard: arrow keys move the focused finger", async () => {
+  const before = JSON.parse((await shown()).fingers);
+  await page.focus('[data-finger="2"]');
+  for (let i = 0; i < 5; i += 1) await page.keyboard.press("ArrowRight");
+  await page.keyboard.press("Shift+ArrowLeft");
+  const { s } = await assertShownQuality(OCTAGON, [0, 0]);
+  const after = JSON.parse(s.fingers);
+  assert.deepEqual(after[0], before[0]);
+  assert.notDeepEqual(after[1], before[1]);
+});
+
+test("the fourth finger's edge is chosen from the list", async () => {
+  await page.selectOption("#fourth-edge", "7");
+  const { s } = await assertShownQuality(OCTAGON, [0, 0]);
+  assert.equal(s.fourthEdge, "7");
+  await page.selectOption("#fourth-edge", "5");
+  await assertShownQuality(OCTAGON, [0, 0]);
+});
+
+test("friction mode: check with μ from the slider, the regions of the fingers' edges", async () => {
+  await page.click("#reset");
+  await page.check("#mode-friction");
+  await page.focus("#mu");
+  for (let i = 0; i < 20; i += 1) await page.keyboard.press("ArrowRight");
+  const s = await shown();
+  assert.equal(s.mode, "friction");
+  assert.ok(Math.abs(Number(s.mu) - 0.5) < 1e-9, `μ = ${s.mu}`);
+  const contacts = JSON.parse(s.fingers);
+  const c = nativeAnswer("check", { polygon: OCTAGON, center_of_mass: [0, 0], mu: Number(s.mu), contacts });
+  assertClose(JSON.parse(s.q), c.quality, "shown Q (friction)");
+  assert.equal(s.forceClosure, String(c.force_closure));
+  const r = nativeAnswer("regions", { polygon: OCTAGON, center_of_mass: [0, 0], mu: Number(s.mu), edges: contacts.map((f) => f.edge) });
+  const rows = await page.$$eval("#numbers tr", (trs) => trs.map((tr) => tr.textContent));
+  assert.ok(rows.some((t) => t.includes(r.best.grasp.join(" "))), `best grasp ${r.best.grasp} shown`);
+  assert.equal(await page.locator(".layer line.region").count(), 3);
+  assert.equal(await page.locator(".layer path.cone").count(), 3);
+  // Into the regions: force closure, as paper 001 promises for any contacts inside them.
+  await page.click("#into-regions");
+  const inside = await shown();
+  const regions = r.best.t.map((pair) => [Math.min(...pair), Math.max(...pair)]);
+  JSON.parse(inside.fingers).forEach((f, k) => assert.ok(regions[k][0] <= f.t && f.t <= regions[k][1]));
+  const c2 = nativeAnswer("check", { polygon: OCTAGON, center_of_mass: [0, 0], mu: Number(s.mu), contacts: JSON.parse(inside.fingers) });
+  assert.equal(c2.force_closure, true);
+  assert.equal(inside.forceClosure, "true");
+  assertClose(JSON.parse(inside.q), c2.quality, "shown Q in the regions");
+  await screenshot("playground-friction");
+  await page.check("#mode-frictionless");
+});
+
+test("synthesize: the certified best grasp, then finger 4's optimum on its edge", async () => {
+  await page.click("#synthesize");
+  await page.waitForFunction(() => document.getElementById("readout").dataset.synthesizedQ, null, { timeout: 120_000 });
+  const s = await shown();
+  const a = nativeAnswer("synthesize", { polygon: OCTAGON, center_of_mass: [0, 0], time_limit: 30 });
+  assertClose(Number(s.synthesizedQ), a.quality, "synthesized Q");
+  assert.deepEqual(JSON.parse(s.fingers).map((f) => f.edge), a.contacts.slice(0, 3).map((f) => f.edge));
+  const { s: after } = await assertShownQuality(OCTAGON, [0, 0]);
+  // The optimum on finger 4's edge is at least the synthesized grasp's Q.
+  assert.ok(Number(after.q) >= a.quality - 1e-9, `${after.q} < ${a.quality}`);
+  await screenshot("playground-synthesize");
+});
+
+test("a pasted WKT polygon is loaded, cleaned and solved", async () => {
+  const wkt = "POLYGON ((0 0, 4 0, 4 1, 1 1, 1 3, 0 3, 0 0))";
+  await page.click("summary");
+  await page.fill("#polygon-text", wkt);
+  await page.click("#load");
+  assert.match(await page.textContent("#status"), /loaded a polygon of 6 edges/);
+  await assertShownQuality(wkt, null);
+  await page.fill("#polygon-text", "POLYGON ((0 0, 1 1, 0 0))");
+  await page.click("#load");
+  assert.match(await page.textContent("#status"), /^grasp2d: error: polygon/);
+  assert.equal(await page.$eval("#status", (el) => el.classList.contains("error")), true);
+  await page.click("#reset");
+  await assertShownQuality(OCTAGON, [0, 0]);
+});
+
+test("no console error, no page error, no request off 127.0.0.1", () => {
+  assert.deepEqual(problems, []);
+  assert.deepEqual(offsite, []);
+});
