@@ -6,7 +6,7 @@
 //! the line the CLI prints on standard error (`grasp2d: error: <field>: <problem>`), with the
 //! properties `field`, `reason` and `status` (the CLI's exit status: 2 for bad input, 1 for a
 //! solver failure). What the line holds is decided here, natively testable; only the thin
-//! [`wasm`] layer is built for `wasm32` alone.
+//! `wasm` module is built for `wasm32` alone.
 
 use grasp2d::Error;
 
