@@ -53,8 +53,10 @@ if [ ! -x "$wasm_bindgen" ] || [ "$("$wasm_bindgen" --version)" != "wasm-bindgen
   say "cargo install wasm-bindgen-cli $wb_version into $TOOLS (once; several minutes)"
   # --locked first (the dependencies it was released with); if the index no longer has one
   # of them (a yanked crate), the newest compatible ones.
-  cargo install wasm-bindgen-cli --version "=$wb_version" --locked --root "$TOOLS" ||
+  cargo install wasm-bindgen-cli --version "=$wb_version" --locked --root "$TOOLS" || {
+    say "--locked failed (above); again with the newest compatible dependencies"
     cargo install wasm-bindgen-cli --version "=$wb_version" --root "$TOOLS"
+  }
 fi
 
 # 4. The module: the JSON front end for wasm32, size-minded (LTO, one codegen unit, abort on

@@ -1,5 +1,6 @@
-// The playground: state, events and the panel. Every number shown is an answer of
-// grasp2d.run (the CLI's JSON front end in WebAssembly); the page only draws.
+// The playground: state, events and the panel. Every quantity of the papers shown is an
+// answer of grasp2d.run (the CLI's JSON front end in WebAssembly); the page computes only
+// where to draw.
 import grasp2d from "./grasp2d.js";
 import { boundary, nearest, along } from "./geometry.js";
 import { ObjectView } from "./view.js";

@@ -49,6 +49,8 @@ function nativeAnswer(command, doc) {
 function assertClose(a, b, where = "answer") {
   if (typeof a === "number" && typeof b === "number") {
     const scale = Math.max(1, Math.abs(a), Math.abs(b));
+    report.numbersCompared = (report.numbersCompared ?? 0) + 1;
+    if (a !== b) report.numbersNotBitEqual = (report.numbersNotBitEqual ?? 0) + 1;
     assert.ok(Math.abs(a - b) <= TOL * scale, `${where}: ${a} (browser) vs ${b} (native)`);
   } else if (Array.isArray(a) && Array.isArray(b)) {
     assert.equal(a.length, b.length, `${where}: lengths`);
@@ -132,10 +134,17 @@ test("grasp2d.run answers every command as the native CLI does", async () => {
   for (const [i, [command, doc]] of GOOD.entries()) {
     const text = JSON.stringify(doc);
     const { answer, ms } = await page.evaluate(([c, t]) => {
-      const reps = c === "synthesize" ? 1 : 20;
+      // Warmed up first (V8 compiles the module in tiers), then the mean over calls
+      // repeated for 300 ms (at least 3).
+      let answer = grasp2d.run(c, t);
+      const warm = performance.now();
+      while (performance.now() - warm < 100) grasp2d.run(c, t);
       const t0 = performance.now();
-      let answer;
-      for (let i = 0; i < reps; i += 1) answer = grasp2d.run(c, t);
+      let reps = 0;
+      do {
+        answer = grasp2d.run(c, t);
+        reps += 1;
+      } while (reps < 3 || performance.now() - t0 < 300);
       return { answer, ms: (performance.now() - t0) / reps };
     }, [command, text]);
     const n = native(command, text);
