@@ -158,7 +158,7 @@ def main() -> None:
     print(head)
     print("|---|---|---|---|---|---|---|")
     for name, v in (("star", star(30)), ("gear", gear(5)), ("blob", blob(32))):
-        a, t_syn = timed(lambda v=v: grasp2d.synthesize(v.tolist(), margin=margin))
+        a, t_syn = timed(lambda v=v: grasp2d.synthesize(v.tolist(), margin=margin, lambda_=1.0))
         q_syn = a.quality
         print(
             f"| {name} | {len(v)} | synthesize (certified {a.certified}, bound "
@@ -178,7 +178,7 @@ def main() -> None:
     print("| edges | edge sets | solved | boxes | seconds | Q | upper bound |")
     print("|---|---|---|---|---|---|---|")
     for n in (8, 16, 32, 64):
-        a, t = timed(lambda n=n: grasp2d.synthesize(star(n).tolist(), margin=margin))
+        a, t = timed(lambda n=n: grasp2d.synthesize(star(n).tolist(), margin=margin, lambda_=1.0))
         s = a.stats
         print(f"| {n} | {s['edge_sets']} | {s['solved']} | {s['boxes']} | {t:.3f} | "
               f"{a.quality:.6f} | {a.upper_bound:.6f} |")

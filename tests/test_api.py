@@ -96,6 +96,7 @@ def test_geometric_form_matches_the_cli(tmp_path: Path):
         fingers=[(0, 0.5), (4, 0.5), (6, 0.4)],
         fourth_edge=5,
         center_of_mass=(0.0, 0.0),
+        lambda_=1.0,
     )
     path = tmp_path / "doc.json"
     path.write_text(json.dumps(doc))

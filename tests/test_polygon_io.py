@@ -74,10 +74,12 @@ def forms(vertices, tmp_path: Path) -> dict:
 
 
 def independent_quality(vertices, points) -> float:
-    """Q of frictionless contacts at ``points``, from shapely's geometry and scipy's hull."""
+    """Q of frictionless contacts at ``points``, from shapely's geometry and scipy's hull, with
+    the default λ = 1/r_max (r_max from the centroid to the farthest vertex)."""
     poly = shapely.geometry.polygon.orient(ShapelyPolygon(vertices), 1.0)  # counter-clockwise
     c = np.array(poly.centroid.coords[0])
     ring = np.array(poly.exterior.coords)
+    lam = 1.0 / float(np.max(np.hypot(*(ring - c).T)))
     alpha, tau = [], []
     for p in points:
         k = int(
@@ -89,7 +91,7 @@ def independent_quality(vertices, points) -> float:
         n = np.array([-d[1], d[0]]) / np.hypot(*d)  # inward: left of a counter-clockwise edge
         alpha.append(math.atan2(n[1], n[0]))
         r = np.asarray(p) - c
-        tau.append(float(r[0] * n[1] - r[1] * n[0]))
+        tau.append(lam * float(r[0] * n[1] - r[1] * n[0]))
     return baseline.quality(alpha, tau)
 
 
@@ -193,7 +195,11 @@ def test_collinear_vertices_are_merged_and_mapped():
     assert a.center_of_mass == pytest.approx(
         list(ShapelyPolygon(OUTLINES["bracket"]).centroid.coords[0])
     )
-    assert a.holes == [] and a.input_vertices == 7 and a["lambda"] == 1
+    assert a.holes == [] and a.input_vertices == 7
+    ring = np.array(OUTLINES["bracket"], dtype=float)
+    r_max = float(np.max(np.hypot(*(ring - a.center_of_mass).T)))
+    assert a.r_max == pytest.approx(r_max, rel=1e-15)
+    assert a["lambda"] == pytest.approx(1 / r_max, rel=1e-15)
 
 
 def test_simplify_agrees_with_shapely():

@@ -29,6 +29,7 @@ def octagon_document(shift: float, center_of_mass: bool) -> dict:
         "polygon": [[x + shift, y + shift] for x, y in OCTAGON],
         "fingers": [{"edge": 0, "t": 0.5}, {"edge": 4, "t": 0.5}, {"edge": 6, "t": 0.4}],
         "fourth_edge": 5,
+        "lambda": 1,  # the values below are the papers' metric
     }
     if center_of_mass:
         doc["center_of_mass"] = [shift, shift]

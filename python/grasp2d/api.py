@@ -62,7 +62,9 @@ def run(command: str, document: Document) -> Answer | list:
 
 
 def _options(lambda_: Any, margin: Any, samples: Any = None) -> dict:
-    options = {"lambda": lambda_, "margin": margin}
+    options = {"margin": margin}
+    if lambda_ is not None:
+        options["lambda"] = lambda_
     if samples is not None:
         options["samples"] = samples
     return options
@@ -75,7 +77,7 @@ def fourth_finger(
     polygon: Any | None = None,
     fourth_edge: int | None = None,
     center_of_mass: Sequence[float] | None = None,
-    lambda_: float = 1.0,
+    lambda_: float | str | None = None,
     margin: float = 0.0,
     samples: int | None = None,
 ) -> Answer:
@@ -90,7 +92,11 @@ def fourth_finger(
       three ``{"edge": i, "t": t}`` (or ``(i, t)``; t ∈ [0, 1] along the edge) and
       ``fourth_edge`` = j; ``center_of_mass`` defaults to the area centroid.
 
-    ``lambda_`` is the metric factor λ of the wrench (cos α, sin α, λτ); ``margin`` keeps the
+    ``lambda_`` is the metric factor λ of the wrench (cos α, sin α, λτ): a number, or
+    ``"auto"`` = 1/r_max (r_max the largest distance from the centre of mass to a vertex, so
+    that the answer does not depend on the unit of length); by default ``"auto"`` with a
+    polygon and 1 at wrench level (docs/conventions.md, "Units"). The answer's ``lambda`` is
+    the value used. ``margin`` keeps the
     fourth finger that far (in τ units = length) from the edge's ends; ``samples`` = n adds
     the face distances and Q at n points over the edge (for plots).
 
@@ -159,8 +165,9 @@ def regions(
     edges: Sequence[int] | None = None,
     mu: float | None = None,
     center_of_mass: Sequence[float] | None = None,
-    lambda_: float | None = None,
+    lambda_: float | str | None = None,
     convention: str | None = None,
+    reachable_only: bool | None = None,
 ) -> Answer:
     """Maximal force-closure independent regions (paper 001), as ``grasp2d regions``.
 
@@ -174,7 +181,11 @@ def regions(
     * geometric: ``polygon`` and ``edges`` = the edge index of each contact (may repeat);
       the primitive wrenches are the physically exact ones unless ``convention="paper"``.
 
-    ``mu`` is the friction coefficient (absent or 0: frictionless contacts). Returns an
+    ``mu`` is the friction coefficient (absent or 0: frictionless contacts). ``lambda_`` is
+    as in :func:`fourth_finger` (it does not change the regions: force closure is the same for
+    every λ > 0; the answer reports it). ``reachable_only=True`` (with ``polygon``) holds each
+    contact to a part of its edge that a finger along the normal can reach (non-convex
+    objects; the answer adds ``reachable_ranges`` and ``reachable_t``). Returns an
     :class:`Answer` with ``best`` (``None`` when no grasp is force-closure, with ``reason``;
     else ``grasp``, ``min_length`` and ``regions``, one [lo, hi] of τ per contact) and
     ``grasps`` (every non-redundant grasp with a force-closure box, best first).
@@ -190,7 +201,9 @@ def regions(
     if polygon is None:
         if contacts is None:
             raise invalid("contacts", "is required (or give polygon and edges)")
-        _no_polygon_options(edges=edges, center_of_mass=center_of_mass)
+        _no_polygon_options(
+            edges=edges, center_of_mass=center_of_mass, reachable_only=reachable_only
+        )
         document: dict[str, Any] = {
             "contacts": records(
                 contacts, "contacts", ("theta", "tau_min", "tau_max", "tau_t"), required=3
@@ -202,6 +215,8 @@ def regions(
         if edges is None:
             raise invalid("edges", "is required with polygon")
         document = {"polygon": polygon, "edges": edges}
+        if reachable_only is not None:
+            document["reachable_only"] = reachable_only
     return cast(
         Answer, run("regions", _friction_options(document, mu, lambda_, convention, center_of_mass))
     )
@@ -214,7 +229,7 @@ def check(
     polygon: Any | None = None,
     mu: float | None = None,
     center_of_mass: Sequence[float] | None = None,
-    lambda_: float | None = None,
+    lambda_: float | str | None = None,
     convention: str | None = None,
     metrics: Sequence[str] | None = None,
     task_wrench: Sequence[float] | None = None,
@@ -223,10 +238,11 @@ def check(
 
     ``contacts`` are, at wrench level, ``{"theta": θ, "tau": τ, "tau_t": τt}`` (or tuples;
     ``tau_t`` may be left out when ``mu`` is 0) — θ the direction of the normal force, τ its
-    torque; with ``polygon``, ``{"edge": i, "t": t}`` (or ``(i, t)``). ``mu``, ``lambda_`` and
-    ``convention`` are as in :func:`regions`. Up to 1000 contacts. Instead of contacts,
-    ``wrenches`` gives the points of wrench space themselves, ``[[fx, fy, τ], …]`` or a (k, 3)
-    array (no λ, no friction: the columns of a grasp matrix; up to 2000).
+    torque; with ``polygon``, ``{"edge": i, "t": t}`` (or ``(i, t)``). ``mu`` and
+    ``convention`` are as in :func:`regions`, ``lambda_`` as in :func:`fourth_finger`
+    (default ``"auto"`` with a polygon, 1 at wrench level). Up to 1000 contacts. Instead of
+    contacts, ``wrenches`` gives the points of wrench space themselves, ``[[fx, fy, τ], …]``
+    or a (k, 3) array (no λ, no friction: the columns of a grasp matrix; up to 2000).
 
     Returns an :class:`Answer` with ``force_closure`` (bool, decided exactly: the origin
     strictly inside the hull of the primitive wrenches; true exactly when ``quality > 0``),
@@ -395,7 +411,7 @@ def synthesize(
     center_of_mass: Sequence[float] | None = None,
     fingers: int = 4,
     mu: float = 0.0,
-    lambda_: float = 1.0,
+    lambda_: float | str | None = None,
     margin: float = 0.0,
     tolerance: float = 1e-3,
     top: int = 1,
@@ -413,18 +429,19 @@ def synthesize(
     ``time_limit`` (seconds) stops early with the bound reached, ``certified`` false.
 
     >>> a = synthesize([[0, 0], [1, 0], [1, 1], [0, 1]])
-    >>> a.certified, round(a.quality, 3)
-    (True, 0.353)
+    >>> a.certified, round(a.quality, 3), round(a["lambda"], 4)  # λ = 1/r_max = √2 by default
+    (True, 0.408, 1.4142)
     """
     document: dict[str, Any] = {
         "polygon": polygon,
         "fingers": fingers,
         "mu": mu,
-        "lambda": lambda_,
         "margin": margin,
         "tolerance": tolerance,
         "top": top,
     }
+    if lambda_ is not None:
+        document["lambda"] = lambda_
     if center_of_mass is not None:
         document["center_of_mass"] = center_of_mass
     if time_limit is not None:

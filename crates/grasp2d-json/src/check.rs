@@ -20,10 +20,10 @@
 //! τ]`; the answer then has `"metrics": {"l1": …, …}`. Without `metrics` it is unchanged.
 
 use crate::contacts::{
-    contact_list, polygon_primitives, read_convention, read_lambda, read_mu,
-    wrench_level_primitives,
+    contact_list, polygon_primitives, read_convention, read_mu, wrench_level_primitives,
 };
 use crate::fields::{array, as_number, number, object, only_keys, out};
+use crate::units::read_lambda;
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::wrench::Wrench;
 use grasp2d::metrics::check::{check, metrics, Metric};
@@ -167,7 +167,7 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
     }
     only_keys(map, WRENCH_KEYS, "")?;
     let mu = read_mu(map)?;
-    let lambda = read_lambda(map)?;
+    let lambda = read_lambda(map, None)?;
     let convention = read_convention(map, Convention::Paper)?;
     let mut wrenches: Vec<Vec<Wrench>> = Vec::new();
     for (c, item) in contact_list(map, "contacts", MAX_CHECK_CONTACTS)?
@@ -182,7 +182,9 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         let prims = wrench_level_primitives(cm, c, theta, mu, convention, &path)?;
         wrenches.push(prims.iter().map(|p| p.wrench(tau, lambda)).collect());
     }
-    answer(&wrenches, map)
+    let mut v = answer(&wrenches, map)?;
+    v["lambda"] = json!(lambda);
+    Ok(v)
 }
 
 fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
@@ -190,7 +192,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     let outline = crate::outline::read(map, "")?;
     let poly = &outline.polygon;
     let mu = read_mu(map)?;
-    let lambda = read_lambda(map)?;
+    let lambda = read_lambda(map, Some(poly))?;
     let convention = read_convention(map, Convention::Exact)?;
     let mut wrenches: Vec<Vec<Wrench>> = Vec::new();
     let mut contacts = Vec::new();
@@ -200,7 +202,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     {
         // {"edge", "t"} or {"point"} (crate::outline::contact).
         let (e, t) = crate::outline::contact(&outline, item, &format!("contacts[{c}]"))?;
-        contacts.push(crate::outline::contact_answer(&e, t));
+        contacts.push(crate::outline::contact_answer(poly, &e, t));
         let tau_n = e.tau_at(t);
         let prims = polygon_primitives(&e, c, poly.center_of_mass(), mu, convention)?;
         wrenches.push(prims.iter().map(|p| p.wrench(tau_n, lambda)).collect());
@@ -208,6 +210,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     let mut v = answer(&wrenches, map)?;
     if let Value::Object(m) = &mut v {
         m.insert("contacts".into(), Value::Array(contacts));
+        m.insert("lambda".into(), json!(lambda));
     }
     Ok(v)
 }

@@ -1,5 +1,5 @@
 //! Readers shared by the commands that take contacts (`regions`, `check`): friction μ, the
-//! metric factor λ, the friction convention, the contact list and the primitive wrenches of a
+//! friction convention, the contact list and the primitive wrenches of a
 //! contact given at wrench level or on a polygon edge.
 
 use crate::fields::{array, number, optional_number};
@@ -13,14 +13,6 @@ pub fn read_mu(map: &Map<String, Value>) -> Result<f64> {
     let mu = optional_number(map, "mu", "")?.unwrap_or(0.0);
     friction::half_angle(mu)?;
     Ok(mu)
-}
-
-/// `lambda` (absent: 1), checked positive.
-pub fn read_lambda(map: &Map<String, Value>) -> Result<f64> {
-    match optional_number(map, "lambda", "")? {
-        Some(l) => grasp2d::geometry::wrench::check_lambda(l),
-        None => Ok(1.0),
-    }
 }
 
 /// `convention` (absent: `default`).

@@ -44,10 +44,14 @@ const GEOMETRIC_KEYS: &[&str] = &[
     "samples",
 ];
 
-fn common(map: &Map<String, Value>, p: &mut Problem) -> Result<Option<usize>> {
-    if let Some(l) = optional_number(map, "lambda", "")? {
-        p.lambda = l;
-    }
+/// λ (`None`: wrench level, default 1; a polygon: default `"auto"`, [`crate::units`]),
+/// `margin` and `samples`.
+fn common(
+    map: &Map<String, Value>,
+    p: &mut Problem,
+    polygon: Option<&grasp2d::Polygon>,
+) -> Result<Option<usize>> {
+    p.lambda = crate::units::read_lambda(map, polygon)?;
     if let Some(m) = optional_number(map, "margin", "")? {
         p.margin = m;
     }
@@ -71,6 +75,7 @@ fn common(map: &Map<String, Value>, p: &mut Problem) -> Result<Option<usize>> {
 fn solve_with_extras(p: &Problem, samples: Option<usize>) -> Result<(Solution, Value)> {
     let s = solve(p)?;
     let mut v = answer(&s);
+    v["lambda"] = json!(p.lambda);
     if let (Value::Object(m), Some(tau4)) = (&mut v, s.tau_opt) {
         let w = |alpha: f64, tau: f64| json!([alpha.cos(), alpha.sin(), p.lambda * tau]);
         let mut ws: Vec<Value> = p.fingers.iter().map(|f| w(f.alpha, f.tau)).collect();
@@ -151,7 +156,7 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         lambda: 1.0,
         margin: 0.0,
     };
-    let samples = common(map, &mut p)?;
+    let samples = common(map, &mut p, None)?;
     Ok(solve_with_extras(&p, samples)?.1)
 }
 
@@ -163,20 +168,25 @@ fn solve_geometric(map: &Map<String, Value>) -> Result<Value> {
     // Each finger {"edge", "t"} or {"point"} (crate::outline::contact).
     let fingers = three_fingers(map, &["edge", "t", "point"], |fm, path| {
         let (edge, t) = crate::outline::contact(&outline, &Value::Object(fm.clone()), path)?;
-        contacts.push(crate::outline::contact_answer(&edge, t));
+        contacts.push(crate::outline::contact_answer(&outline.polygon, &edge, t));
         Ok(Finger::on_edge(&edge, t))
     })?;
     let e4 = poly.edge_checked(index(map, "fourth_edge", "")?, "fourth_edge")?;
     let mut p = Problem::on_edge(fingers, &e4);
-    let samples = common(map, &mut p)?;
+    let samples = common(map, &mut p, Some(poly))?;
     let (s, mut v) = solve_with_extras(&p, samples)?;
     if let Value::Object(m) = &mut v {
-        let (point, t) = match s.tau_opt {
-            Some(tau) => (json!(e4.point_at_tau(tau)), out(e4.t_at_tau(tau))),
-            None => (Value::Null, Value::Null),
+        let (point, t, reachable) = match s.tau_opt {
+            Some(tau) => {
+                let t = e4.t_at_tau(tau);
+                let r = grasp2d::geometry::reach::reachable(poly, e4.index, t);
+                (json!(e4.point_at_tau(tau)), out(t), json!(r))
+            }
+            None => (Value::Null, Value::Null, Value::Null),
         };
         m.insert("point".into(), point);
         m.insert("t".into(), t);
+        m.insert("reachable".into(), reachable);
         m.insert("fourth_edge".into(), json!(e4.index));
         m.insert("fingers".into(), Value::Array(contacts));
     }

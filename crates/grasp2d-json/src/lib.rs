@@ -17,6 +17,7 @@ pub mod parse;
 pub mod polygon;
 pub mod regions;
 pub mod synthesize;
+pub mod units;
 
 use grasp2d::cancel;
 use grasp2d::error::{Error, Result};

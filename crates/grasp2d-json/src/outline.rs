@@ -343,7 +343,14 @@ pub fn contact(outline: &Outline, item: &Value, path: &str) -> Result<(Edge, f64
     Ok((e, t))
 }
 
-/// A contact in an answer: `{"edge", "t", "point"}`.
-pub fn contact_answer(edge: &Edge, t: f64) -> Value {
-    json!({"edge": edge.index, "t": t, "point": edge.point_at(t)})
+/// A contact in an answer: `{"edge", "t", "point", "reachable"}` (reachable: a finger coming
+/// from outside along the inward normal meets the object first there,
+/// [`grasp2d::geometry::reach`]).
+pub fn contact_answer(poly: &Polygon, edge: &Edge, t: f64) -> Value {
+    json!({
+        "edge": edge.index,
+        "t": t,
+        "point": edge.point_at(t),
+        "reachable": grasp2d::geometry::reach::reachable(poly, edge.index, t),
+    })
 }

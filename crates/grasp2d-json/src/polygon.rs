@@ -2,7 +2,9 @@
 //!
 //! Document: `{"polygon": …, "center_of_mass"?: [x, y], "simplify"?: tol}` (`polygon` in any
 //! form of [`crate::outline`]). Answer: `{"polygon": the cleaned vertices, "holes": [],
-//! "center_of_mass", "area", "lambda": 1, "counter_clockwise", "input_vertices": n,
+//! "center_of_mass", "area", "r_max" (the largest distance from the centre of mass to a vertex),
+//! "lambda" (1/r_max, the λ every polygon-form document uses by default, [`crate::units`];
+//! null when it falls outside λ's range), "counter_clockwise", "input_vertices": n,
 //! "vertex_map": [for each input vertex, the polygon vertex it became, or null when merged or
 //! simplified away], "edges": [{"index", "from", "to", "length", "normal" (inward, unit),
 //! "alpha" (its direction), "from_vertices" (the input vertices along the edge, both ends
@@ -11,6 +13,7 @@
 use crate::fields::{object, only_keys};
 use crate::outline::{read, POLYGON_KEYS};
 use grasp2d::error::Result;
+use grasp2d::geometry::units::{auto_lambda, max_radius};
 use serde_json::{json, Value};
 
 /// Solve one `polygon` document.
@@ -41,7 +44,8 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         "holes": [],
         "center_of_mass": poly.center_of_mass(),
         "area": poly.area(),
-        "lambda": 1.0,
+        "r_max": max_radius(poly),
+        "lambda": auto_lambda(poly).ok(),
         "counter_clockwise": poly.is_counter_clockwise(),
         "input_vertices": outline.cleaned.input_len,
         "vertex_map": outline.cleaned.vertex_map(),

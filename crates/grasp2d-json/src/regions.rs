@@ -16,15 +16,21 @@
 //! contact (a contact the grasp does not use gets its whole edge). Each grasp also carries its
 //! condition `"delta"`/`"epsilon"` (`{"coef": [one per contact], "constant": c}`, eq. 21–22) and,
 //! for polygon input, `"points"` (the end points [[x, y], [x, y]] of each region) and `"t"` (their
-//! edge parameters). At most [`MAX_CONTACTS`] contacts.
+//! edge parameters). At most [`MAX_CONTACTS`] contacts. With `"reachable_only": true` (polygon
+//! input) every contact is held to a part of its edge that a finger along the normal can reach
+//! ([`grasp2d::regions::reachable`]); the answer adds `reachable_ranges` (τ) and `reachable_t`,
+//! the part each contact was held to. `"lambda"` (read by [`crate::units`])
+//! does not change the regions, since force closure is the same for every λ > 0; the answer
+//! reports it (the default 1/r_max of a polygon as null when outside λ's range, never an error).
 
 use crate::contacts::{
-    contact_list, polygon_primitives, read_convention, read_lambda, read_mu,
-    wrench_level_primitives,
+    contact_list, polygon_primitives, read_convention, read_mu, wrench_level_primitives,
 };
 use crate::fields::{as_number, join, number, object, only_keys, out};
+use crate::units::{lambda_field, read_lambda};
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::polygon::Edge;
+use grasp2d::geometry::units::auto_lambda;
 use grasp2d::regions::decomposition::Affine;
 use grasp2d::regions::friction::Convention;
 use grasp2d::regions::{solve_cancellable, GraspRegions, RegionProblem, MAX_CONTACTS};
@@ -40,6 +46,7 @@ const POLYGON_KEYS: &[&str] = &[
     "edges",
     "lambda",
     "convention",
+    "reachable_only",
 ];
 
 fn affine(a: &Affine) -> Value {
@@ -94,9 +101,31 @@ fn answer(
     problem: &RegionProblem,
     edges: Option<&[Edge]>,
     convention: &str,
+    lambda: Option<f64>,
     cancel: &AtomicBool,
 ) -> Result<Value> {
     let r = solve_cancellable(problem, cancel)?;
+    Ok(write_answer(&r, edges, convention, lambda))
+}
+
+/// `reachable_only` (absent: false).
+fn read_bool(map: &Map<String, Value>, key: &str) -> Result<bool> {
+    match map.get(key) {
+        None | Some(Value::Null) => Ok(false),
+        Some(Value::Bool(b)) => Ok(*b),
+        Some(v) => Err(Error::invalid(
+            key,
+            format!("must be true or false, got {}", crate::fields::shown(v)),
+        )),
+    }
+}
+
+fn write_answer(
+    r: &grasp2d::regions::Regions,
+    edges: Option<&[Edge]>,
+    convention: &str,
+    lambda: Option<f64>,
+) -> Value {
     let mut m = Map::new();
     m.insert(
         "best".into(),
@@ -115,7 +144,9 @@ fn answer(
         Value::Array(r.grasps.iter().map(|g| grasp_value(g, edges)).collect()),
     );
     m.insert("convention".into(), json!(convention));
-    Ok(Value::Object(m))
+    // Force closure does not depend on λ > 0: the regions are the same for every λ.
+    m.insert("lambda".into(), json!(lambda));
+    Value::Object(m)
 }
 
 fn convention_name(mu: f64, c: Convention) -> &'static str {
@@ -140,7 +171,7 @@ pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Va
     }
     only_keys(map, WRENCH_KEYS, "")?;
     let mu = read_mu(map)?;
-    read_lambda(map)?;
+    let lambda = Some(read_lambda(map, None)?);
     let convention = read_convention(map, Convention::Paper)?;
     let list = contact_list(map, "contacts", MAX_CONTACTS)?;
     let mut ranges = Vec::with_capacity(list.len());
@@ -164,14 +195,26 @@ pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Va
         )?);
     }
     let problem = RegionProblem::new(ranges, prims)?;
-    answer(&problem, None, convention_name(mu, convention), cancel)
+    answer(
+        &problem,
+        None,
+        convention_name(mu, convention),
+        lambda,
+        cancel,
+    )
 }
 
 fn solve_polygon(map: &Map<String, Value>, cancel: &AtomicBool) -> Result<Value> {
     only_keys(map, POLYGON_KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
     let mu = read_mu(map)?;
-    read_lambda(map)?;
+    // λ does not enter the regions (force closure is the same for every λ > 0), so the
+    // default 1/r_max is reported, or null when it is outside λ's range, never an error; a
+    // lambda given is checked as everywhere.
+    let lambda = match lambda_field(map)? {
+        None => auto_lambda(&poly).ok(),
+        Some(l) => Some(l.resolve(Some(&poly))?),
+    };
     let convention = read_convention(map, Convention::Exact)?;
     let list = contact_list(map, "edges", MAX_CONTACTS)?;
     let mut edges = Vec::with_capacity(list.len());
@@ -198,14 +241,29 @@ fn solve_polygon(map: &Map<String, Value>, cancel: &AtomicBool) -> Result<Value>
         )?);
         edges.push(e);
     }
+    let name = convention_name(mu, convention);
+    if read_bool(map, "reachable_only")? {
+        let (r, ranges) =
+            grasp2d::regions::reachable::solve_reachable(&poly, &edges, prims, cancel)?;
+        let mut v = write_answer(&r, Some(&edges), name, lambda);
+        let t: Vec<Value> = ranges
+            .iter()
+            .zip(&edges)
+            .map(|(r, e)| {
+                let (a, b) = (e.t_at_tau(r[0]), e.t_at_tau(r[1]));
+                json!([out(a.min(b)), out(a.max(b))])
+            })
+            .collect();
+        v["reachable_ranges"] = json!(ranges
+            .iter()
+            .map(|r| json!([out(r[0]), out(r[1])]))
+            .collect::<Vec<_>>());
+        v["reachable_t"] = Value::Array(t);
+        return Ok(v);
+    }
     let ranges = edges.iter().map(|e| e.tau_range()).collect();
     let problem = RegionProblem::new(ranges, prims)?;
-    answer(
-        &problem,
-        Some(&edges),
-        convention_name(mu, convention),
-        cancel,
-    )
+    answer(&problem, Some(&edges), name, lambda, cancel)
 }
 
 #[cfg(test)]

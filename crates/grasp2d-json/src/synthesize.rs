@@ -80,10 +80,10 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
             ));
         }
     }
-    let mut rules = Rules::default();
-    if let Some(l) = optional_number(map, "lambda", "")? {
-        rules.lambda = l;
-    }
+    let mut rules = Rules {
+        lambda: crate::units::read_lambda(map, Some(&poly))?,
+        ..Rules::default()
+    };
     if let Some(m) = optional_number(map, "margin", "")? {
         rules.margin = m;
     }
@@ -125,5 +125,6 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         "timed_out": a.timed_out,
         "box_limit_reached": a.box_limit_reached,
         "reason": a.reason,
+        "lambda": rules.lambda,
     }))
 }

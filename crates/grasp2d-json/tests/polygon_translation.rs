@@ -319,12 +319,13 @@ fn large_shifts_of_unit_size_objects_keep_their_resolution() {
 #[test]
 fn octagon_at_5e8_keeps_its_quality() {
     // Issue 8, item 3: the README octagon with the default centre of mass, moved by
-    // (5·10⁸, 5·10⁸), gave Q = 0.03817 instead of 0.06353.
+    // (5·10⁸, 5·10⁸), gave Q = 0.03817 instead of 0.06353 (with λ = 1, the default then).
     let doc = |s: f64| {
         json!({
             "polygon": shifted(&OCTAGON, [s, s]),
             "fingers": [{"edge": 0, "t": 0.5}, {"edge": 4, "t": 0.5}, {"edge": 6, "t": 0.4}],
             "fourth_edge": 5,
+            "lambda": 1,
         })
         .to_string()
     };

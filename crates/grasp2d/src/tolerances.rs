@@ -78,3 +78,9 @@ pub const BOUND_SLACK: f64 = 1e-12;
 /// A box of the synthesis search whose half-widths are all below this fraction of the torque
 /// scale is not split further: its bound is kept in the reported `upper_bound` as it is.
 pub const MIN_BOX: f64 = 1e-10;
+
+/// Reachability ([`crate::geometry::reach`]): a part of another edge blocks the approach of a
+/// finger only where it lies more than `REACH` × the polygon's extent in front of the contact's
+/// edge, so that the edges meeting a contact at a vertex (in front of it by rounding only) do
+/// not block it.
+pub const REACH: f64 = 1e-9;

@@ -7,11 +7,15 @@
 //! * [`simplicity`] — is a vertex list a simple polygon, in O(n log n);
 //! * [`roots`] — real roots of polynomials up to degree 4, none lost to scale;
 //! * [`outline`] — cleaning an outline (closing repeats, collinear edges, simplification);
+//! * [`reach`] — which contacts a finger can reach from outside (non-convex outlines);
+//! * [`units`] — the metric factor λ, fixed or 1/r_max (the unit of length drops out);
 
 pub mod hull;
 pub mod outline;
 pub mod point;
 pub mod polygon;
+pub mod reach;
 pub mod roots;
 pub mod simplicity;
+pub mod units;
 pub mod wrench;

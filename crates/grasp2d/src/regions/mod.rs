@@ -7,7 +7,8 @@
 //! * [`problem`] — region problems, their answers and the internal unit (scale invariance);
 //! * [`box_lp`] — the box of one grasp as two exact LPs, and the growth (Proposition 2, eq. 23);
 //! * [`milp`] — the paper's big-M formulation (eq. 24–29), the cross-check;
-//! * [`independent`] — the maximal independent regions of every grasp, ranked (section 3.4).
+//! * [`independent`] — the maximal independent regions of every grasp, ranked (section 3.4);
+//! * [`reachable`] — the regions held to the parts of the edges a finger can reach.
 
 pub mod box_lp;
 pub mod condition;
@@ -17,6 +18,7 @@ pub mod independent;
 pub mod milp;
 pub mod nominal;
 pub mod problem;
+pub mod reachable;
 
 pub use independent::{max_min_box, solve, solve_cancellable, solve_grasp};
 pub use milp::milp_max_min_length;
