@@ -52,17 +52,17 @@ $(BIN)/python:
 
 # The build runs in pip's isolated environment with maturin from PyPI; cargo keeps its
 # work in target/, so a re-install after a change is an incremental build.
-# With the `io` extra (files: SVG, DXF; shapely), which the tests use.
+# With the `io` and `image` extras (files: SVG, DXF, image masks; shapely), which the tests use.
 $(VENV)/.installed: $(BIN)/python $(SOURCES)
-	$(PIP) install '.[io]'
+	$(PIP) install '.[io,image]'
 	touch $@
 
-# The `test` and `io` extras of pyproject.toml (pytest, hypothesis, scipy, ruff; shapely,
+# The `test`, `io` and `image` extras of pyproject.toml (pytest, hypothesis, scipy, ruff; shapely,
 # ezdxf, svgelements), read from the file itself so the lists live in one place.
 $(VENV)/.test-deps: $(BIN)/python pyproject.toml
 	$(BIN)/python -c "import tomllib; \
 		deps = tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']; \
-		print('\n'.join(deps['test'] + deps['io']))" > $(VENV)/test-requirements.txt
+		print('\n'.join(deps['test'] + deps['io'] + deps['image']))" > $(VENV)/test-requirements.txt
 	$(PIP) install -r $(VENV)/test-requirements.txt
 	touch $@
 

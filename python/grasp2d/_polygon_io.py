@@ -7,7 +7,9 @@ JSON front end reads (an array of [x, y], WKT text, a GeoJSON object).
   the JSON front end), ``.geojson``/``.json`` (a Polygon, a Feature of one, or a
   FeatureCollection of one feature), ``.svg`` (svgelements: the whole document with its
   transforms; lines kept, curves flattened) and ``.dxf`` (ezdxf: closed LWPOLYLINE and
-  POLYLINE entities of the modelspace, arcs by bulge flattened). A relative PATH is relative
+  POLYLINE entities of the modelspace, arcs by bulge flattened), and image masks ``.png``,
+  ``.jpg``, … (:mod:`grasp2d._image_io`: the outer contour of the largest foreground region,
+  in pixels, with ``"threshold"`` and ``"invert"``). A relative PATH is relative
   to the directory of the document file on the command line, else to the working directory.
 * In SVG and DXF files the outline is the closed path (or polyline) of largest area; one
   that lies inside it would be a hole: "holes are not supported yet". Others are ignored.
@@ -23,7 +25,8 @@ JSON front end reads (an array of [x, y], WKT text, a GeoJSON object).
   geopandas, …) become GeoJSON or a vertex array.
 
 Errors are :class:`grasp2d.Grasp2dError` naming the field (``polygon.file: …``); a file type
-whose library is not installed names the extra to install, ``grasp2d[io]``.
+whose library is not installed names the extra to install, ``grasp2d[io]`` (``grasp2d[image]``
+for image masks).
 """
 
 from __future__ import annotations
@@ -36,13 +39,14 @@ from typing import Any
 
 import numpy as np
 
+from grasp2d import _image_io
 from grasp2d._core import Grasp2dError
 
 #: The default flattening tolerance of curves, relative to the outline's extent.
 FLATTEN_RELATIVE = 1e-4
 
 #: The file types read, by extension.
-FILE_TYPES = (".svg", ".dxf", ".wkt", ".geojson", ".json")
+FILE_TYPES = (".svg", ".dxf", ".wkt", ".geojson", ".json", *_image_io.IMAGE_TYPES)
 
 IO_EXTRA = "grasp2d[io]"
 
@@ -108,14 +112,16 @@ def _plain(v: Any) -> Any:
 def read_file(spec: Mapping, field: str, base: str | None = None) -> Any:
     """The ``polygon`` form of ``{"file": PATH, "tolerance"?: tol}`` (``field`` names the
     polygon, e.g. ``polygon``)."""
-    extra = set(spec) - {"file", "tolerance"}
-    if extra:
-        key = sorted(extra)[0]
-        raise _invalid(f"{field}.{key}", "unknown field; expected one of ['file', 'tolerance']")
     path = spec["file"]
     ffield = f"{field}.file"
     if not isinstance(path, (str, os.PathLike)) or not str(path):
         raise _invalid(ffield, f"must be a file name, got {path!r}")
+    ext = os.path.splitext(os.fspath(path))[1].lower()
+    keys = _image_io.IMAGE_KEYS if ext in _image_io.IMAGE_TYPES else ("file", "tolerance")
+    extra = set(spec) - set(keys)
+    if extra:
+        key = sorted(extra)[0]
+        raise _invalid(f"{field}.{key}", f"unknown field; expected one of {list(keys)}")
     tol = spec.get("tolerance")
     if tol is not None and (
         isinstance(tol, bool)
@@ -126,7 +132,8 @@ def read_file(spec: Mapping, field: str, base: str | None = None) -> Any:
         raise _invalid(f"{field}.tolerance", f"must be a positive number, got {tol!r}")
     path = os.fspath(path)
     full = path if base is None or os.path.isabs(path) else os.path.join(base, path)
-    ext = os.path.splitext(path)[1].lower()
+    if ext in _image_io.IMAGE_TYPES:
+        _image_io.options(spec, field, _invalid)
     readers: dict[str, Callable[[str, str, float | None], Any]] = {
         ".wkt": _read_wkt,
         ".geojson": _read_geojson,
@@ -134,6 +141,11 @@ def read_file(spec: Mapping, field: str, base: str | None = None) -> Any:
         ".svg": _read_svg,
         ".dxf": _read_dxf,
     }
+
+    def read_image(p: str, f: str, t: float | None) -> Any:
+        return _image_io.read_mask(p, spec, f, _invalid)
+
+    readers.update(dict.fromkeys(_image_io.IMAGE_TYPES, read_image))
     if ext not in readers:
         raise _invalid(
             ffield,
@@ -399,7 +411,7 @@ def resolve_text(text: str, base: str | None) -> str:
 
 
 #: What ``grasp2d polygon FILE`` reads as a geometry file rather than a JSON document.
-GEOMETRY_FILES = (".svg", ".dxf", ".wkt", ".geojson")
+GEOMETRY_FILES = (".svg", ".dxf", ".wkt", ".geojson", *_image_io.IMAGE_TYPES)
 
 
 def cli_text(command: str, path: str, read_document: Callable[[str], str]) -> str:

@@ -1,0 +1,182 @@
+"""Polygons from image masks: ``{"file": "part.png"}`` (or ``.jpg``, ``.jpeg``, ``.bmp``,
+``.tif``, ``.tiff``), read by :func:`grasp2d._polygon_io.read_file` before the document reaches
+the core.
+
+The outline is the outer contour of the image's largest foreground region:
+
+* the image is read by Pillow as grey levels in [0, 1] (colour by its luminance); when it has
+  an alpha channel that is not opaque everywhere, the alpha channel is the mask instead;
+* a pixel is foreground when its value exceeds ``threshold`` (default 0.5): bright objects on a
+  dark background, or opaque ones on a transparent background; ``"invert": true`` takes the
+  dark (transparent) pixels instead;
+* the largest 4-connected foreground region (scikit-image ``measure.label``) is kept and its
+  outer contour traced along the pixel edges (marching squares, ``measure.find_contours``, on
+  the region with each pixel split in 2 × 2, which puts the level-0.5 contour on the edges
+  between foreground and background pixels; the corners it cuts are put back): a region of N
+  pixels has an area of N, a rectangle of pixels is that rectangle; its holes are ignored
+  (holes are not supported yet);
+* the contour is simplified (shapely's topology-preserving Douglas–Peucker) so that it stays
+  within ``tolerance`` pixels of the traced contour (default :data:`IMAGE_TOLERANCE` = 1 px): a
+  pixel staircase is not thousands of edges. The area moves by at most ``tolerance`` × the
+  perimeter (in practice far less: the cuts fall on both sides).
+
+Coordinates are pixels, as image viewers show them: x = column to the right, y = row downwards,
+the centre of pixel (row i, column j) at (j, i). Scale them (or give lengths in pixels) as you
+need: with the default λ = 1/r_max the qualities do not depend on it.
+
+The readers need the optional extra ``grasp2d[image]`` (scikit-image, Pillow, shapely); a
+missing one is named in the error.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from typing import Any
+
+import numpy as np
+
+#: Image file types read as masks, by extension.
+IMAGE_TYPES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
+
+#: The default simplification tolerance of a traced contour, in pixels.
+IMAGE_TOLERANCE = 1.0
+
+#: The keys a ``{"file": …}`` of an image may have.
+IMAGE_KEYS = ("file", "tolerance", "threshold", "invert")
+
+IMAGE_EXTRA = "grasp2d[image]"
+
+
+def _need(module: str, field: str, invalid: Any) -> Any:
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise invalid(
+            field,
+            f"reading image masks needs the optional dependency {module}: "
+            f"pip install '{IMAGE_EXTRA}'",
+        ) from None
+
+
+def options(spec: Any, field: str, invalid: Any) -> tuple[float, bool]:
+    """``threshold`` (in [0, 1), default 0.5) and ``invert`` (default false) of ``spec``."""
+    threshold = spec.get("threshold", 0.5)
+    if (
+        isinstance(threshold, bool)
+        or not isinstance(threshold, (int, float))
+        or not math.isfinite(threshold)
+        or not 0 <= threshold < 1
+    ):
+        raise invalid(
+            f"{field}.threshold",
+            f"must be a number in [0, 1) (grey level, 1 = white), got {threshold!r}",
+        )
+    invert = spec.get("invert", False)
+    if not isinstance(invert, bool):
+        raise invalid(f"{field}.invert", f"must be true or false, got {invert!r}")
+    return float(threshold), invert
+
+
+def grey_levels(path: str, field: str, invalid: Any) -> np.ndarray:
+    """The image as an (h, w) float array in [0, 1]: its alpha channel when that is not
+    opaque everywhere, else its luminance."""
+    image_mod = _need("PIL.Image", field, invalid)
+    try:
+        with image_mod.open(path) as im:
+            im.load()
+            bands = im.getbands()
+            if "A" in bands or (im.mode == "P" and "transparency" in im.info):
+                alpha = np.asarray(im.convert("RGBA").getchannel("A"), dtype=float) / 255.0
+                if alpha.min() < 1.0:
+                    return alpha
+            if im.mode in ("I", "I;16", "I;16B", "F"):
+                a = np.asarray(im, dtype=float)
+                lo, hi = float(a.min()), float(a.max())
+                return (a - lo) / (hi - lo) if hi > lo else np.zeros_like(a)
+            return np.asarray(im.convert("L"), dtype=float) / 255.0
+    except (OSError, SyntaxError, ValueError) as e:
+        name = os.path.basename(path)
+        raise invalid(field, f"{name}: is not a readable image ({e})") from None
+
+
+def read_mask(path: str, spec: Any, field: str, invalid: Any) -> list[list[float]]:
+    """The vertices of the outer contour of the largest foreground region of the image at
+    ``path`` (see the module documentation); ``field`` names ``polygon.file``."""
+    name = os.path.basename(path)
+    parent = field.rsplit(".", 1)[0]
+    threshold, invert = options(spec, parent, invalid)
+    tol = spec.get("tolerance")
+    tol = IMAGE_TOLERANCE if tol is None else float(tol)
+    measure = _need("skimage.measure", field, invalid)
+    shapely = _need("shapely", field, invalid)
+    grey = grey_levels(path, field, invalid)
+    mask = grey > threshold
+    if invert:
+        mask = ~mask
+    if not mask.any():
+        side, hint = ("dark", "drop") if invert else ("bright", "set")
+        hint += ' "invert" for ' + ("bright" if invert else "dark")
+        raise invalid(
+            field,
+            f"{name}: has no foreground pixel (no {side} pixel beyond threshold {threshold}; "
+            f"{hint} objects)",
+        )
+    labels = measure.label(mask, connectivity=1)
+    sizes = np.bincount(labels.ravel())
+    sizes[0] = 0
+    region = labels == int(np.argmax(sizes))
+    if int(region.sum()) < 3:
+        raise invalid(
+            field, f"{name}: its largest foreground region has {int(region.sum())} pixels"
+        )
+    rows, cols = np.nonzero(region)
+    r0, c0 = int(rows.min()), int(cols.min())
+    crop = region[r0 : int(rows.max()) + 1, c0 : int(cols.max()) + 1]
+    # Each pixel as 2 × 2 sub-pixels: marching squares then runs along the pixel edges (midway
+    # between the sub-pixel centres on either side of an edge), cutting each corner by a
+    # quarter pixel, which _pixel_corners puts back: the contour is the region's boundary.
+    fine = np.pad(crop, 1).repeat(2, axis=0).repeat(2, axis=1).astype(float)
+    contours = measure.find_contours(fine, 0.5)
+    # The outer contour is the one enclosing the most area (a hole's contour lies inside it,
+    # and is dropped).
+    ring = max(contours, key=lambda c: abs(_shoelace(c)))
+    # Sub-pixel u's centre is at u/2 − 1/4 in the padded crop's pixel coordinates.
+    xy = _pixel_corners(ring[:, ::-1] / 2.0 - 0.25 - 1.0 + [c0, r0])
+    outline = shapely.Polygon(xy).simplify(tol, preserve_topology=True)
+    if outline.is_empty or outline.geom_type != "Polygon":
+        raise invalid(field, f"{name}: the contour vanishes at tolerance {tol} px")
+    coords = np.asarray(outline.exterior.coords, dtype=float)[:-1]
+    return coords.tolist()
+
+
+def _pixel_corners(xy: np.ndarray) -> np.ndarray:
+    """The traced contour with its cut corners restored: each point lies on a pixel edge, one
+    coordinate on the lattice of edges (half-integers), and a diagonal step from a horizontal
+    edge to a vertical one (or back) cuts the lattice corner between them, which is put back."""
+    if len(xy) > 1 and np.array_equal(xy[0], xy[-1]):
+        xy = xy[:-1]  # find_contours closes the ring by repeating its first point
+    on = np.isclose(np.abs((xy + 0.5) % 1.0 - 0.5), 0.5)  # (x on an edge, y on an edge)
+    out = []
+    n = len(xy)
+    for i in range(n):
+        a, b = xy[i], xy[(i + 1) % n]
+        out.append(a)
+        if a[0] != b[0] and a[1] != b[1]:
+            j = (i + 1) % n
+            if on[i, 1] and on[j, 0]:
+                out.append(np.array([b[0], a[1]]))
+            elif on[i, 0] and on[j, 1]:
+                out.append(np.array([a[0], b[1]]))
+    ring = np.asarray(out)
+    # Start at a corner (both coordinates on the lattice): the simplification keeps the first
+    # point, which must not be one a side passes through.
+    corners = np.flatnonzero(np.isclose(np.abs((ring + 0.5) % 1.0 - 0.5), 0.5).all(axis=1))
+    return np.roll(ring, -int(corners[0]), axis=0) if len(corners) else ring
+
+
+def _shoelace(r: np.ndarray) -> float:
+    x, y = r[:, 0], r[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
