@@ -58,7 +58,7 @@ $(VENV)/.installed: $(BIN)/python $(SOURCES)
 	touch $@
 
 # The `test`, `io` and `image` extras of pyproject.toml (pytest, hypothesis, scipy, ruff; shapely,
-# ezdxf, svgelements), read from the file itself so the lists live in one place.
+# ezdxf, svgelements; scikit-image, pillow), read from the file itself so the lists live in one place.
 $(VENV)/.test-deps: $(BIN)/python pyproject.toml
 	$(BIN)/python -c "import tomllib; \
 		deps = tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']; \

@@ -70,3 +70,19 @@ def test_regions_reachable_only_through_python_and_the_cli(tmp_path):
     assert json.loads(r.stdout) == b.to_dict()
     with pytest.raises(grasp2d.Grasp2dError, match=r"^reachable_only: only applies with polygon"):
         grasp2d.regions(contacts=[(0, 0, 1)], reachable_only=True)
+
+
+def test_regions_margin_is_the_ranges_shrunk():
+    contacts = [(1.570, -0.603, 2.196, 0.331), (4.112, -2.463, -0.160, 0.083),
+                (4.957, 0.032, 1.204, 0.278)]
+    m = 0.1
+    a = grasp2d.regions(mu=0.3, contacts=contacts, margin=m)
+    b = grasp2d.regions(mu=0.3, contacts=[(t, lo + m, hi - m, tt) for t, lo, hi, tt in contacts])
+    assert a.to_dict() == b.to_dict()
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^margin: 0.6 leaves no room on contact 3"):
+        grasp2d.regions(mu=0.3, contacts=contacts, margin=0.6)
+    sq = [[0, 0], [2, 0], [2, 1], [0, 1]]
+    r = grasp2d.regions(polygon=sq, edges=[0, 2], mu=0.5, margin=0.2)
+    for g in r.to_dict()["grasps"]:
+        for t0, t1 in g["t"]:
+            assert min(t0, t1) >= 0.1 - 1e-12 and max(t0, t1) <= 0.9 + 1e-12

@@ -128,9 +128,11 @@ def read_mask(path: str, spec: Any, field: str, invalid: Any) -> list[list[float
     sizes = np.bincount(labels.ravel())
     sizes[0] = 0
     region = labels == int(np.argmax(sizes))
-    if int(region.sum()) < 3:
+    pixels = int(region.sum())
+    if pixels < 3:
         raise invalid(
-            field, f"{name}: its largest foreground region has {int(region.sum())} pixels"
+            field,
+            f"{name}: its largest foreground region has only {pixels} pixel{'s' * (pixels > 1)}",
         )
     rows, cols = np.nonzero(region)
     r0, c0 = int(rows.min()), int(cols.min())

@@ -168,6 +168,7 @@ def regions(
     lambda_: float | str | None = None,
     convention: str | None = None,
     reachable_only: bool | None = None,
+    margin: float | None = None,
 ) -> Answer:
     """Maximal force-closure independent regions (paper 001), as ``grasp2d regions``.
 
@@ -185,7 +186,8 @@ def regions(
     as in :func:`fourth_finger` (it does not change the regions: force closure is the same for
     every λ > 0; the answer reports it). ``reachable_only=True`` (with ``polygon``) holds each
     contact to a part of its edge that a finger along the normal can reach (non-convex
-    objects; the answer adds ``reachable_ranges`` and ``reachable_t``). Returns an
+    objects; the answer adds ``reachable_ranges`` and ``reachable_t``). ``margin`` keeps every
+    region that far from the ends of its edge (τ units = length). Returns an
     :class:`Answer` with ``best`` (``None`` when no grasp is force-closure, with ``reason``;
     else ``grasp``, ``min_length`` and ``regions``, one [lo, hi] of τ per contact) and
     ``grasps`` (every non-redundant grasp with a force-closure box, best first).
@@ -217,6 +219,8 @@ def regions(
         document = {"polygon": polygon, "edges": edges}
         if reachable_only is not None:
             document["reachable_only"] = reachable_only
+    if margin is not None:
+        document["margin"] = margin
     return cast(
         Answer, run("regions", _friction_options(document, mu, lambda_, convention, center_of_mass))
     )

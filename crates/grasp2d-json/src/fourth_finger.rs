@@ -6,7 +6,7 @@
 //! Geometric input: `{"polygon": [[x, y], …], "center_of_mass": [x, y], "fingers": [{"edge": i,
 //! "t": 0.5}, …3], "fourth_edge": j, "margin": 0}`; the answer then adds `point` and `t`.
 
-use crate::fields::{array, index, number, object, only_keys, optional_number, out, shown};
+use crate::fields::{array, number, object, only_keys, optional_number, out, shown};
 use grasp2d::error::{Error, Result};
 use grasp2d::fourth_finger::{
     face_profiles, quality_profile, solve, Finger, Problem, RangeType, Solution,
@@ -171,7 +171,10 @@ fn solve_geometric(map: &Map<String, Value>) -> Result<Value> {
         contacts.push(crate::outline::contact_answer(&outline.polygon, &edge, t));
         Ok(Finger::on_edge(&edge, t))
     })?;
-    let e4 = poly.edge_checked(index(map, "fourth_edge", "")?, "fourth_edge")?;
+    let e4 = match map.get("fourth_edge") {
+        Some(v) => crate::outline::edge_ref(&outline, v, "fourth_edge")?,
+        None => return Err(Error::invalid("fourth_edge", "is missing")),
+    };
     let mut p = Problem::on_edge(fingers, &e4);
     let samples = common(map, &mut p, Some(poly))?;
     let (s, mut v) = solve_with_extras(&p, samples)?;

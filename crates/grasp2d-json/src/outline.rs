@@ -343,6 +343,33 @@ pub fn contact(outline: &Outline, item: &Value, path: &str) -> Result<(Edge, f64
     Ok((e, t))
 }
 
+/// An edge named by its index `i` or by a point on it, `{"point": [x, y]}` (snapped as a
+/// contact is, [`contact`]): `fourth_edge` and the `edges` of `regions`. `path` names it.
+pub fn edge_ref(outline: &Outline, item: &Value, path: &str) -> Result<Edge> {
+    if let Value::Object(m) = item {
+        only_keys(m, &["point"], path)?;
+        let field = join(path, "point");
+        let p = m
+            .get("point")
+            .ok_or_else(|| Error::invalid(&field, "is missing"))?;
+        let p = point(p, &field)?;
+        return Ok(outline.polygon.snap(p, outline.snap_tolerance, &field)?.0);
+    }
+    match item.as_i64() {
+        Some(i) => outline.polygon.edge_checked(i, path),
+        None => {
+            as_number(item, path)?;
+            Err(Error::invalid(
+                path,
+                format!(
+                    "must be an integer edge index (or {{\"point\": [x, y]}}), got {}",
+                    shown(item)
+                ),
+            ))
+        }
+    }
+}
+
 /// A contact in an answer: `{"edge", "t", "point", "reachable"}` (reachable: a finger coming
 /// from outside along the inward normal meets the object first there,
 /// [`grasp2d::geometry::reach`]).

@@ -7,7 +7,8 @@
 //!
 //! Polygon input (physically exact primitive wrenches, [`Convention::Exact`], unless
 //! `"convention": "paper"`): `{"polygon": [[x, y], …], "center_of_mass": [x, y], "mu": 0.3,
-//! "edges": [i, j, k]}`; edge i runs from vertex i to vertex i + 1 (0-based) and may repeat.
+//! "edges": [i, j, k]}`; edge i runs from vertex i to vertex i + 1 (0-based) and may repeat; an
+//! edge may be given as `{"point": [x, y]}` on it instead (snapped within `snap_tolerance`).
 //!
 //! Answer: `{"best": {"grasp": ["1r", …], "min_length": L, "regions": [[lo, hi], …]} | null,
 //! "reason": "…" (only when best is null), "grasps": [every non-redundant grasp with a
@@ -19,14 +20,16 @@
 //! edge parameters). At most [`MAX_CONTACTS`] contacts. With `"reachable_only": true` (polygon
 //! input) every contact is held to a part of its edge that a finger along the normal can reach
 //! ([`grasp2d::regions::reachable`]); the answer adds `reachable_ranges` (τ) and `reachable_t`,
-//! the part each contact was held to. `"lambda"` (read by [`crate::units`])
+//! the part each contact was held to. `"margin": m` (τ units = length, default 0) keeps every
+//! region m from the ends of its edge (or of its reachable part); an edge no longer than 2m is
+//! an error naming `margin`. `"lambda"` (read by [`crate::units`])
 //! does not change the regions, since force closure is the same for every λ > 0; the answer
 //! reports it (the default 1/r_max of a polygon as null when outside λ's range, never an error).
 
 use crate::contacts::{
     contact_list, polygon_primitives, read_convention, read_mu, wrench_level_primitives,
 };
-use crate::fields::{as_number, join, number, object, only_keys, out};
+use crate::fields::{join, number, object, only_keys, out};
 use crate::units::{lambda_field, read_lambda};
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::polygon::Edge;
@@ -37,7 +40,7 @@ use grasp2d::regions::{solve_cancellable, GraspRegions, RegionProblem, MAX_CONTA
 use serde_json::{json, Map, Value};
 use std::sync::atomic::AtomicBool;
 
-const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention"];
+const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention", "margin"];
 const POLYGON_KEYS: &[&str] = &[
     "polygon",
     "center_of_mass",
@@ -47,6 +50,8 @@ const POLYGON_KEYS: &[&str] = &[
     "lambda",
     "convention",
     "reachable_only",
+    "margin",
+    "snap_tolerance",
 ];
 
 fn affine(a: &Affine) -> Value {
@@ -106,6 +111,11 @@ fn answer(
 ) -> Result<Value> {
     let r = solve_cancellable(problem, cancel)?;
     Ok(write_answer(&r, edges, convention, lambda))
+}
+
+/// `margin` (absent: 0), the clearance of every region from its edge's ends, in τ units.
+fn read_margin(map: &Map<String, Value>) -> Result<f64> {
+    crate::fields::optional_number(map, "margin", "").map(|m| m.unwrap_or(0.0))
 }
 
 /// `reachable_only` (absent: false).
@@ -194,7 +204,7 @@ pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Va
             cm, c, theta, mu, convention, &path,
         )?);
     }
-    let problem = RegionProblem::new(ranges, prims)?;
+    let problem = RegionProblem::new(ranges, prims)?.with_margin(read_margin(map)?)?;
     answer(
         &problem,
         None,
@@ -206,32 +216,23 @@ pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Va
 
 fn solve_polygon(map: &Map<String, Value>, cancel: &AtomicBool) -> Result<Value> {
     only_keys(map, POLYGON_KEYS, "")?;
-    let poly = crate::outline::read(map, "")?.polygon;
+    let outline = crate::outline::read(map, "")?;
+    let poly = &outline.polygon;
     let mu = read_mu(map)?;
     // λ does not enter the regions (force closure is the same for every λ > 0), so the
     // default 1/r_max is reported, or null when it is outside λ's range, never an error; a
     // lambda given is checked as everywhere.
     let lambda = match lambda_field(map)? {
-        None => auto_lambda(&poly).ok(),
-        Some(l) => Some(l.resolve(Some(&poly))?),
+        None => auto_lambda(poly).ok(),
+        Some(l) => Some(l.resolve(Some(poly))?),
     };
     let convention = read_convention(map, Convention::Exact)?;
     let list = contact_list(map, "edges", MAX_CONTACTS)?;
     let mut edges = Vec::with_capacity(list.len());
     let mut prims = Vec::new();
     for (c, item) in list.iter().enumerate() {
-        let path = format!("edges[{c}]");
-        let idx = match item.as_i64() {
-            Some(i) => i,
-            None => {
-                as_number(item, &path)?;
-                return Err(Error::invalid(
-                    &path,
-                    format!("must be an integer edge index, got {item}"),
-                ));
-            }
-        };
-        let e = poly.edge_checked(idx, &path)?;
+        // An index, or {"point": [x, y]} on the edge.
+        let e = crate::outline::edge_ref(&outline, item, &format!("edges[{c}]"))?;
         prims.extend(polygon_primitives(
             &e,
             c,
@@ -243,8 +244,13 @@ fn solve_polygon(map: &Map<String, Value>, cancel: &AtomicBool) -> Result<Value>
     }
     let name = convention_name(mu, convention);
     if read_bool(map, "reachable_only")? {
-        let (r, ranges) =
-            grasp2d::regions::reachable::solve_reachable(&poly, &edges, prims, cancel)?;
+        let (r, ranges) = grasp2d::regions::reachable::solve_reachable(
+            poly,
+            &edges,
+            prims,
+            read_margin(map)?,
+            cancel,
+        )?;
         let mut v = write_answer(&r, Some(&edges), name, lambda);
         let t: Vec<Value> = ranges
             .iter()
@@ -262,7 +268,7 @@ fn solve_polygon(map: &Map<String, Value>, cancel: &AtomicBool) -> Result<Value>
         return Ok(v);
     }
     let ranges = edges.iter().map(|e| e.tau_range()).collect();
-    let problem = RegionProblem::new(ranges, prims)?;
+    let problem = RegionProblem::new(ranges, prims)?.with_margin(read_margin(map)?)?;
     answer(&problem, Some(&edges), name, lambda, cancel)
 }
 

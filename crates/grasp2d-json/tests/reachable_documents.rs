@@ -123,3 +123,52 @@ fn regions_keep_to_the_reachable_parts() {
         "{e}"
     );
 }
+
+#[test]
+fn edges_as_points() {
+    // regions' edges and fourth_edge may be named by a point on them.
+    let by_index = answer(
+        "regions",
+        &json!({"polygon": step(), "edges": [0, 2, 6, 7], "mu": 0.3}),
+    );
+    let by_point = answer(
+        "regions",
+        &json!({"polygon": step(), "mu": 0.3,
+                "edges": [{"point": [1.5, 0]}, {"point": [2.5, 1]}, {"point": [1, 3]}, 7]}),
+    );
+    assert_eq!(by_index, by_point);
+    let ff = |fourth: Value| {
+        answer(
+            "fourth-finger",
+            &json!({"polygon": c_shape(), "fingers": [{"point": [0, 2]}, {"point": [2, 0]},
+                    {"point": [2, 4]}], "fourth_edge": fourth}),
+        )
+    };
+    assert_eq!(ff(json!(3)), ff(json!({"point": [1, 2]})));
+    let e = run(
+        "fourth-finger",
+        &json!({"polygon": c_shape(), "fingers": [{"point": [0, 2]}, {"point": [2, 0]},
+                {"point": [2, 4]}], "fourth_edge": {"point": [2, 2]}})
+        .to_string(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.starts_with("fourth_edge.point: [2.0, 2.0] is"), "{e}");
+    let e = run(
+        "regions",
+        &json!({"polygon": step(), "edges": [0.5]}).to_string(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.starts_with("edges[0]: must be an integer edge index"),
+        "{e}"
+    );
+    let e = run(
+        "regions",
+        &json!({"polygon": step(), "edges": [{"edge": 1}]}).to_string(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.starts_with("edges[0].edge: unknown field"), "{e}");
+}

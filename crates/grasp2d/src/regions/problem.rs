@@ -109,6 +109,16 @@ impl RegionProblem {
         &self.primitives
     }
 
+    /// The problem with every contact of positive range kept `margin` from both ends of its
+    /// range (a clearance from the edge's vertices, in τ units = length; issue 10). A contact
+    /// given a single point (τ_min = τ_max) is kept. An error naming `margin` when a range is
+    /// no longer than 2·margin.
+    pub fn with_margin(mut self, margin: f64) -> Result<Self> {
+        crate::error::non_negative("margin", margin)?;
+        self.ranges = shrink(&self.ranges, margin)?;
+        Ok(self)
+    }
+
     pub(crate) fn length(&self, c: usize) -> f64 {
         self.ranges[c][1] - self.ranges[c][0]
     }
@@ -204,6 +214,30 @@ pub struct Regions {
     /// Non-redundant grasps left out because the LP solver failed on them (with and without
     /// presolve): an answer, never an error. 0 on every problem of the tests.
     pub unsolved: usize,
+}
+
+/// `ranges` with each positive range shrunk by `margin` at both ends ([`RegionProblem::with_margin`]).
+pub fn shrink(ranges: &[[f64; 2]], margin: f64) -> Result<Vec<[f64; 2]>> {
+    ranges
+        .iter()
+        .enumerate()
+        .map(|(c, &[lo, hi])| {
+            if hi == lo || margin == 0.0 {
+                Ok([lo, hi])
+            } else if hi - lo <= 2.0 * margin {
+                Err(Error::invalid(
+                    "margin",
+                    format!(
+                        "{margin} leaves no room on contact {} (its range is {} long)",
+                        c + 1,
+                        hi - lo
+                    ),
+                ))
+            } else {
+                Ok([lo + margin, hi - margin])
+            }
+        })
+        .collect()
 }
 
 /// A problem in its internal unit: the original, the unit, the problem in that unit.

@@ -34,27 +34,42 @@ pub fn reachable_tau_ranges(poly: &Polygon, edge: &Edge) -> Vec<[f64; 2]> {
 }
 
 /// The regions of contacts on `edges` of `poly` with their `primitives`, each contact held to
-/// a reachable part of its edge; and the torque range each contact was held to. When an edge
+/// a reachable part of its edge, `margin` from its ends; and the torque range each contact was
+/// held to. When an edge
 /// has no reachable part, the answer is no grasp, with the reason.
 pub fn solve_reachable(
     poly: &Polygon,
     edges: &[Edge],
     primitives: Vec<Primitive>,
+    margin: f64,
     cancel: &AtomicBool,
 ) -> Result<(Regions, Vec<[f64; 2]>)> {
+    crate::error::non_negative("margin", margin)?;
+    // Each part kept `margin` from its ends (parts too short for it dropped).
     let parts: Vec<Vec<[f64; 2]>> = edges
         .iter()
-        .map(|e| reachable_tau_ranges(poly, e))
+        .map(|e| {
+            reachable_tau_ranges(poly, e)
+                .into_iter()
+                .filter(|r| margin == 0.0 || r[1] - r[0] > 2.0 * margin)
+                .map(|r| [r[0] + margin, r[1] - margin])
+                .collect()
+        })
         .collect();
     if let Some(c) = parts.iter().position(Vec::is_empty) {
         let regions = Regions {
             best: None,
             grasps: Vec::new(),
             reason: Some(format!(
-                "no contact on edge {} (contact {}) is reachable: a finger along its normal \
+                "no contact on edge {} (contact {}) is reachable{}: a finger along its normal \
                  meets the object elsewhere first",
                 edges[c].index,
-                c + 1
+                c + 1,
+                if margin > 0.0 {
+                    format!(" {margin} away from the ends of a reachable part")
+                } else {
+                    String::new()
+                }
             )),
             unsolved: 0,
         };
