@@ -339,10 +339,13 @@ def polygon(
 
     ``polygon`` is any form a document takes: an (n, 2) array (a closing repeat of the first
     vertex is dropped), WKT text, a GeoJSON Polygon, ``{"exterior": …}``, ``{"file": PATH}``
-    (.svg, .dxf, .wkt, .geojson, .json; needs ``grasp2d[io]`` for SVG and DXF) or a shapely
+    (.svg, .dxf, .wkt, .geojson, .json; needs ``grasp2d[io]`` for SVG and DXF; image masks
+    .png, .jpg, … in pixels, ``grasp2d[image]``) or a shapely
     geometry. Collinear vertices are merged; ``simplify`` = tol drops vertices within tol
     (Douglas–Peucker). Returns an :class:`Answer` with ``polygon`` (the cleaned vertices),
-    ``holes`` (empty), ``center_of_mass``, ``area``, ``lambda``, ``counter_clockwise``,
+    ``holes`` (empty), ``center_of_mass``, ``area``, ``r_max`` (the largest distance from the
+    centre of mass to a vertex), ``lambda`` (1/r_max, the default λ of polygon documents),
+    ``counter_clockwise``,
     ``input_vertices``, ``vertex_map`` (per input vertex, the polygon vertex it became, or
     ``None``) and ``edges`` (``index``, ``from``, ``to``, ``length``, ``normal``, ``alpha``,
     ``from_vertices``).
@@ -383,9 +386,10 @@ class CleanPolygon:
 def load_polygon(
     source: Any, simplify: float | None = None, center_of_mass: Sequence[float] | None = None
 ) -> CleanPolygon:
-    """Read and clean a polygon: a file name (str or path: .svg, .dxf, .wkt, .geojson, .json),
-    WKT text (a str starting with ``POLYGON`` or ``MULTIPOLYGON``), a shapely geometry, an
-    (n, 2) array or any other form of :func:`polygon`.
+    """Read and clean a polygon: a file name (str or path: .svg, .dxf, .wkt, .geojson, .json,
+    or an image mask .png, .jpg, …, whose options come as ``{"file": …, "threshold": …,
+    "invert": …, "tolerance": …}``), WKT text (a str starting with ``POLYGON`` or
+    ``MULTIPOLYGON``), a shapely geometry, an (n, 2) array or any other form of :func:`polygon`.
 
     >>> sq = load_polygon("POLYGON ((0 0, 1 0, 1 1, 0.5 1, 0 1, 0 0))")
     >>> sq.vertices.tolist(), sq.area, [e.from_vertices for e in sq.edges][2]

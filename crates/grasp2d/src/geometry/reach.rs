@@ -23,44 +23,48 @@ fn outward(e: &Edge) -> [f64; 2] {
     [-e.alpha.cos(), -e.alpha.sin()]
 }
 
-/// The intervals `[t0, t1]` of edge `index`'s parameter whose outward rays meet another edge
-/// of the polygon: sorted, disjoint, within [0, 1].
-pub fn blocked(poly: &Polygon, index: usize) -> Vec<[f64; 2]> {
+/// The interval of edge `index`'s parameter that each other edge blocks (the projection of its
+/// part in front of the edge), unsorted; edges wholly behind the edge give none.
+fn spans(poly: &Polygon, index: usize) -> impl Iterator<Item = [f64; 2]> + '_ {
     let e = poly.edge(index);
     let n = outward(&e);
     let d = sub(e.end, e.start);
     let len2 = d[0] * d[0] + d[1] * d[1];
     let eps = REACH * poly.extent();
-    // Height in front of the edge and parameter along it of a point.
-    let h = |p: [f64; 2]| dot(n, sub(p, e.start));
-    let t = |p: [f64; 2]| dot(d, sub(p, e.start)) / len2;
-    let mut spans: Vec<[f64; 2]> = Vec::new();
-    for j in 0..poly.len() {
-        if j == index {
-            continue;
-        }
-        let o = poly.edge(j);
-        let (a, b) = (o.start, o.end);
-        let (ha, hb) = (h(a), h(b));
-        if ha <= eps && hb <= eps {
-            continue;
-        }
-        // The part of a→b with height > eps.
-        let lerp =
-            |p: [f64; 2], q: [f64; 2], s: f64| [p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])];
-        let (p, q) = if ha > eps && hb > eps {
-            (a, b)
-        } else if ha > eps {
-            (a, lerp(a, b, (ha - eps) / (ha - hb)))
-        } else {
-            (lerp(a, b, (ha - eps) / (ha - hb)), b)
-        };
-        let (tp, tq) = (t(p), t(q));
-        let (lo, hi) = (tp.min(tq).max(0.0), tp.max(tq).min(1.0));
-        if lo <= hi {
-            spans.push([lo, hi]);
-        }
-    }
+    let v = poly.vertices();
+    let count = v.len();
+    (0..count)
+        .filter(move |&j| j != index)
+        .filter_map(move |j| {
+            let (a, b) = (v[j], v[(j + 1) % count]);
+            // Height in front of the edge and parameter along it of a point.
+            let h = |p: [f64; 2]| dot(n, sub(p, e.start));
+            let t = |p: [f64; 2]| dot(d, sub(p, e.start)) / len2;
+            let (ha, hb) = (h(a), h(b));
+            if ha <= eps && hb <= eps {
+                return None;
+            }
+            // The part of a→b with height > eps.
+            let lerp = |p: [f64; 2], q: [f64; 2], s: f64| {
+                [p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])]
+            };
+            let (p, q) = if ha > eps && hb > eps {
+                (a, b)
+            } else if ha > eps {
+                (a, lerp(a, b, (ha - eps) / (ha - hb)))
+            } else {
+                (lerp(a, b, (ha - eps) / (ha - hb)), b)
+            };
+            let (tp, tq) = (t(p), t(q));
+            let (lo, hi) = (tp.min(tq).max(0.0), tp.max(tq).min(1.0));
+            (lo <= hi).then_some([lo, hi])
+        })
+}
+
+/// The intervals `[t0, t1]` of edge `index`'s parameter whose outward rays meet another edge
+/// of the polygon: sorted, disjoint, within [0, 1].
+pub fn blocked(poly: &Polygon, index: usize) -> Vec<[f64; 2]> {
+    let mut spans: Vec<[f64; 2]> = spans(poly, index).collect();
     spans.sort_by(|x, y| x[0].total_cmp(&y[0]));
     let mut merged: Vec<[f64; 2]> = Vec::new();
     for s in spans {
@@ -79,9 +83,7 @@ fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
 /// Whether the contact at parameter `t` of edge `index` is reachable: its outward ray meets
 /// no other edge.
 pub fn reachable(poly: &Polygon, index: usize, t: f64) -> bool {
-    !blocked(poly, index)
-        .iter()
-        .any(|&[lo, hi]| lo <= t && t <= hi)
+    !spans(poly, index).any(|[lo, hi]| lo <= t && t <= hi)
 }
 
 /// The reachable parts of edge `index`, as intervals `[t0, t1]` of its parameter (sorted,
