@@ -197,3 +197,14 @@ def test_a_missing_extra_is_named(tmp_path: Path, monkeypatch: pytest.MonkeyPatc
     with pytest.raises(grasp2d.Grasp2dError, match=message):
         _polygon_io.read_file({"file": str(path)}, "polygon")
     assert _image_io.IMAGE_EXTRA == "grasp2d[image]"
+
+
+def test_a_too_large_image_is_refused(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
+    path = _save(_disc(40, 50, (25, 20), 10), tmp_path / "big.png")
+    monkeypatch.setattr(_image_io, "MAX_IMAGE_PIXELS", 1999)
+    with pytest.raises(
+        grasp2d.Grasp2dError, match=r"^polygon.file: big.png: has 50 × 40 pixels, above the limit"
+    ):
+        grasp2d.load_polygon(str(path))
+    monkeypatch.setattr(_image_io, "MAX_IMAGE_PIXELS", 2000)
+    assert grasp2d.load_polygon(str(path)).area > 0

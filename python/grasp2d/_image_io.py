@@ -42,6 +42,10 @@ IMAGE_TYPES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
 #: The default simplification tolerance of a traced contour, in pixels.
 IMAGE_TOLERANCE = 1.0
 
+#: Largest image read, in pixels (4000 × 4000): the contour is traced on the largest region's
+#: bounding box split 2 × 2, as floats, so this bounds that work to about 0.5 GB.
+MAX_IMAGE_PIXELS = 16_000_000
+
 #: The keys a ``{"file": …}`` of an image may have.
 IMAGE_KEYS = ("file", "tolerance", "threshold", "invert")
 
@@ -84,22 +88,38 @@ def grey_levels(path: str, field: str, invalid: Any) -> np.ndarray:
     """The image as an (h, w) float array in [0, 1]: its alpha channel when that is not
     opaque everywhere, else its luminance."""
     image_mod = _need("PIL.Image", field, invalid)
+    name = os.path.basename(path)
+    unreadable = (OSError, SyntaxError, ValueError, image_mod.DecompressionBombError)
     try:
-        with image_mod.open(path) as im:
-            im.load()
-            bands = im.getbands()
-            if "A" in bands or (im.mode == "P" and "transparency" in im.info):
-                alpha = np.asarray(im.convert("RGBA").getchannel("A"), dtype=float) / 255.0
-                if alpha.min() < 1.0:
-                    return alpha
-            if im.mode in ("I", "I;16", "I;16B", "F"):
-                a = np.asarray(im, dtype=float)
-                lo, hi = float(a.min()), float(a.max())
-                return (a - lo) / (hi - lo) if hi > lo else np.zeros_like(a)
-            return np.asarray(im.convert("L"), dtype=float) / 255.0
-    except (OSError, SyntaxError, ValueError) as e:
-        name = os.path.basename(path)
+        im = image_mod.open(path)
+    except unreadable as e:
         raise invalid(field, f"{name}: is not a readable image ({e})") from None
+    with im:
+        w, h = im.size
+        if w * h > MAX_IMAGE_PIXELS:
+            raise invalid(
+                field,
+                f"{name}: has {w} × {h} pixels, above the limit of {MAX_IMAGE_PIXELS}; "
+                "downscale the mask (the outline needs far fewer pixels)",
+            )
+        try:
+            return _levels(im)
+        except unreadable as e:
+            raise invalid(field, f"{name}: is not a readable image ({e})") from None
+
+
+def _levels(im: Any) -> np.ndarray:
+    im.load()
+    bands = im.getbands()
+    if "A" in bands or (im.mode == "P" and "transparency" in im.info):
+        alpha = np.asarray(im.convert("RGBA").getchannel("A"), dtype=float) / 255.0
+        if alpha.min() < 1.0:
+            return alpha
+    if im.mode in ("I", "I;16", "I;16B", "F"):
+        a = np.asarray(im, dtype=float)
+        lo, hi = float(a.min()), float(a.max())
+        return (a - lo) / (hi - lo) if hi > lo else np.zeros_like(a)
+    return np.asarray(im.convert("L"), dtype=float) / 255.0
 
 
 def read_mask(path: str, spec: Any, field: str, invalid: Any) -> list[list[float]]:
