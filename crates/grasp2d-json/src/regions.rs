@@ -7,7 +7,8 @@
 //!
 //! Polygon input (physically exact primitive wrenches, [`Convention::Exact`], unless
 //! `"convention": "paper"`): `{"polygon": [[x, y], …], "center_of_mass": [x, y], "mu": 0.3,
-//! "edges": [i, j, k]}`; edge i runs from vertex i to vertex i + 1 (0-based) and may repeat.
+//! "edges": [i, j, k]}`; edge i runs from vertex i to vertex i + 1 (0-based) and may repeat; an
+//! edge may be given as `{"point": [x, y]}` on it instead (snapped within `snap_tolerance`).
 //!
 //! Answer: `{"best": {"grasp": ["1r", …], "min_length": L, "regions": [[lo, hi], …]} | null,
 //! "reason": "…" (only when best is null), "grasps": [every non-redundant grasp with a
@@ -16,22 +17,30 @@
 //! contact (a contact the grasp does not use gets its whole edge). Each grasp also carries its
 //! condition `"delta"`/`"epsilon"` (`{"coef": [one per contact], "constant": c}`, eq. 21–22) and,
 //! for polygon input, `"points"` (the end points [[x, y], [x, y]] of each region) and `"t"` (their
-//! edge parameters). At most [`MAX_CONTACTS`] contacts.
+//! edge parameters). At most [`MAX_CONTACTS`] contacts. With `"reachable_only": true` (polygon
+//! input) every contact is held to a part of its edge that a finger along the normal can reach
+//! ([`grasp2d::regions::reachable`]); the answer adds `reachable_ranges` (τ) and `reachable_t`,
+//! the part each contact was held to. `"margin": m` (τ units = length, default 0) keeps every
+//! region m from the ends of its edge (or of its reachable part); an edge no longer than 2m is
+//! an error naming `margin`. `"lambda"` (read by [`crate::units`])
+//! does not change the regions, since force closure is the same for every λ > 0; the answer
+//! reports it (the default 1/r_max of a polygon as null when outside λ's range, never an error).
 
 use crate::contacts::{
-    contact_list, polygon_primitives, read_convention, read_lambda, read_mu,
-    wrench_level_primitives,
+    contact_list, polygon_primitives, read_convention, read_mu, wrench_level_primitives,
 };
-use crate::fields::{as_number, join, number, object, only_keys, out};
+use crate::fields::{join, number, object, only_keys, out};
+use crate::units::{lambda_field, read_lambda};
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::polygon::Edge;
+use grasp2d::geometry::units::auto_lambda;
 use grasp2d::regions::decomposition::Affine;
 use grasp2d::regions::friction::Convention;
 use grasp2d::regions::{solve_cancellable, GraspRegions, RegionProblem, MAX_CONTACTS};
 use serde_json::{json, Map, Value};
 use std::sync::atomic::AtomicBool;
 
-const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention"];
+const WRENCH_KEYS: &[&str] = &["mu", "contacts", "lambda", "convention", "margin"];
 const POLYGON_KEYS: &[&str] = &[
     "polygon",
     "center_of_mass",
@@ -40,6 +49,9 @@ const POLYGON_KEYS: &[&str] = &[
     "edges",
     "lambda",
     "convention",
+    "reachable_only",
+    "margin",
+    "snap_tolerance",
 ];
 
 fn affine(a: &Affine) -> Value {
@@ -94,9 +106,36 @@ fn answer(
     problem: &RegionProblem,
     edges: Option<&[Edge]>,
     convention: &str,
+    lambda: Option<f64>,
     cancel: &AtomicBool,
 ) -> Result<Value> {
     let r = solve_cancellable(problem, cancel)?;
+    Ok(write_answer(&r, edges, convention, lambda))
+}
+
+/// `margin` (absent: 0), the clearance of every region from its edge's ends, in τ units.
+fn read_margin(map: &Map<String, Value>) -> Result<f64> {
+    crate::fields::optional_number(map, "margin", "").map(|m| m.unwrap_or(0.0))
+}
+
+/// `reachable_only` (absent: false).
+fn read_bool(map: &Map<String, Value>, key: &str) -> Result<bool> {
+    match map.get(key) {
+        None | Some(Value::Null) => Ok(false),
+        Some(Value::Bool(b)) => Ok(*b),
+        Some(v) => Err(Error::invalid(
+            key,
+            format!("must be true or false, got {}", crate::fields::shown(v)),
+        )),
+    }
+}
+
+fn write_answer(
+    r: &grasp2d::regions::Regions,
+    edges: Option<&[Edge]>,
+    convention: &str,
+    lambda: Option<f64>,
+) -> Value {
     let mut m = Map::new();
     m.insert(
         "best".into(),
@@ -115,7 +154,9 @@ fn answer(
         Value::Array(r.grasps.iter().map(|g| grasp_value(g, edges)).collect()),
     );
     m.insert("convention".into(), json!(convention));
-    Ok(Value::Object(m))
+    // Force closure does not depend on λ > 0: the regions are the same for every λ.
+    m.insert("lambda".into(), json!(lambda));
+    Value::Object(m)
 }
 
 fn convention_name(mu: f64, c: Convention) -> &'static str {
@@ -140,7 +181,7 @@ pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Va
     }
     only_keys(map, WRENCH_KEYS, "")?;
     let mu = read_mu(map)?;
-    read_lambda(map)?;
+    let lambda = Some(read_lambda(map, None)?);
     let convention = read_convention(map, Convention::Paper)?;
     let list = contact_list(map, "contacts", MAX_CONTACTS)?;
     let mut ranges = Vec::with_capacity(list.len());
@@ -163,32 +204,35 @@ pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Va
             cm, c, theta, mu, convention, &path,
         )?);
     }
-    let problem = RegionProblem::new(ranges, prims)?;
-    answer(&problem, None, convention_name(mu, convention), cancel)
+    let problem = RegionProblem::new(ranges, prims)?.with_margin(read_margin(map)?)?;
+    answer(
+        &problem,
+        None,
+        convention_name(mu, convention),
+        lambda,
+        cancel,
+    )
 }
 
 fn solve_polygon(map: &Map<String, Value>, cancel: &AtomicBool) -> Result<Value> {
     only_keys(map, POLYGON_KEYS, "")?;
-    let poly = crate::outline::read(map, "")?.polygon;
+    let outline = crate::outline::read(map, "")?;
+    let poly = &outline.polygon;
     let mu = read_mu(map)?;
-    read_lambda(map)?;
+    // λ does not enter the regions (force closure is the same for every λ > 0), so the
+    // default 1/r_max is reported, or null when it is outside λ's range, never an error; a
+    // lambda given is checked as everywhere.
+    let lambda = match lambda_field(map)? {
+        None => auto_lambda(poly).ok(),
+        Some(l) => Some(l.resolve(Some(poly))?),
+    };
     let convention = read_convention(map, Convention::Exact)?;
     let list = contact_list(map, "edges", MAX_CONTACTS)?;
     let mut edges = Vec::with_capacity(list.len());
     let mut prims = Vec::new();
     for (c, item) in list.iter().enumerate() {
-        let path = format!("edges[{c}]");
-        let idx = match item.as_i64() {
-            Some(i) => i,
-            None => {
-                as_number(item, &path)?;
-                return Err(Error::invalid(
-                    &path,
-                    format!("must be an integer edge index, got {item}"),
-                ));
-            }
-        };
-        let e = poly.edge_checked(idx, &path)?;
+        // An index, or {"point": [x, y]} on the edge.
+        let e = crate::outline::edge_ref(&outline, item, &format!("edges[{c}]"))?;
         prims.extend(polygon_primitives(
             &e,
             c,
@@ -198,14 +242,34 @@ fn solve_polygon(map: &Map<String, Value>, cancel: &AtomicBool) -> Result<Value>
         )?);
         edges.push(e);
     }
+    let name = convention_name(mu, convention);
+    if read_bool(map, "reachable_only")? {
+        let (r, ranges) = grasp2d::regions::reachable::solve_reachable(
+            poly,
+            &edges,
+            prims,
+            read_margin(map)?,
+            cancel,
+        )?;
+        let mut v = write_answer(&r, Some(&edges), name, lambda);
+        let t: Vec<Value> = ranges
+            .iter()
+            .zip(&edges)
+            .map(|(r, e)| {
+                let (a, b) = (e.t_at_tau(r[0]), e.t_at_tau(r[1]));
+                json!([out(a.min(b)), out(a.max(b))])
+            })
+            .collect();
+        v["reachable_ranges"] = json!(ranges
+            .iter()
+            .map(|r| json!([out(r[0]), out(r[1])]))
+            .collect::<Vec<_>>());
+        v["reachable_t"] = Value::Array(t);
+        return Ok(v);
+    }
     let ranges = edges.iter().map(|e| e.tau_range()).collect();
-    let problem = RegionProblem::new(ranges, prims)?;
-    answer(
-        &problem,
-        Some(&edges),
-        convention_name(mu, convention),
-        cancel,
-    )
+    let problem = RegionProblem::new(ranges, prims)?.with_margin(read_margin(map)?)?;
+    answer(&problem, Some(&edges), name, lambda, cancel)
 }
 
 #[cfg(test)]
