@@ -116,3 +116,107 @@ fn top_k_on_distinct_edge_sets() {
     // The square's best grasp: one finger near each corner's end of every edge, Q = 1/(2√2).
     assert!((a.quality - 0.5_f64.sqrt() / 2.0).abs() < 1e-3);
 }
+
+#[test]
+fn fingers_and_mu_are_checked() {
+    let d = Rules::default();
+    for f in [0, 1, 5, 100] {
+        assert_eq!(field_of(Rules { fingers: f, ..d }), "fingers");
+    }
+    for mu in [-0.1, f64::NAN, f64::INFINITY] {
+        assert_eq!(field_of(Rules { mu, ..d }), "mu");
+    }
+}
+
+#[test]
+fn fewer_than_four_frictionless_fingers_is_an_answer() {
+    for fingers in [2, 3] {
+        let a = synthesize(
+            &square(),
+            &Rules {
+                fingers,
+                ..Rules::default()
+            },
+        )
+        .unwrap();
+        assert_eq!((a.quality, a.upper_bound), (0.0, 0.0));
+        assert!(a.certified && a.best.is_none() && a.grasps.is_empty());
+        let reason = a.reason.unwrap();
+        assert!(
+            reason.contains("frictionless") && reason.contains("at least 4"),
+            "{reason}"
+        );
+    }
+}
+
+#[test]
+fn friction_with_no_room_and_a_time_limit() {
+    let a = synthesize(
+        &square(),
+        &Rules {
+            fingers: 2,
+            mu: 0.5,
+            margin: 0.5,
+            ..Rules::default()
+        },
+    )
+    .unwrap();
+    assert_eq!((a.quality, a.upper_bound), (0.0, 0.0));
+    assert!(a.reason.unwrap().contains("margin"));
+    // Two fingers with a cone too narrow for the triangle's edges: no force closure, proved.
+    let tri = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [0.5, 0.9]], None).unwrap();
+    let a = synthesize(
+        &tri,
+        &Rules {
+            fingers: 2,
+            mu: 0.05,
+            ..Rules::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(a.quality, 0.0);
+    assert!(a.certified, "{a:?}");
+    assert!(a.reason.is_some());
+    let r = Rules {
+        fingers: 4,
+        mu: 0.4,
+        tolerance: 1e-9,
+        time_limit: Some(1e-6),
+        ..Rules::default()
+    };
+    let t = synthesize(&square(), &r).unwrap();
+    assert!(t.timed_out && !t.certified && t.upper_bound >= t.quality);
+    let full = synthesize(
+        &square(),
+        &Rules {
+            time_limit: None,
+            tolerance: 1e-3,
+            ..r
+        },
+    )
+    .unwrap();
+    assert!(full.certified && t.upper_bound >= full.quality);
+}
+
+#[test]
+fn the_trace_brackets_the_answer() {
+    let a = synthesize(
+        &square(),
+        &Rules {
+            fingers: 3,
+            mu: 0.3,
+            ..Rules::default()
+        },
+    )
+    .unwrap();
+    assert!(!a.trace.is_empty());
+    let last = a.trace.last().unwrap();
+    assert_eq!((last.lower, last.upper), (a.quality, a.upper_bound));
+    for w in a.trace.windows(2) {
+        assert!(w[1].seconds >= w[0].seconds && w[1].lower >= w[0].lower);
+        assert!(w[1].upper <= w[0].upper + 1e-12);
+    }
+    for p in &a.trace {
+        assert!(p.lower <= p.upper && p.upper >= a.quality);
+    }
+}

@@ -409,3 +409,30 @@ fn random_polygons() {
         done += 1;
     }
 }
+
+/// Random star-shaped polygons of 9 to 12 edges (glyph-sized outlines), fewer samples per edge.
+#[test]
+fn random_polygons_of_nine_to_twelve_edges() {
+    let mut s = 0x1234_5678_9abc_def1u64;
+    let mut done = 0;
+    while done < 4 {
+        let n = 9 + (next(&mut s) * 4.0) as usize;
+        let mut angles: Vec<f64> = (0..n)
+            .map(|_| next(&mut s) * std::f64::consts::TAU)
+            .collect();
+        angles.sort_by(f64::total_cmp);
+        let v: Vec<[f64; 2]> = angles
+            .iter()
+            .map(|a| {
+                let r = 0.4 + next(&mut s);
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        let Ok(_) = Polygon::new(v.clone(), None) else {
+            continue;
+        };
+        let margin = if done % 2 == 0 { 0.0 } else { 0.02 };
+        run_case_tol(&format!("random {done} ({n} edges)"), &v, margin, 6, 1e-5);
+        done += 1;
+    }
+}

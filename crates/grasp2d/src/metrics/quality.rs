@@ -31,6 +31,20 @@ use crate::geometry::wrench::Wrench;
 /// internal inconsistency of the hull (which exact predicates rule out) would give
 /// [`Error::Solver`] rather than a panic.
 pub fn quality(wrenches: &[Wrench]) -> Result<f64> {
+    quality_inner(wrenches, None)
+}
+
+/// [`quality`], bit for bit, and the outward unit normals of the hull's facets pushed on
+/// `normals` (facets too flat for a normal are skipped; none when the hull is flat). The
+/// synthesis bound takes them as support directions (docs/synthesis.md, "The bounds").
+///
+/// # Errors
+/// As [`quality`].
+pub fn quality_and_normals(wrenches: &[Wrench], normals: &mut Vec<Wrench>) -> Result<f64> {
+    quality_inner(wrenches, Some(normals))
+}
+
+fn quality_inner(wrenches: &[Wrench], normals: Option<&mut Vec<Wrench>>) -> Result<f64> {
     for (i, w) in wrenches.iter().enumerate() {
         if !w.iter().all(|x| x.is_finite()) {
             return Err(Error::invalid(
@@ -49,11 +63,38 @@ pub fn quality(wrenches: &[Wrench]) -> Result<f64> {
     let Some(hull) = Hull::build(pts)? else {
         return Ok(0.0); // flat P1 cannot contain the origin strictly
     };
+    if let Some(normals) = normals {
+        push_facet_normals(pts, &hull.facets(), normals);
+    }
     // A ball centred at the origin inside P1 ⊂ [−M, M]³ has radius ≤ M: the clamp only
     // guards the last rounding against overflow.
     Ok(hull
         .origin_distance(pts)
         .map_or(0.0, |q| scaled.unscale(q).min(scaled.max_abs)))
+}
+
+/// The outward unit normals of `facets` of the hull of `pts`: outward is away from the mean
+/// of the points, which a full-dimensional hull holds strictly inside.
+fn push_facet_normals(pts: &[Wrench], facets: &[[usize; 3]], out: &mut Vec<Wrench>) {
+    use crate::geometry::wrench::{cross3, dot3, norm3, sub3};
+    let k = pts.len() as f64;
+    let mean = pts.iter().fold([0.0; 3], |m, p| {
+        [m[0] + p[0] / k, m[1] + p[1] / k, m[2] + p[2] / k]
+    });
+    for f in facets {
+        let [a, b, c] = f.map(|i| pts[i]);
+        let n = cross3(sub3(b, a), sub3(c, a));
+        let nn = norm3(n);
+        if !(nn.is_finite() && nn > 0.0) {
+            continue;
+        }
+        let s = if dot3(n, sub3(mean, a)) > 0.0 {
+            -1.0 / nn
+        } else {
+            1.0 / nn
+        };
+        out.push(n.map(|x| x * s));
+    }
 }
 
 /// Distances from the origin to the planes of the four faces of the tetrahedron

@@ -65,13 +65,6 @@ impl TorqueBox {
             .fold(f64::NEG_INFINITY, f64::max)
     }
 
-    /// The torque to halve next: the widest interval. (Halving the finger that attains the
-    /// bound's maximum was tried and stalls: the upper half keeps the same exact support, so
-    /// only new normals lower it.)
-    pub fn split_dimension(&self) -> usize {
-        (0..4).fold(0, |m, i| if self.half[i] > self.half[m] { i } else { m })
-    }
-
     /// Upper bound on Q over the box: min over `normals` of [`TorqueBox::support`], never
     /// below 0, inflated by [`BOUND_SLACK`], then capped by `cap` (Q_f or the bound of a box
     /// containing this one, already inflated).

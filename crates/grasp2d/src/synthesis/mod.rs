@@ -1,11 +1,14 @@
-//! Grasp synthesis with nothing fixed (issue 9): the certified best four-finger
-//! frictionless grasp of a polygon, objective the Ferrari–Canny Q.
+//! Grasp synthesis with nothing fixed (issue 9): the certified best grasp of a polygon by
+//! two to four fingers, frictionless or with friction, objective the Ferrari–Canny Q.
 //!
-//! * [`problem`] — the rules (λ, margin, tolerance, top k, time limit) and the answer;
+//! * [`problem`] — the rules (fingers, μ, λ, margin, tolerance, top k, time limit) and the
+//!   answer;
 //! * [`bound`] — upper bounds on Q over a box of torques, from support functions;
-//! * [`search`] — the search: edge multisets pruned by Q_f (eq. 12, Lemma 1 of paper 000),
-//!   then a best-first branch and bound over torque boxes with the analytic fourth finger
-//!   ([`crate::fourth_finger::solve`]) as the inner solve.
+//! * [`queue`] — the best-first branch and bound over the boxes of every edge set;
+//! * [`search`] — the edge multisets, pruned by Q_f (eq. 12, Lemma 1 of paper 000), and the
+//!   answer. Four frictionless fingers evaluate a box with the analytic fourth finger
+//!   ([`crate::fourth_finger::solve`]); friction contacts (two primitive wrenches each,
+//!   [`crate::regions::friction`]) at the box centre, bounded along the hull's facet normals.
 //!
 //! The algorithm and the proofs of its bounds are in docs/synthesis.md.
 //!
@@ -21,8 +24,11 @@
 //! ```
 
 pub mod bound;
+mod friction;
+mod frictionless;
 pub mod problem;
+pub mod queue;
 pub mod search;
 
-pub use problem::{Contact, Grasp, Rules, Stats, Synthesis};
+pub use problem::{Contact, Grasp, Rules, Stats, Synthesis, TracePoint};
 pub use search::synthesize;

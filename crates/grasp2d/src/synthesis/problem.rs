@@ -1,13 +1,22 @@
-//! The synthesis problem and its answer, as data: the rules (λ, margin, tolerance, top k,
-//! time limit), validated once, and everything the search reports.
+//! The synthesis problem and its answer, as data: the rules (fingers, μ, λ, margin,
+//! tolerance, top k, time limit), validated once, and everything the search reports.
 
 use crate::error::{finite, non_negative, Error, Result};
 use crate::geometry::polygon::Point;
 use crate::geometry::wrench::{check_lambda, Wrench};
 
-/// The rules of a synthesis: frictionless fingers, four of them, objective Q.
+/// Most fingers a synthesis places.
+pub const MAX_FINGERS: usize = 4;
+
+/// The rules of a synthesis: how many fingers, their friction, objective Q.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Rules {
+    /// Number of fingers, 2 to 4 (4 by default).
+    pub fingers: usize,
+    /// Coulomb friction μ ≥ 0 (0: frictionless, the default). With μ > 0 each contact is its
+    /// two primitive wrenches in the physical convention
+    /// ([`crate::regions::friction::Convention::Exact`]).
+    pub mu: f64,
     /// Metric factor λ of section 2.1 (1 in the papers).
     pub lambda: f64,
     /// Every contact keeps this distance from its edge's ends (τ units = length).
@@ -23,6 +32,8 @@ pub struct Rules {
 impl Default for Rules {
     fn default() -> Self {
         Rules {
+            fingers: 4,
+            mu: 0.0,
             lambda: 1.0,
             margin: 0.0,
             tolerance: 1e-3,
@@ -33,8 +44,16 @@ impl Default for Rules {
 }
 
 impl Rules {
-    /// Check every field; errors name it (`lambda`, `margin`, `tolerance`, `top`, `time_limit`).
+    /// Check every field; errors name it (`fingers`, `mu`, `lambda`, `margin`, `tolerance`,
+    /// `top`, `time_limit`).
     pub fn validate(&self) -> Result<()> {
+        if !(2..=MAX_FINGERS).contains(&self.fingers) {
+            return Err(Error::invalid(
+                "fingers",
+                format!("must be 2, 3 or 4, got {}", self.fingers),
+            ));
+        }
+        crate::regions::friction::half_angle(self.mu)?;
         check_lambda(self.lambda)?;
         non_negative("margin", self.margin)?;
         finite("tolerance", self.tolerance)?;
@@ -63,34 +82,47 @@ impl Rules {
     }
 }
 
-/// One frictionless contact of a synthesized grasp.
+/// One contact of a synthesized grasp.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Contact {
     /// Index of the edge (from vertex `edge` to vertex `edge + 1`).
     pub edge: usize,
     /// Parameter along the edge, 0 at its start vertex, 1 at its end vertex.
     pub t: f64,
-    /// Torque of the unit inward force there (physical units, not λτ).
+    /// Torque of the unit inward normal force there (physical units, not λτ): τ_n.
     pub tau: f64,
     /// The contact point.
     pub point: Point,
 }
 
-/// A grasp: four contacts, their wrenches (f_x, f_y, λτ) and their Q.
+/// A grasp: its contacts, their wrenches (f_x, f_y, λτ) and their Q.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Grasp {
-    /// Q of these four wrenches, by [`crate::metrics::quality::tetrahedron_quality`].
+    /// Q of these wrenches, by [`crate::metrics::quality::quality`] (bit for bit
+    /// [`crate::metrics::quality::tetrahedron_quality`] for four).
     pub quality: f64,
-    /// The contacts, edges in non-decreasing order.
-    pub contacts: [Contact; 4],
-    /// Their wrenches.
-    pub wrenches: [Wrench; 4],
+    /// The contacts (`fingers` of them), edges in non-decreasing order.
+    pub contacts: Vec<Contact>,
+    /// Their wrenches: one per contact without friction; with friction two per contact, the
+    /// right then the left primitive (θ − φ, θ + φ), contact by contact.
+    pub wrenches: Vec<Wrench>,
+}
+
+/// One point of the search's history: the best Q found and the upper bound, at a time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TracePoint {
+    /// Seconds since the search started.
+    pub seconds: f64,
+    /// The incumbent's Q.
+    pub lower: f64,
+    /// The upper bound at that moment (the largest bound left in the queue).
+    pub upper: f64,
 }
 
 /// How much work the search did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Stats {
-    /// Edge multisets of size 4 over the edges with room for a contact.
+    /// Edge multisets of size `fingers` over the edges with room for a contact.
     pub edge_sets: usize,
     /// Edge sets never opened: their bound from the force directions alone (Q_f, 0 when the
     /// directions do not positively span the plane) was below the certified threshold.
@@ -129,4 +161,7 @@ pub struct Synthesis {
     pub box_limit_reached: bool,
     /// Why the quality is 0, when it is.
     pub reason: Option<String>,
+    /// The bounds against time (at most [`crate::synthesis::queue::MAX_TRACE`] points, the
+    /// last one the final answer).
+    pub trace: Vec<TracePoint>,
 }

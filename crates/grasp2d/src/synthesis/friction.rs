@@ -1,0 +1,172 @@
+//! Boxes of two to four friction contacts (docs/synthesis.md, "With friction"): each contact is
+//! its two primitive wrenches ([`crate::regions::friction`], the physical convention), whose
+//! torques are affine in the contact's normal torque τ_n. A box of τ_n's is evaluated at its
+//! centre (Q of the 2k primitives, the lower bound) and bounded by the support function along
+//! the hull's facet normals there (the upper bound).
+
+use crate::error::Result;
+use crate::geometry::polygon::Edge;
+use crate::geometry::wrench::Wrench;
+use crate::metrics::quality::{quality, quality_and_normals};
+use crate::regions::friction::{edge_primitives, Convention, Primitive};
+use crate::synthesis::problem::{Contact, Grasp};
+use crate::synthesis::queue::{BoxSearch, Incumbents};
+use crate::tolerances::BOUND_SLACK;
+
+/// A usable edge with its two primitives (right, left).
+pub(crate) struct FrictionEdge {
+    pub edge: Edge,
+    pub prims: [Primitive; 2],
+    /// (cos θ, sin θ) of each primitive.
+    pub dirs: [[f64; 2]; 2],
+}
+
+impl FrictionEdge {
+    /// The primitives of a contact on `edge` with friction `mu` about `center`.
+    pub fn new(edge: Edge, center: [f64; 2], mu: f64) -> Result<Self> {
+        let p = edge_primitives(0, &edge, center, mu, Convention::Exact)?;
+        let prims = [p[0], p[1]];
+        Ok(FrictionEdge {
+            edge,
+            prims,
+            dirs: prims.map(|p| [p.theta.cos(), p.theta.sin()]),
+        })
+    }
+}
+
+/// The usable edges, the edge sets of `fingers` edges and the incumbents.
+pub(crate) struct Friction {
+    pub edges: Vec<FrictionEdge>,
+    /// Edge indices (into `edges`), non-decreasing; the first `fingers` are used.
+    pub sets: Vec<[u32; 4]>,
+    pub fingers: usize,
+    pub lambda: f64,
+    pub found: Incumbents,
+    /// Scratch: the wrenches and the facet normals of the box being evaluated.
+    wrenches: Vec<Wrench>,
+    normals: Vec<Wrench>,
+}
+
+/// Q_f of the primitive force directions of an edge set, inflated by [`BOUND_SLACK`]: the
+/// cap of its boxes (Lemma 1 of paper 000 holds for any number of wrenches: Q ≤ Q_f).
+pub(crate) fn q_f_cap(thetas: &[f64]) -> f64 {
+    let q = crate::fourth_finger::force_space::q_f(thetas);
+    if q > 0.0 {
+        q + BOUND_SLACK
+    } else {
+        0.0
+    }
+}
+
+impl Friction {
+    pub fn new(edges: Vec<FrictionEdge>, sets: Vec<[u32; 4]>, fingers: usize, lambda: f64) -> Self {
+        let n = sets.len();
+        Friction {
+            edges,
+            sets,
+            fingers,
+            lambda,
+            found: Incumbents::new(n),
+            wrenches: Vec::with_capacity(8),
+            normals: Vec::with_capacity(16),
+        }
+    }
+
+    /// The primitive directions of edge set `s` (2 per finger).
+    pub fn thetas(edges: &[FrictionEdge], s: &[u32]) -> Vec<f64> {
+        s.iter()
+            .flat_map(|&e| edges[e as usize].prims.map(|p| p.theta))
+            .collect()
+    }
+
+    fn fill_wrenches(&self, set: u32, tau: &[f64; 4], out: &mut Vec<Wrench>) {
+        out.clear();
+        let s = self.sets[set as usize];
+        for i in 0..self.fingers {
+            for p in &self.edges[s[i] as usize].prims {
+                out.push(p.wrench(tau[i], self.lambda));
+            }
+        }
+    }
+
+    /// The grasp at normal torques `tau` of edge set `set`.
+    pub fn grasp(&self, set: u32, tau: [f64; 4]) -> Result<Grasp> {
+        let s = self.sets[set as usize];
+        let contacts = (0..self.fingers)
+            .map(|i| {
+                let e = &self.edges[s[i] as usize].edge;
+                let t = e.t_at_tau(tau[i]).clamp(0.0, 1.0);
+                Contact {
+                    edge: e.index,
+                    t,
+                    tau: tau[i],
+                    point: e.point_at(t),
+                }
+            })
+            .collect();
+        let mut wrenches = Vec::with_capacity(2 * self.fingers);
+        self.fill_wrenches(set, &tau, &mut wrenches);
+        Ok(Grasp {
+            quality: quality(&wrenches)?,
+            contacts,
+            wrenches,
+        })
+    }
+}
+
+impl BoxSearch for Friction {
+    fn dims(&self) -> usize {
+        self.fingers
+    }
+
+    fn edge_set(&self, set: u32) -> [u32; 4] {
+        self.sets[set as usize]
+    }
+
+    fn best(&self) -> f64 {
+        self.found.best
+    }
+
+    fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64> {
+        let k = self.fingers;
+        let centre: [f64; 4] = std::array::from_fn(|i| 0.5 * (lo[i] + hi[i]));
+        let half: [f64; 4] = std::array::from_fn(|i| 0.5 * (hi[i] - lo[i]));
+        let mut w = std::mem::take(&mut self.wrenches);
+        let mut normals = std::mem::take(&mut self.normals);
+        self.fill_wrenches(set, &centre, &mut w);
+        normals.clear();
+        let q = quality_and_normals(&w, &mut normals)?;
+        if q > 0.0 {
+            self.found.record(set, centre, q);
+        }
+        // Support bound over the box: ⟨u, ω⟩ of a primitive with torque a·τ_n + b is affine
+        // in τ_n with slope λ·a·u_z, so its maximum over the box is at the centre plus
+        // λ·a·|u_z|·h (docs/synthesis.md).
+        let s = self.sets[set as usize];
+        let lambda = self.lambda;
+        let mut b = f64::INFINITY;
+        for u in &normals {
+            let mut m = f64::NEG_INFINITY;
+            for (i, &e) in s.iter().enumerate().take(k) {
+                let fe = &self.edges[e as usize];
+                for (p, d) in fe.prims.iter().zip(&fe.dirs) {
+                    let v = u[0] * d[0]
+                        + u[1] * d[1]
+                        + lambda * (u[2] * p.torque(centre[i]) + u[2].abs() * p.scale * half[i]);
+                    m = m.max(v);
+                }
+            }
+            b = b.min(m);
+        }
+        let scale = 1.0
+            + lambda
+                * (0..k).fold(0.0_f64, |m, i| {
+                    self.edges[s[i] as usize].prims.iter().fold(m, |m, p| {
+                        m.max(p.torque(centre[i]).abs() + p.scale * half[i])
+                    })
+                });
+        self.wrenches = w;
+        self.normals = normals;
+        Ok((b.max(0.0) + BOUND_SLACK * scale).min(cap))
+    }
+}

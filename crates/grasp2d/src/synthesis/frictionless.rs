@@ -1,0 +1,109 @@
+//! Boxes of four frictionless contacts: the analytic fourth finger as the lower bound, the
+//! support bound of [`crate::synthesis::bound`] as the upper (docs/synthesis.md, "The search",
+//! step 3).
+
+use crate::error::Result;
+use crate::fourth_finger::{solve, Finger, Problem};
+use crate::geometry::polygon::Edge;
+use crate::geometry::wrench::{wrench, Wrench};
+use crate::metrics::quality::tetrahedron_quality;
+use crate::synthesis::bound::{face_normals, TorqueBox};
+use crate::synthesis::problem::{Contact, Grasp};
+use crate::synthesis::queue::{BoxSearch, Incumbents};
+
+/// The usable edges, the edge sets and the incumbents of a frictionless search.
+pub(crate) struct Frictionless {
+    pub edges: Vec<Edge>,
+    /// Edge indices (into `edges`) of each multiset, non-decreasing.
+    pub sets: Vec<[u32; 4]>,
+    pub lambda: f64,
+    pub margin: f64,
+    pub found: Incumbents,
+}
+
+impl Frictionless {
+    fn forces(&self, set: u32) -> [[f64; 2]; 4] {
+        self.sets[set as usize].map(|e| {
+            let a = self.edges[e as usize].alpha;
+            [a.cos(), a.sin()]
+        })
+    }
+
+    fn wrenches(&self, set: u32, tau: &[f64; 4]) -> [Wrench; 4] {
+        let s = self.sets[set as usize];
+        std::array::from_fn(|i| wrench(self.edges[s[i] as usize].alpha, tau[i], self.lambda))
+    }
+
+    /// The grasp at torques `tau` of edge set `set`.
+    pub fn grasp(&self, set: u32, tau: [f64; 4]) -> Grasp {
+        let s = self.sets[set as usize];
+        let contacts = (0..4)
+            .map(|i| {
+                let e = &self.edges[s[i] as usize];
+                let t = e.t_at_tau(tau[i]).clamp(0.0, 1.0);
+                Contact {
+                    edge: e.index,
+                    t,
+                    tau: tau[i],
+                    point: e.point_at(t),
+                }
+            })
+            .collect();
+        let wrenches = self.wrenches(set, &tau);
+        Grasp {
+            quality: tetrahedron_quality(&wrenches),
+            contacts,
+            wrenches: wrenches.to_vec(),
+        }
+    }
+}
+
+impl BoxSearch for Frictionless {
+    fn dims(&self) -> usize {
+        4
+    }
+
+    fn edge_set(&self, set: u32) -> [u32; 4] {
+        self.sets[set as usize]
+    }
+
+    fn best(&self) -> f64 {
+        self.found.best
+    }
+
+    /// The fourth-finger solve at the centre of the first three torques (the lower bound),
+    /// then the support bound with the normals at the centre and at that grasp.
+    fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64> {
+        let s = self.sets[set as usize];
+        let centre: [f64; 4] = std::array::from_fn(|i| 0.5 * (lo[i] + hi[i]));
+        let half: [f64; 4] = std::array::from_fn(|i| 0.5 * (hi[i] - lo[i]));
+        let e4 = &self.edges[s[3] as usize];
+        let problem = Problem {
+            fingers: std::array::from_fn(|i| Finger {
+                alpha: self.edges[s[i] as usize].alpha,
+                tau: centre[i],
+            }),
+            alpha4: e4.alpha,
+            tau_range: e4.tau_range(),
+            lambda: self.lambda,
+            margin: self.margin,
+        };
+        let mut normals: Vec<Wrench> = Vec::with_capacity(8);
+        face_normals(&self.wrenches(set, &centre), &mut normals);
+        let solution = solve(&problem)?;
+        if let Some(t4) = solution.tau_opt {
+            let tau = [centre[0], centre[1], centre[2], t4];
+            let w = self.wrenches(set, &tau);
+            let q = tetrahedron_quality(&w);
+            self.found.record(set, tau, q);
+            face_normals(&w, &mut normals);
+        }
+        let tbox = TorqueBox {
+            forces: self.forces(set),
+            centre,
+            half,
+            lambda: self.lambda,
+        };
+        Ok(tbox.bound(&normals, cap))
+    }
+}

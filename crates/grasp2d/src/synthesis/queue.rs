@@ -1,0 +1,264 @@
+//! The best-first branch and bound shared by both searches (docs/synthesis.md, "The search"):
+//! one priority queue of boxes over all edge sets, keyed by upper bound, with the stopping
+//! rule, the time and box limits and the history of the bounds.
+//!
+//! A search says how to evaluate a box (a lower bound recorded as it goes, an upper bound
+//! returned) through [`BoxSearch`]; the queue decides which box to open and when the gap is
+//! closed.
+
+use crate::error::Result;
+use crate::synthesis::problem::{Rules, TracePoint};
+use crate::tolerances::MIN_BOX;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::time::Instant;
+
+/// Most boxes one search evaluates (each keeps about 90 bytes in the queue): past it the search
+/// stops as a time limit would, with its honest bound, `certified` false and `box_limit_reached`.
+pub const MAX_BOXES: usize = 5_000_000;
+
+/// Most points of [`crate::synthesis::Synthesis::trace`]: a point is kept when the incumbent
+/// improves or the bound falls by 0.1 %, and the history is thinned past this.
+pub const MAX_TRACE: usize = 2000;
+
+/// One box of one edge set, ordered by its upper bound.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Node {
+    pub ub: f64,
+    pub set: u32,
+    pub lo: [f64; 4],
+    pub hi: [f64; 4],
+    /// A root box not yet evaluated: `ub` is the edge set's Q_f.
+    pub fresh: bool,
+}
+
+impl PartialEq for Node {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Node {}
+impl PartialOrd for Node {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Node {
+    fn cmp(&self, other: &Self) -> Ordering {
+        // Fresh roots after evaluated boxes of the same bound: opening an edge set costs more.
+        self.ub
+            .total_cmp(&other.ub)
+            .then(other.fresh.cmp(&self.fresh))
+            .then(other.set.cmp(&self.set))
+    }
+}
+
+/// What a search supplies to the queue.
+pub(crate) trait BoxSearch {
+    /// How many torques a box has (the fingers).
+    fn dims(&self) -> usize;
+    /// The edge indices of an edge set (the first [`BoxSearch::dims`] are used).
+    fn edge_set(&self, set: u32) -> [u32; 4];
+    /// Evaluate a box: record any grasp found in it, return its upper bound, capped by `cap`.
+    fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64>;
+    /// The incumbent's Q (0 when none).
+    fn best(&self) -> f64;
+}
+
+/// How the queue ended.
+pub(crate) struct Outcome {
+    pub upper_bound: f64,
+    pub timed_out: bool,
+    pub box_limit: bool,
+    /// Edge sets whose root box was evaluated.
+    pub opened: usize,
+    /// Edge sets left unopened by a time or box limit.
+    pub unexplored: usize,
+    pub boxes: usize,
+    pub trace: Vec<TracePoint>,
+}
+
+/// Two fingers on one edge are interchangeable: only boxes with τ_i ≤ τ_{i+1} on equal
+/// edges are searched (the mirror boxes hold the same grasps, permuted).
+fn mirrored(set: &[u32; 4], dims: usize, lo: &[f64; 4], hi: &[f64; 4]) -> bool {
+    (0..dims - 1).any(|i| set[i] == set[i + 1] && lo[i] > hi[i + 1])
+}
+
+/// The trace, kept short: a new point when the incumbent rose or the bound fell by 0.1 %.
+struct Trace {
+    points: Vec<TracePoint>,
+}
+
+impl Trace {
+    fn push(&mut self, p: TracePoint) {
+        if let Some(last) = self.points.last() {
+            if p.lower <= last.lower && p.upper >= last.upper * (1.0 - 1e-3) {
+                return;
+            }
+        }
+        if self.points.len() >= MAX_TRACE {
+            // Keep every other point (the first kept): the history stays spread over the run.
+            let mut i = 0;
+            self.points.retain(|_| {
+                i += 1;
+                i % 2 == 1
+            });
+        }
+        self.points.push(p);
+    }
+}
+
+/// Run the branch and bound from the unopened roots in `heap` until the gap is within
+/// `rules.tolerance`, the time limit, or [`MAX_BOXES`]. `scale` is the torque scale of
+/// [`MIN_BOX`].
+pub(crate) fn run<S: BoxSearch>(
+    search: &mut S,
+    mut heap: BinaryHeap<Node>,
+    rules: &Rules,
+    start: Instant,
+    scale: f64,
+) -> Result<Outcome> {
+    let tol = rules.tolerance;
+    let dims = search.dims();
+    let mut opened = 0usize;
+    let mut boxes = 0usize;
+    let mut closed_ub = 0.0_f64;
+    let mut timed_out = false;
+    let mut box_limit = false;
+    let mut pops = 0usize;
+    let mut trace = Trace { points: Vec::new() };
+    let upper_bound;
+    loop {
+        let Some(node) = heap.pop() else {
+            upper_bound = closed_ub.max(search.best());
+            break;
+        };
+        let best = search.best();
+        let now = node.ub.max(closed_ub).max(best);
+        if node.ub * (1.0 - tol) <= best || node.ub <= 0.0 {
+            upper_bound = now;
+            heap.push(node);
+            break;
+        }
+        pops += 1;
+        if pops % 64 == 1 {
+            trace.push(TracePoint {
+                seconds: start.elapsed().as_secs_f64(),
+                lower: best,
+                upper: now,
+            });
+        }
+        if boxes >= MAX_BOXES {
+            upper_bound = now;
+            heap.push(node);
+            box_limit = true;
+            break;
+        }
+        if let Some(limit) = rules.time_limit {
+            if pops % 32 == 0 && start.elapsed().as_secs_f64() > limit {
+                upper_bound = now;
+                heap.push(node);
+                timed_out = true;
+                break;
+            }
+        }
+        if node.fresh {
+            opened += 1;
+            boxes += 1;
+            let ub = search.evaluate(node.set, node.lo, node.hi, node.ub)?;
+            if ub > search.best() {
+                heap.push(Node {
+                    ub,
+                    fresh: false,
+                    ..node
+                });
+            }
+            continue;
+        }
+        // Halve the widest torque interval; a box narrower than MIN_BOX keeps its bound.
+        let dim = (0..dims).fold(0, |m, i| {
+            if node.hi[i] - node.lo[i] > node.hi[m] - node.lo[m] {
+                i
+            } else {
+                m
+            }
+        });
+        if node.hi[dim] - node.lo[dim] <= 2.0 * MIN_BOX * scale {
+            closed_ub = closed_ub.max(node.ub);
+            continue;
+        }
+        let mid = 0.5 * (node.lo[dim] + node.hi[dim]);
+        let set = search.edge_set(node.set);
+        for (lo_d, hi_d) in [(node.lo[dim], mid), (mid, node.hi[dim])] {
+            let mut lo = node.lo;
+            let mut hi = node.hi;
+            lo[dim] = lo_d;
+            hi[dim] = hi_d;
+            if mirrored(&set, dims, &lo, &hi) {
+                continue;
+            }
+            boxes += 1;
+            let ub = search.evaluate(node.set, lo, hi, node.ub)?;
+            if ub > search.best() {
+                heap.push(Node {
+                    ub,
+                    set: node.set,
+                    lo,
+                    hi,
+                    fresh: false,
+                });
+            }
+        }
+    }
+    let unexplored = if timed_out || box_limit {
+        heap.iter().filter(|x| x.fresh).count()
+    } else {
+        0
+    };
+    let upper_bound = upper_bound.max(search.best());
+    let mut points = trace.points;
+    points.push(TracePoint {
+        seconds: start.elapsed().as_secs_f64(),
+        lower: search.best(),
+        upper: upper_bound,
+    });
+    Ok(Outcome {
+        upper_bound,
+        timed_out,
+        box_limit,
+        opened,
+        unexplored,
+        boxes,
+        trace: points,
+    })
+}
+
+/// The best grasp found on each edge set and overall, as torques.
+pub(crate) struct Incumbents {
+    /// Best (Q, torques) per edge set.
+    pub per_set: Vec<Option<(f64, [f64; 4])>>,
+    pub best: f64,
+    pub best_at: Option<(u32, [f64; 4])>,
+}
+
+impl Incumbents {
+    pub fn new(sets: usize) -> Self {
+        Incumbents {
+            per_set: vec![None; sets],
+            best: 0.0,
+            best_at: None,
+        }
+    }
+
+    /// Keep `tau` if it beats its edge set's best or the overall best.
+    pub fn record(&mut self, set: u32, tau: [f64; 4], q: f64) {
+        let slot = &mut self.per_set[set as usize];
+        if slot.is_none_or(|(b, _)| q > b) {
+            *slot = Some((q, tau));
+        }
+        if q > self.best {
+            self.best = q;
+            self.best_at = Some((set, tau));
+        }
+    }
+}
