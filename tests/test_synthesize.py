@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import grasp2d
@@ -30,9 +31,10 @@ def test_square_is_certified_and_its_contacts_give_its_quality():
 @pytest.mark.parametrize(
     ("options", "field"),
     [
-        ({"fingers": 3}, "fingers"),
-        ({"fingers": 2}, "fingers"),
-        ({"mu": 0.3}, "mu"),
+        ({"fingers": 1}, "fingers"),
+        ({"fingers": 5}, "fingers"),
+        ({"mu": -0.3}, "mu"),
+        ({"mu": float("nan")}, "mu"),
         ({"tolerance": 0.0}, "tolerance"),
         ({"tolerance": 1.0}, "tolerance"),
         ({"top": 0}, "top"),
@@ -47,9 +49,24 @@ def test_bad_input_names_the_field(options, field):
     assert e.value.field == field
 
 
-def test_not_yet_supported_says_so():
-    with pytest.raises(grasp2d.Grasp2dError, match="see issue 9"):
-        grasp2d.synthesize(SQUARE, fingers=3)
+@pytest.mark.parametrize("fingers", [2, 3])
+def test_few_frictionless_fingers_are_an_answer_with_the_reason(fingers):
+    a = grasp2d.synthesize(SQUARE, fingers=fingers)
+    assert a.quality == 0 and a.upper_bound == 0 and a.certified
+    assert "at least 4" in a.reason
+    assert a.contacts == []
+
+
+@pytest.mark.parametrize("fingers", [2, 3, 4])
+def test_friction_grasps_are_certified_and_checked(fingers):
+    a = grasp2d.synthesize(SQUARE, fingers=fingers, mu=0.4, margin=0.05, top=2)
+    assert a.certified and a.upper_bound >= a.quality > 0
+    assert len(a.contacts) == fingers and len(a.wrenches) == 2 * fingers
+    c = grasp2d.check(contacts=[(x["edge"], x["t"]) for x in a.contacts], polygon=SQUARE, mu=0.4)
+    assert c.force_closure
+    assert c.quality == pytest.approx(a.quality, abs=1e-9)
+    trace = a.trace
+    assert trace[-1][1] == a.quality and trace[-1][2] == a.upper_bound
 
 
 def test_a_margin_without_room_is_an_answer():
@@ -78,3 +95,53 @@ def test_cli_reads_standard_input():
     a = json.loads(r.stdout)
     assert a["certified"] is True
     assert sorted(c["edge"] for c in a["contacts"]) == [0, 1, 2, 3]
+
+
+def test_plot_synthesis_draws_the_grasp_and_the_bounds(tmp_path):
+    from grasp2d import plot
+
+    a = grasp2d.synthesize(SQUARE, fingers=3, mu=0.3, top=3)
+    ax = plot.plot_synthesis(SQUARE, a, mu=0.3)
+    assert "certified" in ax.get_title()
+    # One arrow per contact of the best grasp, other grasps as markers with their Q.
+    legend = ax.get_legend()
+    labels = [t.get_text() for t in legend.get_texts()] if legend is not None else []
+    assert len(labels) == len(a.grasps) - 1
+    assert all(lbl.startswith("grasp ") for lbl in labels)
+    bx = plot.plot_bounds(a)
+    lines = {ln.get_label(): ln for ln in bx.get_lines()}
+    assert np.asarray(lines["upper bound"].get_ydata())[-1] == pytest.approx(a.upper_bound)
+    assert np.asarray(lines["best Q found"].get_ydata())[-1] == pytest.approx(a.quality)
+    out = tmp_path / "s.png"
+    assert plot.save_plots("synthesize", {"polygon": SQUARE, "fingers": 4}, str(out)) == [str(out)]
+    assert out.stat().st_size > 0
+
+
+def test_cli_plot_writes_the_figure(tmp_path):
+    doc = tmp_path / "d.json"
+    doc.write_text(json.dumps({"polygon": SQUARE, "fingers": 2, "mu": 0.5}))
+    out = tmp_path / "s.svg"
+    r = subprocess.run(
+        [sys.executable, "-m", "grasp2d", "synthesize", str(doc), "--plot", str(out)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["certified"] is True
+    assert out.read_text().startswith("<?xml")
+    bad = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "grasp2d",
+            "synthesize",
+            str(doc),
+            "--plot",
+            str(tmp_path / "x.gif"),
+        ],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert bad.returncode == 2 and "--plot" in bad.stderr and bad.stdout == ""

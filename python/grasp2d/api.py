@@ -403,18 +403,23 @@ def synthesize(
 ) -> Answer:
     """The certified best grasp of a polygon, as ``grasp2d synthesize`` (docs/synthesis.md).
 
-    Four frictionless fingers anywhere on the boundary (``fingers`` 2–3 and ``mu`` > 0 are
-    refused for now), each keeping ``margin`` from its edge's ends, objective the
-    Ferrari-Canny Q. Returns an :class:`Answer` with ``quality`` (Q of ``contacts``),
+    ``fingers`` (2, 3 or 4) anywhere on the boundary, frictionless (``mu`` 0: only four can
+    reach force closure, fewer are an answer with the reason) or with friction ``mu`` > 0
+    (each contact two primitive wrenches, the physical convention), each keeping ``margin``
+    from its edge's ends, objective the Ferrari-Canny Q.
+    Returns an :class:`Answer` with ``quality`` (Q of ``contacts``),
     ``upper_bound`` (no grasp has a larger Q), ``gap``, ``certified`` (gap ≤ ``tolerance``),
     ``contacts`` (``edge``, ``t``, ``point``, ``tau``), ``wrenches``, ``grasps`` (the ``top``
-    best on distinct edge sets), ``stats``, ``timed_out``, ``box_limit_reached`` and ``reason``
-    (when Q is 0).
+    best on distinct edge sets), ``stats``, ``trace`` (``[seconds, lower, upper]`` rows, the
+    bounds against time), ``timed_out``, ``box_limit_reached`` and ``reason`` (when Q is 0).
     ``time_limit`` (seconds) stops early with the bound reached, ``certified`` false.
 
     >>> a = synthesize([[0, 0], [1, 0], [1, 1], [0, 1]])
     >>> a.certified, round(a.quality, 3)
     (True, 0.353)
+    >>> b = synthesize([[0, 0], [1, 0], [1, 1], [0, 1]], fingers=2, mu=0.5)
+    >>> b.certified, len(b.contacts), len(b.wrenches)
+    (True, 2, 4)
     """
     document: dict[str, Any] = {
         "polygon": polygon,

@@ -2,7 +2,8 @@
 
 ``grasp2d fourth-finger FILE``, ``grasp2d regions FILE`` and ``grasp2d check FILE`` read one
 JSON document (FILE, or ``-`` for standard input) and print the JSON answer; a document that
-is an array of problems gives an array of answers; ``--plot FILE`` (fourth-finger, regions)
+is an array of problems gives an array of answers; ``--plot FILE`` (fourth-finger, regions,
+polygon, synthesize)
 also draws it with :mod:`grasp2d.plot`. ``grasp2d demo`` solves the worked examples of the
 papers, compares them with the printed values and writes a report with their figures.
 
@@ -44,12 +45,13 @@ DOCUMENT_COMMANDS = {
     "check": "force-closure test and Ferrari-Canny quality of a grasp",
     "polygon": "import and clean a polygon (array, WKT, GeoJSON, or an SVG/DXF/WKT/GeoJSON "
     "file): its edges, normals, centre of mass and area",
-    "synthesize": "the certified best four-finger frictionless grasp of a polygon (issue 9)",
+    "synthesize": "the certified best grasp of a polygon: 2-4 fingers, with or without "
+    "friction (issue 9)",
 }
 
 
 # The commands with a figure (``--plot FILE``, drawn by grasp2d.plot).
-PLOT_COMMANDS = ("fourth-finger", "regions", "polygon")
+PLOT_COMMANDS = ("fourth-finger", "regions", "polygon", "synthesize")
 
 
 class InputError(Exception):

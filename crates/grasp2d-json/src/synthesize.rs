@@ -1,12 +1,15 @@
 //! `grasp2d synthesize`: documents for [`grasp2d::synthesis`].
 //!
-//! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "fingers": 4, "mu": 0, "lambda"?: 1,
-//! "margin": 0, "tolerance": 1e-3, "top": 1, "time_limit"?: seconds}`. Only four frictionless
-//! fingers are searched so far: `fingers` 2 or 3 and `mu` > 0 are refused, naming the field.
+//! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "fingers": 2|3|4 (4), "mu": 0,
+//! "lambda"?: 1, "margin": 0, "tolerance": 1e-3, "top": 1, "time_limit"?: seconds}`. With
+//! `mu` > 0 each contact gives two primitive wrenches (the physical convention); two or three
+//! frictionless fingers are an answer with quality 0 and the reason.
 //! The answer: `quality`, `upper_bound`, `gap`, `certified`, `contacts` (`edge`, `t`, `point`,
-//! `tau`), `wrenches`, `grasps` (the `top` best on distinct edge sets), `stats`, and `reason`
-//! when the quality is 0.
+//! `tau`), `wrenches`, `grasps` (the `top` best on distinct edge sets), `stats`, `trace`
+//! (`[seconds, lower, upper]` rows: the bounds against time), and `reason` when the quality
+//! is 0.
 
+use crate::contacts::{read_lambda, read_mu};
 use crate::fields::{only_keys, optional_number, out, shown};
 use grasp2d::error::{Error, Result};
 use grasp2d::synthesis::{synthesize, Contact, Grasp, Rules};
@@ -57,32 +60,13 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
     let map = crate::fields::object(doc, "")?;
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
-    match integer(map, "fingers", 2, 4)? {
-        None | Some(4) => {}
-        Some(n) => {
-            return Err(Error::invalid(
-                "fingers",
-                format!("{n} fingers: not yet supported (only 4); see issue 9"),
-            ))
-        }
-    }
-    if let Some(mu) = optional_number(map, "mu", "")? {
-        if mu < 0.0 {
-            return Err(Error::invalid(
-                "mu",
-                format!("must be non-negative, got {mu}"),
-            ));
-        }
-        if mu > 0.0 {
-            return Err(Error::invalid(
-                "mu",
-                format!("{mu}: friction is not yet supported (only mu = 0); see issue 9"),
-            ));
-        }
-    }
-    let mut rules = Rules::default();
-    if let Some(l) = optional_number(map, "lambda", "")? {
-        rules.lambda = l;
+    let mut rules = Rules {
+        mu: read_mu(map)?,
+        lambda: read_lambda(map)?,
+        ..Rules::default()
+    };
+    if let Some(k) = integer(map, "fingers", 2, 4)? {
+        rules.fingers = k as usize;
     }
     if let Some(m) = optional_number(map, "margin", "")? {
         rules.margin = m;
@@ -122,6 +106,11 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
             "boxes": s.boxes,
             "seconds": out(s.seconds),
         },
+        "trace": a
+            .trace
+            .iter()
+            .map(|p| json!([out(p.seconds), out(p.lower), out(p.upper)]))
+            .collect::<Vec<_>>(),
         "timed_out": a.timed_out,
         "box_limit_reached": a.box_limit_reached,
         "reason": a.reason,

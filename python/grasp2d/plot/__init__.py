@@ -71,6 +71,7 @@ from grasp2d.plot.paper001 import (
     plot_regions,
     regions_figure,
 )
+from grasp2d.plot.synthesis import plot_bounds, plot_synthesis, synthesis_figure
 
 __all__ = [
     "FIGURES",
@@ -83,6 +84,7 @@ __all__ = [
     "feasible_range",
     "fourth_finger_figure",
     "inward_normal",
+    "plot_bounds",
     "plot_face_distances",
     "plot_force_space",
     "plot_fourth_finger_object",
@@ -90,11 +92,13 @@ __all__ = [
     "plot_primitive_wrenches",
     "plot_region_box",
     "plot_regions",
+    "plot_synthesis",
     "plot_wrench_space",
     "progress",
     "regions_figure",
     "save_plots",
     "solve_and_plot",
+    "synthesis_figure",
     "tau_to_point",
     "write_plots",
 ]

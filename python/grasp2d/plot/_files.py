@@ -22,6 +22,7 @@ from grasp2d.api import run
 from grasp2d.plot.paper000 import fourth_finger_figure
 from grasp2d.plot.paper001 import regions_figure
 from grasp2d.plot.polygon import polygon_figure
+from grasp2d.plot.synthesis import synthesis_figure
 
 #: Points of the D(τ4) curves the combined figures ask the solver for.
 PROFILE_SAMPLES = 401
@@ -30,6 +31,7 @@ FIGURES: dict[str, Callable[[Mapping, Any], Figure]] = {
     "fourth-finger": fourth_finger_figure,
     "regions": regions_figure,
     "polygon": polygon_figure,
+    "synthesize": synthesis_figure,
 }
 
 PLOT_FORMATS = (".png", ".svg")

@@ -1,0 +1,113 @@
+"""The figures of ``grasp2d synthesize`` (docs/synthesis.md): the best grasp and the other
+top grasps on the object, and the search's lower and upper bounds against time."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+
+from grasp2d.plot._common import _fmt, _get, _new_axes
+from grasp2d.plot._object import _vertices, plot_object
+
+#: Other grasps of ``grasps`` drawn beside the best one (their contact points only).
+MAX_OTHER_GRASPS = 5
+
+# The other grasps' colours: none of the fingers' (COLORS), so a marker is never read as one.
+OTHER_COLORS = ("tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan")
+
+
+def plot_synthesis(
+    polygon: Any,
+    answer: Any,
+    ax: Axes | None = None,
+    center_of_mass: Any | None = None,
+    mu: float | None = None,
+    others: int = MAX_OTHER_GRASPS,
+) -> Axes:
+    """The best grasp of a ``synthesize`` answer on ``polygon``: its contacts with their
+    forces (and friction cones with ``mu``), and the contact points of up to ``others`` of
+    the next grasps of ``grasps`` as small numbered markers (grasp 2, 3, …)."""
+    contacts = _get(answer, "contacts") or []
+    ax = plot_object(
+        polygon,
+        ax=ax,
+        center_of_mass=center_of_mass,
+        contacts=[{"edge": c["edge"], "t": c["t"]} for c in contacts],
+        mu=mu if mu else None,
+    )
+    grasps = _get(answer, "grasps") or []
+    for k, g in enumerate(grasps[1 : 1 + others], start=2):
+        pts = np.asarray([c["point"] for c in g["contacts"]], dtype=float)
+        color = OTHER_COLORS[(k - 2) % len(OTHER_COLORS)]
+        ax.plot(
+            pts[:, 0],
+            pts[:, 1],
+            "o",
+            ms=5,
+            mfc="none",
+            mec=color,
+            mew=1.2,
+            zorder=5,
+            label=f"grasp {k}: Q {_fmt(g['quality'], 4)}",
+        )
+        for p in pts:
+            ax.annotate(
+                str(k), p, xytext=(4, 4), textcoords="offset points", fontsize=7, color=color
+            )
+    q, ub = _get(answer, "quality", 0.0), _get(answer, "upper_bound", 0.0)
+    state = "certified" if _get(answer, "certified") else "not certified"
+    title = f"best grasp: Q {_fmt(q, 4)} ≤ bound {_fmt(ub, 4)} ({state})"
+    if not contacts:
+        title = f"no force-closure grasp: {_get(answer, 'reason', '')}"
+    ax.set_title(title, fontsize=9, wrap=True)
+    if len(grasps) > 1:
+        ax.legend(fontsize=7, loc="best")
+    return ax
+
+
+def plot_bounds(answer: Any, ax: Axes | None = None) -> Axes:
+    """The search's history (``trace``): the best Q found (lower bound) and the upper bound
+    against seconds, with the final gap."""
+    ax = _new_axes(ax)
+    trace = np.asarray(_get(answer, "trace") or [], dtype=float).reshape(-1, 3)
+    if len(trace):
+        t = np.maximum(trace[:, 0], 1e-6)
+        ax.step(t, trace[:, 2], where="post", color="tab:red", label="upper bound")
+        ax.step(t, trace[:, 1], where="post", color="tab:blue", label="best Q found")
+        ax.set_xscale("log")
+        top = float(np.max(trace[:, 2]))
+        ax.set_ylim(0, 1.05 * top if top > 0 else 1)
+    ax.set_xlabel("seconds")
+    ax.set_ylabel("Q (wrench-space distance)")
+    ax.set_title(f"bounds against time: gap {_fmt(_get(answer, 'gap', 0.0), 6)}", fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="lower right")
+    return ax
+
+
+def synthesis_figure(document: Mapping, answer: Any) -> Figure:
+    """The figure of ``grasp2d synthesize --plot``: :func:`plot_synthesis` beside
+    :func:`plot_bounds`."""
+    fig = Figure(figsize=(12, 5.2), layout="constrained")
+    left, right = fig.subplots(1, 2, width_ratios=[1.1, 1])
+    polygon = _vertices(document["polygon"])
+    plot_synthesis(
+        polygon,
+        answer,
+        ax=left,
+        center_of_mass=document.get("center_of_mass"),
+        mu=document.get("mu"),
+    )
+    plot_bounds(answer, ax=right)
+    s = _get(answer, "stats") or {}
+    fig.suptitle(
+        f"synthesize: {document.get('fingers', 4)} fingers, μ {document.get('mu', 0)}, "
+        f"margin {document.get('margin', 0)}; {s.get('edge_sets', 0)} edge sets, "
+        f"{s.get('solved', 0)} opened, {s.get('boxes', 0)} boxes, {_fmt(s.get('seconds'), 3)} s",
+        fontsize=10,
+    )
+    return fig
