@@ -19,6 +19,7 @@ SECTIONS = [
     "paper000_case_3",
     "paper000_case_4",
     "paper000_degenerate_case_2",
+    "paper000_synthesis",
     "paper001_regions",
 ]
 
@@ -117,7 +118,7 @@ def test_report_holds_every_computed_number(written):
     for row in table:
         assert report.fmt(row["min_length"], 3) in text
     # Every example matches the paper, and the report says so.
-    assert "6 of 6 match" in text
+    assert "7 of 7 match" in text
     assert "✗" not in text
 
 

@@ -171,6 +171,15 @@ def main(out: str | None = None, write: Callable[[str], None] = print, force: bo
         f"best grasp {{{', '.join(best['grasp'])}}}, L = {best['min_length']:.4f} "
         f"(paper: {printed['min_length']:.3f});",
         f"L of its 12-row table: {regions.rows[-1][1]} {'✓' if regions.ok else '✗'}.",
+    ]
+    synthesis = sections[-2]
+    beaten = max(r.computed["quality"] for r in rows)
+    text += [
+        "",
+        "Nothing fixed (paper 000, section 5; grasp2d synthesize): the octagon's certified best "
+        f"four-finger grasp has Q = {synthesis.answer['quality']:.4f}",
+        f"(upper bound {synthesis.answer['upper_bound']:.4f}), above every example's "
+        f"(best {beaten:.4f}) {'✓' if synthesis.ok else '✗'}.",
         "",
     ]
     out = tempfile.mkdtemp(prefix="grasp2d-demo-") if out is None else out
@@ -199,7 +208,7 @@ def main(out: str | None = None, write: Callable[[str], None] = print, force: bo
         f"its figures are beside it as PNG and SVG) in {time.perf_counter() - start:.1f} s.",
     ]
     write("\n".join(text))
-    return 0 if matched == len(rows) and regions.ok else 1
+    return 0 if matched == len(rows) and regions.ok and synthesis.ok else 1
 
 
 if __name__ == "__main__":

@@ -307,9 +307,74 @@ def _paper001_section() -> Section:
     )
 
 
+def _synthesis_section(examples: Sequence[Section]) -> Section:
+    """Paper 000's next step (section 5): nothing fixed. The certified best four-finger grasp
+    of the octagon (``grasp2d.synthesize``) beside the five examples' Q, which are what their
+    fixed three fingers allow: the free optimum must beat every one of them."""
+    data = _core.paper_examples()
+    document = {
+        "polygon": data["vertices"],
+        "center_of_mass": data["center_of_mass"],
+        "fingers": 4,
+        "mu": 0,
+        "lambda": 1,
+        "tolerance": 1e-3,
+        "top": 3,
+    }
+    answer = cast(Answer, run("synthesize", document)).to_dict()
+    q = answer["quality"]
+    rows: list = [
+        ("Q, four fingers free (certified)", fmt(q), "—", None),
+        ("upper bound (no grasp exceeds it)", fmt(answer["upper_bound"]), "—", None),
+    ]
+    names, values = [], []
+    for ex in examples:
+        qe = ex.answer["quality"]
+        names.append(ex.title.removeprefix("Paper 000, "))
+        values.append(qe)
+        rows.append((f"{names[-1]}: Q with fingers 1–3 fixed", fmt(qe), "beaten", q > qe))
+    fig = Figure(figsize=(12, 5.2), layout="constrained")
+    left, right = fig.subplots(1, 2, width_ratios=[1.1, 1])
+    plot.plot_synthesis(
+        document["polygon"], answer, ax=left, center_of_mass=document["center_of_mass"]
+    )
+    left.set_title(
+        f"The octagon's best grasp, nothing fixed: Q = {fmt(q, 4)} "
+        f"(bound {fmt(answer['upper_bound'], 4)})",
+        fontsize=10,
+    )
+    y = list(range(len(values) + 1))
+    right.barh(y[1:], values, color="0.6", label="paper 000's examples (fourth finger optimal)")
+    right.barh([0], [q], color="tab:blue", label="synthesize: all four fingers free")
+    right.set_yticks(y, ["synthesize", *names], fontsize=8)
+    right.invert_yaxis()
+    right.axvline(q, color="tab:blue", lw=0.8, ls="--")
+    right.set_xlabel("Q (wrench-space distance, λ = 1)")
+    right.legend(fontsize=8, loc="lower right")
+    right.set_title("Q of the five examples and of the free optimum", fontsize=10)
+    return Section(
+        key="paper000_synthesis",
+        title="Paper 000, section 5: nothing fixed (synthesis)",
+        source="grasp2d synthesize (issue 9, docs/synthesis.md)",
+        description=(
+            "The certified best four-finger frictionless grasp of the rebuilt octagon (λ = 1, "
+            "margin 0, tolerance 10⁻³), the question paper 000 leaves to future work. Each "
+            "example fixes three fingers and places the fourth optimally, so the free optimum "
+            "must beat all five (the examples are solved at wrench level from the paper's edge "
+            "table, within 0.04 rad of the rebuilt edges: docs/conventions.md)."
+        ),
+        document=document,
+        answer=answer,
+        rows=rows,
+        figure=fig,
+    )
+
+
 def build_sections(samples: int = plot.PROFILE_SAMPLES) -> list[Section]:
-    """Every worked example of both papers, solved, with its figure (not yet written)."""
-    return [*_paper000_sections(samples), _paper001_section()]
+    """Every worked example of both papers, solved, with its figure (not yet written); the
+    synthesis of the octagon after paper 000's examples."""
+    examples = _paper000_sections(samples)
+    return [*examples, _synthesis_section(examples), _paper001_section()]
 
 
 CSS = """

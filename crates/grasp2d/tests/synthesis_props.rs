@@ -245,11 +245,17 @@ fn run_case(name: &str, v: &[[f64; 2]], margin: f64, k: usize) {
 /// below the brute force's best minus 1e-6 for Q ≤ 1; with a looser tolerance the promise is
 /// Q ≥ (1 − tolerance)·optimum ≥ (1 − tolerance)·brute, which is what is asserted then.
 fn run_case_tol(name: &str, v: &[[f64; 2]], margin: f64, k: usize, tolerance: f64) {
+    run_case_top(name, v, margin, k, tolerance, 3);
+}
+
+/// `top` 1 takes the search's shortcut (a box's solve skipped when the bound from the centre's
+/// normals already falls to the incumbent); `top` > 1 solves every box it opens.
+fn run_case_top(name: &str, v: &[[f64; 2]], margin: f64, k: usize, tolerance: f64, top: usize) {
     let polygon = Polygon::new(v.to_vec(), None).unwrap();
     let rules = Rules {
         margin,
         tolerance,
-        top: 3,
+        top,
         ..Rules::default()
     };
     let a = synthesize(&polygon, &rules).unwrap();
@@ -405,7 +411,14 @@ fn random_polygons() {
             continue;
         };
         let margin = if next(&mut s) < 0.5 { 0.0 } else { 0.03 };
-        run_case_tol(&format!("random {done} ({n} edges)"), &v, margin, 9, 1e-5);
+        run_case_top(
+            &format!("random {done} ({n} edges)"),
+            &v,
+            margin,
+            9,
+            1e-5,
+            1,
+        );
         done += 1;
     }
 }
@@ -432,7 +445,15 @@ fn random_polygons_of_nine_to_twelve_edges() {
             continue;
         };
         let margin = if done % 2 == 0 { 0.0 } else { 0.02 };
-        run_case_tol(&format!("random {done} ({n} edges)"), &v, margin, 6, 1e-5);
+        let top = 1 + done % 2;
+        run_case_top(
+            &format!("random {done} ({n} edges)"),
+            &v,
+            margin,
+            6,
+            1e-5,
+            top,
+        );
         done += 1;
     }
 }

@@ -19,6 +19,10 @@ pub(crate) struct Frictionless {
     pub lambda: f64,
     pub margin: f64,
     pub found: Incumbents,
+    /// Skip the fourth-finger solve of a box whose bound from the centre's normals alone
+    /// already falls to the incumbent (only when one grasp is asked: the solve also feeds
+    /// the other edge sets' grasps of `top`).
+    pub skip_dominated: bool,
 }
 
 impl Frictionless {
@@ -90,6 +94,20 @@ impl BoxSearch for Frictionless {
         };
         let mut normals: Vec<Wrench> = Vec::with_capacity(8);
         face_normals(&self.wrenches(set, &centre), &mut normals);
+        let tbox = TorqueBox {
+            forces: self.forces(set),
+            centre,
+            half,
+            lambda: self.lambda,
+        };
+        if self.skip_dominated {
+            // A bound from fewer normals is still a bound: when it does not exceed the
+            // incumbent the queue drops the box, and no grasp in it can beat the incumbent.
+            let early = tbox.bound(&normals, cap);
+            if early <= self.found.best {
+                return Ok(early);
+            }
+        }
         let solution = solve(&problem)?;
         if let Some(t4) = solution.tau_opt {
             let tau = [centre[0], centre[1], centre[2], t4];
@@ -98,12 +116,6 @@ impl BoxSearch for Frictionless {
             self.found.record(set, tau, q);
             face_normals(&w, &mut normals);
         }
-        let tbox = TorqueBox {
-            forces: self.forces(set),
-            centre,
-            half,
-            lambda: self.lambda,
-        };
         Ok(tbox.bound(&normals, cap))
     }
 }

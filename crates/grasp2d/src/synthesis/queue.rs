@@ -17,8 +17,9 @@ use std::time::Instant;
 /// stops as a time limit would, with its honest bound, `certified` false and `box_limit_reached`.
 pub const MAX_BOXES: usize = 5_000_000;
 
-/// Most points of [`crate::synthesis::Synthesis::trace`]: a point is kept when the incumbent
-/// improves or the bound falls by 0.1 %, and the history is thinned past this.
+/// Most points of [`crate::synthesis::Synthesis::trace`]: the bounds are looked at when the
+/// incumbent improves and every 64 boxes, a point is kept when the incumbent rose or the bound
+/// fell by 0.1 %, and the history is thinned past this.
 pub const MAX_TRACE: usize = 2000;
 
 /// One box of one edge set, ordered by its upper bound.
@@ -127,6 +128,7 @@ pub(crate) fn run<S: BoxSearch>(
     let mut box_limit = false;
     let mut pops = 0usize;
     let mut trace = Trace { points: Vec::new() };
+    let mut traced_best = 0.0_f64;
     let upper_bound;
     loop {
         let Some(node) = heap.pop() else {
@@ -141,7 +143,8 @@ pub(crate) fn run<S: BoxSearch>(
             break;
         }
         pops += 1;
-        if pops % 64 == 1 {
+        if pops % 64 == 1 || best > traced_best {
+            traced_best = best;
             trace.push(TracePoint {
                 seconds: start.elapsed().as_secs_f64(),
                 lower: best,

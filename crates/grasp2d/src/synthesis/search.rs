@@ -155,6 +155,7 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
             sets,
             lambda: rules.lambda,
             margin: rules.margin,
+            skip_dominated: rules.top == 1,
         };
         let outcome = run(&mut search, heap, rules, start, scale)?;
         let grasp = |set, tau| Ok(search.grasp(set, tau));
