@@ -5,7 +5,7 @@
 use crate::error::Result;
 use crate::fourth_finger::{solve, Finger, Problem};
 use crate::geometry::polygon::Edge;
-use crate::geometry::wrench::{wrench, Wrench};
+use crate::geometry::wrench::Wrench;
 use crate::metrics::quality::tetrahedron_quality;
 use crate::synthesis::bound::{face_normals, TorqueBox};
 use crate::synthesis::problem::{Contact, Grasp};
@@ -14,6 +14,8 @@ use crate::synthesis::queue::{BoxSearch, Incumbents};
 /// The usable edges, the edge sets and the incumbents of a frictionless search.
 pub(crate) struct Frictionless {
     pub edges: Vec<Edge>,
+    /// (cos α, sin α) of each edge, computed once (the cosines were an eighth of the time).
+    pub dirs: Vec<[f64; 2]>,
     /// Edge indices (into `edges`) of each multiset, non-decreasing.
     pub sets: Vec<[u32; 4]>,
     pub lambda: f64,
@@ -27,15 +29,16 @@ pub(crate) struct Frictionless {
 
 impl Frictionless {
     fn forces(&self, set: u32) -> [[f64; 2]; 4] {
-        self.sets[set as usize].map(|e| {
-            let a = self.edges[e as usize].alpha;
-            [a.cos(), a.sin()]
-        })
+        self.sets[set as usize].map(|e| self.dirs[e as usize])
     }
 
+    /// The wrenches at torques `tau`, as [`crate::geometry::wrench::wrench`] gives them.
     fn wrenches(&self, set: u32, tau: &[f64; 4]) -> [Wrench; 4] {
         let s = self.sets[set as usize];
-        std::array::from_fn(|i| wrench(self.edges[s[i] as usize].alpha, tau[i], self.lambda))
+        std::array::from_fn(|i| {
+            let [c, sn] = self.dirs[s[i] as usize];
+            [c, sn, self.lambda * tau[i]]
+        })
     }
 
     /// The grasp at torques `tau` of edge set `set`.

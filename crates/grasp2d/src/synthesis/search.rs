@@ -151,6 +151,10 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
         let spanning = heap.len();
         let mut search = Frictionless {
             found: Incumbents::new(sets.len()),
+            dirs: edges
+                .iter()
+                .map(|e| [e.alpha.cos(), e.alpha.sin()])
+                .collect(),
             edges: edges.clone(),
             sets,
             lambda: rules.lambda,
