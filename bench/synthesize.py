@@ -10,7 +10,10 @@ outlines (a 20-edge cross-like gear and a 32-edge blob), in one run:
 * "annealing": scipy.optimize.dual_annealing over the four arc-length positions.
 
 Both numerical searches use the same vectorised Q; neither knows how far it is from the
-optimum. Then a scaling table of synthesize on stars of 8, 16, 32 and 64 edges. Not a test:
+optimum. synthesize's time is the median of 5 runs (the searches run once: they take
+seconds). Then friction on the star (3 and 4 fingers, μ 0.3) against sampling + Nelder-Mead
+with Q from scipy's ConvexHull of the primitive wrenches, and a scaling table of synthesize on
+stars of 8, 16, 32 and 64 edges. Not a test:
 
     .venv/bin/python bench/synthesize.py [--samples 20000] [--starts 20] [--seed 1]
 """
@@ -24,6 +27,7 @@ import time
 
 import numpy as np
 from scipy.optimize import dual_annealing, minimize
+from scipy.spatial import ConvexHull, QhullError
 
 import grasp2d
 
@@ -73,6 +77,21 @@ class Boundary:
         self.total = self.cum[-1]
         self.a, self.u, self.c, self.margin, self.lam, self.n = a, u, c, margin, lam, n
 
+    def friction_wrenches(self, s: np.ndarray, mu: float) -> np.ndarray:
+        """s (k,) arc positions → the 2k primitive wrenches (the cone's edges at ∓atan μ)."""
+        s = np.mod(s, self.total)
+        e = np.clip(np.searchsorted(self.cum, s, side="right") - 1, 0, self.n - 1)
+        p = self.a[e] + self.u[e] * (self.margin + s - self.cum[e])[..., None]
+        n = self.normal[e]
+        out = []
+        for phi in (-np.arctan(mu), np.arctan(mu)):
+            c, sn = np.cos(phi), np.sin(phi)
+            f = np.column_stack([n[:, 0] * c - n[:, 1] * sn, n[:, 0] * sn + n[:, 1] * c])
+            r = p - self.c
+            tau = r[:, 0] * f[:, 1] - r[:, 1] * f[:, 0]
+            out.append(np.column_stack([f, self.lam * tau]))
+        return np.concatenate(out)
+
     def wrenches(self, s: np.ndarray) -> np.ndarray:
         """s (..., 4) arc positions in [0, total) → wrenches (..., 4, 3)."""
         s = np.mod(s, self.total)
@@ -99,6 +118,31 @@ def quality(w: np.ndarray) -> np.ndarray:
         inside &= (side_o * side_v > 0) & (nn > 1e-14)
         q = np.minimum(q, np.abs(side_o) / np.where(nn > 0, nn, 1))
     return np.where(inside, q, 0.0)
+
+
+def hull_quality(w: np.ndarray) -> float:
+    """Q of any number of wrenches by scipy's ConvexHull: −max facet offset, 0 if not inside."""
+    try:
+        h = ConvexHull(w)
+    except QhullError:
+        return 0.0
+    off = h.equations[:, 3]
+    return float(-off.max()) if off.max() < 0 else 0.0
+
+
+def friction_search(b: Boundary, fingers: int, mu: float, samples: int, starts: int, rng):
+    s = rng.uniform(0, b.total, (samples, fingers))
+    q = np.array([hull_quality(b.friction_wrenches(x, mu)) for x in s])
+    best = float(q.max())
+    for x0 in s[np.argsort(q)[-starts:]]:
+        r = minimize(
+            lambda x: -hull_quality(b.friction_wrenches(x, mu)),
+            x0,
+            method="Nelder-Mead",
+            options={"xatol": 1e-7, "fatol": 1e-10, "maxiter": 2000},
+        )
+        best = max(best, -float(r.fun))
+    return best
 
 
 def sampling_nelder_mead(b: Boundary, samples: int, starts: int, rng) -> float:
@@ -132,6 +176,11 @@ def timed(f):
     return v, time.perf_counter() - t
 
 
+def timed_median(f, runs: int = 5):
+    results = [timed(f) for _ in range(runs)]
+    return results[0][0], float(np.median([t for _, t in results]))
+
+
 def machine() -> str:
     model = platform.processor() or "unknown CPU"
     try:
@@ -158,7 +207,7 @@ def main() -> None:
     print(head)
     print("|---|---|---|---|---|---|---|")
     for name, v in (("star", star(30)), ("gear", gear(5)), ("blob", blob(32))):
-        a, t_syn = timed(lambda v=v: grasp2d.synthesize(v.tolist(), margin=margin))
+        a, t_syn = timed_median(lambda v=v: grasp2d.synthesize(v.tolist(), margin=margin))
         q_syn = a.quality
         print(
             f"| {name} | {len(v)} | synthesize (certified {a.certified}, bound "
@@ -174,6 +223,25 @@ def main() -> None:
             q, t = timed(f)
             print(f"| {name} | {len(v)} | {label} | {t:.3f} | {q:.6f} | "
                   f"{q / q_syn:.4f} | {t / t_syn:.1f} |")
+    print("\nfriction on the star (μ 0.3): Q by scipy ConvexHull of the primitive wrenches\n")
+    print(head)
+    print("|---|---|---|---|---|---|---|")
+    v = star(30)
+    b = Boundary(v, margin)
+    for fingers in (3, 4):
+        a, t_syn = timed_median(
+            lambda f=fingers: grasp2d.synthesize(v.tolist(), margin=margin, fingers=f, mu=0.3)
+        )
+        print(
+            f"| star, {fingers} fingers | 30 | synthesize (certified {a.certified}, bound "
+            f"{a.upper_bound:.6f}) | {t_syn:.3f} | {a.quality:.6f} | 1 | 1 |"
+        )
+        rng = np.random.default_rng(args.seed)
+        q, t = timed(lambda f=fingers, rng=rng: friction_search(b, f, 0.3, 4000, 5, rng))
+        print(
+            f"| star, {fingers} fingers | 30 | sampling 4000 + Nelder-Mead x5 | {t:.3f} | "
+            f"{q:.6f} | {q / a.quality:.4f} | {t / t_syn:.1f} |"
+        )
     print("\nscaling (stars, inner radius 0.55):\n")
     print("| edges | edge sets | solved | boxes | seconds | Q | upper bound |")
     print("|---|---|---|---|---|---|---|")
