@@ -3,8 +3,8 @@
 //! rule, the time and box limits and the history of the bounds.
 //!
 //! A search says how to evaluate a box (a lower bound recorded as it goes, an upper bound
-//! returned) through [`BoxSearch`]; the queue decides which box to open and when the gap is
-//! closed.
+//! returned) through the `BoxSearch` trait; the queue decides which box to open and when the
+//! gap is closed.
 
 use crate::error::Result;
 use crate::synthesis::problem::{Rules, TracePoint};
