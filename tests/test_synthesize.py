@@ -26,6 +26,12 @@ def test_square_is_certified_and_its_contacts_give_its_quality():
         assert 0.05 - 1e-12 <= x["t"] <= 0.95 + 1e-12  # unit edges: t is the distance
     assert len(a.grasps) <= 3
     assert a.grasps[0]["quality"] == a.quality
+    # Only the first of the top grasps is certified; each names its edge set, all distinct.
+    assert [g["certified"] for g in a.grasps] == [True] + [False] * (len(a.grasps) - 1)
+    sets = [tuple(g["edges"]) for g in a.grasps]
+    assert len(set(sets)) == len(sets)
+    for edges, g in zip(sets, a.grasps, strict=True):
+        assert list(edges) == [c["edge"] for c in g["contacts"]]
 
 
 @pytest.mark.parametrize(

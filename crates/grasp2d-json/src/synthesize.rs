@@ -5,7 +5,8 @@
 //! `mu` > 0 each contact gives two primitive wrenches (the physical convention); two or three
 //! frictionless fingers are an answer with quality 0 and the reason.
 //! The answer: `quality`, `upper_bound`, `gap`, `certified`, `contacts` (`edge`, `t`, `point`,
-//! `tau`), `wrenches`, `grasps` (the `top` best on distinct edge sets), `stats`, `trace`
+//! `tau`), `wrenches`, `grasps` (the `top` best on distinct edge sets, each with `edges`,
+//! `quality`, `certified`, `contacts`, `wrenches`), `stats`, `trace`
 //! (`[seconds, lower, upper]` rows: the bounds against time), and `reason` when the quality
 //! is 0.
 
@@ -47,9 +48,14 @@ fn contact(c: &Contact) -> Value {
     json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau)})
 }
 
-fn grasp(g: &Grasp) -> Value {
+/// One of `grasps`: its edge set, its Q and contacts, and `certified` — true only for the
+/// first, when the answer is certified; the others are the best found on their edge sets,
+/// not proved optimal there (docs/synthesis.md).
+fn grasp(g: &Grasp, certified: bool) -> Value {
     json!({
+        "edges": g.contacts.iter().map(|c| c.edge).collect::<Vec<_>>(),
         "quality": out(g.quality),
+        "certified": certified,
         "contacts": g.contacts.iter().map(contact).collect::<Vec<_>>(),
         "wrenches": g.wrenches.iter().map(|w| w.map(out).to_vec()).collect::<Vec<_>>(),
     })
@@ -97,7 +103,12 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         "certified": a.certified,
         "contacts": contacts,
         "wrenches": wrenches,
-        "grasps": a.grasps.iter().map(grasp).collect::<Vec<_>>(),
+        "grasps": a
+            .grasps
+            .iter()
+            .enumerate()
+            .map(|(i, g)| grasp(g, i == 0 && a.certified))
+            .collect::<Vec<_>>(),
         "stats": {
             "edge_sets": s.edge_sets,
             "pruned_by_bound": s.pruned_by_bound,
