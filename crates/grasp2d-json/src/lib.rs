@@ -108,7 +108,7 @@ fn run_unchecked(
         "regions" => regions::solve_document_cancellable,
         "check" => |v, _| check::solve_document(v),
         "polygon" => |v, _| polygon::solve_document(v),
-        "synthesize" => |v, _| synthesize::solve_document(v),
+        "synthesize" => synthesize::solve_document_cancellable,
         other => {
             // The document's own errors come first, as they always have.
             parse::each_problem(input, |_, _| Ok(()))?;

@@ -13,8 +13,9 @@
 use crate::contacts::{read_lambda, read_mu};
 use crate::fields::{only_keys, optional_number, out, shown};
 use grasp2d::error::{Error, Result};
-use grasp2d::synthesis::{synthesize, Contact, Grasp, Rules};
+use grasp2d::synthesis::{synthesize_cancellable, Contact, Grasp, Rules};
 use serde_json::{json, Map, Value};
+use std::sync::atomic::AtomicBool;
 
 const KEYS: &[&str] = &[
     "polygon",
@@ -63,6 +64,11 @@ fn grasp(g: &Grasp, certified: bool) -> Value {
 
 /// Read one synthesis document, search, and write the answer.
 pub fn solve_document(doc: &Value) -> Result<Value> {
+    solve_document_cancellable(doc, &grasp2d::cancel::NEVER)
+}
+
+/// [`solve_document`], stopping with `Error::Interrupted` once `cancel` is set.
+pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Value> {
     let map = crate::fields::object(doc, "")?;
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
@@ -84,7 +90,7 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         rules.top = k as usize;
     }
     rules.time_limit = optional_number(map, "time_limit", "")?;
-    let a = synthesize(&poly, &rules)?;
+    let a = synthesize_cancellable(&poly, &rules, cancel)?;
     let (contacts, wrenches) = match &a.best {
         Some(g) => (
             g.contacts.iter().map(contact).collect::<Vec<_>>(),

@@ -220,3 +220,18 @@ fn the_trace_brackets_the_answer() {
         assert!(p.lower <= p.upper && p.upper >= a.quality);
     }
 }
+
+#[test]
+fn a_set_cancel_flag_interrupts() {
+    use std::sync::atomic::AtomicBool;
+    let stop = AtomicBool::new(true);
+    for (fingers, mu) in [(4, 0.0), (3, 0.4)] {
+        let r = Rules {
+            fingers,
+            mu,
+            ..Rules::default()
+        };
+        let got = grasp2d::synthesis::synthesize_cancellable(&square(), &r, &stop);
+        assert!(matches!(got, Err(Error::Interrupted)), "{got:?}");
+    }
+}

@@ -31,4 +31,4 @@ pub mod queue;
 pub mod search;
 
 pub use problem::{Contact, Grasp, Rules, Stats, Synthesis, TracePoint};
-pub use search::synthesize;
+pub use search::{synthesize, synthesize_cancellable};

@@ -6,11 +6,13 @@
 //! returned) through the `BoxSearch` trait; the queue decides which box to open and when the
 //! gap is closed.
 
+use crate::cancel;
 use crate::error::Result;
 use crate::synthesis::problem::{Rules, TracePoint};
 use crate::tolerances::MIN_BOX;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 /// Most boxes one search evaluates (each keeps about 90 bytes in the queue): past it the search
@@ -111,13 +113,14 @@ impl Trace {
 
 /// Run the branch and bound from the unopened roots in `heap` until the gap is within
 /// `rules.tolerance`, the time limit, or [`MAX_BOXES`]. `scale` is the torque scale of
-/// [`MIN_BOX`].
+/// [`MIN_BOX`]. `stop` is polled every 32 boxes ([`crate::cancel`]).
 pub(crate) fn run<S: BoxSearch>(
     search: &mut S,
     mut heap: BinaryHeap<Node>,
     rules: &Rules,
     start: Instant,
     scale: f64,
+    stop: &AtomicBool,
 ) -> Result<Outcome> {
     let tol = rules.tolerance;
     let dims = search.dims();
@@ -156,6 +159,9 @@ pub(crate) fn run<S: BoxSearch>(
             heap.push(node);
             box_limit = true;
             break;
+        }
+        if pops % 32 == 0 {
+            cancel::check(stop)?;
         }
         if let Some(limit) = rules.time_limit {
             if pops % 32 == 0 && start.elapsed().as_secs_f64() > limit {

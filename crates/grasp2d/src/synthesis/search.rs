@@ -10,6 +10,7 @@ use crate::synthesis::frictionless::Frictionless;
 use crate::synthesis::problem::{Grasp, Rules, Stats, Synthesis};
 use crate::synthesis::queue::{run, Incumbents, Node, Outcome};
 use std::collections::BinaryHeap;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 pub use crate::synthesis::queue::MAX_BOXES;
@@ -85,6 +86,19 @@ fn empty(start: Instant, edge_sets: usize, reason: String) -> Synthesis {
 /// [`Error::InvalidInput`] naming the field for invalid rules or a polygon of more than
 /// [`MAX_EDGES`] edges; [`Error::Solver`] if an inner solve fails on valid input.
 pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
+    synthesize_cancellable(polygon, rules, &crate::cancel::NEVER)
+}
+
+/// [`synthesize`], stopping with [`Error::Interrupted`] once `cancel` is set (polled while
+/// the edge sets are listed and every 32 boxes of the search; [`crate::cancel`]).
+///
+/// # Errors
+/// As [`synthesize`], and [`Error::Interrupted`].
+pub fn synthesize_cancellable(
+    polygon: &Polygon,
+    rules: &Rules,
+    cancel: &AtomicBool,
+) -> Result<Synthesis> {
     rules.validate()?;
     let start = Instant::now();
     if polygon.len() > MAX_EDGES {
@@ -141,6 +155,9 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
     };
     if rules.mu == 0.0 {
         multisets(n, 4, |s| {
+            if sets.len() % 4096 == 0 {
+                crate::cancel::check(cancel)?;
+            }
             let qf = q_f_cap(&s.map(|i| edges[i as usize].alpha));
             if qf > 0.0 {
                 heap.push(root(s, qf, sets.len())?);
@@ -161,7 +178,7 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
             margin: rules.margin,
             skip_dominated: rules.top == 1,
         };
-        let outcome = run(&mut search, heap, rules, start, scale)?;
+        let outcome = run(&mut search, heap, rules, start, scale, cancel)?;
         let grasp = |set, tau| Ok(search.grasp(set, tau));
         answer(
             rules,
@@ -179,6 +196,9 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
             .map(|e| FrictionEdge::new(*e, center, rules.mu))
             .collect::<Result<Vec<_>>>()?;
         multisets(n, k, |s| {
+            if sets.len() % 4096 == 0 {
+                crate::cancel::check(cancel)?;
+            }
             let qf = friction::q_f_cap(&Friction::thetas(&fedges, &s[..k]));
             if qf > 0.0 {
                 heap.push(root(s, qf, sets.len())?);
@@ -189,7 +209,7 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
         let spanning = heap.len();
         let n_sets = sets.len();
         let mut search = Friction::new(fedges, sets, k, rules.lambda);
-        let outcome = run(&mut search, heap, rules, start, scale)?;
+        let outcome = run(&mut search, heap, rules, start, scale, cancel)?;
         let grasp = |set, tau| search.grasp(set, tau);
         answer(
             rules,
