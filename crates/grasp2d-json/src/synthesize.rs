@@ -1,16 +1,22 @@
 //! `grasp2d synthesize`: documents for [`grasp2d::synthesis`].
 //!
-//! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "fingers": 4, "mu": 0, "lambda"?: 1,
-//! "margin": 0, "tolerance": 1e-3, "top": 1, "time_limit"?: seconds}`. Only four frictionless
-//! fingers are searched so far: `fingers` 2 or 3 and `mu` > 0 are refused, naming the field.
+//! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "fingers": 2|3|4 (4), "mu": 0,
+//! "lambda"?: 1, "margin": 0, "tolerance": 1e-3, "top": 1, "time_limit"?: seconds}`. With
+//! `mu` > 0 each contact gives two primitive wrenches (the physical convention); two or three
+//! frictionless fingers are an answer with quality 0 and the reason.
 //! The answer: `quality`, `upper_bound`, `gap`, `certified`, `contacts` (`edge`, `t`, `point`,
-//! `tau`), `wrenches`, `grasps` (the `top` best on distinct edge sets), `stats`, and `reason`
-//! when the quality is 0.
+//! `tau`), `wrenches`, `grasps` (the `top` best on distinct edge sets, each with `edges`,
+//! `quality`, `certified`, `contacts`, `wrenches`), `stats`, `trace`
+//! (`[seconds, lower, upper]` rows: the bounds against time), and `reason` when the quality
+//! is 0.
 
+use crate::contacts::read_mu;
+use crate::units::read_lambda;
 use crate::fields::{only_keys, optional_number, out, shown};
 use grasp2d::error::{Error, Result};
-use grasp2d::synthesis::{synthesize, Contact, Grasp, Rules};
+use grasp2d::synthesis::{synthesize_cancellable, Contact, Grasp, Rules};
 use serde_json::{json, Map, Value};
+use std::sync::atomic::AtomicBool;
 
 const KEYS: &[&str] = &[
     "polygon",
@@ -44,9 +50,14 @@ fn contact(c: &Contact) -> Value {
     json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau)})
 }
 
-fn grasp(g: &Grasp) -> Value {
+/// One of `grasps`: its edge set, its Q and contacts, and `certified` — true only for the
+/// first, when the answer is certified; the others are the best found on their edge sets,
+/// not proved optimal there (docs/synthesis.md).
+fn grasp(g: &Grasp, certified: bool) -> Value {
     json!({
+        "edges": g.contacts.iter().map(|c| c.edge).collect::<Vec<_>>(),
         "quality": out(g.quality),
+        "certified": certified,
         "contacts": g.contacts.iter().map(contact).collect::<Vec<_>>(),
         "wrenches": g.wrenches.iter().map(|w| w.map(out).to_vec()).collect::<Vec<_>>(),
     })
@@ -54,36 +65,22 @@ fn grasp(g: &Grasp) -> Value {
 
 /// Read one synthesis document, search, and write the answer.
 pub fn solve_document(doc: &Value) -> Result<Value> {
+    solve_document_cancellable(doc, &grasp2d::cancel::NEVER)
+}
+
+/// [`solve_document`], stopping with `Error::Interrupted` once `cancel` is set.
+pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Value> {
     let map = crate::fields::object(doc, "")?;
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
-    match integer(map, "fingers", 2, 4)? {
-        None | Some(4) => {}
-        Some(n) => {
-            return Err(Error::invalid(
-                "fingers",
-                format!("{n} fingers: not yet supported (only 4); see issue 9"),
-            ))
-        }
-    }
-    if let Some(mu) = optional_number(map, "mu", "")? {
-        if mu < 0.0 {
-            return Err(Error::invalid(
-                "mu",
-                format!("must be non-negative, got {mu}"),
-            ));
-        }
-        if mu > 0.0 {
-            return Err(Error::invalid(
-                "mu",
-                format!("{mu}: friction is not yet supported (only mu = 0); see issue 9"),
-            ));
-        }
-    }
     let mut rules = Rules {
-        lambda: crate::units::read_lambda(map, Some(&poly))?,
+        mu: read_mu(map)?,
+        lambda: read_lambda(map, Some(&poly))?,
         ..Rules::default()
     };
+    if let Some(k) = integer(map, "fingers", 2, 4)? {
+        rules.fingers = k as usize;
+    }
     if let Some(m) = optional_number(map, "margin", "")? {
         rules.margin = m;
     }
@@ -94,7 +91,7 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         rules.top = k as usize;
     }
     rules.time_limit = optional_number(map, "time_limit", "")?;
-    let a = synthesize(&poly, &rules)?;
+    let a = synthesize_cancellable(&poly, &rules, cancel)?;
     let (contacts, wrenches) = match &a.best {
         Some(g) => (
             g.contacts.iter().map(contact).collect::<Vec<_>>(),
@@ -113,7 +110,12 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         "certified": a.certified,
         "contacts": contacts,
         "wrenches": wrenches,
-        "grasps": a.grasps.iter().map(grasp).collect::<Vec<_>>(),
+        "grasps": a
+            .grasps
+            .iter()
+            .enumerate()
+            .map(|(i, g)| grasp(g, i == 0 && a.certified))
+            .collect::<Vec<_>>(),
         "stats": {
             "edge_sets": s.edge_sets,
             "pruned_by_bound": s.pruned_by_bound,
@@ -122,6 +124,11 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
             "boxes": s.boxes,
             "seconds": out(s.seconds),
         },
+        "trace": a
+            .trace
+            .iter()
+            .map(|p| json!([out(p.seconds), out(p.lower), out(p.upper)]))
+            .collect::<Vec<_>>(),
         "timed_out": a.timed_out,
         "box_limit_reached": a.box_limit_reached,
         "reason": a.reason,
