@@ -1,22 +1,23 @@
 //! `check_batch`: the exact force-closure decision, Q and `uncertain` of n grasps of k wrenches
 //! each, from an (n, k, 3) float64 array, in Rust with the GIL released and the rows spread over
-//! the cores (rayon). No JSON, no LP: the core's [`grasp2d::metrics::exact::decide`] per row,
-//! and the chosen metrics of [`grasp2d::metrics::check::metrics`] (each raw wrench its own
+//! the cores (rayon). No JSON, no LP: the core's [`grasp2d::metrics::exact_small::verdict`] per
+//! row (the small hull with filtered predicates for 4 to 32 wrenches, the general exact path
+//! otherwise; same answers), and the chosen metrics of [`grasp2d::metrics::check::metrics`] (each raw wrench its own
 //! frictionless contact, as in a `{"wrenches": …}` document).
 
 use crate::errors::{invalid, to_py_err};
 use grasp2d::geometry::wrench::Wrench;
 use grasp2d::metrics::check::{metrics, Metric};
 use grasp2d::metrics::closure::MAX_WRENCHES;
-use grasp2d::metrics::exact::decide;
+use grasp2d::metrics::exact_small::verdict;
 use grasp2d::Error;
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
-/// The (n, k, 3) argument as n rows of k wrenches, every entry checked finite.
-fn grasps(py: Python<'_>, array: &Bound<'_, PyAny>) -> PyResult<Vec<Vec<Wrench>>> {
+/// The (n, k, 3) argument as one flat run of n·k wrenches, every entry checked finite, and k.
+fn grasps(py: Python<'_>, array: &Bound<'_, PyAny>) -> PyResult<(Vec<Wrench>, usize)> {
     let name = "wrenches";
     let array = array
         .cast::<PyArrayDyn<f64>>()
@@ -40,41 +41,68 @@ fn grasps(py: Python<'_>, array: &Bound<'_, PyAny>) -> PyResult<Vec<Vec<Wrench>>
     let readonly = array
         .try_readonly()
         .map_err(|e| invalid(py, name, e.to_string()))?;
-    let view = readonly.as_array();
-    let mut out = Vec::with_capacity(n);
-    for i in 0..n {
-        let mut row = Vec::with_capacity(k);
-        for j in 0..k {
-            let w: Wrench = std::array::from_fn(|c| view[[i, j, c]]);
-            if let Some(c) = w.iter().position(|x| !x.is_finite()) {
-                return Err(invalid(
-                    py,
-                    format!("{name}[{i}, {j}, {c}]"),
-                    format!("must be finite, got {}", w[c]),
-                ));
+    let mut out: Vec<Wrench> = Vec::new();
+    out.try_reserve_exact(n * k).map_err(|_| {
+        pyo3::exceptions::PyMemoryError::new_err(format!("{name}: cannot allocate {n} grasps"))
+    })?;
+    // C-contiguous input (the usual case) is read as one slice, any other layout by index.
+    match (array.is_c_contiguous(), readonly.as_slice()) {
+        (true, Ok(flat)) => out.extend(flat.chunks_exact(3).map(|w| [w[0], w[1], w[2]])),
+        _ => {
+            let view = readonly.as_array();
+            for i in 0..n {
+                for j in 0..k {
+                    out.push(std::array::from_fn(|c| view[[i, j, c]]));
+                }
             }
-            row.push(w);
         }
-        out.push(row);
     }
-    Ok(out)
+    if let Some(at) = out.iter().position(|w| w.iter().any(|x| !x.is_finite())) {
+        let w = out[at];
+        let c = w.iter().position(|x| !x.is_finite()).unwrap_or(0);
+        return Err(invalid(
+            py,
+            format!("{name}[{}, {}, {c}]", at / k, at % k),
+            format!("must be finite, got {}", w[c]),
+        ));
+    }
+    Ok((out, k))
 }
 
-/// One row's answers: force closure, Q, uncertain, the metrics' values.
-type RowAnswer = (bool, f64, bool, Vec<f64>);
+/// Grasps decided between two checks for Ctrl-C (a few milliseconds of work on two cores).
+const BLOCK: usize = 1 << 15;
 
-fn solve_row(w: &[Wrench], selected: &[Metric], task: Option<Wrench>) -> Result<RowAnswer, Error> {
-    let d = decide(w)?;
-    let values = if selected.is_empty() {
-        Vec::new()
-    } else {
-        let contacts: Vec<Vec<Wrench>> = w.iter().map(|&x| vec![x]).collect();
-        metrics(&contacts, selected, task)?
-            .into_iter()
-            .map(|(_, v)| v)
-            .collect()
-    };
-    Ok((d.force_closure, d.quality, d.uncertain, values))
+/// A block's verdicts, or the first row that failed.
+type BlockAnswer = Result<Vec<(bool, f64, bool)>, (usize, Error)>;
+
+/// One row's verdict (the fast path of [`verdict`] for 4 to 32 wrenches).
+fn solve_row(w: &[Wrench]) -> Result<(bool, f64, bool), Error> {
+    let v = verdict(w)?;
+    Ok((v.force_closure, v.quality, v.uncertain))
+}
+
+/// One row's chosen metrics (each raw wrench its own frictionless contact).
+fn row_metrics(w: &[Wrench], selected: &[Metric], task: Option<Wrench>) -> Result<Vec<f64>, Error> {
+    let contacts: Vec<Vec<Wrench>> = w.iter().map(|&x| vec![x]).collect();
+    Ok(metrics(&contacts, selected, task)?
+        .into_iter()
+        .map(|(_, v)| v)
+        .collect())
+}
+
+/// A row's error as the Python exception, naming the row (a task wrench's or a metric's
+/// limit is the same for every row: then the argument).
+fn row_error(py: Python<'_>, i: usize, e: Error) -> PyErr {
+    match e {
+        Error::InvalidInput { field, reason }
+            if field.starts_with("task_wrench") || field == "metrics" =>
+        {
+            invalid(py, field, reason)
+        }
+        Error::InvalidInput { field, reason } => invalid(py, format!("row {i}: {field}"), reason),
+        Error::Solver(r) => to_py_err(py, Error::Solver(format!("row {i}: {r}"))),
+        Error::Interrupted => to_py_err(py, Error::Interrupted),
+    }
 }
 
 /// n grasps of k wrenches: a dict of arrays `force_closure` (bool), `quality`, `uncertain`
@@ -88,7 +116,7 @@ pub(crate) fn check_batch<'py>(
     metrics: Option<Vec<String>>,
     task_wrench: Option<Vec<f64>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let rows = grasps(py, wrenches)?;
+    let (rows, k) = grasps(py, wrenches)?;
     let mut selected = Vec::new();
     for (i, name) in metrics.iter().flatten().enumerate() {
         let m = Metric::from_name(name, &format!("metrics[{i}]")).map_err(|e| to_py_err(py, e))?;
@@ -121,33 +149,48 @@ pub(crate) fn check_batch<'py>(
             "is only read with metrics=[\"task\"]",
         ));
     }
-    let chosen = selected.clone();
-    let answers: Result<Vec<RowAnswer>, (usize, Error)> = py.detach(move || {
-        rows.par_iter()
-            .enumerate()
-            .map(|(i, w)| solve_row(w, &chosen, task).map_err(|e| (i, e)))
-            .collect()
-    });
-    let answers = answers.map_err(|(i, e)| match e {
-        // A task wrench or a metric's limit is the same for every row: name the argument.
-        Error::InvalidInput { field, reason }
-            if field.starts_with("task_wrench") || field == "metrics" =>
-        {
-            invalid(py, field, reason)
+    let n = rows.len() / k;
+    let mut fc: Vec<bool> = Vec::with_capacity(n);
+    let mut q: Vec<f64> = Vec::with_capacity(n);
+    let mut unc: Vec<bool> = Vec::with_capacity(n);
+    let mut values: Vec<Vec<f64>> = vec![Vec::with_capacity(n); selected.len()];
+    for start in (0..n).step_by(BLOCK) {
+        let block = &rows[start * k..(start + BLOCK).min(n) * k];
+        let chosen = &selected;
+        let answers: BlockAnswer = py.detach(|| {
+            block
+                .par_chunks(k)
+                .with_min_len(64)
+                .enumerate()
+                .map(|(i, w)| solve_row(w).map_err(|e| (start + i, e)))
+                .collect()
+        });
+        let answers = answers.map_err(|(i, e)| row_error(py, i, e))?;
+        fc.extend(answers.iter().map(|a| a.0));
+        q.extend(answers.iter().map(|a| a.1));
+        unc.extend(answers.iter().map(|a| a.2));
+        if !chosen.is_empty() {
+            let more: Result<Vec<Vec<f64>>, (usize, Error)> = py.detach(|| {
+                block
+                    .par_chunks(k)
+                    .enumerate()
+                    .map(|(i, w)| row_metrics(w, chosen, task).map_err(|e| (start + i, e)))
+                    .collect()
+            });
+            for row in more.map_err(|(i, e)| row_error(py, i, e))? {
+                for (column, v) in values.iter_mut().zip(row) {
+                    column.push(v);
+                }
+            }
         }
-        Error::InvalidInput { field, reason } => invalid(py, format!("row {i}: {field}"), reason),
-        Error::Solver(r) => to_py_err(py, Error::Solver(format!("row {i}: {r}"))),
-        Error::Interrupted => to_py_err(py, Error::Interrupted),
-    })?;
+        // Ctrl-C between blocks: KeyboardInterrupt, no answer.
+        py.check_signals()?;
+    }
     let out = PyDict::new(py);
-    let fc: Vec<bool> = answers.iter().map(|a| a.0).collect();
-    let q: Vec<f64> = answers.iter().map(|a| a.1).collect();
-    let unc: Vec<bool> = answers.iter().map(|a| a.2).collect();
     out.set_item("force_closure", PyArray1::from_vec(py, fc))?;
     out.set_item("quality", PyArray1::from_vec(py, q))?;
     out.set_item("uncertain", PyArray1::from_vec(py, unc))?;
-    for (j, m) in selected.iter().enumerate() {
-        let v: Vec<f64> = answers.iter().map(|a| a.3[j]).collect();
+    for (m, v) in selected.iter().zip(values) {
         out.set_item(m.name(), PyArray1::from_vec(py, v))?;
     }
     Ok(out)

@@ -1,5 +1,5 @@
 //! The exact force-closure decision (`metrics::exact`, `metrics::check`) against an exact
-//! rational oracle written here, independent of the production path: every f64 is an integer
+//! rational oracle (`common/mod.rs`), independent of the production path: every f64 is an integer
 //! times a power of two, so after one common shift each wrench is an integer vector
 //! (`num-bigint`), and "origin strictly inside the hull" is decided by brute force over all
 //! supporting planes through three of the points (every facet plane is one of them), with the
@@ -9,157 +9,17 @@
 //! near the origin), thin tetrahedra with the origin within δ of a face, and the four
 //! frictionless wrenches with torques within δ of a plane through the origin on which the
 //! force-closure LP once failed (issue 11). Fixed seeds. Every decision must equal the exact
-//! one; Q must be within 10⁻⁹ (relative) of the exact facet distance.
+//! one; Q must be within 10⁻⁹ (relative) of the exact facet distance. The fast path of
+//! `check_batch` (`metrics::exact_small::verdict`) is held to the same on every set.
 
 use grasp2d::geometry::wrench::Wrench;
 use grasp2d::metrics::check::check;
 use grasp2d::metrics::closure::{closure_lp, cofactor_sign};
 use grasp2d::metrics::exact::decide;
-use num_bigint::BigInt;
-use num_traits::{Signed, ToPrimitive, Zero};
+use grasp2d::metrics::exact_small::verdict;
 
-/// xorshift64*: a fixed-seed generator, so every run tests the same sets.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-    fn int(&mut self, lo: usize, hi: usize) -> usize {
-        lo + (self.next() * (hi - lo + 1) as f64) as usize % (hi - lo + 1)
-    }
-}
-
-// ------------------------------------------------------------------------------------
-// The oracle.
-
-/// Mantissa and exponent: x = m · 2^e exactly.
-fn decompose(x: f64) -> (i64, i32) {
-    if x == 0.0 {
-        return (0, 0);
-    }
-    let bits = x.to_bits();
-    let sign = if bits >> 63 == 1 { -1 } else { 1 };
-    let exp = ((bits >> 52) & 0x7ff) as i32;
-    let frac = (bits & ((1u64 << 52) - 1)) as i64;
-    let (m, e) = if exp == 0 {
-        (frac, -1074)
-    } else {
-        (frac | (1i64 << 52), exp - 1075)
-    };
-    (sign * m, e)
-}
-
-type IVec = [BigInt; 3];
-
-/// The wrenches as integer vectors after multiplying by 2^-e_min, and e_min.
-fn integers(w: &[Wrench]) -> (Vec<IVec>, i32) {
-    let emin = w
-        .iter()
-        .flatten()
-        .filter(|x| **x != 0.0)
-        .map(|&x| decompose(x).1)
-        .min()
-        .unwrap_or(0);
-    let pts = w
-        .iter()
-        .map(|p| {
-            p.map(|x| {
-                let (m, e) = decompose(x);
-                BigInt::from(m) << ((e - emin) as usize)
-            })
-        })
-        .collect();
-    (pts, emin)
-}
-
-fn isub(a: &IVec, b: &IVec) -> IVec {
-    [&a[0] - &b[0], &a[1] - &b[1], &a[2] - &b[2]]
-}
-fn icross(a: &IVec, b: &IVec) -> IVec {
-    [
-        &a[1] * &b[2] - &a[2] * &b[1],
-        &a[2] * &b[0] - &a[0] * &b[2],
-        &a[0] * &b[1] - &a[1] * &b[0],
-    ]
-}
-fn idot(a: &IVec, b: &IVec) -> BigInt {
-    &a[0] * &b[0] + &a[1] * &b[1] + &a[2] * &b[2]
-}
-
-/// a / b · 2^e as f64 (a, b positive), relative error ~1e-16.
-fn ratio(a: &BigInt, b: &BigInt, e: i32) -> f64 {
-    let (ba, bb) = (a.bits() as i64, b.bits() as i64);
-    let sa = (ba - 60).max(0);
-    let sb = (bb - 60).max(0);
-    let fa = (a >> (sa as usize)).to_f64().unwrap();
-    let fb = (b >> (sb as usize)).to_f64().unwrap();
-    let k = (sa - sb) as i32 + e;
-    fa / fb * 2f64.powi(k / 2) * 2f64.powi(k - k / 2)
-}
-
-/// Exact answer: `Some(Q²)` (in the input's unit squared) when the origin is strictly inside
-/// the convex hull, `None` otherwise.
-fn oracle(w: &[Wrench]) -> Option<f64> {
-    let (p, emin) = integers(w);
-    let n = p.len();
-    let mut full = false;
-    let mut best: Option<(BigInt, BigInt)> = None; // (num, den) of Q² = num/den
-    for i in 0..n {
-        for j in i + 1..n {
-            for k in j + 1..n {
-                let nrm = icross(&isub(&p[j], &p[i]), &isub(&p[k], &p[i]));
-                if nrm.iter().all(|c| c.is_zero()) {
-                    continue;
-                }
-                let off = idot(&nrm, &p[i]);
-                let (mut pos, mut neg) = (false, false);
-                for q in &p {
-                    let s = idot(&nrm, q) - &off;
-                    pos |= s.is_positive();
-                    neg |= s.is_negative();
-                }
-                if pos && neg {
-                    continue; // not a supporting plane
-                }
-                if !pos && !neg {
-                    continue; // every point on this plane (flat so far)
-                }
-                full = true;
-                // Inner side: sign of the points; origin value is −off.
-                let origin = -off.clone();
-                let inside = if pos {
-                    origin.is_positive()
-                } else {
-                    origin.is_negative()
-                };
-                if !inside {
-                    return None;
-                }
-                let num = &off * &off;
-                let den = idot(&nrm, &nrm);
-                let better = match &best {
-                    None => true,
-                    Some((bn, bd)) => &num * bd < bn * &den,
-                };
-                if better {
-                    best = Some((num, den));
-                }
-            }
-        }
-    }
-    if !full {
-        return None;
-    }
-    let (num, den) = best?;
-    Some(ratio(&num, &den, 2 * emin))
-}
+mod common;
+use common::{comb, frame, oracle, Rng, DELTAS};
 
 /// Compare the production answers with the oracle on one set.
 fn agree(w: &[Wrench], what: &str) {
@@ -169,6 +29,15 @@ fn agree(w: &[Wrench], what: &str) {
     assert_eq!(d.force_closure, exact.is_some(), "{what}: {w:?}");
     assert_eq!(c.force_closure, d.force_closure, "{what}");
     assert_eq!(c.force_closure, c.quality > 0.0, "{what}: {w:?}");
+    let v = verdict(w).unwrap_or_else(|e| panic!("{what}: {e} on {w:?}"));
+    assert_eq!(v.force_closure, d.force_closure, "{what}: verdict {w:?}");
+    assert_eq!(v.uncertain, d.uncertain, "{what}: verdict {w:?}");
+    assert!(
+        (v.quality - d.quality).abs() <= 1e-11 * d.quality,
+        "{what}: verdict Q {} vs {}: {w:?}",
+        v.quality,
+        d.quality
+    );
     match exact {
         Some(q2) => {
             let q = q2.sqrt();
@@ -178,6 +47,8 @@ fn agree(w: &[Wrench], what: &str) {
                 "{what}: Q {} vs exact {q} ({rel:e}): {w:?}",
                 c.quality
             );
+            let rel = (v.quality - q).abs() / q;
+            assert!(rel < 1e-9, "{what}: verdict Q {} vs {q}: {w:?}", v.quality);
         }
         None => assert_eq!(c.quality, 0.0, "{what}"),
     }
@@ -190,33 +61,6 @@ fn agree(w: &[Wrench], what: &str) {
         );
     }
 }
-
-fn frame(rng: &mut Rng) -> [Wrench; 3] {
-    // A random orthonormal frame (Gram–Schmidt on random vectors).
-    let mut v: Vec<Wrench> = Vec::new();
-    while v.len() < 3 {
-        let mut x = [
-            rng.range(-1.0, 1.0),
-            rng.range(-1.0, 1.0),
-            rng.range(-1.0, 1.0),
-        ];
-        for u in &v {
-            let d = x[0] * u[0] + x[1] * u[1] + x[2] * u[2];
-            x = [x[0] - d * u[0], x[1] - d * u[1], x[2] - d * u[2]];
-        }
-        let n = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
-        if n > 0.1 {
-            v.push([x[0] / n, x[1] / n, x[2] / n]);
-        }
-    }
-    [v[0], v[1], v[2]]
-}
-
-fn comb(f: &[Wrench; 3], a: f64, b: f64, c: f64) -> Wrench {
-    std::array::from_fn(|k| a * f[0][k] + b * f[1][k] + c * f[2][k])
-}
-
-const DELTAS: [f64; 7] = [1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14, 1e-16];
 
 #[test]
 fn random_sets_agree_with_the_oracle() {

@@ -4,6 +4,7 @@
 //! * [`polygon`] — the object: vertices, edges, inward normals, torques (paper 000 §2.1);
 //! * [`wrench`] — points of wrench space (f_x, f_y, λτ) and the only 3-vector helpers;
 //! * [`hull`] — the exact convex hull of wrenches (Quickhull with exact predicates);
+//! * [`small_hull`] — the same for at most 32 wrenches: stack arrays, filtered predicates;
 //! * [`simplicity`] — is a vertex list a simple polygon, in O(n log n);
 //! * [`roots`] — real roots of polynomials up to degree 4, none lost to scale;
 //! * [`outline`] — cleaning an outline (closing repeats, collinear edges, simplification);
@@ -14,4 +15,5 @@ pub mod point;
 pub mod polygon;
 pub mod roots;
 pub mod simplicity;
+pub mod small_hull;
 pub mod wrench;

@@ -2,7 +2,9 @@
 //! quality Q (paper 000, eq. 1–2) and whether the decision is fragile.
 //!
 //! Force closure is decided exactly by [`crate::metrics::exact::decide`] (the origin strictly
-//! inside the convex hull of the wrenches, exact predicates, no tolerance, no LP), so
+//! inside the convex hull of the wrenches, exact predicates, no tolerance, no LP; for 4 to 32
+//! wrenches on the fast path of [`crate::metrics::exact_small::verdict`], same answers, the
+//! same one `check_batch` takes, so both give the same Q to the last bit), so
 //! `force_closure` is true exactly when `quality > 0`. `uncertain` has one meaning: the origin
 //! is within [`crate::tolerances::DECISION_PERTURBATION`] (10⁻¹²) of the largest wrench norm
 //! from the boundary of the hull, so a relative perturbation of the wrenches that small could
@@ -16,7 +18,7 @@
 use crate::error::Result;
 use crate::geometry::wrench::Wrench;
 use crate::metrics::closure::{closure_lp, rank};
-use crate::metrics::exact::decide;
+use crate::metrics::exact_small::verdict;
 
 /// What [`check`] finds about a set of contact wrenches.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,7 +58,7 @@ pub struct Check {
 /// non-finite component give [`crate::Error::InvalidInput`] naming the wrench. No input gives
 /// [`crate::Error::Solver`].
 pub fn check(wrenches: &[Wrench]) -> Result<Check> {
-    let d = decide(wrenches)?;
+    let d = verdict(wrenches)?;
     let margin = match closure_lp(wrenches) {
         Ok(lp) if lp.margin.is_finite() => Some(lp.margin),
         _ => None,
@@ -141,7 +143,7 @@ pub fn metrics(
     let mut out = Vec::with_capacity(selected.len());
     for &m in selected {
         let v = match m {
-            Metric::L1 => decide(&all)?.quality,
+            Metric::L1 => verdict(&all)?.quality,
             Metric::Linf => crate::metrics::linf::linf_quality(contacts)?,
             Metric::Volume => crate::metrics::volume::volume(&all)?,
             Metric::MinSingular => crate::metrics::singular::min_singular(&all)?,

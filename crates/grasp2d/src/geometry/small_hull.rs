@@ -1,0 +1,374 @@
+//! The exact convex hull of a few wrenches (at most [`SMALL`]) on fixed-size arrays, with
+//! filtered orientation tests: the fast path of `check_batch`
+//! ([`crate::metrics::exact_small`]).
+//!
+//! # Why a second hull
+//!
+//! [`crate::geometry::hull`] is general (hundreds of points, outside sets, an edge map) and
+//! every predicate is a call to `robust::orient3d`. For a grasp of 4–16 wrenches most of its
+//! time went to that bookkeeping and to the predicates' set-up, not to deciding anything.
+//! Here the hull is built incrementally (each point tested against every face, the visible
+//! faces replaced by a cone over their horizon) on arrays of the stack, and each face keeps
+//! its plane in floating point so that a test is one subtraction and one dot product.
+//!
+//! # Exactness: a semi-static filter
+//!
+//! For a face `a, b, c` let u = b − a, v = c − a (rounded), n̂ = û × v̂ (rounded) and
+//! P = Σᵢ (|ûⱼ v̂ₖ| + |ûₖ v̂ⱼ|). The sign wanted is that of T = (u × v)·(p − a) (exact), which
+//! is −orient(a, b, c, p). The computed value n̂·fl(p − a) is the sum of T's six monomials
+//! ±uⱼvₖwᵢ, each carrying at most eight roundings (three differences, two products, the
+//! subtraction, the sum of three: the standard model, no underflow), so its error is at most
+//! γ₈ Σ |uⱼvₖwᵢ| ≤ γ₈ (1 + γ₈) · max|wᵢ| · P̂ with γ₈ = 8ε/(1 − 8ε). The points have every
+//! coordinate below 2 in magnitude (scaled by a power of two), so max|wᵢ| < 4 and
+//! `FILTER` · P̂ = 40ε · P̂ bounds the error for every query point: above it the sign of the
+//! float value is T's. Below it the test is `robust::orient3d` (Shewchuk's adaptive, exact
+//! predicate). No product underflows because the caller keeps every nonzero coordinate above
+//! 2⁻¹⁹⁰ (else it takes the general path), so the smallest product of three differences of
+//! such doubles is above 2⁻⁷⁵⁰, a normal number.
+//!
+//! With exact signs the surface stays a closed, consistently oriented triangulation of a
+//! 2-sphere after every step (coplanar faces have one exact plane, so a point sees all of a
+//! flat facet or none of it), hence at most 2V − 4 ≤ 2·[`SMALL`] − 4 faces.
+
+use crate::geometry::hull::orient;
+use crate::geometry::wrench::{cross3 as cross, dot3 as dot, sub3 as sub, Wrench};
+use robust::{orient3d, Coord3D};
+
+/// Largest number of points the small hull takes (more go to [`crate::geometry::hull`]).
+pub const SMALL: usize = 32;
+
+/// 40ε: the filter's error bound per unit of P̂ (module docs; 9ε would do, the margin covers
+/// the rounding of the bound itself).
+const FILTER: f64 = 40.0 * f64::EPSILON / 2.0;
+
+/// A face, counter-clockwise seen from outside, with its plane in floating point.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Face {
+    /// Vertex indices into the points.
+    pub(crate) v: [u8; 3],
+    /// The first vertex.
+    base: Wrench,
+    /// n̂ = fl((b − a) × (c − a)), pointing outwards.
+    pub(crate) n: Wrench,
+    /// P̂ (module docs): the size of the terms of n̂.
+    pub(crate) permanent: f64,
+    /// [`FILTER`] · P̂: above it, the sign of n̂·fl(p − a) is exact.
+    bound: f64,
+}
+
+impl Face {
+    const ZERO: Face = Face {
+        v: [0; 3],
+        base: [0.0; 3],
+        n: [0.0; 3],
+        permanent: 0.0,
+        bound: 0.0,
+    };
+
+    fn new(pts: &[Wrench], v: [u8; 3]) -> Face {
+        let [a, b, c] = v.map(|i| pts[i as usize]);
+        let u = sub(b, a);
+        let w = sub(c, a);
+        let n = cross(u, w);
+        let permanent = (u[1] * w[2]).abs()
+            + (u[2] * w[1]).abs()
+            + (u[2] * w[0]).abs()
+            + (u[0] * w[2]).abs()
+            + (u[0] * w[1]).abs()
+            + (u[1] * w[0]).abs();
+        Face {
+            v,
+            base: a,
+            n,
+            permanent,
+            bound: FILTER * permanent,
+        }
+    }
+
+    /// The face with the other orientation.
+    fn flipped(mut self) -> Face {
+        self.v.swap(1, 2);
+        self.n = self.n.map(|x| -x);
+        self
+    }
+
+    /// n̂·fl(p − a) when its sign is certain, else the exact −orient(a, b, c, p): positive
+    /// exactly when `p` is strictly above (outside) the face's plane.
+    #[inline]
+    pub(crate) fn side(&self, pts: &[Wrench], p: Wrench) -> f64 {
+        let s = dot(self.n, sub(p, self.base));
+        if s.abs() > self.bound {
+            s
+        } else {
+            let [a, b, c] = self.v.map(|i| pts[i as usize]);
+            -orient(a, b, c, p)
+        }
+    }
+
+    /// n̂·a = det[a b c] up to the filter's error ([`Self::error`]), and its exact sign when
+    /// that error cannot decide it: positive exactly when the origin is strictly below.
+    pub(crate) fn origin_det(&self, pts: &[Wrench]) -> f64 {
+        -self.side(pts, [0.0; 3])
+    }
+
+    /// A bound on |n̂·fl(p − a) − T| for any point of the scaled box.
+    pub(crate) fn error(&self) -> f64 {
+        self.bound
+    }
+}
+
+/// The hull surface of at most `CAP / 2 + 2` points (a triangulated sphere on V vertices has
+/// 2V − 4 faces): the caller picks the capacity for its number of points, so a grasp of four
+/// wrenches clears four faces, not sixty.
+pub(crate) struct SmallHull<const CAP: usize> {
+    faces: [Face; CAP],
+    len: usize,
+}
+
+/// Is `d` off the plane of `a, b, c` (exact)?
+fn spans(a: Wrench, b: Wrench, c: Wrench, d: Wrench) -> bool {
+    let q = |p: Wrench| Coord3D {
+        x: p[0],
+        y: p[1],
+        z: p[2],
+    };
+    orient3d(q(a), q(b), q(c), q(d)) != 0.0
+}
+
+/// Four points spanning a tetrahedron, chosen far apart in floating point (the choice only
+/// affects speed; that they span is decided exactly). `None` when the floating-point choice
+/// is flat: the points may be coplanar, and the caller decides that on the general path.
+fn simplex(pts: &[Wrench]) -> Option<[u8; 4]> {
+    if pts.len() == 4 {
+        return spans(pts[0], pts[1], pts[2], pts[3]).then_some([0, 1, 2, 3]);
+    }
+    let argmax = |f: &dyn Fn(Wrench) -> f64| {
+        let mut best = (0, f64::NEG_INFINITY);
+        for (i, &p) in pts.iter().enumerate() {
+            let x = f(p);
+            if x > best.1 {
+                best = (i, x);
+            }
+        }
+        best.0
+    };
+    let i0 = argmax(&|p| p[0]);
+    let p0 = pts[i0];
+    let i1 = argmax(&|p| {
+        let d = sub(p, p0);
+        dot(d, d)
+    });
+    let d01 = sub(pts[i1], p0);
+    let i2 = argmax(&|p| {
+        let c = cross(d01, sub(p, p0));
+        dot(c, c)
+    });
+    let n = cross(d01, sub(pts[i2], p0));
+    let i3 = argmax(&|p| dot(n, sub(p, p0)).abs());
+    let s = [i0, i1, i2, i3];
+    let distinct = (0..4).all(|i| (i + 1..4).all(|j| s[i] != s[j]));
+    (distinct && spans(p0, pts[i1], pts[i2], pts[i3])).then_some(s.map(|i| i as u8))
+}
+
+/// The set bits of a mask, lowest first.
+fn bits(mut mask: u64) -> impl Iterator<Item = usize> {
+    std::iter::from_fn(move || {
+        (mask != 0).then(|| {
+            let b = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            b
+        })
+    })
+}
+
+impl<const CAP: usize> SmallHull<CAP> {
+    /// An empty surface.
+    pub(crate) fn new() -> Self {
+        SmallHull {
+            faces: [Face::ZERO; CAP],
+            len: 0,
+        }
+    }
+
+    /// Build the hull of 4 to `CAP / 2 + 2` points (each coordinate below 2 in magnitude and
+    /// nonzero ones above 2⁻¹⁹⁰, module docs) in place; `None` when the points may be coplanar
+    /// or there are too many — the general path decides those.
+    pub(crate) fn build(&mut self, pts: &[Wrench]) -> Option<()> {
+        if pts.len() < 4 || 2 * pts.len() > CAP + 4 || pts.len() > SMALL || CAP > 64 {
+            return None;
+        }
+        let s = simplex(pts)?;
+        let hull = self;
+        hull.len = 0;
+        for (v, opp) in [
+            ([s[0], s[1], s[2]], s[3]),
+            ([s[0], s[1], s[3]], s[2]),
+            ([s[0], s[2], s[3]], s[1]),
+            ([s[1], s[2], s[3]], s[0]),
+        ] {
+            let f = Face::new(pts, v);
+            // The opposite vertex must be below; it is never on the plane (the four span).
+            let f = if f.side(pts, pts[opp as usize]) > 0.0 {
+                f.flipped()
+            } else {
+                f
+            };
+            hull.faces[hull.len] = f;
+            hull.len += 1;
+        }
+        // A point on or below the four faces of the first tetrahedron is inside the hull:
+        // four tests instead of one per face.
+        let first: [Face; 4] = std::array::from_fn(|f| hull.faces[f]);
+        for (i, &p) in pts.iter().enumerate() {
+            if !s.contains(&(i as u8)) && first.iter().any(|f| f.side(pts, p) > 0.0) {
+                hull.add(pts, i as u8, p)?;
+            }
+        }
+        Some(())
+    }
+
+    /// Add point `i` (= `p`): nothing when it is inside or on the hull, else the faces it
+    /// sees are replaced by the cone from it over their horizon. `None` only if the capacity
+    /// were exceeded (impossible with exact signs, module docs).
+    fn add(&mut self, pts: &[Wrench], i: u8, p: Wrench) -> Option<()> {
+        // Bit f: face f sees p (at most 60 faces).
+        let mut visible = 0u64;
+        for (f, face) in self.faces[..self.len].iter().enumerate() {
+            if face.side(pts, p) > 0.0 {
+                visible |= 1 << f;
+            }
+        }
+        if visible == 0 {
+            return Some(());
+        }
+        // Row s of `edges` has bit t for each edge (s, t) of a visible face; the horizon is
+        // the edges of visible faces whose twin is not on one.
+        let mut edges = [0u32; SMALL];
+        for f in bits(visible) {
+            let v = self.faces[f].v.map(usize::from);
+            edges[v[0]] |= 1 << v[1];
+            edges[v[1]] |= 1 << v[2];
+            edges[v[2]] |= 1 << v[0];
+        }
+        let mut horizon = [[0u8; 2]; SMALL];
+        let mut h = 0;
+        for f in bits(visible) {
+            let v = self.faces[f].v;
+            for (s, t) in [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])] {
+                if edges[usize::from(t)] & (1 << s) == 0 {
+                    *horizon.get_mut(h)? = [s, t];
+                    h += 1;
+                }
+            }
+        }
+        // The cone goes into the visible faces' slots, then after the last face; slots left
+        // over are filled from the end, the highest first (so the face moved is never one).
+        let mut free = visible;
+        for &[s, t] in &horizon[..h] {
+            let face = Face::new(pts, [s, t, i]);
+            if free != 0 {
+                let f = free.trailing_zeros() as usize;
+                free &= free - 1;
+                self.faces[f] = face;
+            } else {
+                *self.faces.get_mut(self.len)? = face;
+                self.len += 1;
+            }
+        }
+        while free != 0 {
+            let hole = 63 - free.leading_zeros() as usize;
+            free &= !(1 << hole);
+            self.len -= 1;
+            self.faces[hole] = self.faces[self.len];
+        }
+        Some(())
+    }
+
+    /// The faces, counter-clockwise seen from outside.
+    pub(crate) fn faces(&self) -> &[Face] {
+        &self.faces[..self.len]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn build(pts: &[Wrench]) -> Option<SmallHull<{ 2 * SMALL }>> {
+        let mut hull = SmallHull::new();
+        hull.build(pts).map(|()| hull)
+    }
+
+    /// Every point on or below every face, closed surface (each directed edge's twin
+    /// present), Euler's formula with the hull's vertices.
+    fn assert_valid(pts: &[Wrench]) {
+        let hull = build(pts).expect("full-dimensional");
+        let faces = hull.faces();
+        let mut edges = Vec::new();
+        for f in faces {
+            for e in 0..3 {
+                edges.push((f.v[e], f.v[(e + 1) % 3]));
+            }
+            let [a, b, c] = f.v.map(|i| pts[i as usize]);
+            for &q in pts {
+                assert!(orient(a, b, c, q) >= 0.0);
+                assert_eq!(f.side(pts, q) > 0.0, orient(a, b, c, q) < 0.0);
+            }
+        }
+        for &(s, t) in &edges {
+            assert_eq!(edges.iter().filter(|&&e| e == (t, s)).count(), 1);
+        }
+        let mut verts: Vec<u8> = faces.iter().flat_map(|f| f.v).collect();
+        verts.sort();
+        verts.dedup();
+        assert_eq!(verts.len() + faces.len(), edges.len() / 2 + 2);
+    }
+
+    #[test]
+    fn cube_with_repeats_and_inner_points() {
+        let mut pts = Vec::new();
+        for x in [-1.0, 1.0] {
+            for y in [-1.0, 1.0] {
+                for z in [-1.0, 1.0] {
+                    pts.push([x, y, z]);
+                }
+            }
+        }
+        pts.push([0.0, 0.0, 0.0]);
+        pts.push([1.0, 1.0, 1.0]);
+        pts.push([1.0, 0.0, 0.5]);
+        assert_valid(&pts);
+        assert_eq!(build(&pts).unwrap().faces().len(), 12);
+    }
+
+    #[test]
+    fn flat_and_oversized_sets_are_left_to_the_general_path() {
+        let sq = [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, -1.0, 0.0],
+        ];
+        assert!(build(&sq).is_none());
+        assert!(build(&sq[..3]).is_none());
+        let many: Vec<Wrench> = (0..=SMALL).map(|i| [i as f64 / 40.0, 0.1, 0.2]).collect();
+        assert!(build(&many).is_none());
+    }
+
+    #[test]
+    fn thin_sets_stay_valid() {
+        let mut seed = 0x1234_5678_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for case in 0..400 {
+            let delta = 10f64.powi(-(case % 17));
+            let n = 5 + case as usize % 20;
+            let pts: Vec<Wrench> = (0..n).map(|_| [next(), next(), delta * next()]).collect();
+            assert_valid(&pts);
+        }
+    }
+}

@@ -1,0 +1,253 @@
+//! The exact decision, Q and `uncertain` of [`crate::metrics::exact::decide`] for a small set
+//! of wrenches (4 to [`SMALL`]), fast: the per-grasp path of `check_batch`.
+//!
+//! Same answers as `decide` (module docs of [`crate::metrics::exact`]): the decision is the
+//! exact one, Q is within a few 10⁻¹² (relative) of the exact facet distance, `uncertain` has
+//! the same meaning. What changes is the route:
+//!
+//! * the wrenches are scaled by a power of two (exact) so that the largest component is in
+//!   [1, 2); when a nonzero component is below 2⁻¹⁹⁰ of the largest, the general path's grid
+//!   rounding could matter and the set goes to `decide`;
+//! * the hull is [`crate::geometry::small_hull`]: stack arrays, a floating-point plane per
+//!   face with a semi-static error bound, `robust::orient3d` only when the bound cannot decide;
+//! * force closure is "the origin strictly below every face", each sign filtered the same way;
+//! * Q: each face's distance det/|n| from the face's float plane when its error bound shows
+//!   it within `Q_ACCEPT` (relative), else the exact plane distance of `decide`
+//!   (error-free expansions);
+//! * `uncertain` is certain to be false when Q (force closure) or a certified lower bound on
+//!   the distance from the origin to P1 (not force closure: the origin above a face's plane)
+//!   exceeds twice the threshold; otherwise — the origin within about 2·10⁻¹² of the scale from
+//!   ∂P1 — and for flat sets, fewer than four or more than [`SMALL`] wrenches, the answer is
+//!   `decide`'s own.
+
+use crate::error::Result;
+use crate::geometry::small_hull::SmallHull;
+pub use crate::geometry::small_hull::SMALL;
+use crate::geometry::wrench::{dot3 as dot, norm3 as norm, Wrench};
+use crate::metrics::exact::{decide, exact_plane_distance, validate};
+use crate::tolerances::DECISION_PERTURBATION;
+
+/// A face's float distance is taken when its relative error bound is below this (then Q is
+/// within about 2·10⁻¹² of the exact distance, far inside the 10⁻⁹ promised).
+const Q_ACCEPT: f64 = 1e-12;
+
+/// The answer `check_batch` reports: [`crate::metrics::exact::Decision`] without the
+/// floating-point boundary distance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Verdict {
+    /// The origin is strictly inside the convex hull of the wrenches (exact).
+    pub force_closure: bool,
+    /// The Ferrari–Canny Q when force closure (positive), else 0.
+    pub quality: f64,
+    /// The origin is within [`DECISION_PERTURBATION`] of the largest wrench norm from ∂P1.
+    pub uncertain: bool,
+}
+
+/// [`decide`]'s verdict, on the fast path when the set allows it (module docs).
+///
+/// ```
+/// use grasp2d::metrics::exact_small::verdict;
+///
+/// let w = [[1.0, 0.0, 0.5], [-0.5, 0.8, 0.5], [-0.5, -0.8, 0.5], [0.0, 0.0, -1.0]];
+/// let v = verdict(&w)?;
+/// assert!(v.force_closure && !v.uncertain);
+/// assert!((v.quality - 0.4).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
+///
+/// # Errors
+/// [`validate`]'s (an empty set, too many wrenches, a component not finite or above
+/// [`crate::error::MAX_MAGNITUDE`]), naming the wrench.
+pub fn verdict(w: &[Wrench]) -> Result<Verdict> {
+    validate(w)?;
+    if let Some(v) = fast_verdict(w) {
+        return Ok(v);
+    }
+    let d = decide(w)?;
+    Ok(Verdict {
+        force_closure: d.force_closure,
+        quality: d.quality,
+        uncertain: d.uncertain,
+    })
+}
+
+/// 2^k for k in the normal exponent range.
+fn pow2(k: i32) -> f64 {
+    f64::from_bits(((k + 1023) as u64) << 52)
+}
+
+/// The fast path alone: `None` when the set must go to [`decide`]
+/// (a component not finite, flat, fewer than 4 or more than [`SMALL`] wrenches, a component below 2⁻¹⁹⁰ of the
+/// largest, the origin within about 2·10⁻¹² of the scale from ∂P1). For tests and for
+/// measuring how often it answers; [`verdict`] is the function to call.
+pub fn fast_verdict(w: &[Wrench]) -> Option<Verdict> {
+    // Arrays sized for the set: a triangulated sphere on k vertices has 2k − 4 faces.
+    match w.len() {
+        4 => fast::<4, 4>(w),
+        5..=8 => fast::<8, 12>(w),
+        9..=16 => fast::<16, 28>(w),
+        17..=SMALL => fast::<SMALL, { 2 * SMALL - 4 }>(w),
+        _ => None,
+    }
+}
+
+/// [`fast_verdict`] with room for `N` points and `CAP` faces.
+fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
+    if w.len() > N {
+        return None;
+    }
+    let max_abs = w.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+    if !max_abs.is_normal() {
+        return None;
+    }
+    // max_abs = m · 2^e with m in [1, 2): the exponent field.
+    let e = ((max_abs.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    // Exact (a power of two) except for components that land below 2⁻¹⁹⁰, which send the
+    // set to the general path anyway (the comparison is exact: rounding is monotone).
+    let down = pow2(-e);
+    let small = pow2(-190);
+    let mut pts = [[0.0; 3]; N];
+    for (p, x) in pts.iter_mut().zip(w) {
+        *p = x.map(|c| c * down);
+        if p.iter()
+            .any(|&c| !c.is_finite() || (c != 0.0 && c.abs() < small))
+        {
+            return None;
+        }
+    }
+    let pts = &pts[..w.len()];
+    let scale = pts.iter().fold(0.0_f64, |m, &p| m.max(norm(p)));
+    let threshold = 2.0 * DECISION_PERTURBATION * scale;
+    let mut hull = SmallHull::<CAP>::new();
+    hull.build(pts)?;
+    let faces = hull.faces();
+    // Force closure: the origin strictly below every face. Q² = min det²/|n|² over them, a
+    // face's float value taken when its error bounds make it accurate to Q_ACCEPT.
+    let mut q2 = f64::INFINITY;
+    let mut inside = true;
+    for f in faces {
+        let det = f.origin_det(pts);
+        if det <= 0.0 {
+            inside = false;
+            break;
+        }
+        let nn2 = dot(f.n, f.n);
+        let slack = 3.0 * f64::EPSILON * f.permanent;
+        let d2 = if f.error() < 0.5 * Q_ACCEPT * det
+            && slack * slack < 0.25 * Q_ACCEPT * Q_ACCEPT * nn2
+        {
+            det * det / nn2
+        } else {
+            let [a, b, c] = f.v.map(|i| pts[i as usize]);
+            let d = exact_plane_distance(a, b, c);
+            d * d
+        };
+        q2 = q2.min(d2);
+    }
+    if inside {
+        let q = q2.sqrt();
+        if q < threshold {
+            return None;
+        }
+        let quality = (q * pow2(e)).min(max_abs);
+        return Some(Verdict {
+            force_closure: true,
+            quality,
+            uncertain: false,
+        });
+    }
+    // The origin is on or above some face: its distance to P1 is at least its distance to
+    // that face's plane, here bounded below with the float plane's errors.
+    let certified = faces.iter().any(|f| {
+        let above = -f.origin_det(pts);
+        let lower = (above - f.error()) / (norm(f.n) + 3.0 * f64::EPSILON * f.permanent);
+        lower > threshold
+    });
+    certified.then_some(Verdict {
+        force_closure: false,
+        quality: 0.0,
+        uncertain: false,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn general(w: &[Wrench]) -> Verdict {
+        let d = decide(w).unwrap();
+        Verdict {
+            force_closure: d.force_closure,
+            quality: d.quality,
+            uncertain: d.uncertain,
+        }
+    }
+
+    #[test]
+    fn fast_path_on_a_tetrahedron_and_a_cube() {
+        let w = [
+            [1.0, 0.0, 0.5],
+            [-0.5, 0.8, 0.5],
+            [-0.5, -0.8, 0.5],
+            [0.0, 0.0, -1.0],
+        ];
+        assert!(fast_verdict(&w).is_some());
+        let v = verdict(&w).unwrap();
+        let g = general(&w);
+        assert_eq!(v.force_closure, g.force_closure);
+        assert!((v.quality - g.quality).abs() < 1e-14);
+        let mut cube = Vec::new();
+        for x in [-3.0, 1.0] {
+            for y in [-1.0, 1.0] {
+                for z in [-1.0, 1.0] {
+                    cube.push([x, y, z]);
+                }
+            }
+        }
+        assert_eq!(verdict(&cube).unwrap(), general(&cube));
+        // Shifted out: not force closure, far from P1.
+        let out: Vec<Wrench> = cube.iter().map(|p| [p[0] + 5.0, p[1], p[2]]).collect();
+        assert!(fast_verdict(&out).is_some());
+        assert_eq!(verdict(&out).unwrap(), general(&out));
+    }
+
+    #[test]
+    fn near_the_boundary_and_flat_sets_take_the_general_path() {
+        // The origin on a face: not force closure, uncertain.
+        let on = [
+            [1.0, 0.0, 0.0],
+            [-0.5, 0.8, 0.0],
+            [-0.5, -0.8, 0.0],
+            [0.0, 0.0, -1.0],
+        ];
+        assert!(fast_verdict(&on).is_none());
+        assert_eq!(verdict(&on).unwrap(), general(&on));
+        assert!(verdict(&on).unwrap().uncertain);
+        let flat = [
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [0.0, -1.0, 0.0],
+        ];
+        assert!(fast_verdict(&flat).is_none());
+        assert_eq!(verdict(&flat).unwrap(), general(&flat));
+        // A component 2⁻²⁰⁰ of the largest: the grid of the general path could round it.
+        let tiny = [
+            [1.0, 0.0, 1e-61],
+            [-0.5, 0.8, 0.5],
+            [-0.5, -0.8, 0.5],
+            [0.0, 0.0, -1.0],
+        ];
+        assert!(fast_verdict(&tiny).is_none());
+        assert_eq!(verdict(&tiny).unwrap(), general(&tiny));
+    }
+
+    #[test]
+    fn errors_are_the_general_paths() {
+        assert!(verdict(&[]).is_err());
+        let e = verdict(&[[0.0, 0.0, 0.0], [1.0, f64::INFINITY, 0.0]])
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("wrenches[1][1]"), "{e}");
+    }
+}
