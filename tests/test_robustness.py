@@ -263,3 +263,26 @@ def test_batch_of_a_million_problems_stays_within_its_arrays():
     # beyond that (the Rust loop writes straight into preallocated arrays).
     growth = after - before
     assert growth < 2 * (inputs + outputs) + 64 * 2**20, (growth, inputs, outputs)
+
+
+@pytest.mark.skipif(sys.platform != "linux", reason="ru_maxrss is in KiB on Linux")
+def test_a_refused_row_does_not_widen_every_reason():
+    # One long reason once made numpy's str array that wide for every row (160 MB for 10⁶).
+    n = 400_000
+    rng = np.random.default_rng(6)
+    alpha = rng.uniform(0, 2 * np.pi, (n, 4))
+    tau = rng.uniform(-2, 2, (n, 3))
+    lo = rng.uniform(-3, 2, n)
+    tau4 = np.column_stack([lo, lo + rng.uniform(0.05, 3, n)])
+    tau4[7] = [1.0, 0.0]
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    result = grasp2d.fourth_finger_batch(alpha, tau, tau4)
+    after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    assert result.status[7] == 2 and result.reason[7].startswith("tau4_range[7]")
+    assert result.reason.dtype == object and result.reason.nbytes == 8 * n
+    assert result.reason[0] == "" and (result.status == 2).sum() == 1
+    outputs = sum(
+        getattr(result, f).nbytes for f in result.__dataclass_fields__ if f != "reason"
+    )
+    inputs = alpha.nbytes + tau.nbytes + tau4.nbytes
+    assert after - before < inputs + outputs + 8 * n + 64 * 2**20, (after - before, outputs)

@@ -44,8 +44,9 @@ def fourth_finger_batch(
     margin: float = 0.0,
 ) -> dict[str, npt.NDArray[Any]]:
     """n fourth-finger problems from float64 arrays (n, 4), (n, 3), (n, 2): a dict of arrays
-    tau_opt, quality, case (int64), degenerate, feasible (bool), fc_lo, fc_hi, q_f, status
-    (int8: 0 solved, 1 infeasible, 2 invalid row, 3 solver failure) and reason (list of str)."""
+    tau_opt, quality, case (int64), degenerate, feasible (bool), fc_range (n, 2), q_f, status
+    (int8: 0 solved, 1 infeasible, 2 invalid row, 3 solver failure), reason_rows (int64: the
+    rows with status 2 or 3) and reasons (list of str, one per such row)."""
 
 def check_batch(
     wrenches: npt.NDArray[np.float64],

@@ -440,7 +440,7 @@ class BatchResult:
     ``feasible`` and ``degenerate`` (bool), ``fc_range`` (n×2: the ends of R_fc4, ±inf for an
     infinite end, NaN when empty), ``q_f``, ``status`` (int8: 0 solved, 1 infeasible, 2 the row
     was refused — e.g. its edge is too short for the margin —, 3 a solver failure on the row) and
-    ``reason`` (str array: why, for status 2 and 3; empty otherwise). A refused row has NaN
+    ``reason`` (an object array of str: why, for status 2 and 3; "" otherwise). A refused row has NaN
     answers and ``case`` −1; the other rows are answered as if alone.
     """
 
@@ -502,6 +502,15 @@ def _float(value: Any, name: str) -> float:
         raise invalid(name, "is too large a number (beyond a float64)") from None
 
 
+def _reasons(n: int, rows: np.ndarray, reasons: list[str]) -> np.ndarray:
+    """The per-row reason as an object array of str ("" for the rows answered): 8 bytes a
+    row, where numpy's str dtype would take 4 bytes per character of the longest reason for
+    every row."""
+    out = np.full(n, "", dtype=object)
+    out[rows] = reasons
+    return out
+
+
 def fourth_finger_batch(
     alpha: Any, tau: Any, tau4_range: Any, lambda_: float = 1.0, margin: float = 0.0
 ) -> BatchResult:
@@ -535,10 +544,10 @@ def fourth_finger_batch(
         "case": out["case"],
         "feasible": out["feasible"],
         "degenerate": out["degenerate"],
-        "fc_range": np.column_stack([out["fc_lo"], out["fc_hi"]]),
+        "fc_range": out["fc_range"],
         "q_f": out["q_f"],
         "status": out["status"],
-        "reason": np.array(out["reason"], dtype=str),
+        "reason": _reasons(len(out["status"]), out["reason_rows"], out["reasons"]),
     }
     for array in fields.values():
         array.flags.writeable = False

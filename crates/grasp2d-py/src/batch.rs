@@ -11,6 +11,7 @@ use grasp2d::Error;
 use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict};
+use rayon::prelude::*;
 
 /// A shape as Python prints it: `(3,)`, `(5, 4)`.
 fn shape_text(shape: &[usize]) -> String {
@@ -65,8 +66,9 @@ pub(crate) fn rows<const N: usize>(
 
 /// An empty Vec with room for `n` items, or `MemoryError` naming the array (issue 8, item 4:
 /// n = 10⁷ killed the interpreter). Linux's overcommit accepts most requests it cannot back,
-/// so the real guard is to need little: about 130 bytes per row in all (the copied input
-/// rows and the eight output arrays), never a `Solution` per row.
+/// so the real guard is to need little: 72 bytes per row of copied input and 59 of output
+/// arrays, one chunk of `Solution`s at a time, a reason only for a refused row
+/// (`bench/fourth_finger_memory.py`, docs/robustness.md).
 fn vec_with_capacity<T>(name: &str, n: usize) -> PyResult<Vec<T>> {
     let mut v = Vec::new();
     v.try_reserve_exact(n).map_err(|_| {
@@ -162,19 +164,24 @@ impl Rows {
     }
 }
 
-/// The eight output arrays, filled row by row.
+/// The output arrays, filled row by row; a reason only for the rows refused or failed (a
+/// `String` per row cost 24 bytes a row, and one long reason turned numpy's str array into
+/// n times its length in UCS-4).
 struct Outputs {
     tau_opt: Vec<f64>,
     quality: Vec<f64>,
     case: Vec<i64>,
     degenerate: Vec<bool>,
     feasible: Vec<bool>,
-    fc_lo: Vec<f64>,
-    fc_hi: Vec<f64>,
+    /// [lo, hi] of R_fc4 per row: the (n, 2) array as it is returned.
+    fc_range: Vec<f64>,
     q_f: Vec<f64>,
     status: Vec<i8>,
-    reason: Vec<String>,
+    reasons: Vec<(i64, String)>,
 }
+
+/// One row's answer as the core gives it, dropped once written.
+type RowAnswer = Result<Solution, Error>;
 
 impl Outputs {
     fn new(n: usize) -> PyResult<Self> {
@@ -184,11 +191,10 @@ impl Outputs {
             case: vec_with_capacity("case", n)?,
             degenerate: vec_with_capacity("degenerate", n)?,
             feasible: vec_with_capacity("feasible", n)?,
-            fc_lo: vec_with_capacity("fc_lo", n)?,
-            fc_hi: vec_with_capacity("fc_hi", n)?,
+            fc_range: vec_with_capacity("fc_range", 2 * n)?,
             q_f: vec_with_capacity("q_f", n)?,
             status: vec_with_capacity("status", n)?,
-            reason: vec_with_capacity("reason", n)?,
+            reasons: Vec::new(),
         })
     }
 
@@ -198,47 +204,43 @@ impl Outputs {
         self.case.push(i64::from(s.case));
         self.degenerate.push(s.degenerate);
         self.feasible.push(s.feasible);
-        let [lo, hi] = s.fc_range.unwrap_or([f64::NAN, f64::NAN]);
-        self.fc_lo.push(lo);
-        self.fc_hi.push(hi);
+        self.fc_range
+            .extend(s.fc_range.unwrap_or([f64::NAN, f64::NAN]));
         self.q_f.push(s.q_f);
         self.status.push(if s.feasible {
             STATUS_OK
         } else {
             STATUS_INFEASIBLE
         });
-        self.reason.push(String::new());
     }
 
-    /// A row the core refused or failed on: NaN answers, case −1, its status and reason.
-    fn push_error(&mut self, e: &Error) {
+    /// Row `i`, refused or failed: NaN answers, case −1, its status and reason.
+    fn push_error(&mut self, i: usize, e: &Error) {
         self.tau_opt.push(f64::NAN);
         self.quality.push(f64::NAN);
         self.case.push(-1);
         self.degenerate.push(false);
         self.feasible.push(false);
-        self.fc_lo.push(f64::NAN);
-        self.fc_hi.push(f64::NAN);
+        self.fc_range.extend([f64::NAN, f64::NAN]);
         self.q_f.push(f64::NAN);
         self.status.push(match e {
             Error::Solver(_) => STATUS_SOLVER,
             _ => STATUS_INVALID,
         });
-        self.reason.push(e.to_string());
+        self.reasons.push((i as i64, e.to_string()));
     }
+}
 
-    /// Solve rows `range` into the outputs; a row's error is its own answer, not the batch's.
-    fn solve(&mut self, rows: &Rows, range: std::ops::Range<usize>) {
-        for i in range {
+/// Solve rows `range` over the cores; a row's error is its own answer, not the batch's. At
+/// most one chunk of answers is alive at a time (the bounded working set).
+fn solve_chunk(rows: &Rows, range: std::ops::Range<usize>) -> Vec<RowAnswer> {
+    range
+        .into_par_iter()
+        .map(|i| {
             let p = rows.problem(i);
-            match ordered(format!("tau4_range[{i}]"), p.tau_range)
-                .and_then(|_| fourth_finger::solve(&p))
-            {
-                Ok(s) => self.push(&s),
-                Err(e) => self.push_error(&e),
-            }
-        }
-    }
+            ordered(format!("tau4_range[{i}]"), p.tau_range).and_then(|_| fourth_finger::solve(&p))
+        })
+        .collect()
 }
 
 /// A real-number argument (a Python or numpy int or float, not a bool) as f64, or a
@@ -286,11 +288,12 @@ const STATUS_SOLVER: i8 = 3;
 /// `alpha` (n, 4): α1, α2, α3 of the known fingers and α4 of the fourth edge; `tau` (n, 3):
 /// τ1, τ2, τ3; `tau4_range` (n, 2): [τ_min, τ_max] of the fourth edge. Every entry must be finite.
 /// Returns a dict of arrays of length n: tau_opt (NaN where infeasible), quality, case (int64),
-/// degenerate (bool), feasible (bool), fc_lo and fc_hi (ends of R_fc4, ±inf for infinite ends,
-/// NaN when empty), q_f, status (int8: 0 solved, 1 infeasible, 2 invalid row, 3 solver failure)
-/// and reason (a list of str, empty unless status is 2 or 3; a refused row has NaN answers and
-/// case −1). The GIL is released while the rows are solved, in chunks of [`CHUNK`] rows with a
-/// check for Ctrl-C between them; arrays that cannot be allocated raise `MemoryError`.
+/// degenerate (bool), feasible (bool), fc_range (n, 2: the ends of R_fc4, ±inf for infinite
+/// ends, NaN when empty), q_f, status (int8: 0 solved, 1 infeasible, 2 invalid row, 3 solver
+/// failure); and the rows with status 2 or 3, `reason_rows` (int64), with their `reasons` (a
+/// list of str; a refused row has NaN answers and case −1). The GIL is released while the rows
+/// are solved over the cores, in chunks of [`CHUNK`] rows with a check for Ctrl-C between
+/// them; arrays that cannot be allocated raise `MemoryError`.
 #[pyfunction]
 #[pyo3(signature = (alpha, tau, tau4_range, lambda_ = None, margin = None))]
 pub(crate) fn fourth_finger_batch<'py>(
@@ -308,8 +311,14 @@ pub(crate) fn fourth_finger_batch<'py>(
     let mut out = Outputs::new(n)?;
     for start in (0..n).step_by(CHUNK) {
         let chunk = start..(start + CHUNK).min(n);
-        let (rows_ref, out_ref) = (&rows, &mut out);
-        py.detach(move || out_ref.solve(rows_ref, chunk));
+        let rows_ref = &rows;
+        let answers = py.detach(move || solve_chunk(rows_ref, chunk));
+        for (i, a) in (start..).zip(&answers) {
+            match a {
+                Ok(s) => out.push(s),
+                Err(e) => out.push_error(i, e),
+            }
+        }
         // Ctrl-C between chunks (issue 8, item 5): KeyboardInterrupt, no answer.
         py.check_signals()?;
     }
@@ -319,10 +328,14 @@ pub(crate) fn fourth_finger_batch<'py>(
     dict.set_item("case", PyArray1::from_vec(py, out.case))?;
     dict.set_item("degenerate", PyArray1::from_vec(py, out.degenerate))?;
     dict.set_item("feasible", PyArray1::from_vec(py, out.feasible))?;
-    dict.set_item("fc_lo", PyArray1::from_vec(py, out.fc_lo))?;
-    dict.set_item("fc_hi", PyArray1::from_vec(py, out.fc_hi))?;
+    dict.set_item(
+        "fc_range",
+        PyArray1::from_vec(py, out.fc_range).reshape([n, 2])?,
+    )?;
     dict.set_item("q_f", PyArray1::from_vec(py, out.q_f))?;
     dict.set_item("status", PyArray1::from_vec(py, out.status))?;
-    dict.set_item("reason", out.reason)?;
+    let (reason_rows, reasons): (Vec<i64>, Vec<String>) = out.reasons.into_iter().unzip();
+    dict.set_item("reason_rows", PyArray1::from_vec(py, reason_rows))?;
+    dict.set_item("reasons", reasons)?;
     Ok(dict)
 }
