@@ -440,8 +440,8 @@ class BatchResult:
     ``feasible`` and ``degenerate`` (bool), ``fc_range`` (n×2: the ends of R_fc4, ±inf for an
     infinite end, NaN when empty), ``q_f``, ``status`` (int8: 0 solved, 1 infeasible, 2 the row
     was refused — e.g. its edge is too short for the margin —, 3 a solver failure on the row) and
-    ``reason`` (an object array of str: why, for status 2 and 3; "" otherwise). A refused row has NaN
-    answers and ``case`` −1; the other rows are answered as if alone.
+    ``reason`` (an object array of str: why, for status 2 and 3; "" otherwise). A refused row has
+    NaN answers and ``case`` −1; the other rows are answered as if alone.
     """
 
     tau_opt: np.ndarray
@@ -502,7 +502,7 @@ def _float(value: Any, name: str) -> float:
         raise invalid(name, "is too large a number (beyond a float64)") from None
 
 
-def _reasons(n: int, rows: np.ndarray, reasons: list[str]) -> np.ndarray:
+def _reasons(n: int, rows: Any, reasons: Any) -> np.ndarray:
     """The per-row reason as an object array of str ("" for the rows answered): 8 bytes a
     row, where numpy's str dtype would take 4 bytes per character of the longest reason for
     every row."""
