@@ -7,6 +7,8 @@ Functions over simple objects — lists, dicts, numpy arrays — backed by a Rus
 * :func:`regions` — maximal force-closure independent regions of friction contacts;
 * :func:`check` — exact force-closure test, Ferrari-Canny quality and other metrics of a grasp;
 * :func:`check_batch` — the same for n grasps of raw wrenches given as an (n, k, 3) array;
+* :func:`check_polygon_batch`, :func:`fourth_finger_polygon_batch` — n grasps or fourth-finger
+  problems on one polygon, contacts as arrays of (edge, t) or points, λ per row;
 * :func:`polygon`, :func:`load_polygon` — a polygon from an array, WKT, GeoJSON, shapely, or
   an SVG, DXF, WKT or GeoJSON file, cleaned (closing repeats, collinear edges), with its edges;
 * :func:`synthesize` — the certified best four-finger frictionless grasp of a polygon;
@@ -34,6 +36,11 @@ from grasp2d.api import (
     run,
     synthesize,
 )
+from grasp2d.polygon_batch import (
+    PolygonBatchResult,
+    check_polygon_batch,
+    fourth_finger_polygon_batch,
+)
 
 __all__ = [
     "MAX_DOCUMENT_BYTES",
@@ -41,12 +48,15 @@ __all__ = [
     "BatchResult",
     "CleanPolygon",
     "Grasp2dError",
+    "PolygonBatchResult",
     "SolverError",
     "__version__",
     "check",
     "check_batch",
+    "check_polygon_batch",
     "fourth_finger",
     "fourth_finger_batch",
+    "fourth_finger_polygon_batch",
     "load_polygon",
     "paper_object",
     "polygon",

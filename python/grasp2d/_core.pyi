@@ -56,6 +56,34 @@ def check_batch(
     """n grasps of k raw wrenches ((n, k, 3) float64): a dict of arrays force_closure and
     uncertain (bool), quality, and one float64 array per metric asked for."""
 
+def check_polygon_batch(
+    polygon: npt.NDArray[np.float64],
+    lambda_: npt.NDArray[np.float64],
+    edge: npt.NDArray[np.int64] | None = None,
+    t: npt.NDArray[np.float64] | None = None,
+    points: npt.NDArray[np.float64] | None = None,
+    mu: float = 0.0,
+    center_of_mass: list[float] | None = None,
+    convention: str = "exact",
+    snap_tolerance: float | None = None,
+) -> dict[str, Any]:
+    """n grasps on one polygon ((m, 2) vertices), contacts as edge (n, k) int64 with t (n, k),
+    or points (n, k, 2); λ (n,): a dict of arrays force_closure, quality, uncertain, status
+    (int8: 0 answered, 2 refused), reason_rows (int64) and reasons (list of str)."""
+
+def fourth_finger_polygon_batch(
+    polygon: npt.NDArray[np.float64],
+    fourth_edge: npt.NDArray[np.int64],
+    lambda_: npt.NDArray[np.float64],
+    margin: npt.NDArray[np.float64],
+    edge: npt.NDArray[np.int64] | None = None,
+    t: npt.NDArray[np.float64] | None = None,
+    points: npt.NDArray[np.float64] | None = None,
+    center_of_mass: list[float] | None = None,
+    snap_tolerance: float | None = None,
+) -> dict[str, Any]:
+    """n fourth-finger problems on one polygon: fourth_finger_batch's dict plus t and point."""
+
 def polygon_edges(
     vertices: npt.NDArray[np.float64],
     center_of_mass: tuple[float, float] | list[float] | None = None,

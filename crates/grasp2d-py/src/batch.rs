@@ -14,7 +14,7 @@ use pyo3::types::{PyBool, PyDict};
 use rayon::prelude::*;
 
 /// A shape as Python prints it: `(3,)`, `(5, 4)`.
-fn shape_text(shape: &[usize]) -> String {
+pub(crate) fn shape_text(shape: &[usize]) -> String {
     match shape {
         [one] => format!("({one},)"),
         _ => {
@@ -69,7 +69,7 @@ pub(crate) fn rows<const N: usize>(
 /// so the real guard is to need little: 72 bytes per row of copied input and 59 of output
 /// arrays, one chunk of `Solution`s at a time, a reason only for a refused row
 /// (`bench/fourth_finger_memory.py`, docs/robustness.md).
-fn vec_with_capacity<T>(name: &str, n: usize) -> PyResult<Vec<T>> {
+pub(crate) fn vec_with_capacity<T>(name: &str, n: usize) -> PyResult<Vec<T>> {
     let mut v = Vec::new();
     v.try_reserve_exact(n).map_err(|_| {
         pyo3::exceptions::PyMemoryError::new_err(format!(
@@ -81,7 +81,7 @@ fn vec_with_capacity<T>(name: &str, n: usize) -> PyResult<Vec<T>> {
 }
 
 /// Rows solved between two checks for Ctrl-C (`py.check_signals`): about 20 ms of work.
-const CHUNK: usize = 4096;
+pub(crate) const CHUNK: usize = 4096;
 
 fn check_finite(py: Python<'_>, name: &str, rows: &[impl AsRef<[f64]>]) -> PyResult<()> {
     for (i, row) in rows.iter().enumerate() {
@@ -167,7 +167,7 @@ impl Rows {
 /// The output arrays, filled row by row; a reason only for the rows refused or failed (a
 /// `String` per row cost 24 bytes a row, and one long reason turned numpy's str array into
 /// n times its length in UCS-4).
-struct Outputs {
+pub(crate) struct Outputs {
     tau_opt: Vec<f64>,
     quality: Vec<f64>,
     case: Vec<i64>,
@@ -184,7 +184,7 @@ struct Outputs {
 type RowAnswer = Result<Solution, Error>;
 
 impl Outputs {
-    fn new(n: usize) -> PyResult<Self> {
+    pub(crate) fn new(n: usize) -> PyResult<Self> {
         Ok(Outputs {
             tau_opt: vec_with_capacity("tau_opt", n)?,
             quality: vec_with_capacity("quality", n)?,
@@ -198,7 +198,7 @@ impl Outputs {
         })
     }
 
-    fn push(&mut self, s: &Solution) {
+    pub(crate) fn push(&mut self, s: &Solution) {
         self.tau_opt.push(s.tau_opt.unwrap_or(f64::NAN));
         self.quality.push(s.quality);
         self.case.push(i64::from(s.case));
@@ -215,7 +215,7 @@ impl Outputs {
     }
 
     /// Row `i`, refused or failed: NaN answers, case −1, its status and reason.
-    fn push_error(&mut self, i: usize, e: &Error) {
+    pub(crate) fn push_error(&mut self, i: usize, e: &Error) {
         self.tau_opt.push(f64::NAN);
         self.quality.push(f64::NAN);
         self.case.push(-1);
@@ -228,6 +228,27 @@ impl Outputs {
             _ => STATUS_INVALID,
         });
         self.reasons.push((i as i64, e.to_string()));
+    }
+
+    /// The dict of arrays `fourth_finger_batch` returns (its docs).
+    pub(crate) fn into_dict(self, py: Python<'_>, n: usize) -> PyResult<Bound<'_, PyDict>> {
+        let out = self;
+        let dict = PyDict::new(py);
+        dict.set_item("tau_opt", PyArray1::from_vec(py, out.tau_opt))?;
+        dict.set_item("quality", PyArray1::from_vec(py, out.quality))?;
+        dict.set_item("case", PyArray1::from_vec(py, out.case))?;
+        dict.set_item("degenerate", PyArray1::from_vec(py, out.degenerate))?;
+        dict.set_item("feasible", PyArray1::from_vec(py, out.feasible))?;
+        dict.set_item(
+            "fc_range",
+            PyArray1::from_vec(py, out.fc_range).reshape([n, 2])?,
+        )?;
+        dict.set_item("q_f", PyArray1::from_vec(py, out.q_f))?;
+        dict.set_item("status", PyArray1::from_vec(py, out.status))?;
+        let (reason_rows, reasons): (Vec<i64>, Vec<String>) = out.reasons.into_iter().unzip();
+        dict.set_item("reason_rows", PyArray1::from_vec(py, reason_rows))?;
+        dict.set_item("reasons", reasons)?;
+        Ok(dict)
     }
 }
 
@@ -245,7 +266,7 @@ fn solve_chunk(rows: &Rows, range: std::ops::Range<usize>) -> Vec<RowAnswer> {
 
 /// A real-number argument (a Python or numpy int or float, not a bool) as f64, or a
 /// `Grasp2dError` naming it (a str, a complex, an int too large for a float).
-fn real(
+pub(crate) fn real(
     py: Python<'_>,
     name: &str,
     value: Option<&Bound<'_, PyAny>>,
@@ -322,20 +343,5 @@ pub(crate) fn fourth_finger_batch<'py>(
         // Ctrl-C between chunks (issue 8, item 5): KeyboardInterrupt, no answer.
         py.check_signals()?;
     }
-    let dict = PyDict::new(py);
-    dict.set_item("tau_opt", PyArray1::from_vec(py, out.tau_opt))?;
-    dict.set_item("quality", PyArray1::from_vec(py, out.quality))?;
-    dict.set_item("case", PyArray1::from_vec(py, out.case))?;
-    dict.set_item("degenerate", PyArray1::from_vec(py, out.degenerate))?;
-    dict.set_item("feasible", PyArray1::from_vec(py, out.feasible))?;
-    dict.set_item(
-        "fc_range",
-        PyArray1::from_vec(py, out.fc_range).reshape([n, 2])?,
-    )?;
-    dict.set_item("q_f", PyArray1::from_vec(py, out.q_f))?;
-    dict.set_item("status", PyArray1::from_vec(py, out.status))?;
-    let (reason_rows, reasons): (Vec<i64>, Vec<String>) = out.reasons.into_iter().unzip();
-    dict.set_item("reason_rows", PyArray1::from_vec(py, reason_rows))?;
-    dict.set_item("reasons", reasons)?;
-    Ok(dict)
+    out.into_dict(py, n)
 }

@@ -18,6 +18,7 @@ mod errors;
 mod examples;
 mod geometry;
 mod interrupt;
+mod polygon_batch;
 
 pub(crate) use errors::{to_py_err, Grasp2dError, SolverError};
 use pyo3::prelude::*;
@@ -80,5 +81,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(batch::fourth_finger_batch, m)?)?;
     m.add_function(wrap_pyfunction!(check_batch::check_batch, m)?)?;
     m.add_function(wrap_pyfunction!(geometry::polygon_edges, m)?)?;
+    m.add_function(wrap_pyfunction!(polygon_batch::check_polygon_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(
+        polygon_batch::fourth_finger_polygon_batch,
+        m
+    )?)?;
     Ok(())
 }
