@@ -13,18 +13,19 @@
 //!
 //! # Exactness: a semi-static filter
 //!
-//! For a face `a, b, c` let u = b − a, v = c − a (rounded), n̂ = û × v̂ (rounded) and
-//! P = Σᵢ (|ûⱼ v̂ₖ| + |ûₖ v̂ⱼ|). The sign wanted is that of T = (u × v)·(p − a) (exact), which
-//! is −orient(a, b, c, p). The computed value n̂·fl(p − a) is the sum of T's six monomials
-//! ±uⱼvₖwᵢ, each carrying at most eight roundings (three differences, two products, the
-//! subtraction, the sum of three: the standard model, no underflow), so its error is at most
-//! γ₈ Σ |uⱼvₖwᵢ| ≤ γ₈ (1 + γ₈) · max|wᵢ| · P̂ with γ₈ = 8ε/(1 − 8ε). The points have every
-//! coordinate below 2 in magnitude (scaled by a power of two), so max|wᵢ| < 4 and
-//! `FILTER` · P̂ = 40ε · P̂ bounds the error for every query point: above it the sign of the
-//! float value is T's. Below it the test is `robust::orient3d` (Shewchuk's adaptive, exact
-//! predicate). No product underflows because the caller keeps every nonzero coordinate above
-//! 2⁻¹⁹⁰ (else it takes the general path), so the smallest product of three differences of
-//! such doubles is above 2⁻⁷⁵⁰, a normal number.
+//! For a face `a, b, c` let û = fl(b − a), v̂ = fl(c − a), n̂ = fl(û × v̂), ô = fl(n̂·a) and
+//! P̂ = Σᵢ (|ûⱼ v̂ₖ| + |ûₖ v̂ⱼ|), all computed once per face. The sign wanted is that of
+//! T = (u × v)·(p − a) (exact), which is −orient(a, b, c, p); the test computes
+//! s = fl(fl(n̂·p) − ô). In the standard model (u = 2⁻⁵³, γₖ = ku/(1 − ku), no underflow):
+//! |n̂ᵢ − nᵢ| ≤ γ₄ Pᵢ (two differences, a product, the subtraction), so n̂·(p − a) is within
+//! γ₄ Σ Pᵢ|pᵢ − aᵢ| of T; each dot product is within γ₃ Σ |n̂ᵢ||xᵢ| of its value and the final
+//! subtraction adds u|s|. The points have every coordinate below 2 in magnitude (scaled by a
+//! power of two), so |pᵢ − aᵢ| < 4, |pᵢ| + |aᵢ| < 4 and |T| ≤ 4P, and in all
+//! |s − T| ≤ (16 + 12 + 4)u · P̂ (1 + O(u)) < `FILTER` · P̂ = 40u · P̂ for every query point:
+//! above that the sign of s is T's. Below it the test is `robust::orient3d` (Shewchuk's
+//! adaptive, exact predicate). No product underflows because the caller keeps every nonzero
+//! coordinate above 2⁻¹⁹⁰ (else it takes the general path), so the smallest product of three
+//! differences of such doubles is above 2⁻⁷⁵⁰, a normal number.
 //!
 //! With exact signs the surface stays a closed, consistently oriented triangulation of a
 //! 2-sphere after every step (coplanar faces have one exact plane, so a point sees all of a
@@ -37,8 +38,8 @@ use robust::{orient3d, Coord3D};
 /// Largest number of points the small hull takes (more go to [`crate::geometry::hull`]).
 pub const SMALL: usize = 32;
 
-/// 40ε: the filter's error bound per unit of P̂ (module docs; 9ε would do, the margin covers
-/// the rounding of the bound itself).
+/// 40u (u = 2⁻⁵³): the filter's error bound per unit of P̂ (module docs: 32u would do, the
+/// margin covers the rounding of P̂ and of the bound itself).
 const FILTER: f64 = 40.0 * f64::EPSILON / 2.0;
 
 /// A face, counter-clockwise seen from outside, with its plane in floating point.
@@ -46,22 +47,19 @@ const FILTER: f64 = 40.0 * f64::EPSILON / 2.0;
 pub(crate) struct Face {
     /// Vertex indices into the points.
     pub(crate) v: [u8; 3],
-    /// The first vertex.
-    base: Wrench,
     /// n̂ = fl((b − a) × (c − a)), pointing outwards.
     pub(crate) n: Wrench,
-    /// P̂ (module docs): the size of the terms of n̂.
-    pub(crate) permanent: f64,
-    /// [`FILTER`] · P̂: above it, the sign of n̂·fl(p − a) is exact.
+    /// ô = fl(n̂·a), the plane's offset: det[a b c] to within [`Self::error`].
+    off: f64,
+    /// `FILTER` · P̂: |fl(fl(n̂·p) − ô) − T| stays below it (module docs).
     bound: f64,
 }
 
 impl Face {
     const ZERO: Face = Face {
         v: [0; 3],
-        base: [0.0; 3],
         n: [0.0; 3],
-        permanent: 0.0,
+        off: 0.0,
         bound: 0.0,
     };
 
@@ -78,9 +76,8 @@ impl Face {
             + (u[1] * w[0]).abs();
         Face {
             v,
-            base: a,
             n,
-            permanent,
+            off: dot(n, a),
             bound: FILTER * permanent,
         }
     }
@@ -89,31 +86,48 @@ impl Face {
     fn flipped(mut self) -> Face {
         self.v.swap(1, 2);
         self.n = self.n.map(|x| -x);
+        self.off = -self.off;
         self
     }
 
-    /// n̂·fl(p − a) when its sign is certain, else the exact −orient(a, b, c, p): positive
-    /// exactly when `p` is strictly above (outside) the face's plane.
+    /// The filtered value s (module docs): its sign is exact when |s| > [`Self::error`].
+    #[inline]
+    fn value(&self, p: Wrench) -> f64 {
+        dot(self.n, p) - self.off
+    }
+
+    /// The exact −orient(a, b, c, p) (approximate magnitude).
+    fn exact(&self, pts: &[Wrench], p: Wrench) -> f64 {
+        let [a, b, c] = self.v.map(|i| pts[i as usize]);
+        -orient(a, b, c, p)
+    }
+
+    /// s when its sign is certain, else the exact −orient(a, b, c, p): positive exactly when
+    /// `p` is strictly above (outside) the face's plane.
     #[inline]
     pub(crate) fn side(&self, pts: &[Wrench], p: Wrench) -> f64 {
-        let s = dot(self.n, sub(p, self.base));
+        let s = self.value(p);
         if s.abs() > self.bound {
             s
         } else {
-            let [a, b, c] = self.v.map(|i| pts[i as usize]);
-            -orient(a, b, c, p)
+            self.exact(pts, p)
         }
     }
 
-    /// n̂·a = det[a b c] up to the filter's error ([`Self::error`]), and its exact sign when
+    /// ô = det[a b c] up to the filter's error ([`Self::error`]), and its exact sign when
     /// that error cannot decide it: positive exactly when the origin is strictly below.
     pub(crate) fn origin_det(&self, pts: &[Wrench]) -> f64 {
         -self.side(pts, [0.0; 3])
     }
 
-    /// A bound on |n̂·fl(p − a) − T| for any point of the scaled box.
+    /// The filter's bound on the error of s (and of ô) for any point of the scaled box.
     pub(crate) fn error(&self) -> f64 {
         self.bound
+    }
+
+    /// P̂, the size of the terms of n̂ (module docs).
+    pub(crate) fn permanent(&self) -> f64 {
+        self.bound / FILTER
     }
 }
 
@@ -219,8 +233,9 @@ impl<const CAP: usize> SmallHull<CAP> {
         // A point on or below the four faces of the first tetrahedron is inside the hull:
         // four tests instead of one per face.
         let first: [Face; 4] = std::array::from_fn(|f| hull.faces[f]);
+        let corners = s.iter().fold(0u32, |m, &i| m | 1 << i);
         for (i, &p) in pts.iter().enumerate() {
-            if !s.contains(&(i as u8)) && first.iter().any(|f| f.side(pts, p) > 0.0) {
+            if corners & (1 << i) == 0 && first.iter().any(|f| f.side(pts, p) > 0.0) {
                 hull.add(pts, i as u8, p)?;
             }
         }
@@ -232,9 +247,16 @@ impl<const CAP: usize> SmallHull<CAP> {
     /// were exceeded (impossible with exact signs, module docs).
     fn add(&mut self, pts: &[Wrench], i: u8, p: Wrench) -> Option<()> {
         // Bit f: face f sees p (at most 60 faces).
+        // The filter alone in the loop; the faces it cannot decide afterwards, exactly.
         let mut visible = 0u64;
+        let mut unsure = 0u64;
         for (f, face) in self.faces[..self.len].iter().enumerate() {
-            if face.side(pts, p) > 0.0 {
+            let s = face.value(p);
+            visible |= u64::from(s > face.bound) << f;
+            unsure |= u64::from(s.abs() <= face.bound) << f;
+        }
+        for f in bits(unsure) {
+            if self.faces[f].exact(pts, p) > 0.0 {
                 visible |= 1 << f;
             }
         }
@@ -353,6 +375,46 @@ mod tests {
         assert!(build(&sq[..3]).is_none());
         let many: Vec<Wrench> = (0..=SMALL).map(|i| [i as f64 / 40.0, 0.1, 0.2]).collect();
         assert!(build(&many).is_none());
+    }
+
+    #[test]
+    fn the_filter_never_contradicts_the_exact_sign() {
+        // Nearly coplanar quadruples of the scaled box (coordinates in (−2, 2)), the query
+        // point within 10⁻ᵏ of the face's plane: where |s| exceeds the bound, its sign is
+        // orient3d's; and the bound does decide most of the far ones.
+        let mut seed = 0x0dd_ba11_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+        };
+        let (mut decided, mut far) = (0, 0);
+        for case in 0..200_000 {
+            let pts: Vec<Wrench> = (0..3).map(|_| [next(), next(), next() * 1e-3]).collect();
+            let f = Face::new(&pts, [0, 1, 2]);
+            let h = 10f64.powi(-(case % 18)) * next() * 0.5;
+            let (x, y) = (next() * 0.999, next() * 0.999);
+            // On the plane through the three points at (x, y), then lifted by h.
+            let [a, b, c] = [pts[0], pts[1], pts[2]];
+            let det = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+            if det.abs() < 1e-3 {
+                continue;
+            }
+            let l1 = ((x - a[0]) * (c[1] - a[1]) - (y - a[1]) * (c[0] - a[0])) / det;
+            let l2 = ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0])) / det;
+            let z = a[2] + l1 * (b[2] - a[2]) + l2 * (c[2] - a[2]) + h;
+            let p = [x, y, z.clamp(-1.999, 1.999)];
+            let s = f.value(p);
+            let exact = -orient(a, b, c, p);
+            if s.abs() > f.error() {
+                assert_eq!(s > 0.0, exact > 0.0, "{pts:?} {p:?}");
+                assert!(exact != 0.0);
+                decided += 1;
+            }
+            far += usize::from(h.abs() > 1e-6);
+        }
+        assert!(decided >= far, "{decided} {far}");
     }
 
     #[test]

@@ -132,7 +132,7 @@ fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
             break;
         }
         let nn2 = dot(f.n, f.n);
-        let slack = 3.0 * f64::EPSILON * f.permanent;
+        let slack = 3.0 * f64::EPSILON * f.permanent();
         let d2 = if f.error() < 0.5 * Q_ACCEPT * det
             && slack * slack < 0.25 * Q_ACCEPT * Q_ACCEPT * nn2
         {
@@ -160,7 +160,7 @@ fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
     // that face's plane, here bounded below with the float plane's errors.
     let certified = faces.iter().any(|f| {
         let above = -f.origin_det(pts);
-        let lower = (above - f.error()) / (norm(f.n) + 3.0 * f64::EPSILON * f.permanent);
+        let lower = (above - f.error()) / (norm(f.n) + 3.0 * f64::EPSILON * f.permanent());
         lower > threshold
     });
     certified.then_some(Verdict {
