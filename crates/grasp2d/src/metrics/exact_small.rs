@@ -46,12 +46,15 @@ pub struct Verdict {
 /// [`decide`]'s verdict, on the fast path when the set allows it (module docs).
 ///
 /// ```
+/// use grasp2d::metrics::exact::decide;
 /// use grasp2d::metrics::exact_small::verdict;
 ///
 /// let w = [[1.0, 0.0, 0.5], [-0.5, 0.8, 0.5], [-0.5, -0.8, 0.5], [0.0, 0.0, -1.0]];
 /// let v = verdict(&w)?;
 /// assert!(v.force_closure && !v.uncertain);
-/// assert!((v.quality - 0.4).abs() < 1e-12);
+/// // decide's Q to within 10⁻¹² (relative); the tetrahedron's nearest face is a side.
+/// let q = decide(&w)?.quality;
+/// assert!((v.quality - q).abs() < 1e-12 * q && q < 0.5);
 /// # Ok::<(), grasp2d::Error>(())
 /// ```
 ///
