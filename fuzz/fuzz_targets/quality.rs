@@ -6,12 +6,15 @@
 //! four wrenches `tetrahedron_quality` agrees with `quality` bit for bit. The exact decision
 //! (`metrics::exact::decide`) never fails on finite input, has `force_closure` exactly when
 //! its Q > 0, agrees with the cofactor signs on four wrenches, and is force closure whenever
-//! `quality` is positive.
+//! `quality` is positive. The fast path of `check` and `check_batch`
+//! (`metrics::exact_small::verdict`) gives decide's decision and `uncertain`, and its Q to
+//! within 10⁻¹¹ (relative).
 #![no_main]
 
 use grasp2d::fourth_finger::force_space::q_f;
 use grasp2d::metrics::closure::cofactor_sign;
 use grasp2d::metrics::exact::decide;
+use grasp2d::metrics::exact_small::verdict;
 use grasp2d::metrics::quality::{quality, tetrahedron_faces, tetrahedron_quality};
 use grasp2d::error::MAX_MAGNITUDE;
 use grasp2d::{Error, Wrench};
@@ -45,6 +48,13 @@ fuzz_target!(|data: &[u8]| {
                         if let Ok(t) = <[Wrench; 4]>::try_from(wrenches.as_slice()) {
                             assert_eq!(cofactor_sign(&t) != 0, d.force_closure, "{d:?}");
                         }
+                        let v = verdict(&wrenches).expect("verdict fails where decide does not");
+                        assert_eq!(v.force_closure, d.force_closure, "{v:?} {d:?}");
+                        assert_eq!(v.uncertain, d.uncertain, "{v:?} {d:?}");
+                        assert!(
+                            (v.quality - d.quality).abs() <= 1e-11 * d.quality,
+                            "{v:?} {d:?}"
+                        );
                     }
                     // The documented input limit |x| ≤ MAX_MAGNITUDE (quality has none).
                     Err(Error::InvalidInput { .. }) if m > MAX_MAGNITUDE => {}
