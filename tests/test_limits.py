@@ -76,12 +76,13 @@ def test_regions_at_the_contact_limit_are_refused_by_their_grasp_count(n, mu):
 
 
 def test_a_batch_that_cannot_be_allocated_raises_memory_error():
-    # Zero-stride views: 2**40 rows take no memory in numpy but 32 TB once copied.
+    # Zero-stride views: 2**40 rows take no memory in numpy, but the answer's arrays would
+    # take 8 TB each (the input is only read a chunk at a time).
     n = 2**40
     alpha = np.broadcast_to(np.array([[0.0, 2.774, 1.570, 4.112]]), (n, 4))
     tau = np.broadcast_to(np.array([[0.2, 1.0, 0.4]]), (n, 3))
     rng = np.broadcast_to(np.array([[-2.463, -0.160]]), (n, 2))
-    with pytest.raises(MemoryError, match="alpha: cannot allocate"):
+    with pytest.raises(MemoryError, match="tau_opt: cannot allocate 1099511627776 rows"):
         grasp2d.fourth_finger_batch(alpha, tau, rng)
     # The interpreter is still there, and a normal batch works.
     b = grasp2d.fourth_finger_batch(alpha[:3], tau[:3], rng[:3])

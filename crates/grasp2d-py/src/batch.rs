@@ -8,7 +8,7 @@ use grasp2d::error::{non_negative, ordered};
 use grasp2d::fourth_finger::{self, Finger, Problem, Solution};
 use grasp2d::geometry::wrench::check_lambda;
 use grasp2d::Error;
-use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict};
 use rayon::prelude::*;
@@ -24,50 +24,97 @@ pub(crate) fn shape_text(shape: &[usize]) -> String {
     }
 }
 
-/// A 2-D float64 array argument of shape (n, `cols`), copied into rows.
+/// A 2-D float64 array argument of shape (n, `N`), borrowed read-only; its rows are copied
+/// when asked for, a chunk at a time (so a batch never holds a second copy of its input).
+pub(crate) struct Table<'py, const N: usize> {
+    name: String,
+    array: PyReadonlyArrayDyn<'py, f64>,
+    /// The rows.
+    pub(crate) n: usize,
+}
+
+impl<'py, const N: usize> Table<'py, N> {
+    /// The argument checked to be a float64 array of shape (n, `N`).
+    pub(crate) fn new(py: Python<'py>, name: &str, array: &Bound<'py, PyAny>) -> PyResult<Self> {
+        let array = array.cast::<PyArrayDyn<f64>>().map_err(|_| {
+            invalid(
+                py,
+                name,
+                format!("must be a float64 numpy array of shape (n, {N})"),
+            )
+        })?;
+        let shape = array.shape().to_vec();
+        if shape.len() != 2 || shape[1] != N {
+            return Err(invalid(
+                py,
+                name,
+                format!("must have shape (n, {N}), got {}", shape_text(&shape)),
+            ));
+        }
+        let array = array
+            .try_readonly()
+            .map_err(|e| invalid(py, name, e.to_string()))?;
+        Ok(Table {
+            name: name.to_string(),
+            array,
+            n: shape[0],
+        })
+    }
+
+    /// Rows `range`, copied. C-contiguous input (the usual case) is read as one slice; any
+    /// other layout (strided, Fortran order) by index.
+    pub(crate) fn rows(&self, range: std::ops::Range<usize>) -> PyResult<Vec<[f64; N]>> {
+        let mut out = vec_with_capacity(&self.name, range.len())?;
+        if let (true, Ok(flat)) = (self.array.is_c_contiguous(), self.array.as_slice()) {
+            out.extend(
+                flat[range.start * N..range.end * N]
+                    .chunks_exact(N)
+                    .map(|row| {
+                        let mut r = [0.0; N];
+                        r.copy_from_slice(row);
+                        r
+                    }),
+            );
+            return Ok(out);
+        }
+        let view = self.array.as_array();
+        out.extend(range.map(|i| std::array::from_fn(|j| view[[i, j]])));
+        Ok(out)
+    }
+
+    /// Every entry finite, else the error naming the first one that is not (read a chunk
+    /// at a time).
+    fn check_finite(&self, py: Python<'_>) -> PyResult<()> {
+        for start in (0..self.n).step_by(CHUNK) {
+            let rows = self.rows(start..(start + CHUNK).min(self.n))?;
+            for (i, row) in (start..).zip(&rows) {
+                if let Some(j) = row.iter().position(|v| !v.is_finite()) {
+                    return Err(invalid(
+                        py,
+                        format!("{}[{i}, {j}]", self.name),
+                        format!("must be finite, got {}", row[j]),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A 2-D float64 array argument of shape (n, `N`), copied into rows.
 pub(crate) fn rows<const N: usize>(
     py: Python<'_>,
     name: &str,
     array: &Bound<'_, PyAny>,
 ) -> PyResult<Vec<[f64; N]>> {
-    let array = array.cast::<PyArrayDyn<f64>>().map_err(|_| {
-        invalid(
-            py,
-            name,
-            format!("must be a float64 numpy array of shape (n, {N})"),
-        )
-    })?;
-    let shape = array.shape().to_vec();
-    if shape.len() != 2 || shape[1] != N {
-        return Err(invalid(
-            py,
-            name,
-            format!("must have shape (n, {N}), got {}", shape_text(&shape)),
-        ));
-    }
-    let readonly = array
-        .try_readonly()
-        .map_err(|e| invalid(py, name, e.to_string()))?;
-    // C-contiguous input (the usual case) is read as one slice; any other layout (strided,
-    // Fortran order: `as_slice` accepts both contiguous orders) by index.
-    let mut out = vec_with_capacity(name, shape[0])?;
-    if let (true, Ok(flat)) = (array.is_c_contiguous(), readonly.as_slice()) {
-        out.extend(flat.chunks_exact(N).map(|row| {
-            let mut r = [0.0; N];
-            r.copy_from_slice(row);
-            r
-        }));
-        return Ok(out);
-    }
-    let view = readonly.as_array();
-    out.extend((0..shape[0]).map(|i| std::array::from_fn(|j| view[[i, j]])));
-    Ok(out)
+    let table = Table::<N>::new(py, name, array)?;
+    table.rows(0..table.n)
 }
 
 /// An empty Vec with room for `n` items, or `MemoryError` naming the array (issue 8, item 4:
 /// n = 10⁷ killed the interpreter). Linux's overcommit accepts most requests it cannot back,
-/// so the real guard is to need little: 72 bytes per row of copied input and 59 of output
-/// arrays, one chunk of `Solution`s at a time, a reason only for a refused row
+/// so the real guard is to need little: 59 bytes of output arrays per row, one chunk of input
+/// rows and `Solution`s at a time, a reason only for a refused row
 /// (`bench/fourth_finger_memory.py`, docs/robustness.md).
 pub(crate) fn vec_with_capacity<T>(name: &str, n: usize) -> PyResult<Vec<T>> {
     let mut v = Vec::new();
@@ -83,64 +130,76 @@ pub(crate) fn vec_with_capacity<T>(name: &str, n: usize) -> PyResult<Vec<T>> {
 /// Rows solved between two checks for Ctrl-C (`py.check_signals`): about 20 ms of work.
 pub(crate) const CHUNK: usize = 4096;
 
-fn check_finite(py: Python<'_>, name: &str, rows: &[impl AsRef<[f64]>]) -> PyResult<()> {
-    for (i, row) in rows.iter().enumerate() {
-        for (j, value) in row.as_ref().iter().enumerate() {
-            if !value.is_finite() {
-                return Err(invalid(
-                    py,
-                    format!("{name}[{i}, {j}]"),
-                    format!("must be finite, got {value}"),
-                ));
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Build the problems of a batch, validating everything that names an argument and row.
-fn batch_problems(
-    py: Python<'_>,
-    alpha: &Bound<'_, PyAny>,
-    tau: &Bound<'_, PyAny>,
-    tau4_range: &Bound<'_, PyAny>,
+/// The arguments of a batch, validated (everything that names an argument and row).
+struct Batch<'py> {
+    alpha: Table<'py, 4>,
+    tau: Table<'py, 3>,
+    range: Table<'py, 2>,
     lambda: f64,
     margin: f64,
-) -> PyResult<Rows> {
-    let alpha = rows::<4>(py, "alpha", alpha)?;
-    let tau = rows::<3>(py, "tau", tau)?;
-    let range = rows::<2>(py, "tau4_range", tau4_range)?;
-    if tau.len() != alpha.len() || range.len() != alpha.len() {
-        return Err(invalid(
-            py,
-            "tau",
-            format!(
-                "alpha, tau and tau4_range must have the same number of rows, got {}, {} and {}",
-                alpha.len(),
-                tau.len(),
-                range.len()
-            ),
-        ));
-    }
-    check_finite(py, "alpha", &alpha)?;
-    check_finite(py, "tau", &tau)?;
-    check_finite(py, "tau4_range", &range)?;
-    // The core's own rules, under the Python names (per row: `row_status`).
-    if let Err(Error::InvalidInput { reason, .. }) = check_lambda(lambda) {
-        return Err(invalid(py, "lambda_", reason));
-    }
-    non_negative("margin", margin).map_err(|e| to_py_err(py, e))?;
-    Ok(Rows {
-        alpha,
-        tau,
-        range,
-        lambda,
-        margin,
-    })
 }
 
-/// The validated input of a batch, one problem per row (built when it is solved).
+impl<'py> Batch<'py> {
+    fn new(
+        py: Python<'py>,
+        alpha: &Bound<'py, PyAny>,
+        tau: &Bound<'py, PyAny>,
+        tau4_range: &Bound<'py, PyAny>,
+        lambda: f64,
+        margin: f64,
+    ) -> PyResult<Self> {
+        let alpha = Table::<4>::new(py, "alpha", alpha)?;
+        let tau = Table::<3>::new(py, "tau", tau)?;
+        let range = Table::<2>::new(py, "tau4_range", tau4_range)?;
+        if tau.n != alpha.n || range.n != alpha.n {
+            return Err(invalid(
+                py,
+                "tau",
+                format!(
+                    "alpha, tau and tau4_range must have the same number of rows, got {}, {} and {}",
+                    alpha.n, tau.n, range.n
+                ),
+            ));
+        }
+        // The core's own rules, under the Python names (per row: `row_status`).
+        if let Err(Error::InvalidInput { reason, .. }) = check_lambda(lambda) {
+            return Err(invalid(py, "lambda_", reason));
+        }
+        non_negative("margin", margin).map_err(|e| to_py_err(py, e))?;
+        Ok(Batch {
+            alpha,
+            tau,
+            range,
+            lambda,
+            margin,
+        })
+    }
+
+    /// Every entry finite (after the outputs are allocated: a broadcast array of 2⁴⁰ rows
+    /// is a `MemoryError`, not hours of reading).
+    fn check_finite(&self, py: Python<'_>) -> PyResult<()> {
+        self.alpha.check_finite(py)?;
+        self.tau.check_finite(py)?;
+        self.range.check_finite(py)
+    }
+
+    /// Rows `range` copied for solving.
+    fn chunk(&self, range: std::ops::Range<usize>) -> PyResult<Rows> {
+        Ok(Rows {
+            start: range.start,
+            alpha: self.alpha.rows(range.clone())?,
+            tau: self.tau.rows(range.clone())?,
+            range: self.range.rows(range)?,
+            lambda: self.lambda,
+            margin: self.margin,
+        })
+    }
+}
+
+/// One chunk of a batch, one problem per row (built when it is solved).
 struct Rows {
+    /// The batch row of the first.
+    start: usize,
     alpha: Vec<[f64; 4]>,
     tau: Vec<[f64; 3]>,
     range: Vec<[f64; 2]>,
@@ -149,6 +208,7 @@ struct Rows {
 }
 
 impl Rows {
+    /// The problem of chunk row `i`.
     fn problem(&self, i: usize) -> Problem {
         let (a, t) = (self.alpha[i], self.tau[i]);
         Problem {
@@ -252,14 +312,16 @@ impl Outputs {
     }
 }
 
-/// Solve rows `range` over the cores; a row's error is its own answer, not the batch's. At
-/// most one chunk of answers is alive at a time (the bounded working set).
-fn solve_chunk(rows: &Rows, range: std::ops::Range<usize>) -> Vec<RowAnswer> {
-    range
+/// Solve a chunk's rows over the cores; a row's error is its own answer, not the batch's. At
+/// most one chunk of input rows and answers is alive at a time (the bounded working set).
+fn solve_chunk(rows: &Rows) -> Vec<RowAnswer> {
+    (0..rows.alpha.len())
         .into_par_iter()
         .map(|i| {
             let p = rows.problem(i);
-            ordered(format!("tau4_range[{i}]"), p.tau_range).and_then(|_| fourth_finger::solve(&p))
+            let row = rows.start + i;
+            ordered(format!("tau4_range[{row}]"), p.tau_range)
+                .and_then(|_| fourth_finger::solve(&p))
         })
         .collect()
 }
@@ -327,13 +389,13 @@ pub(crate) fn fourth_finger_batch<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let lambda_ = real(py, "lambda_", lambda_, 1.0)?;
     let margin = real(py, "margin", margin, 0.0)?;
-    let rows = batch_problems(py, alpha, tau, tau4_range, lambda_, margin)?;
-    let n = rows.alpha.len();
+    let batch = Batch::new(py, alpha, tau, tau4_range, lambda_, margin)?;
+    let n = batch.alpha.n;
     let mut out = Outputs::new(n)?;
+    batch.check_finite(py)?;
     for start in (0..n).step_by(CHUNK) {
-        let chunk = start..(start + CHUNK).min(n);
-        let rows_ref = &rows;
-        let answers = py.detach(move || solve_chunk(rows_ref, chunk));
+        let rows = batch.chunk(start..(start + CHUNK).min(n))?;
+        let answers = py.detach(|| solve_chunk(&rows));
         for (i, a) in (start..).zip(&answers) {
             match a {
                 Ok(s) => out.push(s),
