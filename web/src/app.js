@@ -12,6 +12,9 @@ const OCTAGON = {
   polygon: [[-1.403, -0.352], [-1.402, 0.647], [-0.276, 0.975], [0.296, 2.247],
     [0.797, 1.447], [0.295, 0.148], [2.195, -1.154], [-0.604, -1.151]],
   center_of_mass: [0, 0],
+  // The papers' torque scale (λ = 1), so the numbers are theirs; a loaded polygon gets the
+  // documents' default, "auto" = 1/r_max, which does not depend on the unit of length.
+  lambda: 1,
 };
 const DEFAULT_FINGERS = [{ edge: 0, t: 0.5 }, { edge: 4, t: 0.5 }, { edge: 6, t: 0.4 }];
 const SAMPLES = 161;
@@ -27,6 +30,7 @@ const state = {
   answers: {},
   regionsKey: null,
   timings: [],
+  lambda: "auto",
 };
 let view;
 
@@ -35,7 +39,7 @@ function call(command, doc) {
 }
 
 function polygonDoc() {
-  return { polygon: state.b.vertices, center_of_mass: state.b.com };
+  return { polygon: state.b.vertices, center_of_mass: state.b.com, lambda: state.lambda };
 }
 
 function fmt(x, digits = 5) {
@@ -112,6 +116,8 @@ function drawNumbers() {
     delete out.dataset.tauOpt;
     delete out.dataset.tOpt;
   }
+  const used = state.mode === "frictionless" ? state.answers.fourth.lambda : state.answers.check.lambda;
+  rows.push(row("λ", `${fmt(used)}${state.lambda === "auto" ? " (auto: 1/r_max)" : ""}`, "1/u", "torque scale of the wrenches"));
   rows.push(row("fingers", fingersText, ""));
   $("numbers").innerHTML = rows.join("");
   out.dataset.mode = state.mode;
@@ -119,6 +125,7 @@ function drawNumbers() {
   out.dataset.fingers = JSON.stringify(state.fingers);
   out.dataset.fourthEdge = String(state.fourthEdge);
   out.dataset.mu = String(state.mu);
+  out.dataset.lambda = JSON.stringify(state.lambda);
 }
 
 function redraw() {
@@ -166,7 +173,9 @@ function fillEdgeSelect() {
 
 /** A new polygon: the `polygon` command cleans it and numbers its edges. */
 function loadPolygon(doc, fingers = null, fourthEdge = null) {
-  const answer = call("polygon", doc);
+  const { lambda = "auto", ...polygon } = doc;
+  const answer = call("polygon", polygon);
+  state.lambda = lambda;
   state.polygonAnswer = answer;
   state.b = boundary(answer);
   const n = state.b.edges.length;

@@ -45,7 +45,13 @@ function nativeAnswer(command, doc) {
   return JSON.parse(r.stdout);
 }
 
-/** Deep equality with numbers equal to TOL (relative above 1); wall-clock seconds skipped. */
+/** The parts of an answer that record how a search went, not what it found: wall-clock
+ * seconds, and synthesize's `stats` (boxes opened) and `trace` (the bounds against time). The
+ * branch and bound's path follows the last bit of sin and cos, where the wasm build's libm and
+ * glibc may differ; what it found (quality, bound, contacts, wrenches) is compared. */
+const SEARCH_PATH = new Set(["seconds", "stats", "trace"]);
+
+/** Deep equality with numbers equal to TOL (relative above 1); SEARCH_PATH keys skipped. */
 function assertClose(a, b, where = "answer") {
   if (typeof a === "number" && typeof b === "number") {
     const scale = Math.max(1, Math.abs(a), Math.abs(b));
@@ -58,7 +64,7 @@ function assertClose(a, b, where = "answer") {
   } else if (a && b && typeof a === "object" && typeof b === "object") {
     assert.deepEqual(Object.keys(a).sort(), Object.keys(b).sort(), `${where}: keys`);
     for (const k of Object.keys(a)) {
-      if (k === "seconds") continue;
+      if (SEARCH_PATH.has(k)) continue;
       assertClose(a[k], b[k], `${where}.${k}`);
     }
   } else {
@@ -81,7 +87,7 @@ async function screenshot(name) {
 async function assertShownQuality(polygon, centerOfMass) {
   const s = await shown();
   assert.equal(s.mode, "frictionless");
-  const doc = { polygon, fingers: JSON.parse(s.fingers), fourth_edge: Number(s.fourthEdge) };
+  const doc = { polygon, fingers: JSON.parse(s.fingers), fourth_edge: Number(s.fourthEdge), lambda: JSON.parse(s.lambda) };
   if (centerOfMass) doc.center_of_mass = centerOfMass;
   const a = nativeAnswer("fourth-finger", doc);
   assertClose(JSON.parse(s.q), a.quality, "shown Q");
@@ -259,10 +265,10 @@ test("friction mode: check with μ from the slider, the regions of the fingers' 
   assert.equal(s.mode, "friction");
   assert.ok(Math.abs(Number(s.mu) - 0.5) < 1e-9, `μ = ${s.mu}`);
   const contacts = JSON.parse(s.fingers);
-  const c = nativeAnswer("check", { polygon: OCTAGON, center_of_mass: [0, 0], mu: Number(s.mu), contacts });
+  const c = nativeAnswer("check", { polygon: OCTAGON, center_of_mass: [0, 0], lambda: JSON.parse(s.lambda), mu: Number(s.mu), contacts });
   assertClose(JSON.parse(s.q), c.quality, "shown Q (friction)");
   assert.equal(s.forceClosure, String(c.force_closure));
-  const r = nativeAnswer("regions", { polygon: OCTAGON, center_of_mass: [0, 0], mu: Number(s.mu), edges: contacts.map((f) => f.edge) });
+  const r = nativeAnswer("regions", { polygon: OCTAGON, center_of_mass: [0, 0], lambda: JSON.parse(s.lambda), mu: Number(s.mu), edges: contacts.map((f) => f.edge) });
   const rows = await page.$$eval("#numbers tr", (trs) => trs.map((tr) => tr.textContent));
   assert.ok(rows.some((t) => t.includes(r.best.grasp.join(" "))), `best grasp ${r.best.grasp} shown`);
   assert.equal(await page.locator(".layer line.region").count(), 3);
@@ -272,7 +278,7 @@ test("friction mode: check with μ from the slider, the regions of the fingers' 
   const inside = await shown();
   const regions = r.best.t.map((pair) => [Math.min(...pair), Math.max(...pair)]);
   JSON.parse(inside.fingers).forEach((f, k) => assert.ok(regions[k][0] <= f.t && f.t <= regions[k][1]));
-  const c2 = nativeAnswer("check", { polygon: OCTAGON, center_of_mass: [0, 0], mu: Number(s.mu), contacts: JSON.parse(inside.fingers) });
+  const c2 = nativeAnswer("check", { polygon: OCTAGON, center_of_mass: [0, 0], lambda: JSON.parse(s.lambda), mu: Number(s.mu), contacts: JSON.parse(inside.fingers) });
   assert.equal(c2.force_closure, true);
   assert.equal(inside.forceClosure, "true");
   assertClose(JSON.parse(inside.q), c2.quality, "shown Q in the regions");
@@ -284,7 +290,7 @@ test("synthesize: the certified best grasp, then finger 4's optimum on its edge"
   await page.click("#synthesize");
   await page.waitForFunction(() => document.getElementById("readout").dataset.synthesizedQ, null, { timeout: 120_000 });
   const s = await shown();
-  const a = nativeAnswer("synthesize", { polygon: OCTAGON, center_of_mass: [0, 0], time_limit: 30 });
+  const a = nativeAnswer("synthesize", { polygon: OCTAGON, center_of_mass: [0, 0], lambda: JSON.parse(s.lambda), time_limit: 30 });
   assertClose(Number(s.synthesizedQ), a.quality, "synthesized Q");
   assert.deepEqual(JSON.parse(s.fingers).map((f) => f.edge), a.contacts.slice(0, 3).map((f) => f.edge));
   const { s: after } = await assertShownQuality(OCTAGON, [0, 0]);
