@@ -144,3 +144,22 @@ def test_fourth_finger_refused_rows_and_points():
         grasp2d.fourth_finger_polygon_batch(OBJECT, edge[:, :2], t[:, :2], fourth_edge=[5] * 4)
     with pytest.raises(Grasp2dError, match=r"^fourth_edge: must have shape \(4\)"):
         grasp2d.fourth_finger_polygon_batch(OBJECT, edge, t, fourth_edge=[5])
+
+
+def test_lambda_defaults_to_the_documents_auto():
+    """No ``lambda_``: 1/r_max of the cleaned polygon, as a document without "lambda" uses,
+    so the batch and the scalar call agree, and a scaled copy has the same Q."""
+    edge = np.array([[0, 2, 1, 3]])
+    t = np.array([[0.3, 0.6, 0.3, 0.3]])
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    out = grasp2d.check_polygon_batch(square, edge, t)
+    one = grasp2d.check(polygon=square.tolist(), contacts=list(zip(edge[0].tolist(), t[0].tolist())))
+    assert out["quality"][0] == pytest.approx(one.quality, rel=1e-12)
+    scaled = grasp2d.check_polygon_batch(square * 1e3, edge, t)
+    assert scaled["quality"][0] == pytest.approx(out["quality"][0], rel=1e-9)
+    fixed = grasp2d.check_polygon_batch(square, edge, t, lambda_=1.0)
+    assert fixed["quality"][0] != pytest.approx(out["quality"][0], rel=1e-6)
+    b = grasp2d.fourth_finger_polygon_batch(square * 1e3, edge[:, :3], t[:, :3], fourth_edge=[3])
+    c = grasp2d.fourth_finger_polygon_batch(square, edge[:, :3], t[:, :3], fourth_edge=[3])
+    assert b.t[0] == pytest.approx(c.t[0], rel=1e-9, abs=1e-12)
+    assert b.quality[0] == pytest.approx(c.quality[0], rel=1e-9)

@@ -5,8 +5,8 @@ Each row is the problem of the scalar :func:`grasp2d.check` / :func:`grasp2d.fou
 with ``polygon=`` on the same polygon (cleaned as :func:`grasp2d.load_polygon` cleans it, so edge
 indices are those of its ``edges``), solved in Rust with the GIL released over the cores. A row
 whose contact, λ or margin is refused gets ``status`` 2 and its ``reason``; the others are
-answered. ``lambda_`` is the explicit metric factor λ (a number, default 1, as the documents'
-``"lambda"``), a scalar or one value per row.
+answered. ``lambda_`` is the metric factor λ of the documents' ``"lambda"``: a number or one
+value per row, by default (``None``) 1/r_max of the cleaned polygon, the documents' ``"auto"``.
 """
 
 from __future__ import annotations
@@ -65,10 +65,18 @@ def _contacts(
     return e, tt, None, (len(e) if e.ndim == 2 else 0)
 
 
-def _vertices(polygon: Any, center_of_mass: Sequence[float] | None) -> tuple[np.ndarray, Any]:
+def _vertices(
+    polygon: Any, center_of_mass: Sequence[float] | None, lambda_: Any
+) -> tuple[np.ndarray, Any, Any]:
+    """The cleaned vertices, the centre of mass as given and λ: ``None`` is the documents'
+    default, 1/r_max of the cleaned polygon (docs/conventions.md, "Units")."""
     clean = load_polygon(polygon, center_of_mass=center_of_mass)
     com = None if center_of_mass is None else [float(x) for x in center_of_mass]
-    return np.ascontiguousarray(clean.vertices), com
+    if lambda_ is None:
+        lambda_ = clean.answer["lambda"]
+        if lambda_ is None:
+            raise invalid("lambda_", "1/r_max of this polygon is outside [1e-9, 1e9]: give lambda_")
+    return np.ascontiguousarray(clean.vertices), com, lambda_
 
 
 def check_polygon_batch(
@@ -78,7 +86,7 @@ def check_polygon_batch(
     *,
     points: Any = None,
     mu: float = 0.0,
-    lambda_: Any = 1.0,
+    lambda_: Any = None,
     convention: str = "exact",
     center_of_mass: Sequence[float] | None = None,
     snap_tolerance: float | None = None,
@@ -88,7 +96,8 @@ def check_polygon_batch(
     Contacts: ``edge`` (n, k) integer edge indices with ``t`` (n, k) parameters in [0, 1], or
     ``points`` (n, k, 2), each snapped to its nearest edge (within ``snap_tolerance``, default
     1e-6 of the polygon's extent). ``mu`` (one for all rows), ``convention`` and
-    ``center_of_mass`` are as in :func:`grasp2d.check`; ``lambda_`` a number or (n,) array.
+    ``center_of_mass`` are as in :func:`grasp2d.check`; ``lambda_`` a number or (n,) array, by
+    default 1/r_max as in the documents.
     Returns a dict of arrays of length n: ``force_closure``, ``uncertain`` (bool), ``quality``
     (NaN on a refused row), ``status`` (int8: 0 answered, 2 the row was refused) and ``reason``
     (object array of str, "" where answered); row i equals
@@ -100,7 +109,7 @@ def check_polygon_batch(
     ([True, False], [0, 0])
     """
     e, tt, p, n = _contacts(edge, t, points, None)
-    vertices, com = _vertices(polygon, center_of_mass)
+    vertices, com, lambda_ = _vertices(polygon, center_of_mass, lambda_)
     out = _core.check_polygon_batch(
         vertices,
         _per_row(lambda_, "lambda_", n),
@@ -125,7 +134,7 @@ def fourth_finger_polygon_batch(
     *,
     fourth_edge: Any,
     points: Any = None,
-    lambda_: Any = 1.0,
+    lambda_: Any = None,
     margin: Any = 0.0,
     center_of_mass: Sequence[float] | None = None,
     snap_tolerance: float | None = None,
@@ -134,7 +143,8 @@ def fourth_finger_polygon_batch(
 
     Three fingers per row: ``edge`` (n, 3) with ``t`` (n, 3), or ``points`` (n, 3, 2);
     ``fourth_edge`` (n,) the edge of each fourth finger; ``lambda_`` and ``margin`` numbers or
-    (n,) arrays. Returns the :class:`grasp2d.BatchResult` of :func:`grasp2d.fourth_finger_batch`
+    (n,) arrays (``lambda_`` by default 1/r_max, as in the documents). Returns the
+    :class:`grasp2d.BatchResult` of :func:`grasp2d.fourth_finger_batch`
     with two more fields: ``t`` (the optimum's parameter on the fourth edge, NaN where
     infeasible) and ``point`` (n, 2). Row i equals ``fourth_finger(polygon=polygon,
     fingers=list(zip(edge[i], t[i])), fourth_edge=fourth_edge[i], lambda_=…, margin=…)``.
@@ -146,7 +156,7 @@ def fourth_finger_polygon_batch(
     ([0], [True], (1, 2))
     """
     e, tt, p, n = _contacts(edge, t, points, 3)
-    vertices, com = _vertices(polygon, center_of_mass)
+    vertices, com, lambda_ = _vertices(polygon, center_of_mass, lambda_)
     fourth = _int_array(fourth_edge, "fourth_edge")
     out = _core.fourth_finger_polygon_batch(
         vertices,
