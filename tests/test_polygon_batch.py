@@ -137,7 +137,9 @@ def test_fourth_finger_refused_rows_and_points():
     assert isinstance(b, grasp2d.PolygonBatchResult) and b.t.flags.writeable is False
     geo = grasp2d._core.polygon_edges(OBJECT)
     s, e = geo["starts"][edge[:1]], geo["ends"][edge[:1]]
-    p = grasp2d.fourth_finger_polygon_batch(OBJECT, points=s + 0.5 * (e - s), fourth_edge=[5])
+    p = grasp2d.fourth_finger_polygon_batch(
+        OBJECT, points=s + 0.5 * (e - s), fourth_edge=[5], lambda_=1.0
+    )
     assert isinstance(p, grasp2d.PolygonBatchResult)
     assert np.allclose(p.tau_opt, b.tau_opt[:1]) and np.allclose(p.point, b.point[:1])
     with pytest.raises(Grasp2dError, match=r"^edge: must have shape \(n, 3\)"):
@@ -150,7 +152,7 @@ def test_lambda_defaults_to_the_documents_auto():
     """No ``lambda_``: 1/r_max of the cleaned polygon, as a document without "lambda" uses,
     so the batch and the scalar call agree, and a scaled copy has the same Q."""
     edge = np.array([[0, 2, 1, 3]])
-    t = np.array([[0.3, 0.6, 0.3, 0.3]])
+    t = np.array([[0.3, 0.6, 0.7, 0.7]])
     square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
     out = grasp2d.check_polygon_batch(square, edge, t)
     one = grasp2d.check(polygon=square.tolist(), contacts=list(zip(edge[0].tolist(), t[0].tolist())))

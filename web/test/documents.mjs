@@ -28,6 +28,8 @@ export const GOOD = [
   ["polygon", { polygon: { type: "Polygon", coordinates: [[[0, 0], [2, 0], [2, 1], [1, 1.0000000001], [0, 1], [0, 0]]] } }],
   ["synthesize", { polygon: [[0, 0], [1, 0], [1, 1], [0, 1]], margin: 0.05 }],
   ["synthesize", { ...P, top: 2 }],
+  ["synthesize", { ...P, fingers: 3 }],
+  ["synthesize", { polygon: [[0, 0], [2, 0], [2, 1], [0, 1]], fingers: 2, mu: 0.5 }],
 ];
 
 export const BAD = [
@@ -37,5 +39,6 @@ export const BAD = [
   ["regions", JSON.stringify({ ...P, mu: -1, edges: [0, 4, 6] })],
   ["polygon", '{"polygon": [[0, 0], [1, 1], [0, 0]]}'],
   ["polygon", '{"polygon": "POLYGON ((0 0, 1 0, \u001b[31m"}'],
-  ["synthesize", JSON.stringify({ ...P, fingers: 3 })],
+  ["synthesize", JSON.stringify({ ...P, fingers: 5 })],
+  ["synthesize", JSON.stringify({ ...P, mu: -0.5, fingers: 3 })],
 ];
