@@ -3,6 +3,7 @@
 The user-facing API is the package :mod:`grasp2d`, which wraps these functions.
 """
 
+from collections.abc import Callable
 from typing import Any, Final
 
 import numpy as np
@@ -26,8 +27,14 @@ class SolverError(RuntimeError):
     field: str
     reason: str
 
-def run(command: str, document: str) -> str:
-    """Run ``command`` on the JSON text ``document``; the pretty-printed JSON answer."""
+def run(
+    command: str,
+    document: str,
+    progress: Callable[[int, float, float, float], Any] | None = None,
+) -> str:
+    """Run ``command`` on the JSON text ``document``; the pretty-printed JSON answer.
+    ``progress(boxes, lower, upper, seconds)`` is called about every 50 ms while a
+    ``synthesize`` search runs."""
 
 def paper_examples() -> dict[str, Any]:
     """The papers' data: ``edges``, ``vertices``, ``center_of_mass``, ``examples`` (paper 000's

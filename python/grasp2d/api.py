@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import numbers
 import os
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, cast
 
@@ -20,11 +20,13 @@ import numpy as np
 from grasp2d import _core, _polygon_io
 from grasp2d._answer import Answer, wrap
 from grasp2d._document import dumps, invalid, record, records
+from grasp2d._progress import SearchBar, SearchProgress, adapter
 
 __all__ = [
     "Answer",
     "BatchResult",
     "CleanPolygon",
+    "SearchProgress",
     "check",
     "check_batch",
     "fourth_finger",
@@ -424,6 +426,7 @@ def synthesize(
     tolerance: float = 1e-3,
     top: int = 1,
     time_limit: float | None = None,
+    progress: Callable[[SearchProgress], Any] | bool | None = None,
 ) -> Answer:
     """The certified best grasp of a polygon, as ``grasp2d synthesize`` (docs/synthesis.md).
 
@@ -437,6 +440,10 @@ def synthesize(
     best on distinct edge sets), ``stats``, ``trace`` (``[seconds, lower, upper]`` rows, the
     bounds against time), ``timed_out``, ``box_limit_reached`` and ``reason`` (when Q is 0).
     ``time_limit`` (seconds) stops early with the bound reached, ``certified`` false.
+    ``progress``: a callable, called about every 50 ms while the search runs with a
+    :class:`grasp2d.SearchProgress` (``boxes``, ``lower``, ``upper``, ``gap``, ``seconds``;
+    an exception it raises stops the search), or ``True`` for the command line's one-line
+    bar on stderr (only on a terminal, after a second).
 
     >>> a = synthesize([[0, 0], [1, 0], [1, 1], [0, 1]])
     >>> a.certified, round(a.quality, 3), round(a["lambda"], 4)  # λ = 1/r_max = √2 by default
@@ -459,7 +466,19 @@ def synthesize(
         document["center_of_mass"] = center_of_mass
     if time_limit is not None:
         document["time_limit"] = time_limit
-    return cast(Answer, run("synthesize", document))
+    if progress is None or progress is False:
+        return cast(Answer, run("synthesize", document))
+    bar = SearchBar() if progress is True else None
+    callback = bar if bar is not None else progress
+    if not callable(callback):
+        kind = type(progress).__name__
+        raise invalid("progress", f"must be a callable, True or None, got {kind}")
+    try:
+        text = _core.run("synthesize", dumps(document), adapter(callback))
+    finally:
+        if bar is not None:
+            bar.close()
+    return cast(Answer, wrap(json.loads(text)))
 
 
 @dataclass(frozen=True)

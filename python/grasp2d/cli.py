@@ -113,10 +113,26 @@ def run_document(args: argparse.Namespace) -> int:
         from grasp2d import plot
 
         answer = plot.solve_and_plot(args.command, text, args.plot)
+    elif args.command == "synthesize":
+        answer = _synthesize_with_bar(text)
     else:
         answer = _core.run(args.command, text)
     write_stdout(answer)
     return EXIT_OK
+
+
+def _synthesize_with_bar(text: str) -> str:
+    """``synthesize`` with the search's bar on stderr (lower, upper, gap, boxes, seconds),
+    only when stderr is a terminal and the search runs over a second; stdout is the same."""
+    if not sys.stderr.isatty():
+        return _core.run("synthesize", text)
+    from grasp2d._progress import SearchBar, adapter
+
+    bar = SearchBar(sys.stderr)
+    try:
+        return _core.run("synthesize", text, adapter(bar))
+    finally:
+        bar.close()
 
 
 def run_demo(args: argparse.Namespace) -> int:

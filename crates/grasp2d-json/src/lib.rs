@@ -21,6 +21,7 @@ pub mod units;
 
 use grasp2d::cancel;
 use grasp2d::error::{Error, Result};
+use grasp2d::synthesis::progress::{Progress, IGNORED};
 use serde_json::Value;
 use std::sync::atomic::AtomicBool;
 
@@ -63,6 +64,18 @@ pub fn run_cancellable(command: &str, input: &str, cancel: &AtomicBool) -> Resul
     run_limited(command, input, cancel, MAX_ANSWER_BYTES)
 }
 
+/// [`run_cancellable`], writing the state of a `synthesize` search to `progress` as it runs
+/// ([`grasp2d::synthesis::progress`]: boxes, lower and upper bound, seconds), for a progress
+/// bar read from another thread. The other commands leave it untouched.
+pub fn run_observed(
+    command: &str,
+    input: &str,
+    cancel: &AtomicBool,
+    progress: &Progress,
+) -> Result<String> {
+    run_unchecked(command, input, cancel, progress, MAX_ANSWER_BYTES).map_err(printable_error)
+}
+
 /// [`run_cancellable`] with another answer budget than [`MAX_ANSWER_BYTES`] (for an embedder
 /// with less memory to spare, and the tests).
 pub fn run_limited(
@@ -71,7 +84,7 @@ pub fn run_limited(
     cancel: &AtomicBool,
     max_answer_bytes: usize,
 ) -> Result<String> {
-    run_unchecked(command, input, cancel, max_answer_bytes).map_err(printable_error)
+    run_unchecked(command, input, cancel, &IGNORED, max_answer_bytes).map_err(printable_error)
 }
 
 /// An error with its field and reason made [`fields::printable`].
@@ -86,12 +99,13 @@ fn printable_error(e: Error) -> Error {
     }
 }
 
-type Solve = fn(&Value, &AtomicBool) -> Result<Value>;
+type Solve = fn(&Value, &AtomicBool, &Progress) -> Result<Value>;
 
 fn run_unchecked(
     command: &str,
     input: &str,
     cancel: &AtomicBool,
+    progress: &Progress,
     max_answer_bytes: usize,
 ) -> Result<String> {
     if input.len() > MAX_DOCUMENT_BYTES {
@@ -105,11 +119,11 @@ fn run_unchecked(
         ));
     }
     let solve: Solve = match command {
-        "fourth-finger" => |v, _| fourth_finger::solve_document(v),
-        "regions" => regions::solve_document_cancellable,
-        "check" => |v, _| check::solve_document(v),
-        "polygon" => |v, _| polygon::solve_document(v),
-        "synthesize" => synthesize::solve_document_cancellable,
+        "fourth-finger" => |v, _, _| fourth_finger::solve_document(v),
+        "regions" => |v, c, _| regions::solve_document_cancellable(v, c),
+        "check" => |v, _, _| check::solve_document(v),
+        "polygon" => |v, _, _| polygon::solve_document(v),
+        "synthesize" => synthesize::solve_document_observed,
         other => {
             // The document's own errors come first, as they always have.
             parse::each_problem(input, |_, _| Ok(()))?;
@@ -149,7 +163,7 @@ fn run_unchecked(
             samples += fourth_finger::requested_samples(&item);
             sample_budget(samples).map_err(within)?;
         }
-        let answer = solve(&item, cancel).map_err(within)?;
+        let answer = solve(&item, cancel, progress).map_err(within)?;
         drop(item);
         let text =
             serde_json::to_string_pretty(&answer).map_err(|e| Error::Solver(e.to_string()))?;

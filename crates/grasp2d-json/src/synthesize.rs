@@ -11,10 +11,11 @@
 //! is 0.
 
 use crate::contacts::read_mu;
-use crate::units::read_lambda;
 use crate::fields::{only_keys, optional_number, out, shown};
+use crate::units::read_lambda;
 use grasp2d::error::{Error, Result};
-use grasp2d::synthesis::{synthesize_cancellable, Contact, Grasp, Rules};
+use grasp2d::synthesis::progress::{Progress, IGNORED};
+use grasp2d::synthesis::{synthesize_observed, Contact, Grasp, Rules};
 use serde_json::{json, Map, Value};
 use std::sync::atomic::AtomicBool;
 
@@ -70,6 +71,15 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
 
 /// [`solve_document`], stopping with `Error::Interrupted` once `cancel` is set.
 pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Value> {
+    solve_document_observed(doc, cancel, &IGNORED)
+}
+
+/// [`solve_document_cancellable`], writing the search's state to `progress` as it runs.
+pub fn solve_document_observed(
+    doc: &Value,
+    cancel: &AtomicBool,
+    progress: &Progress,
+) -> Result<Value> {
     let map = crate::fields::object(doc, "")?;
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
@@ -91,7 +101,7 @@ pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Va
         rules.top = k as usize;
     }
     rules.time_limit = optional_number(map, "time_limit", "")?;
-    let a = synthesize_cancellable(&poly, &rules, cancel)?;
+    let a = synthesize_observed(&poly, &rules, cancel, progress)?;
     let (contacts, wrenches) = match &a.best {
         Some(g) => (
             g.contacts.iter().map(contact).collect::<Vec<_>>(),

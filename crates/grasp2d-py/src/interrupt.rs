@@ -15,10 +15,13 @@ use std::time::Duration;
 pub(crate) const POLL: Duration = Duration::from_millis(50);
 
 /// Run `work(cancel)` on a worker thread and return its result, or the exception of a
-/// signal handler (after the worker has stopped).
+/// signal handler (after the worker has stopped). `tick` is called (with the GIL) after
+/// each step of [`POLL`] the work is still running, before the check for signals: a
+/// progress callback. An error of `tick` stops the work as a signal does and is raised.
 pub(crate) fn run<T: Send>(
     py: Python<'_>,
     work: impl FnOnce(&AtomicBool) -> T + Send,
+    mut tick: impl FnMut(Python<'_>) -> PyResult<()>,
 ) -> PyResult<T> {
     let cancel = AtomicBool::new(false);
     std::thread::scope(|scope| {
@@ -47,7 +50,7 @@ pub(crate) fn run<T: Send>(
                     ));
                 }
             }
-            if let Err(e) = py.check_signals() {
+            if let Err(e) = tick(py).and_then(|()| py.check_signals()) {
                 cancel.store(true, Ordering::Relaxed);
                 // Wait (without the GIL) for the worker to reach its next seam.
                 py.detach(move || {

@@ -30,17 +30,38 @@ use pyo3::types::PyString;
 /// (`KeyboardInterrupt`) stops it between problems and grasps (`interrupt`). An argument that
 /// is not a str, or a
 /// str that is not valid Unicode (a lone surrogate), is a `Grasp2dError` naming it.
+///
+/// `progress`, when given, is called about every 50 ms while a `synthesize` search runs, with
+/// four arguments: boxes evaluated (int), the best Q found, the upper bound and the seconds
+/// elapsed (floats); an exception it raises stops the search and is raised here.
 #[pyfunction]
+#[pyo3(signature = (command, document, progress=None))]
 fn run(
     py: Python<'_>,
     command: &Bound<'_, PyAny>,
     document: &Bound<'_, PyAny>,
+    progress: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<String> {
     let command = text_argument(py, "command", command)?;
     let document = text_argument(py, "document", document)?;
-    interrupt::run(py, |cancel| {
-        grasp2d_json::run_cancellable(&command, &document, cancel)
-    })?
+    let record = grasp2d::synthesis::Progress::new();
+    let record = &record;
+    let mut last = None;
+    interrupt::run(
+        py,
+        |cancel| grasp2d_json::run_observed(&command, &document, cancel, record),
+        |_| {
+            let (Some(callback), Some(s)) = (progress, record.snapshot()) else {
+                return Ok(());
+            };
+            if last == Some(s) {
+                return Ok(());
+            }
+            last = Some(s);
+            callback.call1((s.boxes, s.lower, s.upper, s.seconds))?;
+            Ok(())
+        },
+    )?
     .map_err(|e| to_py_err(py, e))
 }
 

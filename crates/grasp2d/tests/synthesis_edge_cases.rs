@@ -235,3 +235,58 @@ fn a_set_cancel_flag_interrupts() {
         assert!(matches!(got, Err(Error::Interrupted)), "{got:?}");
     }
 }
+
+#[test]
+fn progress_read_from_another_thread_is_monotone_and_ends_at_the_answer() {
+    use grasp2d::synthesis::{synthesize_observed, Progress};
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let star: Vec<[f64; 2]> = (0..20)
+        .map(|i| {
+            let a = i as f64 * std::f64::consts::PI / 10.0;
+            let r = if i % 2 == 0 { 1.0 } else { 0.55 };
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    let poly = Polygon::new(star, None).unwrap();
+    let rules = Rules {
+        mu: 0.3,
+        tolerance: 1e-4,
+        ..Rules::default()
+    };
+    let progress = Progress::new();
+    let done = AtomicBool::new(false);
+    let (answer, seen) = std::thread::scope(|s| {
+        let reader = s.spawn(|| {
+            let mut seen = Vec::new();
+            while !done.load(Ordering::Acquire) {
+                seen.extend(progress.snapshot());
+                std::thread::yield_now();
+            }
+            seen
+        });
+        let a = synthesize_observed(&poly, &rules, &grasp2d::cancel::NEVER, &progress);
+        done.store(true, Ordering::Release);
+        (a.unwrap(), reader.join().unwrap())
+    });
+    assert!(answer.certified);
+    for w in seen.windows(2) {
+        assert!(w[1].boxes >= w[0].boxes && w[1].seconds >= w[0].seconds);
+        assert!(w[1].lower >= w[0].lower && w[1].upper <= w[0].upper);
+    }
+    for p in &seen {
+        assert!(p.lower <= answer.upper_bound && p.upper >= answer.quality);
+    }
+    let last = progress.snapshot().unwrap();
+    assert_eq!(
+        (last.lower, last.upper),
+        (answer.quality, answer.upper_bound)
+    );
+    assert_eq!(last.boxes as usize, answer.stats.boxes);
+    // A search-free answer (three frictionless fingers) writes nothing.
+    let none = Rules {
+        fingers: 3,
+        ..Rules::default()
+    };
+    synthesize_observed(&square(), &none, &grasp2d::cancel::NEVER, &progress).unwrap();
+    assert_eq!(progress.snapshot(), None);
+}

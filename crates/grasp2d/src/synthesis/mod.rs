@@ -4,6 +4,8 @@
 //! * [`problem`] — the rules (fingers, μ, λ, margin, tolerance, top k, time limit) and the
 //!   answer;
 //! * [`bound`] — upper bounds on Q over a box of torques, from support functions;
+//! * [`progress`] — a live record of a running search (boxes, bounds, seconds) for
+//!   progress bars;
 //! * [`queue`] — the best-first branch and bound over the boxes of every edge set;
 //! * [`search`] — the edge multisets, pruned by Q_f (eq. 12, Lemma 1 of paper 000), and the
 //!   answer. Four frictionless fingers evaluate a box with the analytic fourth finger
@@ -27,8 +29,10 @@ pub mod bound;
 mod friction;
 mod frictionless;
 pub mod problem;
+pub mod progress;
 pub mod queue;
 pub mod search;
 
 pub use problem::{Contact, Grasp, Rules, Stats, Synthesis, TracePoint};
-pub use search::{synthesize, synthesize_cancellable};
+pub use progress::{Progress, Snapshot};
+pub use search::{synthesize, synthesize_cancellable, synthesize_observed};

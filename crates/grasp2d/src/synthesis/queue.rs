@@ -9,6 +9,7 @@
 use crate::cancel;
 use crate::error::Result;
 use crate::synthesis::problem::{Rules, TracePoint};
+use crate::synthesis::progress::{Progress, Snapshot};
 use crate::tolerances::MIN_BOX;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -114,7 +115,8 @@ impl Trace {
 
 /// Run the branch and bound from the unopened roots in `heap` until the gap is within
 /// `rules.tolerance`, the time limit, or [`MAX_BOXES`]. `scale` is the torque scale of
-/// [`MIN_BOX`]. `stop` is polled every 32 boxes ([`crate::cancel`]).
+/// [`MIN_BOX`]. `stop` is polled every 32 boxes ([`crate::cancel`]), and `progress` written
+/// then and at the end.
 pub(crate) fn run<S: BoxSearch>(
     search: &mut S,
     mut heap: BinaryHeap<Node>,
@@ -122,6 +124,7 @@ pub(crate) fn run<S: BoxSearch>(
     start: Instant,
     scale: f64,
     stop: &AtomicBool,
+    progress: &Progress,
 ) -> Result<Outcome> {
     let tol = rules.tolerance;
     let dims = search.dims();
@@ -163,6 +166,12 @@ pub(crate) fn run<S: BoxSearch>(
         }
         if pops % 32 == 0 {
             cancel::check(stop)?;
+            progress.record(Snapshot {
+                boxes: boxes as u64,
+                lower: best,
+                upper: now,
+                seconds: start.elapsed().as_secs_f64(),
+            });
         }
         if let Some(limit) = rules.time_limit {
             if pops % 32 == 0 && start.elapsed().as_secs_f64() > limit {
@@ -226,6 +235,12 @@ pub(crate) fn run<S: BoxSearch>(
         0
     };
     let upper_bound = upper_bound.max(search.best());
+    progress.record(Snapshot {
+        boxes: boxes as u64,
+        lower: search.best(),
+        upper: upper_bound,
+        seconds: start.elapsed().as_secs_f64(),
+    });
     let mut points = trace.points;
     points.push(TracePoint {
         seconds: start.elapsed().as_secs_f64(),

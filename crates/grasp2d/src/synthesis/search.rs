@@ -8,6 +8,7 @@ use crate::synthesis::bound::q_f_cap;
 use crate::synthesis::friction::{self, Friction, FrictionEdge};
 use crate::synthesis::frictionless::Frictionless;
 use crate::synthesis::problem::{Grasp, Rules, Stats, Synthesis};
+use crate::synthesis::progress::Progress;
 use crate::synthesis::queue::{run, Incumbents, Node, Outcome};
 use std::collections::BinaryHeap;
 use std::sync::atomic::AtomicBool;
@@ -101,6 +102,23 @@ pub fn synthesize_cancellable(
     rules: &Rules,
     cancel: &AtomicBool,
 ) -> Result<Synthesis> {
+    synthesize_observed(polygon, rules, cancel, &crate::synthesis::progress::IGNORED)
+}
+
+/// [`synthesize_cancellable`], writing the search's state to `progress` every 32 boxes and
+/// at the end (for a progress bar read from another thread: [`Progress::snapshot`]). The
+/// record is reset first; an answer found without a search (no room, too few frictionless
+/// fingers) writes nothing.
+///
+/// # Errors
+/// As [`synthesize_cancellable`].
+pub fn synthesize_observed(
+    polygon: &Polygon,
+    rules: &Rules,
+    cancel: &AtomicBool,
+    progress: &Progress,
+) -> Result<Synthesis> {
+    progress.reset();
     rules.validate()?;
     let start = Instant::now();
     if polygon.len() > MAX_EDGES {
@@ -180,7 +198,7 @@ pub fn synthesize_cancellable(
             margin: rules.margin,
             skip_dominated: rules.top == 1,
         };
-        let outcome = run(&mut search, heap, rules, start, scale, cancel)?;
+        let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
         let grasp = |set, tau| Ok(search.grasp(set, tau));
         answer(
             rules,
@@ -211,7 +229,7 @@ pub fn synthesize_cancellable(
         let spanning = heap.len();
         let n_sets = sets.len();
         let mut search = Friction::new(fedges, sets, k, rules.lambda);
-        let outcome = run(&mut search, heap, rules, start, scale, cancel)?;
+        let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
         let grasp = |set, tau| search.grasp(set, tau);
         answer(
             rules,
