@@ -151,3 +151,44 @@ def test_cli_plot_writes_the_figure(tmp_path):
         check=False,
     )
     assert bad.returncode == 2 and "--plot" in bad.stderr and bad.stdout == ""
+
+
+C_SHAPE = [[0, 0], [4, 0], [4, 1], [1, 1], [1, 3], [4, 3], [4, 4], [0, 4]]
+
+
+def test_reachable_only_on_a_c_keeps_every_contact_reachable():
+    a = grasp2d.synthesize(C_SHAPE, margin=0.05, reachable_only=True, top=3)
+    assert a.certified
+    for g in a.grasps:
+        assert all(c["reachable"] for c in g["contacts"])
+        # The floor (edge 2) and the ceiling (edge 4) of the cavity face each other.
+        assert not {2, 4} & set(g["edges"])
+    free = grasp2d.synthesize(C_SHAPE, margin=0.05)
+    assert free.upper_bound >= a.quality
+    # Each contact's flag is the polygon's own reachability test (grasp2d.check's).
+    c = grasp2d.check(polygon=C_SHAPE, contacts=[(x["edge"], x["t"]) for x in free.contacts])
+    assert [k.reachable for k in c.contacts] == [x["reachable"] for x in free.contacts]
+
+
+def test_reachable_only_on_a_convex_polygon_changes_nothing():
+    a = grasp2d.synthesize(SQUARE, margin=0.05).to_dict()
+    b = grasp2d.synthesize(SQUARE, margin=0.05, reachable_only=True).to_dict()
+    for d in (a, b):
+        d.pop("stats")
+        d.pop("trace")
+    assert a == b
+
+
+@pytest.mark.parametrize("value", [1, "yes", [True]])
+def test_reachable_only_must_be_a_bool(value):
+    with pytest.raises(grasp2d.Grasp2dError) as e:
+        grasp2d.synthesize(SQUARE, reachable_only=value)
+    assert e.value.field == "reachable_only"
+
+
+def test_cli_reachable_only_bad_value_exits_2():
+    doc = json.dumps({"polygon": C_SHAPE, "reachable_only": "no"})
+    r = subprocess.run([sys.executable, "-m", "grasp2d", "synthesize", "-"], input=doc,
+                       capture_output=True, text=True, check=False)
+    assert r.returncode == 2 and r.stdout == ""
+    assert "reachable_only" in r.stderr

@@ -426,6 +426,7 @@ def synthesize(
     tolerance: float = 1e-3,
     top: int = 1,
     time_limit: float | None = None,
+    reachable_only: bool = False,
     progress: Callable[[SearchProgress], Any] | bool | None = None,
 ) -> Answer:
     """The certified best grasp of a polygon, as ``grasp2d synthesize`` (docs/synthesis.md).
@@ -436,10 +437,13 @@ def synthesize(
     from its edge's ends, objective the Ferrari-Canny Q.
     Returns an :class:`Answer` with ``quality`` (Q of ``contacts``),
     ``upper_bound`` (no grasp has a larger Q), ``gap``, ``certified`` (gap ≤ ``tolerance``),
-    ``contacts`` (``edge``, ``t``, ``point``, ``tau``), ``wrenches``, ``grasps`` (the ``top``
-    best on distinct edge sets), ``stats``, ``trace`` (``[seconds, lower, upper]`` rows, the
-    bounds against time), ``timed_out``, ``box_limit_reached`` and ``reason`` (when Q is 0).
+    ``contacts`` (``edge``, ``t``, ``point``, ``tau``, ``reachable``), ``wrenches``,
+    ``grasps`` (the ``top`` best on distinct edge sets), ``stats``, ``trace``
+    (``[seconds, lower, upper]`` rows, the bounds against time), ``timed_out``, ``box_limit_reached`` and ``reason`` (when Q is 0).
     ``time_limit`` (seconds) stops early with the bound reached, ``certified`` false.
+    ``reachable_only=True`` searches only the parts of the edges a finger coming along the
+    normal reaches (the certificate then holds over those contacts; ``margin`` is kept from
+    the ends of each reachable part too).
     ``progress``: a callable, called about every 50 ms while the search runs with a
     :class:`grasp2d.SearchProgress` (``boxes``, ``lower``, ``upper``, ``gap``, ``seconds``;
     an exception it raises stops the search), or ``True`` for the command line's one-line
@@ -460,6 +464,8 @@ def synthesize(
         "tolerance": tolerance,
         "top": top,
     }
+    if reachable_only is not False:
+        document["reachable_only"] = reachable_only
     if lambda_ is not None:
         document["lambda"] = lambda_
     if center_of_mass is not None:

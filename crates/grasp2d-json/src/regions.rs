@@ -119,7 +119,7 @@ fn read_margin(map: &Map<String, Value>) -> Result<f64> {
 }
 
 /// `reachable_only` (absent: false).
-fn read_bool(map: &Map<String, Value>, key: &str) -> Result<bool> {
+pub(crate) fn read_bool(map: &Map<String, Value>, key: &str) -> Result<bool> {
     match map.get(key) {
         None | Some(Value::Null) => Ok(false),
         Some(Value::Bool(b)) => Ok(*b),

@@ -5,7 +5,7 @@
 //! `mu` > 0 each contact gives two primitive wrenches (the physical convention); two or three
 //! frictionless fingers are an answer with quality 0 and the reason.
 //! The answer: `quality`, `upper_bound`, `gap`, `certified`, `contacts` (`edge`, `t`, `point`,
-//! `tau`), `wrenches`, `grasps` (the `top` best on distinct edge sets, each with `edges`,
+//! `tau`, `reachable`), `wrenches`, `grasps` (the `top` best on distinct edge sets, each with `edges`,
 //! `quality`, `certified`, `contacts`, `wrenches`), `stats`, `trace`
 //! (`[seconds, lower, upper]` rows: the bounds against time), and `reason` when the quality
 //! is 0.
@@ -29,6 +29,7 @@ const KEYS: &[&str] = &[
     "tolerance",
     "top",
     "time_limit",
+    "reachable_only",
 ];
 
 /// Largest `top` accepted.
@@ -48,7 +49,7 @@ fn integer(map: &Map<String, Value>, key: &str, lo: u64, hi: u64) -> Result<Opti
 }
 
 fn contact(c: &Contact) -> Value {
-    json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau)})
+    json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau), "reachable": c.reachable})
 }
 
 /// One of `grasps`: its edge set, its Q and contacts, and `certified` — true only for the
@@ -101,6 +102,7 @@ pub fn solve_document_observed(
         rules.top = k as usize;
     }
     rules.time_limit = optional_number(map, "time_limit", "")?;
+    rules.reachable_only = crate::regions::read_bool(map, "reachable_only")?;
     let a = synthesize_observed(&poly, &rules, cancel, progress)?;
     let (contacts, wrenches) = match &a.best {
         Some(g) => (

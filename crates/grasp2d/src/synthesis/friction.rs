@@ -101,6 +101,8 @@ impl Friction {
                     t,
                     tau: tau[i],
                     point: e.point_at(t),
+                    // On the polygon's edge: search::on_polygon.
+                    reachable: false,
                 }
             })
             .collect();

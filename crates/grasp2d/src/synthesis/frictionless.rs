@@ -53,6 +53,8 @@ impl Frictionless {
                     t,
                     tau: tau[i],
                     point: e.point_at(t),
+                    // On the polygon's edge: search::on_polygon.
+                    reachable: false,
                 }
             })
             .collect();

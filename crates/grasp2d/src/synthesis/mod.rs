@@ -4,6 +4,8 @@
 //! * [`problem`] — the rules (fingers, μ, λ, margin, tolerance, top k, time limit) and the
 //!   answer;
 //! * [`bound`] — upper bounds on Q over a box of torques, from support functions;
+//! * `pieces` — the boundary searched: the edges, or their reachable parts
+//!   (`reachable_only`, [`crate::geometry::reach`]);
 //! * [`progress`] — a live record of a running search (boxes, bounds, seconds) for
 //!   progress bars;
 //! * [`queue`] — the best-first branch and bound over the boxes of every edge set;
@@ -28,6 +30,7 @@
 pub mod bound;
 mod friction;
 mod frictionless;
+mod pieces;
 pub mod problem;
 pub mod progress;
 pub mod queue;

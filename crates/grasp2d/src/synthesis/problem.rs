@@ -27,6 +27,11 @@ pub struct Rules {
     pub top: usize,
     /// Stop after this many seconds (finite, > 0), with the honest bound reached so far.
     pub time_limit: Option<f64>,
+    /// Search only the reachable parts of the edges ([`crate::geometry::reach`]: a finger
+    /// coming along the inward normal meets the object first there). Each reachable
+    /// interval of an edge is searched as an edge of its own, the `margin` kept from its
+    /// ends too (docs/synthesis.md, "Reachable contacts").
+    pub reachable_only: bool,
 }
 
 impl Default for Rules {
@@ -39,6 +44,7 @@ impl Default for Rules {
             tolerance: 1e-3,
             top: 1,
             time_limit: None,
+            reachable_only: false,
         }
     }
 }
@@ -93,6 +99,9 @@ pub struct Contact {
     pub tau: f64,
     /// The contact point.
     pub point: Point,
+    /// A finger along the inward normal reaches it: its outward ray meets no other edge
+    /// ([`crate::geometry::reach::reachable`]).
+    pub reachable: bool,
 }
 
 /// A grasp: its contacts, their wrenches (f_x, f_y, λτ) and their Q.
@@ -101,7 +110,8 @@ pub struct Grasp {
     /// Q of these wrenches, by [`crate::metrics::quality::quality`] (bit for bit
     /// [`crate::metrics::quality::tetrahedron_quality`] for four).
     pub quality: f64,
-    /// The contacts (`fingers` of them), edges in non-decreasing order.
+    /// The contacts (`fingers` of them), edges in non-decreasing order (by the searched
+    /// piece with `reachable_only`).
     pub contacts: Vec<Contact>,
     /// Their wrenches: one per contact without friction; with friction two per contact, the
     /// right then the left primitive (θ − φ, θ + φ), contact by contact.

@@ -7,6 +7,7 @@ use crate::geometry::polygon::{Edge, Polygon};
 use crate::synthesis::bound::q_f_cap;
 use crate::synthesis::friction::{self, Friction, FrictionEdge};
 use crate::synthesis::frictionless::Frictionless;
+use crate::synthesis::pieces;
 use crate::synthesis::problem::{Grasp, Rules, Stats, Synthesis};
 use crate::synthesis::progress::Progress;
 use crate::synthesis::queue::{run, Incumbents, Node, Outcome};
@@ -140,19 +141,28 @@ pub fn synthesize_observed(
             ),
         ));
     }
-    let edges: Vec<Edge> = polygon
-        .edges()
-        .into_iter()
-        .filter(|e| 2.0 * rules.margin < e.length)
-        .collect();
+    let edges: Vec<Edge> = pieces::searched(polygon, rules.reachable_only, rules.margin);
     let n = edges.len();
     if n == 0 {
+        let what = if rules.reachable_only {
+            "reachable part of an edge"
+        } else {
+            "edge"
+        };
         return Ok(empty(
             start,
             0,
             format!(
-                "margin {} leaves no room for a contact on any edge (every edge is at most twice as long)",
+                "margin {} leaves no room for a contact on any {what} (every one is at most twice as long)",
                 rules.margin
+            ),
+        ));
+    }
+    if n > MAX_EDGES {
+        return Err(Error::invalid(
+            "reachable_only",
+            format!(
+                "the reachable parts of the edges are {n} pieces; synthesis searches every multiset of them and accepts at most {MAX_EDGES}"
             ),
         ));
     }
@@ -199,7 +209,7 @@ pub fn synthesize_observed(
             skip_dominated: rules.top == 1,
         };
         let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
-        let grasp = |set, tau| Ok(search.grasp(set, tau));
+        let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
         answer(
             rules,
             start,
@@ -230,7 +240,11 @@ pub fn synthesize_observed(
         let n_sets = sets.len();
         let mut search = Friction::new(fedges, sets, k, rules.lambda);
         let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
-        let grasp = |set, tau| search.grasp(set, tau);
+        let grasp = |set, tau| {
+            search
+                .grasp(set, tau)
+                .map(|g| pieces::on_polygon(polygon, g))
+        };
         answer(
             rules,
             start,
@@ -268,11 +282,21 @@ fn answer(
         .filter_map(|(i, x)| x.filter(|(q, _)| *q > 0.0).map(|(q, t)| (q, i as u32, t)))
         .collect();
     ranked.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-    let grasps = ranked
-        .iter()
-        .take(rules.top)
-        .map(|&(_, set, tau)| grasp(set, tau))
-        .collect::<Result<Vec<Grasp>>>()?;
+    // Distinct edge sets of the polygon: with `reachable_only` two pieces of one edge are
+    // two searched sets but one edge set, of which the better grasp is kept.
+    let mut grasps: Vec<Grasp> = Vec::new();
+    let mut seen: Vec<Vec<usize>> = Vec::new();
+    for &(_, set, tau) in &ranked {
+        if grasps.len() == rules.top {
+            break;
+        }
+        let g = grasp(set, tau)?;
+        let edges: Vec<usize> = g.contacts.iter().map(|c| c.edge).collect();
+        if !seen.contains(&edges) {
+            seen.push(edges);
+            grasps.push(g);
+        }
+    }
     let best = found
         .best_at
         .map(|(set, tau)| grasp(set, tau))

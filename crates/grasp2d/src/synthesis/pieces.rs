@@ -1,0 +1,59 @@
+//! The pieces of boundary a synthesis searches (docs/synthesis.md, "Reachable contacts"):
+//! the polygon's edges, or with `reachable_only` each reachable interval of each edge
+//! ([`crate::geometry::reach::reachable_intervals`]) as an edge of its own, and the contacts
+//! found on a piece put back on the polygon's edge (its parameter t, and whether a finger
+//! reaches it).
+
+use crate::geometry::polygon::{Edge, Polygon};
+use crate::geometry::reach;
+use crate::synthesis::problem::Grasp;
+
+/// The part `[t0, t1]` of `e` as an edge: same index and direction, its own ends, length and
+/// torques (τ is linear along an edge); `e` itself for `[0, 1]`.
+fn piece(e: &Edge, t0: f64, t1: f64) -> Edge {
+    if t0 == 0.0 && t1 == 1.0 {
+        // The whole edge, bit for bit (an unblocked edge is searched as without the rule).
+        return *e;
+    }
+    Edge {
+        start: e.point_at(t0),
+        end: e.point_at(t1),
+        length: e.length * (t1 - t0),
+        tau_start: e.tau_at(t0),
+        tau_end: e.tau_at(t1),
+        ..*e
+    }
+}
+
+/// The edges of `polygon`, or with `reachable_only` their reachable intervals (in the
+/// polygon's edge order, each edge's pieces by t), each longer than `2 · margin`.
+pub(crate) fn searched(polygon: &Polygon, reachable_only: bool, margin: f64) -> Vec<Edge> {
+    let edges = polygon.edges();
+    let all: Vec<Edge> = if reachable_only {
+        edges
+            .iter()
+            .flat_map(|e| {
+                reach::reachable_intervals(polygon, e.index)
+                    .into_iter()
+                    .map(move |[t0, t1]| piece(e, t0, t1))
+            })
+            .collect()
+    } else {
+        edges
+    };
+    all.into_iter()
+        .filter(|e| 2.0 * margin < e.length)
+        .collect()
+}
+
+/// `g` with each contact's `t` and point on its polygon edge (the same values when the
+/// piece is the whole edge) and its `reachable` flag.
+pub(crate) fn on_polygon(polygon: &Polygon, mut g: Grasp) -> Grasp {
+    for c in &mut g.contacts {
+        let e = polygon.edge(c.edge);
+        c.t = e.t_at_tau(c.tau).clamp(0.0, 1.0);
+        c.point = e.point_at(c.t);
+        c.reachable = reach::reachable(polygon, c.edge, c.t);
+    }
+    g
+}
