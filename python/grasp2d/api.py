@@ -439,7 +439,8 @@ def synthesize(
     ``upper_bound`` (no grasp has a larger Q), ``gap``, ``certified`` (gap ≤ ``tolerance``),
     ``contacts`` (``edge``, ``t``, ``point``, ``tau``, ``reachable``), ``wrenches``,
     ``grasps`` (the ``top`` best on distinct edge sets), ``stats``, ``trace``
-    (``[seconds, lower, upper]`` rows, the bounds against time), ``timed_out``, ``box_limit_reached`` and ``reason`` (when Q is 0).
+    (``[seconds, lower, upper]`` rows, the bounds against time), ``timed_out``,
+    ``box_limit_reached`` and ``reason`` (when Q is 0).
     ``time_limit`` (seconds) stops early with the bound reached, ``certified`` false.
     ``reachable_only=True`` searches only the parts of the edges a finger coming along the
     normal reaches (the certificate then holds over those contacts; ``margin`` is kept from
