@@ -26,8 +26,14 @@ def test_square_is_certified_and_its_contacts_give_its_quality():
         assert 0.05 - 1e-12 <= x["t"] <= 0.95 + 1e-12  # unit edges: t is the distance
     assert len(a.grasps) <= 3
     assert a.grasps[0]["quality"] == a.quality
-    # Only the first of the top grasps is certified; each names its edge set, all distinct.
-    assert [g["certified"] for g in a.grasps] == [True] + [False] * (len(a.grasps) - 1)
+    # The first is certified; a later one is when its Q is within the tolerance of its own
+    # bound and of every edge set left out (docs/synthesis.md, "Top k"). Each names its edge
+    # set, all distinct, and its own bound.
+    assert a.grasps[0]["certified"] is True
+    for g in a.grasps:
+        assert g["quality"] <= g["upper_bound"] <= a.upper_bound
+        if g["certified"]:
+            assert g["quality"] >= (1 - 1e-3) * g["upper_bound"]
     sets = [tuple(g["edges"]) for g in a.grasps]
     assert len(set(sets)) == len(sets)
     for edges, g in zip(sets, a.grasps, strict=True):

@@ -1,14 +1,15 @@
 //! `grasp2d synthesize`: documents for [`grasp2d::synthesis`].
 //!
 //! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "fingers": 2|3|4 (4), "mu": 0,
-//! "lambda"?: 1, "margin": 0, "tolerance": 1e-3, "top": 1, "time_limit"?: seconds}`. With
+//! "lambda"?: 1, "margin": 0, "tolerance": 1e-3, "top": 1, "time_limit"?: seconds,
+//! "reachable_only": false}` (true: only the reachable parts of the edges are searched). With
 //! `mu` > 0 each contact gives two primitive wrenches (the physical convention); two or three
 //! frictionless fingers are an answer with quality 0 and the reason.
 //! The answer: `quality`, `upper_bound`, `gap`, `certified`, `contacts` (`edge`, `t`, `point`,
-//! `tau`, `reachable`), `wrenches`, `grasps` (the `top` best on distinct edge sets, each with `edges`,
-//! `quality`, `certified`, `contacts`, `wrenches`), `stats`, `trace`
-//! (`[seconds, lower, upper]` rows: the bounds against time), and `reason` when the quality
-//! is 0.
+//! `tau`, `reachable`), `wrenches`, `grasps` (the `top` best on distinct edge sets, each
+//! with `edges`, `quality`, `upper_bound` (its edge set's own), `certified`, `contacts`,
+//! `wrenches`), `stats`, `trace` (`[seconds, lower, upper]` rows: the bounds against time),
+//! and `reason` when the quality is 0.
 
 use crate::contacts::read_mu;
 use crate::fields::{only_keys, optional_number, out, shown};
@@ -52,14 +53,14 @@ fn contact(c: &Contact) -> Value {
     json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau), "reachable": c.reachable})
 }
 
-/// One of `grasps`: its edge set, its Q and contacts, and `certified` — true only for the
-/// first, when the answer is certified; the others are the best found on their edge sets,
-/// not proved optimal there (docs/synthesis.md).
-fn grasp(g: &Grasp, certified: bool) -> Value {
+/// One of `grasps`: its edge set, its Q, its set's own upper bound, `certified` (Q within the
+/// tolerance of the answer's upper bound: docs/synthesis.md, "Top k") and contacts.
+fn grasp(g: &Grasp) -> Value {
     json!({
         "edges": g.contacts.iter().map(|c| c.edge).collect::<Vec<_>>(),
         "quality": out(g.quality),
-        "certified": certified,
+        "upper_bound": out(g.upper_bound),
+        "certified": g.certified,
         "contacts": g.contacts.iter().map(contact).collect::<Vec<_>>(),
         "wrenches": g.wrenches.iter().map(|w| w.map(out).to_vec()).collect::<Vec<_>>(),
     })
@@ -122,12 +123,7 @@ pub fn solve_document_observed(
         "certified": a.certified,
         "contacts": contacts,
         "wrenches": wrenches,
-        "grasps": a
-            .grasps
-            .iter()
-            .enumerate()
-            .map(|(i, g)| grasp(g, i == 0 && a.certified))
-            .collect::<Vec<_>>(),
+        "grasps": a.grasps.iter().map(grasp).collect::<Vec<_>>(),
         "stats": {
             "edge_sets": s.edge_sets,
             "pruned_by_bound": s.pruned_by_bound,

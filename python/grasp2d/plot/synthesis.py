@@ -52,7 +52,8 @@ def plot_synthesis(
             mec=color,
             mew=1.2,
             zorder=5,
-            label=f"grasp {k}: Q {_fmt(g['quality'], 4)} (best found on its edges)",
+            label=f"grasp {k}: Q {_fmt(g['quality'], 4)} "
+            + ("(certified)" if g["certified"] else "(best found on its edges)"),
         )
         for p in pts:
             ax.annotate(

@@ -110,6 +110,9 @@ impl Friction {
         self.fill_wrenches(set, &tau, &mut wrenches);
         Ok(Grasp {
             quality: quality(&wrenches)?,
+            // The search's answer sets these (search::answer).
+            upper_bound: 0.0,
+            certified: false,
             contacts,
             wrenches,
         })
@@ -127,6 +130,10 @@ impl BoxSearch for Friction {
 
     fn best(&self) -> f64 {
         self.found.best
+    }
+
+    fn threshold(&self) -> f64 {
+        self.found.threshold()
     }
 
     fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64> {

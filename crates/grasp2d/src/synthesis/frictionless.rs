@@ -61,6 +61,9 @@ impl Frictionless {
         let wrenches = self.wrenches(set, &tau);
         Grasp {
             quality: tetrahedron_quality(&wrenches),
+            // The search's answer sets these (search::answer).
+            upper_bound: 0.0,
+            certified: false,
             contacts,
             wrenches: wrenches.to_vec(),
         }
@@ -78,6 +81,10 @@ impl BoxSearch for Frictionless {
 
     fn best(&self) -> f64 {
         self.found.best
+    }
+
+    fn threshold(&self) -> f64 {
+        self.found.threshold()
     }
 
     /// The fourth-finger solve at the centre of the first three torques (the lower bound),

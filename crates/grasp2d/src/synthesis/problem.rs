@@ -110,6 +110,13 @@ pub struct Grasp {
     /// Q of these wrenches, by [`crate::metrics::quality::quality`] (bit for bit
     /// [`crate::metrics::quality::tetrahedron_quality`] for four).
     pub quality: f64,
+    /// No grasp on this grasp's edge set has a larger Q (the set's own bound when the
+    /// search ended: its incumbent and its boxes left; docs/synthesis.md, "Top k").
+    pub upper_bound: f64,
+    /// Certified within the tolerance: Q ≥ (1 − tolerance) × the answer's upper bound, so
+    /// this set's optimum is within the tolerance of Q and no edge set left out of `grasps`
+    /// beats Q by more than the tolerance. For the first grasp, the answer's `certified`.
+    pub certified: bool,
     /// The contacts (`fingers` of them), edges in non-decreasing order (by the searched
     /// piece with `reachable_only`).
     pub contacts: Vec<Contact>,

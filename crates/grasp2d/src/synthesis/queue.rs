@@ -12,7 +12,7 @@ use crate::synthesis::problem::{Rules, TracePoint};
 use crate::synthesis::progress::{Progress, Snapshot};
 use crate::tolerances::MIN_BOX;
 use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+use std::collections::{BinaryHeap, HashMap};
 use std::sync::atomic::AtomicBool;
 // web_time: std::time natively, performance.now() in WebAssembly (std's Instant panics there).
 use web_time::Instant;
@@ -68,6 +68,8 @@ pub(crate) trait BoxSearch {
     fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64>;
     /// The incumbent's Q (0 when none).
     fn best(&self) -> f64;
+    /// The Q a box must beat to be kept ([`Incumbents::threshold`]).
+    fn threshold(&self) -> f64;
 }
 
 /// How the queue ended.
@@ -81,6 +83,37 @@ pub(crate) struct Outcome {
     pub unexplored: usize,
     pub boxes: usize,
     pub trace: Vec<TracePoint>,
+    /// The boxes left in the queue, and the largest bound of the boxes too small to split,
+    /// per edge set: with the incumbents, each set's own upper bound.
+    pub left: BinaryHeap<Node>,
+    pub closed: HashMap<u32, f64>,
+}
+
+impl Outcome {
+    /// The upper bound of each of `groups` on its own (given its incumbent's Q): the largest
+    /// bound of its sets' boxes left or too small to split (`key` names a set's
+    /// group); and the largest such bound of every other group. A box dropped because its
+    /// bound did not beat the threshold is below any listed group's incumbent (the
+    /// threshold never exceeds the `top`-th best group's Q).
+    pub fn group_bounds<K: Copy + Eq + std::hash::Hash>(
+        &self,
+        groups: &[(K, f64)],
+        key: impl Fn(u32) -> K,
+    ) -> (Vec<f64>, f64) {
+        let mut bound: HashMap<K, f64> = groups.iter().copied().collect();
+        let mut rest = 0.0_f64;
+        let mut add = |set: u32, ub: f64| match bound.get_mut(&key(set)) {
+            Some(b) => *b = b.max(ub),
+            None => rest = rest.max(ub),
+        };
+        for (set, c) in &self.closed {
+            add(*set, *c);
+        }
+        for node in self.left.iter() {
+            add(node.set, node.ub);
+        }
+        (groups.iter().map(|(g, _)| bound[g]).collect(), rest)
+    }
 }
 
 /// Two fingers on one edge are interchangeable: only boxes with τ_i ≤ τ_{i+1} on equal
@@ -136,6 +169,7 @@ pub(crate) fn run<S: BoxSearch>(
     let mut pops = 0usize;
     let mut trace = Trace { points: Vec::new() };
     let mut traced_best = 0.0_f64;
+    let mut closed: HashMap<u32, f64> = HashMap::new();
     let upper_bound;
     loop {
         let Some(node) = heap.pop() else {
@@ -185,7 +219,7 @@ pub(crate) fn run<S: BoxSearch>(
             opened += 1;
             boxes += 1;
             let ub = search.evaluate(node.set, node.lo, node.hi, node.ub)?;
-            if ub > search.best() {
+            if ub > search.threshold() {
                 heap.push(Node {
                     ub,
                     fresh: false,
@@ -204,6 +238,8 @@ pub(crate) fn run<S: BoxSearch>(
         });
         if node.hi[dim] - node.lo[dim] <= 2.0 * MIN_BOX * scale {
             closed_ub = closed_ub.max(node.ub);
+            let c = closed.entry(node.set).or_insert(0.0);
+            *c = c.max(node.ub);
             continue;
         }
         let mid = 0.5 * (node.lo[dim] + node.hi[dim]);
@@ -218,7 +254,7 @@ pub(crate) fn run<S: BoxSearch>(
             }
             boxes += 1;
             let ub = search.evaluate(node.set, lo, hi, node.ub)?;
-            if ub > search.best() {
+            if ub > search.threshold() {
                 heap.push(Node {
                     ub,
                     set: node.set,
@@ -255,15 +291,25 @@ pub(crate) fn run<S: BoxSearch>(
         unexplored,
         boxes,
         trace: points,
+        left: heap,
+        closed,
     })
 }
 
-/// The best grasp found on each edge set and overall, as torques.
+/// The best grasp found on each edge set and overall, as torques, and the `top` best
+/// groups (edge sets of the polygon: with `reachable_only` several searched sets of pieces
+/// make one group) whose k-th Q is the search's threshold (docs/synthesis.md, "Top k").
 pub(crate) struct Incumbents {
     /// Best (Q, torques) per edge set.
     pub per_set: Vec<Option<(f64, [f64; 4])>>,
     pub best: f64,
     pub best_at: Option<(u32, [f64; 4])>,
+    /// The group of each set (None: each set its own group).
+    group: Option<Vec<u32>>,
+    /// How many groups must be certified.
+    top: usize,
+    /// The best Q of the `top` best groups, best first, with their groups.
+    leaders: Vec<(f64, u32)>,
 }
 
 impl Incumbents {
@@ -272,6 +318,30 @@ impl Incumbents {
             per_set: vec![None; sets],
             best: 0.0,
             best_at: None,
+            group: None,
+            top: 1,
+            leaders: Vec::new(),
+        }
+    }
+
+    /// Certify the `top` best groups (`group[set]`, None: each set its own) before stopping.
+    pub fn ranked(mut self, group: Option<Vec<u32>>, top: usize) -> Self {
+        self.group = group;
+        self.top = top.max(1);
+        self
+    }
+
+    /// The Q a box must beat to be kept: the overall best for `top` 1, else the `top`-th
+    /// best group's Q (0 while fewer groups have a grasp), so that a box dropped is below
+    /// every listed grasp and each listed edge set's own bound can be read from the boxes
+    /// left.
+    pub fn threshold(&self) -> f64 {
+        if self.top == 1 {
+            self.best
+        } else if self.leaders.len() < self.top {
+            0.0
+        } else {
+            self.leaders[self.top - 1].0
         }
     }
 
@@ -284,6 +354,17 @@ impl Incumbents {
         if q > self.best {
             self.best = q;
             self.best_at = Some((set, tau));
+        }
+        if self.top > 1 && q > self.threshold() {
+            let g = self.group.as_ref().map_or(set, |g| g[set as usize]);
+            match self.leaders.iter_mut().find(|(_, h)| *h == g) {
+                Some(entry) if entry.0 >= q => return,
+                Some(entry) => entry.0 = q,
+                None => self.leaders.push((q, g)),
+            }
+            self.leaders
+                .sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+            self.leaders.truncate(self.top);
         }
     }
 }

@@ -11,7 +11,7 @@ use crate::synthesis::pieces;
 use crate::synthesis::problem::{Grasp, Rules, Stats, Synthesis};
 use crate::synthesis::progress::Progress;
 use crate::synthesis::queue::{run, Incumbents, Node, Outcome};
-use std::collections::BinaryHeap;
+use std::collections::{BinaryHeap, HashMap};
 use std::sync::atomic::AtomicBool;
 // web_time: std::time on native targets; in the browser (wasm32, where std::time::Instant
 // panics) the clock of performance.now(), so the time limit works in the playground too.
@@ -197,7 +197,7 @@ pub fn synthesize_observed(
         })?;
         let spanning = heap.len();
         let mut search = Frictionless {
-            found: Incumbents::new(sets.len()),
+            found: Incumbents::new(sets.len()).ranked(groups(&edges, &sets, rules), rules.top),
             dirs: edges
                 .iter()
                 .map(|e| [e.alpha.cos(), e.alpha.sin()])
@@ -210,14 +210,18 @@ pub fn synthesize_observed(
         };
         let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
         let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
+        let key = |set: u32| {
+            let s = search.sets[set as usize];
+            padded(&s.map(|i| edges[i as usize].index))
+        };
         answer(
             rules,
             start,
             &search.found,
-            spanning,
-            search.sets.len(),
+            (spanning, search.sets.len()),
             outcome,
             grasp,
+            key,
         )
     } else {
         let center = polygon.center_of_mass();
@@ -238,34 +242,70 @@ pub fn synthesize_observed(
         })?;
         let spanning = heap.len();
         let n_sets = sets.len();
+        let grouped = groups(&edges, &sets, rules);
         let mut search = Friction::new(fedges, sets, k, rules.lambda);
+        search.found =
+            std::mem::replace(&mut search.found, Incumbents::new(0)).ranked(grouped, rules.top);
         let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
         let grasp = |set, tau| {
             search
                 .grasp(set, tau)
                 .map(|g| pieces::on_polygon(polygon, g))
         };
+        let key = |set: u32| {
+            let s = search.sets[set as usize];
+            padded(
+                &s[..k]
+                    .iter()
+                    .map(|&i| edges[i as usize].index)
+                    .collect::<Vec<_>>(),
+            )
+        };
         answer(
             rules,
             start,
             &search.found,
-            spanning,
-            n_sets,
+            (spanning, n_sets),
             outcome,
             grasp,
+            key,
         )
     }
 }
 
-/// The answer from the incumbents and the queue's outcome.
+/// The group of each searched set: the polygon's edge set it lies on, when pieces of one
+/// edge are searched apart (`reachable_only` with `top` > 1); None: each set its own.
+fn groups(edges: &[Edge], sets: &[[u32; 4]], rules: &Rules) -> Option<Vec<u32>> {
+    if !rules.reachable_only || rules.top == 1 {
+        return None;
+    }
+    let mut ids: HashMap<[usize; 4], u32> = HashMap::new();
+    Some(
+        sets.iter()
+            .map(|s| {
+                let key = s.map(|i| edges[i as usize].index);
+                let next = ids.len() as u32;
+                *ids.entry(key).or_insert(next)
+            })
+            .collect(),
+    )
+}
+
+/// The polygon edges of a grasp's contacts, padded to four with `usize::MAX`.
+fn padded(edges: &[usize]) -> [usize; 4] {
+    std::array::from_fn(|i| edges.get(i).copied().unwrap_or(usize::MAX))
+}
+
+/// The answer from the incumbents and the queue's outcome; `(spanning, edge_sets)`: the sets
+/// with Q_f > 0 and all sets.
 fn answer(
     rules: &Rules,
     start: Instant,
     found: &Incumbents,
-    spanning: usize,
-    edge_sets: usize,
+    (spanning, edge_sets): (usize, usize),
     outcome: Outcome,
     grasp: impl Fn(u32, [f64; 4]) -> Result<Grasp>,
+    key: impl Fn(u32) -> [usize; 4],
 ) -> Result<Synthesis> {
     let mut stats = Stats {
         edge_sets,
@@ -285,18 +325,22 @@ fn answer(
     // Distinct edge sets of the polygon: with `reachable_only` two pieces of one edge are
     // two searched sets but one edge set, of which the better grasp is kept.
     let mut grasps: Vec<Grasp> = Vec::new();
+    let mut chosen: Vec<([usize; 4], f64)> = Vec::new();
     let mut seen: Vec<Vec<usize>> = Vec::new();
-    for &(_, set, tau) in &ranked {
+    for &(q, set, tau) in &ranked {
         if grasps.len() == rules.top {
             break;
         }
         let g = grasp(set, tau)?;
         let edges: Vec<usize> = g.contacts.iter().map(|c| c.edge).collect();
         if !seen.contains(&edges) {
+            chosen.push((padded(&edges), q));
             seen.push(edges);
             grasps.push(g);
         }
     }
+    // Each grasp's own bound: the boxes left of every searched set on its polygon edges.
+    let (own, rest) = outcome.group_bounds(&chosen, key);
     let best = found
         .best_at
         .map(|(set, tau)| grasp(set, tau))
@@ -308,6 +352,20 @@ fn answer(
     } else {
         0.0
     };
+    let finished = !outcome.timed_out && !outcome.box_limit;
+    for (g, b) in grasps.iter_mut().zip(own) {
+        g.upper_bound = b.max(g.quality);
+        // Within the tolerance of its own bound and of every edge set left out.
+        g.certified = finished && g.quality >= (1.0 - rules.tolerance) * g.upper_bound.max(rest);
+    }
+    let best = best.map(|mut b| {
+        b.certified = finished && b.quality >= (1.0 - rules.tolerance) * upper_bound;
+        b.upper_bound = match grasps.first() {
+            Some(first) if first.contacts == b.contacts => first.upper_bound,
+            _ => upper_bound,
+        };
+        b
+    });
     stats.seconds = start.elapsed().as_secs_f64();
     let fingers = rules.fingers;
     let kind = if rules.mu > 0.0 {
