@@ -26,8 +26,14 @@ def test_square_is_certified_and_its_contacts_give_its_quality():
         assert 0.05 - 1e-12 <= x["t"] <= 0.95 + 1e-12  # unit edges: t is the distance
     assert len(a.grasps) <= 3
     assert a.grasps[0]["quality"] == a.quality
-    # Only the first of the top grasps is certified; each names its edge set, all distinct.
-    assert [g["certified"] for g in a.grasps] == [True] + [False] * (len(a.grasps) - 1)
+    # The first is certified; a later one is when its Q is within the tolerance of its own
+    # bound and of every edge set left out (docs/synthesis.md, "Top k"). Each names its edge
+    # set, all distinct, and its own bound.
+    assert a.grasps[0]["certified"] is True
+    for g in a.grasps:
+        assert g["quality"] <= g["upper_bound"] <= a.upper_bound
+        if g["certified"]:
+            assert g["quality"] >= (1 - 1e-3) * g["upper_bound"]
     sets = [tuple(g["edges"]) for g in a.grasps]
     assert len(set(sets)) == len(sets)
     for edges, g in zip(sets, a.grasps, strict=True):
@@ -151,3 +157,44 @@ def test_cli_plot_writes_the_figure(tmp_path):
         check=False,
     )
     assert bad.returncode == 2 and "--plot" in bad.stderr and bad.stdout == ""
+
+
+C_SHAPE = [[0, 0], [4, 0], [4, 1], [1, 1], [1, 3], [4, 3], [4, 4], [0, 4]]
+
+
+def test_reachable_only_on_a_c_keeps_every_contact_reachable():
+    a = grasp2d.synthesize(C_SHAPE, margin=0.05, reachable_only=True, top=3)
+    assert a.certified
+    for g in a.grasps:
+        assert all(c["reachable"] for c in g["contacts"])
+        # The floor (edge 2) and the ceiling (edge 4) of the cavity face each other.
+        assert not {2, 4} & set(g["edges"])
+    free = grasp2d.synthesize(C_SHAPE, margin=0.05)
+    assert free.upper_bound >= a.quality
+    # Each contact's flag is the polygon's own reachability test (grasp2d.check's).
+    c = grasp2d.check(polygon=C_SHAPE, contacts=[(x["edge"], x["t"]) for x in free.contacts])
+    assert [k.reachable for k in c.contacts] == [x["reachable"] for x in free.contacts]
+
+
+def test_reachable_only_on_a_convex_polygon_changes_nothing():
+    a = grasp2d.synthesize(SQUARE, margin=0.05).to_dict()
+    b = grasp2d.synthesize(SQUARE, margin=0.05, reachable_only=True).to_dict()
+    for d in (a, b):
+        d.pop("stats")
+        d.pop("trace")
+    assert a == b
+
+
+@pytest.mark.parametrize("value", [1, "yes", [True]])
+def test_reachable_only_must_be_a_bool(value):
+    with pytest.raises(grasp2d.Grasp2dError) as e:
+        grasp2d.synthesize(SQUARE, reachable_only=value)
+    assert e.value.field == "reachable_only"
+
+
+def test_cli_reachable_only_bad_value_exits_2():
+    doc = json.dumps({"polygon": C_SHAPE, "reachable_only": "no"})
+    r = subprocess.run([sys.executable, "-m", "grasp2d", "synthesize", "-"], input=doc,
+                       capture_output=True, text=True, check=False)
+    assert r.returncode == 2 and r.stdout == ""
+    assert "reachable_only" in r.stderr

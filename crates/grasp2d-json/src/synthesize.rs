@@ -1,20 +1,22 @@
 //! `grasp2d synthesize`: documents for [`grasp2d::synthesis`].
 //!
 //! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "fingers": 2|3|4 (4), "mu": 0,
-//! "lambda"?: 1, "margin": 0, "tolerance": 1e-3, "top": 1, "time_limit"?: seconds}`. With
+//! "lambda"?: 1, "margin": 0, "tolerance": 1e-3, "top": 1, "time_limit"?: seconds,
+//! "reachable_only": false}` (true: only the reachable parts of the edges are searched). With
 //! `mu` > 0 each contact gives two primitive wrenches (the physical convention); two or three
 //! frictionless fingers are an answer with quality 0 and the reason.
 //! The answer: `quality`, `upper_bound`, `gap`, `certified`, `contacts` (`edge`, `t`, `point`,
-//! `tau`), `wrenches`, `grasps` (the `top` best on distinct edge sets, each with `edges`,
-//! `quality`, `certified`, `contacts`, `wrenches`), `stats`, `trace`
-//! (`[seconds, lower, upper]` rows: the bounds against time), and `reason` when the quality
-//! is 0.
+//! `tau`, `reachable`), `wrenches`, `grasps` (the `top` best on distinct edge sets, each
+//! with `edges`, `quality`, `upper_bound` (its edge set's own), `certified`, `contacts`,
+//! `wrenches`), `stats`, `trace` (`[seconds, lower, upper]` rows: the bounds against time),
+//! and `reason` when the quality is 0.
 
 use crate::contacts::read_mu;
 use crate::fields::{only_keys, optional_number, out, shown};
 use crate::units::read_lambda;
 use grasp2d::error::{Error, Result};
-use grasp2d::synthesis::{synthesize_cancellable, Contact, Grasp, Rules};
+use grasp2d::synthesis::progress::{Progress, IGNORED};
+use grasp2d::synthesis::{synthesize_observed, Contact, Grasp, Rules};
 use serde_json::{json, Map, Value};
 use std::sync::atomic::AtomicBool;
 
@@ -28,6 +30,7 @@ const KEYS: &[&str] = &[
     "tolerance",
     "top",
     "time_limit",
+    "reachable_only",
 ];
 
 /// Largest `top` accepted.
@@ -47,17 +50,17 @@ fn integer(map: &Map<String, Value>, key: &str, lo: u64, hi: u64) -> Result<Opti
 }
 
 fn contact(c: &Contact) -> Value {
-    json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau)})
+    json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau), "reachable": c.reachable})
 }
 
-/// One of `grasps`: its edge set, its Q and contacts, and `certified` — true only for the
-/// first, when the answer is certified; the others are the best found on their edge sets,
-/// not proved optimal there (docs/synthesis.md).
-fn grasp(g: &Grasp, certified: bool) -> Value {
+/// One of `grasps`: its edge set, its Q, its set's own upper bound, `certified` (Q within the
+/// tolerance of the answer's upper bound: docs/synthesis.md, "Top k") and contacts.
+fn grasp(g: &Grasp) -> Value {
     json!({
         "edges": g.contacts.iter().map(|c| c.edge).collect::<Vec<_>>(),
         "quality": out(g.quality),
-        "certified": certified,
+        "upper_bound": out(g.upper_bound),
+        "certified": g.certified,
         "contacts": g.contacts.iter().map(contact).collect::<Vec<_>>(),
         "wrenches": g.wrenches.iter().map(|w| w.map(out).to_vec()).collect::<Vec<_>>(),
     })
@@ -70,6 +73,15 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
 
 /// [`solve_document`], stopping with `Error::Interrupted` once `cancel` is set.
 pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Value> {
+    solve_document_observed(doc, cancel, &IGNORED)
+}
+
+/// [`solve_document_cancellable`], writing the search's state to `progress` as it runs.
+pub fn solve_document_observed(
+    doc: &Value,
+    cancel: &AtomicBool,
+    progress: &Progress,
+) -> Result<Value> {
     let map = crate::fields::object(doc, "")?;
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
@@ -91,7 +103,8 @@ pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Va
         rules.top = k as usize;
     }
     rules.time_limit = optional_number(map, "time_limit", "")?;
-    let a = synthesize_cancellable(&poly, &rules, cancel)?;
+    rules.reachable_only = crate::regions::read_bool(map, "reachable_only")?;
+    let a = synthesize_observed(&poly, &rules, cancel, progress)?;
     let (contacts, wrenches) = match &a.best {
         Some(g) => (
             g.contacts.iter().map(contact).collect::<Vec<_>>(),
@@ -110,12 +123,7 @@ pub fn solve_document_cancellable(doc: &Value, cancel: &AtomicBool) -> Result<Va
         "certified": a.certified,
         "contacts": contacts,
         "wrenches": wrenches,
-        "grasps": a
-            .grasps
-            .iter()
-            .enumerate()
-            .map(|(i, g)| grasp(g, i == 0 && a.certified))
-            .collect::<Vec<_>>(),
+        "grasps": a.grasps.iter().map(grasp).collect::<Vec<_>>(),
         "stats": {
             "edge_sets": s.edge_sets,
             "pruned_by_bound": s.pruned_by_bound,
