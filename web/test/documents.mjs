@@ -37,5 +37,5 @@ export const BAD = [
   ["regions", JSON.stringify({ ...P, mu: -1, edges: [0, 4, 6] })],
   ["polygon", '{"polygon": [[0, 0], [1, 1], [0, 0]]}'],
   ["polygon", '{"polygon": "POLYGON ((0 0, 1 0, \u001b[31m"}'],
-  ["synthesize", JSON.stringify({ ...P, fingers: 3 })],
+  ["synthesize", JSON.stringify({ ...P, fingers: 5 })],
 ];
