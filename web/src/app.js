@@ -5,6 +5,8 @@ import grasp2d from "./grasp2d.js";
 import { boundary, nearest, along } from "./geometry.js";
 import { ObjectView } from "./view.js";
 import { drawChart } from "./chart.js";
+import { polygonFromSvg } from "./svg.js";
+import { runInWorker, warm } from "./background.js";
 
 // The papers' octagon (crates/grasp2d/src/examples.rs, PAPER_VERTICES; centre of mass at the
 // origin) with the README's geometric example: fingers on E0, E4, E6, the fourth on E5.
@@ -30,9 +32,12 @@ const state = {
   answers: {},
   regionsKey: null,
   timings: [],
+  busyTimings: [],
   lambda: "auto",
+  sketch: null,
 };
 let view;
+let job = null;
 
 function call(command, doc) {
   return JSON.parse(grasp2d.run(command, JSON.stringify(doc)));
@@ -152,17 +157,22 @@ function moveFinger(i, contact) {
   state.fingers[i] = contact;
   update();
   const ms = performance.now() - t0;
-  state.timings.push(ms);
-  const sorted = [...state.timings].sort((a, b) => a - b);
-  const median = sorted[Math.floor(sorted.length / 2)];
-  const max = sorted[sorted.length - 1];
-  $("timing").textContent = `event (solve + redraw): ${ms.toFixed(2)} ms; median ${median.toFixed(2)} ms, ` +
-    `max ${max.toFixed(2)} ms over ${sorted.length}`;
   const out = $("readout");
+  const stats = (list, prefix) => {
+    list.push(ms);
+    const sorted = [...list].sort((a, b) => a - b);
+    const median = sorted[Math.floor(sorted.length / 2)];
+    const max = sorted[sorted.length - 1];
+    out.dataset[`${prefix}Count`] = String(sorted.length);
+    out.dataset[`${prefix}MedianMs`] = median.toFixed(3);
+    out.dataset[`${prefix}MaxMs`] = max.toFixed(3);
+    return `median ${median.toFixed(2)} ms, max ${max.toFixed(2)} ms over ${sorted.length}`;
+  };
+  const all = stats(state.timings, "event");
+  // The events during a synthesis in the worker, apart (reset when one starts).
+  const busy = job ? `; during synthesis: ${stats(state.busyTimings, "busyEvent")}` : "";
+  $("timing").textContent = `event (solve + redraw): ${ms.toFixed(2)} ms; ${all}${busy}`;
   out.dataset.eventMs = ms.toFixed(3);
-  out.dataset.eventCount = String(sorted.length);
-  out.dataset.eventMedianMs = median.toFixed(3);
-  out.dataset.eventMaxMs = max.toFixed(3);
 }
 
 function fillEdgeSelect() {
@@ -185,6 +195,9 @@ function loadPolygon(doc, fingers = null, fourthEdge = null) {
   state.regionsKey = null;
   view.setBoundary(state.b);
   fillEdgeSelect();
+  const out = $("readout");
+  out.dataset.polygon = JSON.stringify({ polygon: state.b.vertices, center_of_mass: state.b.com });
+  out.dataset.area = String(answer.area);
   update();
 }
 
@@ -210,34 +223,125 @@ function tryLoad(text) {
   }
 }
 
+/** A dropped or chosen file: SVG (by name, type or content), else JSON or WKT text. */
+async function loadFile(file) {
+  const text = await file.text();
+  const isSvg = /\.svg$/i.test(file.name) || file.type === "image/svg+xml" || /^\s*(<\?xml|<svg|<!--)/.test(text);
+  if (!isSvg) {
+    tryLoad(text);
+    return;
+  }
+  try {
+    const svg = polygonFromSvg(text);
+    loadPolygon({ polygon: svg.polygon });
+    setStatus(`${file.name}: the largest of ${svg.shapes} closed shape(s), a <${svg.shape}>, flattened to ` +
+      `${fmt(svg.tolerance, 2)} u, y flipped (SVG's y runs down): ${state.b.edges.length} edges`);
+  } catch (e) {
+    setStatus(`${file.name}: ${e.message}`, true);
+  }
+}
+
+function setMode(mode) {
+  state.mode = mode;
+  $(`mode-${mode}`).checked = true;
+  document.body.dataset.mode = mode;
+}
+
+/** Apply synthesize's answer: the fingers at its contacts (and the fourth finger's edge). */
+function applySynthesis(a, doc, ms) {
+  const friction = doc.fingers === 3;
+  const out = $("readout");
+  if (!a.contacts || a.contacts.length !== (friction ? 3 : 4)) {
+    setStatus(`synthesize: ${a.reason || "no grasp"} (${ms.toFixed(0)} ms)`);
+    return;
+  }
+  if (friction) {
+    setMode("friction");
+    state.mu = doc.mu;
+    $("mu").value = String(doc.mu);
+    $("mu-value").textContent = doc.mu.toFixed(2);
+  } else {
+    setMode("frictionless");
+  }
+  state.fingers = a.contacts.slice(0, 3).map((c) => ({ edge: c.edge, t: c.t }));
+  if (!friction) {
+    state.fourthEdge = a.contacts[3].edge;
+    $("fourth-edge").value = String(state.fourthEdge);
+  }
+  update();
+  setStatus(`synthesize${friction ? ` (3 fingers, μ = ${doc.mu.toFixed(2)})` : ""}: Q = ${fmt(a.quality)} × F ` +
+    `(bound ${fmt(a.upper_bound)}, ${a.certified ? "certified" : "not certified"}, gap ${fmt(a.gap, 2)}) ` +
+    `in ${ms.toFixed(0)} ms`);
+  out.dataset.synthesizedQ = String(a.quality);
+  out.dataset.synthesizedContacts = JSON.stringify(a.contacts.map(({ edge, t }) => ({ edge, t })));
+}
+
+/** Synthesize in the worker (the page stays live): four frictionless fingers, or three with
+ * friction μ in friction mode; the elapsed time ticks in the status line; Cancel terminates it. */
 function synthesize() {
-  setStatus("synthesizing…");
+  if (job) return;
+  const friction = state.mode === "friction";
+  const limit = Number($("time-limit").value);
+  const doc = { ...polygonDoc(), time_limit: limit > 0 ? limit : 30 };
+  if (friction) Object.assign(doc, { fingers: 3, mu: state.mu });
+  const out = $("readout");
+  delete out.dataset.synthesizedQ;
+  delete out.dataset.synthesizedContacts;
+  out.dataset.synthesizing = "true";
+  state.busyTimings = [];
+  const t0 = performance.now();
+  const b = state.b;
+  job = runInWorker("synthesize", JSON.stringify(doc));
   $("synthesize").disabled = true;
-  // Let the status paint before the (blocking) search.
-  setTimeout(() => {
-    try {
-      const t0 = performance.now();
-      const a = call("synthesize", { ...polygonDoc(), time_limit: 30 });
-      const ms = performance.now() - t0;
-      if (!a.contacts || a.contacts.length !== 4) {
-        setStatus(`synthesize: ${a.reason || "no grasp"}`);
-      } else {
-        state.mode = "frictionless";
-        $("mode-frictionless").checked = true;
-        state.fingers = a.contacts.slice(0, 3).map((c) => ({ edge: c.edge, t: c.t }));
-        state.fourthEdge = a.contacts[3].edge;
-        $("fourth-edge").value = String(state.fourthEdge);
-        update();
-        setStatus(`synthesize: Q = ${fmt(a.quality)} × F (bound ${fmt(a.upper_bound)}, ` +
-          `${a.certified ? "certified" : "not certified"}, gap ${fmt(a.gap, 2)}) in ${ms.toFixed(0)} ms`);
-        $("readout").dataset.synthesizedQ = String(a.quality);
-      }
-    } catch (e) {
-      setStatus(e.message, true);
-    } finally {
-      $("synthesize").disabled = false;
-    }
-  }, 20);
+  $("cancel").hidden = false;
+  const label = friction ? `synthesizing (3 fingers, μ = ${state.mu.toFixed(2)})` : "synthesizing (4 frictionless fingers)";
+  const elapsed = () => ((performance.now() - t0) / 1000).toFixed(1);
+  const tick = () => setStatus(`${label}… ${elapsed()} s (the page stays live; Cancel stops it)`);
+  tick();
+  const timer = setInterval(tick, 100);
+  job.answer.then(
+    (text) => {
+      if (state.b !== b) setStatus("synthesize: the polygon changed meanwhile; its answer is dropped");
+      else applySynthesis(JSON.parse(text), doc, performance.now() - t0);
+    },
+    (e) => setStatus(e.cancelled ? `synthesize cancelled after ${elapsed()} s` : e.message, !e.cancelled),
+  ).finally(() => {
+    clearInterval(timer);
+    job = null;
+    delete out.dataset.synthesizing;
+    $("synthesize").disabled = false;
+    $("cancel").hidden = true;
+  });
+}
+
+/** Draw mode: clicks add vertices, double-click or Enter closes, Escape cancels. */
+function startDrawing() {
+  state.sketch = [];
+  document.body.classList.add("drawing");
+  $("draw").setAttribute("aria-pressed", "true");
+  setStatus("Draw: click to add vertices; double-click or Enter closes the polygon, Escape cancels");
+}
+
+function stopDrawing() {
+  state.sketch = null;
+  view.drawSketch([]);
+  document.body.classList.remove("drawing");
+  $("draw").setAttribute("aria-pressed", "false");
+}
+
+function finishDrawing() {
+  const points = state.sketch.map((p) => view.toWorld(p));
+  stopDrawing();
+  if (points.length < 3) {
+    setStatus(`draw: a polygon needs at least 3 vertices (${points.length} clicked)`, true);
+    return;
+  }
+  try {
+    loadPolygon({ polygon: points });
+    setStatus(`drew a polygon of ${state.b.edges.length} edges`);
+  } catch (e) {
+    setStatus(e.message, true);
+  }
 }
 
 /** Friction: each finger to the middle of its independent region (best grasp): force closure
@@ -287,8 +391,7 @@ function wire() {
   });
   for (const id of ["mode-frictionless", "mode-friction"]) {
     $(id).addEventListener("change", (ev) => {
-      state.mode = ev.target.value;
-      document.body.dataset.mode = state.mode;
+      setMode(ev.target.value);
       update();
     });
   }
@@ -298,6 +401,36 @@ function wire() {
     update();
   });
   $("synthesize").addEventListener("click", synthesize);
+  $("cancel").addEventListener("click", () => job && job.cancel());
+  $("draw").addEventListener("click", () => (state.sketch ? stopDrawing() : startDrawing()));
+  svg.addEventListener("click", (ev) => {
+    if (!state.sketch) return;
+    const p = new DOMPoint(ev.clientX, ev.clientY).matrixTransform(svg.getScreenCTM().inverse());
+    const last = state.sketch[state.sketch.length - 1];
+    // The second click of a double-click adds nothing.
+    if (last && Math.hypot(p.x - last[0], p.y - last[1]) < 3) return;
+    state.sketch.push([p.x, p.y]);
+    view.drawSketch(state.sketch);
+  });
+  svg.addEventListener("dblclick", (ev) => {
+    if (!state.sketch) return;
+    ev.preventDefault();
+    finishDrawing();
+  });
+  document.addEventListener("keydown", (ev) => {
+    if (!state.sketch) return;
+    if (ev.key === "Enter") {
+      ev.preventDefault();
+      finishDrawing();
+    } else if (ev.key === "Escape") {
+      stopDrawing();
+      setStatus("draw: cancelled");
+    }
+  });
+  $("file").addEventListener("change", (ev) => {
+    const file = ev.target.files[0];
+    if (file) loadFile(file).finally(() => ($("file").value = ""));
+  });
   $("into-regions").addEventListener("click", intoRegions);
   $("load").addEventListener("click", () => tryLoad($("polygon-text").value));
   $("reset").addEventListener("click", () => {
@@ -314,7 +447,7 @@ function wire() {
     ev.preventDefault();
     drop.classList.remove("drop");
     const file = ev.dataTransfer.files[0];
-    if (file) tryLoad(await file.text());
+    if (file) await loadFile(file);
   });
 }
 
@@ -330,6 +463,7 @@ async function main() {
   document.body.dataset.mode = state.mode;
   loadPolygon(OCTAGON, state.fingers, state.fourthEdge);
   $("version").textContent = `grasp2d ${grasp2d.version()} · WebAssembly ready in ${grasp2d.loadMs.toFixed(0)} ms`;
+  warm();
   document.body.dataset.ready = "true";
 }
 

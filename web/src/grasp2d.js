@@ -29,10 +29,22 @@ const api = {
   /** Milliseconds from this script's start to the module being ready (performance.now()). */
   loadMs: null,
   ready: null,
+  /** The compiled WebAssembly.Module (after ready), for a second instance in a worker. */
+  module: null,
 };
 
 const t0 = performance.now();
-api.ready = init({ module_or_path: new URL("grasp2d_wasm_bg.wasm", import.meta.url) }).then(() => {
+/** The module compiled once; the page's instance and the workers' are made from it. */
+async function compile() {
+  const url = new URL("grasp2d_wasm_bg.wasm", import.meta.url);
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`grasp2d: error: ${url}: HTTP ${response.status}`);
+  return WebAssembly.compile(await response.arrayBuffer());
+}
+
+api.ready = compile().then(async (module) => {
+  await init({ module_or_path: module });
+  api.module = module;
   started = true;
   api.loadMs = performance.now() - t0;
   return api;

@@ -25,6 +25,7 @@ export class ObjectView {
     this.base = el("g", { class: "base" }, svg);
     this.layer = el("g", { class: "layer" }, svg);
     this.fingerLayer = el("g", { class: "fingers" }, svg);
+    this.sketchLayer = el("g", { class: "sketch" }, svg);
     this.fingers = [];
   }
 
@@ -87,6 +88,21 @@ export class ObjectView {
     line.setAttribute("x2", "0");
     line.setAttribute("y2", "0");
     g.setAttribute("aria-valuetext", `edge ${contact.edge}, t = ${contact.t.toFixed(3)}`);
+  }
+
+  /** Draw mode: the vertices clicked so far (screen coordinates of the view) and the edge
+   * that would close them. */
+  drawSketch(points) {
+    const L = this.sketchLayer;
+    L.replaceChildren();
+    if (!points.length) return;
+    const pts = points.map((p) => p.map(f3).join(",")).join(" ");
+    el("polyline", { points: pts, class: "sketch-line" }, L);
+    if (points.length > 2) {
+      const [a, b] = [points[points.length - 1], points[0]];
+      el("line", { x1: f3(a[0]), y1: f3(a[1]), x2: f3(b[0]), y2: f3(b[1]), class: "sketch-close" }, L);
+    }
+    for (const p of points) el("circle", { cx: f3(p[0]), cy: f3(p[1]), r: 4, class: "sketch-vertex" }, L);
   }
 
   /** Redraw the changing layer from the state and the answers. */

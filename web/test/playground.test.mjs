@@ -314,6 +314,199 @@ test("a pasted WKT polygon is loaded, cleaned and solved", async () => {
   await assertShownQuality(OCTAGON, [0, 0]);
 });
 
+test("friction mode: synthesize three fingers with μ from the slider, cones on the result", async () => {
+  await page.check("#mode-friction");
+  const s0 = await shown();
+  assert.ok(Math.abs(Number(s0.mu) - 0.5) < 1e-9, `μ = ${s0.mu}`);
+  await page.click("#synthesize");
+  await page.waitForFunction(() => document.getElementById("readout").dataset.synthesizedQ, null, { timeout: 120_000 });
+  const s = await shown();
+  assert.equal(s.mode, "friction");
+  const doc = { polygon: OCTAGON, center_of_mass: [0, 0], lambda: JSON.parse(s.lambda), time_limit: 30, fingers: 3, mu: 0.5 };
+  const a = nativeAnswer("synthesize", doc);
+  assertClose(Number(s.synthesizedQ), a.quality, "synthesized Q (friction)");
+  const contacts = JSON.parse(s.synthesizedContacts);
+  assert.equal(contacts.length, 3);
+  contacts.forEach((c, k) => {
+    assert.equal(c.edge, a.contacts[k].edge);
+    assertClose(c.t, a.contacts[k].t, `contact ${k} t`);
+  });
+  // The fingers sit at the contacts; check (exact) agrees they are force closure.
+  const c = nativeAnswer("check", { polygon: OCTAGON, center_of_mass: [0, 0], lambda: JSON.parse(s.lambda), mu: 0.5, contacts: JSON.parse(s.fingers) });
+  assert.equal(c.force_closure, true);
+  assert.equal(s.forceClosure, "true");
+  assertClose(JSON.parse(s.q), c.quality, "shown Q at the synthesized grasp");
+  assert.ok(c.quality >= a.quality - 1e-9);
+  assert.equal(await page.locator(".layer path.cone").count(), 3);
+  assert.match(await page.textContent("#status"), /synthesize \(3 fingers, μ = 0\.50\): Q = /);
+  await page.click("#reset");
+  await page.check("#mode-frictionless");
+});
+
+// A rectangle 60 × 60 with one corner rounded (radius 20, an arc), scaled by 2 and moved by
+// nested transforms, beside a smaller rect and an open path (neither is taken).
+const SVG_SHAPE = `<?xml version="1.0"?>
+<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200" width="200" height="200">
+  <rect x="150" y="150" width="10" height="10"/>
+  <path d="M0 0 L100 100" stroke="black"/>
+  <g transform="translate(20 30)"><path transform="scale(2)" d="M0 0 H60 V40 A20 20 0 0 1 40 60 H0 Z"/></g>
+</svg>`;
+const SVG_AREA = 4 * (60 * 60 - 20 * 20 + Math.PI * 20 * 20 / 4);
+const SVG_PERIMETER = 2 * (60 + 40 + Math.PI * 20 / 2 + 40 + 60);
+
+/** The loaded polygon against the SVG shape: area within the flattening tolerance, y flipped. */
+async function assertSvgLoaded(where) {
+  const s = await shown();
+  const doc = JSON.parse(s.polygon);
+  const area = Number(s.area);
+  // Chords of a convex outline cut inside it, each by at most the tolerance: the polygon's
+  // area is below the exact one by at most perimeter × tolerance.
+  const tol = 1e-3 * Math.hypot(60, 60) * 2;
+  assert.ok(area <= SVG_AREA + 1e-9 && area >= SVG_AREA - SVG_PERIMETER * tol,
+    `${where}: area ${area} vs exact ${SVG_AREA} (tolerance ${tol})`);
+  assert.ok(doc.polygon.length > 8, `${where}: the arc is flattened (${doc.polygon.length} vertices)`);
+  // x = 20 + 2x', y = −(30 + 2y'): the transforms applied, y flipped (to the browser's SVG
+  // geometry, which is single precision: 1e-3 here).
+  const e = 1e-3;
+  for (const [x, y] of doc.polygon) {
+    assert.ok(x >= 20 - e && x <= 140 + e && y <= -30 + e && y >= -150 - e, `${where}: vertex ${x}, ${y}`);
+  }
+  assert.match(await page.textContent("#status"), /a <path>, flattened to .* y flipped/);
+  // The polygon command answered the area; the shown Q is the native Q on the cleaned polygon.
+  const p = nativeAnswer("polygon", { polygon: doc.polygon, center_of_mass: doc.center_of_mass });
+  assertClose(area, p.area, `${where}: area`);
+  await assertShownQuality(doc.polygon, doc.center_of_mass);
+  report.svgArea = { browser: area, exact: SVG_AREA, vertices: doc.polygon.length };
+}
+
+async function dropFile(name, type, text) {
+  await page.evaluate(([n, t, x]) => {
+    const dt = new DataTransfer();
+    dt.items.add(new File([x], n, { type: t }));
+    document.getElementById("object-pane").dispatchEvent(new DragEvent("drop", { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, [name, type, text]);
+}
+
+test("an SVG file (chosen or dropped) is flattened by the browser's SVG engine and loaded", async () => {
+  await page.setInputFiles("#file", { name: "rounded.svg", mimeType: "image/svg+xml", buffer: Buffer.from(SVG_SHAPE) });
+  await page.waitForFunction(() => /rounded\.svg/.test(document.getElementById("status").textContent));
+  await assertSvgLoaded("chosen");
+  await page.click("#reset");
+  await dropFile("rounded.svg", "image/svg+xml", SVG_SHAPE);
+  await page.waitForFunction(() => /rounded\.svg/.test(document.getElementById("status").textContent));
+  await assertSvgLoaded("dropped");
+  // The fourth finger on the last edge (the left side), where this grasp closes.
+  const edges = await page.$$eval("#fourth-edge option", (os) => os.map((o) => o.value));
+  await page.selectOption("#fourth-edge", edges[edges.length - 1]);
+  await screenshot("playground-svg");
+  // A polygon JSON file dropped; an SVG with no closed shape refused.
+  await dropFile("l.json", "application/json", JSON.stringify({ polygon: [[0, 0], [3, 0], [3, 1], [0, 1]], center_of_mass: [1, 0.5] }));
+  await page.waitForFunction(() => /loaded a polygon of 4 edges/.test(document.getElementById("status").textContent));
+  const s = await shown();
+  assert.equal(Number(s.area), 3);
+  assert.deepEqual(JSON.parse(s.polygon).center_of_mass, [1, 0.5]);
+  await assertShownQuality([[0, 0], [3, 0], [3, 1], [0, 1]], [1, 0.5]);
+  await page.setInputFiles("#file", { name: "open.svg", mimeType: "image/svg+xml",
+    buffer: Buffer.from('<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0 L10 10 L0 10"/></svg>') });
+  await page.waitForFunction(() => /open\.svg/.test(document.getElementById("status").textContent));
+  assert.match(await page.textContent("#status"), /open\.svg: svg: no closed shape/);
+  assert.equal((await shown()).polygon, s.polygon, "a refused file leaves the polygon");
+  await page.click("#reset");
+});
+
+test("draw mode: clicks add vertices, double-click closes, Enter closes, Escape cancels", async () => {
+  const box = await page.locator("#view").boundingBox();
+  const at = (fx, fy) => [box.x + fx * box.width, box.y + fy * box.height];
+  const octagon = (await shown()).polygon;
+  // Escape: nothing changes.
+  await page.click("#draw");
+  for (const [fx, fy] of [[0.2, 0.2], [0.8, 0.2]]) await page.mouse.click(...at(fx, fy));
+  assert.equal(await page.locator(".sketch circle").count(), 2);
+  await page.keyboard.press("Escape");
+  assert.match(await page.textContent("#status"), /draw: cancelled/);
+  assert.equal((await shown()).polygon, octagon);
+  assert.equal(await page.locator(".sketch circle").count(), 0);
+  // A self-crossing quadrilateral (a bow tie), closed with Enter: the polygon command's error.
+  await page.click("#draw");
+  for (const [fx, fy] of [[0.2, 0.2], [0.8, 0.8], [0.8, 0.2], [0.2, 0.8]]) await page.mouse.click(...at(fx, fy));
+  await page.keyboard.press("Enter");
+  assert.match(await page.textContent("#status"), /^grasp2d: error: polygon: is not simple/);
+  assert.equal(await page.$eval("#status", (el) => el.classList.contains("error")), true);
+  assert.equal((await shown()).polygon, octagon);
+  // A pentagon, closed with a double-click on its last vertex.
+  await page.click("#draw");
+  const pts = [[0.2, 0.75], [0.8, 0.75], [0.85, 0.4], [0.5, 0.15]];
+  for (const p of pts) await page.mouse.click(...at(...p));
+  await screenshot("playground-draw");
+  await page.mouse.dblclick(...at(0.15, 0.4));
+  assert.match(await page.textContent("#status"), /drew a polygon of 5 edges/);
+  const s = await shown();
+  const doc = JSON.parse(s.polygon);
+  assert.equal(doc.polygon.length, 5);
+  // The drawn polygon is the clicked one, in the previous view's units: y up (a click lower
+  // on the screen has the smaller y).
+  assert.ok(doc.polygon.every(([, y]) => Number.isFinite(y)));
+  const ys = doc.polygon.map(([, y]) => y);
+  assert.ok(Math.min(...ys) < Math.max(...ys));
+  await assertShownQuality(doc.polygon, doc.center_of_mass);
+  await page.click("#reset");
+});
+
+test("synthesize runs in a worker: a drag meanwhile updates Q; Cancel stops it", async () => {
+  // A regular 100-gon: millions of near-equal edge sets, so the search runs to its time limit.
+  const n = 100;
+  const poly = [...Array(n).keys()].map((k) => [Math.cos((2 * Math.PI * k) / n), Math.sin((2 * Math.PI * k) / n)]);
+  await page.fill("#polygon-text", JSON.stringify(poly));
+  await page.click("#load");
+  await page.fill("#time-limit", "20");
+  await page.click("#synthesize");
+  await page.waitForFunction(() => document.getElementById("readout").dataset.synthesizing === "true");
+  // Frame gaps on the main thread while the worker searches.
+  await page.evaluate(() => {
+    globalThis.frameGaps = [];
+    let last = performance.now();
+    const loop = (now) => {
+      globalThis.frameGaps.push(now - last);
+      last = now;
+      if (document.getElementById("readout").dataset.synthesizing) requestAnimationFrame(loop);
+    };
+    requestAnimationFrame(loop);
+  });
+  const before = (await shown()).fingers;
+  const box = await page.locator('[data-finger="1"] circle').boundingBox();
+  const [x, y] = [box.x + box.width / 2, box.y + box.height / 2];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x - 30, y + 90, { steps: 40 });
+  await page.mouse.up();
+  const s = await shown();
+  assert.equal(s.synthesizing, "true", "the search still runs after the drag");
+  assert.notEqual(s.fingers, before, "the finger moved during the synthesis");
+  assert.ok(Number(s.busyEventCount) >= 30, `events during the synthesis: ${s.busyEventCount}`);
+  await assertShownQuality(poly, null);
+  const gaps = await page.evaluate(() => globalThis.frameGaps.slice(1));
+  report.duringSynthesis = {
+    dragEvents: Number(s.busyEventCount), dragMedianMs: Number(s.busyEventMedianMs), dragMaxMs: Number(s.busyEventMaxMs),
+    frames: gaps.length, maxFrameGapMs: Number(Math.max(...gaps).toFixed(1)),
+  };
+  assert.match(await page.textContent("#status"), /synthesizing \(4 frictionless fingers\)… \d+\.\d s/);
+  await page.click("#cancel");
+  assert.match(await page.textContent("#status"), /synthesize cancelled after \d+\.\d s/);
+  assert.equal((await shown()).synthesizing, undefined);
+  assert.equal(await page.isEnabled("#synthesize"), true);
+  assert.equal(await page.isVisible("#cancel"), false);
+  // A fresh worker answers the next one: the octagon's, as the native CLI does.
+  await page.click("#reset");
+  await page.fill("#time-limit", "30");
+  await page.click("#synthesize");
+  await page.waitForFunction(() => document.getElementById("readout").dataset.synthesizedQ, null, { timeout: 120_000 });
+  const done = await shown();
+  const a = nativeAnswer("synthesize", { polygon: OCTAGON, center_of_mass: [0, 0], lambda: JSON.parse(done.lambda), time_limit: 30 });
+  assertClose(Number(done.synthesizedQ), a.quality, "synthesized Q after a cancel");
+  await page.fill("#time-limit", "30");
+  await page.click("#reset");
+});
+
 test("no console error, no page error, no request off 127.0.0.1", () => {
   assert.deepEqual(problems, []);
   assert.deepEqual(offsite, []);
