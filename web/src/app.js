@@ -185,6 +185,7 @@ function fillEdgeSelect() {
 function loadPolygon(doc, fingers = null, fourthEdge = null) {
   const { lambda = "auto", ...polygon } = doc;
   const answer = call("polygon", polygon);
+  if (state.sketch) stopDrawing(); // its vertices were in the old view's coordinates
   state.lambda = lambda;
   state.polygonAnswer = answer;
   state.b = boundary(answer);
@@ -319,7 +320,7 @@ function startDrawing() {
   state.sketch = [];
   document.body.classList.add("drawing");
   $("draw").setAttribute("aria-pressed", "true");
-  setStatus("Draw: click to add vertices; double-click or Enter closes the polygon, Escape cancels");
+  setStatus("Draw: click to add vertices; double-click, Enter or a click on the first vertex closes the polygon, Escape cancels");
 }
 
 function stopDrawing() {
@@ -406,9 +407,14 @@ function wire() {
   svg.addEventListener("click", (ev) => {
     if (!state.sketch) return;
     const p = new DOMPoint(ev.clientX, ev.clientY).matrixTransform(svg.getScreenCTM().inverse());
-    const last = state.sketch[state.sketch.length - 1];
-    // The second click of a double-click adds nothing.
+    const [first, last] = [state.sketch[0], state.sketch[state.sketch.length - 1]];
+    // The second click of a double-click adds nothing; a click on the first vertex closes
+    // (for touch, where there is no double-click or Enter).
     if (last && Math.hypot(p.x - last[0], p.y - last[1]) < 3) return;
+    if (state.sketch.length >= 3 && Math.hypot(p.x - first[0], p.y - first[1]) < 8) {
+      finishDrawing();
+      return;
+    }
     state.sketch.push([p.x, p.y]);
     view.drawSketch(state.sketch);
   });

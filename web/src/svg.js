@@ -8,6 +8,8 @@ const NS = "http://www.w3.org/2000/svg";
 export const SVG_TOLERANCE = 1e-3;
 
 const SHAPES = "path, polygon, rect, circle, ellipse";
+/** Containers whose shapes are templates, not drawn where they stand. */
+const NOT_DRAWN = "defs, clipPath, mask, symbol, pattern, marker";
 
 /** The first subpath of a path's `d` (up to its second moveto), and whether it is closed. */
 function firstSubpath(d) {
@@ -99,6 +101,7 @@ export function polygonFromSvg(text) {
     let best = null;
     let count = 0;
     for (const el of svg.querySelectorAll(SHAPES)) {
+      if (el.closest(NOT_DRAWN)) continue;
       let shape = el;
       if (el.localName === "path") {
         const sub = firstSubpath(el.getAttribute("d") || "");
@@ -108,10 +111,15 @@ export function polygonFromSvg(text) {
         if (el.getAttribute("transform")) shape.setAttribute("transform", el.getAttribute("transform"));
         el.parentNode.insertBefore(shape, el);
       }
-      const m = rootCTM.multiply(shape.getScreenCTM());
-      const box = shape.getBBox();
-      const tol = SVG_TOLERANCE * Math.hypot(box.width, box.height);
-      if (!(tol > 0)) continue;
+      // Shapes that are not rendered (in <defs>, <clipPath>, display: none) have no CTM.
+      const ctm = shape.getScreenCTM();
+      const box = ctm && shape.getBBox();
+      const tol = ctm ? SVG_TOLERANCE * Math.hypot(box.width, box.height) : 0;
+      if (!(tol > 0)) {
+        if (shape !== el) shape.remove();
+        continue;
+      }
+      const m = rootCTM.multiply(ctm);
       // Flattened in the shape's own units; its transform's largest scale bounds the error after.
       const local = corners(shape) ?? flatten(shape, tol);
       const pts = local.map(([x, y]) => {

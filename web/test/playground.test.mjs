@@ -344,9 +344,11 @@ test("friction mode: synthesize three fingers with μ from the slider, cones on 
 });
 
 // A rectangle 60 × 60 with one corner rounded (radius 20, an arc), scaled by 2 and moved by
-// nested transforms, beside a smaller rect and an open path (neither is taken).
+// nested transforms, beside a smaller rect, an open path and a larger rect in <defs> (none of
+// them is taken: too small, not closed, not rendered).
 const SVG_SHAPE = `<?xml version="1.0"?>
 <svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200" width="200" height="200">
+  <defs><rect id="unused" width="500" height="500"/></defs>
   <rect x="150" y="150" width="10" height="10"/>
   <path d="M0 0 L100 100" stroke="black"/>
   <g transform="translate(20 30)"><path transform="scale(2)" d="M0 0 H60 V40 A20 20 0 0 1 40 60 H0 Z"/></g>
@@ -414,7 +416,7 @@ test("an SVG file (chosen or dropped) is flattened by the browser's SVG engine a
   await page.click("#reset");
 });
 
-test("draw mode: clicks add vertices, double-click closes, Enter closes, Escape cancels", async () => {
+test("draw mode: clicks add vertices; double-click, Enter or the first vertex closes; Escape cancels", async () => {
   const box = await page.locator("#view").boundingBox();
   const at = (fx, fy) => [box.x + fx * box.width, box.y + fy * box.height];
   const octagon = (await shown()).polygon;
@@ -449,6 +451,11 @@ test("draw mode: clicks add vertices, double-click closes, Enter closes, Escape 
   const ys = doc.polygon.map(([, y]) => y);
   assert.ok(Math.min(...ys) < Math.max(...ys));
   await assertShownQuality(doc.polygon, doc.center_of_mass);
+  // A triangle closed by a click on its first vertex (touch has no double-click or Enter).
+  await page.click("#draw");
+  for (const p of [[0.3, 0.7], [0.7, 0.7], [0.5, 0.3], [0.3, 0.7]]) await page.mouse.click(...at(...p));
+  assert.match(await page.textContent("#status"), /drew a polygon of 3 edges/);
+  assert.equal(await page.getAttribute("#draw", "aria-pressed"), "false");
   await page.click("#reset");
 });
 
