@@ -510,6 +510,18 @@ test("synthesize runs in a worker: a drag meanwhile updates Q; Cancel stops it",
   const done = await shown();
   const a = nativeAnswer("synthesize", { polygon: OCTAGON, center_of_mass: [0, 0], lambda: JSON.parse(done.lambda), time_limit: 30 });
   assertClose(Number(done.synthesizedQ), a.quality, "synthesized Q after a cancel");
+  // The worker's instance answers and refuses as the CLI does (background.js, directly).
+  const [good, bad] = [GOOD.find(([c]) => c === "check"), BAD.find(([c]) => c === "synthesize")];
+  const w = await page.evaluate(async ([g, b]) => {
+    const { runInWorker } = await import("./background.js");
+    const answer = await runInWorker(g[0], JSON.stringify(g[1])).answer;
+    const error = await runInWorker(b[0], b[1]).answer.then(() => null, (e) => ({ message: e.message, name: e.name, status: e.status }));
+    return { answer, error };
+  }, [good, bad]);
+  const ng = native(good[0], JSON.stringify(good[1]));
+  assertClose(JSON.parse(w.answer), JSON.parse(ng.stdout), "the worker's check");
+  const nb = native(bad[0], bad[1]);
+  assert.deepEqual(w.error, { message: nb.stderr, name: "Grasp2dError", status: nb.status });
   await page.fill("#time-limit", "30");
   await page.click("#reset");
 });
