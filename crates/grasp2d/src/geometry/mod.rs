@@ -1,5 +1,6 @@
 //! The plain data of the plane and of wrench space, and the machinery that both papers use.
 //!
+//! * [`holes`] — holes of a polygon: the checks, the region's area and centre of mass;
 //! * [`point`] — points and vectors of the plane;
 //! * [`polygon`] — the object: vertices, edges, inward normals, torques (paper 000 §2.1);
 //! * [`wrench`] — points of wrench space (f_x, f_y, λτ) and the only 3-vector helpers;
@@ -11,6 +12,7 @@
 //! * [`reach`] — which contacts a finger can reach from outside (non-convex outlines);
 //! * [`units`] — the metric factor λ, fixed or 1/r_max (the unit of length drops out);
 
+pub mod holes;
 pub mod hull;
 pub mod outline;
 pub mod point;

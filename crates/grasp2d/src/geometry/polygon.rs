@@ -20,19 +20,32 @@ use std::f64::consts::TAU;
 pub use crate::geometry::point::Point;
 use crate::geometry::point::{cross, norm, sub};
 
-/// A validated simple polygon with its centre of mass.
+/// A validated simple polygon, possibly with holes, and its centre of mass.
+///
+/// Edges are numbered ring by ring: the exterior's edges first (edge `i` from exterior vertex
+/// `i` to `i + 1`), then each hole's in the order the holes are given, each hole's edges in the
+/// order of its vertices (docs/conventions.md, "Holes"). Every ring keeps the order it was
+/// given in; each ring's orientation is detected so that every inward normal points into the
+/// material: into the exterior, and out of each hole.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Polygon {
     vertices: Vec<Point>,
+    holes: Vec<Vec<Point>>,
     center_of_mass: Point,
     counter_clockwise: bool,
+    holes_ccw: Vec<bool>,
+    /// `starts[r]`: the index of ring `r`'s first edge (ring 0 the exterior); one more entry,
+    /// the number of edges.
+    starts: Vec<usize>,
 }
 
-/// One edge of a [`Polygon`], from vertex `index` to vertex `index + 1`.
+/// One edge of a [`Polygon`], from vertex `index` to vertex `index + 1` of its ring.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Edge {
-    /// Index of the edge (and of its first vertex).
+    /// Index of the edge (and, on the exterior, of its first vertex).
     pub index: usize,
+    /// The ring the edge lies on: 0 for the exterior, `k + 1` for hole `k`.
+    pub ring: usize,
     /// First vertex.
     pub start: Point,
     /// Second vertex.
@@ -55,6 +68,48 @@ pub fn torque(p: Point, center: Point, alpha: f64) -> f64 {
     cross(sub(p, center), [alpha.cos(), alpha.sin()])
 }
 
+/// Check one ring (`name` is `polygon` or `polygon.holes[k]`; vertex fields `{name}[i]`) with
+/// tolerances from `extent` (the exterior's) and `min` (the corner its vertex grid starts at).
+pub(crate) fn check_ring(vertices: &[Point], name: &str, extent: f64, min: Point) -> Result<()> {
+    let n = vertices.len();
+    let len_tol = extent * VERTEX;
+    if let Some((i, j)) = first_repeated_vertex(vertices, len_tol, min) {
+        return Err(Error::invalid(
+            format!("{name}[{j}]"),
+            format!("repeats vertex {i} ({:?})", vertices[i]),
+        ));
+    }
+    for i in 0..n {
+        let prev = vertices[(i + n - 1) % n];
+        let cur = vertices[i];
+        let next = vertices[(i + 1) % n];
+        let a = sub(cur, prev);
+        let b = sub(next, cur);
+        if cross(a, b).abs() <= COLLINEAR * norm(a) * norm(b) {
+            return Err(Error::invalid(
+                format!("{name}[{i}]"),
+                "is collinear with its two neighbours (a folded-back corner: the boundary turns back on itself)",
+            ));
+        }
+    }
+    let area_eps = extent * extent * TOUCH;
+    // Boxes padded well beyond what `segments_intersect` counts as touching (√area_eps).
+    // The sweep clears simple polygons in O(n log n); when it flags a pair, the box sweep
+    // names the first pair of all.
+    if sweep_flags_an_intersection(vertices, area_eps) {
+        if let Some((i, j)) = first_intersecting_edges(vertices, area_eps, extent * 1e-10) {
+            return Err(Error::invalid(
+                name,
+                format!("is not simple: edge {i} intersects edge {j}"),
+            ));
+        }
+    }
+    if twice_signed_area(vertices).abs() <= extent * extent * VERTEX {
+        return Err(Error::invalid(name, "has zero area"));
+    }
+    Ok(())
+}
+
 impl Polygon {
     /// Validate `vertices` (clockwise or counter-clockwise) and build the polygon.
     ///
@@ -67,6 +122,20 @@ impl Polygon {
     /// away from the origin changes the answers only by the rounding of its coordinates
     /// (docs/robustness.md, "Far from the origin").
     pub fn new(vertices: Vec<Point>, center_of_mass: Option<Point>) -> Result<Self> {
+        Self::with_holes(vertices, Vec::new(), center_of_mass)
+    }
+
+    /// A polygon with holes: `exterior` as for [`Polygon::new`], and `holes`, each a ring
+    /// given clockwise or counter-clockwise and checked as the exterior is (errors name
+    /// `polygon.holes[k]` and `polygon.holes[k][i]`), and also: strictly inside the exterior,
+    /// outside every other hole, and touching neither the exterior nor another hole
+    /// ([`crate::geometry::holes`]). The centre of mass defaults to the centroid of the region
+    /// (the exterior's area minus the holes'), computed relative to exterior vertex 0.
+    pub fn with_holes(
+        vertices: Vec<Point>,
+        holes: Vec<Vec<Point>>,
+        center_of_mass: Option<Point>,
+    ) -> Result<Self> {
         let n = vertices.len();
         if n < 3 {
             return Err(Error::invalid(
@@ -99,40 +168,11 @@ impl Polygon {
         // coordinates: differences of nearby coordinates are exact (Sterbenz), so a polygon far
         // from the origin is as well resolved as its coordinates allow (docs/robustness.md,
         // "Far from the origin"). Vertices closer than this count as repeated.
-        let len_tol = extent * VERTEX;
-        if let Some((i, j)) = first_repeated_vertex(&vertices, len_tol, [min_x, min_y]) {
-            return Err(Error::invalid(
-                format!("polygon[{j}]"),
-                format!("repeats vertex {i} ({:?})", vertices[i]),
-            ));
-        }
-        for i in 0..n {
-            let prev = vertices[(i + n - 1) % n];
-            let cur = vertices[i];
-            let next = vertices[(i + 1) % n];
-            let a = sub(cur, prev);
-            let b = sub(next, cur);
-            if cross(a, b).abs() <= COLLINEAR * norm(a) * norm(b) {
-                return Err(Error::invalid(
-                    format!("polygon[{i}]"),
-                    "is collinear with its two neighbours (a folded-back corner: the boundary turns back on itself)",
-                ));
-            }
-        }
-        let area_eps = extent * extent * TOUCH;
-        // Boxes padded well beyond what `segments_intersect` counts as touching (√area_eps).
-        // The sweep clears simple polygons in O(n log n); when it flags a pair, the box sweep
-        // names the first pair of all.
-        if sweep_flags_an_intersection(&vertices, area_eps) {
-            if let Some((i, j)) = first_intersecting_edges(&vertices, area_eps, extent * 1e-10) {
-                return Err(Error::invalid(
-                    "polygon",
-                    format!("is not simple: edge {i} intersects edge {j}"),
-                ));
-            }
-        }
-        let twice_area = twice_signed_area(&vertices);
-        if twice_area.abs() <= extent * extent * VERTEX {
+        check_ring(&vertices, "polygon", extent, [min_x, min_y])?;
+        crate::geometry::holes::check_holes(&vertices, &holes, extent, [min_x, min_y])?;
+        let o = vertices[0];
+        let (twice_area, moment) = crate::geometry::holes::region_moments(&vertices, &holes, o);
+        if twice_area <= extent * extent * VERTEX {
             return Err(Error::invalid("polygon", "has zero area"));
         }
         let center_of_mass = match center_of_mass {
@@ -140,13 +180,61 @@ impl Polygon {
                 finite("center_of_mass[0]", c[0])?,
                 finite("center_of_mass[1]", c[1])?,
             ],
-            None => area_centroid(&vertices, twice_area),
+            None => [
+                o[0] + moment[0] / (3.0 * twice_area),
+                o[1] + moment[1] / (3.0 * twice_area),
+            ],
         };
+        let mut starts = vec![0, n];
+        for h in &holes {
+            starts.push(starts[starts.len() - 1] + h.len());
+        }
         Ok(Polygon {
+            counter_clockwise: twice_signed_area(&vertices) > 0.0,
+            holes_ccw: holes.iter().map(|h| twice_signed_area(h) > 0.0).collect(),
             vertices,
+            holes,
             center_of_mass,
-            counter_clockwise: twice_area > 0.0,
+            starts,
         })
+    }
+
+    /// The holes, each in the order given (empty for a polygon without holes).
+    pub fn holes(&self) -> &[Vec<Point>] {
+        &self.holes
+    }
+
+    /// The vertices of ring `r` (0 the exterior, `k + 1` hole `k`).
+    pub fn ring(&self, r: usize) -> &[Point] {
+        if r == 0 {
+            &self.vertices
+        } else {
+            &self.holes[r - 1]
+        }
+    }
+
+    /// The edge indices of ring `r`: `start..end`.
+    pub fn ring_edges(&self, r: usize) -> std::ops::Range<usize> {
+        self.starts[r]..self.starts[r + 1]
+    }
+
+    /// The ring edge `index` lies on, and its position on the ring.
+    fn locate(&self, index: usize) -> (usize, usize) {
+        let r = self.starts.partition_point(|&s| s <= index) - 1;
+        (r, index - self.starts[r])
+    }
+
+    /// The end points of edge `index` (taken modulo the number of edges), cheaply.
+    pub fn segment(&self, index: usize) -> (Point, Point) {
+        let (r, k) = self.locate(index % self.len());
+        let ring = self.ring(r);
+        (ring[k], ring[(k + 1) % ring.len()])
+    }
+
+    /// The edge that follows edge `index` on its ring.
+    pub fn next_edge(&self, index: usize) -> usize {
+        let (r, k) = self.locate(index % self.len());
+        self.starts[r] + (k + 1) % self.ring(r).len()
     }
 
     /// The vertices, in the order given.
@@ -154,9 +242,9 @@ impl Polygon {
         &self.vertices
     }
 
-    /// Number of vertices (= number of edges).
+    /// Number of edges (= of vertices, over all rings).
     pub fn len(&self) -> usize {
-        self.vertices.len()
+        self.starts[self.starts.len() - 1]
     }
 
     /// Always false: a polygon has at least three vertices.
@@ -169,19 +257,20 @@ impl Polygon {
         self.center_of_mass
     }
 
-    /// Whether the vertices were given counter-clockwise.
+    /// Whether the exterior's vertices were given counter-clockwise.
     pub fn is_counter_clockwise(&self) -> bool {
         self.counter_clockwise
     }
 
-    /// Unsigned area.
+    /// Unsigned area of the region (the exterior's minus the holes').
     pub fn area(&self) -> f64 {
-        0.5 * twice_signed_area(&self.vertices).abs()
+        0.5 * crate::geometry::holes::region_moments(&self.vertices, &self.holes, self.vertices[0])
+            .0
     }
 
     /// Edge `index` (from vertex `index` to `index + 1`); the error names `field`.
     pub fn edge_checked(&self, index: i64, field: &str) -> Result<Edge> {
-        let n = self.vertices.len();
+        let n = self.len();
         if index < 0 || index as usize >= n {
             return Err(Error::invalid(
                 field,
@@ -193,15 +282,22 @@ impl Polygon {
 
     /// Edge `index` (taken modulo the number of edges).
     pub fn edge(&self, index: usize) -> Edge {
-        let n = self.vertices.len();
-        let index = index % n;
-        let start = self.vertices[index];
-        let end = self.vertices[(index + 1) % n];
+        let index = index % self.len();
+        let (ring, k) = self.locate(index);
+        let vs = self.ring(ring);
+        let start = vs[k];
+        let end = vs[(k + 1) % vs.len()];
         let d = sub(end, start);
         let length = norm(d);
         let dir = [d[0] / length, d[1] / length];
-        // Interior is on the left of a counter-clockwise boundary, on the right of a clockwise one.
-        let inward = if self.counter_clockwise {
+        // The material is on the left of a counter-clockwise exterior, on the right of a
+        // clockwise one; a hole's material is on the other side of its ring.
+        let ccw = if ring == 0 {
+            self.counter_clockwise
+        } else {
+            !self.holes_ccw[ring - 1]
+        };
+        let inward = if ccw {
             [-dir[1], dir[0]]
         } else {
             [dir[1], -dir[0]]
@@ -210,6 +306,7 @@ impl Polygon {
         let c = self.center_of_mass;
         Edge {
             index,
+            ring,
             start,
             end,
             length,
@@ -222,10 +319,11 @@ impl Polygon {
 
     /// All edges, in order.
     pub fn edges(&self) -> Vec<Edge> {
-        (0..self.vertices.len()).map(|i| self.edge(i)).collect()
+        (0..self.len()).map(|i| self.edge(i)).collect()
     }
 
-    /// The larger side of the bounding box: the length scale of the polygon's tolerances.
+    /// The larger side of the exterior's bounding box (the holes lie inside it): the length
+    /// scale of the polygon's tolerances.
     pub fn extent(&self) -> f64 {
         let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
         for v in &self.vertices {
@@ -242,10 +340,9 @@ impl Polygon {
     /// there) is given as t = 0 on the edge that starts there, so that a vertex always has one
     /// answer. Ties between edges go to the lower index. O(n).
     pub fn nearest_edge(&self, p: Point) -> (usize, f64, f64) {
-        let n = self.vertices.len();
         let (mut best, mut best_t, mut best_d) = (0, 0.0, f64::INFINITY);
-        for i in 0..n {
-            let (a, b) = (self.vertices[i], self.vertices[(i + 1) % n]);
+        for i in 0..self.len() {
+            let (a, b) = self.segment(i);
             let d = sub(b, a);
             let w = sub(p, a);
             let t = ((w[0] * d[0] + w[1] * d[1]) / (d[0] * d[0] + d[1] * d[1])).clamp(0.0, 1.0);
@@ -255,7 +352,7 @@ impl Polygon {
             }
         }
         if best_t == 1.0 {
-            (best, best_t) = ((best + 1) % n, 0.0);
+            (best, best_t) = (self.next_edge(best), 0.0);
         }
         // + 0.0: a clamped −0.0 is written as 0.
         (best, best_t + 0.0, best_d)
@@ -286,7 +383,7 @@ impl Polygon {
 /// Twice the signed area (positive counter-clockwise), by the shoelace formula on the
 /// vertices minus vertex 0: the products are of the polygon's size, not of its coordinates',
 /// so nothing cancels when the polygon lies far from the origin.
-fn twice_signed_area(v: &[Point]) -> f64 {
+pub(crate) fn twice_signed_area(v: &[Point]) -> f64 {
     let o = v[0];
     let n = v.len();
     (0..n)
@@ -295,6 +392,7 @@ fn twice_signed_area(v: &[Point]) -> f64 {
 }
 
 /// The area centroid; `twice_area` is [`twice_signed_area`] of `v`.
+#[cfg(test)]
 fn area_centroid(v: &[Point], twice_area: f64) -> Point {
     let n = v.len();
     // Relative to the first vertex, like `twice_signed_area`: the moments are of the

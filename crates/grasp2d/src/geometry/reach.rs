@@ -25,36 +25,65 @@ fn outward(e: &Edge) -> [f64; 2] {
 
 /// The interval of edge `index`'s parameter that each other edge blocks (the projection of its
 /// part in front of the edge), unsorted; edges wholly behind the edge give none.
+///
+/// On the exterior, the part more than `REACH` × the extent in front blocks (the finger comes
+/// from far away). On a hole the finger is put down inside the hole and needs only room in
+/// front of the contact: the part within `REACH` × the extent in front blocks (the contact is
+/// then jammed in a corner of the hole).
 fn spans(poly: &Polygon, index: usize) -> impl Iterator<Item = [f64; 2]> + '_ {
     let e = poly.edge(index);
     let n = outward(&e);
     let d = sub(e.end, e.start);
     let len2 = d[0] * d[0] + d[1] * d[1];
     let eps = REACH * poly.extent();
-    let v = poly.vertices();
-    let count = v.len();
-    (0..count)
+    let (lo_h, hi_h) = if e.ring == 0 {
+        (eps, f64::INFINITY)
+    } else {
+        (0.0, eps)
+    };
+    let hole = e.ring != 0;
+    (0..poly.len())
         .filter(move |&j| j != index)
         .filter_map(move |j| {
-            let (a, b) = (v[j], v[(j + 1) % count]);
+            let (a, b) = poly.segment(j);
             // Height in front of the edge and parameter along it of a point.
             let h = |p: [f64; 2]| dot(n, sub(p, e.start));
             let t = |p: [f64; 2]| dot(d, sub(p, e.start)) / len2;
             let (ha, hb) = (h(a), h(b));
-            if ha <= eps && hb <= eps {
+            // Outside the window of heights (lo_h, hi_h] (a hole's: [0, eps], but a part
+            // at height 0 only, the shared vertex of a neighbour behind, does not block).
+            if (ha <= lo_h && hb <= lo_h) || (ha > hi_h && hb > hi_h) {
                 return None;
             }
-            // The part of a→b with height > eps.
+            if hole && ha <= 0.0 && hb <= 0.0 {
+                return None;
+            }
             let lerp = |p: [f64; 2], q: [f64; 2], s: f64| {
                 [p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])]
             };
-            let (p, q) = if ha > eps && hb > eps {
-                (a, b)
-            } else if ha > eps {
-                (a, lerp(a, b, (ha - eps) / (ha - hb)))
-            } else {
-                (lerp(a, b, (ha - eps) / (ha - hb)), b)
-            };
+            // The part of a→b with height in the window: parameters s along a→b.
+            let at = |level: f64| (level - ha) / (hb - ha);
+            let (mut s0, mut s1) = (0.0f64, 1.0f64);
+            if ha < lo_h || hb < lo_h {
+                let s = at(lo_h);
+                if ha < lo_h {
+                    s0 = s0.max(s);
+                } else {
+                    s1 = s1.min(s);
+                }
+            }
+            if hi_h.is_finite() && (ha > hi_h || hb > hi_h) {
+                let s = at(hi_h);
+                if ha > hi_h {
+                    s0 = s0.max(s);
+                } else {
+                    s1 = s1.min(s);
+                }
+            }
+            if s0 > s1 {
+                return None;
+            }
+            let (p, q) = (lerp(a, b, s0), lerp(a, b, s1));
             let (tp, tq) = (t(p), t(q));
             let (lo, hi) = (tp.min(tq).max(0.0), tp.max(tq).min(1.0));
             (lo <= hi).then_some([lo, hi])

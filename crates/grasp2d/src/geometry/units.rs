@@ -24,12 +24,13 @@ pub enum Lambda {
     Value(f64),
 }
 
-/// r_max: the largest distance from the polygon's centre of mass to one of its vertices (the
-/// torque of a unit force about the centre of mass never exceeds it).
+/// r_max: the largest distance from the polygon's centre of mass to one of its vertices, the
+/// holes' included (the torque of a unit force about the centre of mass never exceeds it).
 pub fn max_radius(poly: &Polygon) -> f64 {
     let c = poly.center_of_mass();
     poly.vertices()
         .iter()
+        .chain(poly.holes().iter().flatten())
         .map(|&v| norm(sub(v, c)))
         .fold(0.0, f64::max)
 }
