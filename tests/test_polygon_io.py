@@ -305,7 +305,8 @@ def test_dxf_bulges_and_polyline(tmp_path):
 # --- holes and errors ---------------------------------------------------------------------
 
 
-def test_holes_are_refused_clearly(tmp_path):
+def test_holes_are_read_in_every_form(tmp_path):
+    # The region's answers for every form: tests/test_holes.py.
     outer = [(0, 0), (10, 0), (10, 10), (0, 10)]
     inner = [(4, 4), (6, 4), (6, 6), (4, 6)]
     with_hole = ShapelyPolygon(outer, [inner])
@@ -313,20 +314,14 @@ def test_holes_are_refused_clearly(tmp_path):
         '<svg xmlns="http://www.w3.org/2000/svg">'
         '<path d="M 0 0 H 10 V 10 H 0 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
     )
-    doc = ezdxf.new()
-    doc.modelspace().add_lwpolyline(outer, close=True)
-    doc.modelspace().add_lwpolyline(inner, close=True)
-    doc.saveas(tmp_path / "h.dxf")
     for polygon in (
         with_hole,
         with_hole.wkt,
         {"exterior": outer, "holes": [inner]},
         {"file": str(tmp_path / "h.svg")},
-        {"file": str(tmp_path / "h.dxf")},
     ):
-        with pytest.raises(grasp2d.Grasp2dError, match="holes are not supported yet") as e:
-            grasp2d.polygon(polygon)
-        assert e.value.field.startswith("polygon")
+        a = grasp2d.polygon(polygon)
+        assert a.area == 96 and len(a.holes) == 1
     # A second object beside the outline is not a hole: it is ignored.
     (tmp_path / "two.svg").write_text(
         '<svg xmlns="http://www.w3.org/2000/svg"><path d="M 0 0 H 10 V 10 H 0 Z"/>'

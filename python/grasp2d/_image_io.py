@@ -14,7 +14,7 @@ The outline is the outer contour of the image's largest foreground region:
   the region with each pixel split in 2 × 2, which puts the level-0.5 contour on the edges
   between foreground and background pixels; the corners it cuts are put back): a region of N
   pixels has an area of N, a rectangle of pixels is that rectangle; its holes are ignored
-  (holes are not supported yet);
+  (filled: the mask's outer contour only);
 * the contour is simplified (shapely's topology-preserving Douglas–Peucker) so that it stays
   within ``tolerance`` pixels of the traced contour (default :data:`IMAGE_TOLERANCE` = 1 px): a
   pixel staircase is not thousands of edges. The area moves by at most ``tolerance`` × the

@@ -11,8 +11,9 @@ JSON front end reads (an array of [x, y], WKT text, a GeoJSON object).
   ``.jpg``, … (:mod:`grasp2d._image_io`: the outer contour of the largest foreground region,
   in pixels, with ``"threshold"`` and ``"invert"``). A relative PATH is relative
   to the directory of the document file on the command line, else to the working directory.
-* In SVG and DXF files the outline is the closed path (or polyline) of largest area; one
-  that lies inside it would be a hole: "holes are not supported yet". Others are ignored.
+* In SVG and DXF files the outline is the closed path (or polyline) of largest area; the
+  closed paths that lie inside it are its holes (the answer is then ``{"exterior", "holes"}``);
+  a path inside a hole (an island) is refused, the paths outside the outline are ignored.
   Coordinates are the file's own (SVG's y axis points down: the object is drawn mirrored in
   y-up axes, which changes no quality or region length).
 * Curves are flattened so that every point of the curve is within ``tolerance`` of the
@@ -187,24 +188,32 @@ def _read_geojson(path: str, field: str, tol: float | None) -> Any:
     return doc
 
 
-def _pick(rings: list[np.ndarray], field: str, name: str, what: str) -> np.ndarray:
-    """The ring of largest area; a ring inside it is a hole (refused)."""
-    rings = [r for r in rings if len(r) >= 3]
-    if not rings:
+def _pick(rings: list[np.ndarray], field: str, name: str, what: str) -> tuple[int, list[int]]:
+    """The index of the ring of largest area and of the rings inside it (its holes); a ring
+    inside a hole (an island) is refused, rings outside the outline are ignored."""
+    keep = [i for i, r in enumerate(rings) if len(r) >= 3]
+    if not keep:
         raise _invalid(field, f"{name}: has no closed {what}")
-    areas = [abs(_area(r)) for r in rings]
-    k = int(np.argmax(areas))
-    outer = rings[k]
+    k = max(keep, key=lambda i: abs(_area(rings[i])))
     from matplotlib.path import Path as MplPath
 
-    mpl = MplPath(outer)
-    for i, r in enumerate(rings):
-        if i != k and mpl.contains_point(tuple(r[0])):
-            raise _invalid(
-                field,
-                f"{name}: a closed {what} lies inside the largest one: holes are not supported yet",
-            )
-    return outer
+    mpl = MplPath(rings[k])
+    holes = [i for i in keep if i != k and mpl.contains_point(tuple(rings[i][0]))]
+    for i in holes:
+        inner = MplPath(rings[i])
+        for j in holes:
+            if j != i and inner.contains_point(tuple(rings[j][0])):
+                raise _invalid(
+                    field,
+                    f"{name}: a closed {what} lies inside a hole of the outline (an island): "
+                    "give one object",
+                )
+    return k, holes
+
+
+def _rings_form(exterior: list, holes: list[list]) -> Any:
+    """The ``polygon`` form of an outline and its holes."""
+    return {"exterior": exterior, "holes": holes} if holes else exterior
 
 
 def _area(r: np.ndarray) -> float:
@@ -255,10 +264,12 @@ def _read_svg(path: str, field: str, tol: float | None) -> Any:
         raise _invalid(field, f"{os.path.basename(path)}: has no closed path")
     # Rough rings (16 steps a curve) pick the outline; then it is flattened to the tolerance.
     rough = [_flatten_svg(se, s, None) for s in subpaths]
-    outer = _pick(rough, field, os.path.basename(path), "path")
-    k = next(i for i, r in enumerate(rough) if r is outer)
+    k, holes = _pick(rough, field, os.path.basename(path), "path")
     tol = FLATTEN_RELATIVE * _extent(rough[k]) if tol is None else tol
-    return _flatten_svg(se, subpaths[k], tol).tolist()
+    return _rings_form(
+        _flatten_svg(se, subpaths[k], tol).tolist(),
+        [_flatten_svg(se, subpaths[i], tol).tolist() for i in holes],
+    )
 
 
 def _flatten_svg(se: Any, segs: list[Any], tol: float | None) -> np.ndarray:
@@ -323,11 +334,14 @@ def _read_dxf(path: str, field: str, tol: float | None) -> Any:
         return ring
 
     rough = [wcs(_flatten_bulges(xyb, None), ocs) for xyb, ocs in polylines]
-    outer = _pick(rough, field, os.path.basename(path), "polyline")
-    k = next(i for i, r in enumerate(rough) if r is outer)
-    xyb, ocs = polylines[k]
+    k, holes = _pick(rough, field, os.path.basename(path), "polyline")
     tol = FLATTEN_RELATIVE * _extent(rough[k]) if tol is None else tol
-    return wcs(_flatten_bulges(xyb, tol), ocs).tolist()
+
+    def ring(i: int) -> list:
+        xyb, ocs = polylines[i]
+        return wcs(_flatten_bulges(xyb, tol), ocs).tolist()
+
+    return _rings_form(ring(k), [ring(i) for i in holes])
 
 
 def _flatten_bulges(xyb: np.ndarray, tol: float | None) -> np.ndarray:

@@ -338,17 +338,19 @@ def polygon(
     """Import and clean a polygon only, as ``grasp2d polygon``.
 
     ``polygon`` is any form a document takes: an (n, 2) array (a closing repeat of the first
-    vertex is dropped), WKT text, a GeoJSON Polygon, ``{"exterior": …}``, ``{"file": PATH}``
+    vertex is dropped), WKT text, a GeoJSON Polygon (interior rings are holes),
+    ``{"exterior": …, "holes": […]}``, ``{"file": PATH}``
     (.svg, .dxf, .wkt, .geojson, .json; needs ``grasp2d[io]`` for SVG and DXF; image masks
     .png, .jpg, … in pixels, ``grasp2d[image]``) or a shapely
     geometry. Collinear vertices are merged; ``simplify`` = tol drops vertices within tol
     (Douglas–Peucker). Returns an :class:`Answer` with ``polygon`` (the cleaned vertices),
-    ``holes`` (empty), ``center_of_mass``, ``area``, ``r_max`` (the largest distance from the
-    centre of mass to a vertex), ``lambda`` (1/r_max, the default λ of polygon documents),
-    ``counter_clockwise``,
+    ``holes`` (the cleaned hole rings), ``center_of_mass`` and ``area`` (of the region, holes
+    taken out), ``r_max`` (the largest distance from the centre of mass to a vertex),
+    ``lambda`` (1/r_max, the default λ of polygon documents), ``counter_clockwise``,
     ``input_vertices``, ``vertex_map`` (per input vertex, the polygon vertex it became, or
-    ``None``) and ``edges`` (``index``, ``from``, ``to``, ``length``, ``normal``, ``alpha``,
-    ``from_vertices``).
+    ``None``), ``holes_vertex_map`` (the same per hole) and ``edges`` (``index``, ``ring``
+    (0 the exterior, k + 1 hole k), ``from``, ``to``, ``length``, ``normal``, ``alpha``,
+    ``from_vertices``): the exterior's edges first, then each hole's.
 
     >>> p = polygon([[0, 0], [2, 0], [4, 0], [4, 3], [0, 3], [0, 0]])
     >>> p.polygon, p.area, p.vertex_map
@@ -365,7 +367,7 @@ def polygon(
 @dataclass(frozen=True)
 class CleanPolygon:
     """A polygon as grasp2d uses it (:func:`load_polygon`): ``vertices`` (n×2, read-only),
-    ``center_of_mass``, ``area``, ``edges`` (one :class:`Answer` per edge: ``index``,
+    ``holes`` (a tuple of m×2 arrays, read-only), ``center_of_mass``, ``area``, ``edges`` (one :class:`Answer` per edge: ``index``,
     ``from``, ``to``, ``length``, ``normal``, ``alpha``, ``from_vertices``), ``vertex_map``
     and ``answer`` (the whole answer of ``grasp2d polygon``). It can be given as
     ``polygon`` to every function (through ``__geo_interface__``, like a shapely Polygon)."""
@@ -376,11 +378,15 @@ class CleanPolygon:
     edges: list
     vertex_map: list
     answer: Answer
+    holes: tuple = ()
 
     @property
     def __geo_interface__(self) -> dict:
-        ring = [*self.vertices.tolist(), self.vertices[0].tolist()]
-        return {"type": "Polygon", "coordinates": [ring]}
+        rings = [self.vertices, *self.holes]
+        return {
+            "type": "Polygon",
+            "coordinates": [[*r.tolist(), r[0].tolist()] for r in rings],
+        }
 
 
 def load_polygon(
@@ -403,7 +409,11 @@ def load_polygon(
     a = polygon(source, center_of_mass=center_of_mass, simplify=simplify)
     vertices = np.asarray(a.polygon, dtype=float)
     vertices.flags.writeable = False
+    holes = tuple(np.asarray(h, dtype=float) for h in a.holes)
+    for h in holes:
+        h.flags.writeable = False
     return CleanPolygon(
+        holes=holes,
         vertices=vertices,
         center_of_mass=np.asarray(a.center_of_mass, dtype=float),
         area=float(a.area),

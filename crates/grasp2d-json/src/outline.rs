@@ -7,16 +7,18 @@
 //!   `wkt` crate; z and m values are ignored;
 //! - a GeoJSON Polygon `{"type": "Polygon", "coordinates": [[[x, y], …]]}`, or a Feature or a
 //!   MultiPolygon holding one (a third coordinate, the altitude, is ignored);
-//! - `{"exterior": [[x, y], …]}`.
+//! - `{"exterior": [[x, y], …], "holes"?: [[[x, y], …], …]}`.
 //!
-//! Holes (a WKT or GeoJSON interior ring, a non-empty `"holes"`) are refused: "holes are not
-//! supported yet". `{"file": PATH}` is read by the Python package and the command line,
-//! which hand this crate what the file holds; here it is an error (this crate reads no files).
+//! Holes are a WKT or GeoJSON polygon's interior rings, or `"holes"`: each is cleaned as the
+//! exterior is, and errors about it name `polygon.holes[k]` (the k-th interior ring) whatever
+//! the form. `{"file": PATH}` is read by the Python package and the command line, which hand
+//! this crate what the file holds; here it is an error (this crate reads no files).
 //!
 //! The vertices are then cleaned by [`grasp2d::geometry::outline::clean`] (closing repeats,
-//! collinear edges merged, `"simplify": tol` if given) and built into a [`Polygon`]; edge
-//! indices in the document and the answer are those of the cleaned polygon, which
-//! `grasp2d polygon` lists with the input vertices along each edge.
+//! collinear edges merged, `"simplify": tol` if given) and built into a [`Polygon`] (with
+//! [`Polygon::with_holes`]); edge indices in the document and the answer are those of the
+//! cleaned polygon — the exterior's edges, then each hole's (docs/conventions.md, "Holes") —
+//! which `grasp2d polygon` lists with the input vertices along each edge.
 
 use crate::fields::{as_number, join, number, object, only_keys, optional_number, point, shown};
 use grasp2d::error::{Error, Result};
@@ -33,8 +35,10 @@ pub const POLYGON_KEYS: &[&str] = &["polygon", "center_of_mass", "simplify"];
 pub struct Outline {
     /// The polygon built from the cleaned vertices.
     pub polygon: Polygon,
-    /// The cleaning: which input vertex each polygon vertex is.
+    /// The cleaning of the exterior: which input vertex each polygon vertex is.
     pub cleaned: Cleaned,
+    /// The cleaning of each hole, in order.
+    pub holes: Vec<Cleaned>,
     /// Largest distance of a contact point from its edge (`snap_tolerance`), if given.
     pub snap_tolerance: Option<f64>,
 }
@@ -53,7 +57,8 @@ fn kind(v: &Value) -> &'static str {
 /// Deepest parenthesis nesting of a WKT polygon read (a MULTIPOLYGON needs 3).
 pub const MAX_WKT_DEPTH: usize = 8;
 
-const HOLES: &str = "holes are not supported yet (give the outer boundary only)";
+/// The rings of a `polygon`, uncleaned: the exterior, then the holes.
+pub type Rings = (Vec<Point>, Vec<Vec<Point>>);
 
 /// A list of `[x, y]` points (GeoJSON positions may have a third coordinate, ignored).
 fn points(v: &Value, path: &str, geojson: bool) -> Result<Vec<Point>> {
@@ -78,29 +83,31 @@ fn points(v: &Value, path: &str, geojson: bool) -> Result<Vec<Point>> {
         .collect()
 }
 
-/// The outer ring of a GeoJSON Polygon's `coordinates`.
-fn geojson_rings(coords: &Value, path: &str) -> Result<Vec<Point>> {
+/// The rings of a GeoJSON Polygon's `coordinates`: the outer one, then the interior ones.
+fn geojson_rings(coords: &Value, path: &str) -> Result<Rings> {
     let rings = coords.as_array().ok_or_else(|| {
         Error::invalid(
             path,
             format!("must be an array of linear rings, got {}", kind(coords)),
         )
     })?;
-    match rings.len() {
-        0 => Err(Error::invalid(
+    if rings.is_empty() {
+        return Err(Error::invalid(
             path,
             "is empty: a Polygon needs its outer ring",
-        )),
-        1 => points(&rings[0], &format!("{path}[0]"), true),
-        n => Err(Error::invalid(
-            path,
-            format!("has {} interior rings: {HOLES}", n - 1),
-        )),
+        ));
     }
+    let exterior = points(&rings[0], &format!("{path}[0]"), true)?;
+    let holes = rings[1..]
+        .iter()
+        .enumerate()
+        .map(|(k, r)| points(r, &format!("{path}[{}]", k + 1), true))
+        .collect::<Result<_>>()?;
+    Ok((exterior, holes))
 }
 
 /// A GeoJSON object (`"type"` given): a Polygon, or a Feature or MultiPolygon of one.
-fn geojson(map: &Map<String, Value>, path: &str) -> Result<Vec<Point>> {
+fn geojson(map: &Map<String, Value>, path: &str) -> Result<Rings> {
     let ty = map
         .get("type")
         .and_then(Value::as_str)
@@ -150,7 +157,7 @@ fn geojson(map: &Map<String, Value>, path: &str) -> Result<Vec<Point>> {
 }
 
 /// A WKT string: a POLYGON, or a MULTIPOLYGON of one polygon.
-fn wkt(text: &str, path: &str) -> Result<Vec<Point>> {
+fn wkt(text: &str, path: &str) -> Result<Rings> {
     use wkt::Wkt;
     // The wkt parser recurses per parenthesis (GEOMETRYCOLLECTION in GEOMETRYCOLLECTION …):
     // a polygon needs 2 levels, a multipolygon 3, so anything deeper is refused before it
@@ -203,21 +210,20 @@ fn wkt(text: &str, path: &str) -> Result<Vec<Point>> {
             ));
         }
     };
+    let ring = |r: &wkt::types::LineString<f64>| -> Vec<Point> {
+        r.coords().iter().map(|c| [c.x, c.y]).collect()
+    };
     let rings = polygon.rings();
-    match rings.len() {
-        0 => Err(Error::invalid(path, "is an empty WKT POLYGON")),
-        1 => Ok(rings[0].coords().iter().map(|c| [c.x, c.y]).collect()),
-        n => Err(Error::invalid(
-            path,
-            format!("has {} interior rings: {HOLES}", n - 1),
-        )),
+    match rings.split_first() {
+        None => Err(Error::invalid(path, "is an empty WKT POLYGON")),
+        Some((ext, holes)) => Ok((ring(ext), holes.iter().map(ring).collect())),
     }
 }
 
-/// The vertices of `polygon` in any of its forms (see the module docs), uncleaned.
-pub fn vertices(v: &Value, path: &str) -> Result<Vec<Point>> {
+/// The rings of `polygon` in any of its forms (see the module docs), uncleaned.
+pub fn vertices(v: &Value, path: &str) -> Result<Rings> {
     match v {
-        Value::Array(_) => points(v, path, false),
+        Value::Array(_) => Ok((points(v, path, false)?, Vec::new())),
         Value::String(s) => wkt(s, path),
         Value::Object(map) => {
             if map.contains_key("type") {
@@ -231,17 +237,25 @@ pub fn vertices(v: &Value, path: &str) -> Result<Vec<Point>> {
                 ));
             }
             only_keys(map, &["exterior", "holes"], path)?;
-            if let Some(h) = map.get("holes") {
-                match h {
-                    Value::Array(a) if a.is_empty() => {}
-                    Value::Null => {}
-                    _ => return Err(Error::invalid(join(path, "holes"), HOLES)),
+            let field = join(path, "holes");
+            let holes = match map.get("holes") {
+                None | Some(Value::Null) => Vec::new(),
+                Some(Value::Array(a)) => a
+                    .iter()
+                    .enumerate()
+                    .map(|(k, r)| points(r, &format!("{field}[{k}]"), false))
+                    .collect::<Result<_>>()?,
+                Some(other) => {
+                    return Err(Error::invalid(
+                        field,
+                        format!("must be an array of rings (arrays of [x, y]), got {}", kind(other)),
+                    ))
                 }
-            }
+            };
             let ext = map
                 .get("exterior")
                 .ok_or_else(|| Error::invalid(join(path, "exterior"), "is missing"))?;
-            points(ext, &join(path, "exterior"), false)
+            Ok((points(ext, &join(path, "exterior"), false)?, holes))
         }
         other => Err(Error::invalid(
             path,
@@ -260,16 +274,38 @@ pub fn read(map: &Map<String, Value>, path: &str) -> Result<Outline> {
     let raw = map
         .get("polygon")
         .ok_or_else(|| Error::invalid(&p, "is missing"))?;
-    let input = vertices(raw, &p)?;
+    let (input, hole_inputs) = vertices(raw, &p)?;
     let simplify = optional_number(map, "simplify", path)?;
-    let cleaned = clean(&input, simplify).map_err(|e| rename(e, path, None))?;
+    let cleaned = clean(&input, simplify).map_err(|e| rename(e, path, None, &[]))?;
+    let holes = hole_inputs
+        .iter()
+        .enumerate()
+        .map(|(k, h)| {
+            clean(h, simplify).map_err(|e| {
+                let e = match e {
+                    Error::InvalidInput { field, reason } => Error::InvalidInput {
+                        field: match field.strip_prefix("polygon[") {
+                            Some(rest) => format!("polygon.holes[{k}][{rest}"),
+                            None => field,
+                        },
+                        reason,
+                    },
+                    e => e,
+                };
+                rename(e, path, None, &[])
+            })
+        })
+        .collect::<Result<Vec<Cleaned>>>()?;
     let com = match map.get("center_of_mass") {
         None | Some(Value::Null) => None,
         Some(v) => Some(point(v, &join(path, "center_of_mass"))?),
     };
-    let polygon = cleaned
-        .polygon(com)
-        .map_err(|e| rename(e, path, Some(&cleaned)))?;
+    let polygon = Polygon::with_holes(
+        cleaned.vertices.clone(),
+        holes.iter().map(|h| h.vertices.clone()).collect(),
+        com,
+    )
+    .map_err(|e| rename(e, path, Some(&cleaned), &holes))?;
     let snap_tolerance = match optional_number(map, "snap_tolerance", path)? {
         Some(t) => Some(grasp2d::error::non_negative(
             join(path, "snap_tolerance"),
@@ -280,35 +316,54 @@ pub fn read(map: &Map<String, Value>, path: &str) -> Result<Outline> {
     Ok(Outline {
         polygon,
         cleaned,
+        holes,
         snap_tolerance,
     })
 }
 
-/// The core's errors name `polygon[j]` (for [`Polygon::new`], `j` a cleaned vertex) and
-/// `simplify`: the vertex is renamed to the input vertex it is (and so is a vertex a reason
-/// says it repeats), and the field is put under the document's path.
-fn rename(e: Error, path: &str, cleaned: Option<&Cleaned>) -> Error {
+/// The core's errors name `polygon[j]` and `polygon.holes[k][j]` (for [`Polygon::with_holes`],
+/// `j` a cleaned vertex) and `simplify`: the vertex is renamed to the input vertex it is (and so
+/// is a vertex a reason says it repeats), and the field is put under the document's path.
+fn rename(e: Error, path: &str, cleaned: Option<&Cleaned>, holes: &[Cleaned]) -> Error {
     let e = match (e, cleaned) {
         (Error::InvalidInput { field, reason }, Some(c)) => {
-            let input_index =
-                |j: &str| j.parse::<usize>().ok().and_then(|j| c.kept.get(j).copied());
-            let field = match field
-                .strip_prefix("polygon[")
-                .and_then(|r| r.split_once(']'))
-                .and_then(|(j, rest)| Some((input_index(j)?, rest)))
-            {
-                Some((i, rest)) => format!("polygon[{i}]{rest}"),
-                None => field,
+            // The ring the field names, and the rest of the field after `[`.
+            let (prefix, ring, rest) = match field.strip_prefix("polygon.holes[").and_then(|r| {
+                let (k, rest) = r.split_once(']')?;
+                let k: usize = k.parse().ok()?;
+                Some((k, rest.strip_prefix('[')?))
+            }) {
+                Some((k, rest)) => (format!("polygon.holes[{k}]"), holes.get(k), rest),
+                None => match field.strip_prefix("polygon[") {
+                    Some(rest) => ("polygon".to_string(), Some(c), rest),
+                    None => (String::new(), None, ""),
+                },
             };
-            let reason = match reason
-                .strip_prefix("repeats vertex ")
-                .and_then(|r| r.split_once(' '))
-                .and_then(|(j, rest)| Some((input_index(j)?, rest)))
-            {
-                Some((i, rest)) => format!("repeats vertex {i} {rest}"),
-                None => reason,
+            let input_index = |j: &str| {
+                j.parse::<usize>()
+                    .ok()
+                    .and_then(|j| ring.and_then(|c| c.kept.get(j).copied()))
             };
-            Error::InvalidInput { field, reason }
+            let renamed = rest
+                .split_once(']')
+                .and_then(|(j, tail)| Some((input_index(j)?, tail)));
+            match renamed {
+                Some((i, tail)) => {
+                    let reason = match reason
+                        .strip_prefix("repeats vertex ")
+                        .and_then(|r| r.split_once(' '))
+                        .and_then(|(j, rest)| Some((input_index(j)?, rest)))
+                    {
+                        Some((i, rest)) => format!("repeats vertex {i} {rest}"),
+                        None => reason,
+                    };
+                    Error::InvalidInput {
+                        field: format!("{prefix}[{i}]{tail}"),
+                        reason,
+                    }
+                }
+                None => Error::InvalidInput { field, reason },
+            }
         }
         (e, _) => e,
     };

@@ -1,14 +1,17 @@
 //! `grasp2d polygon`: import and clean a polygon only, and say what became of it.
 //!
 //! Document: `{"polygon": …, "center_of_mass"?: [x, y], "simplify"?: tol}` (`polygon` in any
-//! form of [`crate::outline`]). Answer: `{"polygon": the cleaned vertices, "holes": [],
+//! form of [`crate::outline`]). Answer: `{"polygon": the cleaned vertices, "holes": the cleaned
+//! hole rings (each in the order given),
 //! "center_of_mass", "area", "r_max" (the largest distance from the centre of mass to a vertex),
 //! "lambda" (1/r_max, the λ every polygon-form document uses by default, [`crate::units`];
 //! null when it falls outside λ's range), "counter_clockwise", "input_vertices": n,
 //! "vertex_map": [for each input vertex, the polygon vertex it became, or null when merged or
-//! simplified away], "edges": [{"index", "from", "to", "length", "normal" (inward, unit),
-//! "alpha" (its direction), "from_vertices" (the input vertices along the edge, both ends
-//! included)}]}`. The edge indices are the ones every other polygon-form document uses.
+//! simplified away], "holes_vertex_map": [the same for each hole's input vertices], "edges":
+//! [{"index", "ring" (0 the exterior, k + 1 hole k), "from", "to", "length", "normal" (inward,
+//! unit: into the material), "alpha" (its direction), "from_vertices" (the input vertices of
+//! its ring along the edge, both ends included)}]}`. The edge indices are the ones every other
+//! polygon-form document uses: the exterior's, then each hole's (docs/conventions.md, "Holes").
 
 use crate::fields::{object, only_keys};
 use crate::outline::{read, POLYGON_KEYS};
@@ -22,7 +25,10 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
     only_keys(map, POLYGON_KEYS, "")?;
     let outline = read(map, "")?;
     let poly = &outline.polygon;
-    let inputs = outline.cleaned.edge_inputs();
+    let mut inputs = outline.cleaned.edge_inputs();
+    for h in &outline.holes {
+        inputs.extend(h.edge_inputs());
+    }
     let edges: Vec<Value> = poly
         .edges()
         .iter()
@@ -30,6 +36,7 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         .map(|(e, from)| {
             json!({
                 "index": e.index,
+                "ring": e.ring,
                 "from": e.start,
                 "to": e.end,
                 "length": e.length,
@@ -41,7 +48,7 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         .collect();
     Ok(json!({
         "polygon": poly.vertices(),
-        "holes": [],
+        "holes": poly.holes(),
         "center_of_mass": poly.center_of_mass(),
         "area": poly.area(),
         "r_max": max_radius(poly),
@@ -49,6 +56,7 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         "counter_clockwise": poly.is_counter_clockwise(),
         "input_vertices": outline.cleaned.input_len,
         "vertex_map": outline.cleaned.vertex_map(),
+        "holes_vertex_map": outline.holes.iter().map(|h| h.vertex_map()).collect::<Vec<_>>(),
         "edges": edges,
     }))
 }
@@ -95,13 +103,42 @@ mod tests {
 
     #[test]
     fn holes_and_bad_forms_are_named() {
-        let hole = "POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 2 1, 2 2, 1 1))";
-        assert!(err(json!({"polygon": hole}))
-            .starts_with("polygon: has 1 interior rings: holes are not supported yet"));
-        assert!(err(json!({"polygon": {"exterior": [[0, 0], [1, 0], [0, 1]], "holes": [[[0.1, 0.1], [0.2, 0.1], [0.1, 0.2]]]}}))
-            .starts_with("polygon.holes: holes are not supported yet"));
-        assert!(err(json!({"polygon": {"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [0, 1]], [[0.1, 0.1], [0.2, 0.1], [0.1, 0.2]]]}}))
-            .starts_with("polygon.coordinates: has 1 interior rings: holes"));
+        // A hole crossing the exterior, in every form: named polygon.holes[0].
+        let ring = json!([[0, 0], [4, 0], [4, 4], [0, 4], [0, 0]]);
+        let bad = json!([[3, 1], [5, 1], [5, 2], [3, 1]]);
+        for f in [
+            json!("POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), (3 1, 5 1, 5 2, 3 1))"),
+            json!({"exterior": ring, "holes": [bad]}),
+            json!({"type": "Polygon", "coordinates": [ring, bad]}),
+        ] {
+            let e = err(json!({ "polygon": f }));
+            assert!(
+                e.starts_with("polygon.holes[0]: crosses or touches the exterior"),
+                "{e}"
+            );
+        }
+        // Repeats in holes are dropped as in the exterior.
+        let v = polygon(
+            json!({"polygon": {"exterior": ring, "holes": [[[3, 3], [3.5, 3], [3.5, 3], [3, 3.5]]]}}),
+        );
+        assert_eq!(v["holes_vertex_map"], json!([[0, 1, 1, 2]]));
+        let e = err(
+            json!({"polygon": {"exterior": ring, "holes": [[[1, 1], [2, 1], [1.5, 1.5], [2, 1], [1, 2]]]}}),
+        );
+        assert!(
+            e.starts_with("polygon.holes[0][3]: repeats vertex 1"),
+            "{e}"
+        );
+        let e = err(json!({"polygon": {"exterior": ring, "holes": [[[1, 1], [2, "x"], [1, 2]]]}}));
+        assert!(
+            e.starts_with("polygon.holes[0][1][1]: must be a number"),
+            "{e}"
+        );
+        let e = err(json!({"polygon": {"exterior": ring, "holes": 3}}));
+        assert!(
+            e.starts_with("polygon.holes: must be an array of rings"),
+            "{e}"
+        );
         assert!(err(json!({"polygon": "POLYGON ((0 0, 1 0"}))
             .starts_with("polygon: is a string but not valid WKT"));
         let deep = format!(
@@ -140,6 +177,36 @@ mod tests {
         let e =
             err(json!({"polygon": [[0, 0], [0.5, 0], [1, 0], [1, 1], [0, 1], [1, 0], [0.5, 0.5]]}));
         assert!(e.starts_with("polygon[5]: repeats vertex 2"), "{e}");
+    }
+
+    #[test]
+    fn holes_in_every_form_give_the_same_polygon() {
+        let ring = json!([[0, 0], [4, 0], [4, 4], [0, 4], [0, 0]]);
+        let hole = json!([[1, 1], [1, 2], [1.5, 2], [2, 2], [2, 1], [1, 1]]);
+        let forms = [
+            json!({"exterior": ring, "holes": [hole]}),
+            json!("POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 1 2, 1.5 2, 2 2, 2 1, 1 1))"),
+            json!({"type": "Polygon", "coordinates": [ring, hole]}),
+            json!({"type": "MultiPolygon", "coordinates": [[ring, hole]]}),
+        ];
+        let first = polygon(json!({"polygon": forms[0]}));
+        assert_eq!(
+            first["holes"],
+            json!([[[1.0, 1.0], [1.0, 2.0], [2.0, 2.0], [2.0, 1.0]]])
+        );
+        assert_eq!(first["holes_vertex_map"], json!([[0, 1, null, 2, 3, 0]]));
+        assert_eq!(first["area"], 15.0);
+        let c = first["center_of_mass"][0].as_f64().unwrap();
+        assert!((c - (16.0 * 2.0 - 1.5) / 15.0).abs() < 1e-14, "{c}");
+        assert_eq!(first["edges"].as_array().unwrap().len(), 8);
+        // Edge 5 is the hole's top (1, 2) → (2, 2), merged: its material is above.
+        let e5 = &first["edges"][5];
+        assert_eq!(e5["ring"], 1);
+        assert_eq!(e5["from_vertices"], json!([1, 2, 3]));
+        assert_eq!(e5["normal"][1], 1.0);
+        for f in &forms[1..] {
+            assert_eq!(polygon(json!({"polygon": f})), first, "{f}");
+        }
     }
 
     #[test]

@@ -9,7 +9,8 @@ from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
-from matplotlib.patches import Polygon
+from matplotlib.patches import PathPatch
+from matplotlib.path import Path
 
 from grasp2d.plot._common import _get
 
@@ -23,20 +24,39 @@ def label_step(n: int, most: int = MAX_LABELS) -> int:
     return 1 if n <= most else math.ceil(n / most)
 
 
+def _signed_area(r: np.ndarray) -> float:
+    return 0.5 * float(np.dot(r[:, 0], np.roll(r[:, 1], -1)) - np.dot(r[:, 1], np.roll(r[:, 0], -1)))
+
+
+def region_path(exterior: np.ndarray, holes: list[np.ndarray]) -> Path:
+    """The region as one compound path, each hole run against the exterior's orientation so
+    that it is left unfilled."""
+    rings = [exterior]
+    for h in holes:
+        same = (_signed_area(h) > 0) == (_signed_area(exterior) > 0)
+        rings.append(h[::-1] if same else h)
+    return Path.make_compound_path(*(Path(np.vstack([r, r[:1]]), closed=True) for r in rings))
+
+
 def polygon_figure(document: Mapping, answer: Any, title: str | None = None) -> Figure:
     """The polygon of a ``polygon`` answer: its edges, each numbered (every k-th one beyond
     :data:`MAX_LABELS` edges, see :func:`label_step`) beside its middle, outside, with a
-    short inward normal; its vertices and centre of mass. An SVG file of it zooms."""
+    short inward normal; its vertices and centre of mass; holes left blank, their edges
+    numbered inside the hole. An SVG file of it zooms."""
     v = np.asarray(_get(answer, "polygon"), dtype=float)
+    holes = [np.asarray(h, dtype=float) for h in (_get(answer, "holes") or [])]
     edges = _get(answer, "edges")
     com = np.asarray(_get(answer, "center_of_mass"), dtype=float)
-    n = len(v)
+    n = len(edges)
     size = float(np.max(np.ptp(v, axis=0)))
     big = n > MAX_LABELS
     fig = Figure(figsize=(9, 8) if big else (7, 6))
     ax = fig.add_subplot()
-    ax.add_patch(Polygon(v, closed=True, facecolor="0.93", edgecolor="0.2", lw=0.8 if big else 1.2))
-    ax.plot(v[:, 0], v[:, 1], "o", ms=1.5 if big else 3, color="0.25")
+    ax.add_patch(
+        PathPatch(region_path(v, holes), facecolor="0.93", edgecolor="0.2", lw=0.8 if big else 1.2)
+    )
+    for r in [v, *holes]:
+        ax.plot(r[:, 0], r[:, 1], "o", ms=1.5 if big else 3, color="0.25")
     ax.plot(*com, marker="+", color="k", ms=10, mew=1.5, ls="none")
     ax.annotate("CM", com, xytext=(5, -11), textcoords="offset points", fontsize=8)
     step = label_step(n)
@@ -46,8 +66,10 @@ def polygon_figure(document: Mapping, answer: Any, title: str | None = None) -> 
         normal = np.asarray(e["normal"])
         mid = (a + b) / 2
         ax.plot(*np.c_[mid, mid + 0.03 * size * normal], color="tab:blue", lw=0.8)
+        # Outside the material, closer to a short edge (a small hole's numbers stay apart).
+        gap = min(0.035 * size, 0.35 * float(e["length"]))
         ax.text(
-            *(mid - 0.035 * size * normal),
+            *(mid - gap * normal),
             str(e["index"]),
             ha="center",
             va="center",
@@ -55,10 +77,14 @@ def polygon_figure(document: Mapping, answer: Any, title: str | None = None) -> 
             color="0.15",
         )
     note = f", numbered in steps of {step}" if step > 1 else ""
+    inputs = _get(answer, "input_vertices") + sum(
+        len(m) for m in (_get(answer, "holes_vertex_map") or [])
+    )
     ax.set_title(
         title
-        or f"{n} edges (from {_get(answer, 'input_vertices')} input vertices){note}; "
-        f"area {_get(answer, 'area'):.6g}",
+        or f"{n} edges (from {inputs} input vertices"
+        + (f", {len(holes)} hole{'s' if len(holes) > 1 else ''}" if holes else "")
+        + f"){note}; area {_get(answer, 'area'):.6g}",
         fontsize=10,
     )
     pad = 0.08 * size

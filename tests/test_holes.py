@@ -1,0 +1,162 @@
+"""Issue 10, "Holes": polygons with holes in every form (shapely, WKT, GeoJSON, SVG, DXF), the
+region's area and centre of mass against shapely on random polygons with random holes (fixed
+seeds), errors naming ``polygon.holes[k]``, and an internal grasp through the Python API."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import ezdxf
+import numpy as np
+import pytest
+from shapely.geometry import Polygon as ShapelyPolygon
+
+import grasp2d
+
+
+def _star(rng: np.random.Generator, c, r_lo: float, r_hi: float, n_min: int) -> list:
+    n = int(rng.integers(n_min, n_min + 10))
+    a = 2 * math.pi * (np.arange(n) + rng.uniform(-0.3, 0.3, n)) / n
+    r = rng.uniform(r_lo, r_hi, n)
+    ring = np.c_[c[0] + r * np.cos(a), c[1] + r * np.sin(a)].tolist()
+    return ring[::-1] if rng.random() < 0.5 else ring
+
+
+def _region(rng: np.random.Generator):
+    ext = _star(rng, (0, 0), 8.0, 10.0, 8)
+    holes, placed = [], []
+    for _ in range(int(rng.integers(0, 5))):
+        r = rng.uniform(0.2, 1.5)
+        a, d = rng.uniform(0, 2 * math.pi), rng.uniform(0, 4.5)
+        c = (d * math.cos(a), d * math.sin(a))
+        if all(math.dist(c, c2) > r + r2 + 0.05 for c2, r2 in placed):
+            placed.append((c, r))
+            holes.append(_star(rng, c, 0.4 * r, r, 3))
+    return ext, holes
+
+
+def test_area_and_centre_of_mass_match_shapely():
+    rng = np.random.default_rng(20261213)
+    shift = np.array([1e5, -3e4])
+    seen = 0
+    for case in range(300):
+        ext, holes = _region(rng)
+        if case % 2:
+            ext = (np.asarray(ext) + shift).tolist()
+            holes = [(np.asarray(h) + shift).tolist() for h in holes]
+        ref = ShapelyPolygon(ext, holes)
+        if not ref.is_valid:
+            continue
+        seen += bool(holes)
+        a = grasp2d.polygon({"exterior": ext, "holes": holes})
+        assert a.area == pytest.approx(ref.area, rel=1e-11), case
+        c = ref.centroid
+        size = 20.0
+        assert a.center_of_mass[0] == pytest.approx(c.x, abs=1e-10 * size + 1e-15 * abs(c.x))
+        assert a.center_of_mass[1] == pytest.approx(c.y, abs=1e-10 * size + 1e-15 * abs(c.y))
+        assert len(a.holes) == len(holes)
+        assert len(a.edges) == len(ext) + sum(len(h) for h in holes)
+        # The shapely object itself gives the same answer (interiors are holes).
+        b = grasp2d.polygon(ref)
+        assert b.area == pytest.approx(a.area, rel=1e-12)
+    assert seen > 150
+
+
+def _plate_files(tmp_path):
+    outer = [(0, 0), (10, 0), (10, 10), (0, 10)]
+    inner = [(4, 4), (6, 4), (6, 6), (4, 6)]
+    (tmp_path / "h.svg").write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg">'
+        '<path d="M 0 0 H 10 V 10 H 0 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
+    )
+    doc = ezdxf.new()
+    doc.modelspace().add_lwpolyline(outer, close=True)
+    doc.modelspace().add_lwpolyline(inner, close=True)
+    doc.saveas(tmp_path / "h.dxf")
+    with_hole = ShapelyPolygon(outer, [inner])
+    (tmp_path / "h.wkt").write_text(with_hole.wkt)
+    geojson = {"type": "Polygon", "coordinates": [[*outer, outer[0]], [*inner, inner[0]]]}
+    (tmp_path / "h.geojson").write_text(json.dumps(geojson))
+    return outer, inner, with_hole
+
+
+def test_every_form_with_a_hole_gives_the_same_answers(tmp_path):
+    outer, inner, with_hole = _plate_files(tmp_path)
+    forms = [
+        with_hole,
+        with_hole.wkt,
+        {"exterior": outer, "holes": [inner]},
+        {"exterior": outer[::-1], "holes": [inner[::-1]]},
+        {"file": str(tmp_path / "h.svg")},
+        {"file": str(tmp_path / "h.dxf")},
+        {"file": str(tmp_path / "h.wkt")},
+        {"file": str(tmp_path / "h.geojson")},
+    ]
+    # Four fingers in the hole, pushing outward; as points, so the vertex order does not matter.
+    points = [[4.5, 4], [6, 5.5], [5.5, 6], [4, 4.5]]
+    first = grasp2d.check(polygon=forms[0], contacts=[{"point": q} for q in points])
+    assert first.quality > 0.05
+    for f in forms:
+        p = grasp2d.polygon(f)
+        assert p.area == pytest.approx(96.0), f
+        assert p.center_of_mass == pytest.approx([5.0, 5.0]), f
+        assert sum(e.ring == 1 for e in p.edges) == 4
+        a = grasp2d.check(polygon=f, contacts=[{"point": q} for q in points])
+        assert a.force_closure, f
+        assert a.quality == pytest.approx(first.quality, rel=1e-12), f
+        assert all(c.reachable and c.edge >= 4 for c in a.contacts), f
+    loaded = grasp2d.load_polygon(tmp_path / "h.svg")
+    assert len(loaded.holes) == 1 and loaded.area == pytest.approx(96.0)
+    # A CleanPolygon keeps its hole through __geo_interface__.
+    assert grasp2d.polygon(loaded).area == pytest.approx(96.0)
+
+
+def test_bad_holes_name_the_hole(tmp_path):
+    outer = [(0, 0), (10, 0), (10, 10), (0, 10)]
+    cases = {
+        "lies outside the exterior": [(20, 0), (21, 0), (21, 1)],
+        "crosses or touches the exterior": [(9, 4), (11, 4), (11, 6), (9, 6)],
+    }
+    for reason, hole in cases.items():
+        for f in (ShapelyPolygon(outer, [[(1, 1), (2, 1), (2, 2)], hole]).wkt,
+                  {"exterior": outer, "holes": [[(1, 1), (2, 1), (2, 2)], hole]}):
+            with pytest.raises(grasp2d.Grasp2dError, match=rf"^polygon\.holes\[1\]: {reason}") as e:
+                grasp2d.polygon(f)
+            assert e.value.field == "polygon.holes[1]"
+    # Touching the exterior at a vertex.
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.holes\[0\]: crosses or touches"):
+        grasp2d.polygon({"exterior": outer, "holes": [[(0, 0), (2, 1), (1, 2)]]})
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.holes\[1\]: crosses or touches polygon\.holes\[0\]"):
+        grasp2d.polygon({"exterior": outer, "holes": [[(1, 1), (3, 1), (3, 3), (1, 3)], [(2, 2), (4, 2), (4, 4), (2, 4)]]})
+    # An island in a hole of an SVG file.
+    (tmp_path / "island.svg").write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg">'
+        '<path d="M 0 0 H 10 V 10 H 0 Z M 2 2 H 8 V 8 H 2 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
+    )
+    with pytest.raises(grasp2d.Grasp2dError, match="an island"):
+        grasp2d.polygon({"file": str(tmp_path / "island.svg")})
+
+
+def test_the_polygon_figure_draws_the_holes(tmp_path):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from grasp2d.plot.polygon import polygon_figure
+
+    outer, inner, with_hole = _plate_files(tmp_path)
+    answer = grasp2d.polygon(with_hole)
+    fig = polygon_figure({}, answer)
+    assert "1 hole" in fig.axes[0].get_title()
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    rgba = np.asarray(canvas.buffer_rgba())
+    height = rgba.shape[0]
+
+    def pixel(x: float, y: float) -> tuple:
+        px, py = fig.axes[0].transData.transform((x, y))
+        return tuple(rgba[int(height - py), int(px), :3])
+
+    # The material is filled grey, the hole left white (like the outside).
+    assert pixel(1, 2) != (255, 255, 255)
+    assert pixel(5, 4.7) == pixel(-0.5, 5) == (255, 255, 255)
+    fig.savefig(tmp_path / "h.png")
