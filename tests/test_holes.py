@@ -25,7 +25,8 @@ def _star(rng: np.random.Generator, c, r_lo: float, r_hi: float, n_min: int) -> 
 
 def _region(rng: np.random.Generator):
     ext = _star(rng, (0, 0), 8.0, 10.0, 8)
-    holes, placed = [], []
+    holes: list[list] = []
+    placed: list[tuple[tuple[float, float], float]] = []
     for _ in range(int(rng.integers(0, 5))):
         r = rng.uniform(0.2, 1.5)
         a, d = rng.uniform(0, 2 * math.pi), rng.uniform(0, 4.5)
@@ -127,8 +128,10 @@ def test_bad_holes_name_the_hole(tmp_path):
     # Touching the exterior at a vertex.
     with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.holes\[0\]: crosses or touches"):
         grasp2d.polygon({"exterior": outer, "holes": [[(0, 0), (2, 1), (1, 2)]]})
-    with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.holes\[1\]: crosses or touches polygon\.holes\[0\]"):
-        grasp2d.polygon({"exterior": outer, "holes": [[(1, 1), (3, 1), (3, 3), (1, 3)], [(2, 2), (4, 2), (4, 4), (2, 4)]]})
+    two = [[(1, 1), (3, 1), (3, 3), (1, 3)], [(2, 2), (4, 2), (4, 4), (2, 4)]]
+    pattern = r"^polygon\.holes\[1\]: crosses or touches polygon\.holes\[0\]"
+    with pytest.raises(grasp2d.Grasp2dError, match=pattern):
+        grasp2d.polygon({"exterior": outer, "holes": two})
     # An island in a hole of an SVG file.
     (tmp_path / "island.svg").write_text(
         '<svg xmlns="http://www.w3.org/2000/svg">'
@@ -143,7 +146,7 @@ def test_the_polygon_figure_draws_the_holes(tmp_path):
 
     from grasp2d.plot.polygon import polygon_figure
 
-    outer, inner, with_hole = _plate_files(tmp_path)
+    with_hole = _plate_files(tmp_path)[2]
     answer = grasp2d.polygon(with_hole)
     fig = polygon_figure({}, answer)
     assert "1 hole" in fig.axes[0].get_title()

@@ -367,10 +367,11 @@ def polygon(
 @dataclass(frozen=True)
 class CleanPolygon:
     """A polygon as grasp2d uses it (:func:`load_polygon`): ``vertices`` (n×2, read-only),
-    ``holes`` (a tuple of m×2 arrays, read-only), ``center_of_mass``, ``area``, ``edges`` (one :class:`Answer` per edge: ``index``,
-    ``from``, ``to``, ``length``, ``normal``, ``alpha``, ``from_vertices``), ``vertex_map``
-    and ``answer`` (the whole answer of ``grasp2d polygon``). It can be given as
-    ``polygon`` to every function (through ``__geo_interface__``, like a shapely Polygon)."""
+    ``holes`` (a tuple of m×2 arrays, read-only), ``center_of_mass``, ``area``, ``edges``
+    (one :class:`Answer` per edge: ``index``, ``ring``, ``from``, ``to``, ``length``,
+    ``normal``, ``alpha``, ``from_vertices``), ``vertex_map`` and ``answer`` (the whole
+    answer of ``grasp2d polygon``). It can be given as ``polygon`` to every function
+    (through ``__geo_interface__``, like a shapely Polygon)."""
 
     vertices: np.ndarray
     center_of_mass: np.ndarray

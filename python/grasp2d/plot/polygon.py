@@ -25,7 +25,8 @@ def label_step(n: int, most: int = MAX_LABELS) -> int:
 
 
 def _signed_area(r: np.ndarray) -> float:
-    return 0.5 * float(np.dot(r[:, 0], np.roll(r[:, 1], -1)) - np.dot(r[:, 1], np.roll(r[:, 0], -1)))
+    x, y = r[:, 0], r[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
 def region_path(exterior: np.ndarray, holes: list[np.ndarray]) -> Path:
