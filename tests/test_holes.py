@@ -163,3 +163,23 @@ def test_the_polygon_figure_draws_the_holes(tmp_path):
     assert pixel(1, 2) != (255, 255, 255)
     assert pixel(5, 4.7) == pixel(-0.5, 5) == (255, 255, 255)
     fig.savefig(tmp_path / "h.png")
+
+
+def test_figures_of_other_commands_refuse_holes_clearly(tmp_path):
+    import subprocess
+    import sys
+
+    doc = {
+        "polygon": {"exterior": [[-2, -2], [2, -2], [2, 2], [-2, 2]],
+                    "holes": [[[-1, -1], [1, -1], [1, 1], [-1, 1]]]},
+        "fingers": [{"edge": 4, "t": 0.25}, {"edge": 5, "t": 0.75}, {"edge": 6, "t": 0.25}],
+        "fourth_edge": 7,
+    }
+    (tmp_path / "d.json").write_text(json.dumps(doc))
+    r = subprocess.run(
+        [sys.executable, "-m", "grasp2d", "fourth-finger", "d.json", "--plot", "f.png"],
+        cwd=tmp_path, capture_output=True, text=True, check=False,
+    )
+    assert r.returncode == 2 and r.stdout == ""
+    assert "polygon.holes: the fourth-finger figure does not draw holes yet" in r.stderr
+    assert not (tmp_path / "f.png").exists()

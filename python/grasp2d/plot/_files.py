@@ -144,7 +144,16 @@ def _plain_problem(command: str, problem: Any, answer: Any) -> Any:
     request = {"polygon": problem["polygon"]}
     if problem.get("simplify") is not None:
         request["simplify"] = problem["simplify"]
-    plain["polygon"] = json.loads(_core.run("polygon", dumps(request)))["polygon"]
+    cleaned = json.loads(_core.run("polygon", dumps(request)))
+    if cleaned.get("holes"):
+        reason = (
+            f"the {command} figure does not draw holes yet; run it without --plot (the answer "
+            "has every contact) and draw the object with `grasp2d polygon FILE --plot`"
+        )
+        err = _core.Grasp2dError(f"polygon.holes: {reason}")
+        err.field, err.reason = "polygon.holes", reason
+        raise err
+    plain["polygon"] = cleaned["polygon"]
     fingers = answer.get("fingers") if isinstance(answer, Mapping) else None
     if command == "fourth-finger" and fingers is not None:
         plain["fingers"] = [{"edge": f["edge"], "t": f["t"]} for f in fingers]
