@@ -338,19 +338,17 @@ def polygon(
     """Import and clean a polygon only, as ``grasp2d polygon``.
 
     ``polygon`` is any form a document takes: an (n, 2) array (a closing repeat of the first
-    vertex is dropped), WKT text, a GeoJSON Polygon (interior rings are holes),
-    ``{"exterior": …, "holes": […]}``, ``{"file": PATH}``
-    (.svg, .dxf, .wkt, .geojson, .json; needs ``grasp2d[io]`` for SVG and DXF; image masks
-    .png, .jpg, … in pixels, ``grasp2d[image]``) or a shapely
-    geometry. Collinear vertices are merged; ``simplify`` = tol drops vertices within tol
-    (Douglas–Peucker). Returns an :class:`Answer` with ``polygon`` (the cleaned vertices),
-    ``holes`` (the cleaned hole rings), ``center_of_mass`` and ``area`` (of the region, holes
-    taken out), ``r_max`` (the largest distance from the centre of mass to a vertex),
-    ``lambda`` (1/r_max, the default λ of polygon documents), ``counter_clockwise``,
-    ``input_vertices``, ``vertex_map`` (per input vertex, the polygon vertex it became, or
-    ``None``), ``holes_vertex_map`` (the same per hole) and ``edges`` (``index``, ``ring``
-    (0 the exterior, k + 1 hole k), ``from``, ``to``, ``length``, ``normal``, ``alpha``,
-    ``from_vertices``): the exterior's edges first, then each hole's.
+    vertex is dropped), WKT text, a GeoJSON Polygon (interior rings are holes), ``{"exterior":
+    …, "holes": […]}``, ``{"file": PATH}`` (.svg, .dxf, .wkt, .geojson, .json; needs
+    ``grasp2d[io]`` for SVG and DXF; image masks .png, .jpg, … in pixels, ``grasp2d[image]``)
+    or a shapely geometry. Collinear vertices are merged; ``simplify`` = tol drops vertices
+    within tol (Douglas–Peucker). Returns an :class:`Answer` with ``polygon`` (the cleaned
+    vertices), ``holes`` (cleaned), ``center_of_mass`` and ``area`` (of the region, holes
+    out), ``r_max`` (the largest distance from the centre of mass to a vertex), ``lambda``
+    (1/r_max, the default λ of polygon documents), ``counter_clockwise``, ``input_vertices``,
+    ``vertex_map`` (per input vertex, the polygon vertex it became, or ``None``),
+    ``holes_vertex_map`` (the same per hole), ``edges`` (``index``, ``ring`` (0 the exterior,
+    k + 1 hole k), ``from``, ``to``, ``length``, ``normal``, ``alpha``, ``from_vertices``).
 
     >>> p = polygon([[0, 0], [2, 0], [4, 0], [4, 3], [0, 3], [0, 0]])
     >>> p.polygon, p.area, p.vertex_map
@@ -366,12 +364,10 @@ def polygon(
 
 @dataclass(frozen=True)
 class CleanPolygon:
-    """A polygon as grasp2d uses it (:func:`load_polygon`): ``vertices`` (n×2, read-only),
-    ``holes`` (a tuple of m×2 arrays, read-only), ``center_of_mass``, ``area``, ``edges``
-    (one :class:`Answer` per edge: ``index``, ``ring``, ``from``, ``to``, ``length``,
-    ``normal``, ``alpha``, ``from_vertices``), ``vertex_map`` and ``answer`` (the whole
-    answer of ``grasp2d polygon``). It can be given as ``polygon`` to every function
-    (through ``__geo_interface__``, like a shapely Polygon)."""
+    """A polygon as grasp2d uses it (:func:`load_polygon`): ``vertices`` (n×2), ``holes`` (a
+    tuple of m×2; arrays read-only), ``center_of_mass``, ``area``, ``edges`` (an :class:`Answer`
+    per edge, as :func:`polygon`'s), ``vertex_map`` and ``answer`` (the whole answer of
+    ``grasp2d polygon``). Any function takes it as ``polygon`` (``__geo_interface__``)."""
 
     vertices: np.ndarray
     center_of_mass: np.ndarray
@@ -384,10 +380,7 @@ class CleanPolygon:
     @property
     def __geo_interface__(self) -> dict:
         rings = [self.vertices, *self.holes]
-        return {
-            "type": "Polygon",
-            "coordinates": [[*r.tolist(), r[0].tolist()] for r in rings],
-        }
+        return {"type": "Polygon", "coordinates": [[*r.tolist(), r[0].tolist()] for r in rings]}
 
 
 def load_polygon(
@@ -410,7 +403,7 @@ def load_polygon(
     a = polygon(source, center_of_mass=center_of_mass, simplify=simplify)
     vertices = np.asarray(a.polygon, dtype=float)
     vertices.flags.writeable = False
-    holes = tuple(np.asarray(h, dtype=float) for h in a.holes)
+    holes = tuple(np.array(h, dtype=float) for h in a.holes)
     for h in holes:
         h.flags.writeable = False
     return CleanPolygon(
