@@ -166,3 +166,16 @@ def test_lambda_defaults_to_the_documents_auto():
     c = grasp2d.fourth_finger_polygon_batch(square, edge[:, :3], t[:, :3], fourth_edge=[3])
     assert b.t[0] == pytest.approx(c.t[0], rel=1e-9, abs=1e-12)
     assert b.quality[0] == pytest.approx(c.quality[0], rel=1e-9)
+
+
+def test_a_polygon_with_holes_is_refused_by_name():
+    """The batch kernels take one ring: a polygon with holes is an error naming the holes,
+    not an answer for the polygon without them."""
+    plate = {
+        "exterior": [[0, 0], [4, 0], [4, 4], [0, 4]],
+        "holes": [[[1, 1], [1, 3], [3, 3], [3, 1]]],
+    }
+    with pytest.raises(Grasp2dError, match=r"^polygon\.holes: 1 hole\(s\)"):
+        grasp2d.check_polygon_batch(plate, [[0, 1, 2, 3]], [[0.5] * 4])
+    with pytest.raises(Grasp2dError, match=r"^polygon\.holes: "):
+        grasp2d.fourth_finger_polygon_batch(plate, [[0, 1, 2]], [[0.5] * 3], fourth_edge=[3])

@@ -71,6 +71,14 @@ def _vertices(
     """The cleaned vertices, the centre of mass as given and λ: ``None`` is the documents'
     default, 1/r_max of the cleaned polygon (docs/conventions.md, "Units")."""
     clean = load_polygon(polygon, center_of_mass=center_of_mass)
+    if clean.holes:
+        # The batch kernels take one ring; dropping the holes would move the centre of mass
+        # and renumber nothing, silently answering another object.
+        raise invalid(
+            "polygon.holes",
+            f"{len(clean.holes)} hole(s): the polygon-level batches take a polygon without "
+            "holes (use grasp2d.check / grasp2d.fourth_finger, which take holes)",
+        )
     com = None if center_of_mass is None else [float(x) for x in center_of_mass]
     if lambda_ is None:
         lambda_ = clean.answer["lambda"]

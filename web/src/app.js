@@ -185,6 +185,10 @@ function fillEdgeSelect() {
 function loadPolygon(doc, fingers = null, fourthEdge = null) {
   const { lambda = "auto", ...polygon } = doc;
   const answer = call("polygon", polygon);
+  // The view draws one ring and its fingers run along it; the CLI and Python take holes.
+  if (answer.holes && answer.holes.length) {
+    throw new Error(`polygon.holes: ${answer.holes.length} hole(s): the playground takes a polygon without holes (the CLI and Python take holes)`);
+  }
   if (state.sketch) stopDrawing(); // its vertices were in the old view's coordinates
   state.lambda = lambda;
   state.polygonAnswer = answer;

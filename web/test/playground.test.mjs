@@ -310,6 +310,11 @@ test("a pasted WKT polygon is loaded, cleaned and solved", async () => {
   await page.click("#load");
   assert.match(await page.textContent("#status"), /^grasp2d: error: polygon/);
   assert.equal(await page.$eval("#status", (el) => el.classList.contains("error")), true);
+  // A polygon with a hole is refused by name, and the page keeps the last polygon.
+  await page.fill("#polygon-text", "POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 1 3, 3 3, 3 1, 1 1))");
+  await page.click("#load");
+  assert.match(await page.textContent("#status"), /polygon\.holes: 1 hole/);
+  await assertShownQuality(wkt, null);
   await page.click("#reset");
   await assertShownQuality(OCTAGON, [0, 0]);
 });
