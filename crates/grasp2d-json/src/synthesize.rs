@@ -11,8 +11,8 @@
 //! is 0.
 
 use crate::contacts::read_mu;
-use crate::units::read_lambda;
 use crate::fields::{only_keys, optional_number, out, shown};
+use crate::units::read_lambda;
 use grasp2d::error::{Error, Result};
 use grasp2d::synthesis::{synthesize_cancellable, Contact, Grasp, Rules};
 use serde_json::{json, Map, Value};
