@@ -3,16 +3,19 @@
 //! * the paper's example (three friction contacts, μ = 0.3, 12 non-redundant grasps) solved end
 //!   to end (goal: under 1 ms);
 //! * N = 8, 12, 20 frictionless contacts (deterministic pseudo-random directions and edges);
-//! * the shipped formulation (two exact LPs per grasp, section 3.4 module docs of
-//!   `grasp2d::regions`) against the paper's big-M MILP (eq. 24–29) on the same solver
-//!   (microlp) and the same grasps: stage one (max L) only, since the MILP has no growth step.
-//!   The ratio MILP / two-LP is printed to stderr.
+//! * the shipped closed-form box solve (`BoxSolver::Exact`, docs/paper001.md "Dedicated box
+//!   solve"), the earlier two exact LPs per grasp (`BoxSolver::Lp`, microlp) and the paper's
+//!   big-M MILP (eq. 24–29, microlp's branch and bound) on the same grasps: stage one (max L),
+//!   since the MILP has no growth step; and the whole `solve` by both box solvers. The table of
+//!   ratios, with the machine, is printed to stderr (`ratios`).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use grasp2d::examples::{REGIONS_CONTACTS, REGIONS_MU};
 use grasp2d::regions::decomposition::{decompose, Grasp};
 use grasp2d::regions::friction::Convention;
-use grasp2d::regions::{max_min_box, milp_max_min_length, solve, Branch, RegionProblem};
+use grasp2d::regions::{
+    max_min_box_with, milp_max_min_length, solve, solve_with, BoxSolver, Branch, RegionProblem,
+};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -44,11 +47,11 @@ fn frictionless(n: usize) -> RegionProblem {
     RegionProblem::frictionless(&c).expect("frictionless problem")
 }
 
-fn two_lps(p: &RegionProblem, grasps: &[Grasp]) -> f64 {
+fn stage_one(p: &RegionProblem, grasps: &[Grasp], solver: BoxSolver) -> f64 {
     let mut best = 0.0f64;
     for g in grasps {
         for b in [Branch::DeltaPositive, Branch::DeltaNegative] {
-            if let Ok(Some((l, _))) = max_min_box(p, g, b) {
+            if let Ok(Some((l, _))) = max_min_box_with(p, g, b, solver) {
                 best = best.max(l);
             }
         }
@@ -83,7 +86,7 @@ fn bench_regions(c: &mut Criterion) {
     }
     group.finish();
 
-    let mut group = c.benchmark_group("regions/max L: two LPs vs big-M MILP");
+    let mut group = c.benchmark_group("regions/max L: closed form vs two LPs vs big-M MILP");
     group.sample_size(10);
     for (name, p) in [
         ("paper", paper()),
@@ -92,35 +95,103 @@ fn bench_regions(c: &mut Criterion) {
     ] {
         let n = p.ranges().len();
         let grasps = decompose(p.primitives(), n).expect("decompose");
+        group.bench_with_input(BenchmarkId::new("closed form", name), &grasps, |b, g| {
+            b.iter(|| stage_one(black_box(&p), g, BoxSolver::Exact))
+        });
         group.bench_with_input(BenchmarkId::new("two LPs", name), &grasps, |b, g| {
-            b.iter(|| two_lps(black_box(&p), g))
+            b.iter(|| stage_one(black_box(&p), g, BoxSolver::Lp))
         });
         group.bench_with_input(BenchmarkId::new("big-M MILP", name), &grasps, |b, g| {
             b.iter(|| milp(black_box(&p), g))
         });
-        // A direct ratio on the same problems (criterion prints the absolute times above).
-        let reps = 5;
-        let t0 = Instant::now();
-        let mut a = 0.0;
-        for _ in 0..reps {
-            a = two_lps(&p, &grasps);
-        }
-        let t_lp = t0.elapsed().as_secs_f64() / reps as f64;
-        let t0 = Instant::now();
-        let mut m = 0.0;
-        for _ in 0..reps {
-            m = milp(&p, &grasps);
-        }
-        let t_milp = t0.elapsed().as_secs_f64() / reps as f64;
-        eprintln!(
-            "{name}: {} grasps, best L two-LP {a:.6} vs MILP {m:.6}; time two-LP {:.3} ms, MILP {:.3} ms, ratio MILP/two-LP = {:.2}",
-            grasps.len(),
-            t_lp * 1e3,
-            t_milp * 1e3,
-            t_milp / t_lp
-        );
     }
     group.finish();
+    ratios();
+}
+
+/// Mean seconds per call of `f` over at least `min_s` seconds (and 3 calls).
+fn time<T>(min_s: f64, mut f: impl FnMut() -> T) -> (f64, T) {
+    let t0 = Instant::now();
+    let mut reps = 0u32;
+    let mut out = f();
+    reps += 1;
+    while reps < 3 || t0.elapsed().as_secs_f64() < min_s {
+        out = black_box(f());
+        reps += 1;
+    }
+    (t0.elapsed().as_secs_f64() / f64::from(reps), out)
+}
+
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    format!(
+        "{cpu}, {cores} threads available, {}",
+        std::env::consts::ARCH
+    )
+}
+
+/// The ratios, side by side in one run on the same problems and grasps: stage one (max L, both
+/// branches of every non-redundant grasp) by the closed form, the two-LP path and the big-M MILP
+/// (the paper's formulation, microlp's branch and bound), and the whole `solve` (growth
+/// included, all grasps) by the closed form and the two-LP path.
+fn ratios() {
+    eprintln!("\nregions speed on {}", machine());
+    eprintln!(
+        "{:<6} {:>6} | {:>12} {:>12} {:>12} | {:>9} {:>9} | {:>12} {:>12} {:>9} {:>11}",
+        "case",
+        "grasps",
+        "closed µs",
+        "two-LP µs",
+        "MILP µs",
+        "MILP/cf",
+        "LP/cf",
+        "solve cf µs",
+        "solve LP µs",
+        "LP/cf",
+        "MILP/solve"
+    );
+    for (name, p) in [
+        ("paper", paper()),
+        ("N=8", frictionless(8)),
+        ("N=12", frictionless(12)),
+        ("N=20", frictionless(20)),
+    ] {
+        let n = p.ranges().len();
+        let grasps = decompose(p.primitives(), n).expect("decompose");
+        let (t_cf, l_cf) = time(0.5, || stage_one(&p, &grasps, BoxSolver::Exact));
+        let (t_lp, l_lp) = time(0.5, || stage_one(&p, &grasps, BoxSolver::Lp));
+        let (t_milp, l_milp) = time(0.5, || milp(&p, &grasps));
+        let (s_cf, r_cf) = time(0.5, || solve_with(&p, BoxSolver::Exact).expect("solve"));
+        let (s_lp, r_lp) = time(0.5, || solve_with(&p, BoxSolver::Lp).expect("solve"));
+        let best = |r: &grasp2d::regions::Regions| r.best.as_ref().map_or(0.0, |b| b.min_length);
+        eprintln!(
+            "{name:<6} {:>6} | {:>12.1} {:>12.1} {:>12.1} | {:>9.0} {:>9.1} | {:>12.1} {:>12.1} {:>9.1} {:>11.0}",
+            grasps.len(),
+            t_cf * 1e6,
+            t_lp * 1e6,
+            t_milp * 1e6,
+            t_milp / t_cf,
+            t_lp / t_cf,
+            s_cf * 1e6,
+            s_lp * 1e6,
+            s_lp / s_cf,
+            t_milp / s_cf,
+        );
+        eprintln!(
+            "       best L: closed form {l_cf:.9}, two-LP {l_lp:.9}, MILP {l_milp:.9}; solve: closed form {:.9}, two-LP {:.9}",
+            best(&r_cf),
+            best(&r_lp)
+        );
+    }
 }
 
 criterion_group!(benches, bench_regions);

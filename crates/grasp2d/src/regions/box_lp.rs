@@ -13,6 +13,7 @@
 //! lexicographically (max-min fairness, `Ctx::grow`).
 
 use crate::error::{Error, Result};
+use crate::regions::box_exact::{max_common, Branchrows};
 use crate::regions::decomposition::{Affine, Grasp};
 use crate::regions::problem::Branch;
 use crate::regions::problem::RegionProblem;
@@ -22,6 +23,9 @@ use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp, Variable};
 /// Relative size below which a δ/ε coefficient is folded into the constant (see
 /// `add_vertex_bound`): keeps each LP row within the 10⁶ coefficient span microlp recommends.
 pub(crate) const TINY_COEF: f64 = 1e-7;
+
+/// Relative slack on a held length in the closed-form path (`Ctx::solve_box_exact`).
+pub(crate) const HELD_SLACK: f64 = 1e-12;
 
 /// What an LP over the box maximises.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,8 +67,23 @@ pub(crate) fn row(a: &Affine, contacts: &[usize]) -> Row {
 /// Levels reached by the lexicographic growth and the box reaching them.
 pub(crate) type Grown = (Vec<f64>, Vec<[f64; 2]>);
 
+/// How the box of one branch is solved.
+///
+/// [`BoxSolver::Exact`] is the default: the closed form of [`crate::regions::box_exact`]
+/// (docs/paper001.md, "Dedicated box solve"). [`BoxSolver::Lp`] is the earlier path, two exact
+/// LPs per grasp (microlp), kept as a cross-check.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum BoxSolver {
+    /// Closed form: the least root of at most six affine functions, then a fractional knapsack.
+    #[default]
+    Exact,
+    /// One general LP (microlp) per branch and per growth step.
+    Lp,
+}
+
 pub(crate) struct Ctx<'a> {
     pub(crate) problem: &'a RegionProblem,
+    pub(crate) solver: BoxSolver,
     pub(crate) contacts: Vec<usize>,
     pub(crate) delta: Row,
     pub(crate) epsilon: Row,
@@ -72,8 +91,17 @@ pub(crate) struct Ctx<'a> {
 
 impl<'a> Ctx<'a> {
     pub(crate) fn new(problem: &'a RegionProblem, grasp: &Grasp) -> Self {
+        Self::with_solver(problem, grasp, BoxSolver::default())
+    }
+
+    pub(crate) fn with_solver(
+        problem: &'a RegionProblem,
+        grasp: &Grasp,
+        solver: BoxSolver,
+    ) -> Self {
         let contacts = grasp.contacts(&problem.primitives);
         Ctx {
+            solver,
             delta: row(&grasp.delta, &contacts),
             epsilon: row(&grasp.epsilon, &contacts),
             contacts,
@@ -121,9 +149,82 @@ impl<'a> Ctx<'a> {
         true
     }
 
-    /// One LP of the shipped formulation. `floor[q]`: `Some(v)` holds contact q's length ≥ v,
-    /// `None` makes it take part in the common t. Returns (objective, box of involved contacts).
+    /// One box problem. `floor[q]`: `Some(v)` holds contact q's length ≥ v, `None` makes it
+    /// take part in the common t. Returns (objective, box of involved contacts). Solved by
+    /// `self.solver`; [`Objective::Sum`] always goes to the LP.
     pub(crate) fn solve_box(
+        &self,
+        branch: Branch,
+        floor: &[Option<f64>],
+        objective: Objective,
+    ) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
+        match (self.solver, objective) {
+            (BoxSolver::Lp, _) | (_, Objective::Sum(_)) => {
+                self.solve_box_lp(branch, floor, objective)
+            }
+            (BoxSolver::Exact, _) => Ok(self.solve_box_exact(branch, floor, objective)),
+        }
+    }
+
+    /// [`Ctx::solve_box`] in closed form ([`crate::regions::box_exact`]), for
+    /// [`Objective::Common`] and [`Objective::Length`]. The floors are relaxed by `REGION_LP`
+    /// exactly as the LP's are, so both paths take the same growth decisions.
+    fn solve_box_exact(
+        &self,
+        branch: Branch,
+        floor: &[Option<f64>],
+        objective: Objective,
+    ) -> Option<(f64, Vec<[f64; 2]>)> {
+        let m = self.contacts.len();
+        let ranges: Vec<[f64; 2]> = self
+            .contacts
+            .iter()
+            .map(|&c| self.problem.ranges[c])
+            .collect();
+        let relax = |v: f64| (v - REGION_LP * (1.0 + v.abs())).max(0.0);
+        let len: Vec<Option<f64>> = (0..m)
+            .map(|q| {
+                if !self.positive(q) {
+                    return Some(0.0);
+                }
+                match (objective, floor.get(q).copied().flatten()) {
+                    (Objective::Length(x), _) if x == q => None,
+                    (_, Some(v)) => Some((v * (1.0 - HELD_SLACK)).max(0.0)),
+                    (_, None) => None,
+                }
+            })
+            .collect();
+        let t_max = (0..m)
+            .filter(|&q| len[q].is_none())
+            .map(|q| ranges[q][1] - ranges[q][0])
+            .fold(f64::INFINITY, f64::min);
+        let t_max = if t_max.is_finite() { t_max } else { 0.0 };
+        let (sd, se) = match branch {
+            Branch::DeltaPositive => (1.0, -1.0),
+            Branch::DeltaNegative => (-1.0, 1.0),
+        };
+        let rows = Branchrows {
+            coefs: [&self.delta.coef, &self.epsilon.coef],
+            constants: [self.delta.constant, self.epsilon.constant],
+            signs: [sd, se],
+        };
+        let (t, boxes) = max_common(&rows, &ranges, &len, t_max)?;
+        if let Objective::Length(q) = objective {
+            // The LP's floor on q: below it the LP is infeasible.
+            if floor
+                .get(q)
+                .copied()
+                .flatten()
+                .is_some_and(|v| t < relax(v))
+            {
+                return None;
+            }
+        }
+        Some((t, boxes))
+    }
+
+    /// One LP of the earlier formulation ([`BoxSolver::Lp`]); arguments as [`Ctx::solve_box`].
+    pub(crate) fn solve_box_lp(
         &self,
         branch: Branch,
         floor: &[Option<f64>],
@@ -295,14 +396,22 @@ impl<'a> Ctx<'a> {
                 break;
             }
             let floors: Vec<Option<f64>> = level.iter().map(|l| Some(l.unwrap_or(t))).collect();
-            let mask = free.iter().fold(0u32, |acc, &q| acc | 1 << q);
-            let Some((_, summed)) = self.solve_box(branch, &floors, Objective::Sum(mask))? else {
-                break;
+            // The LP path first maximises the free contacts' total length to spot most that can
+            // grow; the closed form asks each contact directly (it is cheaper than that LP).
+            let summed = if self.solver == BoxSolver::Lp {
+                let mask = free.iter().fold(0u32, |acc, &q| acc | 1 << q);
+                let Some((_, summed)) = self.solve_box(branch, &floors, Objective::Sum(mask))?
+                else {
+                    break;
+                };
+                boxes = summed.clone();
+                Some(summed)
+            } else {
+                None
             };
-            boxes = summed;
             let mut blocked = Vec::new();
             for &q in &free {
-                if boxes[q][1] - boxes[q][0] > t + tol {
+                if summed.as_ref().is_some_and(|b| b[q][1] - b[q][0] > t + tol) {
                     continue;
                 }
                 match self.solve_box(branch, &floors, Objective::Length(q))? {

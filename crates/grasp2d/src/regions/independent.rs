@@ -12,8 +12,10 @@
 //! lying in one of them (the boundary δ = 0 or ε = 0 is included, as in the paper; the open
 //! interior of the box is force-closure).
 //!
-//! **Shipped formulation.** Each branch (δ ≥ 0 & ε ≤ 0, or δ ≤ 0 & ε ≥ 0) is one small exact LP
-//! ([`crate::regions::box_lp`]); the better branch wins. The paper's own formulation, If-Then
+//! **Shipped formulation.** Each branch (δ ≥ 0 & ε ≤ 0, or δ ≤ 0 & ε ≥ 0) is solved in closed
+//! form ([`crate::regions::box_exact`], docs/paper001.md "Dedicated box solve"); the better
+//! branch wins. [`BoxSolver::Lp`] solves the same branch as a small exact LP
+//! ([`crate::regions::box_lp`]), the earlier path, kept as a cross-check. The paper's own formulation, If-Then
 //! constraints (eq. 24–27) encoded with big-M (eq. 28–29) over all vertices, is
 //! [`crate::regions::milp::milp_max_min_length`], kept as a cross-check and for the benchmark.
 //!
@@ -35,7 +37,7 @@
 use crate::cancel;
 use crate::error::{Error, Result};
 use crate::metrics::closure::cofactor_sign;
-use crate::regions::box_lp::{Ctx, Objective};
+use crate::regions::box_lp::{BoxSolver, Ctx, Objective};
 use crate::regions::decomposition::{self, Grasp};
 use crate::regions::problem::Scaled;
 pub use crate::regions::problem::{
@@ -52,9 +54,19 @@ pub fn max_min_box(
     grasp: &Grasp,
     branch: Branch,
 ) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
+    max_min_box_with(problem, grasp, branch, BoxSolver::default())
+}
+
+/// [`max_min_box`] with the box solved by `solver` (the LP path is the cross-check).
+pub fn max_min_box_with(
+    problem: &RegionProblem,
+    grasp: &Grasp,
+    branch: Branch,
+    solver: BoxSolver,
+) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
     let scaled = Scaled::new(problem);
     let g = scaled.grasp(grasp);
-    let ctx = Ctx::new(&scaled.problem, &g);
+    let ctx = Ctx::with_solver(&scaled.problem, &g, solver);
     let floor = vec![None; ctx.contacts.len()];
     Ok(ctx
         .solve_box(branch, &floor, Objective::Common)?
@@ -75,14 +87,29 @@ fn full_regions(problem: &RegionProblem, contacts: &[usize], boxes: &[[f64; 2]])
 /// the lexicographic growth. `Ok(None)` when the grasp admits no force-closure box. Solved in
 /// the internal unit (module docs, "Scale invariance"); the answer is in the problem's unit.
 pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<GraspRegions>> {
+    solve_grasp_with(problem, grasp, BoxSolver::default())
+}
+
+/// [`solve_grasp`] with the boxes solved by `solver`.
+pub fn solve_grasp_with(
+    problem: &RegionProblem,
+    grasp: &Grasp,
+    solver: BoxSolver,
+) -> Result<Option<GraspRegions>> {
     let scaled = Scaled::new(problem);
-    Ok(solve_grasp_in_unit(&scaled.problem, &scaled.grasp(grasp))?
-        .map(|g| scaled.regions(grasp, g)))
+    Ok(
+        solve_grasp_in_unit(&scaled.problem, &scaled.grasp(grasp), solver)?
+            .map(|g| scaled.regions(grasp, g)),
+    )
 }
 
 /// [`solve_grasp`] on a problem already in the internal unit.
-fn solve_grasp_in_unit(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<GraspRegions>> {
-    let ctx = Ctx::new(problem, grasp);
+fn solve_grasp_in_unit(
+    problem: &RegionProblem,
+    grasp: &Grasp,
+    solver: BoxSolver,
+) -> Result<Option<GraspRegions>> {
+    let ctx = Ctx::with_solver(problem, grasp, solver);
     let floor = vec![None; ctx.contacts.len()];
     let tol = crate::tolerances::REGION_LP * problem.scale();
     let any_positive = (0..ctx.contacts.len()).any(|q| ctx.positive(q));
@@ -178,9 +205,18 @@ pub fn solve(problem: &RegionProblem) -> Result<Regions> {
     solve_cancellable(problem, &cancel::NEVER)
 }
 
+/// [`solve`] with the boxes solved by `solver` ([`BoxSolver::Lp`] is the cross-check).
+pub fn solve_with(problem: &RegionProblem, solver: BoxSolver) -> Result<Regions> {
+    solve_inner(problem, &cancel::NEVER, solver)
+}
+
 /// [`solve`], stopping with [`crate::Error::Interrupted`] once `cancel` is set: it is polled
 /// after the decomposition and before each grasp ([`crate::cancel`]).
 pub fn solve_cancellable(problem: &RegionProblem, cancel: &AtomicBool) -> Result<Regions> {
+    solve_inner(problem, cancel, BoxSolver::default())
+}
+
+fn solve_inner(problem: &RegionProblem, cancel: &AtomicBool, solver: BoxSolver) -> Result<Regions> {
     // The decomposition depends on the force directions only; δ, ε are mapped to the internal
     // unit per grasp.
     let grasps =
@@ -193,7 +229,7 @@ pub fn solve_cancellable(problem: &RegionProblem, cancel: &AtomicBool) -> Result
         .par_iter()
         .map(|g| {
             cancel::check(cancel)?;
-            match solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g)) {
+            match solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g), solver) {
                 Ok(r) => Ok(Ok(r.map(|r| scaled.regions(g, r)))),
                 Err(Error::Solver(_)) => Ok(Err(())),
                 Err(e) => Err(e),

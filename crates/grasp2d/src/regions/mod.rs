@@ -5,11 +5,13 @@
 //! * [`friction`] — friction contacts as primitive wrenches (eq. 2–7, 21–22);
 //! * [`decomposition`] — the non-redundant grasps of an N-contact grasp (section 4);
 //! * [`problem`] — region problems, their answers and the internal unit (scale invariance);
-//! * [`box_lp`] — the box of one grasp as two exact LPs, and the growth (Proposition 2, eq. 23);
+//! * [`box_exact`] — the box of one grasp in closed form, the default (Proposition 2, eq. 23);
+//! * [`box_lp`] — the box of one grasp as two exact LPs (the cross-check), and the growth;
 //! * [`milp`] — the paper's big-M formulation (eq. 24–29), the cross-check;
 //! * [`independent`] — the maximal independent regions of every grasp, ranked (section 3.4);
 //! * [`reachable`] — the regions held to the parts of the edges a finger can reach.
 
+pub mod box_exact;
 pub mod box_lp;
 pub mod condition;
 pub mod decomposition;
@@ -20,6 +22,10 @@ pub mod nominal;
 pub mod problem;
 pub mod reachable;
 
-pub use independent::{max_min_box, solve, solve_cancellable, solve_grasp};
+pub use box_lp::BoxSolver;
+pub use independent::{
+    max_min_box, max_min_box_with, solve, solve_cancellable, solve_grasp, solve_grasp_with,
+    solve_with,
+};
 pub use milp::milp_max_min_length;
 pub use problem::{Branch, GraspRegions, RegionProblem, Regions, MAX_CONTACTS, MAX_GRASPS};

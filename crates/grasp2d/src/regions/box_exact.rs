@@ -1,0 +1,231 @@
+//! The box problem of one non-redundant grasp solved in closed form, without an LP solver
+//! (paper 001, section 3.4, Proposition 2 and eq. 23; the proof is docs/paper001.md,
+//! "Dedicated box solve").
+//!
+//! One branch asks for a box [s_q, s_q + ℓ_q] on each involved contact's edge [a_q, b_q] (at most
+//! four) such that the two affine functions f₁ = ±δ, f₂ = ∓ε are ≥ 0 at every vertex, i.e. their
+//! minima over the box are ≥ 0. Each length ℓ_q is either the common length t (a free contact)
+//! or held at a floor. A longer box never helps (its minimum is smaller), so every length is
+//! exactly its lower bound, and the minimum of f_i over the box is
+//! `k_i + Σ_q c_iq·s_q + min(0, c_iq)·ℓ_q`: two linear constraints on the positions s.
+//!
+//! By the minimax theorem, positions exist iff, for every λ ∈ [0, 1],
+//! Φ(t, λ) = max_s [λ·min f₁ + (1 − λ)·min f₂] ≥ 0. Φ(t, ·) is convex and piecewise linear,
+//! with breaks where a coefficient λc₁q + (1 − λ)c₂q changes sign, so λ = 0, 1 and those breaks
+//! (at most four) decide it; for a fixed λ, Φ(·, λ) is affine and non-increasing in t. The
+//! largest t is therefore the least of at most six roots of affine functions. The positions
+//! reaching it come from a fractional knapsack (maximise f₁ subject to f₂ ≥ 0), which is exact
+//! for two linear constraints over a box.
+
+/// Relative margin under which a negative Φ(0, λ) is taken as rounding, not infeasibility (the
+/// LP path's `REGION_LP`).
+const NOISE: f64 = crate::tolerances::REGION_LP;
+
+/// The two rows of one branch, f_i = `signs[i]`·(`constants[i]` + Σ_q `coefs[i][q]`·τ_q):
+/// f₁ = ±δ, f₂ = ∓ε over the involved contacts.
+pub(crate) struct Branchrows<'a> {
+    pub(crate) coefs: [&'a [f64]; 2],
+    pub(crate) constants: [f64; 2],
+    pub(crate) signs: [f64; 2],
+}
+
+impl Branchrows<'_> {
+    fn coef(&self, i: usize, q: usize) -> f64 {
+        self.signs[i] * self.coefs[i].get(q).copied().unwrap_or(0.0)
+    }
+
+    fn constant(&self, i: usize) -> f64 {
+        self.signs[i] * self.constants[i]
+    }
+}
+
+/// The largest common length t ∈ [0, `t_max`] of the contacts with `len[q] = None` (the others
+/// have length `len[q]`) such that a box of those lengths inside `ranges` satisfies both rows at
+/// every vertex, and one such box. `None` when no box exists (some Φ(0, λ) is clearly negative,
+/// or a held length exceeds its edge).
+pub(crate) fn max_common(
+    f: &Branchrows<'_>,
+    ranges: &[[f64; 2]],
+    len: &[Option<f64>],
+    t_max: f64,
+) -> Option<(f64, Vec<[f64; 2]>)> {
+    let m = ranges.len();
+    for (q, r) in ranges.iter().enumerate() {
+        if let Some(Some(v)) = len.get(q) {
+            if *v > r[1] - r[0] + NOISE * (1.0 + r[1].abs() + r[0].abs()) {
+                return None;
+            }
+        }
+    }
+    let held = |q: usize| {
+        len.get(q)
+            .copied()
+            .flatten()
+            .map(|v| v.min(ranges[q][1] - ranges[q][0]))
+    };
+    // Φ(t, λ) = A + B·t (module docs), with its magnitude for the rounding margin.
+    let phi = |l: f64| {
+        let mut a = l * f.constant(0) + (1.0 - l) * f.constant(1);
+        let mut b = 0.0;
+        let mut mag = a.abs();
+        for (q, r) in ranges.iter().enumerate() {
+            let (c1, c2) = (f.coef(0, q), f.coef(1, q));
+            let g = l * c1 + (1.0 - l) * c2;
+            let h = l * c1.min(0.0) + (1.0 - l) * c2.min(0.0);
+            match held(q) {
+                Some(v) => {
+                    let term = if g > 0.0 { g * (r[1] - v) } else { g * r[0] } + h * v;
+                    a += term;
+                    mag += term.abs();
+                }
+                None => {
+                    if g > 0.0 {
+                        a += g * r[1];
+                        b += h - g;
+                        mag += (g * r[1]).abs();
+                    } else {
+                        a += g * r[0];
+                        b += h;
+                        mag += (g * r[0]).abs();
+                    }
+                }
+            }
+        }
+        (a, b, mag)
+    };
+    let mut lambdas = [0.0; 6];
+    let mut count = 2;
+    lambdas[1] = 1.0;
+    for q in 0..m.min(4) {
+        let (c1, c2) = (f.coef(0, q), f.coef(1, q));
+        let d = c2 - c1;
+        if d != 0.0 {
+            let l = c2 / d;
+            if l > 0.0 && l < 1.0 {
+                lambdas[count] = l;
+                count += 1;
+            }
+        }
+    }
+    let mut t = t_max.max(0.0);
+    for &l in &lambdas[..count] {
+        let (a, b, mag) = phi(l);
+        if a < -NOISE * (1.0 + mag) {
+            return None;
+        }
+        if a + b * t < 0.0 && b < 0.0 {
+            t = (-a / b).max(0.0);
+        }
+    }
+    let lengths: Vec<f64> = (0..m).map(|q| held(q).unwrap_or(t)).collect();
+    Some((t, positions(f, ranges, &lengths)))
+}
+
+/// A box of the given `lengths` maximising f₁'s minimum subject to f₂'s minimum ≥ 0 (a fractional
+/// knapsack: start at f₁'s best corner, then move the contacts that raise f₂ at the least cost
+/// in f₁ per unit, cheapest first, until f₂'s minimum reaches 0).
+fn positions(f: &Branchrows<'_>, ranges: &[[f64; 2]], lengths: &[f64]) -> Vec<[f64; 2]> {
+    let m = ranges.len();
+    let lo: Vec<f64> = ranges.iter().map(|r| r[0]).collect();
+    let up: Vec<f64> = (0..m)
+        .map(|q| (ranges[q][1] - lengths[q]).max(lo[q]))
+        .collect();
+    let mut s: Vec<f64> = (0..m)
+        .map(|q| {
+            let (c1, c2) = (f.coef(0, q), f.coef(1, q));
+            let to_top = if c1 != 0.0 { c1 > 0.0 } else { c2 >= 0.0 };
+            if to_top {
+                up[q]
+            } else {
+                lo[q]
+            }
+        })
+        .collect();
+    let min_f2 = |s: &[f64]| {
+        f.constant(1)
+            + (0..m)
+                .map(|q| {
+                    let c = f.coef(1, q);
+                    c * s[q] + c.min(0.0) * lengths[q]
+                })
+                .sum::<f64>()
+    };
+    let mut deficit = -min_f2(&s);
+    if deficit > 0.0 {
+        // Contacts whose move raises f₂: (cost in f₁ per unit of f₂, index).
+        let mut moves: Vec<(f64, usize)> = (0..m)
+            .filter(|&q| {
+                let c2 = f.coef(1, q);
+                (c2 > 0.0 && s[q] < up[q]) || (c2 < 0.0 && s[q] > lo[q])
+            })
+            .map(|q| ((f.coef(0, q) / f.coef(1, q)).abs(), q))
+            .collect();
+        moves.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (_, q) in moves {
+            let c2 = f.coef(1, q);
+            let room = up[q] - lo[q];
+            let gain = c2.abs() * room;
+            let step = if gain >= deficit {
+                deficit / c2.abs()
+            } else {
+                room
+            };
+            s[q] = if c2 > 0.0 {
+                (s[q] + step).min(up[q])
+            } else {
+                (s[q] - step).max(lo[q])
+            };
+            deficit -= c2.abs() * step;
+            if deficit <= 0.0 {
+                break;
+            }
+        }
+    }
+    (0..m)
+        .map(|q| [s[q], (s[q] + lengths[q]).min(ranges[q][1])])
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rows<'a>(c: [&'a [f64]; 2], k: [f64; 2]) -> Branchrows<'a> {
+        Branchrows {
+            coefs: c,
+            constants: k,
+            signs: [1.0, 1.0],
+        }
+    }
+
+    #[test]
+    fn one_contact_by_hand() {
+        // −τ − 0.2 ≥ 0 on [−0.5, 0.5]: the box [−0.5, −0.2].
+        let f = rows([&[-1.0], &[0.0]], [-0.2, 1.0]);
+        let (t, b) = max_common(&f, &[[-0.5, 0.5]], &[None], 1.0).unwrap();
+        assert!(
+            (t - 0.3).abs() < 1e-15 && (b[0][0] + 0.5).abs() < 1e-15,
+            "{t} {b:?}"
+        );
+        assert!((b[0][1] + 0.2).abs() < 1e-15);
+        // Infeasible: −τ − 0.6 ≥ 0.
+        let f = rows([&[-1.0], &[0.0]], [-0.6, 1.0]);
+        assert!(max_common(&f, &[[-0.5, 0.5]], &[None], 1.0).is_none());
+    }
+
+    #[test]
+    fn two_contacts_by_hand() {
+        // τ₀ − τ₁ ≥ 0 and 1 − τ₀ ≥ 0 over [0, 2]²: s₀ ≥ s₁ + t, s₀ + t ≤ 1, s₁ ≥ 0, so t = 0.5
+        // with [0.5, 1] and [0, 0.5].
+        let f = rows([&[1.0, -1.0], &[-1.0, 0.0]], [0.0, 1.0]);
+        let r = [[0.0, 2.0], [0.0, 2.0]];
+        let (t, b) = max_common(&f, &r, &[None, None], 2.0).unwrap();
+        assert!((t - 0.5).abs() < 1e-15, "{t}");
+        assert_eq!(b, vec![[0.5, 1.0], [0.0, 0.5]]);
+        // Holding contact 1 at length 0.2 lets contact 0 reach 0.8.
+        let (t, b) = max_common(&f, &r, &[None, Some(0.2)], 2.0).unwrap();
+        assert!((t - 0.8).abs() < 1e-15, "{t} {b:?}");
+        // A held length longer than its edge: no box.
+        assert!(max_common(&f, &r, &[None, Some(2.5)], 2.0).is_none());
+    }
+}
