@@ -207,7 +207,9 @@ def main() -> None:
     print(head)
     print("|---|---|---|---|---|---|---|")
     for name, v in (("star", star(30)), ("gear", gear(5)), ("blob", blob(32))):
-        a, t_syn = timed_median(lambda v=v: grasp2d.synthesize(v.tolist(), margin=margin, lambda_=1.0))
+        a, t_syn = timed_median(
+            lambda v=v: grasp2d.synthesize(v.tolist(), margin=margin, lambda_=1.0)
+        )
         q_syn = a.quality
         print(
             f"| {name} | {len(v)} | synthesize (certified {a.certified}, bound "
