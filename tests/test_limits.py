@@ -55,8 +55,18 @@ def spread(n: int, mu: float | None = None) -> dict:
     return {"contacts": contacts} | ({"mu": mu} if mu is not None else {})
 
 
-#: A regions document of about 30 s or more: 20 problems of about 1 500 grasps each.
-LONG_REGIONS = [spread(18)] * 20
+#: A regions document of several seconds (about 7 s on a 2-core EPYC) with a small answer: 2000
+#: problems of 64 contacts whose normals lie in one half-plane, so each is the O(N^3)
+#: decomposition and "no grasp". (Since the closed-form box solve, spread(18) problems are
+#: solved in milliseconds and their answers, ~3.5 MB each, dominate: an interrupt would land in
+#: the final write.)
+LONG_REGIONS = [
+    {
+        "contacts": [
+            {"theta": 3.0 * i / 64, "tau_min": -1 + 0.01 * i, "tau_max": 0.5} for i in range(64)
+        ]
+    }
+] * 2000
 
 
 def test_samples_over_a_document_are_refused_naming_the_limit():
