@@ -17,28 +17,10 @@ use crate::geometry::point::{cross, sub, Point};
 use crate::geometry::simplicity::segments_intersect;
 use crate::tolerances::TOUCH;
 
-/// Check the holes against the exterior and each other (each hole as a ring is checked by
-/// `check_ring`, called here); errors name `polygon.holes[k]`.
-pub(crate) fn check_holes(
-    exterior: &[Point],
-    holes: &[Vec<Point>],
-    extent: f64,
-    min: Point,
-) -> Result<()> {
-    for (k, h) in holes.iter().enumerate() {
-        let name = format!("polygon.holes[{k}]");
-        if h.len() < 3 {
-            return Err(Error::invalid(
-                name,
-                format!("needs at least 3 vertices, got {}", h.len()),
-            ));
-        }
-        for (i, v) in h.iter().enumerate() {
-            crate::error::finite(format!("{name}[{i}][0]"), v[0])?;
-            crate::error::finite(format!("{name}[{i}][1]"), v[1])?;
-        }
-        crate::geometry::polygon::check_ring(h, &name, extent, min)?;
-    }
+/// Check the holes against the exterior and each other; each hole is already a valid ring
+/// ([`crate::Polygon::with_holes`] checks it as it checks the exterior). Errors name
+/// `polygon.holes[k]`.
+pub(crate) fn check_holes(exterior: &[Point], holes: &[Vec<Point>], extent: f64) -> Result<()> {
     if holes.is_empty() {
         return Ok(());
     }

@@ -169,7 +169,21 @@ impl Polygon {
         // from the origin is as well resolved as its coordinates allow (docs/robustness.md,
         // "Far from the origin"). Vertices closer than this count as repeated.
         check_ring(&vertices, "polygon", extent, [min_x, min_y])?;
-        crate::geometry::holes::check_holes(&vertices, &holes, extent, [min_x, min_y])?;
+        for (k, h) in holes.iter().enumerate() {
+            let name = format!("polygon.holes[{k}]");
+            if h.len() < 3 {
+                return Err(Error::invalid(
+                    name,
+                    format!("needs at least 3 vertices, got {}", h.len()),
+                ));
+            }
+            for (i, v) in h.iter().enumerate() {
+                finite(format!("{name}[{i}][0]"), v[0])?;
+                finite(format!("{name}[{i}][1]"), v[1])?;
+            }
+            check_ring(h, &name, extent, [min_x, min_y])?;
+        }
+        crate::geometry::holes::check_holes(&vertices, &holes, extent)?;
         let o = vertices[0];
         let (twice_area, moment) = crate::geometry::holes::region_moments(&vertices, &holes, o);
         if twice_area <= extent * extent * VERTEX {
