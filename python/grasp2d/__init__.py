@@ -23,13 +23,10 @@ raises :class:`SolverError` (a ``RuntimeError``).
 from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError, __version__
 from grasp2d.api import (
     Answer,
-    BatchResult,
     CleanPolygon,
     SearchProgress,
     check,
-    check_batch,
     fourth_finger,
-    fourth_finger_batch,
     load_polygon,
     paper_object,
     polygon,
@@ -37,6 +34,7 @@ from grasp2d.api import (
     run,
     synthesize,
 )
+from grasp2d.batch import BatchResult, check_batch, fourth_finger_batch
 from grasp2d.polygon_batch import (
     PolygonBatchResult,
     check_polygon_batch,

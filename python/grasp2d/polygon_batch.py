@@ -19,7 +19,8 @@ import numpy as np
 
 from grasp2d import _core
 from grasp2d._document import invalid
-from grasp2d.api import BatchResult, _float, _float_array, _reasons, load_polygon
+from grasp2d.api import load_polygon
+from grasp2d.batch import BatchResult, _float, _float_array, _reasons
 
 
 @dataclass(frozen=True)
