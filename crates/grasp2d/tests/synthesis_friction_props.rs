@@ -9,21 +9,8 @@
 use grasp2d::synthesis::{synthesize, Rules, Synthesis};
 use grasp2d::Polygon;
 
-type V3 = [f64; 3];
-
-fn sub(a: V3, b: V3) -> V3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn dot(a: V3, b: V3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
+mod brute;
+use brute::{cross, dot, sub, V3};
 
 /// Q of a point set, by brute force over planes: a triple's plane supports the set when every
 /// point is on one side; Q is the smallest distance from the origin to a supporting plane when

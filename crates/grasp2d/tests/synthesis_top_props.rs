@@ -9,38 +9,8 @@ use grasp2d::synthesis::{synthesize, Rules};
 use grasp2d::Polygon;
 use std::collections::HashMap;
 
-type V3 = [f64; 3];
-
-fn sub(a: V3, b: V3) -> V3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn dot(a: V3, b: V3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn q_indep(w: &[V3; 4]) -> f64 {
-    let vol = dot(sub(w[1], w[0]), cross(sub(w[2], w[0]), sub(w[3], w[0])));
-    if vol.abs() < 1e-14 {
-        return 0.0;
-    }
-    let mut q = f64::INFINITY;
-    for i in 0..4 {
-        let f: Vec<V3> = (0..4).filter(|&j| j != i).map(|j| w[j]).collect();
-        let n = cross(sub(f[1], f[0]), sub(f[2], f[0]));
-        if -dot(n, f[0]) * dot(n, sub(w[i], f[0])) <= 0.0 {
-            return 0.0;
-        }
-        q = q.min(dot(n, f[0]).abs() / dot(n, n).sqrt());
-    }
-    q
-}
+mod brute;
+use brute::{q_indep, V3};
 
 /// Each edge's wrench at t (inward normal, torque about the area centroid, λ = 1), from the
 /// vertices alone; `t` limited to the margin.
