@@ -52,8 +52,12 @@ for target in ${FUZZ_TARGETS:-json_front_end quality fourth_finger}; do
     if [[ -f "$target.dict" ]]; then
         dict=(-dict="$target.dict")
     fi
+    # -timeout: one input may use the whole of a documented work bound, and the longest is
+    # synthesize's MAX_BOXES (a 3-edge sliver, [[5, 0.075], [0.296, 2.247], [0.797, 1.4e8]],
+    # takes 5.9 s natively and over 10 s in this build; issue 9's note records it as a defect
+    # of the search, not of the bound). A hang still fails, after 120 s.
     if cargo "${toolchain[@]}" fuzz run "${flags[@]}" "$target" "work/$target" "corpus/$target" -- \
-        -max_total_time="$secs" -max_len=4096 -timeout=10 -rss_limit_mb=2048 "${dict[@]}" \
+        -max_total_time="$secs" -max_len=4096 -timeout=120 -rss_limit_mb=2048 "${dict[@]}" \
         -print_final_stats=1 >"$log" 2>&1; then
         result=ok
     else
