@@ -155,3 +155,64 @@ def test_cli_ends_with_130_soon_after_sigint(tmp_path: Path):
     assert proc.returncode == 130, stderr
     assert stdout == b""
     assert b"Traceback" not in stderr
+
+
+def test_ctrl_c_during_the_final_write_leaves_a_whole_answer(tmp_path: Path):
+    # A `polygon` answer of a 20 000-vertex outline is several MB: far more than a pipe
+    # holds, so once its first bytes arrive the CLI is inside the final write, blocked on
+    # this reader. A Ctrl-C then must not cut the JSON; the exit status still says 130.
+    n = 20_000
+    angles = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
+    radius = 1.0 + 0.3 * np.cos(7.0 * angles)
+    ring = np.column_stack([radius * np.cos(angles), radius * np.sin(angles)]).tolist()
+    doc = tmp_path / "big.json"
+    doc.write_text(json.dumps({"polygon": ring}))
+    proc = subprocess.Popen(
+        [str(GRASP2D), "polygon", str(doc)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        bufsize=0,  # read(1) takes one byte from the pipe, not a buffer's worth
+    )
+    assert proc.stdout is not None
+    first = proc.stdout.read(1)  # the write has begun
+    assert first == b"{"
+    proc.send_signal(signal.SIGINT)
+    time.sleep(0.2)  # let the handler run while the write is still blocked on the pipe
+    try:
+        rest, stderr = proc.communicate(timeout=60)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        pytest.fail("the CLI did not finish its write after SIGINT")
+    answer = json.loads(first + rest)
+    assert len(answer["edges"]) == n
+    assert proc.returncode == 130, stderr
+    assert b"Traceback" not in stderr
+
+
+def test_a_second_ctrl_c_during_the_final_write_stops_at_once(tmp_path: Path):
+    # The reader stopped reading: the first Ctrl-C is held, the second ends the command.
+    n = 20_000
+    angles = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
+    ring = np.column_stack([np.cos(angles), np.sin(angles)]).tolist()
+    doc = tmp_path / "big.json"
+    doc.write_text(json.dumps({"polygon": ring}))
+    proc = subprocess.Popen(
+        [str(GRASP2D), "polygon", str(doc)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        bufsize=0,  # read(1) takes one byte from the pipe, not a buffer's worth
+    )
+    assert proc.stdout is not None
+    assert proc.stdout.read(1) == b"{"
+    proc.send_signal(signal.SIGINT)
+    time.sleep(0.2)
+    proc.send_signal(signal.SIGINT)
+    try:
+        proc.wait(timeout=INTERRUPT_BOUND)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        pytest.fail(f"no exit within {INTERRUPT_BOUND} s of the second SIGINT")
+    assert proc.returncode == 130
+    proc.communicate()

@@ -12,7 +12,8 @@ fields), bad usage or an output that cannot be written (standard output closed o
 unwritable ``--plot`` or ``--out``), with a one-line ``grasp2d: error: <field>: <problem>`` on
 stderr and nothing on stdout; 1 for a failure that is grasp2d's fault (a short message, no
 traceback); 141 (128 + SIGPIPE, as a shell reports a tool killed by SIGPIPE) when the reader
-of standard output goes away (``| head``), quietly; 130 on Ctrl-C. Error lines are printable:
+of standard output goes away (``| head``), quietly; 130 on Ctrl-C (during the final write,
+once the answer is whole: never half an answer). Error lines are printable:
 control characters are escaped and a line is cut to :data:`MAX_ERROR_CHARS` characters.
 """
 
@@ -20,9 +21,12 @@ from __future__ import annotations
 
 import argparse
 import codecs
+import contextlib
 import os
+import signal
 import sys
-from collections.abc import Callable, Sequence
+import threading
+from collections.abc import Callable, Iterator, Sequence
 from typing import NoReturn
 
 from grasp2d import _core, _polygon_io
@@ -149,11 +153,20 @@ def write_stdout(text: str) -> None:
     locale must not turn them into an encoding error. A closed or failing standard output
     (``>&-``, ``> /dev/full``) raises :class:`OutputError`; a reader that went away
     (``| head``) raises :class:`BrokenPipeError`.
+
+    Ctrl-C during the write is held until the answer is whole (see :func:`_held_interrupt`),
+    so an interrupted command never leaves half a JSON document behind.
     """
     if not text.endswith("\n"):
         text += "\n"
     if sys.stdout is None:
         raise OutputError("<stdout>: cannot write: standard output is closed")
+    with _held_interrupt():
+        _write_all(text)
+
+
+def _write_all(text: str) -> None:
+    """The write of :func:`write_stdout`, whole or an error."""
     try:
         buffer = getattr(sys.stdout, "buffer", None)
         if buffer is None:  # a text-only stream, e.g. io.StringIO
@@ -177,6 +190,41 @@ def write_stdout(text: str) -> None:
         _discard_stdout()
         reason = getattr(e, "strerror", None) or e
         raise OutputError(f"<stdout>: cannot write: {reason}") from None
+
+
+@contextlib.contextmanager
+def _held_interrupt() -> Iterator[None]:
+    """Hold a Ctrl-C that arrives inside the block until the block ends, then raise it.
+
+    The answer is complete before it is written, so the only way to leave a partial one is
+    an interrupt during the write (a large answer to a slow reader). The first SIGINT is
+    recorded and the write goes on (an interrupted ``write`` is retried, PEP 475); once it
+    is whole, :class:`KeyboardInterrupt` is raised, so the command still ends with 130. A
+    second SIGINT raises at once: the user insists (e.g. the reader stopped reading), and a
+    partial answer is then what they asked for. Outside the main thread (where Python runs
+    signal handlers) nothing changes.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    received: list[int] = []
+
+    def hold(signum: int, frame: object) -> None:
+        if received:
+            raise KeyboardInterrupt
+        received.append(signum)
+
+    previous = signal.getsignal(signal.SIGINT)
+    if previous is None:  # installed outside Python: leave it alone
+        yield
+        return
+    signal.signal(signal.SIGINT, hold)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    if received:
+        raise KeyboardInterrupt
 
 
 def _discard_stdout() -> None:
