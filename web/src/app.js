@@ -2,7 +2,7 @@
 // answer of grasp2d.run (the CLI's JSON front end in WebAssembly); the page computes only
 // where to draw.
 import grasp2d from "./grasp2d.js";
-import { boundary, nearest, along } from "./geometry.js";
+import { boundary, nearest, along, polygonOf } from "./geometry.js";
 import { ObjectView } from "./view.js";
 import { drawChart } from "./chart.js";
 import { polygonFromSvg } from "./svg.js";
@@ -44,7 +44,7 @@ function call(command, doc) {
 }
 
 function polygonDoc() {
-  return { polygon: state.b.vertices, center_of_mass: state.b.com, lambda: state.lambda };
+  return { polygon: polygonOf(state.b), center_of_mass: state.b.com, lambda: state.lambda };
 }
 
 function fmt(x, digits = 5) {
@@ -185,10 +185,6 @@ function fillEdgeSelect() {
 function loadPolygon(doc, fingers = null, fourthEdge = null) {
   const { lambda = "auto", ...polygon } = doc;
   const answer = call("polygon", polygon);
-  // The view draws one ring and its fingers run along it; the CLI and Python take holes.
-  if (answer.holes && answer.holes.length) {
-    throw new Error(`polygon.holes: ${answer.holes.length} hole(s): the playground takes a polygon without holes (the CLI and Python take holes)`);
-  }
   if (state.sketch) stopDrawing(); // its vertices were in the old view's coordinates
   state.lambda = lambda;
   state.polygonAnswer = answer;
@@ -201,7 +197,8 @@ function loadPolygon(doc, fingers = null, fourthEdge = null) {
   view.setBoundary(state.b);
   fillEdgeSelect();
   const out = $("readout");
-  out.dataset.polygon = JSON.stringify({ polygon: state.b.vertices, center_of_mass: state.b.com });
+  out.dataset.polygon = JSON.stringify({ polygon: polygonOf(state.b), center_of_mass: state.b.com });
+  out.dataset.holes = String(state.b.holes.length);
   out.dataset.area = String(answer.area);
   update();
 }
@@ -219,10 +216,15 @@ function polygonFromText(text) {
   return { polygon: s };
 }
 
+function holesText() {
+  const n = state.b.holes.length;
+  return n ? ` (${n} hole${n > 1 ? "s" : ""}: edges E${state.b.rings[1].edges[0]}… are on ${n > 1 ? "them" : "it"})` : "";
+}
+
 function tryLoad(text) {
   try {
     loadPolygon(polygonFromText(text));
-    setStatus(`loaded a polygon of ${state.b.edges.length} edges`);
+    setStatus(`loaded a polygon of ${state.b.edges.length} edges${holesText()}`);
   } catch (e) {
     setStatus(e instanceof SyntaxError ? `not JSON: ${e.message}` : e.message, true);
   }
@@ -240,7 +242,7 @@ async function loadFile(file) {
     const svg = polygonFromSvg(text);
     loadPolygon({ polygon: svg.polygon });
     setStatus(`${file.name}: the largest of ${svg.shapes} closed shape(s), a <${svg.shape}>, flattened to ` +
-      `${fmt(svg.tolerance, 2)} u, y flipped (SVG's y runs down): ${state.b.edges.length} edges`);
+      `${fmt(svg.tolerance, 2)} u, y flipped (SVG's y runs down): ${state.b.edges.length} edges${holesText()}`);
   } catch (e) {
     setStatus(`${file.name}: ${e.message}`, true);
   }

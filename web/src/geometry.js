@@ -1,12 +1,17 @@
 // The boundary of the cleaned polygon as the `polygon` command answers it: contacts as
 // (edge, t), their points and torques, the nearest boundary point and moves along the
 // boundary by arc length. Display only: every number shown comes from grasp2d.run.
+//
+// A polygon with holes has several rings (the exterior, then each hole, as the core numbers
+// its edges): a finger moves along its own ring and wraps round it, never jumps to another.
 
-/** Edges of a `polygon` answer, with the torque of a unit normal force at each end. */
+/** Edges of a `polygon` answer, with the torque of a unit normal force at each end, grouped
+ * into rings: `{ edges, rings: [{ edges: [index…], start, perimeter }], vertices, holes }`. */
 export function boundary(answer) {
   const com = answer.center_of_mass;
   const edges = answer.edges.map((e) => ({
     index: e.index,
+    ring: e.ring ?? 0,
     from: e.from,
     to: e.to,
     alpha: e.alpha,
@@ -15,13 +20,30 @@ export function boundary(answer) {
     tauStart: torque(e.from, com, e.alpha),
     tauEnd: torque(e.to, com, e.alpha),
   }));
+  const rings = [];
   const starts = [];
-  let s = 0;
   for (const e of edges) {
-    starts.push(s);
-    s += e.length;
+    if (!rings[e.ring]) rings[e.ring] = { edges: [], perimeter: 0 };
+    const r = rings[e.ring];
+    starts.push(r.perimeter); // arc length from the ring's first vertex
+    r.edges.push(e.index);
+    r.perimeter += e.length;
   }
-  return { edges, com, starts, perimeter: s, vertices: edges.map((e) => e.from) };
+  const ringVertices = rings.map((r) => r.edges.map((i) => edges[i].from));
+  return {
+    edges,
+    com,
+    starts,
+    rings,
+    perimeter: rings[0].perimeter,
+    vertices: ringVertices[0],
+    holes: ringVertices.slice(1),
+  };
+}
+
+/** The `polygon` of a document for this boundary: the vertex list, or `{exterior, holes}`. */
+export function polygonOf(b) {
+  return b.holes.length ? { exterior: b.vertices, holes: b.holes } : b.vertices;
 }
 
 /** Torque of a unit force along direction alpha at p about c (the core's `torque`). */
@@ -54,13 +76,15 @@ export function nearest(b, q) {
   return { edge: best.edge, t: best.t };
 }
 
-/** The contact `ds` further along the boundary (arc length, either sign), wrapping round. */
+/** The contact `ds` further along its ring (arc length, either sign), wrapping round it. */
 export function along(b, contact, ds) {
-  const P = b.perimeter;
+  const ring = b.rings[b.edges[contact.edge].ring];
+  const P = ring.perimeter;
   let s = b.starts[contact.edge] + contact.t * b.edges[contact.edge].length + ds;
   s = ((s % P) + P) % P;
-  let i = b.edges.length - 1;
-  while (i > 0 && b.starts[i] > s) i -= 1;
+  let k = ring.edges.length - 1;
+  while (k > 0 && b.starts[ring.edges[k]] > s) k -= 1;
+  const i = ring.edges[k];
   const t = Math.min(1, Math.max(0, (s - b.starts[i]) / b.edges[i].length));
   return { edge: i, t };
 }

@@ -11,12 +11,57 @@ const SHAPES = "path, polygon, rect, circle, ellipse";
 /** Containers whose shapes are templates, not drawn where they stand. */
 const NOT_DRAWN = "defs, clipPath, mask, symbol, pattern, marker";
 
-/** The first subpath of a path's `d` (up to its second moveto), and whether it is closed. */
-function firstSubpath(d) {
-  const s = d.trim();
-  const second = s.slice(1).search(/[Mm]/);
-  const first = second < 0 ? s : s.slice(0, second + 1);
-  return { d: first, closed: /[Zz]\s*$/.test(first) };
+const NUMBER = /^[\s,]*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)/;
+
+/**
+ * The subpaths of a path's `d`, each a `d` of its own that draws the same points: a relative
+ * moveto (`m`) is made absolute from where the previous subpath left the pen (its start, after
+ * a `Z`, or its last point, which only the browser knows: such a subpath is dropped), and
+ * the moveto's implicit linetos keep their meaning. `[{ d, closed }]`.
+ */
+function subpaths(d) {
+  const parts = d.trim().split(/(?=[Mm])/).filter((p) => p.trim());
+  const out = [];
+  let start = null; // absolute start of the previous subpath
+  let prevClosed = false;
+  for (const part of parts) {
+    const abs = part[0] === "M";
+    let rest = part.slice(1);
+    const nums = [];
+    for (let k = 0; k < 2; k += 1) {
+      const m = NUMBER.exec(rest);
+      if (!m) break;
+      nums.push(Number(m[1]));
+      rest = rest.slice(m[0].length);
+    }
+    if (nums.length < 2) break; // a malformed moveto: the browser stops drawing here too
+    const closed = /[Zz]\s*$/.test(part);
+    let p0;
+    if (abs || start === null) p0 = nums; // a path's first `m` is absolute
+    else if (prevClosed) p0 = [start[0] + nums[0], start[1] + nums[1]];
+    else p0 = null;
+    if (p0) {
+      // Numbers straight after a moveto's pair are linetos of the same kind.
+      const implicit = NUMBER.test(rest) ? (abs ? "L" : "l") : "";
+      out.push({ d: `M${p0[0]} ${p0[1]}${implicit}${rest}`, closed });
+      start = p0;
+    } else {
+      start = null;
+    }
+    prevClosed = closed;
+    if (!p0) break; // its successors' relative starts are unknown too
+  }
+  return out;
+}
+
+/** Whether point p is inside the vertex list (even-odd ray test). */
+function inside(p, pts) {
+  let c = false;
+  for (let i = 0, j = pts.length - 1; i < pts.length; j = i, i += 1) {
+    const [a, b] = [pts[i], pts[j]];
+    if ((a[1] > p[1]) !== (b[1] > p[1]) && p[0] < ((b[0] - a[0]) * (p[1] - a[1])) / (b[1] - a[1]) + a[0]) c = !c;
+  }
+  return c;
 }
 
 /** |area| of a vertex list (shoelace). */
@@ -78,9 +123,10 @@ function corners(el) {
 }
 
 /**
- * The outline of the largest closed shape of an SVG document (path — its first subpath —,
- * polygon, rect, circle, ellipse), in the root's user units (its viewBox) with the shapes'
- * transforms applied and y flipped: `{ polygon, shape, tolerance, shapes }`. Curves are
+ * The outline of the largest closed shape of an SVG document (path — its first subpath, with
+ * its further closed subpaths inside it as holes —, polygon, rect, circle, ellipse), in the
+ * root's user units (its viewBox) with the shapes' transforms applied and y flipped:
+ * `{ polygon, shape, tolerance, shapes, holes }` (`polygon` is `{exterior, holes}` with holes). Curves are
  * flattened to `SVG_TOLERANCE` of the shape's bounding-box diagonal. Throws an Error saying
  * why when the file is not SVG or has no closed shape.
  */
@@ -100,25 +146,13 @@ export function polygonFromSvg(text) {
     const rootCTM = svg.getScreenCTM().inverse();
     let best = null;
     let count = 0;
-    for (const el of svg.querySelectorAll(SHAPES)) {
-      if (el.closest(NOT_DRAWN)) continue;
-      let shape = el;
-      if (el.localName === "path") {
-        const sub = firstSubpath(el.getAttribute("d") || "");
-        if (!sub.closed) continue;
-        shape = document.createElementNS(NS, "path");
-        shape.setAttribute("d", sub.d);
-        if (el.getAttribute("transform")) shape.setAttribute("transform", el.getAttribute("transform"));
-        el.parentNode.insertBefore(shape, el);
-      }
+    // One geometry element, flattened and mapped to the root's units with y flipped.
+    const outline = (shape) => {
       // Shapes that are not rendered (in <defs>, <clipPath>, display: none) have no CTM.
       const ctm = shape.getScreenCTM();
       const box = ctm && shape.getBBox();
       const tol = ctm ? SVG_TOLERANCE * Math.hypot(box.width, box.height) : 0;
-      if (!(tol > 0)) {
-        if (shape !== el) shape.remove();
-        continue;
-      }
+      if (!(tol > 0)) return null;
       const m = rootCTM.multiply(ctm);
       // Flattened in the shape's own units; its transform's largest scale bounds the error after.
       const local = corners(shape) ?? flatten(shape, tol);
@@ -126,16 +160,51 @@ export function polygonFromSvg(text) {
         const p = new DOMPoint(x, y).matrixTransform(m);
         return [p.x, -p.y];
       });
-      if (shape !== el) shape.remove();
-      count += 1;
-      const a = area(pts);
       const scale = Math.max(Math.hypot(m.a, m.b), Math.hypot(m.c, m.d));
+      return { pts, tolerance: tol * scale };
+    };
+    // A subpath of a path as an element of its own beside it (same transform).
+    const sibling = (el, d) => {
+      const shape = document.createElementNS(NS, "path");
+      shape.setAttribute("d", d);
+      if (el.getAttribute("transform")) shape.setAttribute("transform", el.getAttribute("transform"));
+      el.parentNode.insertBefore(shape, el);
+      return shape;
+    };
+    for (const el of svg.querySelectorAll(SHAPES)) {
+      if (el.closest(NOT_DRAWN)) continue;
+      let o;
+      let holes = [];
+      if (el.localName === "path") {
+        const subs = subpaths(el.getAttribute("d") || "");
+        if (!subs.length || !subs[0].closed) continue;
+        const first = sibling(el, subs[0].d);
+        o = outline(first);
+        first.remove();
+        // Further closed subpaths inside the first are its holes (a glyph's counters, a
+        // plate's bores); the others are not read. `polygon` checks that they are disjoint.
+        if (o) {
+          for (const sub of subs.slice(1)) {
+            if (!sub.closed) continue;
+            const shape = sibling(el, sub.d);
+            const h = outline(shape);
+            shape.remove();
+            if (h && h.pts.length >= 3 && inside(h.pts[0], o.pts)) holes.push(h.pts);
+          }
+        }
+      } else {
+        o = outline(el);
+      }
+      if (!o) continue;
+      count += 1;
+      const a = area(o.pts) - holes.reduce((sum, h) => sum + area(h), 0);
       if (!best || a > best.area) {
-        best = { polygon: pts, area: a, shape: el.localName, tolerance: tol * scale };
+        const polygon = holes.length ? { exterior: o.pts, holes } : o.pts;
+        best = { polygon, area: a, shape: el.localName, tolerance: o.tolerance, holes: holes.length };
       }
     }
     if (!best) throw new Error("svg: no closed shape (path ending in Z, polygon, rect, circle or ellipse)");
-    return { polygon: best.polygon, shape: best.shape, tolerance: best.tolerance, shapes: count };
+    return { polygon: best.polygon, shape: best.shape, tolerance: best.tolerance, shapes: count, holes: best.holes };
   } finally {
     host.remove();
   }

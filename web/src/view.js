@@ -42,8 +42,9 @@ export class ObjectView {
     this.toScreen = (p) => [ox + (p[0] - x0) * s, SIZE - oy - (p[1] - y0) * s];
     this.toWorld = (q) => [x0 + (q[0] - ox) / s, y0 + (SIZE - oy - q[1]) / s];
     this.base.replaceChildren();
-    const pts = b.vertices.map((v) => this.toScreen(v).map(f3).join(",")).join(" ");
-    el("polygon", { points: pts, class: "object" }, this.base);
+    // Every ring in one path, filled even-odd: the holes stay blank.
+    const ring = (vs) => `M${vs.map((v) => this.toScreen(v).map(f3).join(",")).join("L")}Z`;
+    el("path", { d: [b.vertices, ...b.holes].map(ring).join(""), class: "object", "fill-rule": "evenodd" }, this.base);
     for (const e of b.edges) {
       const m = this.toScreen(pointAt(e, 0.5));
       // Inside the object, along the inward normal (screen y points down): outside are the

@@ -2,7 +2,7 @@
 // playwright-core): web/dist served on 127.0.0.1, grasp2d.run against the native CLI on
 // documents of every command (numbers equal to 1e-12, errors the same line), a finger
 // dragged with pointer events and moved with the keyboard (the shown Q against the native Q
-// for the new position), friction mode, synthesize, loading a polygon; any console error,
+// for the new position), friction mode, synthesize, loading a polygon (with holes too); any console error,
 // page error or request off 127.0.0.1 fails it. `make web-test` runs it.
 // GRASP2D_SCREENSHOTS=DIR also writes the screenshots of the main states into DIR.
 import { test, before, after } from "node:test";
@@ -310,11 +310,50 @@ test("a pasted WKT polygon is loaded, cleaned and solved", async () => {
   await page.click("#load");
   assert.match(await page.textContent("#status"), /^grasp2d: error: polygon/);
   assert.equal(await page.$eval("#status", (el) => el.classList.contains("error")), true);
-  // A polygon with a hole is refused by name, and the page keeps the last polygon.
-  await page.fill("#polygon-text", "POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 1 3, 3 3, 3 1, 1 1))");
-  await page.click("#load");
-  assert.match(await page.textContent("#status"), /polygon\.holes: 1 hole/);
+  // A refused polygon leaves the last one.
   await assertShownQuality(wkt, null);
+  await page.click("#reset");
+  await assertShownQuality(OCTAGON, [0, 0]);
+});
+
+// A square plate with a square hole: edges E0–E3 on the outside, E4–E7 on the hole.
+const PLATE = "POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 1 3, 3 3, 3 1, 1 1))";
+const PLATE_DOC = { exterior: [[0, 0], [4, 0], [4, 4], [0, 4]], holes: [[[1, 1], [1, 3], [3, 3], [3, 1]]] };
+
+test("a polygon with a hole: drawn blank, fingers on the hole's edges, keys stay on their ring", async () => {
+  await page.evaluate(() => { document.getElementById("polygon-text").closest("details").open = true; });
+  await page.fill("#polygon-text", PLATE);
+  await page.click("#load");
+  assert.match(await page.textContent("#status"), /loaded a polygon of 8 edges \(1 hole: edges E4… are on it\)/);
+  const s0 = await shown();
+  assert.equal(s0.holes, "1");
+  assert.equal(Number(s0.area), 12);
+  assert.deepEqual(JSON.parse(s0.polygon).polygon, PLATE_DOC);
+  // The object is one even-odd path of both rings (the hole left blank).
+  assert.equal(await page.$eval(".base path.object", (e) => [e.getAttribute("fill-rule"), (e.getAttribute("d").match(/M/g) || []).length].join()), "evenodd,2");
+  // Default fingers on E0, E2 and E5 (on the hole), the fourth on E1: the native answer.
+  assert.deepEqual(JSON.parse(s0.fingers).map((f) => f.edge), [0, 2, 5]);
+  await assertShownQuality(PLATE, null);
+  // Finger 3 walks round the hole with the keys, never onto the outside ring.
+  await page.focus('[data-finger="3"]');
+  const seen = new Set();
+  for (let i = 0; i < 60; i += 1) {
+    await page.keyboard.press("ArrowRight");
+    seen.add(JSON.parse((await shown()).fingers)[2].edge);
+  }
+  assert.deepEqual([...seen].sort(), [4, 5, 6, 7], `finger 3 went over ${[...seen]}`);
+  await assertShownQuality(PLATE, null);
+  // The fourth finger on the hole (E7): the answer is the CLI's.
+  await page.selectOption("#fourth-edge", "7");
+  await assertShownQuality(PLATE, null);
+  // Synthesize on the plate: the search runs over both rings, the answer is the native one.
+  await page.click("#synthesize");
+  await page.waitForFunction(() => document.getElementById("readout").dataset.synthesizedQ, null, { timeout: 120_000 });
+  const s = await shown();
+  const a = nativeAnswer("synthesize", { polygon: PLATE_DOC, lambda: JSON.parse(s.lambda), time_limit: 30 });
+  assertClose(Number(s.synthesizedQ), a.quality, "synthesized Q on the plate");
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await screenshot("playground-hole");
   await page.click("#reset");
   await assertShownQuality(OCTAGON, [0, 0]);
 });
@@ -419,6 +458,32 @@ test("an SVG file (chosen or dropped) is flattened by the browser's SVG engine a
   assert.match(await page.textContent("#status"), /open\.svg: svg: no closed shape/);
   assert.equal((await shown()).polygon, s.polygon, "a refused file leaves the polygon");
   await page.click("#reset");
+});
+
+// A 40 × 40 square with a 20 × 20 square hole, as one path of two subpaths: absolute, and
+// relative (`m` after `z` starts from the first subpath's start).
+const SVG_HOLE = (d) => `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path fill-rule="evenodd" d="${d}"/></svg>`;
+
+test("an SVG path's closed subpaths inside its first are its holes", async () => {
+  for (const d of ["M0 0 H40 V40 H0 Z M10 10 V30 H30 V10 Z", "m0 0 h40 v40 h-40 z m10 10 v20 h20 v-20 z", "M0 0 40 0 40 40 0 40Z M10 10 10 30 30 30 30 10Z M60 60 H70 V70 H60 Z"]) {
+    await page.setInputFiles("#file", { name: "plate.svg", mimeType: "image/svg+xml", buffer: Buffer.from(SVG_HOLE(d)) });
+    await page.waitForFunction(() => /plate\.svg/.test(document.getElementById("status").textContent));
+    // A path is flattened (not read by its corners): a corner may be cut by up to the
+    // tolerance, 1e-3 of the diagonal, which leaves short extra edges and a little less area.
+    const tol = 1e-3 * Math.hypot(40, 40);
+    assert.match(await page.textContent("#status"), /edges \(1 hole: edges E\d+… are on it\)/, d);
+    const s = await shown();
+    assert.equal(s.holes, "1", d);
+    assert.ok(Math.abs(Number(s.area) - 1200) <= 240 * tol, `${d}: area ${s.area}`);
+    const doc = JSON.parse(s.polygon);
+    // y flipped: every vertex of the hole is on the square of corners (10, −10), (30, −30).
+    for (const [x, y] of doc.polygon.holes[0]) {
+      const r = Math.max(Math.abs(x - 20), Math.abs(y + 20));
+      assert.ok(Math.abs(r - 10) <= tol, `${d}: hole vertex ${x}, ${y}`);
+    }
+    await assertShownQuality(doc.polygon, doc.center_of_mass);
+    await page.click("#reset");
+  }
 });
 
 test("draw mode: clicks add vertices; double-click, Enter or the first vertex closes; Escape cancels", async () => {
