@@ -10,6 +10,7 @@ import math
 import ezdxf
 import numpy as np
 import pytest
+from shapely.geometry import Point as ShapelyPoint
 from shapely.geometry import Polygon as ShapelyPolygon
 
 import grasp2d
@@ -183,3 +184,53 @@ def test_figures_of_other_commands_refuse_holes_clearly(tmp_path):
     assert r.returncode == 2 and r.stdout == ""
     assert "polygon.holes: the fourth-finger figure does not draw holes yet" in r.stderr
     assert not (tmp_path / "f.png").exists()
+
+
+def test_polygon_edges_takes_holes_and_numbers_them_after_the_exterior():
+    """The binding the figures use: the exterior's edges, then each hole's, with ``ring``;
+    the normals point into the material (away from the hole); the one-ring call unchanged;
+    checked on random regions against shapely (area, centroid) and a numpy normal."""
+    core = grasp2d._core
+    ext = np.array([[0, 0], [4, 0], [4, 4], [0, 4]], float)
+    hole = np.array([[1, 1], [1, 3], [3, 3], [3, 1]], float)  # clockwise
+    one = core.polygon_edges(ext)
+    assert one["ring"].tolist() == [0] * 4 and one["area"] == 16.0
+    assert np.array_equal(core.polygon_edges(ext, [2.0, 2.0])["normal"], one["normal"])
+    e = core.polygon_edges(ext, None, [hole])
+    assert e["ring"].tolist() == [0] * 4 + [1] * 4 and e["area"] == 12.0
+    assert np.allclose(e["starts"][4:], hole) and np.allclose(e["ends"][4], hole[1])
+    # Edge 4 runs up x = 1: the material is on its left (x < 1).
+    assert np.allclose(e["normal"][4], [-1, 0], atol=1e-15)
+    assert np.allclose(e["normal"][:4], one["normal"])
+    rng = np.random.default_rng(77)
+    for _ in range(200):
+        ring, holes = _region(rng)
+        r = core.polygon_edges(np.array(ring, float), None, [np.array(h, float) for h in holes])
+        shape = ShapelyPolygon(ring, holes)
+        assert r["area"] == pytest.approx(shape.area, rel=1e-12)
+        assert np.allclose(r["center_of_mass"], shape.centroid.coords[0], rtol=0, atol=1e-9)
+        assert r["ring"].tolist() == [k for k, h in enumerate([ring, *holes]) for _ in h]
+        # The normal points into the material: a step along it from the edge's middle.
+        mid = 0.5 * (r["starts"] + r["ends"])
+        step = 1e-4 * np.minimum(r["length"], 1.0)[:, None]
+        inside = [shape.contains(ShapelyPoint(p)) for p in mid + step * r["normal"]]
+        outside = [shape.contains(ShapelyPoint(p)) for p in mid - step * r["normal"]]
+        assert all(inside) and not any(outside)
+
+
+def test_polygon_edges_bad_holes_are_named():
+    core = grasp2d._core
+    ext = np.array([[0, 0], [4, 0], [4, 4], [0, 4]], float)
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^holes: must be a sequence"):
+        core.polygon_edges(ext, None, 3)
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^holes\[1\]: must be a float64"):
+        core.polygon_edges(ext, None, [ext / 4 + 0.5, [[1, 1], [2, 2]]])
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^holes\[0\]: must have shape \(n, 2\)"):
+        core.polygon_edges(ext, None, [np.zeros((3, 3))])
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.holes\[0\]: lies outside"):
+        core.polygon_edges(ext, None, [ext + 10])
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.holes\[0\]: needs at least 3"):
+        core.polygon_edges(ext, None, [np.array([[1.0, 1], [2, 1]])])
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.holes\[0\]\[1\]\[0\]"):
+        core.polygon_edges(ext, None, [np.array([[1.0, 1], [np.nan, 1], [2, 2]])])
+    assert core.polygon_edges(ext, None, [])["ring"].tolist() == [0] * 4

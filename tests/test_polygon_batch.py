@@ -168,14 +168,142 @@ def test_lambda_defaults_to_the_documents_auto():
     assert b.quality[0] == pytest.approx(c.quality[0], rel=1e-9)
 
 
-def test_a_polygon_with_holes_is_refused_by_name():
-    """The batch kernels take one ring: a polygon with holes is an error naming the holes,
-    not an answer for the polygon without them."""
-    plate = {
-        "exterior": [[0, 0], [4, 0], [4, 4], [0, 4]],
-        "holes": [[[1, 1], [1, 3], [3, 3], [3, 1]]],
+# A plate with two holes, a square and a triangle (issue 10): edges 0-3 the exterior, 4-7 the
+# square hole, 8-10 the triangle; the holes as drawn, one clockwise and one counter-clockwise.
+PLATE = {
+    "exterior": [[0, 0], [6, 0], [6, 4], [0, 4]],
+    "holes": [[[1, 1], [1, 3], [3, 3], [3, 1]], [[4, 1], [5, 1], [4.5, 3]]],
+}
+
+
+def plate_forms() -> dict[str, object]:
+    """The plate as every form the documents take: the dict, a shapely Polygon with
+    interiors, WKT and GeoJSON (the same rings, so the same edge numbers)."""
+    shapely = pytest.importorskip("shapely")
+    poly = shapely.Polygon(PLATE["exterior"], PLATE["holes"])
+    return {
+        "dict": PLATE,
+        "shapely": poly,
+        "wkt": shapely.to_wkt(poly),
+        "geojson": {"type": "Polygon", "coordinates": [
+            [*PLATE["exterior"], PLATE["exterior"][0]], *([*h, h[0]] for h in PLATE["holes"])
+        ]},
     }
-    with pytest.raises(Grasp2dError, match=r"^polygon\.holes: 1 hole\(s\)"):
-        grasp2d.check_polygon_batch(plate, [[0, 1, 2, 3]], [[0.5] * 4])
-    with pytest.raises(Grasp2dError, match=r"^polygon\.holes: "):
-        grasp2d.fourth_finger_polygon_batch(plate, [[0, 1, 2]], [[0.5] * 3], fourth_edge=[3])
+
+
+@pytest.mark.parametrize("form", ["dict", "shapely", "wkt", "geojson"])
+def test_check_rows_on_a_polygon_with_holes_equal_the_scalar_check(form: str):
+    """Contacts on every ring (internal grasps among them), μ per row: each row is the scalar
+    check of the same document; every form of the plate gives the same answers."""
+    polygon = plate_forms()[form]
+    assert len(grasp2d.load_polygon(polygon).edges) == 11
+    rng = np.random.default_rng(10)
+    n, k = 80, 3
+    edge = rng.integers(0, 11, size=(n, k))
+    edge[:20] = rng.integers(4, 11, size=(20, k))  # only the holes' edges
+    t = rng.uniform(0.0, 1.0, size=(n, k))
+    mu = rng.uniform(0.0, 0.8, size=n)
+    mu[::7] = 0.0
+    lam = rng.uniform(0.3, 2.0, size=n)
+    out = grasp2d.check_polygon_batch(polygon, edge, t, mu=mu, lambda_=lam)
+    assert (out["status"] == 0).all()
+    for i in range(n):
+        pairs = list(zip(edge[i].tolist(), t[i].tolist(), strict=True))
+        a = grasp2d.check(polygon=polygon, contacts=pairs, mu=float(mu[i]), lambda_=float(lam[i]))
+        assert out["force_closure"][i] == a.force_closure, i
+        assert close(out["quality"][i], a.quality), (i, out["quality"][i], a.quality)
+        assert out["uncertain"][i] == a.uncertain, i
+    assert 0 < out["force_closure"][:20].sum() < 20  # internal grasps, some force-closure
+    same = grasp2d.check_polygon_batch(PLATE, edge, t, mu=mu, lambda_=lam)
+    assert np.array_equal(same["quality"], out["quality"])
+
+
+def test_points_on_the_holes_are_the_same_contacts():
+    rng = np.random.default_rng(11)
+    edge = rng.integers(4, 11, size=(30, 3))
+    t = rng.uniform(0.05, 0.95, size=(30, 3))
+    geo = grasp2d._core.polygon_edges(
+        np.array(PLATE["exterior"], float), None, [np.array(h, float) for h in PLATE["holes"]]
+    )
+    assert geo["ring"].tolist() == [0] * 4 + [1] * 4 + [2] * 3
+    s, e = geo["starts"][edge], geo["ends"][edge]
+    a = grasp2d.check_polygon_batch(PLATE, edge, t, mu=0.3)
+    b = grasp2d.check_polygon_batch(PLATE, points=s + t[..., None] * (e - s), mu=0.3)
+    assert (a["status"] == 0).all() and (b["status"] == 0).all()
+    assert (a["force_closure"] == b["force_closure"]).all()
+    assert np.allclose(a["quality"], b["quality"], rtol=1e-9, atol=1e-12)
+
+
+def test_mu_per_row_equals_one_mu_and_bad_rows_are_named():
+    edge, t = random_contacts(12, 3, seed=12)
+    one = grasp2d.check_polygon_batch(OBJECT, edge, t, mu=0.4)
+    per = grasp2d.check_polygon_batch(OBJECT, edge, t, mu=np.full(12, 0.4))
+    assert np.array_equal(one["quality"], per["quality"])
+    assert np.array_equal(one["force_closure"], per["force_closure"])
+    mu = np.full(12, 0.4)
+    mu[2], mu[5], mu[7] = -0.1, np.nan, np.inf
+    out = grasp2d.check_polygon_batch(OBJECT, edge, t, mu=mu)
+    assert out["status"].tolist() == [0, 0, 2, 0, 0, 2, 0, 2, 0, 0, 0, 0]
+    assert out["reason"][2].startswith("mu[2]: must be non-negative")
+    assert out["reason"][5].startswith("mu[5]: ") and out["reason"][7].startswith("mu[7]: ")
+    keep = np.array([0, 1, 3, 4, 6, 8, 9, 10, 11])
+    assert np.array_equal(out["quality"][keep], one["quality"][keep])
+    with pytest.raises(Grasp2dError, match=r"^mu: must be a number or have shape \(12,\)"):
+        grasp2d.check_polygon_batch(OBJECT, edge, t, mu=[0.1, 0.2])
+    with pytest.raises(Grasp2dError, match=r"^mu: "):
+        grasp2d.check_polygon_batch(OBJECT, edge, t, mu=np.full(12, True))
+    with pytest.raises(Grasp2dError, match=r"^mu: "):
+        grasp2d.check_polygon_batch(OBJECT, edge, t, mu="0.3")
+    with pytest.raises(Grasp2dError, match=r"^mu: must be a finite number"):
+        grasp2d.check_polygon_batch(OBJECT, edge, t, mu=float("nan"))
+
+
+def test_fourth_finger_rows_on_a_polygon_with_holes_equal_the_scalar_call():
+    shapely = pytest.importorskip("shapely")
+    polygon = shapely.Polygon(PLATE["exterior"], PLATE["holes"])
+    rng = np.random.default_rng(13)
+    n = 40
+    edge = np.array([rng.choice(11, size=3, replace=False) for _ in range(n)])
+    edge[:10] = [rng.choice(np.arange(4, 11), size=3, replace=False) for _ in range(10)]
+    t = rng.uniform(0.05, 0.95, size=(n, 3))
+    fourth = rng.integers(0, 11, size=n)
+    fourth[:10] = rng.integers(4, 11, size=10)
+    margin = np.where(np.arange(n) % 4 == 0, 0.05, 0.0)
+    b = grasp2d.fourth_finger_polygon_batch(polygon, edge, t, fourth_edge=fourth, margin=margin)
+    for i in range(n):
+        a = grasp2d.fourth_finger(
+            polygon=polygon,
+            fingers=list(zip(edge[i].tolist(), t[i].tolist(), strict=True)),
+            fourth_edge=int(fourth[i]),
+            margin=float(margin[i]),
+        )
+        assert b.status[i] in (0, 1) and b.feasible[i] == a.feasible and b.case[i] == a.case, i
+        assert close(b.quality[i], a.quality), i
+        if a.feasible:
+            assert close(b.tau_opt[i], a.tau_opt) and close(b.t[i], a.t), i
+            assert np.allclose(b.point[i], a.point, rtol=1e-12), i
+    assert b.feasible.sum() > 3 and b.feasible[:10].sum() >= 1
+
+
+def test_bad_holes_are_refused_by_name():
+    """A hole outside the exterior, crossing it or too small to be a ring: the error of the
+    documents, naming the hole; an edge index past the last hole's edge refuses its row."""
+    ext = PLATE["exterior"]
+    with pytest.raises(Grasp2dError, match=r"^polygon\.holes\[0\]: lies outside"):
+        grasp2d.check_polygon_batch(
+            {"exterior": ext, "holes": [[[10, 1], [11, 1], [11, 2]]]}, [[0, 1, 2]], [[0.5] * 3]
+        )
+    with pytest.raises(Grasp2dError, match=r"^polygon\.holes\[0\]: crosses or touches"):
+        grasp2d.fourth_finger_polygon_batch(
+            {"exterior": ext, "holes": [[[5, 1], [7, 1], [7, 2]]]},
+            [[0, 1, 2]],
+            [[0.5] * 3],
+            fourth_edge=[3],
+        )
+    with pytest.raises(Grasp2dError, match=r"^polygon\.holes\[0\]"):
+        grasp2d.check_polygon_batch(
+            {"exterior": ext, "holes": [[[1, 1], [2, 1]]]}, [[0, 1, 2]], [[0.5] * 3]
+        )
+    out = grasp2d.check_polygon_batch(PLATE, [[0, 1, 11], [8, 9, 10]], [[0.5] * 3] * 2, mu=0.5)
+    assert out["status"].tolist() == [2, 0]
+    assert out["reason"][0].startswith("edge[0, 2]: edge index 11 is out of range")

@@ -3,7 +3,7 @@
 The user-facing API is the package :mod:`grasp2d`, which wraps these functions.
 """
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any, Final
 
 import numpy as np
@@ -69,14 +69,16 @@ def check_polygon_batch(
     edge: npt.NDArray[np.int64] | None = None,
     t: npt.NDArray[np.float64] | None = None,
     points: npt.NDArray[np.float64] | None = None,
-    mu: float = 0.0,
+    mu: float | npt.NDArray[np.float64] | None = None,
     center_of_mass: list[float] | None = None,
     convention: str = "exact",
     snap_tolerance: float | None = None,
+    holes: Sequence[npt.NDArray[np.float64]] | None = None,
 ) -> dict[str, Any]:
-    """n grasps on one polygon ((m, 2) vertices), contacts as edge (n, k) int64 with t (n, k),
-    or points (n, k, 2); λ (n,): a dict of arrays force_closure, quality, uncertain, status
-    (int8: 0 answered, 2 refused), reason_rows (int64) and reasons (list of str)."""
+    """n grasps on one polygon ((m, 2) vertices, holes a sequence of (h, 2) rings), contacts
+    as edge (n, k) int64 with t (n, k), or points (n, k, 2); λ (n,), μ a number or (n,): a
+    dict of arrays force_closure, quality, uncertain, status (int8: 0 answered, 2 refused),
+    reason_rows (int64) and reasons (list of str)."""
 
 def fourth_finger_polygon_batch(
     polygon: npt.NDArray[np.float64],
@@ -88,13 +90,18 @@ def fourth_finger_polygon_batch(
     points: npt.NDArray[np.float64] | None = None,
     center_of_mass: list[float] | None = None,
     snap_tolerance: float | None = None,
+    holes: Sequence[npt.NDArray[np.float64]] | None = None,
 ) -> dict[str, Any]:
-    """n fourth-finger problems on one polygon: fourth_finger_batch's dict plus t and point."""
+    """n fourth-finger problems on one polygon (holes a sequence of (h, 2) rings):
+    fourth_finger_batch's dict plus t and point."""
 
 def polygon_edges(
     vertices: npt.NDArray[np.float64],
     center_of_mass: tuple[float, float] | list[float] | None = None,
+    holes: Sequence[npt.NDArray[np.float64]] | None = None,
 ) -> dict[str, Any]:
-    """The core's edges of the polygon ``vertices`` ((n, 2) float64): arrays starts, ends
-    (n, 2), length, alpha, tau_start, tau_end (n,), normal (n, 2), and center_of_mass (2,)
-    and counter_clockwise (bool)."""
+    """The core's edges of the polygon ``vertices`` ((n, 2) float64) with its ``holes`` (a
+    sequence of (h, 2) float64 rings), the exterior's edges first, then each hole's: arrays
+    starts, ends (N, 2), length, alpha, tau_start, tau_end (N,), normal (N, 2), ring (N,
+    int64: 0 the exterior, k + 1 hole k), and center_of_mass (2,), area (float) and
+    counter_clockwise (bool, of the exterior)."""

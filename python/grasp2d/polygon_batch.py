@@ -1,5 +1,10 @@
 """Polygon-level batches: n grasps (or fourth-finger problems) on one polygon, the contacts given
-as numpy arrays of ``(edge, t)`` or of points, λ and the margin per row allowed (issue 11).
+as numpy arrays of ``(edge, t)`` or of points, λ, μ and the margin per row allowed (issue 11).
+
+The polygon is any form the documents take, holes included (a shapely Polygon with interiors,
+``{"exterior": …, "holes": […]}``, WKT, GeoJSON, a file): its edges are numbered as
+:func:`grasp2d.load_polygon` numbers them, the exterior first and then hole by hole, so a
+contact on a hole's edge (an internal grasp) is an edge index like any other.
 
 Each row is the problem of the scalar :func:`grasp2d.check` / :func:`grasp2d.fourth_finger` call
 with ``polygon=`` on the same polygon (cleaned as :func:`grasp2d.load_polygon` cleans it, so edge
@@ -68,24 +73,28 @@ def _contacts(
 
 def _vertices(
     polygon: Any, center_of_mass: Sequence[float] | None, lambda_: Any
-) -> tuple[np.ndarray, Any, Any]:
-    """The cleaned vertices, the centre of mass as given and λ: ``None`` is the documents'
-    default, 1/r_max of the cleaned polygon (docs/conventions.md, "Units")."""
+) -> tuple[np.ndarray, list[np.ndarray], Any, Any]:
+    """The cleaned exterior and holes, the centre of mass as given and λ: ``None`` is the
+    documents' default, 1/r_max of the cleaned polygon (docs/conventions.md, "Units")."""
     clean = load_polygon(polygon, center_of_mass=center_of_mass)
-    if clean.holes:
-        # The batch kernels take one ring; dropping the holes would move the centre of mass
-        # and renumber nothing, silently answering another object.
-        raise invalid(
-            "polygon.holes",
-            f"{len(clean.holes)} hole(s): the polygon-level batches take a polygon without "
-            "holes (use grasp2d.check / grasp2d.fourth_finger, which take holes)",
-        )
     com = None if center_of_mass is None else [float(x) for x in center_of_mass]
     if lambda_ is None:
         lambda_ = clean.answer["lambda"]
         if lambda_ is None:
             raise invalid("lambda_", "1/r_max of this polygon is outside [1e-9, 1e9]: give lambda_")
-    return np.ascontiguousarray(clean.vertices), com, lambda_
+    holes = [np.ascontiguousarray(h, dtype=float) for h in clean.holes]
+    return np.ascontiguousarray(clean.vertices), holes, com, lambda_
+
+
+def _mu(value: Any, n: int) -> float | np.ndarray:
+    """μ as the core takes it: a number (checked for the whole batch) or (n,) float64 (each
+    row checked as ``mu[i]``, refusing only that row)."""
+    array = _float_array(value, "mu")
+    if array.ndim == 0:
+        return float(array)
+    if array.shape != (n,):
+        raise invalid("mu", f"must be a number or have shape ({n},), got {array.shape}")
+    return np.ascontiguousarray(array)
 
 
 def check_polygon_batch(
@@ -94,7 +103,7 @@ def check_polygon_batch(
     t: Any = None,
     *,
     points: Any = None,
-    mu: float = 0.0,
+    mu: Any = 0.0,
     lambda_: Any = None,
     convention: str = "exact",
     center_of_mass: Sequence[float] | None = None,
@@ -104,13 +113,15 @@ def check_polygon_batch(
 
     Contacts: ``edge`` (n, k) integer edge indices with ``t`` (n, k) parameters in [0, 1], or
     ``points`` (n, k, 2), each snapped to its nearest edge (within ``snap_tolerance``, default
-    1e-6 of the polygon's extent). ``mu`` (one for all rows), ``convention`` and
-    ``center_of_mass`` are as in :func:`grasp2d.check`; ``lambda_`` a number or (n,) array, by
-    default 1/r_max as in the documents.
+    1e-6 of the polygon's extent); edge indices count the holes' edges after the exterior's
+    (those of :func:`grasp2d.load_polygon`). ``convention`` and ``center_of_mass`` are as in
+    :func:`grasp2d.check`; ``mu`` a number (an invalid one is an error) or an (n,) array (an
+    invalid ``mu[i]`` refuses row i only); ``lambda_`` a number or (n,) array, by default
+    1/r_max as in the documents.
     Returns a dict of arrays of length n: ``force_closure``, ``uncertain`` (bool), ``quality``
     (NaN on a refused row), ``status`` (int8: 0 answered, 2 the row was refused) and ``reason``
     (object array of str, "" where answered); row i equals
-    ``check(polygon=polygon, contacts=list(zip(edge[i], t[i])), mu=mu, lambda_=lambda_[i])``.
+    ``check(polygon=polygon, contacts=list(zip(edge[i], t[i])), mu=mu[i], lambda_=lambda_[i])``.
 
     >>> sq = [[0, 0], [1, 0], [1, 1], [0, 1]]
     >>> out = check_polygon_batch(sq, [[0, 2], [0, 1]], [[0.5, 0.5], [0.5, 0.5]], mu=0.5)
@@ -118,17 +129,18 @@ def check_polygon_batch(
     ([True, False], [0, 0])
     """
     e, tt, p, n = _contacts(edge, t, points, None)
-    vertices, com, lambda_ = _vertices(polygon, center_of_mass, lambda_)
+    vertices, holes, com, lambda_ = _vertices(polygon, center_of_mass, lambda_)
     out = _core.check_polygon_batch(
         vertices,
         _per_row(lambda_, "lambda_", n),
         e,
         tt,
         p,
-        _float(mu, "mu"),
+        _mu(mu, n),
         com,
         convention,
         None if snap_tolerance is None else _float(snap_tolerance, "snap_tolerance"),
+        holes,
     )
     status = out["status"]
     result = {name: out[name] for name in ("force_closure", "quality", "uncertain", "status")}
@@ -152,7 +164,8 @@ def fourth_finger_polygon_batch(
 
     Three fingers per row: ``edge`` (n, 3) with ``t`` (n, 3), or ``points`` (n, 3, 2);
     ``fourth_edge`` (n,) the edge of each fourth finger; ``lambda_`` and ``margin`` numbers or
-    (n,) arrays (``lambda_`` by default 1/r_max, as in the documents). Returns the
+    (n,) arrays (``lambda_`` by default 1/r_max, as in the documents); edge indices, also
+    ``fourth_edge``'s, count the holes' edges after the exterior's. Returns the
     :class:`grasp2d.BatchResult` of :func:`grasp2d.fourth_finger_batch`
     with two more fields: ``t`` (the optimum's parameter on the fourth edge, NaN where
     infeasible) and ``point`` (n, 2). Row i equals ``fourth_finger(polygon=polygon,
@@ -165,7 +178,7 @@ def fourth_finger_polygon_batch(
     ([0], [True], (1, 2))
     """
     e, tt, p, n = _contacts(edge, t, points, 3)
-    vertices, com, lambda_ = _vertices(polygon, center_of_mass, lambda_)
+    vertices, holes, com, lambda_ = _vertices(polygon, center_of_mass, lambda_)
     fourth = _int_array(fourth_edge, "fourth_edge")
     out = _core.fourth_finger_polygon_batch(
         vertices,
@@ -177,6 +190,7 @@ def fourth_finger_polygon_batch(
         p,
         com,
         None if snap_tolerance is None else _float(snap_tolerance, "snap_tolerance"),
+        holes,
     )
     fields = {
         name: out[name]

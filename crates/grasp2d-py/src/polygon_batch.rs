@@ -1,5 +1,6 @@
-//! Polygon-level batches (issue 11): n grasps on one polygon, contacts given as arrays of
-//! `(edge, t)` or of points, λ (and for the fourth finger the margin) per row. Each row is the
+//! Polygon-level batches (issue 11): n grasps on one polygon (with holes too, issue 10: edges
+//! numbered exterior first, then hole by hole), contacts given as arrays of `(edge, t)` or of
+//! points, λ and μ (for the fourth finger λ and the margin) per row. Each row is the
 //! problem of the scalar `check` / `fourth_finger` document on the same polygon, built by the
 //! core's own functions (`Polygon::edge_checked`, `Edge::check_t`, `Polygon::snap`,
 //! `friction::edge_primitives` once per edge, `Problem::on_edge`) and solved in Rust with the GIL released
@@ -114,12 +115,13 @@ impl Rows {
     }
 }
 
-/// Read the polygon and the contact arrays (`edge` and `t`, or `points`), `k` per row when
-/// given (3 fingers), else any.
+/// Read the polygon (the exterior `vertices` and its `holes`) and the contact arrays (`edge`
+/// and `t`, or `points`), `k` per row when given (3 fingers), else any.
 #[allow(clippy::too_many_arguments)]
 fn read_rows(
     py: Python<'_>,
     vertices: &Bound<'_, PyAny>,
+    holes: Option<&Bound<'_, PyAny>>,
     center_of_mass: Option<[f64; 2]>,
     edge: Option<&Bound<'_, PyAny>>,
     t: Option<&Bound<'_, PyAny>>,
@@ -127,8 +129,7 @@ fn read_rows(
     snap_tolerance: Option<f64>,
     k: Option<usize>,
 ) -> PyResult<Rows> {
-    let vertices = crate::batch::rows::<2>(py, "polygon", vertices)?;
-    let polygon = Polygon::new(vertices, center_of_mass).map_err(|e| to_py_err(py, e))?;
+    let polygon = crate::geometry::read_polygon(py, vertices, holes, center_of_mass, "polygon")?;
     let (contacts, n, k) = match (edge, t, points) {
         (Some(edge), Some(t), None) => {
             let (edge, shape) = flat::<i64>(py, "edge", edge, &[None, k], "int64")?;
@@ -217,21 +218,35 @@ fn edge_primitive_table(
 /// Wrenches of a row kept on the stack up to this many (16 friction contacts).
 const STACK_WRENCHES: usize = 32;
 
+/// μ of `check_polygon_batch`: one for every row (the primitives of each edge built once), or
+/// one per row (each row's primitives built from its own μ).
+enum Friction {
+    One(Vec<Vec<Primitive>>),
+    PerRow(Vec<f64>, Convention),
+}
+
 /// The verdict of row `i` of `check_polygon_batch`.
-fn check_row(
-    rows: &Rows,
-    prims: &[Vec<Primitive>],
-    i: usize,
-    lambda: f64,
-) -> Result<(bool, f64, bool)> {
+fn check_row(rows: &Rows, friction: &Friction, i: usize, lambda: f64) -> Result<(bool, f64, bool)> {
     check_lambda(lambda).map_err(|e| Error::invalid(format!("lambda_[{i}]"), reason(e)))?;
+    if let Friction::PerRow(mu, _) = friction {
+        grasp2d::regions::friction::half_angle(mu[i])
+            .map_err(|e| Error::invalid(format!("mu[{i}]"), reason(e)))?;
+    }
     let mut stack = [[0.0; 3]; STACK_WRENCHES];
     let mut heap: Vec<Wrench> = Vec::new();
     let mut len = 0;
+    let mut own: Vec<Primitive>;
     for j in 0..rows.k {
         let (e, t) = rows.contact(i, j)?;
         let tau_n = e.tau_at(t);
-        for p in &prims[e.index] {
+        let prims = match friction {
+            Friction::One(table) => &table[e.index],
+            Friction::PerRow(mu, convention) => {
+                own = edge_primitives(0, &e, rows.polygon.center_of_mass(), mu[i], *convention)?;
+                &own
+            }
+        };
+        for p in prims {
             let w = p.wrench(tau_n, lambda);
             if len < STACK_WRENCHES {
                 stack[len] = w;
@@ -260,11 +275,13 @@ fn reason(e: Error) -> String {
     }
 }
 
-/// n grasps on one polygon: `force_closure`, `quality`, `uncertain` as `check` answers each,
-/// and `status` (int8: 0 answered, 2 a contact or λ refused) with `reason_rows` / `reasons`.
+/// n grasps on one polygon (with `holes`, a sequence of (m, 2) rings): `force_closure`,
+/// `quality`, `uncertain` as `check` answers each, and `status` (int8: 0 answered, 2 a
+/// contact, λ or μ refused) with `reason_rows` / `reasons`. `mu` is a number (checked once,
+/// an error for the whole batch) or an (n,) float64 array (checked per row, `mu[i]`).
 #[pyfunction]
-#[pyo3(signature = (polygon, lambda_, edge = None, t = None, points = None, mu = 0.0,
-    center_of_mass = None, convention = "exact", snap_tolerance = None))]
+#[pyo3(signature = (polygon, lambda_, edge = None, t = None, points = None, mu = None,
+    center_of_mass = None, convention = "exact", snap_tolerance = None, holes = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn check_polygon_batch<'py>(
     py: Python<'py>,
@@ -273,14 +290,16 @@ pub(crate) fn check_polygon_batch<'py>(
     edge: Option<&Bound<'py, PyAny>>,
     t: Option<&Bound<'py, PyAny>>,
     points: Option<&Bound<'py, PyAny>>,
-    mu: f64,
+    mu: Option<&Bound<'py, PyAny>>,
     center_of_mass: Option<[f64; 2]>,
     convention: &str,
     snap_tolerance: Option<f64>,
+    holes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let rows = read_rows(
         py,
         polygon,
+        holes,
         center_of_mass,
         edge,
         t,
@@ -290,20 +309,39 @@ pub(crate) fn check_polygon_batch<'py>(
     )?;
     let n = rows.n;
     let lambda = per_row(py, "lambda_", lambda_, n)?;
-    grasp2d::regions::friction::half_angle(mu).map_err(|e| to_py_err(py, e))?;
     let convention = Convention::parse(convention, "convention").map_err(|e| to_py_err(py, e))?;
-    let prims = edge_primitive_table(&rows, mu, convention).map_err(|e| to_py_err(py, e))?;
+    let friction = match mu {
+        None => Friction::One(
+            edge_primitive_table(&rows, 0.0, convention).map_err(|e| to_py_err(py, e))?,
+        ),
+        Some(m) if m.cast::<PyArrayDyn<f64>>().is_ok() => {
+            Friction::PerRow(per_row(py, "mu", m, n)?, convention)
+        }
+        Some(m) => {
+            let mu: f64 = m.extract().map_err(|_| {
+                invalid(
+                    py,
+                    "mu",
+                    "must be a number or a float64 numpy array of shape (n,)",
+                )
+            })?;
+            grasp2d::regions::friction::half_angle(mu).map_err(|e| to_py_err(py, e))?;
+            Friction::One(
+                edge_primitive_table(&rows, mu, convention).map_err(|e| to_py_err(py, e))?,
+            )
+        }
+    };
     let mut fc = vec_with_capacity::<bool>("force_closure", n)?;
     let mut q = vec_with_capacity::<f64>("quality", n)?;
     let mut unc = vec_with_capacity::<bool>("uncertain", n)?;
     let mut status = vec_with_capacity::<i8>("status", n)?;
     let mut reasons: Vec<(i64, String)> = Vec::new();
     for start in (0..n).step_by(CHUNK) {
-        let (rows_ref, lambda_ref, prims_ref) = (&rows, &lambda, &prims);
+        let (rows_ref, lambda_ref, friction_ref) = (&rows, &lambda, &friction);
         let answers: Vec<Result<(bool, f64, bool)>> = py.detach(move || {
             (start..(start + CHUNK).min(n))
                 .into_par_iter()
-                .map(|i| check_row(rows_ref, prims_ref, i, lambda_ref[i]))
+                .map(|i| check_row(rows_ref, friction_ref, i, lambda_ref[i]))
                 .collect()
         });
         for (i, a) in (start..).zip(answers) {
@@ -371,11 +409,12 @@ fn fourth_row(
     Ok((s, e4))
 }
 
-/// n fourth-finger problems on one polygon: the arrays of `fourth_finger_batch`, plus `t` (the
-/// optimum's parameter on the fourth edge, NaN where infeasible) and `point` (n, 2).
+/// n fourth-finger problems on one polygon (with `holes`, a sequence of (m, 2) rings): the
+/// arrays of `fourth_finger_batch`, plus `t` (the optimum's parameter on the fourth edge, NaN
+/// where infeasible) and `point` (n, 2).
 #[pyfunction]
 #[pyo3(signature = (polygon, fourth_edge, lambda_, margin, edge = None, t = None, points = None,
-    center_of_mass = None, snap_tolerance = None))]
+    center_of_mass = None, snap_tolerance = None, holes = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn fourth_finger_polygon_batch<'py>(
     py: Python<'py>,
@@ -388,10 +427,12 @@ pub(crate) fn fourth_finger_polygon_batch<'py>(
     points: Option<&Bound<'py, PyAny>>,
     center_of_mass: Option<[f64; 2]>,
     snap_tolerance: Option<f64>,
+    holes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let rows = read_rows(
         py,
         polygon,
+        holes,
         center_of_mass,
         edge,
         t,
