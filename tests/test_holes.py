@@ -166,26 +166,6 @@ def test_the_polygon_figure_draws_the_holes(tmp_path):
     fig.savefig(tmp_path / "h.png")
 
 
-def test_figures_of_other_commands_refuse_holes_clearly(tmp_path):
-    import subprocess
-    import sys
-
-    doc = {
-        "polygon": {"exterior": [[-2, -2], [2, -2], [2, 2], [-2, 2]],
-                    "holes": [[[-1, -1], [1, -1], [1, 1], [-1, 1]]]},
-        "fingers": [{"edge": 4, "t": 0.25}, {"edge": 5, "t": 0.75}, {"edge": 6, "t": 0.25}],
-        "fourth_edge": 7,
-    }
-    (tmp_path / "d.json").write_text(json.dumps(doc))
-    r = subprocess.run(
-        [sys.executable, "-m", "grasp2d", "fourth-finger", "d.json", "--plot", "f.png"],
-        cwd=tmp_path, capture_output=True, text=True, check=False,
-    )
-    assert r.returncode == 2 and r.stdout == ""
-    assert "polygon.holes: the fourth-finger figure does not draw holes yet" in r.stderr
-    assert not (tmp_path / "f.png").exists()
-
-
 def test_polygon_edges_takes_holes_and_numbers_them_after_the_exterior():
     """The binding the figures use: the exterior's edges, then each hole's, with ``ring``;
     the normals point into the material (away from the hole); the one-ring call unchanged;
@@ -222,9 +202,9 @@ def test_polygon_edges_bad_holes_are_named():
     core = grasp2d._core
     ext = np.array([[0, 0], [4, 0], [4, 4], [0, 4]], float)
     with pytest.raises(grasp2d.Grasp2dError, match=r"^holes: must be a sequence"):
-        core.polygon_edges(ext, None, 3)
+        core.polygon_edges(ext, None, 3)  # type: ignore[arg-type]
     with pytest.raises(grasp2d.Grasp2dError, match=r"^holes\[1\]: must be a float64"):
-        core.polygon_edges(ext, None, [ext / 4 + 0.5, [[1, 1], [2, 2]]])
+        core.polygon_edges(ext, None, [ext / 4 + 0.5, [[1, 1], [2, 2]]])  # type: ignore[list-item]
     with pytest.raises(grasp2d.Grasp2dError, match=r"^holes\[0\]: must have shape \(n, 2\)"):
         core.polygon_edges(ext, None, [np.zeros((3, 3))])
     with pytest.raises(grasp2d.Grasp2dError, match=r"^polygon\.holes\[0\]: lies outside"):

@@ -334,8 +334,12 @@ def test_save_plots_one_file_per_problem(tmp_path: Path):
     assert_svg(Path(one))
     with pytest.raises(grasp2d.Grasp2dError, match=r"^--plot: .*\.png or \.svg"):
         plot.save_plots("regions", PAPER001, str(tmp_path / "r.jpg"))
-    with pytest.raises(grasp2d.Grasp2dError, match=r"^--plot"):
-        plot.save_plots("check", {}, str(tmp_path / "c.png"))
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^--plot: is not available for nope"):
+        plot.save_plots("nope", {}, str(tmp_path / "c.png"))
+    # check draws polygon documents only; nothing is written for a wrench-level one.
+    with pytest.raises(grasp2d.Grasp2dError, match=r"^--plot: the check figure"):
+        plot.save_plots("check", {"wrenches": [[1, 0, 0], [-1, 0, 0]]}, str(tmp_path / "c.png"))
+    assert not (tmp_path / "c.png").exists()
 
 
 # --- the command line: --plot and the demo's report ---------------------------------------

@@ -3,6 +3,8 @@ contacts as (edge, t) and as points, per-row λ and margin, refused rows with th
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pytest
 
@@ -170,7 +172,7 @@ def test_lambda_defaults_to_the_documents_auto():
 
 # A plate with two holes, a square and a triangle (issue 10): edges 0-3 the exterior, 4-7 the
 # square hole, 8-10 the triangle; the holes as drawn, one clockwise and one counter-clockwise.
-PLATE = {
+PLATE: dict[str, Any] = {
     "exterior": [[0, 0], [6, 0], [6, 4], [0, 4]],
     "holes": [[[1, 1], [1, 3], [3, 3], [3, 1]], [[4, 1], [5, 1], [4.5, 3]]],
 }

@@ -3,7 +3,7 @@
 ``grasp2d fourth-finger FILE``, ``grasp2d regions FILE`` and ``grasp2d check FILE`` read one
 JSON document (FILE, or ``-`` for standard input) and print the JSON answer; a document that
 is an array of problems gives an array of answers; ``--plot FILE`` (fourth-finger, regions,
-polygon, synthesize)
+check on a polygon, polygon, synthesize)
 also draws it with :mod:`grasp2d.plot`. ``grasp2d demo`` solves the worked examples of the
 papers, compares them with the printed values and writes a report with their figures.
 
@@ -51,7 +51,7 @@ DOCUMENT_COMMANDS = {
 
 
 # The commands with a figure (``--plot FILE``, drawn by grasp2d.plot).
-PLOT_COMMANDS = ("fourth-finger", "regions", "polygon", "synthesize")
+PLOT_COMMANDS = ("fourth-finger", "regions", "check", "polygon", "synthesize")
 
 
 class InputError(Exception):

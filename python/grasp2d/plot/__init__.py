@@ -25,7 +25,13 @@ Paper 001 (independent regions; :mod:`grasp2d.plot.paper001`):
 * :func:`plot_primitive_wrenches` — the primitive forces of the friction contacts, those of
   the best non-redundant grasp highlighted.
 
-:func:`plot_object` draws a polygon with its centre of mass, edge labels and contacts.
+:func:`plot_check` draws the contacts of a polygon ``check`` answer, their forces and
+friction cones (the figure of ``grasp2d check --plot``, :func:`check_figure`).
+
+:func:`plot_object` draws a polygon with its centre of mass, edge labels and contacts. Every
+function that takes a ``polygon`` takes one with holes too, ``{"exterior": …, "holes": […]}``
+(issue 10): holes are left blank, edges numbered the exterior's first and then each hole's, and
+a contact on a hole's edge pushes from inside the hole into the material.
 The helpers :func:`tau_to_point` and :func:`edge_torques` convert between a contact's
 torque τ = (p − c) × f (f the unit inward normal) and its point on an edge; they, the
 inward normals and the centroid come from the core (``grasp2d._core.polygon_edges``).
@@ -34,8 +40,9 @@ Units: τ, region lengths and the object's coordinates are in the polygon's leng
 Q, Q_f, C_ij and the face distances D are Euclidean distances in wrench space
 (f_x, f_y, λτ), forces being unit.
 
-The figures the command line writes (``--plot FILE``) are :func:`fourth_finger_figure`
-and :func:`regions_figure`; :func:`save_plots` runs a document and writes them, and
+The figures the command line writes (``--plot FILE``) are :func:`fourth_finger_figure`,
+:func:`regions_figure`, :func:`check_figure`, :func:`synthesis_figure` and the polygon's;
+:func:`save_plots` runs a document and writes them, and
 :func:`solve_and_plot` is the command line's driver (one solve for answer and figures).
 """
 
@@ -57,6 +64,7 @@ from grasp2d.plot._object import (
     plot_object,
     tau_to_point,
 )
+from grasp2d.plot.check import check_figure, plot_check
 from grasp2d.plot.paper000 import (
     feasible_range,
     fourth_finger_figure,
@@ -79,12 +87,14 @@ __all__ = [
     "PROFILE_SAMPLES",
     "_fmt",
     "centroid",
+    "check_figure",
     "edge_labels_for",
     "edge_torques",
     "feasible_range",
     "fourth_finger_figure",
     "inward_normal",
     "plot_bounds",
+    "plot_check",
     "plot_face_distances",
     "plot_force_space",
     "plot_fourth_finger_object",

@@ -19,6 +19,7 @@ from grasp2d import _core
 from grasp2d._answer import wrap
 from grasp2d._document import dumps, invalid
 from grasp2d.api import run
+from grasp2d.plot.check import check_figure
 from grasp2d.plot.paper000 import fourth_finger_figure
 from grasp2d.plot.paper001 import regions_figure
 from grasp2d.plot.polygon import polygon_figure
@@ -30,6 +31,7 @@ PROFILE_SAMPLES = 401
 FIGURES: dict[str, Callable[[Mapping, Any], Figure]] = {
     "fourth-finger": fourth_finger_figure,
     "regions": regions_figure,
+    "check": check_figure,
     "polygon": polygon_figure,
     "synthesize": synthesis_figure,
 }
@@ -136,8 +138,9 @@ def write_plots(
 def _plain_problem(command: str, problem: Any, answer: Any) -> Any:
     """The problem as the figures read it: its polygon as the cleaned vertex array (any form
     of ``polygon``: WKT, GeoJSON, a closed ring, collinear vertices; the edge numbers of the
-    answer are the cleaned polygon's) and, for fourth-finger, its fingers as the answer's
-    ``{"edge", "t", "point"}`` (a finger may be given as a point)."""
+    answer are the cleaned polygon's), ``{"exterior", "holes"}`` when it has holes, and, for
+    fourth-finger, its fingers as the answer's ``{"edge", "t", "point"}`` (a finger may be
+    given as a point)."""
     if command == "polygon" or not isinstance(problem, Mapping) or "polygon" not in problem:
         return problem
     plain = dict(problem)
@@ -145,15 +148,10 @@ def _plain_problem(command: str, problem: Any, answer: Any) -> Any:
     if problem.get("simplify") is not None:
         request["simplify"] = problem["simplify"]
     cleaned = json.loads(_core.run("polygon", dumps(request)))
-    if cleaned.get("holes"):
-        reason = (
-            f"the {command} figure does not draw holes yet; run it without --plot (the answer "
-            "has every contact) and draw the object with `grasp2d polygon FILE --plot`"
-        )
-        err = _core.Grasp2dError(f"polygon.holes: {reason}")
-        err.field, err.reason = "polygon.holes", reason
-        raise err
-    plain["polygon"] = cleaned["polygon"]
+    holes = cleaned.get("holes") or []
+    plain["polygon"] = (
+        {"exterior": cleaned["polygon"], "holes": holes} if holes else cleaned["polygon"]
+    )
     fingers = answer.get("fingers") if isinstance(answer, Mapping) else None
     if command == "fourth-finger" and fingers is not None:
         plain["fingers"] = [{"edge": f["edge"], "t": f["t"]} for f in fingers]

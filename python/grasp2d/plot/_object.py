@@ -1,35 +1,74 @@
 """The object: its geometry, from the core (``grasp2d._core.polygon_edges``: inward normals,
 edge torques, centre of mass), and the drawing of the polygon with its contacts, shared by
-the figures of both papers."""
+the figures of both papers.
+
+A polygon here is an (n, 2) array of vertices or, with holes (issue 10), a mapping
+``{"exterior": (n, 2), "holes": [(m, 2), …]}`` (or a :class:`grasp2d.Polygon` from
+:func:`grasp2d.load_polygon`): edges are numbered as in the documents, the exterior's first and
+then each hole's, and every normal points into the material (docs/conventions.md, "Holes")."""
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from matplotlib.axes import Axes
-from matplotlib.patches import Polygon
+from matplotlib.patches import PathPatch, Polygon
 
 from grasp2d import _core
 from grasp2d.plot._common import COLORS, TAU_UNIT, _new_axes
+from grasp2d.plot.polygon import label_offset, region_path
+
+
+@dataclass(frozen=True, eq=False)
+class Shape:
+    """A polygon as the figures read it: the exterior and the holes, each an (m, 2) array."""
+
+    exterior: np.ndarray
+    holes: tuple[np.ndarray, ...] = ()
+
+
+def _ring(points: Any, name: str) -> np.ndarray:
+    v = np.asarray(points, dtype=float)
+    if v.ndim != 2 or v.shape[1] != 2 or len(v) < 3:
+        raise ValueError(f"{name}: must be an (n, 2) array of n >= 3 vertices, got {v.shape}")
+    return v
+
+
+def _shape(polygon: Any) -> Shape:
+    """``polygon`` (an array, ``{"exterior", "holes"}``, a :class:`grasp2d.Polygon` or a
+    :class:`Shape`) as a :class:`Shape`."""
+    if isinstance(polygon, Shape):
+        return polygon
+    if isinstance(polygon, Mapping) and "exterior" in polygon:
+        exterior, holes = polygon["exterior"], polygon.get("holes") or []
+    elif hasattr(polygon, "vertices") and hasattr(polygon, "holes"):
+        exterior, holes = polygon.vertices, polygon.holes
+    else:
+        exterior, holes = polygon, []
+    return Shape(
+        _ring(exterior, "polygon"),
+        tuple(_ring(h, f"polygon.holes[{k}]") for k, h in enumerate(holes)),
+    )
 
 
 def _vertices(polygon: Any) -> np.ndarray:
-    v = np.asarray(polygon, dtype=float)
-    if v.ndim != 2 or v.shape[1] != 2 or len(v) < 3:
-        raise ValueError(f"polygon: must be an (n, 2) array of n >= 3 vertices, got {v.shape}")
-    return v
+    """The exterior's vertices (what sets the figure's extent)."""
+    return _shape(polygon).exterior
 
 
 def _edges(polygon: Any, center_of_mass: Any | None = None) -> dict[str, Any]:
     """The core's edges of the polygon (:func:`grasp2d._core.polygon_edges`): arrays
-    ``starts``, ``ends``, ``alpha``, ``normal``, ``tau_start``, ``tau_end`` … row i for
-    edge i, and the ``center_of_mass`` (default: the area centroid)."""
-    v = np.ascontiguousarray(_vertices(polygon))
+    ``starts``, ``ends``, ``alpha``, ``normal``, ``tau_start``, ``tau_end``, ``ring`` … row i
+    for edge i (the holes' after the exterior's), and the ``center_of_mass`` (default: the
+    centroid of the region)."""
+    shape = _shape(polygon)
     com = None if center_of_mass is None else _point(center_of_mass)
-    return _core.polygon_edges(v, com)
+    holes = [np.ascontiguousarray(h) for h in shape.holes]
+    return _core.polygon_edges(np.ascontiguousarray(shape.exterior), com, holes or None)
 
 
 def _point(p: Any) -> tuple[float, float]:
@@ -38,25 +77,28 @@ def _point(p: Any) -> tuple[float, float]:
 
 
 def centroid(polygon: Any) -> np.ndarray:
-    """The area centroid of a simple polygon (the default centre of mass of grasp2d)."""
+    """The area centroid of a simple polygon, holes taken out (the default centre of mass of
+    grasp2d)."""
     return np.asarray(_edges(polygon)["center_of_mass"])
 
 
-def _edge(v: np.ndarray, edge: int) -> tuple[np.ndarray, np.ndarray]:
-    n = len(v)
+def _edge(polygon: Any, edge: int) -> tuple[np.ndarray, np.ndarray]:
+    """The two ends of edge ``edge`` (numbered over every ring)."""
+    e = _edges(polygon)
+    n = len(e["starts"])
     if not 0 <= int(edge) < n:
         raise ValueError(f"edge: {edge} is not an edge of a polygon with {n} edges")
-    return v[int(edge)], v[(int(edge) + 1) % n]
+    return e["starts"][int(edge)], e["ends"][int(edge)]
 
 
 def inward_normal(polygon: Any, edge: int) -> np.ndarray:
-    """The unit inward normal of edge ``edge`` (from vertex edge to vertex edge + 1)."""
-    v = _vertices(polygon)
-    _edge(v, edge)
-    return np.asarray(_edges(v)["normal"][int(edge)])
+    """The unit inward normal of edge ``edge`` (into the material; edge i runs from vertex i
+    to vertex i + 1 of its ring)."""
+    _edge(polygon, edge)
+    return np.asarray(_edges(polygon)["normal"][int(edge)])
 
 
-def _com(polygon: np.ndarray, center_of_mass: Any | None) -> np.ndarray:
+def _com(polygon: Any, center_of_mass: Any | None) -> np.ndarray:
     return centroid(polygon) if center_of_mass is None else np.asarray(center_of_mass, float)
 
 
@@ -66,17 +108,15 @@ def edge_torques(polygon: Any, edge: int, center_of_mass: Any | None = None) -> 
     Returns (τ at vertex ``edge``, τ at vertex ``edge + 1``); τ varies linearly in between,
     by exactly the edge's length. ``center_of_mass`` defaults to the area centroid.
     """
-    v = _vertices(polygon)
-    _edge(v, edge)
-    e = _edges(v, center_of_mass)
+    _edge(polygon, edge)
+    e = _edges(polygon, center_of_mass)
     return float(e["tau_start"][int(edge)]), float(e["tau_end"][int(edge)])
 
 
 def _alpha(polygon: Any, edge: int) -> float:
     """The direction of the inward normal of edge ``edge``, in [0, 2π)."""
-    v = _vertices(polygon)
-    _edge(v, edge)
-    return float(_edges(v)["alpha"][int(edge)])
+    _edge(polygon, edge)
+    return float(_edges(polygon)["alpha"][int(edge)])
 
 
 def tau_to_point(
@@ -93,9 +133,8 @@ def tau_to_point(
     table's (e.g. paper 000's edge table for wrench-level examples on the paper object);
     the point is clipped to the edge.
     """
-    v = _vertices(polygon)
-    a, b = _edge(v, edge)
-    ta, tb = edge_torques(v, edge, center_of_mass)
+    a, b = _edge(polygon, edge)
+    ta, tb = edge_torques(polygon, edge, center_of_mass)
     if tau_range is not None:
         lo, hi = float(tau_range[0]), float(tau_range[1])
         ta, tb = (lo, hi) if ta <= tb else (hi, lo)
@@ -103,26 +142,27 @@ def tau_to_point(
     return a + min(max(t, 0.0), 1.0) * (b - a)
 
 
-def _is_paper_object(v: np.ndarray) -> bool:
-    p = _core.paper_object()
-    return v.shape == p.shape and bool(np.allclose(v, p, atol=1e-6))
+def _is_paper_object(shape: Shape) -> bool:
+    p, v = _core.paper_object(), shape.exterior
+    return not shape.holes and v.shape == p.shape and bool(np.allclose(v, p, atol=1e-6))
 
 
 def edge_labels_for(polygon: Any) -> list[str]:
     """Edge names: the papers' L12, L23, … L81 on the paper object, else e0, e1, …
 
     The papers number vertices V1..V8 and name edge Lij from Vi to Vj; grasp2d's edge i is
-    then L(i+1)(i+2). Other polygons get their 0-based edge index, as in the documents.
+    then L(i+1)(i+2). Other polygons get their 0-based edge index, as in the documents (the
+    holes' edges after the exterior's).
     """
-    v = _vertices(polygon)
-    n = len(v)
-    if _is_paper_object(v):
+    shape = _shape(polygon)
+    n = len(shape.exterior)
+    if _is_paper_object(shape):
         return [f"L{i + 1}{(i + 1) % n + 1}" for i in range(n)]
-    return [f"e{i}" for i in range(n)]
+    return [f"e{i}" for i in range(n + sum(len(h) for h in shape.holes))]
 
 
 def _contact(
-    v: np.ndarray, c: Any, com: np.ndarray, tau_range: Sequence[float] | None = None
+    v: Any, c: Any, com: np.ndarray, tau_range: Sequence[float] | None = None
 ) -> dict:
     """A contact as {point, alpha, label, edge}: from a dict or an (edge, t) pair."""
     c = dict(c) if isinstance(c, Mapping) else {"edge": int(c[0]), "t": float(c[1])}
@@ -159,6 +199,10 @@ def plot_object(
 ) -> Axes:
     """The polygon, its centre of mass, edge labels and contacts with their forces.
 
+    ``polygon``: an (n, 2) array, or with holes ``{"exterior": …, "holes": […]}`` (the holes
+    are left blank, their edges numbered inside them, or beside them in the material when the
+    hole is too small for its numbers; see :func:`grasp2d.plot.polygon.label_offset`).
+
     ``contacts``: ``(edge, t)`` pairs or dicts with ``point`` [x, y] or ``edge`` and ``t``
     (0..1 along the edge) or ``tau`` (the torque of the contact's unit normal force), and
     optionally ``alpha`` (force direction, default the edge's inward normal), ``label``
@@ -170,10 +214,20 @@ def plot_object(
     ``vertex_labels``: name the vertices V1, V2, … with their coordinates (as the papers'
     Figure 3 does).
     """
-    v = _vertices(polygon)
-    com = _com(v, center_of_mass)
+    shape = _shape(polygon)
+    v = shape.exterior
+    com = _com(shape, center_of_mass)
     ax = _new_axes(ax)
-    ax.add_patch(Polygon(v, closed=True, facecolor="0.93", edgecolor="0.2", lw=1.2, zorder=1))
+    ax.add_patch(
+        PathPatch(
+            region_path(v, list(shape.holes)),
+            facecolor="0.93",
+            edgecolor="0.2",
+            lw=1.2,
+            zorder=1,
+            gid="object",
+        )
+    )
     size = _size(v)
     ax.plot(*com, marker="+", color="k", ms=10, mew=1.5, ls="none", zorder=4, gid="com")
     ax.plot(*com, marker="o", mfc="none", mec="k", ms=7, ls="none", zorder=4)
@@ -192,15 +246,19 @@ def plot_object(
                 fontsize=7.5,
                 color="0.15",
             )
-    drawn = [_contact(v, c, com) for c in contacts or []]
+    drawn = [_contact(shape, c, com) for c in contacts or []]
+    geometry = _edges(shape)
     if edge_labels:
-        names = edge_labels_for(v) if edge_labels is True else list(edge_labels)
+        names = edge_labels_for(shape) if edge_labels is True else list(edge_labels)
         # Outside the edge, at the middle unless a contact's arrow is there.
         avoid = [c["point"] for c in drawn]
-        normals = _edges(v)["normal"]
-        for i, name in enumerate(names[: len(v)]):
-            a, b = _edge(v, i)
-            out = -0.06 * size * normals[i]
+        normals, rings = geometry["normal"], geometry["ring"]
+        for i, name in enumerate(names[: len(normals)]):
+            a, b = geometry["starts"][i], geometry["ends"][i]
+            hole = shape.holes[rings[i] - 1] if rings[i] else None
+            length = float(np.hypot(*(b - a)))
+            offset = -0.06 * size if hole is None else label_offset(length, hole, size, 0.06)
+            out = offset * normals[i]
             spots = [a + t * (b - a) + out for t in (0.5, 0.3, 0.7, 0.15, 0.85)]
             m = spots[0]
             if avoid:
@@ -209,7 +267,14 @@ def plot_object(
             ax.text(*m, name, ha="center", va="center", fontsize=8, color="0.3", zorder=3)
     for i, (c, cc) in enumerate(zip(contacts or [], drawn, strict=True)):
         color = c.get("color") if isinstance(c, Mapping) else None
-        _draw_contact(ax, cc, cc["label"] or str(i + 1), color or COLORS[i % len(COLORS)], size, mu)
+        length = 0.13 * size
+        e = cc["edge"]
+        if e is not None and 0 <= int(e) < len(geometry["ring"]) and geometry["ring"][int(e)]:
+            # A finger inside a hole: its arrow starts inside the hole.
+            hole = shape.holes[geometry["ring"][int(e)] - 1]
+            length = min(length, 0.45 * float(np.max(np.ptp(hole, axis=0))))
+        label = cc["label"] or str(i + 1)
+        _draw_contact(ax, cc, label, color or COLORS[i % len(COLORS)], length, mu)
     ax.set_aspect("equal", adjustable="box")
     pad = 0.22 * size  # room for the arrows and their labels
     xpad = 0.45 * size if vertex_labels else pad
@@ -226,10 +291,13 @@ def _legend_room(ax: Axes, size: float) -> None:
     ax.set_ylim(lo, hi + 0.3 * size)
 
 
-def _draw_contact(ax: Axes, c: dict, label: str, color: str, size: float, mu: float | None) -> None:
+def _draw_contact(
+    ax: Axes, c: dict, label: str, color: str, length: float, mu: float | None
+) -> None:
+    """The contact's force: an arrow of ``length`` ending at the point, along the inward
+    normal (into the material), and with ``mu`` its friction cone."""
     p, alpha = c["point"], c["alpha"]
     f = np.array([math.cos(alpha), math.sin(alpha)])
-    length = 0.13 * size
     start = p - length * f
     ax.annotate(
         "",
@@ -252,7 +320,7 @@ def _draw_contact(ax: Axes, c: dict, label: str, color: str, size: float, mu: fl
     )
     if mu:
         phi = math.atan(mu)
-        r = 0.13 * size
+        r = length
         ends = [
             p + r * np.array([math.cos(alpha + s * phi), math.sin(alpha + s * phi)])
             for s in (-1, 1)

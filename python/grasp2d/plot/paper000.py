@@ -32,8 +32,8 @@ from grasp2d.plot._object import (
     _com,
     _edge,
     _legend_room,
+    _shape,
     _size,
-    _vertices,
     edge_torques,
     inward_normal,
     plot_object,
@@ -157,9 +157,12 @@ def plot_fourth_finger_object(
     this polygon, ``{"edge": i, "tau": τ}`` (converted with :func:`tau_to_point`).
     ``fourth_edge`` is needed when the answer has none; ``tau_range`` is the fourth edge's
     [τ_min, τ_max] if it comes from a table rather than from the polygon.
-    ``center_of_mass`` defaults to the area centroid, as in the documents.
+    ``center_of_mass`` defaults to the area centroid, as in the documents. ``polygon`` may
+    have holes (``{"exterior", "holes"}``, edges numbered over every ring): a finger on a hole
+    edge pushes from inside the hole, into the material.
     """
-    v = _vertices(polygon)
+    shape = _shape(polygon)
+    v = shape
     com = _com(v, center_of_mass)
     edge4 = _get(answer_geometric, "fourth_edge", fourth_edge)
     if edge4 is None:
@@ -184,7 +187,7 @@ def plot_fourth_finger_object(
             {"point": p, "alpha": math.atan2(n[1], n[0]), "label": "4", "color": "tab:red"}
         )
     ax = plot_object(v, ax, com, contacts, edge_labels=edge_labels)
-    size = _size(v)
+    size = _size(shape.exterior)
     a, b = _edge(v, edge4)
     ax.plot(*np.array([a, b]).T, color="tab:red", lw=1.0, alpha=0.6, zorder=2)
     r4 = tau_range if tau_range is not None else edge_torques(v, edge4, com)

@@ -28,8 +28,8 @@ from grasp2d.plot._object import (
     _alpha,
     _com,
     _legend_room,
+    _shape,
     _size,
-    _vertices,
     edge_torques,
     plot_object,
     tau_to_point,
@@ -73,7 +73,7 @@ def plot_regions(
     they come from a table, e.g. paper 001's). With ``edges``, each contact also gets its
     normal force at the middle of its region, and with ``mu`` its friction cone.
     """
-    v = _vertices(polygon)
+    v = _shape(polygon)
     com = _com(v, center_of_mass)
     g = _grasp(answer, grasp)
     regions = g["regions"]
@@ -112,7 +112,7 @@ def plot_regions(
             gid=f"region-{i + 1}",
             label=f"region {i + 1}: τ{i + 1},n ∈ {_interval(*r)}",
         )
-    _legend_room(ax, _size(v))
+    _legend_room(ax, _size(v.exterior))
     ax.legend(fontsize=7.5, loc="upper right", framealpha=0.9)
     ax.set_title(
         f"Independent regions of {_grasp_name(g)}, L = {_fmt(g['min_length'])}", fontsize=10

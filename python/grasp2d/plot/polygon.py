@@ -29,6 +29,30 @@ def _signed_area(r: np.ndarray) -> float:
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
+#: A hole whose inradius-like width 2·area/perimeter is below this fraction of the object's
+#: size cannot hold its edge numbers apart (three numbers in a small triangle overlap): they
+#: go beside their edges in the material instead.
+SMALL_HOLE = 0.08
+
+
+def label_offset(length: float, hole: np.ndarray | None, size: float, gap: float) -> float:
+    """Where an edge's number goes: its signed distance from the edge's middle along the
+    inward normal. Negative, outside the material (beyond the exterior, inside a hole), at
+    ``gap`` × ``size`` or less on a short edge (0.35 × ``length``) and, in a hole, at most
+    0.6 of its width 2A/P, so that the numbers of one hole stay between their edges and its
+    middle; positive (into the material, past the normal's tick: ``max(gap, 0.055)`` ×
+    ``size``) for a hole narrower than
+    :data:`SMALL_HOLE` × ``size``. ``hole`` is the ring of a hole edge, None on the exterior."""
+    out = min(gap * size, 0.35 * length)
+    if hole is None:
+        return -out
+    perimeter = float(np.sum(np.hypot(*(np.roll(hole, -1, axis=0) - hole).T)))
+    width = 2.0 * abs(_signed_area(hole)) / perimeter
+    if width < SMALL_HOLE * size:
+        return max(gap, 0.055) * size
+    return -min(out, 0.6 * width)
+
+
 def region_path(exterior: np.ndarray, holes: list[np.ndarray]) -> Path:
     """The region as one compound path, each hole run against the exterior's orientation so
     that it is left unfilled."""
@@ -67,10 +91,13 @@ def polygon_figure(document: Mapping, answer: Any, title: str | None = None) -> 
         normal = np.asarray(e["normal"])
         mid = (a + b) / 2
         ax.plot(*np.c_[mid, mid + 0.03 * size * normal], color="tab:blue", lw=0.8)
-        # Outside the material, closer to a short edge (a small hole's numbers stay apart).
-        gap = min(0.035 * size, 0.35 * float(e["length"]))
+        # Outside the material, closer to a short edge; a small hole's beside it (label_offset).
+        ring = int(e.get("ring", 0))
+        offset = label_offset(
+            float(e["length"]), holes[ring - 1] if ring else None, size, 0.035
+        )
         ax.text(
-            *(mid - gap * normal),
+            *(mid + offset * normal),
             str(e["index"]),
             ha="center",
             va="center",

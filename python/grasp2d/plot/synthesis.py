@@ -11,7 +11,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from grasp2d.plot._common import _fmt, _get, _new_axes
-from grasp2d.plot._object import _vertices, plot_object
+from grasp2d.plot._object import _shape, plot_object
 
 #: Other grasps of ``grasps`` drawn beside the best one (their contact points only).
 MAX_OTHER_GRASPS = 5
@@ -95,7 +95,7 @@ def synthesis_figure(document: Mapping, answer: Any) -> Figure:
     :func:`plot_bounds`."""
     fig = Figure(figsize=(12, 5.2), layout="constrained")
     left, right = fig.subplots(1, 2, width_ratios=[1.1, 1])
-    polygon = _vertices(document["polygon"])
+    polygon = _shape(document["polygon"])
     plot_synthesis(
         polygon,
         answer,
