@@ -114,7 +114,8 @@ def test_a_ring_keeps_its_outer_contour(tmp_path: Path):
     mask = _disc(80, 80, (40, 40), 30) & ~_disc(80, 80, (40, 40), 12)
     p = grasp2d.load_polygon(str(_save(mask, tmp_path / "ring.png")))
     area, _ = _shoelace(p.vertices)
-    assert abs(area - math.pi * 900) <= 0.03 * math.pi * 900  # holes ignored (not supported)
+    assert abs(area - math.pi * 900) <= 0.03 * math.pi * 900  # the exterior; the hole apart
+    assert len(p.holes) == 1  # tests/test_image_mask_holes.py
 
 
 def test_tolerance_trades_edges_for_accuracy(tmp_path: Path):
@@ -167,6 +168,9 @@ def test_a_grasp_on_a_mask_through_the_cli(tmp_path: Path):
         ({"invert": "yes"}, r"^polygon.invert: must be true or false"),
         ({"tolerance": 0}, r"^polygon.tolerance: must be a positive number"),
         ({"scale": 2}, r"^polygon.scale: unknown field; expected one of \['file', 'tolerance'"),
+        ({"min_hole": -1}, r"^polygon.min_hole: must be a non-negative number of pixels"),
+        ({"min_hole": "4"}, r"^polygon.min_hole: must be a non-negative number"),
+        ({"min_hole": float("inf")}, r"^polygon.min_hole: must be a finite number"),
     ],
 )
 def test_bad_options_name_the_field(tmp_path: Path, spec: dict, message: str):

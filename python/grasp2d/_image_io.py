@@ -2,7 +2,7 @@
 ``.tif``, ``.tiff``), read by :func:`grasp2d._polygon_io.read_file` before the document reaches
 the core.
 
-The outline is the outer contour of the image's largest foreground region:
+The polygon is the image's largest foreground region, with its holes:
 
 * the image is read by Pillow as grey levels in [0, 1] (colour by its luminance); when it has
   an alpha channel that is not opaque everywhere, the alpha channel is the mask instead;
@@ -10,15 +10,26 @@ The outline is the outer contour of the image's largest foreground region:
   dark background, or opaque ones on a transparent background; ``"invert": true`` takes the
   dark (transparent) pixels instead;
 * the largest 4-connected foreground region (scikit-image ``measure.label``) is kept and its
-  outer contour traced along the pixel edges (marching squares, ``measure.find_contours``, on
+  contours traced along the pixel edges (marching squares, ``measure.find_contours``, on
   the region with each pixel split in 2 × 2, which puts the level-0.5 contour on the edges
   between foreground and background pixels; the corners it cuts are put back): a region of N
-  pixels has an area of N, a rectangle of pixels is that rectangle; its holes are ignored
-  (filled: the mask's outer contour only);
-* the contour is simplified (shapely's topology-preserving Douglas–Peucker) so that it stays
-  within ``tolerance`` pixels of the traced contour (default :data:`IMAGE_TOLERANCE` = 1 px): a
-  pixel staircase is not thousands of edges. The area moves by at most ``tolerance`` × the
-  perimeter (in practice far less: the cuts fall on both sides).
+  pixels has an area of N, a rectangle of pixels is that rectangle;
+* the contour enclosing the most area is the exterior; every other contour bounds a hole: a
+  part of the background the region encloses (8-connected, the dual of the region's
+  4-connectivity, so a hole whose pixels touch only at a corner is one hole; a foreground
+  island inside a hole is not part of the region and stays in the hole). A hole of fewer than
+  ``min_hole`` pixels (default :data:`MIN_HOLE_PIXELS` = 4; the traced area, islands in it
+  counted) is dropped, i.e. filled: speckle, JPEG ringing; ``"min_hole"`` larger than the
+  image fills every hole. Where a ring's pixels touch only at a corner, the corner is not put
+  back, so that the ring passes it on both sides a quarter pixel apart instead of touching;
+* the rings are simplified together (shapely's topology-preserving Douglas–Peucker, so no
+  ring crosses another) so that each stays within ``tolerance`` pixels of its traced contour
+  (default :data:`IMAGE_TOLERANCE` = 1 px): a pixel staircase is not thousands of edges. The
+  area moves by at most ``tolerance`` × the perimeter (in practice far less: the cuts fall on
+  both sides).
+
+The answer is the exterior's vertices, or ``{"exterior": …, "holes": […]}`` when a hole is
+kept.
 
 Coordinates are pixels, as image viewers show them: x = column to the right, y = row downwards,
 the centre of pixel (row i, column j) at (j, i). Scale them (or give lengths in pixels) as you
@@ -46,8 +57,11 @@ IMAGE_TOLERANCE = 1.0
 #: bounding box split 2 × 2, as floats, so this bounds that work to about 0.5 GB.
 MAX_IMAGE_PIXELS = 16_000_000
 
+#: Holes of fewer pixels than this (their traced area, in square pixels) are dropped (filled).
+MIN_HOLE_PIXELS = 4
+
 #: The keys a ``{"file": …}`` of an image may have.
-IMAGE_KEYS = ("file", "tolerance", "threshold", "invert")
+IMAGE_KEYS = ("file", "tolerance", "threshold", "invert", "min_hole")
 
 IMAGE_EXTRA = "grasp2d[image]"
 
@@ -65,8 +79,9 @@ def _need(module: str, field: str, invalid: Any) -> Any:
         ) from None
 
 
-def options(spec: Any, field: str, invalid: Any) -> tuple[float, bool]:
-    """``threshold`` (in [0, 1), default 0.5) and ``invert`` (default false) of ``spec``."""
+def options(spec: Any, field: str, invalid: Any) -> tuple[float, bool, float]:
+    """``threshold`` (in [0, 1), default 0.5), ``invert`` (default false) and ``min_hole``
+    (pixels, ≥ 0, default :data:`MIN_HOLE_PIXELS`) of ``spec``."""
     threshold = spec.get("threshold", 0.5)
     if (
         isinstance(threshold, bool)
@@ -81,7 +96,18 @@ def options(spec: Any, field: str, invalid: Any) -> tuple[float, bool]:
     invert = spec.get("invert", False)
     if not isinstance(invert, bool):
         raise invalid(f"{field}.invert", f"must be true or false, got {invert!r}")
-    return float(threshold), invert
+    min_hole = spec.get("min_hole", MIN_HOLE_PIXELS)
+    if (
+        isinstance(min_hole, bool)
+        or not isinstance(min_hole, (int, float))
+        or not math.isfinite(min_hole)
+        or min_hole < 0
+    ):
+        raise invalid(
+            f"{field}.min_hole",
+            f"must be a non-negative number of pixels, got {min_hole!r}",
+        )
+    return float(threshold), invert, float(min_hole)
 
 
 def grey_levels(path: str, field: str, invalid: Any) -> np.ndarray:
@@ -122,12 +148,13 @@ def _levels(im: Any) -> np.ndarray:
     return np.asarray(im.convert("L"), dtype=float) / 255.0
 
 
-def read_mask(path: str, spec: Any, field: str, invalid: Any) -> list[list[float]]:
-    """The vertices of the outer contour of the largest foreground region of the image at
-    ``path`` (see the module documentation); ``field`` names ``polygon.file``."""
+def read_mask(path: str, spec: Any, field: str, invalid: Any) -> Any:
+    """The ``polygon`` form of the largest foreground region of the image at ``path``: its
+    exterior's vertices, or ``{"exterior", "holes"}`` (see the module documentation);
+    ``field`` names ``polygon.file``."""
     name = os.path.basename(path)
     parent = field.rsplit(".", 1)[0]
-    threshold, invert = options(spec, parent, invalid)
+    threshold, invert, min_hole = options(spec, parent, invalid)
     tol = spec.get("tolerance")
     tol = IMAGE_TOLERANCE if tol is None else float(tol)
     measure = _need("skimage.measure", field, invalid)
@@ -161,38 +188,50 @@ def read_mask(path: str, spec: Any, field: str, invalid: Any) -> list[list[float
     # between the sub-pixel centres on either side of an edge), cutting each corner by a
     # quarter pixel, which _pixel_corners puts back: the contour is the region's boundary.
     fine = np.pad(crop, 1).repeat(2, axis=0).repeat(2, axis=1).astype(float)
-    contours = measure.find_contours(fine, 0.5)
-    # The outer contour is the one enclosing the most area (a hole's contour lies inside it,
-    # and is dropped).
-    ring = max(contours, key=lambda c: abs(_shoelace(c)))
+    # Low values fully connected: the background 8-connected, the region 4-connected, as
+    # labelled above, so each hole is one closed contour.
+    contours = measure.find_contours(fine, 0.5, fully_connected="low")
     # Sub-pixel u's centre is at u/2 − 1/4 in the padded crop's pixel coordinates.
-    xy = _pixel_corners(ring[:, ::-1] / 2.0 - 0.25 - 1.0 + [c0, r0])
-    outline = shapely.Polygon(xy).simplify(tol, preserve_topology=True)
+    rings = [_pixel_corners(c[:, ::-1] / 2.0 - 0.25 - 1.0 + [c0, r0]) for c in contours]
+    areas = [abs(_shoelace(r)) for r in rings]
+    # The exterior is the contour enclosing the most area; every other one bounds a hole.
+    k = int(np.argmax(areas))
+    holes = [r for i, r in enumerate(rings) if i != k and areas[i] >= max(min_hole, 1e-9)]
+    outline = shapely.Polygon(rings[k], holes).simplify(tol, preserve_topology=True)
     if outline.is_empty or outline.geom_type != "Polygon":
         raise invalid(field, f"{name}: the contour vanishes at tolerance {tol} px")
-    coords = np.asarray(outline.exterior.coords, dtype=float)[:-1]
-    return coords.tolist()
+    exterior = np.asarray(outline.exterior.coords, dtype=float)[:-1].tolist()
+    kept = [np.asarray(h.coords, dtype=float)[:-1].tolist() for h in outline.interiors]
+    return {"exterior": exterior, "holes": kept} if kept else exterior
 
 
 def _pixel_corners(xy: np.ndarray) -> np.ndarray:
     """The traced contour with its cut corners restored: each point lies on a pixel edge, one
     coordinate on the lattice of edges (half-integers), and a diagonal step from a horizontal
-    edge to a vertical one (or back) cuts the lattice corner between them, which is put back."""
+    edge to a vertical one (or back) cuts the lattice corner between them, which is put back
+    unless the contour cuts that corner twice (pixels that touch only there): restored, the
+    ring would touch itself."""
     if len(xy) > 1 and np.array_equal(xy[0], xy[-1]):
         xy = xy[:-1]  # find_contours closes the ring by repeating its first point
     on = np.isclose(np.abs((xy + 0.5) % 1.0 - 0.5), 0.5)  # (x on an edge, y on an edge)
-    out = []
+    out: list[tuple[np.ndarray, bool]] = []
     n = len(xy)
     for i in range(n):
         a, b = xy[i], xy[(i + 1) % n]
-        out.append(a)
+        out.append((a, False))
         if a[0] != b[0] and a[1] != b[1]:
             j = (i + 1) % n
             if on[i, 1] and on[j, 0]:
-                out.append(np.array([b[0], a[1]]))
+                out.append((np.array([b[0], a[1]]), True))
             elif on[i, 0] and on[j, 1]:
-                out.append(np.array([a[0], b[1]]))
-    ring = np.asarray(out)
+                out.append((np.array([a[0], b[1]]), True))
+    seen: dict[tuple[float, float], int] = {}
+    for p, corner in out:
+        if corner:
+            seen[(float(p[0]), float(p[1]))] = seen.get((float(p[0]), float(p[1])), 0) + 1
+    ring = np.asarray(
+        [p for p, corner in out if not corner or seen[(float(p[0]), float(p[1]))] == 1]
+    )
     # Start at a corner (both coordinates on the lattice): the simplification keeps the first
     # point, which must not be one a side passes through.
     corners = np.flatnonzero(np.isclose(np.abs((ring + 0.5) % 1.0 - 0.5), 0.5).all(axis=1))

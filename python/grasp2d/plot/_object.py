@@ -3,7 +3,7 @@ edge torques, centre of mass), and the drawing of the polygon with its contacts,
 the figures of both papers.
 
 A polygon here is an (n, 2) array of vertices or, with holes (issue 10), a mapping
-``{"exterior": (n, 2), "holes": [(m, 2), …]}`` (or a :class:`grasp2d.Polygon` from
+``{"exterior": (n, 2), "holes": [(m, 2), …]}`` (or a :class:`grasp2d.CleanPolygon` from
 :func:`grasp2d.load_polygon`): edges are numbered as in the documents, the exterior's first and
 then each hole's, and every normal points into the material (docs/conventions.md, "Holes")."""
 
@@ -39,7 +39,7 @@ def _ring(points: Any, name: str) -> np.ndarray:
 
 
 def _shape(polygon: Any) -> Shape:
-    """``polygon`` (an array, ``{"exterior", "holes"}``, a :class:`grasp2d.Polygon` or a
+    """``polygon`` (an array, ``{"exterior", "holes"}``, a :class:`grasp2d.CleanPolygon` or a
     :class:`Shape`) as a :class:`Shape`."""
     if isinstance(polygon, Shape):
         return polygon
