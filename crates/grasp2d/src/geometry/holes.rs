@@ -4,9 +4,11 @@
 //! A region with holes is valid when every ring is simple ([`crate::Polygon::with_holes`]
 //! checks each one), no two rings cross or touch (closer than √`TOUCH` × the extent, as edges of
 //! one ring are), every hole lies strictly inside the exterior and no hole lies inside another.
-//! With no two rings meeting, one vertex of a hole decides on which side of another ring it
-//! lies. Crossings are found by a sweep over the edges' boxes in x: O((n + k) log n) for n
-//! edges and k pairs of boxes that overlap.
+//! Both are decided by one Shamos–Hoey sweep over every ring's edges
+//! (`geometry/sweep.rs`): O(n log n) for n edges, however they are laid out. When two
+//! rings meet, the pair the errors name (the lowest later ring, then the lowest earlier one) is
+//! found by bisection over the rings with the same sweep, O(n log n log r) for r rings; with no
+//! two rings meeting, the sweep's nesting of the rings decides inside and outside.
 //!
 //! The area is the exterior's minus the holes'; the first moments likewise, each ring's
 //! shoelace sums taken relative to one origin (exterior vertex 0), so the products are of the
@@ -15,6 +17,7 @@
 use crate::error::{Error, Result};
 use crate::geometry::point::{cross, sub, Point};
 use crate::geometry::simplicity::segments_intersect;
+use crate::geometry::sweep::{sweep_rings, Sweep};
 use crate::tolerances::TOUCH;
 
 /// Check the holes against the exterior and each other; each hole is already a valid ring
@@ -27,39 +30,124 @@ pub(crate) fn check_holes(exterior: &[Point], holes: &[Vec<Point>], extent: f64)
     let eps = extent * extent * TOUCH;
     let mut rings: Vec<&[Point]> = vec![exterior];
     rings.extend(holes.iter().map(Vec::as_slice));
-    if let Some((a, b)) = first_meeting_rings(&rings, eps, extent * 1e-10) {
-        let other = if a == 0 {
-            "the exterior".to_string()
-        } else {
-            format!("polygon.holes[{}]", a - 1)
-        };
-        return Err(Error::invalid(
-            format!("polygon.holes[{}]", b - 1),
-            format!("crosses or touches {other} (holes must lie strictly inside the exterior, apart from each other)"),
-        ));
+    let parent = match sweep_rings(&rings, eps) {
+        Sweep::Apart { parent } => parent,
+        Sweep::Meets(_) => {
+            let (a, b) = first_meeting_pair(&rings, eps, extent * 1e-10);
+            return Err(meeting_error(a, b));
+        }
+    };
+    nesting_errors(&parent)
+}
+
+/// The error of rings `a < b` that cross or touch.
+fn meeting_error(a: usize, b: usize) -> Error {
+    let other = if a == 0 {
+        "the exterior".to_string()
+    } else {
+        format!("polygon.holes[{}]", a - 1)
+    };
+    Error::invalid(
+        format!("polygon.holes[{}]", b - 1),
+        format!("crosses or touches {other} (holes must lie strictly inside the exterior, apart from each other)"),
+    )
+}
+
+/// The first hole (by index) outside the exterior or inside another hole, from `parent[r]`, the
+/// ring directly enclosing ring `r` (0 the exterior, `k + 1` hole `k`). The holes enclosing a
+/// hole are its ancestors; the error names the lowest-numbered one.
+fn nesting_errors(parent: &[Option<usize>]) -> Result<()> {
+    let n = parent.len();
+    // known[r] = (ring r lies inside the exterior, the lowest hole enclosing it). A parent
+    // starts before its child in the sweep, so the chains have no cycle; `n` bounds them anyway.
+    let mut known: Vec<Option<(bool, Option<usize>)>> = vec![None; n];
+    for r in 0..n {
+        let mut chain = Vec::new();
+        let mut q = Some(r);
+        while let Some(c) = q {
+            if known[c].is_some() || chain.len() > n {
+                break;
+            }
+            chain.push(c);
+            q = parent[c];
+        }
+        for &c in chain.iter().rev() {
+            known[c] = Some(match parent[c] {
+                None => (false, None),
+                Some(p) => {
+                    let (inside, lowest) = known[p].unwrap_or((false, None));
+                    if p == 0 {
+                        (true, lowest)
+                    } else {
+                        (inside, Some(lowest.map_or(p - 1, |l| l.min(p - 1))))
+                    }
+                }
+            });
+        }
     }
-    for (k, h) in holes.iter().enumerate() {
-        if !inside(exterior, h[0]) {
+    for (k, value) in known.iter().enumerate().skip(1) {
+        let (inside, lowest) = value.unwrap_or((false, None));
+        if !inside {
             return Err(Error::invalid(
-                format!("polygon.holes[{k}]"),
+                format!("polygon.holes[{}]", k - 1),
                 "lies outside the exterior",
             ));
         }
-        for (l, g) in holes.iter().enumerate() {
-            if l != k && inside(g, h[0]) {
-                return Err(Error::invalid(
-                    format!("polygon.holes[{k}]"),
-                    format!("lies inside polygon.holes[{l}] (holes must be disjoint)"),
-                ));
-            }
+        if let Some(l) = lowest {
+            return Err(Error::invalid(
+                format!("polygon.holes[{}]", k - 1),
+                format!("lies inside polygon.holes[{l}] (holes must be disjoint)"),
+            ));
         }
     }
     Ok(())
 }
 
+/// The pair of rings `(a, b)`, `a < b`, that meet, the lowest later ring `b` and then the
+/// lowest earlier one `a` (the pair [`first_meeting_rings`] reports), by bisection with the
+/// sweep: the lowest `b` whose rings `0..=b` meet, then the lowest `a` whose rings `0..=a` meet
+/// ring `b` (rings `0..b` are apart, so the pair the last sweep flags is `(a, b)`). Should a
+/// sweep not decide (an order made inconsistent by rounding), the box sweep over every ring
+/// does (quadratic in the worst case, as it was before the sweep).
+fn first_meeting_pair(rings: &[&[Point]], eps: f64, pad: f64) -> (usize, usize) {
+    let sweep = |subset: Vec<&[Point]>| match sweep_rings(&subset, eps) {
+        Sweep::Meets(pair) => Some(pair),
+        Sweep::Apart { .. } => None,
+    };
+    let lowest = |lo: usize, hi: usize, test: &dyn Fn(usize) -> bool| {
+        let (mut lo, mut hi) = (lo, hi);
+        while lo < hi {
+            let mid = lo + (hi - lo) / 2;
+            if test(mid) {
+                hi = mid;
+            } else {
+                lo = mid + 1;
+            }
+        }
+        lo
+    };
+    let r = rings.len();
+    let b = lowest(1, r - 1, &|b| sweep(rings[..=b].to_vec()).is_some());
+    let with_b = |a: usize| {
+        let mut subset = rings[..=a].to_vec();
+        subset.push(rings[b]);
+        sweep(subset)
+    };
+    let a = lowest(0, b - 1, &|a| with_b(a).is_some());
+    // In the last subset, ring b is ring a + 1: the pair flagged must be (a, b).
+    if with_b(a) == Some(Some((a, a + 1))) {
+        return (a, b);
+    }
+    first_meeting_rings(rings, eps, pad).unwrap_or((a, b))
+}
+
 /// The first pair of rings `(a, b)`, `a < b`, with edges that intersect or touch, by a sweep
 /// over the edges' x-intervals (padded by `pad`).
-fn first_meeting_rings(rings: &[&[Point]], eps: f64, pad: f64) -> Option<(usize, usize)> {
+pub(crate) fn first_meeting_rings(
+    rings: &[&[Point]],
+    eps: f64,
+    pad: f64,
+) -> Option<(usize, usize)> {
     struct Seg {
         ring: usize,
         a: Point,
@@ -103,23 +191,6 @@ fn first_meeting_rings(rings: &[&[Point]], eps: f64, pad: f64) -> Option<(usize,
         active.push(j);
     }
     found
-}
-
-/// Whether `p` lies inside the ring `v` (even–odd crossings of a ray in +x; `p` is on no edge
-/// of `v`, which the crossing check has made sure of).
-fn inside(v: &[Point], p: Point) -> bool {
-    let n = v.len();
-    let mut odd = false;
-    for i in 0..n {
-        let (a, b) = (v[i], v[(i + 1) % n]);
-        if (a[1] > p[1]) != (b[1] > p[1]) {
-            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
-            if x > p[0] {
-                odd = !odd;
-            }
-        }
-    }
-    odd
 }
 
 /// Twice the signed area and the first moments (Σ (p + q)·(p × q)) of ring `v`, relative to `o`.

@@ -7,6 +7,7 @@
 //! * [`hull`] — the exact convex hull of wrenches (Quickhull with exact predicates);
 //! * [`small_hull`] — the same for at most 32 wrenches: stack arrays, filtered predicates;
 //! * [`simplicity`] — is a vertex list a simple polygon, in O(n log n);
+//! * `sweep` — do rings meet, and how do they nest: a Shamos–Hoey sweep, O(n log n);
 //! * [`roots`] — real roots of polynomials up to degree 4, none lost to scale;
 //! * [`outline`] — cleaning an outline (closing repeats, collinear edges, simplification);
 //! * [`reach`] — which contacts a finger can reach from outside (non-convex outlines);
@@ -21,5 +22,6 @@ pub mod reach;
 pub mod roots;
 pub mod simplicity;
 pub mod small_hull;
+pub(crate) mod sweep;
 pub mod units;
 pub mod wrench;
