@@ -242,3 +242,24 @@ def test_cli_plots_holes_and_prints_the_answer(tmp_path: Path):
     r = run_script("check", str(wrench), "--plot", str(tmp_path / "w.png"))
     assert r.returncode == 2 and r.stdout == b"" and not (tmp_path / "w.png").exists()
     assert r.stderr.decode().startswith("grasp2d: error: --plot: the check figure")
+
+
+def test_a_finger_in_a_small_hole_starts_inside_it():
+    """The arrow of a contact on a small hole's edge is shortened to start inside the hole;
+    its friction cone keeps its size, in the material."""
+    tri = np.array([[4, 1], [5, 1], [4.5, 2.2]])
+    tri = tri.mean(axis=0) + 0.3 * (tri - tri.mean(axis=0))
+    polygon = {"exterior": TWO_HOLES["exterior"], "holes": [TWO_HOLES["holes"][0], tri.tolist()]}
+    contacts = [{"edge": 9, "t": 0.5}, {"edge": 8, "t": 0.2}, {"edge": 5, "t": 0.3}]
+    ax = plot.plot_object(polygon, contacts=contacts, mu=0.3)
+    geo = grasp2d.load_polygon(polygon)
+    points = []
+    for c in contacts:
+        e = geo.edges[c["edge"]]
+        points.append(np.asarray(e["from"]) + c["t"] * (np.asarray(e["to"]) - e["from"]))
+    assert_forces_into_the_material(ax, polygon, points)
+    hole = ShapelyPolygon(tri)
+    starts = [np.asarray(a.xyann) for a in arrows(ax)]
+    assert hole.contains(ShapelyPoint(starts[0])) and hole.contains(ShapelyPoint(starts[1]))
+    sides = [np.ptp(p.get_xy()[:3], axis=0).max() for p in ax.patches if isinstance(p, MplPolygon)]
+    assert min(sides) > 0.1 * 6  # the cones are not shrunk with the arrows

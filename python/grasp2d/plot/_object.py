@@ -270,11 +270,13 @@ def plot_object(
         length = 0.13 * size
         e = cc["edge"]
         if e is not None and 0 <= int(e) < len(geometry["ring"]) and geometry["ring"][int(e)]:
-            # A finger inside a hole: its arrow starts inside the hole.
+            # A finger inside a hole: its arrow starts inside the hole, short of its far side.
             hole = shape.holes[geometry["ring"][int(e)] - 1]
-            length = min(length, 0.45 * float(np.max(np.ptp(hole, axis=0))))
+            f = np.array([math.cos(cc["alpha"]), math.sin(cc["alpha"])])
+            length = min(length, 0.8 * _room(cc["point"], -f, hole))
         label = cc["label"] or str(i + 1)
-        _draw_contact(ax, cc, label, color or COLORS[i % len(COLORS)], length, mu)
+        color = color or COLORS[i % len(COLORS)]
+        _draw_contact(ax, cc, label, color, length, mu, cone=0.13 * size)
     ax.set_aspect("equal", adjustable="box")
     pad = 0.22 * size  # room for the arrows and their labels
     xpad = 0.45 * size if vertex_labels else pad
@@ -285,6 +287,21 @@ def plot_object(
     return ax
 
 
+def _room(p: np.ndarray, d: np.ndarray, ring: np.ndarray) -> float:
+    """How far the ray from ``p`` along the unit ``d`` runs before it meets ``ring`` again
+    (``p`` lies on the ring: hits closer than 10⁻⁹ of the ring's size are ``p``'s own edge)."""
+    a, b = ring, np.roll(ring, -1, axis=0)
+    e = b - a
+    denominator = d[0] * e[:, 1] - d[1] * e[:, 0]
+    w = a - p
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = (w[:, 0] * e[:, 1] - w[:, 1] * e[:, 0]) / denominator
+        u = (w[:, 0] * d[1] - w[:, 1] * d[0]) / denominator
+    tiny = 1e-9 * float(np.max(np.ptp(ring, axis=0)))
+    hits = s[(np.abs(denominator) > 0) & (s > tiny) & (u >= 0) & (u <= 1)]
+    return float(hits.min()) if hits.size else float(np.max(np.ptp(ring, axis=0)))
+
+
 def _legend_room(ax: Axes, size: float) -> None:
     """Extend the top of an object plot so that a legend fits above the object."""
     lo, hi = ax.get_ylim()
@@ -292,10 +309,11 @@ def _legend_room(ax: Axes, size: float) -> None:
 
 
 def _draw_contact(
-    ax: Axes, c: dict, label: str, color: str, length: float, mu: float | None
+    ax: Axes, c: dict, label: str, color: str, length: float, mu: float | None, cone: float
 ) -> None:
     """The contact's force: an arrow of ``length`` ending at the point, along the inward
-    normal (into the material), and with ``mu`` its friction cone."""
+    normal (into the material), and with ``mu`` its friction cone, of side ``cone``, in the
+    material."""
     p, alpha = c["point"], c["alpha"]
     f = np.array([math.cos(alpha), math.sin(alpha)])
     start = p - length * f
@@ -320,7 +338,7 @@ def _draw_contact(
     )
     if mu:
         phi = math.atan(mu)
-        r = length
+        r = cone
         ends = [
             p + r * np.array([math.cos(alpha + s * phi), math.sin(alpha + s * phi)])
             for s in (-1, 1)

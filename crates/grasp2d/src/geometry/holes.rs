@@ -127,6 +127,9 @@ fn first_meeting_pair(rings: &[&[Point]], eps: f64, pad: f64) -> (usize, usize) 
         lo
     };
     let r = rings.len();
+    if r < 2 {
+        return (0, 1); // not reached: check_holes sweeps only with holes
+    }
     let b = lowest(1, r - 1, &|b| sweep(rings[..=b].to_vec()).is_some());
     let with_b = |a: usize| {
         let mut subset = rings[..=a].to_vec();
