@@ -250,13 +250,18 @@ def test_a_finger_in_a_small_hole_starts_inside_it():
     tri = np.array([[4, 1], [5, 1], [4.5, 2.2]])
     tri = tri.mean(axis=0) + 0.3 * (tri - tri.mean(axis=0))
     polygon = {"exterior": TWO_HOLES["exterior"], "holes": [TWO_HOLES["holes"][0], tri.tolist()]}
-    contacts = [{"edge": 9, "t": 0.5}, {"edge": 8, "t": 0.2}, {"edge": 5, "t": 0.3}]
+    contacts: list[dict[str, Any]] = [
+        {"edge": 9, "t": 0.5},
+        {"edge": 8, "t": 0.2},
+        {"edge": 5, "t": 0.3},
+    ]
     ax = plot.plot_object(polygon, contacts=contacts, mu=0.3)
     geo = grasp2d.load_polygon(polygon)
     points = []
     for c in contacts:
-        e = geo.edges[c["edge"]]
-        points.append(np.asarray(e["from"]) + c["t"] * (np.asarray(e["to"]) - e["from"]))
+        e = geo.edges[int(c["edge"])]
+        a, b = np.asarray(e["from"], float), np.asarray(e["to"], float)
+        points.append(a + float(c["t"]) * (b - a))
     assert_forces_into_the_material(ax, polygon, points)
     hole = ShapelyPolygon(tri)
     starts = [np.asarray(a.xyann) for a in arrows(ax)]
