@@ -8,8 +8,8 @@ JSON front end reads (an array of [x, y], WKT text, a GeoJSON object).
   FeatureCollection of one feature), ``.svg`` (svgelements: the whole document with its
   transforms; lines kept, curves flattened) and ``.dxf`` (ezdxf: closed LWPOLYLINE and
   POLYLINE entities of the modelspace, arcs by bulge flattened), and image masks ``.png``,
-  ``.jpg``, … (:mod:`grasp2d._image_io`: the outer contour of the largest foreground region,
-  in pixels, with ``"threshold"`` and ``"invert"``). A relative PATH is relative
+  ``.jpg``, … (:mod:`grasp2d._image_io`: the largest foreground region with its holes, in
+  pixels, with ``"threshold"``, ``"invert"`` and ``"min_hole"``). A relative PATH is relative
   to the directory of the document file on the command line, else to the working directory.
 * In SVG and DXF files the outline is the closed path (or polyline) of largest area; the
   closed paths that lie inside it are its holes (the answer is then ``{"exterior", "holes"}``);
