@@ -423,3 +423,89 @@ fn random_polygons_of_nine_to_twelve_edges() {
         done += 1;
     }
 }
+
+/// λ = 1/r_max, written here: the largest distance from the area centroid to a vertex.
+fn auto_lambda(v: &[[f64; 2]]) -> f64 {
+    let c = area_centroid(v);
+    1.0 / v
+        .iter()
+        .map(|p| (p[0] - c[0]).hypot(p[1] - c[1]))
+        .fold(0.0, f64::max)
+}
+
+/// A sliver at λ = 1/r_max (the documents' "auto"): certified, against the brute force,
+/// within `max_boxes` boxes.
+fn run_sliver(name: &str, v: &[[f64; 2]], k: usize, max_boxes: usize) {
+    let polygon = Polygon::new(v.to_vec(), None).unwrap();
+    let lambda = auto_lambda(v);
+    let rules = Rules {
+        lambda,
+        ..Rules::default()
+    };
+    let a = synthesize(&polygon, &rules).unwrap();
+    check_answer(v, &rules, &a);
+    let brute = brute_force(v, 0.0, lambda, k, 12);
+    eprintln!(
+        "{name}: Q {:e} brute {:e} ub {:e} {:?}",
+        a.quality, brute, a.upper_bound, a.stats
+    );
+    assert!(a.certified, "{name}: not certified: {a:?}");
+    assert!(
+        a.quality >= (1.0 - rules.tolerance) * brute,
+        "{name}: certified Q {} below the brute force's {brute}",
+        a.quality
+    );
+    assert!(
+        a.upper_bound >= brute,
+        "{name}: bound below the brute force"
+    );
+    assert!(
+        a.stats.boxes <= max_boxes,
+        "{name}: {} boxes, more than {max_boxes}",
+        a.stats.boxes
+    );
+}
+
+/// Slivers (issue 9): on the fuzzer's 3-edge sliver every edge set has the same Q_f, and the
+/// boxes of the first set, whose bound cannot fall below that cap, took all 5·10⁶ boxes
+/// (uncertified, Q 4·10⁻¹⁶) while the sets whose grasps reach the cap were never opened. The
+/// queue now opens unopened sets and larger boxes first among equal bounds: 9 boxes. Then
+/// random slivers of 3 to 6 edges with aspect ratios 10³ to 10⁸ (fixed seed).
+#[test]
+fn slivers() {
+    run_sliver(
+        "fuzzer's sliver",
+        &[[5.0, 0.075], [0.296, 2.247], [0.797, 135897930.0]],
+        15,
+        1000,
+    );
+    let mut s = 0x5eed_51e7_0000_0001u64;
+    let mut done = 0;
+    while done < 8 {
+        let n = 3 + (next(&mut s) * 4.0) as usize;
+        let aspect = 10f64.powf(3.0 + 5.0 * next(&mut s));
+        let mut angles: Vec<f64> = (0..n)
+            .map(|_| next(&mut s) * std::f64::consts::TAU)
+            .collect();
+        angles.sort_by(f64::total_cmp);
+        let (c, sn) = (next(&mut s) * 3.0).sin_cos();
+        let v: Vec<[f64; 2]> = angles
+            .iter()
+            .map(|a| {
+                let r = 0.3 + 0.7 * next(&mut s);
+                let (x, y) = (aspect * r * a.cos(), r * a.sin());
+                [c * x - sn * y, sn * x + c * y]
+            })
+            .collect();
+        let Ok(_) = Polygon::new(v.clone(), None) else {
+            continue;
+        };
+        run_sliver(
+            &format!("sliver {done} ({n} edges, aspect {aspect:.0e})"),
+            &v,
+            9,
+            100_000,
+        );
+        done += 1;
+    }
+}

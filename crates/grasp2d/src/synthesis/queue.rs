@@ -35,6 +35,8 @@ pub(crate) struct Node {
     pub hi: [f64; 4],
     /// A root box not yet evaluated: `ub` is the edge set's Q_f.
     pub fresh: bool,
+    /// How many halvings made this box from its root (saturating).
+    pub depth: u16,
 }
 
 impl PartialEq for Node {
@@ -50,10 +52,13 @@ impl PartialOrd for Node {
 }
 impl Ord for Node {
     fn cmp(&self, other: &Self) -> Ordering {
-        // Fresh roots after evaluated boxes of the same bound: opening an edge set costs more.
+        // Among equal bounds: unopened sets first, then the larger boxes (breadth first), so
+        // that boxes whose bound stays at their set's cap cannot starve the other boxes and
+        // sets of that bound (docs/synthesis.md, "The search", step 2: a sliver).
         self.ub
             .total_cmp(&other.ub)
-            .then(other.fresh.cmp(&self.fresh))
+            .then(self.fresh.cmp(&other.fresh))
+            .then(other.depth.cmp(&self.depth))
             .then(other.set.cmp(&self.set))
     }
 }
@@ -261,6 +266,7 @@ pub(crate) fn run<S: BoxSearch>(
                     lo,
                     hi,
                     fresh: false,
+                    depth: node.depth.saturating_add(1),
                 });
             }
         }

@@ -181,6 +181,7 @@ pub fn synthesize_observed(
             lo: s.map(|i| room(&edges[i as usize], rules.margin)[0]),
             hi: s.map(|i| room(&edges[i as usize], rules.margin)[1]),
             fresh: true,
+            depth: 0,
         })
     };
     if rules.mu == 0.0 {
