@@ -84,18 +84,45 @@ fn pow2(k: i32) -> f64 {
 /// largest, the origin within about 2·10⁻¹² of the scale from ∂P1). For tests and for
 /// measuring how often it answers; [`verdict`] is the function to call.
 pub fn fast_verdict(w: &[Wrench]) -> Option<Verdict> {
+    fast_dispatch(w, None)
+}
+
+/// [`fast_verdict`], and when it answers, the outward unit normals of the hull's faces
+/// pushed on `normals` (nothing pushed when it does not). The synthesis with friction takes
+/// them as support directions (docs/synthesis.md, "With friction").
+pub fn fast_verdict_and_normals(w: &[Wrench], normals: &mut Vec<Wrench>) -> Option<Verdict> {
+    fast_dispatch(w, Some(normals))
+}
+
+fn fast_dispatch(w: &[Wrench], normals: Option<&mut Vec<Wrench>>) -> Option<Verdict> {
     // Arrays sized for the set: a triangulated sphere on k vertices has 2k − 4 faces.
     match w.len() {
-        4 => fast::<4, 4>(w),
-        5..=8 => fast::<8, 12>(w),
-        9..=16 => fast::<16, 28>(w),
-        17..=SMALL => fast::<SMALL, { 2 * SMALL - 4 }>(w),
+        4 => fast::<4, 4>(w, normals),
+        5..=8 => fast::<8, 12>(w, normals),
+        9..=16 => fast::<16, 28>(w, normals),
+        17..=SMALL => fast::<SMALL, { 2 * SMALL - 4 }>(w, normals),
         _ => None,
     }
 }
 
+/// The faces' outward unit normals (n̂ points outwards; a power-of-two scaling does not
+/// turn it).
+fn push_normals<const CAP: usize>(hull: &SmallHull<CAP>, out: Option<&mut Vec<Wrench>>) {
+    if let Some(out) = out {
+        for f in hull.faces() {
+            let nn = norm(f.n);
+            if nn.is_finite() && nn > 0.0 {
+                out.push(f.n.map(|x| x / nn));
+            }
+        }
+    }
+}
+
 /// [`fast_verdict`] with room for `N` points and `CAP` faces.
-fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
+fn fast<const N: usize, const CAP: usize>(
+    w: &[Wrench],
+    normals: Option<&mut Vec<Wrench>>,
+) -> Option<Verdict> {
     if w.len() > N {
         return None;
     }
@@ -153,6 +180,7 @@ fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
             return None;
         }
         let quality = (q * pow2(e)).min(max_abs);
+        push_normals(&hull, normals);
         return Some(Verdict {
             force_closure: true,
             quality,
@@ -166,6 +194,9 @@ fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
         let lower = (above - f.error()) / (norm(f.n) + 3.0 * f64::EPSILON * f.permanent());
         lower > threshold
     });
+    if certified {
+        push_normals(&hull, normals);
+    }
     certified.then_some(Verdict {
         force_closure: false,
         quality: 0.0,
@@ -243,6 +274,46 @@ mod tests {
         ];
         assert!(fast_verdict(&tiny).is_none());
         assert_eq!(verdict(&tiny).unwrap(), general(&tiny));
+    }
+
+    #[test]
+    fn normals_are_the_general_hulls() {
+        use crate::metrics::quality::quality_and_normals;
+        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut answered = 0;
+        for k in [4, 6, 8, 12] {
+            for _ in 0..200 {
+                let w: Vec<Wrench> = (0..k).map(|_| [next(), next(), next() + 0.3]).collect();
+                let mut fast = Vec::new();
+                let Some(v) = fast_verdict_and_normals(&w, &mut fast) else {
+                    assert!(fast.is_empty());
+                    continue;
+                };
+                answered += 1;
+                let mut general = Vec::new();
+                let q = quality_and_normals(&w, &mut general).unwrap();
+                assert!((v.quality - q).abs() <= 1e-11 * q.max(1.0));
+                // The same planes: every unit normal of one hull is one of the other's.
+                let near = |a: &Wrench, b: &Wrench| (0..3).all(|i| (a[i] - b[i]).abs() < 1e-9);
+                for n in &fast {
+                    assert!((dot(*n, *n) - 1.0).abs() < 1e-12);
+                    assert!(
+                        general.iter().any(|g| near(n, g)),
+                        "{n:?} not in {general:?}"
+                    );
+                }
+                for g in &general {
+                    assert!(fast.iter().any(|n| near(n, g)), "{g:?} not in {fast:?}");
+                }
+            }
+        }
+        assert!(answered > 500, "the fast path answered {answered} of 800");
     }
 
     #[test]

@@ -7,6 +7,7 @@
 use crate::error::Result;
 use crate::geometry::polygon::Edge;
 use crate::geometry::wrench::Wrench;
+use crate::metrics::exact_small::fast_verdict_and_normals;
 use crate::metrics::quality::{quality, quality_and_normals};
 use crate::regions::friction::{edge_primitives, Convention, Primitive};
 use crate::synthesis::problem::{Contact, Grasp};
@@ -42,7 +43,13 @@ pub(crate) struct Friction {
     pub fingers: usize,
     pub lambda: f64,
     pub found: Incumbents,
-    /// Scratch: the wrenches and the facet normals of the box being evaluated.
+    /// Skip the hull of a box that the last box's normals already bound to the incumbent
+    /// (only when one grasp is asked).
+    pub skip_dominated: bool,
+    /// The Q at the centre of the box evaluated last (0 when its hull was skipped).
+    last: f64,
+    /// Scratch: the wrenches of the box being evaluated, the facet normals of the last
+    /// hull built.
     wrenches: Vec<Wrench>,
     normals: Vec<Wrench>,
 }
@@ -67,6 +74,8 @@ impl Friction {
             fingers,
             lambda,
             found: Incumbents::new(n),
+            skip_dominated: false,
+            last: 0.0,
             wrenches: Vec::with_capacity(8),
             normals: Vec::with_capacity(16),
         }
@@ -136,25 +145,74 @@ impl BoxSearch for Friction {
         self.found.threshold()
     }
 
+    fn last_quality(&self) -> f64 {
+        self.last
+    }
+
     fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64> {
-        let k = self.fingers;
         let centre: [f64; 4] = std::array::from_fn(|i| 0.5 * (lo[i] + hi[i]));
         let half: [f64; 4] = std::array::from_fn(|i| 0.5 * (hi[i] - lo[i]));
-        let mut w = std::mem::take(&mut self.wrenches);
         let mut normals = std::mem::take(&mut self.normals);
+        // Any unit vectors bound Q over the box (docs/synthesis.md): first those of the box
+        // evaluated last (most often this box's sibling). When they already bring the bound
+        // to the incumbent the queue drops the box, so its hull is not built (one grasp
+        // asked only: with top k the centre's Q also feeds the other edge sets' grasps).
+        self.last = 0.0;
+        let before = self.support_bound(set, &centre, &half, &normals, cap);
+        if self.skip_dominated && before <= self.found.best {
+            self.normals = normals;
+            return Ok(before);
+        }
+        let mut w = std::mem::take(&mut self.wrenches);
         self.fill_wrenches(set, &centre, &mut w);
         normals.clear();
-        let q = quality_and_normals(&w, &mut normals)?;
-        if q > 0.0 {
-            self.found.record(set, centre, q);
+        // The small exact hull first (stack arrays, filtered predicates); the general hull
+        // when it cannot decide (the origin near ∂P1, a flat set).
+        let q = match fast_verdict_and_normals(&w, &mut normals) {
+            Some(v) => v.quality,
+            None => {
+                normals.clear();
+                quality_and_normals(&w, &mut normals)?
+            }
+        };
+        // A grasp kept is kept with `quality`'s Q, the one the answer reports (the small
+        // hull's is within 10⁻¹¹ of it).
+        if q > 0.0 && self.found.improves(set, q) {
+            let q = quality(&w)?;
+            if q > 0.0 {
+                self.found.record(set, centre, q);
+            }
         }
-        // Support bound over the box: ⟨u, ω⟩ of a primitive with torque a·τ_n + b is affine
-        // in τ_n with slope λ·a·u_z, so its maximum over the box is at the centre plus
-        // λ·a·|u_z|·h (docs/synthesis.md).
+        self.wrenches = w;
+        self.last = q;
+        let after = self.support_bound(set, &centre, &half, &normals, cap);
+        self.normals = normals;
+        Ok(after.min(before))
+    }
+}
+
+impl Friction {
+    /// The support bound over the box `centre ± half` of edge set `set` along `normals`
+    /// (unit vectors), never below 0, inflated by [`BOUND_SLACK`], capped by `cap`: ⟨u, ω⟩
+    /// of a primitive with torque a·τ_n + b is affine in τ_n with slope λ·a·u_z, so its
+    /// maximum over the box is at the centre plus λ·a·|u_z|·h (docs/synthesis.md). No
+    /// normals: `cap`.
+    fn support_bound(
+        &self,
+        set: u32,
+        centre: &[f64; 4],
+        half: &[f64; 4],
+        normals: &[Wrench],
+        cap: f64,
+    ) -> f64 {
+        if normals.is_empty() {
+            return cap;
+        }
+        let k = self.fingers;
         let s = self.sets[set as usize];
         let lambda = self.lambda;
         let mut b = f64::INFINITY;
-        for u in &normals {
+        for u in normals {
             let mut m = f64::NEG_INFINITY;
             for (i, &e) in s.iter().enumerate().take(k) {
                 let fe = &self.edges[e as usize];
@@ -174,8 +232,6 @@ impl BoxSearch for Friction {
                         m.max(p.torque(centre[i]).abs() + p.scale * half[i])
                     })
                 });
-        self.wrenches = w;
-        self.normals = normals;
-        Ok((b.max(0.0) + BOUND_SLACK * scale).min(cap))
+        (b.max(0.0) + BOUND_SLACK * scale).min(cap)
     }
 }

@@ -25,6 +25,8 @@ pub(crate) struct Frictionless {
     /// already falls to the incumbent (only when one grasp is asked: the solve also feeds
     /// the other edge sets' grasps of `top`).
     pub skip_dominated: bool,
+    /// The Q found by the last evaluation.
+    pub last: f64,
 }
 
 impl Frictionless {
@@ -87,10 +89,15 @@ impl BoxSearch for Frictionless {
         self.found.threshold()
     }
 
+    fn last_quality(&self) -> f64 {
+        self.last
+    }
+
     /// The fourth-finger solve at the centre of the first three torques (the lower bound),
     /// then the support bound with the normals at the centre and at that grasp.
     fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64> {
         let s = self.sets[set as usize];
+        self.last = 0.0;
         let centre: [f64; 4] = std::array::from_fn(|i| 0.5 * (lo[i] + hi[i]));
         let half: [f64; 4] = std::array::from_fn(|i| 0.5 * (hi[i] - lo[i]));
         let e4 = &self.edges[s[3] as usize];
@@ -125,6 +132,7 @@ impl BoxSearch for Frictionless {
             let tau = [centre[0], centre[1], centre[2], t4];
             let w = self.wrenches(set, &tau);
             let q = tetrahedron_quality(&w);
+            self.last = q;
             self.found.record(set, tau, q);
             face_normals(&w, &mut normals);
         }

@@ -37,6 +37,8 @@ pub(crate) struct Node {
     pub fresh: bool,
     /// How many halvings made this box from its root (saturating).
     pub depth: u16,
+    /// The Q of the grasp found in the box (0: none, or not evaluated).
+    pub lower: f32,
 }
 
 impl PartialEq for Node {
@@ -52,15 +54,34 @@ impl PartialOrd for Node {
 }
 impl Ord for Node {
     fn cmp(&self, other: &Self) -> Ordering {
-        // Among equal bounds: unopened sets first, then the larger boxes (breadth first), so
-        // that boxes whose bound stays at their set's cap cannot starve the other boxes and
-        // sets of that bound (docs/synthesis.md, "The search", step 2: a sliver).
-        self.ub
-            .total_cmp(&other.ub)
+        // Among equal bounds: unopened sets first, then the box holding the better grasp,
+        // then the larger box (breadth first), so that boxes whose bound stays at their
+        // set's cap cannot starve the other boxes and sets of that bound (docs/synthesis.md,
+        // "The search", step 2: a sliver).
+        tie_key(self.ub)
+            .cmp(&tie_key(other.ub))
             .then(self.fresh.cmp(&other.fresh))
+            .then(self.lower.total_cmp(&other.lower))
             .then(other.depth.cmp(&self.depth))
             .then(other.set.cmp(&self.set))
     }
+}
+
+/// Low mantissa bits the queue's order ignores: bounds within about 2⁻⁴⁰ (relative) of each
+/// other are ties. Rounding alone separates a plateau's bounds by a few ulps; ordered by
+/// those, the boxes of one plateau were taken depth first in an order set by rounding
+/// (docs/synthesis.md, "The search", step 2).
+const TIE_BITS: u32 = 12;
+
+/// The order key of a bound (≥ 0): its bits without the lowest [`TIE_BITS`]; monotone.
+fn tie_key(ub: f64) -> u64 {
+    ub.max(0.0).to_bits() >> TIE_BITS
+}
+
+/// The largest bound of `ub`'s key: no bound ordered at or below `ub` exceeds it, so it is
+/// the upper bound of everything left when `ub` is popped (at most 2⁻⁴⁰ relative above `ub`).
+fn key_ceiling(ub: f64) -> f64 {
+    f64::from_bits(ub.max(0.0).to_bits() | ((1u64 << TIE_BITS) - 1))
 }
 
 /// What a search supplies to the queue.
@@ -71,6 +92,8 @@ pub(crate) trait BoxSearch {
     fn edge_set(&self, set: u32) -> [u32; 4];
     /// Evaluate a box: record any grasp found in it, return its upper bound, capped by `cap`.
     fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64>;
+    /// The Q of the grasp the last [`BoxSearch::evaluate`] found in its box (0: none).
+    fn last_quality(&self) -> f64;
     /// The incumbent's Q (0 when none).
     fn best(&self) -> f64;
     /// The Q a box must beat to be kept ([`Incumbents::threshold`]).
@@ -182,8 +205,10 @@ pub(crate) fn run<S: BoxSearch>(
             break;
         };
         let best = search.best();
-        let now = node.ub.max(closed_ub).max(best);
-        if node.ub * (1.0 - tol) <= best || node.ub <= 0.0 {
+        // Every box left is ordered at or below this one: bounded by its key's ceiling.
+        let top = key_ceiling(node.ub);
+        let now = top.max(closed_ub).max(best);
+        if top * (1.0 - tol) <= best || node.ub <= 0.0 {
             upper_bound = now;
             heap.push(node);
             break;
@@ -228,6 +253,7 @@ pub(crate) fn run<S: BoxSearch>(
                 heap.push(Node {
                     ub,
                     fresh: false,
+                    lower: search.last_quality() as f32,
                     ..node
                 });
             }
@@ -267,6 +293,7 @@ pub(crate) fn run<S: BoxSearch>(
                     hi,
                     fresh: false,
                     depth: node.depth.saturating_add(1),
+                    lower: search.last_quality() as f32,
                 });
             }
         }
@@ -351,6 +378,11 @@ impl Incumbents {
         }
     }
 
+    /// Whether a grasp of Q `q` on `set` would be kept ([`Incumbents::record`]).
+    pub fn improves(&self, set: u32, q: f64) -> bool {
+        self.per_set[set as usize].is_none_or(|(b, _)| q > b)
+    }
+
     /// Keep `tau` if it beats its edge set's best or the overall best.
     pub fn record(&mut self, set: u32, tau: [f64; 4], q: f64) {
         let slot = &mut self.per_set[set as usize];
@@ -372,5 +404,27 @@ impl Incumbents {
                 .sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
             self.leaders.truncate(self.top);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tie_keys_are_monotone_and_their_ceiling_bounds_them() {
+        let mut x = 1e-300_f64;
+        while x < 1e300 {
+            for y in [x, x * (1.0 + 1e-15), x * (1.0 + 1e-13), x * 1.001] {
+                assert!(tie_key(x) <= tie_key(y));
+                if tie_key(y) <= tie_key(x) {
+                    assert!(y <= key_ceiling(x));
+                }
+            }
+            assert!(key_ceiling(x) >= x && key_ceiling(x) <= x * (1.0 + 2f64.powi(-39)));
+            x *= 3.7;
+        }
+        assert_eq!(tie_key(0.0), 0);
+        assert!(key_ceiling(0.0) < 1e-300);
     }
 }

@@ -182,6 +182,7 @@ pub fn synthesize_observed(
             hi: s.map(|i| room(&edges[i as usize], rules.margin)[1]),
             fresh: true,
             depth: 0,
+            lower: 0.0,
         })
     };
     if rules.mu == 0.0 {
@@ -208,6 +209,7 @@ pub fn synthesize_observed(
             lambda: rules.lambda,
             margin: rules.margin,
             skip_dominated: rules.top == 1,
+            last: 0.0,
         };
         let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
         let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
@@ -245,6 +247,7 @@ pub fn synthesize_observed(
         let n_sets = sets.len();
         let grouped = groups(&edges, &sets, rules);
         let mut search = Friction::new(fedges, sets, k, rules.lambda);
+        search.skip_dominated = rules.top == 1;
         search.found =
             std::mem::replace(&mut search.found, Incumbents::new(0)).ranked(grouped, rules.top);
         let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
