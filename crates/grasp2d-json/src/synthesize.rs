@@ -130,6 +130,7 @@ pub fn solve_document_observed(
             "solved": s.solved,
             "unexplored": s.unexplored,
             "boxes": s.boxes,
+            "unbalanced": s.unbalanced,
             "seconds": out(s.seconds),
         },
         "trace": a

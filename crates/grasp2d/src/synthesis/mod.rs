@@ -27,6 +27,7 @@
 //! # Ok::<(), grasp2d::Error>(())
 //! ```
 
+mod balance;
 pub mod bound;
 mod friction;
 mod frictionless;

@@ -150,6 +150,10 @@ pub struct Stats {
     pub unexplored: usize,
     /// Torque boxes evaluated (a fourth-finger solve and a bound each).
     pub boxes: usize,
+    /// Of `pruned_by_bound`, the edge sets (four frictionless fingers) on which the torque
+    /// balance rules out force closure for every placement (docs/synthesis.md, "The torque
+    /// balance").
+    pub unbalanced: usize,
     /// Wall-clock seconds of the search.
     pub seconds: f64,
 }

@@ -4,6 +4,7 @@
 
 use crate::error::{Error, Result};
 use crate::geometry::polygon::{Edge, Polygon};
+use crate::synthesis::balance::{balance_rays, cannot_balance};
 use crate::synthesis::bound::q_f_cap;
 use crate::synthesis::friction::{self, Friction, FrictionEdge};
 use crate::synthesis::frictionless::Frictionless;
@@ -186,24 +187,34 @@ pub fn synthesize_observed(
         })
     };
     if rules.mu == 0.0 {
+        let dirs: Vec<[f64; 2]> = edges
+            .iter()
+            .map(|e| [e.alpha.cos(), e.alpha.sin()])
+            .collect();
+        let mut unbalanced = 0usize;
         multisets(n, 4, |s| {
             if sets.len() % 4096 == 0 {
                 crate::cancel::check(cancel)?;
             }
             let qf = q_f_cap(&s.map(|i| edges[i as usize].alpha));
             if qf > 0.0 {
-                heap.push(root(s, qf, sets.len())?);
+                // The torque balance over the whole box (synthesis::balance): no force
+                // closure on these edges at all, whatever the torques.
+                let node = root(s, qf, sets.len())?;
+                let (rays, n) = balance_rays(&s.map(|i| dirs[i as usize]));
+                if cannot_balance(&rays[..n], &node.lo, &node.hi) {
+                    unbalanced += 1;
+                } else {
+                    heap.push(node);
+                }
             }
             sets.push(s);
             Ok(())
         })?;
-        let spanning = heap.len();
+        let spanning = heap.len() + unbalanced;
         let mut search = Frictionless {
             found: Incumbents::new(sets.len()).ranked(groups(&edges, &sets, rules), rules.top),
-            dirs: edges
-                .iter()
-                .map(|e| [e.alpha.cos(), e.alpha.sin()])
-                .collect(),
+            dirs,
             edges: edges.clone(),
             sets,
             lambda: rules.lambda,
@@ -217,7 +228,7 @@ pub fn synthesize_observed(
             let s = search.sets[set as usize];
             padded(&s.map(|i| edges[i as usize].index))
         };
-        answer(
+        let mut a = answer(
             rules,
             start,
             &search.found,
@@ -225,7 +236,9 @@ pub fn synthesize_observed(
             outcome,
             grasp,
             key,
-        )
+        )?;
+        a.stats.unbalanced = unbalanced;
+        Ok(a)
     } else {
         let center = polygon.center_of_mass();
         let fedges = edges
