@@ -60,6 +60,56 @@ pub(crate) fn cannot_balance(rays: &[[f64; 4]], lo: &[f64; 4], hi: &[f64; 4]) ->
     above || below
 }
 
+/// [`cannot_balance`] for any number of forces `f` whose torques range over
+/// `[tmin_i, tmax_i]` (friction contacts: each primitive's torque is affine in its contact's
+/// τ_n). The extreme rays of C = {β ≥ 0 : Σβ_i f_i = 0} have at most rank + 1 = 3 nonzero
+/// weights: an opposite pair (weights 1, 1) or a triple of pairwise non-parallel forces
+/// (weights the 2-D cross products, all of one sign); both are enumerated, and the test stops
+/// at the first ray that neither side excludes.
+pub(crate) fn cannot_balance_any(f: &[[f64; 2]], tmin: &[f64], tmax: &[f64]) -> bool {
+    let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
+    let n = f.len();
+    let (mut above, mut below, mut rays) = (true, true, 0usize);
+    let mut ray = |idx: &[usize], w: &[f64]| {
+        let (mut lo, mut hi, mut size_lo, mut size_hi) = (0.0, 0.0, 0.0, 0.0);
+        for (&i, &wi) in idx.iter().zip(w) {
+            lo += wi * tmin[i];
+            hi += wi * tmax[i];
+            size_lo += (wi * tmin[i]).abs();
+            size_hi += (wi * tmax[i]).abs();
+        }
+        above &= lo > 1e-9 * size_lo;
+        below &= hi < -1e-9 * size_hi;
+        rays += 1;
+        above || below
+    };
+    for a in 0..n {
+        for b in a + 1..n {
+            let (fa, fb) = (f[a], f[b]);
+            if cross(fa, fb) == 0.0
+                && fa[0] * fb[0] + fa[1] * fb[1] < 0.0
+                && !ray(&[a, b], &[1.0, 1.0])
+            {
+                return false;
+            }
+            for c in b + 1..n {
+                let w = [cross(fb, f[c]), cross(f[c], fa), cross(fa, fb)];
+                let sign = if w.iter().all(|&x| x > 0.0) {
+                    1.0
+                } else if w.iter().all(|&x| x < 0.0) {
+                    -1.0
+                } else {
+                    continue;
+                };
+                if !ray(&[a, b, c], &w.map(|x| x * sign)) {
+                    return false;
+                }
+            }
+        }
+    }
+    rays > 0 && (above || below)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -97,6 +147,72 @@ mod tests {
             }
         }
         assert!(pruned > 200, "only {pruned} boxes pruned");
+    }
+
+    /// Any number of forces (friction primitives: pairs 2·atan μ apart): where the test rules
+    /// force closure out, no sampled placement is force closure (the general hull's Q); with
+    /// four forces it agrees with the four-force test.
+    #[test]
+    fn any_number_of_forces() {
+        use crate::metrics::quality::quality;
+        let mut s = 0x0fed_cba9_8765_4321u64;
+        let mut pruned = 0;
+        for _ in 0..3000 {
+            let k = 2 + (next(&mut s) * 3.0) as usize;
+            let phi = 0.05 + 0.6 * next(&mut s);
+            let theta: Vec<f64> = (0..k)
+                .map(|_| next(&mut s) * std::f64::consts::TAU)
+                .collect();
+            let mut f = Vec::new();
+            let mut offset = Vec::new();
+            for &t in &theta {
+                for side in [-1.0, 1.0] {
+                    f.push([(t + side * phi).cos(), (t + side * phi).sin()]);
+                    offset.push(side * 0.3 * next(&mut s));
+                }
+            }
+            let lo: Vec<f64> = (0..k).map(|_| 2.0 * next(&mut s) - 1.0).collect();
+            let hi: Vec<f64> = (0..k).map(|i| lo[i] + 0.5 * next(&mut s)).collect();
+            let a = phi.cos();
+            let tmin: Vec<f64> = (0..2 * k).map(|p| a * lo[p / 2] + offset[p]).collect();
+            let tmax: Vec<f64> = (0..2 * k).map(|p| a * hi[p / 2] + offset[p]).collect();
+            if !cannot_balance_any(&f, &tmin, &tmax) {
+                continue;
+            }
+            pruned += 1;
+            for _ in 0..30 {
+                let w: Vec<_> = (0..2 * k)
+                    .map(|p| {
+                        let tau = lo[p / 2] + (hi[p / 2] - lo[p / 2]) * next(&mut s);
+                        [f[p][0], f[p][1], a * tau + offset[p]]
+                    })
+                    .collect();
+                // Both primitives of a contact share its τ_n: resample per contact.
+                let taus: Vec<f64> = (0..k)
+                    .map(|i| lo[i] + (hi[i] - lo[i]) * next(&mut s))
+                    .collect();
+                let w2: Vec<_> = (0..2 * k)
+                    .map(|p| [f[p][0], f[p][1], a * taus[p / 2] + offset[p]])
+                    .collect();
+                assert_eq!(quality(&w2).unwrap(), 0.0);
+                // Even with the primitives' torques independent (a wider set), no closure.
+                assert_eq!(quality(&w).unwrap(), 0.0);
+            }
+        }
+        assert!(pruned > 100, "only {pruned} pruned");
+        for _ in 0..2000 {
+            let f: [[f64; 2]; 4] = std::array::from_fn(|_| {
+                let t = next(&mut s) * std::f64::consts::TAU;
+                [t.cos(), t.sin()]
+            });
+            let lo: [f64; 4] = std::array::from_fn(|_| 2.0 * next(&mut s) - 1.0);
+            let hi: [f64; 4] = std::array::from_fn(|i| lo[i] + 0.5 * next(&mut s));
+            let (rays, n) = balance_rays(&f);
+            assert_eq!(
+                cannot_balance(&rays[..n], &lo, &hi),
+                cannot_balance_any(&f, &lo, &hi)
+            );
+        }
     }
 
     /// Four directions 90° apart: the balances weigh opposite forces equally.

@@ -65,6 +65,33 @@ pub(crate) fn q_f_cap(thetas: &[f64]) -> f64 {
     }
 }
 
+/// Whether no placement of contacts on `set` (edge indices) with normal torques in
+/// `[lo, hi]` is force closure, by the torque balance of their primitive wrenches
+/// ([`crate::synthesis::balance::cannot_balance_any`]; a primitive's torque a·τ_n + b is
+/// monotone in τ_n).
+pub(crate) fn unbalanced(
+    edges: &[FrictionEdge],
+    set: &[u32],
+    lo: &[f64; 4],
+    hi: &[f64; 4],
+) -> bool {
+    let mut f = [[0.0; 2]; 8];
+    let mut tmin = [0.0; 8];
+    let mut tmax = [0.0; 8];
+    let mut n = 0;
+    for (i, &e) in set.iter().enumerate() {
+        let fe = &edges[e as usize];
+        for (p, d) in fe.prims.iter().zip(&fe.dirs) {
+            let (a, b) = (p.torque(lo[i]), p.torque(hi[i]));
+            f[n] = *d;
+            tmin[n] = a.min(b);
+            tmax[n] = a.max(b);
+            n += 1;
+        }
+    }
+    crate::synthesis::balance::cannot_balance_any(&f[..n], &tmin[..n], &tmax[..n])
+}
+
 impl Friction {
     pub fn new(edges: Vec<FrictionEdge>, sets: Vec<[u32; 4]>, fingers: usize, lambda: f64) -> Self {
         let n = sets.len();

@@ -150,8 +150,8 @@ pub struct Stats {
     pub unexplored: usize,
     /// Torque boxes evaluated (a fourth-finger solve and a bound each).
     pub boxes: usize,
-    /// Of `pruned_by_bound`, the edge sets (four frictionless fingers) on which the torque
-    /// balance rules out force closure for every placement (docs/synthesis.md, "The torque
+    /// Of `pruned_by_bound`, the edge sets on which the torque balance rules out force
+    /// closure for every placement (docs/synthesis.md, "The torque
     /// balance").
     pub unbalanced: usize,
     /// Wall-clock seconds of the search.

@@ -245,18 +245,24 @@ pub fn synthesize_observed(
             .iter()
             .map(|e| FrictionEdge::new(*e, center, rules.mu))
             .collect::<Result<Vec<_>>>()?;
+        let mut unbalanced = 0usize;
         multisets(n, k, |s| {
             if sets.len() % 4096 == 0 {
                 crate::cancel::check(cancel)?;
             }
             let qf = friction::q_f_cap(&Friction::thetas(&fedges, &s[..k]));
             if qf > 0.0 {
-                heap.push(root(s, qf, sets.len())?);
+                let node = root(s, qf, sets.len())?;
+                if friction::unbalanced(&fedges, &s[..k], &node.lo, &node.hi) {
+                    unbalanced += 1;
+                } else {
+                    heap.push(node);
+                }
             }
             sets.push(s);
             Ok(())
         })?;
-        let spanning = heap.len();
+        let spanning = heap.len() + unbalanced;
         let n_sets = sets.len();
         let grouped = groups(&edges, &sets, rules);
         let mut search = Friction::new(fedges, sets, k, rules.lambda);
@@ -278,7 +284,7 @@ pub fn synthesize_observed(
                     .collect::<Vec<_>>(),
             )
         };
-        answer(
+        let mut a = answer(
             rules,
             start,
             &search.found,
@@ -286,7 +292,9 @@ pub fn synthesize_observed(
             outcome,
             grasp,
             key,
-        )
+        )?;
+        a.stats.unbalanced = unbalanced;
+        Ok(a)
     }
 }
 
