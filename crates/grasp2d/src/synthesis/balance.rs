@@ -92,8 +92,8 @@ pub(crate) fn cannot_balance_any(f: &[[f64; 2]], tmin: &[f64], tmax: &[f64]) -> 
             {
                 return false;
             }
-            for c in b + 1..n {
-                let w = [cross(fb, f[c]), cross(f[c], fa), cross(fa, fb)];
+            for (c, &fc) in f.iter().enumerate().skip(b + 1) {
+                let w = [cross(fb, fc), cross(fc, fa), cross(fa, fb)];
                 let sign = if w.iter().all(|&x| x > 0.0) {
                     1.0
                 } else if w.iter().all(|&x| x < 0.0) {
