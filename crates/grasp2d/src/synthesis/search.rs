@@ -4,6 +4,7 @@
 
 use crate::error::{Error, Result};
 use crate::geometry::polygon::{Edge, Polygon};
+use crate::synthesis::balance::{balance_rays, cannot_balance};
 use crate::synthesis::bound::q_f_cap;
 use crate::synthesis::friction::{self, Friction, FrictionEdge};
 use crate::synthesis::frictionless::Frictionless;
@@ -181,32 +182,45 @@ pub fn synthesize_observed(
             lo: s.map(|i| room(&edges[i as usize], rules.margin)[0]),
             hi: s.map(|i| room(&edges[i as usize], rules.margin)[1]),
             fresh: true,
+            depth: 0,
+            lower: 0.0,
         })
     };
     if rules.mu == 0.0 {
+        let dirs: Vec<[f64; 2]> = edges
+            .iter()
+            .map(|e| [e.alpha.cos(), e.alpha.sin()])
+            .collect();
+        let mut unbalanced = 0usize;
         multisets(n, 4, |s| {
             if sets.len() % 4096 == 0 {
                 crate::cancel::check(cancel)?;
             }
             let qf = q_f_cap(&s.map(|i| edges[i as usize].alpha));
             if qf > 0.0 {
-                heap.push(root(s, qf, sets.len())?);
+                // The torque balance over the whole box (synthesis::balance): no force
+                // closure on these edges at all, whatever the torques.
+                let node = root(s, qf, sets.len())?;
+                let (rays, n) = balance_rays(&s.map(|i| dirs[i as usize]));
+                if cannot_balance(&rays[..n], &node.lo, &node.hi) {
+                    unbalanced += 1;
+                } else {
+                    heap.push(node);
+                }
             }
             sets.push(s);
             Ok(())
         })?;
-        let spanning = heap.len();
+        let spanning = heap.len() + unbalanced;
         let mut search = Frictionless {
             found: Incumbents::new(sets.len()).ranked(groups(&edges, &sets, rules), rules.top),
-            dirs: edges
-                .iter()
-                .map(|e| [e.alpha.cos(), e.alpha.sin()])
-                .collect(),
+            dirs,
             edges: edges.clone(),
             sets,
             lambda: rules.lambda,
             margin: rules.margin,
             skip_dominated: rules.top == 1,
+            last: 0.0,
         };
         let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
         let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
@@ -214,7 +228,7 @@ pub fn synthesize_observed(
             let s = search.sets[set as usize];
             padded(&s.map(|i| edges[i as usize].index))
         };
-        answer(
+        let mut a = answer(
             rules,
             start,
             &search.found,
@@ -222,28 +236,37 @@ pub fn synthesize_observed(
             outcome,
             grasp,
             key,
-        )
+        )?;
+        a.stats.unbalanced = unbalanced;
+        Ok(a)
     } else {
         let center = polygon.center_of_mass();
         let fedges = edges
             .iter()
             .map(|e| FrictionEdge::new(*e, center, rules.mu))
             .collect::<Result<Vec<_>>>()?;
+        let mut unbalanced = 0usize;
         multisets(n, k, |s| {
             if sets.len() % 4096 == 0 {
                 crate::cancel::check(cancel)?;
             }
             let qf = friction::q_f_cap(&Friction::thetas(&fedges, &s[..k]));
             if qf > 0.0 {
-                heap.push(root(s, qf, sets.len())?);
+                let node = root(s, qf, sets.len())?;
+                if friction::unbalanced(&fedges, &s[..k], &node.lo, &node.hi) {
+                    unbalanced += 1;
+                } else {
+                    heap.push(node);
+                }
             }
             sets.push(s);
             Ok(())
         })?;
-        let spanning = heap.len();
+        let spanning = heap.len() + unbalanced;
         let n_sets = sets.len();
         let grouped = groups(&edges, &sets, rules);
         let mut search = Friction::new(fedges, sets, k, rules.lambda);
+        search.skip_dominated = rules.top == 1;
         search.found =
             std::mem::replace(&mut search.found, Incumbents::new(0)).ranked(grouped, rules.top);
         let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
@@ -261,7 +284,7 @@ pub fn synthesize_observed(
                     .collect::<Vec<_>>(),
             )
         };
-        answer(
+        let mut a = answer(
             rules,
             start,
             &search.found,
@@ -269,7 +292,9 @@ pub fn synthesize_observed(
             outcome,
             grasp,
             key,
-        )
+        )?;
+        a.stats.unbalanced = unbalanced;
+        Ok(a)
     }
 }
 
