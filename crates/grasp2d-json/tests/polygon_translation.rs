@@ -25,26 +25,12 @@ use grasp2d_json::run;
 use serde_json::{json, Value};
 use std::f64::consts::{PI, TAU};
 
+#[path = "../../grasp2d/tests/rng/mod.rs"]
+mod rng;
+use rng::Rng;
+
 /// Allowed error in units of `u` (see the module documentation).
 const C: f64 = 1e4;
-
-/// xorshift64, uniform in [0, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-    fn below(&mut self, n: usize) -> usize {
-        ((self.next() * n as f64) as usize).min(n - 1)
-    }
-}
 
 const OCTAGON: [Point; 8] = [
     [-1.403, -0.352],

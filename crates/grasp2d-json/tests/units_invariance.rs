@@ -17,23 +17,9 @@ use grasp2d_json::run;
 use serde_json::{json, Value};
 use std::f64::consts::TAU;
 
-/// xorshift64, uniform in [0, 1).
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-    fn below(&mut self, n: usize) -> usize {
-        ((self.next() * n as f64) as usize).min(n - 1)
-    }
-}
+#[path = "../../grasp2d/tests/rng/mod.rs"]
+mod rng;
+use rng::Rng;
 
 /// A star-shaped polygon about a random centre, 4–16 vertices, radii in [0.4, 1].
 fn star(rng: &mut Rng) -> Vec<Point> {

@@ -11,22 +11,8 @@ use grasp2d::geometry::reach::reachable;
 use grasp2d::{Point, Polygon};
 use std::f64::consts::TAU;
 
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-    fn below(&mut self, n: usize) -> usize {
-        ((self.next() * n as f64) as usize).min(n - 1)
-    }
-}
+mod rng;
+use rng::Rng;
 
 /// A star-shaped ring round `c` with radii in [r_lo, r_hi], rounded to integers.
 fn star(rng: &mut Rng, c: [i64; 2], r_lo: f64, r_hi: f64, n_min: usize) -> Vec<[i64; 2]> {

@@ -11,22 +11,8 @@ use grasp2d::geometry::reach::{blocked, reachable, reachable_intervals};
 use grasp2d::{Point, Polygon};
 use std::f64::consts::TAU;
 
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-    fn below(&mut self, n: usize) -> usize {
-        ((self.next() * n as f64) as usize).min(n - 1)
-    }
-}
+mod rng;
+use rng::Rng;
 
 /// Crossing-number point-in-polygon test (even–odd), independent of the library.
 fn inside(v: &[Point], p: Point) -> bool {

@@ -14,19 +14,8 @@ use grasp2d::regions::{
 };
 use std::f64::consts::{PI, TAU};
 
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
+mod rng;
+use rng::Rng;
 
 /// Directions, edges and tangential torques with degenerate cases mixed in.
 fn contacts(rng: &mut Rng, n: usize) -> Vec<(f64, [f64; 2], f64)> {

@@ -13,19 +13,8 @@ use grasp2d::metrics::check::check;
 use grasp2d::regions::{solve, GraspRegions, RegionProblem};
 use std::f64::consts::TAU;
 
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.next()
-    }
-}
+mod rng;
+use rng::Rng;
 
 /// Whether every vertex of the box `regions`, each side pulled in by [`INSET`] (a region's box
 /// touches the boundary of force closure, where Q = 0), is force-closure for grasp `g`.
