@@ -33,7 +33,6 @@
 
 use crate::geometry::hull::orient;
 use crate::geometry::wrench::{cross3 as cross, dot3 as dot, sub3 as sub, Wrench};
-use robust::{orient3d, Coord3D};
 
 /// Largest number of points the small hull takes (more go to [`crate::geometry::hull`]).
 pub const SMALL: usize = 32;
@@ -139,24 +138,16 @@ pub(crate) struct SmallHull<const CAP: usize> {
     len: usize,
 }
 
-/// Is `d` off the plane of `a, b, c` (exact)?
-fn spans(a: Wrench, b: Wrench, c: Wrench, d: Wrench) -> bool {
-    let q = |p: Wrench| Coord3D {
-        x: p[0],
-        y: p[1],
-        z: p[2],
-    };
-    orient3d(q(a), q(b), q(c), q(d)) != 0.0
-}
-
-/// Four points spanning a tetrahedron, chosen far apart in floating point (the choice only
-/// affects speed; that they span is decided exactly). `None` when the floating-point choice
-/// is flat: the points may be coplanar, and the caller decides that on the general path.
+/// Four points far apart in floating point, the start of the hull (the choice only affects
+/// speed: that they span is decided exactly by [`SmallHull::build`]): the point of largest
+/// first coordinate, the point farthest from it, the point farthest from their line, the
+/// point farthest from the plane of the three. `None` when two of them coincide (the points
+/// may be collinear or coplanar: the caller decides those on the general path).
 fn simplex(pts: &[Wrench]) -> Option<[u8; 4]> {
     if pts.len() == 4 {
-        return spans(pts[0], pts[1], pts[2], pts[3]).then_some([0, 1, 2, 3]);
+        return Some([0, 1, 2, 3]);
     }
-    let argmax = |f: &dyn Fn(Wrench) -> f64| {
+    fn argmax(pts: &[Wrench], f: impl Fn(Wrench) -> f64) -> usize {
         let mut best = (0, f64::NEG_INFINITY);
         for (i, &p) in pts.iter().enumerate() {
             let x = f(p);
@@ -165,23 +156,23 @@ fn simplex(pts: &[Wrench]) -> Option<[u8; 4]> {
             }
         }
         best.0
-    };
-    let i0 = argmax(&|p| p[0]);
+    }
+    let i0 = argmax(pts, |p| p[0]);
     let p0 = pts[i0];
-    let i1 = argmax(&|p| {
+    let i1 = argmax(pts, |p| {
         let d = sub(p, p0);
         dot(d, d)
     });
     let d01 = sub(pts[i1], p0);
-    let i2 = argmax(&|p| {
+    let i2 = argmax(pts, |p| {
         let c = cross(d01, sub(p, p0));
         dot(c, c)
     });
     let n = cross(d01, sub(pts[i2], p0));
-    let i3 = argmax(&|p| dot(n, sub(p, p0)).abs());
+    let i3 = argmax(pts, |p| dot(n, sub(p, p0)).abs());
     let s = [i0, i1, i2, i3];
     let distinct = (0..4).all(|i| (i + 1..4).all(|j| s[i] != s[j]));
-    (distinct && spans(p0, pts[i1], pts[i2], pts[i3])).then_some(s.map(|i| i as u8))
+    distinct.then_some(s.map(|i| i as u8))
 }
 
 /// The set bits of a mask, lowest first.
@@ -211,33 +202,36 @@ impl<const CAP: usize> SmallHull<CAP> {
         if pts.len() < 4 || 2 * pts.len() > CAP + 4 || pts.len() > SMALL || CAP > 64 {
             return None;
         }
-        let s = simplex(pts)?;
-        let hull = self;
-        hull.len = 0;
-        for (v, opp) in [
-            ([s[0], s[1], s[2]], s[3]),
-            ([s[0], s[1], s[3]], s[2]),
-            ([s[0], s[2], s[3]], s[1]),
-            ([s[1], s[2], s[3]], s[0]),
-        ] {
-            let f = Face::new(pts, v);
-            // The opposite vertex must be below; it is never on the plane (the four span).
-            let f = if f.side(pts, pts[opp as usize]) > 0.0 {
-                f.flipped()
-            } else {
-                f
-            };
-            hull.faces[hull.len] = f;
-            hull.len += 1;
+        let [a, b, c, d] = simplex(pts)?;
+        // The first face's side of the fourth point, exact: zero when the four are coplanar;
+        // its sign orients the tetrahedron, whose other faces follow (each directed edge once).
+        let first = Face::new(pts, [a, b, c]);
+        let side = first.side(pts, pts[usize::from(d)]);
+        if side == 0.0 {
+            return None;
         }
+        let (b, c, first) = if side > 0.0 {
+            (c, b, first.flipped())
+        } else {
+            (b, c, first)
+        };
+        let hull = self;
+        hull.faces[0] = first;
+        hull.faces[1] = Face::new(pts, [b, a, d]);
+        hull.faces[2] = Face::new(pts, [c, b, d]);
+        hull.faces[3] = Face::new(pts, [a, c, d]);
+        hull.len = 4;
         // A point on or below the four faces of the first tetrahedron is inside the hull:
-        // four tests instead of one per face.
-        let first: [Face; 4] = std::array::from_fn(|f| hull.faces[f]);
-        let corners = s.iter().fold(0u32, |m, &i| m | 1 << i);
+        // four tests instead of one per face, all before the hull grows.
+        let corners = 1u64 << a | 1 << b | 1 << c | 1 << d;
+        let mut outside = 0u64;
         for (i, &p) in pts.iter().enumerate() {
-            if corners & (1 << i) == 0 && first.iter().any(|f| f.side(pts, p) > 0.0) {
-                hull.add(pts, i as u8, p)?;
+            if corners & (1 << i) == 0 && hull.faces[..4].iter().any(|f| f.side(pts, p) > 0.0) {
+                outside |= 1 << i;
             }
+        }
+        for i in bits(outside) {
+            hull.add(pts, i as u8, pts[i])?;
         }
         Some(())
     }
@@ -263,24 +257,27 @@ impl<const CAP: usize> SmallHull<CAP> {
         if visible == 0 {
             return Some(());
         }
-        // Row s of `edges` has bit t for each edge (s, t) of a visible face; the horizon is
-        // the edges of visible faces whose twin is not on one.
-        let mut edges = [0u32; SMALL];
+        // out[s] has bit t for each edge (s, t) of a visible face, into[t] bit s: the horizon
+        // edges out of s are those whose twin (t, s) is on no visible face, out[s] & !into[s].
+        let mut out = [0u32; SMALL];
+        let mut into = [0u32; SMALL];
+        let mut touched = 0u32;
         for f in bits(visible) {
-            let v = self.faces[f].v.map(usize::from);
-            edges[v[0]] |= 1 << v[1];
-            edges[v[1]] |= 1 << v[2];
-            edges[v[2]] |= 1 << v[0];
+            let [a, b, c] = self.faces[f].v.map(usize::from);
+            out[a] |= 1 << b;
+            out[b] |= 1 << c;
+            out[c] |= 1 << a;
+            into[b] |= 1 << a;
+            into[c] |= 1 << b;
+            into[a] |= 1 << c;
+            touched |= 1 << a | 1 << b | 1 << c;
         }
         let mut horizon = [[0u8; 2]; SMALL];
         let mut h = 0;
-        for f in bits(visible) {
-            let v = self.faces[f].v;
-            for (s, t) in [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])] {
-                if edges[usize::from(t)] & (1 << s) == 0 {
-                    *horizon.get_mut(h)? = [s, t];
-                    h += 1;
-                }
+        for s in bits(u64::from(touched)) {
+            for t in bits(u64::from(out[s] & !into[s])) {
+                *horizon.get_mut(h)? = [s as u8, t as u8];
+                h += 1;
             }
         }
         // The cone goes into the visible faces' slots, then after the last face; slots left

@@ -20,7 +20,7 @@
 //!   ∂P1 — and for flat sets, fewer than four or more than [`SMALL`] wrenches, the answer is
 //!   `decide`'s own.
 
-use crate::error::Result;
+use crate::error::{Result, MAX_MAGNITUDE};
 use crate::geometry::small_hull::SmallHull;
 pub use crate::geometry::small_hull::SMALL;
 use crate::geometry::wrench::{dot3 as dot, norm3 as norm, Wrench};
@@ -62,10 +62,13 @@ pub struct Verdict {
 /// [`validate`]'s (an empty set, too many wrenches, a component not finite or above
 /// [`crate::error::MAX_MAGNITUDE`]), naming the wrench.
 pub fn verdict(w: &[Wrench]) -> Result<Verdict> {
-    validate(w)?;
+    // The fast path refuses every set `validate` would (a component not finite or above
+    // MAX_MAGNITUDE, fewer than four or more than SMALL wrenches), so its answers need no
+    // separate validation; `decide` validates the rest and names the field.
     if let Some(v) = fast_verdict(w) {
         return Ok(v);
     }
+    validate(w)?;
     let d = decide(w)?;
     Ok(Verdict {
         force_closure: d.force_closure,
@@ -99,27 +102,33 @@ fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
     if w.len() > N {
         return None;
     }
-    let max_abs = w.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
-    if !max_abs.is_normal() {
+    // One pass: the largest and the smallest nonzero magnitude, and whether any component
+    // is not finite or above MAX_MAGNITUDE (`validate`'s rule: then `decide` names it).
+    let (mut max_abs, mut min_nonzero, mut refused) = (0.0_f64, f64::INFINITY, false);
+    for &c in w.iter().flatten() {
+        let a = c.abs();
+        refused |= !(a <= MAX_MAGNITUDE);
+        max_abs = max_abs.max(a);
+        min_nonzero = min_nonzero.min(if a == 0.0 { f64::INFINITY } else { a });
+    }
+    if refused || !max_abs.is_normal() {
         return None;
     }
     // max_abs = m · 2^e with m in [1, 2): the exponent field.
     let e = ((max_abs.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    // Exact (a power of two) except for components that land below 2⁻¹⁹⁰, which send the
-    // set to the general path anyway (the comparison is exact: rounding is monotone).
+    // Exact (a power of two) except for components that land below 2⁻¹⁹⁰ (or underflow),
+    // which send the set to the general path (the comparison is exact: rounding is monotone).
     let down = pow2(-e);
-    let small = pow2(-190);
+    if min_nonzero * down < pow2(-190) {
+        return None;
+    }
     let mut pts = [[0.0; 3]; N];
     for (p, x) in pts.iter_mut().zip(w) {
         *p = x.map(|c| c * down);
-        if p.iter()
-            .any(|&c| !c.is_finite() || (c != 0.0 && c.abs() < small))
-        {
-            return None;
-        }
     }
     let pts = &pts[..w.len()];
-    let scale = pts.iter().fold(0.0_f64, |m, &p| m.max(norm(p)));
+    // sqrt is monotone: the largest norm is the root of the largest squared norm.
+    let scale = pts.iter().fold(0.0_f64, |m, &p| m.max(dot(p, p))).sqrt();
     let threshold = 2.0 * DECISION_PERTURBATION * scale;
     let mut hull = SmallHull::<CAP>::new();
     hull.build(pts)?;
