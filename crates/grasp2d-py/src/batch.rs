@@ -321,7 +321,7 @@ fn solve_chunk(rows: &Rows) -> Vec<RowAnswer> {
             let p = rows.problem(i);
             let row = rows.start + i;
             ordered(format!("tau4_range[{row}]"), p.tau_range)
-                .and_then(|_| fourth_finger::solve(&p))
+                .and_then(|_| fourth_finger::solve_brief(&p))
         })
         .collect()
 }

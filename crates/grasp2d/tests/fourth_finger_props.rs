@@ -276,3 +276,53 @@ fn margin_keeps_the_contact_off_the_vertices() {
         })
         .unwrap();
 }
+
+/// `solve_brief` (the batch's entry) is `solve` without the lists, bit for bit, on random,
+/// degenerate (parallel) and antiparallel problems.
+#[test]
+fn brief_answers_are_the_full_answers() {
+    let mut seed = 0x5eed_b41e_f00d_u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut feasible = 0;
+    for case in 0..20_000 {
+        let mut a: [f64; 4] = std::array::from_fn(|_| next() * TAU);
+        match case % 4 {
+            1 => a[3] = a[case % 3],
+            2 => a[(case / 4) % 3] = a[3] + PI,
+            _ => {}
+        }
+        let t: [f64; 3] = std::array::from_fn(|_| next() * 4.0 - 2.0);
+        let lo = next() * 5.5 - 3.0;
+        let p = Problem::new(
+            [(a[0], t[0]), (a[1], t[1]), (a[2], t[2])],
+            a[3],
+            [lo, lo + 0.05 + next() * 3.0],
+        );
+        let full = solve(&p).unwrap();
+        let brief = grasp2d::fourth_finger::solve_brief(&p).unwrap();
+        assert!(brief.internal_bounds.is_empty() && brief.candidates.is_empty());
+        let bits = |s: &grasp2d::fourth_finger::Solution| {
+            (
+                s.feasible,
+                s.tau_opt.map(f64::to_bits),
+                s.quality.to_bits(),
+                s.case,
+                s.degenerate,
+                s.fc_range.map(|r| r.map(f64::to_bits)),
+                s.fc_range_type,
+                s.q_f.to_bits(),
+                s.face_distances.map(|d| d.map(f64::to_bits)),
+                s.method,
+                s.uncertain,
+            )
+        };
+        assert_eq!(bits(&brief), bits(&full), "{p:?}");
+        feasible += usize::from(full.feasible);
+    }
+    assert!(feasible > 2000, "{feasible}");
+}

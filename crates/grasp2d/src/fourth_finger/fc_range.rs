@@ -57,7 +57,12 @@ impl FcRange {
 /// R_fc4 for the known wrenches `w` and the fourth direction `alpha4` (eq. 13–14).
 /// `lambda` converts the wrench coordinate z = λτ back to torque. `None` when empty.
 pub fn fc_range(w: &[Wrench; 3], alpha4: f64, lambda: f64) -> Option<FcRange> {
-    let f4: Wrench = [alpha4.cos(), alpha4.sin(), 0.0];
+    fc_range_unit(w, alpha4.sin_cos(), lambda)
+}
+
+/// [`fc_range`] with the fourth direction given as `(sin α₄, cos α₄)` (the solver has them).
+pub(crate) fn fc_range_unit(w: &[Wrench; 3], (s4, c4): (f64, f64), lambda: f64) -> Option<FcRange> {
+    let f4: Wrench = [c4, s4, 0.0];
     let e3: Wrench = [0.0, 0.0, 1.0];
     // d4 = −det[ω1 ω2 ω3]; d_m = ±det of the other three with ω4 in its slot.
     let d4 = -det3(w[0], w[1], w[2]);

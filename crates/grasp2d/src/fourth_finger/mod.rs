@@ -21,4 +21,4 @@ pub use problem::{
     Candidate, Finger, InternalBound, Problem, Solution, METHOD_DEGENERATE, METHOD_FALLBACK,
     METHOD_PAPER, UNCERTAIN,
 };
-pub use procedure::{face_profiles, quality_profile, solve};
+pub use procedure::{face_profiles, quality_profile, solve, solve_brief};

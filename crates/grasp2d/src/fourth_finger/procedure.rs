@@ -27,20 +27,14 @@
 //! paper's choice of τ₄' in its degenerate example.
 
 use crate::error::Result;
-use crate::fourth_finger::fc_range::{fc_range, FcRange, RangeType};
+use crate::fourth_finger::fc_range::{fc_range, fc_range_unit, FcRange, RangeType};
 use crate::fourth_finger::force_space::{chord_distance, fourth_neighbours, internal_bounds, q_f};
 pub use crate::fourth_finger::problem::{
     Candidate, Finger, InternalBound, Problem, Solution, METHOD_DEGENERATE, METHOD_FALLBACK,
     METHOD_PAPER,
 };
 use crate::fourth_finger::setup::{crossing_label, Setup};
-use crate::tolerances::{PARALLEL, UNCERTAIN};
-
-/// Whether two force directions coincide (two fingers on one edge, or on parallel
-/// edges facing the same way).
-fn same_direction(a: f64, b: f64) -> bool {
-    (a - b).sin().abs() < PARALLEL && (a - b).cos() > 0.0
-}
+use crate::tolerances::UNCERTAIN;
 
 /// The nominal optimum on the infinite edge: a finite candidate or ±∞.
 struct Nominal {
@@ -181,13 +175,30 @@ fn value_at(s: &Setup, tau: f64) -> f64 {
 
 /// Solve one problem (paper 000, section 3). Errors only for invalid input.
 pub fn solve(problem: &Problem) -> Result<Solution> {
+    solve_with(problem, true)
+}
+
+/// [`solve`]'s answer without its lists: `internal_bounds` and `candidates` are left empty
+/// (every other field is the same, bit for bit). What a batch reports, without allocating.
+pub fn solve_brief(problem: &Problem) -> Result<Solution> {
+    solve_with(problem, false)
+}
+
+/// [`solve`], with the lists (`internal_bounds`, `candidates`) only when `lists`.
+fn solve_with(problem: &Problem, lists: bool) -> Result<Solution> {
     problem.validate()?;
     let s = Setup::new(problem);
     let q_f = q_f(&s.alphas);
-    let bounds = internal_bounds(&s.alphas)
-        .map(|(fingers, value)| InternalBound { fingers, value })
-        .to_vec();
-    let degenerate = (0..4).any(|a| (a + 1..4).any(|b| same_direction(s.alphas[a], s.alphas[b])));
+    let bounds = if lists {
+        internal_bounds(&s.alphas)
+            .map(|(fingers, value)| InternalBound { fingers, value })
+            .to_vec()
+    } else {
+        Vec::new()
+    };
+    // Two forces with the same direction (two fingers on one edge, or on parallel edges
+    // facing the same way).
+    let degenerate = s.parallel_pair(true);
     let r4 = [
         problem.tau_range[0] + problem.margin,
         problem.tau_range[1] - problem.margin,
@@ -210,7 +221,7 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
     // The sizes decisions are measured against: torques (τ units) and wrenches.
     let tau_scale = s.unit.max(1.0);
     let wrench_scale = 1.0 + problem.lambda * s.unit;
-    let Some(range) = fc_range(&s.known, problem.alpha4, problem.lambda) else {
+    let Some(range) = fc_range_unit(&s.known, s.sin_cos[3], problem.lambda) else {
         let d123 = crate::geometry::wrench::det3(s.known[0], s.known[1], s.known[2]);
         return Ok(Solution {
             uncertain: d123.abs() < UNCERTAIN * wrench_scale,
@@ -282,13 +293,7 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
     // longer hold to rounding (the fuzz target found both). There the optimum on the edge is
     // taken directly: Q = min of faces that each have one maximum, so its maximum over R4 lies
     // at a crossing, a face's maximum or an end of R4 — every one of them is compared by Q.
-    let antiparallel = (0..4).any(|a| {
-        (a + 1..4).any(|b| {
-            let d = s.alphas[a] - s.alphas[b];
-            d.sin().abs() < PARALLEL && d.cos() < 0.0
-        })
-    });
-    if antiparallel {
+    if s.parallel_pair(false) {
         let all = exhaustive(&s, &range, r4);
         let on_edge = all
             .candidates
@@ -317,6 +322,9 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
     solution.quality = s.quality(&range, tau_opt);
     solution.uncertain = solution.quality < UNCERTAIN * wrench_scale;
     solution.face_distances = Some(s.faces.map(|f| f.eval(tau_opt)));
+    if !lists {
+        return Ok(solution);
+    }
     solution.candidates = nominal
         .candidates
         .iter()

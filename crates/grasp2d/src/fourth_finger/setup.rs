@@ -8,6 +8,7 @@ use crate::fourth_finger::fc_range::FcRange;
 use crate::fourth_finger::problem::Problem;
 use crate::geometry::roots::{real_roots, Roots};
 use crate::geometry::wrench::{plane_distance, Wrench};
+use crate::tolerances::PARALLEL;
 use std::cell::OnceCell;
 
 /// Labels of the crossing equations, by the pair of faces (0-based ρ).
@@ -19,9 +20,14 @@ pub(crate) fn crossing_label(a: usize, b: usize) -> &'static str {
     }
 }
 
+/// The six pairs of the four forces, in the order the direction tests visit them.
+const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
+
 /// The geometry of one problem: wrenches, the three moving faces, the fixed face.
 pub(crate) struct Setup {
     pub(crate) alphas: [f64; 4],
+    /// (sin α, cos α) of the four forces, computed once.
+    pub(crate) sin_cos: [(f64, f64); 4],
     pub(crate) known: [Wrench; 3],
     /// D_ρ(τ₄), ρ = 0..3: the face through ω₄ and the two known fingers other than ρ.
     pub(crate) faces: [FaceDistance; 3],
@@ -57,6 +63,7 @@ impl Setup {
         });
         Setup {
             alphas: [f[0].alpha, f[1].alpha, f[2].alpha, p.alpha4],
+            sin_cos: sc,
             known,
             faces,
             constant: faces.map(|x| x.is_constant()),
@@ -67,6 +74,25 @@ impl Setup {
                 .max(f64::MIN_POSITIVE.sqrt()),
             crossing_cache: Default::default(),
         }
+    }
+
+    /// Whether some pair of forces a, b is parallel (|sin(α_a − α_b)| < [`PARALLEL`]) with
+    /// cos(α_a − α_b) of the sign `same` asks for (positive: the same direction, negative:
+    /// opposite). The answer is that of sin and cos of the difference; the sine is evaluated
+    /// only where sin α_a cos α_b − cos α_a sin α_b, from the sines and cosines at hand, is
+    /// not clearly above the tolerance: its rounding error (a few 10⁻¹⁶) and that of the
+    /// difference α_a − α_b (half an ulp of the larger angle) are below `slack`.
+    pub(crate) fn parallel_pair(&self, same: bool) -> bool {
+        PAIRS.iter().any(|&(a, b)| {
+            let ((sa, ca), (sb, cb)) = (self.sin_cos[a], self.sin_cos[b]);
+            let (x, y) = (self.alphas[a], self.alphas[b]);
+            let slack = 1e-15 + f64::EPSILON * (x.abs() + y.abs());
+            if (sa * cb - ca * sb).abs() > PARALLEL + slack {
+                return false;
+            }
+            let d = x - y;
+            d.sin().abs() < PARALLEL && (if same { d.cos() > 0.0 } else { d.cos() < 0.0 })
+        })
     }
 
     /// min of the moving faces that depend on τ₄ (the function the optimum maximises).
@@ -112,5 +138,57 @@ impl Setup {
             .filter(|&r| !self.constant[r])
             .map(|r| self.faces[r].limit())
             .fold(f64::INFINITY, f64::min)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fourth_finger::problem::Problem;
+    use crate::test_rng::Rng;
+    use std::f64::consts::PI;
+
+    /// The direct test the filter stands in for: the sine and cosine of each difference.
+    fn direct(alphas: [f64; 4], same: bool) -> bool {
+        (0..4).any(|a| {
+            (a + 1..4).any(|b| {
+                let d = alphas[a] - alphas[b];
+                d.sin().abs() < PARALLEL && if same { d.cos() > 0.0 } else { d.cos() < 0.0 }
+            })
+        })
+    }
+
+    #[test]
+    fn the_parallel_filter_gives_the_direct_answer() {
+        // Pairs at multiples of π plus offsets around the tolerance (1e-7 … 1e-12), angles up
+        // to 10⁶ (where the difference itself rounds), and random directions.
+        let mut rng = Rng::new(0x9a2a_11e1);
+        let (mut hits, mut total) = ([0usize; 2], 0);
+        for case in 0..200_000 {
+            let big = [1.0, 10.0, 1e3, 1e6][case % 4];
+            let mut alphas: [f64; 4] = std::array::from_fn(|_| rng.range(-big, big));
+            if case % 3 != 0 {
+                let (a, b) = (case % 4, (case / 4 + 1 + case % 4) % 4);
+                let eps = rng.range(-1.0, 1.0) * 10f64.powi(-7 - (case % 6) as i32);
+                let turns = [0.0, 1.0, 2.0, -3.0][(case / 7) % 4];
+                if a != b {
+                    alphas[b] = alphas[a] + turns * PI + eps;
+                }
+            }
+            let p = Problem::new(
+                [(alphas[0], 0.1), (alphas[1], -0.3), (alphas[2], 0.7)],
+                alphas[3],
+                [-1.0, 1.0],
+            );
+            let s = Setup::new(&p);
+            for (i, same) in [true, false].into_iter().enumerate() {
+                let want = direct(alphas, same);
+                assert_eq!(s.parallel_pair(same), want, "{alphas:?} same={same}");
+                hits[i] += usize::from(want);
+            }
+            total += 1;
+        }
+        // Both answers occur often: the cases straddle the tolerance.
+        assert!(hits.iter().all(|&h| h > total / 50), "{hits:?} of {total}");
     }
 }
