@@ -55,13 +55,6 @@ pub(crate) struct Face {
 }
 
 impl Face {
-    const ZERO: Face = Face {
-        v: [0; 3],
-        n: [0.0; 3],
-        off: 0.0,
-        bound: 0.0,
-    };
-
     fn new(pts: &[Wrench], v: [u8; 3]) -> Face {
         let [a, b, c] = v.map(|i| pts[i as usize]);
         let u = sub(b, a);
@@ -132,9 +125,16 @@ impl Face {
 
 /// The hull surface of at most `CAP / 2 + 2` points (a triangulated sphere on V vertices has
 /// 2V − 4 faces): the caller picks the capacity for its number of points, so a grasp of four
-/// wrenches clears four faces, not sixty.
+/// wrenches clears four faces, not sixty. The faces are stored by field (one array per
+/// coordinate of the planes), so that the visibility test of a point against every face is
+/// one loop over contiguous numbers.
 pub(crate) struct SmallHull<const CAP: usize> {
-    faces: [Face; CAP],
+    v: [[u8; 3]; CAP],
+    nx: [f64; CAP],
+    ny: [f64; CAP],
+    nz: [f64; CAP],
+    off: [f64; CAP],
+    bound: [f64; CAP],
     len: usize,
 }
 
@@ -190,9 +190,34 @@ impl<const CAP: usize> SmallHull<CAP> {
     /// An empty surface.
     pub(crate) fn new() -> Self {
         SmallHull {
-            faces: [Face::ZERO; CAP],
+            v: [[0; 3]; CAP],
+            nx: [0.0; CAP],
+            ny: [0.0; CAP],
+            nz: [0.0; CAP],
+            off: [0.0; CAP],
+            bound: [0.0; CAP],
             len: 0,
         }
+    }
+
+    /// Face `f`.
+    fn get(&self, f: usize) -> Face {
+        Face {
+            v: self.v[f],
+            n: [self.nx[f], self.ny[f], self.nz[f]],
+            off: self.off[f],
+            bound: self.bound[f],
+        }
+    }
+
+    /// Store `face` as face `f`.
+    fn set(&mut self, f: usize, face: Face) {
+        self.v[f] = face.v;
+        self.nx[f] = face.n[0];
+        self.ny[f] = face.n[1];
+        self.nz[f] = face.n[2];
+        self.off[f] = face.off;
+        self.bound[f] = face.bound;
     }
 
     /// Build the hull of 4 to `CAP / 2 + 2` points (each coordinate below 2 in magnitude and
@@ -215,18 +240,23 @@ impl<const CAP: usize> SmallHull<CAP> {
         } else {
             (b, c, first)
         };
+        let tetrahedron = [
+            first,
+            Face::new(pts, [b, a, d]),
+            Face::new(pts, [c, b, d]),
+            Face::new(pts, [a, c, d]),
+        ];
         let hull = self;
-        hull.faces[0] = first;
-        hull.faces[1] = Face::new(pts, [b, a, d]);
-        hull.faces[2] = Face::new(pts, [c, b, d]);
-        hull.faces[3] = Face::new(pts, [a, c, d]);
+        for (f, face) in tetrahedron.into_iter().enumerate() {
+            hull.set(f, face);
+        }
         hull.len = 4;
         // A point on or below the four faces of the first tetrahedron is inside the hull:
         // four tests instead of one per face, all before the hull grows.
         let corners = 1u64 << a | 1 << b | 1 << c | 1 << d;
         let mut outside = 0u64;
         for (i, &p) in pts.iter().enumerate() {
-            if corners & (1 << i) == 0 && hull.faces[..4].iter().any(|f| f.side(pts, p) > 0.0) {
+            if corners & (1 << i) == 0 && tetrahedron.iter().any(|f| f.side(pts, p) > 0.0) {
                 outside |= 1 << i;
             }
         }
@@ -241,16 +271,20 @@ impl<const CAP: usize> SmallHull<CAP> {
     /// were exceeded (impossible with exact signs, module docs).
     fn add(&mut self, pts: &[Wrench], i: u8, p: Wrench) -> Option<()> {
         // Bit f: face f sees p (at most 60 faces).
-        // The filter alone in the loop; the faces it cannot decide afterwards, exactly.
+        // The filter alone in the loop (s as in Face::value); the faces it cannot decide
+        // afterwards, exactly.
+        let n = self.len;
+        let (nx, ny, nz) = (&self.nx[..n], &self.ny[..n], &self.nz[..n]);
+        let (off, bound) = (&self.off[..n], &self.bound[..n]);
         let mut visible = 0u64;
         let mut unsure = 0u64;
-        for (f, face) in self.faces[..self.len].iter().enumerate() {
-            let s = face.value(p);
-            visible |= u64::from(s > face.bound) << f;
-            unsure |= u64::from(s.abs() <= face.bound) << f;
+        for f in 0..n {
+            let s = (nx[f] * p[0] + ny[f] * p[1] + nz[f] * p[2]) - off[f];
+            visible |= u64::from(s > bound[f]) << f;
+            unsure |= u64::from(s.abs() <= bound[f]) << f;
         }
         for f in bits(unsure) {
-            if self.faces[f].exact(pts, p) > 0.0 {
+            if self.get(f).exact(pts, p) > 0.0 {
                 visible |= 1 << f;
             }
         }
@@ -263,7 +297,7 @@ impl<const CAP: usize> SmallHull<CAP> {
         let mut into = [0u32; SMALL];
         let mut touched = 0u32;
         for f in bits(visible) {
-            let [a, b, c] = self.faces[f].v.map(usize::from);
+            let [a, b, c] = self.v[f].map(usize::from);
             out[a] |= 1 << b;
             out[b] |= 1 << c;
             out[c] |= 1 << a;
@@ -288,9 +322,12 @@ impl<const CAP: usize> SmallHull<CAP> {
             if free != 0 {
                 let f = free.trailing_zeros() as usize;
                 free &= free - 1;
-                self.faces[f] = face;
+                self.set(f, face);
             } else {
-                *self.faces.get_mut(self.len)? = face;
+                if self.len >= CAP {
+                    return None;
+                }
+                self.set(self.len, face);
                 self.len += 1;
             }
         }
@@ -298,14 +335,15 @@ impl<const CAP: usize> SmallHull<CAP> {
             let hole = 63 - free.leading_zeros() as usize;
             free &= !(1 << hole);
             self.len -= 1;
-            self.faces[hole] = self.faces[self.len];
+            let last = self.get(self.len);
+            self.set(hole, last);
         }
         Some(())
     }
 
     /// The faces, counter-clockwise seen from outside.
-    pub(crate) fn faces(&self) -> &[Face] {
-        &self.faces[..self.len]
+    pub(crate) fn faces(&self) -> impl Iterator<Item = Face> + '_ {
+        (0..self.len).map(|f| self.get(f))
     }
 }
 
@@ -322,9 +360,9 @@ mod tests {
     /// present), Euler's formula with the hull's vertices.
     fn assert_valid(pts: &[Wrench]) {
         let hull = build(pts).expect("full-dimensional");
-        let faces = hull.faces();
+        let faces: Vec<Face> = hull.faces().collect();
         let mut edges = Vec::new();
-        for f in faces {
+        for f in &faces {
             for e in 0..3 {
                 edges.push((f.v[e], f.v[(e + 1) % 3]));
             }
@@ -357,7 +395,7 @@ mod tests {
         pts.push([1.0, 1.0, 1.0]);
         pts.push([1.0, 0.0, 0.5]);
         assert_valid(&pts);
-        assert_eq!(build(&pts).unwrap().faces().len(), 12);
+        assert_eq!(build(&pts).unwrap().faces().count(), 12);
     }
 
     #[test]

@@ -102,29 +102,33 @@ fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
     if w.len() > N {
         return None;
     }
-    // One pass: the largest and the smallest nonzero magnitude, and whether any component
-    // is not finite or above MAX_MAGNITUDE (`validate`'s rule: then `decide` names it).
-    let (mut max_abs, mut min_nonzero, mut refused) = (0.0_f64, f64::INFINITY, false);
+    // The largest magnitude, and whether any component is not finite or above MAX_MAGNITUDE
+    // (`validate`'s rule: then `decide` names it).
+    let (mut max_abs, mut refused) = (0.0_f64, false);
     for &c in w.iter().flatten() {
         let a = c.abs();
         refused |= !(a <= MAX_MAGNITUDE);
         max_abs = max_abs.max(a);
-        min_nonzero = min_nonzero.min(if a == 0.0 { f64::INFINITY } else { a });
     }
     if refused || !max_abs.is_normal() {
         return None;
     }
     // max_abs = m · 2^e with m in [1, 2): the exponent field.
     let e = ((max_abs.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    // Exact (a power of two) except for components that land below 2⁻¹⁹⁰ (or underflow),
-    // which send the set to the general path (the comparison is exact: rounding is monotone).
+    // Exact (a power of two) except for components that land below 2⁻¹⁹⁰ (or underflow to
+    // zero), which send the set to the general path (the test is exact: rounding is monotone).
     let down = pow2(-e);
-    if min_nonzero * down < pow2(-190) {
-        return None;
-    }
+    let small = pow2(-190);
     let mut pts = [[0.0; 3]; N];
+    let mut tiny = false;
     for (p, x) in pts.iter_mut().zip(w) {
         *p = x.map(|c| c * down);
+        for (&c, &scaled) in x.iter().zip(p.iter()) {
+            tiny |= (c != 0.0) & (scaled.abs() < small);
+        }
+    }
+    if tiny {
+        return None;
     }
     let pts = &pts[..w.len()];
     // sqrt is monotone: the largest norm is the root of the largest squared norm.
@@ -132,12 +136,11 @@ fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
     let threshold = 2.0 * DECISION_PERTURBATION * scale;
     let mut hull = SmallHull::<CAP>::new();
     hull.build(pts)?;
-    let faces = hull.faces();
     // Force closure: the origin strictly below every face. Q² = min det²/|n|² over them, a
     // face's float value taken when its error bounds make it accurate to Q_ACCEPT.
     let mut q2 = f64::INFINITY;
     let mut inside = true;
-    for f in faces {
+    for f in hull.faces() {
         let det = f.origin_det(pts);
         if det <= 0.0 {
             inside = false;
@@ -170,7 +173,7 @@ fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
     }
     // The origin is on or above some face: its distance to P1 is at least its distance to
     // that face's plane, here bounded below with the float plane's errors.
-    let certified = faces.iter().any(|f| {
+    let certified = hull.faces().any(|f| {
         let above = -f.origin_det(pts);
         let lower = (above - f.error()) / (norm(f.n) + 3.0 * f64::EPSILON * f.permanent());
         lower > threshold
