@@ -107,7 +107,7 @@ fn fast<const N: usize, const CAP: usize>(w: &[Wrench]) -> Option<Verdict> {
     let (mut max_abs, mut refused) = (0.0_f64, false);
     for &c in w.iter().flatten() {
         let a = c.abs();
-        refused |= !(a <= MAX_MAGNITUDE);
+        refused |= a.is_nan() | (a > MAX_MAGNITUDE);
         max_abs = max_abs.max(a);
     }
     if refused || !max_abs.is_normal() {
