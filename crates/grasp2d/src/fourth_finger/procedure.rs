@@ -179,7 +179,19 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
 }
 
 /// [`solve`]'s answer without its lists: `internal_bounds` and `candidates` are left empty
-/// (every other field is the same, bit for bit). What a batch reports, without allocating.
+/// (every other field is the same, bit for bit). What a batch reports, without allocating
+/// (`fourth_finger_batch` calls it).
+///
+/// ```
+/// use grasp2d::fourth_finger::{solve, solve_brief, Problem};
+///
+/// // The fingers and fourth edge of paper 000's case 1 example.
+/// let p = Problem::new([(0.0, -0.2), (4.957, 0.5), (2.774, 1.0)], 4.112, [-2.463, -0.160]);
+/// let (brief, full) = (solve_brief(&p)?, solve(&p)?);
+/// assert!(brief.candidates.is_empty() && brief.internal_bounds.is_empty());
+/// assert_eq!((brief.tau_opt, brief.quality), (full.tau_opt, full.quality));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn solve_brief(problem: &Problem) -> Result<Solution> {
     solve_with(problem, false)
 }
