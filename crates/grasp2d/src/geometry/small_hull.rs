@@ -109,7 +109,12 @@ impl Face {
     /// ô = det[a b c] up to the filter's error ([`Self::error`]), and its exact sign when
     /// that error cannot decide it: positive exactly when the origin is strictly below.
     pub(crate) fn origin_det(&self, pts: &[Wrench]) -> f64 {
-        -self.side(pts, [0.0; 3])
+        // s at the origin is (n̂·0) − ô = −ô exactly: −side(origin) without the dot product.
+        if self.off.abs() > self.bound {
+            self.off
+        } else {
+            -self.exact(pts, [0.0; 3])
+        }
     }
 
     /// The filter's bound on the error of s (and of ô) for any point of the scaled box.
@@ -256,9 +261,20 @@ impl<const CAP: usize> SmallHull<CAP> {
         let corners = 1u64 << a | 1 << b | 1 << c | 1 << d;
         let mut outside = 0u64;
         for (i, &p) in pts.iter().enumerate() {
-            if corners & (1 << i) == 0 && tetrahedron.iter().any(|f| f.side(pts, p) > 0.0) {
-                outside |= 1 << i;
+            if corners & (1 << i) != 0 {
+                continue;
             }
+            // The filter on all four first (no branch per face); exactly only if undecided.
+            let (mut above, mut unsure) = (false, false);
+            for f in &tetrahedron {
+                let s = f.value(p);
+                above |= s > f.bound;
+                unsure |= s.abs() <= f.bound;
+            }
+            if unsure && !above {
+                above = tetrahedron.iter().any(|f| f.side(pts, p) > 0.0);
+            }
+            outside |= u64::from(above) << i;
         }
         for i in bits(outside) {
             hull.add(pts, i as u8, pts[i])?;
