@@ -33,7 +33,6 @@
 
 use crate::geometry::hull::orient;
 use crate::geometry::wrench::{cross3 as cross, dot3 as dot, sub3 as sub, Wrench};
-use robust::{orient3d, Coord3D};
 
 /// Largest number of points the small hull takes (more go to [`crate::geometry::hull`]).
 pub const SMALL: usize = 32;
@@ -56,13 +55,6 @@ pub(crate) struct Face {
 }
 
 impl Face {
-    const ZERO: Face = Face {
-        v: [0; 3],
-        n: [0.0; 3],
-        off: 0.0,
-        bound: 0.0,
-    };
-
     fn new(pts: &[Wrench], v: [u8; 3]) -> Face {
         let [a, b, c] = v.map(|i| pts[i as usize]);
         let u = sub(b, a);
@@ -117,7 +109,12 @@ impl Face {
     /// ô = det[a b c] up to the filter's error ([`Self::error`]), and its exact sign when
     /// that error cannot decide it: positive exactly when the origin is strictly below.
     pub(crate) fn origin_det(&self, pts: &[Wrench]) -> f64 {
-        -self.side(pts, [0.0; 3])
+        // s at the origin is (n̂·0) − ô = −ô exactly: −side(origin) without the dot product.
+        if self.off.abs() > self.bound {
+            self.off
+        } else {
+            -self.exact(pts, [0.0; 3])
+        }
     }
 
     /// The filter's bound on the error of s (and of ô) for any point of the scaled box.
@@ -133,30 +130,29 @@ impl Face {
 
 /// The hull surface of at most `CAP / 2 + 2` points (a triangulated sphere on V vertices has
 /// 2V − 4 faces): the caller picks the capacity for its number of points, so a grasp of four
-/// wrenches clears four faces, not sixty.
+/// wrenches clears four faces, not sixty. The faces are stored by field (one array per
+/// coordinate of the planes), so that the visibility test of a point against every face is
+/// one loop over contiguous numbers.
 pub(crate) struct SmallHull<const CAP: usize> {
-    faces: [Face; CAP],
+    v: [[u8; 3]; CAP],
+    nx: [f64; CAP],
+    ny: [f64; CAP],
+    nz: [f64; CAP],
+    off: [f64; CAP],
+    bound: [f64; CAP],
     len: usize,
 }
 
-/// Is `d` off the plane of `a, b, c` (exact)?
-fn spans(a: Wrench, b: Wrench, c: Wrench, d: Wrench) -> bool {
-    let q = |p: Wrench| Coord3D {
-        x: p[0],
-        y: p[1],
-        z: p[2],
-    };
-    orient3d(q(a), q(b), q(c), q(d)) != 0.0
-}
-
-/// Four points spanning a tetrahedron, chosen far apart in floating point (the choice only
-/// affects speed; that they span is decided exactly). `None` when the floating-point choice
-/// is flat: the points may be coplanar, and the caller decides that on the general path.
+/// Four points far apart in floating point, the start of the hull (the choice only affects
+/// speed: that they span is decided exactly by [`SmallHull::build`]): the point of largest
+/// first coordinate, the point farthest from it, the point farthest from their line, the
+/// point farthest from the plane of the three. `None` when two of them coincide (the points
+/// may be collinear or coplanar: the caller decides those on the general path).
 fn simplex(pts: &[Wrench]) -> Option<[u8; 4]> {
     if pts.len() == 4 {
-        return spans(pts[0], pts[1], pts[2], pts[3]).then_some([0, 1, 2, 3]);
+        return Some([0, 1, 2, 3]);
     }
-    let argmax = |f: &dyn Fn(Wrench) -> f64| {
+    fn argmax(pts: &[Wrench], f: impl Fn(Wrench) -> f64) -> usize {
         let mut best = (0, f64::NEG_INFINITY);
         for (i, &p) in pts.iter().enumerate() {
             let x = f(p);
@@ -165,23 +161,23 @@ fn simplex(pts: &[Wrench]) -> Option<[u8; 4]> {
             }
         }
         best.0
-    };
-    let i0 = argmax(&|p| p[0]);
+    }
+    let i0 = argmax(pts, |p| p[0]);
     let p0 = pts[i0];
-    let i1 = argmax(&|p| {
+    let i1 = argmax(pts, |p| {
         let d = sub(p, p0);
         dot(d, d)
     });
     let d01 = sub(pts[i1], p0);
-    let i2 = argmax(&|p| {
+    let i2 = argmax(pts, |p| {
         let c = cross(d01, sub(p, p0));
         dot(c, c)
     });
     let n = cross(d01, sub(pts[i2], p0));
-    let i3 = argmax(&|p| dot(n, sub(p, p0)).abs());
+    let i3 = argmax(pts, |p| dot(n, sub(p, p0)).abs());
     let s = [i0, i1, i2, i3];
     let distinct = (0..4).all(|i| (i + 1..4).all(|j| s[i] != s[j]));
-    (distinct && spans(p0, pts[i1], pts[i2], pts[i3])).then_some(s.map(|i| i as u8))
+    distinct.then_some(s.map(|i| i as u8))
 }
 
 /// The set bits of a mask, lowest first.
@@ -199,9 +195,34 @@ impl<const CAP: usize> SmallHull<CAP> {
     /// An empty surface.
     pub(crate) fn new() -> Self {
         SmallHull {
-            faces: [Face::ZERO; CAP],
+            v: [[0; 3]; CAP],
+            nx: [0.0; CAP],
+            ny: [0.0; CAP],
+            nz: [0.0; CAP],
+            off: [0.0; CAP],
+            bound: [0.0; CAP],
             len: 0,
         }
+    }
+
+    /// Face `f`.
+    fn get(&self, f: usize) -> Face {
+        Face {
+            v: self.v[f],
+            n: [self.nx[f], self.ny[f], self.nz[f]],
+            off: self.off[f],
+            bound: self.bound[f],
+        }
+    }
+
+    /// Store `face` as face `f`.
+    fn set(&mut self, f: usize, face: Face) {
+        self.v[f] = face.v;
+        self.nx[f] = face.n[0];
+        self.ny[f] = face.n[1];
+        self.nz[f] = face.n[2];
+        self.off[f] = face.off;
+        self.bound[f] = face.bound;
     }
 
     /// Build the hull of 4 to `CAP / 2 + 2` points (each coordinate below 2 in magnitude and
@@ -211,33 +232,52 @@ impl<const CAP: usize> SmallHull<CAP> {
         if pts.len() < 4 || 2 * pts.len() > CAP + 4 || pts.len() > SMALL || CAP > 64 {
             return None;
         }
-        let s = simplex(pts)?;
-        let hull = self;
-        hull.len = 0;
-        for (v, opp) in [
-            ([s[0], s[1], s[2]], s[3]),
-            ([s[0], s[1], s[3]], s[2]),
-            ([s[0], s[2], s[3]], s[1]),
-            ([s[1], s[2], s[3]], s[0]),
-        ] {
-            let f = Face::new(pts, v);
-            // The opposite vertex must be below; it is never on the plane (the four span).
-            let f = if f.side(pts, pts[opp as usize]) > 0.0 {
-                f.flipped()
-            } else {
-                f
-            };
-            hull.faces[hull.len] = f;
-            hull.len += 1;
+        let [a, b, c, d] = simplex(pts)?;
+        // The first face's side of the fourth point, exact: zero when the four are coplanar;
+        // its sign orients the tetrahedron, whose other faces follow (each directed edge once).
+        let first = Face::new(pts, [a, b, c]);
+        let side = first.side(pts, pts[usize::from(d)]);
+        if side == 0.0 {
+            return None;
         }
+        let (b, c, first) = if side > 0.0 {
+            (c, b, first.flipped())
+        } else {
+            (b, c, first)
+        };
+        let tetrahedron = [
+            first,
+            Face::new(pts, [b, a, d]),
+            Face::new(pts, [c, b, d]),
+            Face::new(pts, [a, c, d]),
+        ];
+        let hull = self;
+        for (f, face) in tetrahedron.into_iter().enumerate() {
+            hull.set(f, face);
+        }
+        hull.len = 4;
         // A point on or below the four faces of the first tetrahedron is inside the hull:
-        // four tests instead of one per face.
-        let first: [Face; 4] = std::array::from_fn(|f| hull.faces[f]);
-        let corners = s.iter().fold(0u32, |m, &i| m | 1 << i);
+        // four tests instead of one per face, all before the hull grows.
+        let corners = 1u64 << a | 1 << b | 1 << c | 1 << d;
+        let mut outside = 0u64;
         for (i, &p) in pts.iter().enumerate() {
-            if corners & (1 << i) == 0 && first.iter().any(|f| f.side(pts, p) > 0.0) {
-                hull.add(pts, i as u8, p)?;
+            if corners & (1 << i) != 0 {
+                continue;
             }
+            // The filter on all four first (no branch per face); exactly only if undecided.
+            let (mut above, mut unsure) = (false, false);
+            for f in &tetrahedron {
+                let s = f.value(p);
+                above |= s > f.bound;
+                unsure |= s.abs() <= f.bound;
+            }
+            if unsure && !above {
+                above = tetrahedron.iter().any(|f| f.side(pts, p) > 0.0);
+            }
+            outside |= u64::from(above) << i;
+        }
+        for i in bits(outside) {
+            hull.add(pts, i as u8, pts[i])?;
         }
         Some(())
     }
@@ -247,40 +287,47 @@ impl<const CAP: usize> SmallHull<CAP> {
     /// were exceeded (impossible with exact signs, module docs).
     fn add(&mut self, pts: &[Wrench], i: u8, p: Wrench) -> Option<()> {
         // Bit f: face f sees p (at most 60 faces).
-        // The filter alone in the loop; the faces it cannot decide afterwards, exactly.
+        // The filter alone in the loop (s as in Face::value); the faces it cannot decide
+        // afterwards, exactly.
+        let n = self.len;
+        let (nx, ny, nz) = (&self.nx[..n], &self.ny[..n], &self.nz[..n]);
+        let (off, bound) = (&self.off[..n], &self.bound[..n]);
         let mut visible = 0u64;
         let mut unsure = 0u64;
-        for (f, face) in self.faces[..self.len].iter().enumerate() {
-            let s = face.value(p);
-            visible |= u64::from(s > face.bound) << f;
-            unsure |= u64::from(s.abs() <= face.bound) << f;
+        for f in 0..n {
+            let s = (nx[f] * p[0] + ny[f] * p[1] + nz[f] * p[2]) - off[f];
+            visible |= u64::from(s > bound[f]) << f;
+            unsure |= u64::from(s.abs() <= bound[f]) << f;
         }
         for f in bits(unsure) {
-            if self.faces[f].exact(pts, p) > 0.0 {
+            if self.get(f).exact(pts, p) > 0.0 {
                 visible |= 1 << f;
             }
         }
         if visible == 0 {
             return Some(());
         }
-        // Row s of `edges` has bit t for each edge (s, t) of a visible face; the horizon is
-        // the edges of visible faces whose twin is not on one.
-        let mut edges = [0u32; SMALL];
+        // out[s] has bit t for each edge (s, t) of a visible face, into[t] bit s: the horizon
+        // edges out of s are those whose twin (t, s) is on no visible face, out[s] & !into[s].
+        let mut out = [0u32; SMALL];
+        let mut into = [0u32; SMALL];
+        let mut touched = 0u32;
         for f in bits(visible) {
-            let v = self.faces[f].v.map(usize::from);
-            edges[v[0]] |= 1 << v[1];
-            edges[v[1]] |= 1 << v[2];
-            edges[v[2]] |= 1 << v[0];
+            let [a, b, c] = self.v[f].map(usize::from);
+            out[a] |= 1 << b;
+            out[b] |= 1 << c;
+            out[c] |= 1 << a;
+            into[b] |= 1 << a;
+            into[c] |= 1 << b;
+            into[a] |= 1 << c;
+            touched |= 1 << a | 1 << b | 1 << c;
         }
         let mut horizon = [[0u8; 2]; SMALL];
         let mut h = 0;
-        for f in bits(visible) {
-            let v = self.faces[f].v;
-            for (s, t) in [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])] {
-                if edges[usize::from(t)] & (1 << s) == 0 {
-                    *horizon.get_mut(h)? = [s, t];
-                    h += 1;
-                }
+        for s in bits(u64::from(touched)) {
+            for t in bits(u64::from(out[s] & !into[s])) {
+                *horizon.get_mut(h)? = [s as u8, t as u8];
+                h += 1;
             }
         }
         // The cone goes into the visible faces' slots, then after the last face; slots left
@@ -291,9 +338,12 @@ impl<const CAP: usize> SmallHull<CAP> {
             if free != 0 {
                 let f = free.trailing_zeros() as usize;
                 free &= free - 1;
-                self.faces[f] = face;
+                self.set(f, face);
             } else {
-                *self.faces.get_mut(self.len)? = face;
+                if self.len >= CAP {
+                    return None;
+                }
+                self.set(self.len, face);
                 self.len += 1;
             }
         }
@@ -301,14 +351,15 @@ impl<const CAP: usize> SmallHull<CAP> {
             let hole = 63 - free.leading_zeros() as usize;
             free &= !(1 << hole);
             self.len -= 1;
-            self.faces[hole] = self.faces[self.len];
+            let last = self.get(self.len);
+            self.set(hole, last);
         }
         Some(())
     }
 
     /// The faces, counter-clockwise seen from outside.
-    pub(crate) fn faces(&self) -> &[Face] {
-        &self.faces[..self.len]
+    pub(crate) fn faces(&self) -> impl Iterator<Item = Face> + '_ {
+        (0..self.len).map(|f| self.get(f))
     }
 }
 
@@ -325,9 +376,9 @@ mod tests {
     /// present), Euler's formula with the hull's vertices.
     fn assert_valid(pts: &[Wrench]) {
         let hull = build(pts).expect("full-dimensional");
-        let faces = hull.faces();
+        let faces: Vec<Face> = hull.faces().collect();
         let mut edges = Vec::new();
-        for f in faces {
+        for f in &faces {
             for e in 0..3 {
                 edges.push((f.v[e], f.v[(e + 1) % 3]));
             }
@@ -360,7 +411,7 @@ mod tests {
         pts.push([1.0, 1.0, 1.0]);
         pts.push([1.0, 0.0, 0.5]);
         assert_valid(&pts);
-        assert_eq!(build(&pts).unwrap().faces().len(), 12);
+        assert_eq!(build(&pts).unwrap().faces().count(), 12);
     }
 
     #[test]

@@ -20,7 +20,7 @@
 //!   ∂P1 — and for flat sets, fewer than four or more than [`SMALL`] wrenches, the answer is
 //!   `decide`'s own.
 
-use crate::error::Result;
+use crate::error::{Result, MAX_MAGNITUDE};
 use crate::geometry::small_hull::SmallHull;
 pub use crate::geometry::small_hull::SMALL;
 use crate::geometry::wrench::{dot3 as dot, norm3 as norm, Wrench};
@@ -62,10 +62,13 @@ pub struct Verdict {
 /// [`validate`]'s (an empty set, too many wrenches, a component not finite or above
 /// [`crate::error::MAX_MAGNITUDE`]), naming the wrench.
 pub fn verdict(w: &[Wrench]) -> Result<Verdict> {
-    validate(w)?;
+    // The fast path refuses every set `validate` would (a component not finite or above
+    // MAX_MAGNITUDE, fewer than four or more than SMALL wrenches), so its answers need no
+    // separate validation; `decide` validates the rest and names the field.
     if let Some(v) = fast_verdict(w) {
         return Ok(v);
     }
+    validate(w)?;
     let d = decide(w)?;
     Ok(Verdict {
         force_closure: d.force_closure,
@@ -126,36 +129,45 @@ fn fast<const N: usize, const CAP: usize>(
     if w.len() > N {
         return None;
     }
-    let max_abs = w.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
-    if !max_abs.is_normal() {
+    // The largest magnitude, and whether any component is not finite or above MAX_MAGNITUDE
+    // (`validate`'s rule: then `decide` names it).
+    let (mut max_abs, mut refused) = (0.0_f64, false);
+    for &c in w.iter().flatten() {
+        let a = c.abs();
+        refused |= a.is_nan() | (a > MAX_MAGNITUDE);
+        max_abs = max_abs.max(a);
+    }
+    if refused || !max_abs.is_normal() {
         return None;
     }
     // max_abs = m · 2^e with m in [1, 2): the exponent field.
     let e = ((max_abs.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    // Exact (a power of two) except for components that land below 2⁻¹⁹⁰, which send the
-    // set to the general path anyway (the comparison is exact: rounding is monotone).
+    // Exact (a power of two) except for components that land below 2⁻¹⁹⁰ (or underflow to
+    // zero), which send the set to the general path (the test is exact: rounding is monotone).
     let down = pow2(-e);
     let small = pow2(-190);
     let mut pts = [[0.0; 3]; N];
+    let mut tiny = false;
     for (p, x) in pts.iter_mut().zip(w) {
         *p = x.map(|c| c * down);
-        if p.iter()
-            .any(|&c| !c.is_finite() || (c != 0.0 && c.abs() < small))
-        {
-            return None;
+        for (&c, &scaled) in x.iter().zip(p.iter()) {
+            tiny |= (c != 0.0) & (scaled.abs() < small);
         }
     }
+    if tiny {
+        return None;
+    }
     let pts = &pts[..w.len()];
-    let scale = pts.iter().fold(0.0_f64, |m, &p| m.max(norm(p)));
+    // sqrt is monotone: the largest norm is the root of the largest squared norm.
+    let scale = pts.iter().fold(0.0_f64, |m, &p| m.max(dot(p, p))).sqrt();
     let threshold = 2.0 * DECISION_PERTURBATION * scale;
     let mut hull = SmallHull::<CAP>::new();
     hull.build(pts)?;
-    let faces = hull.faces();
     // Force closure: the origin strictly below every face. Q² = min det²/|n|² over them, a
     // face's float value taken when its error bounds make it accurate to Q_ACCEPT.
     let mut q2 = f64::INFINITY;
     let mut inside = true;
-    for f in faces {
+    for f in hull.faces() {
         let det = f.origin_det(pts);
         if det <= 0.0 {
             inside = false;
@@ -189,7 +201,7 @@ fn fast<const N: usize, const CAP: usize>(
     }
     // The origin is on or above some face: its distance to P1 is at least its distance to
     // that face's plane, here bounded below with the float plane's errors.
-    let certified = faces.iter().any(|f| {
+    let certified = hull.faces().any(|f| {
         let above = -f.origin_det(pts);
         let lower = (above - f.error()) / (norm(f.n) + 3.0 * f64::EPSILON * f.permanent());
         lower > threshold
