@@ -39,40 +39,67 @@ impl Branchrows<'_> {
     }
 }
 
+/// The most contacts one non-redundant grasp involves (its four primitive wrenches).
+pub(crate) const MAX_INVOLVED: usize = 4;
+
+/// A box over the involved contacts: `[lo, hi]` of the q-th; the entries past their number are
+/// unused.
+pub(crate) type Quadbox = [[f64; 2]; MAX_INVOLVED];
+
 /// The largest common length t ∈ [0, `t_max`] of the contacts with `len[q] = None` (the others
 /// have length `len[q]`) such that a box of those lengths inside `ranges` satisfies both rows at
 /// every vertex, and one such box. `None` when no box exists (some Φ(0, λ) is clearly negative,
 /// or a held length exceeds its edge).
+#[cfg(test)]
 pub(crate) fn max_common(
     f: &Branchrows<'_>,
     ranges: &[[f64; 2]],
     len: &[Option<f64>],
     t_max: f64,
-) -> Option<(f64, Vec<[f64; 2]>)> {
+) -> Option<(f64, Quadbox)> {
+    let (t, lengths) = max_t(f, ranges, len, t_max)?;
+    Some((t, positions(f, ranges, &lengths[..ranges.len()])))
+}
+
+/// [`max_common`]'s t and the lengths of the box reaching it (t for the free contacts, the
+/// held length, at most its edge, for the others), without placing the box: the growth asks
+/// many such questions and needs a box only for some (`positions`). At most
+/// [`MAX_INVOLVED`] contacts (`None` beyond).
+pub(crate) fn max_t(
+    f: &Branchrows<'_>,
+    ranges: &[[f64; 2]],
+    len: &[Option<f64>],
+    t_max: f64,
+) -> Option<(f64, [f64; MAX_INVOLVED])> {
     let m = ranges.len();
+    if m > MAX_INVOLVED {
+        return None;
+    }
+    let mut held = [None; MAX_INVOLVED];
     for (q, r) in ranges.iter().enumerate() {
         if let Some(Some(v)) = len.get(q) {
             if *v > r[1] - r[0] + NOISE * (1.0 + r[1].abs() + r[0].abs()) {
                 return None;
             }
+            held[q] = Some(v.min(r[1] - r[0]));
         }
     }
-    let held = |q: usize| {
-        len.get(q)
-            .copied()
-            .flatten()
-            .map(|v| v.min(ranges[q][1] - ranges[q][0]))
-    };
+    let mut c1 = [0.0; MAX_INVOLVED];
+    let mut c2 = [0.0; MAX_INVOLVED];
+    for q in 0..m {
+        c1[q] = f.coef(0, q);
+        c2[q] = f.coef(1, q);
+    }
+    let (k1, k2) = (f.constant(0), f.constant(1));
     // Φ(t, λ) = A + B·t (module docs), with its magnitude for the rounding margin.
     let phi = |l: f64| {
-        let mut a = l * f.constant(0) + (1.0 - l) * f.constant(1);
+        let mut a = l * k1 + (1.0 - l) * k2;
         let mut b = 0.0;
         let mut mag = a.abs();
         for (q, r) in ranges.iter().enumerate() {
-            let (c1, c2) = (f.coef(0, q), f.coef(1, q));
-            let g = l * c1 + (1.0 - l) * c2;
-            let h = l * c1.min(0.0) + (1.0 - l) * c2.min(0.0);
-            match held(q) {
+            let g = l * c1[q] + (1.0 - l) * c2[q];
+            let h = l * c1[q].min(0.0) + (1.0 - l) * c2[q].min(0.0);
+            match held[q] {
                 Some(v) => {
                     let term = if g > 0.0 { g * (r[1] - v) } else { g * r[0] } + h * v;
                     a += term;
@@ -93,14 +120,13 @@ pub(crate) fn max_common(
         }
         (a, b, mag)
     };
-    let mut lambdas = [0.0; 6];
+    let mut lambdas = [0.0; MAX_INVOLVED + 2];
     let mut count = 2;
     lambdas[1] = 1.0;
-    for q in 0..m.min(4) {
-        let (c1, c2) = (f.coef(0, q), f.coef(1, q));
-        let d = c2 - c1;
+    for q in 0..m {
+        let d = c2[q] - c1[q];
         if d != 0.0 {
-            let l = c2 / d;
+            let l = c2[q] / d;
             if l > 0.0 && l < 1.0 {
                 lambdas[count] = l;
                 count += 1;
@@ -117,31 +143,30 @@ pub(crate) fn max_common(
             t = (-a / b).max(0.0);
         }
     }
-    let lengths: Vec<f64> = (0..m).map(|q| held(q).unwrap_or(t)).collect();
-    Some((t, positions(f, ranges, &lengths)))
+    let mut lengths = [0.0; MAX_INVOLVED];
+    for q in 0..m {
+        lengths[q] = held[q].unwrap_or(t);
+    }
+    Some((t, lengths))
 }
 
 /// A box of the given `lengths` maximising f₁'s minimum subject to f₂'s minimum ≥ 0 (a fractional
 /// knapsack: start at f₁'s best corner, then move the contacts that raise f₂ at the least cost
-/// in f₁ per unit, cheapest first, until f₂'s minimum reaches 0).
-fn positions(f: &Branchrows<'_>, ranges: &[[f64; 2]], lengths: &[f64]) -> Vec<[f64; 2]> {
-    let m = ranges.len();
-    let lo: Vec<f64> = ranges.iter().map(|r| r[0]).collect();
-    let up: Vec<f64> = (0..m)
-        .map(|q| (ranges[q][1] - lengths[q]).max(lo[q]))
-        .collect();
-    let mut s: Vec<f64> = (0..m)
-        .map(|q| {
-            let (c1, c2) = (f.coef(0, q), f.coef(1, q));
-            let to_top = if c1 != 0.0 { c1 > 0.0 } else { c2 >= 0.0 };
-            if to_top {
-                up[q]
-            } else {
-                lo[q]
-            }
-        })
-        .collect();
-    let min_f2 = |s: &[f64]| {
+/// in f₁ per unit, cheapest first, until f₂'s minimum reaches 0). At most [`MAX_INVOLVED`]
+/// contacts (the rest are ignored).
+pub(crate) fn positions(f: &Branchrows<'_>, ranges: &[[f64; 2]], lengths: &[f64]) -> Quadbox {
+    let m = ranges.len().min(lengths.len()).min(MAX_INVOLVED);
+    let mut lo = [0.0; MAX_INVOLVED];
+    let mut up = [0.0; MAX_INVOLVED];
+    let mut s = [0.0; MAX_INVOLVED];
+    for q in 0..m {
+        lo[q] = ranges[q][0];
+        up[q] = (ranges[q][1] - lengths[q]).max(lo[q]);
+        let (c1, c2) = (f.coef(0, q), f.coef(1, q));
+        let to_top = if c1 != 0.0 { c1 > 0.0 } else { c2 >= 0.0 };
+        s[q] = if to_top { up[q] } else { lo[q] };
+    }
+    let min_f2 = |s: &[f64; MAX_INVOLVED]| {
         f.constant(1)
             + (0..m)
                 .map(|q| {
@@ -152,16 +177,24 @@ fn positions(f: &Branchrows<'_>, ranges: &[[f64; 2]], lengths: &[f64]) -> Vec<[f
     };
     let mut deficit = -min_f2(&s);
     if deficit > 0.0 {
-        // Contacts whose move raises f₂: (cost in f₁ per unit of f₂, index).
-        let mut moves: Vec<(f64, usize)> = (0..m)
-            .filter(|&q| {
-                let c2 = f.coef(1, q);
-                (c2 > 0.0 && s[q] < up[q]) || (c2 < 0.0 && s[q] > lo[q])
-            })
-            .map(|q| ((f.coef(0, q) / f.coef(1, q)).abs(), q))
-            .collect();
-        moves.sort_by(|a, b| a.0.total_cmp(&b.0));
-        for (_, q) in moves {
+        // Contacts whose move raises f₂: (cost in f₁ per unit of f₂, index), cheapest first
+        // (a stable insertion sort of at most four).
+        let mut moves = [(0.0f64, 0usize); MAX_INVOLVED];
+        let mut count = 0;
+        for q in 0..m {
+            let c2 = f.coef(1, q);
+            if (c2 > 0.0 && s[q] < up[q]) || (c2 < 0.0 && s[q] > lo[q]) {
+                let cost: f64 = (f.coef(0, q) / c2).abs();
+                let mut at = count;
+                while at > 0 && moves[at - 1].0.total_cmp(&cost).is_gt() {
+                    moves[at] = moves[at - 1];
+                    at -= 1;
+                }
+                moves[at] = (cost, q);
+                count += 1;
+            }
+        }
+        for &(_, q) in &moves[..count] {
             let c2 = f.coef(1, q);
             let room = up[q] - lo[q];
             let gain = c2.abs() * room;
@@ -181,9 +214,11 @@ fn positions(f: &Branchrows<'_>, ranges: &[[f64; 2]], lengths: &[f64]) -> Vec<[f
             }
         }
     }
-    (0..m)
-        .map(|q| [s[q], (s[q] + lengths[q]).min(ranges[q][1])])
-        .collect()
+    let mut out = [[0.0; 2]; MAX_INVOLVED];
+    for q in 0..m {
+        out[q] = [s[q], (s[q] + lengths[q]).min(ranges[q][1])];
+    }
+    out
 }
 
 #[cfg(test)]
@@ -221,7 +256,7 @@ mod tests {
         let r = [[0.0, 2.0], [0.0, 2.0]];
         let (t, b) = max_common(&f, &r, &[None, None], 2.0).unwrap();
         assert!((t - 0.5).abs() < 1e-15, "{t}");
-        assert_eq!(b, vec![[0.5, 1.0], [0.0, 0.5]]);
+        assert_eq!(b[..2], [[0.5, 1.0], [0.0, 0.5]]);
         // Holding contact 1 at length 0.2 lets contact 0 reach 0.8.
         let (t, b) = max_common(&f, &r, &[None, Some(0.2)], 2.0).unwrap();
         assert!((t - 0.8).abs() < 1e-15, "{t} {b:?}");

@@ -13,11 +13,11 @@
 //! lexicographically (max-min fairness, `Ctx::grow`).
 
 use crate::error::{Error, Result};
-use crate::regions::box_exact::{max_common, Branchrows};
-use crate::regions::decomposition::{Affine, Grasp};
+use crate::regions::box_exact::{max_t, positions, Branchrows, Quadbox, MAX_INVOLVED};
+use crate::regions::decomposition::{Grasp, Local};
 use crate::regions::problem::Branch;
 use crate::regions::problem::RegionProblem;
-use crate::tolerances::{REGION_GROWTH, REGION_LP};
+use crate::tolerances::REGION_LP;
 use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp, Variable};
 
 /// Relative size below which a δ/ε coefficient is folded into the constant (see
@@ -38,18 +38,16 @@ pub(crate) enum Objective {
     Sum(u32),
 }
 
-/// δ or ε restricted to the involved contacts, scaled to unit largest coefficient.
+/// δ or ε restricted to the involved contacts, scaled to unit largest coefficient (entries past
+/// the number of contacts are 0).
 #[derive(Debug, Clone)]
 pub(crate) struct Row {
-    pub(crate) coef: Vec<f64>,
+    pub(crate) coef: [f64; MAX_INVOLVED],
     pub(crate) constant: f64,
 }
 
-pub(crate) fn row(a: &Affine, contacts: &[usize]) -> Row {
-    let mut coef: Vec<f64> = contacts
-        .iter()
-        .map(|&c| a.coef.get(c).copied().unwrap_or(0.0))
-        .collect();
+pub(crate) fn row(a: &Local) -> Row {
+    let mut coef = a.coef;
     let m = coef.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     let mut constant = a.constant;
     if m > 0.0 {
@@ -63,9 +61,6 @@ pub(crate) fn row(a: &Affine, contacts: &[usize]) -> Row {
     }
     Row { coef, constant }
 }
-
-/// Levels reached by the lexicographic growth and the box reaching them.
-pub(crate) type Grown = (Vec<f64>, Vec<[f64; 2]>);
 
 /// How the box of one branch is solved.
 ///
@@ -81,12 +76,18 @@ pub enum BoxSolver {
     Lp,
 }
 
+/// One non-redundant grasp's box problem in the internal unit: the involved contacts (at most
+/// four, ascending), their ranges, δ and ε over them, and how boxes are solved.
 pub(crate) struct Ctx<'a> {
     pub(crate) problem: &'a RegionProblem,
     pub(crate) solver: BoxSolver,
-    pub(crate) contacts: Vec<usize>,
+    contacts: [usize; MAX_INVOLVED],
+    m: usize,
+    ranges: [[f64; 2]; MAX_INVOLVED],
     pub(crate) delta: Row,
     pub(crate) epsilon: Row,
+    /// `problem.scale()`, for the tolerances.
+    pub(crate) scale: f64,
 }
 
 impl<'a> Ctx<'a> {
@@ -99,18 +100,83 @@ impl<'a> Ctx<'a> {
         grasp: &Grasp,
         solver: BoxSolver,
     ) -> Self {
-        let contacts = grasp.contacts(&problem.primitives);
-        Ctx {
-            solver,
-            delta: row(&grasp.delta, &contacts),
-            epsilon: row(&grasp.epsilon, &contacts),
-            contacts,
+        let all = grasp.contacts(&problem.primitives);
+        let m = all.len().min(MAX_INVOLVED);
+        let mut contacts = [0; MAX_INVOLVED];
+        contacts[..m].copy_from_slice(&all[..m]);
+        let local = |a: &crate::regions::decomposition::Affine| {
+            let mut coef = [0.0; MAX_INVOLVED];
+            for (slot, &c) in coef.iter_mut().zip(&contacts[..m]) {
+                *slot = a.coef.get(c).copied().unwrap_or(0.0);
+            }
+            Local {
+                coef,
+                constant: a.constant,
+            }
+        };
+        Self::from_local(
             problem,
+            solver,
+            (contacts, m),
+            &local(&grasp.delta),
+            &local(&grasp.epsilon),
+            problem.scale(),
+        )
+    }
+
+    /// From the involved contacts and δ, ε over them (already in `problem`'s unit); `scale` is
+    /// `problem.scale()`, computed once by the caller.
+    pub(crate) fn from_local(
+        problem: &'a RegionProblem,
+        solver: BoxSolver,
+        (contacts, m): ([usize; MAX_INVOLVED], usize),
+        delta: &Local,
+        epsilon: &Local,
+        scale: f64,
+    ) -> Self {
+        let m = m.min(MAX_INVOLVED);
+        let mut ranges = [[0.0; 2]; MAX_INVOLVED];
+        for (r, &c) in ranges.iter_mut().zip(&contacts[..m]) {
+            *r = problem.ranges.get(c).copied().unwrap_or([0.0, 0.0]);
+        }
+        Ctx {
+            problem,
+            solver,
+            contacts,
+            m,
+            ranges,
+            delta: row(delta),
+            epsilon: row(epsilon),
+            scale,
         }
     }
 
+    /// The involved contacts, ascending.
+    pub(crate) fn contacts(&self) -> &[usize] {
+        &self.contacts[..self.m]
+    }
+
+    /// Their ranges, in the order of [`Ctx::contacts`].
+    pub(crate) fn ranges(&self) -> &[[f64; 2]] {
+        &self.ranges[..self.m]
+    }
+
+    /// The q-th involved contact's range length.
+    pub(crate) fn full(&self, q: usize) -> f64 {
+        self.ranges[q][1] - self.ranges[q][0]
+    }
+
     pub(crate) fn positive(&self, q: usize) -> bool {
-        self.problem.length(self.contacts[q]) > 0.0
+        self.full(q) > 0.0
+    }
+
+    fn branchrows(&self, branch: Branch) -> Branchrows<'_> {
+        let (sd, se) = signs(branch);
+        Branchrows {
+            coefs: [&self.delta.coef[..self.m], &self.epsilon.coef[..self.m]],
+            constants: [self.delta.constant, self.epsilon.constant],
+            signs: [sd, se],
+        }
     }
 
     /// Add "min over the box of sign·r ≥ 0" (sign = +1) or "max ≤ 0" (sign = −1 on r).
@@ -130,7 +196,7 @@ impl<'a> Ctx<'a> {
         // min over the box of sign·(r₀ + Σ c_p τ_p) ≥ 0.
         let mut terms = Vec::new();
         let mut rhs = -sign * r.constant;
-        for (q, &c) in r.coef.iter().enumerate() {
+        for (q, &c) in r.coef.iter().enumerate().take(ranges.len()) {
             let c = sign * c;
             if c.abs() <= TINY_COEF {
                 if let Some(&[a, b]) = ranges.get(q) {
@@ -157,58 +223,72 @@ impl<'a> Ctx<'a> {
         branch: Branch,
         floor: &[Option<f64>],
         objective: Objective,
-    ) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
+    ) -> Result<Option<(f64, Quadbox)>> {
         match (self.solver, objective) {
             (BoxSolver::Lp, _) | (_, Objective::Sum(_)) => {
                 self.solve_box_lp(branch, floor, objective)
             }
-            (BoxSolver::Exact, _) => Ok(self.solve_box_exact(branch, floor, objective)),
+            (BoxSolver::Exact, _) => {
+                Ok(self
+                    .solve_box_exact(branch, floor, objective)
+                    .map(|(t, lengths)| {
+                        let rows = self.branchrows(branch);
+                        (t, positions(&rows, self.ranges(), &lengths[..self.m]))
+                    }))
+            }
+        }
+    }
+
+    /// The largest length of involved contact `q` with the others held at `floor`
+    /// ([`Objective::Length`]); the closed form places no box (the growth needs only the
+    /// length).
+    pub(crate) fn max_length(
+        &self,
+        branch: Branch,
+        floor: &[Option<f64>],
+        q: usize,
+    ) -> Result<Option<f64>> {
+        match self.solver {
+            BoxSolver::Lp => Ok(self
+                .solve_box_lp(branch, floor, Objective::Length(q))?
+                .map(|x| x.0)),
+            BoxSolver::Exact => Ok(self
+                .solve_box_exact(branch, floor, Objective::Length(q))
+                .map(|x| x.0)),
         }
     }
 
     /// [`Ctx::solve_box`] in closed form ([`crate::regions::box_exact`]), for
-    /// [`Objective::Common`] and [`Objective::Length`]. The floors are relaxed by `REGION_LP`
-    /// exactly as the LP's are, so both paths take the same growth decisions.
+    /// [`Objective::Common`] and [`Objective::Length`]: the value and the box's lengths. The
+    /// floors are relaxed by `REGION_LP` exactly as the LP's are, so both paths take the same
+    /// growth decisions.
     fn solve_box_exact(
         &self,
         branch: Branch,
         floor: &[Option<f64>],
         objective: Objective,
-    ) -> Option<(f64, Vec<[f64; 2]>)> {
-        let m = self.contacts.len();
-        let ranges: Vec<[f64; 2]> = self
-            .contacts
-            .iter()
-            .map(|&c| self.problem.ranges[c])
-            .collect();
+    ) -> Option<(f64, [f64; MAX_INVOLVED])> {
+        let m = self.m;
         let relax = |v: f64| (v - REGION_LP * (1.0 + v.abs())).max(0.0);
-        let len: Vec<Option<f64>> = (0..m)
-            .map(|q| {
-                if !self.positive(q) {
-                    return Some(0.0);
-                }
+        let mut len = [None; MAX_INVOLVED];
+        let mut t_max = f64::INFINITY;
+        for (q, slot) in len.iter_mut().enumerate().take(m) {
+            *slot = if !self.positive(q) {
+                Some(0.0)
+            } else {
                 match (objective, floor.get(q).copied().flatten()) {
                     (Objective::Length(x), _) if x == q => None,
                     (_, Some(v)) => Some((v * (1.0 - HELD_SLACK)).max(0.0)),
                     (_, None) => None,
                 }
-            })
-            .collect();
-        let t_max = (0..m)
-            .filter(|&q| len[q].is_none())
-            .map(|q| ranges[q][1] - ranges[q][0])
-            .fold(f64::INFINITY, f64::min);
+            };
+            if slot.is_none() {
+                t_max = t_max.min(self.full(q));
+            }
+        }
         let t_max = if t_max.is_finite() { t_max } else { 0.0 };
-        let (sd, se) = match branch {
-            Branch::DeltaPositive => (1.0, -1.0),
-            Branch::DeltaNegative => (-1.0, 1.0),
-        };
-        let rows = Branchrows {
-            coefs: [&self.delta.coef, &self.epsilon.coef],
-            constants: [self.delta.constant, self.epsilon.constant],
-            signs: [sd, se],
-        };
-        let (t, boxes) = max_common(&rows, &ranges, &len, t_max)?;
+        let rows = self.branchrows(branch);
+        let (t, lengths) = max_t(&rows, self.ranges(), &len[..m], t_max)?;
         if let Objective::Length(q) = objective {
             // The LP's floor on q: below it the LP is infeasible.
             if floor
@@ -220,7 +300,7 @@ impl<'a> Ctx<'a> {
                 return None;
             }
         }
-        Some((t, boxes))
+        Some((t, lengths))
     }
 
     /// One LP of the earlier formulation ([`BoxSolver::Lp`]); arguments as [`Ctx::solve_box`].
@@ -229,13 +309,9 @@ impl<'a> Ctx<'a> {
         branch: Branch,
         floor: &[Option<f64>],
         objective: Objective,
-    ) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
-        let m = self.contacts.len();
-        let ranges: Vec<[f64; 2]> = self
-            .contacts
-            .iter()
-            .map(|&c| self.problem.ranges[c])
-            .collect();
+    ) -> Result<Option<(f64, Quadbox)>> {
+        let m = self.m;
+        let ranges = self.ranges();
         let mut lp = Lp::new(OptimizationDirection::Maximize);
         let free: Vec<usize> = (0..m)
             .filter(|&q| self.positive(q) && floor[q].is_none())
@@ -287,12 +363,9 @@ impl<'a> Ctx<'a> {
                 }
             }
         }
-        let (sd, se) = match branch {
-            Branch::DeltaPositive => (1.0, -1.0),
-            Branch::DeltaNegative => (-1.0, 1.0),
-        };
-        if !Self::add_vertex_bound(&mut lp, &self.delta, sd, &lo, &hi, &ranges)
-            || !Self::add_vertex_bound(&mut lp, &self.epsilon, se, &lo, &hi, &ranges)
+        let (sd, se) = signs(branch);
+        if !Self::add_vertex_bound(&mut lp, &self.delta, sd, &lo, &hi, ranges)
+            || !Self::add_vertex_bound(&mut lp, &self.epsilon, se, &lo, &hi, ranges)
         {
             return Ok(None);
         }
@@ -316,7 +389,7 @@ impl<'a> Ctx<'a> {
             Err(microlp::Error::Infeasible) => return Ok(None),
             Err(e) => return Err(Error::Solver(format!("region LP: {e}"))),
         };
-        let mut boxes = Vec::with_capacity(m);
+        let mut boxes = [[0.0; 2]; MAX_INVOLVED];
         for (q, r) in ranges.iter().enumerate() {
             let a = sol.var_value(lo[q]).clamp(r[0], r[1]);
             let b = sol.var_value(hi[q]).clamp(r[0], r[1]);
@@ -325,12 +398,12 @@ impl<'a> Ctx<'a> {
                     "region LP returned a non-finite value".into(),
                 ));
             }
-            boxes.push([a.min(b), b.max(a)]);
+            boxes[q] = [a.min(b), b.max(a)];
         }
         let value = match objective {
             Objective::Common => sol.var_value(t),
             Objective::Length(q) => boxes[q][1] - boxes[q][0],
-            Objective::Sum(mask) => boxes
+            Objective::Sum(mask) => boxes[..m]
                 .iter()
                 .enumerate()
                 .filter(|(q, _)| mask >> q & 1 == 1)
@@ -345,106 +418,6 @@ impl<'a> Ctx<'a> {
         Ok(Some((value, boxes)))
     }
 
-    /// Lexicographic max-min growth after L (module docs), from the stage-one box `boxes`.
-    /// Returns the levels and the box reaching them.
-    ///
-    /// Progressive filling: with the blocked contacts held at their levels and the others at
-    /// ≥ t, a free contact is blocked when even alone it cannot exceed t. One LP maximising the
-    /// free contacts' total length shows most contacts that can grow; only those it leaves at t
-    /// get their own LP. By convexity the contacts that can each exceed t can do so together,
-    /// so the next level comes from one more LP.
-    pub(crate) fn grow(&self, branch: Branch, l1: f64, mut boxes: Vec<[f64; 2]>) -> Result<Grown> {
-        let m = self.contacts.len();
-        let tol = REGION_GROWTH * self.problem.scale();
-        let full: Vec<f64> = self
-            .contacts
-            .iter()
-            .map(|&c| self.problem.length(c))
-            .collect();
-        let mut level: Vec<Option<f64>> = (0..m)
-            .map(|q| if self.positive(q) { None } else { Some(0.0) })
-            .collect();
-        if self.whole_edges_fit(branch) {
-            let edges = self
-                .contacts
-                .iter()
-                .map(|&c| self.problem.ranges[c])
-                .collect();
-            return Ok((full, edges));
-        }
-        let mut t = l1;
-        loop {
-            // A contact whose whole edge is no longer than t cannot grow.
-            for q in 0..m {
-                if level[q].is_none() && full[q] <= t + tol {
-                    level[q] = Some(t.min(full[q]));
-                }
-            }
-            let free: Vec<usize> = (0..m).filter(|&q| level[q].is_none()).collect();
-            if free.is_empty() {
-                break;
-            }
-            if let [q] = free[..] {
-                // The last free contact: its level is simply its largest length.
-                match self.solve_box(branch, &level, Objective::Common)? {
-                    Some((next, b)) if next >= t => {
-                        level[q] = Some(next);
-                        boxes = b;
-                    }
-                    _ => level[q] = Some(t),
-                }
-                break;
-            }
-            let floors: Vec<Option<f64>> = level.iter().map(|l| Some(l.unwrap_or(t))).collect();
-            // The LP path first maximises the free contacts' total length to spot most that can
-            // grow; the closed form asks each contact directly (it is cheaper than that LP).
-            let summed = if self.solver == BoxSolver::Lp {
-                let mask = free.iter().fold(0u32, |acc, &q| acc | 1 << q);
-                let Some((_, summed)) = self.solve_box(branch, &floors, Objective::Sum(mask))?
-                else {
-                    break;
-                };
-                boxes = summed.clone();
-                Some(summed)
-            } else {
-                None
-            };
-            let mut blocked = Vec::new();
-            for &q in &free {
-                if summed.as_ref().is_some_and(|b| b[q][1] - b[q][0] > t + tol) {
-                    continue;
-                }
-                match self.solve_box(branch, &floors, Objective::Length(q))? {
-                    Some((len, _)) if len > t + tol => {}
-                    _ => blocked.push(q),
-                }
-            }
-            for &q in &blocked {
-                level[q] = Some(t);
-            }
-            if level.iter().all(Option::is_some) {
-                break;
-            }
-            if level.iter().filter(|l| l.is_none()).count() == 1 {
-                continue;
-            }
-            match self.solve_box(branch, &level, Objective::Common)? {
-                Some((next, b)) if next > t + tol => {
-                    t = next;
-                    boxes = b;
-                }
-                // Numerically stalled: hold the rest at t (the current box reaches it).
-                _ => {
-                    for l in level.iter_mut().filter(|l| l.is_none()) {
-                        *l = Some(t);
-                    }
-                    break;
-                }
-            }
-        }
-        Ok((level.iter().map(|l| l.unwrap_or(t)).collect(), boxes))
-    }
-
     /// Whether no single point of the edges satisfies the branch, so no LP is needed.
     ///
     /// With f₁ = ±δ and f₂ = ∓ε (both must be ≥ 0), by the minimax theorem some point x of the
@@ -453,17 +426,14 @@ impl<'a> Ctx<'a> {
     /// λ f₁ + (1 − λ) f₂ changes sign, so checking λ = 0, 1 and the breaks is exact. Only a clear
     /// negative (beyond rounding) skips the LP.
     pub(crate) fn surely_infeasible(&self, branch: Branch) -> bool {
-        let (sd, se) = match branch {
-            Branch::DeltaPositive => (1.0, -1.0),
-            Branch::DeltaNegative => (-1.0, 1.0),
-        };
-        let ranges: Vec<[f64; 2]> = self
-            .contacts
-            .iter()
-            .map(|&c| self.problem.ranges[c])
-            .collect();
-        let g1: Vec<f64> = self.delta.coef.iter().map(|c| sd * c).collect();
-        let g2: Vec<f64> = self.epsilon.coef.iter().map(|c| se * c).collect();
+        let (sd, se) = signs(branch);
+        let ranges = self.ranges();
+        let mut g1 = [0.0; MAX_INVOLVED];
+        let mut g2 = [0.0; MAX_INVOLVED];
+        for q in 0..self.m {
+            g1[q] = sd * self.delta.coef[q];
+            g2[q] = se * self.epsilon.coef[q];
+        }
         let (k1, k2) = (sd * self.delta.constant, se * self.epsilon.constant);
         let phi = |l: f64| {
             let mut v = l * k1 + (1.0 - l) * k2;
@@ -475,39 +445,39 @@ impl<'a> Ctx<'a> {
             }
             (v, mag)
         };
-        let mut lambdas = vec![0.0, 1.0];
-        for q in 0..ranges.len() {
-            let d = g2[q] - g1[q];
-            if d != 0.0 {
-                let l = g2[q] / d;
-                if l > 0.0 && l < 1.0 {
-                    lambdas.push(l);
-                }
-            }
-        }
-        lambdas.into_iter().any(|l| {
+        let clearly_negative = |l: f64| {
             let (v, mag) = phi(l);
             v < -REGION_LP * (1.0 + mag)
+        };
+        if clearly_negative(0.0) || clearly_negative(1.0) {
+            return true;
+        }
+        (0..self.m).any(|q| {
+            let d = g2[q] - g1[q];
+            let l = g2[q] / d;
+            d != 0.0 && l > 0.0 && l < 1.0 && clearly_negative(l)
         })
     }
 
     /// Whether the whole edges already satisfy the branch (then every region is its edge).
     pub(crate) fn whole_edges_fit(&self, branch: Branch) -> bool {
-        let (sd, se) = match branch {
-            Branch::DeltaPositive => (1.0, -1.0),
-            Branch::DeltaNegative => (-1.0, 1.0),
-        };
+        let (sd, se) = signs(branch);
         let min_over_box = |r: &Row, sign: f64| {
             sign * r.constant
                 + r.coef
                     .iter()
-                    .zip(&self.contacts)
-                    .map(|(&c, &contact)| {
-                        let [a, b] = self.problem.ranges[contact];
-                        (sign * c * a).min(sign * c * b)
-                    })
+                    .zip(self.ranges())
+                    .map(|(&c, &[a, b])| (sign * c * a).min(sign * c * b))
                     .sum::<f64>()
         };
         min_over_box(&self.delta, sd) >= 0.0 && min_over_box(&self.epsilon, se) >= 0.0
+    }
+}
+
+/// The signs (of δ, of ε) that make both rows of `branch` "≥ 0".
+pub(crate) fn signs(branch: Branch) -> (f64, f64) {
+    match branch {
+        Branch::DeltaPositive => (1.0, -1.0),
+        Branch::DeltaNegative => (-1.0, 1.0),
     }
 }

@@ -123,20 +123,101 @@ pub fn validate_primitives(primitives: &[Primitive], n_contacts: usize) -> Resul
     Ok(())
 }
 
+/// A non-redundant grasp before its δ, ε are built: the Limited pair (j, k), the Infinite pair
+/// (h, i) and the four primitive indices ascending.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct Quad {
+    pub(crate) limited: [usize; 2],
+    pub(crate) infinite: [usize; 2],
+    pub(crate) wrenches: [usize; 4],
+}
+
+/// sin(θ_a − θ_b) for every ordered pair of primitive directions, each computed once (the
+/// classification and eq. 12–13 ask for the same few sines thousands of times).
+pub(crate) struct Sines {
+    n: usize,
+    table: Vec<f64>,
+}
+
+impl Sines {
+    pub(crate) fn new(primitives: &[Primitive]) -> Self {
+        let n = primitives.len();
+        let mut table = Vec::with_capacity(n * n);
+        for a in primitives {
+            table.extend(primitives.iter().map(|b| (a.theta - b.theta).sin()));
+        }
+        Sines { n, table }
+    }
+
+    /// sin(θ_a − θ_b).
+    pub(crate) fn get(&self, a: usize, b: usize) -> f64 {
+        self.table.get(a * self.n + b).copied().unwrap_or(0.0)
+    }
+}
+
+/// The δ and ε terms over the primitive torques (eq. 18–19): (j, β_j), (k, β_k), (target, −1).
+type Terms = [(usize, f64); 3];
+
+fn terms(sines: &Sines, q: &Quad) -> Result<(Terms, Terms)> {
+    let [j, k] = q.limited;
+    let form = |t: usize| -> Result<Terms> {
+        let [bj, bk] = nominal::beta_from_sines(sines.get(t, k), sines.get(j, t), sines.get(j, k))?;
+        Ok([(j, bj), (k, bk), (t, -1.0)])
+    };
+    Ok((form(q.infinite[0])?, form(q.infinite[1])?))
+}
+
+/// δ or ε over the contacts a grasp involves: `coef[q]` multiplies the normal torque of the
+/// q-th involved contact (ascending contact index).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Local {
+    pub(crate) coef: [f64; 4],
+    pub(crate) constant: f64,
+}
+
+/// The contacts a grasp involves (ascending, at most four) and its δ, ε over them: the same
+/// sums, in the same order, as the [`Affine`] forms of [`Grasp`], without building them.
+pub(crate) fn local(
+    p: &[Primitive],
+    sines: &Sines,
+    q: &Quad,
+) -> Result<(([usize; 4], usize), Local, Local)> {
+    let mut contacts = [0usize; 4];
+    let mut m = 0;
+    for w in q.wrenches {
+        let c = p.get(w).map_or(0, |x| x.contact);
+        if !contacts[..m].contains(&c) {
+            contacts[m] = c;
+            m += 1;
+        }
+    }
+    contacts[..m].sort_unstable();
+    let (d, e) = terms(sines, q)?;
+    let fold = |t: &Terms| {
+        let mut l = Local {
+            coef: [0.0; 4],
+            constant: 0.0,
+        };
+        for &(w, c) in t {
+            let x = &p[w];
+            if let Some(slot) = contacts[..m].iter().position(|&k| k == x.contact) {
+                l.coef[slot] += c * x.scale;
+            }
+            l.constant += c * x.offset;
+        }
+        l
+    };
+    Ok(((contacts, m), fold(&d), fold(&e)))
+}
+
 /// Build the grasp (j, k | h, i) with its δ/ε, in primitive torques and in normal torques.
-fn make_grasp(
+pub(crate) fn make_grasp(
     p: &[Primitive],
     n_contacts: usize,
-    j: usize,
-    k: usize,
-    h: usize,
-    i: usize,
+    sines: &Sines,
+    q: &Quad,
 ) -> Result<Grasp> {
-    let form = |target: usize| -> Result<[(usize, f64); 3]> {
-        let [bj, bk] = nominal::beta(p[target].theta, p[j].theta, p[k].theta)?;
-        Ok([(j, bj), (k, bk), (target, -1.0)])
-    };
-    let to_affine = |terms: &[(usize, f64); 3]| {
+    let to_affine = |terms: &Terms| {
         let mut a = Affine {
             coef: vec![0.0; n_contacts],
             constant: 0.0,
@@ -147,14 +228,11 @@ fn make_grasp(
         }
         a
     };
-    let d = form(h)?;
-    let e = form(i)?;
-    let mut wrenches = [j, k, h, i];
-    wrenches.sort_unstable();
+    let (d, e) = terms(sines, q)?;
     Ok(Grasp {
-        wrenches,
-        limited: [j, k],
-        infinite: [h, i],
+        wrenches: q.wrenches,
+        limited: q.limited,
+        infinite: q.infinite,
         delta: to_affine(&d),
         epsilon: to_affine(&e),
         delta_torques: d,
@@ -179,23 +257,38 @@ pub fn decompose_at_most(
     n_contacts: usize,
     max_grasps: usize,
 ) -> Result<Vec<Grasp>> {
+    let (quads, sines) = quads_at_most(primitives, n_contacts, max_grasps)?;
+    quads
+        .iter()
+        .map(|q| make_grasp(primitives, n_contacts, &sines, q))
+        .collect()
+}
+
+/// Steps 1–2 of [`decompose_at_most`]: the non-redundant grasps as [`Quad`]s, ascending by their
+/// wrench indices, and the sines they were classified with (for their δ, ε).
+pub(crate) fn quads_at_most(
+    primitives: &[Primitive],
+    n_contacts: usize,
+    max_grasps: usize,
+) -> Result<(Vec<Quad>, Sines)> {
     validate_primitives(primitives, n_contacts)?;
     let n = primitives.len();
+    let sines = Sines::new(primitives);
     let mut seen = BTreeSet::new();
     let mut found = Vec::new();
+    let mut infinite: Vec<(usize, ConePosition)> = Vec::with_capacity(n);
     for j in 0..n {
         for k in (j + 1)..n {
-            let (tj, tk) = (primitives[j].theta, primitives[k].theta);
-            if (tj - tk).sin().abs() <= crate::tolerances::PARALLEL {
+            let s_jk = sines.get(j, k);
+            if s_jk.abs() <= crate::tolerances::PARALLEL {
                 continue;
             }
             // Step 1: the wrenches with Infinite nominal ranges for this Limited pair.
-            let infinite: Vec<(usize, ConePosition)> = (0..n)
-                .filter(|&h| h != j && h != k)
-                .filter_map(|h| {
-                    nominal::cone_position(primitives[h].theta, tj, tk).map(|pos| (h, pos))
-                })
-                .collect();
+            infinite.clear();
+            infinite.extend((0..n).filter(|&h| h != j && h != k).filter_map(|h| {
+                nominal::cone_position_from_sines(sines.get(h, k), sines.get(j, h), s_jk)
+                    .map(|pos| (h, pos))
+            }));
             // Step 2.1: at most one: rejected (the loops below are empty).
             for (a, &(h, ph)) in infinite.iter().enumerate() {
                 for &(i, pi) in &infinite[a + 1..] {
@@ -209,19 +302,20 @@ pub fn decompose_at_most(
                         if found.len() == max_grasps {
                             return Err(too_many_grasps(max_grasps, n));
                         }
-                        found.push([j, k, h, i]);
+                        found.push(Quad {
+                            limited: [j, k],
+                            infinite: [h, i],
+                            wrenches: key,
+                        });
                     }
                 }
             }
         }
     }
     drop(seen);
-    let mut out = found
-        .into_iter()
-        .map(|[j, k, h, i]| make_grasp(primitives, n_contacts, j, k, h, i))
-        .collect::<Result<Vec<_>>>()?;
-    out.sort_by_key(|g| g.wrenches);
-    Ok(out)
+    // The keys are distinct, so the unstable sort is the order of `decompose`.
+    found.sort_unstable_by_key(|q| q.wrenches);
+    Ok((found, sines))
 }
 
 fn too_many_grasps(max_grasps: usize, n_primitives: usize) -> Error {

@@ -37,14 +37,20 @@
 use crate::cancel;
 use crate::error::{Error, Result};
 use crate::metrics::closure::cofactor_sign;
+use crate::regions::box_exact::{Quadbox, MAX_INVOLVED};
 use crate::regions::box_lp::{BoxSolver, Ctx, Objective};
-use crate::regions::decomposition::{self, Grasp};
+use crate::regions::decomposition::{self, Grasp, Local, Quad};
+use crate::regions::growth::grow;
 use crate::regions::problem::Scaled;
 pub use crate::regions::problem::{
     Branch, GraspRegions, RegionProblem, Regions, MAX_CONTACTS, MAX_GRASPS,
 };
 use rayon::prelude::*;
 use std::sync::atomic::AtomicBool;
+
+/// Below this many non-redundant grasps [`solve`] solves them on the calling thread: each takes
+/// about a microsecond, less than handing work to the thread pool.
+const PARALLEL_FROM: usize = 256;
 
 /// Stage one for one branch: the largest L and a box reaching it (involved contacts, in the
 /// order of [`Grasp::contacts`]), in the problem's unit. `Ok(None)` when the branch admits no
@@ -67,20 +73,11 @@ pub fn max_min_box_with(
     let scaled = Scaled::new(problem);
     let g = scaled.grasp(grasp);
     let ctx = Ctx::with_solver(&scaled.problem, &g, solver);
-    let floor = vec![None; ctx.contacts.len()];
+    let m = ctx.contacts().len();
+    let floor = [None; MAX_INVOLVED];
     Ok(ctx
-        .solve_box(branch, &floor, Objective::Common)?
-        .map(|(l, b)| scaled.boxes(&ctx.contacts, l, b)))
-}
-
-fn full_regions(problem: &RegionProblem, contacts: &[usize], boxes: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    let mut regions = problem.ranges.clone();
-    for (q, &c) in contacts.iter().enumerate() {
-        if let (Some(slot), Some(b)) = (regions.get_mut(c), boxes.get(q)) {
-            *slot = *b;
-        }
-    }
-    regions
+        .solve_box(branch, &floor[..m], Objective::Common)?
+        .map(|(l, b)| scaled.boxes(ctx.contacts(), l, b[..m].to_vec())))
 }
 
 /// The maximal independent regions of one non-redundant grasp: max L over both branches, then
@@ -97,78 +94,87 @@ pub fn solve_grasp_with(
     solver: BoxSolver,
 ) -> Result<Option<GraspRegions>> {
     let scaled = Scaled::new(problem);
-    Ok(
-        solve_grasp_in_unit(&scaled.problem, &scaled.grasp(grasp), solver)?
-            .map(|g| scaled.regions(grasp, g)),
-    )
+    let g = scaled.grasp(grasp);
+    let ctx = Ctx::with_solver(&scaled.problem, &g, solver);
+    let m = ctx.contacts().len();
+    Ok(best_box(&ctx, &grasp.wrenches)?.map(|(boxes, branch)| {
+        scaled.grasp_regions(
+            grasp.clone(),
+            grasp.labels(&problem.primitives),
+            ctx.contacts(),
+            &boxes[..m],
+            branch,
+        )
+    }))
 }
 
-/// [`solve_grasp`] on a problem already in the internal unit.
-fn solve_grasp_in_unit(
-    problem: &RegionProblem,
-    grasp: &Grasp,
-    solver: BoxSolver,
-) -> Result<Option<GraspRegions>> {
-    let ctx = Ctx::with_solver(problem, grasp, solver);
-    let floor = vec![None; ctx.contacts.len()];
-    let tol = crate::tolerances::REGION_LP * problem.scale();
-    let any_positive = (0..ctx.contacts.len()).any(|q| ctx.positive(q));
-    let mut candidates = Vec::new();
-    for branch in [Branch::DeltaPositive, Branch::DeltaNegative] {
-        // Fast path: whole edges inside the branch need no LP.
+/// One grasp's box (involved contacts, internal unit) and branch: max L over both branches,
+/// then the lexicographic growth ([`crate::regions::growth`]); `None` when no branch admits a
+/// force-closure box. `wrenches`: the grasp's four primitive wrenches, for the check of the
+/// box's centre.
+fn best_box(ctx: &Ctx<'_>, wrenches: &[usize; 4]) -> Result<Option<(Quadbox, Branch)>> {
+    let problem = ctx.problem;
+    let m = ctx.contacts().len();
+    let floor = [None; MAX_INVOLVED];
+    let tol = crate::tolerances::REGION_LP * ctx.scale;
+    let any_positive = (0..m).any(|q| ctx.positive(q));
+    let mut candidates: [Option<(f64, Branch, Quadbox)>; 2] = [None, None];
+    for (slot, branch) in candidates
+        .iter_mut()
+        .zip([Branch::DeltaPositive, Branch::DeltaNegative])
+    {
+        // Fast path: whole edges inside the branch need no solve.
         let stage1 = if ctx.surely_infeasible(branch) {
             None
         } else if ctx.whole_edges_fit(branch) {
-            let boxes: Vec<[f64; 2]> = ctx.contacts.iter().map(|&c| problem.ranges[c]).collect();
-            let l = (0..ctx.contacts.len())
+            let mut boxes = [[0.0; 2]; MAX_INVOLVED];
+            boxes[..m].copy_from_slice(ctx.ranges());
+            let l = (0..m)
                 .filter(|&q| ctx.positive(q))
-                .map(|q| boxes[q][1] - boxes[q][0])
+                .map(|q| ctx.full(q))
                 .fold(f64::INFINITY, f64::min);
             Some((if l.is_finite() { l } else { 0.0 }, boxes))
         } else {
-            ctx.solve_box(branch, &floor, Objective::Common)?
+            ctx.solve_box(branch, &floor[..m], Objective::Common)?
         };
         if let Some((l, boxes)) = stage1 {
             if l > tol || !any_positive {
-                candidates.push((l, branch, boxes));
+                *slot = Some((l, branch, boxes));
             }
         }
     }
     // A branch clearly shorter than the other is dropped; within `tol` both are grown and kept
     // in branch order, so that rounding noise in L does not pick the branch.
-    if let [(a, ..), (b, ..)] = candidates[..] {
+    if let [Some((a, ..)), Some((b, ..))] = candidates {
         if a - b > tol {
-            candidates.truncate(1);
+            candidates[1] = None;
         } else if b - a > tol {
-            candidates.remove(0);
+            candidates[0] = None;
         }
     }
-    let mut best: Option<(Vec<f64>, Vec<[f64; 2]>, Branch)> = None;
-    for (l, branch, start) in candidates {
-        let (mut levels, boxes) = ctx.grow(branch, l, start)?;
-        // The center of a box inside one branch is force-closure unless δ or ε vanishes on it.
-        let center: Vec<f64> = full_regions(problem, &ctx.contacts, &boxes)
-            .iter()
-            .map(|r| 0.5 * (r[0] + r[1]))
-            .collect();
-        let w: Vec<_> = grasp
-            .wrenches
-            .iter()
-            .filter_map(|&i| problem.primitives.get(i))
-            .map(|p| p.wrench(center[p.contact], 1.0))
-            .collect();
-        let Ok(w4) = <[_; 4]>::try_from(w) else {
-            continue;
-        };
-        if cofactor_sign(&w4) == 0 {
+    let mut best: Option<([f64; MAX_INVOLVED], Quadbox, Branch)> = None;
+    for (l, branch, start) in candidates.into_iter().flatten() {
+        let (mut levels, boxes) = grow(ctx, branch, l, start)?;
+        // The centre of a box inside one branch is force-closure unless δ or ε vanishes on it.
+        let mut w = [[0.0; 3]; 4];
+        for (slot, &i) in w.iter_mut().zip(wrenches) {
+            let Some(p) = problem.primitives.get(i) else {
+                return Ok(None);
+            };
+            let Some(q) = ctx.contacts().iter().position(|&c| c == p.contact) else {
+                return Ok(None);
+            };
+            *slot = p.wrench(0.5 * (boxes[q][0] + boxes[q][1]), 1.0);
+        }
+        if cofactor_sign(&w) == 0 {
             continue;
         }
-        levels.sort_by(f64::total_cmp);
+        levels[..m].sort_by(f64::total_cmp);
         let better = match &best {
             None => true,
-            Some((old, _, _)) => levels
+            Some((old, _, _)) => levels[..m]
                 .iter()
-                .zip(old)
+                .zip(&old[..m])
                 .find(|(a, b)| (*a - *b).abs() > tol)
                 .is_some_and(|(a, b)| a > b),
         };
@@ -176,26 +182,7 @@ fn solve_grasp_in_unit(
             best = Some((levels, boxes, branch));
         }
     }
-    let Some((_, boxes, branch)) = best else {
-        return Ok(None);
-    };
-    let min_length = (0..ctx.contacts.len())
-        .filter(|&q| ctx.positive(q))
-        .map(|q| boxes[q][1] - boxes[q][0])
-        .fold(f64::INFINITY, f64::min);
-    let min_length = if min_length.is_finite() {
-        min_length
-    } else {
-        0.0
-    };
-    Ok(Some(GraspRegions {
-        labels: grasp.labels(&problem.primitives),
-        regions: full_regions(problem, &ctx.contacts, &boxes),
-        contacts: ctx.contacts.clone(),
-        grasp: grasp.clone(),
-        min_length,
-        branch,
-    }))
+    Ok(best.map(|(_, boxes, branch)| (boxes, branch)))
 }
 
 /// Decompose (section 4) and solve every non-redundant grasp; rank by L (section 4, last
@@ -216,41 +203,85 @@ pub fn solve_cancellable(problem: &RegionProblem, cancel: &AtomicBool) -> Result
     solve_inner(problem, cancel, BoxSolver::default())
 }
 
+/// One grasp's outcome in [`solve`]: `Err(())` when its LPs could not be solved.
+type Outcome = std::result::Result<Option<GraspRegions>, ()>;
+
 fn solve_inner(problem: &RegionProblem, cancel: &AtomicBool, solver: BoxSolver) -> Result<Regions> {
     // The decomposition depends on the force directions only; δ, ε are mapped to the internal
-    // unit per grasp.
-    let grasps =
-        decomposition::decompose_at_most(&problem.primitives, problem.ranges.len(), MAX_GRASPS)?;
+    // unit per grasp, and a grasp's full δ, ε and labels are built only if it has a box.
+    let n = problem.ranges.len();
+    let (quads, sines) = decomposition::quads_at_most(&problem.primitives, n, MAX_GRASPS)?;
     cancel::check(cancel)?;
     let scaled = Scaled::new(problem);
-    // Each non-redundant grasp is its own set of LPs (section 4): solve them in parallel.
-    // A grasp whose LPs the solver cannot solve is counted in `unsolved`, not an error.
-    let per_grasp: Vec<std::result::Result<Option<GraspRegions>, ()>> = grasps
-        .par_iter()
-        .map(|g| {
-            cancel::check(cancel)?;
-            match solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g), solver) {
-                Ok(r) => Ok(Ok(r.map(|r| scaled.regions(g, r)))),
-                Err(Error::Solver(_)) => Ok(Err(())),
-                Err(e) => Err(e),
+    let scale = scaled.problem.scale();
+    let labels: Vec<String> = problem.primitives.iter().map(|p| p.label()).collect();
+    let one = |q: &Quad| -> Result<Outcome> {
+        cancel::check(cancel)?;
+        let (contacts, d, e) = decomposition::local(&problem.primitives, &sines, q)?;
+        // Only the constants (from τ_t) carry the unit (`Scaled::grasp`).
+        let in_unit = |l: Local| Local {
+            constant: l.constant / scaled.unit,
+            ..l
+        };
+        let ctx = Ctx::from_local(
+            &scaled.problem,
+            solver,
+            contacts,
+            &in_unit(d),
+            &in_unit(e),
+            scale,
+        );
+        match best_box(&ctx, &q.wrenches) {
+            Ok(Some((boxes, branch))) => {
+                let grasp = decomposition::make_grasp(&problem.primitives, n, &sines, q)?;
+                let labels = q.wrenches.iter().map(|&w| labels[w].clone()).collect();
+                let m = ctx.contacts().len();
+                Ok(Ok(Some(scaled.grasp_regions(
+                    grasp,
+                    labels,
+                    ctx.contacts(),
+                    &boxes[..m],
+                    branch,
+                ))))
             }
-        })
-        .collect::<Result<_>>()?;
+            Ok(None) => Ok(Ok(None)),
+            // A grasp whose LPs the solver cannot solve is counted in `unsolved`, not an error.
+            Err(Error::Solver(_)) => Ok(Err(())),
+            Err(e) => Err(e),
+        }
+    };
+    // Each non-redundant grasp is its own problem (section 4): many are solved in parallel.
+    let per_grasp: Vec<Outcome> = if quads.len() < PARALLEL_FROM {
+        quads.iter().map(one).collect::<Result<_>>()?
+    } else {
+        quads.par_iter().map(one).collect::<Result<_>>()?
+    };
     let unsolved = per_grasp.iter().filter(|r| r.is_err()).count();
-    let per_grasp: Vec<Option<GraspRegions>> = per_grasp.into_iter().flatten().collect();
-    let mut solved: Vec<GraspRegions> = per_grasp.into_iter().flatten().collect();
-    solved.sort_by(|a, b| b.min_length.total_cmp(&a.min_length));
-    let reason = if grasps.is_empty() {
+    let solved: Vec<GraspRegions> = per_grasp.into_iter().flatten().flatten().collect();
+    // By L descending, ties in decomposition order (a stable sort of the keys; each answer is
+    // moved once).
+    let mut order: Vec<(f64, usize)> = solved
+        .iter()
+        .enumerate()
+        .map(|(i, g)| (g.min_length, i))
+        .collect();
+    order.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let mut slots: Vec<Option<GraspRegions>> = solved.into_iter().map(Some).collect();
+    let solved: Vec<GraspRegions> = order
+        .iter()
+        .filter_map(|&(_, i)| slots.get_mut(i).and_then(Option::take))
+        .collect();
+    let reason = if quads.is_empty() {
         Some("no four primitive wrenches of these contacts positively span the force plane, so no non-redundant grasp exists (the edges' normals, with friction cones, all lie in one half-plane or are otherwise degenerate)".to_string())
     } else if solved.is_empty() && unsolved > 0 {
         Some(format!(
             "no force-closure box found; the LP solver failed on {unsolved} of the {} non-redundant grasps",
-            grasps.len()
+            quads.len()
         ))
     } else if solved.is_empty() {
         Some(format!(
             "none of the {} non-redundant grasps admits force closure with the fingers on these edges",
-            grasps.len()
+            quads.len()
         ))
     } else {
         None

@@ -31,8 +31,8 @@ pub fn milp_max_min_length(
 /// [`milp_max_min_length`] on a problem already in the internal unit.
 fn milp_in_unit(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<(f64, Vec<[f64; 2]>)>> {
     let ctx = Ctx::new(problem, grasp);
-    let m = ctx.contacts.len();
-    let ranges: Vec<[f64; 2]> = ctx.contacts.iter().map(|&c| problem.ranges[c]).collect();
+    let m = ctx.contacts().len();
+    let ranges: Vec<[f64; 2]> = ctx.ranges().to_vec();
     let bound = |r: &Row| {
         r.constant.abs()
             + r.coef

@@ -6,7 +6,8 @@
 //! * [`decomposition`] — the non-redundant grasps of an N-contact grasp (section 4);
 //! * [`problem`] — region problems, their answers and the internal unit (scale invariance);
 //! * [`box_exact`] — the box of one grasp in closed form, the default (Proposition 2, eq. 23);
-//! * [`box_lp`] — the box of one grasp as two exact LPs (the cross-check), and the growth;
+//! * [`box_lp`] — the box of one grasp as two exact LPs (the cross-check);
+//! * `growth` — the lexicographic growth of the regions after L;
 //! * [`milp`] — the paper's big-M formulation (eq. 24–29), the cross-check;
 //! * [`independent`] — the maximal independent regions of every grasp, ranked (section 3.4);
 //! * [`reachable`] — the regions held to the parts of the edges a finger can reach.
@@ -16,6 +17,7 @@ pub mod box_lp;
 pub mod condition;
 pub mod decomposition;
 pub mod friction;
+pub(crate) mod growth;
 pub mod independent;
 pub mod milp;
 pub mod nominal;

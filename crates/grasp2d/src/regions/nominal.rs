@@ -33,14 +33,29 @@ pub fn beta(theta_i: f64, theta_j: f64, theta_k: f64) -> Result<[f64; 2]> {
     finite("theta_i", theta_i)?;
     finite("theta_j", theta_j)?;
     finite("theta_k", theta_k)?;
-    let s = (theta_j - theta_k).sin();
-    if s.abs() <= PARALLEL_TOL {
-        return Err(Error::invalid(
+    beta_from_sines(
+        (theta_i - theta_k).sin(),
+        (theta_j - theta_i).sin(),
+        (theta_j - theta_k).sin(),
+    )
+    .map_err(|_| {
+        Error::invalid(
             "theta_k",
             format!("forces j ({theta_j}) and k ({theta_k}) are parallel: eq. 12-13 are undefined"),
+        )
+    })
+}
+
+/// [`beta`] from the sines sin(θ_i − θ_k), sin(θ_j − θ_i) and sin(θ_j − θ_k) (the
+/// decomposition computes each sine of a pair of directions once); the same arithmetic.
+pub(crate) fn beta_from_sines(s_ik: f64, s_ji: f64, s_jk: f64) -> Result<[f64; 2]> {
+    if s_jk.abs() <= PARALLEL_TOL {
+        return Err(Error::invalid(
+            "theta_k",
+            "forces j and k are parallel: eq. 12-13 are undefined",
         ));
     }
-    Ok([(theta_i - theta_k).sin() / s, (theta_j - theta_i).sin() / s])
+    Ok([s_ik / s_jk, s_ji / s_jk])
 }
 
 /// Where f_h lies with respect to the closed cone spanned by −f_j and −f_k.
@@ -60,14 +75,23 @@ pub enum ConePosition {
 /// β_{k,i_m} ≤ 0" and, read the other way, the test of section 3.2 / Fig. 2 that f_h "lies
 /// between the negated other two".
 pub fn cone_position(theta_h: f64, theta_j: f64, theta_k: f64) -> Option<ConePosition> {
-    let s = (theta_j - theta_k).sin();
+    cone_position_from_sines(
+        (theta_h - theta_k).sin(),
+        (theta_j - theta_h).sin(),
+        (theta_j - theta_k).sin(),
+    )
+}
+
+/// [`cone_position`] from the sines sin(θ_h − θ_k), sin(θ_j − θ_h) and sin(θ_j − θ_k); the same
+/// arithmetic.
+pub(crate) fn cone_position_from_sines(s_hk: f64, s_jh: f64, s: f64) -> Option<ConePosition> {
     if !s.is_finite() || s.abs() <= PARALLEL_TOL {
         return None;
     }
     let sign = s.signum();
     // β_j·|s| and β_k·|s|: same signs as β_j, β_k.
-    let a = (theta_h - theta_k).sin() * sign;
-    let b = (theta_j - theta_h).sin() * sign;
+    let a = s_hk * sign;
+    let b = s_jh * sign;
     if !(a.is_finite() && b.is_finite()) || a > CONE_TOL || b > CONE_TOL {
         return None;
     }

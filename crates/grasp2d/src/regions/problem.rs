@@ -302,30 +302,39 @@ impl<'a> Scaled<'a> {
         (l * self.unit, boxes)
     }
 
-    /// One grasp's regions back in the original unit; L is recomputed from the mapped regions
-    /// so that it is exactly the shortest of them.
-    pub(crate) fn regions(&self, grasp: &Grasp, g: GraspRegions) -> GraspRegions {
-        let regions: Vec<[f64; 2]> = g
-            .regions
-            .iter()
-            .enumerate()
-            .map(|(c, &r)| self.interval(c, r))
-            .collect();
-        let min_length = g
-            .contacts
+    /// One grasp's answer in the original unit from its box over the involved `contacts`
+    /// (solved in the internal unit): every other contact gets its whole edge, and L is the
+    /// shortest of the mapped regions of positive edge length, so that it is exactly one of them.
+    pub(crate) fn grasp_regions(
+        &self,
+        grasp: Grasp,
+        labels: Vec<String>,
+        contacts: &[usize],
+        boxes: &[[f64; 2]],
+        branch: Branch,
+    ) -> GraspRegions {
+        let mut regions = self.original.ranges.clone();
+        for (&c, &b) in contacts.iter().zip(boxes) {
+            if let Some(slot) = regions.get_mut(c) {
+                *slot = self.interval(c, b);
+            }
+        }
+        let min_length = contacts
             .iter()
             .filter(|&&c| self.original.length(c) > 0.0)
             .filter_map(|&c| regions.get(c).map(|r| r[1] - r[0]))
             .fold(f64::INFINITY, f64::min);
         GraspRegions {
-            grasp: grasp.clone(),
+            grasp,
+            labels,
+            contacts: contacts.to_vec(),
             min_length: if min_length.is_finite() {
                 min_length
             } else {
                 0.0
             },
             regions,
-            ..g
+            branch,
         }
     }
 }
