@@ -7,7 +7,9 @@
 //!   solve"), the earlier two exact LPs per grasp (`BoxSolver::Lp`, microlp) and the paper's
 //!   big-M MILP (eq. 24–29, microlp's branch and bound) on the same grasps: stage one (max L),
 //!   since the MILP has no growth step; and the whole `solve` by both box solvers. The table of
-//!   ratios, with the machine, is printed to stderr (`ratios`).
+//!   ratios, with the machine, is printed to stderr (`ratios`): each time is the fastest of five
+//!   interleaved rounds (every method once per round), so that other jobs on a shared machine
+//!   slow neither side of a ratio alone.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use grasp2d::examples::{REGIONS_CONTACTS, REGIONS_MU};
@@ -122,6 +124,26 @@ fn time<T>(min_s: f64, mut f: impl FnMut() -> T) -> (f64, T) {
     (t0.elapsed().as_secs_f64() / f64::from(reps), out)
 }
 
+/// Rounds of [`time`] per method, interleaved (every method once per round), the fastest
+/// round kept: on a machine shared with other jobs a round slowed by them does not count, and
+/// both sides of a ratio see the same conditions.
+const ROUNDS: usize = 5;
+
+/// The fastest of [`ROUNDS`] interleaved rounds of each closure (seconds per call), and the
+/// value of its last call.
+fn time_rounds<T>(min_s: f64, fs: &mut [&mut dyn FnMut() -> T]) -> Vec<(f64, T)> {
+    let mut best: Vec<Option<(f64, T)>> = fs.iter().map(|_| None).collect();
+    for _ in 0..ROUNDS {
+        for (f, slot) in fs.iter_mut().zip(best.iter_mut()) {
+            let (t, v) = time(min_s, &mut **f);
+            if slot.as_ref().is_none_or(|(b, _)| t < *b) {
+                *slot = Some((t, v));
+            }
+        }
+    }
+    best.into_iter().flatten().collect()
+}
+
 fn machine() -> String {
     let cpu = std::fs::read_to_string("/proc/cpuinfo")
         .ok()
@@ -167,11 +189,21 @@ fn ratios() {
     ] {
         let n = p.ranges().len();
         let grasps = decompose(p.primitives(), n).expect("decompose");
-        let (t_cf, l_cf) = time(0.5, || stage_one(&p, &grasps, BoxSolver::Exact));
-        let (t_lp, l_lp) = time(0.5, || stage_one(&p, &grasps, BoxSolver::Lp));
-        let (t_milp, l_milp) = time(0.5, || milp(&p, &grasps));
-        let (s_cf, r_cf) = time(0.5, || solve_with(&p, BoxSolver::Exact).expect("solve"));
-        let (s_lp, r_lp) = time(0.5, || solve_with(&p, BoxSolver::Lp).expect("solve"));
+        let mut stage = [
+            &mut || stage_one(&p, &grasps, BoxSolver::Exact),
+            &mut || stage_one(&p, &grasps, BoxSolver::Lp),
+            &mut || milp(&p, &grasps),
+        ] as [&mut dyn FnMut() -> f64; 3];
+        let t = time_rounds(0.1, &mut stage);
+        let ((t_cf, l_cf), (t_lp, l_lp), (t_milp, l_milp)) = (t[0], t[1], t[2]);
+        let mut whole = [
+            &mut || solve_with(&p, BoxSolver::Exact).expect("solve"),
+            &mut || solve_with(&p, BoxSolver::Lp).expect("solve"),
+        ] as [&mut dyn FnMut() -> grasp2d::regions::Regions; 2];
+        let mut w = time_rounds(0.1, &mut whole).into_iter();
+        let (Some((s_cf, r_cf)), Some((s_lp, r_lp))) = (w.next(), w.next()) else {
+            return;
+        };
         let best = |r: &grasp2d::regions::Regions| r.best.as_ref().map_or(0.0, |b| b.min_length);
         eprintln!(
             "{name:<6} {:>6} | {:>12.1} {:>12.1} {:>12.1} | {:>9.0} {:>9.1} | {:>12.1} {:>12.1} {:>9.1} {:>11.0}",

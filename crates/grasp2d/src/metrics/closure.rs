@@ -65,6 +65,57 @@ pub fn cofactor_sign(w: &[Wrench; 4]) -> i8 {
     }
 }
 
+/// [`cofactor_sign`], the same answer for every input, with a floating-point filter first:
+/// each cofactor is evaluated in plain f64 and its sign accepted when it clears a bound on
+/// the rounding of that evaluation and on the perturbation of [`cofactor_sign`]'s grid;
+/// only a cofactor within the bound (a configuration on or within rounding of ∂P₁) goes to
+/// the exact predicate. Used where many boxes' centres are checked (paper 001's regions).
+///
+/// *Why the signs agree.* Let M be the largest |coordinate| and 2^e ≤ M < 2^{e+1}. For
+/// det(a, b, c) = a₀(b₁c₂ − b₂c₁) − a₁(b₀c₂ − b₂c₀) + a₂(b₀c₁ − b₁c₀) evaluated in floating
+/// point, each of the six products carries at most five roundings, so the computed value is
+/// within (5u + O(u²))·P of the exact one, u = 2⁻⁵³ and P the same sum with every factor in
+/// absolute value; 10⁻¹⁴·P bounds it (underflow adds at most 2⁻¹⁰⁷⁴ per operation: 10⁻²⁹⁰).
+/// [`cofactor_sign`] decides the exact sign of the determinant of the wrenches scaled by 2^−e
+/// (exact) and rounded to multiples of 2⁻²⁵¹·2 (each coordinate moves by at most
+/// η = 2⁻²⁵¹); the determinant is trilinear with scaled coordinates below 2, so it moves by
+/// less than 6·13η, which is below 10⁻⁷⁰·M³ in the input's units. A computed value beyond
+/// the sum of both bounds therefore has the sign of the exact determinant of the input and of
+/// the snapped one alike.
+pub fn cofactor_sign_filtered(w: &[Wrench; 4]) -> i8 {
+    let max_abs = w.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+    // Non-finite, all zero, or so large or small that the bounds' products leave the normal
+    // range: the exact path decides.
+    if !(1e-50..=1e50).contains(&max_abs) {
+        return cofactor_sign(w);
+    }
+    let det_and_bound = |a: Wrench, b: Wrench, c: Wrench| {
+        let d = det3(a, b, c);
+        let p = a[0].abs() * ((b[1] * c[2]).abs() + (b[2] * c[1]).abs())
+            + a[1].abs() * ((b[0] * c[2]).abs() + (b[2] * c[0]).abs())
+            + a[2].abs() * ((b[0] * c[1]).abs() + (b[1] * c[0]).abs());
+        (d, 1e-14 * p + 1e-70 * max_abs * max_abs * max_abs + 1e-290)
+    };
+    let c = [
+        det_and_bound(w[1], w[2], w[3]),
+        det_and_bound(w[0], w[2], w[3]),
+        det_and_bound(w[0], w[1], w[3]),
+        det_and_bound(w[0], w[1], w[2]),
+    ];
+    if c.iter().any(|&(d, bound)| d.abs() <= bound) {
+        return cofactor_sign(w);
+    }
+    // c_m = (−1)^m det(ω without ω_m), as in [`cofactors`].
+    let signs = [c[0].0 > 0.0, c[1].0 < 0.0, c[2].0 > 0.0, c[3].0 < 0.0];
+    if signs.iter().all(|&s| s) {
+        1
+    } else if signs.iter().all(|&s| !s) {
+        -1
+    } else {
+        0
+    }
+}
+
 /// Cofactor test for four wrenches; errors on non-finite components.
 pub fn is_force_closure_4(w: &[Wrench; 4]) -> Result<bool> {
     for (i, x) in w.iter().enumerate() {
@@ -210,6 +261,45 @@ mod tests {
     use super::*;
     use crate::geometry::wrench::wrench;
     use std::f64::consts::{FRAC_PI_2, PI};
+
+    #[test]
+    fn the_filter_gives_the_exact_sign() {
+        let mut rng = crate::test_rng::Rng::new(11);
+        let (mut closure, mut not) = (0, 0);
+        for case in 0..20_000 {
+            let th: [f64; 4] = std::array::from_fn(|_| rng.range(0.0, std::f64::consts::TAU));
+            let mut tau: [f64; 4] = std::array::from_fn(|_| rng.range(-2.0, 2.0));
+            let scale = [1.0, 1e-9, 1e9, 1e-60, 1e60][case % 5];
+            if case % 3 == 0 {
+                // The fourth torque within rounding of the boundary δ = 0 of its three others:
+                // det(ω₀, ω₁, ω₃) = 0 solved for τ₃, then nudged by a few ulps.
+                let w = |m: usize, t: f64| wrench(th[m], t, 1.0);
+                let f = |t: f64| det3(w(0, tau[0]), w(1, tau[1]), w(3, t));
+                let (f0, f1) = (f(0.0), f(1.0));
+                if f1 != f0 {
+                    tau[3] = -f0 / (f1 - f0) * (1.0 + (case % 7) as f64 * f64::EPSILON);
+                }
+            }
+            let w: [Wrench; 4] = std::array::from_fn(|m| {
+                let [x, y, z] = wrench(th[m], tau[m], 1.0);
+                [x * scale, y * scale, z * scale]
+            });
+            let (a, b) = (cofactor_sign_filtered(&w), cofactor_sign(&w));
+            assert_eq!(a, b, "{w:?}");
+            if a != 0 {
+                closure += 1;
+            } else {
+                not += 1;
+            }
+        }
+        assert!(closure > 1000 && not > 1000, "{closure} {not}");
+        // Non-finite and zero input as the exact test.
+        let z = [[0.0; 3]; 4];
+        assert_eq!(cofactor_sign_filtered(&z), 0);
+        let mut n = z;
+        n[0][2] = f64::NAN;
+        assert_eq!(cofactor_sign_filtered(&n), 0);
+    }
 
     #[test]
     fn cofactors_give_a_null_vector() {

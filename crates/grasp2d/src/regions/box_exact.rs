@@ -46,6 +46,59 @@ pub(crate) const MAX_INVOLVED: usize = 4;
 /// unused.
 pub(crate) type Quadbox = [[f64; 2]; MAX_INVOLVED];
 
+/// The parts of Φ(t, λ) (module docs) that depend on the coefficients only, for the λ that
+/// decide it (0, 1 and the breaks): λk₁ + (1 − λ)k₂ and, per contact, g_q(λ) = λc₁q + (1 − λ)c₂q
+/// and h_q(λ) = λ·min(0, c₁q) + (1 − λ)·min(0, c₂q). Built once per grasp and branch; every
+/// question the growth asks of that branch reuses it.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Phi {
+    count: usize,
+    base: [f64; MAX_INVOLVED + 2],
+    g: [[f64; MAX_INVOLVED]; MAX_INVOLVED + 2],
+    h: [[f64; MAX_INVOLVED]; MAX_INVOLVED + 2],
+}
+
+impl Phi {
+    /// The table of the rows `f` over `m` ≤ [`MAX_INVOLVED`] contacts (more are ignored).
+    pub(crate) fn new(f: &Branchrows<'_>, m: usize) -> Self {
+        let m = m.min(MAX_INVOLVED);
+        let mut c1 = [0.0; MAX_INVOLVED];
+        let mut c2 = [0.0; MAX_INVOLVED];
+        for q in 0..m {
+            c1[q] = f.coef(0, q);
+            c2[q] = f.coef(1, q);
+        }
+        let (k1, k2) = (f.constant(0), f.constant(1));
+        let mut lambdas = [0.0; MAX_INVOLVED + 2];
+        let mut count = 2;
+        lambdas[1] = 1.0;
+        for q in 0..m {
+            let d = c2[q] - c1[q];
+            if d != 0.0 {
+                let l = c2[q] / d;
+                if l > 0.0 && l < 1.0 {
+                    lambdas[count] = l;
+                    count += 1;
+                }
+            }
+        }
+        let mut phi = Phi {
+            count,
+            base: [0.0; MAX_INVOLVED + 2],
+            g: [[0.0; MAX_INVOLVED]; MAX_INVOLVED + 2],
+            h: [[0.0; MAX_INVOLVED]; MAX_INVOLVED + 2],
+        };
+        for (i, &l) in lambdas[..count].iter().enumerate() {
+            phi.base[i] = l * k1 + (1.0 - l) * k2;
+            for q in 0..m {
+                phi.g[i][q] = l * c1[q] + (1.0 - l) * c2[q];
+                phi.h[i][q] = l * c1[q].min(0.0) + (1.0 - l) * c2[q].min(0.0);
+            }
+        }
+        phi
+    }
+}
+
 /// The largest common length t ∈ [0, `t_max`] of the contacts with `len[q] = None` (the others
 /// have length `len[q]`) such that a box of those lengths inside `ranges` satisfies both rows at
 /// every vertex, and one such box. `None` when no box exists (some Φ(0, λ) is clearly negative,
@@ -57,16 +110,16 @@ pub(crate) fn max_common(
     len: &[Option<f64>],
     t_max: f64,
 ) -> Option<(f64, Quadbox)> {
-    let (t, lengths) = max_t(f, ranges, len, t_max)?;
+    let (t, lengths) = max_t(&Phi::new(f, ranges.len()), ranges, len, t_max)?;
     Some((t, positions(f, ranges, &lengths[..ranges.len()])))
 }
 
 /// [`max_common`]'s t and the lengths of the box reaching it (t for the free contacts, the
 /// held length, at most its edge, for the others), without placing the box: the growth asks
-/// many such questions and needs a box only for some (`positions`). At most
-/// [`MAX_INVOLVED`] contacts (`None` beyond).
+/// many such questions and needs a box only for some (`positions`). `phi`: the rows' table
+/// ([`Phi::new`]). At most [`MAX_INVOLVED`] contacts (`None` beyond).
 pub(crate) fn max_t(
-    f: &Branchrows<'_>,
+    phi: &Phi,
     ranges: &[[f64; 2]],
     len: &[Option<f64>],
     t_max: f64,
@@ -84,21 +137,14 @@ pub(crate) fn max_t(
             held[q] = Some(v.min(r[1] - r[0]));
         }
     }
-    let mut c1 = [0.0; MAX_INVOLVED];
-    let mut c2 = [0.0; MAX_INVOLVED];
-    for q in 0..m {
-        c1[q] = f.coef(0, q);
-        c2[q] = f.coef(1, q);
-    }
-    let (k1, k2) = (f.constant(0), f.constant(1));
-    // Φ(t, λ) = A + B·t (module docs), with its magnitude for the rounding margin.
-    let phi = |l: f64| {
-        let mut a = l * k1 + (1.0 - l) * k2;
+    let mut t = t_max.max(0.0);
+    for i in 0..phi.count {
+        // Φ(t, λ) = A + B·t (module docs), with its magnitude for the rounding margin.
+        let mut a = phi.base[i];
         let mut b = 0.0;
         let mut mag = a.abs();
         for (q, r) in ranges.iter().enumerate() {
-            let g = l * c1[q] + (1.0 - l) * c2[q];
-            let h = l * c1[q].min(0.0) + (1.0 - l) * c2[q].min(0.0);
+            let (g, h) = (phi.g[i][q], phi.h[i][q]);
             match held[q] {
                 Some(v) => {
                     let term = if g > 0.0 { g * (r[1] - v) } else { g * r[0] } + h * v;
@@ -118,24 +164,6 @@ pub(crate) fn max_t(
                 }
             }
         }
-        (a, b, mag)
-    };
-    let mut lambdas = [0.0; MAX_INVOLVED + 2];
-    let mut count = 2;
-    lambdas[1] = 1.0;
-    for q in 0..m {
-        let d = c2[q] - c1[q];
-        if d != 0.0 {
-            let l = c2[q] / d;
-            if l > 0.0 && l < 1.0 {
-                lambdas[count] = l;
-                count += 1;
-            }
-        }
-    }
-    let mut t = t_max.max(0.0);
-    for &l in &lambdas[..count] {
-        let (a, b, mag) = phi(l);
         if a < -NOISE * (1.0 + mag) {
             return None;
         }
@@ -148,6 +176,86 @@ pub(crate) fn max_t(
         lengths[q] = held[q].unwrap_or(t);
     }
     Some((t, lengths))
+}
+
+/// [`max_t`] asked once for each contact q in `free` with q alone free (its t bounded by its
+/// edge) and every other contact held at `len` (all `Some`): entry q of the result is that
+/// question's t. One pass over the λ shared by every question, each question's Φ(·, λ) summed
+/// term by term in the same order as [`max_t`] sums it, so every answer is bit for bit
+/// [`max_t`]'s.
+pub(crate) fn max_each(
+    phi: &Phi,
+    ranges: &[[f64; 2]],
+    len: &[Option<f64>],
+    free: &[usize],
+) -> [Option<f64>; MAX_INVOLVED] {
+    let mut out = [None; MAX_INVOLVED];
+    let m = ranges.len();
+    if m > MAX_INVOLVED || len.len() < m {
+        return out;
+    }
+    // Held lengths, and the contacts whose held length exceeds its edge (a question holding
+    // one of them has no box).
+    let mut held = [0.0; MAX_INVOLVED];
+    let mut too_long = [false; MAX_INVOLVED];
+    for (q, r) in ranges.iter().enumerate() {
+        let v = len[q].unwrap_or(0.0);
+        too_long[q] = v > r[1] - r[0] + NOISE * (1.0 + r[1].abs() + r[0].abs());
+        held[q] = v.min(r[1] - r[0]);
+    }
+    let mut alive = [false; MAX_INVOLVED];
+    let mut t = [0.0; MAX_INVOLVED];
+    for &q in free.iter().filter(|&&q| q < m) {
+        alive[q] = !(0..m).any(|r| r != q && too_long[r]);
+        t[q] = (ranges[q][1] - ranges[q][0]).max(0.0);
+    }
+    for i in 0..phi.count {
+        if !alive.iter().any(|&x| x) {
+            break;
+        }
+        // Each contact's term held, and free (intercept, slope).
+        let mut held_term = [0.0; MAX_INVOLVED];
+        let mut free_a = [0.0; MAX_INVOLVED];
+        let mut free_b = [0.0; MAX_INVOLVED];
+        for (q, r) in ranges.iter().enumerate() {
+            let (g, h) = (phi.g[i][q], phi.h[i][q]);
+            let v = held[q];
+            held_term[q] = if g > 0.0 { g * (r[1] - v) } else { g * r[0] } + h * v;
+            if g > 0.0 {
+                free_a[q] = g * r[1];
+                free_b[q] = h - g;
+            } else {
+                free_a[q] = g * r[0];
+                free_b[q] = h;
+            }
+        }
+        // Question q's sums, in [`max_t`]'s order: the held terms before q (a running prefix
+        // shared by all questions), q's free term, then the held terms after q.
+        let (mut pre_a, mut pre_mag) = (phi.base[i], phi.base[i].abs());
+        for q in 0..m {
+            if alive[q] {
+                let (mut a, mut mag) = (pre_a + free_a[q], pre_mag + free_a[q].abs());
+                for r in q + 1..m {
+                    a += held_term[r];
+                    mag += held_term[r].abs();
+                }
+                let b = 0.0 + free_b[q];
+                if a < -NOISE * (1.0 + mag) {
+                    alive[q] = false;
+                } else if a + b * t[q] < 0.0 && b < 0.0 {
+                    t[q] = (-a / b).max(0.0);
+                }
+            }
+            pre_a += held_term[q];
+            pre_mag += held_term[q].abs();
+        }
+    }
+    for q in 0..m {
+        if alive[q] {
+            out[q] = Some(t[q]);
+        }
+    }
+    out
 }
 
 /// A box of the given `lengths` maximising f₁'s minimum subject to f₂'s minimum ≥ 0 (a fractional

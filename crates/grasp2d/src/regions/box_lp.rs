@@ -13,7 +13,9 @@
 //! lexicographically (max-min fairness, `Ctx::grow`).
 
 use crate::error::{Error, Result};
-use crate::regions::box_exact::{max_t, positions, Branchrows, Quadbox, MAX_INVOLVED};
+use crate::regions::box_exact::{
+    max_each, max_t, positions, Branchrows, Phi, Quadbox, MAX_INVOLVED,
+};
 use crate::regions::decomposition::{Grasp, Local};
 use crate::regions::problem::Branch;
 use crate::regions::problem::RegionProblem;
@@ -88,6 +90,8 @@ pub(crate) struct Ctx<'a> {
     pub(crate) epsilon: Row,
     /// `problem.scale()`, for the tolerances.
     pub(crate) scale: f64,
+    /// The closed form's tables of the two branches ([`Branch::DeltaPositive`] first).
+    phi: [Phi; 2],
 }
 
 impl<'a> Ctx<'a> {
@@ -139,15 +143,27 @@ impl<'a> Ctx<'a> {
         for (r, &c) in ranges.iter_mut().zip(&contacts[..m]) {
             *r = problem.ranges.get(c).copied().unwrap_or([0.0, 0.0]);
         }
+        let (delta, epsilon) = (row(delta), row(epsilon));
+        let table = |branch: Branch| {
+            let (sd, se) = signs(branch);
+            let rows = Branchrows {
+                coefs: [&delta.coef[..m], &epsilon.coef[..m]],
+                constants: [delta.constant, epsilon.constant],
+                signs: [sd, se],
+            };
+            Phi::new(&rows, m)
+        };
+        let phi = [table(Branch::DeltaPositive), table(Branch::DeltaNegative)];
         Ctx {
             problem,
             solver,
             contacts,
             m,
             ranges,
-            delta: row(delta),
-            epsilon: row(epsilon),
+            delta,
+            epsilon,
             scale,
+            phi,
         }
     }
 
@@ -168,6 +184,13 @@ impl<'a> Ctx<'a> {
 
     pub(crate) fn positive(&self, q: usize) -> bool {
         self.full(q) > 0.0
+    }
+
+    fn phi(&self, branch: Branch) -> &Phi {
+        match branch {
+            Branch::DeltaPositive => &self.phi[0],
+            Branch::DeltaNegative => &self.phi[1],
+        }
     }
 
     fn branchrows(&self, branch: Branch) -> Branchrows<'_> {
@@ -224,38 +247,88 @@ impl<'a> Ctx<'a> {
         floor: &[Option<f64>],
         objective: Objective,
     ) -> Result<Option<(f64, Quadbox)>> {
+        Ok(self
+            .solve_placed(branch, floor, objective)?
+            .map(|(t, placed)| (t, self.place(branch, &placed))))
+    }
+
+    /// [`Ctx::solve_box`] with the box left unplaced by the closed form ([`Placed::Lengths`]):
+    /// the growth replaces most boxes it finds by later ones and places only the last.
+    pub(crate) fn solve_placed(
+        &self,
+        branch: Branch,
+        floor: &[Option<f64>],
+        objective: Objective,
+    ) -> Result<Option<(f64, Placed)>> {
         match (self.solver, objective) {
-            (BoxSolver::Lp, _) | (_, Objective::Sum(_)) => {
-                self.solve_box_lp(branch, floor, objective)
-            }
-            (BoxSolver::Exact, _) => {
-                Ok(self
-                    .solve_box_exact(branch, floor, objective)
-                    .map(|(t, lengths)| {
-                        let rows = self.branchrows(branch);
-                        (t, positions(&rows, self.ranges(), &lengths[..self.m]))
-                    }))
+            (BoxSolver::Lp, _) | (_, Objective::Sum(_)) => Ok(self
+                .solve_box_lp(branch, floor, objective)?
+                .map(|(t, b)| (t, Placed::Box(b)))),
+            (BoxSolver::Exact, _) => Ok(self
+                .solve_box_exact(branch, floor, objective)
+                .map(|(t, lengths)| (t, Placed::Lengths(lengths)))),
+        }
+    }
+
+    /// The box of a [`Placed`] (the closed form's knapsack, `box_exact::positions`, for lengths).
+    pub(crate) fn place(&self, branch: Branch, placed: &Placed) -> Quadbox {
+        match placed {
+            Placed::Box(b) => *b,
+            Placed::Lengths(lengths) => {
+                positions(&self.branchrows(branch), self.ranges(), &lengths[..self.m])
             }
         }
     }
 
-    /// The largest length of involved contact `q` with the others held at `floor`
-    /// ([`Objective::Length`]); the closed form places no box (the growth needs only the
-    /// length).
-    pub(crate) fn max_length(
+    /// The largest length of each contact in `free` with every other held at `floor`
+    /// ([`Objective::Length`], one question per contact; the result's entry q answers for
+    /// contact q, `None` when infeasible). The closed form answers all of them in one pass over
+    /// the λ of `box_exact` (`max_each`) and places no box.
+    pub(crate) fn max_lengths(
         &self,
         branch: Branch,
         floor: &[Option<f64>],
-        q: usize,
-    ) -> Result<Option<f64>> {
-        match self.solver {
-            BoxSolver::Lp => Ok(self
-                .solve_box_lp(branch, floor, Objective::Length(q))?
-                .map(|x| x.0)),
-            BoxSolver::Exact => Ok(self
-                .solve_box_exact(branch, floor, Objective::Length(q))
-                .map(|x| x.0)),
+        free: &[usize],
+    ) -> Result<[Option<f64>; MAX_INVOLVED]> {
+        let mut out = [None; MAX_INVOLVED];
+        if self.solver == BoxSolver::Lp {
+            for &q in free {
+                out[q] = self
+                    .solve_box_lp(branch, floor, Objective::Length(q))?
+                    .map(|x| x.0);
+            }
+            return Ok(out);
         }
+        let m = self.m;
+        let mut len = [None; MAX_INVOLVED];
+        for (q, slot) in len.iter_mut().enumerate().take(m) {
+            *slot = self.held(q, floor);
+        }
+        let each = max_each(self.phi(branch), self.ranges(), &len[..m], free);
+        for &q in free {
+            // The LP's floor on q: below it the LP is infeasible.
+            out[q] = each[q].filter(|&t| {
+                !floor
+                    .get(q)
+                    .copied()
+                    .flatten()
+                    .is_some_and(|v| t < relax(v))
+            });
+        }
+        Ok(out)
+    }
+
+    /// The length the closed form holds contact q at: 0 for a zero-length edge, its floor less
+    /// [`HELD_SLACK`], or `None` (free, in the common t).
+    fn held(&self, q: usize, floor: &[Option<f64>]) -> Option<f64> {
+        if !self.positive(q) {
+            return Some(0.0);
+        }
+        floor
+            .get(q)
+            .copied()
+            .flatten()
+            .map(|v| (v * (1.0 - HELD_SLACK)).max(0.0))
     }
 
     /// [`Ctx::solve_box`] in closed form ([`crate::regions::box_exact`]), for
@@ -269,26 +342,19 @@ impl<'a> Ctx<'a> {
         objective: Objective,
     ) -> Option<(f64, [f64; MAX_INVOLVED])> {
         let m = self.m;
-        let relax = |v: f64| (v - REGION_LP * (1.0 + v.abs())).max(0.0);
         let mut len = [None; MAX_INVOLVED];
         let mut t_max = f64::INFINITY;
         for (q, slot) in len.iter_mut().enumerate().take(m) {
-            *slot = if !self.positive(q) {
-                Some(0.0)
-            } else {
-                match (objective, floor.get(q).copied().flatten()) {
-                    (Objective::Length(x), _) if x == q => None,
-                    (_, Some(v)) => Some((v * (1.0 - HELD_SLACK)).max(0.0)),
-                    (_, None) => None,
-                }
+            *slot = match objective {
+                Objective::Length(x) if x == q && self.positive(q) => None,
+                _ => self.held(q, floor),
             };
             if slot.is_none() {
                 t_max = t_max.min(self.full(q));
             }
         }
         let t_max = if t_max.is_finite() { t_max } else { 0.0 };
-        let rows = self.branchrows(branch);
-        let (t, lengths) = max_t(&rows, self.ranges(), &len[..m], t_max)?;
+        let (t, lengths) = max_t(self.phi(branch), self.ranges(), &len[..m], t_max)?;
         if let Objective::Length(q) = objective {
             // The LP's floor on q: below it the LP is infeasible.
             if floor
@@ -472,6 +538,19 @@ impl<'a> Ctx<'a> {
         };
         min_over_box(&self.delta, sd) >= 0.0 && min_over_box(&self.epsilon, se) >= 0.0
     }
+}
+
+/// A floor relaxed by the LP path's tolerance (`REGION_LP`).
+fn relax(v: f64) -> f64 {
+    (v - REGION_LP * (1.0 + v.abs())).max(0.0)
+}
+
+/// A box found by [`Ctx::solve_placed`]: placed (the LP path), or only its lengths (the closed
+/// form; [`Ctx::place`] places it).
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Placed {
+    Box(Quadbox),
+    Lengths([f64; MAX_INVOLVED]),
 }
 
 /// The signs (of δ, of ε) that make both rows of `branch` "≥ 0".

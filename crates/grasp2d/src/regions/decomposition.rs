@@ -25,12 +25,11 @@
 //! opposite forces through the centre of mass) an N-contact grasp can be force-closure while no
 //! 4-subset is; [`crate::metrics::closure::closure_lp`] decides those exactly.
 
-use crate::error::{finite, Error, Result};
+use crate::error::{finite_lazy, Error, Result};
 use crate::fourth_finger::force_space::largest_gap;
 use crate::regions::friction::Primitive;
 use crate::regions::nominal::{self, ConePosition};
 use std::collections::BTreeSet;
-
 /// Largest number of primitive wrenches accepted (64 friction contacts).
 pub const MAX_PRIMITIVES: usize = 128;
 
@@ -117,7 +116,7 @@ pub fn validate_primitives(primitives: &[Primitive], n_contacts: usize) -> Resul
             ));
         }
         for (name, v) in [("theta", p.theta), ("scale", p.scale), ("offset", p.offset)] {
-            finite(format!("contacts[{}].{name}", p.contact), v)?;
+            finite_lazy(|| format!("contacts[{}].{name}", p.contact), v)?;
         }
     }
     Ok(())
@@ -274,8 +273,11 @@ pub(crate) fn quads_at_most(
     validate_primitives(primitives, n_contacts)?;
     let n = primitives.len();
     let sines = Sines::new(primitives);
+    // A set of four wrenches found again from another Limited pair (parallel edges,
+    // Proposition 1) keeps its first (j, k | h, i). At most C(n, 4) sets.
     let mut seen = BTreeSet::new();
-    let mut found = Vec::new();
+    let most = (1..=4).fold(1usize, |c, i| c.saturating_mul(n.saturating_sub(4 - i)) / i);
+    let mut found: Vec<Quad> = Vec::with_capacity(most.min(max_grasps).min(1 << 16));
     let mut infinite: Vec<(usize, ConePosition)> = Vec::with_capacity(n);
     for j in 0..n {
         for k in (j + 1)..n {

@@ -9,7 +9,7 @@
 
 use crate::error::Result;
 use crate::regions::box_exact::{Quadbox, MAX_INVOLVED};
-use crate::regions::box_lp::{BoxSolver, Ctx, Objective};
+use crate::regions::box_lp::{BoxSolver, Ctx, Objective, Placed};
 use crate::regions::problem::Branch;
 use crate::tolerances::REGION_GROWTH;
 
@@ -17,12 +17,12 @@ use crate::tolerances::REGION_GROWTH;
 pub(crate) type Grown = ([f64; MAX_INVOLVED], Quadbox);
 
 /// Lexicographic max-min growth of `ctx`'s regions in `branch` from the stage-one box `boxes`
-/// of L = `l1`. Returns the levels and the box reaching them.
+/// of L = `l1`. Returns the levels and the box reaching them (the last box found, placed once).
 ///
 /// The LP path ([`BoxSolver::Lp`]) first maximises the free contacts' total length to spot most
-/// contacts that can grow and asks only the others one by one; the closed form asks each free
-/// contact directly (one closed-form length each, no box placed).
-pub(crate) fn grow(ctx: &Ctx<'_>, branch: Branch, l1: f64, mut boxes: Quadbox) -> Result<Grown> {
+/// contacts that can grow and asks only the others one by one; the closed form asks every free
+/// contact directly, all in one pass ([`Ctx::max_lengths`]).
+pub(crate) fn grow(ctx: &Ctx<'_>, branch: Branch, l1: f64, mut boxes: Placed) -> Result<Grown> {
     let m = ctx.contacts().len();
     let tol = REGION_GROWTH * ctx.scale;
     let mut full = [0.0; MAX_INVOLVED];
@@ -56,7 +56,7 @@ pub(crate) fn grow(ctx: &Ctx<'_>, branch: Branch, l1: f64, mut boxes: Quadbox) -
         if n_free == 1 {
             // The last free contact: its level is simply its largest length.
             let q = free[0];
-            match ctx.solve_box(branch, &level[..m], Objective::Common)? {
+            match ctx.solve_placed(branch, &level[..m], Objective::Common)? {
                 Some((next, b)) if next >= t => {
                     level[q] = Some(next);
                     boxes = b;
@@ -75,17 +75,24 @@ pub(crate) fn grow(ctx: &Ctx<'_>, branch: Branch, l1: f64, mut boxes: Quadbox) -
             else {
                 break;
             };
-            boxes = summed;
+            boxes = Placed::Box(summed);
             Some(summed)
         } else {
             None
         };
-        let mut blocked = [false; MAX_INVOLVED];
+        // The free contacts the summed box does not show growing are asked one by one.
+        let mut ask = [0usize; MAX_INVOLVED];
+        let mut n_ask = 0;
         for &q in &free[..n_free] {
-            if summed.as_ref().is_some_and(|b| b[q][1] - b[q][0] > t + tol) {
-                continue;
+            if !summed.as_ref().is_some_and(|b| b[q][1] - b[q][0] > t + tol) {
+                ask[n_ask] = q;
+                n_ask += 1;
             }
-            match ctx.max_length(branch, &floors[..m], q)? {
+        }
+        let lengths = ctx.max_lengths(branch, &floors[..m], &ask[..n_ask])?;
+        let mut blocked = [false; MAX_INVOLVED];
+        for &q in &ask[..n_ask] {
+            match lengths[q] {
                 Some(len) if len > t + tol => {}
                 _ => blocked[q] = true,
             }
@@ -102,7 +109,7 @@ pub(crate) fn grow(ctx: &Ctx<'_>, branch: Branch, l1: f64, mut boxes: Quadbox) -
         if left == 1 {
             continue;
         }
-        match ctx.solve_box(branch, &level[..m], Objective::Common)? {
+        match ctx.solve_placed(branch, &level[..m], Objective::Common)? {
             Some((next, b)) if next > t + tol => {
                 t = next;
                 boxes = b;
@@ -120,5 +127,5 @@ pub(crate) fn grow(ctx: &Ctx<'_>, branch: Branch, l1: f64, mut boxes: Quadbox) -
     for q in 0..m {
         levels[q] = level[q].unwrap_or(t);
     }
-    Ok((levels, boxes))
+    Ok((levels, ctx.place(branch, &boxes)))
 }

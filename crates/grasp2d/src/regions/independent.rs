@@ -36,9 +36,9 @@
 
 use crate::cancel;
 use crate::error::{Error, Result};
-use crate::metrics::closure::cofactor_sign;
+use crate::metrics::closure::cofactor_sign_filtered;
 use crate::regions::box_exact::{Quadbox, MAX_INVOLVED};
-use crate::regions::box_lp::{BoxSolver, Ctx, Objective};
+use crate::regions::box_lp::{BoxSolver, Ctx, Objective, Placed};
 use crate::regions::decomposition::{self, Grasp, Local, Quad};
 use crate::regions::growth::grow;
 use crate::regions::problem::Scaled;
@@ -96,35 +96,42 @@ pub fn solve_grasp_with(
     let scaled = Scaled::new(problem);
     let g = scaled.grasp(grasp);
     let ctx = Ctx::with_solver(&scaled.problem, &g, solver);
-    let m = ctx.contacts().len();
-    Ok(best_box(&ctx, &grasp.wrenches)?.map(|(boxes, branch)| {
-        scaled.grasp_regions(
-            grasp.clone(),
-            grasp.labels(&problem.primitives),
-            ctx.contacts(),
-            &boxes[..m],
-            branch,
-        )
-    }))
+    Ok(
+        best_box(&ctx, &grasp.wrenches, &forces(problem))?.map(|(boxes, branch)| {
+            scaled.grasp_regions(
+                grasp.clone(),
+                grasp.labels(&problem.primitives),
+                ctx.contacts(),
+                &boxes,
+                branch,
+            )
+        }),
+    )
 }
 
 /// One grasp's box (involved contacts, internal unit) and branch: max L over both branches,
 /// then the lexicographic growth ([`crate::regions::growth`]); `None` when no branch admits a
 /// force-closure box. `wrenches`: the grasp's four primitive wrenches, for the check of the
-/// box's centre.
-fn best_box(ctx: &Ctx<'_>, wrenches: &[usize; 4]) -> Result<Option<(Quadbox, Branch)>> {
+/// box's centre; `forces[w]` = (cos θ_w, sin θ_w) of every primitive.
+fn best_box(
+    ctx: &Ctx<'_>,
+    wrenches: &[usize; 4],
+    forces: &[[f64; 2]],
+) -> Result<Option<(Quadbox, Branch)>> {
     let problem = ctx.problem;
     let m = ctx.contacts().len();
     let floor = [None; MAX_INVOLVED];
     let tol = crate::tolerances::REGION_LP * ctx.scale;
     let any_positive = (0..m).any(|q| ctx.positive(q));
-    let mut candidates: [Option<(f64, Branch, Quadbox)>; 2] = [None, None];
+    let mut candidates: [Option<(f64, Branch, Placed)>; 2] = [None, None];
     for (slot, branch) in candidates
         .iter_mut()
         .zip([Branch::DeltaPositive, Branch::DeltaNegative])
     {
-        // Fast path: whole edges inside the branch need no solve.
-        let stage1 = if ctx.surely_infeasible(branch) {
+        // Fast paths: a branch no point of the edges satisfies, and whole edges inside the
+        // branch. The closed form needs no separate test of the first: its own check of
+        // Φ(0, λ) rejects every branch the test rejects (the same Φ(0, λ), a smaller margin).
+        let stage1 = if ctx.solver == BoxSolver::Lp && ctx.surely_infeasible(branch) {
             None
         } else if ctx.whole_edges_fit(branch) {
             let mut boxes = [[0.0; 2]; MAX_INVOLVED];
@@ -133,9 +140,9 @@ fn best_box(ctx: &Ctx<'_>, wrenches: &[usize; 4]) -> Result<Option<(Quadbox, Bra
                 .filter(|&q| ctx.positive(q))
                 .map(|q| ctx.full(q))
                 .fold(f64::INFINITY, f64::min);
-            Some((if l.is_finite() { l } else { 0.0 }, boxes))
+            Some((if l.is_finite() { l } else { 0.0 }, Placed::Box(boxes)))
         } else {
-            ctx.solve_box(branch, &floor[..m], Objective::Common)?
+            ctx.solve_placed(branch, &floor[..m], Objective::Common)?
         };
         if let Some((l, boxes)) = stage1 {
             if l > tol || !any_positive {
@@ -158,15 +165,16 @@ fn best_box(ctx: &Ctx<'_>, wrenches: &[usize; 4]) -> Result<Option<(Quadbox, Bra
         // The centre of a box inside one branch is force-closure unless δ or ε vanishes on it.
         let mut w = [[0.0; 3]; 4];
         for (slot, &i) in w.iter_mut().zip(wrenches) {
-            let Some(p) = problem.primitives.get(i) else {
+            let (Some(p), Some(&[cos, sin])) = (problem.primitives.get(i), forces.get(i)) else {
                 return Ok(None);
             };
             let Some(q) = ctx.contacts().iter().position(|&c| c == p.contact) else {
                 return Ok(None);
             };
-            *slot = p.wrench(0.5 * (boxes[q][0] + boxes[q][1]), 1.0);
+            // `Primitive::wrench` at the centre, λ = 1, with the cosines computed once.
+            *slot = [cos, sin, p.torque(0.5 * (boxes[q][0] + boxes[q][1]))];
         }
-        if cofactor_sign(&w) == 0 {
+        if cofactor_sign_filtered(&w) == 0 {
             continue;
         }
         levels[..m].sort_by(f64::total_cmp);
@@ -203,8 +211,24 @@ pub fn solve_cancellable(problem: &RegionProblem, cancel: &AtomicBool) -> Result
     solve_inner(problem, cancel, BoxSolver::default())
 }
 
-/// One grasp's outcome in [`solve`]: `Err(())` when its LPs could not be solved.
-type Outcome = std::result::Result<Option<GraspRegions>, ()>;
+/// (cos θ, sin θ) of every primitive wrench's force.
+fn forces(problem: &RegionProblem) -> Vec<[f64; 2]> {
+    problem
+        .primitives
+        .iter()
+        .map(|p| [p.theta.cos(), p.theta.sin()])
+        .collect()
+}
+
+/// One grasp's outcome in [`solve`], before its answer is built.
+enum Outcome {
+    /// No force-closure box.
+    Nothing,
+    /// Its LPs could not be solved ([`Regions::unsolved`]).
+    Unsolved,
+    /// A box: the involved contacts, the box and L in the caller's unit, the branch.
+    Found(([usize; MAX_INVOLVED], usize), Quadbox, f64, Branch),
+}
 
 fn solve_inner(problem: &RegionProblem, cancel: &AtomicBool, solver: BoxSolver) -> Result<Regions> {
     // The decomposition depends on the force directions only; δ, ε are mapped to the internal
@@ -214,7 +238,7 @@ fn solve_inner(problem: &RegionProblem, cancel: &AtomicBool, solver: BoxSolver) 
     cancel::check(cancel)?;
     let scaled = Scaled::new(problem);
     let scale = scaled.problem.scale();
-    let labels: Vec<String> = problem.primitives.iter().map(|p| p.label()).collect();
+    let forces = forces(problem);
     let one = |q: &Quad| -> Result<Outcome> {
         cancel::check(cancel)?;
         let (contacts, d, e) = decomposition::local(&problem.primitives, &sines, q)?;
@@ -231,46 +255,61 @@ fn solve_inner(problem: &RegionProblem, cancel: &AtomicBool, solver: BoxSolver) 
             &in_unit(e),
             scale,
         );
-        match best_box(&ctx, &q.wrenches) {
+        match best_box(&ctx, &q.wrenches, &forces) {
             Ok(Some((boxes, branch))) => {
-                let grasp = decomposition::make_grasp(&problem.primitives, n, &sines, q)?;
-                let labels = q.wrenches.iter().map(|&w| labels[w].clone()).collect();
-                let m = ctx.contacts().len();
-                Ok(Ok(Some(scaled.grasp_regions(
-                    grasp,
-                    labels,
-                    ctx.contacts(),
-                    &boxes[..m],
-                    branch,
-                ))))
+                let (mapped, l) = scaled.mapped(ctx.contacts(), &boxes);
+                Ok(Outcome::Found(contacts, mapped, l, branch))
             }
-            Ok(None) => Ok(Ok(None)),
+            Ok(None) => Ok(Outcome::Nothing),
             // A grasp whose LPs the solver cannot solve is counted in `unsolved`, not an error.
-            Err(Error::Solver(_)) => Ok(Err(())),
+            Err(Error::Solver(_)) => Ok(Outcome::Unsolved),
             Err(e) => Err(e),
         }
     };
     // Each non-redundant grasp is its own problem (section 4): many are solved in parallel.
-    let per_grasp: Vec<Outcome> = if quads.len() < PARALLEL_FROM {
-        quads.iter().map(one).collect::<Result<_>>()?
+    let outcomes: Vec<Result<Outcome>> = if quads.len() < PARALLEL_FROM {
+        quads.iter().map(one).collect()
     } else {
-        quads.par_iter().map(one).collect::<Result<_>>()?
+        quads.par_iter().map(one).collect()
     };
-    let unsolved = per_grasp.iter().filter(|r| r.is_err()).count();
-    let solved: Vec<GraspRegions> = per_grasp.into_iter().flatten().flatten().collect();
-    // By L descending, ties in decomposition order (a stable sort of the keys; each answer is
-    // moved once).
-    let mut order: Vec<(f64, usize)> = solved
-        .iter()
-        .enumerate()
-        .map(|(i, g)| (g.min_length, i))
-        .collect();
+    let mut unsolved = 0;
+    // (L, index) of the grasps with a box, by L descending, ties in decomposition order.
+    let mut order: Vec<(f64, usize)> = Vec::new();
+    for (i, o) in outcomes.iter().enumerate() {
+        match o {
+            Err(_) => {}
+            Ok(Outcome::Nothing) => {}
+            Ok(Outcome::Unsolved) => unsolved += 1,
+            Ok(Outcome::Found(_, _, l, _)) => order.push((*l, i)),
+        }
+    }
+    if let Some(Err(e)) = outcomes.iter().find(|o| o.is_err()) {
+        return Err(e.clone());
+    }
     order.sort_by(|a, b| b.0.total_cmp(&a.0));
-    let mut slots: Vec<Option<GraspRegions>> = solved.into_iter().map(Some).collect();
-    let solved: Vec<GraspRegions> = order
-        .iter()
-        .filter_map(|&(_, i)| slots.get_mut(i).and_then(Option::take))
-        .collect();
+    // The answers, built once each in their final place.
+    let labels: Vec<String> = problem.primitives.iter().map(|p| p.label()).collect();
+    let build = |&(_, i): &(f64, usize)| -> Result<GraspRegions> {
+        let (Some(q), Some(Ok(Outcome::Found((contacts, m), mapped, l, branch)))) =
+            (quads.get(i), outcomes.get(i))
+        else {
+            return Err(Error::Solver("a solved grasp went missing".into()));
+        };
+        let grasp = decomposition::make_grasp(&problem.primitives, n, &sines, q)?;
+        let labels = q.wrenches.iter().map(|&w| labels[w].clone()).collect();
+        Ok(scaled.answer(grasp, labels, &contacts[..*m], mapped, *l, *branch))
+    };
+    let mut solved: Vec<GraspRegions> = Vec::with_capacity(order.len());
+    if order.len() < PARALLEL_FROM {
+        for key in &order {
+            solved.push(build(key)?);
+        }
+    } else {
+        let built: Vec<Result<GraspRegions>> = order.par_iter().map(build).collect();
+        for b in built {
+            solved.push(b?);
+        }
+    }
     let reason = if quads.is_empty() {
         Some("no four primitive wrenches of these contacts positively span the force plane, so no non-redundant grasp exists (the edges' normals, with friction cones, all lie in one half-plane or are otherwise degenerate)".to_string())
     } else if solved.is_empty() && unsolved > 0 {

@@ -17,6 +17,7 @@
 //! size in L).
 
 use crate::error::{finite, Error, Result};
+use crate::regions::box_exact::{Quadbox, MAX_INVOLVED};
 use crate::regions::decomposition::{self, Grasp};
 use crate::regions::friction::{self, Convention, Primitive};
 
@@ -302,37 +303,63 @@ impl<'a> Scaled<'a> {
         (l * self.unit, boxes)
     }
 
-    /// One grasp's answer in the original unit from its box over the involved `contacts`
-    /// (solved in the internal unit): every other contact gets its whole edge, and L is the
-    /// shortest of the mapped regions of positive edge length, so that it is exactly one of them.
+    /// A box over the involved `contacts` (internal unit) back in the original unit, and its L:
+    /// the shortest mapped region of positive edge length (0 if none), so that L is exactly
+    /// one of the answer's regions.
+    pub(crate) fn mapped(&self, contacts: &[usize], boxes: &Quadbox) -> (Quadbox, f64) {
+        let mut out = [[0.0; 2]; MAX_INVOLVED];
+        let mut min_length = f64::INFINITY;
+        for ((slot, &c), &b) in out.iter_mut().zip(contacts).zip(boxes) {
+            *slot = self.interval(c, b);
+            if self.original.length(c) > 0.0 {
+                min_length = min_length.min(slot[1] - slot[0]);
+            }
+        }
+        (
+            out,
+            if min_length.is_finite() {
+                min_length
+            } else {
+                0.0
+            },
+        )
+    }
+
+    /// One grasp's answer from its box over the involved `contacts` (internal unit): every
+    /// other contact gets its whole edge ([`Scaled::mapped`]).
     pub(crate) fn grasp_regions(
         &self,
         grasp: Grasp,
         labels: Vec<String>,
         contacts: &[usize],
-        boxes: &[[f64; 2]],
+        boxes: &Quadbox,
+        branch: Branch,
+    ) -> GraspRegions {
+        let (mapped, min_length) = self.mapped(contacts, boxes);
+        self.answer(grasp, labels, contacts, &mapped, min_length, branch)
+    }
+
+    /// [`Scaled::grasp_regions`] from a box already mapped back and its L.
+    pub(crate) fn answer(
+        &self,
+        grasp: Grasp,
+        labels: Vec<String>,
+        contacts: &[usize],
+        mapped: &Quadbox,
+        min_length: f64,
         branch: Branch,
     ) -> GraspRegions {
         let mut regions = self.original.ranges.clone();
-        for (&c, &b) in contacts.iter().zip(boxes) {
+        for (&c, &b) in contacts.iter().zip(mapped) {
             if let Some(slot) = regions.get_mut(c) {
-                *slot = self.interval(c, b);
+                *slot = b;
             }
         }
-        let min_length = contacts
-            .iter()
-            .filter(|&&c| self.original.length(c) > 0.0)
-            .filter_map(|&c| regions.get(c).map(|r| r[1] - r[0]))
-            .fold(f64::INFINITY, f64::min);
         GraspRegions {
             grasp,
             labels,
             contacts: contacts.to_vec(),
-            min_length: if min_length.is_finite() {
-                min_length
-            } else {
-                0.0
-            },
+            min_length,
             regions,
             branch,
         }
