@@ -3,6 +3,8 @@
 //!
 //! * [`problem`] — the rules (fingers, μ, λ, margin, tolerance, top k, time limit) and the
 //!   answer;
+//! * [`best_regions`] — `"objective": "regions"`: the edge set whose independent regions
+//!   (paper 001) have the largest L, pruned by a bound on L per edge set;
 //! * [`bound`] — upper bounds on Q over a box of torques, from support functions;
 //! * `pieces` — the boundary searched: the edges, or their reachable parts
 //!   (`reachable_only`, [`crate::geometry::reach`]);
@@ -27,6 +29,7 @@
 //! # Ok::<(), grasp2d::Error>(())
 //! ```
 
+pub mod best_regions;
 pub mod bound;
 mod friction;
 mod frictionless;
@@ -36,6 +39,7 @@ pub mod progress;
 pub mod queue;
 pub mod search;
 
+pub use best_regions::{best_regions, best_regions_cancellable, RegionRules, RegionSynthesis};
 pub use problem::{Contact, Grasp, Rules, Stats, Synthesis, TracePoint};
 pub use progress::{Progress, Snapshot};
 pub use search::{synthesize, synthesize_cancellable, synthesize_observed};
