@@ -130,7 +130,7 @@ pub(crate) fn read_bool(map: &Map<String, Value>, key: &str) -> Result<bool> {
     }
 }
 
-fn write_answer(
+pub(crate) fn write_answer(
     r: &grasp2d::regions::Regions,
     edges: Option<&[Edge]>,
     convention: &str,
@@ -159,7 +159,24 @@ fn write_answer(
     Value::Object(m)
 }
 
-fn convention_name(mu: f64, c: Convention) -> &'static str {
+/// `reachable_ranges` (τ) and `reachable_t`: the part of its edge each contact was held to.
+pub(crate) fn reachable_fields(v: &mut Value, ranges: &[[f64; 2]], edges: &[Edge]) {
+    let t: Vec<Value> = ranges
+        .iter()
+        .zip(edges)
+        .map(|(r, e)| {
+            let (a, b) = (e.t_at_tau(r[0]), e.t_at_tau(r[1]));
+            json!([out(a.min(b)), out(a.max(b))])
+        })
+        .collect();
+    v["reachable_ranges"] = json!(ranges
+        .iter()
+        .map(|r| json!([out(r[0]), out(r[1])]))
+        .collect::<Vec<_>>());
+    v["reachable_t"] = Value::Array(t);
+}
+
+pub(crate) fn convention_name(mu: f64, c: Convention) -> &'static str {
     if mu == 0.0 {
         "frictionless"
     } else {
@@ -252,19 +269,7 @@ fn solve_polygon(map: &Map<String, Value>, cancel: &AtomicBool) -> Result<Value>
             cancel,
         )?;
         let mut v = write_answer(&r, Some(&edges), name, lambda);
-        let t: Vec<Value> = ranges
-            .iter()
-            .zip(&edges)
-            .map(|(r, e)| {
-                let (a, b) = (e.t_at_tau(r[0]), e.t_at_tau(r[1]));
-                json!([out(a.min(b)), out(a.max(b))])
-            })
-            .collect();
-        v["reachable_ranges"] = json!(ranges
-            .iter()
-            .map(|r| json!([out(r[0]), out(r[1])]))
-            .collect::<Vec<_>>());
-        v["reachable_t"] = Value::Array(t);
+        reachable_fields(&mut v, &ranges, &edges);
         return Ok(v);
     }
     let ranges = edges.iter().map(|e| e.tau_range()).collect();

@@ -10,13 +10,25 @@
 //! with `edges`, `quality`, `upper_bound` (its edge set's own), `certified`, `contacts`,
 //! `wrenches`), `stats`, `trace` (`[seconds, lower, upper]` rows: the bounds against time),
 //! and `reason` when the quality is 0.
+//!
+//! `"objective": "regions"` (default `"quality"`) asks instead for paper 001's independent
+//! regions over every choice of edges: the answer of `grasp2d regions` for the edge multiset
+//! whose regions have the largest minimum length L (`fingers`, `mu`, `margin`,
+//! `reachable_only` and `top` apply; `tolerance` and `time_limit` are refused), plus
+//! `objective`, `edges`, `min_length`, `top` and `stats` (docs/synthesis.md).
 
 use crate::contacts::read_mu;
 use crate::fields::{only_keys, optional_number, out, shown};
+use crate::units::lambda_field;
 use crate::units::read_lambda;
 use grasp2d::error::{Error, Result};
+use grasp2d::geometry::polygon::{Edge, Polygon};
+use grasp2d::geometry::units::auto_lambda;
+use grasp2d::regions::friction::Convention;
+use grasp2d::regions::Regions;
+use grasp2d::synthesis::best_regions::best_regions_cancellable;
 use grasp2d::synthesis::progress::{Progress, IGNORED};
-use grasp2d::synthesis::{synthesize_observed, Contact, Grasp, Rules};
+use grasp2d::synthesis::{synthesize_observed, Contact, Grasp, RegionRules, Rules};
 use serde_json::{json, Map, Value};
 use std::sync::atomic::AtomicBool;
 
@@ -31,6 +43,7 @@ const KEYS: &[&str] = &[
     "top",
     "time_limit",
     "reachable_only",
+    "objective",
 ];
 
 /// Largest `top` accepted.
@@ -85,6 +98,17 @@ pub fn solve_document_observed(
     let map = crate::fields::object(doc, "")?;
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
+    match map.get("objective") {
+        None | Some(Value::Null) => {}
+        Some(Value::String(s)) if s == "quality" => {}
+        Some(Value::String(s)) if s == "regions" => return best_regions(map, &poly, cancel),
+        Some(v) => {
+            return Err(Error::invalid(
+                "objective",
+                format!("must be \"quality\" or \"regions\", got {}", shown(v)),
+            ))
+        }
+    }
     let mut rules = Rules {
         mu: read_mu(map)?,
         lambda: read_lambda(map, Some(&poly))?,
@@ -142,4 +166,79 @@ pub fn solve_document_observed(
         "reason": a.reason,
         "lambda": rules.lambda,
     }))
+}
+
+/// `"objective": "regions"`: the edge set of `poly` with the longest independent regions
+/// ([`grasp2d::synthesis::best_regions`]), answered as `grasp2d regions` answers for those
+/// edges, plus `objective`, `edges`, `min_length`, `top` (`[{"edges", "min_length"}]`, best
+/// first) and `stats`.
+fn best_regions(map: &Map<String, Value>, poly: &Polygon, cancel: &AtomicBool) -> Result<Value> {
+    for key in ["tolerance", "time_limit"] {
+        if map.get(key).is_some_and(|v| !v.is_null()) {
+            return Err(Error::invalid(
+                key,
+                "is not used with \"objective\": \"regions\" (the search is exact and has no time limit)",
+            ));
+        }
+    }
+    let mut rules = RegionRules {
+        mu: read_mu(map)?,
+        ..RegionRules::default()
+    };
+    if let Some(k) = integer(map, "fingers", 2, 4)? {
+        rules.fingers = k as usize;
+    }
+    if let Some(m) = optional_number(map, "margin", "")? {
+        rules.margin = m;
+    }
+    if let Some(k) = integer(map, "top", 1, MAX_TOP)? {
+        rules.top = k as usize;
+    }
+    rules.reachable_only = crate::regions::read_bool(map, "reachable_only")?;
+    // λ does not enter the regions; reported as the regions command reports it.
+    let lambda = match lambda_field(map)? {
+        None => auto_lambda(poly).ok(),
+        Some(l) => Some(l.resolve(Some(poly))?),
+    };
+    let a = best_regions_cancellable(poly, &rules, cancel)?;
+    let name = crate::regions::convention_name(rules.mu, Convention::Exact);
+    let mut v = match a.choices.first() {
+        Some(c) => {
+            let edges: Vec<Edge> = c.edges.iter().map(|&i| poly.edge(i)).collect();
+            let mut v = crate::regions::write_answer(&c.regions, Some(&edges), name, lambda);
+            if let Some(r) = &c.reachable_ranges {
+                crate::regions::reachable_fields(&mut v, r, &edges);
+            }
+            v
+        }
+        None => {
+            let none = Regions {
+                best: None,
+                grasps: Vec::new(),
+                reason: a.reason.clone(),
+                unsolved: 0,
+            };
+            crate::regions::write_answer(&none, None, name, lambda)
+        }
+    };
+    let s = a.stats;
+    v["objective"] = json!("regions");
+    v["edges"] = json!(a.choices.first().map(|c| c.edges.clone()));
+    v["min_length"] = json!(out(a.min_length()));
+    v["top"] = Value::Array(
+        a.choices
+            .iter()
+            .map(|c| json!({"edges": c.edges, "min_length": out(c.min_length())}))
+            .collect(),
+    );
+    v["stats"] = json!({
+        "edge_sets": s.edge_sets,
+        "no_closure": s.no_closure,
+        "pruned_by_bound": s.pruned_by_bound,
+        "solved": s.solved,
+    });
+    if let Some(r) = &a.reason {
+        v["reason"] = json!(r);
+    }
+    Ok(v)
 }
