@@ -90,8 +90,11 @@ def test_a_margin_without_room_is_an_answer():
 
 def test_unknown_field_is_refused():
     with pytest.raises(grasp2d.Grasp2dError) as e:
-        grasp2d.run("synthesize", {"polygon": SQUARE, "objective": "regions"})
+        grasp2d.run("synthesize", {"polygon": SQUARE, "objective": "area"})
     assert e.value.field == "objective"
+    with pytest.raises(grasp2d.Grasp2dError) as e:
+        grasp2d.run("synthesize", {"polygon": SQUARE, "goal": "regions"})
+    assert e.value.field == "goal"
 
 
 def test_cli_reads_standard_input():

@@ -390,6 +390,7 @@ def synthesize(
     time_limit: float | None = None,
     reachable_only: bool = False,
     progress: Callable[[SearchProgress], Any] | bool | None = None,
+    objective: str = "quality",
 ) -> Answer:
     """The certified best grasp of a polygon, as ``grasp2d synthesize`` (docs/synthesis.md).
 
@@ -418,15 +419,15 @@ def synthesize(
     >>> b = synthesize([[0, 0], [1, 0], [1, 1], [0, 1]], fingers=2, mu=0.5)
     >>> b.certified, len(b.contacts), len(b.wrenches)
     (True, 2, 4)
+
+    ``objective="regions"``: paper 001's independent regions over every choice of edges, the
+    ``regions`` answer of the edge set with the longest L plus ``edges``, ``min_length``,
+    ``top`` and ``stats`` (``tolerance``, ``time_limit`` and ``progress`` do not apply).
     """
-    document: dict[str, Any] = {
-        "polygon": polygon,
-        "fingers": fingers,
-        "mu": mu,
-        "margin": margin,
-        "tolerance": tolerance,
-        "top": top,
-    }
+    document: dict[str, Any] = {"polygon": polygon, "fingers": fingers, "mu": mu}
+    document |= {"margin": margin, "top": top, "objective": objective}
+    if objective != "regions":
+        document["tolerance"] = tolerance
     if reachable_only is not False:
         document["reachable_only"] = reachable_only
     if lambda_ is not None:

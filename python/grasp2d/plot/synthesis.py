@@ -12,6 +12,7 @@ from matplotlib.figure import Figure
 
 from grasp2d.plot._common import _fmt, _get, _new_axes
 from grasp2d.plot._object import _vertices, plot_object
+from grasp2d.plot.paper001 import regions_figure
 
 #: Other grasps of ``grasps`` drawn beside the best one (their contact points only).
 MAX_OTHER_GRASPS = 5
@@ -92,7 +93,19 @@ def plot_bounds(answer: Any, ax: Axes | None = None) -> Axes:
 
 def synthesis_figure(document: Mapping, answer: Any) -> Figure:
     """The figure of ``grasp2d synthesize --plot``: :func:`plot_synthesis` beside
-    :func:`plot_bounds`."""
+    :func:`plot_bounds`; for ``"objective": "regions"`` the regions figure of paper 001
+    (:func:`grasp2d.plot.regions_figure`) of the edge set chosen."""
+    if _get(answer, "objective") == "regions":
+        s = _get(answer, "stats") or {}
+        edges = _get(answer, "edges")
+        return regions_figure(
+            {**document, "edges": edges or []},
+            answer,
+            title=f"synthesize, objective regions: edges {edges}, "
+            f"L = {_fmt(_get(answer, 'min_length'))}; {s.get('solved', 0)} of "
+            f"{s.get('edge_sets', 0)} edge sets solved ({s.get('pruned_by_bound', 0)} pruned "
+            "by the bound on L)",
+        )
     fig = Figure(figsize=(12, 5.2), layout="constrained")
     left, right = fig.subplots(1, 2, width_ratios=[1.1, 1])
     polygon = _vertices(document["polygon"])

@@ -1,0 +1,59 @@
+"""grasp2d.synthesize(..., objective="regions") and its CLI figure (docs/synthesis.md,
+"Objective: regions"): paper 001's regions over every edge set."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+import grasp2d
+from grasp2d import plot
+
+PENTAGON = [[0.0, 0.0], [2.0, 0.0], [2.4, 1.2], [1.0, 2.0], [-0.3, 1.0]]
+
+
+@pytest.mark.parametrize(("mu", "fingers"), [(0.0, 4), (0.3, 3), (0.5, 2)])
+def test_the_answer_is_the_regions_answer_of_its_edges(mu, fingers):
+    a = grasp2d.synthesize(PENTAGON, objective="regions", mu=mu, fingers=fingers, top=3)
+    assert len(a["edges"]) == fingers
+    assert a["min_length"] == a["best"]["min_length"] > 0
+    r = grasp2d.regions(polygon=PENTAGON, edges=a["edges"], mu=mu)
+    assert r["best"] == a["best"]
+    top = a["top"]
+    assert top[0]["edges"] == a["edges"]
+    assert [t["min_length"] for t in top] == sorted((t["min_length"] for t in top), reverse=True)
+    assert a["stats"]["solved"] <= a["stats"]["edge_sets"] <= len(PENTAGON) ** fingers
+
+
+def test_degenerate_and_bad_input():
+    a = grasp2d.synthesize(PENTAGON, objective="regions", fingers=3)
+    assert a["best"] is None and a["min_length"] == 0 and "frictionless" in a["reason"]
+    with pytest.raises(grasp2d.Grasp2dError) as e:
+        grasp2d.synthesize(PENTAGON, objective="area")
+    assert e.value.field == "objective"
+    with pytest.raises(grasp2d.Grasp2dError) as e:
+        grasp2d.synthesize(PENTAGON, objective="regions", time_limit=1.0)
+    assert e.value.field == "time_limit"
+
+
+def test_cli_plot_draws_the_regions(tmp_path):
+    doc = tmp_path / "d.json"
+    doc.write_text(json.dumps({"polygon": PENTAGON, "objective": "regions", "mu": 0.3, "fingers": 3}))
+    out = tmp_path / "r.png"
+    r = subprocess.run(
+        [sys.executable, "-m", "grasp2d", "synthesize", str(doc), "--plot", str(out)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["objective"] == "regions"
+    assert out.stat().st_size > 0
+    # No force-closure edge set: the figure says why.
+    none = tmp_path / "n.png"
+    assert plot.save_plots(
+        "synthesize", {"polygon": PENTAGON, "objective": "regions", "fingers": 3}, str(none)
+    ) == [str(none)]
