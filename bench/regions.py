@@ -167,17 +167,20 @@ def main() -> None:
         f"(HiGHS); fastest of {args.rounds} interleaved rounds"
     )
     print()
-    print("| case | grasps | grasp2d.regions | HiGHS big-M MILP, all grasps | HiGHS / grasp2d | best L (grasp2d) | best L (HiGHS) |")
+    print(
+        "| case | grasps | grasp2d.regions | HiGHS big-M MILP, all grasps | HiGHS / grasp2d "
+        "| best L (grasp2d) | best L (HiGHS) |"
+    )
     print("|---|---|---|---|---|---|---|")
     for name, doc in [("paper", PAPER), *((f"N = {n}", frictionless(n)) for n in (8, 12, 20))]:
         answer = grasp2d.regions(**doc)
         ranges = [[c["tau_min"], c["tau_max"]] for c in doc["contacts"]]
         grasps = answer["grasps"]
 
-        def ours() -> float:
+        def ours(doc: dict[str, Any] = doc) -> float:
             return float(grasp2d.regions(**doc)["best"]["min_length"])
 
-        def peer() -> float:
+        def peer(ranges: list[list[float]] = ranges, grasps: list[Any] = grasps) -> float:
             return max(big_m_milp(ranges, g["delta"], g["epsilon"]) for g in grasps)
 
         (t_ours, l_ours), (t_peer, l_peer) = fastest(args.rounds, [ours, peer])

@@ -41,7 +41,8 @@ def test_degenerate_and_bad_input():
 
 def test_cli_plot_draws_the_regions(tmp_path):
     doc = tmp_path / "d.json"
-    doc.write_text(json.dumps({"polygon": PENTAGON, "objective": "regions", "mu": 0.3, "fingers": 3}))
+    document = {"polygon": PENTAGON, "objective": "regions", "mu": 0.3, "fingers": 3}
+    doc.write_text(json.dumps(document))
     out = tmp_path / "r.png"
     r = subprocess.run(
         [sys.executable, "-m", "grasp2d", "synthesize", str(doc), "--plot", str(out)],

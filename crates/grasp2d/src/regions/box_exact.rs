@@ -235,9 +235,9 @@ pub(crate) fn max_each(
         for q in 0..m {
             if alive[q] {
                 let (mut a, mut mag) = (pre_a + free_a[q], pre_mag + free_a[q].abs());
-                for r in q + 1..m {
-                    a += held_term[r];
-                    mag += held_term[r].abs();
+                for &h in &held_term[q + 1..m] {
+                    a += h;
+                    mag += h.abs();
                 }
                 let b = 0.0 + free_b[q];
                 if a < -NOISE * (1.0 + mag) {

@@ -3,7 +3,7 @@
 //!
 //! * [`problem`] — the rules (fingers, μ, λ, margin, tolerance, top k, time limit) and the
 //!   answer;
-//! * [`best_regions`] — `"objective": "regions"`: the edge set whose independent regions
+//! * [`mod@best_regions`] — `"objective": "regions"`: the edge set whose independent regions
 //!   (paper 001) have the largest L, pruned by a bound on L per edge set;
 //! * [`bound`] — upper bounds on Q over a box of torques, from support functions;
 //! * `pieces` — the boundary searched: the edges, or their reachable parts
