@@ -234,6 +234,15 @@ fn degenerate_cases_are_answers() {
     )
     .unwrap();
     assert!(a.choices.is_empty() && a.reason.unwrap().contains("room"));
+    // Too many edges to search: an error naming the polygon.
+    let many: Vec<[f64; 2]> = (0..40)
+        .map(|k| {
+            let a = TAU * k as f64 / 40.0;
+            [a.cos(), a.sin()]
+        })
+        .collect();
+    let e = best_regions(&Polygon::new(many, None).unwrap(), &RegionRules::default()).unwrap_err();
+    assert!(e.to_string().starts_with("polygon"), "{e}");
     // Bad rules name their field.
     for (rules, field) in [
         (

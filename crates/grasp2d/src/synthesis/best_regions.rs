@@ -24,11 +24,13 @@ use crate::regions::reachable::{reachable_tau_ranges, solve_reachable};
 use crate::regions::{solve_cancellable, RegionProblem, Regions};
 use std::sync::atomic::AtomicBool;
 
-/// Most edges searched: the edge multisets grow as C(n + k − 1, k).
-pub const MAX_EDGES: usize = 64;
+/// Most edges searched: the edge multisets grow as C(n + k − 1, k) (52 360 for 32 edges and
+/// four fingers), each a regions problem in the worst case (tens of microseconds; seconds in
+/// all when no set is pruned).
+pub const MAX_EDGES: usize = 32;
 
-/// Most edge multisets listed (each is a regions problem to solve in the worst case).
-pub const MAX_EDGE_SETS: usize = 1_000_000;
+/// Most edge multisets listed (C(35, 4) = 52 360 for [`MAX_EDGES`] and four fingers).
+pub const MAX_EDGE_SETS: usize = 100_000;
 
 /// The rules of the search.
 #[derive(Debug, Clone, PartialEq)]
