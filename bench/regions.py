@@ -10,7 +10,10 @@ formulation as the Rust bench's microlp MILP (crates/grasp2d/benches/regions.rs,
 frictionless contacts from the same xorshift generator.
 
 grasp2d's side is the whole ``grasp2d.regions`` call from Python (the document in, the
-decomposition, every grasp's box and growth, the answer parsed back), HiGHS's side only the
+decomposition, every grasp's box and growth, the answer parsed back), and the same document
+through ``grasp2d._core.run`` (the answer's JSON text, not parsed: at N = 20 the answer lists
+2805 grasps, megabytes of JSON, and its writing and parsing cost more than the solve; the Rust
+bench times the solve alone). HiGHS's side only the
 MILPs of the grasps grasp2d answers (those with a box, all of them on these problems), without
 the decomposition or the growth: a comparison that favours the peer. Both report the best L,
 asserted equal to 1e-6. Times are the fastest of --rounds interleaved rounds. Not a test: run
@@ -21,6 +24,7 @@ asserted equal to 1e-6. Times are the fastest of --rounds interleaved rounds. No
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
 import platform
@@ -33,6 +37,7 @@ import scipy
 from scipy.optimize import Bounds, LinearConstraint, milp
 
 import grasp2d
+from grasp2d import _core
 
 MASK = (1 << 64) - 1
 
@@ -168,10 +173,10 @@ def main() -> None:
     )
     print()
     print(
-        "| case | grasps | grasp2d.regions | HiGHS big-M MILP, all grasps | HiGHS / grasp2d "
-        "| best L (grasp2d) | best L (HiGHS) |"
+        "| case | grasps | grasp2d.regions | _core.run (JSON text) | HiGHS big-M MILP, all grasps "
+        "| HiGHS / grasp2d.regions | HiGHS / _core.run | best L (grasp2d) | best L (HiGHS) |"
     )
-    print("|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|")
     for name, doc in [("paper", PAPER), *((f"N = {n}", frictionless(n)) for n in (8, 12, 20))]:
         answer = grasp2d.regions(**doc)
         ranges = [[c["tau_min"], c["tau_max"]] for c in doc["contacts"]]
@@ -180,14 +185,18 @@ def main() -> None:
         def ours(doc: dict[str, Any] = doc) -> float:
             return float(grasp2d.regions(**doc)["best"]["min_length"])
 
+        def text(doc: dict[str, Any] = doc) -> float:
+            return float(len(_core.run("regions", json.dumps(doc))))
+
         def peer(ranges: list[list[float]] = ranges, grasps: list[Any] = grasps) -> float:
             return max(big_m_milp(ranges, g["delta"], g["epsilon"]) for g in grasps)
 
-        (t_ours, l_ours), (t_peer, l_peer) = fastest(args.rounds, [ours, peer])
+        (t_ours, l_ours), (t_text, _), (t_peer, l_peer) = fastest(args.rounds, [ours, text, peer])
         assert abs(l_ours - l_peer) <= 1e-6, (name, l_ours, l_peer)
         print(
-            f"| {name} | {len(grasps)} | {t_ours * 1e3:.3f} ms | {t_peer * 1e3:.1f} ms | "
-            f"{t_peer / t_ours:.0f}× | {l_ours:.9f} | {l_peer:.9f} |"
+            f"| {name} | {len(grasps)} | {t_ours * 1e3:.3f} ms | {t_text * 1e3:.3f} ms | "
+            f"{t_peer * 1e3:.1f} ms | {t_peer / t_ours:.0f}× | {t_peer / t_text:.0f}× | "
+            f"{l_ours:.9f} | {l_peer:.9f} |"
         )
 
 
