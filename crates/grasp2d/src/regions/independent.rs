@@ -36,15 +36,21 @@
 
 use crate::cancel;
 use crate::error::{Error, Result};
-use crate::metrics::closure::cofactor_sign;
-use crate::regions::box_lp::{BoxSolver, Ctx, Objective};
-use crate::regions::decomposition::{self, Grasp};
+use crate::metrics::closure::cofactor_sign_filtered;
+use crate::regions::box_exact::{Quadbox, MAX_INVOLVED};
+use crate::regions::box_lp::{BoxSolver, Ctx, Objective, Placed};
+use crate::regions::decomposition::{self, Grasp, Local, Quad};
+use crate::regions::growth::grow;
 use crate::regions::problem::Scaled;
 pub use crate::regions::problem::{
     Branch, GraspRegions, RegionProblem, Regions, MAX_CONTACTS, MAX_GRASPS,
 };
 use rayon::prelude::*;
 use std::sync::atomic::AtomicBool;
+
+/// Below this many non-redundant grasps [`solve`] solves them on the calling thread: each takes
+/// about a microsecond, less than handing work to the thread pool.
+const PARALLEL_FROM: usize = 256;
 
 /// Stage one for one branch: the largest L and a box reaching it (involved contacts, in the
 /// order of [`Grasp::contacts`]), in the problem's unit. `Ok(None)` when the branch admits no
@@ -67,20 +73,11 @@ pub fn max_min_box_with(
     let scaled = Scaled::new(problem);
     let g = scaled.grasp(grasp);
     let ctx = Ctx::with_solver(&scaled.problem, &g, solver);
-    let floor = vec![None; ctx.contacts.len()];
+    let m = ctx.contacts().len();
+    let floor = [None; MAX_INVOLVED];
     Ok(ctx
-        .solve_box(branch, &floor, Objective::Common)?
-        .map(|(l, b)| scaled.boxes(&ctx.contacts, l, b)))
-}
-
-fn full_regions(problem: &RegionProblem, contacts: &[usize], boxes: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    let mut regions = problem.ranges.clone();
-    for (q, &c) in contacts.iter().enumerate() {
-        if let (Some(slot), Some(b)) = (regions.get_mut(c), boxes.get(q)) {
-            *slot = *b;
-        }
-    }
-    regions
+        .solve_box(branch, &floor[..m], Objective::Common)?
+        .map(|(l, b)| scaled.boxes(ctx.contacts(), l, b[..m].to_vec())))
 }
 
 /// The maximal independent regions of one non-redundant grasp: max L over both branches, then
@@ -97,78 +94,95 @@ pub fn solve_grasp_with(
     solver: BoxSolver,
 ) -> Result<Option<GraspRegions>> {
     let scaled = Scaled::new(problem);
+    let g = scaled.grasp(grasp);
+    let ctx = Ctx::with_solver(&scaled.problem, &g, solver);
     Ok(
-        solve_grasp_in_unit(&scaled.problem, &scaled.grasp(grasp), solver)?
-            .map(|g| scaled.regions(grasp, g)),
+        best_box(&ctx, &grasp.wrenches, &forces(problem))?.map(|(boxes, branch)| {
+            scaled.grasp_regions(
+                grasp.clone(),
+                grasp.labels(&problem.primitives),
+                ctx.contacts(),
+                &boxes,
+                branch,
+            )
+        }),
     )
 }
 
-/// [`solve_grasp`] on a problem already in the internal unit.
-fn solve_grasp_in_unit(
-    problem: &RegionProblem,
-    grasp: &Grasp,
-    solver: BoxSolver,
-) -> Result<Option<GraspRegions>> {
-    let ctx = Ctx::with_solver(problem, grasp, solver);
-    let floor = vec![None; ctx.contacts.len()];
-    let tol = crate::tolerances::REGION_LP * problem.scale();
-    let any_positive = (0..ctx.contacts.len()).any(|q| ctx.positive(q));
-    let mut candidates = Vec::new();
-    for branch in [Branch::DeltaPositive, Branch::DeltaNegative] {
-        // Fast path: whole edges inside the branch need no LP.
-        let stage1 = if ctx.surely_infeasible(branch) {
+/// One grasp's box (involved contacts, internal unit) and branch: max L over both branches,
+/// then the lexicographic growth ([`crate::regions::growth`]); `None` when no branch admits a
+/// force-closure box. `wrenches`: the grasp's four primitive wrenches, for the check of the
+/// box's centre; `forces[w]` = (cos θ_w, sin θ_w) of every primitive.
+fn best_box(
+    ctx: &Ctx<'_>,
+    wrenches: &[usize; 4],
+    forces: &[[f64; 2]],
+) -> Result<Option<(Quadbox, Branch)>> {
+    let problem = ctx.problem;
+    let m = ctx.contacts().len();
+    let floor = [None; MAX_INVOLVED];
+    let tol = crate::tolerances::REGION_LP * ctx.scale;
+    let any_positive = (0..m).any(|q| ctx.positive(q));
+    let mut candidates: [Option<(f64, Branch, Placed)>; 2] = [None, None];
+    for (slot, branch) in candidates
+        .iter_mut()
+        .zip([Branch::DeltaPositive, Branch::DeltaNegative])
+    {
+        // Fast paths: a branch no point of the edges satisfies, and whole edges inside the
+        // branch. The closed form needs no separate test of the first: its own check of
+        // Φ(0, λ) rejects every branch the test rejects (the same Φ(0, λ), a smaller margin).
+        let stage1 = if ctx.solver == BoxSolver::Lp && ctx.surely_infeasible(branch) {
             None
         } else if ctx.whole_edges_fit(branch) {
-            let boxes: Vec<[f64; 2]> = ctx.contacts.iter().map(|&c| problem.ranges[c]).collect();
-            let l = (0..ctx.contacts.len())
+            let mut boxes = [[0.0; 2]; MAX_INVOLVED];
+            boxes[..m].copy_from_slice(ctx.ranges());
+            let l = (0..m)
                 .filter(|&q| ctx.positive(q))
-                .map(|q| boxes[q][1] - boxes[q][0])
+                .map(|q| ctx.full(q))
                 .fold(f64::INFINITY, f64::min);
-            Some((if l.is_finite() { l } else { 0.0 }, boxes))
+            Some((if l.is_finite() { l } else { 0.0 }, Placed::Box(boxes)))
         } else {
-            ctx.solve_box(branch, &floor, Objective::Common)?
+            ctx.solve_placed(branch, &floor[..m], Objective::Common)?
         };
         if let Some((l, boxes)) = stage1 {
             if l > tol || !any_positive {
-                candidates.push((l, branch, boxes));
+                *slot = Some((l, branch, boxes));
             }
         }
     }
     // A branch clearly shorter than the other is dropped; within `tol` both are grown and kept
     // in branch order, so that rounding noise in L does not pick the branch.
-    if let [(a, ..), (b, ..)] = candidates[..] {
+    if let [Some((a, ..)), Some((b, ..))] = candidates {
         if a - b > tol {
-            candidates.truncate(1);
+            candidates[1] = None;
         } else if b - a > tol {
-            candidates.remove(0);
+            candidates[0] = None;
         }
     }
-    let mut best: Option<(Vec<f64>, Vec<[f64; 2]>, Branch)> = None;
-    for (l, branch, start) in candidates {
-        let (mut levels, boxes) = ctx.grow(branch, l, start)?;
-        // The center of a box inside one branch is force-closure unless δ or ε vanishes on it.
-        let center: Vec<f64> = full_regions(problem, &ctx.contacts, &boxes)
-            .iter()
-            .map(|r| 0.5 * (r[0] + r[1]))
-            .collect();
-        let w: Vec<_> = grasp
-            .wrenches
-            .iter()
-            .filter_map(|&i| problem.primitives.get(i))
-            .map(|p| p.wrench(center[p.contact], 1.0))
-            .collect();
-        let Ok(w4) = <[_; 4]>::try_from(w) else {
-            continue;
-        };
-        if cofactor_sign(&w4) == 0 {
+    let mut best: Option<([f64; MAX_INVOLVED], Quadbox, Branch)> = None;
+    for (l, branch, start) in candidates.into_iter().flatten() {
+        let (mut levels, boxes) = grow(ctx, branch, l, start)?;
+        // The centre of a box inside one branch is force-closure unless δ or ε vanishes on it.
+        let mut w = [[0.0; 3]; 4];
+        for (slot, &i) in w.iter_mut().zip(wrenches) {
+            let (Some(p), Some(&[cos, sin])) = (problem.primitives.get(i), forces.get(i)) else {
+                return Ok(None);
+            };
+            let Some(q) = ctx.contacts().iter().position(|&c| c == p.contact) else {
+                return Ok(None);
+            };
+            // `Primitive::wrench` at the centre, λ = 1, with the cosines computed once.
+            *slot = [cos, sin, p.torque(0.5 * (boxes[q][0] + boxes[q][1]))];
+        }
+        if cofactor_sign_filtered(&w) == 0 {
             continue;
         }
-        levels.sort_by(f64::total_cmp);
+        levels[..m].sort_by(f64::total_cmp);
         let better = match &best {
             None => true,
-            Some((old, _, _)) => levels
+            Some((old, _, _)) => levels[..m]
                 .iter()
-                .zip(old)
+                .zip(&old[..m])
                 .find(|(a, b)| (*a - *b).abs() > tol)
                 .is_some_and(|(a, b)| a > b),
         };
@@ -176,26 +190,7 @@ fn solve_grasp_in_unit(
             best = Some((levels, boxes, branch));
         }
     }
-    let Some((_, boxes, branch)) = best else {
-        return Ok(None);
-    };
-    let min_length = (0..ctx.contacts.len())
-        .filter(|&q| ctx.positive(q))
-        .map(|q| boxes[q][1] - boxes[q][0])
-        .fold(f64::INFINITY, f64::min);
-    let min_length = if min_length.is_finite() {
-        min_length
-    } else {
-        0.0
-    };
-    Ok(Some(GraspRegions {
-        labels: grasp.labels(&problem.primitives),
-        regions: full_regions(problem, &ctx.contacts, &boxes),
-        contacts: ctx.contacts.clone(),
-        grasp: grasp.clone(),
-        min_length,
-        branch,
-    }))
+    Ok(best.map(|(_, boxes, branch)| (boxes, branch)))
 }
 
 /// Decompose (section 4) and solve every non-redundant grasp; rank by L (section 4, last
@@ -216,41 +211,116 @@ pub fn solve_cancellable(problem: &RegionProblem, cancel: &AtomicBool) -> Result
     solve_inner(problem, cancel, BoxSolver::default())
 }
 
+/// (cos θ, sin θ) of every primitive wrench's force.
+fn forces(problem: &RegionProblem) -> Vec<[f64; 2]> {
+    problem
+        .primitives
+        .iter()
+        .map(|p| [p.theta.cos(), p.theta.sin()])
+        .collect()
+}
+
+/// One grasp's outcome in [`solve`], before its answer is built.
+enum Outcome {
+    /// No force-closure box.
+    Nothing,
+    /// Its LPs could not be solved ([`Regions::unsolved`]).
+    Unsolved,
+    /// A box: the involved contacts, the box and L in the caller's unit, the branch.
+    Found(([usize; MAX_INVOLVED], usize), Quadbox, f64, Branch),
+}
+
 fn solve_inner(problem: &RegionProblem, cancel: &AtomicBool, solver: BoxSolver) -> Result<Regions> {
     // The decomposition depends on the force directions only; δ, ε are mapped to the internal
-    // unit per grasp.
-    let grasps =
-        decomposition::decompose_at_most(&problem.primitives, problem.ranges.len(), MAX_GRASPS)?;
+    // unit per grasp, and a grasp's full δ, ε and labels are built only if it has a box.
+    let n = problem.ranges.len();
+    let (quads, sines) = decomposition::quads_at_most(&problem.primitives, n, MAX_GRASPS)?;
     cancel::check(cancel)?;
     let scaled = Scaled::new(problem);
-    // Each non-redundant grasp is its own set of LPs (section 4): solve them in parallel.
-    // A grasp whose LPs the solver cannot solve is counted in `unsolved`, not an error.
-    let per_grasp: Vec<std::result::Result<Option<GraspRegions>, ()>> = grasps
-        .par_iter()
-        .map(|g| {
-            cancel::check(cancel)?;
-            match solve_grasp_in_unit(&scaled.problem, &scaled.grasp(g), solver) {
-                Ok(r) => Ok(Ok(r.map(|r| scaled.regions(g, r)))),
-                Err(Error::Solver(_)) => Ok(Err(())),
-                Err(e) => Err(e),
+    let scale = scaled.problem.scale();
+    let forces = forces(problem);
+    let one = |q: &Quad| -> Result<Outcome> {
+        cancel::check(cancel)?;
+        let (contacts, d, e) = decomposition::local(&problem.primitives, &sines, q)?;
+        // Only the constants (from τ_t) carry the unit (`Scaled::grasp`).
+        let in_unit = |l: Local| Local {
+            constant: l.constant / scaled.unit,
+            ..l
+        };
+        let ctx = Ctx::from_local(
+            &scaled.problem,
+            solver,
+            contacts,
+            &in_unit(d),
+            &in_unit(e),
+            scale,
+        );
+        match best_box(&ctx, &q.wrenches, &forces) {
+            Ok(Some((boxes, branch))) => {
+                let (mapped, l) = scaled.mapped(ctx.contacts(), &boxes);
+                Ok(Outcome::Found(contacts, mapped, l, branch))
             }
-        })
-        .collect::<Result<_>>()?;
-    let unsolved = per_grasp.iter().filter(|r| r.is_err()).count();
-    let per_grasp: Vec<Option<GraspRegions>> = per_grasp.into_iter().flatten().collect();
-    let mut solved: Vec<GraspRegions> = per_grasp.into_iter().flatten().collect();
-    solved.sort_by(|a, b| b.min_length.total_cmp(&a.min_length));
-    let reason = if grasps.is_empty() {
+            Ok(None) => Ok(Outcome::Nothing),
+            // A grasp whose LPs the solver cannot solve is counted in `unsolved`, not an error.
+            Err(Error::Solver(_)) => Ok(Outcome::Unsolved),
+            Err(e) => Err(e),
+        }
+    };
+    // Each non-redundant grasp is its own problem (section 4): many are solved in parallel.
+    let outcomes: Vec<Result<Outcome>> = if quads.len() < PARALLEL_FROM {
+        quads.iter().map(one).collect()
+    } else {
+        quads.par_iter().map(one).collect()
+    };
+    let mut unsolved = 0;
+    // (L, index) of the grasps with a box, by L descending, ties in decomposition order.
+    let mut order: Vec<(f64, usize)> = Vec::new();
+    for (i, o) in outcomes.iter().enumerate() {
+        match o {
+            Err(_) => {}
+            Ok(Outcome::Nothing) => {}
+            Ok(Outcome::Unsolved) => unsolved += 1,
+            Ok(Outcome::Found(_, _, l, _)) => order.push((*l, i)),
+        }
+    }
+    if let Some(Err(e)) = outcomes.iter().find(|o| o.is_err()) {
+        return Err(e.clone());
+    }
+    order.sort_by(|a, b| b.0.total_cmp(&a.0));
+    // The answers, built once each in their final place.
+    let labels: Vec<String> = problem.primitives.iter().map(|p| p.label()).collect();
+    let build = |&(_, i): &(f64, usize)| -> Result<GraspRegions> {
+        let (Some(q), Some(Ok(Outcome::Found((contacts, m), mapped, l, branch)))) =
+            (quads.get(i), outcomes.get(i))
+        else {
+            return Err(Error::Solver("a solved grasp went missing".into()));
+        };
+        let grasp = decomposition::make_grasp(&problem.primitives, n, &sines, q)?;
+        let labels = q.wrenches.iter().map(|&w| labels[w].clone()).collect();
+        Ok(scaled.answer(grasp, labels, &contacts[..*m], mapped, *l, *branch))
+    };
+    let mut solved: Vec<GraspRegions> = Vec::with_capacity(order.len());
+    if order.len() < PARALLEL_FROM {
+        for key in &order {
+            solved.push(build(key)?);
+        }
+    } else {
+        let built: Vec<Result<GraspRegions>> = order.par_iter().map(build).collect();
+        for b in built {
+            solved.push(b?);
+        }
+    }
+    let reason = if quads.is_empty() {
         Some("no four primitive wrenches of these contacts positively span the force plane, so no non-redundant grasp exists (the edges' normals, with friction cones, all lie in one half-plane or are otherwise degenerate)".to_string())
     } else if solved.is_empty() && unsolved > 0 {
         Some(format!(
             "no force-closure box found; the LP solver failed on {unsolved} of the {} non-redundant grasps",
-            grasps.len()
+            quads.len()
         ))
     } else if solved.is_empty() {
         Some(format!(
             "none of the {} non-redundant grasps admits force closure with the fingers on these edges",
-            grasps.len()
+            quads.len()
         ))
     } else {
         None
