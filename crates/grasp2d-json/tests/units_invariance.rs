@@ -17,7 +17,7 @@ use grasp2d_json::run;
 use serde_json::{json, Value};
 use std::f64::consts::TAU;
 
-#[path = "../../grasp2d/tests/rng/mod.rs"]
+#[path = "../../grasp2d/src/test_rng.rs"]
 mod rng;
 use rng::Rng;
 

@@ -1,4 +1,8 @@
-//! A tiny deterministic generator (xorshift64) for the unit tests: fixed seeds, no dependency.
+//! A tiny deterministic generator (xorshift64) for the tests: fixed seeds, no dependency, the
+//! same cases on every machine. The unit tests use it as `crate::test_rng`; the integration
+//! tests of this crate and of grasp2d-json include this file by `#[path]`.
+
+#![allow(dead_code)]
 
 /// xorshift64; `next` gives a uniform f64 in [0, 1).
 pub(crate) struct Rng(pub(crate) u64);
@@ -19,5 +23,15 @@ impl Rng {
     /// Uniform in [a, b).
     pub(crate) fn range(&mut self, a: f64, b: f64) -> f64 {
         a + (b - a) * self.next()
+    }
+
+    /// Uniform in 0..n (n ≥ 1).
+    pub(crate) fn below(&mut self, n: usize) -> usize {
+        ((self.next() * n as f64) as usize).min(n - 1)
+    }
+
+    /// Log-uniform in [a, b] (a, b > 0).
+    pub(crate) fn log_range(&mut self, a: f64, b: f64) -> f64 {
+        (a.ln() + (b.ln() - a.ln()) * self.next()).exp()
     }
 }

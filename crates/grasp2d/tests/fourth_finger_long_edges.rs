@@ -6,6 +6,7 @@
 use grasp2d::fourth_finger::{solve, Problem};
 use std::f64::consts::{PI, TAU};
 
+#[path = "../src/test_rng.rs"]
 mod rng;
 use rng::Rng;
 

@@ -11,6 +11,7 @@ use grasp2d::geometry::reach::reachable;
 use grasp2d::{Point, Polygon};
 use std::f64::consts::TAU;
 
+#[path = "../src/test_rng.rs"]
 mod rng;
 use rng::Rng;
 

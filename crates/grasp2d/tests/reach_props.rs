@@ -11,6 +11,7 @@ use grasp2d::geometry::reach::{blocked, reachable, reachable_intervals};
 use grasp2d::{Point, Polygon};
 use std::f64::consts::TAU;
 
+#[path = "../src/test_rng.rs"]
 mod rng;
 use rng::Rng;
 

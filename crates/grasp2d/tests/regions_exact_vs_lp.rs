@@ -14,6 +14,7 @@ use grasp2d::regions::{
 };
 use std::f64::consts::{PI, TAU};
 
+#[path = "../src/test_rng.rs"]
 mod rng;
 use rng::Rng;
 

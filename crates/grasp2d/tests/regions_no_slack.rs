@@ -13,6 +13,7 @@ use grasp2d::metrics::check::check;
 use grasp2d::regions::{solve, GraspRegions, RegionProblem};
 use std::f64::consts::TAU;
 
+#[path = "../src/test_rng.rs"]
 mod rng;
 use rng::Rng;
 
