@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 import grasp2d
+from machine import cpu_name
 
 # The scipy baseline is the tests' helper (tests/baseline.py); loaded from its file, so that
 # neither directory has to be on sys.path.
@@ -45,16 +46,6 @@ def random_problems(n: int, seed: int) -> tuple:
     tau4_range = np.column_stack([lo, lo + rng.uniform(0.05, 3.0, size=n)])
     return alpha, tau, tau4_range
 
-
-def cpu_name() -> str:
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
 
 
 def main() -> int:

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import platform
 import sys
 import time
 
@@ -24,19 +23,10 @@ import numpy as np
 from scipy.spatial import ConvexHull
 
 import grasp2d
+from machine import cpu_name
 
 OBJECT = grasp2d.paper_object()
 
-
-def cpu_name() -> str:
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
 
 
 def contacts(edge: np.ndarray, t: np.ndarray) -> list[tuple[int, float]]:

@@ -38,6 +38,7 @@ from scipy.optimize import Bounds, LinearConstraint, milp
 
 import grasp2d
 from grasp2d import _core
+from machine import cpu_name
 
 MASK = (1 << 64) - 1
 
@@ -50,16 +51,6 @@ PAPER = {
     ],
 }
 
-
-def cpu_name() -> str:
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown CPU"
 
 
 def frictionless(n: int) -> dict[str, Any]:

@@ -21,8 +21,6 @@ stars of 8, 16, 32 and 64 edges. Not a test:
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import time
 
 import numpy as np
@@ -30,6 +28,7 @@ from scipy.optimize import dual_annealing, minimize
 from scipy.spatial import ConvexHull, QhullError
 
 import grasp2d
+from machine import describe
 
 
 def star(edges: int, inner: float = 0.55) -> np.ndarray:
@@ -181,18 +180,6 @@ def timed_median(f, runs: int = 5):
     return results[0][0], float(np.median([t for _, t in results]))
 
 
-def machine() -> str:
-    model = platform.processor() or "unknown CPU"
-    try:
-        with open("/proc/cpuinfo") as fh:
-            for line in fh:
-                if line.startswith("model name"):
-                    model = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
-    return f"{model}, {os.cpu_count()} logical cores, {platform.system()} {platform.machine()}"
-
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -201,7 +188,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     args = ap.parse_args()
     margin = 0.02
-    print(f"machine: {machine()}")
+    print(f"machine: {describe()}")
     print(f"grasp2d {grasp2d.__version__}; margin {margin}, λ 1, tolerance 1e-3\n")
     head = "| outline | edges | method | seconds | Q | Q / synthesize | time / synthesize |"
     print(head)
