@@ -75,6 +75,14 @@ pub const SNAP: f64 = 1e-6;
 /// optimum by rounding.
 pub const BOUND_SLACK: f64 = 1e-12;
 
+/// Rounding slack of the two-contact face bound ([`crate::synthesis`], docs/synthesis.md, "Two
+/// friction contacts"), relative to the magnitudes of its terms: the face numerators are
+/// sums of three products of a cross product of unit forces and a torque coordinate, the
+/// denominators norms of a few such products, about 25 roundings of those magnitudes
+/// (2.8·10⁻¹⁵), covered more than three times. Relative to the terms, not to the bound: a sliver's Q is
+/// 10⁻⁹ of its terms, where [`BOUND_SLACK`] alone would be a tenth of the tolerance.
+pub const FACE_SLACK: f64 = 1e-14;
+
 /// A box of the synthesis search whose half-widths are all below this fraction of the torque
 /// scale is not split further: its bound is kept in the reported `upper_bound` as it is.
 pub const MIN_BOX: f64 = 1e-10;

@@ -10,6 +10,7 @@ use crate::geometry::wrench::Wrench;
 use crate::metrics::exact_small::fast_verdict_and_normals;
 use crate::metrics::quality::{quality, quality_and_normals};
 use crate::regions::friction::{edge_primitives, Convention, Primitive};
+use crate::synthesis::antipodal::Pair;
 use crate::synthesis::problem::{Contact, Grasp};
 use crate::synthesis::queue::{BoxSearch, Incumbents};
 use crate::tolerances::BOUND_SLACK;
@@ -185,13 +186,23 @@ impl BoxSearch for Friction {
         // to the incumbent the queue drops the box, so its hull is not built (one grasp
         // asked only: with top k the centre's Q also feeds the other edge sets' grasps).
         self.last = 0.0;
-        let before = self.support_bound(set, &centre, &half, &normals, cap);
+        // Two contacts: the face bound, exact across a pinch's ridge, and the grasp where its
+        // relaxation is largest (docs/synthesis.md, "Two friction contacts").
+        let face =
+            (self.fingers == 2).then(|| self.pair(set).bound([lo[0], lo[1]], [hi[0], hi[1]]));
+        let before = self
+            .support_bound(set, &centre, &half, &normals, cap)
+            .min(face.map_or(f64::INFINITY, |f| f.bound));
         if self.skip_dominated && before <= self.found.best {
             self.normals = normals;
             return Ok(before);
         }
+        let at = match face.and_then(|f| f.argmax) {
+            Some([a, b]) => [a, b, centre[2], centre[3]],
+            None => centre,
+        };
         let mut w = std::mem::take(&mut self.wrenches);
-        self.fill_wrenches(set, &centre, &mut w);
+        self.fill_wrenches(set, &at, &mut w);
         normals.clear();
         // The small exact hull first (stack arrays, filtered predicates); the general hull
         // when it cannot decide (the origin near ∂P1, a flat set).
@@ -207,7 +218,7 @@ impl BoxSearch for Friction {
         if q > 0.0 && self.found.improves(set, q) {
             let q = quality(&w)?;
             if q > 0.0 {
-                self.found.record(set, centre, q);
+                self.found.record(set, at, q);
             }
         }
         self.wrenches = w;
@@ -219,6 +230,13 @@ impl BoxSearch for Friction {
 }
 
 impl Friction {
+    /// The four primitive wrenches of a two-finger edge set.
+    fn pair(&self, set: u32) -> Pair {
+        let s = self.sets[set as usize];
+        let (e0, e1) = (&self.edges[s[0] as usize], &self.edges[s[1] as usize]);
+        Pair::new([&e0.prims, &e1.prims], [&e0.dirs, &e1.dirs], self.lambda)
+    }
+
     /// The support bound over the box `centre ± half` of edge set `set` along `normals`
     /// (unit vectors), never below 0, inflated by [`BOUND_SLACK`], capped by `cap`: ⟨u, ω⟩
     /// of a primitive with torque a·τ_n + b is affine in τ_n with slope λ·a·u_z, so its

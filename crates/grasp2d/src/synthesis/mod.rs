@@ -3,6 +3,8 @@
 //!
 //! * [`problem`] — the rules (fingers, μ, λ, margin, tolerance, top k, time limit) and the
 //!   answer;
+//! * `antipodal` — two friction contacts: the tetrahedron's face distances, an exact bound
+//!   across the ridge of a pinch;
 //! * [`mod@best_regions`] — `"objective": "regions"`: the edge set whose independent regions
 //!   (paper 001) have the largest L, pruned by a bound on L per edge set;
 //! * [`bound`] — upper bounds on Q over a box of torques, from support functions;
@@ -29,6 +31,7 @@
 //! # Ok::<(), grasp2d::Error>(())
 //! ```
 
+mod antipodal;
 mod balance;
 pub mod best_regions;
 pub mod bound;
