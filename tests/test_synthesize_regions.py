@@ -3,7 +3,9 @@
 
 from __future__ import annotations
 
+import itertools
 import json
+import math
 import subprocess
 import sys
 
@@ -35,8 +37,38 @@ def test_degenerate_and_bad_input():
         grasp2d.synthesize(PENTAGON, objective="area")
     assert e.value.field == "objective"
     with pytest.raises(grasp2d.Grasp2dError) as e:
-        grasp2d.synthesize(PENTAGON, objective="regions", time_limit=1.0)
+        grasp2d.synthesize(PENTAGON, objective="regions", time_limit=0)
     assert e.value.field == "time_limit"
+
+
+def regular(n: int) -> list[list[float]]:
+    return [[math.cos(2 * math.pi * k / n), math.sin(2 * math.pi * k / n)] for k in range(n)]
+
+
+def test_time_limit_gives_an_honest_uncertified_answer():
+    full = grasp2d.synthesize(PENTAGON, objective="regions", mu=0.3, fingers=3)
+    assert full["certified"] and not full["timed_out"] and full["gap"] == 0
+    assert full["upper_bound"] == full["min_length"]
+    a = grasp2d.synthesize(PENTAGON, objective="regions", mu=0.3, fingers=3, time_limit=1e-12)
+    assert a["timed_out"] and not a["certified"]
+    assert a["stats"]["solved"] == 1 and a["stats"]["unexplored"] > 0
+    assert a["min_length"] <= full["min_length"] <= a["upper_bound"]
+    assert 0 <= a["gap"] <= 1
+
+
+def test_progress_reads_the_regions_search():
+    # A regular 32-gon, four friction fingers: 9 087 of 52 360 edge sets solved (about 0.4 s
+    # alone), read every 50 ms.
+    seen: list[grasp2d.SearchProgress] = []
+    a = grasp2d.synthesize(regular(32), objective="regions", mu=0.2, progress=seen.append)
+    assert a["certified"]
+    assert seen, "a search of tenths of a second is read at least once"
+    for p in seen:
+        assert 0 < p.boxes <= a["stats"]["solved"]
+        assert p.lower <= a["min_length"] + 1e-12 <= p.upper + 2e-12
+    for before, after in itertools.pairwise(seen):
+        assert after.lower >= before.lower and after.upper <= before.upper
+        assert after.boxes >= before.boxes
 
 
 def test_cli_plot_draws_the_regions(tmp_path):

@@ -422,7 +422,9 @@ def synthesize(
 
     ``objective="regions"``: paper 001's independent regions over every choice of edges, the
     ``regions`` answer of the edge set with the longest L plus ``edges``, ``min_length``,
-    ``top`` and ``stats`` (``tolerance``, ``time_limit`` and ``progress`` do not apply).
+    ``upper_bound`` (no edge set has a longer L), ``gap``, ``certified`` (false only when
+    ``time_limit`` stopped the search), ``timed_out``, ``top`` and ``stats``; ``progress``
+    reads edge sets solved as ``boxes`` and L as the bounds (``tolerance`` does not apply).
     """
     document: dict[str, Any] = {"polygon": polygon, "fingers": fingers, "mu": mu}
     document |= {"margin": margin, "top": top, "objective": objective}

@@ -14,8 +14,9 @@
 //! `"objective": "regions"` (default `"quality"`) asks instead for paper 001's independent
 //! regions over every choice of edges: the answer of `grasp2d regions` for the edge multiset
 //! whose regions have the largest minimum length L (`fingers`, `mu`, `margin`,
-//! `reachable_only` and `top` apply; `tolerance` and `time_limit` are refused), plus
-//! `objective`, `edges`, `min_length`, `top` and `stats` (docs/synthesis.md).
+//! `reachable_only`, `top` and `time_limit` apply; `tolerance` is refused), plus
+//! `objective`, `edges`, `min_length`, `upper_bound`, `gap`, `certified`, `timed_out`, `top`
+//! and `stats` (docs/synthesis.md).
 
 use crate::contacts::read_mu;
 use crate::fields::{only_keys, optional_number, out, shown};
@@ -26,7 +27,7 @@ use grasp2d::geometry::polygon::{Edge, Polygon};
 use grasp2d::geometry::units::auto_lambda;
 use grasp2d::regions::friction::Convention;
 use grasp2d::regions::Regions;
-use grasp2d::synthesis::best_regions::best_regions_cancellable;
+use grasp2d::synthesis::best_regions::best_regions_observed;
 use grasp2d::synthesis::progress::{Progress, IGNORED};
 use grasp2d::synthesis::{synthesize_observed, Contact, Grasp, RegionRules, Rules};
 use serde_json::{json, Map, Value};
@@ -101,7 +102,9 @@ pub fn solve_document_observed(
     match map.get("objective") {
         None | Some(Value::Null) => {}
         Some(Value::String(s)) if s == "quality" => {}
-        Some(Value::String(s)) if s == "regions" => return best_regions(map, &poly, cancel),
+        Some(Value::String(s)) if s == "regions" => {
+            return best_regions(map, &poly, cancel, progress)
+        }
         Some(v) => {
             return Err(Error::invalid(
                 "objective",
@@ -173,14 +176,17 @@ pub fn solve_document_observed(
 /// ([`grasp2d::synthesis::best_regions`]), answered as `grasp2d regions` answers for those
 /// edges, plus `objective`, `edges`, `min_length`, `top` (`[{"edges", "min_length"}]`, best
 /// first) and `stats`.
-fn best_regions(map: &Map<String, Value>, poly: &Polygon, cancel: &AtomicBool) -> Result<Value> {
-    for key in ["tolerance", "time_limit"] {
-        if map.get(key).is_some_and(|v| !v.is_null()) {
-            return Err(Error::invalid(
-                key,
-                "is not used with \"objective\": \"regions\" (the search is exact and has no time limit)",
-            ));
-        }
+fn best_regions(
+    map: &Map<String, Value>,
+    poly: &Polygon,
+    cancel: &AtomicBool,
+    progress: &Progress,
+) -> Result<Value> {
+    if map.get("tolerance").is_some_and(|v| !v.is_null()) {
+        return Err(Error::invalid(
+            "tolerance",
+            "is not used with \"objective\": \"regions\" (the search is exact unless a time_limit stops it)",
+        ));
     }
     let mut rules = RegionRules {
         mu: read_mu(map)?,
@@ -196,12 +202,13 @@ fn best_regions(map: &Map<String, Value>, poly: &Polygon, cancel: &AtomicBool) -
         rules.top = k as usize;
     }
     rules.reachable_only = crate::regions::read_bool(map, "reachable_only")?;
+    rules.time_limit = optional_number(map, "time_limit", "")?;
     // λ does not enter the regions; reported as the regions command reports it.
     let lambda = match lambda_field(map)? {
         None => auto_lambda(poly).ok(),
         Some(l) => Some(l.resolve(Some(poly))?),
     };
-    let a = best_regions_cancellable(poly, &rules, cancel)?;
+    let a = best_regions_observed(poly, &rules, cancel, progress)?;
     let name = crate::regions::convention_name(rules.mu, Convention::Exact);
     let mut v = match a.choices.first() {
         Some(c) => {
@@ -232,11 +239,17 @@ fn best_regions(map: &Map<String, Value>, poly: &Polygon, cancel: &AtomicBool) -
             .map(|c| json!({"edges": c.edges, "min_length": out(c.min_length())}))
             .collect(),
     );
+    v["upper_bound"] = json!(out(a.upper_bound));
+    v["gap"] = json!(out(a.gap()));
+    v["certified"] = json!(a.certified());
+    v["timed_out"] = json!(a.timed_out);
     v["stats"] = json!({
         "edge_sets": s.edge_sets,
         "no_closure": s.no_closure,
         "pruned_by_bound": s.pruned_by_bound,
         "solved": s.solved,
+        "unexplored": s.unexplored,
+        "seconds": out(a.seconds),
     });
     if let Some(r) = &a.reason {
         v["reason"] = json!(r);

@@ -73,7 +73,11 @@ fn bad_input_names_the_field() {
             "tolerance",
         ),
         (
-            json!({"polygon": square, "objective": "regions", "time_limit": 1}),
+            json!({"polygon": square, "objective": "regions", "time_limit": 0}),
+            "time_limit",
+        ),
+        (
+            json!({"polygon": square, "objective": "regions", "time_limit": "1"}),
             "time_limit",
         ),
         (
@@ -103,4 +107,35 @@ fn bad_input_names_the_field() {
     // The default objective is unchanged.
     let a = ask(json!({"polygon": square, "objective": "quality"}));
     assert!(a["quality"].as_f64().unwrap() > 0.4);
+}
+
+/// `time_limit` stops the search early with an honest answer (the best so far, a bound on L
+/// above the exhaustive L, `certified` false); without one the answer is exhaustive.
+#[test]
+fn time_limit_answers_honestly() {
+    let dodecagon: Vec<[f64; 2]> = (0..12)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 12.0;
+            let r = if k % 3 == 0 { 1.0 } else { 0.8 };
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    let full = ask(json!({"polygon": dodecagon, "objective": "regions", "mu": 0.3, "fingers": 3}));
+    assert_eq!(full["certified"], true);
+    assert_eq!(full["timed_out"], false);
+    assert_eq!(full["upper_bound"], full["min_length"]);
+    assert_eq!(full["gap"], 0.0);
+    assert_eq!(full["stats"]["unexplored"], 0);
+    let cut = ask(
+        json!({"polygon": dodecagon, "objective": "regions", "mu": 0.3, "fingers": 3,
+        "time_limit": 1e-12}),
+    );
+    assert_eq!(cut["certified"], false);
+    assert_eq!(cut["timed_out"], true);
+    assert_eq!(cut["stats"]["solved"], 1);
+    assert!(cut["stats"]["unexplored"].as_u64().unwrap() > 0);
+    let l = full["min_length"].as_f64().unwrap();
+    assert!(cut["upper_bound"].as_f64().unwrap() >= l);
+    assert!(cut["min_length"].as_f64().unwrap() <= l);
+    assert!(cut["stats"]["seconds"].as_f64().unwrap() >= 0.0);
 }

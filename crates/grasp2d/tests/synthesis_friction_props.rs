@@ -409,8 +409,7 @@ fn auto_lambda(v: &[[f64; 2]]) -> f64 {
     let c = area_centroid(v);
     1.0 / v
         .iter()
-        .map(|p| (p[0] - c[0]).hypot(p[1] - c[1]))
-        .fold(0.0, f64::max)
+        .fold(0.0, |m, p| (p[0] - c[0]).hypot(p[1] - c[1]).max(m))
 }
 
 /// Random slivers of 3 to 6 edges, aspect ratios 10³ to 10⁸, rotated (fixed seed).
@@ -579,13 +578,8 @@ fn two_finger_slivers() {
             };
             let a = synthesize(&polygon, &rules).unwrap();
             check_answer(v, &case, &rules, &a);
-            eprintln!(
-                "sliver {i} ({} edges) mu {mu:.3} tol {tolerance:e}: Q {:e} brute {brute:e} ub {:e} boxes {}",
-                v.len(),
-                a.quality,
-                a.upper_bound,
-                a.stats.boxes
-            );
+            let (q, ub, boxes) = (a.quality, a.upper_bound, a.stats.boxes);
+            eprintln!("sliver {i} mu {mu:.3} tol {tolerance:e}: Q {q:e} brute {brute:e} ub {ub:e} boxes {boxes}");
             assert!(a.certified, "sliver {i}: not certified: {a:?}");
             assert!(brute > 0.0, "sliver {i}: the brute force found no pinch");
             assert!(

@@ -11,7 +11,8 @@ use common::Rng;
 use grasp2d::regions::friction::{edge_primitives, Convention};
 use grasp2d::regions::reachable::solve_reachable;
 use grasp2d::regions::{solve, RegionProblem};
-use grasp2d::synthesis::{best_regions, RegionRules};
+use grasp2d::synthesis::progress::Progress;
+use grasp2d::synthesis::{best_regions, best_regions_observed, RegionRules};
 use grasp2d::Polygon;
 use std::f64::consts::TAU;
 
@@ -197,6 +198,7 @@ fn reachable_only_on_a_c() {
             margin: 0.05,
             reachable_only: true,
             top: 2,
+            time_limit: None,
         };
         check(&c, &rules, &format!("C {rules:?}"));
         let a = best_regions(&c, &rules).unwrap();
@@ -276,5 +278,66 @@ fn degenerate_cases_are_answers() {
     ] {
         let e = best_regions(&square, &rules).unwrap_err();
         assert!(e.to_string().starts_with(field), "{e}");
+    }
+}
+
+/// A time limit stops the search between edge sets: the answer is the best found so far, its
+/// upper bound is at least the exhaustive L, `certified` is false, the counts add up, and the
+/// progress record ends with the answer's values. Without one the bound is the L found.
+#[test]
+fn time_limit_gives_an_honest_answer() {
+    let mut rng = Rng(0x7157);
+    let v: Vec<[f64; 2]> = (0..12)
+        .map(|k| {
+            let a = TAU * k as f64 / 12.0;
+            let r = 0.6 + 0.4 * rng.next();
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    let poly = Polygon::new(v, None).unwrap();
+    for (fingers, mu) in [(4, 0.0), (3, 0.3), (2, 0.5)] {
+        let rules = RegionRules {
+            fingers,
+            mu,
+            top: 2,
+            ..RegionRules::default()
+        };
+        let full = best_regions(&poly, &rules).unwrap();
+        assert!(full.certified() && !full.timed_out && full.gap() == 0.0);
+        assert_eq!(full.upper_bound, full.min_length());
+        assert_eq!(full.stats.unexplored, 0);
+        let progress = Progress::new();
+        let cut = RegionRules {
+            time_limit: Some(1e-12),
+            ..rules.clone()
+        };
+        let a = best_regions_observed(&poly, &cut, &grasp2d::cancel::NEVER, &progress).unwrap();
+        let s = a.stats;
+        assert!(a.timed_out && !a.certified(), "{fingers} {mu}: {s:?}");
+        assert_eq!(s.solved, 1, "the first set is always solved");
+        assert!(s.unexplored > 0);
+        assert_eq!(
+            s.no_closure + s.pruned_by_bound + s.solved + s.unexplored,
+            s.edge_sets
+        );
+        assert!(a.min_length() <= full.min_length());
+        assert!(
+            a.upper_bound >= full.min_length(),
+            "{} < {}",
+            a.upper_bound,
+            full.min_length()
+        );
+        assert!(a.gap() >= 0.0 && a.gap() <= 1.0);
+        let snap = progress.snapshot().unwrap();
+        assert_eq!(snap.boxes, 1);
+        assert_eq!((snap.lower, snap.upper), (a.min_length(), a.upper_bound));
+    }
+    for t in [0.0, -1.0, f64::NAN] {
+        let rules = RegionRules {
+            time_limit: Some(t),
+            ..RegionRules::default()
+        };
+        let e = best_regions(&poly, &rules).unwrap_err();
+        assert!(e.to_string().starts_with("time_limit"), "{e}");
     }
 }

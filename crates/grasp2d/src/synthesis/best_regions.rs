@@ -14,6 +14,12 @@
 //! them do, so the set has no non-redundant grasp (section 4) and L = 0. The search visits the
 //! sets by decreasing bound and stops at the first whose bound is below the k-th best L found:
 //! every set left has a bound, hence an L, below it.
+//!
+//! A `time_limit` stops the search between two sets: the answer is the best found so far,
+//! with an upper bound on L of max(best L, the next set's bound), which bounds every set not
+//! solved (they come by decreasing bound), and `certified` false. The search writes its state
+//! ([`crate::synthesis::progress`]: sets solved as `boxes`, best L, that bound, seconds) after
+//! every set.
 
 use crate::cancel;
 use crate::error::{Error, Result};
@@ -22,7 +28,10 @@ use crate::regions::decomposition::positively_spans;
 use crate::regions::friction::{edge_primitives, Convention, Primitive};
 use crate::regions::reachable::{reachable_tau_ranges, solve_reachable};
 use crate::regions::{solve_cancellable, RegionProblem, Regions};
+use crate::synthesis::progress::{Progress, Snapshot};
 use std::sync::atomic::AtomicBool;
+// web_time: std::time natively, performance.now() in WebAssembly.
+use web_time::Instant;
 
 /// Most edges searched: the edge multisets grow as C(n + k − 1, k) (52 360 for 32 edges and
 /// four fingers), each a regions problem in the worst case (tens of microseconds; seconds in
@@ -46,6 +55,9 @@ pub struct RegionRules {
     pub reachable_only: bool,
     /// How many edge sets to list, best first.
     pub top: usize,
+    /// Stop after this many seconds (finite, > 0; checked between two edge sets, the first
+    /// set always solved), with the best found and an honest upper bound on L.
+    pub time_limit: Option<f64>,
 }
 
 impl Default for RegionRules {
@@ -56,6 +68,7 @@ impl Default for RegionRules {
             margin: 0.0,
             reachable_only: false,
             top: 1,
+            time_limit: None,
         }
     }
 }
@@ -89,6 +102,8 @@ pub struct RegionStats {
     pub pruned_by_bound: usize,
     /// Solved (a regions problem each).
     pub solved: usize,
+    /// Neither solved nor pruned: left when the time limit stopped the search.
+    pub unexplored: usize,
 }
 
 /// The answer: the best edge sets by L, best first (at most `top`, only sets with L > 0).
@@ -100,12 +115,33 @@ pub struct RegionSynthesis {
     pub reason: Option<String>,
     /// Counts.
     pub stats: RegionStats,
+    /// No edge set under the rules has a larger L: the best L when the search finished,
+    /// else also the largest bound of the sets not solved.
+    pub upper_bound: f64,
+    /// The time limit stopped the search before it was exhaustive.
+    pub timed_out: bool,
+    /// Seconds the search took.
+    pub seconds: f64,
 }
 
 impl RegionSynthesis {
     /// L of the best edge set (0 when none).
     pub fn min_length(&self) -> f64 {
         self.choices.first().map_or(0.0, RegionChoice::min_length)
+    }
+
+    /// The answer is the exhaustive one (the search was not stopped by the time limit).
+    pub fn certified(&self) -> bool {
+        !self.timed_out
+    }
+
+    /// (upper_bound − L) / upper_bound, 0 when the bound is 0.
+    pub fn gap(&self) -> f64 {
+        if self.upper_bound > 0.0 {
+            (self.upper_bound - self.min_length()) / self.upper_bound
+        } else {
+            0.0
+        }
     }
 }
 
@@ -173,6 +209,20 @@ pub fn best_regions_cancellable(
     rules: &RegionRules,
     cancel: &AtomicBool,
 ) -> Result<RegionSynthesis> {
+    best_regions_observed(poly, rules, cancel, &crate::synthesis::progress::IGNORED)
+}
+
+/// [`best_regions_cancellable`], writing the search's state to `progress` after every edge set
+/// solved (`boxes`: the sets solved; `lower`: the best L; `upper`: the bound on L). The record
+/// is reset first; an answer found without a search writes nothing.
+pub fn best_regions_observed(
+    poly: &Polygon,
+    rules: &RegionRules,
+    cancel: &AtomicBool,
+    progress: &Progress,
+) -> Result<RegionSynthesis> {
+    progress.reset();
+    let start = Instant::now();
     if !(2..=4).contains(&rules.fingers) {
         return Err(Error::invalid(
             "fingers",
@@ -184,10 +234,22 @@ pub fn best_regions_cancellable(
     if rules.top == 0 {
         return Err(Error::invalid("top", "must be at least 1"));
     }
+    if let Some(t) = rules.time_limit {
+        crate::error::finite("time_limit", t)?;
+        if t <= 0.0 {
+            return Err(Error::invalid(
+                "time_limit",
+                format!("must be positive (seconds), got {t}"),
+            ));
+        }
+    }
     let none = |reason: String, stats: RegionStats| RegionSynthesis {
         choices: Vec::new(),
         reason: Some(reason),
         stats,
+        upper_bound: 0.0,
+        timed_out: false,
+        seconds: start.elapsed().as_secs_f64(),
     };
     if rules.mu == 0.0 && rules.fingers < 4 {
         return Ok(none(
@@ -270,9 +332,23 @@ pub fn best_regions_cancellable(
     // By bound descending, ties in lexicographic order of the edges.
     queue.sort_by(|a, b| b.0.total_cmp(&a.0).then_with(|| a.1.cmp(&b.1)));
     let mut best: Vec<RegionChoice> = Vec::new();
+    let best_l = |best: &[RegionChoice]| best.first().map_or(0.0, RegionChoice::min_length);
+    // The bound on L of every set not solved yet: the next one's (they come by bound).
+    let mut left_bound = 0.0_f64;
+    let mut timed_out = false;
     for (i, (bound, set)) in queue.iter().enumerate() {
         if best.len() == rules.top && *bound < best[rules.top - 1].min_length() {
             stats.pruned_by_bound += queue.len() - i;
+            break;
+        }
+        if i > 0
+            && rules
+                .time_limit
+                .is_some_and(|t| start.elapsed().as_secs_f64() > t)
+        {
+            stats.unexplored = queue.len() - i;
+            left_bound = *bound;
+            timed_out = true;
             break;
         }
         cancel::check(cancel)?;
@@ -300,8 +376,28 @@ pub fn best_regions_cancellable(
             best.insert(at, choice);
             best.truncate(rules.top);
         }
+        let next = queue.get(i + 1).map_or(0.0, |q| q.0);
+        progress.record(Snapshot {
+            boxes: stats.solved as u64,
+            lower: best_l(&best),
+            upper: best_l(&best).max(next),
+            seconds: start.elapsed().as_secs_f64(),
+        });
     }
-    let reason = if best.is_empty() {
+    let upper_bound = best_l(&best).max(left_bound);
+    progress.record(Snapshot {
+        boxes: stats.solved as u64,
+        lower: best_l(&best),
+        upper: upper_bound,
+        seconds: start.elapsed().as_secs_f64(),
+    });
+    let reason = if best.is_empty() && timed_out {
+        Some(format!(
+            "the time limit stopped the search after {} of {} edge sets, none with a \
+             force-closure grasp",
+            stats.solved, stats.edge_sets
+        ))
+    } else if best.is_empty() {
         Some(format!(
             "none of the {} edge sets of {} edges with room gives a force-closure grasp{}",
             stats.edge_sets,
@@ -319,5 +415,8 @@ pub fn best_regions_cancellable(
         choices: best,
         reason,
         stats,
+        upper_bound,
+        timed_out,
+        seconds: start.elapsed().as_secs_f64(),
     })
 }

@@ -43,7 +43,9 @@ pub mod progress;
 pub mod queue;
 pub mod search;
 
-pub use best_regions::{best_regions, best_regions_cancellable, RegionRules, RegionSynthesis};
+pub use best_regions::{
+    best_regions, best_regions_cancellable, best_regions_observed, RegionRules, RegionSynthesis,
+};
 pub use problem::{Contact, Grasp, Rules, Stats, Synthesis, TracePoint};
 pub use progress::{Progress, Snapshot};
 pub use search::{synthesize, synthesize_cancellable, synthesize_observed};
