@@ -80,7 +80,7 @@ pub const BOUND_SLACK: f64 = 1e-12;
 /// sums of three products of a cross product of unit forces and a torque coordinate, the
 /// denominators norms of a few such products, about 25 roundings of those magnitudes
 /// (2.8·10⁻¹⁵), covered more than three times. Relative to the terms, not to the bound: a sliver's Q is
-/// 10⁻⁹ of its terms, where [`BOUND_SLACK`] alone would be a tenth of the tolerance.
+/// 10⁻⁹ of its terms, where [`BOUND_SLACK`] alone would exceed the default tolerance.
 pub const FACE_SLACK: f64 = 1e-14;
 
 /// A box of the synthesis search whose half-widths are all below this fraction of the torque
