@@ -29,7 +29,20 @@ use crate::error::{finite_lazy, Error, Result};
 use crate::fourth_finger::force_space::largest_gap;
 use crate::regions::friction::Primitive;
 use crate::regions::nominal::{self, ConePosition};
+use smallvec::SmallVec;
 use std::collections::BTreeSet;
+
+/// Contacts whose per-contact values an answer stores inline (no heap allocation): a grasp
+/// involves at most four contacts, and problems of up to four contacts (the paper's example has
+/// three) keep every per-contact vector of their answers inline.
+pub const INLINE_CONTACTS: usize = 4;
+
+/// A short list of per-contact values ([`Affine::coef`], [`crate::regions::GraspRegions`]'s
+/// `contacts` and `regions`): a [`SmallVec`] that holds up to [`INLINE_CONTACTS`] values inline
+/// and moves to the heap beyond; it derefs to a slice (index, iterate, `len`, `contains`) and
+/// prints (`{:?}`) as a list.
+pub type PerContact<T> = SmallVec<[T; INLINE_CONTACTS]>;
+
 /// Largest number of primitive wrenches accepted (64 friction contacts).
 pub const MAX_PRIMITIVES: usize = 128;
 
@@ -37,7 +50,7 @@ pub const MAX_PRIMITIVES: usize = 128;
 #[derive(Debug, Clone, PartialEq)]
 pub struct Affine {
     /// One coefficient per contact.
-    pub coef: Vec<f64>,
+    pub coef: PerContact<f64>,
     /// The constant term (from the τ_t of friction contacts, eq. 32–33).
     pub constant: f64,
 }
@@ -218,7 +231,7 @@ pub(crate) fn make_grasp(
 ) -> Result<Grasp> {
     let to_affine = |terms: &Terms| {
         let mut a = Affine {
-            coef: vec![0.0; n_contacts],
+            coef: PerContact::from_elem(0.0, n_contacts),
             constant: 0.0,
         };
         for &(w, c) in terms {

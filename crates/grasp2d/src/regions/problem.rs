@@ -18,7 +18,7 @@
 
 use crate::error::{finite, Error, Result};
 use crate::regions::box_exact::{Quadbox, MAX_INVOLVED};
-use crate::regions::decomposition::{self, Grasp};
+use crate::regions::decomposition::{self, Grasp, PerContact};
 use crate::regions::friction::{self, Convention, Primitive};
 
 /// Largest number of contacts accepted by [`RegionProblem::new`] (also at most
@@ -193,12 +193,13 @@ pub struct GraspRegions {
     pub grasp: Grasp,
     /// Labels of its primitive wrenches (1-based contact index, `r`/`l` with friction).
     pub labels: Vec<String>,
-    /// The contacts it involves.
-    pub contacts: Vec<usize>,
+    /// The contacts it involves, ascending (at most four: always inline).
+    pub contacts: PerContact<usize>,
     /// L: the shortest region over the involved contacts of positive edge length.
     pub min_length: f64,
-    /// One region [τ⁻, τ⁺] per contact (whole edge for contacts not involved).
-    pub regions: Vec<[f64; 2]>,
+    /// One region [τ⁻, τ⁺] per contact (whole edge for contacts not involved); inline for up to
+    /// [`decomposition::INLINE_CONTACTS`] contacts.
+    pub regions: PerContact<[f64; 2]>,
     /// The branch of eq. 23 the box lies in.
     pub branch: Branch,
 }
@@ -349,7 +350,7 @@ impl<'a> Scaled<'a> {
         min_length: f64,
         branch: Branch,
     ) -> GraspRegions {
-        let mut regions = self.original.ranges.clone();
+        let mut regions = PerContact::from_slice(&self.original.ranges);
         for (&c, &b) in contacts.iter().zip(mapped) {
             if let Some(slot) = regions.get_mut(c) {
                 *slot = b;
@@ -358,7 +359,7 @@ impl<'a> Scaled<'a> {
         GraspRegions {
             grasp,
             labels,
-            contacts: contacts.to_vec(),
+            contacts: PerContact::from_slice(contacts),
             min_length,
             regions,
             branch,
