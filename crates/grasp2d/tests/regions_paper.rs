@@ -53,7 +53,7 @@ fn every_row_of_the_table() {
         let g = r
             .grasps
             .iter()
-            .find(|g| sorted(&g.labels.iter().map(String::as_str).collect::<Vec<_>>()) == want)
+            .find(|g| sorted(&g.labels) == want)
             .unwrap_or_else(|| panic!("combination {} missing", row.combination));
         assert!(
             (g.min_length - row.min_length).abs() <= 3e-3,
@@ -87,7 +87,7 @@ fn same_ranking_and_combination_4_is_best() {
         .grasps
         .iter()
         .map(|g| {
-            let mut v = g.labels.clone();
+            let mut v: Vec<String> = g.labels.iter().map(|s| s.to_string()).collect();
             v.sort();
             v
         })
@@ -103,10 +103,7 @@ fn same_ranking_and_combination_4_is_best() {
         r.grasps.iter().map(|g| g.min_length).collect::<Vec<_>>()
     );
     let best = r.best.unwrap();
-    assert_eq!(
-        sorted(&best.labels.iter().map(String::as_str).collect::<Vec<_>>()),
-        sorted(&["1r", "1l", "2l", "3r"])
-    );
+    assert_eq!(sorted(&best.labels), sorted(&["1r", "1l", "2l", "3r"]));
     assert!((best.min_length - 1.172).abs() <= 3e-3);
     // "The smallest region on one edge equal to the edge itself": edge 3, [0.032, 1.204].
     assert!(

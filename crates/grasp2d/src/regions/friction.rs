@@ -82,6 +82,44 @@ impl Side {
     }
 }
 
+/// Contacts whose labels exist as static text ([`Primitive::static_label`]): indices 0–98, the
+/// labels `"1"` to `"99l"` (every contact a [`crate::regions::RegionProblem`] accepts).
+pub const STATIC_LABELS: usize = 99;
+
+/// The text of every static label: `LABEL_TEXT[c][s]` holds the digits of c + 1 and the suffix
+/// of side s (`""`, `"r"`, `"l"`) and its length, built at compile time.
+static LABEL_TEXT: [[([u8; 3], usize); 3]; STATIC_LABELS] = label_text();
+
+const fn label_text() -> [[([u8; 3], usize); 3]; STATIC_LABELS] {
+    let suffixes = [0u8, b'r', b'l'];
+    let mut table = [[([0u8; 3], 0usize); 3]; STATIC_LABELS];
+    let mut c = 0;
+    while c < STATIC_LABELS {
+        let n = c + 1;
+        let mut digits = [0u8; 3];
+        let mut len = 0;
+        if n >= 10 {
+            digits[0] = b'0' + (n / 10) as u8;
+            len = 1;
+        }
+        digits[len] = b'0' + (n % 10) as u8;
+        len += 1;
+        let mut s = 0;
+        while s < 3 {
+            let mut text = digits;
+            let mut l = len;
+            if s > 0 {
+                text[l] = suffixes[s];
+                l += 1;
+            }
+            table[c][s] = (text, l);
+            s += 1;
+        }
+        c += 1;
+    }
+    table
+}
+
 /// A primitive wrench whose torque is affine in its contact's normal torque:
 /// ω = (cos θ, sin θ, λ(a·τ_n + b)).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -123,6 +161,18 @@ impl Primitive {
     /// The paper's label: 1-based contact index plus `r`/`l` (e.g. `"2l"`).
     pub fn label(&self) -> String {
         format!("{}{}", self.contact + 1, self.side.suffix())
+    }
+
+    /// [`Primitive::label`] as static text, without allocating: the same text for every contact
+    /// index below [`STATIC_LABELS`], `None` above.
+    pub fn static_label(&self) -> Option<&'static str> {
+        let side = match self.side {
+            Side::Normal => 0,
+            Side::Right => 1,
+            Side::Left => 2,
+        };
+        let (text, len) = LABEL_TEXT.get(self.contact)?.get(side)?;
+        std::str::from_utf8(text.get(..*len)?).ok()
     }
 }
 
@@ -250,6 +300,13 @@ mod tests {
         let [r, l] = primitives(0, 1.570, 0.331, 0.3, Convention::Paper).unwrap();
         assert_eq!(r.label(), "1r");
         assert_eq!(l.label(), "1l");
+        for c in 0..STATIC_LABELS + 1 {
+            for p in [Primitive::frictionless(c, 0.0), r, l] {
+                let p = Primitive { contact: c, ..p };
+                let want = (c < STATIC_LABELS).then(|| p.label());
+                assert_eq!(p.static_label().map(str::to_string), want);
+            }
+        }
         // The table's θ_r = 1.279, θ_l = 1.862.
         assert!((r.theta - 1.279).abs() < 1e-3 && (l.theta - 1.862).abs() < 1e-3);
         assert_eq!(r.torque(1.0), 1.331);

@@ -96,17 +96,29 @@ pub fn solve_grasp_with(
     let scaled = Scaled::new(problem);
     let g = scaled.grasp(grasp);
     let ctx = Ctx::with_solver(&scaled.problem, &g, solver);
-    Ok(
-        best_box(&ctx, &grasp.wrenches, &forces(problem))?.map(|(boxes, branch)| {
-            scaled.grasp_regions(
-                grasp.clone(),
-                grasp.labels(&problem.primitives),
-                ctx.contacts(),
-                &boxes,
-                branch,
-            )
-        }),
-    )
+    let Some((boxes, branch)) = best_box(&ctx, &grasp.wrenches, &forces(problem))? else {
+        return Ok(None);
+    };
+    Ok(Some(scaled.grasp_regions(
+        grasp.clone(),
+        labels(problem, &grasp.wrenches)?,
+        ctx.contacts(),
+        &boxes,
+        branch,
+    )))
+}
+
+/// The static labels of a grasp's four primitive wrenches ([`GraspRegions::labels`]).
+fn labels(problem: &RegionProblem, wrenches: &[usize; 4]) -> Result<[&'static str; 4]> {
+    let mut out = [""; 4];
+    for (slot, &w) in out.iter_mut().zip(wrenches) {
+        *slot = problem
+            .primitives
+            .get(w)
+            .and_then(|p| p.static_label())
+            .ok_or_else(|| Error::invalid("contacts", "a primitive wrench has no label"))?;
+    }
+    Ok(out)
 }
 
 /// One grasp's box (involved contacts, internal unit) and branch: max L over both branches,
@@ -288,7 +300,6 @@ fn solve_inner(problem: &RegionProblem, cancel: &AtomicBool, solver: BoxSolver) 
     }
     order.sort_by(|a, b| b.0.total_cmp(&a.0));
     // The answers, built once each in their final place.
-    let labels: Vec<String> = problem.primitives.iter().map(|p| p.label()).collect();
     let build = |&(_, i): &(f64, usize)| -> Result<GraspRegions> {
         let (Some(q), Some(Ok(Outcome::Found((contacts, m), mapped, l, branch)))) =
             (quads.get(i), outcomes.get(i))
@@ -296,7 +307,7 @@ fn solve_inner(problem: &RegionProblem, cancel: &AtomicBool, solver: BoxSolver) 
             return Err(Error::Solver("a solved grasp went missing".into()));
         };
         let grasp = decomposition::make_grasp(&problem.primitives, n, &sines, q)?;
-        let labels = q.wrenches.iter().map(|&w| labels[w].clone()).collect();
+        let labels = labels(problem, &q.wrenches)?;
         Ok(scaled.answer(grasp, labels, &contacts[..*m], mapped, *l, *branch))
     };
     let mut solved: Vec<GraspRegions> = Vec::with_capacity(order.len());

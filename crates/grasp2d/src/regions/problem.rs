@@ -25,6 +25,9 @@ use crate::regions::friction::{self, Convention, Primitive};
 /// [`decomposition::MAX_PRIMITIVES`] primitive wrenches).
 pub const MAX_CONTACTS: usize = 64;
 
+// Every accepted contact has a static label (`GraspRegions::labels`).
+const _: () = assert!(MAX_CONTACTS <= friction::STATIC_LABELS);
+
 /// Largest number of non-redundant grasps [`crate::regions::solve`] enumerates and solves
 /// (issue 8, item 4). They are counted before solving
 /// ([`decomposition::decompose_at_most`]): their number grows as N⁴ (64 friction contacts
@@ -191,8 +194,9 @@ pub enum Branch {
 pub struct GraspRegions {
     /// The grasp and its δ/ε.
     pub grasp: Grasp,
-    /// Labels of its primitive wrenches (1-based contact index, `r`/`l` with friction).
-    pub labels: Vec<String>,
+    /// Labels of its four primitive wrenches (1-based contact index, `r`/`l` with friction), as
+    /// [`Grasp::labels`] gives them; static text ([`Primitive::static_label`]), no allocation.
+    pub labels: [&'static str; 4],
     /// The contacts it involves, ascending (at most four: always inline).
     pub contacts: PerContact<usize>,
     /// L: the shortest region over the involved contacts of positive edge length.
@@ -331,7 +335,7 @@ impl<'a> Scaled<'a> {
     pub(crate) fn grasp_regions(
         &self,
         grasp: Grasp,
-        labels: Vec<String>,
+        labels: [&'static str; 4],
         contacts: &[usize],
         boxes: &Quadbox,
         branch: Branch,
@@ -344,7 +348,7 @@ impl<'a> Scaled<'a> {
     pub(crate) fn answer(
         &self,
         grasp: Grasp,
-        labels: Vec<String>,
+        labels: [&'static str; 4],
         contacts: &[usize],
         mapped: &Quadbox,
         min_length: f64,
