@@ -18,12 +18,15 @@
 
 use crate::error::{finite, Error, Result};
 use crate::regions::box_exact::{Quadbox, MAX_INVOLVED};
-use crate::regions::decomposition::{self, Grasp};
+use crate::regions::decomposition::{self, Grasp, PerContact};
 use crate::regions::friction::{self, Convention, Primitive};
 
 /// Largest number of contacts accepted by [`RegionProblem::new`] (also at most
 /// [`decomposition::MAX_PRIMITIVES`] primitive wrenches).
 pub const MAX_CONTACTS: usize = 64;
+
+// Every accepted contact has a static label (`GraspRegions::labels`).
+const _: () = assert!(MAX_CONTACTS <= friction::STATIC_LABELS);
 
 /// Largest number of non-redundant grasps [`crate::regions::solve`] enumerates and solves
 /// (issue 8, item 4). They are counted before solving
@@ -191,14 +194,16 @@ pub enum Branch {
 pub struct GraspRegions {
     /// The grasp and its δ/ε.
     pub grasp: Grasp,
-    /// Labels of its primitive wrenches (1-based contact index, `r`/`l` with friction).
-    pub labels: Vec<String>,
-    /// The contacts it involves.
-    pub contacts: Vec<usize>,
+    /// Labels of its four primitive wrenches (1-based contact index, `r`/`l` with friction), as
+    /// [`Grasp::labels`] gives them; static text ([`Primitive::static_label`]), no allocation.
+    pub labels: [&'static str; 4],
+    /// The contacts it involves, ascending (at most four: always inline).
+    pub contacts: PerContact<usize>,
     /// L: the shortest region over the involved contacts of positive edge length.
     pub min_length: f64,
-    /// One region [τ⁻, τ⁺] per contact (whole edge for contacts not involved).
-    pub regions: Vec<[f64; 2]>,
+    /// One region [τ⁻, τ⁺] per contact (whole edge for contacts not involved); inline for up to
+    /// [`decomposition::INLINE_CONTACTS`] contacts.
+    pub regions: PerContact<[f64; 2]>,
     /// The branch of eq. 23 the box lies in.
     pub branch: Branch,
 }
@@ -330,7 +335,7 @@ impl<'a> Scaled<'a> {
     pub(crate) fn grasp_regions(
         &self,
         grasp: Grasp,
-        labels: Vec<String>,
+        labels: [&'static str; 4],
         contacts: &[usize],
         boxes: &Quadbox,
         branch: Branch,
@@ -343,13 +348,13 @@ impl<'a> Scaled<'a> {
     pub(crate) fn answer(
         &self,
         grasp: Grasp,
-        labels: Vec<String>,
+        labels: [&'static str; 4],
         contacts: &[usize],
         mapped: &Quadbox,
         min_length: f64,
         branch: Branch,
     ) -> GraspRegions {
-        let mut regions = self.original.ranges.clone();
+        let mut regions = PerContact::from_slice(&self.original.ranges);
         for (&c, &b) in contacts.iter().zip(mapped) {
             if let Some(slot) = regions.get_mut(c) {
                 *slot = b;
@@ -358,7 +363,7 @@ impl<'a> Scaled<'a> {
         GraspRegions {
             grasp,
             labels,
-            contacts: contacts.to_vec(),
+            contacts: PerContact::from_slice(contacts),
             min_length,
             regions,
             branch,
