@@ -60,13 +60,22 @@ def spread(n: int, mu: float | None = None) -> dict:
 #: decomposition and "no grasp". (Since the closed-form box solve, spread(18) problems are
 #: solved in milliseconds and their answers, ~3.5 MB each, dominate: an interrupt would land in
 #: the final write.)
+# Long work for the Ctrl-C tests: several seconds, far longer than their delays (0.5 s, 1 s),
+# so the interrupt comes during the work and not during the final write (where it is held
+# until the answer is whole). 6000 regions problems of 64 contacts (about 22 MB of JSON);
+# and a synthesize of a regular 100-gon, which runs to the box limit (tens of seconds).
 LONG_REGIONS = [
     {
         "contacts": [
             {"theta": 3.0 * i / 64, "tau_min": -1 + 0.01 * i, "tau_max": 0.5} for i in range(64)
         ]
     }
-] * 2000
+] * 6000
+LONG_SYNTHESIZE = {
+    "polygon": [
+        [math.cos(2 * math.pi * k / 100), math.sin(2 * math.pi * k / 100)] for k in range(100)
+    ]
+}
 
 
 def test_samples_over_a_document_are_refused_naming_the_limit():
@@ -106,13 +115,16 @@ def interrupt_after(seconds: float) -> threading.Timer:
     return timer
 
 
-def test_run_is_interrupted_by_ctrl_c():
-    text = json.dumps(LONG_REGIONS)
+@pytest.mark.parametrize(
+    ("command", "doc"), [("regions", LONG_REGIONS), ("synthesize", LONG_SYNTHESIZE)]
+)
+def test_run_is_interrupted_by_ctrl_c(command: str, doc: object):
+    text = json.dumps(doc)
     timer = interrupt_after(0.5)
     start = time.monotonic()
     try:
         with pytest.raises(KeyboardInterrupt):
-            _core.run("regions", text)
+            _core.run(command, text)
     finally:
         timer.cancel()
     assert time.monotonic() - start < 0.5 + INTERRUPT_BOUND
@@ -121,7 +133,9 @@ def test_run_is_interrupted_by_ctrl_c():
 
 
 def test_batch_is_interrupted_by_ctrl_c():
-    n = 2_000_000
+    # About 4 s on two cores at 2.6 M problems/s; the outputs are reserved up front, and
+    # only the rows written before the interrupt touch memory.
+    n = 10_000_000
     alpha = np.broadcast_to(np.array([[0.0, 2.774, 1.570, 4.112]]), (n, 4))
     tau = np.broadcast_to(np.array([[0.2, 1.0, 0.4]]), (n, 3))
     rng = np.broadcast_to(np.array([[-2.463, -0.160]]), (n, 2))
@@ -135,11 +149,14 @@ def test_batch_is_interrupted_by_ctrl_c():
     assert time.monotonic() - start < 0.5 + INTERRUPT_BOUND
 
 
-def test_cli_ends_with_130_soon_after_sigint(tmp_path: Path):
+@pytest.mark.parametrize(
+    ("command", "body"), [("regions", LONG_REGIONS), ("synthesize", LONG_SYNTHESIZE)]
+)
+def test_cli_ends_with_130_soon_after_sigint(tmp_path: Path, command: str, body: object):
     doc = tmp_path / "long.json"
-    doc.write_text(json.dumps(LONG_REGIONS))
+    doc.write_text(json.dumps(body))
     proc = subprocess.Popen(
-        [str(GRASP2D), "regions", str(doc)],
+        [str(GRASP2D), command, str(doc)],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
     )
