@@ -10,7 +10,7 @@ use grasp2d::synthesis::{synthesize, Rules, Synthesis};
 use grasp2d::Polygon;
 
 mod brute;
-use brute::{cross, dot, sub, V3};
+use brute::{cross, dot, next, random_sliver, random_star, sub, V3};
 
 /// Q of a point set, by brute force over planes: a triple's plane supports the set when every
 /// point is on one side; Q is the smallest distance from the origin to a supporting plane when
@@ -354,14 +354,6 @@ fn four_fingers() {
     run_case("house", &HOUSE, 4, 0.5, 0.0, 7);
 }
 
-/// xorshift, the test's own generator with a fixed seed.
-fn next(s: &mut u64) -> f64 {
-    *s ^= *s << 13;
-    *s ^= *s >> 7;
-    *s ^= *s << 17;
-    (*s >> 11) as f64 / (1u64 << 53) as f64
-}
-
 /// Random star-shaped polygons of 4 to 12 edges, random μ, fingers and margin.
 #[test]
 fn random_polygons() {
@@ -369,17 +361,7 @@ fn random_polygons() {
     let mut done = 0;
     while done < 12 {
         let n = 4 + (next(&mut s) * 9.0) as usize;
-        let mut angles: Vec<f64> = (0..n)
-            .map(|_| next(&mut s) * std::f64::consts::TAU)
-            .collect();
-        angles.sort_by(f64::total_cmp);
-        let v: Vec<[f64; 2]> = angles
-            .iter()
-            .map(|a| {
-                let r = 0.4 + next(&mut s);
-                [r * a.cos(), r * a.sin()]
-            })
-            .collect();
+        let v = random_star(&mut s, n);
         let Ok(_) = Polygon::new(v.clone(), None) else {
             continue;
         };
@@ -417,21 +399,7 @@ fn slivers(seed: u64, count: usize) -> Vec<Vec<[f64; 2]>> {
     let mut s = seed;
     let mut out = Vec::new();
     while out.len() < count {
-        let n = 3 + (next(&mut s) * 4.0) as usize;
-        let aspect = 10f64.powf(3.0 + 5.0 * next(&mut s));
-        let mut angles: Vec<f64> = (0..n)
-            .map(|_| next(&mut s) * std::f64::consts::TAU)
-            .collect();
-        angles.sort_by(f64::total_cmp);
-        let (c, sn) = (next(&mut s) * 3.0).sin_cos();
-        let v: Vec<[f64; 2]> = angles
-            .iter()
-            .map(|a| {
-                let r = 0.3 + 0.7 * next(&mut s);
-                let (x, y) = (aspect * r * a.cos(), r * a.sin());
-                [c * x - sn * y, sn * x + c * y]
-            })
-            .collect();
+        let (_, _, v) = random_sliver(&mut s);
         if Polygon::new(v.clone(), None).is_ok() {
             out.push(v);
         }

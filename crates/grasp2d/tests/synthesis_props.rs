@@ -8,7 +8,7 @@ use grasp2d::synthesis::{synthesize, Rules, Synthesis};
 use grasp2d::Polygon;
 
 mod brute;
-use brute::{q_indep, V3};
+use brute::{next, q_indep, random_sliver, random_star, V3};
 
 /// An edge for the brute force, computed here from the vertices: inward normal, the torque
 /// at a parameter t, the margin-limited parameter range.
@@ -347,14 +347,6 @@ fn glyph_like_outlines() {
     );
 }
 
-/// xorshift, the test's own generator with a fixed seed.
-fn next(s: &mut u64) -> f64 {
-    *s ^= *s << 13;
-    *s ^= *s >> 7;
-    *s ^= *s << 17;
-    (*s >> 11) as f64 / (1u64 << 53) as f64
-}
-
 /// Random star-shaped polygons (sorted angles, random radii), 3 to 6 edges.
 #[test]
 fn random_polygons() {
@@ -362,17 +354,7 @@ fn random_polygons() {
     let mut done = 0;
     while done < 8 {
         let n = 3 + (next(&mut s) * 4.0) as usize;
-        let mut angles: Vec<f64> = (0..n)
-            .map(|_| next(&mut s) * std::f64::consts::TAU)
-            .collect();
-        angles.sort_by(f64::total_cmp);
-        let v: Vec<[f64; 2]> = angles
-            .iter()
-            .map(|a| {
-                let r = 0.4 + next(&mut s);
-                [r * a.cos(), r * a.sin()]
-            })
-            .collect();
+        let v = random_star(&mut s, n);
         let Ok(_) = Polygon::new(v.clone(), None) else {
             continue;
         };
@@ -396,17 +378,7 @@ fn random_polygons_of_nine_to_twelve_edges() {
     let mut done = 0;
     while done < 4 {
         let n = 9 + (next(&mut s) * 4.0) as usize;
-        let mut angles: Vec<f64> = (0..n)
-            .map(|_| next(&mut s) * std::f64::consts::TAU)
-            .collect();
-        angles.sort_by(f64::total_cmp);
-        let v: Vec<[f64; 2]> = angles
-            .iter()
-            .map(|a| {
-                let r = 0.4 + next(&mut s);
-                [r * a.cos(), r * a.sin()]
-            })
-            .collect();
+        let v = random_star(&mut s, n);
         let Ok(_) = Polygon::new(v.clone(), None) else {
             continue;
         };
@@ -482,21 +454,7 @@ fn slivers() {
     let mut s = 0x5eed_51e7_0000_0001u64;
     let mut done = 0;
     while done < 8 {
-        let n = 3 + (next(&mut s) * 4.0) as usize;
-        let aspect = 10f64.powf(3.0 + 5.0 * next(&mut s));
-        let mut angles: Vec<f64> = (0..n)
-            .map(|_| next(&mut s) * std::f64::consts::TAU)
-            .collect();
-        angles.sort_by(f64::total_cmp);
-        let (c, sn) = (next(&mut s) * 3.0).sin_cos();
-        let v: Vec<[f64; 2]> = angles
-            .iter()
-            .map(|a| {
-                let r = 0.3 + 0.7 * next(&mut s);
-                let (x, y) = (aspect * r * a.cos(), r * a.sin());
-                [c * x - sn * y, sn * x + c * y]
-            })
-            .collect();
+        let (n, aspect, v) = random_sliver(&mut s);
         let Ok(_) = Polygon::new(v.clone(), None) else {
             continue;
         };

@@ -38,3 +38,43 @@ pub fn q_indep(w: &[V3; 4]) -> f64 {
     }
     q
 }
+
+/// xorshift64 on a bare state, uniform in [0, 1): the synthesis tests' fixed-seed cases.
+pub fn next(s: &mut u64) -> f64 {
+    *s ^= *s << 13;
+    *s ^= *s >> 7;
+    *s ^= *s << 17;
+    (*s >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// A random star-shaped outline of `n` vertices: sorted angles, radii in [0.4, 1.4).
+pub fn random_star(s: &mut u64, n: usize) -> Vec<[f64; 2]> {
+    let mut angles: Vec<f64> = (0..n).map(|_| next(s) * std::f64::consts::TAU).collect();
+    angles.sort_by(f64::total_cmp);
+    angles
+        .iter()
+        .map(|a| {
+            let r = 0.4 + next(s);
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect()
+}
+
+/// A random sliver: 3 to 6 vertices of a star stretched by an aspect ratio of 10³ to 10⁸
+/// along x, then rotated; `(n, aspect, vertices)`.
+pub fn random_sliver(s: &mut u64) -> (usize, f64, Vec<[f64; 2]>) {
+    let n = 3 + (next(s) * 4.0) as usize;
+    let aspect = 10f64.powf(3.0 + 5.0 * next(s));
+    let mut angles: Vec<f64> = (0..n).map(|_| next(s) * std::f64::consts::TAU).collect();
+    angles.sort_by(f64::total_cmp);
+    let (c, sn) = (next(s) * 3.0).sin_cos();
+    let v = angles
+        .iter()
+        .map(|a| {
+            let r = 0.3 + 0.7 * next(s);
+            let (x, y) = (aspect * r * a.cos(), r * a.sin());
+            [c * x - sn * y, sn * x + c * y]
+        })
+        .collect();
+    (n, aspect, v)
+}
