@@ -10,7 +10,7 @@ use grasp2d::synthesis::{synthesize, Rules, Synthesis};
 use grasp2d::Polygon;
 
 mod brute;
-use brute::{cross, dot, next, random_sliver, random_star, sub, V3};
+use brute::{ascend, cross, dot, next, random_sliver, random_star, sub, V3};
 
 /// Q of a point set, by brute force over planes: a triple's plane supports the set when every
 /// point is on one side; Q is the smallest distance from the origin to a supporting plane when
@@ -202,26 +202,12 @@ fn brute_force(case: &Case, es: &[E], k: usize, starts: usize) -> f64 {
     tops.sort_by(|x, y| y.0.total_cmp(&x.0));
     let mut overall = tops.first().map_or(0.0, |t| t.0);
     for (q0, s, t0) in tops.iter().take(starts) {
-        let (mut q, mut t) = (*q0, t0.clone());
-        let mut step = 1.0 / (k - 1) as f64;
-        while step > 1e-9 {
-            let mut improved = false;
-            for i in 0..f {
-                for dir in [-1.0, 1.0] {
-                    let mut tt = t.clone();
-                    tt[i] = (t[i] + dir * step).clamp(es[s[i]].t0, es[s[i]].t1);
-                    let qq = case.q(es, s, &tt);
-                    if qq > q {
-                        q = qq;
-                        t = tt;
-                        improved = true;
-                    }
-                }
-            }
-            if !improved {
-                step *= 0.5;
-            }
-        }
+        let (_, q) = ascend(t0.clone(), *q0, 1.0 / (k - 1) as f64, 1e-9, |t, i, d| {
+            let mut tt = t.to_vec();
+            tt[i] = (t[i] + d).clamp(es[s[i]].t0, es[s[i]].t1);
+            let qq = case.q(es, s, &tt);
+            Some((tt, qq))
+        });
         overall = overall.max(q);
     }
     overall

@@ -8,7 +8,7 @@ use grasp2d::synthesis::{synthesize, Rules, Synthesis};
 use grasp2d::Polygon;
 
 mod brute;
-use brute::{next, q_indep, random_sliver, random_star, V3};
+use brute::{ascend, best_on_grid, next, q_indep, random_sliver, random_star, V3};
 
 /// An edge for the brute force, computed here from the vertices: inward normal, the torque
 /// at a parameter t, the margin-limited parameter range.
@@ -104,19 +104,7 @@ fn brute_force(v: &[[f64; 2]], margin: f64, lambda: f64, k: usize, starts: usize
                                 .collect()
                         })
                         .collect();
-                    let mut best = (0.0, [0.0; 4]);
-                    for x in &samples[0] {
-                        for y in &samples[1] {
-                            for z in &samples[2] {
-                                for u in &samples[3] {
-                                    let q = q_indep(&[x.1, y.1, z.1, u.1]);
-                                    if q > best.0 {
-                                        best = (q, [x.0, y.0, z.0, u.0]);
-                                    }
-                                }
-                            }
-                        }
-                    }
+                    let best = best_on_grid(std::array::from_fn(|i| &samples[i][..]));
                     if best.0 > 0.0 {
                         tops.push((best.0, s, best.1));
                     }
@@ -127,27 +115,13 @@ fn brute_force(v: &[[f64; 2]], margin: f64, lambda: f64, k: usize, starts: usize
     tops.sort_by(|x, y| y.0.total_cmp(&x.0));
     let mut overall = tops.first().map_or(0.0, |t| t.0);
     for &(q0, s, t0) in tops.iter().take(starts) {
-        let eval = |t: &[f64; 4]| q_indep(&std::array::from_fn(|i| es[s[i]].wrench(t[i])));
-        let (mut q, mut t) = (q0, t0);
-        let mut step = 1.0 / (k - 1) as f64;
-        while step > 1e-9 {
-            let mut improved = false;
-            for i in 0..4 {
-                for dir in [-1.0, 1.0] {
-                    let mut tt = t;
-                    tt[i] = (t[i] + dir * step).clamp(es[s[i]].t0, es[s[i]].t1);
-                    let qq = eval(&tt);
-                    if qq > q {
-                        q = qq;
-                        t = tt;
-                        improved = true;
-                    }
-                }
-            }
-            if !improved {
-                step *= 0.5;
-            }
-        }
+        let eval = |t: &[f64]| q_indep(&std::array::from_fn(|i| es[s[i]].wrench(t[i])));
+        let (_, q) = ascend(t0.to_vec(), q0, 1.0 / (k - 1) as f64, 1e-9, |t, i, d| {
+            let mut tt = t.to_vec();
+            tt[i] = (t[i] + d).clamp(es[s[i]].t0, es[s[i]].t1);
+            let qq = eval(&tt);
+            Some((tt, qq))
+        });
         overall = overall.max(q);
     }
     overall

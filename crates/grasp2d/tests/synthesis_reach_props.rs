@@ -10,7 +10,7 @@ use grasp2d::synthesis::{synthesize, Rules};
 use grasp2d::Polygon;
 
 mod brute;
-use brute::{q_indep, V3};
+use brute::{ascend, best_on_grid, q_indep, V3};
 
 struct Outline {
     v: Vec<[f64; 2]>,
@@ -120,19 +120,7 @@ fn brute_force(o: &Outline, margin: f64, k: usize, starts: usize) -> f64 {
             for c in b..m {
                 for d in c..m {
                     let s = [a, b, c, d];
-                    let mut best = (0.0, [0.0; 4]);
-                    for x in &samples[a] {
-                        for y in &samples[b] {
-                            for z in &samples[c] {
-                                for u in &samples[d] {
-                                    let q = q_indep(&[x.1, y.1, z.1, u.1]);
-                                    if q > best.0 {
-                                        best = (q, [x.0, y.0, z.0, u.0]);
-                                    }
-                                }
-                            }
-                        }
-                    }
+                    let best = best_on_grid(s.map(|e| &samples[e][..]));
                     if best.0 > 0.0 {
                         tops.push((best.0, s, best.1));
                     }
@@ -143,29 +131,15 @@ fn brute_force(o: &Outline, margin: f64, k: usize, starts: usize) -> f64 {
     tops.sort_by(|x, y| y.0.total_cmp(&x.0));
     let mut overall = tops.first().map_or(0.0, |t| t.0);
     for &(q0, s, t0) in tops.iter().take(starts) {
-        let (mut q, mut t) = (q0, t0);
-        let mut step = 0.1;
-        while step > 1e-7 {
-            let mut improved = false;
-            for i in 0..4 {
-                for dir in [-1.0, 1.0] {
-                    let mut tt = t;
-                    tt[i] = (t[i] + dir * step).clamp(0.0, 1.0);
-                    if !o.admitted(s[i], tt[i], margin) {
-                        continue;
-                    }
-                    let qq = q_indep(&std::array::from_fn(|j| o.wrench(s[j], tt[j])));
-                    if qq > q {
-                        q = qq;
-                        t = tt;
-                        improved = true;
-                    }
-                }
+        let (_, q) = ascend(t0.to_vec(), q0, 0.1, 1e-7, |t, i, d| {
+            let mut tt = t.to_vec();
+            tt[i] = (t[i] + d).clamp(0.0, 1.0);
+            if !o.admitted(s[i], tt[i], margin) {
+                return None;
             }
-            if !improved {
-                step *= 0.5;
-            }
-        }
+            let qq = q_indep(&std::array::from_fn(|j| o.wrench(s[j], tt[j])));
+            Some((tt, qq))
+        });
         overall = overall.max(q);
     }
     overall

@@ -10,7 +10,7 @@ use grasp2d::Polygon;
 use std::collections::HashMap;
 
 mod brute;
-use brute::{q_indep, V3};
+use brute::{ascend, q_indep, V3};
 
 /// Each edge's wrench at t (inward normal, torque about the area centroid, λ = 1), from the
 /// vertices alone; `t` limited to the margin.
@@ -63,7 +63,7 @@ impl Brute {
             let [t0, t1] = self.range(e);
             t0 + (t1 - t0) * i as f64 / (k - 1) as f64
         };
-        let eval = |t: &[f64; 4]| q_indep(&std::array::from_fn(|i| self.wrench(s[i], t[i])));
+        let eval = |t: &[f64]| q_indep(&std::array::from_fn(|i| self.wrench(s[i], t[i])));
         let mut best = (0.0, [0.0; 4]);
         for a in 0..k {
             for b in 0..k {
@@ -78,31 +78,18 @@ impl Brute {
                 }
             }
         }
-        let (mut q, mut t) = best;
+        let (q, t) = best;
         if q <= 0.0 {
             return 0.0;
         }
-        let mut step = 1.0 / (k - 1) as f64;
-        while step > 1e-9 {
-            let mut improved = false;
-            for i in 0..4 {
-                for dir in [-1.0, 1.0] {
-                    let [t0, t1] = self.range(s[i]);
-                    let mut tt = t;
-                    tt[i] = (t[i] + dir * step).clamp(t0, t1);
-                    let qq = eval(&tt);
-                    if qq > q {
-                        q = qq;
-                        t = tt;
-                        improved = true;
-                    }
-                }
-            }
-            if !improved {
-                step *= 0.5;
-            }
-        }
-        q
+        ascend(t.to_vec(), q, 1.0 / (k - 1) as f64, 1e-9, |t, i, d| {
+            let [t0, t1] = self.range(s[i]);
+            let mut tt = t.to_vec();
+            tt[i] = (t[i] + d).clamp(t0, t1);
+            let qq = eval(&tt);
+            Some((tt, qq))
+        })
+        .1
     }
 }
 

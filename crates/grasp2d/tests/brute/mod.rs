@@ -78,3 +78,53 @@ pub fn random_sliver(s: &mut u64) -> (usize, f64, Vec<[f64; 2]>) {
         .collect();
     (n, aspect, v)
 }
+
+/// Coordinate ascent from `(t, q)`: each parameter in turn moved by ±`step`, a move kept when
+/// it raises Q, the step halved when no move does, until it is below `min_step`. `moved(t, i,
+/// delta)` gives the moved parameters (clamped to their range) and their Q, or None when the
+/// move is not allowed. The brute forces' local refinement, shared by the synthesis tests.
+pub fn ascend(
+    mut t: Vec<f64>,
+    mut q: f64,
+    mut step: f64,
+    min_step: f64,
+    mut moved: impl FnMut(&[f64], usize, f64) -> Option<(Vec<f64>, f64)>,
+) -> (Vec<f64>, f64) {
+    while step > min_step {
+        let mut improved = false;
+        for i in 0..t.len() {
+            for dir in [-1.0, 1.0] {
+                if let Some((tt, qq)) = moved(&t, i, dir * step) {
+                    if qq > q {
+                        q = qq;
+                        t = tt;
+                        improved = true;
+                    }
+                }
+            }
+        }
+        if !improved {
+            step *= 0.5;
+        }
+    }
+    (t, q)
+}
+
+/// The best of four per-edge sample lists `(t, wrench)` by [`q_indep`]: `(Q, [t; 4])`, Q 0
+/// and zeros when no combination is force closure.
+pub fn best_on_grid(samples: [&[(f64, V3)]; 4]) -> (f64, [f64; 4]) {
+    let mut best = (0.0, [0.0; 4]);
+    for x in samples[0] {
+        for y in samples[1] {
+            for z in samples[2] {
+                for u in samples[3] {
+                    let q = q_indep(&[x.1, y.1, z.1, u.1]);
+                    if q > best.0 {
+                        best = (q, [x.0, y.0, z.0, u.0]);
+                    }
+                }
+            }
+        }
+    }
+    best
+}
