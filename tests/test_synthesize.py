@@ -188,6 +188,51 @@ def test_reachable_only_on_a_convex_polygon_changes_nothing():
     assert a == b
 
 
+HOUSE = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.8], [0.0, 1.0]]
+
+
+@pytest.mark.parametrize(("fingers", "mu"), [(4, 0.0), (3, 0.4), (2, 0.6)])
+def test_certify_top_certifies_every_listed_grasp(fingers, mu):
+    plain = grasp2d.synthesize(HOUSE, fingers=fingers, mu=mu, margin=0.05, top=4)
+    a = grasp2d.synthesize(HOUSE, fingers=fingers, mu=mu, margin=0.05, top=4, certify_top=True)
+    assert a.certified and len(a.grasps) == 4
+    assert all(g["certified"] for g in a.grasps)
+    # Searching on never loses the best: the same Q within the tolerance, a bound no higher.
+    assert a.quality >= (1 - 1e-3) * plain.quality
+    assert a.upper_bound <= plain.upper_bound
+    qs = [g["quality"] for g in a.grasps]
+    assert qs == sorted(qs, reverse=True)
+    for g in a.grasps:
+        assert g["quality"] >= (1 - 1e-3) * g["upper_bound"]
+        c = grasp2d.check(
+            polygon=HOUSE, contacts=[(x["edge"], x["t"]) for x in g["contacts"]], mu=mu
+        )
+        assert c.quality == pytest.approx(g["quality"], rel=1e-9)
+    # Each listed grasp is certified against every edge set left out, so the later ones of
+    # the plain answer are no better than the certified list's, to the tolerance.
+    for g, h in zip(plain.grasps, a.grasps, strict=False):
+        assert g["quality"] <= h["quality"] / (1 - 1e-3) + 1e-12
+
+
+def test_certify_top_with_a_time_limit_keeps_its_promises():
+    a = grasp2d.synthesize(HOUSE, margin=0.05, top=6, certify_top=True, time_limit=1e-9)
+    assert not a.certified and a.timed_out
+    for g in a.grasps:
+        assert g["quality"] <= g["upper_bound"] <= a.upper_bound
+
+
+@pytest.mark.parametrize("value", [1, "yes", [True]])
+def test_certify_top_must_be_a_bool(value):
+    with pytest.raises(grasp2d.Grasp2dError) as e:
+        grasp2d.synthesize(HOUSE, certify_top=value)
+    assert e.value.field == "certify_top"
+    doc = json.dumps({"polygon": HOUSE, "certify_top": value})
+    r = subprocess.run([sys.executable, "-m", "grasp2d", "synthesize", "-"], input=doc,
+                       capture_output=True, text=True, check=False)
+    assert r.returncode == 2 and r.stdout == ""
+    assert "certify_top" in r.stderr
+
+
 @pytest.mark.parametrize("value", [1, "yes", [True]])
 def test_reachable_only_must_be_a_bool(value):
     with pytest.raises(grasp2d.Grasp2dError) as e:

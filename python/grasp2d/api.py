@@ -387,6 +387,7 @@ def synthesize(
     margin: float = 0.0,
     tolerance: float = 1e-3,
     top: int = 1,
+    certify_top: bool = False,
     time_limit: float | None = None,
     reachable_only: bool = False,
     progress: Callable[[SearchProgress], Any] | bool | None = None,
@@ -405,6 +406,10 @@ def synthesize(
     (``[seconds, lower, upper]`` rows, the bounds against time), ``timed_out``,
     ``box_limit_reached`` and ``reason`` (when Q is 0).
     ``time_limit`` (seconds) stops early with the bound reached, ``certified`` false.
+    ``certify_top=True`` searches on after the best is certified until each of the ``top``
+    grasps is (its ``certified`` label: within ``tolerance`` of its edge set's optimum and
+    of every edge set not listed), or until ``time_limit`` stops it (the best stays
+    certified then).
     ``reachable_only=True`` searches only the parts of the edges a finger coming along the
     normal reaches (the certificate then holds over those contacts; ``margin`` is kept from
     the ends of each reachable part too).
@@ -432,6 +437,8 @@ def synthesize(
         document["tolerance"] = tolerance
     if reachable_only is not False:
         document["reachable_only"] = reachable_only
+    if certify_top is not False:
+        document["certify_top"] = certify_top
     if lambda_ is not None:
         document["lambda"] = lambda_
     if center_of_mass is not None:

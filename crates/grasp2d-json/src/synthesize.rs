@@ -1,8 +1,10 @@
 //! `grasp2d synthesize`: documents for [`grasp2d::synthesis`].
 //!
 //! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "fingers": 2|3|4 (4), "mu": 0,
-//! "lambda"?: 1, "margin": 0, "tolerance": 1e-3, "top": 1, "time_limit"?: seconds,
-//! "reachable_only": false}` (true: only the reachable parts of the edges are searched). With
+//! "lambda"?: 1, "margin": 0, "tolerance": 1e-3, "top": 1, "certify_top": false,
+//! "time_limit"?: seconds, "reachable_only": false}` (true: only the reachable parts of the
+//! edges are searched; `certify_top` true: search on until every one of the `top` grasps is
+//! certified, not only the best). With
 //! `mu` > 0 each contact gives two primitive wrenches (the physical convention); two or three
 //! frictionless fingers are an answer with quality 0 and the reason.
 //! The answer: `quality`, `upper_bound`, `gap`, `certified`, `contacts` (`edge`, `t`, `point`,
@@ -42,6 +44,7 @@ const KEYS: &[&str] = &[
     "margin",
     "tolerance",
     "top",
+    "certify_top",
     "time_limit",
     "reachable_only",
     "objective",
@@ -129,6 +132,7 @@ pub fn solve_document_observed(
     if let Some(k) = integer(map, "top", 1, MAX_TOP)? {
         rules.top = k as usize;
     }
+    rules.certify_top = crate::regions::read_bool(map, "certify_top")?;
     rules.time_limit = optional_number(map, "time_limit", "")?;
     rules.reachable_only = crate::regions::read_bool(map, "reachable_only")?;
     let a = synthesize_observed(&poly, &rules, cancel, progress)?;
@@ -182,11 +186,13 @@ fn best_regions(
     cancel: &AtomicBool,
     progress: &Progress,
 ) -> Result<Value> {
-    if map.get("tolerance").is_some_and(|v| !v.is_null()) {
-        return Err(Error::invalid(
-            "tolerance",
-            "is not used with \"objective\": \"regions\" (the search is exact unless a time_limit stops it)",
-        ));
+    for key in ["tolerance", "certify_top"] {
+        if map.get(key).is_some_and(|v| !v.is_null()) {
+            return Err(Error::invalid(
+                key,
+                "is not used with \"objective\": \"regions\" (the search is exact unless a time_limit stops it)",
+            ));
+        }
     }
     let mut rules = RegionRules {
         mu: read_mu(map)?,

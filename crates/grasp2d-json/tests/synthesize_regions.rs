@@ -100,6 +100,10 @@ fn bad_input_names_the_field() {
             json!({"polygon": square, "objective": "regions", "reachable_only": 1}),
             "reachable_only",
         ),
+        (
+            json!({"polygon": square, "objective": "regions", "certify_top": true}),
+            "certify_top",
+        ),
     ] {
         let e = run("synthesize", &doc.to_string()).unwrap_err().to_string();
         assert!(e.starts_with(field), "{doc}: {e}");

@@ -5,7 +5,7 @@
 //! it by more than the tolerance; every grasp's own upper bound is above its set's optimum;
 //! the first is certified.
 
-use grasp2d::synthesis::{synthesize, Rules};
+use grasp2d::synthesis::{synthesize, Rules, Synthesis};
 use grasp2d::Polygon;
 use std::collections::HashMap;
 
@@ -93,7 +93,8 @@ impl Brute {
     }
 }
 
-fn run_case(name: &str, v: &[[f64; 2]], margin: f64, top: usize, tolerance: f64) {
+/// Every edge multiset's optimum by the brute force.
+fn optima(v: &[[f64; 2]], margin: f64) -> HashMap<[usize; 4], f64> {
     let brute = Brute::new(v, margin);
     let m = v.len();
     let mut optimum: HashMap<[usize; 4], f64> = HashMap::new();
@@ -107,27 +108,60 @@ fn run_case(name: &str, v: &[[f64; 2]], margin: f64, top: usize, tolerance: f64)
             }
         }
     }
+    optimum
+}
+
+fn run_case(
+    name: &str,
+    v: &[[f64; 2]],
+    margin: f64,
+    top: usize,
+    tolerance: f64,
+    certify_top: bool,
+) {
+    let optimum = optima(v, margin);
     let polygon = Polygon::new(v.to_vec(), None).unwrap();
     let rules = Rules {
         margin,
         tolerance,
         top,
+        certify_top,
         ..Rules::default()
     };
     let a = synthesize(&polygon, &rules).unwrap();
     assert!(a.certified, "{name}");
     let positive = optimum.values().filter(|&&q| q > 1e-9).count();
-    // The search stops when the best is certified: unopened edge sets are not listed.
+    // The search stops when the best is certified: unopened edge sets are not listed. With
+    // certify_top it goes on until each of the top is certified: all of them listed.
     assert!(
         !a.grasps.is_empty() && a.grasps.len() <= top.min(positive),
         "{name}"
     );
+    if certify_top {
+        assert_eq!(a.grasps.len(), top.min(positive), "{name}");
+        assert!(a.grasps.iter().all(|g| g.certified), "{name}");
+    }
+    let labelled = check_labels(name, &optimum, &a, tolerance);
+    eprintln!("{name}: {labelled} of {} certified", a.grasps.len());
+}
+
+/// Every grasp's bound is above its set's optimum; every grasp labelled certified is within
+/// the tolerance of it, and no edge set left out beats it by more. Returns how many are
+/// labelled.
+fn check_labels(
+    name: &str,
+    optimum: &HashMap<[usize; 4], f64>,
+    a: &Synthesis,
+    tolerance: f64,
+) -> usize {
+    if a.certified {
+        assert!(a.grasps[0].certified, "{name}");
+    }
     let listed: Vec<[usize; 4]> = a
         .grasps
         .iter()
         .map(|g| std::array::from_fn(|i| g.contacts[i].edge))
         .collect();
-    assert!(a.grasps[0].certified, "{name}");
     let mut labelled = 0;
     for (g, s) in a.grasps.iter().zip(&listed) {
         let best = optimum[s];
@@ -146,7 +180,7 @@ fn run_case(name: &str, v: &[[f64; 2]], margin: f64, top: usize, tolerance: f64)
             "{name}: {s:?} Q {} below its set's optimum {best}",
             g.quality
         );
-        for (other, q) in &optimum {
+        for (other, q) in optimum {
             if !listed.contains(other) {
                 assert!(
                     *q <= g.quality / (1.0 - tolerance) + 1e-9,
@@ -163,7 +197,7 @@ fn run_case(name: &str, v: &[[f64; 2]], margin: f64, top: usize, tolerance: f64)
     for (g, q) in a.grasps.iter().zip(&sorted).filter(|(g, _)| g.certified) {
         assert!(*q <= g.quality / (1.0 - tolerance) + 1e-9, "{name}");
     }
-    eprintln!("{name}: {labelled} of {} certified", a.grasps.len());
+    labelled
 }
 
 #[test]
@@ -171,9 +205,11 @@ fn top_k_on_quadrilaterals_and_a_pentagon() {
     let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
     let trapezoid = [[0.0, 0.0], [3.0, 0.0], [2.0, 1.2], [0.6, 1.2]];
     let house = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.8], [0.0, 1.0]];
-    run_case("square", &square, 0.05, 4, 1e-3);
-    run_case("trapezoid", &trapezoid, 0.05, 5, 1e-3);
-    run_case("house", &house, 0.05, 6, 1e-3);
+    for certify_top in [false, true] {
+        run_case("square", &square, 0.05, 4, 1e-3, certify_top);
+        run_case("trapezoid", &trapezoid, 0.05, 5, 1e-3, certify_top);
+        run_case("house", &house, 0.05, 6, 1e-3, certify_top);
+    }
 }
 
 #[test]
@@ -206,4 +242,38 @@ fn top_k_with_reachable_pieces_stays_on_distinct_edge_sets() {
         assert!(g.upper_bound >= g.quality && g.upper_bound <= a.upper_bound);
         assert!(g.contacts.iter().all(|c| c.reachable));
     }
+}
+
+#[test]
+fn certify_top_under_time_limits_stays_honest() {
+    // Limits from well before the best is certified to past the end of the search on: a
+    // limit may fall before the best is certified or while the others are searched; the
+    // labels and bounds hold at every one.
+    let house = [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.8], [0.0, 1.0]];
+    let optimum = optima(&house, 0.05);
+    let polygon = Polygon::new(house.to_vec(), None).unwrap();
+    let (mut limit, mut first_only, mut all, mut runs) = (1e-5, 0, false, 0);
+    while !all {
+        let rules = Rules {
+            margin: 0.05,
+            top: 6,
+            certify_top: true,
+            time_limit: Some(limit),
+            ..Rules::default()
+        };
+        let a = synthesize(&polygon, &rules).unwrap();
+        check_labels("house", &optimum, &a, 1e-3);
+        runs += 1;
+        assert!(a.upper_bound >= a.quality && a.gap <= 1.0);
+        if a.certified && a.timed_out {
+            first_only += 1;
+        }
+        all = !a.timed_out;
+        if all {
+            assert!(a.certified && a.grasps.iter().all(|g| g.certified));
+        }
+        limit *= 1.5;
+        assert!(limit < 100.0, "the search on never ended");
+    }
+    eprintln!("{runs} limits, {first_only} stopped the search after the best was certified");
 }

@@ -173,6 +173,10 @@ impl BoxSearch for Friction {
         self.found.threshold()
     }
 
+    fn incumbents(&self) -> &Incumbents {
+        &self.found
+    }
+
     fn last_quality(&self) -> f64 {
         self.last
     }

@@ -89,6 +89,10 @@ impl BoxSearch for Frictionless {
         self.found.threshold()
     }
 
+    fn incumbents(&self) -> &Incumbents {
+        &self.found
+    }
+
     fn last_quality(&self) -> f64 {
         self.last
     }

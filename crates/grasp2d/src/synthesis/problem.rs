@@ -25,6 +25,10 @@ pub struct Rules {
     pub tolerance: f64,
     /// How many grasps on distinct edge sets to report (≥ 1).
     pub top: usize,
+    /// Search on after the best grasp is certified until every one of the `top` is (each
+    /// within the tolerance of its edge set's optimum and of every edge set left out), or a
+    /// limit stops it; false: stop once the best is certified (docs/synthesis.md, "Top k").
+    pub certify_top: bool,
     /// Stop after this many seconds (finite, > 0), with the honest bound reached so far.
     pub time_limit: Option<f64>,
     /// Search only the reachable parts of the edges ([`crate::geometry::reach`]: a finger
@@ -43,6 +47,7 @@ impl Default for Rules {
             margin: 0.0,
             tolerance: 1e-3,
             top: 1,
+            certify_top: false,
             time_limit: None,
             reachable_only: false,
         }

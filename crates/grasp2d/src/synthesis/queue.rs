@@ -98,13 +98,19 @@ pub(crate) trait BoxSearch {
     fn best(&self) -> f64;
     /// The Q a box must beat to be kept ([`Incumbents::threshold`]).
     fn threshold(&self) -> f64;
+    /// The best grasps found so far.
+    fn incumbents(&self) -> &Incumbents;
 }
 
 /// How the queue ended.
 pub(crate) struct Outcome {
     pub upper_bound: f64,
+    /// A limit stopped the search before the best grasp was certified (or with it certified,
+    /// during the search on for the others of `certify_top`: then `first_certified` holds).
     pub timed_out: bool,
     pub box_limit: bool,
+    /// The stopping rule for the best grasp was met (the gap closed, or no box left).
+    pub first_certified: bool,
     /// Edge sets whose root box was evaluated.
     pub opened: usize,
     /// Edge sets left unopened by a time or box limit.
@@ -198,10 +204,13 @@ pub(crate) fn run<S: BoxSearch>(
     let mut trace = Trace { points: Vec::new() };
     let mut traced_best = 0.0_f64;
     let mut closed: HashMap<u32, f64> = HashMap::new();
+    let all_top = rules.certify_top && rules.top > 1;
+    let mut first_certified = false;
     let upper_bound;
     loop {
         let Some(node) = heap.pop() else {
             upper_bound = closed_ub.max(search.best());
+            first_certified = true;
             break;
         };
         let best = search.best();
@@ -209,9 +218,14 @@ pub(crate) fn run<S: BoxSearch>(
         let top = key_ceiling(node.ub);
         let now = top.max(closed_ub).max(best);
         if top * (1.0 - tol) <= best || node.ub <= 0.0 {
-            upper_bound = now;
-            heap.push(node);
-            break;
+            first_certified = true;
+            // With `certify_top`, on until the `top`-th best edge set's Q (0 while fewer have
+            // a grasp) is within the tolerance of everything left (docs/synthesis.md, "Top k").
+            if !all_top || top * (1.0 - tol) <= search.threshold() || node.ub <= 0.0 {
+                upper_bound = now;
+                heap.push(node);
+                break;
+            }
         }
         pops += 1;
         if pops % 64 == 1 || best > traced_best {
@@ -244,6 +258,20 @@ pub(crate) fn run<S: BoxSearch>(
                 timed_out = true;
                 break;
             }
+        }
+        // Searching on for `certify_top`: a box of a listed edge set within the tolerance
+        // of that set's Q needs no halving (it cannot unsettle the set's label, and once the
+        // set leaves the list it is below every listed Q): kept as a closed bound.
+        if first_certified
+            && search
+                .incumbents()
+                .listed_quality(node.set)
+                .is_some_and(|q| node.ub * (1.0 - tol) <= q)
+        {
+            let c = closed.entry(node.set).or_insert(0.0);
+            *c = c.max(node.ub);
+            closed_ub = closed_ub.max(node.ub);
+            continue;
         }
         if node.fresh {
             opened += 1;
@@ -320,6 +348,7 @@ pub(crate) fn run<S: BoxSearch>(
         upper_bound,
         timed_out,
         box_limit,
+        first_certified,
         opened,
         unexplored,
         boxes,
@@ -376,6 +405,12 @@ impl Incumbents {
         } else {
             self.leaders[self.top - 1].0
         }
+    }
+
+    /// The Q of `set`'s group when it is one of the `top` best groups (`top` > 1).
+    pub fn listed_quality(&self, set: u32) -> Option<f64> {
+        let g = self.group.as_ref().map_or(set, |g| g[set as usize]);
+        self.leaders.iter().find(|(_, h)| *h == g).map(|l| l.0)
     }
 
     /// Whether a grasp of Q `q` on `set` would be kept ([`Incumbents::record`]).

@@ -377,7 +377,9 @@ fn answer(
     } else {
         0.0
     };
-    let finished = !outcome.timed_out && !outcome.box_limit;
+    // A limit during the search on for `certify_top` leaves the best certified; the labels
+    // read the boxes left, valid whenever the search stopped.
+    let finished = outcome.first_certified;
     for (g, b) in grasps.iter_mut().zip(own) {
         g.upper_bound = b.max(g.quality);
         // Within the tolerance of its own bound and of every edge set left out.
@@ -413,7 +415,7 @@ fn answer(
         quality,
         upper_bound,
         gap,
-        certified: !outcome.timed_out && !outcome.box_limit && gap <= rules.tolerance,
+        certified: outcome.first_certified && gap <= rules.tolerance,
         best,
         grasps,
         stats,
