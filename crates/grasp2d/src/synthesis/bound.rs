@@ -58,6 +58,30 @@ impl TorqueBox {
         })
     }
 
+    /// The unit normals of the planes through three fingers' highest wrenches (torques at
+    /// the top of their intervals), pointing up, and through three fingers' lowest, pointing
+    /// down: with Q_f, every facet of the hull of the four segments the box sweeps, so that
+    /// [`TorqueBox::bound`] with them is the least support bound of the box
+    /// (docs/synthesis.md, "Over a box"). Vertical or degenerate planes are skipped.
+    pub fn hull_normals(&self, out: &mut Vec<Wrench>) {
+        const TRIANGLES: [[usize; 3]; 4] = [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]];
+        for side in [1.0, -1.0] {
+            let p: [Wrench; 4] = std::array::from_fn(|i| {
+                let [fx, fy] = self.forces[i];
+                [fx, fy, self.lambda * (self.centre[i] + side * self.half[i])]
+            });
+            for [a, b, c] in TRIANGLES {
+                let n = cross3(sub3(p[b], p[a]), sub3(p[c], p[a]));
+                let nn = norm3(n);
+                if !(nn.is_finite() && n[2] != 0.0 && nn > 0.0) {
+                    continue;
+                }
+                let s = if n[2] * side > 0.0 { 1.0 / nn } else { -1.0 / nn };
+                out.push([n[0] * s, n[1] * s, n[2] * s]);
+            }
+        }
+    }
+
     /// max over the box of max_i ⟨u, ω_i⟩ (exact for the box).
     pub fn support(&self, u: Wrench) -> f64 {
         self.supports(u)
@@ -145,6 +169,59 @@ mod tests {
                 assert!(q <= qc + lambda * hmax + 1e-12);
             }
         }
+    }
+
+    /// The bound along the hull normals is the Q of the hull of the box's eight extreme
+    /// wrenches (every fingers' lowest and highest torque), computed by the general hull,
+    /// never above the bound along the centre's face normals, and above Q at sampled grasps.
+    #[test]
+    fn hull_normals_give_the_least_support_bound() {
+        use crate::metrics::quality::quality;
+        let mut s = 0x5eed_1234_abcd_0987u64;
+        let mut inside = 0;
+        for case in 0..3000 {
+            let mut alphas: [f64; 4] =
+                std::array::from_fn(|_| next(&mut s) * std::f64::consts::TAU);
+            if case % 5 == 0 {
+                // Two fingers on one edge: a repeated direction.
+                alphas[1] = alphas[0];
+            }
+            let centre: [f64; 4] = std::array::from_fn(|_| next(&mut s) * 2.0 - 1.0);
+            let half: [f64; 4] = std::array::from_fn(|_| next(&mut s) * 0.3);
+            let lambda = 0.5 + next(&mut s);
+            let b = TorqueBox {
+                forces: alphas.map(|a| [a.cos(), a.sin()]),
+                centre,
+                half,
+                lambda,
+            };
+            let mut hull = Vec::new();
+            b.hull_normals(&mut hull);
+            let cap = q_f_cap(&alphas);
+            let ub = b.bound(&hull, cap);
+            let ends: Vec<Wrench> = (0..8)
+                .map(|k| {
+                    let i = k % 4;
+                    let side = if k < 4 { -1.0 } else { 1.0 };
+                    wrench(alphas[i], centre[i] + side * half[i], lambda)
+                })
+                .collect();
+            let q_hull = quality(&ends).unwrap();
+            inside += usize::from(q_hull > 0.0);
+            assert!((ub - q_hull).abs() < 1e-9, "{ub} against the hull's {q_hull}");
+            let wc: [Wrench; 4] = std::array::from_fn(|i| wrench(alphas[i], centre[i], lambda));
+            let mut normals = Vec::new();
+            face_normals(&wc, &mut normals);
+            assert!(ub <= b.bound(&normals, cap) + 1e-12);
+            for _ in 0..20 {
+                let w: [Wrench; 4] = std::array::from_fn(|i| {
+                    let t = centre[i] + half[i] * (2.0 * next(&mut s) - 1.0);
+                    wrench(alphas[i], t, lambda)
+                });
+                assert!(tetrahedron_quality(&w) <= ub);
+            }
+        }
+        assert!(inside > 300, "only {inside} boxes hold the origin");
     }
 
     #[test]

@@ -7,7 +7,7 @@ use crate::fourth_finger::{solve, Finger, Problem};
 use crate::geometry::polygon::Edge;
 use crate::geometry::wrench::Wrench;
 use crate::metrics::quality::tetrahedron_quality;
-use crate::synthesis::bound::{face_normals, TorqueBox};
+use crate::synthesis::bound::TorqueBox;
 use crate::synthesis::problem::{Contact, Grasp};
 use crate::synthesis::queue::{BoxSearch, Incumbents};
 
@@ -111,21 +111,18 @@ impl BoxSearch for Frictionless {
             lambda: self.lambda,
             margin: self.margin,
         };
-        let mut normals: Vec<Wrench> = Vec::with_capacity(8);
-        face_normals(&self.wrenches(set, &centre), &mut normals);
         let tbox = TorqueBox {
             forces: self.forces(set),
             centre,
             half,
             lambda: self.lambda,
         };
-        if self.skip_dominated {
-            // A bound from fewer normals is still a bound: when it does not exceed the
-            // incumbent the queue drops the box, and no grasp in it can beat the incumbent.
-            let early = tbox.bound(&normals, cap);
-            if early <= self.found.best {
-                return Ok(early);
-            }
+        let mut normals: Vec<Wrench> = Vec::with_capacity(8);
+        tbox.hull_normals(&mut normals);
+        let bound = tbox.bound(&normals, cap);
+        if self.skip_dominated && bound <= self.found.best {
+            // The queue drops the box: no grasp in it can beat the incumbent.
+            return Ok(bound);
         }
         let solution = solve(&problem)?;
         if let Some(t4) = solution.tau_opt {
@@ -134,8 +131,7 @@ impl BoxSearch for Frictionless {
             let q = tetrahedron_quality(&w);
             self.last = q;
             self.found.record(set, tau, q);
-            face_normals(&w, &mut normals);
         }
-        Ok(tbox.bound(&normals, cap))
+        Ok(bound)
     }
 }
