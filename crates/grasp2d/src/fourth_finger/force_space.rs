@@ -37,11 +37,18 @@ fn sort_by_angle(alphas: &[f64], idx: &mut [usize]) {
     }
 }
 
-/// [`angular_order`] of four forces, without allocating.
+/// [`angular_order`] of four forces, without allocating: a sorting network of five
+/// compare-exchanges (the order is total, by direction then index, so any correct sort gives
+/// this one; the synthesis asks it for every edge multiset).
 fn order4(alphas: &[f64; 4]) -> [usize; 4] {
     let key = alphas.map(normalized);
     let mut idx = [0, 1, 2, 3];
-    idx.sort_unstable_by(|&i, &j| key[i].total_cmp(&key[j]).then(i.cmp(&j)));
+    for (a, b) in [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)] {
+        let (i, j) = (idx[a], idx[b]);
+        if key[j].total_cmp(&key[i]).then(j.cmp(&i)).is_lt() {
+            idx.swap(a, b);
+        }
+    }
     idx
 }
 
@@ -139,6 +146,28 @@ pub fn fourth_neighbours(alphas: &[f64; 4]) -> (usize, usize, usize) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The sorting network gives the general sort's order, ties and wrapped angles included.
+    #[test]
+    fn order4_is_the_angular_order() {
+        let mut x = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..20_000 {
+            let mut a: [f64; 4] = std::array::from_fn(|_| (next() - 0.3) * 3.0 * TAU);
+            if case % 3 == 0 {
+                a[case % 4] = a[(case / 4) % 4];
+            }
+            if case % 7 == 0 {
+                a = [0.5, 0.5, 0.5, 0.5];
+            }
+            assert_eq!(order4(&a).to_vec(), angular_order(&a), "{a:?}");
+        }
+    }
 
     #[test]
     fn coincident_directions_do_not_span() {
