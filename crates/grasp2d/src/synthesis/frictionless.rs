@@ -11,6 +11,10 @@ use crate::synthesis::bound::TorqueBox;
 use crate::synthesis::problem::{Contact, Grasp};
 use crate::synthesis::queue::{BoxSearch, Incumbents};
 
+/// How far (relative) below its edge set's incumbent the solve's Q of a grasp may be and the
+/// grasp still be recorded: the solve's Q and [`tetrahedron_quality`] round differently.
+const RECHECK: f64 = 1e-6;
+
 /// The usable edges, the edge sets and the incumbents of a frictionless search.
 pub(crate) struct Frictionless {
     pub edges: Vec<Edge>,
@@ -27,6 +31,10 @@ pub(crate) struct Frictionless {
     pub skip_dominated: bool,
     /// The Q found by the last evaluation.
     pub last: f64,
+    /// Evaluating the halves of a box halved along the fourth torque: the first three
+    /// torques' centre is the halved box's, so the fourth-finger solve would find its grasp
+    /// (already recorded) again; its Q.
+    pub same_solve: Option<f64>,
 }
 
 impl Frictionless {
@@ -93,6 +101,12 @@ impl BoxSearch for Frictionless {
         self.last
     }
 
+    fn halves_of(&mut self, dim: Option<usize>, lower: f32) {
+        // The solve places the fourth finger anywhere on its edge, whatever the box's
+        // interval for it: halving that interval leaves the solve's problem unchanged.
+        self.same_solve = (dim == Some(3)).then_some(f64::from(lower));
+    }
+
     /// The fourth-finger solve at the centre of the first three torques (the lower bound),
     /// then the support bound with the normals at the centre and at that grasp.
     fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64> {
@@ -124,13 +138,22 @@ impl BoxSearch for Frictionless {
             // The queue drops the box: no grasp in it can beat the incumbent.
             return Ok(bound);
         }
+        if let Some(q) = self.same_solve {
+            self.last = q;
+            return Ok(bound);
+        }
         let solution = solve(&problem)?;
         if let Some(t4) = solution.tau_opt {
             let tau = [centre[0], centre[1], centre[2], t4];
-            let w = self.wrenches(set, &tau);
-            let q = tetrahedron_quality(&w);
-            self.last = q;
-            self.found.record(set, tau, q);
+            // The solve's own Q (its face distances) says whether the grasp can improve its
+            // edge set's incumbent; only then is the reported Q (exact predicates) computed.
+            self.last = solution.quality;
+            let set_best = self.found.per_set[set as usize].map_or(f64::NEG_INFINITY, |(q, _)| q);
+            if solution.quality >= set_best * (1.0 - RECHECK) {
+                let q = tetrahedron_quality(&self.wrenches(set, &tau));
+                self.last = q;
+                self.found.record(set, tau, q);
+            }
         }
         Ok(bound)
     }

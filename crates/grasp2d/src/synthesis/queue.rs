@@ -94,6 +94,10 @@ pub(crate) trait BoxSearch {
     fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64>;
     /// The Q of the grasp the last [`BoxSearch::evaluate`] found in its box (0: none).
     fn last_quality(&self) -> f64;
+    /// The boxes evaluated next are the halves of a box halved along torque `dim` whose
+    /// evaluation found a grasp of Q `lower` (None: what follows is not such a half). A
+    /// search may reuse what the halved box's evaluation found.
+    fn halves_of(&mut self, _dim: Option<usize>, _lower: f32) {}
     /// The incumbent's Q (0 when none).
     fn best(&self) -> f64;
     /// The Q a box must beat to be kept ([`Incumbents::threshold`]).
@@ -275,6 +279,7 @@ pub(crate) fn run<S: BoxSearch>(
         }
         let mid = 0.5 * (node.lo[dim] + node.hi[dim]);
         let set = search.edge_set(node.set);
+        search.halves_of(Some(dim), node.lower);
         for (lo_d, hi_d) in [(node.lo[dim], mid), (mid, node.hi[dim])] {
             let mut lo = node.lo;
             let mut hi = node.hi;
@@ -297,6 +302,7 @@ pub(crate) fn run<S: BoxSearch>(
                 });
             }
         }
+        search.halves_of(None, 0.0);
     }
     let unexplored = if timed_out || box_limit {
         heap.iter().filter(|x| x.fresh).count()

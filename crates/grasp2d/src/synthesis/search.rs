@@ -221,6 +221,7 @@ pub fn synthesize_observed(
             margin: rules.margin,
             skip_dominated: rules.top == 1,
             last: 0.0,
+            same_solve: None,
         };
         let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
         let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
