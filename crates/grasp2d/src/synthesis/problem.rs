@@ -148,7 +148,8 @@ pub struct Stats {
     pub solved: usize,
     /// Edge sets neither opened nor pruned because the time limit stopped the search.
     pub unexplored: usize,
-    /// Torque boxes evaluated (a fourth-finger solve and a bound each).
+    /// Torque boxes evaluated (a bound each, and a fourth-finger solve unless the bound falls
+    /// to the incumbent or the box is a half along the fourth torque: docs/synthesis.md).
     pub boxes: usize,
     /// Of `pruned_by_bound`, the edge sets on which the torque balance rules out force
     /// closure for every placement (docs/synthesis.md, "The torque
