@@ -11,18 +11,32 @@
 //! has Σr_i lo_i > 0 (or every ray Σr_i hi_i < 0), every β ∈ C \ {0} has Σβ_i τ_i ≠ 0 throughout
 //! the box, and no grasp in it is force closure: Q = 0 there.
 
+#[cfg(test)]
 /// The extreme rays of the force-balance cone of the four directions `f` (at most four,
 /// each with one zero weight), as weights; `n` of them are set.
 pub(crate) fn balance_rays(f: &[[f64; 2]; 4]) -> ([[f64; 4]; 4], usize) {
     let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
+    let mut x = [[0.0; 4]; 4];
+    for i in 0..4 {
+        for j in i + 1..4 {
+            x[i][j] = cross(f[i], f[j]);
+            x[j][i] = -x[i][j];
+        }
+    }
+    rays_from_crosses(&x)
+}
+
+/// [`balance_rays`] from the cross products `x[i][j]` = f_i × f_j of the four directions
+/// (antisymmetric), for callers that share them between edge sets.
+pub(crate) fn rays_from_crosses(x: &[[f64; 4]; 4]) -> ([[f64; 4]; 4], usize) {
     let mut rays = [[0.0; 4]; 4];
     let mut n = 0;
     for i in 0..4 {
         let [a, b, c] = [(i + 1) % 4, (i + 2) % 4, (i + 3) % 4];
         let mut r = [0.0; 4];
-        r[a] = cross(f[b], f[c]);
-        r[b] = cross(f[c], f[a]);
-        r[c] = cross(f[a], f[b]);
+        r[a] = x[b][c];
+        r[b] = x[c][a];
+        r[c] = x[a][b];
         let pos = r.iter().all(|&x| x >= 0.0);
         let neg = r.iter().all(|&x| x <= 0.0);
         if r.iter().all(|&x| x == 0.0) || !(pos || neg) {

@@ -76,7 +76,11 @@ impl TorqueBox {
                 if !(nn.is_finite() && n[2] != 0.0 && nn > 0.0) {
                     continue;
                 }
-                let s = if n[2] * side > 0.0 { 1.0 / nn } else { -1.0 / nn };
+                let s = if n[2] * side > 0.0 {
+                    1.0 / nn
+                } else {
+                    -1.0 / nn
+                };
                 out.push([n[0] * s, n[1] * s, n[2] * s]);
             }
         }
@@ -208,7 +212,10 @@ mod tests {
                 .collect();
             let q_hull = quality(&ends).unwrap();
             inside += usize::from(q_hull > 0.0);
-            assert!((ub - q_hull).abs() < 1e-9, "{ub} against the hull's {q_hull}");
+            assert!(
+                (ub - q_hull).abs() < 1e-9,
+                "{ub} against the hull's {q_hull}"
+            );
             let wc: [Wrench; 4] = std::array::from_fn(|i| wrench(alphas[i], centre[i], lambda));
             let mut normals = Vec::new();
             face_normals(&wc, &mut normals);

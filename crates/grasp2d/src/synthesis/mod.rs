@@ -8,6 +8,8 @@
 //! * [`mod@best_regions`] — `"objective": "regions"`: the edge set whose independent regions
 //!   (paper 001) have the largest L, pruned by a bound on L per edge set;
 //! * [`bound`] — upper bounds on Q over a box of torques, from support functions;
+//! * `edge_sets` — the edge multisets of four frictionless fingers, with Q_f and the torque
+//!   balance, in nested loops that share what the first edges fix;
 //! * `pieces` — the boundary searched: the edges, or their reachable parts
 //!   (`reachable_only`, [`crate::geometry::reach`]);
 //! * [`progress`] — a live record of a running search (boxes, bounds, seconds) for
@@ -35,6 +37,7 @@ mod antipodal;
 mod balance;
 pub mod best_regions;
 pub mod bound;
+mod edge_sets;
 mod friction;
 mod frictionless;
 mod pieces;

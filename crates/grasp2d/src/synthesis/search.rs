@@ -4,8 +4,7 @@
 
 use crate::error::{Error, Result};
 use crate::geometry::polygon::{Edge, Polygon};
-use crate::synthesis::balance::{balance_rays, cannot_balance};
-use crate::synthesis::bound::q_f_cap;
+use crate::synthesis::edge_sets::{edge_sets, EdgeSets};
 use crate::synthesis::friction::{self, Friction, FrictionEdge};
 use crate::synthesis::frictionless::Frictionless;
 use crate::synthesis::pieces;
@@ -191,26 +190,13 @@ pub fn synthesize_observed(
             .iter()
             .map(|e| [e.alpha.cos(), e.alpha.sin()])
             .collect();
-        let mut unbalanced = 0usize;
-        multisets(n, 4, |s| {
-            if sets.len() % 4096 == 0 {
-                crate::cancel::check(cancel)?;
-            }
-            let qf = q_f_cap(&s.map(|i| edges[i as usize].alpha));
-            if qf > 0.0 {
-                // The torque balance over the whole box (synthesis::balance): no force
-                // closure on these edges at all, whatever the torques.
-                let node = root(s, qf, sets.len())?;
-                let (rays, n) = balance_rays(&s.map(|i| dirs[i as usize]));
-                if cannot_balance(&rays[..n], &node.lo, &node.hi) {
-                    unbalanced += 1;
-                } else {
-                    heap.push(node);
-                }
-            }
-            sets.push(s);
-            Ok(())
-        })?;
+        let alphas: Vec<f64> = edges.iter().map(|e| e.alpha).collect();
+        let rooms: Vec<[f64; 2]> = edges.iter().map(|e| room(e, rules.margin)).collect();
+        let EdgeSets {
+            sets,
+            heap,
+            unbalanced,
+        } = edge_sets(&alphas, &dirs, &rooms, cancel)?;
         let spanning = heap.len() + unbalanced;
         let mut search = Frictionless {
             found: Incumbents::new(sets.len()).ranked(groups(&edges, &sets, rules), rules.top),

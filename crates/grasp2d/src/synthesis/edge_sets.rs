@@ -1,0 +1,209 @@
+//! The edge multisets of four frictionless contacts and their root boxes (docs/synthesis.md,
+//! "The search", step 1): every non-decreasing 4-tuple of edges, its Q_f (eq. 12, Lemma 1 of
+//! paper 000) and the torque balance over its whole box ([`crate::synthesis::balance`]).
+//!
+//! The loops are nested, one per finger, so what depends on the first two or three edges only
+//! is done once for all fourth edges: their directions' angular order (the fourth direction is
+//! inserted into it, not sorted with the others) and their cross products. The values are the
+//! ones [`q_f_cap`](crate::synthesis::bound::q_f_cap) and
+//! [`balance_rays`](crate::synthesis::balance::balance_rays) give, bit for bit (a unit test
+//! checks both on random polygons).
+
+use crate::cancel;
+use crate::error::{Error, Result};
+use crate::synthesis::balance::{cannot_balance, rays_from_crosses};
+use crate::synthesis::queue::Node;
+use crate::tolerances::BOUND_SLACK;
+use std::collections::BinaryHeap;
+use std::f64::consts::{PI, TAU};
+use std::sync::atomic::AtomicBool;
+
+/// The edge multisets and the queue's unopened roots.
+pub(crate) struct EdgeSets {
+    /// Every multiset, non-decreasing, in lexicographic order (the set's index is its place).
+    pub sets: Vec<[u32; 4]>,
+    /// The root box of each set with Q_f > 0 that the torque balance does not rule out,
+    /// keyed by its Q_f (inflated by [`BOUND_SLACK`]).
+    pub heap: BinaryHeap<Node>,
+    /// The sets with Q_f > 0 the torque balance rules out.
+    pub unbalanced: usize,
+}
+
+/// `a` in `[0, 2π)`, as [`crate::fourth_finger::force_space`] orders directions.
+fn normalized(a: f64) -> f64 {
+    if (0.0..TAU).contains(&a) {
+        a
+    } else {
+        a.rem_euclid(TAU)
+    }
+}
+
+/// `sorted` (non-decreasing) with `k` inserted in its place.
+fn insert<const N: usize, const M: usize>(sorted: [f64; N], k: f64) -> [f64; M] {
+    let at = sorted.iter().take_while(|&&x| x < k).count();
+    std::array::from_fn(|i| match i.cmp(&at) {
+        std::cmp::Ordering::Less => sorted[i],
+        std::cmp::Ordering::Equal => k,
+        std::cmp::Ordering::Greater => sorted[i - 1],
+    })
+}
+
+/// Q_f of four directions given in angular order (keys in `[0, 2π)`, non-decreasing),
+/// inflated by [`BOUND_SLACK`]; 0 when they do not positively span the plane.
+fn q_f_sorted(k: [f64; 4]) -> f64 {
+    if !k.iter().all(|x| x.is_finite()) {
+        return 0.0;
+    }
+    let gaps = [k[1] - k[0], k[2] - k[1], k[3] - k[2], k[0] - k[3] + TAU];
+    let largest = gaps.into_iter().fold(0.0, f64::max);
+    if largest >= PI {
+        0.0
+    } else {
+        (largest * 0.5).cos() + BOUND_SLACK
+    }
+}
+
+/// The cross product of two directions.
+fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+
+/// Every multiset of four of the `n` edges of directions `alphas` ((cos, sin): `dirs`) and
+/// contact intervals `rooms` (the margin applied), with its root box when it has one.
+pub(crate) fn edge_sets(
+    alphas: &[f64],
+    dirs: &[[f64; 2]],
+    rooms: &[[f64; 2]],
+    stop: &AtomicBool,
+) -> Result<EdgeSets> {
+    let n = alphas.len();
+    let keys: Vec<f64> = alphas.iter().map(|&a| normalized(a)).collect();
+    let mut sets: Vec<[u32; 4]> = Vec::new();
+    let mut roots: Vec<Node> = Vec::new();
+    let mut unbalanced = 0usize;
+    let index = |i: usize| {
+        u32::try_from(i).map_err(|_| Error::invalid("polygon", "too many edges to search"))
+    };
+    for a in 0..n {
+        for b in a..n {
+            let ab: [f64; 2] = insert([keys[a]], keys[b]);
+            let x_ab = cross(dirs[a], dirs[b]);
+            for c in b..n {
+                let abc: [f64; 3] = insert(ab, keys[c]);
+                let (x_ac, x_bc) = (cross(dirs[a], dirs[c]), cross(dirs[b], dirs[c]));
+                for d in c..n {
+                    if sets.len() % 4096 == 0 {
+                        cancel::check(stop)?;
+                    }
+                    let s = [index(a)?, index(b)?, index(c)?, index(d)?];
+                    let set = sets.len();
+                    sets.push(s);
+                    let qf = q_f_sorted(insert(abc, keys[d]));
+                    if qf <= 0.0 {
+                        continue;
+                    }
+                    let (x_ad, x_bd, x_cd) = (
+                        cross(dirs[a], dirs[d]),
+                        cross(dirs[b], dirs[d]),
+                        cross(dirs[c], dirs[d]),
+                    );
+                    // x[i][j] = f_i × f_j of the set's four forces.
+                    let x = [
+                        [0.0, x_ab, x_ac, x_ad],
+                        [-x_ab, 0.0, x_bc, x_bd],
+                        [-x_ac, -x_bc, 0.0, x_cd],
+                        [-x_ad, -x_bd, -x_cd, 0.0],
+                    ];
+                    let (rays, m) = rays_from_crosses(&x);
+                    let lo = [rooms[a][0], rooms[b][0], rooms[c][0], rooms[d][0]];
+                    let hi = [rooms[a][1], rooms[b][1], rooms[c][1], rooms[d][1]];
+                    if cannot_balance(&rays[..m], &lo, &hi) {
+                        unbalanced += 1;
+                        continue;
+                    }
+                    roots.push(Node {
+                        ub: qf,
+                        set: index(set)?,
+                        lo,
+                        hi,
+                        fresh: true,
+                        depth: 0,
+                        lower: 0.0,
+                    });
+                }
+            }
+        }
+    }
+    Ok(EdgeSets {
+        sets,
+        heap: BinaryHeap::from(roots),
+        unbalanced,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::synthesis::balance::balance_rays;
+    use crate::synthesis::bound::q_f_cap;
+    use crate::test_rng::Rng;
+
+    /// The nested loops give every multiset in order, with q_f_cap's Q_f and balance_rays'
+    /// verdict bit for bit, on random directions (repeated and wrapped ones included).
+    #[test]
+    fn same_sets_bounds_and_verdicts_as_the_direct_computation() {
+        let mut rng = Rng::new(0x0e06_5e75);
+        for case in 0..40 {
+            let n = 4 + case % 9;
+            let mut alphas: Vec<f64> = (0..n).map(|_| rng.range(-7.0, 13.0)).collect();
+            if case % 3 == 0 {
+                alphas[1] = alphas[0];
+                alphas[n - 1] = alphas[0] + TAU;
+            }
+            let dirs: Vec<[f64; 2]> = alphas.iter().map(|a| [a.cos(), a.sin()]).collect();
+            let rooms: Vec<[f64; 2]> = (0..n)
+                .map(|_| {
+                    let lo = rng.range(-1.0, 1.0);
+                    [lo, lo + rng.range(0.01, 0.5)]
+                })
+                .collect();
+            let got = edge_sets(&alphas, &dirs, &rooms, &crate::cancel::NEVER).unwrap();
+            let mut want_sets = Vec::new();
+            let mut want_roots = Vec::new();
+            let mut want_unbalanced = 0;
+            for a in 0..n {
+                for b in a..n {
+                    for c in b..n {
+                        for d in c..n {
+                            let s = [a, b, c, d];
+                            let set = want_sets.len();
+                            want_sets.push(s.map(|i| i as u32));
+                            let qf = q_f_cap(&s.map(|i| alphas[i]));
+                            if qf <= 0.0 {
+                                continue;
+                            }
+                            let (rays, m) = balance_rays(&s.map(|i| dirs[i]));
+                            let lo = s.map(|i| rooms[i][0]);
+                            let hi = s.map(|i| rooms[i][1]);
+                            if cannot_balance(&rays[..m], &lo, &hi) {
+                                want_unbalanced += 1;
+                            } else {
+                                want_roots.push((set as u32, qf.to_bits(), lo, hi));
+                            }
+                        }
+                    }
+                }
+            }
+            assert_eq!(got.sets, want_sets);
+            assert_eq!(got.unbalanced, want_unbalanced);
+            let mut roots: Vec<_> = got
+                .heap
+                .into_vec()
+                .into_iter()
+                .map(|r| (r.set, r.ub.to_bits(), r.lo, r.hi))
+                .collect();
+            roots.sort_by_key(|r| r.0);
+            assert_eq!(roots, want_roots, "case {case}");
+        }
+    }
+}
