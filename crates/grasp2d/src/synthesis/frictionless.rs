@@ -3,7 +3,7 @@
 //! step 3).
 
 use crate::error::Result;
-use crate::fourth_finger::{solve, Finger, Problem};
+use crate::fourth_finger::{solve_brief, Finger, Problem};
 use crate::geometry::polygon::Edge;
 use crate::geometry::wrench::Wrench;
 use crate::metrics::quality::tetrahedron_quality;
@@ -25,8 +25,7 @@ pub(crate) struct Frictionless {
     pub lambda: f64,
     pub margin: f64,
     pub found: Incumbents,
-    /// Skip the fourth-finger solve of a box whose bound from the centre's normals alone
-    /// already falls to the incumbent (only when one grasp is asked: the solve also feeds
+    /// Skip the fourth-finger solve of a box whose bound already falls to the incumbent (only when one grasp is asked: the solve also feeds
     /// the other edge sets' grasps of `top`).
     pub skip_dominated: bool,
     /// The Q found by the last evaluation.
@@ -142,7 +141,8 @@ impl BoxSearch for Frictionless {
             self.last = q;
             return Ok(bound);
         }
-        let solution = solve(&problem)?;
+        // Without the candidates' and internal bounds' lists (same τ₄ and Q, no allocation).
+        let solution = solve_brief(&problem)?;
         if let Some(t4) = solution.tau_opt {
             let tau = [centre[0], centre[1], centre[2], t4];
             // The solve's own Q (its face distances) says whether the grasp can improve its

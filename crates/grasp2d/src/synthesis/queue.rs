@@ -141,8 +141,20 @@ impl Outcome {
         for (set, c) in &self.closed {
             add(*set, *c);
         }
+        // A box at or below every bound so far changes none of them, whatever its group:
+        // skipped without looking its group up (most of the queue is left far below).
+        let floor =
+            |bound: &HashMap<K, f64>, rest: f64| bound.values().fold(rest, |m, &b| m.min(b));
+        let mut below = floor(&bound, rest);
         for node in self.left.iter() {
-            add(node.set, node.ub);
+            if node.ub <= below {
+                continue;
+            }
+            match bound.get_mut(&key(node.set)) {
+                Some(b) => *b = b.max(node.ub),
+                None => rest = rest.max(node.ub),
+            }
+            below = floor(&bound, rest);
         }
         (groups.iter().map(|(g, _)| bound[g]).collect(), rest)
     }
