@@ -38,14 +38,39 @@ fn normalized(a: f64) -> f64 {
     }
 }
 
-/// `sorted` (non-decreasing) with `k` inserted in its place.
-fn insert<const N: usize, const M: usize>(sorted: [f64; N], k: f64) -> [f64; M] {
-    let at = sorted.iter().take_while(|&&x| x < k).count();
-    std::array::from_fn(|i| match i.cmp(&at) {
-        std::cmp::Ordering::Less => sorted[i],
-        std::cmp::Ordering::Equal => k,
-        std::cmp::Ordering::Greater => sorted[i - 1],
-    })
+/// The pair `[a, b]` in order.
+fn sorted2(a: f64, b: f64) -> [f64; 2] {
+    if b < a {
+        [b, a]
+    } else {
+        [a, b]
+    }
+}
+
+/// `s` (non-decreasing) with `k` inserted in its place.
+fn insert3(s: [f64; 2], k: f64) -> [f64; 3] {
+    if k < s[0] {
+        [k, s[0], s[1]]
+    } else if k < s[1] {
+        [s[0], k, s[1]]
+    } else {
+        [s[0], s[1], k]
+    }
+}
+
+/// `s` (non-decreasing) with `k` inserted in its place.
+fn insert4(s: [f64; 3], k: f64) -> [f64; 4] {
+    if k < s[1] {
+        if k < s[0] {
+            [k, s[0], s[1], s[2]]
+        } else {
+            [s[0], k, s[1], s[2]]
+        }
+    } else if k < s[2] {
+        [s[0], s[1], k, s[2]]
+    } else {
+        [s[0], s[1], s[2], k]
+    }
 }
 
 /// Q_f of four directions given in angular order (keys in `[0, 2π)`, non-decreasing),
@@ -84,21 +109,22 @@ pub(crate) fn edge_sets(
     let index = |i: usize| {
         u32::try_from(i).map_err(|_| Error::invalid("polygon", "too many edges to search"))
     };
+    // Every edge index below n fits, then.
+    index(n)?;
     for a in 0..n {
         for b in a..n {
-            let ab: [f64; 2] = insert([keys[a]], keys[b]);
+            let ab = sorted2(keys[a], keys[b]);
             let x_ab = cross(dirs[a], dirs[b]);
             for c in b..n {
-                let abc: [f64; 3] = insert(ab, keys[c]);
+                let abc = insert3(ab, keys[c]);
                 let (x_ac, x_bc) = (cross(dirs[a], dirs[c]), cross(dirs[b], dirs[c]));
                 for d in c..n {
                     if sets.len() % 4096 == 0 {
                         cancel::check(stop)?;
                     }
-                    let s = [index(a)?, index(b)?, index(c)?, index(d)?];
                     let set = sets.len();
-                    sets.push(s);
-                    let qf = q_f_sorted(insert(abc, keys[d]));
+                    sets.push([a, b, c, d].map(|i| i as u32));
+                    let qf = q_f_sorted(insert4(abc, keys[d]));
                     if qf <= 0.0 {
                         continue;
                     }
