@@ -63,27 +63,36 @@ impl TorqueBox {
     /// down: with Q_f, every facet of the hull of the four segments the box sweeps, so that
     /// [`TorqueBox::bound`] with them is the least support bound of the box
     /// (docs/synthesis.md, "Over a box"). Vertical or degenerate planes are skipped.
-    pub fn hull_normals(&self, out: &mut Vec<Wrench>) {
+    pub fn hull_normals(&self) -> ([Wrench; 8], usize) {
         const TRIANGLES: [[usize; 3]; 4] = [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]];
-        for side in [1.0, -1.0] {
-            let p: [Wrench; 4] = std::array::from_fn(|i| {
-                let [fx, fy] = self.forces[i];
-                [fx, fy, self.lambda * (self.centre[i] + side * self.half[i])]
-            });
-            for [a, b, c] in TRIANGLES {
-                let n = cross3(sub3(p[b], p[a]), sub3(p[c], p[a]));
+        let mut out = [[0.0; 3]; 8];
+        let mut n_out = 0;
+        let top: [f64; 4] = std::array::from_fn(|i| self.lambda * (self.centre[i] + self.half[i]));
+        let bottom: [f64; 4] =
+            std::array::from_fn(|i| self.lambda * (self.centre[i] - self.half[i]));
+        for [a, b, c] in TRIANGLES {
+            // The force parts of the edges, and so the normal's torque part, are those of
+            // both sides: cross3(T_b − T_a, T_c − T_a) computed once for them.
+            let (fa, fb, fc) = (self.forces[a], self.forces[b], self.forces[c]);
+            let (ux, uy) = (fb[0] - fa[0], fb[1] - fa[1]);
+            let (vx, vy) = (fc[0] - fa[0], fc[1] - fa[1]);
+            let nz = ux * vy - uy * vx;
+            if nz == 0.0 {
+                continue;
+            }
+            for (z, side) in [(&top, 1.0), (&bottom, -1.0)] {
+                let (uz, vz) = (z[b] - z[a], z[c] - z[a]);
+                let n = [uy * vz - uz * vy, uz * vx - ux * vz, nz];
                 let nn = norm3(n);
-                if !(nn.is_finite() && n[2] != 0.0 && nn > 0.0) {
+                if !(nn.is_finite() && nn > 0.0) {
                     continue;
                 }
-                let s = if n[2] * side > 0.0 {
-                    1.0 / nn
-                } else {
-                    -1.0 / nn
-                };
-                out.push([n[0] * s, n[1] * s, n[2] * s]);
+                let s = if nz * side > 0.0 { 1.0 / nn } else { -1.0 / nn };
+                out[n_out] = [n[0] * s, n[1] * s, n[2] * s];
+                n_out += 1;
             }
         }
+        (out, n_out)
     }
 
     /// max over the box of max_i ⟨u, ω_i⟩ (exact for the box).
@@ -199,10 +208,9 @@ mod tests {
                 half,
                 lambda,
             };
-            let mut hull = Vec::new();
-            b.hull_normals(&mut hull);
+            let (hull, n_hull) = b.hull_normals();
             let cap = q_f_cap(&alphas);
-            let ub = b.bound(&hull, cap);
+            let ub = b.bound(&hull[..n_hull], cap);
             let ends: Vec<Wrench> = (0..8)
                 .map(|k| {
                     let i = k % 4;

@@ -130,9 +130,8 @@ impl BoxSearch for Frictionless {
             half,
             lambda: self.lambda,
         };
-        let mut normals: Vec<Wrench> = Vec::with_capacity(8);
-        tbox.hull_normals(&mut normals);
-        let bound = tbox.bound(&normals, cap);
+        let (normals, n) = tbox.hull_normals();
+        let bound = tbox.bound(&normals[..n], cap);
         if self.skip_dominated && bound <= self.found.best {
             // The queue drops the box: no grasp in it can beat the incumbent.
             return Ok(bound);
