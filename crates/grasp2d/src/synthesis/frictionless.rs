@@ -3,13 +3,17 @@
 //! step 3).
 
 use crate::error::Result;
-use crate::fourth_finger::{solve, Finger, Problem};
+use crate::fourth_finger::{solve_brief, Finger, Problem};
 use crate::geometry::polygon::Edge;
 use crate::geometry::wrench::Wrench;
 use crate::metrics::quality::tetrahedron_quality;
-use crate::synthesis::bound::{face_normals, TorqueBox};
+use crate::synthesis::bound::TorqueBox;
 use crate::synthesis::problem::{Contact, Grasp};
 use crate::synthesis::queue::{BoxSearch, Incumbents};
+
+/// How far (relative) below its edge set's incumbent the solve's Q of a grasp may be and the
+/// grasp still be recorded: the solve's Q and [`tetrahedron_quality`] round differently.
+const RECHECK: f64 = 1e-6;
 
 /// The usable edges, the edge sets and the incumbents of a frictionless search.
 pub(crate) struct Frictionless {
@@ -21,12 +25,15 @@ pub(crate) struct Frictionless {
     pub lambda: f64,
     pub margin: f64,
     pub found: Incumbents,
-    /// Skip the fourth-finger solve of a box whose bound from the centre's normals alone
-    /// already falls to the incumbent (only when one grasp is asked: the solve also feeds
+    /// Skip the fourth-finger solve of a box whose bound already falls to the incumbent (only when one grasp is asked: the solve also feeds
     /// the other edge sets' grasps of `top`).
     pub skip_dominated: bool,
     /// The Q found by the last evaluation.
     pub last: f64,
+    /// Evaluating the halves of a box halved along the fourth torque: the first three
+    /// torques' centre is the halved box's, so the fourth-finger solve would find its grasp
+    /// (already recorded) again; its Q.
+    pub same_solve: Option<f64>,
 }
 
 impl Frictionless {
@@ -97,6 +104,12 @@ impl BoxSearch for Frictionless {
         self.last
     }
 
+    fn halves_of(&mut self, dim: Option<usize>, lower: f32) {
+        // The solve places the fourth finger anywhere on its edge, whatever the box's
+        // interval for it: halving that interval leaves the solve's problem unchanged.
+        self.same_solve = (dim == Some(3)).then_some(f64::from(lower));
+    }
+
     /// The fourth-finger solve at the centre of the first three torques (the lower bound),
     /// then the support bound with the normals at the centre and at that grasp.
     fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64> {
@@ -115,31 +128,36 @@ impl BoxSearch for Frictionless {
             lambda: self.lambda,
             margin: self.margin,
         };
-        let mut normals: Vec<Wrench> = Vec::with_capacity(8);
-        face_normals(&self.wrenches(set, &centre), &mut normals);
         let tbox = TorqueBox {
             forces: self.forces(set),
             centre,
             half,
             lambda: self.lambda,
         };
-        if self.skip_dominated {
-            // A bound from fewer normals is still a bound: when it does not exceed the
-            // incumbent the queue drops the box, and no grasp in it can beat the incumbent.
-            let early = tbox.bound(&normals, cap);
-            if early <= self.found.best {
-                return Ok(early);
-            }
+        let (normals, n) = tbox.hull_normals();
+        let bound = tbox.bound(&normals[..n], cap);
+        if self.skip_dominated && bound <= self.found.best {
+            // The queue drops the box: no grasp in it can beat the incumbent.
+            return Ok(bound);
         }
-        let solution = solve(&problem)?;
+        if let Some(q) = self.same_solve {
+            self.last = q;
+            return Ok(bound);
+        }
+        // Without the candidates' and internal bounds' lists (same τ₄ and Q, no allocation).
+        let solution = solve_brief(&problem)?;
         if let Some(t4) = solution.tau_opt {
             let tau = [centre[0], centre[1], centre[2], t4];
-            let w = self.wrenches(set, &tau);
-            let q = tetrahedron_quality(&w);
-            self.last = q;
-            self.found.record(set, tau, q);
-            face_normals(&w, &mut normals);
+            // The solve's own Q (its face distances) says whether the grasp can improve its
+            // edge set's incumbent; only then is the reported Q (exact predicates) computed.
+            self.last = solution.quality;
+            let set_best = self.found.per_set[set as usize].map_or(f64::NEG_INFINITY, |(q, _)| q);
+            if solution.quality >= set_best * (1.0 - RECHECK) {
+                let q = tetrahedron_quality(&self.wrenches(set, &tau));
+                self.last = q;
+                self.found.record(set, tau, q);
+            }
         }
-        Ok(tbox.bound(&normals, cap))
+        Ok(bound)
     }
 }

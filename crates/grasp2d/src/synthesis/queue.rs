@@ -94,6 +94,10 @@ pub(crate) trait BoxSearch {
     fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64>;
     /// The Q of the grasp the last [`BoxSearch::evaluate`] found in its box (0: none).
     fn last_quality(&self) -> f64;
+    /// The boxes evaluated next are the halves of a box halved along torque `dim` whose
+    /// evaluation found a grasp of Q `lower` (None: what follows is not such a half). A
+    /// search may reuse what the halved box's evaluation found.
+    fn halves_of(&mut self, _dim: Option<usize>, _lower: f32) {}
     /// The incumbent's Q (0 when none).
     fn best(&self) -> f64;
     /// The Q a box must beat to be kept ([`Incumbents::threshold`]).
@@ -143,8 +147,20 @@ impl Outcome {
         for (set, c) in &self.closed {
             add(*set, *c);
         }
+        // A box at or below every bound so far changes none of them, whatever its group:
+        // skipped without looking its group up (most of the queue is left far below).
+        let floor =
+            |bound: &HashMap<K, f64>, rest: f64| bound.values().fold(rest, |m, &b| m.min(b));
+        let mut below = floor(&bound, rest);
         for node in self.left.iter() {
-            add(node.set, node.ub);
+            if node.ub <= below {
+                continue;
+            }
+            match bound.get_mut(&key(node.set)) {
+                Some(b) => *b = b.max(node.ub),
+                None => rest = rest.max(node.ub),
+            }
+            below = floor(&bound, rest);
         }
         (groups.iter().map(|(g, _)| bound[g]).collect(), rest)
     }
@@ -303,6 +319,7 @@ pub(crate) fn run<S: BoxSearch>(
         }
         let mid = 0.5 * (node.lo[dim] + node.hi[dim]);
         let set = search.edge_set(node.set);
+        search.halves_of(Some(dim), node.lower);
         for (lo_d, hi_d) in [(node.lo[dim], mid), (mid, node.hi[dim])] {
             let mut lo = node.lo;
             let mut hi = node.hi;
@@ -325,6 +342,7 @@ pub(crate) fn run<S: BoxSearch>(
                 });
             }
         }
+        search.halves_of(None, 0.0);
     }
     let unexplored = if timed_out || box_limit {
         heap.iter().filter(|x| x.fresh).count()
