@@ -94,10 +94,23 @@ pub fn fast_verdict(w: &[Wrench]) -> Option<Verdict> {
 /// pushed on `normals` (nothing pushed when it does not). The synthesis with friction takes
 /// them as support directions (docs/synthesis.md, "With friction").
 pub fn fast_verdict_and_normals(w: &[Wrench], normals: &mut Vec<Wrench>) -> Option<Verdict> {
-    fast_dispatch(w, Some(normals))
+    fast_dispatch(w, Some((normals, None)))
 }
 
-fn fast_dispatch(w: &[Wrench], normals: Option<&mut Vec<Wrench>>) -> Option<Verdict> {
+/// [`fast_verdict_and_normals`], and the faces' vertex triples (indices into `w`, counter-
+/// clockwise seen from outside) pushed on `faces`, one per normal, in the same order.
+pub fn fast_verdict_normals_and_faces(
+    w: &[Wrench],
+    normals: &mut Vec<Wrench>,
+    faces: &mut Vec<[u8; 3]>,
+) -> Option<Verdict> {
+    fast_dispatch(w, Some((normals, Some(faces))))
+}
+
+/// Where the hull's faces go: their unit normals, and optionally their vertex triples.
+type Out<'a> = Option<(&'a mut Vec<Wrench>, Option<&'a mut Vec<[u8; 3]>>)>;
+
+fn fast_dispatch(w: &[Wrench], normals: Out<'_>) -> Option<Verdict> {
     // Arrays sized for the set: a triangulated sphere on k vertices has 2k − 4 faces.
     match w.len() {
         4 => fast::<4, 4>(w, normals),
@@ -110,22 +123,22 @@ fn fast_dispatch(w: &[Wrench], normals: Option<&mut Vec<Wrench>>) -> Option<Verd
 
 /// The faces' outward unit normals (n̂ points outwards; a power-of-two scaling does not
 /// turn it).
-fn push_normals<const CAP: usize>(hull: &SmallHull<CAP>, out: Option<&mut Vec<Wrench>>) {
-    if let Some(out) = out {
+fn push_normals<const CAP: usize>(hull: &SmallHull<CAP>, out: Out<'_>) {
+    if let Some((out, mut faces)) = out {
         for f in hull.faces() {
             let nn = norm(f.n);
             if nn.is_finite() && nn > 0.0 {
                 out.push(f.n.map(|x| x / nn));
+                if let Some(faces) = faces.as_mut() {
+                    faces.push(f.v);
+                }
             }
         }
     }
 }
 
 /// [`fast_verdict`] with room for `N` points and `CAP` faces.
-fn fast<const N: usize, const CAP: usize>(
-    w: &[Wrench],
-    normals: Option<&mut Vec<Wrench>>,
-) -> Option<Verdict> {
+fn fast<const N: usize, const CAP: usize>(w: &[Wrench], normals: Out<'_>) -> Option<Verdict> {
     if w.len() > N {
         return None;
     }

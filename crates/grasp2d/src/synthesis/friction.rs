@@ -7,10 +7,11 @@
 use crate::error::Result;
 use crate::geometry::polygon::Edge;
 use crate::geometry::wrench::Wrench;
-use crate::metrics::exact_small::fast_verdict_and_normals;
+use crate::metrics::exact_small::fast_verdict_normals_and_faces;
 use crate::metrics::quality::{quality, quality_and_normals};
 use crate::regions::friction::{edge_primitives, Convention, Primitive};
 use crate::synthesis::antipodal::Pair;
+use crate::synthesis::facets;
 use crate::synthesis::problem::{Contact, Grasp};
 use crate::synthesis::queue::{BoxSearch, Incumbents};
 use crate::tolerances::BOUND_SLACK;
@@ -53,6 +54,8 @@ pub(crate) struct Friction {
     /// hull built.
     wrenches: Vec<Wrench>,
     normals: Vec<Wrench>,
+    /// Scratch: the vertex triples of those facets (empty when the general hull built them).
+    faces: Vec<[u8; 3]>,
 }
 
 /// Q_f of the primitive force directions of an edge set, inflated by [`BOUND_SLACK`]: the
@@ -106,6 +109,7 @@ impl Friction {
             last: 0.0,
             wrenches: Vec::with_capacity(8),
             normals: Vec::with_capacity(16),
+            faces: Vec::with_capacity(16),
         }
     }
 
@@ -204,12 +208,15 @@ impl BoxSearch for Friction {
         let mut w = std::mem::take(&mut self.wrenches);
         self.fill_wrenches(set, &at, &mut w);
         normals.clear();
+        let mut faces = std::mem::take(&mut self.faces);
+        faces.clear();
         // The small exact hull first (stack arrays, filtered predicates); the general hull
         // when it cannot decide (the origin near ∂P1, a flat set).
-        let q = match fast_verdict_and_normals(&w, &mut normals) {
+        let q = match fast_verdict_normals_and_faces(&w, &mut normals, &mut faces) {
             Some(v) => v.quality,
             None => {
                 normals.clear();
+                faces.clear();
                 quality_and_normals(&w, &mut normals)?
             }
         };
@@ -223,13 +230,55 @@ impl BoxSearch for Friction {
         }
         self.wrenches = w;
         self.last = q;
-        let after = self.support_bound(set, &centre, &half, &normals, cap);
+        let mut after = self
+            .support_bound(set, &centre, &half, &normals, cap)
+            .min(before);
+        // Three or four contacts: the facet bound when the support bound keeps the box
+        // (docs/synthesis.md, "The facet bound").
+        if self.fingers >= 3 && after > self.found.threshold() && !faces.is_empty() {
+            let t0 = if q > 0.0 { q } else { after };
+            after = after.min(self.facet_bound(set, &centre, &half, &faces, t0));
+        }
         self.normals = normals;
-        Ok(after.min(before))
+        self.faces = faces;
+        Ok(after)
     }
 }
 
 impl Friction {
+    /// [`facets::facet_bound`] over the box `centre ± half` of `set`, with the facets `faces`
+    /// of the hull at the centre.
+    fn facet_bound(
+        &self,
+        set: u32,
+        centre: &[f64; 4],
+        half: &[f64; 4],
+        faces: &[[u8; 3]],
+        t0: f64,
+    ) -> f64 {
+        let s = self.sets[set as usize];
+        let mut prims = [facets::Prim {
+            f: [0.0; 2],
+            z: 0.0,
+            dz: 0.0,
+            contact: 0,
+        }; 8];
+        let mut n = 0;
+        for (i, &e) in s.iter().enumerate().take(self.fingers) {
+            let fe = &self.edges[e as usize];
+            for (p, d) in fe.prims.iter().zip(&fe.dirs) {
+                prims[n] = facets::Prim {
+                    f: *d,
+                    z: self.lambda * p.torque(centre[i]),
+                    dz: self.lambda * p.scale,
+                    contact: i,
+                };
+                n += 1;
+            }
+        }
+        facets::facet_bound(&prims[..n], half, faces, t0)
+    }
+
     /// The four primitive wrenches of a two-finger edge set.
     fn pair(&self, set: u32) -> Pair {
         let s = self.sets[set as usize];

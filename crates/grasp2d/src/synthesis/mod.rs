@@ -35,6 +35,7 @@ mod antipodal;
 mod balance;
 pub mod best_regions;
 pub mod bound;
+mod facets;
 mod friction;
 mod frictionless;
 mod pieces;
