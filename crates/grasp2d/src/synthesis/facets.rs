@@ -165,136 +165,179 @@ fn root(ts: &[Triple], y: &[f64], half: &[f64; K]) -> f64 {
     f64::INFINITY
 }
 
+/// Most triples used (a hull of eight points has at most twelve faces).
+const MAX_TRIPLES: usize = 12;
+
 /// No grasp of the box `half` (about the centre where `prims` are evaluated) has Q above the
-/// result: the facet bound over the triples `faces` (indices into `prims`), weighted by the
-/// dual of the LP linearised at `t0`. Infinity when no certificate is found.
+/// result: the facet bound over the triples `faces` (indices into `prims`; past
+/// [`MAX_TRIPLES`] left out: fewer triples bound no less), weighted by the dual of the LP
+/// linearised at `t0`. Infinity when no certificate is found.
 pub(crate) fn facet_bound(prims: &[Prim], half: &[f64; K], faces: &[[u8; 3]], t0: f64) -> f64 {
     let mag = 1.0
         + prims.iter().fold(0.0_f64, |m, p| {
             m.max(p.z.abs() + p.dz.abs() * half[p.contact])
         });
-    let ts: Vec<Triple> = faces
-        .iter()
-        .filter_map(|f| triple(prims, f.map(usize::from), half, mag))
-        .collect();
+    let mut ts = [Triple {
+        num: Affine::default(),
+        den: Affine::default(),
+    }; MAX_TRIPLES];
+    let mut n = 0;
+    for f in faces {
+        if n == MAX_TRIPLES {
+            break;
+        }
+        if let Some(t) = triple(prims, f.map(usize::from), half, mag) {
+            ts[n] = t;
+            n += 1;
+        }
+    }
+    let ts = &ts[..n];
     if ts.is_empty() {
         return f64::INFINITY;
     }
-    let Some(y) = dual(&ts, half, t0) else {
+    let mut y = [0.0; MAX_TRIPLES];
+    if !dual(ts, half, t0, &mut y[..n]) {
         return f64::INFINITY;
-    };
-    root(&ts, &y, half)
+    }
+    root(ts, &y[..n], half)
 }
 
-/// Weights on the triples from the LP min over y ≥ 0, Σ y = 1, of the box maximum of
+/// Weights `y` on the triples from the LP min over y ≥ 0, Σ y = 1, of the box maximum of
 /// Σ y_F (num_F − t0·den_F)/den_F(c) ([`simplex`]); any nonnegative weights are a
 /// certificate, so the solver's rounding costs only tightness. Triples that are nowhere the
-/// smallest over the box get no weight (nor a column).
-fn dual(ts: &[Triple], half: &[f64; K], t0: f64) -> Option<Vec<f64>> {
-    let rows: Vec<Affine> = ts
-        .iter()
-        .map(|tr| {
-            let a = tr.num.comb(1.0, tr.den, -t0);
-            a.comb(1.0 / tr.den.v, a, 0.0)
-        })
-        .collect();
+/// smallest over the box get no weight (nor a column). False when the solver gives up.
+fn dual(ts: &[Triple], half: &[f64; K], t0: f64, y: &mut [f64]) -> bool {
+    let mut rows = [Affine::default(); MAX_TRIPLES];
+    for (r, tr) in rows.iter_mut().zip(ts) {
+        let a = tr.num.comb(1.0, tr.den, -t0);
+        *r = a.comb(1.0 / tr.den.v, a, 0.0);
+    }
+    let rows = &rows[..ts.len()];
     let reach = |r: &Affine| (0..K).map(|i| r.g[i].abs() * half[i]).sum::<f64>();
     let best = rows
         .iter()
         .map(|r| r.v + reach(r))
         .fold(f64::INFINITY, f64::min);
-    let cols: Vec<usize> = (0..rows.len())
-        .filter(|&f| rows[f].v - reach(&rows[f]) <= best)
-        .collect();
-    let dims: Vec<usize> = (0..K).filter(|&i| half[i] > 0.0).collect();
-    let a: Vec<f64> = cols.iter().map(|&f| rows[f].v).collect();
-    let g: Vec<Vec<f64>> = dims
-        .iter()
-        .map(|&i| cols.iter().map(|&f| rows[f].g[i]).collect())
-        .collect();
-    let h: Vec<f64> = dims.iter().map(|&i| half[i]).collect();
-    let w = simplex(&a, &g, &h)?;
-    let mut y = vec![0.0; ts.len()];
-    for (&f, wf) in cols.iter().zip(w) {
-        y[f] = wf.max(0.0) / ts[f].den.v;
+    let mut cols = [0usize; MAX_TRIPLES];
+    let mut m = 0;
+    for (f, r) in rows.iter().enumerate() {
+        if r.v - reach(r) <= best {
+            cols[m] = f;
+            m += 1;
+        }
     }
-    Some(y)
+    let mut dims = [0usize; K];
+    let mut d = 0;
+    for (i, &x) in half.iter().enumerate() {
+        if x > 0.0 {
+            dims[d] = i;
+            d += 1;
+        }
+    }
+    let mut lp = Dual {
+        m,
+        d,
+        a: [0.0; MAX_TRIPLES],
+        g: [[0.0; MAX_TRIPLES]; K],
+        h: [0.0; K],
+    };
+    for (c, &f) in cols[..m].iter().enumerate() {
+        lp.a[c] = rows[f].v;
+        for (r, &i) in dims[..d].iter().enumerate() {
+            lp.g[r][c] = rows[f].g[i];
+        }
+    }
+    for (r, &i) in dims[..d].iter().enumerate() {
+        lp.h[r] = half[i];
+    }
+    let Some(w) = simplex(&lp) else {
+        return false;
+    };
+    y.fill(0.0);
+    for (c, &f) in cols[..m].iter().enumerate() {
+        y[f] = w[c].max(0.0) / ts[f].den.v;
+    }
+    true
 }
 
-/// min over y ≥ 0 with Σ y = 1 of a·y + Σ_i h_i |g_i·y| (m weights, d ≤ 4 rows g_i), by the
-/// primal simplex on a dense tableau: variables y, s_i ≥ |g_i·y| and the surplus p_i, n_i of
-/// s_i − g_i·y ≥ 0, s_i + g_i·y ≥ 0; Bland's rule, from the basis of the single best weight.
-fn simplex(a: &[f64], g: &[Vec<f64>], h: &[f64]) -> Option<Vec<f64>> {
-    let (m, d) = (a.len(), g.len());
+/// The LP min over w ≥ 0 with Σ w = 1 of a·w + Σ_r h_r |g_r·w|: `m` weights, `d` rows.
+struct Dual {
+    m: usize,
+    d: usize,
+    a: [f64; MAX_TRIPLES],
+    g: [[f64; MAX_TRIPLES]; K],
+    h: [f64; K],
+}
+
+/// Tableau rows (1 + 2d) and columns (m + 3d, then the right-hand side).
+const ROWS: usize = 1 + 2 * K;
+const WIDTH: usize = MAX_TRIPLES + 3 * K + 1;
+
+/// [`Dual`] by the primal simplex on a dense tableau: variables w, s_r ≥ |g_r·w| and the
+/// surplus p_r, n_r of s_r − g_r·w ≥ 0 and s_r + g_r·w ≥ 0; Bland's rule, from the basis of
+/// the single best weight (each s_r at |g_r|, the surplus that is not 0: independent
+/// columns, a feasible start).
+fn simplex(lp: &Dual) -> Option<[f64; MAX_TRIPLES]> {
+    let (m, d) = (lp.m, lp.d);
     if m == 0 {
         return None;
     }
     let (rows, cols) = (1 + 2 * d, m + 3 * d);
-    // Columns: y (m), s (d), p (d), n (d); the right-hand side last.
-    let width = cols + 1;
-    let mut t = vec![0.0; rows * width];
-    let mut cost = vec![0.0; cols];
-    cost[..m].copy_from_slice(a);
-    cost[m..m + d].copy_from_slice(h);
-    for j in 0..m {
-        t[j] = 1.0;
-    }
-    t[cols] = 1.0;
-    for i in 0..d {
-        let (rp, rn) = ((1 + i) * width, (1 + d + i) * width);
+    let mut t = [[0.0_f64; WIDTH]; ROWS];
+    let rhs = WIDTH - 1;
+    let mut cost = [0.0; WIDTH];
+    cost[..m].copy_from_slice(&lp.a[..m]);
+    cost[m..m + d].copy_from_slice(&lp.h[..d]);
+    t[0][..m].fill(1.0);
+    t[0][rhs] = 1.0;
+    for r in 0..d {
         for j in 0..m {
-            t[rp + j] = -g[i][j];
-            t[rn + j] = g[i][j];
+            t[1 + r][j] = -lp.g[r][j];
+            t[1 + d + r][j] = lp.g[r][j];
         }
-        t[rp + m + i] = 1.0;
-        t[rn + m + i] = 1.0;
-        t[rp + m + d + i] = -1.0;
-        t[rn + m + 2 * d + i] = -1.0;
+        t[1 + r][m + r] = 1.0;
+        t[1 + d + r][m + r] = 1.0;
+        t[1 + r][m + d + r] = -1.0;
+        t[1 + d + r][m + 2 * d + r] = -1.0;
     }
-    // The start: the weight of least a + Σ h|g|, each s_i at |g_i|, the surplus that is not 0.
-    let start = (0..m)
-        .min_by(|&x, &y| {
-            let v = |j: usize| a[j] + (0..d).map(|i| h[i] * g[i][j].abs()).sum::<f64>();
-            v(x).total_cmp(&v(y))
-        })
-        .unwrap_or(0);
-    let mut basis = vec![0usize; rows];
+    let value = |j: usize| lp.a[j] + (0..d).map(|r| lp.h[r] * lp.g[r][j].abs()).sum::<f64>();
+    let start = (0..m).min_by(|&x, &y| value(x).total_cmp(&value(y)))?;
+    let mut basis = [0usize; ROWS];
     basis[0] = start;
-    for i in 0..d {
-        basis[1 + i] = m + i;
-        basis[1 + d + i] = if g[i][start] >= 0.0 {
-            m + 2 * d + i
+    for r in 0..d {
+        basis[1 + r] = m + r;
+        basis[1 + d + r] = if lp.g[r][start] >= 0.0 {
+            m + 2 * d + r
         } else {
-            m + d + i
+            m + d + r
         };
     }
-    let pivot = |t: &mut [f64], r: usize, c: usize| -> bool {
-        let p = t[r * width + c];
+    let pivot = |t: &mut [[f64; WIDTH]; ROWS], r: usize, c: usize| -> bool {
+        let p = t[r][c];
         if p.abs() < 1e-300 || !p.is_finite() {
             return false;
         }
-        for x in &mut t[r * width..(r + 1) * width] {
+        for x in t[r].iter_mut() {
             *x /= p;
         }
-        for q in 0..rows {
-            if q != r {
-                let f = t[q * width + c];
-                if f != 0.0 {
-                    for x in 0..width {
-                        t[q * width + x] -= f * t[r * width + x];
-                    }
+        let row = t[r];
+        for (q, tq) in t.iter_mut().enumerate().take(rows) {
+            let f = tq[c];
+            if q != r && f != 0.0 {
+                for (x, y) in tq.iter_mut().zip(row) {
+                    *x -= f * y;
                 }
             }
         }
         true
     };
-    // Bring the starting basis in: its rows are independent (module docs), pivot on each
-    // basic column in a row not yet used.
-    let mut used = vec![false; rows];
-    for &c in &basis.clone() {
+    // Bring the starting basis in, each basic column pivoted in a row not yet used.
+    let mut used = [false; ROWS];
+    let start_basis = basis;
+    for &c in &start_basis[..rows] {
         let r = (0..rows)
             .filter(|&r| !used[r])
-            .max_by(|&x, &y| t[x * width + c].abs().total_cmp(&t[y * width + c].abs()))?;
+            .max_by(|&x, &y| t[x][c].abs().total_cmp(&t[y][c].abs()))?;
         if !pivot(&mut t, r, c) {
             return None;
         }
@@ -304,22 +347,19 @@ fn simplex(a: &[f64], g: &[Vec<f64>], h: &[f64]) -> Option<Vec<f64>> {
     for _ in 0..64 {
         // Reduced costs; Bland: the first improving column.
         let entering = (0..cols).find(|&j| {
-            if basis.contains(&j) {
+            if basis[..rows].contains(&j) {
                 return false;
             }
-            let r: f64 = cost[j]
-                - (0..rows)
-                    .map(|q| cost[basis[q]] * t[q * width + j])
-                    .sum::<f64>();
-            r < -1e-13 * (1.0 + cost[j].abs())
+            let reduced = cost[j] - (0..rows).map(|q| cost[basis[q]] * t[q][j]).sum::<f64>();
+            reduced < -1e-13 * (1.0 + cost[j].abs())
         });
         let Some(c) = entering else { break };
-        // Ratio test (Bland: the first basic index among ties).
+        // Ratio test (Bland: the smallest basic index among ties).
         let mut leave: Option<(usize, f64)> = None;
         for q in 0..rows {
-            let x = t[q * width + c];
+            let x = t[q][c];
             if x > 1e-13 {
-                let ratio = t[q * width + cols].max(0.0) / x;
+                let ratio = t[q][rhs].max(0.0) / x;
                 if leave.is_none_or(|(l, b)| ratio < b || (ratio == b && basis[q] < basis[l])) {
                     leave = Some((q, ratio));
                 }
@@ -331,13 +371,13 @@ fn simplex(a: &[f64], g: &[Vec<f64>], h: &[f64]) -> Option<Vec<f64>> {
         }
         basis[r] = c;
     }
-    let mut y = vec![0.0; m];
+    let mut w = [0.0; MAX_TRIPLES];
     for q in 0..rows {
         if basis[q] < m {
-            y[basis[q]] = t[q * width + cols];
+            w[basis[q]] = t[q][rhs];
         }
     }
-    Some(y)
+    Some(w)
 }
 
 #[cfg(test)]

@@ -15,6 +15,7 @@ use crate::synthesis::facets;
 use crate::synthesis::problem::{Contact, Grasp};
 use crate::synthesis::queue::{BoxSearch, Incumbents};
 use crate::tolerances::BOUND_SLACK;
+use std::f64::consts::{PI, TAU};
 
 /// A usable edge with its two primitives (right, left).
 pub(crate) struct FrictionEdge {
@@ -22,6 +23,8 @@ pub(crate) struct FrictionEdge {
     pub prims: [Primitive; 2],
     /// (cos θ, sin θ) of each primitive.
     pub dirs: [[f64; 2]; 2],
+    /// θ of each primitive in [0, 2π).
+    angles: [f64; 2],
 }
 
 impl FrictionEdge {
@@ -33,6 +36,13 @@ impl FrictionEdge {
             edge,
             prims,
             dirs: prims.map(|p| [p.theta.cos(), p.theta.sin()]),
+            angles: prims.map(|p| {
+                if (0.0..TAU).contains(&p.theta) {
+                    p.theta
+                } else {
+                    p.theta.rem_euclid(TAU)
+                }
+            }),
         })
     }
 }
@@ -58,14 +68,33 @@ pub(crate) struct Friction {
     faces: Vec<[u8; 3]>,
 }
 
-/// Q_f of the primitive force directions of an edge set, inflated by [`BOUND_SLACK`]: the
-/// cap of its boxes (Lemma 1 of paper 000 holds for any number of wrenches: Q ≤ Q_f).
-pub(crate) fn q_f_cap(thetas: &[f64]) -> f64 {
-    let q = crate::fourth_finger::force_space::q_f(thetas);
-    if q > 0.0 {
-        q + BOUND_SLACK
-    } else {
+/// Q_f of the primitive force directions of the edge set `set` (edge indices), inflated by
+/// [`BOUND_SLACK`]: the cap of its boxes (Lemma 1 of paper 000 holds for any number of
+/// wrenches: Q ≤ Q_f). [`crate::fourth_finger::force_space::q_f`]'s value (the same gaps of
+/// the same normalised angles), on stack arrays.
+pub(crate) fn q_f_cap(edges: &[FrictionEdge], set: &[u32]) -> f64 {
+    let mut a = [0.0_f64; 8];
+    let mut n = 0;
+    for &e in set {
+        for &x in &edges[e as usize].angles {
+            // Insertion sort: at most eight angles.
+            let mut i = n;
+            while i > 0 && a[i - 1] > x {
+                a[i] = a[i - 1];
+                i -= 1;
+            }
+            a[i] = x;
+            n += 1;
+        }
+    }
+    if n < 3 {
+        return 0.0;
+    }
+    let largest = (1..n).fold(a[0] - a[n - 1] + TAU, |m: f64, i| m.max(a[i] - a[i - 1]));
+    if largest >= PI {
         0.0
+    } else {
+        (largest * 0.5).cos() + BOUND_SLACK
     }
 }
 
@@ -111,13 +140,6 @@ impl Friction {
             normals: Vec::with_capacity(16),
             faces: Vec::with_capacity(16),
         }
-    }
-
-    /// The primitive directions of edge set `s` (2 per finger).
-    pub fn thetas(edges: &[FrictionEdge], s: &[u32]) -> Vec<f64> {
-        s.iter()
-            .flat_map(|&e| edges[e as usize].prims.map(|p| p.theta))
-            .collect()
     }
 
     fn fill_wrenches(&self, set: u32, tau: &[f64; 4], out: &mut Vec<Wrench>) {
@@ -223,7 +245,13 @@ impl BoxSearch for Friction {
         // A grasp kept is kept with `quality`'s Q, the one the answer reports (the small
         // hull's is within 10⁻¹¹ of it).
         if q > 0.0 && self.found.improves(set, q) {
-            let q = quality(&w)?;
+            // One grasp asked: a set's grasp far below the incumbent only ranks the sets, and
+            // the small hull's Q does (no set can overtake the incumbent by its 10⁻¹¹).
+            let q = if self.skip_dominated && q < self.found.best * (1.0 - 1e-9) {
+                q
+            } else {
+                quality(&w)?
+            };
             if q > 0.0 {
                 self.found.record(set, at, q);
             }

@@ -250,7 +250,7 @@ pub fn synthesize_observed(
             if sets.len() % 4096 == 0 {
                 crate::cancel::check(cancel)?;
             }
-            let qf = friction::q_f_cap(&Friction::thetas(&fedges, &s[..k]));
+            let qf = friction::q_f_cap(&fedges, &s[..k]);
             if qf > 0.0 {
                 let node = root(s, qf, sets.len())?;
                 if friction::unbalanced(&fedges, &s[..k], &node.lo, &node.hi) {
