@@ -2,6 +2,7 @@
 
 use grasp2d::synthesis::{synthesize, Rules};
 use grasp2d::{Error, Polygon};
+use std::f64::consts::PI;
 
 fn square() -> Polygon {
     Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None).unwrap()
@@ -184,10 +185,22 @@ fn friction_with_no_room_and_a_time_limit() {
         time_limit: Some(1e-6),
         ..Rules::default()
     };
-    let t = synthesize(&square(), &r).unwrap();
+    // A 16-edge star: the square certifies 10⁻⁹ within the first 32 boxes, before the clock
+    // is read.
+    let star = Polygon::new(
+        (0..16)
+            .map(|k| {
+                let (r, a) = (if k % 2 == 0 { 1.0 } else { 0.55 }, k as f64 * PI / 8.0);
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect(),
+        None,
+    )
+    .unwrap();
+    let t = synthesize(&star, &r).unwrap();
     assert!(t.timed_out && !t.certified && t.upper_bound >= t.quality);
     let full = synthesize(
-        &square(),
+        &star,
         &Rules {
             time_limit: None,
             tolerance: 1e-3,

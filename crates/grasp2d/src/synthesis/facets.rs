@@ -71,9 +71,42 @@ fn cross(p: [f64; 2], q: [f64; 2]) -> f64 {
     p[0] * q[1] - p[1] * q[0]
 }
 
-/// The triple (p, r, s) over the box `half`, or None when its normal may vanish in the box.
-/// `mag`: a bound on every |z| over the box (plus 1).
-fn triple(prims: &[Prim], [p, r, s]: [usize; 3], half: &[f64; K], mag: f64) -> Option<Triple> {
+/// A triple's plane over the box before the other primitives are looked at: N's force part
+/// (affine), its torque part, |N(c)|, the offset numerator ℓ = ⟨N, w_P⟩ (affine) and the
+/// tangent lower bound of |N| (affine).
+#[derive(Debug, Clone, Copy, Default)]
+struct Plane {
+    v: [usize; 3],
+    nx: Affine,
+    ny: Affine,
+    nz: f64,
+    ell: Affine,
+    den: Affine,
+}
+
+impl Plane {
+    /// ⟨N, w⟩ = N_x f_x + N_y f_y + N_z z, affine in τ.
+    fn dot(&self, w: &Prim) -> Affine {
+        self.nx
+            .comb(w.f[0], self.ny, w.f[1])
+            .comb(1.0, Affine::of(w), self.nz)
+    }
+
+    /// The face distance at the centre and how far its first-order model moves over the box.
+    fn reach(&self, half: &[f64; K]) -> (f64, f64) {
+        let d = self.ell.v / self.den.v;
+        let r = (0..K)
+            .map(|i| (self.ell.g[i].abs() + d.abs() * self.den.g[i].abs()) * half[i])
+            .sum::<f64>()
+            / self.den.v;
+        (d, r)
+    }
+}
+
+/// The plane of the triple (p, r, s) over the box, or None when its normal vanishes at the
+/// centre.
+fn plane(prims: &[Prim], v: [usize; 3]) -> Option<Plane> {
+    let [p, r, s] = v;
     let (wp, wr, ws) = (&prims[p], &prims[r], &prims[s]);
     let du = [wr.f[0] - wp.f[0], wr.f[1] - wp.f[1]];
     let dv = [ws.f[0] - wp.f[0], ws.f[1] - wp.f[1]];
@@ -84,33 +117,46 @@ fn triple(prims: &[Prim], [p, r, s]: [usize; 3], half: &[f64; K], mag: f64) -> O
     let nx = a.comb(-dv[1], b, du[1]);
     let ny = a.comb(dv[0], b, -du[0]);
     let nz = cross(du, dv);
-    let norm = nx.v.hypot(ny.v).hypot(nz);
+    let norm = (nx.v * nx.v + ny.v * ny.v + nz * nz).sqrt();
     if !(norm > 0.0) || !norm.is_finite() {
         return None;
     }
-    // ⟨N, w_j⟩ = N_x f_x + N_y f_y + N_z z_j, affine in τ.
-    let dot = |w: &Prim| nx.comb(w.f[0], ny, w.f[1]).comb(1.0, Affine::of(w), nz);
-    let ell = dot(wp);
+    // |N(τ)| ≥ ⟨N(τ), N(c)⟩/|N(c)| (Cauchy–Schwarz), affine.
+    let den = nx.comb(nx.v / norm, ny, ny.v / norm).plus(nz * nz / norm);
+    let mut plane = Plane {
+        v,
+        nx,
+        ny,
+        nz,
+        ell: Affine::default(),
+        den,
+    };
+    plane.ell = plane.dot(wp);
+    Some(plane)
+}
+
+/// The triple's bound over the box `half`, or None when its normal may vanish in the box.
+/// `mag`: a bound on every |z| over the box (plus 1).
+fn triple(prims: &[Prim], pl: &Plane, half: &[f64; K], mag: f64) -> Option<Triple> {
     // The other primitives' excess over the plane: ⟨N, w_j − w_P⟩ at most `excess`.
     let mut excess = 0.0_f64;
     for (j, w) in prims.iter().enumerate() {
-        if j != p && j != r && j != s {
-            excess = excess.max(dot(w).sub(ell).max(half));
+        if !pl.v.contains(&j) {
+            excess = excess.max(pl.dot(w).sub(pl.ell).max(half));
         }
     }
-    // |N(τ)| ≥ ⟨N(τ), N(c)⟩/|N(c)| (Cauchy–Schwarz), affine; positive over the box or unusable.
-    let den = nx.comb(nx.v / norm, ny, ny.v / norm).plus(nz * nz / norm);
     // Rounding: every term is a product of at most three factors of size `mag` (forces are
     // unit vectors, differences at most 2), a few dozen roundings each.
     let slack = FACE_SLACK * 64.0 * mag * mag * mag;
-    let den_min = den.v - (0..K).map(|i| den.g[i].abs() * half[i]).sum::<f64>();
-    let den = den.plus(-FACE_SLACK * 16.0 * mag * mag);
-    if den_min - FACE_SLACK * 16.0 * mag * mag <= 0.0 {
+    let den_slack = FACE_SLACK * 16.0 * mag * mag;
+    // The tangent bound must stay positive over the box.
+    let den_min = pl.den.v - (0..K).map(|i| pl.den.g[i].abs() * half[i]).sum::<f64>();
+    if den_min - den_slack <= 0.0 {
         return None;
     }
     Some(Triple {
-        num: ell.plus(excess + slack),
-        den,
+        num: pl.ell.plus(excess + slack),
+        den: pl.den.plus(-den_slack),
     })
 }
 
@@ -177,16 +223,33 @@ pub(crate) fn facet_bound(prims: &[Prim], half: &[f64; K], faces: &[[u8; 3]], t0
         + prims.iter().fold(0.0_f64, |m, p| {
             m.max(p.z.abs() + p.dz.abs() * half[p.contact])
         });
+    // The planes first; a triple whose face is far above the nearest one anywhere in the box
+    // would get no weight (any subset of triples bounds Q: leaving one out is safe).
+    let mut planes = [Plane::default(); MAX_TRIPLES];
+    let mut np = 0;
+    let mut nearest = f64::INFINITY;
+    for f in faces {
+        if np == MAX_TRIPLES {
+            break;
+        }
+        if let Some(pl) = plane(prims, f.map(usize::from)) {
+            let (d, r) = pl.reach(half);
+            nearest = nearest.min(d + r);
+            planes[np] = pl;
+            np += 1;
+        }
+    }
     let mut ts = [Triple {
         num: Affine::default(),
         den: Affine::default(),
     }; MAX_TRIPLES];
     let mut n = 0;
-    for f in faces {
-        if n == MAX_TRIPLES {
-            break;
+    for pl in &planes[..np] {
+        let (d, r) = pl.reach(half);
+        if d - r > nearest {
+            continue;
         }
-        if let Some(t) = triple(prims, f.map(usize::from), half, mag) {
+        if let Some(t) = triple(prims, pl, half, mag) {
             ts[n] = t;
             n += 1;
         }

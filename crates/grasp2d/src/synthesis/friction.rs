@@ -17,6 +17,9 @@ use crate::synthesis::queue::{BoxSearch, Incumbents};
 use crate::tolerances::BOUND_SLACK;
 use std::f64::consts::{PI, TAU};
 
+/// Most grasps one [`Friction::ascend`] tries.
+const ASCENT_STEPS: usize = 400;
+
 /// A usable edge with its two primitives (right, left).
 pub(crate) struct FrictionEdge {
     pub edge: Edge,
@@ -25,11 +28,14 @@ pub(crate) struct FrictionEdge {
     pub dirs: [[f64; 2]; 2],
     /// θ of each primitive in [0, 2π).
     angles: [f64; 2],
+    /// The contact's normal-torque interval with the margin kept.
+    pub room: [f64; 2],
 }
 
 impl FrictionEdge {
-    /// The primitives of a contact on `edge` with friction `mu` about `center`.
-    pub fn new(edge: Edge, center: [f64; 2], mu: f64) -> Result<Self> {
+    /// The primitives of a contact on `edge` with friction `mu` about `center`; `room`: its
+    /// normal-torque interval with the margin kept.
+    pub fn new(edge: Edge, center: [f64; 2], mu: f64, room: [f64; 2]) -> Result<Self> {
         let p = edge_primitives(0, &edge, center, mu, Convention::Exact)?;
         let prims = [p[0], p[1]];
         Ok(FrictionEdge {
@@ -43,6 +49,7 @@ impl FrictionEdge {
                     p.theta.rem_euclid(TAU)
                 }
             }),
+            room,
         })
     }
 }
@@ -146,8 +153,10 @@ impl Friction {
         out.clear();
         let s = self.sets[set as usize];
         for i in 0..self.fingers {
-            for p in &self.edges[s[i] as usize].prims {
-                out.push(p.wrench(tau[i], self.lambda));
+            let fe = &self.edges[s[i] as usize];
+            for (p, d) in fe.prims.iter().zip(&fe.dirs) {
+                // Primitive::wrench's values, with the direction's cos and sin kept.
+                out.push([d[0], d[1], self.lambda * p.torque(tau[i])]);
             }
         }
     }
@@ -253,7 +262,15 @@ impl BoxSearch for Friction {
                 quality(&w)?
             };
             if q > 0.0 {
-                self.found.record(set, at, q);
+                if q > self.found.best {
+                    // A new incumbent: climbed to the nearest local optimum first (a higher
+                    // incumbent prunes more and stops the search sooner).
+                    let (tau, q) = self.ascend(set, at, q, &mut w)?;
+                    self.found.record(set, tau, q);
+                    self.fill_wrenches(set, &at, &mut w);
+                } else {
+                    self.found.record(set, at, q);
+                }
             }
         }
         self.wrenches = w;
@@ -274,6 +291,52 @@ impl BoxSearch for Friction {
 }
 
 impl Friction {
+    /// A pattern search from the grasp `tau` of `set` (Q `q`) within the contacts' rooms:
+    /// each torque moved by ± a step while that raises Q, the step halved when neither does,
+    /// from 1/16 of the widest room down to 10⁻⁹ of it, at most [`ASCENT_STEPS`] grasps
+    /// tried. The grasp reached and its Q (`quality`'s), at least `q`'s.
+    fn ascend(
+        &self,
+        set: u32,
+        mut tau: [f64; 4],
+        mut q: f64,
+        w: &mut Vec<Wrench>,
+    ) -> Result<([f64; 4], f64)> {
+        let s = self.sets[set as usize];
+        let rooms: [[f64; 2]; 4] = s.map(|e| self.edges[e as usize].room);
+        let widest = (0..self.fingers).fold(0.0_f64, |m, i| m.max(rooms[i][1] - rooms[i][0]));
+        let mut step = widest / 16.0;
+        let mut tried = 0;
+        let fast = |w: &[Wrench]| match crate::metrics::exact_small::fast_verdict(w) {
+            Some(v) => Ok(v.quality),
+            None => quality(w),
+        };
+        while step > 1e-9 * widest && tried < ASCENT_STEPS {
+            let mut moved = false;
+            for i in 0..self.fingers {
+                for dir in [1.0, -1.0] {
+                    let mut t = tau;
+                    t[i] = (t[i] + dir * step).clamp(rooms[i][0], rooms[i][1]);
+                    if t[i] == tau[i] {
+                        continue;
+                    }
+                    tried += 1;
+                    self.fill_wrenches(set, &t, w);
+                    let qt = fast(w)?;
+                    if qt > q {
+                        (tau, q, moved) = (t, qt, true);
+                    }
+                }
+            }
+            if !moved {
+                step *= 0.5;
+            }
+        }
+        self.fill_wrenches(set, &tau, w);
+        let exact = quality(w)?;
+        Ok((tau, exact))
+    }
+
     /// [`facets::facet_bound`] over the box `centre ± half` of `set`, with the facets `faces`
     /// of the hull at the centre.
     fn facet_bound(
@@ -330,30 +393,34 @@ impl Friction {
         if normals.is_empty() {
             return cap;
         }
-        let k = self.fingers;
         let s = self.sets[set as usize];
         let lambda = self.lambda;
+        // Per primitive: its force, λ·torque at the centre and λ·a·h.
+        let mut f = [[0.0; 2]; 8];
+        let mut z = [0.0; 8];
+        let mut zh = [0.0; 8];
+        let mut n = 0;
+        let mut scale = 0.0_f64;
+        for (i, &e) in s.iter().enumerate().take(self.fingers) {
+            let fe = &self.edges[e as usize];
+            for (p, d) in fe.prims.iter().zip(&fe.dirs) {
+                let t = p.torque(centre[i]);
+                f[n] = *d;
+                z[n] = lambda * t;
+                zh[n] = lambda * p.scale * half[i];
+                scale = scale.max(t.abs() + p.scale * half[i]);
+                n += 1;
+            }
+        }
         let mut b = f64::INFINITY;
         for u in normals {
             let mut m = f64::NEG_INFINITY;
-            for (i, &e) in s.iter().enumerate().take(k) {
-                let fe = &self.edges[e as usize];
-                for (p, d) in fe.prims.iter().zip(&fe.dirs) {
-                    let v = u[0] * d[0]
-                        + u[1] * d[1]
-                        + lambda * (u[2] * p.torque(centre[i]) + u[2].abs() * p.scale * half[i]);
-                    m = m.max(v);
-                }
+            for j in 0..n {
+                m = m.max(u[0] * f[j][0] + u[1] * f[j][1] + (u[2] * z[j] + u[2].abs() * zh[j]));
             }
             b = b.min(m);
         }
-        let scale = 1.0
-            + lambda
-                * (0..k).fold(0.0_f64, |m, i| {
-                    self.edges[s[i] as usize].prims.iter().fold(m, |m, p| {
-                        m.max(p.torque(centre[i]).abs() + p.scale * half[i])
-                    })
-                });
+        let scale = 1.0 + lambda * scale;
         (b.max(0.0) + BOUND_SLACK * scale).min(cap)
     }
 }

@@ -243,7 +243,7 @@ pub fn synthesize_observed(
         let center = polygon.center_of_mass();
         let fedges = edges
             .iter()
-            .map(|e| FrictionEdge::new(*e, center, rules.mu))
+            .map(|e| FrictionEdge::new(*e, center, rules.mu, room(e, rules.margin)))
             .collect::<Result<Vec<_>>>()?;
         let mut unbalanced = 0usize;
         multisets(n, k, |s| {
