@@ -128,11 +128,26 @@ impl Outcome {
         groups: &[(K, f64)],
         key: impl Fn(u32) -> K,
     ) -> (Vec<f64>, f64) {
-        let mut bound: HashMap<K, f64> = groups.iter().copied().collect();
+        // A few groups (`top` is most often 1): a linear scan, not a hash, per box left.
+        let small = groups.len() <= 8;
+        let mut few: Vec<(K, f64)> = if small { groups.to_vec() } else { Vec::new() };
+        let mut bound: HashMap<K, f64> = if small {
+            HashMap::new()
+        } else {
+            groups.iter().copied().collect()
+        };
         let mut rest = 0.0_f64;
-        let mut add = |set: u32, ub: f64| match bound.get_mut(&key(set)) {
-            Some(b) => *b = b.max(ub),
-            None => rest = rest.max(ub),
+        let mut add = |set: u32, ub: f64| {
+            let k = key(set);
+            let slot = if small {
+                few.iter_mut().find(|(g, _)| *g == k).map(|(_, b)| b)
+            } else {
+                bound.get_mut(&k)
+            };
+            match slot {
+                Some(b) => *b = b.max(ub),
+                None => rest = rest.max(ub),
+            }
         };
         for (set, c) in &self.closed {
             add(*set, *c);
@@ -140,7 +155,14 @@ impl Outcome {
         for node in self.left.iter() {
             add(node.set, node.ub);
         }
-        (groups.iter().map(|(g, _)| bound[g]).collect(), rest)
+        let of = |g: &K| {
+            if small {
+                few.iter().find(|(h, _)| h == g).map_or(0.0, |(_, b)| *b)
+            } else {
+                bound.get(g).copied().unwrap_or(0.0)
+            }
+        };
+        (groups.iter().map(|(g, _)| of(g)).collect(), rest)
     }
 }
 

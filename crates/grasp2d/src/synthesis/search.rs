@@ -172,7 +172,8 @@ pub fn synthesize_observed(
             m.max(e.tau_start.abs()).max(e.tau_end.abs())
         });
     let mut sets = Vec::new();
-    let mut heap = BinaryHeap::new();
+    // The roots, heapified once when the search starts (O(n), not n pushes).
+    let mut heap = Vec::new();
     let root = |s: [u32; 4], cap: f64, set: usize| -> Result<Node> {
         let set = u32::try_from(set)
             .map_err(|_| Error::invalid("polygon", "too many edges to search"))?;
@@ -222,7 +223,15 @@ pub fn synthesize_observed(
             skip_dominated: rules.top == 1,
             last: 0.0,
         };
-        let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
+        let outcome = run(
+            &mut search,
+            BinaryHeap::from(heap),
+            rules,
+            start,
+            scale,
+            cancel,
+            progress,
+        )?;
         let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
         let key = |set: u32| {
             let s = search.sets[set as usize];
@@ -269,7 +278,15 @@ pub fn synthesize_observed(
         search.skip_dominated = rules.top == 1;
         search.found =
             std::mem::replace(&mut search.found, Incumbents::new(0)).ranked(grouped, rules.top);
-        let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
+        let outcome = run(
+            &mut search,
+            BinaryHeap::from(heap),
+            rules,
+            start,
+            scale,
+            cancel,
+            progress,
+        )?;
         let grasp = |set, tau| {
             search
                 .grasp(set, tau)
@@ -277,12 +294,13 @@ pub fn synthesize_observed(
         };
         let key = |set: u32| {
             let s = search.sets[set as usize];
-            padded(
-                &s[..k]
-                    .iter()
-                    .map(|&i| edges[i as usize].index)
-                    .collect::<Vec<_>>(),
-            )
+            std::array::from_fn(|j| {
+                if j < k {
+                    edges[s[j] as usize].index
+                } else {
+                    usize::MAX
+                }
+            })
         };
         let mut a = answer(
             rules,
