@@ -92,14 +92,15 @@ impl Plane {
             .comb(1.0, Affine::of(w), self.nz)
     }
 
-    /// The face distance at the centre and how far its first-order model moves over the box.
-    fn reach(&self, half: &[f64; K]) -> (f64, f64) {
-        let d = self.ell.v / self.den.v;
+    /// The LP row of the triple without its excess (see [`dual`]): (ℓ − t0·ν)/ν(c) at the
+    /// centre and how far it moves over the box.
+    fn row(&self, half: &[f64; K], t0: f64) -> (f64, f64) {
+        let a = (self.ell.v - t0 * self.den.v) / self.den.v;
         let r = (0..K)
-            .map(|i| (self.ell.g[i].abs() + d.abs() * self.den.g[i].abs()) * half[i])
+            .map(|i| (self.ell.g[i] - t0 * self.den.g[i]).abs() * half[i])
             .sum::<f64>()
             / self.den.v;
-        (d, r)
+        (a, r)
     }
 }
 
@@ -223,9 +224,11 @@ pub(crate) fn facet_bound(prims: &[Prim], half: &[f64; K], faces: &[[u8; 3]], t0
         + prims.iter().fold(0.0_f64, |m, p| {
             m.max(p.z.abs() + p.dz.abs() * half[p.contact])
         });
-    // The planes first; a triple whose face is far above the nearest one anywhere in the box
-    // would get no weight (any subset of triples bounds Q: leaving one out is safe).
+    // The planes first; a triple whose linearised row (below) cannot be the smallest
+    // anywhere in the box would get no weight: it is left out before its excess is computed
+    // (any subset of triples bounds Q: leaving one out is safe).
     let mut planes = [Plane::default(); MAX_TRIPLES];
+    let mut rows = [(0.0, 0.0); MAX_TRIPLES];
     let mut np = 0;
     let mut nearest = f64::INFINITY;
     for f in faces {
@@ -233,9 +236,10 @@ pub(crate) fn facet_bound(prims: &[Prim], half: &[f64; K], faces: &[[u8; 3]], t0
             break;
         }
         if let Some(pl) = plane(prims, f.map(usize::from)) {
-            let (d, r) = pl.reach(half);
-            nearest = nearest.min(d + r);
+            let (a, r) = pl.row(half, t0);
+            nearest = nearest.min(a + r);
             planes[np] = pl;
+            rows[np] = (a, r);
             np += 1;
         }
     }
@@ -244,9 +248,8 @@ pub(crate) fn facet_bound(prims: &[Prim], half: &[f64; K], faces: &[[u8; 3]], t0
         den: Affine::default(),
     }; MAX_TRIPLES];
     let mut n = 0;
-    for pl in &planes[..np] {
-        let (d, r) = pl.reach(half);
-        if d - r > nearest {
+    for (pl, &(a, r)) in planes[..np].iter().zip(&rows) {
+        if a - r > nearest {
             continue;
         }
         if let Some(t) = triple(prims, pl, half, mag) {
