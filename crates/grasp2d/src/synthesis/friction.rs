@@ -395,28 +395,36 @@ impl Friction {
         }
         let s = self.sets[set as usize];
         let lambda = self.lambda;
-        // Per primitive: its force, λ·torque at the centre and λ·a·h.
-        let mut f = [[0.0; 2]; 8];
-        let mut z = [0.0; 8];
-        let mut zh = [0.0; 8];
+        // Per primitive: its force and λ·torque at the centre ± λ·a·h (the side each normal's
+        // u_z picks: u_z·z + |u_z|·a·h = u_z·(z ± a·h)), in fixed arrays of eight. Padding
+        // (three contacts) adds a value ≤ 0 for every normal, which the bound's max(0, ·)
+        // absorbs.
+        let mut fx = [0.0; 8];
+        let mut fy = [0.0; 8];
+        let mut up = [-1e300; 8];
+        let mut down = [1e300; 8];
         let mut n = 0;
         let mut scale = 0.0_f64;
         for (i, &e) in s.iter().enumerate().take(self.fingers) {
             let fe = &self.edges[e as usize];
             for (p, d) in fe.prims.iter().zip(&fe.dirs) {
                 let t = p.torque(centre[i]);
-                f[n] = *d;
-                z[n] = lambda * t;
-                zh[n] = lambda * p.scale * half[i];
+                let (z, zh) = (lambda * t, lambda * p.scale * half[i]);
+                fx[n] = d[0];
+                fy[n] = d[1];
+                up[n] = z + zh;
+                down[n] = z - zh;
                 scale = scale.max(t.abs() + p.scale * half[i]);
                 n += 1;
             }
         }
         let mut b = f64::INFINITY;
         for u in normals {
+            let zs = if u[2] >= 0.0 { &up } else { &down };
             let mut m = f64::NEG_INFINITY;
-            for j in 0..n {
-                m = m.max(u[0] * f[j][0] + u[1] * f[j][1] + (u[2] * z[j] + u[2].abs() * zh[j]));
+            for j in 0..8 {
+                let v = u[0] * fx[j] + u[1] * fy[j] + u[2] * zs[j];
+                m = if v > m { v } else { m };
             }
             b = b.min(m);
         }
