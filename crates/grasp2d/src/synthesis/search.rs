@@ -174,14 +174,15 @@ pub fn synthesize_observed(
     let mut sets = Vec::new();
     // The roots, heapified once when the search starts (O(n), not n pushes).
     let mut heap = Vec::new();
+    let rooms: Vec<[f64; 2]> = edges.iter().map(|e| room(e, rules.margin)).collect();
     let root = |s: [u32; 4], cap: f64, set: usize| -> Result<Node> {
         let set = u32::try_from(set)
             .map_err(|_| Error::invalid("polygon", "too many edges to search"))?;
         Ok(Node {
             ub: cap,
             set,
-            lo: s.map(|i| room(&edges[i as usize], rules.margin)[0]),
-            hi: s.map(|i| room(&edges[i as usize], rules.margin)[1]),
+            lo: s.map(|i| rooms[i as usize][0]),
+            hi: s.map(|i| rooms[i as usize][1]),
             fresh: true,
             depth: 0,
             lower: 0.0,
