@@ -340,9 +340,11 @@ const ROWS: usize = 1 + 2 * K;
 const WIDTH: usize = MAX_TRIPLES + 3 * K + 1;
 
 /// [`Dual`] by the primal simplex on a dense tableau: variables w, s_r ≥ |g_r·w| and the
-/// surplus p_r, n_r of s_r − g_r·w ≥ 0 and s_r + g_r·w ≥ 0; Bland's rule, from the basis of
-/// the single best weight (each s_r at |g_r|, the surplus that is not 0: independent
-/// columns, a feasible start).
+/// surplus p_r, n_r of s_r − g_r·w ≥ 0 and s_r + g_r·w ≥ 0; Bland's rule. The start is the
+/// single best weight w_s = 1 with each s_r at |g_rs| and basic the surplus that is not 0
+/// (n_r when g_rs ≥ 0, else p_r), written at once in canonical form: with δ_j = g_rj − g_rs,
+/// w_s + Σ_{j≠s} w_j = 1, and for g_rs ≥ 0 s_r − Σδ_j w_j − p_r = g_rs, n_r − 2Σδ_j w_j − p_r =
+/// 2g_rs; for g_rs < 0 s_r + Σδ_j w_j − n_r = −g_rs, p_r + 2Σδ_j w_j − n_r = −2g_rs.
 fn simplex(lp: &Dual) -> Option<[f64; MAX_TRIPLES]> {
     let (m, d) = (lp.m, lp.d);
     if m == 0 {
@@ -354,62 +356,65 @@ fn simplex(lp: &Dual) -> Option<[f64; MAX_TRIPLES]> {
     let mut cost = [0.0; WIDTH];
     cost[..m].copy_from_slice(&lp.a[..m]);
     cost[m..m + d].copy_from_slice(&lp.h[..d]);
-    t[0][..m].fill(1.0);
-    t[0][rhs] = 1.0;
-    for r in 0..d {
-        for j in 0..m {
-            t[1 + r][j] = -lp.g[r][j];
-            t[1 + d + r][j] = lp.g[r][j];
-        }
-        t[1 + r][m + r] = 1.0;
-        t[1 + d + r][m + r] = 1.0;
-        t[1 + r][m + d + r] = -1.0;
-        t[1 + d + r][m + 2 * d + r] = -1.0;
-    }
     let value = |j: usize| lp.a[j] + (0..d).map(|r| lp.h[r] * lp.g[r][j].abs()).sum::<f64>();
     let start = (0..m).min_by(|&x, &y| value(x).total_cmp(&value(y)))?;
     let mut basis = [0usize; ROWS];
     basis[0] = start;
+    t[0][..m].fill(1.0);
+    t[0][rhs] = 1.0;
     for r in 0..d {
-        basis[1 + r] = m + r;
-        basis[1 + d + r] = if lp.g[r][start] >= 0.0 {
-            m + 2 * d + r
+        let gs = lp.g[r][start];
+        let (rs, rx) = (1 + r, 1 + d + r);
+        let (p, n) = (m + d + r, m + 2 * d + r);
+        // sign: −1 for g_rs ≥ 0 (the rows with −Σδ), +1 otherwise.
+        let sign = if gs >= 0.0 { -1.0 } else { 1.0 };
+        for j in 0..m {
+            if j != start {
+                let delta = lp.g[r][j] - gs;
+                t[rs][j] = sign * delta;
+                t[rx][j] = 2.0 * sign * delta;
+            }
+        }
+        t[rs][m + r] = 1.0;
+        basis[rs] = m + r;
+        if gs >= 0.0 {
+            t[rs][p] = -1.0;
+            t[rs][rhs] = gs;
+            t[rx][n] = 1.0;
+            t[rx][p] = -1.0;
+            t[rx][rhs] = 2.0 * gs;
+            basis[rx] = n;
         } else {
-            m + d + r
-        };
+            t[rs][n] = -1.0;
+            t[rs][rhs] = -gs;
+            t[rx][p] = 1.0;
+            t[rx][n] = -1.0;
+            t[rx][rhs] = -2.0 * gs;
+            basis[rx] = p;
+        }
     }
+    // Only the columns in use (and the right-hand side) are touched.
     let pivot = |t: &mut [[f64; WIDTH]; ROWS], r: usize, c: usize| -> bool {
         let p = t[r][c];
         if p.abs() < 1e-300 || !p.is_finite() {
             return false;
         }
-        for x in t[r].iter_mut() {
+        for x in t[r][..cols].iter_mut() {
             *x /= p;
         }
+        t[r][rhs] /= p;
         let row = t[r];
         for (q, tq) in t.iter_mut().enumerate().take(rows) {
             let f = tq[c];
             if q != r && f != 0.0 {
-                for (x, y) in tq.iter_mut().zip(row) {
+                for (x, y) in tq[..cols].iter_mut().zip(&row[..cols]) {
                     *x -= f * y;
                 }
+                tq[rhs] -= f * row[rhs];
             }
         }
         true
     };
-    // Bring the starting basis in, each basic column pivoted in a row not yet used.
-    let mut used = [false; ROWS];
-    let start_basis = basis;
-    for &c in &start_basis[..rows] {
-        let r = (0..rows)
-            .filter(|&r| !used[r])
-            .max_by(|&x, &y| t[x][c].abs().total_cmp(&t[y][c].abs()))?;
-        if !pivot(&mut t, r, c) {
-            return None;
-        }
-        used[r] = true;
-        basis[r] = c;
-    }
     for _ in 0..64 {
         // Reduced costs; Bland: the first improving column.
         let entering = (0..cols).find(|&j| {
