@@ -171,9 +171,13 @@ pub fn synthesize_observed(
         + edges.iter().fold(0.0_f64, |m, e| {
             m.max(e.tau_start.abs()).max(e.tau_end.abs())
         });
-    let mut sets = Vec::new();
+    // Every multiset of the fingers' edges, C(n + k − 1, k) of them (at most 4.4 million):
+    // room for all at once, not a run of doubling copies.
+    let k_sets = if rules.mu == 0.0 { 4 } else { k };
+    let count = (0..k_sets).fold(1usize, |c, i| c * (n + i) / (i + 1));
+    let mut sets = Vec::with_capacity(count);
     // The roots, heapified once when the search starts (O(n), not n pushes).
-    let mut heap = Vec::new();
+    let mut heap = Vec::with_capacity(count);
     let rooms: Vec<[f64; 2]> = edges.iter().map(|e| room(e, rules.margin)).collect();
     let root = |s: [u32; 4], cap: f64, set: usize| -> Result<Node> {
         let set = u32::try_from(set)
