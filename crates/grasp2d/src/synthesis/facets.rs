@@ -119,7 +119,8 @@ fn plane(prims: &[Prim], v: [usize; 3]) -> Option<Plane> {
     let ny = a.comb(dv[0], b, -du[0]);
     let nz = cross(du, dv);
     let norm = (nx.v * nx.v + ny.v * ny.v + nz * nz).sqrt();
-    if !(norm > 0.0) || !norm.is_finite() {
+    // Zero, NaN or infinite: no usable plane.
+    if !norm.is_finite() || norm.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return None;
     }
     // |N(τ)| ≥ ⟨N(τ), N(c)⟩/|N(c)| (Cauchy–Schwarz), affine.
@@ -202,7 +203,8 @@ fn root(ts: &[Triple], y: &[f64], half: &[f64; K]) -> f64 {
         if v + err <= 0.0 {
             return t;
         }
-        if !(slope < 0.0) {
+        // Not decreasing (or NaN): no root to the right.
+        if slope.partial_cmp(&0.0) != Some(std::cmp::Ordering::Less) {
             return f64::INFINITY;
         }
         // Convex and piecewise linear: the tangent's root is at most ψ's (from the left).
@@ -368,11 +370,10 @@ fn simplex(lp: &Dual) -> Option<[f64; MAX_TRIPLES]> {
         let (p, n) = (m + d + r, m + 2 * d + r);
         // sign: −1 for g_rs ≥ 0 (the rows with −Σδ), +1 otherwise.
         let sign = if gs >= 0.0 { -1.0 } else { 1.0 };
-        for j in 0..m {
+        for (j, &g) in lp.g[r][..m].iter().enumerate() {
             if j != start {
-                let delta = lp.g[r][j] - gs;
-                t[rs][j] = sign * delta;
-                t[rx][j] = 2.0 * sign * delta;
+                t[rs][j] = sign * (g - gs);
+                t[rx][j] = 2.0 * sign * (g - gs);
             }
         }
         t[rs][m + r] = 1.0;
