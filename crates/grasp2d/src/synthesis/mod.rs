@@ -5,6 +5,8 @@
 //!   answer;
 //! * `antipodal` — two friction contacts: the tetrahedron's face distances, an exact bound
 //!   across the ridge of a pinch;
+//! * `facets` — three and four friction contacts: the facet bound, planes through three
+//!   primitive wrenches whose offsets are affine in the torques, certified by a small LP;
 //! * [`mod@best_regions`] — `"objective": "regions"`: the edge set whose independent regions
 //!   (paper 001) have the largest L, pruned by a bound on L per edge set;
 //! * [`bound`] — upper bounds on Q over a box of torques, from support functions;
