@@ -367,7 +367,9 @@ impl Friction {
                 n += 1;
             }
         }
-        facets::facet_bound(&prims[..n], half, faces, t0)
+        // The padding coordinates of fewer than four contacts are not torques of the grasp.
+        let half: [f64; 4] = std::array::from_fn(|i| if i < self.fingers { half[i] } else { 0.0 });
+        facets::facet_bound(&prims[..n], &half, faces, t0)
     }
 
     /// The four primitive wrenches of a two-finger edge set.
