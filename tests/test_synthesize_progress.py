@@ -28,8 +28,9 @@ def star(n: int, inner: float = 0.55) -> list[list[float]]:
     return np.c_[r * np.cos(a), r * np.sin(a)].tolist()
 
 
-# A search of a few tenths of a second (about 10^5 boxes): several readings at 50 ms.
-LONG = {"polygon": star(30), "fingers": 4, "mu": 0.3, "margin": 0.02, "lambda": 1.0,
+# A search of a few tenths of a second (about 10^5 boxes): several readings at 50 ms. (The
+# 30-edge star certifies 10^-4 with four friction fingers in 0.02 s since the facet bound.)
+LONG = {"polygon": star(64), "fingers": 4, "mu": 0.3, "margin": 0.02, "lambda": 1.0,
         "tolerance": 1e-4}
 
 
@@ -113,7 +114,8 @@ def _steady(answer: dict) -> dict:
 
 
 def test_cli_json_is_the_same_with_stderr_a_terminal(tmp_path):
-    doc = dict(LONG, tolerance=1e-5)  # over a second: the bar shows on a terminal
+    # About two seconds (a 100-edge star at 10^-5): the bar shows on a terminal.
+    doc = dict(LONG, polygon=star(100), tolerance=1e-5)
     path = tmp_path / "star.json"
     path.write_text(json.dumps(doc))
     cmd = [sys.executable, "-m", "grasp2d", "synthesize", str(path)]
