@@ -7,13 +7,18 @@
 use crate::error::Result;
 use crate::geometry::polygon::Edge;
 use crate::geometry::wrench::Wrench;
-use crate::metrics::exact_small::fast_verdict_and_normals;
+use crate::metrics::exact_small::fast_verdict_normals_and_faces;
 use crate::metrics::quality::{quality, quality_and_normals};
 use crate::regions::friction::{edge_primitives, Convention, Primitive};
 use crate::synthesis::antipodal::Pair;
+use crate::synthesis::facets;
 use crate::synthesis::problem::{Contact, Grasp};
 use crate::synthesis::queue::{BoxSearch, Incumbents};
 use crate::tolerances::BOUND_SLACK;
+use std::f64::consts::{PI, TAU};
+
+/// Most grasps one [`Friction::ascend`] tries.
+const ASCENT_STEPS: usize = 400;
 
 /// A usable edge with its two primitives (right, left).
 pub(crate) struct FrictionEdge {
@@ -21,17 +26,30 @@ pub(crate) struct FrictionEdge {
     pub prims: [Primitive; 2],
     /// (cos θ, sin θ) of each primitive.
     pub dirs: [[f64; 2]; 2],
+    /// θ of each primitive in [0, 2π).
+    angles: [f64; 2],
+    /// The contact's normal-torque interval with the margin kept.
+    pub room: [f64; 2],
 }
 
 impl FrictionEdge {
-    /// The primitives of a contact on `edge` with friction `mu` about `center`.
-    pub fn new(edge: Edge, center: [f64; 2], mu: f64) -> Result<Self> {
+    /// The primitives of a contact on `edge` with friction `mu` about `center`; `room`: its
+    /// normal-torque interval with the margin kept.
+    pub fn new(edge: Edge, center: [f64; 2], mu: f64, room: [f64; 2]) -> Result<Self> {
         let p = edge_primitives(0, &edge, center, mu, Convention::Exact)?;
         let prims = [p[0], p[1]];
         Ok(FrictionEdge {
             edge,
             prims,
             dirs: prims.map(|p| [p.theta.cos(), p.theta.sin()]),
+            angles: prims.map(|p| {
+                if (0.0..TAU).contains(&p.theta) {
+                    p.theta
+                } else {
+                    p.theta.rem_euclid(TAU)
+                }
+            }),
+            room,
         })
     }
 }
@@ -53,16 +71,37 @@ pub(crate) struct Friction {
     /// hull built.
     wrenches: Vec<Wrench>,
     normals: Vec<Wrench>,
+    /// Scratch: the vertex triples of those facets (empty when the general hull built them).
+    faces: Vec<[u8; 3]>,
 }
 
-/// Q_f of the primitive force directions of an edge set, inflated by [`BOUND_SLACK`]: the
-/// cap of its boxes (Lemma 1 of paper 000 holds for any number of wrenches: Q ≤ Q_f).
-pub(crate) fn q_f_cap(thetas: &[f64]) -> f64 {
-    let q = crate::fourth_finger::force_space::q_f(thetas);
-    if q > 0.0 {
-        q + BOUND_SLACK
-    } else {
+/// Q_f of the primitive force directions of the edge set `set` (edge indices), inflated by
+/// [`BOUND_SLACK`]: the cap of its boxes (Lemma 1 of paper 000 holds for any number of
+/// wrenches: Q ≤ Q_f). [`crate::fourth_finger::force_space::q_f`]'s value (the same gaps of
+/// the same normalised angles), on stack arrays.
+pub(crate) fn q_f_cap(edges: &[FrictionEdge], set: &[u32]) -> f64 {
+    let mut a = [0.0_f64; 8];
+    let mut n = 0;
+    for &e in set {
+        for &x in &edges[e as usize].angles {
+            // Insertion sort: at most eight angles.
+            let mut i = n;
+            while i > 0 && a[i - 1] > x {
+                a[i] = a[i - 1];
+                i -= 1;
+            }
+            a[i] = x;
+            n += 1;
+        }
+    }
+    if n < 3 {
+        return 0.0;
+    }
+    let largest = (1..n).fold(a[0] - a[n - 1] + TAU, |m: f64, i| m.max(a[i] - a[i - 1]));
+    if largest >= PI {
         0.0
+    } else {
+        (largest * 0.5).cos() + BOUND_SLACK
     }
 }
 
@@ -106,22 +145,18 @@ impl Friction {
             last: 0.0,
             wrenches: Vec::with_capacity(8),
             normals: Vec::with_capacity(16),
+            faces: Vec::with_capacity(16),
         }
-    }
-
-    /// The primitive directions of edge set `s` (2 per finger).
-    pub fn thetas(edges: &[FrictionEdge], s: &[u32]) -> Vec<f64> {
-        s.iter()
-            .flat_map(|&e| edges[e as usize].prims.map(|p| p.theta))
-            .collect()
     }
 
     fn fill_wrenches(&self, set: u32, tau: &[f64; 4], out: &mut Vec<Wrench>) {
         out.clear();
         let s = self.sets[set as usize];
         for i in 0..self.fingers {
-            for p in &self.edges[s[i] as usize].prims {
-                out.push(p.wrench(tau[i], self.lambda));
+            let fe = &self.edges[s[i] as usize];
+            for (p, d) in fe.prims.iter().zip(&fe.dirs) {
+                // Primitive::wrench's values, with the direction's cos and sin kept.
+                out.push([d[0], d[1], self.lambda * p.torque(tau[i])]);
             }
         }
     }
@@ -208,32 +243,139 @@ impl BoxSearch for Friction {
         let mut w = std::mem::take(&mut self.wrenches);
         self.fill_wrenches(set, &at, &mut w);
         normals.clear();
+        let mut faces = std::mem::take(&mut self.faces);
+        faces.clear();
         // The small exact hull first (stack arrays, filtered predicates); the general hull
         // when it cannot decide (the origin near ∂P1, a flat set).
-        let q = match fast_verdict_and_normals(&w, &mut normals) {
+        let q = match fast_verdict_normals_and_faces(&w, &mut normals, &mut faces) {
             Some(v) => v.quality,
             None => {
                 normals.clear();
+                faces.clear();
                 quality_and_normals(&w, &mut normals)?
             }
         };
         // A grasp kept is kept with `quality`'s Q, the one the answer reports (the small
         // hull's is within 10⁻¹¹ of it).
         if q > 0.0 && self.found.improves(set, q) {
-            let q = quality(&w)?;
+            // One grasp asked: a set's grasp far below the incumbent only ranks the sets, and
+            // the small hull's Q does (no set can overtake the incumbent by its 10⁻¹¹).
+            let q = if self.skip_dominated && q < self.found.best * (1.0 - 1e-9) {
+                q
+            } else {
+                quality(&w)?
+            };
             if q > 0.0 {
-                self.found.record(set, at, q);
+                if q > self.found.best {
+                    // A new incumbent: climbed to the nearest local optimum first (a higher
+                    // incumbent prunes more and stops the search sooner).
+                    let (tau, q) = self.ascend(set, at, q, &mut w)?;
+                    self.found.record(set, tau, q);
+                    self.fill_wrenches(set, &at, &mut w);
+                } else {
+                    self.found.record(set, at, q);
+                }
             }
         }
         self.wrenches = w;
         self.last = q;
-        let after = self.support_bound(set, &centre, &half, &normals, cap);
+        let mut after = self
+            .support_bound(set, &centre, &half, &normals, cap)
+            .min(before);
+        // Three or four contacts: the facet bound when the support bound keeps the box
+        // (docs/synthesis.md, "The facet bound").
+        if self.fingers >= 3 && after > self.found.threshold() && !faces.is_empty() {
+            let t0 = if q > 0.0 { q } else { after };
+            after = after.min(self.facet_bound(set, &centre, &half, &faces, t0));
+        }
         self.normals = normals;
-        Ok(after.min(before))
+        self.faces = faces;
+        Ok(after)
     }
 }
 
 impl Friction {
+    /// A pattern search from the grasp `tau` of `set` (Q `q`) within the contacts' rooms:
+    /// each torque moved by ± a step while that raises Q, the step halved when neither does,
+    /// from 1/16 of the widest room down to 10⁻⁹ of it, at most [`ASCENT_STEPS`] grasps
+    /// tried. The grasp reached and its Q (`quality`'s), at least `q`'s.
+    fn ascend(
+        &self,
+        set: u32,
+        mut tau: [f64; 4],
+        mut q: f64,
+        w: &mut Vec<Wrench>,
+    ) -> Result<([f64; 4], f64)> {
+        let s = self.sets[set as usize];
+        let rooms: [[f64; 2]; 4] = s.map(|e| self.edges[e as usize].room);
+        let widest = (0..self.fingers).fold(0.0_f64, |m, i| m.max(rooms[i][1] - rooms[i][0]));
+        let mut step = widest / 16.0;
+        let mut tried = 0;
+        let fast = |w: &[Wrench]| match crate::metrics::exact_small::fast_verdict(w) {
+            Some(v) => Ok(v.quality),
+            None => quality(w),
+        };
+        while step > 1e-9 * widest && tried < ASCENT_STEPS {
+            let mut moved = false;
+            for i in 0..self.fingers {
+                for dir in [1.0, -1.0] {
+                    let mut t = tau;
+                    t[i] = (t[i] + dir * step).clamp(rooms[i][0], rooms[i][1]);
+                    if t[i] == tau[i] {
+                        continue;
+                    }
+                    tried += 1;
+                    self.fill_wrenches(set, &t, w);
+                    let qt = fast(w)?;
+                    if qt > q {
+                        (tau, q, moved) = (t, qt, true);
+                    }
+                }
+            }
+            if !moved {
+                step *= 0.5;
+            }
+        }
+        self.fill_wrenches(set, &tau, w);
+        let exact = quality(w)?;
+        Ok((tau, exact))
+    }
+
+    /// [`facets::facet_bound`] over the box `centre ± half` of `set`, with the facets `faces`
+    /// of the hull at the centre.
+    fn facet_bound(
+        &self,
+        set: u32,
+        centre: &[f64; 4],
+        half: &[f64; 4],
+        faces: &[[u8; 3]],
+        t0: f64,
+    ) -> f64 {
+        let s = self.sets[set as usize];
+        let mut prims = [facets::Prim {
+            f: [0.0; 2],
+            z: 0.0,
+            dz: 0.0,
+            contact: 0,
+        }; 8];
+        let mut n = 0;
+        for (i, &e) in s.iter().enumerate().take(self.fingers) {
+            let fe = &self.edges[e as usize];
+            for (p, d) in fe.prims.iter().zip(&fe.dirs) {
+                prims[n] = facets::Prim {
+                    f: *d,
+                    z: self.lambda * p.torque(centre[i]),
+                    dz: self.lambda * p.scale,
+                    contact: i,
+                };
+                n += 1;
+            }
+        }
+        // The padding coordinates of fewer than four contacts are not torques of the grasp.
+        let half: [f64; 4] = std::array::from_fn(|i| if i < self.fingers { half[i] } else { 0.0 });
+        facets::facet_bound(&prims[..n], &half, faces, t0)
+    }
+
     /// The four primitive wrenches of a two-finger edge set.
     fn pair(&self, set: u32) -> Pair {
         let s = self.sets[set as usize];
@@ -257,30 +399,42 @@ impl Friction {
         if normals.is_empty() {
             return cap;
         }
-        let k = self.fingers;
         let s = self.sets[set as usize];
         let lambda = self.lambda;
+        // Per primitive: its force and λ·torque at the centre ± λ·a·h (the side each normal's
+        // u_z picks: u_z·z + |u_z|·a·h = u_z·(z ± a·h)), in fixed arrays of eight. Padding
+        // (three contacts) adds a value ≤ 0 for every normal, which the bound's max(0, ·)
+        // absorbs.
+        let mut fx = [0.0; 8];
+        let mut fy = [0.0; 8];
+        let mut up = [-1e300; 8];
+        let mut down = [1e300; 8];
+        let mut n = 0;
+        let mut scale = 0.0_f64;
+        for (i, &e) in s.iter().enumerate().take(self.fingers) {
+            let fe = &self.edges[e as usize];
+            for (p, d) in fe.prims.iter().zip(&fe.dirs) {
+                let t = p.torque(centre[i]);
+                let (z, zh) = (lambda * t, lambda * p.scale * half[i]);
+                fx[n] = d[0];
+                fy[n] = d[1];
+                up[n] = z + zh;
+                down[n] = z - zh;
+                scale = scale.max(t.abs() + p.scale * half[i]);
+                n += 1;
+            }
+        }
         let mut b = f64::INFINITY;
         for u in normals {
+            let zs = if u[2] >= 0.0 { &up } else { &down };
             let mut m = f64::NEG_INFINITY;
-            for (i, &e) in s.iter().enumerate().take(k) {
-                let fe = &self.edges[e as usize];
-                for (p, d) in fe.prims.iter().zip(&fe.dirs) {
-                    let v = u[0] * d[0]
-                        + u[1] * d[1]
-                        + lambda * (u[2] * p.torque(centre[i]) + u[2].abs() * p.scale * half[i]);
-                    m = m.max(v);
-                }
+            for j in 0..8 {
+                let v = u[0] * fx[j] + u[1] * fy[j] + u[2] * zs[j];
+                m = if v > m { v } else { m };
             }
             b = b.min(m);
         }
-        let scale = 1.0
-            + lambda
-                * (0..k).fold(0.0_f64, |m, i| {
-                    self.edges[s[i] as usize].prims.iter().fold(m, |m, p| {
-                        m.max(p.torque(centre[i]).abs() + p.scale * half[i])
-                    })
-                });
+        let scale = 1.0 + lambda * scale;
         (b.max(0.0) + BOUND_SLACK * scale).min(cap)
     }
 }

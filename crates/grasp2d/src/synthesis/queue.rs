@@ -138,31 +138,35 @@ impl Outcome {
         groups: &[(K, f64)],
         key: impl Fn(u32) -> K,
     ) -> (Vec<f64>, f64) {
-        let mut bound: HashMap<K, f64> = groups.iter().copied().collect();
+        // Each group's bound in `bounds`, found by a linear scan for a few groups (`top` is
+        // most often 1), by a hash beyond.
+        let mut bounds: Vec<f64> = groups.iter().map(|g| g.1).collect();
+        let index: Option<HashMap<K, usize>> =
+            (groups.len() > 8).then(|| groups.iter().enumerate().map(|(i, g)| (g.0, i)).collect());
+        let slot = |k: K| match &index {
+            Some(ix) => ix.get(&k).copied(),
+            None => groups.iter().position(|g| g.0 == k),
+        };
         let mut rest = 0.0_f64;
-        let mut add = |set: u32, ub: f64| match bound.get_mut(&key(set)) {
-            Some(b) => *b = b.max(ub),
-            None => rest = rest.max(ub),
+        let add = |bounds: &mut [f64], rest: &mut f64, set: u32, ub: f64| match slot(key(set)) {
+            Some(i) => bounds[i] = bounds[i].max(ub),
+            None => *rest = rest.max(ub),
         };
         for (set, c) in &self.closed {
-            add(*set, *c);
+            add(&mut bounds, &mut rest, *set, *c);
         }
         // A box at or below every bound so far changes none of them, whatever its group:
         // skipped without looking its group up (most of the queue is left far below).
-        let floor =
-            |bound: &HashMap<K, f64>, rest: f64| bound.values().fold(rest, |m, &b| m.min(b));
-        let mut below = floor(&bound, rest);
+        let floor = |bounds: &[f64], rest: f64| bounds.iter().fold(rest, |m, &b| m.min(b));
+        let mut below = floor(&bounds, rest);
         for node in self.left.iter() {
             if node.ub <= below {
                 continue;
             }
-            match bound.get_mut(&key(node.set)) {
-                Some(b) => *b = b.max(node.ub),
-                None => rest = rest.max(node.ub),
-            }
-            below = floor(&bound, rest);
+            add(&mut bounds, &mut rest, node.set, node.ub);
+            below = floor(&bounds, rest);
         }
-        (groups.iter().map(|(g, _)| bound[g]).collect(), rest)
+        (bounds, rest)
     }
 }
 

@@ -170,16 +170,22 @@ pub fn synthesize_observed(
         + edges.iter().fold(0.0_f64, |m, e| {
             m.max(e.tau_start.abs()).max(e.tau_end.abs())
         });
-    let mut sets = Vec::new();
-    let mut heap = BinaryHeap::new();
+    // Every multiset of the fingers' edges, C(n + k − 1, k) of them (at most 4.4 million):
+    // room for all at once, not a run of doubling copies.
+    let k_sets = if rules.mu == 0.0 { 4 } else { k };
+    let count = (0..k_sets).fold(1usize, |c, i| c * (n + i) / (i + 1));
+    let mut sets = Vec::with_capacity(count);
+    // The roots, heapified once when the search starts (O(n), not n pushes).
+    let mut heap = Vec::with_capacity(count);
+    let rooms: Vec<[f64; 2]> = edges.iter().map(|e| room(e, rules.margin)).collect();
     let root = |s: [u32; 4], cap: f64, set: usize| -> Result<Node> {
         let set = u32::try_from(set)
             .map_err(|_| Error::invalid("polygon", "too many edges to search"))?;
         Ok(Node {
             ub: cap,
             set,
-            lo: s.map(|i| room(&edges[i as usize], rules.margin)[0]),
-            hi: s.map(|i| room(&edges[i as usize], rules.margin)[1]),
+            lo: s.map(|i| rooms[i as usize][0]),
+            hi: s.map(|i| rooms[i as usize][1]),
             fresh: true,
             depth: 0,
             lower: 0.0,
@@ -209,7 +215,15 @@ pub fn synthesize_observed(
             last: 0.0,
             same_solve: None,
         };
-        let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
+        let outcome = run(
+            &mut search,
+            BinaryHeap::from(heap),
+            rules,
+            start,
+            scale,
+            cancel,
+            progress,
+        )?;
         let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
         let key = |set: u32| {
             let s = search.sets[set as usize];
@@ -230,14 +244,14 @@ pub fn synthesize_observed(
         let center = polygon.center_of_mass();
         let fedges = edges
             .iter()
-            .map(|e| FrictionEdge::new(*e, center, rules.mu))
+            .map(|e| FrictionEdge::new(*e, center, rules.mu, room(e, rules.margin)))
             .collect::<Result<Vec<_>>>()?;
         let mut unbalanced = 0usize;
         multisets(n, k, |s| {
             if sets.len() % 4096 == 0 {
                 crate::cancel::check(cancel)?;
             }
-            let qf = friction::q_f_cap(&Friction::thetas(&fedges, &s[..k]));
+            let qf = friction::q_f_cap(&fedges, &s[..k]);
             if qf > 0.0 {
                 let node = root(s, qf, sets.len())?;
                 if friction::unbalanced(&fedges, &s[..k], &node.lo, &node.hi) {
@@ -256,7 +270,15 @@ pub fn synthesize_observed(
         search.skip_dominated = rules.top == 1;
         search.found =
             std::mem::replace(&mut search.found, Incumbents::new(0)).ranked(grouped, rules.top);
-        let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
+        let outcome = run(
+            &mut search,
+            BinaryHeap::from(heap),
+            rules,
+            start,
+            scale,
+            cancel,
+            progress,
+        )?;
         let grasp = |set, tau| {
             search
                 .grasp(set, tau)
@@ -264,12 +286,13 @@ pub fn synthesize_observed(
         };
         let key = |set: u32| {
             let s = search.sets[set as usize];
-            padded(
-                &s[..k]
-                    .iter()
-                    .map(|&i| edges[i as usize].index)
-                    .collect::<Vec<_>>(),
-            )
+            std::array::from_fn(|j| {
+                if j < k {
+                    edges[s[j] as usize].index
+                } else {
+                    usize::MAX
+                }
+            })
         };
         let mut a = answer(
             rules,
