@@ -11,66 +11,93 @@ use grasp2d::metrics::check::{metrics, Metric};
 use grasp2d::metrics::closure::MAX_WRENCHES;
 use grasp2d::metrics::exact_small::verdict;
 use grasp2d::Error;
-use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
+use std::ops::Range;
 
-/// The (n, k, 3) argument as one flat run of n·k wrenches, every entry checked finite, and k.
-fn grasps(py: Python<'_>, array: &Bound<'_, PyAny>) -> PyResult<(Vec<Wrench>, usize)> {
-    let name = "wrenches";
-    let array = array
-        .cast::<PyArrayDyn<f64>>()
-        .map_err(|_| invalid(py, name, "must be a float64 numpy array of shape (n, k, 3)"))?;
-    let shape = array.shape().to_vec();
-    if shape.len() != 3 || shape[2] != 3 {
-        return Err(invalid(
-            py,
-            name,
-            format!("must have shape (n, k, 3), got {shape:?}"),
-        ));
+/// The (n, k, 3) argument, borrowed read-only, with n and k (rows are copied a chunk at a
+/// time, [`Grasps::copy`]).
+struct Grasps<'py> {
+    array: PyReadonlyArrayDyn<'py, f64>,
+    n: usize,
+    k: usize,
+}
+
+impl<'py> Grasps<'py> {
+    fn new(py: Python<'py>, array: &Bound<'py, PyAny>) -> PyResult<Self> {
+        let name = "wrenches";
+        let array = array
+            .cast::<PyArrayDyn<f64>>()
+            .map_err(|_| invalid(py, name, "must be a float64 numpy array of shape (n, k, 3)"))?;
+        let shape = array.shape().to_vec();
+        if shape.len() != 3 || shape[2] != 3 {
+            return Err(invalid(
+                py,
+                name,
+                format!("must have shape (n, k, 3), got {shape:?}"),
+            ));
+        }
+        let (n, k) = (shape[0], shape[1]);
+        if k == 0 || k > MAX_WRENCHES {
+            return Err(invalid(
+                py,
+                name,
+                format!("must have 1 to {MAX_WRENCHES} wrenches per grasp, got {k}"),
+            ));
+        }
+        let array = array
+            .try_readonly()
+            .map_err(|e| invalid(py, name, e.to_string()))?;
+        Ok(Grasps { array, n, k })
     }
-    let (n, k) = (shape[0], shape[1]);
-    if k == 0 || k > MAX_WRENCHES {
-        return Err(invalid(
-            py,
-            name,
-            format!("must have 1 to {MAX_WRENCHES} wrenches per grasp, got {k}"),
-        ));
-    }
-    let readonly = array
-        .try_readonly()
-        .map_err(|e| invalid(py, name, e.to_string()))?;
-    let mut out: Vec<Wrench> = Vec::new();
-    out.try_reserve_exact(n * k).map_err(|_| {
-        pyo3::exceptions::PyMemoryError::new_err(format!("{name}: cannot allocate {n} grasps"))
-    })?;
-    // C-contiguous input (the usual case) is read as one slice, any other layout by index.
-    match (array.is_c_contiguous(), readonly.as_slice()) {
-        (true, Ok(flat)) => out.extend(flat.chunks_exact(3).map(|w| [w[0], w[1], w[2]])),
-        _ => {
-            let view = readonly.as_array();
-            for i in 0..n {
-                for j in 0..k {
-                    out.push(std::array::from_fn(|c| view[[i, j, c]]));
+
+    /// Rows `range` copied into `out` (cleared first) as a flat run of wrenches, every entry
+    /// checked finite. C-contiguous input (the usual case) is read as one slice, any other
+    /// layout by index.
+    fn copy(&self, py: Python<'_>, range: Range<usize>, out: &mut Vec<Wrench>) -> PyResult<()> {
+        let k = self.k;
+        out.clear();
+        out.try_reserve_exact(range.len() * k).map_err(|_| {
+            pyo3::exceptions::PyMemoryError::new_err(format!(
+                "wrenches: cannot allocate {} grasps",
+                range.len()
+            ))
+        })?;
+        match (self.array.is_c_contiguous(), self.array.as_slice()) {
+            (true, Ok(flat)) => out.extend(
+                flat[range.start * k * 3..range.end * k * 3]
+                    .chunks_exact(3)
+                    .map(|w| [w[0], w[1], w[2]]),
+            ),
+            _ => {
+                let view = self.array.as_array();
+                for i in range.clone() {
+                    for j in 0..k {
+                        out.push(std::array::from_fn(|c| view[[i, j, c]]));
+                    }
                 }
             }
         }
+        if let Some(at) = out.iter().position(|w| w.iter().any(|x| !x.is_finite())) {
+            let w = out[at];
+            let c = w.iter().position(|x| !x.is_finite()).unwrap_or(0);
+            let at = range.start * k + at;
+            return Err(invalid(
+                py,
+                format!("wrenches[{}, {}, {c}]", at / k, at % k),
+                format!("must be finite, got {}", w[c]),
+            ));
+        }
+        Ok(())
     }
-    if let Some(at) = out.iter().position(|w| w.iter().any(|x| !x.is_finite())) {
-        let w = out[at];
-        let c = w.iter().position(|x| !x.is_finite()).unwrap_or(0);
-        return Err(invalid(
-            py,
-            format!("{name}[{}, {}, {c}]", at / k, at % k),
-            format!("must be finite, got {}", w[c]),
-        ));
-    }
-    Ok((out, k))
 }
 
-/// Grasps decided between two checks for Ctrl-C (a few milliseconds of work on two cores).
-const BLOCK: usize = 1 << 15;
+/// Wrenches copied and decided per chunk: about 16 384 (384 KiB, so that a chunk copied is
+/// still in the cache when it is decided, instead of the whole array copied first), at
+/// least one grasp. Ctrl-C is checked between chunks (well under a millisecond of work).
+const CHUNK_WRENCHES: usize = 1 << 14;
 
 /// A block's verdicts, or the first row that failed.
 type BlockAnswer = Result<Vec<(bool, f64, bool)>, (usize, Error)>;
@@ -116,7 +143,8 @@ pub(crate) fn check_batch<'py>(
     metrics: Option<Vec<String>>,
     task_wrench: Option<Vec<f64>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (rows, k) = grasps(py, wrenches)?;
+    let grasps = Grasps::new(py, wrenches)?;
+    let (n, k) = (grasps.n, grasps.k);
     let mut selected = Vec::new();
     for (i, name) in metrics.iter().flatten().enumerate() {
         let m = Metric::from_name(name, &format!("metrics[{i}]")).map_err(|e| to_py_err(py, e))?;
@@ -149,13 +177,17 @@ pub(crate) fn check_batch<'py>(
             "is only read with metrics=[\"task\"]",
         ));
     }
-    let n = rows.len() / k;
     let mut fc: Vec<bool> = Vec::with_capacity(n);
     let mut q: Vec<f64> = Vec::with_capacity(n);
     let mut unc: Vec<bool> = Vec::with_capacity(n);
     let mut values: Vec<Vec<f64>> = vec![Vec::with_capacity(n); selected.len()];
-    for start in (0..n).step_by(BLOCK) {
-        let block = &rows[start * k..(start + BLOCK).min(n) * k];
+    // Rows in order, a chunk at a time: the error is the first row's (a non-finite entry
+    // named by its index, else the row's own), and there is no partial answer.
+    let step = (CHUNK_WRENCHES / k).max(1);
+    let mut block = Vec::new();
+    for start in (0..n).step_by(step) {
+        grasps.copy(py, start..(start + step).min(n), &mut block)?;
+        let block = &block;
         let chosen = &selected;
         let answers: BlockAnswer = py.detach(|| {
             block
@@ -183,7 +215,7 @@ pub(crate) fn check_batch<'py>(
                 }
             }
         }
-        // Ctrl-C between blocks: KeyboardInterrupt, no answer.
+        // Ctrl-C between chunks: KeyboardInterrupt, no answer.
         py.check_signals()?;
     }
     let out = PyDict::new(py);
