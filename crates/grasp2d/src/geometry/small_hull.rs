@@ -39,47 +39,49 @@ pub const SMALL: usize = 32;
 
 /// 40u (u = 2⁻⁵³): the filter's error bound per unit of P̂ (module docs: 32u would do, the
 /// margin covers the rounding of P̂ and of the bound itself).
-const FILTER: f64 = 40.0 * f64::EPSILON / 2.0;
+pub(crate) const FILTER: f64 = 40.0 * f64::EPSILON / 2.0;
+
+/// The filter's bound for every face at once: each difference of two coordinates below 2 in
+/// magnitude is at most 4 (rounded too), so P̂ ≤ 6 · 4 · 4 = 96 and `FILTER` · 96 bounds the
+/// error of s for any face and any point of the scaled box (module docs). A test whose |s|
+/// exceeds it needs no per-face bound; below it the face's own bound `FILTER` · P̂, then
+/// `orient3d`.
+const STATIC: f64 = FILTER * PERMANENT_MAX;
+
+/// The largest P̂ of a face of the scaled box (6 · 4 · 4).
+pub(crate) const PERMANENT_MAX: f64 = 96.0;
 
 /// A face, counter-clockwise seen from outside, with its plane in floating point.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Face {
-    /// Vertex indices into the points.
+    /// Vertex indices into the points; the first is the base `a` of the plane's arithmetic.
     pub(crate) v: [u8; 3],
     /// n̂ = fl((b − a) × (c − a)), pointing outwards.
     pub(crate) n: Wrench,
     /// ô = fl(n̂·a), the plane's offset: det[a b c] to within [`Self::error`].
     off: f64,
-    /// `FILTER` · P̂: |fl(fl(n̂·p) − ô) − T| stays below it (module docs).
-    bound: f64,
 }
 
 impl Face {
-    fn new(pts: &[Wrench], v: [u8; 3]) -> Face {
-        let [a, b, c] = v.map(|i| pts[i as usize]);
-        let u = sub(b, a);
-        let w = sub(c, a);
-        let n = cross(u, w);
-        let permanent = (u[1] * w[2]).abs()
-            + (u[2] * w[1]).abs()
-            + (u[2] * w[0]).abs()
-            + (u[0] * w[2]).abs()
-            + (u[0] * w[1]).abs()
-            + (u[1] * w[0]).abs();
+    /// The face `v` of the points `a, b, c` (= the points `v` names).
+    #[inline]
+    fn of(v: [u8; 3], a: Wrench, b: Wrench, c: Wrench) -> Face {
+        let n = cross(sub(b, a), sub(c, a));
         Face {
             v,
             n,
             off: dot(n, a),
-            bound: FILTER * permanent,
         }
     }
 
-    /// The face with the other orientation.
-    fn flipped(mut self) -> Face {
-        self.v.swap(1, 2);
-        self.n = self.n.map(|x| -x);
-        self.off = -self.off;
-        self
+    fn new(pts: &[Wrench], v: [u8; 3]) -> Face {
+        // (Indexing, not `v.map`: the array map was left a call in the hot loop.)
+        Face::of(
+            v,
+            pts[v[0] as usize],
+            pts[v[1] as usize],
+            pts[v[2] as usize],
+        )
     }
 
     /// The filtered value s (module docs): its sign is exact when |s| > [`Self::error`].
@@ -90,7 +92,8 @@ impl Face {
 
     /// The exact −orient(a, b, c, p) (approximate magnitude).
     fn exact(&self, pts: &[Wrench], p: Wrench) -> f64 {
-        let [a, b, c] = self.v.map(|i| pts[i as usize]);
+        let v = self.v;
+        let (a, b, c) = (pts[v[0] as usize], pts[v[1] as usize], pts[v[2] as usize]);
         -orient(a, b, c, p)
     }
 
@@ -99,32 +102,43 @@ impl Face {
     #[inline]
     pub(crate) fn side(&self, pts: &[Wrench], p: Wrench) -> f64 {
         let s = self.value(p);
-        if s.abs() > self.bound {
-            s
-        } else {
-            self.exact(pts, p)
-        }
+        self.certain(pts, s).unwrap_or_else(|| self.exact(pts, p))
+    }
+
+    /// `s` (this face's filtered value at some point) when its sign is certain: |s| above
+    /// [`STATIC`], else above the face's own bound.
+    #[inline]
+    fn certain(&self, pts: &[Wrench], s: f64) -> Option<f64> {
+        (s.abs() > STATIC || s.abs() > self.error(pts)).then_some(s)
     }
 
     /// ô = det[a b c] up to the filter's error ([`Self::error`]), and its exact sign when
     /// that error cannot decide it: positive exactly when the origin is strictly below.
     pub(crate) fn origin_det(&self, pts: &[Wrench]) -> f64 {
         // s at the origin is (n̂·0) − ô = −ô exactly: −side(origin) without the dot product.
-        if self.off.abs() > self.bound {
-            self.off
-        } else {
-            -self.exact(pts, [0.0; 3])
-        }
+        self.certain(pts, self.off)
+            .unwrap_or_else(|| -self.exact(pts, [0.0; 3]))
     }
 
     /// The filter's bound on the error of s (and of ô) for any point of the scaled box.
-    pub(crate) fn error(&self) -> f64 {
-        self.bound
+    pub(crate) fn error(&self, pts: &[Wrench]) -> f64 {
+        FILTER * self.permanent(pts)
     }
 
-    /// P̂, the size of the terms of n̂ (module docs).
-    pub(crate) fn permanent(&self) -> f64 {
-        self.bound / FILTER
+    /// P̂ = Σᵢ (|ûⱼ v̂ₖ| + |ûₖ v̂ⱼ|), the size of the terms of n̂ (module docs), from the
+    /// same rounded differences as n̂. Computed when asked (most tests are decided by
+    /// [`STATIC`], and only the hull's last faces need it for Q), not for every face made.
+    pub(crate) fn permanent(&self, pts: &[Wrench]) -> f64 {
+        let v = self.v;
+        let a = pts[v[0] as usize];
+        let u = sub(pts[v[1] as usize], a);
+        let w = sub(pts[v[2] as usize], a);
+        (u[1] * w[2]).abs()
+            + (u[2] * w[1]).abs()
+            + (u[2] * w[0]).abs()
+            + (u[0] * w[2]).abs()
+            + (u[0] * w[1]).abs()
+            + (u[1] * w[0]).abs()
     }
 }
 
@@ -139,8 +153,61 @@ pub(crate) struct SmallHull<const CAP: usize> {
     ny: [f64; CAP],
     nz: [f64; CAP],
     off: [f64; CAP],
-    bound: [f64; CAP],
     len: usize,
+}
+
+/// Four of the axis-extreme points, far apart in floating point: the cheap start of the hull
+/// (one pass over the points, then choices among six candidates; the choice only affects speed,
+/// as for [`simplex`]). The two extremes of the coordinate with the largest extent, the
+/// candidate farthest from their line, the candidate farthest from the plane of the three.
+/// `None` when two of them coincide (then [`simplex`] chooses among all points).
+fn extremes(pts: &[Wrench]) -> Option<[u8; 4]> {
+    // lo[j], hi[j]: the indices of the smallest and largest coordinate j.
+    let (mut lo, mut hi) = ([0usize; 3], [0usize; 3]);
+    let (mut lv, mut hv) = (pts[0], pts[0]);
+    for (i, p) in pts.iter().enumerate().skip(1) {
+        for j in 0..3 {
+            if p[j] < lv[j] {
+                lv[j] = p[j];
+                lo[j] = i;
+            }
+            if p[j] > hv[j] {
+                hv[j] = p[j];
+                hi[j] = i;
+            }
+        }
+    }
+    let extent = [hv[0] - lv[0], hv[1] - lv[1], hv[2] - lv[2]];
+    let axis = if extent[0] >= extent[1] && extent[0] >= extent[2] {
+        0
+    } else if extent[1] >= extent[2] {
+        1
+    } else {
+        2
+    };
+    let (i0, i1) = (lo[axis], hi[axis]);
+    let candidates = [lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]];
+    let p0 = pts[i0];
+    let d01 = sub(pts[i1], p0);
+    fn farthest(pts: &[Wrench], among: [usize; 6], p0: Wrench, f: impl Fn(Wrench) -> f64) -> usize {
+        let mut best = (among[0], f64::NEG_INFINITY);
+        for i in among {
+            let x = f(sub(pts[i], p0));
+            if x > best.1 {
+                best = (i, x);
+            }
+        }
+        best.0
+    }
+    let i2 = farthest(pts, candidates, p0, |d| {
+        let c = cross(d01, d);
+        dot(c, c)
+    });
+    let n = cross(d01, sub(pts[i2], p0));
+    let i3 = farthest(pts, candidates, p0, |d| dot(n, d).abs());
+    let s = [i0, i1, i2, i3];
+    let distinct = (0..4).all(|i| (i + 1..4).all(|j| s[i] != s[j]));
+    distinct.then_some(s.map(|i| i as u8))
 }
 
 /// Four points far apart in floating point, the start of the hull (the choice only affects
@@ -180,6 +247,11 @@ fn simplex(pts: &[Wrench]) -> Option<[u8; 4]> {
     distinct.then_some(s.map(|i| i as u8))
 }
 
+/// The exact side of `s[3]` from the face `s[0], s[1], s[2]`: 0 when the four are coplanar.
+fn tetrahedron_side(pts: &[Wrench], s: [u8; 4]) -> f64 {
+    Face::new(pts, [s[0], s[1], s[2]]).side(pts, pts[usize::from(s[3])])
+}
+
 /// The set bits of a mask, lowest first.
 fn bits(mut mask: u64) -> impl Iterator<Item = usize> {
     std::iter::from_fn(move || {
@@ -200,7 +272,6 @@ impl<const CAP: usize> SmallHull<CAP> {
             ny: [0.0; CAP],
             nz: [0.0; CAP],
             off: [0.0; CAP],
-            bound: [0.0; CAP],
             len: 0,
         }
     }
@@ -211,7 +282,6 @@ impl<const CAP: usize> SmallHull<CAP> {
             v: self.v[f],
             n: [self.nx[f], self.ny[f], self.nz[f]],
             off: self.off[f],
-            bound: self.bound[f],
         }
     }
 
@@ -222,7 +292,6 @@ impl<const CAP: usize> SmallHull<CAP> {
         self.ny[f] = face.n[1];
         self.nz[f] = face.n[2];
         self.off[f] = face.off;
-        self.bound[f] = face.bound;
     }
 
     /// Build the hull of 4 to `CAP / 2 + 2` points (each coordinate below 2 in magnitude and
@@ -232,21 +301,27 @@ impl<const CAP: usize> SmallHull<CAP> {
         if pts.len() < 4 || 2 * pts.len() > CAP + 4 || pts.len() > SMALL || CAP > 64 {
             return None;
         }
-        let [a, b, c, d] = simplex(pts)?;
+        // The start: four axis extremes, else (two coincide, or the four are coplanar
+        // though the set may not be) the slower choice among all points.
+        let mut start = if pts.len() == 4 {
+            Some([0, 1, 2, 3])
+        } else {
+            extremes(pts)
+        };
+        let mut side = start.map_or(0.0, |s| tetrahedron_side(pts, s));
+        if side == 0.0 {
+            start = simplex(pts);
+            side = start.map_or(0.0, |s| tetrahedron_side(pts, s));
+        }
+        let [a, b, c, d] = start?;
         // The first face's side of the fourth point, exact: zero when the four are coplanar;
         // its sign orients the tetrahedron, whose other faces follow (each directed edge once).
-        let first = Face::new(pts, [a, b, c]);
-        let side = first.side(pts, pts[usize::from(d)]);
         if side == 0.0 {
             return None;
         }
-        let (b, c, first) = if side > 0.0 {
-            (c, b, first.flipped())
-        } else {
-            (b, c, first)
-        };
+        let (b, c) = if side > 0.0 { (c, b) } else { (b, c) };
         let tetrahedron = [
-            first,
+            Face::new(pts, [a, b, c]),
             Face::new(pts, [b, a, d]),
             Face::new(pts, [c, b, d]),
             Face::new(pts, [a, c, d]),
@@ -257,27 +332,51 @@ impl<const CAP: usize> SmallHull<CAP> {
         }
         hull.len = 4;
         // A point on or below the four faces of the first tetrahedron is inside the hull:
-        // four tests instead of one per face, all before the hull grows.
+        // four tests instead of one per face, all before the hull grows. The others are
+        // added farthest first (by their largest filtered value s over the four faces, which
+        // is |n| times the distance): far points are likely vertices of the hull, and once
+        // they are in, fewer of the nearer ones see a face and fewer faces are made only to
+        // be replaced (about 36 instead of 42 for 16 points in a cube). The order only
+        // affects speed.
         let corners = 1u64 << a | 1 << b | 1 << c | 1 << d;
-        let mut outside = 0u64;
-        for (i, &p) in pts.iter().enumerate() {
-            if corners & (1 << i) != 0 {
-                continue;
-            }
+        // The other points' indices (compacted without a branch per point).
+        let mut others = [0u8; SMALL];
+        let mut m = 0;
+        for i in 0..pts.len() {
+            others[m] = i as u8;
+            m += usize::from(corners & (1 << i) == 0);
+        }
+        // Keys: s as the key's high bits, the index in the low byte (a nonnegative double's
+        // bits order as the double, so the keys compare as the values s, ties broken by the
+        // index; as doubles they compare with SSE2).
+        let mut keys = [0.0f64; SMALL];
+        let mut outside = 0;
+        for &i in &others[..m] {
+            let p = pts[usize::from(i)];
             // The filter on all four first (no branch per face); exactly only if undecided.
-            let (mut above, mut unsure) = (false, false);
+            let (mut above, mut unsure, mut far) = (false, false, 0.0_f64);
             for f in &tetrahedron {
                 let s = f.value(p);
-                above |= s > f.bound;
-                unsure |= s.abs() <= f.bound;
+                above |= s > STATIC;
+                unsure |= s.abs() <= STATIC;
+                far = if s > far { s } else { far };
             }
             if unsure && !above {
                 above = tetrahedron.iter().any(|f| f.side(pts, p) > 0.0);
             }
-            outside |= u64::from(above) << i;
+            keys[outside] = f64::from_bits((far.to_bits() & !0xff) | u64::from(i));
+            outside += usize::from(above);
         }
-        for i in bits(outside) {
-            hull.add(pts, i as u8, pts[i])?;
+        // Farthest first: each key's rank is the number of larger keys (all distinct); no
+        // sort, whose branches on these random keys cost more than the counting.
+        let keys = &keys[..outside];
+        let mut order = [0u8; SMALL];
+        for &key in keys {
+            let rank = keys.iter().filter(|&&other| other > key).count();
+            order[rank] = key.to_bits() as u8;
+        }
+        for &i in &order[..outside] {
+            hull.add(pts, i, pts[usize::from(i)])?;
         }
         Some(())
     }
@@ -286,21 +385,20 @@ impl<const CAP: usize> SmallHull<CAP> {
     /// sees are replaced by the cone from it over their horizon. `None` only if the capacity
     /// were exceeded (impossible with exact signs, module docs).
     fn add(&mut self, pts: &[Wrench], i: u8, p: Wrench) -> Option<()> {
-        // Bit f: face f sees p (at most 60 faces).
-        // The filter alone in the loop (s as in Face::value); the faces it cannot decide
-        // afterwards, exactly.
+        // Bit f of `maybe`: face f may see p, s ≥ −STATIC (s as in Face::value): it does when
+        // s > STATIC, else its own bound or the exact test decides. One comparison with a
+        // constant per face in the loop over all faces (at most 60); the few maybe-faces
+        // (three or four of twenty) afterwards.
         let n = self.len;
-        let (nx, ny, nz) = (&self.nx[..n], &self.ny[..n], &self.nz[..n]);
-        let (off, bound) = (&self.off[..n], &self.bound[..n]);
-        let mut visible = 0u64;
-        let mut unsure = 0u64;
+        let (nx, ny, nz, off) = (&self.nx[..n], &self.ny[..n], &self.nz[..n], &self.off[..n]);
+        let value = |f: usize| (nx[f] * p[0] + ny[f] * p[1] + nz[f] * p[2]) - off[f];
+        let mut maybe = 0u64;
         for f in 0..n {
-            let s = (nx[f] * p[0] + ny[f] * p[1] + nz[f] * p[2]) - off[f];
-            visible |= u64::from(s > bound[f]) << f;
-            unsure |= u64::from(s.abs() <= bound[f]) << f;
+            maybe |= u64::from(value(f) >= -STATIC) << f;
         }
-        for f in bits(unsure) {
-            if self.get(f).exact(pts, p) > 0.0 {
+        let mut visible = 0u64;
+        for f in bits(maybe) {
+            if value(f) > STATIC || self.get(f).side(pts, p) > 0.0 {
                 visible |= 1 << f;
             }
         }
@@ -312,8 +410,12 @@ impl<const CAP: usize> SmallHull<CAP> {
         let mut out = [0u32; SMALL];
         let mut into = [0u32; SMALL];
         let mut touched = 0u32;
+        // slots: the visible faces, lowest first (where the cone goes, below).
+        let (mut slots, mut v) = ([0u8; 64], 0);
         for f in bits(visible) {
-            let [a, b, c] = self.v[f].map(usize::from);
+            slots[v] = f as u8;
+            v += 1;
+            let [a, b, c] = [self.v[f][0], self.v[f][1], self.v[f][2]].map(usize::from);
             out[a] |= 1 << b;
             out[b] |= 1 << c;
             out[c] |= 1 << a;
@@ -330,22 +432,27 @@ impl<const CAP: usize> SmallHull<CAP> {
                 h += 1;
             }
         }
-        // The cone goes into the visible faces' slots, then after the last face; slots left
-        // over are filled from the end, the highest first (so the face moved is never one).
-        let mut free = visible;
-        for &[s, t] in &horizon[..h] {
-            let face = Face::new(pts, [s, t, i]);
-            if free != 0 {
-                let f = free.trailing_zeros() as usize;
-                free &= free - 1;
-                self.set(f, face);
+        // The cone goes into the visible faces' slots (lowest first), then after the last
+        // face: the slot of the k-th face chosen without a branch. Slots left over are
+        // filled from the end, the highest first (so the face moved is never one).
+        let len = self.len;
+        if len + h > CAP + v {
+            return None;
+        }
+        for (k, &[s, t]) in horizon[..h].iter().enumerate() {
+            // (i, s, t): the same orientation as (s, t, i), the new point the base.
+            let face = Face::of([i, s, t], p, pts[usize::from(s)], pts[usize::from(t)]);
+            let f = if k < v {
+                usize::from(slots[k])
             } else {
-                if self.len >= CAP {
-                    return None;
-                }
-                self.set(self.len, face);
-                self.len += 1;
-            }
+                len + k - v
+            };
+            self.set(f, face);
+        }
+        self.len = len + h.saturating_sub(v);
+        let mut free = 0u64;
+        for &f in &slots[h.min(v)..v] {
+            free |= 1 << f;
         }
         while free != 0 {
             let hole = 63 - free.leading_zeros() as usize;
@@ -411,7 +518,21 @@ mod tests {
         pts.push([1.0, 1.0, 1.0]);
         pts.push([1.0, 0.0, 0.5]);
         assert_valid(&pts);
-        assert_eq!(build(&pts).unwrap().faces().count(), 12);
+        // Every face on a face of the cube (a point on a square may be a vertex of its
+        // triangulation, depending on the insertion order), and Euler's count 2V − 4.
+        let hull = build(&pts).unwrap();
+        let mut verts: Vec<u8> = hull.faces().flat_map(|f| f.v).collect();
+        verts.sort();
+        verts.dedup();
+        assert_eq!(hull.faces().count(), 2 * verts.len() - 4);
+        // The eight corners (one of the two copies of (1, 1, 1)), perhaps (1, 0, 0.5), never
+        // the centre.
+        assert!(verts.len() == 8 || verts.len() == 9, "{verts:?}");
+        assert!(!verts.contains(&8));
+        assert!(!(verts.contains(&7) && verts.contains(&9)));
+        for f in hull.faces() {
+            assert_eq!(f.n.iter().filter(|&&x| x == 0.0).count(), 2, "{f:?}");
+        }
     }
 
     #[test]
@@ -458,7 +579,7 @@ mod tests {
             let p = [x, y, z.clamp(-1.999, 1.999)];
             let s = f.value(p);
             let exact = -orient(a, b, c, p);
-            if s.abs() > f.error() {
+            if s.abs() > f.error(&pts) {
                 assert_eq!(s > 0.0, exact > 0.0, "{pts:?} {p:?}");
                 assert!(exact != 0.0);
                 decided += 1;

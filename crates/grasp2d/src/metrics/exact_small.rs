@@ -21,8 +21,8 @@
 //!   `decide`'s own.
 
 use crate::error::{Result, MAX_MAGNITUDE};
-use crate::geometry::small_hull::SmallHull;
 pub use crate::geometry::small_hull::SMALL;
+use crate::geometry::small_hull::{SmallHull, FILTER, PERMANENT_MAX};
 use crate::geometry::wrench::{dot3 as dot, norm3 as norm, Wrench};
 use crate::metrics::exact::{decide, exact_plane_distance, validate};
 use crate::tolerances::DECISION_PERTURBATION;
@@ -129,33 +129,37 @@ fn fast<const N: usize, const CAP: usize>(
     if w.len() > N {
         return None;
     }
-    // The largest magnitude, and whether any component is not finite or above MAX_MAGNITUDE
-    // (`validate`'s rule: then `decide` names it).
-    let (mut max_abs, mut refused) = (0.0_f64, false);
-    for &c in w.iter().flatten() {
+    // One pass over the components: the largest magnitude, the smallest nonzero one, and
+    // whether any is not finite or above MAX_MAGNITUDE (`validate`'s rule: then `decide`
+    // names it; `!(a <= MAX_MAGNITUDE)` is also true for NaN). Selects, not `f64::max`, so
+    // that the pass has no NaN branches.
+    let (mut max_abs, mut min_nonzero, mut accepted) = (0.0_f64, f64::INFINITY, true);
+    for &c in w.as_flattened() {
         let a = c.abs();
-        refused |= a.is_nan() | (a > MAX_MAGNITUDE);
-        max_abs = max_abs.max(a);
+        accepted &= a <= MAX_MAGNITUDE;
+        max_abs = if a > max_abs { a } else { max_abs };
+        let nonzero = if a == 0.0 { f64::INFINITY } else { a };
+        min_nonzero = if nonzero < min_nonzero {
+            nonzero
+        } else {
+            min_nonzero
+        };
     }
-    if refused || !max_abs.is_normal() {
+    if !accepted || !max_abs.is_normal() {
         return None;
     }
     // max_abs = m · 2^e with m in [1, 2): the exponent field.
     let e = ((max_abs.to_bits() >> 52) & 0x7ff) as i32 - 1023;
     // Exact (a power of two) except for components that land below 2⁻¹⁹⁰ (or underflow to
-    // zero), which send the set to the general path (the test is exact: rounding is monotone).
+    // zero), which send the set to the general path. Rounding is monotone, so the smallest
+    // nonzero component scaled is the smallest scaled nonzero component: one test.
     let down = pow2(-e);
-    let small = pow2(-190);
+    if min_nonzero * down < pow2(-190) {
+        return None;
+    }
     let mut pts = [[0.0; 3]; N];
-    let mut tiny = false;
     for (p, x) in pts.iter_mut().zip(w) {
         *p = x.map(|c| c * down);
-        for (&c, &scaled) in x.iter().zip(p.iter()) {
-            tiny |= (c != 0.0) & (scaled.abs() < small);
-        }
-    }
-    if tiny {
-        return None;
     }
     let pts = &pts[..w.len()];
     // sqrt is monotone: the largest norm is the root of the largest squared norm.
@@ -174,10 +178,14 @@ fn fast<const N: usize, const CAP: usize>(
             break;
         }
         let nn2 = dot(f.n, f.n);
-        let slack = 3.0 * f64::EPSILON * f.permanent();
-        let d2 = if f.error() < 0.5 * Q_ACCEPT * det
-            && slack * slack < 0.25 * Q_ACCEPT * Q_ACCEPT * nn2
-        {
+        // The float distance is accurate to Q_ACCEPT when the face's bounds (the filter's
+        // FILTER · P̂ on det, 3ε · P̂ on |n|) are small enough.
+        let accurate = |permanent: f64| {
+            let slack = 3.0 * f64::EPSILON * permanent;
+            FILTER * permanent < 0.5 * Q_ACCEPT * det
+                && slack * slack < 0.25 * Q_ACCEPT * Q_ACCEPT * nn2
+        };
+        let d2 = if accurate(f.permanent(pts)) {
             det * det / nn2
         } else {
             let [a, b, c] = f.v.map(|i| pts[i as usize]);
@@ -203,8 +211,10 @@ fn fast<const N: usize, const CAP: usize>(
     // that face's plane, here bounded below with the float plane's errors.
     let certified = hull.faces().any(|f| {
         let above = -f.origin_det(pts);
-        let lower = (above - f.error()) / (norm(f.n) + 3.0 * f64::EPSILON * f.permanent());
-        lower > threshold
+        let lower = |permanent: f64| {
+            (above - FILTER * permanent) / (norm(f.n) + 3.0 * f64::EPSILON * permanent)
+        };
+        lower(PERMANENT_MAX) > threshold || lower(f.permanent(pts)) > threshold
     });
     if certified {
         push_normals(&hull, normals);
