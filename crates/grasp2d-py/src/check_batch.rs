@@ -53,6 +53,14 @@ impl<'py> Grasps<'py> {
         Ok(Grasps { array, n, k })
     }
 
+    /// The whole array as one slice of n·k·3 numbers when it is C-contiguous (the usual case).
+    fn flat(&self) -> Option<&[f64]> {
+        match (self.array.is_c_contiguous(), self.array.as_slice()) {
+            (true, Ok(flat)) => Some(flat),
+            _ => None,
+        }
+    }
+
     /// Rows `range` copied into `out` (cleared first) as a flat run of wrenches, every entry
     /// checked finite. C-contiguous input (the usual case) is read as one slice, any other
     /// layout by index.
@@ -94,6 +102,9 @@ impl<'py> Grasps<'py> {
     }
 }
 
+/// Grasps read in place between two checks for Ctrl-C (a few milliseconds of work).
+const BLOCK: usize = 1 << 15;
+
 /// Wrenches copied and decided per chunk: about 16 384 (384 KiB, so that a chunk copied is
 /// still in the cache when it is decided, instead of the whole array copied first), at
 /// least one grasp. Ctrl-C is checked between chunks (well under a millisecond of work).
@@ -106,6 +117,16 @@ type BlockAnswer = Result<Vec<(bool, f64, bool)>, (usize, Error)>;
 fn solve_row(w: &[Wrench]) -> Result<(bool, f64, bool), Error> {
     let v = verdict(w)?;
     Ok((v.force_closure, v.quality, v.uncertain))
+}
+
+/// One row read straight from the (C-contiguous) input: its k wrenches copied into `buf`
+/// (one per rayon task, so no allocation and no clearing per row) and decided. `Err` for
+/// any problem (a non-finite entry is one: [`verdict`] refuses it); the caller then takes
+/// the copying path for the block, which names the first problem.
+fn solve_flat(buf: &mut Vec<Wrench>, row: &[f64]) -> Result<(bool, f64, bool), ()> {
+    buf.clear();
+    buf.extend(row.chunks_exact(3).map(|c| [c[0], c[1], c[2]]));
+    solve_row(buf).map_err(|_| ())
 }
 
 /// One row's chosen metrics (each raw wrench its own frictionless contact).
@@ -185,19 +206,41 @@ pub(crate) fn check_batch<'py>(
     // named by its index, else the row's own), and there is no partial answer.
     let step = (CHUNK_WRENCHES / k).max(1);
     let mut block = Vec::new();
+    // Without metrics and with C-contiguous input, the rows are read in place by the
+    // threads (no copy of the array under the GIL: at k = 16 the copy was a fifth of the
+    // time on one core, and serial); BLOCK grasps between two checks for Ctrl-C.
+    let flat = grasps.flat().filter(|_| selected.is_empty());
+    let step = if flat.is_some() { BLOCK } else { step };
     for start in (0..n).step_by(step) {
-        grasps.copy(py, start..(start + step).min(n), &mut block)?;
-        let block = &block;
+        let end = (start + step).min(n);
         let chosen = &selected;
-        let answers: BlockAnswer = py.detach(|| {
-            block
-                .par_chunks(k)
-                .with_min_len(64)
-                .enumerate()
-                .map(|(i, w)| solve_row(w).map_err(|e| (start + i, e)))
-                .collect()
+        let direct = flat.and_then(|flat| {
+            let rows = &flat[start * k * 3..end * k * 3];
+            py.detach(|| {
+                rows.par_chunks(k * 3)
+                    .with_min_len(64)
+                    .map_init(|| Vec::with_capacity(k), solve_flat)
+                    .collect::<Result<Vec<_>, ()>>()
+            })
+            .ok()
         });
-        let answers = answers.map_err(|(i, e)| row_error(py, i, e))?;
+        let answers = match direct {
+            Some(answers) => answers,
+            None => {
+                // Copied (any layout), and the first problem named.
+                grasps.copy(py, start..end, &mut block)?;
+                let block = &block;
+                let answers: BlockAnswer = py.detach(|| {
+                    block
+                        .par_chunks(k)
+                        .with_min_len(64)
+                        .enumerate()
+                        .map(|(i, w)| solve_row(w).map_err(|e| (start + i, e)))
+                        .collect()
+                });
+                answers.map_err(|(i, e)| row_error(py, i, e))?
+            }
+        };
         fc.extend(answers.iter().map(|a| a.0));
         q.extend(answers.iter().map(|a| a.1));
         unc.extend(answers.iter().map(|a| a.2));

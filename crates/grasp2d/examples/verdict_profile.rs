@@ -20,6 +20,9 @@ fn main() {
     let n = args.get(1).copied().unwrap_or(10_000);
     // A third argument 0: the grasps only (to subtract their making from the count).
     let decide = args.get(2).copied().unwrap_or(1) != 0;
+    // A fourth argument 1: the grasps spread over rayon's threads (RAYON_NUM_THREADS), as
+    // `check_batch` does, for the wall time.
+    let parallel = args.get(3).copied().unwrap_or(0) != 0;
     let mut s = 0x9e37_79b9_7f4a_7c15_u64 ^ k as u64;
     let mut uniform = move || {
         s ^= s << 13;
@@ -36,7 +39,22 @@ fn main() {
     }
     let (mut closure, mut q) = (0usize, 0.0);
     let start = std::time::Instant::now();
-    for w in grasps.chunks_exact(k.max(1)).filter(|_| decide) {
+    if parallel {
+        use rayon::prelude::*;
+        let answers: Vec<(bool, f64)> = grasps
+            .par_chunks_exact(k.max(1))
+            .with_min_len(64)
+            .map(|w| verdict(w).map_or((false, 0.0), |v| (v.force_closure, v.quality)))
+            .collect();
+        for (fc, quality) in answers {
+            closure += usize::from(fc);
+            q += quality;
+        }
+    }
+    for w in grasps
+        .chunks_exact(k.max(1))
+        .filter(|_| decide && !parallel)
+    {
         if let Ok(v) = verdict(w) {
             closure += usize::from(v.force_closure);
             q += v.quality;

@@ -128,6 +128,7 @@ impl Face {
     /// P̂ = Σᵢ (|ûⱼ v̂ₖ| + |ûₖ v̂ⱼ|), the size of the terms of n̂ (module docs), from the
     /// same rounded differences as n̂. Computed when asked (most tests are decided by
     /// [`STATIC`], and only the hull's last faces need it for Q), not for every face made.
+    #[inline]
     pub(crate) fn permanent(&self, pts: &[Wrench]) -> f64 {
         let v = self.v;
         let a = pts[v[0] as usize];
@@ -162,20 +163,20 @@ pub(crate) struct SmallHull<const CAP: usize> {
 /// candidate farthest from their line, the candidate farthest from the plane of the three.
 /// `None` when two of them coincide (then [`simplex`] chooses among all points).
 fn extremes(pts: &[Wrench]) -> Option<[u8; 4]> {
-    // lo[j], hi[j]: the indices of the smallest and largest coordinate j.
+    // lo[j], hi[j]: the indices of the smallest and largest coordinate j (one loop per
+    // coordinate: selects, no branches).
     let (mut lo, mut hi) = ([0usize; 3], [0usize; 3]);
-    let (mut lv, mut hv) = (pts[0], pts[0]);
-    for (i, p) in pts.iter().enumerate().skip(1) {
-        for j in 0..3 {
-            if p[j] < lv[j] {
-                lv[j] = p[j];
-                lo[j] = i;
-            }
-            if p[j] > hv[j] {
-                hv[j] = p[j];
-                hi[j] = i;
-            }
+    let (mut lv, mut hv) = ([0.0; 3], [0.0; 3]);
+    for j in 0..3 {
+        let (mut l, mut h, mut li, mut hi_) = (pts[0][j], pts[0][j], 0, 0);
+        for (i, p) in pts.iter().enumerate() {
+            let x = p[j];
+            li = if x < l { i } else { li };
+            l = if x < l { x } else { l };
+            hi_ = if x > h { i } else { hi_ };
+            h = if x > h { x } else { h };
         }
+        (lo[j], hi[j], lv[j], hv[j]) = (li, hi_, l, h);
     }
     let extent = [hv[0] - lv[0], hv[1] - lv[1], hv[2] - lv[2]];
     let axis = if extent[0] >= extent[1] && extent[0] >= extent[2] {
@@ -303,10 +304,10 @@ impl<const CAP: usize> SmallHull<CAP> {
         }
         // The start: four axis extremes, else (two coincide, or the four are coplanar
         // though the set may not be) the slower choice among all points.
-        let mut start = if pts.len() == 4 {
-            Some([0, 1, 2, 3])
-        } else {
-            extremes(pts)
+        let mut start = match pts.len() {
+            4 => Some([0, 1, 2, 3]),
+            5..=8 => simplex(pts),
+            _ => extremes(pts),
         };
         let mut side = start.map_or(0.0, |s| tetrahedron_side(pts, s));
         if side == 0.0 {
@@ -433,20 +434,20 @@ impl<const CAP: usize> SmallHull<CAP> {
             }
         }
         // The cone goes into the visible faces' slots (lowest first), then after the last
-        // face: the slot of the k-th face chosen without a branch. Slots left over are
+        // face. Slots left over are
         // filled from the end, the highest first (so the face moved is never one).
         let len = self.len;
         if len + h > CAP + v {
             return None;
         }
-        for (k, &[s, t]) in horizon[..h].iter().enumerate() {
+        let into_slots = h.min(v);
+        for (&[s, t], &f) in horizon[..into_slots].iter().zip(&slots) {
             // (i, s, t): the same orientation as (s, t, i), the new point the base.
             let face = Face::of([i, s, t], p, pts[usize::from(s)], pts[usize::from(t)]);
-            let f = if k < v {
-                usize::from(slots[k])
-            } else {
-                len + k - v
-            };
+            self.set(usize::from(f), face);
+        }
+        for (f, &[s, t]) in (len..).zip(&horizon[into_slots..h]) {
+            let face = Face::of([i, s, t], p, pts[usize::from(s)], pts[usize::from(t)]);
             self.set(f, face);
         }
         self.len = len + h.saturating_sub(v);

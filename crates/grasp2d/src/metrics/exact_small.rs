@@ -131,12 +131,13 @@ fn fast<const N: usize, const CAP: usize>(
     }
     // One pass over the components: the largest magnitude, the smallest nonzero one, and
     // whether any is not finite or above MAX_MAGNITUDE (`validate`'s rule: then `decide`
-    // names it; `!(a <= MAX_MAGNITUDE)` is also true for NaN). Selects, not `f64::max`, so
-    // that the pass has no NaN branches.
-    let (mut max_abs, mut min_nonzero, mut accepted) = (0.0_f64, f64::INFINITY, true);
+    // names it). x · 0 is ±0 for finite x and NaN for NaN and ±∞, so the sum `probe` of them
+    // is NaN exactly when a component is not finite. Selects, not `f64::max` (whose NaN
+    // rule costs instructions).
+    let (mut max_abs, mut min_nonzero, mut probe) = (0.0_f64, f64::INFINITY, 0.0_f64);
     for &c in w.as_flattened() {
         let a = c.abs();
-        accepted &= a <= MAX_MAGNITUDE;
+        probe += c * 0.0;
         max_abs = if a > max_abs { a } else { max_abs };
         let nonzero = if a == 0.0 { f64::INFINITY } else { a };
         min_nonzero = if nonzero < min_nonzero {
@@ -145,6 +146,7 @@ fn fast<const N: usize, const CAP: usize>(
             min_nonzero
         };
     }
+    let accepted = probe == 0.0 && max_abs <= MAX_MAGNITUDE;
     if !accepted || !max_abs.is_normal() {
         return None;
     }
