@@ -167,6 +167,45 @@ def test_check_batch_equals_check(k: int):
     assert out["force_closure"].dtype == bool and out["quality"].dtype == np.float64
 
 
+@pytest.mark.parametrize("k", [4, 5, 8, 16, 33])
+def test_check_batch_without_metrics_reads_every_layout_alike(k: int):
+    # Without metrics, C-contiguous rows are read in place by the threads; other layouts
+    # are copied. Both equal check per row, on random, thin and flat grasps (the fast path
+    # and the general one; 33 wrenches are beyond the small hull).
+    w = random_grasps(40 + k, 90, k)
+    w[1::3, :, 2] *= 1e-13
+    w[2::9, :, 2] = 0.0
+    w[5::9] = w[5::9].round(0)  # lattice sets: exact zeros and coplanar faces
+    out = grasp2d.check_batch(w)
+    fortran = grasp2d.check_batch(np.asfortranarray(w))
+    strided = grasp2d.check_batch(np.repeat(w, 2, axis=1)[:, ::2])
+    for i, row in enumerate(w):
+        a = grasp2d.check(wrenches=row)
+        for got in (out, fortran, strided):
+            assert got["force_closure"][i] == a.force_closure, i
+            assert got["quality"][i] == a.quality, i
+            assert got["uncertain"][i] == a.uncertain, i
+
+
+def test_check_batch_names_a_non_finite_entry_first():
+    # Past the first block of rows read in place (32 768): a non-finite entry anywhere is
+    # the error, even after a row that fails (a component above the magnitude limit); that
+    # row's error when all are finite. No partial answer.
+    w = random_grasps(7, 40_000, 4)
+    w[39_000, 3, 0] = np.inf
+    with pytest.raises(Grasp2dError, match=r"^wrenches\[39000, 3, 0\]: must be finite"):
+        grasp2d.check_batch(w)
+    w[1_000, 1, 1] = 1e13
+    with pytest.raises(Grasp2dError, match=r"^wrenches\[39000, 3, 0\]: must be finite"):
+        grasp2d.check_batch(w)
+    w[39_000, 3, 0] = 0.5
+    with pytest.raises(Grasp2dError, match=r"^row 1000: wrenches\[1\]\[1\]"):
+        grasp2d.check_batch(w)
+    w[1_000, 1, 1] = 0.5
+    out = grasp2d.check_batch(w)
+    assert out["quality"].shape == (40_000,)
+
+
 def test_check_batch_errors_name_the_argument():
     w = random_grasps(5, 3, 4)
     w[2, 1, 2] = np.nan

@@ -61,6 +61,17 @@ impl<'py> Grasps<'py> {
         }
     }
 
+    /// Every entry finite, else the error naming the first one that is not (read a chunk at
+    /// a time).
+    fn check_finite(&self, py: Python<'_>) -> PyResult<()> {
+        let step = (CHUNK_WRENCHES / self.k).max(1);
+        let mut block = Vec::new();
+        for start in (0..self.n).step_by(step) {
+            self.copy(py, start..(start + step).min(self.n), &mut block)?;
+        }
+        Ok(())
+    }
+
     /// Rows `range` copied into `out` (cleared first) as a flat run of wrenches, every entry
     /// checked finite. C-contiguous input (the usual case) is read as one slice, any other
     /// layout by index.
@@ -202,14 +213,17 @@ pub(crate) fn check_batch<'py>(
     let mut q: Vec<f64> = Vec::with_capacity(n);
     let mut unc: Vec<bool> = Vec::with_capacity(n);
     let mut values: Vec<Vec<f64>> = vec![Vec::with_capacity(n); selected.len()];
-    // Rows in order, a chunk at a time: the error is the first row's (a non-finite entry
-    // named by its index, else the row's own), and there is no partial answer.
+    // A non-finite entry anywhere is the error (named by its index), else a row's own; no
+    // partial answer. The rows read in place are checked only when a block fails.
+    let flat = grasps.flat().filter(|_| selected.is_empty());
+    if flat.is_none() {
+        grasps.check_finite(py)?;
+    }
     let step = (CHUNK_WRENCHES / k).max(1);
     let mut block = Vec::new();
     // Without metrics and with C-contiguous input, the rows are read in place by the
     // threads (no copy of the array under the GIL: at k = 16 the copy was a fifth of the
     // time on one core, and serial); BLOCK grasps between two checks for Ctrl-C.
-    let flat = grasps.flat().filter(|_| selected.is_empty());
     let step = if flat.is_some() { BLOCK } else { step };
     for start in (0..n).step_by(step) {
         let end = (start + step).min(n);
@@ -227,7 +241,10 @@ pub(crate) fn check_batch<'py>(
         let answers = match direct {
             Some(answers) => answers,
             None => {
-                // Copied (any layout), and the first problem named.
+                // Copied (any layout), and the problem named.
+                if flat.is_some() {
+                    grasps.check_finite(py)?;
+                }
                 grasps.copy(py, start..end, &mut block)?;
                 let block = &block;
                 let answers: BlockAnswer = py.detach(|| {

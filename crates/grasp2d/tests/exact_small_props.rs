@@ -226,3 +226,72 @@ fn the_fast_answer_is_none_or_right_on_bad_input() {
     let v: Verdict = verdict(&[[1.0, 2.0, 3.0]]).unwrap();
     assert!(!v.force_closure && !v.uncertain && v.quality == 0.0);
 }
+
+/// The small hull's start and insertion order (`geometry::small_hull`: four axis extremes,
+/// then the points farthest first). Sets of 9–20 wrenches whose six axis extremes lie on one
+/// plane z = e·x + c while the set does not (the other points are within h ≪ e of it): the
+/// start falls back to the argmax choice among all points, and the fast path must still
+/// answer. Then shuffled copies of random sets like `bench/check_batch.py`'s: the order
+/// the points come in changes neither the decision nor Q (beyond the rounding of a face's
+/// base vertex). Every set through `agree` (the exact oracle).
+#[test]
+fn start_and_insertion_order_of_the_small_hull() {
+    let mut rng = Rng(0x5a11_0007);
+    // (The fast path is asked to answer where h > 10⁻¹⁰: thinner sets put the origin within
+    // 2·10⁻¹² of ∂P1, where the general path answers.)
+    let (mut fast, mut thick, mut fc, total) = (0, 0, 0, 1200);
+    for case in 0..total {
+        let e = rng.range(1e-3, 1e-1) * if case % 2 == 0 { 1.0 } else { -1.0 };
+        let h = e.abs() * DELTAS[case % 5];
+        let c = [0.0, 0.5 * h, 3.0 * h][case % 3];
+        let n = rng.int(9, 20);
+        let mut w = vec![
+            [1.0, 0.0, e + c],
+            [-1.0, 0.0, -e + c],
+            [0.0, 1.0, c],
+            [0.0, -1.0, c],
+        ];
+        while w.len() < n {
+            let (x, y) = (rng.range(-0.4, 0.4), rng.range(-0.4, 0.4));
+            w.push([x, y, e * x + c + rng.range(-h, h)]);
+        }
+        // The extremes anywhere in the list.
+        for i in (1..w.len()).rev() {
+            w.swap(i, rng.int(0, i));
+        }
+        let answered = agree(&w, &format!("coplanar extremes {case}"));
+        if h > 1e-10 {
+            thick += 1;
+            fast += usize::from(answered);
+        }
+        fc += usize::from(verdict(&w).unwrap().force_closure);
+    }
+    eprintln!("fast path on {fast} of {thick} (h > 1e-10; {total} sets), {fc} force closure");
+    assert!(fast > thick * 9 / 10 && fc > 50, "{fast} {thick} {fc}");
+    for case in 0..300 {
+        let k = [9, 12, 16, 24, 32][case % 5];
+        let (dx, dy) = (rng.range(-0.5, 0.5), rng.range(-0.5, 0.5));
+        let mut w: Vec<Wrench> = (0..k)
+            .map(|_| {
+                [
+                    rng.range(-1.0, 1.0) + dx,
+                    rng.range(-1.0, 1.0) + dy,
+                    rng.range(-1.0, 1.0),
+                ]
+            })
+            .collect();
+        agree(&w, &format!("bench-like {case}"));
+        let first = verdict(&w).unwrap();
+        for _ in 0..4 {
+            for i in (1..w.len()).rev() {
+                w.swap(i, rng.int(0, i));
+            }
+            let v = verdict(&w).unwrap();
+            assert_eq!(
+                (v.force_closure, v.uncertain),
+                (first.force_closure, first.uncertain)
+            );
+            assert!((v.quality - first.quality).abs() <= 1e-13 * first.quality);
+        }
+    }
+}
