@@ -11,10 +11,26 @@
 //! faces replaced by a cone over their horizon) on arrays of the stack, and each face keeps
 //! its plane in floating point so that a test is one subtraction and one dot product.
 //!
+//! # Start and order
+//!
+//! The first tetrahedron is four far-apart points: for 9 or more points four of the six
+//! axis extremes (one pass of selects: the two ends of the longest coordinate extent, the
+//! candidate farthest from their line, the candidate farthest from the plane of the
+//! three); for 5–8 points, or when those four coincide or are coplanar while the set may
+//! not be, the argmax choice among all points. A point on or below its four faces is
+//! inside the hull (four tests). The others are added farthest first, ranked by their
+//! largest filtered value over the four faces: far points are likely hull vertices, and
+//! once they are in, fewer faces are made only to be replaced (for 16 points of the bench's
+//! cube, about 36 faces made for the 20 of the hull, against 42 in index order, close to
+//! the 35 of Quickhull's farthest-point rule). The start and the order only change the
+//! speed and, on flat facets, the triangulation: a point on a facet may become a vertex of
+//! it. The decision and the facets' planes are the same.
+//!
 //! # Exactness: a semi-static filter
 //!
 //! For a face `a, b, c` let û = fl(b − a), v̂ = fl(c − a), n̂ = fl(û × v̂), ô = fl(n̂·a) and
-//! P̂ = Σᵢ (|ûⱼ v̂ₖ| + |ûₖ v̂ⱼ|), all computed once per face. The sign wanted is that of
+//! P̂ = Σᵢ (|ûⱼ v̂ₖ| + |ûₖ v̂ⱼ|) (n̂ and ô computed once per face, P̂ when needed). The sign
+//! wanted is that of
 //! T = (u × v)·(p − a) (exact), which is −orient(a, b, c, p); the test computes
 //! s = fl(fl(n̂·p) − ô). In the standard model (u = 2⁻⁵³, γₖ = ku/(1 − ku), no underflow):
 //! |n̂ᵢ − nᵢ| ≤ γ₄ Pᵢ (two differences, a product, the subtraction), so n̂·(p − a) is within
@@ -23,7 +39,9 @@
 //! power of two), so |pᵢ − aᵢ| < 4, |pᵢ| + |aᵢ| < 4 and |T| ≤ 4P, and in all
 //! |s − T| ≤ (16 + 12 + 4)u · P̂ (1 + O(u)) < `FILTER` · P̂ = 40u · P̂ for every query point:
 //! above that the sign of s is T's. Below it the test is `robust::orient3d` (Shewchuk's
-//! adaptive, exact predicate). No product underflows because the caller keeps every nonzero
+//! adaptive, exact predicate). Every |ûᵢ|, |v̂ᵢ| is at most 4, so P̂ ≤ 96 for every face:
+//! `FILTER` · 96 ≈ 4.3·10⁻¹³ is a static bound, tried first (faces store no bound; a face's
+//! own P̂ is computed only for a test within it, and for Q on the hull's last faces). No product underflows because the caller keeps every nonzero
 //! coordinate above 2⁻¹⁹⁰ (else it takes the general path), so the smallest product of three
 //! differences of such doubles is above 2⁻⁷⁵⁰, a normal number.
 //!
@@ -46,7 +64,7 @@ pub(crate) const FILTER: f64 = 40.0 * f64::EPSILON / 2.0;
 /// error of s for any face and any point of the scaled box (module docs). A test whose |s|
 /// exceeds it needs no per-face bound; below it the face's own bound `FILTER` · P̂, then
 /// `orient3d`.
-const STATIC: f64 = FILTER * PERMANENT_MAX;
+pub(crate) const STATIC: f64 = FILTER * PERMANENT_MAX;
 
 /// The largest P̂ of a face of the scaled box (6 · 4 · 4).
 pub(crate) const PERMANENT_MAX: f64 = 96.0;
@@ -463,6 +481,17 @@ impl<const CAP: usize> SmallHull<CAP> {
             self.set(hole, last);
         }
         Some(())
+    }
+
+    /// The faces' planes by field: n̂'s three coordinates and ô, one entry per face.
+    pub(crate) fn planes(&self) -> [&[f64]; 4] {
+        let n = self.len;
+        [&self.nx[..n], &self.ny[..n], &self.nz[..n], &self.off[..n]]
+    }
+
+    /// Face `f` (of `0..self.planes()[0].len()`).
+    pub(crate) fn face(&self, f: usize) -> Face {
+        self.get(f)
     }
 
     /// The faces, counter-clockwise seen from outside.

@@ -9,10 +9,14 @@
 //!   [1, 2); when a nonzero component is below 2⁻¹⁹⁰ of the largest, the general path's grid
 //!   rounding could matter and the set goes to `decide`;
 //! * the hull is [`crate::geometry::small_hull`]: stack arrays, a floating-point plane per
-//!   face with a semi-static error bound, `robust::orient3d` only when the bound cannot decide;
+//!   face with a static error bound for all faces, then the face's own semi-static one, and
+//!   `robust::orient3d` only when neither can decide; the points farthest out first;
 //! * force closure is "the origin strictly below every face", each sign filtered the same way;
-//! * Q: each face's distance det/|n| from the face's float plane when its error bound shows
-//!   it within `Q_ACCEPT` (relative), else the exact plane distance of `decide`
+//! * Q, the short way (no branch per face, one P̂): every face's offset above the static
+//!   bound, the face of least float distance accurate to `Q_ACCEPT`, and every other face
+//!   certainly no nearer (its distance bounded below with the static bounds); else the long
+//!   way: each face's distance det/|n| from the face's float plane when its error bound
+//!   shows it within `Q_ACCEPT` (relative), else the exact plane distance of `decide`
 //!   (error-free expansions);
 //! * `uncertain` is certain to be false when Q (force closure) or a certified lower bound on
 //!   the distance from the origin to P1 (not force closure: the origin above a face's plane)
@@ -22,7 +26,7 @@
 
 use crate::error::{Result, MAX_MAGNITUDE};
 pub use crate::geometry::small_hull::SMALL;
-use crate::geometry::small_hull::{SmallHull, FILTER, PERMANENT_MAX};
+use crate::geometry::small_hull::{SmallHull, FILTER, PERMANENT_MAX, STATIC};
 use crate::geometry::wrench::{dot3 as dot, norm3 as norm, Wrench};
 use crate::metrics::exact::{decide, exact_plane_distance, validate};
 use crate::tolerances::DECISION_PERTURBATION;
@@ -121,6 +125,80 @@ fn push_normals<const CAP: usize>(hull: &SmallHull<CAP>, out: Option<&mut Vec<Wr
     }
 }
 
+/// The float distance det/|n| of a face is accurate to Q_ACCEPT when its bounds (the
+/// filter's FILTER · P̂ on det, 3ε · P̂ on |n|, for P̂ = `permanent`) are small enough.
+fn accurate(det: f64, nn2: f64, permanent: f64) -> bool {
+    let slack = 3.0 * f64::EPSILON * permanent;
+    FILTER * permanent < 0.5 * Q_ACCEPT * det && slack * slack < 0.25 * Q_ACCEPT * Q_ACCEPT * nn2
+}
+
+/// Force closure and Q² the short way, `None` when it cannot tell (then
+/// [`closure_and_q2`]): every face's ô above the static bound (the origin certainly below
+/// every face: force closure), the face f* of least float distance² d̂² = ô²/|n̂|², accurate
+/// to Q_ACCEPT, and every other face certainly no nearer than d̂*: its distance is at least
+/// (ô − E)/(|n̂| + δ) with E = FILTER · 96 and δ = 3ε · 96 (the bounds with P̂ at its largest;
+/// |n̂| ≤ max(1, |n̂|²) spares the root), compared squared with a margin for the rounding.
+/// Then Q ∈ [d̂*(1 − Q_ACCEPT), d̂*(1 + Q_ACCEPT)] as on the long way, with one P̂ computed
+/// instead of one per face, and no branch per face.
+fn nearest_face<const CAP: usize>(hull: &SmallHull<CAP>, pts: &[Wrench]) -> Option<f64> {
+    let [nx, ny, nz, off] = hull.planes();
+    let (mut certain, mut best) = (true, f64::INFINITY);
+    for f in 0..off.len() {
+        let det = off[f];
+        certain &= det > STATIC;
+        let d2 = det * det / (nx[f] * nx[f] + ny[f] * ny[f] + nz[f] * nz[f]);
+        best = if d2 < best { d2 } else { best };
+    }
+    if !certain {
+        return None;
+    }
+    // The faces that may be nearer than d̂*: f* itself always is ((ô − E)² < ô² = d̂*² |n̂|²
+    // up to rounding, far inside the margin), so exactly one means f* alone. Counted, and
+    // f* found, without a branch per face.
+    let (e, delta) = (FILTER * PERMANENT_MAX, 3.0 * f64::EPSILON * PERMANENT_MAX);
+    let (mut near, mut at) = (0, 0);
+    for f in 0..off.len() {
+        let lower = off[f] - e;
+        let nn2 = nx[f] * nx[f] + ny[f] * ny[f] + nz[f] * nz[f];
+        let big = if nn2 > 1.0 { nn2 } else { 1.0 };
+        let reach = best * (nn2 + 2.0 * delta * big + delta * delta) * (1.0 + 16.0 * f64::EPSILON);
+        let maybe_nearer = lower * lower < reach;
+        near += usize::from(maybe_nearer);
+        at = if maybe_nearer { f } else { at };
+    }
+    let face = hull.face(at);
+    (near == 1
+        && accurate(
+            face.origin_det(pts),
+            dot(face.n, face.n),
+            face.permanent(pts),
+        ))
+    .then_some(best)
+}
+
+/// Force closure (the origin strictly below every face, each sign exact) and, when it is,
+/// Q² = min det²/|n|² over the faces, a face's float value taken when its error bounds make
+/// it accurate to Q_ACCEPT, else its exact plane distance.
+fn closure_and_q2<const CAP: usize>(hull: &SmallHull<CAP>, pts: &[Wrench]) -> (bool, f64) {
+    let mut q2 = f64::INFINITY;
+    for f in hull.faces() {
+        let det = f.origin_det(pts);
+        if det <= 0.0 {
+            return (false, q2);
+        }
+        let nn2 = dot(f.n, f.n);
+        let d2 = if accurate(det, nn2, f.permanent(pts)) {
+            det * det / nn2
+        } else {
+            let [a, b, c] = f.v.map(|i| pts[i as usize]);
+            let d = exact_plane_distance(a, b, c);
+            d * d
+        };
+        q2 = q2.min(d2);
+    }
+    (true, q2)
+}
+
 /// [`fast_verdict`] with room for `N` points and `CAP` faces.
 fn fast<const N: usize, const CAP: usize>(
     w: &[Wrench],
@@ -134,18 +212,28 @@ fn fast<const N: usize, const CAP: usize>(
     // names it). x · 0 is ±0 for finite x and NaN for NaN and ±∞, so the sum `probe` of them
     // is NaN exactly when a component is not finite. Selects, not `f64::max` (whose NaN
     // rule costs instructions).
-    let (mut max_abs, mut min_nonzero, mut probe) = (0.0_f64, f64::INFINITY, 0.0_f64);
-    for &c in w.as_flattened() {
-        let a = c.abs();
-        probe += c * 0.0;
-        max_abs = if a > max_abs { a } else { max_abs };
-        let nonzero = if a == 0.0 { f64::INFINITY } else { a };
-        min_nonzero = if nonzero < min_nonzero {
-            nonzero
-        } else {
-            min_nonzero
-        };
+    // (One accumulator per coordinate: three short dependency chains instead of one long.)
+    let (mut high, mut low, mut probes) = ([0.0_f64; 3], [f64::INFINITY; 3], [0.0_f64; 3]);
+    for x in w {
+        for j in 0..3 {
+            let a = x[j].abs();
+            probes[j] += x[j] * 0.0;
+            high[j] = if a > high[j] { a } else { high[j] };
+            let nonzero = if a == 0.0 { f64::INFINITY } else { a };
+            low[j] = if nonzero < low[j] { nonzero } else { low[j] };
+        }
     }
+    let top = |v: [f64; 3], pick: fn(f64, f64) -> bool| {
+        let m = if pick(v[1], v[0]) { v[1] } else { v[0] };
+        if pick(v[2], m) {
+            v[2]
+        } else {
+            m
+        }
+    };
+    let max_abs = top(high, |a, b| a > b);
+    let min_nonzero = top(low, |a, b| a < b);
+    let probe = probes[0] + probes[1] + probes[2];
     let accepted = probe == 0.0 && max_abs <= MAX_MAGNITUDE;
     if !accepted || !max_abs.is_normal() {
         return None;
@@ -169,33 +257,10 @@ fn fast<const N: usize, const CAP: usize>(
     let threshold = 2.0 * DECISION_PERTURBATION * scale;
     let mut hull = SmallHull::<CAP>::new();
     hull.build(pts)?;
-    // Force closure: the origin strictly below every face. Q² = min det²/|n|² over them, a
-    // face's float value taken when its error bounds make it accurate to Q_ACCEPT.
-    let mut q2 = f64::INFINITY;
-    let mut inside = true;
-    for f in hull.faces() {
-        let det = f.origin_det(pts);
-        if det <= 0.0 {
-            inside = false;
-            break;
-        }
-        let nn2 = dot(f.n, f.n);
-        // The float distance is accurate to Q_ACCEPT when the face's bounds (the filter's
-        // FILTER · P̂ on det, 3ε · P̂ on |n|) are small enough.
-        let accurate = |permanent: f64| {
-            let slack = 3.0 * f64::EPSILON * permanent;
-            FILTER * permanent < 0.5 * Q_ACCEPT * det
-                && slack * slack < 0.25 * Q_ACCEPT * Q_ACCEPT * nn2
-        };
-        let d2 = if accurate(f.permanent(pts)) {
-            det * det / nn2
-        } else {
-            let [a, b, c] = f.v.map(|i| pts[i as usize]);
-            let d = exact_plane_distance(a, b, c);
-            d * d
-        };
-        q2 = q2.min(d2);
-    }
+    let (inside, q2) = match nearest_face(&hull, pts) {
+        Some(q2) => (true, q2),
+        None => closure_and_q2(&hull, pts),
+    };
     if inside {
         let q = q2.sqrt();
         if q < threshold {
