@@ -131,12 +131,13 @@ fn solve_row(w: &[Wrench]) -> Result<(bool, f64, bool), Error> {
 }
 
 /// One row read straight from the (C-contiguous) input: its k wrenches copied into `buf`
-/// (one per rayon task, so no allocation and no clearing per row) and decided. `Err` for
-/// any problem (a non-finite entry is one: [`verdict`] refuses it); the caller then takes
-/// the copying path for the block, which names the first problem.
-fn solve_flat(buf: &mut Vec<Wrench>, row: &[f64]) -> Result<(bool, f64, bool), ()> {
-    buf.clear();
-    buf.extend(row.chunks_exact(3).map(|c| [c[0], c[1], c[2]]));
+/// (k long, one per rayon task: no allocation, clearing or capacity test per row) and
+/// decided. `Err` for any problem (a non-finite entry is one: [`verdict`] refuses it); the
+/// caller then takes the copying path for the block, which names the first problem.
+fn solve_flat(buf: &mut [Wrench], row: &[f64]) -> Result<(bool, f64, bool), ()> {
+    for (x, c) in buf.iter_mut().zip(row.chunks_exact(3)) {
+        *x = [c[0], c[1], c[2]];
+    }
     solve_row(buf).map_err(|_| ())
 }
 
@@ -233,7 +234,7 @@ pub(crate) fn check_batch<'py>(
             py.detach(|| {
                 rows.par_chunks(k * 3)
                     .with_min_len(64)
-                    .map_init(|| Vec::with_capacity(k), solve_flat)
+                    .map_init(|| vec![[0.0; 3]; k], |buf, row| solve_flat(buf, row))
                     .collect::<Result<Vec<_>, ()>>()
             })
             .ok()
