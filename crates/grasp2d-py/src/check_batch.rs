@@ -4,6 +4,13 @@
 //! row (the small hull with filtered predicates for 4 to 32 wrenches, the general exact path
 //! otherwise; same answers), and the chosen metrics of [`grasp2d::metrics::check::metrics`] (each raw wrench its own
 //! frictionless contact, as in a `{"wrenches": …}` document).
+//!
+//! Without metrics, a C-contiguous array (the usual case) is read in place by the worker
+//! threads, each row copied into its task's buffer; any other layout, metrics, or a block in
+//! which some row fails go through chunks copied under the GIL (16 384 wrenches at a time,
+//! so that a chunk is still in the cache when decided), after one pass that names the first
+//! non-finite entry. Copying the whole array first (the earlier route) cost about a fifth
+//! of the time at k = 16 on one core, and it was serial.
 
 use crate::errors::{invalid, to_py_err};
 use grasp2d::geometry::wrench::Wrench;
