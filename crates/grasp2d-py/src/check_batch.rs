@@ -4,6 +4,13 @@
 //! row (the small hull with filtered predicates for 4 to 32 wrenches, the general exact path
 //! otherwise; same answers), and the chosen metrics of [`grasp2d::metrics::check::metrics`] (each raw wrench its own
 //! frictionless contact, as in a `{"wrenches": …}` document).
+//!
+//! Without metrics, a C-contiguous array (the usual case) is read in place by the worker
+//! threads, each row copied into its task's buffer; any other layout, metrics, or a block in
+//! which some row fails go through chunks copied under the GIL (16 384 wrenches at a time,
+//! so that a chunk is still in the cache when decided), after one pass that names the first
+//! non-finite entry. Copying the whole array first (the earlier route) cost about a fifth
+//! of the time at k = 16 on one core, and it was serial.
 
 use crate::errors::{invalid, to_py_err};
 use grasp2d::geometry::wrench::Wrench;
@@ -11,66 +18,115 @@ use grasp2d::metrics::check::{metrics, Metric};
 use grasp2d::metrics::closure::MAX_WRENCHES;
 use grasp2d::metrics::exact_small::verdict;
 use grasp2d::Error;
-use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyArrayDyn, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
+use std::ops::Range;
 
-/// The (n, k, 3) argument as one flat run of n·k wrenches, every entry checked finite, and k.
-fn grasps(py: Python<'_>, array: &Bound<'_, PyAny>) -> PyResult<(Vec<Wrench>, usize)> {
-    let name = "wrenches";
-    let array = array
-        .cast::<PyArrayDyn<f64>>()
-        .map_err(|_| invalid(py, name, "must be a float64 numpy array of shape (n, k, 3)"))?;
-    let shape = array.shape().to_vec();
-    if shape.len() != 3 || shape[2] != 3 {
-        return Err(invalid(
-            py,
-            name,
-            format!("must have shape (n, k, 3), got {shape:?}"),
-        ));
+/// The (n, k, 3) argument, borrowed read-only, with n and k (rows are copied a chunk at a
+/// time, [`Grasps::copy`]).
+struct Grasps<'py> {
+    array: PyReadonlyArrayDyn<'py, f64>,
+    n: usize,
+    k: usize,
+}
+
+impl<'py> Grasps<'py> {
+    fn new(py: Python<'py>, array: &Bound<'py, PyAny>) -> PyResult<Self> {
+        let name = "wrenches";
+        let array = array
+            .cast::<PyArrayDyn<f64>>()
+            .map_err(|_| invalid(py, name, "must be a float64 numpy array of shape (n, k, 3)"))?;
+        let shape = array.shape().to_vec();
+        if shape.len() != 3 || shape[2] != 3 {
+            return Err(invalid(
+                py,
+                name,
+                format!("must have shape (n, k, 3), got {shape:?}"),
+            ));
+        }
+        let (n, k) = (shape[0], shape[1]);
+        if k == 0 || k > MAX_WRENCHES {
+            return Err(invalid(
+                py,
+                name,
+                format!("must have 1 to {MAX_WRENCHES} wrenches per grasp, got {k}"),
+            ));
+        }
+        let array = array
+            .try_readonly()
+            .map_err(|e| invalid(py, name, e.to_string()))?;
+        Ok(Grasps { array, n, k })
     }
-    let (n, k) = (shape[0], shape[1]);
-    if k == 0 || k > MAX_WRENCHES {
-        return Err(invalid(
-            py,
-            name,
-            format!("must have 1 to {MAX_WRENCHES} wrenches per grasp, got {k}"),
-        ));
+
+    /// The whole array as one slice of n·k·3 numbers when it is C-contiguous (the usual case).
+    fn flat(&self) -> Option<&[f64]> {
+        match (self.array.is_c_contiguous(), self.array.as_slice()) {
+            (true, Ok(flat)) => Some(flat),
+            _ => None,
+        }
     }
-    let readonly = array
-        .try_readonly()
-        .map_err(|e| invalid(py, name, e.to_string()))?;
-    let mut out: Vec<Wrench> = Vec::new();
-    out.try_reserve_exact(n * k).map_err(|_| {
-        pyo3::exceptions::PyMemoryError::new_err(format!("{name}: cannot allocate {n} grasps"))
-    })?;
-    // C-contiguous input (the usual case) is read as one slice, any other layout by index.
-    match (array.is_c_contiguous(), readonly.as_slice()) {
-        (true, Ok(flat)) => out.extend(flat.chunks_exact(3).map(|w| [w[0], w[1], w[2]])),
-        _ => {
-            let view = readonly.as_array();
-            for i in 0..n {
-                for j in 0..k {
-                    out.push(std::array::from_fn(|c| view[[i, j, c]]));
+
+    /// Every entry finite, else the error naming the first one that is not (read a chunk at
+    /// a time).
+    fn check_finite(&self, py: Python<'_>) -> PyResult<()> {
+        let step = (CHUNK_WRENCHES / self.k).max(1);
+        let mut block = Vec::new();
+        for start in (0..self.n).step_by(step) {
+            self.copy(py, start..(start + step).min(self.n), &mut block)?;
+        }
+        Ok(())
+    }
+
+    /// Rows `range` copied into `out` (cleared first) as a flat run of wrenches, every entry
+    /// checked finite. C-contiguous input (the usual case) is read as one slice, any other
+    /// layout by index.
+    fn copy(&self, py: Python<'_>, range: Range<usize>, out: &mut Vec<Wrench>) -> PyResult<()> {
+        let k = self.k;
+        out.clear();
+        out.try_reserve_exact(range.len() * k).map_err(|_| {
+            pyo3::exceptions::PyMemoryError::new_err(format!(
+                "wrenches: cannot allocate {} grasps",
+                range.len()
+            ))
+        })?;
+        match (self.array.is_c_contiguous(), self.array.as_slice()) {
+            (true, Ok(flat)) => out.extend(
+                flat[range.start * k * 3..range.end * k * 3]
+                    .chunks_exact(3)
+                    .map(|w| [w[0], w[1], w[2]]),
+            ),
+            _ => {
+                let view = self.array.as_array();
+                for i in range.clone() {
+                    for j in 0..k {
+                        out.push(std::array::from_fn(|c| view[[i, j, c]]));
+                    }
                 }
             }
         }
+        if let Some(at) = out.iter().position(|w| w.iter().any(|x| !x.is_finite())) {
+            let w = out[at];
+            let c = w.iter().position(|x| !x.is_finite()).unwrap_or(0);
+            let at = range.start * k + at;
+            return Err(invalid(
+                py,
+                format!("wrenches[{}, {}, {c}]", at / k, at % k),
+                format!("must be finite, got {}", w[c]),
+            ));
+        }
+        Ok(())
     }
-    if let Some(at) = out.iter().position(|w| w.iter().any(|x| !x.is_finite())) {
-        let w = out[at];
-        let c = w.iter().position(|x| !x.is_finite()).unwrap_or(0);
-        return Err(invalid(
-            py,
-            format!("{name}[{}, {}, {c}]", at / k, at % k),
-            format!("must be finite, got {}", w[c]),
-        ));
-    }
-    Ok((out, k))
 }
 
-/// Grasps decided between two checks for Ctrl-C (a few milliseconds of work on two cores).
+/// Grasps read in place between two checks for Ctrl-C (a few milliseconds of work).
 const BLOCK: usize = 1 << 15;
+
+/// Wrenches copied and decided per chunk: about 16 384 (384 KiB, so that a chunk copied is
+/// still in the cache when it is decided, instead of the whole array copied first), at
+/// least one grasp. Ctrl-C is checked between chunks (well under a millisecond of work).
+const CHUNK_WRENCHES: usize = 1 << 14;
 
 /// A block's verdicts, or the first row that failed.
 type BlockAnswer = Result<Vec<(bool, f64, bool)>, (usize, Error)>;
@@ -79,6 +135,17 @@ type BlockAnswer = Result<Vec<(bool, f64, bool)>, (usize, Error)>;
 fn solve_row(w: &[Wrench]) -> Result<(bool, f64, bool), Error> {
     let v = verdict(w)?;
     Ok((v.force_closure, v.quality, v.uncertain))
+}
+
+/// One row read straight from the (C-contiguous) input: its k wrenches copied into `buf`
+/// (k long, one per rayon task: no allocation, clearing or capacity test per row) and
+/// decided. `Err` for any problem (a non-finite entry is one: [`verdict`] refuses it); the
+/// caller then takes the copying path for the block, which names the first problem.
+fn solve_flat(buf: &mut [Wrench], row: &[f64]) -> Result<(bool, f64, bool), ()> {
+    for (x, c) in buf.iter_mut().zip(row.chunks_exact(3)) {
+        *x = [c[0], c[1], c[2]];
+    }
+    solve_row(buf).map_err(|_| ())
 }
 
 /// One row's chosen metrics (each raw wrench its own frictionless contact).
@@ -116,7 +183,8 @@ pub(crate) fn check_batch<'py>(
     metrics: Option<Vec<String>>,
     task_wrench: Option<Vec<f64>>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let (rows, k) = grasps(py, wrenches)?;
+    let grasps = Grasps::new(py, wrenches)?;
+    let (n, k) = (grasps.n, grasps.k);
     let mut selected = Vec::new();
     for (i, name) in metrics.iter().flatten().enumerate() {
         let m = Metric::from_name(name, &format!("metrics[{i}]")).map_err(|e| to_py_err(py, e))?;
@@ -149,23 +217,55 @@ pub(crate) fn check_batch<'py>(
             "is only read with metrics=[\"task\"]",
         ));
     }
-    let n = rows.len() / k;
     let mut fc: Vec<bool> = Vec::with_capacity(n);
     let mut q: Vec<f64> = Vec::with_capacity(n);
     let mut unc: Vec<bool> = Vec::with_capacity(n);
     let mut values: Vec<Vec<f64>> = vec![Vec::with_capacity(n); selected.len()];
-    for start in (0..n).step_by(BLOCK) {
-        let block = &rows[start * k..(start + BLOCK).min(n) * k];
+    // A non-finite entry anywhere is the error (named by its index), else a row's own; no
+    // partial answer. The rows read in place are checked only when a block fails.
+    let flat = grasps.flat().filter(|_| selected.is_empty());
+    if flat.is_none() {
+        grasps.check_finite(py)?;
+    }
+    let step = (CHUNK_WRENCHES / k).max(1);
+    let mut block = Vec::new();
+    // Without metrics and with C-contiguous input, the rows are read in place by the
+    // threads (no copy of the array under the GIL: at k = 16 the copy was a fifth of the
+    // time on one core, and serial); BLOCK grasps between two checks for Ctrl-C.
+    let step = if flat.is_some() { BLOCK } else { step };
+    for start in (0..n).step_by(step) {
+        let end = (start + step).min(n);
         let chosen = &selected;
-        let answers: BlockAnswer = py.detach(|| {
-            block
-                .par_chunks(k)
-                .with_min_len(64)
-                .enumerate()
-                .map(|(i, w)| solve_row(w).map_err(|e| (start + i, e)))
-                .collect()
+        let direct = flat.and_then(|flat| {
+            let rows = &flat[start * k * 3..end * k * 3];
+            py.detach(|| {
+                rows.par_chunks(k * 3)
+                    .with_min_len(64)
+                    .map_init(|| vec![[0.0; 3]; k], |buf, row| solve_flat(buf, row))
+                    .collect::<Result<Vec<_>, ()>>()
+            })
+            .ok()
         });
-        let answers = answers.map_err(|(i, e)| row_error(py, i, e))?;
+        let answers = match direct {
+            Some(answers) => answers,
+            None => {
+                // Copied (any layout), and the problem named.
+                if flat.is_some() {
+                    grasps.check_finite(py)?;
+                }
+                grasps.copy(py, start..end, &mut block)?;
+                let block = &block;
+                let answers: BlockAnswer = py.detach(|| {
+                    block
+                        .par_chunks(k)
+                        .with_min_len(64)
+                        .enumerate()
+                        .map(|(i, w)| solve_row(w).map_err(|e| (start + i, e)))
+                        .collect()
+                });
+                answers.map_err(|(i, e)| row_error(py, i, e))?
+            }
+        };
         fc.extend(answers.iter().map(|a| a.0));
         q.extend(answers.iter().map(|a| a.1));
         unc.extend(answers.iter().map(|a| a.2));
@@ -183,7 +283,7 @@ pub(crate) fn check_batch<'py>(
                 }
             }
         }
-        // Ctrl-C between blocks: KeyboardInterrupt, no answer.
+        // Ctrl-C between chunks: KeyboardInterrupt, no answer.
         py.check_signals()?;
     }
     let out = PyDict::new(py);
