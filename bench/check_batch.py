@@ -7,9 +7,11 @@ the answers are asserted equal (the decision exactly, except on grasps where qhu
 tolerance decides — none on these grasps — and Q to 1e-9 relative), then the script prints
 both times per grasp, their ratio and the machine. Not a test: run it by hand,
 
-    .venv/bin/python bench/check_batch.py [--n 20000] [--peer-n 2000]
+    .venv/bin/python bench/check_batch.py [--n 100000] [--peer-n 2000] [--repeat 3]
 
-(the peer runs on the first --peer-n grasps and its time is per grasp).
+(the peer runs on the first --peer-n grasps and its time is per grasp). Each side is timed
+--repeat times, alternating, and its median is reported: one call of 20 000 grasps lasts about
+10 ms, and a single timing of it on a shared machine moved by up to 2×.
 """
 
 from __future__ import annotations
@@ -42,8 +44,9 @@ def peer(w: np.ndarray) -> tuple[bool, float]:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--n", type=int, default=20000, help="grasps for check_batch")
+    parser.add_argument("--n", type=int, default=100000, help="grasps for check_batch")
     parser.add_argument("--peer-n", type=int, default=2000, help="grasps for the scipy peer")
+    parser.add_argument("--repeat", type=int, default=3, help="timings of each side (median)")
     args = parser.parse_args()
     print(f"machine: {cpu_name()}, {os.cpu_count()} logical cores, Python {sys.version.split()[0]}")
     print(f"{'k':>3} {'grasp2d µs/grasp':>17} {'scipy µs/grasp':>15} {'ratio':>7} {'fc':>6}")
@@ -51,13 +54,16 @@ def main() -> int:
     for k in (4, 8, 16):
         w = grasps(args.n, k, seed=k)
         grasp2d.check_batch(w[:100])  # warm up the thread pool
-        t0 = time.perf_counter()
-        out = grasp2d.check_batch(w)
-        ours = (time.perf_counter() - t0) / args.n
         m = min(args.peer_n, args.n)
-        t0 = time.perf_counter()
-        answers = [peer(g) for g in w[:m]]
-        theirs = (time.perf_counter() - t0) / m
+        ours_t, theirs_t = [], []
+        for _ in range(max(args.repeat, 1)):
+            t0 = time.perf_counter()
+            out = grasp2d.check_batch(w)
+            ours_t.append((time.perf_counter() - t0) / args.n)
+            t0 = time.perf_counter()
+            answers = [peer(g) for g in w[:m]]
+            theirs_t.append((time.perf_counter() - t0) / m)
+        ours, theirs = float(np.median(ours_t)), float(np.median(theirs_t))
         for i, (fc, q) in enumerate(answers):
             assert out["force_closure"][i] == fc, (k, i)
             assert abs(out["quality"][i] - q) <= 1e-9 * max(q, 1e-300), (k, i, q)

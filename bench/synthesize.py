@@ -3,7 +3,10 @@
 On a 30-edge star (outer radius 1, inner 0.55, λ = 1, margin 0.02, issue 9) and two more
 outlines (a 20-edge cross-like gear and a 32-edge blob), in one run:
 
-* grasp2d.synthesize(tolerance=1e-3): seconds, Q, the certified upper bound;
+* grasp2d.synthesize(tolerance=1e-3): seconds, Q, the certified upper bound; and at
+  tolerance 1e-4, so that its Q can be compared with a search that lands inside the 1e-3 gap
+  (the summary lines: each search's time over synthesize's at the first of the two
+  tolerances whose certified Q is at least the search's: "at an equal or better Q");
 * "sampling + Nelder-Mead": uniform random 4-tuples of boundary points (arc length, the
   margin kept), Q of each by numpy (face distances of the tetrahedron), then scipy's
   Nelder-Mead on the best starts;
@@ -193,6 +196,7 @@ def main() -> None:
     head = "| outline | edges | method | seconds | Q | Q / synthesize | time / synthesize |"
     print(head)
     print("|---|---|---|---|---|---|---|")
+    summary: list[str] = []
     for name, v in (("star", star(30)), ("gear", gear(5)), ("blob", blob(32))):
         a, t_syn = timed_median(
             lambda v=v: grasp2d.synthesize(v.tolist(), margin=margin, lambda_=1.0)
@@ -201,6 +205,16 @@ def main() -> None:
         print(
             f"| {name} | {len(v)} | synthesize (certified {a.certified}, bound "
             f"{a.upper_bound:.6f}) | {t_syn:.3f} | {q_syn:.6f} | 1 | 1 |"
+        )
+        # The certificate allows a search to land inside the gap (Q up to 10⁻³ above); at
+        # 10⁻⁴ synthesize's Q is compared again, so "an equal or better Q" is checked too.
+        a4, t4 = timed_median(
+            lambda v=v: grasp2d.synthesize(v.tolist(), margin=margin, lambda_=1.0, tolerance=1e-4)
+        )
+        print(
+            f"| {name} | {len(v)} | synthesize, tolerance 1e-4 (certified {a4.certified}, bound "
+            f"{a4.upper_bound:.6f}) | {t4:.3f} | {a4.quality:.6f} | {a4.quality / q_syn:.4f} | "
+            f"{t4 / t_syn:.1f} |"
         )
         b = Boundary(v, margin)
         rng = np.random.default_rng(args.seed)
@@ -212,6 +226,17 @@ def main() -> None:
             q, t = timed(f)
             print(f"| {name} | {len(v)} | {label} | {t:.3f} | {q:.6f} | "
                   f"{q / q_syn:.4f} | {t / t_syn:.1f} |")
+            # Against the first tolerance whose certified Q is at least the search's.
+            for tol, q_ours, t_ours in ((1e-3, q_syn, t_syn), (1e-4, a4.quality, t4)):
+                if q_ours >= q:
+                    summary.append(f"{name}: {label}: {t / t_ours:.0f}x the time of synthesize at "
+                                   f"tolerance {tol:g}, whose Q {q_ours:.6f} >= {q:.6f}")
+                    break
+            else:
+                summary.append(f"{name}: {label}: found Q {q:.6f}, above synthesize's at 1e-4")
+    print()
+    for line in summary:
+        print(line)
     print("\nfriction on the star (μ 0.3): Q by scipy ConvexHull of the primitive wrenches\n")
     print(head)
     print("|---|---|---|---|---|---|---|")
