@@ -170,34 +170,13 @@ pub fn synthesize_observed(
         + edges.iter().fold(0.0_f64, |m, e| {
             m.max(e.tau_start.abs()).max(e.tau_end.abs())
         });
-    // Every multiset of the fingers' edges, C(n + k − 1, k) of them (at most 4.4 million):
-    // room for all at once, not a run of doubling copies.
-    let k_sets = if rules.mu == 0.0 { 4 } else { k };
-    let count = (0..k_sets).fold(1usize, |c, i| c * (n + i) / (i + 1));
-    let mut sets = Vec::with_capacity(count);
-    // The roots, heapified once when the search starts (O(n), not n pushes).
-    let mut heap = Vec::with_capacity(count);
     let rooms: Vec<[f64; 2]> = edges.iter().map(|e| room(e, rules.margin)).collect();
-    let root = |s: [u32; 4], cap: f64, set: usize| -> Result<Node> {
-        let set = u32::try_from(set)
-            .map_err(|_| Error::invalid("polygon", "too many edges to search"))?;
-        Ok(Node {
-            ub: cap,
-            set,
-            lo: s.map(|i| rooms[i as usize][0]),
-            hi: s.map(|i| rooms[i as usize][1]),
-            fresh: true,
-            depth: 0,
-            lower: 0.0,
-        })
-    };
     if rules.mu == 0.0 {
         let dirs: Vec<[f64; 2]> = edges
             .iter()
             .map(|e| [e.alpha.cos(), e.alpha.sin()])
             .collect();
         let alphas: Vec<f64> = edges.iter().map(|e| e.alpha).collect();
-        let rooms: Vec<[f64; 2]> = edges.iter().map(|e| room(e, rules.margin)).collect();
         let EdgeSets {
             sets,
             heap,
@@ -215,15 +194,7 @@ pub fn synthesize_observed(
             last: 0.0,
             same_solve: None,
         };
-        let outcome = run(
-            &mut search,
-            BinaryHeap::from(heap),
-            rules,
-            start,
-            scale,
-            cancel,
-            progress,
-        )?;
+        let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
         let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
         let key = |set: u32| {
             let s = search.sets[set as usize];
@@ -241,6 +212,25 @@ pub fn synthesize_observed(
         a.stats.unbalanced = unbalanced;
         Ok(a)
     } else {
+        // Every multiset of the fingers' edges, C(n + k − 1, k) of them (at most 4.4 million):
+        // room for all at once, not a run of doubling copies.
+        let count = (0..k).fold(1usize, |c, i| c * (n + i) / (i + 1));
+        let mut sets = Vec::with_capacity(count);
+        // The roots, heapified once when the search starts (O(n), not n pushes).
+        let mut heap = Vec::with_capacity(count);
+        let root = |s: [u32; 4], cap: f64, set: usize| -> Result<Node> {
+            let set = u32::try_from(set)
+                .map_err(|_| Error::invalid("polygon", "too many edges to search"))?;
+            Ok(Node {
+                ub: cap,
+                set,
+                lo: s.map(|i| rooms[i as usize][0]),
+                hi: s.map(|i| rooms[i as usize][1]),
+                fresh: true,
+                depth: 0,
+                lower: 0.0,
+            })
+        };
         let center = polygon.center_of_mass();
         let fedges = edges
             .iter()
