@@ -10,7 +10,7 @@ use grasp2d::synthesis::{synthesize, Rules};
 use grasp2d::Polygon;
 
 mod brute;
-use brute::{ascend, best_on_grid, q_indep, V3};
+use brute::{ascend, best_on_grid, c_shape, q_indep, V3};
 
 struct Outline {
     v: Vec<[f64; 2]>,
@@ -143,20 +143,6 @@ fn brute_force(o: &Outline, margin: f64, k: usize, starts: usize) -> f64 {
         overall = overall.max(q);
     }
     overall
-}
-
-/// A "C" opening to the right: outer 0..4 × 0..4, cavity 1..4 × 1..3.
-fn c_shape() -> Vec<[f64; 2]> {
-    vec![
-        [0.0, 0.0],
-        [4.0, 0.0],
-        [4.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 3.0],
-        [4.0, 3.0],
-        [4.0, 4.0],
-        [0.0, 4.0],
-    ]
 }
 
 /// A "G": the C with a block in the lower part of its mouth.

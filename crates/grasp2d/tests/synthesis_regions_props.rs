@@ -5,6 +5,7 @@
 //! polygons (quadrilaterals to 8 edges, convex and star-shaped, random with fixed seeds),
 //! frictionless and with friction, with and without margin; the degenerate cases.
 
+mod brute;
 mod common;
 
 use common::Rng;
@@ -177,20 +178,7 @@ fn search_equals_the_exhaustive_maximum() {
 
 #[test]
 fn reachable_only_on_a_c() {
-    let c = Polygon::new(
-        vec![
-            [0.0, 0.0],
-            [4.0, 0.0],
-            [4.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 3.0],
-            [4.0, 3.0],
-            [4.0, 4.0],
-            [0.0, 4.0],
-        ],
-        None,
-    )
-    .unwrap();
+    let c = Polygon::new(brute::c_shape(), None).unwrap();
     for (mu, fingers) in [(0.0, 4), (0.5, 2)] {
         let rules = RegionRules {
             fingers,

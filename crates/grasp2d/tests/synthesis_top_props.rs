@@ -10,7 +10,7 @@ use grasp2d::Polygon;
 use std::collections::HashMap;
 
 mod brute;
-use brute::{ascend, q_indep, V3};
+use brute::{ascend, c_shape, q_indep, V3};
 
 /// Each edge's wrench at t (inward normal, torque about the area centroid, λ = 1), from the
 /// vertices alone; `t` limited to the margin.
@@ -214,17 +214,7 @@ fn top_k_on_quadrilaterals_and_a_pentagon() {
 
 #[test]
 fn top_k_with_reachable_pieces_stays_on_distinct_edge_sets() {
-    let c = vec![
-        [0.0, 0.0],
-        [4.0, 0.0],
-        [4.0, 1.0],
-        [1.0, 1.0],
-        [1.0, 3.0],
-        [4.0, 3.0],
-        [4.0, 4.0],
-        [0.0, 4.0],
-    ];
-    let poly = Polygon::new(c, None).unwrap();
+    let poly = Polygon::new(c_shape(), None).unwrap();
     let a = synthesize(
         &poly,
         &Rules {
