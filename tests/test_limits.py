@@ -174,13 +174,11 @@ def test_cli_ends_with_130_soon_after_sigint(tmp_path: Path, command: str, body:
     assert b"Traceback" not in stderr
 
 
-def test_ctrl_c_during_the_final_write_leaves_a_whole_answer(tmp_path: Path):
-    # A `polygon` answer of a 20 000-vertex outline is several MB: far more than a pipe
-    # holds, so once its first bytes arrive the CLI is inside the final write, blocked on
-    # this reader. A Ctrl-C then must not cut the JSON; the exit status still says 130.
-    n = 20_000
+def _writing_a_big_answer(tmp_path: Path, n: int, lobes: float) -> subprocess.Popen:
+    """`grasp2d polygon` of an n-vertex outline (radius 1 + lobes·cos 7θ), once the first byte
+    of its answer has arrived: the CLI is then inside the final write, blocked on this reader."""
     angles = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
-    radius = 1.0 + 0.3 * np.cos(7.0 * angles)
+    radius = 1.0 + lobes * np.cos(7.0 * angles)
     ring = np.column_stack([radius * np.cos(angles), radius * np.sin(angles)]).tolist()
     doc = tmp_path / "big.json"
     doc.write_text(json.dumps({"polygon": ring}))
@@ -191,8 +189,17 @@ def test_ctrl_c_during_the_final_write_leaves_a_whole_answer(tmp_path: Path):
         bufsize=0,  # read(1) takes one byte from the pipe, not a buffer's worth
     )
     assert proc.stdout is not None
-    first = proc.stdout.read(1)  # the write has begun
-    assert first == b"{"
+    assert proc.stdout.read(1) == b"{"  # the write has begun
+    return proc
+
+
+def test_ctrl_c_during_the_final_write_leaves_a_whole_answer(tmp_path: Path):
+    # A `polygon` answer of a 20 000-vertex outline is several MB: far more than a pipe
+    # holds, so once its first bytes arrive the CLI is inside the final write, blocked on
+    # this reader. A Ctrl-C then must not cut the JSON; the exit status still says 130.
+    n = 20_000
+    proc = _writing_a_big_answer(tmp_path, n, lobes=0.3)
+    first = b"{"
     proc.send_signal(signal.SIGINT)
     time.sleep(0.2)  # let the handler run while the write is still blocked on the pipe
     try:
@@ -209,19 +216,7 @@ def test_ctrl_c_during_the_final_write_leaves_a_whole_answer(tmp_path: Path):
 
 def test_a_second_ctrl_c_during_the_final_write_stops_at_once(tmp_path: Path):
     # The reader stopped reading: the first Ctrl-C is held, the second ends the command.
-    n = 20_000
-    angles = np.linspace(0.0, 2.0 * math.pi, n, endpoint=False)
-    ring = np.column_stack([np.cos(angles), np.sin(angles)]).tolist()
-    doc = tmp_path / "big.json"
-    doc.write_text(json.dumps({"polygon": ring}))
-    proc = subprocess.Popen(
-        [str(GRASP2D), "polygon", str(doc)],
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-        bufsize=0,  # read(1) takes one byte from the pipe, not a buffer's worth
-    )
-    assert proc.stdout is not None
-    assert proc.stdout.read(1) == b"{"
+    proc = _writing_a_big_answer(tmp_path, 20_000, lobes=0.0)
     proc.send_signal(signal.SIGINT)
     time.sleep(0.2)
     proc.send_signal(signal.SIGINT)
