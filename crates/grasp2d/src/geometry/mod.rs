@@ -1,11 +1,13 @@
 //! The plain data of the plane and of wrench space, and the machinery that both papers use.
 //!
+//! * `columns` — a few wrenches by coordinate, for vectorised passes over them;
 //! * [`holes`] — holes of a polygon: the checks, the region's area and centre of mass;
 //! * [`point`] — points and vectors of the plane;
 //! * [`polygon`] — the object: vertices, edges, inward normals, torques (paper 000 §2.1);
 //! * [`wrench`] — points of wrench space (f_x, f_y, λτ) and the only 3-vector helpers;
 //! * [`hull`] — the exact convex hull of wrenches (Quickhull with exact predicates);
 //! * [`small_hull`] — the same for at most 32 wrenches: stack arrays, filtered predicates;
+//! * `nearest_facet` — the small hull's facet nearest the origin, without the rest (EPA);
 //! * [`simplicity`] — is a vertex list a simple polygon, in O(n log n);
 //! * `sweep` — do rings meet, and how do they nest: a Shamos–Hoey sweep, O(n log n);
 //! * [`roots`] — real roots of polynomials up to degree 4, none lost to scale;
@@ -13,8 +15,10 @@
 //! * [`reach`] — which contacts a finger can reach from outside (non-convex outlines);
 //! * [`units`] — the metric factor λ, fixed or 1/r_max (the unit of length drops out);
 
+pub(crate) mod columns;
 pub mod holes;
 pub mod hull;
+pub(crate) mod nearest_facet;
 pub mod outline;
 pub mod point;
 pub mod polygon;

@@ -49,6 +49,7 @@
 //! 2-sphere after every step (coplanar faces have one exact plane, so a point sees all of a
 //! flat facet or none of it), hence at most 2V − 4 ≤ 2·[`SMALL`] − 4 faces.
 
+use crate::geometry::columns::Columns;
 use crate::geometry::hull::orient;
 use crate::geometry::wrench::{cross3 as cross, dot3 as dot, sub3 as sub, Wrench};
 
@@ -102,9 +103,15 @@ impl Face {
         )
     }
 
+    /// ô, the plane's offset.
+    #[inline]
+    pub(crate) fn plane_offset(&self) -> f64 {
+        self.off
+    }
+
     /// The filtered value s (module docs): its sign is exact when |s| > [`Self::error`].
     #[inline]
-    fn value(&self, p: Wrench) -> f64 {
+    pub(crate) fn value(&self, p: Wrench) -> f64 {
         dot(self.n, p) - self.off
     }
 
@@ -172,61 +179,10 @@ pub(crate) struct SmallHull<const CAP: usize> {
     ny: [f64; CAP],
     nz: [f64; CAP],
     off: [f64; CAP],
+    /// ô|ô|/|n̂|², the origin's signed squared distance below the face (float): kept so that
+    /// the faces' distances are compared without a division each time they are scanned.
+    distance2: [f64; CAP],
     len: usize,
-}
-
-/// Four of the axis-extreme points, far apart in floating point: the cheap start of the hull
-/// (one pass over the points, then choices among six candidates; the choice only affects speed,
-/// as for [`simplex`]). The two extremes of the coordinate with the largest extent, the
-/// candidate farthest from their line, the candidate farthest from the plane of the three.
-/// `None` when two of them coincide (then [`simplex`] chooses among all points).
-fn extremes(pts: &[Wrench]) -> Option<[u8; 4]> {
-    // lo[j], hi[j]: the indices of the smallest and largest coordinate j (one loop per
-    // coordinate: selects, no branches).
-    let (mut lo, mut hi) = ([0usize; 3], [0usize; 3]);
-    let (mut lv, mut hv) = ([0.0; 3], [0.0; 3]);
-    for j in 0..3 {
-        let (mut l, mut h, mut li, mut hi_) = (pts[0][j], pts[0][j], 0, 0);
-        for (i, p) in pts.iter().enumerate() {
-            let x = p[j];
-            li = if x < l { i } else { li };
-            l = if x < l { x } else { l };
-            hi_ = if x > h { i } else { hi_ };
-            h = if x > h { x } else { h };
-        }
-        (lo[j], hi[j], lv[j], hv[j]) = (li, hi_, l, h);
-    }
-    let extent = [hv[0] - lv[0], hv[1] - lv[1], hv[2] - lv[2]];
-    let axis = if extent[0] >= extent[1] && extent[0] >= extent[2] {
-        0
-    } else if extent[1] >= extent[2] {
-        1
-    } else {
-        2
-    };
-    let (i0, i1) = (lo[axis], hi[axis]);
-    let candidates = [lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]];
-    let p0 = pts[i0];
-    let d01 = sub(pts[i1], p0);
-    fn farthest(pts: &[Wrench], among: [usize; 6], p0: Wrench, f: impl Fn(Wrench) -> f64) -> usize {
-        let mut best = (among[0], f64::NEG_INFINITY);
-        for i in among {
-            let x = f(sub(pts[i], p0));
-            if x > best.1 {
-                best = (i, x);
-            }
-        }
-        best.0
-    }
-    let i2 = farthest(pts, candidates, p0, |d| {
-        let c = cross(d01, d);
-        dot(c, c)
-    });
-    let n = cross(d01, sub(pts[i2], p0));
-    let i3 = farthest(pts, candidates, p0, |d| dot(n, d).abs());
-    let s = [i0, i1, i2, i3];
-    let distinct = (0..4).all(|i| (i + 1..4).all(|j| s[i] != s[j]));
-    distinct.then_some(s.map(|i| i as u8))
 }
 
 /// Four points far apart in floating point, the start of the hull (the choice only affects
@@ -291,6 +247,7 @@ impl<const CAP: usize> SmallHull<CAP> {
             ny: [0.0; CAP],
             nz: [0.0; CAP],
             off: [0.0; CAP],
+            distance2: [0.0; CAP],
             len: 0,
         }
     }
@@ -311,13 +268,35 @@ impl<const CAP: usize> SmallHull<CAP> {
         self.ny[f] = face.n[1];
         self.nz[f] = face.n[2];
         self.off[f] = face.off;
+        self.distance2[f] = face.off * face.off.abs() / dot(face.n, face.n);
     }
 
-    /// Build the hull of 4 to `CAP / 2 + 2` points (each coordinate below 2 in magnitude and
-    /// nonzero ones above 2⁻¹⁹⁰, module docs) in place; `None` when the points may be coplanar
-    /// or there are too many — the general path decides those.
-    pub(crate) fn build(&mut self, pts: &[Wrench]) -> Option<()> {
-        if pts.len() < 4 || 2 * pts.len() > CAP + 4 || pts.len() > SMALL || CAP > 64 {
+    /// Face `from` moved to slot `to`.
+    fn relocate(&mut self, from: usize, to: usize) {
+        self.v[to] = self.v[from];
+        self.nx[to] = self.nx[from];
+        self.ny[to] = self.ny[from];
+        self.nz[to] = self.nz[from];
+        self.off[to] = self.off[from];
+        self.distance2[to] = self.distance2[from];
+    }
+
+    /// Each face's ô|ô|/|n̂|² (the origin's signed squared distance below its plane, in
+    /// floating point; 0/0 is NaN for a face of zero float normal), one entry per face.
+    pub(crate) fn distances2(&self) -> &[f64] {
+        &self.distance2[..self.len]
+    }
+
+    /// The first tetrahedron (faces 0–3) of 4 to `CAP / 2 + 2` points (module docs, "Start
+    /// and order"), and its corners in the order its faces name them: `[a, b, c, d]` with
+    /// faces abc, bad, cbd, acd. `None` when the points may be coplanar or there are too many.
+    #[inline]
+    pub(crate) fn start<const N: usize>(
+        &mut self,
+        pts: &[Wrench],
+        columns: &Columns<N>,
+    ) -> Option<[u8; 4]> {
+        if pts.len() < 4 || pts.len() > SMALL || !(4..=64).contains(&CAP) {
             return None;
         }
         // The start: four axis extremes, else (two coincide, or the four are coplanar
@@ -325,7 +304,7 @@ impl<const CAP: usize> SmallHull<CAP> {
         let mut start = match pts.len() {
             4 => Some([0, 1, 2, 3]),
             5..=8 => simplex(pts),
-            _ => extremes(pts),
+            _ => columns.axis_extremes(),
         };
         let mut side = start.map_or(0.0, |s| tetrahedron_side(pts, s));
         if side == 0.0 {
@@ -345,11 +324,29 @@ impl<const CAP: usize> SmallHull<CAP> {
             Face::new(pts, [c, b, d]),
             Face::new(pts, [a, c, d]),
         ];
-        let hull = self;
         for (f, face) in tetrahedron.into_iter().enumerate() {
-            hull.set(f, face);
+            self.set(f, face);
         }
-        hull.len = 4;
+        self.len = 4;
+        Some([a, b, c, d])
+    }
+
+    /// Build the hull of 4 to `CAP / 2 + 2` points (each coordinate below 2 in magnitude and
+    /// nonzero ones above 2⁻¹⁹⁰, module docs) in place; `None` when the points may be coplanar
+    /// or there are too many — the general path decides those.
+    pub(crate) fn build<const N: usize>(
+        &mut self,
+        pts: &[Wrench],
+        columns: &Columns<N>,
+    ) -> Option<()> {
+        // Room for the whole hull (2V − 4 faces), checked here: a polytope grown toward one
+        // facet (geometry::nearest_facet) may live in less, and stops when `add` finds none.
+        if 2 * pts.len() > CAP + 4 {
+            return None;
+        }
+        let [a, b, c, d] = self.start(pts, columns)?;
+        let tetrahedron = [self.get(0), self.get(1), self.get(2), self.get(3)];
+        let hull = self;
         // A point on or below the four faces of the first tetrahedron is inside the hull:
         // four tests instead of one per face, all before the hull grows. The others are
         // added farthest first (by their largest filtered value s over the four faces, which
@@ -403,7 +400,7 @@ impl<const CAP: usize> SmallHull<CAP> {
     /// Add point `i` (= `p`): nothing when it is inside or on the hull, else the faces it
     /// sees are replaced by the cone from it over their horizon. `None` only if the capacity
     /// were exceeded (impossible with exact signs, module docs).
-    fn add(&mut self, pts: &[Wrench], i: u8, p: Wrench) -> Option<()> {
+    pub(crate) fn add(&mut self, pts: &[Wrench], i: u8, p: Wrench) -> Option<()> {
         // Bit f of `maybe`: face f may see p, s ≥ −STATIC (s as in Face::value): it does when
         // s > STATIC, else its own bound or the exact test decides. One comparison with a
         // constant per face in the loop over all faces (at most 60); the few maybe-faces
@@ -477,8 +474,7 @@ impl<const CAP: usize> SmallHull<CAP> {
             let hole = 63 - free.leading_zeros() as usize;
             free &= !(1 << hole);
             self.len -= 1;
-            let last = self.get(self.len);
-            self.set(hole, last);
+            self.relocate(self.len, hole);
         }
         Some(())
     }

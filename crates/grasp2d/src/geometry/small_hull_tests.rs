@@ -6,7 +6,8 @@ use super::*;
 
 fn build(pts: &[Wrench]) -> Option<SmallHull<{ 2 * SMALL }>> {
     let mut hull = SmallHull::new();
-    hull.build(pts).map(|()| hull)
+    let columns = Columns::<SMALL>::of(pts)?;
+    hull.build(pts, &columns).map(|()| hull)
 }
 
 /// Every point on or below every face, closed surface (each directed edge's twin

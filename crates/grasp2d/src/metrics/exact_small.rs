@@ -25,8 +25,10 @@
 //!   `decide`'s own.
 
 use crate::error::{Result, MAX_MAGNITUDE};
+use crate::geometry::columns::{Columns, Survey};
+use crate::geometry::nearest_facet::{nearest_facet, Nearest};
 pub use crate::geometry::small_hull::SMALL;
-use crate::geometry::small_hull::{SmallHull, FILTER, PERMANENT_MAX, STATIC};
+use crate::geometry::small_hull::{Face, SmallHull, FILTER, PERMANENT_MAX, STATIC};
 use crate::geometry::wrench::{dot3 as dot, norm3 as norm, Wrench};
 use crate::metrics::exact::{decide, exact_plane_distance, validate};
 use crate::tolerances::DECISION_PERTURBATION;
@@ -117,10 +119,10 @@ type Out<'a> = Option<(&'a mut Vec<Wrench>, Option<&'a mut Vec<[u8; 3]>>)>;
 fn fast_dispatch(w: &[Wrench], normals: Out<'_>) -> Option<Verdict> {
     // Arrays sized for the set: a triangulated sphere on k vertices has 2k − 4 faces.
     match w.len() {
-        4 => fast::<4, 4>(w, normals),
-        5..=8 => fast::<8, 12>(w, normals),
-        9..=16 => fast::<16, 28>(w, normals),
-        17..=SMALL => fast::<SMALL, { 2 * SMALL - 4 }>(w, normals),
+        4 => fast::<4, 4, 4>(w, normals),
+        5..=8 => fast::<8, 12, 12>(w, normals),
+        9..=16 => fast::<16, 28, 16>(w, normals),
+        17..=SMALL => fast::<SMALL, { 2 * SMALL - 4 }, 28>(w, normals),
         _ => None,
     }
 }
@@ -156,13 +158,13 @@ fn accurate(det: f64, nn2: f64, permanent: f64) -> bool {
 /// |n̂| ≤ max(1, |n̂|²) spares the root), compared squared with a margin for the rounding.
 /// Then Q ∈ [d̂*(1 − Q_ACCEPT), d̂*(1 + Q_ACCEPT)] as on the long way, with one P̂ computed
 /// instead of one per face, and no branch per face.
-fn nearest_face<const CAP: usize>(hull: &SmallHull<CAP>, pts: &[Wrench]) -> Option<f64> {
+/// Also returns f*'s index.
+fn nearest_face<const CAP: usize>(hull: &SmallHull<CAP>, pts: &[Wrench]) -> Option<(f64, usize)> {
     let [nx, ny, nz, off] = hull.planes();
+    // d̂² = ô²/|n̂|², kept by the hull for each face (ô|ô|/|n̂|², the same when ô > 0).
     let (mut certain, mut best) = (true, f64::INFINITY);
-    for f in 0..off.len() {
-        let det = off[f];
+    for (&det, &d2) in off.iter().zip(hull.distances2()) {
         certain &= det > STATIC;
-        let d2 = det * det / (nx[f] * nx[f] + ny[f] * ny[f] + nz[f] * nz[f]);
         best = if d2 < best { d2 } else { best };
     }
     if !certain {
@@ -189,12 +191,13 @@ fn nearest_face<const CAP: usize>(hull: &SmallHull<CAP>, pts: &[Wrench]) -> Opti
             dot(face.n, face.n),
             face.permanent(pts),
         ))
-    .then_some(best)
+    .then_some((best, at))
 }
 
 /// Force closure (the origin strictly below every face, each sign exact) and, when it is,
 /// Q² = min det²/|n|² over the faces, a face's float value taken when its error bounds make
 /// it accurate to Q_ACCEPT, else its exact plane distance.
+#[inline]
 fn closure_and_q2<const CAP: usize>(hull: &SmallHull<CAP>, pts: &[Wrench]) -> (bool, f64) {
     let mut q2 = f64::INFINITY;
     for f in hull.faces() {
@@ -216,38 +219,22 @@ fn closure_and_q2<const CAP: usize>(hull: &SmallHull<CAP>, pts: &[Wrench]) -> (b
 }
 
 /// [`fast_verdict`] with room for `N` points and `CAP` faces.
-fn fast<const N: usize, const CAP: usize>(w: &[Wrench], normals: Out<'_>) -> Option<Verdict> {
-    if w.len() > N {
-        return None;
-    }
-    // One pass over the components: the largest magnitude, the smallest nonzero one, and
-    // whether any is not finite or above MAX_MAGNITUDE (`validate`'s rule: then `decide`
-    // names it). x · 0 is ±0 for finite x and NaN for NaN and ±∞, so the sum `probe` of them
-    // is NaN exactly when a component is not finite. Selects, not `f64::max` (whose NaN
-    // rule costs instructions).
-    // (One accumulator per coordinate: three short dependency chains instead of one long.)
-    let (mut high, mut low, mut probes) = ([0.0_f64; 3], [f64::INFINITY; 3], [0.0_f64; 3]);
-    for x in w {
-        for j in 0..3 {
-            let a = x[j].abs();
-            probes[j] += x[j] * 0.0;
-            high[j] = if a > high[j] { a } else { high[j] };
-            let nonzero = if a == 0.0 { f64::INFINITY } else { a };
-            low[j] = if nonzero < low[j] { nonzero } else { low[j] };
-        }
-    }
-    let top = |v: [f64; 3], pick: fn(f64, f64) -> bool| {
-        let m = if pick(v[1], v[0]) { v[1] } else { v[0] };
-        if pick(v[2], m) {
-            v[2]
-        } else {
-            m
-        }
-    };
-    let max_abs = top(high, |a, b| a > b);
-    let min_nonzero = top(low, |a, b| a < b);
-    let probe = probes[0] + probes[1] + probes[2];
-    let accepted = probe == 0.0 && max_abs <= MAX_MAGNITUDE;
+fn fast<const N: usize, const CAP: usize, const NEAR: usize>(
+    w: &[Wrench],
+    normals: Out<'_>,
+) -> Option<Verdict> {
+    // One pass over each coordinate (Columns::of): the largest magnitude, the smallest
+    // nonzero one, whether any is not finite or above MAX_MAGNITUDE (`validate`'s rule: then
+    // `decide` names it), and the axis extremes that start the hull.
+    let mut columns = Columns::<N>::new();
+    columns.fill(w)?;
+    let &Survey {
+        max_abs,
+        min_nonzero,
+        finite,
+        ..
+    } = columns.survey();
+    let accepted = finite && max_abs <= MAX_MAGNITUDE;
     if !accepted || !max_abs.is_normal() {
         return None;
     }
@@ -265,45 +252,85 @@ fn fast<const N: usize, const CAP: usize>(w: &[Wrench], normals: Out<'_>) -> Opt
         *p = x.map(|c| c * down);
     }
     let pts = &pts[..w.len()];
+    columns.scale(down);
     // sqrt is monotone: the largest norm is the root of the largest squared norm.
-    let scale = pts.iter().fold(0.0_f64, |m, &p| m.max(dot(p, p))).sqrt();
+    let scale = columns.largest_norm2().sqrt();
     let threshold = 2.0 * DECISION_PERTURBATION * scale;
+    let to_verdict = |q2: f64| {
+        let q = q2.sqrt();
+        (q >= threshold).then(|| Verdict {
+            force_closure: true,
+            quality: (q * pow2(e)).min(max_abs),
+            uncertain: false,
+        })
+    };
+    // (Four points are their own first tetrahedron: nothing to grow.)
+    if normals.is_none() && pts.len() > 4 {
+        let near = nearest_facet_verdict::<N, NEAR>(pts, &columns, threshold, &to_verdict);
+        if near.is_some() {
+            return near;
+        }
+        // Near ties, near the boundary, or flat: the whole hull decides (below).
+    }
     let mut hull = SmallHull::<CAP>::new();
-    hull.build(pts)?;
+    hull.build(pts, &columns)?;
     let (inside, q2) = match nearest_face(&hull, pts) {
-        Some(q2) => (true, q2),
+        Some((q2, _)) => (true, q2),
         None => closure_and_q2(&hull, pts),
     };
     if inside {
-        let q = q2.sqrt();
-        if q < threshold {
-            return None;
-        }
-        let quality = (q * pow2(e)).min(max_abs);
+        let v = to_verdict(q2)?;
         push_normals(&hull, normals);
-        return Some(Verdict {
-            force_closure: true,
-            quality,
-            uncertain: false,
-        });
+        return Some(v);
     }
-    // The origin is on or above some face: its distance to P1 is at least its distance to
-    // that face's plane, here bounded below with the float plane's errors.
-    let certified = hull.faces().any(|f| {
-        let above = -f.origin_det(pts);
-        let lower = |permanent: f64| {
-            (above - FILTER * permanent) / (norm(f.n) + 3.0 * f64::EPSILON * permanent)
-        };
-        lower(PERMANENT_MAX) > threshold || lower(f.permanent(pts)) > threshold
-    });
+    // The origin is on or above some face.
+    let certified = hull.faces().any(|f| certainly_away(&f, pts, threshold));
     if certified {
         push_normals(&hull, normals);
     }
-    certified.then_some(Verdict {
-        force_closure: false,
-        quality: 0.0,
-        uncertain: false,
-    })
+    certified.then_some(NOT_FORCE_CLOSURE)
+}
+
+/// The verdict from the hull's facet nearest the origin alone
+/// ([`crate::geometry::nearest_facet`]), on a polytope of at most `CAP` faces (a few more
+/// than it usually needs: when it needs more, the whole hull decides); `None` when it cannot
+/// tell (a near tie for the nearest face, the origin near the boundary, flat sets).
+fn nearest_facet_verdict<const N: usize, const CAP: usize>(
+    pts: &[Wrench],
+    columns: &Columns<N>,
+    threshold: f64,
+    to_verdict: &dyn Fn(f64) -> Option<Verdict>,
+) -> Option<Verdict> {
+    let mut hull = SmallHull::<CAP>::new();
+    match nearest_facet(&mut hull, pts, columns)? {
+        // f is a facet of P; Q is its distance when it is certainly the nearest face of the
+        // polytope built (nearest_facet's module docs).
+        Nearest::Inside(f) => nearest_face(&hull, pts)
+            .filter(|&(_, at)| at == f)
+            .and_then(|(q2, _)| to_verdict(q2)),
+        Nearest::Outside(f) => {
+            certainly_away(&hull.face(f), pts, threshold).then_some(NOT_FORCE_CLOSURE)
+        }
+    }
+}
+
+/// The answer when the origin is certainly farther than the threshold from P1.
+const NOT_FORCE_CLOSURE: Verdict = Verdict {
+    force_closure: false,
+    quality: 0.0,
+    uncertain: false,
+};
+
+/// The origin is above the plane of `f` (a facet of P1) by more than `threshold`: its
+/// distance to P1 is at least its distance to that plane, here bounded below with the float
+/// plane's errors.
+#[inline]
+fn certainly_away(f: &Face, pts: &[Wrench], threshold: f64) -> bool {
+    let above = -f.origin_det(pts);
+    let lower = |permanent: f64| {
+        (above - FILTER * permanent) / (norm(f.n) + 3.0 * f64::EPSILON * permanent)
+    };
+    lower(PERMANENT_MAX) > threshold || lower(f.permanent(pts)) > threshold
 }
 
 #[cfg(test)]

@@ -119,7 +119,7 @@ pub(crate) fn edge_sets(
                 let abc = insert3(ab, keys[c]);
                 let (x_ac, x_bc) = (cross(dirs[a], dirs[c]), cross(dirs[b], dirs[c]));
                 for d in c..n {
-                    if sets.len() % 4096 == 0 {
+                    if sets.len().is_multiple_of(4096) {
                         cancel::check(stop)?;
                     }
                     let set = sets.len();

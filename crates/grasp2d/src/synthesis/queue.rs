@@ -262,7 +262,7 @@ pub(crate) fn run<S: BoxSearch>(
             box_limit = true;
             break;
         }
-        if pops % 32 == 0 {
+        if pops.is_multiple_of(32) {
             cancel::check(stop)?;
             progress.record(Snapshot {
                 boxes: boxes as u64,
@@ -272,7 +272,7 @@ pub(crate) fn run<S: BoxSearch>(
             });
         }
         if let Some(limit) = rules.time_limit {
-            if pops % 32 == 0 && start.elapsed().as_secs_f64() > limit {
+            if pops.is_multiple_of(32) && start.elapsed().as_secs_f64() > limit {
                 upper_bound = now;
                 heap.push(node);
                 timed_out = true;
