@@ -1,12 +1,13 @@
 //! `check_batch`: the exact force-closure decision, Q and `uncertain` of n grasps of k wrenches
 //! each, from an (n, k, 3) float64 array, in Rust with the GIL released and the rows spread over
 //! the cores (rayon). No JSON, no LP: the core's [`grasp2d::metrics::exact_small::verdict`] per
-//! row (the small hull with filtered predicates for 4 to 32 wrenches, the general exact path
-//! otherwise; same answers), and the chosen metrics of [`grasp2d::metrics::check::metrics`] (each raw wrench its own
-//! frictionless contact, as in a `{"wrenches": …}` document).
+//! row (for 4 to 32 wrenches the facet nearest the origin, found on a small polytope with
+//! filtered predicates, or the whole small hull; the general exact path otherwise; same
+//! answers), and the chosen metrics of [`grasp2d::metrics::check::metrics`] (each raw wrench
+//! its own frictionless contact, as in a `{"wrenches": …}` document).
 //!
 //! Without metrics, a C-contiguous array (the usual case) is read in place by the worker
-//! threads, each row copied into its task's buffer; any other layout, metrics, or a block in
+//! threads, each row taken as its wrenches in place; any other layout, metrics, or a block in
 //! which some row fails go through chunks copied under the GIL (16 384 wrenches at a time,
 //! so that a chunk is still in the cache when decided), after one pass that names the first
 //! non-finite entry. Copying the whole array first (the earlier route) cost about a fifth
@@ -137,15 +138,16 @@ fn solve_row(w: &[Wrench]) -> Result<(bool, f64, bool), Error> {
     Ok((v.force_closure, v.quality, v.uncertain))
 }
 
-/// One row read straight from the (C-contiguous) input: its k wrenches copied into `buf`
-/// (k long, one per rayon task: no allocation, clearing or capacity test per row) and
-/// decided. `Err` for any problem (a non-finite entry is one: [`verdict`] refuses it); the
-/// caller then takes the copying path for the block, which names the first problem.
-fn solve_flat(buf: &mut [Wrench], row: &[f64]) -> Result<(bool, f64, bool), ()> {
-    for (x, c) in buf.iter_mut().zip(row.chunks_exact(3)) {
-        *x = [c[0], c[1], c[2]];
+/// One row read straight from the (C-contiguous) input: its 3k numbers taken as k wrenches
+/// in place (no copy) and decided. `Err` for any problem (a non-finite entry is one:
+/// [`verdict`] refuses it); the caller then takes the copying path for the block, which
+/// names the first problem.
+fn solve_flat(row: &[f64]) -> Result<(bool, f64, bool), ()> {
+    let (wrenches, rest) = row.as_chunks::<3>();
+    if !rest.is_empty() {
+        return Err(());
     }
-    solve_row(buf).map_err(|_| ())
+    solve_row(wrenches).map_err(|_| ())
 }
 
 /// One row's chosen metrics (each raw wrench its own frictionless contact).
@@ -241,7 +243,7 @@ pub(crate) fn check_batch<'py>(
             py.detach(|| {
                 rows.par_chunks(k * 3)
                     .with_min_len(64)
-                    .map_init(|| vec![[0.0; 3]; k], |buf, row| solve_flat(buf, row))
+                    .map(solve_flat)
                     .collect::<Result<Vec<_>, ()>>()
             })
             .ok()

@@ -119,35 +119,41 @@ pub(crate) fn max_of(s: &[f64]) -> f64 {
     max4(m)
 }
 
-/// The survey of one coordinate: the largest |x|, the smallest nonzero |x|, whether all are
-/// finite (|x| ≤ MAX is false exactly for ±∞ and NaN), and the keys of the largest x and of
-/// the largest −x; four entries at a time.
+/// The survey of the three coordinates, four entries at a time: the largest |x|, the
+/// smallest nonzero |x| and whether all are finite (|x| ≤ MAX is false exactly for ±∞ and
+/// NaN) in accumulators shared by the three, and per coordinate the keys of the largest x
+/// and of the largest −x.
 #[inline]
-fn survey_column<const N: usize>(column: &[f64; N]) -> (f64, f64, bool, f64, f64) {
+fn survey<const N: usize>(columns: [&[f64; N]; 3]) -> Survey {
     let minus_infinity = f64x4::splat(f64::NEG_INFINITY);
-    let (mut abs, mut nonzero, mut high, mut low) =
-        (f64x4::ZERO, minus_infinity, minus_infinity, minus_infinity);
+    let (mut abs, mut nonzero) = (f64x4::ZERO, minus_infinity);
     let mut finite = f64x4::splat(f64::MAX).simd_ge(f64x4::ZERO);
-    for g in 0..N / 4 {
-        let x = quad(column, g);
-        let a = x.abs();
-        abs = a.fast_max(abs);
-        // −|x| for the nonzero entries, −∞ for the zeros: the largest is −(smallest nonzero).
-        nonzero = a
-            .simd_eq(f64x4::ZERO)
-            .select(minus_infinity, -a)
-            .fast_max(nonzero);
-        finite &= a.simd_le(f64x4::splat(f64::MAX));
-        high = tagged4(x, g).fast_max(high);
-        low = tagged4(-x, g).fast_max(low);
+    let (mut high, mut low) = ([0.0; 3], [0.0; 3]);
+    for (axis, column) in columns.into_iter().enumerate() {
+        let (mut up, mut down) = (minus_infinity, minus_infinity);
+        for g in 0..N / 4 {
+            let x = quad(column, g);
+            let a = x.abs();
+            abs = a.fast_max(abs);
+            // −|x| for the nonzero entries, −∞ for the zeros: the largest is −(smallest
+            // nonzero).
+            nonzero = a
+                .simd_eq(f64x4::ZERO)
+                .select(minus_infinity, -a)
+                .fast_max(nonzero);
+            finite &= a.simd_le(f64x4::splat(f64::MAX));
+            up = tagged4(x, g).fast_max(up);
+            down = tagged4(-x, g).fast_max(down);
+        }
+        (high[axis], low[axis]) = (max4(up.to_array()), max4(down.to_array()));
     }
-    (
-        max4(abs.to_array()),
-        -max4(nonzero.to_array()),
-        finite.all(),
-        max4(high.to_array()),
-        max4(low.to_array()),
-    )
+    Survey {
+        max_abs: max4(abs.to_array()),
+        min_nonzero: -max4(nonzero.to_array()),
+        finite: finite.all(),
+        high,
+        low,
+    }
 }
 
 impl<const N: usize> Columns<N> {
@@ -191,25 +197,7 @@ impl<const N: usize> Columns<N> {
             let p = pts.get(j).unwrap_or(&first);
             (*x, *y, *z) = (p[0], p[1], p[2]);
         }
-        let mut survey = Survey {
-            max_abs: 0.0,
-            min_nonzero: f64::INFINITY,
-            finite: true,
-            high: [0.0; 3],
-            low: [0.0; 3],
-        };
-        for (axis, column) in [&self.x, &self.y, &self.z].into_iter().enumerate() {
-            let (max_abs, min_nonzero, finite, high, low) = survey_column(column);
-            survey.max_abs = larger(max_abs, survey.max_abs);
-            survey.min_nonzero = if min_nonzero < survey.min_nonzero {
-                min_nonzero
-            } else {
-                survey.min_nonzero
-            };
-            survey.finite &= finite;
-            (survey.high[axis], survey.low[axis]) = (high, low);
-        }
-        self.survey = survey;
+        self.survey = survey([&self.x, &self.y, &self.z]);
         Some(())
     }
 

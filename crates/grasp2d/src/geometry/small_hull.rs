@@ -52,6 +52,7 @@
 use crate::geometry::columns::Columns;
 use crate::geometry::hull::orient;
 use crate::geometry::wrench::{cross3 as cross, dot3 as dot, sub3 as sub, Wrench};
+use wide::f64x4;
 
 /// Largest number of points the small hull takes (more go to [`crate::geometry::hull`]).
 pub const SMALL: usize = 32;
@@ -170,9 +171,9 @@ impl Face {
 
 /// The hull surface of at most `CAP / 2 + 2` points (a triangulated sphere on V vertices has
 /// 2V − 4 faces): the caller picks the capacity for its number of points, so a grasp of four
-/// wrenches clears four faces, not sixty. The faces are stored by field (one array per
-/// coordinate of the planes), so that the visibility test of a point against every face is
-/// one loop over contiguous numbers.
+/// wrenches clears four faces, not sixty (`CAP` a multiple of four, at most 60). The faces are
+/// stored by field (one array per coordinate of the planes), so that the visibility test of
+/// a point against every face is one loop over contiguous numbers, four faces at a time.
 pub(crate) struct SmallHull<const CAP: usize> {
     v: [[u8; 3]; CAP],
     nx: [f64; CAP],
@@ -287,16 +288,18 @@ impl<const CAP: usize> SmallHull<CAP> {
         &self.distance2[..self.len]
     }
 
-    /// The first tetrahedron (faces 0–3) of 4 to `CAP / 2 + 2` points (module docs, "Start
-    /// and order"), and its corners in the order its faces name them: `[a, b, c, d]` with
-    /// faces abc, bad, cbd, acd. `None` when the points may be coplanar or there are too many.
+    /// The first tetrahedron (faces 0–3) of 4 to [`SMALL`] points (module docs, "Start and
+    /// order"), and its corners in the order its faces name them: `[a, b, c, d]` with faces
+    /// abc, bad, cbd, acd. `None` when the points may be coplanar or there are too many (or
+    /// `CAP` is not a multiple of four up to 60).
     #[inline]
     pub(crate) fn start<const N: usize>(
         &mut self,
         pts: &[Wrench],
         columns: &Columns<N>,
     ) -> Option<[u8; 4]> {
-        if pts.len() < 4 || pts.len() > SMALL || !(4..=64).contains(&CAP) {
+        if pts.len() < 4 || pts.len() > SMALL || !(4..=60).contains(&CAP) || !CAP.is_multiple_of(4)
+        {
             return None;
         }
         // The start: four axis extremes, else (two coincide, or the four are coplanar
@@ -408,10 +411,16 @@ impl<const CAP: usize> SmallHull<CAP> {
         let n = self.len;
         let (nx, ny, nz, off) = (&self.nx[..n], &self.ny[..n], &self.nz[..n], &self.off[..n]);
         let value = |f: usize| (nx[f] * p[0] + ny[f] * p[1] + nz[f] * p[2]) - off[f];
+        // Four faces at a time (the slots past the last face hold old planes: masked off).
+        let [px, py, pz, floor] = [p[0], p[1], p[2], -STATIC].map(f64x4::splat);
         let mut maybe = 0u64;
-        for f in 0..n {
-            maybe |= u64::from(value(f) >= -STATIC) << f;
+        for q in 0..n.div_ceil(4) {
+            let at =
+                |a: &[f64; CAP]| f64x4::new([a[4 * q], a[4 * q + 1], a[4 * q + 2], a[4 * q + 3]]);
+            let s = at(&self.nx) * px + at(&self.ny) * py + at(&self.nz) * pz - at(&self.off);
+            maybe |= u64::from(s.simd_ge(floor).to_bitmask()) << (4 * q);
         }
+        maybe &= (1u64 << n) - 1;
         let mut visible = 0u64;
         for f in bits(maybe) {
             if value(f) > STATIC || self.get(f).side(pts, p) > 0.0 {

@@ -4,7 +4,7 @@
 
 use super::*;
 
-fn build(pts: &[Wrench]) -> Option<SmallHull<{ 2 * SMALL }>> {
+fn build(pts: &[Wrench]) -> Option<SmallHull<{ 2 * SMALL - 4 }>> {
     let mut hull = SmallHull::new();
     let columns = Columns::<SMALL>::of(pts)?;
     hull.build(pts, &columns).map(|()| hull)
