@@ -14,9 +14,9 @@
 //! # Start and order
 //!
 //! The first tetrahedron is four far-apart points: for 9 or more points four of the six
-//! axis extremes (one pass of selects: the two ends of the longest coordinate extent, the
-//! candidate farthest from their line, the candidate farthest from the plane of the
-//! three); for 5–8 points, or when those four coincide or are coplanar while the set may
+//! axis extremes (from the survey of `geometry::columns`, one vector pass: the two
+//! ends of the longest coordinate extent, the candidate farthest from their line, the
+//! candidate farthest from the plane of the three); for 5–8 points, or when those four coincide or are coplanar while the set may
 //! not be, the argmax choice among all points. A point on or below its four faces is
 //! inside the hull (four tests). The others are added farthest first, ranked by their
 //! largest filtered value over the four faces: far points are likely hull vertices, and
@@ -24,7 +24,9 @@
 //! cube, about 36 faces made for the 20 of the hull, against 42 in index order, close to
 //! the 35 of Quickhull's farthest-point rule). The start and the order only change the
 //! speed and, on flat facets, the triangulation: a point on a facet may become a vertex of
-//! it. The decision and the facets' planes are the same.
+//! it. The decision and the facets' planes are the same. `geometry::nearest_facet`
+//! grows the same tetrahedron toward the origin's nearest facet instead, with `SmallHull::add`
+//! one point at a time.
 //!
 //! # Exactness: a semi-static filter
 //!

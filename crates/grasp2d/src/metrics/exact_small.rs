@@ -8,6 +8,12 @@
 //! * the wrenches are scaled by a power of two (exact) so that the largest component is in
 //!   [1, 2); when a nonzero component is below 2⁻¹⁹⁰ of the largest, the general path's grid
 //!   rounding could matter and the set goes to `decide`;
+//! * for 5 to [`SMALL`] wrenches (and no normals asked), the hull's facet nearest the origin
+//!   alone, found by `geometry::nearest_facet` on a polytope grown from the first
+//!   tetrahedron toward it (about 3 points added for 16 wrenches): it is a facet with the
+//!   origin on or above (not force closure) or the nearest facet (Q); when that search cannot
+//!   tell (a near tie for the nearest face, the origin near the boundary, flat starts), and
+//!   for 4 wrenches or when the faces' normals are asked, the whole hull;
 //! * the hull is [`crate::geometry::small_hull`]: stack arrays, a floating-point plane per
 //!   face with a static error bound for all faces, then the face's own semi-static one, and
 //!   `robust::orient3d` only when neither can decide; the points farthest out first;
@@ -117,11 +123,14 @@ pub fn fast_verdict_normals_and_faces(
 type Out<'a> = Option<(&'a mut Vec<Wrench>, Option<&'a mut Vec<[u8; 3]>>)>;
 
 fn fast_dispatch(w: &[Wrench], normals: Out<'_>) -> Option<Verdict> {
-    // Arrays sized for the set: a triangulated sphere on k vertices has 2k − 4 faces.
+    // Arrays sized for the set: a triangulated sphere on k vertices has 2k − 4 faces. The
+    // search toward the nearest facet lives in fewer (20 faces, 12 vertices, for up to 16
+    // wrenches: on the bench's grasps the whole hull is then needed for 1.3 % of them, about
+    // as often as with room for all 28; 28 for up to 32).
     match w.len() {
         4 => fast::<4, 4, 4>(w, normals),
         5..=8 => fast::<8, 12, 12>(w, normals),
-        9..=16 => fast::<16, 28, 16>(w, normals),
+        9..=16 => fast::<16, 28, 20>(w, normals),
         17..=SMALL => fast::<SMALL, { 2 * SMALL - 4 }, 28>(w, normals),
         _ => None,
     }
