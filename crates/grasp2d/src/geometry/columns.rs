@@ -1,9 +1,10 @@
 //! A few wrenches stored by coordinate, for the small hull's passes over every point: the
 //! survey that checks and starts it (magnitudes, finiteness, axis extremes) and the support
-//! query of [`crate::geometry::nearest_facet`]. Each pass is a loop of fixed length `N` over
-//! contiguous numbers with four running maxima, which the compiler turns into vector
-//! instructions; point by point, with a branch or a select chain per point, these passes
-//! were a third of the time of `check_batch` at k = 16.
+//! query of [`crate::geometry::nearest_facet`]. Each pass goes four points at a time through
+//! the `wide` crate's `f64x4` (SSE2 or AVX, NEON, WebAssembly SIMD, else plain arrays), with
+//! four running maxima; written point by point, with a branch or a select chain per point,
+//! the compiler left these passes scalar, and they were a third of the time of
+//! `check_batch` at k = 16.
 //!
 //! The slots past the points repeat the first point, so no pass needs to know where the
 //! points end: a repeat changes no maximum, and an index that a key names past the points is
@@ -363,7 +364,8 @@ mod tests {
                 let values: Vec<f64> = pts.iter().map(|&p| dot(n, p) - off).collect();
                 let top = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
                 assert!(f.at < k);
-                let slack = 2f64.powi(-46) * values[f.at].abs() + 2f64.powi(-1068);
+                // 64 of the smallest subnormal (powi(-1068) would underflow on the way).
+                let slack = 2f64.powi(-46) * values[f.at].abs() + f64::from_bits(64);
                 assert!((f.key - values[f.at]).abs() <= slack);
                 assert!(values[f.at] >= top - 1e-12 * top.abs().max(1.0));
                 assert_eq!(f.near, values.iter().filter(|&&s| s >= -floor).count());

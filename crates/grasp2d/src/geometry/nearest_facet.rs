@@ -1,7 +1,7 @@
 //! The facet of a few wrenches' hull nearest the origin, found without the rest of the hull:
 //! an expanding polytope (the EPA of collision detection, van den Bergen 2001) on
 //! [`crate::geometry::small_hull`], with exact signs. The fast path of `check_batch` when only
-//! the decision and Q are asked (docs/metrics.md, "check_batch").
+//! the decision and Q are asked (docs/metrics.md, "Speed of the batches").
 //!
 //! # Why it is enough
 //!
@@ -40,10 +40,10 @@ pub(crate) enum Nearest {
     Outside(usize),
 }
 
-/// The facet nearest the origin of the hull of `pts` (4 to `CAP / 2 + 2` points, also in
-/// `columns`, scaled as for [`SmallHull::build`]), the polytope built on the way left in `hull`.
-/// `None` when the points may be coplanar (the caller builds the whole hull, or takes the
-/// general path).
+/// The facet nearest the origin of the hull of `pts` (4 to 32 points, also in `columns`,
+/// scaled as for [`SmallHull::build`]), the polytope built on the way left in `hull`. `None`
+/// when the points may be coplanar or the polytope outgrows `CAP` faces (the caller builds
+/// the whole hull, or takes the general path).
 pub(crate) fn nearest_facet<const N: usize, const CAP: usize>(
     hull: &mut SmallHull<CAP>,
     pts: &[Wrench],
@@ -72,7 +72,7 @@ fn least_signed_distance<const CAP: usize>(hull: &SmallHull<CAP>) -> usize {
     for (key, (f, &d2)) in keys.iter_mut().zip(d2.iter().enumerate()) {
         *key = tagged(-d2, f);
     }
-    tag(max_of(&keys[..d2.len()])).min(d2.len() - 1)
+    tag(max_of(&keys[..d2.len()])).min(d2.len().saturating_sub(1))
 }
 
 /// A point strictly above `face`'s plane (exact), the farthest in floating point when one is
