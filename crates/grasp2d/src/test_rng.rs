@@ -35,3 +35,10 @@ impl Rng {
         (a.ln() + (b.ln() - a.ln()) * self.next()).exp()
     }
 }
+
+/// Uniform numbers in [−1, 1) from a fixed seed, as a closure (for tests that draw
+/// coordinates inline).
+pub(crate) fn symmetric(seed: u64) -> impl FnMut() -> f64 {
+    let mut rng = Rng::new(seed);
+    move || rng.range(-1.0, 1.0)
+}

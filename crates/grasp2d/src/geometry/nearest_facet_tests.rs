@@ -7,16 +7,7 @@
 use super::*;
 use crate::geometry::hull::orient;
 use crate::metrics::exact::{decide, exact_plane_distance};
-
-fn rng(seed: u64) -> impl FnMut() -> f64 {
-    let mut s = seed;
-    move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-}
+use crate::test_rng::symmetric as rng;
 
 /// Run the search on `pts` (coordinates below 2 in magnitude, as the caller scales them) and
 /// check what it claims; `true` when it answered.

@@ -232,7 +232,7 @@ fn fast<const N: usize, const CAP: usize, const NEAR: usize>(
     w: &[Wrench],
     normals: Out<'_>,
 ) -> Option<Verdict> {
-    // One pass over each coordinate (Columns::of): the largest magnitude, the smallest
+    // One pass over each coordinate (Columns::fill): the largest magnitude, the smallest
     // nonzero one, whether any is not finite or above MAX_MAGNITUDE (`validate`'s rule: then
     // `decide` names it), and the axis extremes that start the hull.
     let mut columns = Columns::<N>::new();
@@ -279,7 +279,8 @@ fn fast<const N: usize, const CAP: usize, const NEAR: usize>(
         if near.is_some() {
             return near;
         }
-        // Near ties, near the boundary, or flat: the whole hull decides (below).
+        // Near ties, flat starts, a polytope outgrowing NEAR faces: the whole hull decides
+        // (below); near the boundary it too gives way to the general path.
     }
     let mut hull = SmallHull::<CAP>::new();
     hull.build(pts, &columns)?;
