@@ -1,5 +1,5 @@
 //! A few wrenches stored by coordinate, for the small hull's passes over every point: the
-//! survey that checks and starts it (magnitudes, finiteness, axis extremes) and the support
+//! survey that checks and starts it (magnitude, finiteness, axis extremes), the scaling and the support
 //! query of [`crate::geometry::nearest_facet`]. Each pass goes four points at a time through
 //! the `wide` crate's `f64x4` (SSE2 or AVX, NEON, WebAssembly SIMD, else plain arrays), with
 //! four running maxima; written point by point, with a branch or a select chain per point,
@@ -48,8 +48,6 @@ pub(crate) struct Columns<const N: usize> {
 pub(crate) struct Survey {
     /// The largest |coordinate|.
     pub(crate) max_abs: f64,
-    /// The smallest nonzero |coordinate| (+∞ when all are zero).
-    pub(crate) min_nonzero: f64,
     /// Every coordinate finite (the rest of the survey means nothing otherwise).
     pub(crate) finite: bool,
     /// Per coordinate, the keys ([`tagged`]) of the largest value and of the largest
@@ -120,15 +118,16 @@ pub(crate) fn max_of(s: &[f64]) -> f64 {
     max4(m)
 }
 
-/// The survey of the three coordinates, four entries at a time: the largest |x|, the
-/// smallest nonzero |x| and whether all are finite (|x| ≤ MAX is false exactly for ±∞ and
+/// The survey of the three coordinates, four entries at a time: the largest |x| and whether
+/// all are finite (|x| ≤ MAX is false exactly for ±∞ and
 /// NaN) in accumulators shared by the three, and per coordinate the keys of the largest x
 /// and of the largest −x.
 #[inline]
 fn survey<const N: usize>(columns: [&[f64; N]; 3]) -> Survey {
     let minus_infinity = f64x4::splat(f64::NEG_INFINITY);
-    let (mut abs, mut nonzero) = (f64x4::ZERO, minus_infinity);
-    let mut finite = f64x4::splat(f64::MAX).simd_ge(f64x4::ZERO);
+    let mut abs = f64x4::ZERO;
+    // A mask with every lane set (a comparison that holds).
+    let mut finite = f64x4::ONE.simd_ge(f64x4::ZERO);
     let (mut high, mut low) = ([0.0; 3], [0.0; 3]);
     for (axis, column) in columns.into_iter().enumerate() {
         let (mut up, mut down) = (minus_infinity, minus_infinity);
@@ -136,12 +135,6 @@ fn survey<const N: usize>(columns: [&[f64; N]; 3]) -> Survey {
             let x = quad(column, g);
             let a = x.abs();
             abs = a.fast_max(abs);
-            // −|x| for the nonzero entries, −∞ for the zeros: the largest is −(smallest
-            // nonzero).
-            nonzero = a
-                .simd_eq(f64x4::ZERO)
-                .select(minus_infinity, -a)
-                .fast_max(nonzero);
             finite &= a.simd_le(f64x4::splat(f64::MAX));
             up = tagged4(x, g).fast_max(up);
             down = tagged4(-x, g).fast_max(down);
@@ -150,7 +143,6 @@ fn survey<const N: usize>(columns: [&[f64; N]; 3]) -> Survey {
     }
     Survey {
         max_abs: max4(abs.to_array()),
-        min_nonzero: -max4(nonzero.to_array()),
         finite: finite.all(),
         high,
         low,
@@ -176,7 +168,6 @@ impl<const N: usize> Columns<N> {
             len: 0,
             survey: Survey {
                 max_abs: 0.0,
-                min_nonzero: f64::INFINITY,
                 finite: true,
                 high: [0.0; 3],
                 low: [0.0; 3],
@@ -230,13 +221,21 @@ impl<const N: usize> Columns<N> {
     }
 
     /// Every coordinate multiplied by `factor` (a power of two, so that the survey's choices
-    /// stay right).
-    pub(crate) fn scale(&mut self, factor: f64) {
+    /// stay right); true when some nonzero coordinate lands below `floor` in magnitude (or
+    /// underflows to zero).
+    pub(crate) fn scale(&mut self, factor: f64, floor: f64) -> bool {
+        let (f, below) = (f64x4::splat(factor), f64x4::splat(floor));
+        // A mask with no lane set (all bits zero).
+        let mut tiny = f64x4::ZERO;
         for column in [&mut self.x, &mut self.y, &mut self.z] {
-            for v in column.iter_mut() {
-                *v *= factor;
+            for g in 0..N / 4 {
+                let x = quad(column, g);
+                let v = x * f;
+                tiny |= v.abs().simd_lt(below) & x.simd_ne(f64x4::ZERO);
+                column[4 * g..4 * g + 4].copy_from_slice(&v.to_array());
             }
         }
+        tiny.any()
     }
 
     /// The largest squared norm of a point.
@@ -296,22 +295,21 @@ impl<const N: usize> Columns<N> {
         let candidates = [lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]];
         let p0 = self.point(i0);
         let d01 = sub(self.point(i1), p0);
-        let farthest = |f: &dyn Fn(Wrench) -> f64| {
-            let mut best = (candidates[0], f64::NEG_INFINITY);
-            for i in candidates {
-                let x = f(sub(self.point(i), p0));
-                if x > best.1 {
-                    best = (i, x);
-                }
+        // The candidates' offsets from p0, once.
+        let d = candidates.map(|i| sub(self.point(i), p0));
+        let farthest = |value: [f64; 6]| {
+            let mut best = 0;
+            for i in 1..6 {
+                best = if value[i] > value[best] { i } else { best };
             }
-            best.0
+            candidates[best]
         };
-        let i2 = farthest(&|d| {
+        let i2 = farthest(d.map(|d| {
             let c = cross(d01, d);
             dot(c, c)
-        });
+        }));
         let n = cross(d01, sub(self.point(i2), p0));
-        let i3 = farthest(&|d| dot(n, d).abs());
+        let i3 = farthest(d.map(|d| dot(n, d).abs()));
         let s = [i0, i1, i2, i3];
         let distinct = (0..4).all(|i| (i + 1..4).all(|j| s[i] != s[j]));
         distinct.then_some(s.map(|i| i as u8))
@@ -338,11 +336,6 @@ mod tests {
                 let all = pts.iter().flatten();
                 let s = c.survey();
                 assert_eq!(s.max_abs, all.clone().fold(0.0, |m, x| x.abs().max(m)));
-                let nz = all
-                    .clone()
-                    .filter(|x| **x != 0.0)
-                    .fold(f64::INFINITY, |m, x| x.abs().min(m));
-                assert_eq!(s.min_nonzero, nz);
                 assert!(s.finite);
                 for j in 0..3 {
                     let hi = pts.iter().map(|p| p[j]).fold(f64::NEG_INFINITY, f64::max);
@@ -365,6 +358,17 @@ mod tests {
                 if let Some(s) = c.axis_extremes() {
                     assert!(s.iter().all(|&i| usize::from(i) < k));
                 }
+                // Scaling: every coordinate times the factor, and "some nonzero coordinate
+                // lands below the floor" exactly when the smallest nonzero one does.
+                let nz = all
+                    .filter(|x| **x != 0.0)
+                    .fold(f64::INFINITY, |m, x| x.abs().min(m));
+                let (factor, floor) = (0.25, 0.25 * [0.3, 0.1, 1e-3][case % 3]);
+                let mut scaled = Columns::<16>::of(&pts).unwrap();
+                assert_eq!(scaled.scale(factor, floor), nz * factor < floor);
+                for (j, p) in pts.iter().enumerate() {
+                    assert_eq!(scaled.point(j), p.map(|x| x * factor));
+                }
             }
         }
     }
@@ -377,8 +381,12 @@ mod tests {
         }
         assert!(Columns::<4>::of(&[[0.0; 3]; 5]).is_none());
         assert!(Columns::<4>::of(&[]).is_none());
-        let zeros = Columns::<4>::of(&[[0.0; 3]; 2]).unwrap();
-        assert_eq!(zeros.survey().min_nonzero, f64::INFINITY);
+        let mut zeros = Columns::<4>::of(&[[0.0; 3]; 2]).unwrap();
         assert_eq!(zeros.survey().max_abs, 0.0);
+        // Zeros stay zero: none is a nonzero coordinate lost below the floor.
+        assert!(!zeros.scale(2f64.powi(-100), 1.0));
+        // A tiny one underflows: reported.
+        let mut tiny = Columns::<4>::of(&[[1.0, 0.0, 1e-300]]).unwrap();
+        assert!(tiny.scale(1e-100, 1e-320));
     }
 }

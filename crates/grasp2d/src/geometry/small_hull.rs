@@ -496,6 +496,12 @@ impl<const CAP: usize> SmallHull<CAP> {
         [&self.nx[..n], &self.ny[..n], &self.nz[..n], &self.off[..n]]
     }
 
+    /// [`Self::planes`] as whole arrays, for passes four faces at a time: the entries from
+    /// the second value (the number of faces) on are old planes, to be masked off.
+    pub(crate) fn plane_arrays(&self) -> ([&[f64; CAP]; 4], usize) {
+        ([&self.nx, &self.ny, &self.nz, &self.off], self.len)
+    }
+
     /// Face `f` (of `0..self.planes()[0].len()`).
     pub(crate) fn face(&self, f: usize) -> Face {
         self.get(f)

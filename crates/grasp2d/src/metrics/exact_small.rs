@@ -38,6 +38,7 @@ use crate::geometry::small_hull::{Face, SmallHull, FILTER, PERMANENT_MAX, STATIC
 use crate::geometry::wrench::{dot3 as dot, norm3 as norm, Wrench};
 use crate::metrics::exact::{decide, exact_plane_distance, validate};
 use crate::tolerances::DECISION_PERTURBATION;
+use wide::f64x4;
 
 /// A face's float distance is taken when its relative error bound is below this (then Q is
 /// within about 2·10⁻¹² of the exact distance, far inside the 10⁻⁹ promised).
@@ -169,7 +170,7 @@ fn accurate(det: f64, nn2: f64, permanent: f64) -> bool {
 /// instead of one per face, and no branch per face.
 /// Also returns f*'s index.
 fn nearest_face<const CAP: usize>(hull: &SmallHull<CAP>, pts: &[Wrench]) -> Option<(f64, usize)> {
-    let [nx, ny, nz, off] = hull.planes();
+    let off = hull.planes()[3];
     // d̂² = ô²/|n̂|², kept by the hull for each face (ô|ô|/|n̂|², the same when ô > 0).
     let (mut certain, mut best) = (true, f64::INFINITY);
     for (&det, &d2) in off.iter().zip(hull.distances2()) {
@@ -182,17 +183,34 @@ fn nearest_face<const CAP: usize>(hull: &SmallHull<CAP>, pts: &[Wrench]) -> Opti
     // The faces that may be nearer than d̂*: f* itself always is ((ô − E)² < ô² = d̂*² |n̂|²
     // up to rounding, far inside the margin), so exactly one means f* alone. Counted, and
     // f* found, without a branch per face.
+    // Four faces at a time: bit f set when face f may be nearer; the old planes past the
+    // last face masked off.
     let (e, delta) = (FILTER * PERMANENT_MAX, 3.0 * f64::EPSILON * PERMANENT_MAX);
-    let (mut near, mut at) = (0, 0);
-    for f in 0..off.len() {
-        let lower = off[f] - e;
-        let nn2 = nx[f] * nx[f] + ny[f] * ny[f] + nz[f] * nz[f];
-        let big = if nn2 > 1.0 { nn2 } else { 1.0 };
-        let reach = best * (nn2 + 2.0 * delta * big + delta * delta) * (1.0 + 16.0 * f64::EPSILON);
-        let maybe_nearer = lower * lower < reach;
-        near += usize::from(maybe_nearer);
-        at = if maybe_nearer { f } else { at };
+    let ([nx, ny, nz, off], n) = hull.plane_arrays();
+    let [e4, delta4, delta2, one, best4, margin] = [
+        e,
+        2.0 * delta,
+        delta * delta,
+        1.0,
+        best,
+        1.0 + 16.0 * f64::EPSILON,
+    ]
+    .map(f64x4::splat);
+    let mut nearer = 0u64;
+    for q in 0..n.div_ceil(4) {
+        let at = |a: &[f64; CAP]| f64x4::new([a[4 * q], a[4 * q + 1], a[4 * q + 2], a[4 * q + 3]]);
+        let (x, y, z) = (at(nx), at(ny), at(nz));
+        let lower = at(off) - e4;
+        let nn2 = x * x + y * y + z * z;
+        let big = nn2.fast_max(one);
+        let reach = best4 * (nn2 + delta4 * big + delta2) * margin;
+        nearer |= u64::from((lower * lower).simd_lt(reach).to_bitmask()) << (4 * q);
     }
+    nearer &= (1u64 << n) - 1;
+    let (near, at) = (
+        nearer.count_ones(),
+        63usize.saturating_sub(nearer.leading_zeros() as usize),
+    );
     let face = hull.face(at);
     (near == 1
         && accurate(
@@ -232,16 +250,13 @@ fn fast<const N: usize, const CAP: usize, const NEAR: usize>(
     w: &[Wrench],
     normals: Out<'_>,
 ) -> Option<Verdict> {
-    // One pass over each coordinate (Columns::fill): the largest magnitude, the smallest
-    // nonzero one, whether any is not finite or above MAX_MAGNITUDE (`validate`'s rule: then
+    // One pass over each coordinate (Columns::fill): the largest magnitude, whether any is
+    // not finite or above MAX_MAGNITUDE (`validate`'s rule: then
     // `decide` names it), and the axis extremes that start the hull.
     let mut columns = Columns::<N>::new();
     columns.fill(w)?;
     let &Survey {
-        max_abs,
-        min_nonzero,
-        finite,
-        ..
+        max_abs, finite, ..
     } = columns.survey();
     let accepted = finite && max_abs <= MAX_MAGNITUDE;
     if !accepted || !max_abs.is_normal() {
@@ -250,10 +265,9 @@ fn fast<const N: usize, const CAP: usize, const NEAR: usize>(
     // max_abs = m · 2^e with m in [1, 2): the exponent field.
     let e = ((max_abs.to_bits() >> 52) & 0x7ff) as i32 - 1023;
     // Exact (a power of two) except for components that land below 2⁻¹⁹⁰ (or underflow to
-    // zero), which send the set to the general path. Rounding is monotone, so the smallest
-    // nonzero component scaled is the smallest scaled nonzero component: one test.
+    // zero), which send the set to the general path.
     let down = pow2(-e);
-    if min_nonzero * down < pow2(-190) {
+    if columns.scale(down, pow2(-190)) {
         return None;
     }
     let mut pts = [[0.0; 3]; N];
@@ -261,7 +275,6 @@ fn fast<const N: usize, const CAP: usize, const NEAR: usize>(
         *p = x.map(|c| c * down);
     }
     let pts = &pts[..w.len()];
-    columns.scale(down);
     // sqrt is monotone: the largest norm is the root of the largest squared norm.
     let scale = columns.largest_norm2().sqrt();
     let threshold = 2.0 * DECISION_PERTURBATION * scale;
