@@ -295,21 +295,22 @@ impl<const N: usize> Columns<N> {
         let candidates = [lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]];
         let p0 = self.point(i0);
         let d01 = sub(self.point(i1), p0);
-        // The candidates' offsets from p0, once.
-        let d = candidates.map(|i| sub(self.point(i), p0));
-        let farthest = |value: [f64; 6]| {
-            let mut best = 0;
-            for i in 1..6 {
-                best = if value[i] > value[best] { i } else { best };
+        let farthest = |f: &dyn Fn(Wrench) -> f64| {
+            let mut best = (candidates[0], f64::NEG_INFINITY);
+            for i in candidates {
+                let x = f(sub(self.point(i), p0));
+                if x > best.1 {
+                    best = (i, x);
+                }
             }
-            candidates[best]
+            best.0
         };
-        let i2 = farthest(d.map(|d| {
+        let i2 = farthest(&|d| {
             let c = cross(d01, d);
             dot(c, c)
-        }));
+        });
         let n = cross(d01, sub(self.point(i2), p0));
-        let i3 = farthest(d.map(|d| dot(n, d).abs()));
+        let i3 = farthest(&|d| dot(n, d).abs());
         let s = [i0, i1, i2, i3];
         let distinct = (0..4).all(|i| (i + 1..4).all(|j| s[i] != s[j]));
         distinct.then_some(s.map(|i| i as u8))
