@@ -119,9 +119,8 @@ pub(crate) fn max_of(s: &[f64]) -> f64 {
 }
 
 /// The survey of the three coordinates, four entries at a time: the largest |x| and whether
-/// all are finite (|x| ≤ MAX is false exactly for ±∞ and
-/// NaN) in accumulators shared by the three, and per coordinate the keys of the largest x
-/// and of the largest −x.
+/// all are finite (|x| ≤ MAX is false exactly for ±∞ and NaN), in accumulators shared by the
+/// three, and per coordinate the keys of the largest x and of the largest −x.
 #[inline]
 fn survey<const N: usize>(columns: [&[f64; N]; 3]) -> Survey {
     let minus_infinity = f64x4::splat(f64::NEG_INFINITY);
