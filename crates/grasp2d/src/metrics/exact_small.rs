@@ -275,12 +275,12 @@ fn fast<const N: usize, const CAP: usize, const NEAR: usize>(
         *p = x.map(|c| c * down);
     }
     let pts = &pts[..w.len()];
-    // sqrt is monotone: the largest norm is the root of the largest squared norm.
-    let scale = columns.largest_norm2().sqrt();
-    let threshold = 2.0 * DECISION_PERTURBATION * scale;
+    // The threshold 2·DECISION_PERTURBATION·(largest norm), squared: compared with squares,
+    // no root waits on it.
+    let threshold2 = (2.0 * DECISION_PERTURBATION).powi(2) * columns.largest_norm2();
     let to_verdict = |q2: f64| {
         let q = q2.sqrt();
-        (q >= threshold).then(|| Verdict {
+        (q2 >= threshold2).then(|| Verdict {
             force_closure: true,
             quality: (q * pow2(e)).min(max_abs),
             uncertain: false,
@@ -288,7 +288,7 @@ fn fast<const N: usize, const CAP: usize, const NEAR: usize>(
     };
     // (Four points are their own first tetrahedron: nothing to grow.)
     if normals.is_none() && pts.len() > 4 {
-        let near = nearest_facet_verdict::<N, NEAR>(pts, &columns, threshold, &to_verdict);
+        let near = nearest_facet_verdict::<N, NEAR>(pts, &columns, threshold2, &to_verdict);
         if near.is_some() {
             return near;
         }
@@ -307,7 +307,7 @@ fn fast<const N: usize, const CAP: usize, const NEAR: usize>(
         return Some(v);
     }
     // The origin is on or above some face.
-    let certified = hull.faces().any(|f| certainly_away(&f, pts, threshold));
+    let certified = hull.faces().any(|f| certainly_away(&f, pts, threshold2));
     if certified {
         push_normals(&hull, normals);
     }
@@ -321,7 +321,7 @@ fn fast<const N: usize, const CAP: usize, const NEAR: usize>(
 fn nearest_facet_verdict<const N: usize, const CAP: usize>(
     pts: &[Wrench],
     columns: &Columns<N>,
-    threshold: f64,
+    threshold2: f64,
     to_verdict: &dyn Fn(f64) -> Option<Verdict>,
 ) -> Option<Verdict> {
     let mut hull = SmallHull::<CAP>::new();
@@ -332,7 +332,7 @@ fn nearest_facet_verdict<const N: usize, const CAP: usize>(
             .filter(|&(_, at)| at == f)
             .and_then(|(q2, _)| to_verdict(q2)),
         Nearest::Outside(f) => {
-            certainly_away(&hull.face(f), pts, threshold).then_some(NOT_FORCE_CLOSURE)
+            certainly_away(&hull.face(f), pts, threshold2).then_some(NOT_FORCE_CLOSURE)
         }
     }
 }
@@ -344,16 +344,25 @@ const NOT_FORCE_CLOSURE: Verdict = Verdict {
     uncertain: false,
 };
 
-/// The origin is above the plane of `f` (a facet of P1) by more than `threshold`: its
-/// distance to P1 is at least its distance to that plane, here bounded below with the float
-/// plane's errors.
+/// The origin is above the plane of `f` (a facet of P1) by more than the threshold
+/// (`threshold2` its square): its distance to P1 is at least its distance to that plane,
+/// bounded below by (ô' − E)/(|n̂| + δ) with the float plane's errors E = FILTER · P̂ on the
+/// offset and δ = 3ε · P̂ on the normal (P̂ at its largest, then the face's own). Compared
+/// squared, with |n̂| ≤ max(1, |n̂|²) and a margin for the rounding as in [`nearest_face`]:
+/// no root and no division (this is most of a not-force-closure answer's time).
 #[inline]
-fn certainly_away(f: &Face, pts: &[Wrench], threshold: f64) -> bool {
+fn certainly_away(f: &Face, pts: &[Wrench], threshold2: f64) -> bool {
     let above = -f.origin_det(pts);
-    let lower = |permanent: f64| {
-        (above - FILTER * permanent) / (norm(f.n) + 3.0 * f64::EPSILON * permanent)
+    let nn2 = dot(f.n, f.n);
+    let big = if nn2 > 1.0 { nn2 } else { 1.0 };
+    let away = |permanent: f64| {
+        let (e, delta) = (FILTER * permanent, 3.0 * f64::EPSILON * permanent);
+        let lower = above - e;
+        let reach =
+            threshold2 * (nn2 + 2.0 * delta * big + delta * delta) * (1.0 + 16.0 * f64::EPSILON);
+        lower > 0.0 && lower * lower > reach
     };
-    lower(PERMANENT_MAX) > threshold || lower(f.permanent(pts)) > threshold
+    away(PERMANENT_MAX) || away(f.permanent(pts))
 }
 
 #[cfg(test)]
