@@ -150,13 +150,8 @@ mod tests {
     /// The sorting network gives the general sort's order, ties and wrapped angles included.
     #[test]
     fn order4_is_the_angular_order() {
-        let mut x = 0x2545_f491_4f6c_dd1du64;
-        let mut next = || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::test_rng::Rng::new(0x2545_f491_4f6c_dd1d);
+        let mut next = || rng.next();
         for case in 0..20_000 {
             let mut a: [f64; 4] = std::array::from_fn(|_| (next() - 0.3) * 3.0 * TAU);
             if case % 3 == 0 {

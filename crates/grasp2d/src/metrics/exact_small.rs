@@ -440,13 +440,7 @@ mod tests {
     #[test]
     fn normals_are_the_general_hulls() {
         use crate::metrics::quality::quality_and_normals;
-        let mut s = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-        };
+        let mut next = crate::test_rng::symmetric(0x9e37_79b9_7f4a_7c15);
         let mut answered = 0;
         for k in [4, 6, 8, 12] {
             for _ in 0..200 {
