@@ -309,21 +309,38 @@ fn dual(ts: &[Triple], half: &[f64; K], t0: f64, y: &mut [f64]) -> bool {
         g: [[0.0; MAX_TRIPLES]; K],
         h: [0.0; K],
     };
+    // The LP in the box's own scale: each gradient times its half-width (the row's reach
+    // along that torque, in units of Q), with unit costs. Every entry is then unit-free and
+    // of the size of Q, so the solver's absolute tolerances mean the same for a box of
+    // 10⁻⁶ and of 10⁶ in the polygon's unit (with g and h apart, a wide box's tiny
+    // gradients fell under the pivot threshold and the solver returned no weight at all).
     for (c, &f) in cols[..m].iter().enumerate() {
         lp.a[c] = rows[f].v;
         for (r, &i) in dims[..d].iter().enumerate() {
-            lp.g[r][c] = rows[f].g[i];
+            lp.g[r][c] = rows[f].g[i] * half[i];
         }
     }
-    for (r, &i) in dims[..d].iter().enumerate() {
-        lp.h[r] = half[i];
-    }
+    lp.h[..d].fill(1.0);
     let Some(w) = simplex(&lp) else {
         return false;
     };
     y.fill(0.0);
     for (c, &f) in cols[..m].iter().enumerate() {
         y[f] = w[c].max(0.0) / ts[f].den.v;
+    }
+    certificate(y)
+}
+
+/// Weights that certify something: finite, nonnegative and not all zero, scaled so that the
+/// largest is 1 (an all-zero ψ is ≤ 0 at every t and proves nothing; tiny weights would lose
+/// the rounding bound's meaning to underflow). False when no such weights are left.
+fn certificate(y: &mut [f64]) -> bool {
+    let top = y.iter().fold(0.0_f64, |m, &w| if w > m { w } else { m });
+    if !(top.is_finite() && top > 0.0) || y.iter().any(|w| !w.is_finite() || *w < 0.0) {
+        return false;
+    }
+    for w in y.iter_mut() {
+        *w /= top;
     }
     true
 }
