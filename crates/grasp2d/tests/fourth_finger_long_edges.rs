@@ -29,6 +29,14 @@ fn dot(u: [f64; 3], v: [f64; 3]) -> f64 {
 /// Independent Q of four wrenches: for each face, the origin must lie strictly on the side
 /// of the opposite vertex (else Q = 0); Q is the smallest distance to the face planes.
 fn brute_quality(w: &[[f64; 3]; 4]) -> f64 {
+    // Two distinct forces (two pairs of fingers on two edges) cannot positively span the
+    // plane: the set is flat, though rounding can tilt its faces by 10⁻¹⁷.
+    let mut forces: Vec<[u64; 2]> = w.iter().map(|x| [x[0].to_bits(), x[1].to_bits()]).collect();
+    forces.sort_unstable();
+    forces.dedup();
+    if forces.len() < 3 {
+        return 0.0;
+    }
     let mut q = f64::INFINITY;
     for skip in 0..4 {
         let p: Vec<[f64; 3]> = (0..4).filter(|&i| i != skip).map(|i| w[i]).collect();
@@ -254,4 +262,93 @@ fn issue_8_reproducer() {
     let short = solve(&p).unwrap();
     assert!((short.tau_opt.unwrap() - t).abs() < 1e-9 * (1.0 + t.abs()));
     assert!((short.quality - s.quality).abs() < 1e-12);
+}
+
+/// A unit-sized triangle whose centre of mass is 10² … 10⁷ away, λ = 1/r_max as polygon
+/// documents default to, three fingers at random points of random edges (two on one edge
+/// half of the time, the degenerate procedure) and the fourth on a random edge: the wrenches'
+/// torques are large next to their differences (issue 20, item 0).
+fn far_problem(rng: &mut Rng) -> Problem {
+    use grasp2d::fourth_finger::Finger;
+    use grasp2d::Polygon;
+    loop {
+        let v: Vec<[f64; 2]> = (0..3)
+            .map(|_| [rng.range(-1.0, 1.0), rng.range(-1.0, 1.0)])
+            .collect();
+        let d = rng.log_range(1e2, 1e7);
+        let a = rng.range(0.0, TAU);
+        let Ok(poly) = Polygon::new(v, Some([d * a.cos(), d * a.sin()])) else {
+            continue;
+        };
+        let e0 = (rng.next() * 3.0) as usize % 3;
+        let edges = if rng.next() < 0.5 {
+            [e0, (e0 + 1) % 3, e0]
+        } else {
+            [e0, (e0 + 1) % 3, (e0 + 2) % 3]
+        };
+        let fingers: [Finger; 3] = edges.map(|e| Finger::on_edge(&poly.edge(e), rng.next()));
+        let mut p = Problem::on_edge(fingers, &poly.edge((rng.next() * 3.0) as usize % 3));
+        let r_max = poly
+            .vertices()
+            .iter()
+            .map(|q| {
+                let c = poly.center_of_mass();
+                (q[0] - c[0]).hypot(q[1] - c[1])
+            })
+            .fold(0.0, f64::max);
+        p.lambda = 1.0 / r_max;
+        return p;
+    }
+}
+
+/// The issue's reproducer: a triangle 10⁶ from its centre of mass, two fingers on edge 0
+/// (the degenerate procedure). The crossing D1 = D3 came from a quartic whose coefficients
+/// had lost it: τ 2·10⁻⁹ off (relative), Q 1.8432·10⁻⁸ where 1.9033·10⁻⁸ exists. Now the
+/// answer reaches the dense search, and so do 4000 problems of that shape.
+#[test]
+fn far_centre_of_mass_reaches_the_search_optimum() {
+    use grasp2d::fourth_finger::Finger;
+    use grasp2d::Polygon;
+    let poly = Polygon::new(
+        vec![[-0.786, 0.618], [-0.997, 0.072], [-0.125, -0.992]],
+        Some([-443142.5, 736058.5]),
+    )
+    .unwrap();
+    let fingers: [Finger; 3] =
+        [(0, 0.0), (1, 0.5), (0, 0.5)].map(|(e, t)| Finger::on_edge(&poly.edge(e), t));
+    let mut p = Problem::on_edge(fingers, &poly.edge(2));
+    p.lambda = 1.1639253222840778e-06;
+    let s = solve(&p).unwrap();
+    let (_, q_best) = dense_search(&p);
+    assert!(q_best > 1.9e-8, "{q_best}");
+    assert!(
+        s.quality >= q_best * (1.0 - REL),
+        "{} < {q_best} ({})",
+        s.quality,
+        s.method
+    );
+
+    let mut rng = Rng(0x0fa2_ce27_e20f_a11e);
+    let (mut feasible, mut failures) = (0, Vec::new());
+    for _ in 0..4000 {
+        let p = far_problem(&mut rng);
+        let s = solve(&p).unwrap();
+        let (t_best, q_best) = dense_search(&p);
+        if s.tau_opt.is_some() {
+            feasible += 1;
+        }
+        if s.quality < q_best * (1.0 - 1e-6) && !(s.uncertain && q_best < 1e-12) {
+            failures.push(format!(
+                "{p:?}: τ {:?} Q {:e} < search τ {t_best} Q {q_best:e} ({})",
+                s.tau_opt, s.quality, s.method
+            ));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of 4000 fail, e.g.\n{}",
+        failures.len(),
+        failures[..failures.len().min(3)].join("\n")
+    );
+    assert!(feasible > 100, "only {feasible} feasible");
 }

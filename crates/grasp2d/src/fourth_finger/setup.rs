@@ -118,9 +118,64 @@ impl Setup {
     pub(crate) fn crossings(&self, a: usize, b: usize, range: &FcRange) -> Roots {
         let pair = a + b - 1; // (0,1) → 0, (0,2) → 1, (1,2) → 2
         *self.crossing_cache[pair].get_or_init(|| {
-            real_roots(&self.faces[a].crossing_poly(&self.faces[b], self.unit))
-                .map_filter(|u| u * self.unit, |t| range.contains(t))
+            real_roots(&self.faces[a].crossing_poly(&self.faces[b], self.unit)).map_filter(
+                |u| self.polish(a, b, range, u * self.unit),
+                |t| range.contains(t),
+            )
         })
+    }
+
+    /// A root of D_a = D_b refined on the faces themselves: the quartic's coefficients lose
+    /// the root when the torques are large next to their differences (a centre of mass 10⁶
+    /// away from a unit triangle put τ' 2·10⁻⁹ off, relative, and Q 3 % below the best,
+    /// issue 20), while D_a − D_b itself is evaluated to about the rounding of the wrenches.
+    /// The root is bracketed by steps doubling away from it (kept inside R_fc4 when it lies
+    /// there) and bisected; without a sign change nearby it is kept as it is.
+    fn polish(&self, a: usize, b: usize, range: &FcRange, root: f64) -> f64 {
+        let g = |t: f64| self.faces[a].eval(t) - self.faces[b].eval(t);
+        let g0 = g(root);
+        if !root.is_finite() || g0 == 0.0 || !g0.is_finite() {
+            return root;
+        }
+        let inside = range.contains(root);
+        let mut step = f64::EPSILON * root.abs().max(self.unit);
+        let mut bracket = None;
+        for _ in 0..64 {
+            for t in [root - step, root + step] {
+                if inside && !range.contains(t) {
+                    continue;
+                }
+                let gt = g(t);
+                if gt.is_finite() && (gt == 0.0 || (gt > 0.0) != (g0 > 0.0)) {
+                    bracket = Some(if t < root { (t, root) } else { (root, t) });
+                    break;
+                }
+            }
+            if bracket.is_some() {
+                break;
+            }
+            step *= 2.0;
+        }
+        let Some((mut lo, mut hi)) = bracket else {
+            return root;
+        };
+        let lo_positive = g(lo) > 0.0;
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            let gm = g(mid);
+            if gm == 0.0 {
+                return mid;
+            }
+            if (gm > 0.0) == lo_positive {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
     }
 
     /// The crossing of faces a and b inside R_fc4 where the moving faces are largest.
