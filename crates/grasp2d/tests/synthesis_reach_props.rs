@@ -10,7 +10,7 @@ use grasp2d::synthesis::{synthesize, Rules};
 use grasp2d::Polygon;
 
 mod brute;
-use brute::{ascend, best_on_grid, c_shape, q_indep, V3};
+use brute::{ascend, best_on_grid, c_shape, next, q_indep, random_star, V3};
 
 struct Outline {
     v: Vec<[f64; 2]>,
@@ -270,4 +270,65 @@ fn on_a_convex_polygon_reachable_only_changes_nothing() {
     assert_eq!((a.quality, a.upper_bound), (b.quality, b.upper_bound));
     assert_eq!(a.best, b.best);
     assert!(a.best.unwrap().contacts.iter().all(|c| c.reachable));
+}
+
+/// With holes every contact of a `reachable_only` answer is reachable by the library's own
+/// test: the search's pieces keep their blocked ends clear of the blocking edges (issue 20,
+/// item 0: the triangle with a triangular hole put a contact 2·10⁻⁹ from the hole's corner,
+/// marked unreachable). The issue's case, then random stars with a hole at their centre,
+/// frictionless and with friction.
+#[test]
+fn contacts_near_a_holes_corner_are_reachable() {
+    use grasp2d::geometry::reach::reachable;
+    let check = |poly: &Polygon, rules: Rules, name: &str| {
+        let a = synthesize(poly, &rules).unwrap();
+        for g in &a.grasps {
+            for c in &g.contacts {
+                assert!(c.reachable, "{name}: {c:?}");
+                assert!(reachable(poly, c.edge, c.t), "{name}: {c:?}");
+            }
+        }
+    };
+    let poly = Polygon::with_holes(
+        vec![[0.0, 0.0], [6.0, 0.0], [3.0, 5.0]],
+        vec![vec![[2.0, 1.0], [4.0, 1.0], [3.0, 2.5]]],
+        None,
+    )
+    .unwrap();
+    let rules = Rules {
+        reachable_only: true,
+        ..Rules::default()
+    };
+    check(&poly, rules, "the issue's triangle");
+    let mut s = 0x0de1_ca7e_u64;
+    let mut tried = 0;
+    for case in 0..24 {
+        let n = 5 + (next(&mut s) * 4.0) as usize;
+        let outer: Vec<[f64; 2]> = random_star(&mut s, n)
+            .into_iter()
+            .map(|p| [3.0 * p[0], 3.0 * p[1]])
+            .collect();
+        let m = 3 + case % 2;
+        let r = 0.3 + 0.5 * next(&mut s);
+        let turn = next(&mut s);
+        let hole: Vec<[f64; 2]> = (0..m)
+            .map(|i| {
+                let a = (turn + i as f64 / m as f64) * std::f64::consts::TAU;
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        let Ok(poly) = Polygon::with_holes(outer, vec![hole], None) else {
+            continue;
+        };
+        tried += 1;
+        let (fingers, mu) = [(4, 0.0), (3, 0.4), (2, 0.6)][case % 3];
+        let rules = Rules {
+            fingers,
+            mu,
+            reachable_only: true,
+            ..Rules::default()
+        };
+        check(&poly, rules, &format!("case {case}"));
+    }
+    assert!(tried >= 16, "{tried}");
 }

@@ -35,6 +35,7 @@ pub(crate) fn searched(polygon: &Polygon, reachable_only: bool, margin: f64) -> 
             .flat_map(|e| {
                 reach::reachable_intervals(polygon, e.index)
                     .into_iter()
+                    .filter_map(move |span| inset(polygon, e, span))
                     .map(move |[t0, t1]| piece(e, t0, t1))
             })
             .collect()
@@ -44,6 +45,43 @@ pub(crate) fn searched(polygon: &Polygon, reachable_only: bool, margin: f64) -> 
     all.into_iter()
         .filter(|e| 2.0 * margin < e.length)
         .collect()
+}
+
+/// The reachable interval `[t0, t1]` of `e` with each end whose contact is blocked (it
+/// borders a blocked part, or is a vertex blocked alone) moved inwards until the contacts
+/// there are reachable too, by [`reach::reachable`], after the
+/// round trip t → τ → t that [`on_polygon`] makes (an interval's ends are limits of reachable
+/// contacts, and the search puts contacts at the ends of its pieces: a hole's corner gave a
+/// contact 2·10⁻⁹ from its blocked end, marked unreachable, issue 20). None when nothing of
+/// the interval is left.
+fn inset(polygon: &Polygon, e: &Edge, [t0, t1]: [f64; 2]) -> Option<[f64; 2]> {
+    // The rounding of t_at_tau(tau_at(t)), in t: a few ulps of the torques over the length.
+    let step = 8.0 * f64::EPSILON * (1.0 + (e.tau_start.abs() + e.tau_end.abs()) / e.length);
+    let reachable = |t: f64| reach::reachable(polygon, e.index, t);
+    let end = |from: f64, towards: f64| -> Option<f64> {
+        let sign = (towards - from).signum();
+        // A free end (most often 0 or 1 of an unblocked edge) stays bit for bit; a vertex
+        // jammed against its neighbour (a hole's corner: the blocked part is the vertex
+        // alone) does not.
+        if reachable(from) && reachable(from + sign * step) {
+            return Some(from);
+        }
+        let mut d = step;
+        for _ in 0..64 {
+            let t = from + sign * 2.0 * d;
+            if (towards - t) * sign <= 0.0 {
+                return None;
+            }
+            if reachable(from + sign * d) && reachable(t) {
+                return Some(t);
+            }
+            d *= 2.0;
+        }
+        None
+    };
+    let lo = end(t0, t1)?;
+    let hi = end(t1, t0)?;
+    (lo < hi).then_some([lo, hi])
 }
 
 /// `g` with each contact's `t` and point on its polygon edge (the same values when the
