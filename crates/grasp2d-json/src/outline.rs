@@ -7,7 +7,9 @@
 //!   `wkt` crate; z and m values are ignored;
 //! - a GeoJSON Polygon `{"type": "Polygon", "coordinates": [[[x, y], …]]}`, or a Feature or a
 //!   MultiPolygon holding one (a third coordinate, the altitude, is ignored);
-//! - `{"exterior": [[x, y], …], "holes"?: [[[x, y], …], …]}`.
+//! - `{"exterior": [[x, y], …], "holes"?: [[[x, y], …], …]}`;
+//! - the answer of `grasp2d polygon` (an object with `polygon` and `edges`): its cleaned
+//!   rings, and its `center_of_mass` unless the document gives one.
 //!
 //! Holes are a WKT or GeoJSON polygon's interior rings, or `"holes"`: each is cleaned as the
 //! exterior is, and errors about it name `polygon.holes[k]` (the k-th interior ring) whatever
@@ -229,6 +231,9 @@ pub fn vertices(v: &Value, path: &str) -> Result<Rings> {
             if map.contains_key("type") {
                 return geojson(map, path);
             }
+            if let Some(answer) = polygon_answer(map) {
+                return answer_rings(answer, path);
+            }
             if map.contains_key("file") {
                 return Err(Error::invalid(
                     join(path, "file"),
@@ -267,6 +272,38 @@ pub fn vertices(v: &Value, path: &str) -> Result<Rings> {
     }
 }
 
+/// `map` when it is the answer of `grasp2d polygon` (its `polygon` and `edges` keys), which
+/// any command takes back as its polygon: `grasp2d polygon part.svg > part.json` and then
+/// `{"polygon": <part.json>}` (its other keys are what the answer reports about it).
+pub fn polygon_answer(map: &Map<String, Value>) -> Option<&Map<String, Value>> {
+    (map.contains_key("polygon") && map.contains_key("edges")).then_some(map)
+}
+
+/// The rings of a `grasp2d polygon` answer: its cleaned `polygon` and `holes` (cleaning them
+/// again changes nothing, so the edge numbers stay the answer's).
+fn answer_rings(answer: &Map<String, Value>, path: &str) -> Result<Rings> {
+    let ext = points(&answer["polygon"], &join(path, "polygon"), false)?;
+    let field = join(path, "holes");
+    let holes = match answer.get("holes") {
+        None | Some(Value::Null) => Vec::new(),
+        Some(Value::Array(a)) => a
+            .iter()
+            .enumerate()
+            .map(|(k, r)| points(r, &format!("{field}[{k}]"), false))
+            .collect::<Result<_>>()?,
+        Some(other) => {
+            return Err(Error::invalid(
+                field,
+                format!(
+                    "must be an array of rings (arrays of [x, y]), got {}",
+                    kind(other)
+                ),
+            ))
+        }
+    };
+    Ok((ext, holes))
+}
+
 /// The polygon of a document (`polygon`, `center_of_mass`, `simplify`, and
 /// `snap_tolerance` when the document has contacts), cleaned and validated.
 pub fn read(map: &Map<String, Value>, path: &str) -> Result<Outline> {
@@ -296,8 +333,15 @@ pub fn read(map: &Map<String, Value>, path: &str) -> Result<Outline> {
             })
         })
         .collect::<Result<Vec<Cleaned>>>()?;
+    // The document's centre of mass, else that of a `grasp2d polygon` answer given back.
     let com = match map.get("center_of_mass") {
-        None | Some(Value::Null) => None,
+        None | Some(Value::Null) => match raw.as_object().and_then(polygon_answer) {
+            Some(answer) => match answer.get("center_of_mass") {
+                None | Some(Value::Null) => None,
+                Some(v) => Some(point(v, &join(&p, "center_of_mass"))?),
+            },
+            None => None,
+        },
         Some(v) => Some(point(v, &join(path, "center_of_mass"))?),
     };
     let polygon = Polygon::with_holes(

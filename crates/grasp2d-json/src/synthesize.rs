@@ -1,6 +1,6 @@
 //! `grasp2d synthesize`: documents for [`grasp2d::synthesis`].
 //!
-//! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "fingers": 2|3|4 (4), "mu": 0,
+//! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "simplify"?: tol, "fingers": 2|3|4 (4), "mu": 0,
 //! "lambda"?: 1, "margin": 0, "tolerance": 1e-3, "top": 1, "certify_top": false,
 //! "time_limit"?: seconds, "reachable_only": false}` (true: only the reachable parts of the
 //! edges are searched; `certify_top` true: search on until every one of the `top` grasps is
@@ -38,6 +38,7 @@ use std::sync::atomic::AtomicBool;
 const KEYS: &[&str] = &[
     "polygon",
     "center_of_mass",
+    "simplify",
     "fingers",
     "mu",
     "lambda",
