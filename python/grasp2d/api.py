@@ -392,6 +392,7 @@ def synthesize(
     reachable_only: bool = False,
     progress: Callable[[SearchProgress], Any] | bool | None = None,
     objective: str = "quality",
+    simplify: float | None = None,
 ) -> Answer:
     """The certified best grasp of a polygon, as ``grasp2d synthesize`` (docs/synthesis.md).
 
@@ -410,6 +411,9 @@ def synthesize(
     grasps is (its ``certified`` label: within ``tolerance`` of its edge set's optimum and
     of every edge set not listed), or until ``time_limit`` stops it (the best stays
     certified then).
+    ``simplify`` = tol first drops the outline's vertices within tol of it (Douglas-Peucker,
+    as :func:`polygon`); the contacts' edges are those of the simplified polygon.
+    ``polygon`` may also be the answer of :func:`polygon` (its edge numbers are kept).
     ``reachable_only=True`` searches only the parts of the edges a finger coming along the
     normal reaches (the certificate then holds over those contacts; ``margin`` is kept from
     the ends of each reachable part too).
@@ -445,6 +449,8 @@ def synthesize(
         document["center_of_mass"] = center_of_mass
     if time_limit is not None:
         document["time_limit"] = time_limit
+    if simplify is not None:
+        document["simplify"] = simplify
     if progress is None or progress is False:
         return cast(Answer, run("synthesize", document))
     bar = SearchBar() if progress is True else None

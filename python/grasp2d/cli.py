@@ -29,7 +29,7 @@ import threading
 from collections.abc import Callable, Iterator, Sequence
 from typing import NoReturn
 
-from grasp2d import _core, _polygon_io
+from grasp2d import _cli_flags, _core
 from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError
 
 EXIT_OK = 0
@@ -50,7 +50,7 @@ DOCUMENT_COMMANDS = {
     "polygon": "import and clean a polygon (array, WKT, GeoJSON, or an SVG/DXF/WKT/GeoJSON "
     "file): its edges, normals, centre of mass and area",
     "synthesize": "the certified best grasp of a polygon: 2-4 fingers, with or without "
-    "friction (issue 9)",
+    "friction",
 }
 
 
@@ -109,8 +109,12 @@ def read_document(path: str) -> str:
 
 def run_document(args: argparse.Namespace) -> int:
     """``grasp2d COMMAND FILE``: the answer of the Rust front end, printed as it comes."""
-    # With "polygon": {"file": PATH} read (grasp2d._polygon_io; `polygon` also takes the file).
-    text = _polygon_io.cli_text(args.command, args.file, read_document)
+    # With "polygon": {"file": PATH} read (grasp2d._polygon_io), a geometry file or a saved
+    # polygon answer as the document and the flags over its fields (grasp2d._cli_flags).
+    try:
+        text = _cli_flags.document_text(args, read_document)
+    except _cli_flags.FlagError as e:
+        raise InputError(str(e)) from None
     if getattr(args, "plot", None) is not None:
         # One solve for the answer and the figures, drawn before the answer is printed: a
         # plot that cannot be written is bad input, with nothing on stdout.
@@ -249,7 +253,17 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name, help_text in DOCUMENT_COMMANDS.items():
         p = sub.add_parser(name, help=help_text, description=help_text)
-        p.add_argument("file", metavar="FILE", help="JSON document, or - for standard input")
+        p.add_argument(
+            "file",
+            metavar="FILE",
+            help="JSON document, or - for standard input"
+            + (
+                "; or a geometry file (.svg, .dxf, .wkt, .geojson, an image) standing for "
+                '{"polygon": {"file": FILE}}, or a saved `grasp2d polygon` answer'
+                if name in _cli_flags.GEOMETRY_COMMANDS
+                else ""
+            ),
+        )
         if name in PLOT_COMMANDS:
             p.add_argument(
                 "--plot",
@@ -259,6 +273,7 @@ def build_parser() -> argparse.ArgumentParser:
                 "width of the count: FILE-01.png … FILE-12.png); nothing is written unless "
                 "every figure is",
             )
+        _cli_flags.add_flags(p, name)
         p.set_defaults(handler=run_document)
     p = sub.add_parser(
         "demo",

@@ -189,7 +189,9 @@ def plot_region_box(
                 quads.append(quad)
         ax.add_collection3d(Poly3DCollection(quads, facecolor="tab:blue", alpha=0.15, lw=0))
         span = full if full is not None else r
-        for d, setter in enumerate((ax.set_xlim, ax.set_ylim, ax.set_zlim)):
+        # Any: matplotlib's annotations know only 2-D Axes, so set_zlim is of unknown type.
+        setters: tuple[Any, ...] = (ax.set_xlim, ax.set_ylim, ax.set_zlim)
+        for d, setter in enumerate(setters):
             pad = 0.05 * max(span[d, 1] - span[d, 0], 1e-9)
             setter(span[d, 0] - pad, span[d, 1] + pad)
         # A cube, not true proportions: the three ranges stay readable.
