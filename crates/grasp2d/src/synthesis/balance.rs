@@ -11,7 +11,6 @@
 //! has Σr_i lo_i > 0 (or every ray Σr_i hi_i < 0), every β ∈ C \ {0} has Σβ_i τ_i ≠ 0 throughout
 //! the box, and no grasp in it is force closure: Q = 0 there.
 
-#[cfg(test)]
 /// The extreme rays of the force-balance cone of the four directions `f` (at most four,
 /// each with one zero weight), as weights; `n` of them are set.
 pub(crate) fn balance_rays(f: &[[f64; 2]; 4]) -> ([[f64; 4]; 4], usize) {

@@ -12,6 +12,7 @@
 use crate::cancel;
 use crate::error::{Error, Result};
 use crate::synthesis::balance::{cannot_balance, rays_from_crosses};
+use crate::synthesis::friction::{self, FrictionEdge};
 use crate::synthesis::queue::Node;
 use crate::tolerances::BOUND_SLACK;
 use std::collections::BinaryHeap;
@@ -155,6 +156,7 @@ pub(crate) fn edge_sets(
                         fresh: true,
                         depth: 0,
                         lower: 0.0,
+                        arcs: false,
                     });
                 }
             }
@@ -163,6 +165,80 @@ pub(crate) fn edge_sets(
     Ok(EdgeSets {
         sets,
         heap: BinaryHeap::from(roots),
+        unbalanced,
+    })
+}
+
+/// Every non-decreasing `k`-tuple of `0..n`, padded to four with its last entry.
+fn multisets(n: usize, k: usize, mut each: impl FnMut([u32; 4]) -> Result<()>) -> Result<()> {
+    let mut s = [0u32; 4];
+    fn rec(
+        n: usize,
+        k: usize,
+        i: usize,
+        from: u32,
+        s: &mut [u32; 4],
+        each: &mut dyn FnMut([u32; 4]) -> Result<()>,
+    ) -> Result<()> {
+        if i == k {
+            let mut t = *s;
+            for j in k..4 {
+                t[j] = t[k - 1];
+            }
+            return each(t);
+        }
+        for e in from..n as u32 {
+            s[i] = e;
+            rec(n, k, i + 1, e, s, each)?;
+        }
+        Ok(())
+    }
+    rec(n, k, 0, 0, &mut s, &mut each)
+}
+
+/// Every multiset of `k` friction contacts' edges (padded to four with the last), with its
+/// root box when its primitive directions span and the torque balance allows it.
+pub(crate) fn friction_sets(
+    fedges: &[FrictionEdge],
+    k: usize,
+    stop: &AtomicBool,
+) -> Result<EdgeSets> {
+    let n = fedges.len();
+    // Every multiset of the fingers' edges, C(n + k − 1, k) of them: room for all at once.
+    let count = (0..k).fold(1usize, |c, i| c * (n + i) / (i + 1));
+    let mut sets = Vec::with_capacity(count);
+    let mut heap = Vec::new();
+    let mut unbalanced = 0usize;
+    multisets(n, k, |s| {
+        if sets.len() % 4096 == 0 {
+            cancel::check(stop)?;
+        }
+        let qf = friction::q_f_cap(fedges, &s[..k]);
+        if qf > 0.0 {
+            let set = u32::try_from(sets.len())
+                .map_err(|_| Error::invalid("polygon", "too many edges to search"))?;
+            let node = Node {
+                ub: qf,
+                set,
+                lo: s.map(|i| fedges[i as usize].room[0]),
+                hi: s.map(|i| fedges[i as usize].room[1]),
+                fresh: true,
+                depth: 0,
+                lower: 0.0,
+                arcs: false,
+            };
+            if friction::unbalanced(fedges, &s[..k], &node.lo, &node.hi) {
+                unbalanced += 1;
+            } else {
+                heap.push(node);
+            }
+        }
+        sets.push(s);
+        Ok(())
+    })?;
+    Ok(EdgeSets {
+        sets,
+        heap: BinaryHeap::from(heap),
         unbalanced,
     })
 }

@@ -12,8 +12,9 @@ use crate::metrics::quality::{quality, quality_and_normals};
 use crate::regions::friction::{edge_primitives, Convention, Primitive};
 use crate::synthesis::antipodal::Pair;
 use crate::synthesis::facets;
+use crate::synthesis::hierarchy::Leaf;
 use crate::synthesis::problem::{Contact, Grasp};
-use crate::synthesis::queue::{BoxSearch, Incumbents};
+use crate::synthesis::queue::{BoxSearch, Incumbents, Node};
 use crate::tolerances::BOUND_SLACK;
 use std::f64::consts::{PI, TAU};
 
@@ -436,5 +437,65 @@ impl Friction {
         }
         let scale = 1.0 + lambda * scale;
         (b.max(0.0) + BOUND_SLACK * scale).min(cap)
+    }
+}
+
+impl crate::synthesis::hierarchy::Leaves for Friction {
+    fn fingers(&self) -> usize {
+        self.fingers
+    }
+
+    fn lambda(&self) -> f64 {
+        self.lambda
+    }
+
+    fn add_set(&mut self, s: [u32; 4]) -> Result<Leaf> {
+        let k = self.fingers;
+        let qf = q_f_cap(&self.edges, &s[..k]);
+        if qf <= 0.0 {
+            return Ok(Leaf::NoSpan);
+        }
+        let lo = s.map(|e| self.edges[e as usize].room[0]);
+        let hi = s.map(|e| self.edges[e as usize].room[1]);
+        if unbalanced(&self.edges, &s[..k], &lo, &hi) {
+            return Ok(Leaf::Unbalanced);
+        }
+        let set = u32::try_from(self.sets.len())
+            .map_err(|_| crate::error::Error::invalid("polygon", "too many edge sets to search"))?;
+        self.sets.push(s);
+        self.found
+            .push_set(s.map(|e| self.edges[e as usize].edge.index));
+        Ok(Leaf::Root(Node {
+            ub: qf,
+            set,
+            lo,
+            hi,
+            fresh: true,
+            depth: 0,
+            lower: 0.0,
+            arcs: false,
+        }))
+    }
+
+    fn set_normals(&self, s: [u32; 4], out: &mut Vec<Wrench>) -> Result<()> {
+        let mut w = Vec::with_capacity(8);
+        for &e in &s[..self.fingers] {
+            let fe = &self.edges[e as usize];
+            let tau = 0.5 * (fe.room[0] + fe.room[1]);
+            for (p, d) in fe.prims.iter().zip(&fe.dirs) {
+                w.push([d[0], d[1], self.lambda * p.torque(tau)]);
+            }
+        }
+        quality_and_normals(&w, out)?;
+        Ok(())
+    }
+
+    fn best_normals(&self, out: &mut Vec<Wrench>) -> Result<()> {
+        if let Some((set, tau)) = self.found.best_at {
+            let mut w = Vec::with_capacity(8);
+            self.fill_wrenches(set, &tau, &mut w);
+            quality_and_normals(&w, out)?;
+        }
+        Ok(())
     }
 }

@@ -7,9 +7,11 @@ use crate::fourth_finger::{solve_brief, Finger, Problem};
 use crate::geometry::polygon::Edge;
 use crate::geometry::wrench::Wrench;
 use crate::metrics::quality::tetrahedron_quality;
-use crate::synthesis::bound::TorqueBox;
+use crate::synthesis::balance::{balance_rays, cannot_balance};
+use crate::synthesis::bound::{face_normals, q_f_cap, TorqueBox};
+use crate::synthesis::hierarchy::Leaf;
 use crate::synthesis::problem::{Contact, Grasp};
-use crate::synthesis::queue::{BoxSearch, Incumbents};
+use crate::synthesis::queue::{BoxSearch, Incumbents, Node};
 
 /// How far (relative) below its edge set's incumbent the solve's Q of a grasp may be and the
 /// grasp still be recorded: the solve's Q and [`tetrahedron_quality`] round differently.
@@ -159,5 +161,72 @@ impl BoxSearch for Frictionless {
             }
         }
         Ok(bound)
+    }
+}
+
+impl crate::synthesis::hierarchy::Leaves for Frictionless {
+    fn fingers(&self) -> usize {
+        4
+    }
+
+    fn lambda(&self) -> f64 {
+        self.lambda
+    }
+
+    fn add_set(&mut self, s: [u32; 4]) -> Result<Leaf> {
+        let alphas = s.map(|e| self.edges[e as usize].alpha);
+        let qf = q_f_cap(&alphas);
+        if qf <= 0.0 {
+            return Ok(Leaf::NoSpan);
+        }
+        let (rays, m) = balance_rays(&s.map(|e| self.dirs[e as usize]));
+        let rooms = s.map(|e| self.room(e));
+        let lo = rooms.map(|r| r[0]);
+        let hi = rooms.map(|r| r[1]);
+        if cannot_balance(&rays[..m], &lo, &hi) {
+            return Ok(Leaf::Unbalanced);
+        }
+        let set = u32::try_from(self.sets.len())
+            .map_err(|_| crate::error::Error::invalid("polygon", "too many edge sets to search"))?;
+        self.sets.push(s);
+        self.found.push_set(s.map(|e| self.edges[e as usize].index));
+        Ok(Leaf::Root(Node {
+            ub: qf,
+            set,
+            lo,
+            hi,
+            fresh: true,
+            depth: 0,
+            lower: 0.0,
+            arcs: false,
+        }))
+    }
+
+    fn set_normals(&self, s: [u32; 4], out: &mut Vec<Wrench>) -> Result<()> {
+        let rooms = s.map(|e| self.room(e));
+        let tbox = TorqueBox {
+            forces: s.map(|e| self.dirs[e as usize]),
+            centre: rooms.map(|r| 0.5 * (r[0] + r[1])),
+            half: rooms.map(|r| 0.5 * (r[1] - r[0])),
+            lambda: self.lambda,
+        };
+        let (normals, n) = tbox.hull_normals();
+        out.extend_from_slice(&normals[..n]);
+        Ok(())
+    }
+
+    fn best_normals(&self, out: &mut Vec<Wrench>) -> Result<()> {
+        if let Some((set, tau)) = self.found.best_at {
+            face_normals(&self.wrenches(set, &tau), out);
+        }
+        Ok(())
+    }
+}
+
+impl Frictionless {
+    /// The contact-torque interval of searched edge `e`, the margin kept.
+    fn room(&self, e: u32) -> [f64; 2] {
+        let [lo, hi] = self.edges[e as usize].tau_range();
+        [lo + self.margin, hi - self.margin]
     }
 }

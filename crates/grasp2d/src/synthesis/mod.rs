@@ -9,6 +9,10 @@
 //!   primitive wrenches whose offsets are affine in the torques, certified by a small LP;
 //! * [`mod@best_regions`] — `"objective": "regions"`: the edge set whose independent regions
 //!   (paper 001) have the largest L, pruned by a bound on L per edge set;
+//! * `arcs` — the tree of arcs of the boundary (contiguous runs of edges) and bounds on Q
+//!   over every grasp with one contact per arc;
+//! * `hierarchy` — the front stage: the best-first queue starts from one node (every
+//!   finger on the whole boundary) and splits tuples of arcs until they are edge sets;
 //! * [`bound`] — upper bounds on Q over a box of torques, from support functions;
 //! * `edge_sets` — the edge multisets of four frictionless fingers, with Q_f and the torque
 //!   balance, in nested loops that share what the first edges fix;
@@ -17,8 +21,8 @@
 //! * [`progress`] — a live record of a running search (boxes, bounds, seconds) for
 //!   progress bars;
 //! * [`queue`] — the best-first branch and bound over the boxes of every edge set;
-//! * [`search`] — the edge multisets, pruned by Q_f (eq. 12, Lemma 1 of paper 000), and the
-//!   answer. Four frictionless fingers evaluate a box with the analytic fourth finger
+//! * [`search`] — the answer: the edge sets reached through the arcs, each capped by Q_f
+//!   (eq. 12, Lemma 1 of paper 000). Four frictionless fingers evaluate a box with the analytic fourth finger
 //!   ([`crate::fourth_finger::solve`]); friction contacts (two primitive wrenches each,
 //!   [`crate::regions::friction`]) at the box centre, bounded along the hull's facet normals.
 //!
@@ -36,6 +40,7 @@
 //! ```
 
 mod antipodal;
+mod arcs;
 mod balance;
 pub mod best_regions;
 pub mod bound;
@@ -43,6 +48,7 @@ mod edge_sets;
 mod facets;
 mod friction;
 mod frictionless;
+mod hierarchy;
 mod pieces;
 pub mod problem;
 pub mod progress;

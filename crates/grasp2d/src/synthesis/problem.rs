@@ -156,6 +156,9 @@ pub struct Stats {
     /// Torque boxes evaluated (a bound each, and a fourth-finger solve unless the bound falls
     /// to the incumbent or the box is a half along the fourth torque: docs/synthesis.md).
     pub boxes: usize,
+    /// Nodes of the hierarchy of arcs split (docs/synthesis.md, "The search over arcs"):
+    /// tuples of arcs of the boundary, each bounded before any of its edge sets is formed.
+    pub nodes: usize,
     /// Of `pruned_by_bound`, the edge sets on which the torque balance rules out force
     /// closure for every placement (docs/synthesis.md, "The torque
     /// balance").

@@ -21,6 +21,11 @@ use web_time::Instant;
 /// stops as a time limit would, with its honest bound, `certified` false and `box_limit_reached`.
 pub const MAX_BOXES: usize = 5_000_000;
 
+/// Most nodes (boxes, unopened edge sets and arc nodes) the queue holds at once: past it the
+/// search stops as at [`MAX_BOXES`], with its honest bound and `box_limit_reached` (about
+/// 100 bytes each, so the queue stays below about half a gigabyte).
+pub const MAX_QUEUE: usize = 4_000_000;
+
 /// Most points of [`crate::synthesis::Synthesis::trace`]: the bounds are looked at when the
 /// incumbent improves and every 64 boxes, a point is kept when the incumbent rose or the bound
 /// fell by 0.1 %, and the history is thinned past this.
@@ -39,6 +44,9 @@ pub(crate) struct Node {
     pub depth: u16,
     /// The Q of the grasp found in the box (0: none, or not evaluated).
     pub lower: f32,
+    /// A node of the hierarchical front stage ([`crate::synthesis::hierarchy`]): a tuple of
+    /// arcs, `set` its slot in the search's table, `lo` and `hi` unused; `fresh` is true.
+    pub arcs: bool,
 }
 
 impl PartialEq for Node {
@@ -98,6 +106,16 @@ pub(crate) trait BoxSearch {
     /// evaluation found a grasp of Q `lower` (None: what follows is not such a half). A
     /// search may reuse what the halved box's evaluation found.
     fn halves_of(&mut self, _dim: Option<usize>, _lower: f32) {}
+    /// Split the arc node `node` ([`Node::arcs`]): push its children (arc nodes, unopened
+    /// edge sets, boxes already evaluated) with their bounds on `out`, and return how many
+    /// edge sets it opened and boxes it evaluated. A search without arc nodes never gets one.
+    fn expand(&mut self, _node: &Node, _out: &mut Vec<Node>) -> Result<(usize, usize)> {
+        Ok((0, 0))
+    }
+    /// How many edge multisets an unopened node holds (1 for an edge set's root).
+    fn held(&self, _node: &Node) -> u64 {
+        1
+    }
     /// The incumbent's Q (0 when none).
     fn best(&self) -> f64;
     /// The Q a box must beat to be kept ([`Incumbents::threshold`]).
@@ -120,6 +138,8 @@ pub(crate) struct Outcome {
     /// Edge sets left unopened by a time or box limit.
     pub unexplored: usize,
     pub boxes: usize,
+    /// Arc nodes split.
+    pub nodes: usize,
     pub trace: Vec<TracePoint>,
     /// The boxes left in the queue, and the largest bound of the boxes too small to split,
     /// per edge set: with the incumbents, each set's own upper bound.
@@ -161,6 +181,15 @@ impl Outcome {
         let mut below = floor(&bounds, rest);
         for node in self.left.iter() {
             if node.ub <= below {
+                continue;
+            }
+            if node.arcs {
+                // An arc node may hold any group's edge sets: it bounds every one of them.
+                for b in bounds.iter_mut() {
+                    *b = b.max(node.ub);
+                }
+                rest = rest.max(node.ub);
+                below = floor(&bounds, rest);
                 continue;
             }
             add(&mut bounds, &mut rest, node.set, node.ub);
@@ -217,6 +246,8 @@ pub(crate) fn run<S: BoxSearch>(
     let dims = search.dims();
     let mut opened = 0usize;
     let mut boxes = 0usize;
+    let mut nodes = 0usize;
+    let mut children: Vec<Node> = Vec::new();
     let mut closed_ub = 0.0_f64;
     let mut timed_out = false;
     let mut box_limit = false;
@@ -256,7 +287,7 @@ pub(crate) fn run<S: BoxSearch>(
                 upper: now,
             });
         }
-        if boxes >= MAX_BOXES {
+        if boxes >= MAX_BOXES || heap.len() >= MAX_QUEUE {
             upper_bound = now;
             heap.push(node);
             box_limit = true;
@@ -265,7 +296,7 @@ pub(crate) fn run<S: BoxSearch>(
         if pops.is_multiple_of(32) {
             cancel::check(stop)?;
             progress.record(Snapshot {
-                boxes: boxes as u64,
+                boxes: (boxes + nodes) as u64,
                 lower: best,
                 upper: now,
                 seconds: start.elapsed().as_secs_f64(),
@@ -282,6 +313,16 @@ pub(crate) fn run<S: BoxSearch>(
         // Searching on for `certify_top`: a box of a listed edge set within the tolerance
         // of that set's Q needs no halving (it cannot unsettle the set's label, and once the
         // set leaves the list it is below every listed Q): kept as a closed bound.
+        if node.arcs {
+            nodes += 1;
+            children.clear();
+            let (o, b) = search.expand(&node, &mut children)?;
+            opened += o;
+            boxes += b;
+            let threshold = search.threshold();
+            heap.extend(children.drain(..).filter(|c| c.ub > threshold));
+            continue;
+        }
         if first_certified
             && search
                 .incumbents()
@@ -343,19 +384,24 @@ pub(crate) fn run<S: BoxSearch>(
                     fresh: false,
                     depth: node.depth.saturating_add(1),
                     lower: search.last_quality() as f32,
+                    arcs: false,
                 });
             }
         }
         search.halves_of(None, 0.0);
     }
     let unexplored = if timed_out || box_limit {
-        heap.iter().filter(|x| x.fresh).count()
+        let held = heap
+            .iter()
+            .filter(|x| x.fresh)
+            .fold(0u64, |s, x| s.saturating_add(search.held(x)));
+        usize::try_from(held).unwrap_or(usize::MAX)
     } else {
         0
     };
     let upper_bound = upper_bound.max(search.best());
     progress.record(Snapshot {
-        boxes: boxes as u64,
+        boxes: (boxes + nodes) as u64,
         lower: search.best(),
         upper: upper_bound,
         seconds: start.elapsed().as_secs_f64(),
@@ -374,6 +420,7 @@ pub(crate) fn run<S: BoxSearch>(
         opened,
         unexplored,
         boxes,
+        nodes,
         trace: points,
         left: heap,
         closed,
@@ -390,6 +437,8 @@ pub(crate) struct Incumbents {
     pub best_at: Option<(u32, [f64; 4])>,
     /// The group of each set (None: each set its own group).
     group: Option<Vec<u32>>,
+    /// The group of each key, for sets added one by one ([`Incumbents::push_set`]).
+    group_ids: HashMap<[usize; 4], u32>,
     /// How many groups must be certified.
     top: usize,
     /// The best Q of the `top` best groups, best first, with their groups.
@@ -403,9 +452,28 @@ impl Incumbents {
             best: 0.0,
             best_at: None,
             group: None,
+            group_ids: HashMap::new(),
             top: 1,
             leaders: Vec::new(),
         }
+    }
+
+    /// Add an edge set (the next index), in the group of the sets of the same `key` when the
+    /// sets are grouped ([`Incumbents::grouped`]).
+    pub fn push_set(&mut self, key: [usize; 4]) {
+        self.per_set.push(None);
+        if let Some(g) = &mut self.group {
+            let next = self.group_ids.len() as u32;
+            g.push(*self.group_ids.entry(key).or_insert(next));
+        }
+    }
+
+    /// Group the sets added by [`Incumbents::push_set`] by their keys (`grouped`), and
+    /// certify the `top` best groups.
+    pub fn grouped(mut self, grouped: bool, top: usize) -> Self {
+        self.group = grouped.then(Vec::new);
+        self.top = top.max(1);
+        self
     }
 
     /// Certify the `top` best groups (`group[set]`, None: each set its own) before stopping.

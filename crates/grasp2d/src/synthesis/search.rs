@@ -4,13 +4,15 @@
 
 use crate::error::{Error, Result};
 use crate::geometry::polygon::{Edge, Polygon};
-use crate::synthesis::edge_sets::{edge_sets, EdgeSets};
-use crate::synthesis::friction::{self, Friction, FrictionEdge};
+use crate::synthesis::arcs::{multichoose, ArcTree};
+use crate::synthesis::edge_sets::{edge_sets, friction_sets, EdgeSets};
+use crate::synthesis::friction::{Friction, FrictionEdge};
 use crate::synthesis::frictionless::Frictionless;
+use crate::synthesis::hierarchy::{Leaves, Tiered};
 use crate::synthesis::pieces;
 use crate::synthesis::problem::{Grasp, Rules, Stats, Synthesis};
 use crate::synthesis::progress::Progress;
-use crate::synthesis::queue::{run, Incumbents, Node, Outcome};
+use crate::synthesis::queue::{run, Incumbents, Outcome};
 use std::collections::{BinaryHeap, HashMap};
 use std::sync::atomic::AtomicBool;
 // web_time: std::time on native targets; in the browser (wasm32, where std::time::Instant
@@ -19,8 +21,9 @@ use web_time::Instant;
 
 pub use crate::synthesis::queue::MAX_BOXES;
 
-/// Most edges [`synthesize`] accepts: it keeps every multiset of four edges (C(n + 3, 4), about
-/// 4.4 million for 100 edges) in memory.
+/// Most edges (or `reachable_only` pieces) [`synthesize_by_multisets`] accepts: it keeps
+/// every multiset of four edges (C(n + 3, 4), about 4.4 million for 100 edges) in memory.
+/// [`synthesize`] has no such limit.
 pub const MAX_EDGES: usize = 100;
 
 /// The contact-torque interval of an edge with the margin applied.
@@ -29,31 +32,13 @@ fn room(e: &Edge, margin: f64) -> [f64; 2] {
     [lo + margin, hi - margin]
 }
 
-/// Every non-decreasing `k`-tuple of `0..n`, padded to four with its last entry.
-fn multisets(n: usize, k: usize, mut each: impl FnMut([u32; 4]) -> Result<()>) -> Result<()> {
-    let mut s = [0u32; 4];
-    fn rec(
-        n: usize,
-        k: usize,
-        i: usize,
-        from: u32,
-        s: &mut [u32; 4],
-        each: &mut dyn FnMut([u32; 4]) -> Result<()>,
-    ) -> Result<()> {
-        if i == k {
-            let mut t = *s;
-            for j in k..4 {
-                t[j] = t[k - 1];
-            }
-            return each(t);
-        }
-        for e in from..n as u32 {
-            s[i] = e;
-            rec(n, k, i + 1, e, s, each)?;
-        }
-        Ok(())
-    }
-    rec(n, k, 0, 0, &mut s, &mut each)
+/// How the edge sets reach the queue.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Front {
+    /// The hierarchy of arcs ([`crate::synthesis::hierarchy`]).
+    Arcs,
+    /// Every multiset listed up front (the search before the hierarchy).
+    Multisets,
 }
 
 /// An answer with no grasp: quality and bound 0, and the reason.
@@ -87,14 +72,14 @@ fn empty(start: Instant, edge_sets: usize, reason: String) -> Synthesis {
 /// two or three frictionless fingers, which never reach force closure in the plane.
 ///
 /// # Errors
-/// [`Error::InvalidInput`] naming the field for invalid rules or a polygon of more than
-/// [`MAX_EDGES`] edges; [`Error::Solver`] if an inner solve fails on valid input.
+/// [`Error::InvalidInput`] naming the field for invalid rules; [`Error::Solver`] if an
+/// inner solve fails on valid input.
 pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
     synthesize_cancellable(polygon, rules, &crate::cancel::NEVER)
 }
 
-/// [`synthesize`], stopping with [`Error::Interrupted`] once `cancel` is set (polled while
-/// the edge sets are listed and every 32 boxes of the search; [`crate::cancel`]).
+/// [`synthesize`], stopping with [`Error::Interrupted`] once `cancel` is set (polled every
+/// 32 nodes of the search, arc nodes and boxes alike; [`crate::cancel`]).
 ///
 /// # Errors
 /// As [`synthesize`], and [`Error::Interrupted`].
@@ -119,14 +104,41 @@ pub fn synthesize_observed(
     cancel: &AtomicBool,
     progress: &Progress,
 ) -> Result<Synthesis> {
+    search(polygon, rules, cancel, progress, Front::Arcs)
+}
+
+/// [`synthesize`] by the search before the hierarchy of arcs: every multiset of edges
+/// listed up front, each capped by its Q_f (at most [`MAX_EDGES`] edges). Kept as the
+/// tests' cross-check of the hierarchy (the same per-edge-set search below it).
+///
+/// # Errors
+/// As [`synthesize`], and [`Error::InvalidInput`] for more than [`MAX_EDGES`] edges.
+#[doc(hidden)]
+pub fn synthesize_by_multisets(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
+    search(
+        polygon,
+        rules,
+        &crate::cancel::NEVER,
+        &crate::synthesis::progress::IGNORED,
+        Front::Multisets,
+    )
+}
+
+fn search(
+    polygon: &Polygon,
+    rules: &Rules,
+    cancel: &AtomicBool,
+    progress: &Progress,
+    front: Front,
+) -> Result<Synthesis> {
     progress.reset();
     rules.validate()?;
     let start = Instant::now();
-    if polygon.len() > MAX_EDGES {
+    if front == Front::Multisets && polygon.len() > MAX_EDGES {
         return Err(Error::invalid(
             "polygon",
             format!(
-                "has {} edges; synthesis searches every multiset of fingers' edges and accepts at most {MAX_EDGES}",
+                "has {} edges; the multiset search accepts at most {MAX_EDGES}",
                 polygon.len()
             ),
         ));
@@ -158,43 +170,59 @@ pub fn synthesize_observed(
             ),
         ));
     }
-    if n > MAX_EDGES {
+    if front == Front::Multisets && n > MAX_EDGES {
         return Err(Error::invalid(
             "reachable_only",
             format!(
-                "the reachable parts of the edges are {n} pieces; synthesis searches every multiset of them and accepts at most {MAX_EDGES}"
+                "the reachable parts of the edges are {n} pieces; the multiset search accepts at most {MAX_EDGES}"
             ),
         ));
     }
+    let all_sets = usize::try_from(multichoose(n as u64, k as u64)).unwrap_or(usize::MAX);
     let scale = 1.0
         + edges.iter().fold(0.0_f64, |m, e| {
             m.max(e.tau_start.abs()).max(e.tau_end.abs())
         });
     let rooms: Vec<[f64; 2]> = edges.iter().map(|e| room(e, rules.margin)).collect();
+    let grouped = rules.reachable_only && rules.top > 1;
     if rules.mu == 0.0 {
         let dirs: Vec<[f64; 2]> = edges
             .iter()
             .map(|e| [e.alpha.cos(), e.alpha.sin()])
             .collect();
         let alphas: Vec<f64> = edges.iter().map(|e| e.alpha).collect();
-        let EdgeSets {
-            sets,
-            heap,
-            unbalanced,
-        } = edge_sets(&alphas, &dirs, &rooms, cancel)?;
-        let spanning = heap.len() + unbalanced;
         let mut search = Frictionless {
-            found: Incumbents::new(sets.len()).ranked(groups(&edges, &sets, rules), rules.top),
+            found: Incumbents::new(0).grouped(grouped, rules.top),
             dirs,
             edges: edges.clone(),
-            sets,
+            sets: Vec::new(),
             lambda: rules.lambda,
             margin: rules.margin,
             skip_dominated: rules.top == 1,
             last: 0.0,
             same_solve: None,
         };
-        let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
+        let (search, outcome, spanning, unbalanced) = match front {
+            Front::Multisets => {
+                let EdgeSets {
+                    sets,
+                    heap,
+                    unbalanced,
+                } = edge_sets(&alphas, &search.dirs, &rooms, cancel)?;
+                let spanning = heap.len() + unbalanced;
+                search.found =
+                    Incumbents::new(sets.len()).ranked(groups(&edges, &sets, rules), rules.top);
+                search.sets = sets;
+                let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
+                (search, outcome, spanning, unbalanced)
+            }
+            Front::Arcs => {
+                let angles: Vec<Vec<f64>> = alphas.iter().map(|&a| vec![a]).collect();
+                let tree = ArcTree::new(&angles, &rooms, rules.lambda);
+                let (t, outcome) = by_arcs(search, tree, rules, start, scale, cancel, progress)?;
+                (t.inner, outcome, t.spanning, t.unbalanced)
+            }
+        };
         let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
         let key = |set: u32| {
             let s = search.sets[set as usize];
@@ -204,7 +232,7 @@ pub fn synthesize_observed(
             rules,
             start,
             &search.found,
-            (spanning, search.sets.len()),
+            (spanning, all_sets),
             outcome,
             grasp,
             key,
@@ -212,63 +240,51 @@ pub fn synthesize_observed(
         a.stats.unbalanced = unbalanced;
         Ok(a)
     } else {
-        // Every multiset of the fingers' edges, C(n + k − 1, k) of them (at most 4.4 million):
-        // room for all at once, not a run of doubling copies.
-        let count = (0..k).fold(1usize, |c, i| c * (n + i) / (i + 1));
-        let mut sets = Vec::with_capacity(count);
-        // The roots, heapified once when the search starts (O(n), not n pushes).
-        let mut heap = Vec::with_capacity(count);
-        let root = |s: [u32; 4], cap: f64, set: usize| -> Result<Node> {
-            let set = u32::try_from(set)
-                .map_err(|_| Error::invalid("polygon", "too many edges to search"))?;
-            Ok(Node {
-                ub: cap,
-                set,
-                lo: s.map(|i| rooms[i as usize][0]),
-                hi: s.map(|i| rooms[i as usize][1]),
-                fresh: true,
-                depth: 0,
-                lower: 0.0,
-            })
-        };
         let center = polygon.center_of_mass();
         let fedges = edges
             .iter()
             .map(|e| FrictionEdge::new(*e, center, rules.mu, room(e, rules.margin)))
             .collect::<Result<Vec<_>>>()?;
-        let mut unbalanced = 0usize;
-        multisets(n, k, |s| {
-            if sets.len() % 4096 == 0 {
-                crate::cancel::check(cancel)?;
+        let (search, outcome, spanning, unbalanced) = match front {
+            Front::Multisets => {
+                let EdgeSets {
+                    sets,
+                    heap,
+                    unbalanced,
+                } = friction_sets(&fedges, k, cancel)?;
+                let spanning = heap.len() + unbalanced;
+                let grouped = groups(&edges, &sets, rules);
+                let mut search = Friction::new(fedges, sets, k, rules.lambda);
+                search.skip_dominated = rules.top == 1;
+                search.found = std::mem::replace(&mut search.found, Incumbents::new(0))
+                    .ranked(grouped, rules.top);
+                let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
+                (search, outcome, spanning, unbalanced)
             }
-            let qf = friction::q_f_cap(&fedges, &s[..k]);
-            if qf > 0.0 {
-                let node = root(s, qf, sets.len())?;
-                if friction::unbalanced(&fedges, &s[..k], &node.lo, &node.hi) {
-                    unbalanced += 1;
-                } else {
-                    heap.push(node);
-                }
+            Front::Arcs => {
+                let angles: Vec<Vec<f64>> = fedges
+                    .iter()
+                    .map(|f| f.prims.iter().map(|p| p.theta).collect())
+                    .collect();
+                let taus: Vec<[f64; 2]> = fedges
+                    .iter()
+                    .map(|f| {
+                        f.prims
+                            .iter()
+                            .fold([f64::INFINITY, f64::NEG_INFINITY], |m, p| {
+                                let (a, b) = (p.torque(f.room[0]), p.torque(f.room[1]));
+                                [m[0].min(a).min(b), m[1].max(a).max(b)]
+                            })
+                    })
+                    .collect();
+                let tree = ArcTree::new(&angles, &taus, rules.lambda);
+                let mut search = Friction::new(fedges, Vec::new(), k, rules.lambda);
+                search.skip_dominated = rules.top == 1;
+                search.found = Incumbents::new(0).grouped(grouped, rules.top);
+                let (t, outcome) = by_arcs(search, tree, rules, start, scale, cancel, progress)?;
+                (t.inner, outcome, t.spanning, t.unbalanced)
             }
-            sets.push(s);
-            Ok(())
-        })?;
-        let spanning = heap.len() + unbalanced;
-        let n_sets = sets.len();
-        let grouped = groups(&edges, &sets, rules);
-        let mut search = Friction::new(fedges, sets, k, rules.lambda);
-        search.skip_dominated = rules.top == 1;
-        search.found =
-            std::mem::replace(&mut search.found, Incumbents::new(0)).ranked(grouped, rules.top);
-        let outcome = run(
-            &mut search,
-            BinaryHeap::from(heap),
-            rules,
-            start,
-            scale,
-            cancel,
-            progress,
-        )?;
+        };
         let grasp = |set, tau| {
             search
                 .grasp(set, tau)
@@ -288,7 +304,7 @@ pub fn synthesize_observed(
             rules,
             start,
             &search.found,
-            (spanning, n_sets),
+            (spanning, all_sets),
             outcome,
             grasp,
             key,
@@ -296,6 +312,25 @@ pub fn synthesize_observed(
         a.stats.unbalanced = unbalanced;
         Ok(a)
     }
+}
+
+/// The queue from the hierarchy's root node over `tree`.
+fn by_arcs<S: Leaves>(
+    inner: S,
+    tree: ArcTree,
+    rules: &Rules,
+    start: Instant,
+    scale: f64,
+    cancel: &AtomicBool,
+    progress: &Progress,
+) -> Result<(Tiered<S>, Outcome)> {
+    let (mut t, root) = Tiered::new(inner, tree);
+    let mut heap = BinaryHeap::new();
+    if root.ub > 0.0 {
+        heap.push(root);
+    }
+    let outcome = run(&mut t, heap, rules, start, scale, cancel, progress)?;
+    Ok((t, outcome))
 }
 
 /// The group of each searched set: the polygon's edge set it lies on, when pieces of one
@@ -339,7 +374,10 @@ fn answer(
         boxes: outcome.boxes,
         ..Stats::default()
     };
-    stats.pruned_by_bound = edge_sets - stats.solved - stats.unexplored;
+    stats.nodes = outcome.nodes;
+    stats.pruned_by_bound = edge_sets
+        .saturating_sub(stats.solved)
+        .saturating_sub(stats.unexplored);
     let mut ranked: Vec<(f64, u32, [f64; 4])> = found
         .per_set
         .iter()

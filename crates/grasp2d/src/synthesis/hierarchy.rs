@@ -1,0 +1,271 @@
+//! The hierarchical front stage (docs/synthesis.md, "The search over arcs"): instead of
+//! listing every multiset of edges, the best-first queue starts from one node, every finger
+//! on the whole boundary, and splits nodes — multisets of arcs of [`crate::synthesis::arcs`]
+//! — until their arcs are single edges. A node is bounded over every grasp with one contact
+//! per arc ([`ArcTree::bound`]), so most of a long outline is dropped as whole arcs; a node
+//! of single edges is an edge set, handed to the per-edge-set search unchanged (its Q_f, the
+//! torque balance, then the boxes), in the same queue.
+//!
+//! Fingers are interchangeable: a node keeps its arcs in order, and splitting an arc held by
+//! m fingers into halves L, R gives the m + 1 children L^j R^(m−j), so every edge multiset
+//! lies under exactly one node. Each node kept also opens its representative edge set (the
+//! middle edge of each arc) at once: good incumbents early.
+
+use crate::error::Result;
+use crate::geometry::wrench::Wrench;
+use crate::synthesis::arcs::ArcTree;
+use crate::synthesis::queue::{BoxSearch, Incumbents, Node};
+use std::collections::HashSet;
+
+/// What a search does with an edge set the hierarchy reaches.
+pub(crate) enum Leaf {
+    /// Its force directions do not positively span the plane (Q_f = 0).
+    NoSpan,
+    /// The torque balance rules force closure out over its whole box.
+    Unbalanced,
+    /// Added (the next set index): its unopened root box, keyed by Q_f.
+    Root(Node),
+}
+
+/// A per-edge-set search the hierarchy feeds.
+pub(crate) trait Leaves: BoxSearch {
+    /// Fingers (arcs per node).
+    fn fingers(&self) -> usize;
+    /// λ.
+    fn lambda(&self) -> f64;
+    /// Add the edge multiset `edges` (searched-edge indices, non-decreasing, padded with
+    /// the last) as the next set, when it has a root.
+    fn add_set(&mut self, edges: [u32; 4]) -> Result<Leaf>;
+    /// Unit directions that bound the whole box of `edges` well (any unit vectors give a
+    /// valid bound).
+    fn set_normals(&self, edges: [u32; 4], out: &mut Vec<Wrench>) -> Result<()>;
+    /// The facet normals of the hull at the incumbent grasp (nothing when none).
+    fn best_normals(&self, out: &mut Vec<Wrench>) -> Result<()>;
+}
+
+/// The hierarchy over a per-edge-set search `S`.
+pub(crate) struct Tiered<S> {
+    pub inner: S,
+    pub tree: ArcTree,
+    /// The arcs of each arc node in the queue (slots reused).
+    table: Vec<[u32; 4]>,
+    free: Vec<u32>,
+    /// Representative edge sets opened ahead of the hierarchy (skipped when it reaches them).
+    seen: HashSet<[u32; 4]>,
+    /// The incumbent's normals, and the Q they are of.
+    best_normals: Vec<Wrench>,
+    best_for: f64,
+    scratch: Vec<Wrench>,
+    /// Edge sets reached that the torque balance ruled out.
+    pub unbalanced: usize,
+    /// Edge sets (or arc nodes) dropped whose directions do span the plane: the answer's
+    /// "no spanning set" reason needs none.
+    pub spanning: usize,
+}
+
+impl<S: Leaves> Tiered<S> {
+    /// The hierarchy over `tree` for `inner` (which holds no sets yet), and its root node.
+    pub fn new(inner: S, tree: ArcTree) -> (Self, Node) {
+        let root = tree.root;
+        let mut t = Tiered {
+            inner,
+            tree,
+            table: Vec::new(),
+            free: Vec::new(),
+            seen: HashSet::new(),
+            best_normals: Vec::new(),
+            best_for: 0.0,
+            scratch: Vec::new(),
+            unbalanced: 0,
+            spanning: 0,
+        };
+        let arcs = [root; 4];
+        let k = t.inner.fingers();
+        let ub = t.tree.bound(&arcs[..k], t.inner.lambda(), &[]);
+        if ub <= 0.0 && t.tree.largest_gap(&arcs[..k]) < std::f64::consts::PI {
+            t.spanning += 1;
+        }
+        let node = t.arc_node(arcs, ub, 0);
+        (t, node)
+    }
+
+    fn arc_node(&mut self, arcs: [u32; 4], ub: f64, depth: u16) -> Node {
+        let slot = match self.free.pop() {
+            Some(s) => {
+                self.table[s as usize] = arcs;
+                s
+            }
+            None => {
+                self.table.push(arcs);
+                (self.table.len() - 1) as u32
+            }
+        };
+        Node {
+            ub,
+            set: slot,
+            lo: [0.0; 4],
+            hi: [0.0; 4],
+            fresh: true,
+            depth,
+            lower: 0.0,
+            arcs: true,
+        }
+    }
+
+    /// An edge set reached by the hierarchy (or opened as a representative): its root,
+    /// capped by `cap`.
+    fn leaf(&mut self, edges: [u32; 4], cap: f64) -> Result<Option<Node>> {
+        Ok(match self.inner.add_set(edges)? {
+            Leaf::NoSpan => None,
+            Leaf::Unbalanced => {
+                self.unbalanced += 1;
+                self.spanning += 1;
+                None
+            }
+            Leaf::Root(mut n) => {
+                self.spanning += 1;
+                n.ub = n.ub.min(cap);
+                Some(n)
+            }
+        })
+    }
+}
+
+/// `arcs[..k]` sorted by first edge (equal arcs adjacent), the rest padded with the last.
+fn normalised(mut arcs: [u32; 4], k: usize, tree: &ArcTree) -> [u32; 4] {
+    arcs[..k].sort_by_key(|&a| (tree.arcs[a as usize].lo, tree.arcs[a as usize].hi));
+    for j in k..4 {
+        arcs[j] = arcs[k - 1];
+    }
+    arcs
+}
+
+impl<S: Leaves> BoxSearch for Tiered<S> {
+    fn dims(&self) -> usize {
+        self.inner.dims()
+    }
+    fn edge_set(&self, set: u32) -> [u32; 4] {
+        self.inner.edge_set(set)
+    }
+    fn evaluate(&mut self, set: u32, lo: [f64; 4], hi: [f64; 4], cap: f64) -> Result<f64> {
+        self.inner.evaluate(set, lo, hi, cap)
+    }
+    fn last_quality(&self) -> f64 {
+        self.inner.last_quality()
+    }
+    fn halves_of(&mut self, dim: Option<usize>, lower: f32) {
+        self.inner.halves_of(dim, lower);
+    }
+    fn best(&self) -> f64 {
+        self.inner.best()
+    }
+    fn threshold(&self) -> f64 {
+        self.inner.threshold()
+    }
+    fn incumbents(&self) -> &Incumbents {
+        self.inner.incumbents()
+    }
+
+    fn held(&self, node: &Node) -> u64 {
+        if node.arcs {
+            let k = self.inner.fingers();
+            self.tree.multisets(&self.table[node.set as usize][..k])
+        } else {
+            1
+        }
+    }
+
+    fn expand(&mut self, node: &Node, out: &mut Vec<Node>) -> Result<(usize, usize)> {
+        let k = self.inner.fingers();
+        let arcs = self.table[node.set as usize];
+        self.free.push(node.set);
+        let (mut opened, mut boxes) = (0, 0);
+        if self.inner.best() > self.best_for {
+            self.best_normals.clear();
+            let mut b = std::mem::take(&mut self.best_normals);
+            self.inner.best_normals(&mut b)?;
+            self.best_normals = b;
+            self.best_for = self.inner.best();
+        }
+        // Split the widest arc (ties: the first), every finger on it at once.
+        let widest = (0..k).fold(0, |w, i| {
+            if self.tree.arcs[arcs[i] as usize].len() > self.tree.arcs[arcs[w] as usize].len() {
+                i
+            } else {
+                w
+            }
+        });
+        let split = arcs[widest];
+        let Some([left, right]) = self.tree.arcs[split as usize].kids else {
+            // Every arc a single edge: never queued as an arc node (children are leaves).
+            return Ok((0, 0));
+        };
+        let m = arcs[..k].iter().filter(|&&a| a == split).count();
+        let others: Vec<u32> = arcs[..k].iter().copied().filter(|&a| a != split).collect();
+        let lambda = self.inner.lambda();
+        for j in 0..=m {
+            let mut child = [0u32; 4];
+            for (c, &a) in child.iter_mut().zip(
+                others
+                    .iter()
+                    .chain(std::iter::repeat_n(&left, j))
+                    .chain(std::iter::repeat_n(&right, m - j)),
+            ) {
+                *c = a;
+            }
+            let child = normalised(child, k, &self.tree);
+            let single = child[..k]
+                .iter()
+                .all(|&a| self.tree.arcs[a as usize].len() == 1);
+            if single {
+                let mut edges = child.map(|a| self.tree.edge(a));
+                edges[..k].sort_unstable();
+                for j in k..4 {
+                    edges[j] = edges[k - 1];
+                }
+                if self.seen.contains(&edges) {
+                    continue;
+                }
+                if let Some(root) = self.leaf(edges, node.ub)? {
+                    out.push(root);
+                }
+                continue;
+            }
+            // The representative edge set's box normals and the incumbent's.
+            let mut rep = child.map(|a| self.tree.middle(a));
+            rep[..k].sort_unstable();
+            for j in k..4 {
+                rep[j] = rep[k - 1];
+            }
+            let mut normals = std::mem::take(&mut self.scratch);
+            normals.clear();
+            self.inner.set_normals(rep, &mut normals)?;
+            normals.extend_from_slice(&self.best_normals);
+            let own = self.tree.bound(&child[..k], lambda, &normals);
+            self.scratch = normals;
+            let ub = own.min(node.ub);
+            if ub <= self.inner.threshold() {
+                if self.tree.largest_gap(&child[..k]) < std::f64::consts::PI {
+                    self.spanning += 1;
+                }
+                continue;
+            }
+            out.push(self.arc_node(child, ub, node.depth.saturating_add(1)));
+            // Open the representative now: an incumbent from the node's middle.
+            if self.seen.insert(rep) {
+                if let Some(root) = self.leaf(rep, ub)? {
+                    opened += 1;
+                    boxes += 1;
+                    let b = self.inner.evaluate(root.set, root.lo, root.hi, root.ub)?;
+                    out.push(Node {
+                        ub: b,
+                        fresh: false,
+                        lower: self.inner.last_quality() as f32,
+                        ..root
+                    });
+                }
+            }
+        }
+        Ok((opened, boxes))
+    }
+}
