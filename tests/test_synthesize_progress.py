@@ -50,7 +50,7 @@ def test_readings_are_monotone_and_bracket_the_answer():
         assert p.upper >= a.quality - 1e-12
         assert 0 <= p.lower <= p.upper
         assert p.gap == pytest.approx((p.upper - p.lower) / p.upper)
-        assert 0 < p.boxes <= a.stats["boxes"]
+        assert 0 < p.boxes <= a.stats["boxes"] + a.stats["nodes"]
     for before, after in itertools.pairwise(seen):
         assert after.lower >= before.lower
         assert after.upper <= before.upper

@@ -161,6 +161,7 @@ pub fn solve_document_observed(
             "solved": s.solved,
             "unexplored": s.unexplored,
             "boxes": s.boxes,
+            "nodes": s.nodes,
             "unbalanced": s.unbalanced,
             "seconds": out(s.seconds),
         },

@@ -294,7 +294,8 @@ fn progress_read_from_another_thread_is_monotone_and_ends_at_the_answer() {
         (last.lower, last.upper),
         (answer.quality, answer.upper_bound)
     );
-    assert_eq!(last.boxes as usize, answer.stats.boxes);
+    // Boxes and arc nodes: the bar moves while the hierarchy splits arcs too.
+    assert_eq!(last.boxes as usize, answer.stats.boxes + answer.stats.nodes);
     // A search-free answer (three frictionless fingers) writes nothing.
     let none = Rules {
         fingers: 3,

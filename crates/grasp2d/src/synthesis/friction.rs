@@ -490,6 +490,37 @@ impl crate::synthesis::hierarchy::Leaves for Friction {
         Ok(())
     }
 
+    fn try_corners(&mut self, set: u32) -> Result<()> {
+        let k = self.fingers;
+        let s = self.sets[set as usize];
+        let rooms: [[f64; 2]; 4] = s.map(|e| self.edges[e as usize].room);
+        let mut w = Vec::with_capacity(8);
+        let mut best: Option<([f64; 4], f64)> = None;
+        for mask in 0..(1u32 << k) {
+            let tau: [f64; 4] = std::array::from_fn(|i| {
+                if i < k {
+                    rooms[i][((mask >> i) & 1) as usize]
+                } else {
+                    0.0
+                }
+            });
+            self.fill_wrenches(set, &tau, &mut w);
+            let q = quality(&w)?;
+            if q > 0.0 && best.is_none_or(|b| q > b.1) {
+                best = Some((tau, q));
+            }
+        }
+        if let Some((tau, q)) = best {
+            let (tau, q) = if q > self.found.best {
+                self.ascend(set, tau, q, &mut w)?
+            } else {
+                (tau, q)
+            };
+            self.found.record(set, tau, q);
+        }
+        Ok(())
+    }
+
     fn best_normals(&self, out: &mut Vec<Wrench>) -> Result<()> {
         if let Some((set, tau)) = self.found.best_at {
             let mut w = Vec::with_capacity(8);

@@ -17,6 +17,9 @@ use crate::synthesis::queue::{BoxSearch, Incumbents, Node};
 /// grasp still be recorded: the solve's Q and [`tetrahedron_quality`] round differently.
 const RECHECK: f64 = 1e-6;
 
+/// Most fourth-finger solves one [`Frictionless::ascend`] makes.
+const ASCENT_STEPS: usize = 200;
+
 /// The usable edges, the edge sets and the incumbents of a frictionless search.
 pub(crate) struct Frictionless {
     pub edges: Vec<Edge>,
@@ -36,6 +39,8 @@ pub(crate) struct Frictionless {
     /// torques' centre is the halved box's, so the fourth-finger solve would find its grasp
     /// (already recorded) again; its Q.
     pub same_solve: Option<f64>,
+    /// Climb each new incumbent to a local optimum ([`Frictionless::ascend`]).
+    pub climb: bool,
 }
 
 impl Frictionless {
@@ -157,6 +162,13 @@ impl BoxSearch for Frictionless {
             if solution.quality >= set_best * (1.0 - RECHECK) {
                 let q = tetrahedron_quality(&self.wrenches(set, &tau));
                 self.last = q;
+                // A new incumbent is climbed first (hierarchy only: the multiset search's
+                // answers stay as they were).
+                let (tau, q) = if self.climb && q > self.found.best {
+                    self.ascend(set, tau, q)?
+                } else {
+                    (tau, q)
+                };
                 self.found.record(set, tau, q);
             }
         }
@@ -215,6 +227,10 @@ impl crate::synthesis::hierarchy::Leaves for Frictionless {
         Ok(())
     }
 
+    fn try_corners(&mut self, set: u32) -> Result<()> {
+        Frictionless::try_corners(self, set)
+    }
+
     fn best_normals(&self, out: &mut Vec<Wrench>) -> Result<()> {
         if let Some((set, tau)) = self.found.best_at {
             face_normals(&self.wrenches(set, &tau), out);
@@ -224,6 +240,89 @@ impl crate::synthesis::hierarchy::Leaves for Frictionless {
 }
 
 impl Frictionless {
+    /// The grasp of `set` with the first three torques `t3` and the fourth placed by the
+    /// fourth-finger solve, and its Q (`tetrahedron_quality`); None when it has none.
+    fn solved(&self, set: u32, t3: [f64; 3]) -> Result<Option<([f64; 4], f64)>> {
+        let s = self.sets[set as usize];
+        let e4 = &self.edges[s[3] as usize];
+        let problem = Problem {
+            fingers: std::array::from_fn(|i| Finger {
+                alpha: self.edges[s[i] as usize].alpha,
+                tau: t3[i],
+            }),
+            alpha4: e4.alpha,
+            tau_range: e4.tau_range(),
+            lambda: self.lambda,
+            margin: self.margin,
+        };
+        let solution = solve_brief(&problem)?;
+        Ok(solution.tau_opt.map(|t4| {
+            let tau = [t3[0], t3[1], t3[2], t4];
+            (tau, tetrahedron_quality(&self.wrenches(set, &tau)))
+        }))
+    }
+
+    /// The corners of the first three torques' box of `set` (the fourth solved), recorded;
+    /// the best climbed by [`Frictionless::ascend`] when it beats the incumbent. For shapes
+    /// whose box centres hold no force-closure grasp (a regular polygon's optimum puts the
+    /// fingers at the edges' ends).
+    pub fn try_corners(&mut self, set: u32) -> Result<()> {
+        let s = self.sets[set as usize];
+        let rooms = s.map(|e| self.room(e));
+        let mut best: Option<([f64; 4], f64)> = None;
+        for mask in 0..8u32 {
+            let t3: [f64; 3] = std::array::from_fn(|i| rooms[i][((mask >> i) & 1) as usize]);
+            if let Some((tau, q)) = self.solved(set, t3)? {
+                if q > 0.0 && best.is_none_or(|b| q > b.1) {
+                    best = Some((tau, q));
+                }
+            }
+        }
+        if let Some((tau, q)) = best {
+            let (tau, q) = if q > self.found.best {
+                self.ascend(set, tau, q)?
+            } else {
+                (tau, q)
+            };
+            self.found.record(set, tau, q);
+        }
+        Ok(())
+    }
+
+    /// A pattern search from the grasp `tau` of `set` (Q `q`): each of the first three
+    /// torques moved by ± a step within its room while Q (the fourth solved) rises, the step
+    /// halved when none does, from 1/16 of the widest room down to 10⁻⁹ of it, at most
+    /// [`ASCENT_STEPS`] solves. The grasp reached and its Q, at least `q`.
+    fn ascend(&self, set: u32, mut tau: [f64; 4], mut q: f64) -> Result<([f64; 4], f64)> {
+        let s = self.sets[set as usize];
+        let rooms = s.map(|e| self.room(e));
+        let widest = (0..3).fold(0.0_f64, |m, i| m.max(rooms[i][1] - rooms[i][0]));
+        let mut step = widest / 16.0;
+        let mut tried = 0;
+        while step > 1e-9 * widest && tried < ASCENT_STEPS {
+            let mut moved = false;
+            for i in 0..3 {
+                for dir in [1.0, -1.0] {
+                    let mut t3 = [tau[0], tau[1], tau[2]];
+                    t3[i] = (t3[i] + dir * step).clamp(rooms[i][0], rooms[i][1]);
+                    if t3[i] == tau[i] {
+                        continue;
+                    }
+                    tried += 1;
+                    if let Some((t, qt)) = self.solved(set, t3)? {
+                        if qt > q {
+                            (tau, q, moved) = (t, qt, true);
+                        }
+                    }
+                }
+            }
+            if !moved {
+                step *= 0.5;
+            }
+        }
+        Ok((tau, q))
+    }
+
     /// The contact-torque interval of searched edge `e`, the margin kept.
     fn room(&self, e: u32) -> [f64; 2] {
         let [lo, hi] = self.edges[e as usize].tau_range();

@@ -39,6 +39,9 @@ pub(crate) trait Leaves: BoxSearch {
     /// Unit directions that bound the whole box of `edges` well (any unit vectors give a
     /// valid bound).
     fn set_normals(&self, edges: [u32; 4], out: &mut Vec<Wrench>) -> Result<()>;
+    /// Try the corners of the box of added set `set` as grasps (recorded; a new incumbent
+    /// climbed to a local optimum).
+    fn try_corners(&mut self, set: u32) -> Result<()>;
     /// The facet normals of the hull at the incumbent grasp (nothing when none).
     fn best_normals(&self, out: &mut Vec<Wrench>) -> Result<()>;
 }
@@ -61,6 +64,8 @@ pub(crate) struct Tiered<S> {
     /// Edge sets (or arc nodes) dropped whose directions do span the plane: the answer's
     /// "no spanning set" reason needs none.
     pub spanning: usize,
+    /// Edge sets opened by [`Tiered::seed`].
+    pub seeded: usize,
 }
 
 impl<S: Leaves> Tiered<S> {
@@ -78,6 +83,7 @@ impl<S: Leaves> Tiered<S> {
             scratch: Vec::new(),
             unbalanced: 0,
             spanning: 0,
+            seeded: 0,
         };
         let arcs = [root; 4];
         let k = t.inner.fingers();
@@ -128,6 +134,68 @@ impl<S: Leaves> Tiered<S> {
                 Some(n)
             }
         })
+    }
+}
+
+/// Rotations of the evenly spread edge sets [`Tiered::seed`] opens.
+const SEEDS: usize = 16;
+
+impl<S: Leaves> Tiered<S> {
+    /// Open a few edge sets ahead of the hierarchy, for an incumbent from the start: for
+    /// [`SEEDS`] rotations θ₀, the edges whose inward normals (`directions`) are nearest
+    /// θ₀ + 2πj/k, their box's corners tried as grasps, then evaluated as roots (pushed on
+    /// `out`; the hierarchy skips them later).
+    pub fn seed(&mut self, directions: &[f64], out: &mut Vec<Node>) -> Result<()> {
+        let k = self.inner.fingers();
+        let mut sorted: Vec<(f64, u32)> = directions
+            .iter()
+            .enumerate()
+            .map(|(e, a)| (a.rem_euclid(std::f64::consts::TAU), e as u32))
+            .collect();
+        sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let nearest = |x: f64| -> u32 {
+            let x = x.rem_euclid(std::f64::consts::TAU);
+            let i = sorted.partition_point(|p| p.0 < x);
+            let n = sorted.len();
+            let (a, b) = (sorted[i % n], sorted[(i + n - 1) % n]);
+            let d = |p: (f64, u32)| {
+                let d = (p.0 - x).rem_euclid(std::f64::consts::TAU);
+                d.min(std::f64::consts::TAU - d)
+            };
+            if d(a) <= d(b) {
+                a.1
+            } else {
+                b.1
+            }
+        };
+        for r in 0..SEEDS {
+            let theta = std::f64::consts::TAU * r as f64 / (SEEDS * k) as f64
+                + directions.first().copied().unwrap_or(0.0);
+            let mut edges = [0u32; 4];
+            for (j, e) in edges.iter_mut().enumerate().take(k) {
+                *e = nearest(theta + std::f64::consts::TAU * j as f64 / k as f64);
+            }
+            edges[..k].sort_unstable();
+            for j in k..4 {
+                edges[j] = edges[k - 1];
+            }
+            if !self.seen.insert(edges) {
+                continue;
+            }
+            let Some(root) = self.leaf(edges, f64::INFINITY)? else {
+                continue;
+            };
+            self.inner.try_corners(root.set)?;
+            let b = self.inner.evaluate(root.set, root.lo, root.hi, root.ub)?;
+            self.seeded += 1;
+            out.push(Node {
+                ub: b,
+                fresh: false,
+                lower: self.inner.last_quality() as f32,
+                ..root
+            });
+        }
+        Ok(())
     }
 }
 

@@ -24,7 +24,8 @@ pub struct Progress {
 /// One reading of a [`Progress`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Snapshot {
-    /// Torque boxes evaluated so far.
+    /// Torque boxes evaluated so far, plus the arc nodes split ([`crate::synthesis::Stats`]'s
+    /// `boxes + nodes`).
     pub boxes: u64,
     /// The best Q found so far (0 while there is none).
     pub lower: f64,

@@ -12,7 +12,7 @@ use crate::synthesis::hierarchy::{Leaves, Tiered};
 use crate::synthesis::pieces;
 use crate::synthesis::problem::{Grasp, Rules, Stats, Synthesis};
 use crate::synthesis::progress::Progress;
-use crate::synthesis::queue::{run, Incumbents, Outcome};
+use crate::synthesis::queue::{run, BoxSearch, Incumbents, Outcome};
 use std::collections::{BinaryHeap, HashMap};
 use std::sync::atomic::AtomicBool;
 // web_time: std::time on native targets; in the browser (wasm32, where std::time::Instant
@@ -201,6 +201,7 @@ fn search(
             skip_dominated: rules.top == 1,
             last: 0.0,
             same_solve: None,
+            climb: front == Front::Arcs,
         };
         let (search, outcome, spanning, unbalanced) = match front {
             Front::Multisets => {
@@ -219,7 +220,8 @@ fn search(
             Front::Arcs => {
                 let angles: Vec<Vec<f64>> = alphas.iter().map(|&a| vec![a]).collect();
                 let tree = ArcTree::new(&angles, &rooms, rules.lambda);
-                let (t, outcome) = by_arcs(search, tree, rules, start, scale, cancel, progress)?;
+                let (t, outcome) =
+                    by_arcs(search, tree, &alphas, rules, start, scale, cancel, progress)?;
                 (t.inner, outcome, t.spanning, t.unbalanced)
             }
         };
@@ -278,10 +280,12 @@ fn search(
                     })
                     .collect();
                 let tree = ArcTree::new(&angles, &taus, rules.lambda);
+                let alphas: Vec<f64> = edges.iter().map(|e| e.alpha).collect();
                 let mut search = Friction::new(fedges, Vec::new(), k, rules.lambda);
                 search.skip_dominated = rules.top == 1;
                 search.found = Incumbents::new(0).grouped(grouped, rules.top);
-                let (t, outcome) = by_arcs(search, tree, rules, start, scale, cancel, progress)?;
+                let (t, outcome) =
+                    by_arcs(search, tree, &alphas, rules, start, scale, cancel, progress)?;
                 (t.inner, outcome, t.spanning, t.unbalanced)
             }
         };
@@ -318,6 +322,7 @@ fn search(
 fn by_arcs<S: Leaves>(
     inner: S,
     tree: ArcTree,
+    directions: &[f64],
     rules: &Rules,
     start: Instant,
     scale: f64,
@@ -325,11 +330,29 @@ fn by_arcs<S: Leaves>(
     progress: &Progress,
 ) -> Result<(Tiered<S>, Outcome)> {
     let (mut t, root) = Tiered::new(inner, tree);
-    let mut heap = BinaryHeap::new();
+    let mut heap = Vec::new();
     if root.ub > 0.0 {
         heap.push(root);
+        t.seed(directions, &mut heap)?;
     }
-    let outcome = run(&mut t, heap, rules, start, scale, cancel, progress)?;
+    let mut outcome = run(
+        &mut t,
+        BinaryHeap::from(heap),
+        rules,
+        start,
+        scale,
+        cancel,
+        progress,
+    )?;
+    outcome.opened += t.seeded;
+    outcome.boxes += t.seeded;
+    // The record's last reading counts the seeds too (boxes and arc nodes, as the queue's).
+    progress.record(crate::synthesis::progress::Snapshot {
+        boxes: (outcome.boxes + outcome.nodes) as u64,
+        lower: t.best(),
+        upper: outcome.upper_bound,
+        seconds: start.elapsed().as_secs_f64(),
+    });
     Ok((t, outcome))
 }
 
