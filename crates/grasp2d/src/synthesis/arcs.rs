@@ -19,36 +19,20 @@ use std::f64::consts::{PI, TAU};
 /// which the covers cannot see).
 const CONTIGUITY: f64 = 0.5;
 
-/// One arc: searched edges `lo..hi` and the cover of their wrenches.
+/// The cover of one family of wrenches of an arc (frictionless: the contacts' wrenches; with
+/// friction: the right, or the left, primitives): their force directions lie in
+/// `[start, start + width]` (radians, `start` in [0, 2π); `width` ≥ 2π: any direction) and
+/// their torques (physical units, before λ) in `tau`.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Arc {
-    /// First edge (index into the searched edges).
-    pub lo: u32,
-    /// One past the last edge.
-    pub hi: u32,
-    /// The force directions lie in `[start, start + width]` (radians, `start` in [0, 2π));
-    /// `width` ≥ 2π: any direction.
+pub(crate) struct Cover {
     pub start: f64,
     pub width: f64,
-    /// Every torque (physical units, before λ) of a contact wrench of the arc.
     pub tau: [f64; 2],
-    /// The two halves (None: a single edge).
-    pub kids: Option<[u32; 2]>,
 }
 
-impl Arc {
-    /// Edges in the arc.
-    pub fn len(&self) -> u32 {
-        self.hi - self.lo
-    }
-
-    /// The middle edge.
-    pub fn middle(&self) -> u32 {
-        self.lo + (self.hi - self.lo - 1) / 2
-    }
-
-    /// max over the arc's directions α of cos(φ − α): 1 inside the interval, else the cosine
-    /// of the angular distance to its nearer end (closed form).
+impl Cover {
+    /// max over the cover's directions α of cos(φ − α): 1 inside the interval, else the
+    /// cosine of the angular distance to its nearer end (closed form).
     pub fn max_cos(&self, phi: f64) -> f64 {
         if self.width >= TAU {
             return 1.0;
@@ -64,6 +48,37 @@ impl Arc {
         } else {
             off.cos()
         }
+    }
+}
+
+/// One arc: the searched edges `order[lo..hi]` of its tree and the covers of their wrenches.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Arc {
+    /// First place in the tree's order.
+    pub lo: u32,
+    /// One past the last.
+    pub hi: u32,
+    /// One cover per family (the first `families` are set).
+    pub covers: [Cover; 2],
+    pub families: usize,
+    /// The two halves (None: a single edge).
+    pub kids: Option<[u32; 2]>,
+}
+
+impl Arc {
+    /// Edges in the arc.
+    pub fn len(&self) -> u32 {
+        self.hi - self.lo
+    }
+
+    /// The middle place.
+    pub fn middle(&self) -> u32 {
+        self.lo + (self.hi - self.lo - 1) / 2
+    }
+
+    /// The covers set.
+    pub fn covers(&self) -> &[Cover] {
+        &self.covers[..self.families]
     }
 }
 
@@ -89,6 +104,28 @@ fn cover(a: &mut [f64]) -> (f64, f64) {
     (start, width.max(0.0))
 }
 
+/// The covers of the wrenches of `group`'s edges, family by family, and how many families.
+fn covers_of(group: &[u32], prims: &[Vec<(f64, [f64; 2])>]) -> ([Cover; 2], usize) {
+    let families = prims[group[0] as usize].len().min(2);
+    let mut out = [Cover {
+        start: 0.0,
+        width: 0.0,
+        tau: [0.0, 0.0],
+    }; 2];
+    for (j, c) in out.iter_mut().enumerate().take(families) {
+        let mut a: Vec<f64> = group.iter().map(|&e| prims[e as usize][j].0).collect();
+        let (start, width) = cover(&mut a);
+        let tau = group
+            .iter()
+            .fold([f64::INFINITY, f64::NEG_INFINITY], |m, &e| {
+                let t = prims[e as usize][j].1;
+                [m[0].min(t[0]), m[1].max(t[1])]
+            });
+        *c = Cover { start, width, tau };
+    }
+    (out, families)
+}
+
 /// The arc tree over the searched edges.
 #[derive(Debug, Clone)]
 pub(crate) struct ArcTree {
@@ -99,22 +136,23 @@ pub(crate) struct ArcTree {
 }
 
 impl ArcTree {
-    /// The tree over edges `0..n`: `angles[e]` the force directions of a contact on edge e
-    /// (one or two), `tau[e]` the interval of its wrenches' torques. A group is split in
-    /// two at the median of its directions (taken round the circle from its cover's start)
-    /// when its cover is wider, in radians, than λ times the spread of its torques, else at
-    /// the median of its torques: the halves' covers shrink fastest where the bounds lose
-    /// most. On a smooth outline the groups are its contiguous arcs; on a toothed or
-    /// pixel-traced one, edges of one direction are grouped across the teeth.
-    pub fn new(angles: &[Vec<f64>], tau: &[[f64; 2]], lambda: f64) -> Self {
-        let n = tau.len();
+    /// The tree over edges `0..n`: `prims[e]` the wrenches of a contact on edge e, per
+    /// family (one frictionless, two with friction): a force direction and the interval of
+    /// its torques. A group is split in two halves of the order along the boundary (the
+    /// searched edges' order), unless ordering it by direction (round the circle from its
+    /// cover's start) or by torque shrinks its larger half by [`CONTIGUITY`]: the size of a
+    /// group is its covers' largest width plus λ times torque span. On a smooth outline the
+    /// groups are its contiguous arcs; on a toothed or pixel-traced one, edges of one
+    /// direction are grouped across the teeth.
+    pub fn new(prims: &[Vec<(f64, [f64; 2])>], lambda: f64) -> Self {
+        let n = prims.len();
         let mut tree = ArcTree {
             arcs: Vec::with_capacity(2 * n),
             root: 0,
             order: (0..n as u32).collect(),
         };
         let mut order = std::mem::take(&mut tree.order);
-        tree.root = tree.build(&mut order, 0, angles, tau, lambda);
+        tree.root = tree.build(&mut order, 0, prims, lambda);
         tree.order = order;
         tree
     }
@@ -133,42 +171,28 @@ impl ArcTree {
         &mut self,
         group: &mut [u32],
         lo: u32,
-        angles: &[Vec<f64>],
-        tau: &[[f64; 2]],
+        prims: &[Vec<(f64, [f64; 2])>],
         lambda: f64,
     ) -> u32 {
         let hi = lo + group.len() as u32;
-        let mut a: Vec<f64> = group
-            .iter()
-            .flat_map(|&e| angles[e as usize].iter().copied())
-            .collect();
-        let (start, width) = cover(&mut a);
-        let t = group
-            .iter()
-            .fold([f64::INFINITY, f64::NEG_INFINITY], |m, &e| {
-                let t = tau[e as usize];
-                [m[0].min(t[0]), m[1].max(t[1])]
-            });
+        let (covers, families) = covers_of(group, prims);
         let kids = (group.len() > 1).then(|| {
-            let mid_tau = |e: u32| 0.5 * (tau[e as usize][0] + tau[e as usize][1]);
-            // Each edge's direction key: its first direction, measured from the cover's start.
-            let key = |e: u32| (angles[e as usize][0] - start).rem_euclid(TAU);
-            // The size of a group: its cover's width plus λ times its torque span (both
-            // move a support bound by up to that much).
+            let start = covers[0].start;
+            let mid_tau = |e: u32| {
+                let t = prims[e as usize][0].1;
+                0.5 * (t[0] + t[1])
+            };
+            // Each edge's direction key: its first direction, from the first cover's start.
+            let key = |e: u32| (prims[e as usize][0].0 - start).rem_euclid(TAU);
             let size = |g: &[u32]| {
-                let mut a: Vec<f64> = g
+                let (c, f) = covers_of(g, prims);
+                c[..f]
                     .iter()
-                    .flat_map(|&e| angles[e as usize].iter().copied())
-                    .collect();
-                let (_, w) = cover(&mut a);
-                let (l, h) = g.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |m, &e| {
-                    (m.0.min(tau[e as usize][0]), m.1.max(tau[e as usize][1]))
-                });
-                w + lambda * (h - l)
+                    .map(|c| c.width + lambda * (c.tau[1] - c.tau[0]))
+                    .fold(0.0, f64::max)
             };
             let m = group.len() / 2;
-            // Three orders tried (along the boundary, by direction, by torque): the one
-            // whose larger half is smallest.
+            // Three orders tried (along the boundary, by direction, by torque).
             let mut best: Option<(f64, Vec<u32>)> = None;
             for way in 0..3 {
                 let mut g = group.to_vec();
@@ -190,16 +214,15 @@ impl ArcTree {
             }
             let (left, right) = group.split_at_mut(m);
             [
-                self.build(left, lo, angles, tau, lambda),
-                self.build(right, lo + m as u32, angles, tau, lambda),
+                self.build(left, lo, prims, lambda),
+                self.build(right, lo + m as u32, prims, lambda),
             ]
         });
         self.arcs.push(Arc {
             lo,
             hi,
-            start,
-            width,
-            tau: t,
+            covers,
+            families,
             kids,
         });
         (self.arcs.len() - 1) as u32
@@ -220,10 +243,12 @@ impl ArcTree {
         let mut top = f64::NEG_INFINITY;
         let mut bottom = f64::INFINITY;
         for &i in arcs {
-            let t = self.arcs[i as usize].tau;
-            top = top.max(t[1]);
-            bottom = bottom.min(t[0]);
-            scale = scale.max(t[0].abs()).max(t[1].abs());
+            for c in self.arcs[i as usize].covers() {
+                let t = c.tau;
+                top = top.max(t[1]);
+                bottom = bottom.min(t[0]);
+                scale = scale.max(t[0].abs()).max(t[1].abs());
+            }
         }
         // u = ±(0, 0, 1): the largest torque either way.
         b = b.min((lambda * top).max(-lambda * bottom));
@@ -232,9 +257,10 @@ impl ArcTree {
             let phi = u[1].atan2(u[0]);
             let mut m = f64::NEG_INFINITY;
             for &i in arcs {
-                let a = &self.arcs[i as usize];
-                let z = if u[2] >= 0.0 { a.tau[1] } else { a.tau[0] };
-                m = m.max(r * a.max_cos(phi) + lambda * u[2] * z);
+                for c in self.arcs[i as usize].covers() {
+                    let z = if u[2] >= 0.0 { c.tau[1] } else { c.tau[0] };
+                    m = m.max(r * c.max_cos(phi) + lambda * u[2] * z);
+                }
             }
             b = b.min(m);
         }
@@ -247,12 +273,13 @@ impl ArcTree {
         let mut iv: [(f64, f64); 8] = [(0.0, 0.0); 8];
         let mut n = 0;
         for &i in arcs {
-            let a = &self.arcs[i as usize];
-            if a.width >= TAU {
-                return 0.0;
+            for c in self.arcs[i as usize].covers() {
+                if c.width >= TAU {
+                    return 0.0;
+                }
+                iv[n] = (c.start, c.width);
+                n += 1;
             }
-            iv[n] = (a.start, a.width);
-            n += 1;
         }
         let iv = &mut iv[..n];
         iv.sort_by(|x, y| x.0.total_cmp(&y.0));
@@ -318,39 +345,50 @@ mod tests {
     use super::*;
     use crate::test_rng::Rng;
 
-    /// Brute force: the largest gap of a fine sampling of the union (sampled every 1e-4 rad)
-    /// is at most the computed one plus the step, and the computed gap is really uncovered.
+    /// A tree over `n` random edges (one family: direction and torque interval).
+    fn random_tree(rng: &mut Rng, n: usize) -> (ArcTree, Vec<Vec<(f64, [f64; 2])>>) {
+        // Torques from 10⁻² to 1 of the forces: Q limited by the torques or by Q_f.
+        let scale = rng.log_range(0.01, 1.0);
+        let prims: Vec<Vec<(f64, [f64; 2])>> = (0..n)
+            .map(|_| {
+                let t = scale * rng.range(-1.0, 1.0);
+                vec![(rng.range(-7.0, 7.0), [t, t + scale * rng.range(0.0, 0.05)])]
+            })
+            .collect();
+        (ArcTree::new(&prims, 1.0), prims)
+    }
+
+    /// Every edge's direction and torque lie in the covers of every arc holding it, and the
+    /// largest gap of a union of covers is the sampled one (every 10⁻⁴ rad, twice round).
     #[test]
-    fn largest_gap_against_sampling() {
+    fn covers_hold_their_edges_and_gaps_match_sampling() {
         let mut rng = Rng::new(0xa5c5_0001);
-        for _ in 0..300 {
-            let k = 1 + (rng.range(0.0, 4.0) as usize).min(3);
-            let angles: Vec<Vec<f64>> = (0..k)
-                .map(|_| {
-                    let s = rng.range(-7.0, 7.0);
-                    vec![s, s + rng.range(0.0, 2.5)]
-                })
-                .collect();
-            let tau = vec![[0.0, 1.0]; k];
-            let tree = ArcTree::new(&angles, &tau, 1.0);
-            // The leaves are arcs of one edge each: find them.
-            let leaves: Vec<u32> = (0..tree.arcs.len() as u32)
-                .filter(|&i| tree.arcs[i as usize].kids.is_none())
-                .collect();
-            let g = tree.largest_gap(&leaves);
+        for case in 0..120 {
+            let (tree, prims) = random_tree(&mut rng, 2 + case % 9);
+            for a in &tree.arcs {
+                for &e in &tree.order[a.lo as usize..a.hi as usize] {
+                    let (x, t) = prims[e as usize][0];
+                    let c = a.covers[0];
+                    assert!((x - c.start).rem_euclid(TAU) <= c.width + 1e-12);
+                    assert!(c.tau[0] <= t[0] && t[1] <= c.tau[1]);
+                }
+            }
+            let k = 1 + rng.below(4);
+            let arcs: Vec<u32> = (0..k).map(|_| rng.below(tree.arcs.len()) as u32).collect();
+            let g = tree.largest_gap(&arcs);
+            let steps = 62_832;
+            let h = TAU / steps as f64;
+            // Within a step of a cover (a cover may be a single direction).
             let inside = |x: f64| {
-                leaves.iter().any(|&i| {
-                    let a = &tree.arcs[i as usize];
-                    (x - a.start).rem_euclid(TAU) <= a.width + 1e-12
+                arcs.iter().any(|&i| {
+                    let c = tree.arcs[i as usize].covers[0];
+                    let d = (x - c.start).rem_euclid(TAU);
+                    d <= c.width + h || d >= TAU - h
                 })
             };
-            let steps = 62_832;
-            let mut run = 0usize;
-            let mut best = 0usize;
-            // Twice round so that a gap across 0 is one run.
+            let (mut run, mut best) = (0usize, 0usize);
             for s in 0..2 * steps {
-                let x = s as f64 * TAU / steps as f64;
-                if inside(x) {
+                if inside(s as f64 * TAU / steps as f64) {
                     run = 0;
                 } else {
                     run += 1;
@@ -358,15 +396,96 @@ mod tests {
                 }
             }
             let sampled = best as f64 * TAU / steps as f64;
-            assert!(sampled <= g + 2e-4, "sampled gap {sampled} above {g}");
-            assert!(g <= sampled + 2e-4, "gap {g} above the sampled {sampled}");
-            // Every direction of every leaf's edge is inside its cover.
-            for (e, a) in angles.iter().enumerate() {
-                for &x in a {
-                    assert!(inside(x), "edge {e} direction {x} outside");
+            assert!(
+                sampled <= g + 3.0 * h,
+                "case {case}: sampled gap {sampled} above {g}"
+            );
+            assert!(
+                g <= sampled + 3.0 * h,
+                "case {case}: gap {g} above the sampled {sampled}"
+            );
+        }
+    }
+
+    /// The node bound is above Q of random frictionless grasps with one contact per arc
+    /// (the contacts' own wrenches, Q by the general hull), along the facet normals of one
+    /// of those grasps (tight when the arcs are small) and random unit directions.
+    #[test]
+    fn node_bound_above_sampled_grasps() {
+        use crate::metrics::quality::{quality, quality_and_normals};
+        let mut rng = Rng::new(0xa5c5_0003);
+        let mut positive = 0;
+        for case in 0..600 {
+            let (tree, prims) = random_tree(&mut rng, 4 + case % 13);
+            // Small arcs most often: leaves and their parents.
+            let pick = |rng: &mut Rng| loop {
+                let i = rng.below(tree.arcs.len());
+                if tree.arcs[i].len() <= 2 || rng.next() < 0.2 {
+                    return i as u32;
                 }
+            };
+            let arcs: Vec<u32> = (0..4).map(|_| pick(&mut rng)).collect();
+            let lambda = rng.range(0.3, 2.0);
+            let sample = |rng: &mut Rng| -> Vec<Wrench> {
+                arcs.iter()
+                    .map(|&i| {
+                        let a = tree.arcs[i as usize];
+                        let e = tree.order[(a.lo + rng.below(a.len() as usize) as u32) as usize];
+                        let (x, t) = prims[e as usize][0];
+                        [x.cos(), x.sin(), lambda * rng.range(t[0], t[1])]
+                    })
+                    .collect()
+            };
+            let w0 = sample(&mut rng);
+            let mut normals = Vec::new();
+            let q0 = quality_and_normals(&w0, &mut normals).unwrap();
+            if case % 2 == 0 {
+                normals.push([0.6, 0.0, 0.8]);
+            }
+            let b = tree.bound(&arcs, lambda, &normals);
+            assert!(q0 <= b, "case {case}: Q {q0} above the node bound {b}");
+            for _ in 0..30 {
+                let q = quality(&sample(&mut rng)).unwrap();
+                positive += usize::from(q > 0.0);
+                assert!(q <= b, "case {case}: Q {q} above the node bound {b}");
             }
         }
+        assert!(positive > 300, "only {positive} force-closure samples");
+    }
+
+    /// Four single edges with one torque each: along the grasp's own facet normals the node
+    /// bound is its Q (the support bound is tight at a point).
+    #[test]
+    fn node_bound_of_single_edges_is_their_q() {
+        use crate::metrics::quality::quality_and_normals;
+        let mut rng = Rng::new(0xa5c5_0004);
+        let mut checked = 0;
+        for _ in 0..1000 {
+            let scale = rng.log_range(0.01, 1.0);
+            let prims: Vec<Vec<(f64, [f64; 2])>> = (0..4)
+                .map(|_| {
+                    let t = scale * rng.range(-1.0, 1.0);
+                    vec![(rng.range(-7.0, 7.0), [t, t])]
+                })
+                .collect();
+            let tree = ArcTree::new(&prims, 1.0);
+            let arcs: Vec<u32> = (0..tree.arcs.len() as u32)
+                .filter(|&i| tree.arcs[i as usize].len() == 1)
+                .collect();
+            let w: Vec<Wrench> = prims
+                .iter()
+                .map(|p| [p[0].0.cos(), p[0].0.sin(), p[0].1[0]])
+                .collect();
+            let mut normals = Vec::new();
+            let q = quality_and_normals(&w, &mut normals).unwrap();
+            let b = tree.bound(&arcs, 1.0, &normals);
+            assert!(q <= b);
+            if q > 0.0 {
+                checked += 1;
+                assert!(b - q < 1e-9, "bound {b} above Q {q}");
+            }
+        }
+        assert!(checked > 40, "only {checked} force-closure cases");
     }
 
     #[test]
@@ -375,19 +494,16 @@ mod tests {
         for _ in 0..500 {
             let start = rng.range(0.0, TAU);
             let width = rng.range(0.0, 4.0);
-            let arc = Arc {
-                lo: 0,
-                hi: 1,
+            let c = Cover {
                 start,
                 width,
                 tau: [0.0, 0.0],
-                kids: None,
             };
             let phi = rng.range(-10.0, 10.0);
             let sampled = (0..=2000)
                 .map(|i| (phi - start - width * i as f64 / 2000.0).cos())
                 .fold(f64::NEG_INFINITY, f64::max);
-            let got = arc.max_cos(phi);
+            let got = c.max_cos(phi);
             assert!(got >= sampled - 1e-12, "{got} below the sampled {sampled}");
             assert!(got <= sampled + 1e-5, "{got} above the sampled {sampled}");
         }

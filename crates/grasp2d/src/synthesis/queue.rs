@@ -24,7 +24,7 @@ pub const MAX_BOXES: usize = 5_000_000;
 /// Most nodes (boxes, unopened edge sets and arc nodes) the queue holds at once: past it the
 /// search stops as at [`MAX_BOXES`], with its honest bound and `box_limit_reached` (about
 /// 100 bytes each, so the queue stays below about half a gigabyte).
-pub const MAX_QUEUE: usize = 4_000_000;
+pub const MAX_QUEUE: usize = 2_500_000;
 
 /// Most points of [`crate::synthesis::Synthesis::trace`]: the bounds are looked at when the
 /// incumbent improves and every 64 boxes, a point is kept when the incumbent rose or the bound

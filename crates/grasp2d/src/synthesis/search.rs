@@ -218,8 +218,12 @@ fn search(
                 (search, outcome, spanning, unbalanced)
             }
             Front::Arcs => {
-                let angles: Vec<Vec<f64>> = alphas.iter().map(|&a| vec![a]).collect();
-                let tree = ArcTree::new(&angles, &rooms, rules.lambda);
+                let prims: Vec<Vec<(f64, [f64; 2])>> = alphas
+                    .iter()
+                    .zip(&rooms)
+                    .map(|(&a, &r)| vec![(a, r)])
+                    .collect();
+                let tree = ArcTree::new(&prims, rules.lambda);
                 let (t, outcome) =
                     by_arcs(search, tree, &alphas, rules, start, scale, cancel, progress)?;
                 (t.inner, outcome, t.spanning, t.unbalanced)
@@ -264,22 +268,21 @@ fn search(
                 (search, outcome, spanning, unbalanced)
             }
             Front::Arcs => {
-                let angles: Vec<Vec<f64>> = fedges
-                    .iter()
-                    .map(|f| f.prims.iter().map(|p| p.theta).collect())
-                    .collect();
-                let taus: Vec<[f64; 2]> = fedges
+                // Per edge, the right and the left primitive: direction and torque range
+                // (a·τ_n ± b is monotone in τ_n: its values at the room's ends).
+                let prims: Vec<Vec<(f64, [f64; 2])>> = fedges
                     .iter()
                     .map(|f| {
                         f.prims
                             .iter()
-                            .fold([f64::INFINITY, f64::NEG_INFINITY], |m, p| {
+                            .map(|p| {
                                 let (a, b) = (p.torque(f.room[0]), p.torque(f.room[1]));
-                                [m[0].min(a).min(b), m[1].max(a).max(b)]
+                                (p.theta, [a.min(b), a.max(b)])
                             })
+                            .collect()
                     })
                     .collect();
-                let tree = ArcTree::new(&angles, &taus, rules.lambda);
+                let tree = ArcTree::new(&prims, rules.lambda);
                 let alphas: Vec<f64> = edges.iter().map(|e| e.alpha).collect();
                 let mut search = Friction::new(fedges, Vec::new(), k, rules.lambda);
                 search.skip_dominated = rules.top == 1;
