@@ -137,6 +137,10 @@ impl<S: Leaves> Tiered<S> {
     }
 }
 
+/// A node opens its representative edge set only when its bound exceeds the incumbent's Q
+/// by this fraction.
+const REPRESENTATIVE_GAIN: f64 = 0.02;
+
 /// Rotations of the evenly spread edge sets [`Tiered::seed`] opens.
 const SEEDS: usize = 16;
 
@@ -319,8 +323,11 @@ impl<S: Leaves> BoxSearch for Tiered<S> {
                 continue;
             }
             out.push(self.arc_node(child, ub, node.depth.saturating_add(1)));
-            // Open the representative now: an incumbent from the node's middle.
-            if self.seen.insert(rep) {
+            // Open the representative now: an incumbent from the node's middle, while the
+            // node may hold a grasp well above the incumbent (near it, on a plateau of
+            // symmetric optima, the representatives cost more than they find).
+            let promising = ub > self.inner.best() * (1.0 + REPRESENTATIVE_GAIN);
+            if promising && self.seen.insert(rep) {
                 if let Some(root) = self.leaf(rep, ub)? {
                     opened += 1;
                     boxes += 1;
