@@ -41,6 +41,7 @@ pub mod fourth_finger;
 pub mod geometry;
 pub mod metrics;
 pub mod regions;
+pub mod robust;
 pub mod synthesis;
 #[cfg(test)]
 mod test_rng;

@@ -1,0 +1,89 @@
+//! A grasp of a polygon given by its contacts (edge, t), its friction and λ, and its quality:
+//! the wrenches exactly as `grasp2d check` builds them ([`crate::regions::friction::edge_primitives`]
+//! at the contact's normal torque, then [`crate::metrics::exact_small::verdict`]), so a Q this
+//! module reports is the Q `check` gives the same contacts, bit for bit.
+
+use crate::error::{Error, Result};
+use crate::geometry::polygon::Polygon;
+use crate::geometry::wrench::Wrench;
+use crate::metrics::exact_small::verdict;
+use crate::regions::friction::{edge_primitives, Convention};
+
+/// A contact: edge index and parameter t ∈ [0, 1] along it.
+pub type Contact = (usize, f64);
+
+/// The nominal grasp whose robustness is asked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grasp {
+    /// The contacts.
+    pub contacts: Vec<Contact>,
+    /// The nominal Coulomb friction (0: frictionless).
+    pub mu: f64,
+    /// The metric factor λ of the torques.
+    pub lambda: f64,
+    /// The friction torque convention (`exact` is the physical one).
+    pub convention: Convention,
+}
+
+impl Grasp {
+    /// Check the contacts against `poly`, μ ≥ 0 and λ > 0, all finite.
+    ///
+    /// # Errors
+    /// [`Error::InvalidInput`] naming `contacts[i].edge`, `contacts[i].t`, `mu` or `lambda`.
+    pub fn validate(&self, poly: &Polygon) -> Result<()> {
+        if self.contacts.is_empty() {
+            return Err(Error::invalid("contacts", "is empty"));
+        }
+        for (i, &(e, t)) in self.contacts.iter().enumerate() {
+            poly.edge_checked(e as i64, &format!("contacts[{i}].edge"))?;
+            poly.edge(e).check_t(t, &format!("contacts[{i}].t"))?;
+        }
+        crate::regions::friction::half_angle(self.mu)?;
+        if !(self.lambda.is_finite() && self.lambda > 0.0) {
+            return Err(Error::invalid(
+                "lambda",
+                format!("must be positive and finite, got {}", self.lambda),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The primitive wrenches of contacts `contacts` on `poly` with friction μ, as `check` builds
+/// them (one per frictionless contact, the friction cone's two edges otherwise).
+///
+/// # Errors
+/// μ negative or not finite.
+pub fn wrenches(
+    poly: &Polygon,
+    contacts: &[Contact],
+    mu: f64,
+    lambda: f64,
+    convention: Convention,
+) -> Result<Vec<Wrench>> {
+    let c = poly.center_of_mass();
+    let mut out = Vec::with_capacity(2 * contacts.len());
+    for (i, &(e, t)) in contacts.iter().enumerate() {
+        let edge = poly.edge(e);
+        let tau_n = edge.tau_at(t);
+        for p in edge_primitives(i, &edge, c, mu, convention)? {
+            out.push(p.wrench(tau_n, lambda));
+        }
+    }
+    Ok(out)
+}
+
+/// The Ferrari–Canny Q of contacts `contacts` with friction μ ([`wrenches`], then the verdict
+/// `check` takes).
+///
+/// # Errors
+/// As [`wrenches`] and [`verdict`].
+pub fn quality(
+    poly: &Polygon,
+    contacts: &[Contact],
+    mu: f64,
+    lambda: f64,
+    convention: Convention,
+) -> Result<f64> {
+    Ok(verdict(&wrenches(poly, contacts, mu, lambda, convention)?)?.quality)
+}

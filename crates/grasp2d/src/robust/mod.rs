@@ -1,0 +1,16 @@
+//! Robust grasps (issue 23, `docs/robust.md`): the certified worst-case quality of a polygon
+//! grasp when each contact may land anywhere within an arc length of its nominal point and the
+//! friction anywhere in an interval, the tolerance radius of a grasp and of each finger, and
+//! sampled estimates under a stated distribution.
+//!
+//! * [`arc`] — the uncertainty set of one contact: pieces of edges along its ring;
+//! * [`grasp`] — the grasp and its Q, built exactly as `check` builds them;
+//! * [`bound`] — the exact corner bound over pieces and the Lipschitz bound in friction;
+//! * [`worst`] — the branch and bound: quality_lower (proved) and quality_upper (found);
+//! * [`radius`] — the tolerance radius: the largest δ keeping force closure or a Q floor.
+
+pub mod arc;
+pub mod bound;
+pub mod grasp;
+pub mod radius;
+pub mod worst;
