@@ -49,6 +49,7 @@ const POLYGON_KEYS: &[&str] = &[
     "convention",
     "metrics",
     "task_wrench",
+    "uncertainty",
 ];
 const RAW_KEYS: &[&str] = &["wrenches", "metrics", "task_wrench"];
 
@@ -162,6 +163,12 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
     if map.contains_key("polygon") {
         return solve_polygon(map);
     }
+    if map.contains_key("uncertainty") {
+        return Err(Error::invalid(
+            "uncertainty",
+            "needs a polygon document (contacts on edges move along the boundary)",
+        ));
+    }
     if map.contains_key("wrenches") {
         return solve_raw(map);
     }
@@ -196,6 +203,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     let convention = read_convention(map, Convention::Exact)?;
     let mut wrenches: Vec<Vec<Wrench>> = Vec::new();
     let mut contacts = Vec::new();
+    let mut placed = Vec::new();
     for (c, item) in contact_list(map, "contacts", MAX_CHECK_CONTACTS)?
         .iter()
         .enumerate()
@@ -203,6 +211,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
         // {"edge", "t"} or {"point"} (crate::outline::contact).
         let (e, t) = crate::outline::contact(&outline, item, &format!("contacts[{c}]"))?;
         contacts.push(crate::outline::contact_answer(poly, &e, t));
+        placed.push((e.index, t));
         let tau_n = e.tau_at(t);
         let prims = polygon_primitives(&e, c, poly.center_of_mass(), mu, convention)?;
         wrenches.push(prims.iter().map(|p| p.wrench(tau_n, lambda)).collect());
@@ -211,6 +220,11 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     if let Value::Object(m) = &mut v {
         m.insert("contacts".into(), Value::Array(contacts));
         m.insert("lambda".into(), json!(lambda));
+        // Issue 23: the certified worst case over the uncertainty set (src/robust.rs).
+        if let Some(u) = map.get("uncertainty") {
+            let r = crate::robust::answer(&outline, u, placed, mu, lambda, convention)?;
+            m.insert("robust".into(), r);
+        }
     }
     Ok(v)
 }

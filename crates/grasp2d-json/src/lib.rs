@@ -16,6 +16,7 @@ pub mod outline;
 pub mod parse;
 pub mod polygon;
 pub mod regions;
+pub mod robust;
 pub mod synthesize;
 pub mod units;
 

@@ -1,0 +1,222 @@
+//! `check`'s `"uncertainty"` field on polygon documents (issue 23, `docs/robust.md`): the
+//! certified worst case of the grasp when each contact may land anywhere within an arc length
+//! of its nominal point and μ anywhere in an interval, and on request the tolerance radius.
+//!
+//! `"uncertainty": {"contact": δ or [δ_0, …], "mu": [lo, hi], "tolerance": 1e-3,
+//! "max_boxes": 1000000, "time_limit": s, "radius": true or {"q_min": q}}`, every field
+//! optional. The answer gains `"robust": {"quality_lower", "quality_upper", "certified",
+//! "stop", "worst": {"contacts": [{"edge", "t", "point", "reachable"}], "mu"}, "boxes",
+//! "radius"?}`; `quality_upper` is the worst grasp's Q recomputed by the ordinary check.
+
+use crate::contacts::polygon_primitives;
+use crate::fields::{as_number, object, only_keys, optional_number, out};
+use crate::outline::{contact_answer, Outline};
+use grasp2d::error::{Error, Result};
+use grasp2d::geometry::wrench::Wrench;
+use grasp2d::metrics::check::check;
+use grasp2d::regions::friction::Convention;
+use grasp2d::robust::grasp::{Contact, Grasp};
+use grasp2d::robust::radius::{radius, Radius};
+use grasp2d::robust::worst::{worst_case, Goal, Limits, Stop, Uncertainty};
+use serde_json::{json, Map, Value};
+
+const KEYS: &[&str] = &[
+    "contact",
+    "mu",
+    "tolerance",
+    "max_boxes",
+    "time_limit",
+    "radius",
+];
+
+/// Relative width of the tolerance radius' bracket.
+const RADIUS_REL: f64 = 1e-6;
+
+/// What `"uncertainty"` asks.
+struct Request {
+    unc: Uncertainty,
+    lim: Limits,
+    /// `None`: no radius; `Some(None)`: force closure only; `Some(Some(q))`: also Q ≥ q.
+    radius: Option<Option<f64>>,
+}
+
+fn read(v: &Value, k: usize) -> Result<Request> {
+    let p = "uncertainty";
+    let map = object(v, p)?;
+    only_keys(map, KEYS, p)?;
+    let contact = match map.get("contact") {
+        None | Some(Value::Null) => vec![0.0; k],
+        Some(Value::Array(a)) => {
+            if a.len() != k {
+                return Err(Error::invalid(
+                    "uncertainty.contact",
+                    format!("has {} radii for {k} contacts", a.len()),
+                ));
+            }
+            a.iter()
+                .enumerate()
+                .map(|(i, x)| as_number(x, &format!("uncertainty.contact[{i}]")))
+                .collect::<Result<_>>()?
+        }
+        Some(x) => vec![as_number(x, "uncertainty.contact")?; k],
+    };
+    for (i, &d) in contact.iter().enumerate() {
+        if d < 0.0 {
+            let f = if matches!(map.get("contact"), Some(Value::Array(_))) {
+                format!("uncertainty.contact[{i}]")
+            } else {
+                "uncertainty.contact".into()
+            };
+            return Err(Error::invalid(f, format!("must be non-negative, got {d}")));
+        }
+    }
+    let mu = match map.get("mu") {
+        None | Some(Value::Null) => None,
+        Some(Value::Array(a)) if a.len() == 2 => {
+            let lo = as_number(&a[0], "uncertainty.mu[0]")?;
+            let hi = as_number(&a[1], "uncertainty.mu[1]")?;
+            if !(lo >= 0.0 && lo <= hi) {
+                return Err(Error::invalid(
+                    "uncertainty.mu",
+                    format!("must be [lo, hi] with 0 <= lo <= hi, got [{lo}, {hi}]"),
+                ));
+            }
+            Some([lo, hi])
+        }
+        Some(x) => {
+            return Err(Error::invalid(
+                "uncertainty.mu",
+                format!("must be an interval [lo, hi], got {x}"),
+            ))
+        }
+    };
+    let mut lim = Limits::default();
+    if let Some(t) = optional_number(map, "tolerance", p)? {
+        lim.tolerance = t;
+    }
+    if let Some(b) = optional_number(map, "max_boxes", p)? {
+        if !(b >= 1.0 && b.fract() == 0.0) {
+            return Err(Error::invalid(
+                "uncertainty.max_boxes",
+                format!("must be a positive integer, got {b}"),
+            ));
+        }
+        lim.max_boxes = b.min(1e15) as usize;
+    }
+    lim.time_limit = optional_number(map, "time_limit", p)?;
+    let radius = match map.get("radius") {
+        None | Some(Value::Null) | Some(Value::Bool(false)) => None,
+        Some(Value::Bool(true)) => Some(None),
+        Some(Value::Object(r)) => {
+            only_keys(r, &["q_min"], "uncertainty.radius")?;
+            Some(optional_number(r, "q_min", "uncertainty.radius")?)
+        }
+        Some(x) => {
+            return Err(Error::invalid(
+                "uncertainty.radius",
+                format!("must be true or {{\"q_min\": q}}, got {x}"),
+            ))
+        }
+    };
+    Ok(Request {
+        unc: Uncertainty { contact, mu },
+        lim,
+        radius,
+    })
+}
+
+fn stop_name(s: Stop) -> &'static str {
+    match s {
+        Stop::Done => "done",
+        Stop::Boxes => "max_boxes",
+        Stop::Time => "time_limit",
+        Stop::Resolution => "resolution",
+    }
+}
+
+fn radius_answer(r: &Radius) -> Value {
+    json!({
+        "proved": out(r.proved),
+        "refuted": r.refuted.map_or(Value::Null, out),
+        "unbounded": r.unbounded,
+        "undecided": r.undecided,
+    })
+}
+
+/// The Q of contacts at friction μ by the ordinary check's path (`check.rs`'s `solve_polygon`).
+fn checked_quality(
+    outline: &Outline,
+    contacts: &[Contact],
+    mu: f64,
+    lambda: f64,
+    convention: Convention,
+) -> Result<f64> {
+    let poly = &outline.polygon;
+    let mut w: Vec<Wrench> = Vec::new();
+    for (c, &(e, t)) in contacts.iter().enumerate() {
+        let edge = poly.edge(e);
+        for p in polygon_primitives(&edge, c, poly.center_of_mass(), mu, convention)? {
+            w.push(p.wrench(edge.tau_at(t), lambda));
+        }
+    }
+    Ok(check(&w)?.quality)
+}
+
+/// The `robust` answer of a polygon grasp with contacts `contacts`, nominal μ, λ and convention.
+pub fn answer(
+    outline: &Outline,
+    value: &Value,
+    contacts: Vec<Contact>,
+    mu: f64,
+    lambda: f64,
+    convention: Convention,
+) -> Result<Value> {
+    let poly = &outline.polygon;
+    let req = read(value, contacts.len())?;
+    let g = Grasp {
+        contacts,
+        mu,
+        lambda,
+        convention,
+    };
+    let w = worst_case(poly, &g, &req.unc, &req.lim, Goal::Worst)?;
+    let q = checked_quality(outline, &w.contacts, w.mu, lambda, convention)?;
+    let mut m = Map::new();
+    m.insert("quality_lower".into(), out(w.quality_lower));
+    m.insert("quality_upper".into(), out(q));
+    m.insert("certified".into(), json!(w.certified));
+    m.insert("stop".into(), json!(stop_name(w.stop)));
+    m.insert(
+        "worst".into(),
+        json!({
+            "contacts": w.contacts.iter().map(|&(e, t)| contact_answer(poly, &poly.edge(e), t)).collect::<Vec<_>>(),
+            "mu": out(w.mu),
+        }),
+    );
+    m.insert("boxes".into(), json!(w.boxes));
+    m.insert("tolerance".into(), out(req.lim.tolerance));
+    if let Some(q_min) = req.radius {
+        let all: Vec<usize> = (0..g.contacts.len()).collect();
+        let one = |which: &[usize], q: Option<f64>| {
+            radius(poly, &g, which, req.unc.mu, q, RADIUS_REL, &req.lim).map(|r| radius_answer(&r))
+        };
+        let mut r = Map::new();
+        r.insert("force_closure".into(), one(&all, None)?);
+        if let Some(q) = q_min {
+            r.insert("quality".into(), one(&all, Some(q))?);
+            r.insert("q_min".into(), out(q));
+        }
+        let mut fingers = Vec::new();
+        for i in 0..g.contacts.len() {
+            let mut f = Map::new();
+            f.insert("force_closure".into(), one(&[i], None)?);
+            if let Some(q) = q_min {
+                f.insert("quality".into(), one(&[i], Some(q))?);
+            }
+            fingers.push(Value::Object(f));
+        }
+        r.insert("fingers".into(), Value::Array(fingers));
+        m.insert("radius".into(), Value::Object(r));
+    }
+    Ok(Value::Object(m))
+}

@@ -1,0 +1,239 @@
+//! `check` with `"uncertainty"` (issue 23): the answer's worst grasp recomputed by a plain
+//! `check` has exactly `quality_upper`; the tolerance radius agrees with `regions` (paper 001's
+//! independent regions of the same contacts); bad fields are named.
+
+use grasp2d_json::run;
+use serde_json::{json, Value};
+
+fn answer(command: &str, doc: &Value) -> Value {
+    serde_json::from_str(&run(command, &doc.to_string()).unwrap()).unwrap()
+}
+
+fn err(doc: &Value) -> String {
+    run("check", &doc.to_string()).unwrap_err().to_string()
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap()
+}
+
+/// A hexagon with a hole, its polygon value.
+fn plate() -> Value {
+    json!({
+        "exterior": [[0, 0], [3, -0.4], [4.2, 1], [3.6, 3], [1, 3.4], [-0.6, 1.5]],
+        "holes": [[[1.2, 1.0], [2.2, 1.0], [2.2, 2.0], [1.2, 2.0]]]
+    })
+}
+
+#[test]
+fn worst_recomputed_by_check_is_quality_upper() {
+    let grasps = [
+        (
+            0.0,
+            json!([{"edge":0,"t":0.4},{"edge":2,"t":0.5},{"edge":3,"t":0.6},{"edge":5,"t":0.5}]),
+        ),
+        (
+            0.5,
+            json!([{"edge":0,"t":0.5},{"edge":3,"t":0.5},{"edge":7,"t":0.5}]),
+        ),
+        (0.4, json!([{"edge":1,"t":0.9},{"edge":4,"t":0.1}])),
+    ];
+    let mut seen = 0;
+    for (mu, contacts) in grasps {
+        for delta in [0.0, 0.05, 0.3, 1.0] {
+            let mut unc = json!({"contact": delta});
+            if mu > 0.0 {
+                unc["mu"] = json!([mu * 0.7, mu * 1.2]);
+            }
+            let doc =
+                json!({"polygon": plate(), "mu": mu, "contacts": contacts, "uncertainty": unc});
+            let a = answer("check", &doc);
+            let r = &a["robust"];
+            assert_eq!(r["certified"], true, "{a}");
+            assert!(f(&r["quality_lower"]) <= f(&r["quality_upper"]));
+            assert!(f(&r["quality_upper"]) <= f(&a["quality"]) + 1e-15, "{a}");
+            let worst: Vec<Value> = r["worst"]["contacts"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|c| json!({"edge": c["edge"], "t": c["t"]}))
+                .collect();
+            let again = answer(
+                "check",
+                &json!({"polygon": plate(), "mu": r["worst"]["mu"], "contacts": worst}),
+            );
+            assert_eq!(again["quality"], r["quality_upper"], "{a}");
+            if f(&r["quality_upper"]) > 0.0 {
+                seen += 1;
+            }
+            if delta == 0.0 && mu == 0.0 {
+                // No uncertainty at all: the nominal grasp.
+                assert_eq!(r["quality_upper"], a["quality"]);
+            }
+        }
+    }
+    assert!(seen >= 4, "{seen}");
+}
+
+/// Paper 001's regions on four frictionless contacts: `best.min_length` L is the longest
+/// shortest region of any force-closure box. The δ-neighbourhood of the regions' centres lies
+/// in their box while δ ≤ L/2, so the radius is at least L/2.
+#[test]
+fn radius_agrees_with_regions() {
+    let square = json!([[0, 0], [2, 0], [2, 1.6], [0, 1.6]]);
+    let star = json!([
+        [0, 0],
+        [2, -0.5],
+        [3, 0.8],
+        [2.4, 2.6],
+        [0.6, 2.9],
+        [-0.8, 1.2]
+    ]);
+    let mut compared = 0;
+    for (poly, edges) in [
+        (square.clone(), vec![0, 1, 2, 3]),
+        (star.clone(), vec![0, 2, 3, 5]),
+        (star.clone(), vec![0, 1, 3, 4]),
+        (star.clone(), vec![1, 2, 4, 5]),
+    ] {
+        let reg = answer("regions", &json!({"polygon": poly, "edges": edges}));
+        let best = &reg["best"];
+        if best.is_null() {
+            continue;
+        }
+        let l = f(&best["min_length"]);
+        let ts = best["t"].as_array().unwrap();
+        let contacts: Vec<Value> = edges
+            .iter()
+            .zip(ts)
+            .map(|(e, t)| json!({"edge": e, "t": 0.5 * (f(&t[0]) + f(&t[1]))}))
+            .collect();
+        let a = answer(
+            "check",
+            &json!({"polygon": poly, "contacts": contacts, "uncertainty": {"radius": true}}),
+        );
+        let r = &a["robust"]["radius"]["force_closure"];
+        let (proved, refuted) = (f(&r["proved"]), f(&r["refuted"]));
+        assert!(
+            proved <= refuted && refuted - proved <= 1e-5 * refuted,
+            "{r}"
+        );
+        // Every δ ≤ L/2 keeps the neighbourhood inside the regions: proved.
+        assert!(proved >= 0.5 * l * (1.0 - 1e-6), "{l} {r}");
+        // Beyond, a force-closure neighbourhood on the edges would be a box of regions all
+        // longer than L; here the neighbourhoods of the shortest regions reach a vertex at L/2,
+        // and every case fails just past it as well: the radius is L/2.
+        assert!(refuted <= 0.5 * l * (1.0 + 1e-5), "{l} {r}");
+        compared += 1;
+    }
+    assert!(compared == 4, "{compared}");
+    // With friction (three contacts, six primitives) a neighbourhood may stay force closure
+    // through different primitive subsets than the regions' one: the radius is at least L/2.
+    let mut friction = 0;
+    for (edges, mu) in [
+        (vec![0, 2, 4], 0.4),
+        (vec![0, 3, 4], 0.5),
+        (vec![1, 3, 5], 0.3),
+    ] {
+        let reg = answer(
+            "regions",
+            &json!({"polygon": star, "edges": edges, "mu": mu}),
+        );
+        let best = &reg["best"];
+        if best.is_null() {
+            continue;
+        }
+        let l = f(&best["min_length"]);
+        let ts = best["t"].as_array().unwrap();
+        let contacts: Vec<Value> = edges
+            .iter()
+            .zip(ts)
+            .map(|(e, t)| json!({"edge": e, "t": 0.5 * (f(&t[0]) + f(&t[1]))}))
+            .collect();
+        let a = answer(
+            "check",
+            &json!({"polygon": star, "mu": mu, "contacts": contacts, "uncertainty": {"radius": true}}),
+        );
+        let r = &a["robust"]["radius"]["force_closure"];
+        assert!(f(&r["proved"]) >= 0.5 * l * (1.0 - 1e-6), "{l} {r}");
+        friction += 1;
+    }
+    assert!(friction >= 2, "{friction}");
+}
+
+#[test]
+fn radius_per_finger_and_quality_floor() {
+    let doc = json!({"polygon": plate(), "mu": 0.5,
+        "contacts": [{"edge":0,"t":0.5},{"edge":3,"t":0.5},{"edge":7,"t":0.5}],
+        "uncertainty": {"radius": {"q_min": 0.02}}});
+    let a = answer("check", &doc);
+    let r = &a["robust"]["radius"];
+    let fc = f(&r["force_closure"]["proved"]);
+    let q = f(&r["quality"]["proved"]);
+    // A floor above 0 is harder to keep than force closure.
+    assert!(q <= fc, "{r}");
+    let fingers = r["fingers"].as_array().unwrap();
+    assert_eq!(fingers.len(), 3);
+    for fi in fingers {
+        // One finger moving is easier than all three.
+        assert!(
+            fi["force_closure"]["unbounded"] == true || f(&fi["force_closure"]["proved"]) >= fc
+        );
+    }
+    // Each refuted end is a real failure: the worst case there falls below the floor.
+    let d = f(&r["quality"]["refuted"]);
+    let w = answer(
+        "check",
+        &json!({"polygon": plate(), "mu": 0.5, "contacts": doc["contacts"], "uncertainty": {"contact": d}}),
+    );
+    assert!(f(&w["robust"]["quality_upper"]) < 0.02, "{w}");
+    let p = f(&r["quality"]["proved"]);
+    let w = answer(
+        "check",
+        &json!({"polygon": plate(), "mu": 0.5, "contacts": doc["contacts"], "uncertainty": {"contact": p}}),
+    );
+    assert!(
+        f(&w["robust"]["quality_lower"]) >= 0.02 * (1.0 - 1e-3),
+        "{w}"
+    );
+}
+
+#[test]
+fn limits_stop_honestly() {
+    let doc = json!({"polygon": plate(), "mu": 0.5,
+        "contacts": [{"edge":0,"t":0.5},{"edge":3,"t":0.5},{"edge":7,"t":0.5}],
+        "uncertainty": {"contact": 0.02, "mu": [0.45, 0.55], "tolerance": 1e-9, "max_boxes": 5}});
+    let a = answer("check", &doc);
+    let r = &a["robust"];
+    assert_eq!(r["certified"], false, "{r}");
+    assert_eq!(r["stop"], "max_boxes");
+    assert!(f(&r["quality_lower"]) <= f(&r["quality_upper"]));
+}
+
+#[test]
+fn errors_name_the_field() {
+    let base =
+        json!({"polygon": plate(), "contacts": [{"edge":0,"t":0.5},{"edge":3,"t":0.5}], "mu": 0.5});
+    let with = |u: Value| {
+        let mut d = base.clone();
+        d["uncertainty"] = u;
+        d
+    };
+    assert!(err(&with(json!({"contact": -1}))).starts_with("uncertainty.contact"));
+    assert!(err(&with(json!({"contact": [0.1]}))).starts_with("uncertainty.contact"));
+    assert!(err(&with(json!({"contact": [0.1, "x"]}))).starts_with("uncertainty.contact[1]"));
+    assert!(err(&with(json!({"mu": [0.5, 0.2]}))).starts_with("uncertainty.mu"));
+    assert!(err(&with(json!({"mu": 0.5}))).starts_with("uncertainty.mu"));
+    assert!(err(&with(json!({"mu": [-0.1, 0.2]}))).starts_with("uncertainty.mu"));
+    assert!(err(&with(json!({"tolerance": 2}))).starts_with("uncertainty.tolerance"));
+    assert!(err(&with(json!({"max_boxes": 0}))).starts_with("uncertainty.max_boxes"));
+    assert!(err(&with(json!({"time_limit": -1}))).starts_with("uncertainty.time_limit"));
+    assert!(err(&with(json!({"radius": 3}))).starts_with("uncertainty.radius"));
+    assert!(err(&with(json!({"radius": {"q_min": -1}}))).starts_with("uncertainty.q_min"));
+    assert!(err(&with(json!({"pose": [0, 0, 0]}))).starts_with("uncertainty.pose"));
+    assert!(err(&with(json!(3))).starts_with("uncertainty"));
+    assert!(
+        err(&json!({"contacts": [{"theta": 0, "tau": 0}], "uncertainty": {}}))
+            .starts_with("uncertainty")
+    );
+}
