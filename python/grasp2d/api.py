@@ -235,6 +235,7 @@ def check(
     convention: str | None = None,
     metrics: Sequence[str] | None = None,
     task_wrench: Sequence[float] | None = None,
+    uncertainty: dict[str, Any] | None = None,
 ) -> Answer:
     """Force-closure test and Ferrari-Canny quality of a grasp, as ``grasp2d check``.
 
@@ -254,6 +255,13 @@ def check(
     ``wrenches``. ``metrics`` (any of ``"l1"``, ``"linf"``, ``"volume"``, ``"min_singular"``,
     ``"isotropy"``, ``"task"``; docs/metrics.md) adds ``metrics``, a dict of their values;
     ``"task"`` needs ``task_wrench``, the disturbance ``[fx, fy, τ]``.
+
+    ``uncertainty`` (polygon contacts only; docs/robust.md) asks for the certified worst case
+    when each contact may land anywhere within arc length ``"contact"`` (a number or one per
+    contact) of its point along the boundary and μ anywhere in ``"mu": [lo, hi]``; the answer
+    gains ``robust`` with ``quality_lower`` (proved), ``quality_upper`` (the Q of ``worst``),
+    ``certified``, ``worst`` (``contacts``, ``mu``) and ``boxes``. ``"radius": True`` (or
+    ``{"q_min": q}``) adds the tolerance radius, ``"probability": {…}`` sampled estimates.
 
     The optimal grasp of example 3 of paper 000, frictionless:
 
@@ -287,6 +295,8 @@ def check(
         document["metrics"] = list(metrics) if not isinstance(metrics, str) else metrics
     if task_wrench is not None:
         document["task_wrench"] = task_wrench
+    if uncertainty is not None:
+        document["uncertainty"] = uncertainty
     return cast(
         Answer, run("check", _friction_options(document, mu, lambda_, convention, center_of_mass))
     )

@@ -17,6 +17,7 @@ use grasp2d::metrics::check::check;
 use grasp2d::regions::friction::Convention;
 use grasp2d::robust::grasp::{Contact, Grasp};
 use grasp2d::robust::radius::{radius, Radius};
+use grasp2d::robust::sampling::{estimate, samples_for, Distribution};
 use grasp2d::robust::worst::{worst_case, Goal, Limits, Stop, Uncertainty};
 use serde_json::{json, Map, Value};
 
@@ -27,6 +28,17 @@ const KEYS: &[&str] = &[
     "max_boxes",
     "time_limit",
     "radius",
+    "probability",
+];
+
+const PROBABILITY_KEYS: &[&str] = &[
+    "distribution",
+    "sigma",
+    "mu_sigma",
+    "samples",
+    "width",
+    "confidence",
+    "seed",
 ];
 
 /// Relative width of the tolerance radius' bracket.
@@ -143,6 +155,105 @@ fn radius_answer(r: &Radius) -> Value {
     })
 }
 
+/// A non-negative integer field (an exact double up to 2⁵³).
+fn count(map: &Map<String, Value>, key: &str, path: &str) -> Result<Option<u64>> {
+    match optional_number(map, key, path)? {
+        None => Ok(None),
+        Some(x) if x >= 0.0 && x.fract() == 0.0 && x <= 9.007_199_254_740_992e15 => {
+            Ok(Some(x as u64))
+        }
+        Some(x) => Err(Error::invalid(
+            format!("{path}.{key}"),
+            format!("must be a non-negative integer, got {x}"),
+        )),
+    }
+}
+
+/// The `probability` request and its answer: sampled estimates beside the worst case.
+fn probability(outline: &Outline, v: &Value, g: &Grasp, unc: &Uncertainty) -> Result<Value> {
+    let p = "uncertainty.probability";
+    let map = object(v, p)?;
+    only_keys(map, PROBABILITY_KEYS, p)?;
+    let k = g.contacts.len();
+    let name = match map.get("distribution") {
+        None | Some(Value::Null) => "uniform",
+        Some(Value::String(s)) if s == "uniform" || s == "normal" => s.as_str(),
+        Some(x) => {
+            return Err(Error::invalid(
+                format!("{p}.distribution"),
+                format!("must be \"uniform\" or \"normal\", got {x}"),
+            ))
+        }
+    };
+    let dist = if name == "uniform" {
+        for key in ["sigma", "mu_sigma"] {
+            if map.contains_key(key) {
+                return Err(Error::invalid(
+                    format!("{p}.{key}"),
+                    "is read only with \"distribution\": \"normal\" (uniform samples the uncertainty set)",
+                ));
+            }
+        }
+        Distribution::Uniform {
+            contact: unc.contact.clone(),
+            mu: unc.mu.unwrap_or([g.mu, g.mu]),
+        }
+    } else {
+        let sigma = match map.get("sigma") {
+            None | Some(Value::Null) => vec![0.0; k],
+            Some(Value::Array(a)) if a.len() == k => a
+                .iter()
+                .enumerate()
+                .map(|(i, x)| as_number(x, &format!("{p}.sigma[{i}]")))
+                .collect::<Result<_>>()?,
+            Some(Value::Array(a)) => {
+                return Err(Error::invalid(
+                    format!("{p}.sigma"),
+                    format!("has {} values for {k} contacts", a.len()),
+                ))
+            }
+            Some(x) => vec![as_number(x, &format!("{p}.sigma"))?; k],
+        };
+        if sigma.iter().any(|&x| x < 0.0) {
+            return Err(Error::invalid(format!("{p}.sigma"), "must be non-negative"));
+        }
+        let mu = optional_number(map, "mu_sigma", p)?.unwrap_or(0.0);
+        if mu < 0.0 {
+            return Err(Error::invalid(
+                format!("{p}.mu_sigma"),
+                "must be non-negative",
+            ));
+        }
+        Distribution::Normal { contact: sigma, mu }
+    };
+    let confidence = optional_number(map, "confidence", p)?.unwrap_or(0.95);
+    let width = optional_number(map, "width", p)?;
+    let samples = match (count(map, "samples", p)?, width) {
+        (Some(_), Some(_)) => {
+            return Err(Error::invalid(
+                format!("{p}.width"),
+                "give samples or width, not both",
+            ))
+        }
+        (Some(n), None) => n.min(u64::from(u32::MAX)) as usize,
+        (None, w) => {
+            samples_for(0.5 * w.unwrap_or(0.02), confidence).map_err(|e| e.within("uncertainty"))?
+        }
+    };
+    let seed = count(map, "seed", p)?.unwrap_or(0);
+    let e = estimate(&outline.polygon, g, &dist, samples, confidence, seed)
+        .map_err(|e| e.within("uncertainty"))?;
+    Ok(json!({
+        "distribution": name,
+        "samples": e.samples,
+        "confidence": out(e.confidence),
+        "seed": seed,
+        "force_closure": {"fraction": out(e.p_force_closure), "interval": [out(e.p_interval[0]), out(e.p_interval[1])], "method": "clopper-pearson"},
+        "mean_quality": {"value": out(e.mean_quality), "interval": [out(e.mean_interval[0]), out(e.mean_interval[1])], "method": "hoeffding, Q in [0, 1]"},
+        "min_quality": out(e.min_quality),
+    }))
+}
+
 /// The Q of contacts at friction μ by the ordinary check's path (`check.rs`'s `solve_polygon`).
 fn checked_quality(
     outline: &Outline,
@@ -217,6 +328,9 @@ pub fn answer(
         }
         r.insert("fingers".into(), Value::Array(fingers));
         m.insert("radius".into(), Value::Object(r));
+    }
+    if let Some(p) = object(value, "uncertainty")?.get("probability") {
+        m.insert("probability".into(), probability(outline, p, &g, &req.unc)?);
     }
     Ok(Value::Object(m))
 }

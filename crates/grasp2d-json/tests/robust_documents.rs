@@ -237,3 +237,44 @@ fn errors_name_the_field() {
             .starts_with("uncertainty")
     );
 }
+
+#[test]
+fn probability_beside_the_worst_case() {
+    let contacts = json!([{"edge":0,"t":0.5},{"edge":3,"t":0.5},{"edge":7,"t":0.5}]);
+    let doc = json!({"polygon": plate(), "mu": 0.5, "contacts": contacts,
+        "uncertainty": {"contact": 0.1, "mu": [0.4, 0.6],
+            "probability": {"samples": 300, "seed": 3}}});
+    let a = answer("check", &doc);
+    let r = &a["robust"];
+    let p = &r["probability"];
+    assert_eq!(p["samples"], 300);
+    // Uniform samples of the set itself never fall below the proved bound.
+    assert!(
+        f(&p["min_quality"]) >= f(&r["quality_lower"]) - 1e-12,
+        "{r}"
+    );
+    let mq = &p["mean_quality"];
+    assert!(f(&mq["interval"][0]) <= f(&mq["value"]) && f(&mq["value"]) <= f(&mq["interval"][1]));
+    assert_eq!(answer("check", &doc), a, "seeded");
+    // The width asks for n = ⌈ln(2/α)/(2h²)⌉ samples: 0.2 wide at 95 % is 185.
+    let mut d = doc.clone();
+    d["uncertainty"]["probability"] =
+        json!({"width": 0.2, "distribution": "normal", "sigma": 0.05, "mu_sigma": 0.05});
+    let b = answer("check", &d);
+    assert_eq!(b["robust"]["probability"]["samples"], 185);
+    let bad = |pr: Value| {
+        let mut d = doc.clone();
+        d["uncertainty"]["probability"] = pr;
+        err(&d)
+    };
+    assert!(
+        bad(json!({"distribution": "cauchy"})).starts_with("uncertainty.probability.distribution")
+    );
+    assert!(bad(json!({"sigma": 0.1})).starts_with("uncertainty.probability.sigma"));
+    assert!(bad(json!({"samples": 10, "width": 0.1})).starts_with("uncertainty.probability.width"));
+    assert!(bad(json!({"samples": 0})).starts_with("uncertainty.probability.samples"));
+    assert!(bad(json!({"confidence": 1.5})).starts_with("uncertainty.probability.confidence"));
+    assert!(bad(json!({"seed": -1})).starts_with("uncertainty.probability.seed"));
+    assert!(bad(json!({"distribution": "normal", "sigma": [0.1]}))
+        .starts_with("uncertainty.probability.sigma"));
+}

@@ -7,10 +7,12 @@
 //! * [`grasp`] — the grasp and its Q, built exactly as `check` builds them;
 //! * [`bound`] — the exact corner bound over pieces and the Lipschitz bound in friction;
 //! * [`worst`] — the branch and bound: quality_lower (proved) and quality_upper (found);
-//! * [`radius`] — the tolerance radius: the largest δ keeping force closure or a Q floor.
+//! * [`radius`] — the tolerance radius: the largest δ keeping force closure or a Q floor;
+//! * [`sampling`] — Monte Carlo under a stated distribution, with exact confidence intervals.
 
 pub mod arc;
 pub mod bound;
 pub mod grasp;
 pub mod radius;
+pub mod sampling;
 pub mod worst;
