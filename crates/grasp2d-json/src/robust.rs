@@ -16,6 +16,7 @@ use grasp2d::geometry::wrench::Wrench;
 use grasp2d::metrics::check::check;
 use grasp2d::regions::friction::Convention;
 use grasp2d::robust::grasp::{Contact, Grasp};
+use grasp2d::robust::pose::sample as sample_pose;
 use grasp2d::robust::radius::{radius, Radius};
 use grasp2d::robust::sampling::{estimate, samples_for, Distribution};
 use grasp2d::robust::worst::{worst_case, Goal, Limits, Stop, Uncertainty};
@@ -29,6 +30,9 @@ const KEYS: &[&str] = &[
     "time_limit",
     "radius",
     "probability",
+    "pose",
+    "pose_samples",
+    "pose_seed",
 ];
 
 const PROBABILITY_KEYS: &[&str] = &[
@@ -254,6 +258,55 @@ fn probability(outline: &Outline, v: &Value, g: &Grasp, unc: &Uncertainty) -> Re
     }))
 }
 
+/// `uncertainty.pose`: sampled estimates only (`grasp2d::robust::pose`), marked unproved.
+fn pose(
+    outline: &Outline,
+    v: &Value,
+    umap: &Map<String, Value>,
+    g: &Grasp,
+    unc: &Uncertainty,
+) -> Result<Value> {
+    let p = "uncertainty.pose";
+    let half = match v.as_array() {
+        Some(a) if a.len() == 3 => [
+            as_number(&a[0], &format!("{p}[0]"))?,
+            as_number(&a[1], &format!("{p}[1]"))?,
+            as_number(&a[2], &format!("{p}[2]"))?,
+        ],
+        _ => {
+            return Err(Error::invalid(
+                p,
+                format!("must be [dx, dy, dtheta], got {v}"),
+            ))
+        }
+    };
+    let n = count(umap, "pose_samples", "uncertainty")?.unwrap_or(1000);
+    let seed = count(umap, "pose_seed", "uncertainty")?.unwrap_or(0);
+    let poly = &outline.polygon;
+    let e = sample_pose(
+        poly,
+        g,
+        half,
+        unc.mu,
+        n.min(u64::from(u32::MAX)) as usize,
+        seed,
+    )?;
+    Ok(json!({
+        "proved": false,
+        "method": "sampled: the box's centre and corners, then uniform poses; no bound",
+        "samples": e.samples,
+        "seed": seed,
+        "min_quality": out(e.min_quality),
+        "mean_quality": out(e.mean_quality),
+        "misses": e.misses,
+        "worst": {
+            "contacts": e.worst_contacts.map_or(Value::Null, |cs| cs.iter().map(|&(i, t)| contact_answer(poly, &poly.edge(i), t)).collect()),
+            "mu": out(e.worst_mu),
+            "pose": [out(e.worst_pose[0]), out(e.worst_pose[1]), out(e.worst_pose[2])],
+        },
+    }))
+}
+
 /// The Q of contacts at friction μ by the ordinary check's path (`check.rs`'s `solve_polygon`).
 fn checked_quality(
     outline: &Outline,
@@ -329,8 +382,12 @@ pub fn answer(
         r.insert("fingers".into(), Value::Array(fingers));
         m.insert("radius".into(), Value::Object(r));
     }
-    if let Some(p) = object(value, "uncertainty")?.get("probability") {
+    let umap = object(value, "uncertainty")?;
+    if let Some(p) = umap.get("probability") {
         m.insert("probability".into(), probability(outline, p, &g, &req.unc)?);
+    }
+    if let Some(p) = umap.get("pose") {
+        m.insert("pose".into(), pose(outline, p, umap, &g, &req.unc)?);
     }
     Ok(Value::Object(m))
 }

@@ -230,7 +230,10 @@ fn errors_name_the_field() {
     assert!(err(&with(json!({"time_limit": -1}))).starts_with("uncertainty.time_limit"));
     assert!(err(&with(json!({"radius": 3}))).starts_with("uncertainty.radius"));
     assert!(err(&with(json!({"radius": {"q_min": -1}}))).starts_with("uncertainty.q_min"));
-    assert!(err(&with(json!({"pose": [0, 0, 0]}))).starts_with("uncertainty.pose"));
+    assert!(err(&with(json!({"pose": [0, 0]}))).starts_with("uncertainty.pose"));
+    assert!(err(&with(json!({"pose": [0, 0, -1]}))).starts_with("uncertainty.pose"));
+    assert!(err(&with(json!({"pose": [0, 0, 0], "pose_samples": 1.5})))
+        .starts_with("uncertainty.pose_samples"));
     assert!(err(&with(json!(3))).starts_with("uncertainty"));
     assert!(
         err(&json!({"contacts": [{"theta": 0, "tau": 0}], "uncertainty": {}}))
@@ -277,4 +280,28 @@ fn probability_beside_the_worst_case() {
     assert!(bad(json!({"seed": -1})).starts_with("uncertainty.probability.seed"));
     assert!(bad(json!({"distribution": "normal", "sigma": [0.1]}))
         .starts_with("uncertainty.probability.sigma"));
+}
+
+#[test]
+fn pose_is_sampled_and_says_so() {
+    let contacts = json!([{"edge":0,"t":0.5},{"edge":3,"t":0.5},{"edge":7,"t":0.5}]);
+    let doc = json!({"polygon": plate(), "mu": 0.5, "contacts": contacts,
+        "uncertainty": {"pose": [0.02, 0.02, 0.01], "pose_samples": 100}});
+    let a = answer("check", &doc);
+    let p = &a["robust"]["pose"];
+    assert_eq!(p["proved"], false);
+    assert_eq!(p["samples"], 109);
+    assert!(f(&p["min_quality"]) <= f(&a["quality"]));
+    // Its worst grasp, recomputed by check.
+    let worst: Vec<Value> = p["worst"]["contacts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| json!({"edge": c["edge"], "t": c["t"]}))
+        .collect();
+    let again = answer(
+        "check",
+        &json!({"polygon": plate(), "mu": p["worst"]["mu"], "contacts": worst}),
+    );
+    assert_eq!(again["quality"], p["min_quality"]);
 }

@@ -7,12 +7,14 @@
 //! * [`grasp`] — the grasp and its Q, built exactly as `check` builds them;
 //! * [`bound`] — the exact corner bound over pieces and the Lipschitz bound in friction;
 //! * [`worst`] — the branch and bound: quality_lower (proved) and quality_upper (found);
+//! * [`pose`] — object pose uncertainty after Dex-Net (approach lines kept): sampled only;
 //! * [`radius`] — the tolerance radius: the largest δ keeping force closure or a Q floor;
 //! * [`sampling`] — Monte Carlo under a stated distribution, with exact confidence intervals.
 
 pub mod arc;
 pub mod bound;
 pub mod grasp;
+pub mod pose;
 pub mod radius;
 pub mod sampling;
 pub mod worst;
