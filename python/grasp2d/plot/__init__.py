@@ -26,7 +26,10 @@ Paper 001 (independent regions; :mod:`grasp2d.plot.paper001`):
   the best non-redundant grasp highlighted.
 
 :func:`plot_check` draws the contacts of a polygon ``check`` answer, their forces and
-friction cones (the figure of ``grasp2d check --plot``, :func:`check_figure`).
+friction cones (the figure of ``grasp2d check --plot``, :func:`check_figure`). With
+``"uncertainty"`` (docs/robust.md) the figure is :func:`robust_figure`: the worst case on the
+object (:func:`plot_robust_worst`) and Q along each finger's interval
+(:func:`plot_robust_profiles`).
 
 :func:`plot_object` draws a polygon with its centre of mass, edge labels and contacts. Every
 function that takes a ``polygon`` takes one with holes too, ``{"exterior": …, "holes": […]}``
@@ -65,6 +68,7 @@ from grasp2d.plot._object import (
     tau_to_point,
 )
 from grasp2d.plot.check import check_figure, plot_check
+from grasp2d.plot.robust import plot_robust_profiles, plot_robust_worst, robust_figure
 from grasp2d.plot.paper000 import (
     feasible_range,
     fourth_finger_figure,
@@ -102,10 +106,13 @@ __all__ = [
     "plot_primitive_wrenches",
     "plot_region_box",
     "plot_regions",
+    "plot_robust_profiles",
+    "plot_robust_worst",
     "plot_synthesis",
     "plot_wrench_space",
     "progress",
     "regions_figure",
+    "robust_figure",
     "save_plots",
     "solve_and_plot",
     "synthesis_figure",

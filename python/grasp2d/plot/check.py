@@ -60,6 +60,11 @@ def check_figure(document: Mapping, answer: Any) -> Figure:
         err = _core.Grasp2dError(f"--plot: {reason}")
         err.field, err.reason = "--plot", reason
         raise err
+    if _get(answer, "robust") is not None:
+        # Issue 23: the worst case on the object and Q along each finger's interval.
+        from grasp2d.plot.robust import robust_figure
+
+        return robust_figure(document, answer)
     fig = Figure(figsize=(6.4, 5.6), layout="constrained")
     ax = fig.add_subplot()
     mu = document.get("mu")

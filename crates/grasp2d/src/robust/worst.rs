@@ -84,7 +84,9 @@ pub struct Worst {
     pub quality_lower: f64,
     /// The Q of [`Worst::contacts`] at [`Worst::mu`], a grasp of the set: the worst found.
     pub quality_upper: f64,
-    /// quality_upper − quality_lower ≤ tolerance × quality_upper.
+    /// quality_upper − quality_lower ≤ tolerance × quality_upper, or within the rounding
+    /// allowance (10⁻¹² × the largest wrench norm √(1 + λ²r_max²)): Q that small is 0 to
+    /// within the rounding of its computation.
     pub certified: bool,
     /// The worst grasp found.
     pub contacts: Vec<Contact>,
@@ -299,7 +301,7 @@ pub fn worst_case(
     }
     loop {
         let done_worst = |best: &Worst, bound: f64| {
-            bound >= best.quality_upper - lim.tolerance * best.quality_upper
+            bound >= best.quality_upper - (lim.tolerance * best.quality_upper).max(slack)
         };
         if below_floor(best.quality_upper) {
             best.floor = Some(false);

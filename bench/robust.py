@@ -1,0 +1,143 @@
+"""Benchmark: the certified worst case (``check`` with ``"uncertainty"``) against Dex-Net-style
+Monte Carlo at 25 and 1000 samples.
+
+The peer a user writes: draw perturbed grasps uniformly from the same set (each contact moved
+along its ring by a uniform arc length in [-δ, δ], μ uniform in [lo, hi]), build the primitive
+wrenches with numpy (exact convention, λ = 1/r_max as grasp2d's default), and take Q from
+scipy's ConvexHull (the least facet distance when the origin is inside). Its estimate of the
+worst case is the least sampled Q; Dex-Net's robust Ferrari-Canny metric is the mean. The
+error of the sampled worst case is reported against the certified value (quality_upper, with
+quality_lower proved within the tolerance): it is never negative (a sample is a grasp of the
+set), and it shows how far 25 or 1000 samples stay above the true worst. grasp2d's own seeded
+sampler (``"probability"``) is timed beside it. Times: median of --rounds runs. Not a test:
+
+    .venv/bin/python bench/robust.py [--rounds 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import time
+from typing import Any
+
+import numpy as np
+from scipy.spatial import ConvexHull, QhullError
+
+import grasp2d
+from grasp2d import _core
+
+from machine import describe
+
+PLATE = {
+    "exterior": [[0, 0], [3, -0.4], [4.2, 1], [3.6, 3], [1, 3.4], [-0.6, 1.5]],
+    "holes": [[[1.2, 1.0], [2.2, 1.0], [2.2, 2.0], [1.2, 2.0]]],
+}
+RECT = {"exterior": [[0, 0], [2, 0], [2, 1], [0, 1]], "holes": []}
+STAR = {
+    "exterior": [
+        [np.cos(2 * np.pi * i / 12) * (1.0 if i % 2 == 0 else 0.6),
+         np.sin(2 * np.pi * i / 12) * (1.0 if i % 2 == 0 else 0.6)]
+        for i in range(12)
+    ],
+    "holes": [],
+}
+
+CASES = [
+    ("rectangle, 3 friction fingers", RECT, 0.5, [(0, 0.3), (2, 0.6), (1, 0.5)], 0.05, [0.4, 0.6]),
+    ("plate with hole, 3 fingers", PLATE, 0.5, [(0, 0.5), (3, 0.5), (7, 0.5)], 0.3, [0.4, 0.6]),
+    ("star, 4 frictionless", STAR, 0.0, [(0, 0.5), (3, 0.4), (6, 0.5), (9, 0.6)], 0.05, None),
+    ("rectangle, 2 friction fingers (pinch)", RECT, 0.4, [(0, 0.5), (2, 0.5)], 0.05, [0.3, 0.5]),
+]
+
+
+def edges_of(poly: dict) -> dict[str, Any]:
+    holes = [np.asarray(h, float) for h in poly["holes"]]
+    return _core.polygon_edges(np.asarray(poly["exterior"], float), None, holes or None)
+
+
+def walk(ed: dict, edge: int, t: float, s: float) -> tuple[int, float]:
+    idx = np.flatnonzero(ed["ring"] == ed["ring"][edge])
+    lengths = ed["length"][idx]
+    k = int(np.flatnonzero(idx == edge)[0])
+    pos = (lengths[:k].sum() + t * lengths[k] + s) % lengths.sum()
+    for j, length in enumerate(lengths):
+        if pos <= length or j == len(lengths) - 1:
+            return int(idx[j]), float(min(max(pos / length, 0.0), 1.0))
+        pos -= length
+    raise AssertionError
+
+
+def q_scipy(w: np.ndarray) -> float:
+    try:
+        h = ConvexHull(w)
+    except QhullError:
+        return 0.0
+    off = h.equations[:, 3]  # n·x + off <= 0 inside, |n| = 1
+    return float(-off.max()) if np.all(off < 0) else 0.0
+
+
+def monte_carlo(ed: dict, lam: float, contacts: list, mu: float, delta: float, mu_iv, n: int, rng) -> tuple[float, float]:
+    com = ed["center_of_mass"]
+    qs = []
+    for _ in range(n):
+        m = rng.uniform(*mu_iv) if mu_iv else mu
+        phi = np.arctan(m)
+        w = []
+        for e, t in contacts:
+            e2, t2 = walk(ed, e, t, rng.uniform(-delta, delta))
+            p = ed["starts"][e2] + t2 * (ed["ends"][e2] - ed["starts"][e2])
+            a = ed["alpha"][e2]
+            for d in ([a] if m == 0 else [a - phi, a + phi]):
+                f = np.array([np.cos(d), np.sin(d)])
+                tau = (p[0] - com[0]) * f[1] - (p[1] - com[1]) * f[0]
+                w.append([f[0], f[1], lam * tau])
+        qs.append(q_scipy(np.asarray(w)))
+    return min(qs), float(np.mean(qs))
+
+
+def timed(fn, rounds: int):
+    times, out = [], None
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times), out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--rounds", type=int, default=5)
+    args = ap.parse_args()
+    print(f"machine: {describe()}")
+    print(f"grasp2d {grasp2d.__version__}; tolerance 1e-3; uniform samples of the same set\n")
+    print("| grasp | method | seconds | worst Q (or least sampled) | error vs certified | mean Q |")
+    print("|---|---|---|---|---|---|")
+    for name, poly, mu, contacts, delta, mu_iv in CASES:
+        unc: dict[str, Any] = {"contact": delta}
+        if mu_iv:
+            unc["mu"] = mu_iv
+        polygon = {"exterior": poly["exterior"], "holes": poly["holes"]} if poly["holes"] else poly["exterior"]
+        t, a = timed(lambda: grasp2d.check(polygon=polygon, mu=mu, contacts=contacts, uncertainty=unc), args.rounds)
+        r = a.robust
+        cert = r["quality_upper"]
+        print(f"| {name} | certified (lower {r['quality_lower']:.6f}, {r['boxes']} boxes) | {t:.4f} | {cert:.6f} | 0 | |")
+        ed = edges_of(poly)
+        lam = float(a["lambda"])
+        for n in (25, 1000):
+            rng = np.random.default_rng(0)
+            tm, (least, mean) = timed(lambda: monte_carlo(ed, lam, contacts, mu, delta, mu_iv, n, rng), args.rounds)
+            err = (least - cert) / cert if cert > 0 else float("inf") if least > 0 else 0.0
+            print(f"| {name} | Monte Carlo {n} (numpy + scipy ConvexHull) | {tm:.4f} | {least:.6f} | {err:+.2%} | {mean:.6f} |")
+            up = dict(unc, probability={"samples": n, "seed": 0})
+            tg, b = timed(lambda: grasp2d.check(polygon=polygon, mu=mu, contacts=contacts, uncertainty=up), args.rounds)
+            p = b.robust["probability"]
+            err = (p["min_quality"] - cert) / cert if cert > 0 else 0.0
+            print(
+                f"| {name} | grasp2d sampler {n} (+ the certified search) | {tg:.4f} | {p['min_quality']:.6f} | {err:+.2%} "
+                f"| {p['mean_quality']['value']:.6f} ±{(p['mean_quality']['interval'][1] - p['mean_quality']['value']):.3f} |"
+            )
+
+
+if __name__ == "__main__":
+    main()
