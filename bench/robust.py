@@ -26,7 +26,6 @@ from scipy.spatial import ConvexHull, QhullError
 
 import grasp2d
 from grasp2d import _core
-
 from machine import describe
 
 PLATE = {
@@ -36,14 +35,16 @@ PLATE = {
 RECT = {"exterior": [[0, 0], [2, 0], [2, 1], [0, 1]], "holes": []}
 STAR = {
     "exterior": [
-        [np.cos(2 * np.pi * i / 12) * (1.0 if i % 2 == 0 else 0.6),
-         np.sin(2 * np.pi * i / 12) * (1.0 if i % 2 == 0 else 0.6)]
+        [
+            np.cos(2 * np.pi * i / 12) * (1.0 if i % 2 == 0 else 0.6),
+            np.sin(2 * np.pi * i / 12) * (1.0 if i % 2 == 0 else 0.6),
+        ]
         for i in range(12)
     ],
     "holes": [],
 }
 
-CASES = [
+CASES: list[tuple[str, dict[str, Any], float, list[tuple[int, float]], float, Any]] = [
     ("rectangle, 3 friction fingers", RECT, 0.5, [(0, 0.3), (2, 0.6), (1, 0.5)], 0.05, [0.4, 0.6]),
     ("plate with hole, 3 fingers", PLATE, 0.5, [(0, 0.5), (3, 0.5), (7, 0.5)], 0.3, [0.4, 0.6]),
     ("star, 4 frictionless", STAR, 0.0, [(0, 0.5), (3, 0.4), (6, 0.5), (9, 0.6)], 0.05, None),
@@ -51,7 +52,7 @@ CASES = [
 ]
 
 
-def edges_of(poly: dict) -> dict[str, Any]:
+def edges_of(poly: dict[str, Any]) -> dict[str, Any]:
     holes = [np.asarray(h, float) for h in poly["holes"]]
     return _core.polygon_edges(np.asarray(poly["exterior"], float), None, holes or None)
 
@@ -77,7 +78,16 @@ def q_scipy(w: np.ndarray) -> float:
     return float(-off.max()) if np.all(off < 0) else 0.0
 
 
-def monte_carlo(ed: dict, lam: float, contacts: list, mu: float, delta: float, mu_iv, n: int, rng) -> tuple[float, float]:
+def monte_carlo(
+    ed: dict[str, Any],
+    lam: float,
+    contacts: list[tuple[int, float]],
+    mu: float,
+    delta: float,
+    mu_iv: Any,
+    n: int,
+    rng: Any,
+) -> tuple[float, float]:
     com = ed["center_of_mass"]
     qs = []
     for _ in range(n):
@@ -88,7 +98,7 @@ def monte_carlo(ed: dict, lam: float, contacts: list, mu: float, delta: float, m
             e2, t2 = walk(ed, e, t, rng.uniform(-delta, delta))
             p = ed["starts"][e2] + t2 * (ed["ends"][e2] - ed["starts"][e2])
             a = ed["alpha"][e2]
-            for d in ([a] if m == 0 else [a - phi, a + phi]):
+            for d in [a] if m == 0 else [a - phi, a + phi]:
                 f = np.array([np.cos(d), np.sin(d)])
                 tau = (p[0] - com[0]) * f[1] - (p[1] - com[1]) * f[0]
                 w.append([f[0], f[1], lam * tau])
@@ -96,13 +106,24 @@ def monte_carlo(ed: dict, lam: float, contacts: list, mu: float, delta: float, m
     return min(qs), float(np.mean(qs))
 
 
-def timed(fn, rounds: int):
+def timed(rounds: int, fn: Any, *args: Any, **kw: Any) -> tuple[float, Any]:
     times, out = [], None
     for _ in range(rounds):
         t0 = time.perf_counter()
-        out = fn()
+        out = fn(*args, **kw)
         times.append(time.perf_counter() - t0)
     return statistics.median(times), out
+
+
+def error(least: float, cert: float) -> str:
+    """The sampled worst case's error relative to the certified one (never negative)."""
+    if cert > 0:
+        return f"{(least - cert) / cert:+.2%}"
+    return "0" if least == 0 else "inf"
+
+
+def row(name: str, method: str, seconds: float, q: float, err: str, mean: str) -> None:
+    print(f"| {name} | {method} | {seconds:.4f} | {q:.6f} | {err} | {mean} |")
 
 
 def main() -> None:
@@ -117,25 +138,35 @@ def main() -> None:
         unc: dict[str, Any] = {"contact": delta}
         if mu_iv:
             unc["mu"] = mu_iv
-        polygon = {"exterior": poly["exterior"], "holes": poly["holes"]} if poly["holes"] else poly["exterior"]
-        t, a = timed(lambda: grasp2d.check(polygon=polygon, mu=mu, contacts=contacts, uncertainty=unc), args.rounds)
+        polygon: Any = poly if poly["holes"] else poly["exterior"]
+        kw = {"polygon": polygon, "mu": mu, "contacts": contacts}
+        t, a = timed(args.rounds, grasp2d.check, uncertainty=unc, **kw)
         r = a.robust
         cert = r["quality_upper"]
-        print(f"| {name} | certified (lower {r['quality_lower']:.6f}, {r['boxes']} boxes) | {t:.4f} | {cert:.6f} | 0 | |")
+        method = f"certified (lower {r['quality_lower']:.6f}, {r['boxes']} boxes)"
+        row(name, method, t, cert, "0", "")
         ed = edges_of(poly)
         lam = float(a["lambda"])
         for n in (25, 1000):
             rng = np.random.default_rng(0)
-            tm, (least, mean) = timed(lambda: monte_carlo(ed, lam, contacts, mu, delta, mu_iv, n, rng), args.rounds)
-            err = (least - cert) / cert if cert > 0 else float("inf") if least > 0 else 0.0
-            print(f"| {name} | Monte Carlo {n} (numpy + scipy ConvexHull) | {tm:.4f} | {least:.6f} | {err:+.2%} | {mean:.6f} |")
+            tm, (least, mean) = timed(
+                args.rounds, monte_carlo, ed, lam, contacts, mu, delta, mu_iv, n, rng
+            )
+            method = f"Monte Carlo {n} (numpy + scipy ConvexHull)"
+            row(name, method, tm, least, error(least, cert), f"{mean:.6f}")
             up = dict(unc, probability={"samples": n, "seed": 0})
-            tg, b = timed(lambda: grasp2d.check(polygon=polygon, mu=mu, contacts=contacts, uncertainty=up), args.rounds)
+            tg, b = timed(args.rounds, grasp2d.check, uncertainty=up, **kw)
             p = b.robust["probability"]
-            err = (p["min_quality"] - cert) / cert if cert > 0 else 0.0
-            print(
-                f"| {name} | grasp2d sampler {n} (+ the certified search) | {tg:.4f} | {p['min_quality']:.6f} | {err:+.2%} "
-                f"| {p['mean_quality']['value']:.6f} ±{(p['mean_quality']['interval'][1] - p['mean_quality']['value']):.3f} |"
+            m = p["mean_quality"]
+            half = m["interval"][1] - m["value"]
+            method = f"grasp2d sampler {n} (+ the certified search)"
+            row(
+                name,
+                method,
+                tg,
+                p["min_quality"],
+                error(p["min_quality"], cert),
+                f"{m['value']:.6f} ±{half:.3f}",
             )
 
 

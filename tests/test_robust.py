@@ -50,8 +50,12 @@ def test_uncertainty_needs_a_polygon():
 
 
 def test_figures(tmp_path: Path):
-    doc = {"polygon": PLATE, "mu": 0.5, "contacts": [dict(edge=e, t=t) for e, t in CONTACTS],
-           "uncertainty": UNC}
+    doc = {
+        "polygon": PLATE,
+        "mu": 0.5,
+        "contacts": [dict(edge=e, t=t) for e, t in CONTACTS],
+        "uncertainty": UNC,
+    }
     a = grasp2d.check(polygon=PLATE, mu=0.5, contacts=CONTACTS, uncertainty=UNC)
     fig = robust_figure(doc, a)
     assert len(fig.axes) == 2
@@ -63,7 +67,7 @@ def test_figures(tmp_path: Path):
     # certified worst case.
     ax = plot_robust_profiles(doc, a, points=21)
     lower = a.robust["quality_lower"]
-    curves = [ln for ln in ax.get_lines() if len(ln.get_xdata()) == 21]
+    curves = [ln for ln in ax.get_lines() if np.asarray(ln.get_xdata()).size == 21]
     assert len(curves) == 3
     for ln in curves:
         assert np.min(ln.get_ydata()) >= lower - 1e-12

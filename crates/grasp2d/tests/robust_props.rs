@@ -223,7 +223,7 @@ fn case(rng: &mut Rng, i: usize) -> Option<Case> {
     };
     let poly = Polygon::with_holes(v.clone(), holes.clone(), None).ok()?;
     let rs = rings(&v, &holes);
-    let friction = i % 3 != 0;
+    let friction = !i.is_multiple_of(3);
     let mu = if friction { rng.range(0.2, 0.8) } else { 0.0 };
     let k = if friction { 2 + rng.below(3) } else { 4 };
     let lambda = 1.0;

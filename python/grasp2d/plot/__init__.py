@@ -68,7 +68,6 @@ from grasp2d.plot._object import (
     tau_to_point,
 )
 from grasp2d.plot.check import check_figure, plot_check
-from grasp2d.plot.robust import plot_robust_profiles, plot_robust_worst, robust_figure
 from grasp2d.plot.paper000 import (
     feasible_range,
     fourth_finger_figure,
@@ -83,6 +82,7 @@ from grasp2d.plot.paper001 import (
     plot_regions,
     regions_figure,
 )
+from grasp2d.plot.robust import plot_robust_profiles, plot_robust_worst, robust_figure
 from grasp2d.plot.synthesis import plot_bounds, plot_synthesis, synthesis_figure
 
 __all__ = [

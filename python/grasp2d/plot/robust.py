@@ -109,21 +109,26 @@ def plot_robust_worst(document: Mapping, answer: Any, ax: Axes | None = None) ->
     nominal = [(int(c["edge"]), float(c["t"])) for c in _get(answer, "contacts")]
     worst = robust["worst"]
     drawn = [
-        {"edge": c["edge"], "t": c["t"], "label": f"{i + 1}′", "color": "crimson"}
+        {"edge": c["edge"], "t": c["t"], "label": f"{i + 1}w", "color": "crimson"}
         for i, c in enumerate(worst["contacts"])
     ]
     drawn += [
-        {"edge": e, "t": t, "label": str(i + 1), "color": "0.55"} for i, (e, t) in enumerate(nominal)
+        {"edge": e, "t": t, "label": str(i + 1), "color": "0.55"}
+        for i, (e, t) in enumerate(nominal)
     ]
     wmu = worst.get("mu") or None
-    ax = plot_object(polygon, ax=ax, center_of_mass=document.get("center_of_mass"), contacts=drawn, mu=wmu)
+    ax = plot_object(
+        polygon, ax=ax, center_of_mass=document.get("center_of_mass"), contacts=drawn, mu=wmu
+    )
     for (e, t), d in zip(nominal, _radii(document, len(nominal)), strict=True):
         if d <= 0:
             continue
         pts = np.array(
             [_point(edges, *_ring_walk(edges, e, t, float(s))) for s in np.linspace(-d, d, 121)]
         )
-        ax.plot(pts[:, 0], pts[:, 1], color="orange", lw=6, alpha=0.45, solid_capstyle="butt", zorder=2)
+        ax.plot(
+            pts[:, 0], pts[:, 1], color="orange", lw=6, alpha=0.45, solid_capstyle="butt", zorder=2
+        )
     ax.set_title(
         f"worst case (red): Q {_fmt(robust['quality_upper'], 4)}, proved ≥ "
         f"{_fmt(robust['quality_lower'], 4)}, μ {_fmt(wmu or 0.0, 3)}",

@@ -128,7 +128,7 @@ mod tests {
         for case in 0..300 {
             let poly = star(&mut rng, 5 + case % 6);
             let k = 2 + case % 3;
-            let mu = if case % 2 == 0 {
+            let mu = if case.is_multiple_of(2) {
                 0.0
             } else {
                 rng.range(0.1, 0.8)
@@ -205,7 +205,7 @@ mod tests {
                     break;
                 }
             }
-            let conv = if case % 4 == 0 {
+            let conv = if case.is_multiple_of(4) {
                 Convention::Paper
             } else {
                 Convention::Exact

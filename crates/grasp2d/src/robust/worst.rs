@@ -261,7 +261,7 @@ pub fn worst_case(
     };
     let mut heap = BinaryHeap::new();
     let time_up = |boxes: usize| {
-        boxes % 32 == 0
+        boxes.is_multiple_of(32)
             && lim
                 .time_limit
                 .is_some_and(|t| start.elapsed().as_secs_f64() >= t)
