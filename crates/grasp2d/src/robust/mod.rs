@@ -1,0 +1,20 @@
+//! Robust grasps (issue 23, `docs/robust.md`): the certified worst-case quality of a polygon
+//! grasp when each contact may land anywhere within an arc length of its nominal point and the
+//! friction anywhere in an interval, the tolerance radius of a grasp and of each finger, and
+//! sampled estimates under a stated distribution.
+//!
+//! * [`arc`] — the uncertainty set of one contact: pieces of edges along its ring;
+//! * [`grasp`] — the grasp and its Q, built exactly as `check` builds them;
+//! * [`bound`] — the exact corner bound over pieces and the Lipschitz bound in friction;
+//! * [`worst`] — the branch and bound: quality_lower (proved) and quality_upper (found);
+//! * [`pose`] — object pose uncertainty after Dex-Net (approach lines kept): sampled only;
+//! * [`radius`] — the tolerance radius: the largest δ keeping force closure or a Q floor;
+//! * [`sampling`] — Monte Carlo under a stated distribution, with exact confidence intervals.
+
+pub mod arc;
+pub mod bound;
+pub mod grasp;
+pub mod pose;
+pub mod radius;
+pub mod sampling;
+pub mod worst;
