@@ -2,8 +2,8 @@
 #
 # Needs only python3 (>= 3.11, with venv), cargo and make: pip fetches maturin (the build
 # backend) and the Python dependencies from PyPI, cargo the crates from crates.io. The
-# package is installed from source into .venv (a release build, like `pip install .`) and
-# re-installed only when a source file changes (stamp files in .venv).
+# package is built once as a wheel into dist/ (a release build by maturin) and that wheel is
+# installed into .venv; both are redone only when a source file changes (stamp files).
 
 PYTHON ?= python3
 VENV ?= .venv
@@ -11,11 +11,11 @@ BIN := $(VENV)/bin
 PIP := $(BIN)/python -m pip --disable-pip-version-check
 
 # Everything the installed package is built from.
-SOURCES := pyproject.toml Cargo.toml Cargo.lock README.md \
+SOURCES := pyproject.toml Cargo.toml Cargo.lock README.md LICENSE-MIT LICENSE-APACHE \
 	$(shell find crates python -type f \( -name '*.rs' -o -name '*.py' -o -name '*.toml' \) \
 		-not -path '*/__pycache__/*' 2>/dev/null)
 
-.PHONY: demo test lint install clean web web-test web-screenshots
+.PHONY: demo test lint install wheel clean web web-test web-screenshots
 # The install steps share one venv and pip must not run twice at once, even under make -j.
 .NOTPARALLEL:
 
@@ -50,11 +50,31 @@ install: $(VENV)/.installed
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
 
-# The build runs in pip's isolated environment with maturin from PyPI; cargo keeps its
-# work in target/, so a re-install after a change is an incremental build.
-# With the `io` and `image` extras (files: SVG, DXF, image masks; shapely), which the tests use.
-$(VENV)/.installed: $(BIN)/python $(SOURCES)
-	$(PIP) install '.[io,image]'
+## wheel: the abi3 wheel (one file for every CPython >= 3.10, no Rust needed to install it)
+## and the sdist, built by maturin into dist/
+wheel: dist/.built
+
+# maturin (the build backend, its version range read from pyproject.toml's build-system) in
+# .venv; cargo keeps its work in target/, so a rebuild after a change is incremental. The old
+# wheel and sdist are removed first, so dist/ holds exactly the current pair.
+$(VENV)/.maturin: $(BIN)/python pyproject.toml
+	$(BIN)/python -c "import tomllib; \
+		print('\n'.join(tomllib.load(open('pyproject.toml', 'rb'))['build-system']['requires']))" \
+		> $(VENV)/build-requirements.txt
+	$(PIP) install -r $(VENV)/build-requirements.txt
+	touch $@
+
+dist/.built: $(VENV)/.maturin $(SOURCES)
+	rm -f dist/grasp2d-*.whl dist/grasp2d-*.tar.gz
+	$(BIN)/maturin build --release --out dist
+	$(BIN)/maturin sdist --out dist
+	touch $@
+
+# The wheel of dist/ installed (reinstalled in place: same version, new build), with the `io`
+# and `image` extras (files: SVG, DXF, image masks; shapely), which the tests use.
+$(VENV)/.installed: dist/.built
+	$(PIP) install --force-reinstall --no-deps dist/grasp2d-*.whl
+	$(PIP) install "$$(ls dist/grasp2d-*.whl)[io,image]"
 	touch $@
 
 # The `test`, `io` and `image` extras of pyproject.toml (pytest, hypothesis, scipy, ruff; shapely,
@@ -87,6 +107,6 @@ web/test/node_modules/.installed: web/test/package.json web/test/package-lock.js
 	bash web/test/setup.sh
 	touch $@
 
-## clean: remove .venv and cargo's target/
+## clean: remove .venv, cargo's target/, dist/ and site/
 clean:
-	rm -rf $(VENV) target web/dist web/test/node_modules
+	rm -rf $(VENV) target dist site web/dist web/test/node_modules
