@@ -19,9 +19,10 @@ SOURCES := pyproject.toml Cargo.toml Cargo.lock README.md LICENSE-MIT LICENSE-AP
 # The install steps share one venv and pip must not run twice at once, even under make -j.
 .NOTPARALLEL:
 
-## demo: install the package into .venv and solve the papers' worked examples
+## demo: install the package into .venv and solve the papers' worked examples; the report goes
+## into grasp2d-demo/ (rewritten by each run)
 demo: $(VENV)/.installed
-	$(BIN)/grasp2d demo
+	$(BIN)/grasp2d demo --out grasp2d-demo --force
 
 ## test: install (with the test extras), then the Rust tests and the Python tests
 # Both suites run even if the first fails; the target fails if either does.

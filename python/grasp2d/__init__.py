@@ -20,26 +20,74 @@ field, and it has ``field`` and ``reason`` attributes). A numerical failure on v
 raises :class:`SolverError` (a ``RuntimeError``).
 """
 
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
 from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError, __version__
-from grasp2d.api import (
-    Answer,
-    CleanPolygon,
-    SearchProgress,
-    check,
-    fourth_finger,
-    load_polygon,
-    paper_object,
-    polygon,
-    regions,
-    run,
-    synthesize,
-)
-from grasp2d.batch import BatchResult, check_batch, fourth_finger_batch
-from grasp2d.polygon_batch import (
-    PolygonBatchResult,
-    check_polygon_batch,
-    fourth_finger_polygon_batch,
-)
+
+if TYPE_CHECKING:
+    from grasp2d.api import (
+        Answer,
+        CleanPolygon,
+        SearchProgress,
+        check,
+        fourth_finger,
+        load_polygon,
+        paper_object,
+        polygon,
+        regions,
+        run,
+        synthesize,
+    )
+    from grasp2d.batch import BatchResult, check_batch, fourth_finger_batch
+    from grasp2d.polygon_batch import (
+        PolygonBatchResult,
+        check_polygon_batch,
+        fourth_finger_polygon_batch,
+    )
+
+# The functions live in modules that import numpy (about 40 ms); they are imported on first
+# use (PEP 562), so that `import grasp2d` and the command line start fast. The names and
+# what they are stay the same as with eager imports.
+_LAZY = {
+    **dict.fromkeys(
+        (
+            "Answer",
+            "CleanPolygon",
+            "SearchProgress",
+            "check",
+            "fourth_finger",
+            "load_polygon",
+            "paper_object",
+            "polygon",
+            "regions",
+            "run",
+            "synthesize",
+        ),
+        "grasp2d.api",
+    ),
+    **dict.fromkeys(("BatchResult", "check_batch", "fourth_finger_batch"), "grasp2d.batch"),
+    **dict.fromkeys(
+        ("PolygonBatchResult", "check_polygon_batch", "fourth_finger_polygon_batch"),
+        "grasp2d.polygon_batch",
+    ),
+}
+
+
+def __getattr__(name: str) -> Any:
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'grasp2d' has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value  # once: later lookups are plain attribute reads
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})
+
 
 __all__ = [
     "MAX_DOCUMENT_BYTES",

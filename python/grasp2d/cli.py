@@ -29,7 +29,7 @@ import threading
 from collections.abc import Callable, Iterator, Sequence
 from typing import NoReturn
 
-from grasp2d import _core, _polygon_io
+from grasp2d import _core
 from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError
 
 EXIT_OK = 0
@@ -49,8 +49,7 @@ DOCUMENT_COMMANDS = {
     "check": "force-closure test and Ferrari-Canny quality of a grasp",
     "polygon": "import and clean a polygon (array, WKT, GeoJSON, or an SVG/DXF/WKT/GeoJSON "
     "file): its edges, normals, centre of mass and area",
-    "synthesize": "the certified best grasp of a polygon: 2-4 fingers, with or without "
-    "friction (issue 9)",
+    "synthesize": "the certified best grasp of a polygon: 2-4 fingers, with or without friction",
 }
 
 
@@ -109,8 +108,7 @@ def read_document(path: str) -> str:
 
 def run_document(args: argparse.Namespace) -> int:
     """``grasp2d COMMAND FILE``: the answer of the Rust front end, printed as it comes."""
-    # With "polygon": {"file": PATH} read (grasp2d._polygon_io; `polygon` also takes the file).
-    text = _polygon_io.cli_text(args.command, args.file, read_document)
+    text = document_text(args.command, args.file)
     if getattr(args, "plot", None) is not None:
         # One solve for the answer and the figures, drawn before the answer is printed: a
         # plot that cannot be written is bad input, with nothing on stdout.
@@ -123,6 +121,27 @@ def run_document(args: argparse.Namespace) -> int:
         answer = _core.run(args.command, text)
     write_stdout(answer)
     return EXIT_OK
+
+
+def document_text(command: str, path: str) -> str:
+    """FILE's document with its ``"polygon": {"file": PATH}`` read (grasp2d._polygon_io;
+    ``polygon`` also takes the geometry file itself).
+
+    A document without a ``"file"`` key has nothing to read (``_polygon_io.resolve_text``
+    returns it byte for byte), so the file readers, and numpy with them, are imported only
+    for documents that have one and for ``polygon``: a small ``check`` starts fast.
+    """
+    text = None
+    if command != "polygon":
+        text = read_document(path)
+        if '"file"' not in text:
+            return text
+    from grasp2d import _polygon_io
+
+    def read(p: str) -> str:
+        return text if text is not None and p == path else read_document(p)
+
+    return _polygon_io.cli_text(command, path, read)
 
 
 def _synthesize_with_bar(text: str) -> str:
