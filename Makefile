@@ -15,7 +15,7 @@ SOURCES := pyproject.toml Cargo.toml Cargo.lock README.md LICENSE-MIT LICENSE-AP
 	$(shell find crates python -type f \( -name '*.rs' -o -name '*.py' -o -name '*.toml' \) \
 		-not -path '*/__pycache__/*' 2>/dev/null)
 
-.PHONY: demo test lint install wheel clean web web-test web-screenshots
+.PHONY: demo test lint install wheel docs clean web web-test web-screenshots
 # The install steps share one venv and pip must not run twice at once, even under make -j.
 .NOTPARALLEL:
 
@@ -85,6 +85,22 @@ $(VENV)/.test-deps: $(BIN)/python pyproject.toml
 		deps = tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']; \
 		print('\n'.join(deps['test'] + deps['io'] + deps['image']))" > $(VENV)/test-requirements.txt
 	$(PIP) install -r $(VENV)/test-requirements.txt
+	touch $@
+
+## docs: the manual, offline, into site/ (open site/index.html): mkdocs-material with
+## mkdocstrings (mkdocs.yml; the pages generated from the code by docs/hooks.py), the rustdoc
+## of the crates and the demo's figures; --strict fails on any broken internal link.
+docs: $(VENV)/.installed $(VENV)/.docs-deps
+	cargo doc --no-deps -p grasp2d -p grasp2d-json
+	$(BIN)/grasp2d demo --out target/docs-demo --force > /dev/null
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --clean
+
+# The `docs` extra of pyproject.toml (mkdocs, mkdocs-material, mkdocstrings[python]).
+$(VENV)/.docs-deps: $(BIN)/python pyproject.toml
+	$(BIN)/python -c "import tomllib; \
+		print('\n'.join(tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']['docs']))" \
+		> $(VENV)/docs-requirements.txt
+	$(PIP) install -r $(VENV)/docs-requirements.txt
 	touch $@
 
 ## web: build the browser playground into web/dist/ (web/build.sh): the JSON front end in

@@ -355,7 +355,7 @@ def _synthesis_section(examples: Sequence[Section]) -> Section:
     return Section(
         key="paper000_synthesis",
         title="Paper 000, section 5: nothing fixed (synthesis)",
-        source="grasp2d synthesize (issue 9, docs/synthesis.md)",
+        source="grasp2d synthesize (docs/synthesis.md)",
         description=(
             "The certified best four-finger frictionless grasp of the rebuilt octagon (λ = 1, "
             "margin 0, tolerance 10⁻³), the question paper 000 leaves to future work. Each "
