@@ -68,7 +68,7 @@ def guide() -> str:
     text = text.replace("](docs/", "](")
     head = (
         "<!-- Generated from README.md by docs/hooks.py: edit the README. -->\n"
-        "!!! note \"This page is the repository's README\"\n"
+        '!!! note "This page is the repository\'s README"\n'
         "    The README is the front page of the repository; it is shown here whole, so the\n"
         "    two never differ. Its shell examples assume `grasp2d` on the PATH\n"
         "    (`source .venv/bin/activate`, see [Getting started](index.md)).\n\n"
@@ -201,7 +201,8 @@ def schema_tables() -> str:
         out += [
             f"## {command}",
             "",
-            f"{schema['description']} Schema: [{command}.schema.json](../schemas/{command}.schema.json).",
+            f"{schema['description']} Schema: "
+            f"[{command}.schema.json](../schemas/{command}.schema.json).",
             "",
         ]
         for key, form in schema["$defs"].items():
@@ -243,5 +244,3 @@ def on_page_markdown(markdown: str, page: Any, config: Any, files: Files) -> str
             )
         markdown = markdown.replace("<!-- grasp2d:playground -->", link)
     return markdown
-
-
