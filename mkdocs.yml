@@ -90,3 +90,6 @@ nav:
       - Conventions: conventions.md
       - Robustness: robustness.md
       - Architecture: architecture.md
+  - Project:
+      - Changelog: changelog.md
+      - Contributing: contributing.md

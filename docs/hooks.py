@@ -21,6 +21,7 @@ import argparse
 import json
 import logging
 import os
+import re
 from pathlib import Path
 from typing import Any
 
@@ -61,11 +62,41 @@ def _generated(files: Files, config: Any, uri: str, content: str) -> None:
     files.append(File.generated(config, uri, content=content))
 
 
+# Files of the repository that the site holds under another name.
+SITE_NAMES = {
+    "README.md": "guide.md",
+    "CHANGELOG.md": "changelog.md",
+    "CONTRIBUTING.md": "contributing.md",
+    "LICENSE-MIT": "licenses/LICENSE-MIT.txt",
+    "LICENSE-APACHE": "licenses/LICENSE-APACHE.txt",
+    "docs/": "index.md",
+    "web/": "playground.md",
+}
+LINK = re.compile(r"\[([^\]]*)\]\(([^)\s]+)\)")
+
+
+def site_links(text: str) -> str:
+    """A Markdown file of the repository's root with its links made links of the site: into
+    docs/ as pages, the README, changelog, guide and licences to their site copies; a link to
+    any other file of the repository keeps its text and names the path."""
+
+    def one(m: re.Match[str]) -> str:
+        label, target = m.groups()
+        path, hash_, anchor = target.partition("#")
+        if "://" in target or not path or path.startswith("mailto:"):
+            return m.group(0)
+        if path in SITE_NAMES:
+            return f"[{label}]({SITE_NAMES[path]}{hash_}{anchor})"
+        if path.startswith("docs/"):
+            return f"[{label}]({path.removeprefix('docs/')}{hash_}{anchor})"
+        return label if label.strip("`") == path else f"{label} (`{path}`)"
+
+    return LINK.sub(one, text)
+
+
 def guide() -> str:
     """The README for the site: links into docs/ become links between pages."""
-    text = (ROOT / "README.md").read_text(encoding="utf-8")
-    text = text.replace("](docs/)", "](index.md)").replace("](web/)", "](playground.md)")
-    text = text.replace("](docs/", "](")
+    text = site_links((ROOT / "README.md").read_text(encoding="utf-8"))
     head = (
         "<!-- Generated from README.md by docs/hooks.py: edit the README. -->\n"
         '!!! note "This page is the repository\'s README"\n'
@@ -142,6 +173,11 @@ def gallery(demo: list[str], shots: list[str]) -> str:
 def on_files(files: Files, config: Any) -> Files:
     _generated(files, config, "guide.md", guide())
     _generated(files, config, "reference/cli.md", cli_reference())
+    for name in ("CHANGELOG.md", "CONTRIBUTING.md"):
+        text = site_links((ROOT / name).read_text(encoding="utf-8"))
+        _generated(files, config, SITE_NAMES[name], text)
+    for name in ("LICENSE-MIT", "LICENSE-APACHE"):
+        files.append(File.generated(config, SITE_NAMES[name], abs_src_path=str(ROOT / name)))
     if (RUSTDOC / "grasp2d" / "index.html").is_file():
         _add_tree(files, config, RUSTDOC, "rustdoc")
     else:

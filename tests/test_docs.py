@@ -86,7 +86,7 @@ def test_python_examples(page: str, monkeypatch):
 def test_every_page_is_in_the_navigation():
     nav = (ROOT / "mkdocs.yml").read_text("utf-8")
     written = {p.relative_to(DOCS).as_posix() for p in DOCS.rglob("*.md")}
-    generated = {"guide.md", "gallery.md", "reference/cli.md"}
+    generated = {"guide.md", "gallery.md", "reference/cli.md", "changelog.md", "contributing.md"}
     listed = set(re.findall(r":\s+(\S+\.md)\s*$", nav, re.M))
     assert written | generated == listed
 
