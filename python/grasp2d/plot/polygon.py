@@ -12,6 +12,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import PathPatch
 from matplotlib.path import Path
 
+from grasp2d import _core
 from grasp2d.plot._common import _get
 
 #: At most this many edges are numbered; beyond it every k-th edge is (k the smallest that
@@ -24,9 +25,10 @@ def label_step(n: int, most: int = MAX_LABELS) -> int:
     return 1 if n <= most else math.ceil(n / most)
 
 
-def _signed_area(r: np.ndarray) -> float:
-    x, y = r[:, 0], r[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+def _ring(r: np.ndarray) -> dict[str, Any]:
+    """The core's geometry of one ring (area, edge lengths, orientation): the figures do no
+    geometry of their own."""
+    return _core.polygon_edges(np.ascontiguousarray(r, dtype=float))
 
 
 #: A hole whose inradius-like width 2·area/perimeter is below this fraction of the object's
@@ -46,8 +48,8 @@ def label_offset(length: float, hole: np.ndarray | None, size: float, gap: float
     out = min(gap * size, 0.35 * length)
     if hole is None:
         return -out
-    perimeter = float(np.sum(np.hypot(*(np.roll(hole, -1, axis=0) - hole).T)))
-    width = 2.0 * abs(_signed_area(hole)) / perimeter
+    geo = _ring(hole)
+    width = 2.0 * float(geo["area"]) / float(np.sum(geo["length"]))
     if width < SMALL_HOLE * size:
         return max(gap, 0.055) * size
     return -min(out, 0.6 * width)
@@ -57,8 +59,9 @@ def region_path(exterior: np.ndarray, holes: list[np.ndarray]) -> Path:
     """The region as one compound path, each hole run against the exterior's orientation so
     that it is left unfilled."""
     rings = [exterior]
+    ccw = bool(_ring(exterior)["counter_clockwise"]) if holes else False
     for h in holes:
-        same = (_signed_area(h) > 0) == (_signed_area(exterior) > 0)
+        same = bool(_ring(h)["counter_clockwise"]) == ccw
         rings.append(h[::-1] if same else h)
     return Path.make_compound_path(*(Path(np.vstack([r, r[:1]]), closed=True) for r in rings))
 
