@@ -12,7 +12,7 @@ import numpy.typing as npt
 __version__: Final[str]
 #: Largest JSON document (bytes) that :func:`run` and the command line accept.
 MAX_DOCUMENT_BYTES: Final[int]
-#: The commands of :func:`run`: "fourth-finger", "regions", "check".
+#: The commands of :func:`run`: "fourth-finger", "regions", "check", "polygon", "synthesize".
 COMMANDS: Final[list[str]]
 
 class Grasp2dError(ValueError):
@@ -47,10 +47,11 @@ def fourth_finger_batch(
     alpha: npt.NDArray[np.float64],
     tau: npt.NDArray[np.float64],
     tau4_range: npt.NDArray[np.float64],
-    lambda_: float = 1.0,
-    margin: float = 0.0,
+    lambda_: float | None = None,
+    margin: float | None = None,
 ) -> dict[str, npt.NDArray[Any]]:
-    """n fourth-finger problems from float64 arrays (n, 4), (n, 3), (n, 2): a dict of arrays
+    """n fourth-finger problems from float64 arrays (n, 4), (n, 3), (n, 2), with λ (default 1)
+    and the margin (default 0) of every row: a dict of arrays
     tau_opt, quality, case (int64), degenerate, feasible (bool), fc_range (n, 2), q_f, status
     (int8: 0 solved, 1 infeasible, 2 invalid row, 3 solver failure), reason_rows (int64: the
     rows with status 2 or 3) and reasons (list of str, one per such row)."""

@@ -6,11 +6,15 @@
 //!   with the GIL released;
 //! * `check_batch::check_batch` — the exact force-closure decision, Q and metrics of n grasps
 //!   of k raw wrenches from an (n, k, 3) array, GIL released, rows over the cores;
+//! * `polygon_batch::check_polygon_batch`, `polygon_batch::fourth_finger_polygon_batch` — n
+//!   grasps or fourth-finger problems on one polygon, contacts as arrays;
 //! * `geometry::polygon_edges` — the core's edges, normals and torques of a polygon, for the figures;
 //! * `examples::paper_examples` — the worked examples of paper 000 and the papers' object, for the demo.
 //!
 //! One module per job: `errors` (the exception types), `batch` (numpy batches),
-//! `examples` (the papers' data); this file registers them.
+//! `check_batch`, `polygon_batch`, `geometry`, `examples` (the papers' data), `interrupt`
+//! (Ctrl-C while the core works); this file registers them. Their signatures are stubbed in
+//! python/grasp2d/_core.pyi (tests/test_stubs.py compares the two).
 
 mod batch;
 mod check_batch;
@@ -24,7 +28,8 @@ pub(crate) use errors::{to_py_err, Grasp2dError, SolverError};
 use pyo3::prelude::*;
 use pyo3::types::PyString;
 
-/// Run `command` ("fourth-finger", "regions" or "check") on the JSON text `document` and
+/// Run `command` (one of `COMMANDS`: "fourth-finger", "regions", "check", "polygon",
+/// "synthesize") on the JSON text `document` and
 /// return the pretty-printed JSON answer. A document may be one problem or an array of
 /// problems. The GIL is released while the core works on a worker thread, and Ctrl-C
 /// (`KeyboardInterrupt`) stops it between problems and grasps (`interrupt`). An argument that

@@ -4,10 +4,15 @@
 //!
 //! The crate is laid out like the two papers, over shared machinery:
 //!
-//! * [`geometry`] — the plain data: [`Polygon`] and its [`Edge`]s, [`Wrench`] and the
-//!   3-vector helpers, the exact convex hull and the polynomial root finder;
+//! * [`geometry`] — the plain data and the machinery every paper shares: [`Polygon`] and its
+//!   [`Edge`]s (with holes, [`geometry::holes`]), outline cleaning ([`geometry::outline`]:
+//!   closing repeats, collinear merging, Douglas–Peucker), [`Wrench`] and the 3-vector
+//!   helpers, λ ([`geometry::units`]), reachable contacts ([`geometry::reach`]), the exact
+//!   convex hull and the small hull on stack arrays, the ring sweep and the root finder;
 //! * [`metrics`] — what is measured on a set of wrenches: the Ferrari–Canny quality Q
-//!   (paper 000, eq. 1–2), the force-closure tests (cofactors, rank, LP) and [`metrics::check`];
+//!   (paper 000, eq. 1–2), the exact force-closure decision ([`metrics::exact`]), the
+//!   force-closure tests (cofactors, rank, LP), the other metrics (l1, l∞, volume, singular
+//!   values, task) and [`metrics::check`], which reports them;
 //! * [`fourth_finger`] — paper 000, *On 2D 4-finger frictionless optimal grasps*: the face
 //!   distances (eq. 3–11), Q_f and the internal bounds (eq. 12, Lemma 1), the force-closure
 //!   range R_fc4 (eq. 13–19, Proposition 2) and the optimal fourth finger (Proposition 3,
@@ -16,8 +21,13 @@
 //!   grasp decomposition*: nominal ranges (Definition 2, eq. 10–16), the force-closure
 //!   condition sign(δ) ≠ sign(ε) (eq. 17–19), friction primitives (eq. 2–7, 21–22), the
 //!   decomposition (section 4) and the maximal independent regions (section 3.4, eq. 23–29);
+//! * [`synthesis`] — the certified best grasp of a polygon with nothing fixed: two to four
+//!   fingers, frictionless or with friction, by branch and bound over edge sets and boxes of
+//!   contact positions (docs/synthesis.md), and paper 001's regions over every choice of edges;
 //! * [`examples`] — the papers' worked examples, as data;
-//! * [`tolerances`] — every numerical tolerance, named once.
+//! * [`tolerances`] — every numerical tolerance, named once;
+//! * [`cancel`] — the cancellation hook (an `AtomicBool` polled between problems), so that
+//!   long work stops when its caller asks.
 //!
 //! The core knows no JSON and no Python: the document front end is the `grasp2d-json`
 //! crate and the bindings are `grasp2d-py`. Every public function returns [`Result`]; no
