@@ -229,32 +229,52 @@ def _type(prop: dict) -> str:
     return text
 
 
+def _table(form: dict, common: dict) -> list[str]:
+    """The keys of one object schema: name, required, type, meaning."""
+    out = ["| key | required | type | meaning |", "|---|---|---|---|"]
+    for name, prop in form["properties"].items():
+        described = prop.get("description")
+        if described is None and "$ref" in prop:
+            described = common["$defs"].get(prop["$ref"].rsplit("/", 1)[-1], {}).get("description")
+        required = "yes" if name in form.get("required", []) else ""
+        meaning = (described or "").replace("|", "\\|")
+        out.append(f"| `{name}` | {required} | {_type(prop)} | {meaning} |")
+    return out
+
+
+def _load(name: str) -> dict:
+    schema: dict = json.loads((SCHEMAS / f"{name}.schema.json").read_text(encoding="utf-8"))
+    return schema
+
+
 def schema_tables() -> str:
-    common = json.loads((SCHEMAS / "common.schema.json").read_text(encoding="utf-8"))
+    common = _load("common")
     out = []
     for command in COMMANDS:
-        schema = json.loads((SCHEMAS / f"{command}.schema.json").read_text(encoding="utf-8"))
+        schema = _load(command)
+        answer = _load(f"{command}.answer")
         out += [
             f"## {command}",
             "",
-            f"{schema['description']} Schema: "
-            f"[{command}.schema.json](../schemas/{command}.schema.json).",
+            f"{schema['description']} Schemas: "
+            f"[{command}.schema.json](../schemas/{command}.schema.json) (the document), "
+            f"[{command}.answer.schema.json](../schemas/{command}.answer.schema.json) "
+            "(the answer).",
             "",
         ]
         for key, form in schema["$defs"].items():
             if key == "problem":
                 continue
             out += [f"### {command}: {key.replace('_', ' ')}", "", form["description"], ""]
-            out += ["| key | required | type | meaning |", "|---|---|---|---|"]
-            for name, prop in form["properties"].items():
-                described = prop.get("description")
-                if described is None and "$ref" in prop:
-                    described = common["$defs"][prop["$ref"].rsplit("/", 1)[-1]].get("description")
-                required = "yes" if name in form["required"] else ""
-                meaning = (described or "").replace("|", "\\|")
-                out.append(f"| `{name}` | {required} | {_type(prop)} | {meaning} |")
+            out += _table(form, common)
             example = json.dumps(form["examples"][0])
             out += ["", "Example:", "", "```json", example, "```", ""]
+        out += [f"### {command}: the answer", "", answer["description"], ""]
+        for key, form in answer["$defs"].items():
+            if "properties" in form:
+                if key != "answer":
+                    out += [f"{form.get('description') or key}", ""]
+                out += [*_table(form, common), ""]
     out += ["## Shared definitions", "", f"{common['description']}", ""]
     out += ["| name | meaning |", "|---|---|"]
     for name, d in common["$defs"].items():

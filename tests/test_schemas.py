@@ -33,7 +33,8 @@ def load(name: str) -> dict:
 
 
 REGISTRY: Registry = Registry().with_resources(
-    (s["$id"], Resource.from_contents(s)) for s in (load(n) for n in ("common", *COMMANDS))
+    (s["$id"], Resource.from_contents(s))
+    for s in (load(n) for n in ("common", *COMMANDS, *(f"{c}.answer" for c in COMMANDS)))
 )
 
 
@@ -57,11 +58,25 @@ def answered(command: str, document: object) -> bool:
     return True
 
 
-@pytest.mark.parametrize("name", ["common", *COMMANDS])
+@pytest.mark.parametrize("name", ["common", *COMMANDS, *(f"{c}.answer" for c in COMMANDS)])
 def test_each_schema_is_valid(name: str):
     schema = load(name)
     jsonschema.validators.validator_for(schema).check_schema(schema)
     assert schema["$id"].endswith(f"/{name}.schema.json")
+
+
+def answer_errors(command: str, document: object) -> list[str]:
+    """What the answer schema finds wrong with the core's answer to ``document``, and the
+    answers' top-level fields that it does not describe."""
+    answer = json.loads(_core.run(command, json.dumps(document)))
+    schema = load(f"{command}.answer")
+    v = validator(f"{command}.answer")
+    errors = [f"{'/'.join(map(str, e.absolute_path))}: {e.message}" for e in v.iter_errors(answer)]
+    forms = [schema["$defs"][k] for k in schema["$defs"] if k != "grasp"]
+    described = set().union(*(f.get("properties", {}) for f in forms))
+    for a in answer if isinstance(answer, list) else [answer]:
+        errors += [f"{key}: not in the answer schema" for key in set(a) - described]
+    return errors
 
 
 @pytest.mark.parametrize("command", COMMANDS)
@@ -74,6 +89,7 @@ def test_each_forms_example_is_valid_and_answered(command: str):
     for example in [*examples, examples, *load(command)["examples"]]:
         v.validate(example)
         assert answered(command, example), example
+        assert not answer_errors(command, example), example
     bad_documents: list[object] = [[], {}, [examples[0], {}], {**examples[0], "no_such_key": 1}]
     for bad in bad_documents:
         assert not v.is_valid(bad), bad
@@ -132,3 +148,5 @@ def test_the_example_documents_are_valid(where: str, command: str, document: obj
             f"{'/'.join(map(str, e.absolute_path))}: {e.message}" for e in v.iter_errors(document)
         ]
         assert not errors, (where, errors)
+    if not has_file and answered(command, document):
+        assert not answer_errors(command, document), where
