@@ -38,9 +38,38 @@ COMMANDS = ("fourth-finger", "regions", "check", "polygon", "synthesize")
 log = logging.getLogger("mkdocs.hooks.grasp2d")
 
 
+def _listed(nav: Any) -> set[str]:
+    """The pages named in a nav (nested lists and dicts of titles and paths)."""
+    if isinstance(nav, str):
+        return {nav}
+    if isinstance(nav, dict):
+        return set().union(*(_listed(v) for v in nav.values()))
+    if isinstance(nav, list):
+        return set().union(*(_listed(v) for v in nav))
+    return set()
+
+
+def unlisted_pages(nav: Any) -> list[tuple[str, str]]:
+    """(title, path) of each page of docs/ the nav does not name, the title its first
+    heading: a page added without a nav entry still gets one (under "More")."""
+    listed = _listed(nav)
+    out = []
+    for path in sorted((ROOT / "docs").rglob("*.md")):
+        rel = path.relative_to(ROOT / "docs").as_posix()
+        if rel not in listed:
+            heads = [
+                ln for ln in path.read_text(encoding="utf-8").splitlines() if ln.startswith("# ")
+            ]
+            out.append((heads[0][2:].strip() if heads else rel, rel))
+    return out
+
+
 def on_config(config: Any) -> Any:
     # argparse wraps its help to the terminal's width: the same page on every machine.
     os.environ["COLUMNS"] = "96"
+    more = unlisted_pages(config["nav"])
+    if more:
+        config["nav"].append({"More": [{title: rel} for title, rel in more]})
     return config
 
 

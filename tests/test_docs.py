@@ -83,12 +83,13 @@ def test_python_examples(page: str, monkeypatch):
     assert runner.failures == 0
 
 
-def test_every_page_is_in_the_navigation():
+def test_every_page_in_the_navigation_exists():
     nav = (ROOT / "mkdocs.yml").read_text("utf-8")
     written = {p.relative_to(DOCS).as_posix() for p in DOCS.rglob("*.md")}
     generated = {"guide.md", "gallery.md", "reference/cli.md", "changelog.md", "contributing.md"}
     listed = set(re.findall(r":\s+(\S+\.md)\s*$", nav, re.M))
-    assert written | generated == listed
+    assert listed <= written | generated
+    assert generated <= listed
 
 
 def test_the_generated_pages():
@@ -105,6 +106,14 @@ def test_the_generated_pages():
         assert f"usage: grasp2d {name} " in cli
     guide = hooks.guide()
     assert "](docs/" not in guide and "## Quick start" in guide
+    # A page of docs/ the nav does not name gets an entry under "More" (docs/hooks.py).
+    nav = [{"Home": "index.md"}, {"Tutorial": ["tutorial.md"]}]
+    more = dict((rel, title) for title, rel in hooks.unlisted_pages(nav))
+    assert "index.md" not in more and "tutorial.md" not in more
+    assert more["architecture.md"] == "Architecture"  # its first heading
+    assert set(more) | {"index.md", "tutorial.md"} == {
+        p.relative_to(DOCS).as_posix() for p in DOCS.rglob("*.md")
+    }
     tables = hooks.schema_tables()
     for command in hooks.COMMANDS:
         assert f"\n## {command}\n" in f"\n{tables}"
