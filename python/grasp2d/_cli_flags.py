@@ -7,7 +7,8 @@ polygon`` saved as JSON stands for ``{"polygon": <answer>}``, and each flag sets
 in every problem of the document, over the document's own value. The import flags
 (``--simplify``, ``--curve-tolerance``, ``--invert``, ``--threshold``, ``--min-hole``) go to
 the polygon's cleaning and to its ``{"file": …}`` reading. Without a flag, a JSON document is
-read as before, byte for byte.
+read as before, byte for byte; and the file readers (and numpy with them) are imported only
+when a document has a file to read, so a small command starts fast.
 """
 
 from __future__ import annotations
@@ -19,7 +20,6 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from grasp2d import _image_io, _polygon_io
 
 #: The commands whose document is a polygon and nothing else required: a geometry file may
 #: be given in place of the document.
@@ -144,26 +144,46 @@ def _apply(problem: Any, given: list[tuple[Flag, Any]], where: str) -> Any:
                 f"{f.name}: applies to a polygon read from a file; {where}polygon is not "
                 '{"file": …}'
             )
+        from grasp2d._image_io import IMAGE_TYPES
+
         ext = os.path.splitext(str(poly["file"]))[1].lower()
-        if f.image and ext not in _image_io.IMAGE_TYPES:
+        if f.image and ext not in IMAGE_TYPES:
             raise FlagError(
-                f"{f.name}: applies to image masks ({', '.join(_image_io.IMAGE_TYPES)}); "
+                f"{f.name}: applies to image masks ({', '.join(IMAGE_TYPES)}); "
                 f"{where}polygon.file is {ext or 'without extension'}"
             )
         out["polygon"] = {**poly, f.key: value}
     return out
 
 
+def _is_geometry(command: str, path: str) -> bool:
+    """Whether FILE is a geometry file standing for the document (not a JSON document)."""
+    ext = os.path.splitext(path)[1].lower()
+    if command not in GEOMETRY_COMMANDS or path == "-" or ext in ("", ".json"):
+        return False
+    from grasp2d._polygon_io import GEOMETRY_FILES
+
+    return ext in GEOMETRY_FILES
+
+
+def _resolved(text: str, base: str | None) -> str:
+    """``text`` with its ``{"file": …}`` polygons read (itself when it has none)."""
+    if '"file"' not in text:
+        return text
+    from grasp2d._polygon_io import resolve_text
+
+    return resolve_text(text, base)
+
+
 def document_text(args: argparse.Namespace, read_document: Callable[[str], str]) -> str:
     """The JSON text the command line runs for ``grasp2d COMMAND FILE [flags]``."""
     path: str = args.file
     given = _given(args)
-    geometry = (
-        args.command in GEOMETRY_COMMANDS
-        and os.path.splitext(path)[1].lower() in _polygon_io.GEOMETRY_FILES
-    )
+    geometry = _is_geometry(args.command, path)
     if geometry and not given and args.command == "polygon":
-        return _polygon_io.cli_text(args.command, path, read_document)
+        from grasp2d._polygon_io import cli_text
+
+        return cli_text(args.command, path, read_document)
     base = None if path == "-" else os.path.dirname(path)
     doc: Any
     if geometry:
@@ -171,7 +191,7 @@ def document_text(args: argparse.Namespace, read_document: Callable[[str], str])
     else:
         text = read_document(path)
         if not given and '"vertex_map"' not in text:
-            return _polygon_io.resolve_text(text, base)
+            return _resolved(text, base)
         try:
             doc = json.loads(text.lstrip("\ufeff"), object_pairs_hook=_strict_pairs)
         except (ValueError, RecursionError):
@@ -180,12 +200,13 @@ def document_text(args: argparse.Namespace, read_document: Callable[[str], str])
         if is_polygon_answer(doc):
             doc = {"polygon": doc}
         elif not given:
-            return _polygon_io.resolve_text(text, base)
+            return _resolved(text, base)
     if isinstance(doc, list):
         doc = [_apply(p, given, f"[{i}].") for i, p in enumerate(doc)]
     else:
         doc = _apply(doc, given, "")
-    return json.dumps(_polygon_io.resolve_document(doc, base), allow_nan=False)
+    text = json.dumps(doc, allow_nan=False)
+    return _resolved(text, base)
 
 
 def _strict_pairs(pairs: list[tuple[str, Any]]) -> dict:
