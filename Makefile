@@ -52,9 +52,10 @@ $(BIN)/python:
 
 # The build runs in pip's isolated environment with maturin from PyPI; cargo keeps its
 # work in target/, so a re-install after a change is an incremental build.
-# With the `io` and `image` extras (files: SVG, DXF, image masks; shapely), which the tests use.
+# With the `io` and `image` extras (files: SVG, DXF, image masks; shapely), which the tests use,
+# and `catalog` (Dask, pandas, pyarrow: `grasp2d catalog`).
 $(VENV)/.installed: $(BIN)/python $(SOURCES)
-	$(PIP) install '.[io,image]'
+	$(PIP) install '.[io,image,catalog]'
 	touch $@
 
 # The `test`, `io` and `image` extras of pyproject.toml (pytest, hypothesis, scipy, ruff; shapely,
@@ -62,7 +63,7 @@ $(VENV)/.installed: $(BIN)/python $(SOURCES)
 $(VENV)/.test-deps: $(BIN)/python pyproject.toml
 	$(BIN)/python -c "import tomllib; \
 		deps = tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']; \
-		print('\n'.join(deps['test'] + deps['io'] + deps['image']))" > $(VENV)/test-requirements.txt
+		print('\n'.join(deps['test'] + deps['io'] + deps['image'] + deps['catalog']))" > $(VENV)/test-requirements.txt
 	$(PIP) install -r $(VENV)/test-requirements.txt
 	touch $@
 

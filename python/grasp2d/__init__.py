@@ -12,6 +12,8 @@ Functions over simple objects — lists, dicts, numpy arrays — backed by a Rus
 * :func:`polygon`, :func:`load_polygon` — a polygon from an array, WKT, GeoJSON, shapely, or
   an SVG, DXF, WKT or GeoJSON file, cleaned (closing repeats, collinear edges), with its edges;
 * :func:`synthesize` — the certified best four-finger frictionless grasp of a polygon;
+* :func:`catalog` — one question over many parts (files, JSON Lines, a table), on Dask: one
+  row per part, resumable (``grasp2d[catalog]``);
 * :func:`run` — any command of the ``grasp2d`` command line on a JSON document;
 * :func:`paper_object` — the octagon of the papers' examples.
 
@@ -20,6 +22,7 @@ field, and it has ``field`` and ``reason`` attributes). A numerical failure on v
 raises :class:`SolverError` (a ``RuntimeError``).
 """
 
+from grasp2d._catalog import catalog
 from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError, __version__
 from grasp2d.api import (
     Answer,
@@ -51,6 +54,7 @@ __all__ = [
     "SearchProgress",
     "SolverError",
     "__version__",
+    "catalog",
     "check",
     "check_batch",
     "check_polygon_batch",

@@ -4,4 +4,6 @@ import sys
 
 from grasp2d.cli import main
 
-sys.exit(main())
+# Guarded: Dask's local worker processes (spawned) import the main module again.
+if __name__ == "__main__":
+    sys.exit(main())

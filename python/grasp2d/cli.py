@@ -280,6 +280,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="write into --out DIR even if it is not empty (overwriting the demo's files)",
     )
     p.set_defaults(handler=run_demo)
+    from grasp2d._catalog import cli as catalog_cli  # argparse only: Dask loads when it runs
+
+    catalog_cli.add_parser(sub)
     return parser
 
 

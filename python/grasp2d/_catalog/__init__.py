@@ -1,0 +1,360 @@
+"""``grasp2d catalog`` and :func:`grasp2d.catalog`: one question (a template document) over
+many parts — a folder or glob of outline files, a JSON Lines file of documents, a
+(Geo)Parquet table — spread over the cores of this machine or a Dask cluster, one row per part,
+written as it finishes and resumed after an interruption (docs/catalog.md).
+
+* :mod:`._parts`: INPUT to parts (ids, where each polygon comes from);
+* :mod:`._run`: one part on a worker: its document, ``_core.run``, its row (never raises);
+* :mod:`._store`: the folder of Parquet part files, what is done, resuming;
+* :mod:`.cli`: the subcommand's arguments; :mod:`.report`: the HTML page of a catalog.
+
+Dask (``distributed``), pandas and pyarrow are the ``grasp2d[catalog]`` extra, imported only
+when a catalog runs. The local default is a ``distributed.LocalCluster`` of one-thread worker
+processes, one per core: the core releases the GIL, so threads would run as fast, but only a
+process boundary bounds a part's memory (the worker's memory limit, enforced by its nanny) and
+survives a part that crashes its worker (the task is retried on another worker, and reported
+as a row if it kills every one); it is also the very code path of a remote cluster.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import logging
+import os
+import sys
+import time
+from collections.abc import Callable, Iterator, Mapping
+from typing import Any
+
+from grasp2d._catalog._parts import Part, PartsError, parts_of
+from grasp2d._catalog._run import (
+    BAD_INPUT,
+    COMMANDS,
+    DEFAULT_TIME_LIMIT,
+    FAILURE,
+    OK,
+    WORKER_DIED,
+    columns,
+    run_part,
+)
+from grasp2d._catalog._store import Store, StoreError
+
+__all__ = ["DEFAULT_TIME_LIMIT", "catalog"]
+
+#: Rows per part file, and the longest wait before finished rows are written.
+PARTITION_ROWS = 1000
+FLUSH_SECONDS = 10.0
+
+EXTRA = "pip install 'grasp2d[catalog]'"
+
+
+class CatalogError(ValueError):
+    """Bad arguments of a catalog (``field: problem``); the CLI's exit 2."""
+
+
+def _need_extra() -> None:
+    missing = []
+    for module in ("distributed", "pandas", "pyarrow"):
+        try:
+            __import__(module)
+        except ImportError:
+            missing.append(module)
+    if missing:
+        raise CatalogError(
+            f"catalog: needs the optional dependencies {', '.join(missing)}: {EXTRA}"
+        )
+
+
+def _template(doc: Any) -> dict:
+    if doc is None:
+        return {}
+    if isinstance(doc, (str, os.PathLike)):
+        path = os.fspath(doc)
+        try:
+            with open(path, encoding="utf-8-sig") as f:
+                text = f.read()
+        except OSError as e:
+            raise CatalogError(f"--doc: cannot read {path}: {e.strerror or e}") from None
+        try:
+            doc = json.loads(text)
+        except ValueError as e:
+            raise CatalogError(f"--doc: {path}: is not valid JSON ({e})") from None
+        if isinstance(doc, dict):
+            # Files named in the template are relative to it, as for `grasp2d COMMAND FILE`.
+            from grasp2d import _polygon_io
+
+            doc = _polygon_io.resolve_problem(doc, "", os.path.dirname(os.path.abspath(path)))
+    if not isinstance(doc, Mapping):
+        raise CatalogError(f"--doc: must be one JSON object (a problem), got {type(doc).__name__}")
+    return dict(doc)
+
+
+@contextlib.contextmanager
+def _client(
+    client: Any, scheduler: str | None, workers: int | None, memory_limit: Any
+) -> Iterator[Any]:
+    """The Dask client to run on: the one given, one connected to ``scheduler``, or a
+    LocalCluster of ``workers`` one-thread processes (all cores by default), closed after."""
+    if client is not None:
+        yield client
+        return
+    from distributed import Client, LocalCluster
+
+    if scheduler is not None:
+        try:
+            c = Client(scheduler, timeout="20s")
+        except (OSError, TimeoutError, ValueError) as e:
+            raise CatalogError(f"--scheduler: cannot connect to {scheduler}: {e}") from None
+        try:
+            yield c
+        finally:
+            c.close()
+        return
+    cluster = LocalCluster(
+        n_workers=workers or os.cpu_count() or 1,
+        threads_per_worker=1,
+        processes=True,
+        memory_limit=memory_limit,
+        dashboard_address=None,
+        silence_logs=logging.CRITICAL,
+    )
+    c = Client(cluster)
+    try:
+        yield c
+    finally:
+        c.close()
+        cluster.close()
+
+
+class _Progress:
+    """The bar on stderr (tqdm, on a terminal only): parts done of all, failed, rate, ETA."""
+
+    def __init__(self, total: int, done: int, show: bool | None):
+        from tqdm import tqdm
+
+        show = sys.stderr.isatty() if show is None else show
+        self.failed = 0
+        self.bar = tqdm(
+            total=total,
+            initial=done,
+            unit="part",
+            desc="grasp2d catalog",
+            disable=not show,
+            file=sys.stderr,
+            dynamic_ncols=True,
+        )
+        self.bar.set_postfix_str("failed 0")
+
+    def update(self, row: Mapping) -> None:
+        if row["status"] != OK:
+            self.failed += 1
+            self.bar.set_postfix_str(f"failed {self.failed}", refresh=False)
+        self.bar.update(1)
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+def _died(part: Part, error: BaseException, tries: Any) -> dict:
+    reason = " ".join(str(error).split())[:300] or type(error).__name__
+    return {
+        "id": part.id,
+        "status": FAILURE,
+        "error": WORKER_DIED.format(reason, tries),
+        "seconds": None,
+    }
+
+
+def catalog(
+    parts: Any,
+    doc: Any = None,
+    *,
+    command: str = "synthesize",
+    out: str | os.PathLike | None = None,
+    client: Any = None,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    memory_limit: Any = "auto",
+    time_limit: float | None = DEFAULT_TIME_LIMIT,
+    simplify: float | None = None,
+    geometry: str | None = None,
+    id: str | None = None,
+    partition_rows: int = PARTITION_ROWS,
+    progress: bool | None = None,
+    summary: Callable[[str], Any] | None = None,
+    runner: Callable[..., dict] = run_part,
+) -> Any:
+    """Ask one question of many parts; one row per part, as a pandas DataFrame.
+
+    ``parts``: a folder or glob of outline files (every format of :func:`grasp2d.polygon`),
+    a ``.jsonl`` file of documents, a ``.parquet`` table or a pandas/GeoPandas DataFrame with
+    a ``geometry`` column (WKB, WKT or geometry objects; ``geometry=`` names another, ``id=``
+    the column of ids), a mapping ``{id: polygon}`` or a sequence of polygons.
+    ``doc``: the template document (a dict or a JSON file), the part's polygon put in as its
+    ``polygon``; by default ``{}``: ``command``'s defaults. ``command``: ``"synthesize"``
+    (default), ``"check"``, ``"regions"``, ``"fourth-finger"`` or ``"polygon"``.
+
+    Columns: ``id``, ``status`` (0, 1 or 2 as the command line's exit), ``error`` (its one-line
+    message, after ``grasp2d: error:``), ``seconds``, the answer's main fields (synthesize:
+    ``quality``, ``upper_bound``, ``gap``, ``certified``, ``timed_out``, ``reason``, ``edges``,
+    ``contacts`` as JSON text, …), and ``document`` and ``answer``, the JSON texts run and
+    answered (the answer of ``grasp2d COMMAND`` on that document, byte for byte).
+
+    Runs on ``client`` (a ``distributed.Client``), else on the cluster at ``scheduler``,
+    else on a local cluster of ``workers`` processes (all cores), each bounded by
+    ``memory_limit`` (Dask's: ``"auto"`` shares the memory, ``"2GB"``, …). A synthesize
+    document without ``time_limit`` gets ``time_limit`` seconds. ``simplify`` = tol replaces each
+    polygon by ``grasp2d polygon``'s with ``"simplify": tol`` first. With ``out`` (a folder,
+    e.g. ``"R.parquet"``) the rows are written as they finish, ``partition_rows`` a file, and a
+    run with the same ``out`` computes only the parts with no row yet. ``progress``: a bar on
+    stderr (default: when it is a terminal). ``summary`` is called with the closing line.
+    ``runner`` is the per-part function (default :func:`grasp2d._catalog._run.run_part`).
+    """
+    if command not in COMMANDS:
+        raise CatalogError(f"--command: must be one of {', '.join(COMMANDS)}, got {command!r}")
+    for name, n in (("--partition-rows", partition_rows), ("--workers", workers)):
+        if n is not None and (isinstance(n, bool) or not isinstance(n, int) or n < 1):
+            raise CatalogError(f"{name}: must be a positive integer, got {n!r}")
+    for name, v in (("--time-limit", time_limit), ("--simplify", simplify)):
+        if v is not None and (
+            isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0 or v == float("inf")
+        ):
+            raise CatalogError(f"{name}: must be a positive number, got {v!r}")
+    _need_extra()
+    import pandas as pd
+
+    template = _template(doc)
+    try:
+        all_parts = parts_of(parts, geometry, id)
+    except PartsError as e:
+        raise CatalogError(str(e)) from None
+    cols = columns(command)
+    question = {
+        "command": command,
+        "document": template,
+        "time_limit": time_limit,
+        "simplify": simplify,
+    }
+    try:
+        store = Store(os.fspath(out), question, cols) if out is not None else None
+        done = store.ids() if store is not None else set()
+    except StoreError as e:
+        raise CatalogError(str(e)) from None
+    todo = [p for p in all_parts if p.id not in done]
+    rows: list[dict] = []
+    counts = {OK: 0, FAILURE: 0, BAD_INPUT: 0}
+    if todo:
+        _compute(
+            todo,
+            rows,
+            store,
+            counts,
+            len(all_parts),
+            len(all_parts) - len(todo),
+            client,
+            scheduler,
+            workers,
+            memory_limit,
+            partition_rows,
+            progress,
+            runner,
+            dict(command=command, template=template, time_limit=time_limit, simplify=simplify),
+        )
+    table = store.read() if store is not None else pd.DataFrame(rows, columns=[c for c, _ in cols])
+    order = {p.id: i for i, p in enumerate(all_parts)}
+    table = table[table["id"].isin(order)]
+    table = table.iloc[table["id"].map(order).argsort()].reset_index(drop=True)
+    if summary is not None:
+        summary(_summary(table, len(todo), out))
+    return table
+
+
+def _compute(
+    todo: list[Part],
+    rows: list[dict],
+    store: Store | None,
+    counts: dict,
+    total: int,
+    earlier: int,
+    client: Any,
+    scheduler: str | None,
+    workers: int | None,
+    memory_limit: Any,
+    partition_rows: int,
+    progress: bool | None,
+    runner: Callable[..., dict],
+    kwargs: dict,
+) -> None:
+    """Run ``todo`` on the cluster, rows into ``rows`` and the store as they finish."""
+    from distributed import as_completed
+    from distributed.scheduler import KilledWorker
+
+    pending: list[dict] = []
+    last = time.monotonic()
+
+    def flush() -> None:
+        nonlocal last
+        if store is not None:
+            store.write(pending)
+        pending.clear()
+        last = time.monotonic()
+
+    bar = _Progress(total, earlier, progress)
+    with _client(client, scheduler, workers, memory_limit) as c:
+        tries = c.run_on_scheduler(_allowed_failures)
+        futures = c.map(
+            runner,
+            todo,
+            key=[f"grasp2d-part-{os.getpid()}-{time.time_ns()}-{i}" for i in range(len(todo))],
+            pure=False,
+            **kwargs,
+        )
+        part_of = {f.key: p for f, p in zip(futures, todo, strict=True)}
+        try:
+            for f in as_completed(futures):
+                if f.status == "finished":
+                    row = f.result()
+                else:
+                    error = f.exception()
+                    if not isinstance(error, KilledWorker):
+                        # Not the part's doing (its runner never raises): the cluster's.
+                        where = "a worker" if scheduler or client else "a local worker"
+                        raise CatalogError(
+                            f"--scheduler: {where} could not run part {part_of[f.key].id!r}: "
+                            f"{type(error).__name__}: {error} (every worker needs "
+                            "grasp2d[catalog], the same version as here)"
+                        ) from None
+                    row = _died(part_of[f.key], error, tries)
+                f.release()
+                rows.append(row)
+                pending.append(row)
+                counts[row["status"]] = counts.get(row["status"], 0) + 1
+                bar.update(row)
+                if len(pending) >= partition_rows or time.monotonic() - last >= FLUSH_SECONDS:
+                    flush()
+        finally:
+            # Ctrl-C, a lost scheduler, or the end: what finished is written either way.
+            bar.close()
+            flush()
+            c.cancel([f for f in futures if not f.done()])
+
+
+def _allowed_failures(dask_scheduler: Any = None) -> int:
+    """How many times the scheduler tries a task whose worker dies (run on the scheduler)."""
+    return int(dask_scheduler.allowed_failures) + 1 if dask_scheduler is not None else 1
+
+
+def _summary(table: Any, computed: int, out: Any) -> str:
+    n = len(table)
+    status = table["status"]
+    ok, bad, failed = (
+        int((status == OK).sum()),
+        int((status == BAD_INPUT).sum()),
+        int((status == FAILURE).sum()),
+    )
+    line = f"catalog: {n} parts ({computed} computed now, {n - computed} earlier): {ok} answered"
+    if "certified" in table.columns:
+        line += f" ({int((table['certified'] == True).sum())} certified)"  # noqa: E712 (nullable)
+    line += f", {bad + failed} failed ({bad} bad input, {failed} grasp2d failures)"
+    return line + (f"; rows in {os.fspath(out)}" if out is not None else "")
