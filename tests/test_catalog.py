@@ -14,8 +14,8 @@ import contextlib
 import json
 import math
 import os
+import re
 import signal
-import socket
 import subprocess
 import sys
 import time
@@ -311,8 +311,8 @@ def assert_same_rows(a, b) -> None:
 # --- interrupted runs --------------------------------------------------------------------
 
 
-def slow_parts(folder: Path, n: int = 14) -> Path:
-    """Parts of about a tenth of a second each (48- to 74-gons), so that a run can be stopped."""
+def slow_parts(folder: Path, n: int = 12) -> Path:
+    """Parts of about a tenth of a second each (48- to 92-gons), so that a run can be stopped."""
     folder.mkdir()
     for k in range(n):
         (folder / f"p{k:02d}.wkt").write_text(_wkt(_star(24 + 2 * k, 0.2, phase=0.1 * k)))
@@ -351,7 +351,7 @@ def _session(proc: subprocess.Popen) -> Iterator[subprocess.Popen]:
         proc.wait(timeout=30)
 
 
-def test_interrupted_runs_complete_on_rerun(tmp_path):
+def test_interrupted_runs_complete_on_rerun(tmp_path, capsys):
     folder = slow_parts(tmp_path / "slow")
     out = tmp_path / "R.parquet"
     args = ["catalog", str(folder), "--out", str(out), "--workers", "1", "--partition-rows", "1"]
@@ -363,13 +363,13 @@ def test_interrupted_runs_complete_on_rerun(tmp_path):
         assert proc.returncode == 130, err
     assert "interrupted; the finished rows are in" in err
     after_ctrl_c = pd.read_parquet(out)
-    assert 2 <= len(after_ctrl_c) < 14 and (after_ctrl_c.status == 0).all()
+    assert 2 <= len(after_ctrl_c) < 12 and (after_ctrl_c.status == 0).all()
     # kill -9 of the whole run, later on: what was written stays.
     with _session(_start(args, tmp_path)) as proc:
         _wait_for_files(out, len(after_ctrl_c) + 2, proc)
         os.killpg(proc.pid, signal.SIGKILL)
     killed = pd.read_parquet(out)
-    assert len(after_ctrl_c) < len(killed) < 14
+    assert len(after_ctrl_c) < len(killed) < 12
     assert set(after_ctrl_c.id) <= set(killed.id)
     # The re-run computes the rest, and only the rest.
     r = subprocess.run(
@@ -381,20 +381,15 @@ def test_interrupted_runs_complete_on_rerun(tmp_path):
         check=False,
     )
     assert r.returncode == 0 and r.stdout == "", r.stderr
-    assert f"({14 - len(killed)} computed now, {len(killed)} earlier)" in r.stderr
+    assert f"({12 - len(killed)} computed now, {len(killed)} earlier)" in r.stderr
     full = pd.read_parquet(out)
-    assert sorted(full.id) == [f"p{k:02d}.wkt" for k in range(14)] and (full.status == 0).all()
-    # Rows equal to an uninterrupted catalog of the same parts.
-    assert_same_rows(full, grasp2d.catalog(str(folder), workers=1))
+    assert sorted(full.id) == [f"p{k:02d}.wkt" for k in range(12)] and (full.status == 0).all()
+    # Every row, whichever run wrote it, is the single document's answer.
+    docs = {p.name: {"polygon": {"file": p.name}, "time_limit": 60.0} for p in folder.iterdir()}
+    assert_rows_are_single_answers(full, "synthesize", docs, folder, capsys)
 
 
 # --- a real scheduler and two workers ----------------------------------------------------
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 @pytest.fixture(scope="module")
@@ -403,14 +398,12 @@ def cluster(tmp_path_factory) -> Iterator[str]:
     ended with the module; the scheduler tries a task twice when its worker dies
     (allowed-failures 1), and a worker that dies is restarted by its nanny."""
     logs = tmp_path_factory.mktemp("dask")
-    port = _free_port()
-    address = f"tcp://127.0.0.1:{port}"
     # This folder on the path: the workers import kill_worker_on_crash from this module.
     path = os.pathsep.join(filter(None, [str(Path(__file__).parent), os.environ.get("PYTHONPATH")]))
     env = dict(os.environ, DASK_DISTRIBUTED__SCHEDULER__ALLOWED_FAILURES="1", PYTHONPATH=path)
     procs = []
 
-    def start(name: str, *args: str) -> None:
+    def start(name: str, *args: str) -> Path:
         log = open(logs / f"{name}.log", "w")  # noqa: SIM115 (closed with the process)
         procs.append(
             (
@@ -424,8 +417,21 @@ def cluster(tmp_path_factory) -> Iterator[str]:
                 log,
             )
         )
+        return logs / f"{name}.log"
 
-    start("scheduler", "scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard")
+    # Port 0 everywhere: the system picks free ports (no race with other processes); the
+    # scheduler's is read from its log.
+    scheduler_log = start(
+        "scheduler", "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard"
+    )
+    address = None
+    end = time.monotonic() + 60
+    while address is None and time.monotonic() < end and procs[0][0].poll() is None:
+        found = re.search(r"Scheduler at:\s+(tcp://127\.0\.0\.1:\d+)", scheduler_log.read_text())
+        if found:
+            address = found.group(1)
+        time.sleep(0.1)
+    assert address, scheduler_log.read_text()
     for k in range(2):
         start(
             f"worker{k}",
@@ -440,10 +446,6 @@ def cluster(tmp_path_factory) -> Iterator[str]:
             "--memory-limit",
             "1GB",
             "--no-dashboard",
-            "--worker-port",
-            str(_free_port()),
-            "--nanny-port",
-            str(_free_port()),
         )
     try:
         from distributed import Client
@@ -555,3 +557,18 @@ def test_cli_bad_arguments_are_one_line_and_exit_2(tmp_path, capsys):
     assert cli.main(["catalog", str(tmp_path), "--out", str(tmp_path / "mine")]) == 2
     assert "is a folder that is not a catalog" in capsys.readouterr().err
     assert os.listdir(tmp_path / "mine") == ["notes.txt"]
+
+
+def test_report_page(local, parts, tmp_path):
+    """--report: the distributions, the best and worst parts' figures, the failed parts."""
+    from grasp2d._catalog.report import SHOWN, write_report
+
+    path = write_report(local, tmp_path / "r.html")
+    page = Path(path).read_text(encoding="utf-8")
+    answered = local[local.status == 0].sort_values("quality")
+    assert page.count("<img ") == 1 + 2 * min(SHOWN, len(answered))
+    best, worst = page.index("<h2>Best"), page.index("<h2>Worst")
+    assert answered.id.iloc[-1] in page[best:worst] and answered.id.iloc[0] in page[worst:]
+    for row in local[local.status != 0].itertuples():
+        assert row.id in page[page.index("Failed parts") :]
+    assert "5 (100.0 % of answered)" in page

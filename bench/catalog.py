@@ -1,0 +1,236 @@
+"""Benchmark: ``grasp2d.catalog`` over a corpus that packages ship, on 1 and 2 local workers.
+
+The corpus: the glyphs of DejaVu Sans, the font matplotlib bundles (mpl-data/fonts/ttf), each
+written as an SVG file with its quadratic and cubic curves (matplotlib.textpath.TextPath; one em
+= 100 units; the outline is the glyph's largest closed path, the paths inside it its holes, as
+grasp2d's SVG reader takes them), and scikit-image's ``data.horse()`` mask as a PNG. By default
+the printable ASCII and Latin-1 glyphs (``--chars all``: every glyph of the font's cmap).
+
+The question: ``synthesize`` with its defaults (four frictionless fingers, certified to 1e-3),
+``--time-limit`` seconds a part, each outline first simplified by ``--simplify`` units (the
+curves are read to 1e-4 of the glyph, hundreds of edges, and synthesize accepts at most 100
+today: a part still over that is a status-2 row, counted as such).
+
+Reported, in one run: the counts by status, the certified rate, the Q and seconds distributions,
+the wall time on 1 and on 2 worker processes (LocalCluster, cluster start included) and their
+ratio, the re-run of the finished catalog (reads, computes nothing), the peer a user would write
+on a sample of the parts (uniform random four-contact grasps, their Q by
+``grasp2d.check_polygon_batch``, the best kept) against the certified Q, and the plan for 10⁵
+parts on a cluster from the measured cost per part. Not a test:
+
+    .venv/bin/python bench/catalog.py [--chars latin|all] [--time-limit 2] [--simplify 1]
+        [--no-horse] [--sample 20] [--samples 5000] [--report catalog.html] [--out table.md]
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import tempfile
+import time
+from pathlib import Path
+
+import matplotlib
+import numpy as np
+from matplotlib.font_manager import FontProperties
+from matplotlib.path import Path as MplPath
+from matplotlib.textpath import TextPath
+
+import grasp2d
+from machine import describe
+
+FONT = os.path.join(matplotlib.get_data_path(), "fonts", "ttf", "DejaVuSans.ttf")
+EM = 100.0
+
+
+def characters(which: str) -> list[str]:
+    """The characters of the corpus: printable ASCII and Latin-1, or every one of the font."""
+    if which == "all":
+        from fontTools.ttLib import TTFont  # type: ignore[import-untyped]
+
+        return [chr(c) for c in sorted(TTFont(FONT).getBestCmap())]
+    return [chr(c) for c in [*range(0x21, 0x7F), *range(0xA1, 0x100)]]
+
+
+def glyph_svg(ch: str, prop: FontProperties) -> str | None:
+    """The glyph as an SVG path with its curves (None when it has no closed outline)."""
+    try:
+        path = TextPath((0, 0), ch, size=EM, prop=prop)
+    except AttributeError:  # matplotlib fails on a glyph with no contour at all
+        return None
+    if len(path.vertices) < 3:
+        return None
+    d = []
+    for verts, code in path.iter_segments(curves=True, simplify=False):
+        xy = " ".join(f"{v:.4f}" for v in verts)
+        if code == MplPath.MOVETO:
+            d.append(f"M {xy}")
+        elif code == MplPath.LINETO:
+            d.append(f"L {xy}")
+        elif code == MplPath.CURVE3:
+            d.append(f"Q {xy}")
+        elif code == MplPath.CURVE4:
+            d.append(f"C {xy}")
+        elif code == MplPath.CLOSEPOLY:
+            d.append("Z")
+    return f'<svg xmlns="http://www.w3.org/2000/svg"><path d="{" ".join(d)}"/></svg>\n'
+
+
+def corpus(folder: Path, which: str, horse: bool) -> int:
+    prop = FontProperties(fname=FONT)
+    n = 0
+    for ch in characters(which):
+        svg = glyph_svg(ch, prop)
+        if svg is not None:
+            (folder / f"glyph-U+{ord(ch):04X}.svg").write_text(svg)
+            n += 1
+    if horse:
+        from PIL import Image
+        from skimage import data
+
+        mask = ~data.horse()  # the horse is the dark region
+        Image.fromarray(np.where(mask, 255, 0).astype(np.uint8)).save(folder / "horse.png")
+        n += 1
+    return n
+
+
+def quantiles(x, digits: int) -> str:
+    x = np.asarray(x, dtype=float)
+    if not len(x):
+        return "—"
+    return " / ".join(f"{v:.{digits}f}" for v in np.quantile(x, [0, 0.1, 0.5, 0.9, 1]))
+
+
+def sampling_peer(document: dict, samples: int, rng) -> tuple[float, float]:
+    """Best Q of ``samples`` uniform random four-contact grasps (edge by length, t uniform),
+    by grasp2d.check_polygon_batch; returns (Q, seconds)."""
+    start = time.perf_counter()
+    clean = grasp2d.load_polygon(document["polygon"])
+    lengths = np.array([e.length for e in clean.edges])
+    edge = rng.choice(len(lengths), size=(samples, 4), p=lengths / lengths.sum())
+    t = rng.uniform(0, 1, (samples, 4))
+    out = grasp2d.check_polygon_batch(document["polygon"], edge, t)
+    return float(np.nanmax(out["quality"])), time.perf_counter() - start
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--chars", choices=("latin", "all"), default="latin")
+    ap.add_argument("--time-limit", type=float, default=2.0)
+    ap.add_argument("--simplify", type=float, default=1.0, help="units of an em of 100")
+    ap.add_argument("--no-horse", action="store_true")
+    ap.add_argument("--sample", type=int, default=20, help="parts compared with sampling")
+    ap.add_argument("--samples", type=int, default=5000, help="random grasps per part")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--report", help="write the HTML report of the 2-worker run here")
+    ap.add_argument("--out", help="also write the table (markdown) here")
+    args = ap.parse_args()
+    lines = [f"machine: {describe()}; load: {os.getloadavg()[0]:.2f} (1 min)"]
+    with tempfile.TemporaryDirectory() as tmp:
+        folder = Path(tmp) / "corpus"
+        folder.mkdir()
+        n = corpus(folder, args.chars, not args.no_horse)
+        lines.append(
+            f"corpus: {n} parts (DejaVu Sans {args.chars} glyphs as SVG"
+            + (", the scikit-image horse as PNG" if not args.no_horse else "")
+            + f"); synthesize defaults, time_limit {args.time_limit:g} s, simplify "
+            f"{args.simplify:g} (em = {EM:g})"
+        )
+        walls, tables = {}, {}
+        for workers in (1, 2):
+            out = Path(tmp) / f"R{workers}.parquet"
+            start = time.perf_counter()
+            tables[workers] = grasp2d.catalog(
+                str(folder),
+                out=out,
+                workers=workers,
+                time_limit=args.time_limit,
+                simplify=args.simplify,
+            )
+            walls[workers] = time.perf_counter() - start
+        start = time.perf_counter()
+        grasp2d.catalog(
+            str(folder),
+            out=Path(tmp) / "R2.parquet",
+            workers=2,
+            time_limit=args.time_limit,
+            simplify=args.simplify,
+        )
+        rerun = time.perf_counter() - start
+        size = sum(p.stat().st_size for p in (Path(tmp) / "R2.parquet").glob("part-*"))
+        t = tables[2]
+        if args.report:
+            from grasp2d._catalog.report import write_report
+
+            write_report(t, args.report)
+    ok = t[t.status == 0]
+    certified = ok.certified.fillna(False).astype(bool)
+    timed_out = int(ok.timed_out.fillna(False).astype(bool).sum())
+    refused = t[t.status == 2]
+    too_many = int(refused.error.str.contains("at most 100").sum())
+    lines += [
+        "",
+        "| quantity | value |",
+        "|---|---|",
+        f"| parts | {len(t)} |",
+        f"| status 0 (answered) | {len(ok)} |",
+        f"| status 2 (bad input) | {len(refused)} ({too_many} over synthesize's 100 edges) |",
+        f"| status 1 (grasp2d failure) | {int((t.status == 1).sum())} |",
+        f"| certified (gap ≤ 1e-3) | {int(certified.sum())} = "
+        f"{100 * certified.mean() if len(ok) else 0:.1f} % of answered ({timed_out} stopped by "
+        f"the time limit) |",
+        f"| Q, min / 10 % / median / 90 % / max | {quantiles(ok.quality, 4)} |",
+        f"| seconds a part (worker), same quantiles | {quantiles(t.seconds.dropna(), 3)} |",
+        f"| worker seconds, total | {t.seconds.sum():.1f} |",
+        f"| wall, 1 worker | {walls[1]:.1f} s ({len(t) / walls[1]:.1f} parts/s) |",
+        f"| wall, 2 workers | {walls[2]:.1f} s ({len(t) / walls[2]:.1f} parts/s) |",
+        f"| speed-up 2 workers / 1 | {walls[1] / walls[2]:.2f}x |",
+        f"| re-run of the finished catalog (2 workers) | {rerun:.2f} s, nothing computed |",
+        f"| result size | {size / 1e3:.0f} kB ({size / len(t):.0f} B a row, zstd Parquet) |",
+    ]
+    same = all(
+        (a.status == b.status) and (a.status != 0 or a.quality == b.quality)
+        for a, b in zip(tables[1].itertuples(), t.itertuples(), strict=True)
+    )
+    lines.append(f"| rows of 1 and 2 workers equal (status, Q) | {same} |")
+    # The sampling peer on a sample of the answered parts.
+    rng = np.random.default_rng(args.seed)
+    import json
+
+    pick = ok[ok.quality > 0].sample(
+        min(args.sample, int((ok.quality > 0).sum())), random_state=args.seed
+    )
+    ratios, peer_s = [], []
+    for row in pick.itertuples():
+        q, s = sampling_peer(json.loads(row.document), args.samples, rng)
+        ratios.append(q / row.quality)
+        peer_s.append(s / row.seconds if row.seconds > 0 else np.nan)
+    lines += [
+        "",
+        f"Sampling peer on {len(pick)} answered parts ({args.samples} uniform random "
+        "four-contact grasps each, best Q kept; it certifies nothing):",
+        "",
+        f"- Q(sampling) / Q(certified), min / 10 % / median / 90 % / max: {quantiles(ratios, 3)}",
+        f"- its seconds / synthesize's (the row's, file reading included): "
+        f"median {np.nanmedian(peer_s):.2f}x",
+    ]
+    # The plan for 10^5 parts from the measured cost.
+    per_part = float(t.seconds.sum()) / len(t)
+    cores = [64, 256, 1024]
+    plan = ", ".join(f"{c} worker cores ≈ {1e5 * per_part / c / 60:.1f} min" for c in cores)
+    lines += [
+        "",
+        f"Plan for 10⁵ parts like these: {per_part:.3f} worker-seconds a part measured here "
+        f"(mean, time limit {args.time_limit:g} s), {1e5 * per_part / 3600:.1f} core-hours in "
+        f"all: {plan} (plus the scheduler's ~1 ms a task); result ≈ "
+        f"{1e5 * size / len(t) / 1e6:.0f} MB. The worst case is the time limit on every part: "
+        f"{1e5 * args.time_limit / 3600:.0f} core-hours.",
+    ]
+    text = "\n".join(lines)
+    print(text)
+    if args.out:
+        Path(args.out).write_text(text + "\n", encoding="utf-8")
+
+
+if __name__ == "__main__":
+    main()
