@@ -572,3 +572,18 @@ def test_report_page(local, parts, tmp_path):
     for row in local[local.status != 0].itertuples():
         assert row.id in page[page.index("Failed parts") :]
     assert "5 (100.0 % of answered)" in page
+
+
+def test_the_commands_have_their_columns_and_the_cli_loads_no_dask():
+    from grasp2d._catalog import COMMANDS
+    from grasp2d._catalog._run import FIELDS
+
+    assert tuple(FIELDS) == COMMANDS
+    code = (
+        "import sys, grasp2d.cli; grasp2d.cli.build_parser(); "
+        "heavy = ('dask', 'distributed', 'pandas', 'pyarrow'); "
+        "print(sorted(m for m in sys.modules if m.split('.')[0] in heavy "
+        "or m.startswith('grasp2d._catalog.')))"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert r.stdout.strip() == "['grasp2d._catalog.cli']"

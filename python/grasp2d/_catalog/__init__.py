@@ -20,27 +20,30 @@ from __future__ import annotations
 
 import contextlib
 import json
-import logging
 import os
+import shutil
 import sys
 import time
 from collections.abc import Callable, Iterator, Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from grasp2d._catalog._parts import Part, PartsError, parts_of
-from grasp2d._catalog._run import (
-    BAD_INPUT,
-    COMMANDS,
-    DEFAULT_TIME_LIMIT,
-    FAILURE,
-    OK,
-    WORKER_DIED,
-    columns,
-    run_part,
-)
-from grasp2d._catalog._store import Store, StoreError
+if TYPE_CHECKING:
+    from grasp2d._catalog._parts import Part
+    from grasp2d._catalog._store import Store
+
+# Nothing of the catalog's modules at import (``import grasp2d`` and the command line's start-up
+# stay as they were): they load when a catalog runs.
 
 __all__ = ["DEFAULT_TIME_LIMIT", "catalog"]
+
+#: The exit statuses of the command line, per row.
+OK, FAILURE, BAD_INPUT = 0, 1, 2
+
+#: The commands a catalog asks (the columns of each: ``_run.FIELDS``).
+COMMANDS = ("synthesize", "check", "regions", "fourth-finger", "polygon")
+
+#: The seconds a synthesize part may search when its document sets no ``time_limit``.
+DEFAULT_TIME_LIMIT = 60.0
 
 #: Rows per part file, and the longest wait before finished rows are written.
 PARTITION_ROWS = 1000
@@ -99,6 +102,8 @@ def _client(
     if client is not None:
         yield client
         return
+    import logging
+
     from distributed import Client, LocalCluster
 
     if scheduler is not None:
@@ -135,6 +140,9 @@ class _Progress:
 
         show = sys.stderr.isatty() if show is None else show
         self.failed = 0
+        # The size once, from shutil: a terminal that reports 0 × 0 (a pty without a size)
+        # gets 80 × 24, where tqdm's own reading would hide the bar.
+        size = shutil.get_terminal_size()
         self.bar = tqdm(
             total=total,
             initial=done,
@@ -142,7 +150,8 @@ class _Progress:
             desc="grasp2d catalog",
             disable=not show,
             file=sys.stderr,
-            dynamic_ncols=True,
+            ncols=size.columns,
+            nrows=size.lines,
         )
         self.bar.set_postfix_str("failed 0")
 
@@ -157,6 +166,8 @@ class _Progress:
 
 
 def _died(part: Part, error: BaseException, tries: Any) -> dict:
+    from grasp2d._catalog._run import WORKER_DIED
+
     reason = " ".join(str(error).split())[:300] or type(error).__name__
     return {
         "id": part.id,
@@ -183,7 +194,7 @@ def catalog(
     partition_rows: int = PARTITION_ROWS,
     progress: bool | None = None,
     summary: Callable[[str], Any] | None = None,
-    runner: Callable[..., dict] = run_part,
+    runner: Callable[..., dict] | None = None,
 ) -> Any:
     """Ask one question of many parts; one row per part, as a pandas DataFrame.
 
@@ -211,6 +222,10 @@ def catalog(
     stderr (default: when it is a terminal). ``summary`` is called with the closing line.
     ``runner`` is the per-part function (default :func:`grasp2d._catalog._run.run_part`).
     """
+    from grasp2d._catalog._parts import PartsError, parts_of
+    from grasp2d._catalog._run import columns, run_part
+    from grasp2d._catalog._store import Store, StoreError
+
     if command not in COMMANDS:
         raise CatalogError(f"--command: must be one of {', '.join(COMMANDS)}, got {command!r}")
     for name, n in (("--partition-rows", partition_rows), ("--workers", workers)):
@@ -258,7 +273,7 @@ def catalog(
             memory_limit,
             partition_rows,
             progress,
-            runner,
+            runner or run_part,
             dict(command=command, template=template, time_limit=time_limit, simplify=simplify),
         )
     table = store.read() if store is not None else pd.DataFrame(rows, columns=[c for c, _ in cols])

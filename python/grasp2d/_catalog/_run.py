@@ -17,14 +17,9 @@ from collections.abc import Callable, Mapping
 from typing import Any
 
 from grasp2d import _core, _polygon_io
+from grasp2d._catalog import BAD_INPUT, DEFAULT_TIME_LIMIT, FAILURE, OK
 from grasp2d._catalog._parts import Part
 from grasp2d._core import Grasp2dError, SolverError
-
-#: The exit statuses of the command line, per row.
-OK, FAILURE, BAD_INPUT = 0, 1, 2
-
-#: The seconds a synthesize part may search when its document sets no ``time_limit``.
-DEFAULT_TIME_LIMIT = 60.0
 
 #: The error of a part whose worker died every time it was tried.
 WORKER_DIED = "worker: the Dask worker running this part died ({}); the part was tried {} times"
@@ -104,8 +99,6 @@ FIELDS: dict[str, list[tuple[str, str, Getter]]] = {
     ],
 }
 
-#: The commands a catalog asks.
-COMMANDS = tuple(FIELDS)
 
 #: Every row's own columns, before the answer's fields; ``document`` and ``answer`` (the
 #: JSON texts run and answered) after them.

@@ -12,7 +12,7 @@ HELP = "one question (a template document) over many parts: a folder, glob, .jso
 
 def add_parser(sub: Any) -> None:
     """Add ``catalog`` to the subparsers ``sub`` of the command line."""
-    from grasp2d._catalog._run import COMMANDS, DEFAULT_TIME_LIMIT
+    from grasp2d._catalog import COMMANDS, DEFAULT_TIME_LIMIT
 
     p = sub.add_parser(
         "catalog",
