@@ -498,8 +498,8 @@ def test_on_a_real_scheduler_and_two_workers(parts, local, cluster, tmp_path, ca
 
 
 def kill_worker_on_crash(part, *args, **kwargs):
-    """The per-part function of the test below: the part named z-crash.wkt kills its worker."""
-    if part.id == "z-crash.wkt":
+    """The per-part function of the test below: the part named crash.wkt kills its worker."""
+    if part.id == "crash.wkt":
         os._exit(3)
     return run_part(part, *args, **kwargs)
 
@@ -507,20 +507,20 @@ def kill_worker_on_crash(part, *args, **kwargs):
 def test_a_part_that_kills_its_worker_is_retried_and_reported(cluster, tmp_path):
     folder = tmp_path / "parts"
     folder.mkdir()
-    # The crash comes last in the order of submission (ids sorted), so that the other parts
-    # have finished when it kills a worker: Dask counts a death against every task on that
-    # worker, and a part that happened to share it could be reported too.
-    for name in ("a.wkt", "z-crash.wkt", "b.wkt"):
+    # Dask counts a death against every task on that worker: a part that shared it with the
+    # crash is tried again alone, and answered.
+    names = ["a.wkt", "b.wkt", "crash.wkt", "d.wkt", "e.wkt", "f.wkt"]
+    for name in names:
         (folder / name).write_text("POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))")
     table = grasp2d.catalog(
         str(folder), scheduler=cluster, runner=kill_worker_on_crash, out=tmp_path / "R.parquet"
     )
     by_id = table.set_index("id")
-    assert list(by_id.loc[["a.wkt", "b.wkt"], "status"]) == [0, 0]
-    assert by_id.loc["z-crash.wkt", "status"] == 1
-    error = by_id.loc["z-crash.wkt", "error"]
-    assert error.startswith(WORKER_DIED.split("(")[0]) and error.endswith("tried 2 times")
-    assert sorted(pd.read_parquet(tmp_path / "R.parquet").id) == ["a.wkt", "b.wkt", "z-crash.wkt"]
+    assert list(by_id.loc[[n for n in names if n != "crash.wkt"], "status"]) == [0] * 5
+    assert by_id.loc["crash.wkt", "status"] == 1
+    error = by_id.loc["crash.wkt", "error"]
+    assert error.startswith(WORKER_DIED.split("(")[0]) and error.endswith("tried 4 times")
+    assert sorted(pd.read_parquet(tmp_path / "R.parquet").id) == names
 
 
 # --- the command line --------------------------------------------------------------------

@@ -121,7 +121,7 @@ def _client(
         threads_per_worker=1,
         processes=True,
         memory_limit=memory_limit,
-        dashboard_address=None,
+        dashboard_address="127.0.0.1:0",  # None still binds 8787 for the HTTP routes
         silence_logs=logging.CRITICAL,
     )
     c = Client(cluster)
@@ -326,33 +326,57 @@ def _compute(
             **kwargs,
         )
         part_of = {f.key: p for f, p in zip(futures, todo, strict=True)}
+        stamp = f"{os.getpid()}-{time.time_ns()}"
+
+        def take(f: Any, alone: bool) -> Part | None:
+            """The row of a finished future (None: its worker died, and the part runs again
+            alone, since Dask blames every task of a dead worker, not only the one that
+            killed it; died alone too, it is a row)."""
+            if f.status == "finished":
+                row = f.result()
+            else:
+                error = f.exception()
+                if not isinstance(error, KilledWorker):
+                    # Not the part's doing (its runner never raises): the cluster's.
+                    where = "a worker" if scheduler or client else "a local worker"
+                    raise CatalogError(
+                        f"--scheduler: {where} could not run part {part_of[f.key].id!r}: "
+                        f"{type(error).__name__}: {error} (every worker needs "
+                        "grasp2d[catalog], the same version as here)"
+                    ) from None
+                if not alone:
+                    f.release()
+                    return part_of[f.key]
+                row = _died(part_of[f.key], error, 2 * tries)
+            f.release()
+            rows.append(row)
+            pending.append(row)
+            counts[row["status"]] = counts.get(row["status"], 0) + 1
+            bar.update(row)
+            if len(pending) >= partition_rows or time.monotonic() - last >= FLUSH_SECONDS:
+                flush()
+            return None
+
         try:
-            for f in as_completed(futures):
-                if f.status == "finished":
-                    row = f.result()
-                else:
-                    error = f.exception()
-                    if not isinstance(error, KilledWorker):
-                        # Not the part's doing (its runner never raises): the cluster's.
-                        where = "a worker" if scheduler or client else "a local worker"
-                        raise CatalogError(
-                            f"--scheduler: {where} could not run part {part_of[f.key].id!r}: "
-                            f"{type(error).__name__}: {error} (every worker needs "
-                            "grasp2d[catalog], the same version as here)"
-                        ) from None
-                    row = _died(part_of[f.key], error, tries)
-                f.release()
-                rows.append(row)
-                pending.append(row)
-                counts[row["status"]] = counts.get(row["status"], 0) + 1
-                bar.update(row)
-                if len(pending) >= partition_rows or time.monotonic() - last >= FLUSH_SECONDS:
-                    flush()
+            killed = [p for f in as_completed(futures) if (p := take(f, False)) is not None]
+            for k, p in enumerate(killed):
+                key = f"grasp2d-alone-{stamp}-{k}"
+                futures = [c.submit(runner, p, key=key, pure=False, **kwargs)]
+                part_of[futures[0].key] = p
+                take(_wait(futures[0]), True)
         finally:
             # Ctrl-C, a lost scheduler, or the end: what finished is written either way.
             bar.close()
             flush()
             c.cancel([f for f in futures if not f.done()])
+
+
+def _wait(future: Any) -> Any:
+    """``future`` once it is done (finished or failed)."""
+    from distributed import wait
+
+    wait([future])
+    return future
 
 
 def _allowed_failures(dask_scheduler: Any = None) -> int:

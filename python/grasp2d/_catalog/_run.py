@@ -21,7 +21,7 @@ from grasp2d._catalog import BAD_INPUT, DEFAULT_TIME_LIMIT, FAILURE, OK
 from grasp2d._catalog._parts import Part
 from grasp2d._core import Grasp2dError, SolverError
 
-#: The error of a part whose worker died every time it was tried.
+#: The error of a part whose worker died every time it was tried (with the others, then alone).
 WORKER_DIED = "worker: the Dask worker running this part died ({}); the part was tried {} times"
 
 #: Keys of a file polygon's options that a template's ``polygon`` may set for every file.
