@@ -222,7 +222,9 @@ def main() -> None:
         "",
         f"Plan for 10⁵ parts like these: {per_part:.3f} worker-seconds a part measured here "
         f"(mean, time limit {args.time_limit:g} s), {1e5 * per_part / 3600:.1f} core-hours in "
-        f"all: {plan} (plus the scheduler's ~1 ms a task); result ≈ "
+        f"all: {plan}. Dask's scheduler spends about 1 ms a task, serially: ≈ 100 s for 10⁵ "
+        "tasks, so past about 64 cores on parts this cheap the scheduler, not the parts, sets "
+        "the wall time (one task per part; batching parts per task is not done). Result ≈ "
         f"{1e5 * size / len(t) / 1e6:.0f} MB. The worst case is the time limit on every part: "
         f"{1e5 * args.time_limit / 3600:.0f} core-hours.",
     ]

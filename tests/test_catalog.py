@@ -586,4 +586,4 @@ def test_the_commands_have_their_columns_and_the_cli_loads_no_dask():
         "or m.startswith('grasp2d._catalog.')))"
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert r.stdout.strip() == "['grasp2d._catalog.cli']"
+    assert r.stdout.strip() == "['grasp2d._catalog._constants', 'grasp2d._catalog.cli']"

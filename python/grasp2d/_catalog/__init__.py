@@ -31,19 +31,11 @@ if TYPE_CHECKING:
     from grasp2d._catalog._parts import Part
     from grasp2d._catalog._store import Store
 
-# Nothing of the catalog's modules at import (``import grasp2d`` and the command line's start-up
-# stay as they were): they load when a catalog runs.
+# Nothing else of the catalog's modules at import (``import grasp2d`` and the command line's
+# start-up stay as they were): they load when a catalog runs.
+from grasp2d._catalog._constants import BAD_INPUT, COMMANDS, DEFAULT_TIME_LIMIT, FAILURE, OK
 
-__all__ = ["DEFAULT_TIME_LIMIT", "catalog"]
-
-#: The exit statuses of the command line, per row.
-OK, FAILURE, BAD_INPUT = 0, 1, 2
-
-#: The commands a catalog asks (the columns of each: ``_run.FIELDS``).
-COMMANDS = ("synthesize", "check", "regions", "fourth-finger", "polygon")
-
-#: The seconds a synthesize part may search when its document sets no ``time_limit``.
-DEFAULT_TIME_LIMIT = 60.0
+__all__ = ["BAD_INPUT", "COMMANDS", "DEFAULT_TIME_LIMIT", "FAILURE", "OK", "catalog"]
 
 #: Rows per part file, and the longest wait before finished rows are written.
 PARTITION_ROWS = 1000

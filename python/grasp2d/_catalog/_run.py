@@ -17,7 +17,7 @@ from collections.abc import Callable, Mapping
 from typing import Any
 
 from grasp2d import _core, _polygon_io
-from grasp2d._catalog import BAD_INPUT, DEFAULT_TIME_LIMIT, FAILURE, OK
+from grasp2d._catalog._constants import BAD_INPUT, DEFAULT_TIME_LIMIT, FAILURE, OK
 from grasp2d._catalog._parts import Part
 from grasp2d._core import Grasp2dError, SolverError
 
