@@ -479,6 +479,8 @@ def test_on_a_real_scheduler_and_two_workers(parts, local, cluster, tmp_path, ca
             cluster,
             "--partition-rows",
             "4",
+            "--report",
+            str(tmp_path / "r.html"),
         ],
         capture_output=True,
         text=True,
@@ -490,11 +492,17 @@ def test_on_a_real_scheduler_and_two_workers(parts, local, cluster, tmp_path, ca
     remote = pd.read_parquet(out)
     assert_same_rows(remote, local)
     assert_rows_are_single_answers(remote, "synthesize", folder_documents(parts), parts, capsys)
+    page = (tmp_path / "r.html").read_text(encoding="utf-8")
+    assert "grasp2d catalog: 10 parts" in page and page.count("<img ") == 7
+    # The Python API on a client of the user's: the same rows again, from both workers.
     from distributed import Client
 
     with Client(cluster) as c:
-        ran_on = c.run(lambda: os.getpid())
+        again = grasp2d.catalog(str(parts), client=c)
+        ran_on = c.run(os.getpid)
+        assert c.status == "running"  # the catalog leaves the user's client open
     assert len(ran_on) == 2
+    assert_same_rows(again, local)
 
 
 def kill_worker_on_crash(part, *args, **kwargs):
