@@ -551,6 +551,7 @@ def test_cli_bad_arguments_are_one_line_and_exit_2(tmp_path, capsys):
             "--time-limit: must be a positive number",
         ),
         ([str(tmp_path), "--out", out, "--workers", "0"], "--workers: must be a positive integer"),
+        ([str(tmp_path), "--out", out, "--memory-limit", "2XB"], "--memory-limit: must be bytes"),
     ]
     for args, message in cases:
         capsys.readouterr()

@@ -6,6 +6,8 @@ is an array of problems gives an array of answers; ``--plot FILE`` (fourth-finge
 check on a polygon, polygon, synthesize)
 also draws it with :mod:`grasp2d.plot`. ``grasp2d demo`` solves the worked examples of the
 papers, compares them with the printed values and writes a report with their figures.
+``grasp2d catalog INPUT --out DIR`` asks one document of many parts on Dask (its arguments and
+run live in :mod:`grasp2d._catalog.cli`; docs/catalog.md).
 
 Exit status: 0 on success; 2 for bad input (unreadable file, malformed JSON, invalid
 fields), bad usage or an output that cannot be written (standard output closed or full, an

@@ -231,6 +231,17 @@ def catalog(
     _need_extra()
     import pandas as pd
 
+    if isinstance(memory_limit, str) and memory_limit != "auto":
+        from dask.utils import parse_bytes
+
+        try:
+            parse_bytes(memory_limit)
+        except ValueError:
+            raise CatalogError(
+                f"--memory-limit: must be bytes as Dask reads them (2GB, 500MiB) or auto, "
+                f"got {memory_limit!r}"
+            ) from None
+
     template = _template(doc)
     try:
         all_parts = parts_of(parts, geometry, id)
