@@ -596,3 +596,27 @@ def test_the_commands_have_their_columns_and_the_cli_loads_no_dask():
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert r.stdout.strip() == "['grasp2d._catalog._constants', 'grasp2d._catalog.cli']"
+
+
+def hog_memory(part, *args, **kwargs):
+    """The per-part function of the test below: the part named hog.wkt takes 400 MB."""
+    if part.id == "hog.wkt":
+        hog = np.ones(50_000_000)
+        time.sleep(20)
+        return {"id": part.id, "status": 0, "error": f"not stopped ({hog.nbytes} bytes)"}
+    return run_part(part, *args, **kwargs)
+
+
+def test_a_part_over_the_worker_memory_limit_is_stopped_and_reported(tmp_path):
+    """The local workers' memory limit holds: the nanny ends a worker past it, and the part is
+    a status-1 row while the others are answered (one try with the others, one alone)."""
+    import dask
+
+    for name in ("a.wkt", "hog.wkt", "b.wkt"):
+        (tmp_path / name).write_text("POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))")
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        table = grasp2d.catalog(str(tmp_path), workers=1, memory_limit="250MB", runner=hog_memory)
+    by_id = table.set_index("id")
+    assert list(by_id.loc[["a.wkt", "b.wkt"], "status"]) == [0, 0]
+    assert by_id.loc["hog.wkt", "status"] == 1
+    assert by_id.loc["hog.wkt", "error"].endswith("the part was tried 2 times")
