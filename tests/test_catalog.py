@@ -358,10 +358,11 @@ def test_interrupted_runs_complete_on_rerun(tmp_path, capsys):
     # Ctrl-C: exit 130, the finished rows readable, the message says how to go on.
     with _session(_start(args, tmp_path)) as proc:
         _wait_for_files(out, 2, proc)
-        proc.send_signal(signal.SIGINT)
+        os.killpg(proc.pid, signal.SIGINT)  # as a terminal's Ctrl-C: the whole group
         _, err = proc.communicate(timeout=60)
         assert proc.returncode == 130, err
     assert "interrupted; the finished rows are in" in err
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err  # workers quiet
     after_ctrl_c = pd.read_parquet(out)
     assert 2 <= len(after_ctrl_c) < 12 and (after_ctrl_c.status == 0).all()
     # kill -9 of the whole run, later on: what was written stays.

@@ -108,20 +108,41 @@ def _client(
         finally:
             c.close()
         return
-    cluster = LocalCluster(
-        n_workers=workers or os.cpu_count() or 1,
-        threads_per_worker=1,
-        processes=True,
-        memory_limit=memory_limit,
-        dashboard_address="127.0.0.1:0",  # None still binds 8787 for the HTTP routes
-        silence_logs=logging.CRITICAL,
-    )
+    with _workers_ignore_ctrl_c():
+        cluster = LocalCluster(
+            n_workers=workers or os.cpu_count() or 1,
+            threads_per_worker=1,
+            processes=True,
+            memory_limit=memory_limit,
+            dashboard_address="127.0.0.1:0",  # None still binds 8787 for the HTTP routes
+            silence_logs=logging.CRITICAL,
+        )
     c = Client(cluster)
     try:
         yield c
     finally:
         c.close()
         cluster.close()
+
+
+@contextlib.contextmanager
+def _workers_ignore_ctrl_c() -> Iterator[None]:
+    """SIGINT ignored while the local workers start: processes inherit an ignored signal, so
+    a terminal's Ctrl-C (sent to the whole process group) reaches only this process, which
+    writes what finished and closes the cluster, instead of every worker printing its
+    KeyboardInterrupt. (A worker restarted later by its nanny does not inherit it.)"""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.getsignal(signal.SIGINT)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous if previous is not None else signal.SIG_DFL)
 
 
 class _Progress:
