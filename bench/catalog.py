@@ -4,7 +4,10 @@ The corpus: the glyphs of DejaVu Sans, the font matplotlib bundles (mpl-data/fon
 written as an SVG file with its quadratic and cubic curves (matplotlib.textpath.TextPath; one em
 = 100 units; the outline is the glyph's largest closed path, the paths inside it its holes, as
 grasp2d's SVG reader takes them), and scikit-image's ``data.horse()`` mask as a PNG. By default
-the printable ASCII and Latin-1 glyphs (``--chars all``: every glyph of the font's cmap).
+the printable ASCII and Latin-1 glyphs (``--chars all``: every glyph of the font's cmap). With
+``--icons DIR`` also the filled icons of bootstrap-icons (``npm pack bootstrap-icons``, its
+``package/icons``: the ``*-fill.svg`` files, the first ``--icons-max`` of them), each scaled from
+its 16-unit view box to the em of 100 so that one ``--simplify`` fits both.
 
 The question: ``synthesize`` with its defaults (four frictionless fingers, certified to 1e-3),
 ``--time-limit`` seconds a part, each outline first simplified by ``--simplify`` units (the
@@ -19,7 +22,8 @@ on a sample of the parts (uniform random four-contact grasps, their Q by
 parts on a cluster from the measured cost per part. Not a test:
 
     .venv/bin/python bench/catalog.py [--chars latin|all] [--time-limit 2] [--simplify 1]
-        [--no-horse] [--sample 20] [--samples 5000] [--report catalog.html] [--out table.md]
+        [--no-horse] [--icons DIR] [--icons-max 100] [--sample 20] [--samples 5000]
+        [--report catalog.html] [--out table.md]
 """
 
 from __future__ import annotations
@@ -76,6 +80,21 @@ def glyph_svg(ch: str, prop: FontProperties) -> str | None:
     return f'<svg xmlns="http://www.w3.org/2000/svg"><path d="{" ".join(d)}"/></svg>\n'
 
 
+def icons(folder: Path, source: Path, most: int) -> int:
+    """bootstrap-icons' filled icons, each wrapped in a scale from 16 units to the em of 100."""
+    n = 0
+    for path in sorted(source.glob("*-fill.svg"))[:most]:
+        text = path.read_text(encoding="utf-8")
+        inner = text[text.index(">", text.index("<svg")) + 1 : text.rindex("</svg>")]
+        (folder / f"icon-{path.name}").write_text(
+            f'<svg xmlns="http://www.w3.org/2000/svg"><g transform="scale({EM / 16:g})">'
+            f"{inner}</g></svg>\n",
+            encoding="utf-8",
+        )
+        n += 1
+    return n
+
+
 def corpus(folder: Path, which: str, horse: bool) -> int:
     prop = FontProperties(fname=FONT)
     n = 0
@@ -119,6 +138,8 @@ def main() -> None:
     ap.add_argument("--time-limit", type=float, default=2.0)
     ap.add_argument("--simplify", type=float, default=1.0, help="units of an em of 100")
     ap.add_argument("--no-horse", action="store_true")
+    ap.add_argument("--icons", type=Path, help="bootstrap-icons' icons/ folder")
+    ap.add_argument("--icons-max", type=int, default=100)
     ap.add_argument("--sample", type=int, default=20, help="parts compared with sampling")
     ap.add_argument("--samples", type=int, default=5000, help="random grasps per part")
     ap.add_argument("--seed", type=int, default=1)
@@ -130,9 +151,11 @@ def main() -> None:
         folder = Path(tmp) / "corpus"
         folder.mkdir()
         n = corpus(folder, args.chars, not args.no_horse)
+        n_icons = icons(folder, args.icons, args.icons_max) if args.icons else 0
         lines.append(
-            f"corpus: {n} parts (DejaVu Sans {args.chars} glyphs as SVG"
+            f"corpus: {n + n_icons} parts (DejaVu Sans {args.chars} glyphs as SVG"
             + (", the scikit-image horse as PNG" if not args.no_horse else "")
+            + (f", {n_icons} bootstrap-icons filled icons" if n_icons else "")
             + f"); synthesize defaults, time_limit {args.time_limit:g} s, simplify "
             f"{args.simplify:g} (em = {EM:g})"
         )
@@ -188,11 +211,28 @@ def main() -> None:
         f"| re-run of the finished catalog (2 workers) | {rerun:.2f} s, nothing computed |",
         f"| result size | {size / 1e3:.0f} kB ({size / len(t):.0f} B a row, zstd Parquet) |",
     ]
+    for prefix, name in (("glyph-", "glyphs"), ("icon-", "icons"), ("horse", "horse")):
+        g = t[t.id.str.startswith(prefix)]
+        if len(g):
+            a = g[g.status == 0]
+            lines.append(
+                f"| {name}: parts, answered, certified, median Q | {len(g)}, {len(a)}, "
+                f"{int(a.certified.fillna(False).astype(bool).sum())}, "
+                f"{a.quality.median() if len(a) else float('nan'):.4f} |"
+            )
+    # Equal rows where the search ran to its end in both runs; a part stopped by the time
+    # limit has the answer it reached, which depends on the machine's speed at that moment.
+    pairs = list(zip(tables[1].itertuples(), t.itertuples(), strict=True))
+    stopped = [a.id for a, b in pairs if a.timed_out is True or b.timed_out is True]
     same = all(
-        (a.status == b.status) and (a.status != 0 or a.quality == b.quality)
-        for a, b in zip(tables[1].itertuples(), t.itertuples(), strict=True)
+        a.status == b.status and (a.status != 0 or a.quality == b.quality)
+        for a, b in pairs
+        if a.id not in stopped
     )
-    lines.append(f"| rows of 1 and 2 workers equal (status, Q) | {same} |")
+    lines.append(
+        f"| rows of 1 and 2 workers equal (status, Q), the {len(stopped)} parts stopped by the "
+        f"time limit in either run apart | {same} |"
+    )
     # The sampling peer on a sample of the answered parts.
     rng = np.random.default_rng(args.seed)
     import json
