@@ -36,6 +36,7 @@ from pathlib import Path
 
 import matplotlib
 import numpy as np
+import pandas as pd
 from matplotlib.font_manager import FontProperties
 from matplotlib.path import Path as MplPath
 from matplotlib.textpath import TextPath
@@ -223,15 +224,20 @@ def main() -> None:
     # Equal rows where the search ran to its end in both runs; a part stopped by the time
     # limit has the answer it reached, which depends on the machine's speed at that moment.
     pairs = list(zip(tables[1].itertuples(), t.itertuples(), strict=True))
-    stopped = [a.id for a, b in pairs if a.timed_out is True or b.timed_out is True]
-    same = all(
-        a.status == b.status and (a.status != 0 or a.quality == b.quality)
+
+    def flag(v) -> bool:
+        return bool(v) if v is not None and v is not pd.NA else False
+
+    stopped = [a.id for a, b in pairs if flag(a.timed_out) or flag(b.timed_out)]
+    differ = [
+        a.id
         for a, b in pairs
         if a.id not in stopped
-    )
+        and (a.status != b.status or (a.status == 0 and a.quality != b.quality))
+    ]
     lines.append(
         f"| rows of 1 and 2 workers equal (status, Q), the {len(stopped)} parts stopped by the "
-        f"time limit in either run apart | {same} |"
+        f"time limit in either run apart | {not differ} {' '.join(differ)} |"
     )
     # The sampling peer on a sample of the answered parts.
     rng = np.random.default_rng(args.seed)
