@@ -72,10 +72,11 @@ dist/.built: $(VENV)/.maturin $(SOURCES)
 	touch $@
 
 # The wheel of dist/ installed (reinstalled in place: same version, new build), with the `io`
-# and `image` extras (files: SVG, DXF, image masks; shapely), which the tests use.
+# and `image` extras (files: SVG, DXF, image masks; shapely), which the tests use, and
+# `catalog` (Dask, pandas, pyarrow: `grasp2d catalog`).
 $(VENV)/.installed: dist/.built
 	$(PIP) install --force-reinstall --no-deps dist/grasp2d-*.whl
-	$(PIP) install "$$(ls dist/grasp2d-*.whl)[io,image]"
+	$(PIP) install "$$(ls dist/grasp2d-*.whl)[io,image,catalog]"
 	touch $@
 
 # The `test`, `io` and `image` extras of pyproject.toml (pytest, hypothesis, scipy, ruff; shapely,
@@ -83,7 +84,7 @@ $(VENV)/.installed: dist/.built
 $(VENV)/.test-deps: $(BIN)/python pyproject.toml
 	$(BIN)/python -c "import tomllib; \
 		deps = tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']; \
-		print('\n'.join(deps['test'] + deps['io'] + deps['image']))" > $(VENV)/test-requirements.txt
+		print('\n'.join(deps['test'] + deps['io'] + deps['image'] + deps['catalog']))" > $(VENV)/test-requirements.txt
 	$(PIP) install -r $(VENV)/test-requirements.txt
 	touch $@
 

@@ -12,6 +12,8 @@ Functions over simple objects — lists, dicts, numpy arrays — backed by a Rus
 * :func:`polygon`, :func:`load_polygon` — a polygon from an array, WKT, GeoJSON, shapely, or
   an SVG, DXF, WKT or GeoJSON file, cleaned (closing repeats, collinear edges), with its edges;
 * :func:`synthesize` — the certified best four-finger frictionless grasp of a polygon;
+* :func:`catalog` — one question over many parts (files, JSON Lines, a table), on Dask: one
+  row per part, resumable (``grasp2d[catalog]``);
 * :func:`run` — any command of the ``grasp2d`` command line on a JSON document;
 * :func:`paper_object` — the octagon of the papers' examples.
 
@@ -28,6 +30,7 @@ from typing import TYPE_CHECKING, Any
 from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError, __version__
 
 if TYPE_CHECKING:
+    from grasp2d._catalog import catalog
     from grasp2d.api import (
         Answer,
         CleanPolygon,
@@ -69,6 +72,7 @@ _LAZY = {
         "grasp2d.api",
     ),
     **dict.fromkeys(("BatchResult", "check_batch", "fourth_finger_batch"), "grasp2d.batch"),
+    "catalog": "grasp2d._catalog",
     **dict.fromkeys(
         ("PolygonBatchResult", "check_polygon_batch", "fourth_finger_polygon_batch"),
         "grasp2d.polygon_batch",
@@ -99,6 +103,7 @@ __all__ = [
     "SearchProgress",
     "SolverError",
     "__version__",
+    "catalog",
     "check",
     "check_batch",
     "check_polygon_batch",
