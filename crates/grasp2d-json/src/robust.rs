@@ -45,6 +45,10 @@ const PROBABILITY_KEYS: &[&str] = &[
     "seed",
 ];
 
+/// Most contacts a document with `"uncertainty"` may have: the products of pieces grow as
+/// 2^k or more, each box costs a hull of 2k wrenches.
+pub const MAX_UNCERTAIN_CONTACTS: usize = 32;
+
 /// Relative width of the tolerance radius' bracket.
 const RADIUS_REL: f64 = 1e-6;
 
@@ -336,6 +340,15 @@ pub fn answer(
     convention: Convention,
 ) -> Result<Value> {
     let poly = &outline.polygon;
+    if contacts.len() > MAX_UNCERTAIN_CONTACTS {
+        return Err(Error::invalid(
+            "uncertainty",
+            format!(
+                "takes at most {MAX_UNCERTAIN_CONTACTS} contacts, the document has {}",
+                contacts.len()
+            ),
+        ));
+    }
     let req = read(value, contacts.len())?;
     let g = Grasp {
         contacts,

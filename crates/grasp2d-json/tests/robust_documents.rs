@@ -235,6 +235,14 @@ fn errors_name_the_field() {
     assert!(err(&with(json!({"pose": [0, 0, 0], "pose_samples": 1.5})))
         .starts_with("uncertainty.pose_samples"));
     assert!(err(&with(json!(3))).starts_with("uncertainty"));
+    let many: Vec<Value> = (0..33).map(|i| json!({"edge": i % 6, "t": 0.5})).collect();
+    let mut d = with(json!({"contact": 0.1}));
+    d["contacts"] = json!(many);
+    assert!(err(&d).starts_with("uncertainty: takes at most 32"));
+    assert!(err(&with(json!({"probability": {"width": 1e-4}})))
+        .starts_with("uncertainty.probability.samples"));
+    assert!(err(&with(json!({"pose": [0, 0, 0], "pose_samples": 2e6})))
+        .starts_with("uncertainty.pose_samples"));
     assert!(
         err(&json!({"contacts": [{"theta": 0, "tau": 0}], "uncertainty": {}}))
             .starts_with("uncertainty")
@@ -304,4 +312,77 @@ fn pose_is_sampled_and_says_so() {
         &json!({"polygon": plate(), "mu": p["worst"]["mu"], "contacts": worst}),
     );
     assert_eq!(again["quality"], p["min_quality"]);
+}
+
+#[path = "../../grasp2d/src/test_rng.rs"]
+mod test_rng;
+
+/// Random uncertainty fields, sensible and not (huge radii, wide or inverted μ intervals,
+/// tiny tolerances, holes): an answer or an error naming a field, never a panic; every
+/// answer's bounds ordered.
+#[test]
+fn random_uncertainty_documents_never_panic() {
+    let mut rng = test_rng::Rng::new(99);
+    let pick = |rng: &mut test_rng::Rng, xs: &[f64]| xs[rng.below(xs.len())];
+    for _ in 0..150 {
+        let k = 1 + rng.below(4);
+        let contacts: Vec<Value> = (0..k)
+            .map(|_| json!({"edge": rng.below(10), "t": rng.next()}))
+            .collect();
+        let mut unc = serde_json::Map::new();
+        if rng.next() < 0.8 {
+            unc.insert(
+                "contact".into(),
+                json!(pick(&mut rng, &[0.0, 0.01, 0.3, 2.0, 1e300, -1.0])),
+            );
+        }
+        if rng.next() < 0.5 {
+            let lo = pick(&mut rng, &[0.0, 0.2, 0.5, 1e6]);
+            let hi = lo + pick(&mut rng, &[0.0, 0.1, 1.0, -0.1]);
+            unc.insert("mu".into(), json!([lo, hi]));
+        }
+        if rng.next() < 0.3 {
+            unc.insert(
+                "tolerance".into(),
+                json!(pick(&mut rng, &[1e-300, 1e-6, 0.5, 0.0])),
+            );
+        }
+        unc.insert("max_boxes".into(), json!(1 + rng.below(500)));
+        if rng.next() < 0.2 {
+            unc.insert("radius".into(), json!(true));
+        }
+        if rng.next() < 0.2 {
+            unc.insert(
+                "probability".into(),
+                json!({"samples": 1 + rng.below(20), "seed": rng.below(5)}),
+            );
+        }
+        if rng.next() < 0.2 {
+            unc.insert(
+                "pose".into(),
+                json!([0.1, pick(&mut rng, &[0.0, 5.0]), 0.3]),
+            );
+            unc.insert("pose_samples".into(), json!(rng.below(10)));
+        }
+        let doc = json!({"polygon": plate(), "mu": pick(&mut rng, &[0.0, 0.4]),
+            "contacts": contacts, "uncertainty": Value::Object(unc)});
+        match run("check", &doc.to_string()) {
+            Ok(text) => {
+                let a: Value = serde_json::from_str(&text).unwrap();
+                let r = &a["robust"];
+                assert!(
+                    f(&r["quality_lower"]) <= f(&r["quality_upper"]),
+                    "{doc} {r}"
+                );
+                assert!(f(&r["quality_lower"]) >= 0.0);
+            }
+            Err(e) => {
+                let e = e.to_string();
+                assert!(
+                    e.starts_with("uncertainty") || e.starts_with("contacts"),
+                    "{e}"
+                );
+            }
+        }
+    }
 }

@@ -137,7 +137,7 @@ pub struct PoseEstimate {
 /// centre and the corners. Sampled, not certified.
 ///
 /// # Errors
-/// A half-width negative or not finite, a bad μ interval, `samples` above 10⁷.
+/// A half-width negative or not finite, a bad μ interval, `samples` above 10⁶.
 pub fn sample(
     poly: &Polygon,
     g: &Grasp,
@@ -160,8 +160,11 @@ pub fn sample(
             "must be [lo, hi], 0 <= lo <= hi",
         ));
     }
-    if samples > 10_000_000 {
-        return Err(Error::invalid("uncertainty.pose_samples", "at most 10^7"));
+    if samples > 1_000_000 {
+        return Err(Error::invalid(
+            "uncertainty.pose_samples",
+            format!("must be at most 10^6, got {samples}"),
+        ));
     }
     let lines = approach_lines(poly, &g.contacts);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);

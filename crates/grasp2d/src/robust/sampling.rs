@@ -127,7 +127,7 @@ pub fn clopper_pearson(k: usize, n: usize, confidence: f64) -> Result<[f64; 2]> 
 }
 
 /// Most samples [`estimate`] draws.
-pub const MAX_SAMPLES: usize = 10_000_000;
+pub const MAX_SAMPLES: usize = 1_000_000;
 
 /// Draw `samples` perturbed grasps of `g` from `dist` (seeded by `seed`) and estimate the
 /// probability of force closure and the mean Q (module docs).
@@ -148,7 +148,10 @@ pub fn estimate(
     if samples == 0 || samples > MAX_SAMPLES {
         return Err(Error::invalid(
             "probability.samples",
-            format!("must lie in 1..={MAX_SAMPLES}, got {samples}"),
+            format!(
+                "must lie in 1..={MAX_SAMPLES}, got {samples} (a width w asks for \
+                 ceil(ln(2/alpha)/(2 (w/2)^2)) samples)"
+            ),
         ));
     }
     let radii = match dist {
