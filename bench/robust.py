@@ -86,8 +86,9 @@ def monte_carlo(
     delta: float,
     mu_iv: Any,
     n: int,
-    rng: Any,
+    seed: int,
 ) -> tuple[float, float]:
+    rng = np.random.default_rng(seed)
     com = ed["center_of_mass"]
     qs = []
     for _ in range(n):
@@ -148,9 +149,8 @@ def main() -> None:
         ed = edges_of(poly)
         lam = float(a["lambda"])
         for n in (25, 1000):
-            rng = np.random.default_rng(0)
             tm, (least, mean) = timed(
-                args.rounds, monte_carlo, ed, lam, contacts, mu, delta, mu_iv, n, rng
+                args.rounds, monte_carlo, ed, lam, contacts, mu, delta, mu_iv, n, 0
             )
             method = f"Monte Carlo {n} (numpy + scipy ConvexHull)"
             row(name, method, tm, least, error(least, cert), f"{mean:.6f}")

@@ -80,7 +80,9 @@ def plot_robust_profiles(
                     convention=document.get("convention"),
                 ).quality
             )
-        ax.plot(s, q, color=COLORS[i % len(COLORS)], lw=1.6, label=f"finger {i + 1} moves")
+        # Decreasing widths: curves that coincide (symmetric fingers) stay visible.
+        lw = max(3.0 - 0.7 * i, 1.0)
+        ax.plot(s, q, color=COLORS[i % len(COLORS)], lw=lw, label=f"finger {i + 1} moves")
     ax.axhline(_get(answer, "quality"), color="0.5", ls=":", lw=1.2, label="nominal Q")
     ax.axhline(
         robust["quality_lower"],
