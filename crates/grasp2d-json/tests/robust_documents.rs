@@ -208,6 +208,16 @@ fn limits_stop_honestly() {
     assert_eq!(r["certified"], false, "{r}");
     assert_eq!(r["stop"], "max_boxes");
     assert!(f(&r["quality_lower"]) <= f(&r["quality_upper"]));
+    // A time limit of 0 still evaluates a first box: a worst grasp of the set, honestly
+    // uncertified.
+    let mut d = doc.clone();
+    d["uncertainty"] = json!({"contact": 0.02, "mu": [0.45, 0.55], "tolerance": 1e-12,
+        "time_limit": 0, "max_boxes": 1e9});
+    let a = answer("check", &d);
+    let r = &a["robust"];
+    assert_eq!(r["stop"], "time_limit", "{r}");
+    assert_eq!(r["certified"], false);
+    assert!(f(&r["quality_upper"]) <= f(&a["quality"]));
 }
 
 #[test]

@@ -260,11 +260,16 @@ pub fn worst_case(
         Ok(b)
     };
     let mut heap = BinaryHeap::new();
-    let time_up = |boxes: usize| {
-        boxes.is_multiple_of(32)
-            && lim
-                .time_limit
-                .is_some_and(|t| start.elapsed().as_secs_f64() >= t)
+    // The clock is read every 32 boxes or so, never before the first box (so there is always
+    // a worst grasp).
+    let mut next_reading = 1usize;
+    let mut time_up = |boxes: usize| {
+        if boxes < next_reading {
+            return false;
+        }
+        next_reading = boxes + 32;
+        lim.time_limit
+            .is_some_and(|t| start.elapsed().as_secs_f64() >= t)
     };
     // Root boxes: every product with the whole μ interval (and its ends, for the incumbent).
     let mut unopened = false;
