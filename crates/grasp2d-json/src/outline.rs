@@ -7,7 +7,9 @@
 //!   `wkt` crate; z and m values are ignored;
 //! - a GeoJSON Polygon `{"type": "Polygon", "coordinates": [[[x, y], …]]}`, or a Feature or a
 //!   MultiPolygon holding one (a third coordinate, the altitude, is ignored);
-//! - `{"exterior": [[x, y], …], "holes"?: [[[x, y], …], …]}`.
+//! - `{"exterior": [[x, y], …], "holes"?: [[[x, y], …], …], "source"?: {…}}`; `source` (an
+//!   object, what a file importer says about the reading: format, units, transform,
+//!   warnings) changes nothing here and is repeated in the `polygon` answer.
 //!
 //! Holes are a WKT or GeoJSON polygon's interior rings, or `"holes"`: each is cleaned as the
 //! exterior is, and errors about it name `polygon.holes[k]` (the k-th interior ring) whatever
@@ -41,6 +43,8 @@ pub struct Outline {
     pub holes: Vec<Cleaned>,
     /// Largest distance of a contact point from its edge (`snap_tolerance`), if given.
     pub snap_tolerance: Option<f64>,
+    /// The `source` of an `{"exterior", …}` polygon (what its file importer reported).
+    pub source: Option<Value>,
 }
 
 fn kind(v: &Value) -> &'static str {
@@ -178,6 +182,19 @@ fn wkt(text: &str, path: &str) -> Result<Rings> {
             _ => {}
         }
     }
+    let end = wkt_end(text);
+    let rest = text[end..].trim();
+    if !rest.is_empty() {
+        let shown: String = rest.chars().take(24).collect();
+        let more = if rest.chars().count() > 24 { "…" } else { "" };
+        return Err(Error::invalid(
+            path,
+            format!(
+                "has text after the end of its WKT geometry (\"{shown}{more}\"); give one \
+                 POLYGON (GEOS refuses it too: \"Unexpected text after end of geometry\")"
+            ),
+        ));
+    }
     let geometry: Wkt<f64> = text.trim().parse().map_err(|e| {
         Error::invalid(
             path,
@@ -190,6 +207,12 @@ fn wkt(text: &str, path: &str) -> Result<Rings> {
         Wkt::Polygon(p) => p,
         Wkt::MultiPolygon(m) => {
             let (mut polys, _) = m.into_inner();
+            if polys.is_empty() {
+                return Err(Error::invalid(
+                    path,
+                    "is an empty WKT MULTIPOLYGON (EMPTY): there is no object to grasp",
+                ));
+            }
             if polys.len() != 1 {
                 return Err(Error::invalid(
                     path,
@@ -215,9 +238,55 @@ fn wkt(text: &str, path: &str) -> Result<Rings> {
     };
     let rings = polygon.rings();
     match rings.split_first() {
-        None => Err(Error::invalid(path, "is an empty WKT POLYGON")),
-        Some((ext, holes)) => Ok((ring(ext), holes.iter().map(ring).collect())),
+        None => Err(Error::invalid(
+            path,
+            "is an empty WKT POLYGON (EMPTY): there is no object to grasp",
+        )),
+        Some((ext, _)) if ext.coords().is_empty() => Err(Error::invalid(
+            path,
+            "is a WKT POLYGON whose exterior ring is EMPTY: there is no object to grasp",
+        )),
+        // An EMPTY interior ring bounds nothing: no hole, as GEOS reads it (the area is the
+        // exterior's); the holes are numbered without it.
+        Some((ext, holes)) => Ok((
+            ring(ext),
+            holes
+                .iter()
+                .filter(|h| !h.coords().is_empty())
+                .map(ring)
+                .collect(),
+        )),
     }
+}
+
+/// The byte index just past the geometry at the start of the WKT `text`: past the word EMPTY
+/// when it comes before any parenthesis, else past the parenthesis that closes the first one
+/// (the end of the text when it never closes: the parser then says what is missing).
+fn wkt_end(text: &str) -> usize {
+    let open = text.find('(');
+    let upper = text.to_ascii_uppercase();
+    if let Some(e) = upper.find("EMPTY") {
+        if open.is_none_or(|o| e < o) {
+            return e + "EMPTY".len();
+        }
+    }
+    let Some(open) = open else {
+        return text.len();
+    };
+    let mut depth = 0usize;
+    for (i, c) in text[open..].char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => {
+                depth = depth.saturating_sub(1);
+                if depth == 0 {
+                    return open + i + 1;
+                }
+            }
+            _ => {}
+        }
+    }
+    text.len()
 }
 
 /// The rings of `polygon` in any of its forms (see the module docs), uncleaned.
@@ -236,7 +305,15 @@ pub fn vertices(v: &Value, path: &str) -> Result<Rings> {
                      front end takes the polygon itself (an array of [x, y], WKT or GeoJSON)",
                 ));
             }
-            only_keys(map, &["exterior", "holes"], path)?;
+            only_keys(map, &["exterior", "holes", "source"], path)?;
+            if let Some(src) = map.get("source") {
+                if !src.is_object() {
+                    return Err(Error::invalid(
+                        join(path, "source"),
+                        format!("must be an object (what the importer reported), got {}", kind(src)),
+                    ));
+                }
+            }
             let field = join(path, "holes");
             let holes = match map.get("holes") {
                 None | Some(Value::Null) => Vec::new(),
@@ -313,11 +390,13 @@ pub fn read(map: &Map<String, Value>, path: &str) -> Result<Outline> {
         )?),
         None => None,
     };
+    let source = raw.as_object().and_then(|m| m.get("source")).cloned();
     Ok(Outline {
         polygon,
         cleaned,
         holes,
         snap_tolerance,
+        source,
     })
 }
 

@@ -7,7 +7,8 @@
 //! "lambda" (1/r_max, the λ every polygon-form document uses by default, [`crate::units`];
 //! null when it falls outside λ's range), "counter_clockwise", "input_vertices": n,
 //! "vertex_map": [for each input vertex, the polygon vertex it became, or null when merged or
-//! simplified away], "holes_vertex_map": [the same for each hole's input vertices], "edges":
+//! simplified away], "holes_vertex_map": [the same for each hole's input vertices],
+//! "source" (the polygon's, when given: what a file importer reported), "edges":
 //! [{"index", "ring" (0 the exterior, k + 1 hole k), "from", "to", "length", "normal" (inward,
 //! unit: into the material), "alpha" (its direction), "from_vertices" (the input vertices of
 //! its ring along the edge, both ends included)}]}`. The edge indices are the ones every other
@@ -46,7 +47,7 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
             })
         })
         .collect();
-    Ok(json!({
+    let mut answer = json!({
         "polygon": poly.vertices(),
         "holes": poly.holes(),
         "center_of_mass": poly.center_of_mass(),
@@ -58,7 +59,11 @@ pub fn solve_document(doc: &Value) -> Result<Value> {
         "vertex_map": outline.cleaned.vertex_map(),
         "holes_vertex_map": outline.holes.iter().map(|h| h.vertex_map()).collect::<Vec<_>>(),
         "edges": edges,
-    }))
+    });
+    if let (Some(src), Some(map)) = (&outline.source, answer.as_object_mut()) {
+        map.insert("source".to_string(), src.clone());
+    }
+    Ok(answer)
 }
 
 #[cfg(test)]

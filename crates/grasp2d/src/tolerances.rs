@@ -43,7 +43,9 @@ pub const VERTEX: f64 = 1e-12;
 /// (its sine is below this).
 pub const COLLINEAR: f64 = 1e-12;
 
-/// Two edges closer than √`TOUCH`·E count as touching (self-intersection).
+/// Two edges touch (self-intersection, rings meeting) when a vertex of one lies within
+/// `TOUCH`·E²/ℓ of the other (length ℓ): the cross product of the edge with the vertex is at
+/// most `TOUCH`·E², contact up to rounding (docs/conventions.md, "Validation").
 pub const TOUCH: f64 = 1e-24;
 
 /// Region LPs (paper 001), on problems in the internal unit (|τ| ≤ 3.2): a held region length

@@ -2,8 +2,8 @@
 //! the exterior and its holes one region, and the area and centre of mass of that region.
 //!
 //! A region with holes is valid when every ring is simple ([`crate::Polygon::with_holes`]
-//! checks each one), no two rings cross or touch (closer than √`TOUCH` × the extent, as edges of
-//! one ring are), every hole lies strictly inside the exterior and no hole lies inside another.
+//! checks each one), no two rings cross or touch (a vertex within `TOUCH` × E²/ℓ of an edge of
+//! length ℓ, E the extent, as edges of one ring are), every hole lies strictly inside the exterior and no hole lies inside another.
 //! Both are decided by one Shamos–Hoey sweep over every ring's edges
 //! (`geometry/sweep.rs`): O(n log n) for n edges, however they are laid out. When two
 //! rings meet, the pair the errors name (the lowest later ring, then the lowest earlier one) is
