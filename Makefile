@@ -58,12 +58,16 @@ $(VENV)/.installed: $(BIN)/python $(SOURCES)
 	touch $@
 
 # The `test`, `io` and `image` extras of pyproject.toml (pytest, hypothesis, scipy, ruff; shapely,
-# ezdxf, svgelements; scikit-image, pillow), read from the file itself so the lists live in one place.
+# ezdxf; scikit-image, pillow), read from the file itself so the lists live in one place.
+# And librsvg's rsvg-convert (Debian's librsvg2-bin, as root): the independent renderer the
+# import fidelity tests compare the SVG importer with (tests/test_import_fidelity.py).
 $(VENV)/.test-deps: $(BIN)/python pyproject.toml
 	$(BIN)/python -c "import tomllib; \
 		deps = tomllib.load(open('pyproject.toml', 'rb'))['project']['optional-dependencies']; \
 		print('\n'.join(deps['test'] + deps['io'] + deps['image']))" > $(VENV)/test-requirements.txt
 	$(PIP) install -r $(VENV)/test-requirements.txt
+	command -v rsvg-convert >/dev/null || { apt-get update -qq && apt-get install -y -qq librsvg2-bin; } \
+		|| echo "rsvg-convert not installed: the SVG fidelity tests will be skipped"
 	touch $@
 
 ## web: build the browser playground into web/dist/ (web/build.sh): the JSON front end in

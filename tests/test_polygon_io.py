@@ -73,6 +73,16 @@ def forms(vertices, tmp_path: Path) -> dict:
     }
 
 
+#: SVG files are read in usvg's single precision (crates/grasp2d-svg): their coordinates are
+#: within about 6e-8 × the largest coordinate of the file's numbers (the pentagon lies near
+#: 1000 with sides of 5: 1.2e-5 of its size), every other form in double precision.
+SINGLE = 2e-5
+
+
+def _rel(form: str) -> float:
+    return SINGLE if form == "svg file" else 1e-9
+
+
 def independent_quality(vertices, points) -> float:
     """Q of frictionless contacts at ``points``, from shapely's geometry and scipy's hull, with
     the default λ = 1/r_max (r_max from the centroid to the farthest vertex)."""
@@ -106,9 +116,9 @@ def test_every_form_gives_the_same_check_answer(name, tmp_path):
     for form, polygon in forms(vertices, tmp_path).items():
         a = grasp2d.check(polygon=polygon, contacts=contacts)
         answers[form] = a
-        assert a.quality == pytest.approx(expected, rel=1e-9, abs=1e-12), form
+        assert a.quality == pytest.approx(expected, rel=_rel(form), abs=1e-12), form
         for c, p in zip(a.contacts, points, strict=True):
-            assert c.point == pytest.approx(p, rel=1e-12, abs=1e-9), form
+            assert c.point == pytest.approx(p, rel=1e-12, abs=1e3 * _rel(form)), form
             assert 0 <= c.t <= 1
     assert len({a.force_closure for a in answers.values()}) == 1
     # And through the JSON text the command line reads (one code path).
@@ -143,11 +153,11 @@ def test_every_form_gives_the_same_fourth_finger(name, tmp_path):
             first = a
             continue
         assert a.feasible == first.feasible, form
-        assert a.quality == pytest.approx(first.quality, rel=1e-9, abs=1e-12), form
+        assert a.quality == pytest.approx(first.quality, rel=_rel(form), abs=1e-12), form
         if a.point is not None:
-            assert a.point == pytest.approx(first.point, rel=1e-9, abs=1e-9), form
+            assert a.point == pytest.approx(first.point, rel=_rel(form), abs=1e-9), form
         for f, g in zip(a.fingers, first.fingers, strict=True):
-            assert f.point == pytest.approx(g.point, rel=1e-12, abs=1e-9), form
+            assert f.point == pytest.approx(g.point, rel=1e-12, abs=1e3 * _rel(form)), form
 
 
 def test_points_and_edges_give_the_same_answer():
@@ -254,10 +264,14 @@ def test_svg_circle_and_ellipse_within_the_tolerance(tmp_path, tolerance):
         ("e.svg", (a, b), None),
     ):
         p = grasp2d.load_polygon({"file": str(tmp_path / name), **spec})
-        tol = tolerance if tolerance is not None else 1e-4 * 2 * max(rx, ry)
+        # The tolerance is the flattening's; usvg draws an arc (as resvg renders it) as cubic
+        # Béziers within min(2.7e-4 × r, 0.1) of it: four a turn at these radii.
+        tol = (tolerance if tolerance is not None else 1e-4 * 2 * max(rx, ry)) + 2.8e-4 * max(
+            rx, ry
+        )
         exact = math.pi * rx * ry
         perimeter = 2 * math.pi * max(rx, ry)
-        assert exact - tol * perimeter <= p.area <= exact + 1e-9 * exact, name
+        assert exact - tol * perimeter <= p.area <= exact + tol * perimeter, name
         if curve is None:
             c, s = math.cos(math.radians(30)), math.sin(math.radians(30))
             x, y = a * np.cos(t), b * np.sin(t)
@@ -292,9 +306,10 @@ def test_dxf_bulges_and_polyline(tmp_path):
     doc.saveas(tmp_path / "plate.dxf")
     p = grasp2d.load_polygon({"file": str(tmp_path / "plate.dxf"), "tolerance": 1e-4})
     exact = 8 + math.pi / 2
-    assert exact - 1e-4 * (12 + math.pi) <= p.area <= exact
+    # ezdxf's arcs as cubic Béziers (32 a turn): within 1e-9 × r of the arc.
+    assert exact - 1e-4 * (12 + math.pi) <= p.area <= exact + 1e-8
     t = np.linspace(-np.pi / 2, np.pi / 2, 2000)
-    assert _ring_error(p.vertices, np.c_[4 + np.cos(t), 1 + np.sin(t)]) <= 1e-4 * (1 + 1e-6)
+    assert _ring_error(p.vertices, np.c_[4 + np.cos(t), 1 + np.sin(t)]) <= 1e-4 * (1 + 1e-6) + 1e-8
     # An old-style POLYLINE too.
     doc = ezdxf.new()
     doc.modelspace().add_polyline2d([(0, 0), (3, 0), (3, 3)], close=True)
@@ -312,7 +327,7 @@ def test_holes_are_read_in_every_form(tmp_path):
     with_hole = ShapelyPolygon(outer, [inner])
     (tmp_path / "h.svg").write_text(
         '<svg xmlns="http://www.w3.org/2000/svg">'
-        '<path d="M 0 0 H 10 V 10 H 0 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
+        '<path fill-rule="evenodd" d="M 0 0 H 10 V 10 H 0 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
     )
     for polygon in (
         with_hole,
@@ -322,12 +337,22 @@ def test_holes_are_read_in_every_form(tmp_path):
     ):
         a = grasp2d.polygon(polygon)
         assert a.area == 96 and len(a.holes) == 1
-    # A second object beside the outline is not a hole: it is ignored.
+    # The same rings both wound one way under the non-zero rule fill the square (no hole),
+    # as a renderer fills them.
+    (tmp_path / "nz.svg").write_text(
+        '<svg xmlns="http://www.w3.org/2000/svg">'
+        '<path d="M 0 0 H 10 V 10 H 0 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
+    )
+    assert grasp2d.load_polygon(tmp_path / "nz.svg").area == 100
+    # A second object beside the outline is not a hole: the largest part is the object, and
+    # the answer says there were two.
     (tmp_path / "two.svg").write_text(
         '<svg xmlns="http://www.w3.org/2000/svg"><path d="M 0 0 H 10 V 10 H 0 Z"/>'
         '<rect x="20" y="0" width="1" height="1"/></svg>'
     )
-    assert grasp2d.load_polygon(tmp_path / "two.svg").area == 100
+    a = grasp2d.polygon({"file": str(tmp_path / "two.svg")})
+    assert a.area == 100 and a.source["parts"] == 2
+    assert "2 disjoint parts" in a.source["warnings"][0]
 
 
 def test_file_errors_name_the_field(tmp_path):
@@ -357,12 +382,15 @@ def test_file_errors_name_the_field(tmp_path):
 
 
 def test_a_missing_extra_is_named(monkeypatch, tmp_path):
+    # SVG needs no extra (read in Rust); DXF needs ezdxf.
     (tmp_path / "a.svg").write_text(_svg([[0, 0], [1, 0], [0, 1]]))
-    monkeypatch.setitem(sys.modules, "svgelements", None)  # import fails
+    _dxf(tmp_path / "a.dxf", [[0, 0], [1, 0], [0, 1]])
+    monkeypatch.setitem(sys.modules, "ezdxf", None)  # import fails
+    assert grasp2d.polygon({"file": str(tmp_path / "a.svg")}).area == pytest.approx(0.5)
     with pytest.raises(
-        grasp2d.Grasp2dError, match=r"^polygon\.file: reading SVG files needs .*grasp2d\[io\]"
+        grasp2d.Grasp2dError, match=r"^polygon\.file: reading DXF files needs .*grasp2d\[io\]"
     ):
-        grasp2d.polygon({"file": str(tmp_path / "a.svg")})
+        grasp2d.polygon({"file": str(tmp_path / "a.dxf")})
 
 
 # --- the command line ---------------------------------------------------------------------

@@ -105,3 +105,9 @@ def polygon_edges(
     starts, ends (N, 2), length, alpha, tau_start, tau_end (N,), normal (N, 2), ring (N,
     int64: 0 the exterior, k + 1 hole k), and center_of_mass (2,), area (float) and
     counter_clockwise (bool, of the exterior)."""
+
+def svg_outline(text: str, tolerance: float | None = None, stroke: bool = False) -> dict[str, Any]:
+    """The filled area of the SVG document ``text`` as resvg draws it (crates/grasp2d-svg):
+    ``exterior``, ``holes``, ``viewport_transform``, ``tolerance``, ``parts``, ``area``,
+    ``total_area``, ``warnings``. A refusal raises :class:`Grasp2dError` (``field``
+    ``"tolerance"`` when the tolerance is at fault, else empty)."""

@@ -28,8 +28,10 @@ The polygon is the image's largest foreground region, with its holes:
   area moves by at most ``tolerance`` × the perimeter (in practice far less: the cuts fall on
   both sides).
 
-The answer is the exterior's vertices, or ``{"exterior": …, "holes": […]}`` when a hole is
-kept.
+The answer is ``{"exterior": …, "holes": […], "source": {…}}``; ``source`` records the
+options used, the region's size in pixels and ``warnings``: one when the region touches the
+image border (it is then likely the background: a dark object on a light background needs
+``"invert": true``).
 
 Coordinates are pixels, as image viewers show them: x = column to the right, y = row downwards,
 the centre of pixel (row i, column j) at (j, i). Scale them (or give lengths in pixels) as you
@@ -56,6 +58,10 @@ IMAGE_TOLERANCE = 1.0
 #: Largest image read, in pixels (4000 × 4000): the contour is traced on the largest region's
 #: bounding box split 2 × 2, as floats, so this bounds that work to about 0.5 GB.
 MAX_IMAGE_PIXELS = 16_000_000
+
+#: The most pixel edges the chosen region's boundary may have (its tracing's time and
+#: memory grow with it; a 2000 × 2000 square has 8000).
+MAX_BOUNDARY_EDGES = 1_000_000
 
 #: Holes of fewer pixels than this (their traced area, in square pixels) are dropped (filled).
 MIN_HOLE_PIXELS = 4
@@ -129,9 +135,17 @@ def grey_levels(path: str, field: str, invalid: Any) -> np.ndarray:
                 "downscale the mask (the outline needs far fewer pixels)",
             )
         try:
-            return _levels(im)
+            levels = _levels(im)
         except unreadable as e:
             raise invalid(field, f"{name}: is not a readable image ({e})") from None
+    bad = int(np.count_nonzero(~np.isfinite(levels)))
+    if bad:
+        raise invalid(
+            field,
+            f"{name}: has {bad} pixel{'s' * (bad > 1)} that {'are' if bad > 1 else 'is'} not a "
+            "finite number (NaN or infinite)",
+        )
+    return levels
 
 
 def _levels(im: Any) -> np.ndarray:
@@ -143,6 +157,8 @@ def _levels(im: Any) -> np.ndarray:
             return alpha
     if im.mode in ("I", "I;16", "I;16B", "F"):
         a = np.asarray(im, dtype=float)
+        if not np.isfinite(a).all():
+            return a  # refused by grey_levels, which names the pixels
         lo, hi = float(a.min()), float(a.max())
         return (a - lo) / (hi - lo) if hi > lo else np.zeros_like(a)
     return np.asarray(im.convert("L"), dtype=float) / 255.0
@@ -183,11 +199,33 @@ def read_mask(path: str, spec: Any, field: str, invalid: Any) -> Any:
         )
     rows, cols = np.nonzero(region)
     r0, c0 = int(rows.min()), int(cols.min())
-    crop = region[r0 : int(rows.max()) + 1, c0 : int(cols.max()) + 1]
+    r1, c1 = int(rows.max()), int(cols.max())
+    crop = region[r0 : r1 + 1, c0 : c1 + 1]
+    # The boundary's pixel edges bound the tracing's time and memory (a comb of one-pixel
+    # teeth has millions in a few kB of PNG): counted, and refused past the limit.
+    edges = int(np.count_nonzero(np.diff(np.pad(crop, 1), axis=0))) + int(
+        np.count_nonzero(np.diff(np.pad(crop, 1), axis=1))
+    )
+    if edges > MAX_BOUNDARY_EDGES:
+        raise invalid(
+            field,
+            f"{name}: its region's boundary has {edges} pixel edges, above the limit of "
+            f"{MAX_BOUNDARY_EDGES} (MAX_BOUNDARY_EDGES); smooth or downscale the mask",
+        )
+    warnings = []
+    h, w = mask.shape
+    if r0 == 0 or c0 == 0 or r1 == h - 1 or c1 == w - 1:
+        side = "dark" if not invert else "bright"
+        warnings.append(
+            "the region touches the image border: it may be the background rather than the "
+            f'object (for a {side} object on a {"light" if not invert else "dark"} background '
+            f'set "invert": {"true" if not invert else "false"})'
+        )
     # Each pixel as 2 × 2 sub-pixels: marching squares then runs along the pixel edges (midway
     # between the sub-pixel centres on either side of an edge), cutting each corner by a
     # quarter pixel, which _pixel_corners puts back: the contour is the region's boundary.
-    fine = np.pad(crop, 1).repeat(2, axis=0).repeat(2, axis=1).astype(float)
+    # uint8: find_contours makes its own float64 copy (one copy, not two).
+    fine = np.pad(crop, 1).repeat(2, axis=0).repeat(2, axis=1).astype(np.uint8)
     # Low values fully connected: the background 8-connected, the region 4-connected, as
     # labelled above, so each hole is one closed contour.
     contours = measure.find_contours(fine, 0.5, fully_connected="low")
@@ -202,7 +240,19 @@ def read_mask(path: str, spec: Any, field: str, invalid: Any) -> Any:
         raise invalid(field, f"{name}: the contour vanishes at tolerance {tol} px")
     exterior = np.asarray(outline.exterior.coords, dtype=float)[:-1].tolist()
     kept = [np.asarray(h.coords, dtype=float)[:-1].tolist() for h in outline.interiors]
-    return {"exterior": exterior, "holes": kept} if kept else exterior
+    source = {
+        "format": "image",
+        "file": name,
+        "units": "pixels (x the column to the right, y the row downwards)",
+        "tolerance": tol,
+        "threshold": threshold,
+        "invert": invert,
+        "min_hole": min_hole,
+        "pixels": pixels,
+        "size": [w, h],
+        "warnings": warnings,
+    }
+    return {"exterior": exterior, "holes": kept, "source": source}
 
 
 def _pixel_corners(xy: np.ndarray) -> np.ndarray:

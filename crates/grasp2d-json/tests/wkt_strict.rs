@@ -20,7 +20,10 @@ fn text_after_the_geometry_is_refused() {
         "POLYGON EMPTY POLYGON EMPTY",
     ] {
         let e = polygon(json!(wkt)).unwrap_err();
-        assert!(e.contains("text after the end of its WKT geometry"), "{wkt}: {e}");
+        assert!(
+            e.contains("text after the end of its WKT geometry"),
+            "{wkt}: {e}"
+        );
     }
     // Surrounding white space is not text.
     let a = polygon(json!("  POLYGON ((0 0, 1 0, 1 1, 0 0))\n ")).unwrap();

@@ -8,6 +8,8 @@
 //!   of k raw wrenches from an (n, k, 3) array, GIL released, rows over the cores;
 //! * `geometry::polygon_edges` — the core's edges, normals and torques of a polygon, for the figures;
 //! * `examples::paper_examples` — the worked examples of paper 000 and the papers' object, for the demo.
+//! * `svg::svg_outline` — an SVG drawing's filled area as resvg draws it (crates/grasp2d-svg), for
+//!   the file importer of `grasp2d._polygon_io`.
 //!
 //! One module per job: `errors` (the exception types), `batch` (numpy batches),
 //! `examples` (the papers' data); this file registers them.
@@ -19,6 +21,7 @@ mod examples;
 mod geometry;
 mod interrupt;
 mod polygon_batch;
+mod svg;
 
 pub(crate) use errors::{to_py_err, Grasp2dError, SolverError};
 use pyo3::prelude::*;
@@ -107,5 +110,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         polygon_batch::fourth_finger_polygon_batch,
         m
     )?)?;
+    m.add_function(wrap_pyfunction!(svg::svg_outline, m)?)?;
     Ok(())
 }

@@ -16,8 +16,10 @@
 //! * `<mask>` is refused (what it hides depends on colours); `<text>`, `<image>` and
 //!   filters are not read and a warning says so.
 //!
-//! The answer is the largest connected part of the filled area ([`Outline`]); when there
-//! are several, [`Outline::parts`] and a warning say so. Its coordinates are the root's user
+//! What falls outside the root viewport is not drawn, so it is cut off (with a warning) when
+//! the file sets that viewport (a `viewBox`, `width` or `height`); a file with none of them
+//! has no definite viewport and is not cut. The answer is the largest connected part of the
+//! filled area ([`Outline`]); when there are several, [`Outline::parts`] and a warning say so. Its coordinates are the root's user
 //! units (the outermost `viewBox`'s, y down), not the renderer's pixels;
 //! [`Outline::viewport_transform`] maps them to those pixels. usvg works in single precision,
 //! so coordinates carry a relative error of about 6e-8 of the drawing's extent, well below
@@ -26,6 +28,7 @@
 //! Every input is bounded ([`limits`]): bytes, XML nodes, the elements `<use>` expands to,
 //! flattened vertices and the tolerance's floor; each refusal names its limit.
 
+mod anchor;
 pub mod flatten;
 pub mod limits;
 mod paint;
@@ -66,6 +69,9 @@ pub struct Outline {
     pub area: f64,
     /// The filled area of every part.
     pub total_area: f64,
+    /// The other parts (exterior and holes each), when the fill has several: left out of the
+    /// object, kept for a caller that wants to show or check them.
+    pub others: Vec<(Vec<[f64; 2]>, Vec<Vec<[f64; 2]>>)>,
     /// What was read differently from a renderer, or left out, one sentence each.
     pub warnings: Vec<String>,
 }
@@ -148,7 +154,19 @@ pub fn outline(text: &str, options: &Options) -> Result<Outline, Refusal> {
     let from_viewport = to_viewport
         .invert()
         .ok_or_else(|| Refusal::file("its viewBox maps the drawing to nothing (a zero scale)"))?;
-    let result = paint::filled_area(&tree, &from_viewport, options, &mut warnings)?;
+    // The root viewport clips the drawing when the file sets it (a viewBox, a width or a
+    // height); without any, its size is a renderer's default, so nothing is clipped.
+    let sized = ["viewBox", "width", "height"]
+        .iter()
+        .any(|a| root.attribute(*a).is_some());
+    let viewport = sized.then(|| {
+        let (w, h) = (
+            f64::from(tree.size().width()),
+            f64::from(tree.size().height()),
+        );
+        [[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]].map(|p| from_viewport.apply(p))
+    });
+    let result = paint::filled_area(&tree, &from_viewport, viewport, options, &mut warnings)?;
     let mut out = paint::largest_part(result, &mut warnings)?;
     out.viewport_transform = to_viewport.to_svg_matrix();
     out.warnings = warnings;

@@ -50,6 +50,9 @@ fn intersect(a: &[Ring], b: &[Ring]) -> Vec<Ring> {
 }
 
 struct Walk<'w> {
+    /// The flattened rings of the filled paths drawn (not those of clip paths), for
+    /// [`crate::anchor`].
+    inputs: Vec<Ring>,
     tol: f64,
     stroke: bool,
     budget: usize,
@@ -124,6 +127,9 @@ impl Walk<'_> {
         let filled = p.fill().filter(|f| in_clip || f.opacity().get() > 0.0);
         if let Some(fill) = filled {
             let rings = flatten::rings(p.data(), map, self.tol, &mut self.budget)?;
+            if !in_clip {
+                self.inputs.extend(rings.iter().cloned());
+            }
             let rule = match fill.rule() {
                 usvg::FillRule::EvenOdd => FillRule::EvenOdd,
                 usvg::FillRule::NonZero => FillRule::NonZero,
@@ -178,6 +184,7 @@ fn extent(g: &usvg::Group, parent: &Affine, stroke: bool, bbox: &mut [f64; 4]) {
 pub(crate) fn filled_area(
     tree: &usvg::Tree,
     from_viewport: &Affine,
+    viewport: Option<[[f64; 2]; 4]>,
     options: &Options,
     warnings: &mut Vec<String>,
 ) -> Result<(Shapes, f64), Refusal> {
@@ -204,6 +211,7 @@ pub(crate) fn filled_area(
         });
     }
     let mut walk = Walk {
+        inputs: Vec::new(),
         tol,
         stroke: options.stroke,
         budget: MAX_VERTICES,
@@ -211,8 +219,26 @@ pub(crate) fn filled_area(
         filters_warned: false,
         stroked_only: 0,
     };
-    let region = walk.group(tree.root(), from_viewport, false)?;
+    let mut region = walk.group(tree.root(), from_viewport, false)?;
     let stroked_only = walk.stroked_only;
+    let inputs = std::mem::take(&mut walk.inputs);
+    drop(walk);
+    if let Some(view) = viewport {
+        // What falls outside the root viewport is not drawn.
+        let whole: f64 = resolve(&region, FillRule::NonZero)
+            .iter()
+            .map(|s| shape_area(s))
+            .sum();
+        region = intersect(&region, &[view.to_vec()]);
+        let kept: f64 = region.iter().map(|r| ring_area(r)).sum();
+        if whole - kept > 1e-9 * whole {
+            warnings.push(format!(
+                "the drawing extends beyond its viewport; the part outside (area {:.6e}) is \
+                 left out, as a renderer shows it",
+                whole - kept
+            ));
+        }
+    }
     let shapes = resolve(&region, FillRule::NonZero);
     if shapes.is_empty() {
         let hint = if stroked_only > 0 {
@@ -232,6 +258,16 @@ pub(crate) fn filled_area(
             if stroked_only == 1 { "" } else { "s" }
         ));
     }
+    let eps = 1e-9 * size;
+    let shapes = shapes
+        .into_iter()
+        .map(|shape| {
+            shape
+                .into_iter()
+                .map(|ring| crate::anchor::anchored(ring, &inputs, eps))
+                .collect()
+        })
+        .collect();
     Ok((shapes, tol))
 }
 
@@ -246,16 +282,18 @@ fn ring_area(r: &[[f64; 2]]) -> f64 {
         / 2.0
 }
 
+/// The area of a shape (its outer ring less its holes).
+fn shape_area(s: &[Ring]) -> f64 {
+    s.first().map_or(0.0, |o| ring_area(o).abs())
+        - s.iter().skip(1).map(|h| ring_area(h).abs()).sum::<f64>()
+}
+
 /// The largest part of the filled area (by area), with a warning when there are others.
 pub(crate) fn largest_part(
     (shapes, tol): (Shapes, f64),
     warnings: &mut Vec<String>,
 ) -> Result<Outline, Refusal> {
-    let area = |s: &Vec<Ring>| -> f64 {
-        s.first().map_or(0.0, |o| ring_area(o).abs())
-            - s.iter().skip(1).map(|h| ring_area(h).abs()).sum::<f64>()
-    };
-    let areas: Vec<f64> = shapes.iter().map(area).collect();
+    let areas: Vec<f64> = shapes.iter().map(|s| shape_area(s)).collect();
     let total: f64 = areas.iter().sum();
     let (k, &best) = areas
         .iter()
@@ -269,20 +307,19 @@ pub(crate) fn largest_part(
             shapes.len()
         ));
     }
-    let mut rings = shapes.into_iter().nth(k).unwrap_or_default().into_iter();
-    let mut exterior = rings.next().unwrap_or_default();
-    let trim = |r: &mut Ring| {
-        if r.len() > 1 && r.first() == r.last() {
-            r.pop();
-        }
+    let split = |shape: Vec<Ring>| -> (Ring, Vec<Ring>) {
+        let trim = |mut r: Ring| {
+            if r.len() > 1 && r.first() == r.last() {
+                r.pop();
+            }
+            r
+        };
+        let mut rings = shape.into_iter().map(trim);
+        let exterior = rings.next().unwrap_or_default();
+        (exterior, rings.collect())
     };
-    trim(&mut exterior);
-    let holes: Vec<Ring> = rings
-        .map(|mut h| {
-            trim(&mut h);
-            h
-        })
-        .collect();
+    let mut parts: Vec<(Ring, Vec<Ring>)> = shapes.into_iter().map(split).collect();
+    let (exterior, holes) = parts.swap_remove(k);
     if exterior
         .iter()
         .chain(holes.iter().flatten())
@@ -301,6 +338,7 @@ pub(crate) fn largest_part(
         parts: areas.len(),
         area: best,
         total_area: total,
+        others: parts,
         warnings: Vec::new(),
     })
 }
