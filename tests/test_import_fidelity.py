@@ -18,6 +18,7 @@
 from __future__ import annotations
 
 import io
+import itertools
 import json
 import math
 import random
@@ -37,7 +38,8 @@ from grasp2d import _core, _polygon_io
 
 RSVG = shutil.which("rsvg-convert")
 needs_rsvg = pytest.mark.skipif(
-    RSVG is None, reason="rsvg-convert (Debian librsvg2-bin) is not installed: make test installs it"
+    RSVG is None,
+    reason="rsvg-convert (Debian librsvg2-bin) is not installed: make test installs it",
 )
 
 NS = 'xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink"'
@@ -61,7 +63,9 @@ def polygon_pixels(o: dict, shape: tuple[int, int]) -> tuple[np.ndarray, shapely
         return [(a * x + c * y + e, b * x + d * y + f) for x, y in ring]
 
     parts = [(o["exterior"], o["holes"]), *o.get("others", [])]
-    geom = shapely.union_all([shapely.Polygon(px(ext), [px(h) for h in holes]) for ext, holes in parts])
+    geom = shapely.union_all(
+        [shapely.Polygon(px(ext), [px(h) for h in holes]) for ext, holes in parts]
+    )
     h, w = shape
     ys, xs = np.mgrid[0:h, 0:w]
     inside = shapely.contains_xy(geom, xs.ravel() + 0.5, ys.ravel() + 0.5).reshape(shape)
@@ -129,7 +133,8 @@ class Scene:
         if kind == "matrix":
             a, d = rng.uniform(0.6, 1.1), rng.uniform(0.6, 1.1)
             b, c = rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3)
-            return f' transform="matrix({a:.3f} {b:.3f} {c:.3f} {d:.3f} {self.num(0, 20)} {self.num(0, 20)})"'
+            e, f = self.num(0, 20), self.num(0, 20)
+            return f' transform="matrix({a:.3f} {b:.3f} {c:.3f} {d:.3f} {e} {f})"'
         return ""
 
     def shape(self) -> str:
@@ -157,10 +162,10 @@ class Scene:
         for _ in range(rng.randint(1, 3)):
             cx, cy, s = rng.uniform(25, 75), rng.uniform(25, 75), rng.uniform(5, 25)
             if rng.random() < 0.5:  # a square, either winding
-                pts = [(cx - s, cy - s), (cx + s, cy - s), (cx + s, cy + s), (cx - s, cy + s)]
+                sq = [(cx - s, cy - s), (cx + s, cy - s), (cx + s, cy + s), (cx - s, cy + s)]
                 if rng.random() < 0.5:
-                    pts.reverse()
-                parts.append("M" + " L".join(f"{x:.3f} {y:.3f}" for x, y in pts) + " Z")
+                    sq.reverse()
+                parts.append("M" + " L".join(f"{x:.3f} {y:.3f}" for x, y in sq) + " Z")
             else:  # curves and an arc
                 seg = [f"M{cx - s:.3f} {cy:.3f}"]
                 seg.append(
@@ -186,16 +191,19 @@ class Scene:
         if r < 0.25:  # a <use> of a shape in <defs>
             i = self.new_id()
             self.defs.append(f'{self.shape()} id="{i}"/>')
-            s = f'<use xlink:href="#{i}" x="{self.num(-10, 10)}" y="{self.num(-10, 10)}"{self.transform()}/>'
+            x, y = self.num(-10, 10), self.num(-10, 10)
+            s = f'<use xlink:href="#{i}" x="{x}" y="{y}"{self.transform()}/>'
             return s, s
         if r < 0.32:  # a symbol with its viewBox, placed by a <use>
             i = self.new_id()
             # Kept inside the symbol's viewBox: librsvg 2.54 does not clip a symbol's content
             # to its viewport (Chromium and resvg do, as SVG says; so does the importer).
-            inner = f'<g transform="translate(50 50) scale(0.4) translate(-50 -50)">{self.shape()}/></g>'
+            shrink = "translate(50 50) scale(0.4) translate(-50 -50)"
+            inner = f'<g transform="{shrink}">{self.shape()}/></g>'
             self.defs.append(f'<symbol id="{i}" viewBox="0 0 100 100">{inner}</symbol>')
             size = self.num(30, 90)
-            s = f'<use xlink:href="#{i}" x="{self.num(0, 30)}" y="{self.num(0, 30)}" width="{size}" height="{size}"/>'
+            x, y = self.num(0, 30), self.num(0, 30)
+            s = f'<use xlink:href="#{i}" x="{x}" y="{y}" width="{size}" height="{size}"/>'
             return s, s
         if r < 0.45:  # a clip path (user space or object bounding box)
             i = self.new_id()
@@ -264,12 +272,19 @@ def _check_scene(scene: Scene) -> str | None:
     ys, xs = np.nonzero(alpha > 0.02)
     drawn_box = (xs.min(), ys.min(), xs.max() + 1, ys.max() + 1)
     x0, y0, x1, y1 = geom.bounds
-    if not (x0 - 1 <= drawn_box[0] and y0 - 1 <= drawn_box[1] and drawn_box[2] <= x1 + 1 and drawn_box[3] <= y1 + 1):
+    if not (
+        x0 - 1 <= drawn_box[0]
+        and y0 - 1 <= drawn_box[1]
+        and drawn_box[2] <= x1 + 1
+        and drawn_box[3] <= y1 + 1
+    ):
         return f"rendered bounds {drawn_box} outside the polygon's {geom.bounds}"
     core = geom.buffer(-1.0)
     if not core.is_empty:
         u0, v0, u1, v1 = core.bounds
-        if not (drawn_box[0] <= u0 and drawn_box[1] <= v0 and u1 <= drawn_box[2] and v1 <= drawn_box[3]):
+        if not (
+            drawn_box[0] <= u0 and drawn_box[1] <= v0 and u1 <= drawn_box[2] and v1 <= drawn_box[3]
+        ):
             return f"polygon bounds {geom.bounds} beyond the rendered {drawn_box}"
     return None
 
@@ -307,39 +322,69 @@ def test_strokes_when_asked_match_the_renderer() -> None:
 
 def _area_of(o: dict) -> float:
     return float(
-        shapely.Polygon(o["exterior"], o["holes"]).area if o["holes"] else shapely.Polygon(o["exterior"]).area
+        shapely.Polygon(o["exterior"], o["holes"]).area
+        if o["holes"]
+        else shapely.Polygon(o["exterior"]).area
     )
 
 
 # --- the reproducers ---------------------------------------------------------------
 
 REPRODUCERS = {
-    "stacked": ('width="100" height="100"', '<rect width="100" height="100"/><circle cx="50" cy="50" r="20"/>', 10000),
-    "nonzero": ('width="100" height="100"', '<path fill-rule="nonzero" d="M0 0 H100 V100 H0 Z M30 30 H70 V70 H30 Z"/>', 10000),
-    "evenodd": ('width="100" height="100"', '<path fill-rule="evenodd" d="M0 0 H100 V100 H0 Z M30 30 H70 V70 H30 Z"/>', 8400),
+    "stacked": (
+        'width="100" height="100"',
+        '<rect width="100" height="100"/><circle cx="50" cy="50" r="20"/>',
+        10000,
+    ),
+    "nonzero": (
+        'width="100" height="100"',
+        '<path fill-rule="nonzero" d="M0 0 H100 V100 H0 Z M30 30 H70 V70 H30 Z"/>',
+        10000,
+    ),
+    "evenodd": (
+        'width="100" height="100"',
+        '<path fill-rule="evenodd" d="M0 0 H100 V100 H0 Z M30 30 H70 V70 H30 Z"/>',
+        8400,
+    ),
     "clip": (
         'width="200" height="200"',
-        '<clipPath id="c"><circle cx="100" cy="100" r="50"/></clipPath><rect width="200" height="200" clip-path="url(#c)"/>',
+        '<clipPath id="c"><circle cx="100" cy="100" r="50"/></clipPath>'
+        '<rect width="200" height="200" clip-path="url(#c)"/>',
         7854,
     ),
     "unused symbol": (
         'width="200" height="200"',
-        '<symbol id="s" viewBox="0 0 10 10"><rect width="10" height="10"/></symbol><circle cx="100" cy="100" r="40"/>',
+        '<symbol id="s" viewBox="0 0 10 10"><rect width="10" height="10"/></symbol>'
+        '<circle cx="100" cy="100" r="40"/>',
         math.pi * 1600,
     ),
     "symbol viewBox": (
         'width="200" height="200"',
-        '<symbol id="s" viewBox="0 0 10 10"><rect width="10" height="10"/></symbol><use xlink:href="#s" width="80" height="80"/>',
+        '<symbol id="s" viewBox="0 0 10 10"><rect width="10" height="10"/></symbol>'
+        '<use xlink:href="#s" width="80" height="80"/>',
         6400,
     ),
     "stroke-only frame": (
         'width="200" height="200"',
-        '<rect x="1" y="1" width="198" height="198" fill="none" stroke="black"/><path d="M50 50 L150 50 L100 150 Z"/>',
+        '<rect x="1" y="1" width="198" height="198" fill="none" stroke="black"/>'
+        '<path d="M50 50 L150 50 L100 150 Z"/>',
         5000,
     ),
-    "em units": ('width="200" height="200" font-size="20"', '<rect width="8em" height="2em"/>', 160 * 40),
-    "missing height": ('width="100" height="100"', '<rect width="50"/><rect x="60" width="10" height="10"/>', 100),
-    "negative height": ('width="100" height="100"', '<rect width="50" height="-4"/><rect x="60" width="10" height="10"/>', 100),
+    "em units": (
+        'width="200" height="200" font-size="20"',
+        '<rect width="8em" height="2em"/>',
+        160 * 40,
+    ),
+    "missing height": (
+        'width="100" height="100"',
+        '<rect width="50"/><rect x="60" width="10" height="10"/>',
+        100,
+    ),
+    "negative height": (
+        'width="100" height="100"',
+        '<rect width="50" height="-4"/><rect x="60" width="10" height="10"/>',
+        100,
+    ),
 }
 
 
@@ -364,7 +409,9 @@ def test_transform_origin_and_hidden_root() -> None:
     # rotate(90) about (10, 0): (x, y) -> (10 - y, x - 10).
     assert (x0, y0, x1, y1) == pytest.approx((0, 0, 10, 20), abs=1e-4)
     with pytest.raises(grasp2d.Grasp2dError, match="no filled area"):
-        _core.svg_outline(f'<svg {NS} width="10" height="10" display="none"><rect width="5" height="5"/></svg>')
+        _core.svg_outline(
+            f'<svg {NS} width="10" height="10" display="none"><rect width="5" height="5"/></svg>'
+        )
 
 
 def test_coordinates_are_user_units_with_the_viewport_transform(tmp_path: Path) -> None:
@@ -413,7 +460,7 @@ def test_dxf_drilled_plate_circle_ellipse_spline(tmp_path: Path) -> None:
     # ezdxf's own construction tool sampled densely: the reference area.
     doc = ezdxf.readfile(tmp_path / "d.dxf")
     (s,) = doc.modelspace().query("SPLINE")
-    dense = np.array([(v.x, v.y) for v in s.construction_tool().approximate(20000)])
+    dense = np.array([(v.x, v.y) for v in s.construction_tool().approximate(20000)])  # type: ignore[attr-defined]
     assert p.area == pytest.approx(shapely.Polygon(dense).area, rel=1e-3)
 
 
@@ -441,7 +488,10 @@ def test_dxf_arc_chains_coincident_closing_and_blocks(tmp_path: Path) -> None:
     p = _load(_dxf(tmp_path, blocks))
     assert p.area == pytest.approx(2 * 3 * 2, rel=1e-9)
     assert np.mean(p.vertices, axis=0) == pytest.approx(
-        [10 + (3 * math.cos(math.pi / 6) - 1 * math.sin(math.pi / 6)), 10 + (3 * math.sin(math.pi / 6) + 1 * math.cos(math.pi / 6))]
+        [
+            10 + (3 * math.cos(math.pi / 6) - 1 * math.sin(math.pi / 6)),
+            10 + (3 * math.sin(math.pi / 6) + 1 * math.cos(math.pi / 6)),
+        ]
     )
 
 
@@ -453,7 +503,7 @@ def test_dxf_bad_inputs_are_one_line_refusals(tmp_path: Path) -> None:
     with pytest.raises(grasp2d.Grasp2dError, match=r"polygon\.file: .*d\.dxf: "):
         _load(path)
     tiny = _dxf(tmp_path, lambda d, m: m.add_arc((0, 0), 1, 0, 180), "arc.dxf")
-    with pytest.raises(grasp2d.Grasp2dError, match="close no loop|enclose no area|no outline"):
+    with pytest.raises(grasp2d.Grasp2dError, match=r"close no loop|enclose no area|no outline"):
         _load(tiny)
     circ = _dxf(tmp_path, lambda d, m: m.add_circle((0, 0), 1), "c.dxf")
     with pytest.raises(grasp2d.Grasp2dError, match=r"polygon\.tolerance: .* below the floor"):
@@ -486,7 +536,10 @@ def test_wkt_against_shapely() -> None:
     for _ in range(150):
         n = rng.randint(3, 9)
         ang = sorted(rng.uniform(0, 2 * math.pi) for _ in range(n))
-        ext = [(10 * math.cos(a) * rng.uniform(0.5, 1), 10 * math.sin(a) * rng.uniform(0.5, 1)) for a in ang]
+        ext = [
+            (10 * math.cos(a) * rng.uniform(0.5, 1), 10 * math.sin(a) * rng.uniform(0.5, 1))
+            for a in ang
+        ]
         holes = []
         if rng.random() < 0.5:
             cx, cy, r = rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(0.2, 4)
@@ -524,3 +577,37 @@ def test_wkt_trailing_text_refused_as_geos_does(wkt: str, tmp_path: Path) -> Non
     with pytest.raises(grasp2d.Grasp2dError, match="text after the end"):
         grasp2d.load_polygon(f)
     assert _polygon_io  # the file path goes through the same parser
+
+
+# --- docs/formats.md -----------------------------------------------------------------------
+
+FORMATS = Path(__file__).resolve().parents[1] / "docs" / "formats.md"
+
+
+def _formats_examples() -> list:
+    from test_readme import FENCE
+
+    found = [(m.group(1), m.group(2)) for m in FENCE.finditer(FORMATS.read_text(encoding="utf-8"))]
+    return [
+        (body, expected)
+        for (lang, body), (_, expected) in itertools.pairwise(found)
+        if lang == "sh"
+    ]
+
+
+def test_formats_has_examples() -> None:
+    assert len(_formats_examples()) == 4
+
+
+@pytest.mark.parametrize(("script", "expected"), _formats_examples())
+def test_formats_examples(tmp_path: Path, script: str, expected: str) -> None:
+    import os
+
+    from test_readme import same_text
+
+    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
+    r = subprocess.run(
+        ["bash", "-c", script], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120
+    )
+    shown = r.stdout + r.stderr
+    assert same_text(shown, expected), shown

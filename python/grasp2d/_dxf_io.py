@@ -28,6 +28,7 @@ The polygon form carries ``"source"`` (``format``, ``file``, ``units`` from ``$I
 
 from __future__ import annotations
 
+import itertools
 import logging
 import math
 import os
@@ -75,6 +76,19 @@ class _Collect(logging.Handler):
             self.messages.append(str(record.msg))
 
 
+def _need(module: str, field: str, invalid: Any) -> Any:
+    """Import ``module`` (an optional dependency) or say which extra to install."""
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise invalid(
+            field,
+            f"reading DXF files needs the optional dependency {module}: pip install 'grasp2d[io]'",
+        ) from None
+
+
 def _entities(entities: Any, depth: int, count: list[int]) -> Iterator[Any]:
     """The entities with every INSERT exploded, within the limits."""
     for e in entities:
@@ -104,10 +118,8 @@ def _name(e: Any) -> str:
 
 def read_dxf(path: str, field: str, tol: float | None, invalid: Any) -> Any:
     """The ``polygon`` form of the DXF file at ``path`` (``field`` names ``polygon.file``)."""
-    from grasp2d._polygon_io import _need
-
-    ezdxf = _need("ezdxf", field, "DXF files")
-    shapely = _need("shapely", field, "DXF files")
+    ezdxf = _need("ezdxf", field, invalid)
+    shapely = _need("shapely", field, invalid)
     name = os.path.basename(path)
     parent = field.rsplit(".", 1)[0]
     size = os.path.getsize(path)
@@ -124,8 +136,8 @@ def read_dxf(path: str, field: str, tol: float | None, invalid: Any) -> Any:
         with np.errstate(all="ignore"), _warnings.catch_warnings():
             _warnings.simplefilter("ignore")
             return _read(ezdxf, shapely, path, name, field, parent, tol, invalid, handler)
-    except _Refused as e:
-        raise invalid(field, f"{name}: {e}") from None
+    except _Refused as refused:
+        raise invalid(field, f"{name}: {refused}") from None
     finally:
         logger.removeHandler(handler)
         logger.propagate = propagate
@@ -146,8 +158,8 @@ def _read(
 
     try:
         doc = ezdxf.readfile(path)
-    except (ezdxf.DXFError, ValueError, UnicodeDecodeError, EOFError) as e:
-        detail = str(e).splitlines()[0][:120] if str(e) else type(e).__name__
+    except (ezdxf.DXFError, ValueError, UnicodeDecodeError, EOFError) as bad:
+        detail = str(bad).splitlines()[0][:120] if str(bad) else type(bad).__name__
         raise _Refused(f"is not a readable DXF ({detail})") from None
     warnings: list[str] = []
     skipped: dict[str, int] = {}
@@ -205,7 +217,7 @@ def _read(
         spline = e.dxftype() == "SPLINE"
         for sub in [p] if spline or not p.has_sub_paths else p.sub_paths():
             pts = []
-            flat = _spline_points(sub, tol) if spline else sub.flattening(tol, segments=4)
+            flat = _spline_points(sub, tol) if spline else sub.flattening(tol, segments=1)
             try:
                 for q in flat:
                     pts.append((q.x, q.y))
@@ -275,7 +287,7 @@ def _spline_points(spline: Any, tol: float) -> Iterator[Any]:
     knots = sorted({float(k) for k in spline.knots() if t0 < float(k) < t1} | {t0, t1})
     start = ev.point(t0)
     yield start
-    for a, b in zip(knots, knots[1:], strict=False):
+    for a, b in itertools.pairwise(knots):
         for k in range(4):
             ta, tb = a + (b - a) * k / 4, a + (b - a) * (k + 1) / 4
             stack = [(ta, tb, ev.point(ta), ev.point(tb), 0)]

@@ -25,6 +25,7 @@ for image masks).
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
@@ -41,7 +42,6 @@ FLATTEN_RELATIVE = _dxf_io.FLATTEN_RELATIVE
 #: The file types read, by extension.
 FILE_TYPES = (".svg", ".dxf", ".wkt", ".geojson", ".json", *_image_io.IMAGE_TYPES)
 
-IO_EXTRA = "grasp2d[io]"
 
 
 def _invalid(field: str, reason: str) -> Grasp2dError:
@@ -49,19 +49,6 @@ def _invalid(field: str, reason: str) -> Grasp2dError:
     err.field = field
     err.reason = reason
     return err
-
-
-def _need(module: str, field: str, what: str) -> Any:
-    """Import ``module`` (an optional dependency) or say which extra to install."""
-    import importlib
-
-    try:
-        return importlib.import_module(module)
-    except ImportError:
-        raise _invalid(
-            field,
-            f"reading {what} needs the optional dependency {module}: pip install '{IO_EXTRA}'",
-        ) from None
 
 
 # --- objects with __geo_interface__ ------------------------------------------------------
@@ -288,7 +275,6 @@ def cli_text(command: str, path: str, read_document: Callable[[str], str]) -> st
     finally:
         echoed, _ECHO[:] = _ECHO[1:], []
         for field, warning in echoed:
-            try:
+            # No standard error to say it on: the answer still carries it.
+            with contextlib.suppress(OSError, ValueError, AttributeError):
                 print(f"grasp2d: warning: {field}: {warning}", file=sys.stderr)
-            except (OSError, ValueError, AttributeError):
-                pass  # no standard error to say it on: the answer still carries it
