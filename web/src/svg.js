@@ -111,9 +111,69 @@ function flatten(el, tol) {
   return out;
 }
 
+/**
+ * The vertices of a subpath `d` made only of straight commands (M, L, H, V, Z, absolute or
+ * relative, implicit linetos after a moveto), in its own units; null when it has a curve or an
+ * arc (then it is flattened). Its own vertices: not re-sampled, so no corner is cut.
+ */
+function straight(d) {
+  const tokens = d.match(/[A-Za-z]|[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?/g) || [];
+  if (tokens.some((t) => /^[A-Za-z]$/.test(t) && !/^[MmLlHhVvZz]$/.test(t))) return null;
+  const pts = [];
+  let [x, y] = [0, 0];
+  let cmd = null;
+  for (let i = 0; i < tokens.length; ) {
+    if (/^[A-Za-z]$/.test(tokens[i])) {
+      cmd = tokens[i];
+      i += 1;
+      if (cmd === "Z" || cmd === "z") break;
+      continue;
+    }
+    if (!cmd) return null;
+    const num = (k) => Number(tokens[i + k]);
+    const rel = cmd === cmd.toLowerCase();
+    switch (cmd.toUpperCase()) {
+      case "M":
+      case "L":
+        if (i + 1 >= tokens.length) return null;
+        [x, y] = rel ? [x + num(0), y + num(1)] : [num(0), num(1)];
+        i += 2;
+        if (cmd === "M") cmd = "L";
+        else if (cmd === "m") cmd = "l";
+        break;
+      case "H":
+        x = rel ? x + num(0) : num(0);
+        i += 1;
+        break;
+      case "V":
+        y = rel ? y + num(0) : num(0);
+        i += 1;
+        break;
+      default:
+        return null;
+    }
+    if (!Number.isFinite(x) || !Number.isFinite(y)) return null;
+    pts.push([x, y]);
+  }
+  // A closing repeat of the first vertex is not a vertex of its own.
+  if (pts.length > 1 && pts[0][0] === pts.at(-1)[0] && pts[0][1] === pts.at(-1)[1]) pts.pop();
+  return pts.length >= 3 ? pts : null;
+}
+
+/** Twice the signed area of a vertex list (shoelace): its orientation. */
+function signedArea(pts) {
+  let a = 0;
+  for (let i = 0; i < pts.length; i += 1) {
+    const [p, q] = [pts[i], pts[(i + 1) % pts.length]];
+    a += p[0] * q[1] - q[0] * p[1];
+  }
+  return a;
+}
+
 /** The shape's own corners where it has them (polygon, rect without rounded corners). */
 function corners(el) {
   const tag = el.localName;
+  if (tag === "path") return straight(el.getAttribute("d") || "");
   if (tag === "polygon") return [...el.points].map((p) => [p.x, p.y]);
   if (tag === "rect" && !el.rx.baseVal.value && !el.ry.baseVal.value) {
     const [x, y, w, h] = ["x", "y", "width", "height"].map((k) => el[k].baseVal.value);
@@ -123,8 +183,9 @@ function corners(el) {
 }
 
 /**
- * The outline of the largest closed shape of an SVG document (path — its first subpath, with
- * its further closed subpaths inside it as holes —, polygon, rect, circle, ellipse), in the
+ * The outline of the largest closed shape of an SVG document (path — its largest closed
+ * subpath, with the others inside it that its fill rule leaves empty as holes —, polygon,
+ * rect, circle, ellipse), in the
  * root's user units (its viewBox) with the shapes' transforms applied and y flipped:
  * `{ polygon, shape, tolerance, shapes, holes }` (`polygon` is `{exterior, holes}` with holes). Curves are
  * flattened to `SVG_TOLERANCE` of the shape's bounding-box diagonal. Throws an Error saying
@@ -176,21 +237,26 @@ export function polygonFromSvg(text) {
       let o;
       let holes = [];
       if (el.localName === "path") {
-        const subs = subpaths(el.getAttribute("d") || "");
-        if (!subs.length || !subs[0].closed) continue;
-        const first = sibling(el, subs[0].d);
-        o = outline(first);
-        first.remove();
-        // Further closed subpaths inside the first are its holes (a glyph's counters, a
-        // plate's bores); the others are not read. `polygon` checks that they are disjoint.
-        if (o) {
-          for (const sub of subs.slice(1)) {
-            if (!sub.closed) continue;
-            const shape = sibling(el, sub.d);
-            const h = outline(shape);
-            shape.remove();
-            if (h && h.pts.length >= 3 && inside(h.pts[0], o.pts)) holes.push(h.pts);
-          }
+        // Every closed subpath; the largest is the outline (a glyph may list its counter
+        // first), the others inside it are its holes where the fill rule leaves them empty:
+        // always under evenodd, under nonzero when wound the other way (a renderer fills a
+        // same-wound one). The others are not read; `polygon` checks the holes are disjoint.
+        const rings = [];
+        for (const sub of subpaths(el.getAttribute("d") || "")) {
+          if (!sub.closed) continue;
+          const shape = sibling(el, sub.d);
+          const r = outline(shape);
+          shape.remove();
+          if (r && r.pts.length >= 3) rings.push(r);
+        }
+        if (!rings.length) continue;
+        rings.sort((a, b) => area(b.pts) - area(a.pts));
+        o = rings[0];
+        const evenodd = getComputedStyle(el).fillRule === "evenodd";
+        const turn = Math.sign(signedArea(o.pts));
+        for (const h of rings.slice(1)) {
+          const empty = evenodd || Math.sign(signedArea(h.pts)) !== turn;
+          if (empty && inside(h.pts[0], o.pts)) holes.push(h.pts);
         }
       } else {
         o = outline(el);
