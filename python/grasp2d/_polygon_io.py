@@ -180,8 +180,15 @@ def _read_geojson(path: str, field: str, tol: float | None) -> Any:
     def constant(c: str) -> Any:
         raise _invalid(field, f"{name}: is not valid JSON ({c} is not a JSON number)")
 
+    def number(t: str) -> float:
+        v = float(t)
+        if not math.isfinite(v):
+            shown = t if len(t) <= 24 else t[:21] + "…"
+            raise _invalid(field, f"{name}: has the number {shown}, beyond double precision")
+        return v
+
     try:
-        doc = json.loads(text, object_pairs_hook=pairs, parse_constant=constant)
+        doc = json.loads(text, object_pairs_hook=pairs, parse_constant=constant, parse_float=number)
     except RecursionError:
         raise _invalid(field, f"{name}: is JSON nested too deeply to read") from None
     except ValueError as e:
