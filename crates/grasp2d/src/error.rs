@@ -71,7 +71,10 @@ pub fn finite(field: impl fmt::Display, value: f64) -> Result<f64> {
     } else if value.is_finite() {
         Err(Error::invalid(
             field,
-            format!("magnitude {value} exceeds the limit of {MAX_MAGNITUDE:e}; use smaller units"),
+            // In scientific notation: a plain 1e300 would print 301 digits.
+            format!(
+                "magnitude {value:e} exceeds the limit of {MAX_MAGNITUDE:e}; use smaller units"
+            ),
         ))
     } else {
         Err(Error::invalid(
@@ -133,5 +136,10 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("exceeds the limit"));
+        // A huge magnitude in a few characters, not 301 digits.
+        assert_eq!(
+            finite("x", -1e300).unwrap_err().to_string(),
+            "x: magnitude -1e300 exceeds the limit of 1e12; use smaller units"
+        );
     }
 }
