@@ -611,3 +611,24 @@ def test_formats_examples(tmp_path: Path, script: str, expected: str) -> None:
     )
     shown = r.stdout + r.stderr
     assert same_text(shown, expected), shown
+
+
+# --- image masks -----------------------------------------------------------------------------
+
+
+def test_mask_border_warning_and_boundary_limit(tmp_path: Path) -> None:
+    m = np.full((40, 60), 255, np.uint8)
+    m[10:30, 10:50] = 0  # a dark object on a light background, as it comes
+    Image.fromarray(m).save(tmp_path / "dark.png")
+    a = grasp2d.polygon({"file": str(tmp_path / "dark.png")})
+    assert a.area == 40 * 60 - 20 * 40 and len(a.holes) == 1
+    assert "touches the image border" in a.source["warnings"][0]
+    a = grasp2d.polygon({"file": str(tmp_path / "dark.png"), "invert": True})
+    assert a.area == 800 and a.source["warnings"] == []
+    # A comb of one-pixel teeth: its boundary's pixel edges past the limit, refused early.
+    comb = np.zeros((800, 1400), np.uint8)
+    comb[:, ::2] = 255
+    comb[0, :] = 255
+    Image.fromarray(comb).save(tmp_path / "comb.png")
+    with pytest.raises(grasp2d.Grasp2dError, match="MAX_BOUNDARY_EDGES"):
+        grasp2d.polygon({"file": str(tmp_path / "comb.png")})

@@ -191,6 +191,10 @@ def read_mask(path: str, spec: Any, field: str, invalid: Any) -> Any:
     sizes = np.bincount(labels.ravel())
     sizes[0] = 0
     region = labels == int(np.argmax(sizes))
+    h, w = mask.shape
+    # Only the region is traced: the image's levels and labels go before the tracing's arrays
+    # (about 16 bytes a pixel) are made.
+    del grey, mask, labels
     pixels = int(region.sum())
     if pixels < 3:
         raise invalid(
@@ -213,7 +217,6 @@ def read_mask(path: str, spec: Any, field: str, invalid: Any) -> Any:
             f"{MAX_BOUNDARY_EDGES} (MAX_BOUNDARY_EDGES); smooth or downscale the mask",
         )
     warnings = []
-    h, w = mask.shape
     if r0 == 0 or c0 == 0 or r1 == h - 1 or c1 == w - 1:
         side = "dark" if not invert else "bright"
         warnings.append(

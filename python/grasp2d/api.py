@@ -348,7 +348,8 @@ def load_polygon(
 ) -> CleanPolygon:
     """Read and clean a polygon: a file name (str or path: .svg, .dxf, .wkt, .geojson, .json,
     or an image mask .png, .jpg, …, whose options come as ``{"file": …, "threshold": …,
-    "invert": …, "tolerance": …}``), WKT text (a str starting with ``POLYGON`` or
+    "invert": …, "tolerance": …}``; an SVG's ``"stroke": true`` reads strokes too; what the
+    reading did is ``answer.source``, docs/formats.md), WKT text (a str starting with ``POLYGON`` or
     ``MULTIPOLYGON``), a shapely geometry, an (n, 2) array or any other form of :func:`polygon`.
 
     >>> sq = load_polygon("POLYGON ((0 0, 1 0, 1 1, 0.5 1, 0 1, 0 0))")
