@@ -113,7 +113,10 @@ mod tests {
         ];
         // The same square, counter-clockwise from another corner, without (5, 10).
         let out = vec![[10.0, 10.0], [0.0, 10.0], [0.0, 0.0], [10.0, 0.0]];
-        assert_eq!(anchored(out.clone(), &[drawn.clone()], 1e-9), drawn);
+        assert_eq!(
+            anchored(out.clone(), std::slice::from_ref(&drawn), 1e-9),
+            drawn
+        );
         // A spike is not on the boundary: not the same ring.
         let spiked = vec![
             [0.0, 0.0],

@@ -10,7 +10,7 @@
 //! * every visible shape with a fill is its path, curves flattened within the tolerance
 //!   ([`flatten`]), resolved by its own `fill-rule` (even-odd or non-zero) with i_overlay;
 //! * shapes drawn over each other are united (the object's silhouette: paint order does
-//!   not matter for it), and a group's `clip-path` is intersected with it ([`paint`]);
+//!   not matter for it), and a group's `clip-path` is intersected with it (`paint.rs`);
 //! * strokes are not part of the object unless [`Options::stroke`] asks for them (then each
 //!   stroke is outlined with its width, joins and caps, and filled);
 //! * `<mask>` is refused (what it hides depends on colours); `<text>`, `<image>` and
@@ -39,6 +39,12 @@ use std::fmt;
 pub use limits::{
     FLATTEN_RELATIVE, MAX_BYTES, MAX_NODES, MAX_USE_EXPANSION, MAX_VERTICES, MIN_TOLERANCE_RELATIVE,
 };
+
+/// A ring of points (no repeated closing vertex).
+pub type Ring = Vec<[f64; 2]>;
+
+/// A part of the filled area: its exterior and its holes.
+pub type Part = (Ring, Vec<Ring>);
 
 /// How to read a drawing.
 #[derive(Clone, Debug, Default)]
@@ -71,7 +77,7 @@ pub struct Outline {
     pub total_area: f64,
     /// The other parts (exterior and holes each), when the fill has several: left out of the
     /// object, kept for a caller that wants to show or check them.
-    pub others: Vec<(Vec<[f64; 2]>, Vec<Vec<[f64; 2]>>)>,
+    pub others: Vec<Part>,
     /// What was read differently from a renderer, or left out, one sentence each.
     pub warnings: Vec<String>,
 }
