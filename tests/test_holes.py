@@ -68,9 +68,10 @@ def test_area_and_centre_of_mass_match_shapely():
 def _plate_files(tmp_path):
     outer = [(0, 0), (10, 0), (10, 10), (0, 10)]
     inner = [(4, 4), (6, 4), (6, 6), (4, 6)]
+    # evenodd: under the default nonzero rule a renderer fills a same-wound inner square.
     (tmp_path / "h.svg").write_text(
         '<svg xmlns="http://www.w3.org/2000/svg">'
-        '<path d="M 0 0 H 10 V 10 H 0 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
+        '<path fill-rule="evenodd" d="M 0 0 H 10 V 10 H 0 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
     )
     doc = ezdxf.new()
     doc.modelspace().add_lwpolyline(outer, close=True)
@@ -133,13 +134,16 @@ def test_bad_holes_name_the_hole(tmp_path):
     pattern = r"^polygon\.holes\[1\]: crosses or touches polygon\.holes\[0\]"
     with pytest.raises(grasp2d.Grasp2dError, match=pattern):
         grasp2d.polygon({"exterior": outer, "holes": two})
-    # An island in a hole of an SVG file.
+    # An island in a hole of an SVG file is a second part (issue 21: the drawing as rendered):
+    # the plate with its hole is the object, and the answer says the island was left out.
     (tmp_path / "island.svg").write_text(
         '<svg xmlns="http://www.w3.org/2000/svg">'
-        '<path d="M 0 0 H 10 V 10 H 0 Z M 2 2 H 8 V 8 H 2 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
+        '<path fill-rule="evenodd" d="M 0 0 H 10 V 10 H 0 Z M 2 2 H 8 V 8 H 2 Z M 4 4 H 6 V 6 H 4 Z"/>'
+        "</svg>"
     )
-    with pytest.raises(grasp2d.Grasp2dError, match="an island"):
-        grasp2d.polygon({"file": str(tmp_path / "island.svg")})
+    a = grasp2d.polygon({"file": str(tmp_path / "island.svg")})
+    assert a.area == pytest.approx(64.0) and len(a.holes) == 1 and a.source["parts"] == 2
+    assert "2 disjoint parts" in a.source["warnings"][0]
 
 
 def test_the_polygon_figure_draws_the_holes(tmp_path):

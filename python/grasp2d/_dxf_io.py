@@ -38,6 +38,8 @@ from typing import Any
 
 import numpy as np
 
+from grasp2d._core import Grasp2dError
+
 #: The default flattening tolerance of curves, relative to the drawing's extent.
 FLATTEN_RELATIVE = 1e-4
 #: The smallest tolerance accepted, relative to the extent (finer only adds vertices).
@@ -156,11 +158,35 @@ def _read(
 ) -> Any:
     import ezdxf.path as ezpath
 
+    # ezdxf parses untrusted text: whatever it raises on a malformed file (DXFStructureError,
+    # ValueError, OverflowError on '1e4000' for an integer, …) is the file's fault, refused.
     try:
         doc = ezdxf.readfile(path)
-    except (ezdxf.DXFError, ValueError, UnicodeDecodeError, EOFError) as bad:
-        detail = str(bad).splitlines()[0][:120] if str(bad) else type(bad).__name__
-        raise _Refused(f"is not a readable DXF ({detail})") from None
+    except Exception as bad:
+        raise _unreadable(bad, "is not a readable DXF") from None
+    try:
+        return _outline(ezpath, shapely, doc, parent, tol, invalid, log, name)
+    except (_Refused, Grasp2dError):
+        raise
+    except Exception as bad:
+        raise _unreadable(bad, "has entities ezdxf cannot read") from None
+
+
+def _unreadable(err: BaseException, what: str) -> _Refused:
+    detail = str(err).splitlines()[0][:120] if str(err) else ""
+    return _Refused(f"{what} ({type(err).__name__}{': ' + detail if detail else ''})")
+
+
+def _outline(
+    ezpath: Any,
+    shapely: Any,
+    doc: Any,
+    parent: str,
+    tol: float | None,
+    invalid: Any,
+    log: _Collect,
+    name: str,
+) -> Any:
     warnings: list[str] = []
     skipped: dict[str, int] = {}
     paths: list[tuple[Any, Any]] = []
