@@ -138,8 +138,8 @@ def test_bad_holes_name_the_hole(tmp_path):
     # the plate with its hole is the object, and the answer says the island was left out.
     (tmp_path / "island.svg").write_text(
         '<svg xmlns="http://www.w3.org/2000/svg">'
-        '<path fill-rule="evenodd" d="M 0 0 H 10 V 10 H 0 Z M 2 2 H 8 V 8 H 2 Z M 4 4 H 6 V 6 H 4 Z"/>'
-        "</svg>"
+        '<path fill-rule="evenodd" '
+        'd="M 0 0 H 10 V 10 H 0 Z M 2 2 H 8 V 8 H 2 Z M 4 4 H 6 V 6 H 4 Z"/></svg>'
     )
     a = grasp2d.polygon({"file": str(tmp_path / "island.svg")})
     assert a.area == pytest.approx(64.0) and len(a.holes) == 1 and a.source["parts"] == 2
