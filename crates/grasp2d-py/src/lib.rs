@@ -10,6 +10,8 @@
 //!   grasps or fourth-finger problems on one polygon, contacts as arrays;
 //! * `geometry::polygon_edges` — the core's edges, normals and torques of a polygon, for the figures;
 //! * `examples::paper_examples` — the worked examples of paper 000 and the papers' object, for the demo.
+//! * `svg::svg_outline` — an SVG drawing's filled area as resvg draws it (crates/grasp2d-svg), for
+//!   the file importer of `grasp2d._polygon_io`.
 //!
 //! One module per job: `errors` (the exception types), `batch` (numpy batches),
 //! `check_batch`, `polygon_batch`, `geometry`, `examples` (the papers' data), `interrupt`
@@ -23,6 +25,7 @@ mod examples;
 mod geometry;
 mod interrupt;
 mod polygon_batch;
+mod svg;
 
 pub(crate) use errors::{to_py_err, Grasp2dError, SolverError};
 use pyo3::prelude::*;
@@ -112,5 +115,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         polygon_batch::fourth_finger_polygon_batch,
         m
     )?)?;
+    m.add_function(wrap_pyfunction!(svg::svg_outline, m)?)?;
     Ok(())
 }
