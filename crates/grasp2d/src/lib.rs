@@ -39,6 +39,7 @@ pub mod error;
 pub mod examples;
 pub mod fourth_finger;
 pub mod geometry;
+pub mod gripper;
 pub mod metrics;
 pub mod regions;
 pub mod synthesis;

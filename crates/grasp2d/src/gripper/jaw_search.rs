@@ -1,0 +1,448 @@
+//! The certified best parallel-jaw grasp of a polygon: a branch and bound over pairs of
+//! exterior edges and boxes of contact positions (docs/gripper.md, "Jaw synthesis").
+//!
+//! **The relaxation.** Every jaw grasp with point pads is a pair of contacts, t₁ on exterior
+//! edge e₁ and t₂ on exterior edge e₂ (at a vertex, with either adjacent edge's normal:
+//! [`crate::gripper::jaw`]), so the jaw optimum is at most the optimum of two friction
+//! fingers on exterior edges. A box is an edge pair with an interval of t on each; its upper
+//! bound is **Q of the hull of its eight extreme wrenches** (each primitive wrench at both
+//! ends of its contact's interval): a primitive's torque is affine in its contact's position,
+//! so every grasp of the box has its four wrenches on the eight wrenches' segments, inside
+//! that hull, and Q only grows with the set (a ball about the origin inside the grasp's hull
+//! is inside the larger one). The bound is inflated by 10⁻⁹ (relative) against rounding, and
+//! is capped by the parent box's. It tends to Q as the box shrinks (Q is Lipschitz in the
+//! torques).
+//!
+//! **The jaw constraints only drop boxes that provably hold no jaw grasp** — the bound stays a
+//! bound on every jaw grasp left:
+//! * the least distance between the two segments exceeds `max_opening`, or the largest is
+//!   below `min_opening` (the opening of a jaw grasp is |p₂ − p₁|);
+//! * the least friction over the box ([`crate::gripper::min_mu::min_mu_lower_bound`]) is at
+//!   least μ: no pair of the box is force closure, Q = 0;
+//! * **blocked**: for every pair, the closing line through p₁ and p₂ meets the boundary
+//!   beyond p₁ (or beyond p₂), so p₁ is not where jaw 1 touches. The rays from p₁ ∈ S₁ away from
+//!   p₂ ∈ S₂ have directions in the cone D spanned by the two angularly extreme corners of the
+//!   parallelogram S₁ − S₂ (when it excludes the origin). For a segment [a, b] (not through
+//!   S₁'s line), the points p whose ray along a fixed d crosses [a, b] form a convex set (the
+//!   segment swept back along −d), and from a fixed p the directions that do form a convex
+//!   cone; so if the rays from both ends of S₁ along both extreme directions of D cross
+//!   [a, b], every ray from S₁ with a direction in D does. The segment is an exterior edge, or
+//!   the chord [a, b] of a vertex v between edges (a, v) and (v, b): a ray crossing the chord
+//!   from a point outside the closed triangle a v b enters or leaves the triangle through
+//!   (a, v) or (v, b), and S₁ is outside the triangle when it lies strictly on one side of
+//!   the line a b and that side is not v's, or strictly beyond the line a v (away from b) or
+//!   the line v b (away from a). The tests keep a 10⁻⁹ margin, rounding towards "not blocked".
+//!
+//! **Incumbents** are real jaw grasps: at each box the jaws are closed on the line through the
+//! box's centre contacts ([`crate::gripper::jaw::jaw_grasp`]), whatever they touch.
+//!
+//! Best first; a box is halved along its longer interval (in length). Boxes whose bound is
+//! within the tolerance of the incumbent are dropped but their bound is kept for the answer's
+//! upper bound; boxes narrower than 10⁻⁹ × the extent are not split again.
+
+use crate::error::{finite, non_negative, Error, Result};
+use crate::geometry::point::{cross, sub};
+use crate::geometry::polygon::{Edge, Point, Polygon};
+use crate::geometry::wrench::{check_lambda, Wrench};
+use crate::gripper::jaw::{jaw_grasp, ray_crosses, JawGrasp, JawPose, ParallelJaw};
+use crate::gripper::min_mu::{angular_extremes, inward_normal, min_mu_lower_bound};
+use crate::metrics::quality::quality;
+use crate::regions::friction::{edge_primitives, half_angle, Convention};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::time::Instant;
+
+/// Most boxes one search evaluates.
+pub const MAX_JAW_BOXES: usize = 2_000_000;
+
+/// The rules of a jaw synthesis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct JawRules {
+    /// The gripper.
+    pub gripper: ParallelJaw,
+    /// Coulomb friction at both contacts.
+    pub mu: f64,
+    /// Metric factor λ.
+    pub lambda: f64,
+    /// Relative optimality gap to certify, in (0, 1).
+    pub tolerance: f64,
+    /// Stop after this many seconds.
+    pub time_limit: Option<f64>,
+}
+
+impl JawRules {
+    /// Rules for `gripper` with friction `mu`, λ = 1, tolerance 10⁻³.
+    pub fn new(gripper: ParallelJaw, mu: f64) -> Self {
+        JawRules {
+            gripper,
+            mu,
+            lambda: 1.0,
+            tolerance: 1e-3,
+            time_limit: None,
+        }
+    }
+
+    fn validate(&self) -> Result<()> {
+        self.gripper.validate()?;
+        half_angle(self.mu)?;
+        check_lambda(self.lambda)?;
+        finite("tolerance", self.tolerance)?;
+        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
+            return Err(Error::invalid(
+                "tolerance",
+                format!("must lie strictly between 0 and 1, got {}", self.tolerance),
+            ));
+        }
+        if let Some(t) = self.time_limit {
+            non_negative("time_limit", t)?;
+            if t == 0.0 {
+                return Err(Error::invalid("time_limit", "must be positive, got 0"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The answer of [`synthesize_jaw`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct JawSynthesis {
+    /// Q of the best jaw grasp found (0 when none).
+    pub quality: f64,
+    /// No jaw grasp under the rules has a larger Q.
+    pub upper_bound: f64,
+    /// (upper_bound − quality) / upper_bound, 0 when upper_bound is 0.
+    pub gap: f64,
+    /// gap ≤ tolerance.
+    pub certified: bool,
+    /// The best jaw grasp (None when quality is 0).
+    pub best: Option<JawGrasp>,
+    /// Edge pairs searched, boxes evaluated.
+    pub edge_pairs: usize,
+    /// Boxes evaluated.
+    pub boxes: usize,
+    /// Boxes dropped as holding no jaw grasp (opening, friction, blocked).
+    pub infeasible: usize,
+    /// The time limit or the box limit stopped the search.
+    pub stopped: bool,
+    /// Wall-clock seconds.
+    pub seconds: f64,
+    /// Why the quality is 0, when it is.
+    pub reason: Option<String>,
+}
+
+struct Item {
+    bound: f64,
+    pair: usize,
+    t: [[f64; 2]; 2],
+}
+
+impl PartialEq for Item {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == Ordering::Equal
+    }
+}
+impl Eq for Item {}
+impl PartialOrd for Item {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Item {
+    fn cmp(&self, o: &Self) -> Ordering {
+        self.bound.total_cmp(&o.bound)
+    }
+}
+
+struct Ctx<'a> {
+    poly: &'a Polygon,
+    rules: &'a JawRules,
+    edges: Vec<Edge>,
+    normals: Vec<Point>,
+    scale: f64,
+}
+
+fn lerp(a: Point, b: Point, t: f64) -> Point {
+    [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]
+}
+
+fn dist(a: Point, b: Point) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+fn point_segment(p: Point, a: Point, b: Point) -> f64 {
+    let e = sub(b, a);
+    let l2 = e[0] * e[0] + e[1] * e[1];
+    if l2 == 0.0 {
+        return dist(p, a);
+    }
+    let t = (((p[0] - a[0]) * e[0] + (p[1] - a[1]) * e[1]) / l2).clamp(0.0, 1.0);
+    dist(p, lerp(a, b, t))
+}
+
+/// The least distance between two segments (0 when they cross).
+fn segment_distance(s1: [Point; 2], s2: [Point; 2]) -> f64 {
+    let side = |a: Point, b: Point, p: Point| cross(sub(b, a), sub(p, a));
+    let (d1, d2) = (side(s1[0], s1[1], s2[0]), side(s1[0], s1[1], s2[1]));
+    let (d3, d4) = (side(s2[0], s2[1], s1[0]), side(s2[0], s2[1], s1[1]));
+    if ((d1 < 0.0) != (d2 < 0.0)) && ((d3 < 0.0) != (d4 < 0.0)) {
+        return 0.0;
+    }
+    point_segment(s1[0], s2[0], s2[1])
+        .min(point_segment(s1[1], s2[0], s2[1]))
+        .min(point_segment(s2[0], s1[0], s1[1]))
+        .min(point_segment(s2[1], s1[0], s1[1]))
+}
+
+impl Ctx<'_> {
+    fn segment(&self, e: usize, t: [f64; 2]) -> [Point; 2] {
+        let edge = &self.edges[e];
+        [edge.point_at(t[0]), edge.point_at(t[1])]
+    }
+
+    /// Strictly (by a margin) on the side of line a→b where `sign` points, both points.
+    fn strictly(&self, a: Point, b: Point, s: &[Point; 2], sign: f64) -> bool {
+        let e = sub(b, a);
+        let n = e[0].hypot(e[1]);
+        s.iter()
+            .all(|&p| sign * cross(e, sub(p, a)) > 1e-9 * self.scale * n)
+    }
+
+    /// Is every ray from `s` along a direction between `lo` and `hi` blocked by the boundary
+    /// (module docs)?
+    fn blocked(&self, s: &[Point; 2], lo: Point, hi: Point) -> bool {
+        let crosses = |a: Point, b: Point| {
+            s.iter().all(|&p| {
+                ray_crosses(p, lo, a, b, self.scale) && ray_crosses(p, hi, a, b, self.scale)
+            })
+        };
+        let ring = self.poly.ring(0);
+        let n = ring.len();
+        for k in 0..n {
+            let (a, v, b) = (ring[k], ring[(k + 1) % n], ring[(k + 2) % n]);
+            if crosses(a, v) {
+                return true;
+            }
+            let o = cross(sub(v, a), sub(b, a));
+            if o.abs() <= 1e-9 * dist(v, a) * dist(b, a) {
+                continue;
+            }
+            let sv = cross(sub(b, a), sub(v, a)).signum(); // v's side of the line a→b
+            let outside = self.strictly(a, b, s, -sv)
+                || (self.strictly(a, b, s, sv)
+                    && (self.strictly(a, v, s, -cross(sub(v, a), sub(b, a)).signum())
+                        || self.strictly(v, b, s, -cross(sub(b, v), sub(a, v)).signum())));
+            if outside && crosses(a, b) {
+                return true;
+            }
+        }
+        false
+    }
+
+    /// The box's upper bound, or `None` when it provably holds no jaw grasp.
+    fn bound(&self, (i, j): (usize, usize), t: [[f64; 2]; 2]) -> Result<Option<f64>> {
+        let (s1, s2) = (self.segment(i, t[0]), self.segment(j, t[1]));
+        let g = &self.rules.gripper;
+        let far = [
+            dist(s1[0], s2[0]),
+            dist(s1[0], s2[1]),
+            dist(s1[1], s2[0]),
+            dist(s1[1], s2[1]),
+        ]
+        .into_iter()
+        .fold(0.0, f64::max);
+        if segment_distance(s1, s2) > g.max_opening * (1.0 + 1e-12)
+            || far < g.min_opening * (1.0 - 1e-12)
+        {
+            return Ok(None);
+        }
+        if let Some(lb) = min_mu_lower_bound(s1, self.normals[i], s2, self.normals[j]) {
+            if lb > self.rules.mu * (1.0 + 1e-9) {
+                return Ok(None);
+            }
+        }
+        let corners = [
+            sub(s1[0], s2[0]),
+            sub(s1[0], s2[1]),
+            sub(s1[1], s2[0]),
+            sub(s1[1], s2[1]),
+        ];
+        if let Some([lo, hi]) = angular_extremes(&corners) {
+            if self.blocked(&s1, lo, hi) || self.blocked(&s2, [-lo[0], -lo[1]], [-hi[0], -hi[1]])
+            {
+                return Ok(None);
+            }
+        }
+        let c = self.poly.center_of_mass();
+        let mut w: Vec<Wrench> = Vec::with_capacity(8);
+        for (e, tt) in [(i, t[0]), (j, t[1])] {
+            let edge = &self.edges[e];
+            for p in edge_primitives(0, edge, c, self.rules.mu, Convention::Exact)? {
+                for &x in &tt {
+                    w.push(p.wrench(edge.tau_at(x), self.rules.lambda));
+                }
+            }
+        }
+        let q = quality(&w)?;
+        // Q = 0 is exact: the origin is not strictly inside the larger hull, so no grasp of
+        // the box is force closure.
+        Ok(Some(q * (1.0 + 1e-9)))
+    }
+}
+
+/// The certified best jaw grasp of `poly` under `rules` (module docs).
+///
+/// ```
+/// use grasp2d::gripper::{synthesize_jaw, JawRules, ParallelJaw};
+/// use grasp2d::Polygon;
+/// let square = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let a = synthesize_jaw(&square, &JawRules::new(ParallelJaw::new(1.2), 0.5))?;
+/// assert!(a.certified && a.quality > 0.0);
+/// assert!(a.best.unwrap().opening.unwrap() <= 1.2);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
+///
+/// # Errors
+/// Invalid rules, naming the field.
+pub fn synthesize_jaw(poly: &Polygon, rules: &JawRules) -> Result<JawSynthesis> {
+    rules.validate()?;
+    let start = Instant::now();
+    let edges: Vec<Edge> = poly.ring_edges(0).map(|i| poly.edge(i)).collect();
+    let normals = edges.iter().map(inward_normal).collect();
+    let ctx = Ctx {
+        poly,
+        rules,
+        edges,
+        normals,
+        scale: poly.extent(),
+    };
+    let mut answer = JawSynthesis {
+        quality: 0.0,
+        upper_bound: 0.0,
+        gap: 0.0,
+        certified: true,
+        best: None,
+        edge_pairs: 0,
+        boxes: 0,
+        infeasible: 0,
+        stopped: false,
+        seconds: 0.0,
+        reason: None,
+    };
+    if rules.mu == 0.0 {
+        answer.reason =
+            Some("two frictionless contacts are never force closure: give mu > 0".into());
+        return Ok(answer);
+    }
+    let n = ctx.edges.len();
+    let mut pairs = Vec::new();
+    for i in 0..n {
+        for j in i + 1..n {
+            pairs.push((i, j));
+        }
+    }
+    answer.edge_pairs = pairs.len();
+    let mut heap = BinaryHeap::new();
+    for (k, &pair) in pairs.iter().enumerate() {
+        let t = [[0.0, 1.0], [0.0, 1.0]];
+        answer.boxes += 1;
+        match ctx.bound(pair, t)? {
+            Some(b) if b > 0.0 => heap.push(Item { bound: b, pair: k, t }),
+            Some(_) => {}
+            None => answer.infeasible += 1,
+        }
+    }
+    let mut best_q = 0.0;
+    let mut kept = 0.0f64; // the largest bound set aside (within tolerance, or too small to split)
+    let min_width = 1e-9 * ctx.scale;
+    let tol = rules.tolerance;
+    let try_pose = |ctx: &Ctx, pair: (usize, usize), t: [[f64; 2]; 2], best_q: &mut f64,
+                        best: &mut Option<JawGrasp>|
+     -> Result<()> {
+        let (i, j) = pair;
+        let p1 = ctx.edges[i].point_at(0.5 * (t[0][0] + t[0][1]));
+        let p2 = ctx.edges[j].point_at(0.5 * (t[1][0] + t[1][1]));
+        if let Some(pose) = JawPose::through(p1, p2) {
+            let g = jaw_grasp(poly, &rules.gripper, &pose, rules.mu, rules.lambda)?;
+            if g.quality > *best_q {
+                *best_q = g.quality;
+                *best = Some(g);
+            }
+        }
+        Ok(())
+    };
+    let mut best: Option<JawGrasp> = None;
+    while let Some(item) = heap.pop() {
+        if item.bound * (1.0 - tol) <= best_q {
+            kept = kept.max(item.bound);
+            break;
+        }
+        let stop_time = rules
+            .time_limit
+            .is_some_and(|l| start.elapsed().as_secs_f64() > l);
+        if stop_time || answer.boxes >= MAX_JAW_BOXES {
+            answer.stopped = true;
+            kept = kept.max(item.bound);
+            break;
+        }
+        let pair = pairs[item.pair];
+        try_pose(&ctx, pair, item.t, &mut best_q, &mut best)?;
+        let len = [
+            (item.t[0][1] - item.t[0][0]) * ctx.edges[pair.0].length,
+            (item.t[1][1] - item.t[1][0]) * ctx.edges[pair.1].length,
+        ];
+        let k = if len[0] >= len[1] { 0 } else { 1 };
+        if len[k] < min_width {
+            kept = kept.max(item.bound);
+            continue;
+        }
+        let mid = 0.5 * (item.t[k][0] + item.t[k][1]);
+        for half in [[item.t[k][0], mid], [mid, item.t[k][1]]] {
+            let mut t = item.t;
+            t[k] = half;
+            answer.boxes += 1;
+            match ctx.bound(pair, t)? {
+                Some(b) => {
+                    let b = b.min(item.bound);
+                    if b <= best_q {
+                        continue;
+                    }
+                    if b * (1.0 - tol) <= best_q {
+                        kept = kept.max(b);
+                        continue;
+                    }
+                    heap.push(Item {
+                        bound: b,
+                        pair: item.pair,
+                        t,
+                    });
+                }
+                None => answer.infeasible += 1,
+            }
+        }
+    }
+    if let Some(top) = heap.peek() {
+        kept = kept.max(top.bound);
+    }
+    answer.quality = best_q;
+    answer.upper_bound = kept.max(best_q);
+    answer.gap = if answer.upper_bound > 0.0 {
+        (answer.upper_bound - best_q) / answer.upper_bound
+    } else {
+        0.0
+    };
+    answer.certified = answer.gap <= tol;
+    if best_q == 0.0 {
+        answer.reason = Some(if answer.upper_bound == 0.0 {
+            format!(
+                "no jaw grasp is force closure at mu {} within the opening range",
+                rules.mu
+            )
+        } else {
+            "no force-closure jaw grasp found before the search stopped".into()
+        });
+    }
+    answer.best = best;
+    answer.seconds = start.elapsed().as_secs_f64();
+    Ok(answer)
+}
+

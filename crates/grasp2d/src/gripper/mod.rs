@@ -1,0 +1,18 @@
+//! Real hands (issue 22): the exact least friction of a two-contact grasp, and parallel-jaw
+//! grippers — the contacts of a closing line, and the certified best jaw grasp of a polygon.
+//!
+//! * [`min_mu`] — μ* of two point contacts, exact (Nguyen's two-finger condition), and its
+//!   lower bound over two segments of contact positions;
+//! * [`jaw`] — the gripper's description, a jaw pose (angle, offset), where its jaws touch
+//!   the object (the extreme crossings of the closing line), and the grasp there;
+//! * [`jaw_search`] — the certified best jaw grasp of a polygon: a branch and bound over
+//!   pairs of exterior edges and boxes of contact positions (docs/gripper.md).
+
+pub mod jaw;
+pub mod jaw_search;
+pub mod min_mu;
+
+pub use jaw::{jaw_grasp, JawGrasp, JawPose, ParallelJaw};
+
+pub use jaw_search::{synthesize_jaw, JawRules, JawSynthesis};
+pub use min_mu::{min_mu, min_mu_on_edges};
