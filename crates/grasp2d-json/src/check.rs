@@ -15,6 +15,14 @@
 //! (force closure decided exactly, true exactly when Q > 0; t* is `null` when the origin is not
 //! even in the wrenches' affine hull or the LP solver fails — it is informative only).
 //!
+//! A polygon document with two contacts also answers `"min_mu"`: the exact least friction
+//! that holds them (physical convention; `null` when none does; [`grasp2d::gripper::min_mu`]).
+//! Instead of contacts, a polygon document may give a parallel-jaw `"gripper"` and a `"jaw"`
+//! pose `{"angle", "offset"}` ([`crate::gripper`]): the contacts are where the jaws touch, and
+//! the answer adds `jaw` (`angle`, `offset`, `opening`, `min_mu`), `opening`, `min_mu`,
+//! `contact_quality` (the contacts' Q whatever the gripper's range) and, when the quality is
+//! 0, `reason` (the line misses the object, the opening is out of range, or no force closure).
+//!
 //! Any form may add `"metrics": ["l1", "linf", "volume", "min_singular", "isotropy", "task"]`
 //! (any subset, in any order; `docs/metrics.md`) and, for `"task"`, `"task_wrench": [f_x, f_y,
 //! τ]`; the answer then has `"metrics": {"l1": …, …}`. Without `metrics` it is unchanged.
@@ -26,6 +34,7 @@ use crate::fields::{array, as_number, number, object, only_keys, out};
 use crate::units::read_lambda;
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::wrench::Wrench;
+use grasp2d::gripper::{jaw_grasp, min_mu_on_edges};
 use grasp2d::metrics::check::{check, metrics, Metric};
 use grasp2d::regions::friction::Convention;
 use serde_json::{json, Map, Value};
@@ -49,6 +58,8 @@ const POLYGON_KEYS: &[&str] = &[
     "convention",
     "metrics",
     "task_wrench",
+    "gripper",
+    "jaw",
 ];
 const RAW_KEYS: &[&str] = &["wrenches", "metrics", "task_wrench"];
 
@@ -194,8 +205,19 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     let mu = read_mu(map)?;
     let lambda = read_lambda(map, Some(poly))?;
     let convention = read_convention(map, Convention::Exact)?;
+    let gripper = crate::gripper::read_gripper(map)?;
+    if map.contains_key("jaw") {
+        return solve_jaw(map, poly, gripper, mu, lambda, convention);
+    }
+    if gripper.is_some() {
+        return Err(Error::invalid(
+            "gripper",
+            "is read with a \"jaw\" pose {\"angle\", \"offset\"} instead of contacts",
+        ));
+    }
     let mut wrenches: Vec<Vec<Wrench>> = Vec::new();
     let mut contacts = Vec::new();
+    let mut points = Vec::new();
     for (c, item) in contact_list(map, "contacts", MAX_CHECK_CONTACTS)?
         .iter()
         .enumerate()
@@ -203,13 +225,76 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
         // {"edge", "t"} or {"point"} (crate::outline::contact).
         let (e, t) = crate::outline::contact(&outline, item, &format!("contacts[{c}]"))?;
         contacts.push(crate::outline::contact_answer(poly, &e, t));
+        points.push((e, t));
         let tau_n = e.tau_at(t);
         let prims = polygon_primitives(&e, c, poly.center_of_mass(), mu, convention)?;
         wrenches.push(prims.iter().map(|p| p.wrench(tau_n, lambda)).collect());
     }
     let mut v = answer(&wrenches, map)?;
     if let Value::Object(m) = &mut v {
+        if let [a, b] = points.as_slice() {
+            let least = min_mu_on_edges(&a.0, a.1, &b.0, b.1)?;
+            m.insert("min_mu".into(), crate::gripper::min_mu_value(least));
+        }
         m.insert("contacts".into(), Value::Array(contacts));
+        m.insert("lambda".into(), json!(lambda));
+    }
+    Ok(v)
+}
+
+/// A jaw pose on a polygon: where the jaws touch, and that grasp's verdict.
+fn solve_jaw(
+    map: &Map<String, Value>,
+    poly: &grasp2d::Polygon,
+    gripper: Option<grasp2d::gripper::ParallelJaw>,
+    mu: f64,
+    lambda: f64,
+    convention: Convention,
+) -> Result<Value> {
+    if map.contains_key("contacts") {
+        return Err(Error::invalid(
+            "contacts",
+            "give either contacts or a jaw pose, not both",
+        ));
+    }
+    let Some(gripper) = gripper else {
+        return Err(Error::invalid(
+            "gripper",
+            "is required with a jaw pose: {\"type\": \"parallel-jaw\", \"max_opening\": w}",
+        ));
+    };
+    if convention != Convention::Exact {
+        return Err(Error::invalid(
+            "convention",
+            "jaw grasps use the physical convention \"exact\"",
+        ));
+    }
+    let pose = crate::gripper::read_jaw(map)?;
+    let g = jaw_grasp(poly, &gripper, &pose, mu, lambda)?;
+    let mut v = if g.wrenches.is_empty() {
+        json!({"force_closure": false, "quality": 0.0, "margin": null, "uncertain": false,
+               "rank": 0, "wrenches": []})
+    } else {
+        let per = g.wrenches.len() / 2;
+        let grouped = vec![g.wrenches[..per].to_vec(), g.wrenches[per..].to_vec()];
+        answer(&grouped, map)?
+    };
+    if let Value::Object(m) = &mut v {
+        if gripper.refuses(g.opening.unwrap_or(0.0)).is_some() {
+            m.insert("force_closure".into(), json!(false));
+            m.insert("quality".into(), json!(0.0));
+        }
+        m.insert("contact_quality".into(), out(g.contact_quality));
+        m.insert(
+            "contacts".into(),
+            Value::Array(g.contacts.iter().map(crate::gripper::contact).collect()),
+        );
+        m.insert("jaw".into(), crate::gripper::jaw_value(&g));
+        m.insert("opening".into(), g.opening.map_or(Value::Null, out));
+        m.insert("min_mu".into(), crate::gripper::min_mu_value(g.min_mu));
+        if let Some(r) = &g.reason {
+            m.insert("reason".into(), json!(r));
+        }
         m.insert("lambda".into(), json!(lambda));
     }
     Ok(v)

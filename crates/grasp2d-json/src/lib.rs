@@ -12,6 +12,7 @@ pub mod check;
 pub mod contacts;
 pub mod fields;
 pub mod fourth_finger;
+pub mod gripper;
 pub mod outline;
 pub mod parse;
 pub mod polygon;

@@ -48,6 +48,7 @@ const KEYS: &[&str] = &[
     "time_limit",
     "reachable_only",
     "objective",
+    "gripper",
 ];
 
 /// Largest `top` accepted.
@@ -102,6 +103,9 @@ pub fn solve_document_observed(
     let map = crate::fields::object(doc, "")?;
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
+    if let Some(gripper) = crate::gripper::read_gripper(map)? {
+        return jaw_synthesis(map, &poly, gripper, cancel);
+    }
     match map.get("objective") {
         None | Some(Value::Null) => {}
         Some(Value::String(s)) if s == "quality" => {}
@@ -171,6 +175,73 @@ pub fn solve_document_observed(
             .collect::<Vec<_>>(),
         "timed_out": a.timed_out,
         "box_limit_reached": a.box_limit_reached,
+        "reason": a.reason,
+        "lambda": rules.lambda,
+    }))
+}
+
+/// `"gripper"`: the certified best parallel-jaw grasp ([`grasp2d::gripper::synthesize_jaw`]):
+/// `quality`, `upper_bound`, `gap`, `certified`, `contacts` (2), `wrenches`, `jaw` (`angle`,
+/// `offset`, `opening`, `min_mu`), `stats` (`edge_pairs`, `boxes`, `infeasible`, `seconds`),
+/// `timed_out`, `reason`, `lambda`. `mu`, `lambda`, `tolerance` and `time_limit` apply; the
+/// finger fields are refused.
+fn jaw_synthesis(
+    map: &Map<String, Value>,
+    poly: &Polygon,
+    gripper: grasp2d::gripper::ParallelJaw,
+    cancel: &AtomicBool,
+) -> Result<Value> {
+    for key in ["fingers", "margin", "top", "certify_top", "reachable_only"] {
+        if map.get(key).is_some_and(|v| !v.is_null()) {
+            return Err(Error::invalid(
+                key,
+                "is not used with a gripper (two jaws, point pads, anywhere their closing line puts them)",
+            ));
+        }
+    }
+    match map.get("objective") {
+        None | Some(Value::Null) => {}
+        Some(Value::String(s)) if s == "quality" => {}
+        Some(v) => {
+            return Err(Error::invalid(
+                "objective",
+                format!("must be \"quality\" with a gripper, got {}", shown(v)),
+            ))
+        }
+    }
+    let mut rules = grasp2d::gripper::JawRules::new(gripper, read_mu(map)?);
+    rules.lambda = read_lambda(map, Some(poly))?;
+    if let Some(t) = optional_number(map, "tolerance", "")? {
+        rules.tolerance = t;
+    }
+    rules.time_limit = optional_number(map, "time_limit", "")?;
+    let a = grasp2d::gripper::synthesize_jaw_cancellable(poly, &rules, cancel)?;
+    let (contacts, wrenches, jaw) = match &a.best {
+        Some(g) => (
+            g.contacts.iter().map(contact).collect::<Vec<_>>(),
+            g.wrenches
+                .iter()
+                .map(|w| Value::from(w.map(out).to_vec()))
+                .collect::<Vec<_>>(),
+            crate::gripper::jaw_value(g),
+        ),
+        None => (Vec::new(), Vec::new(), Value::Null),
+    };
+    Ok(json!({
+        "quality": out(a.quality),
+        "upper_bound": out(a.upper_bound),
+        "gap": out(a.gap),
+        "certified": a.certified,
+        "contacts": contacts,
+        "wrenches": wrenches,
+        "jaw": jaw,
+        "stats": {
+            "edge_pairs": a.edge_pairs,
+            "boxes": a.boxes,
+            "infeasible": a.infeasible,
+            "seconds": out(a.seconds),
+        },
+        "timed_out": a.stopped,
         "reason": a.reason,
         "lambda": rules.lambda,
     }))

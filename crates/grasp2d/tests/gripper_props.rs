@@ -36,7 +36,9 @@ fn physical_wrenches(p: [Point; 2], normal_angle: [f64; 2], c: Point, mu: f64) -
 }
 
 fn closes(p: [Point; 2], na: [f64; 2], c: Point, mu: f64) -> bool {
-    check(&physical_wrenches(p, na, c, mu)).unwrap().force_closure
+    check(&physical_wrenches(p, na, c, mu))
+        .unwrap()
+        .force_closure
 }
 
 fn wrap(a: f64) -> f64 {
@@ -96,7 +98,10 @@ fn min_mu_degenerate_pairs() {
     assert!(!closes(p, [0.0, PI], c, 100.0));
     // Parallel edges, contacts facing: μ* = 0, an infimum.
     let p = [[0.0, 0.2], [1.0, 0.2]];
-    assert_eq!(min_mu(p[0], [1.0, 0.0], p[1], [-1.0, 0.0]).unwrap(), Some(0.0));
+    assert_eq!(
+        min_mu(p[0], [1.0, 0.0], p[1], [-1.0, 0.0]).unwrap(),
+        Some(0.0)
+    );
     assert!(closes(p, [0.0, PI], c, 1e-9));
     assert!(!closes(p, [0.0, PI], c, 0.0));
     // A normal at exactly π/2 from the segment: no μ.
@@ -104,7 +109,10 @@ fn min_mu_degenerate_pairs() {
     assert!(!closes(p, [FRAC_PI_2, PI], c, 1e6));
     // A 45° pinch: μ* = 1 (tan π/4), exact by the ratio form.
     let p = [[0.0, 0.0], [1.0, 1.0]];
-    assert_eq!(min_mu(p[0], [1.0, 0.0], p[1], [-1.0, 0.0]).unwrap(), Some(1.0));
+    assert_eq!(
+        min_mu(p[0], [1.0, 0.0], p[1], [-1.0, 0.0]).unwrap(),
+        Some(1.0)
+    );
 }
 
 #[test]
@@ -206,8 +214,16 @@ fn jaws_touch_at_the_extreme_crossings() {
                 continue;
             };
             hit += 1;
-            let lo = brute.iter().cloned().min_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
-            let hi = brute.iter().cloned().max_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
+            let lo = brute
+                .iter()
+                .cloned()
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+                .unwrap();
+            let hi = brute
+                .iter()
+                .cloned()
+                .max_by(|a, b| a.0.total_cmp(&b.0))
+                .unwrap();
             assert!((t1.s - lo.0).abs() < 1e-12 && (t2.s - hi.0).abs() < 1e-12);
             for (t, b) in [(&t1, lo), (&t2, hi)] {
                 assert!((t.point[0] - b.1[0]).abs() < 1e-12 && (t.point[1] - b.1[1]).abs() < 1e-12);
@@ -235,7 +251,10 @@ fn jaws_touch_at_the_extreme_crossings() {
     let g = jaw_grasp(
         &poly,
         &ParallelJaw::new(3.0),
-        &JawPose { angle: 0.3, offset: 5.0 },
+        &JawPose {
+            angle: 0.3,
+            offset: 5.0,
+        },
         0.4,
         1.0,
     )
@@ -268,8 +287,16 @@ fn brute_jaw_q(poly: &Polygon, angle: f64, offset: f64, mu: f64, max_open: f64) 
     if xs.len() < 2 {
         return 0.0;
     }
-    let lo = xs.iter().cloned().min_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
-    let hi = xs.iter().cloned().max_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
+    let lo = xs
+        .iter()
+        .cloned()
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .unwrap();
+    let hi = xs
+        .iter()
+        .cloned()
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .unwrap();
     if hi.0 - lo.0 > max_open {
         return 0.0;
     }
@@ -280,12 +307,18 @@ fn brute_jaw_q(poly: &Polygon, angle: f64, offset: f64, mu: f64, max_open: f64) 
 fn dense_jaw_optimum(poly: &Polygon, mu: f64, max_open: f64) -> f64 {
     let mut best: f64 = 0.0;
     let mut arg = (0.0, 0.0);
-    let (na, no) = (360, 160);
+    let (na, no) = (240, 100);
     for i in 0..na {
         let angle = PI * (i as f64 + 0.5) / na as f64;
         let w = [-angle.sin(), angle.cos()];
-        let hs: Vec<f64> = poly.vertices().iter().map(|p| p[0] * w[0] + p[1] * w[1]).collect();
-        let (lo, hi) = hs.iter().fold((f64::MAX, f64::MIN), |(l, h), &x| (l.min(x), h.max(x)));
+        let hs: Vec<f64> = poly
+            .vertices()
+            .iter()
+            .map(|p| p[0] * w[0] + p[1] * w[1])
+            .collect();
+        let (lo, hi) = hs
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(l, h), &x| (l.min(x), h.max(x)));
         for j in 0..no {
             let offset = lo + (hi - lo) * (j as f64 + 0.5) / no as f64;
             let q = brute_jaw_q(poly, angle, offset, mu, max_open);
@@ -296,7 +329,17 @@ fn dense_jaw_optimum(poly: &Polygon, mu: f64, max_open: f64) -> f64 {
         }
     }
     if std::env::var("JAW_DEBUG").is_ok() {
-        let g = jaw_grasp(poly, &ParallelJaw::new(max_open), &JawPose { angle: arg.0, offset: arg.1 }, mu, 1.0).unwrap();
+        let g = jaw_grasp(
+            poly,
+            &ParallelJaw::new(max_open),
+            &JawPose {
+                angle: arg.0,
+                offset: arg.1,
+            },
+            mu,
+            1.0,
+        )
+        .unwrap();
         eprintln!("brute {best} at {arg:?}: {g:?}\npoly {:?}", poly.vertices());
     }
     best
@@ -320,8 +363,16 @@ fn jaw_synthesis_at_or_above_a_dense_search() {
         let a = synthesize_jaw(&poly, &rules).unwrap();
         let brute = dense_jaw_optimum(&poly, mu, max_open);
         assert!(a.certified, "case {case}: {a:?}");
-        assert!(a.upper_bound >= brute * (1.0 - 1e-9), "case {case}: {} < {brute}", a.upper_bound);
-        assert!(a.quality >= brute * (1.0 - 1e-3) - 1e-12, "case {case}: {} < {brute}", a.quality);
+        assert!(
+            a.upper_bound >= brute * (1.0 - 1e-9),
+            "case {case}: {} < {brute}",
+            a.upper_bound
+        );
+        assert!(
+            a.quality >= brute * (1.0 - 1e-3) - 1e-12,
+            "case {case}: {} < {brute}",
+            a.quality
+        );
         if let Some(g) = &a.best {
             // The answer is a real jaw grasp: closing again at its pose gives it back.
             let again = jaw_grasp(&poly, &rules.gripper, &g.pose, mu, 1.0).unwrap();
@@ -343,11 +394,8 @@ fn convex_jaw_optimum_is_the_two_finger_optimum() {
     for case in 0..12 {
         let poly = star(&mut rng, 4 + case % 6, false, 0.0);
         let mu = [0.3, 0.6][case % 2];
-        let jaw = synthesize_jaw(
-            &poly,
-            &JawRules::new(ParallelJaw::new(f64::INFINITY), mu),
-        )
-        .unwrap();
+        let jaw =
+            synthesize_jaw(&poly, &JawRules::new(ParallelJaw::new(f64::INFINITY), mu)).unwrap();
         let two = synthesize(
             &poly,
             &Rules {

@@ -182,10 +182,7 @@ pub fn touches(poly: &Polygon, pose: &JawPose) -> Result<Option<[Touch; 2]>> {
             .collect();
         Touch {
             s,
-            point: [
-                pose.offset * w[0] + s * u[0],
-                pose.offset * w[1] + s * u[1],
-            ],
+            point: [pose.offset * w[0] + s * u[0], pose.offset * w[1] + s * u[1]],
             edges,
         }
     };

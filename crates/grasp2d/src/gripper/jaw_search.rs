@@ -50,6 +50,7 @@ use crate::metrics::quality::quality;
 use crate::regions::friction::{edge_primitives, half_angle, Convention};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 /// Most boxes one search evaluates.
@@ -267,8 +268,7 @@ impl Ctx<'_> {
             sub(s1[1], s2[1]),
         ];
         if let Some([lo, hi]) = angular_extremes(&corners) {
-            if self.blocked(&s1, lo, hi) || self.blocked(&s2, [-lo[0], -lo[1]], [-hi[0], -hi[1]])
-            {
+            if self.blocked(&s1, lo, hi) || self.blocked(&s2, [-lo[0], -lo[1]], [-hi[0], -hi[1]]) {
                 return Ok(None);
             }
         }
@@ -304,6 +304,19 @@ impl Ctx<'_> {
 /// # Errors
 /// Invalid rules, naming the field.
 pub fn synthesize_jaw(poly: &Polygon, rules: &JawRules) -> Result<JawSynthesis> {
+    synthesize_jaw_cancellable(poly, rules, &crate::cancel::NEVER)
+}
+
+/// [`synthesize_jaw`], stopping with [`Error::Interrupted`] once `cancel` is set (polled
+/// every 256 boxes).
+///
+/// # Errors
+/// As [`synthesize_jaw`], and `Interrupted`.
+pub fn synthesize_jaw_cancellable(
+    poly: &Polygon,
+    rules: &JawRules,
+    cancel: &AtomicBool,
+) -> Result<JawSynthesis> {
     rules.validate()?;
     let start = Instant::now();
     let edges: Vec<Edge> = poly.ring_edges(0).map(|i| poly.edge(i)).collect();
@@ -346,7 +359,11 @@ pub fn synthesize_jaw(poly: &Polygon, rules: &JawRules) -> Result<JawSynthesis> 
         let t = [[0.0, 1.0], [0.0, 1.0]];
         answer.boxes += 1;
         match ctx.bound(pair, t)? {
-            Some(b) if b > 0.0 => heap.push(Item { bound: b, pair: k, t }),
+            Some(b) if b > 0.0 => heap.push(Item {
+                bound: b,
+                pair: k,
+                t,
+            }),
             Some(_) => {}
             None => answer.infeasible += 1,
         }
@@ -355,8 +372,11 @@ pub fn synthesize_jaw(poly: &Polygon, rules: &JawRules) -> Result<JawSynthesis> 
     let mut kept = 0.0f64; // the largest bound set aside (within tolerance, or too small to split)
     let min_width = 1e-9 * ctx.scale;
     let tol = rules.tolerance;
-    let try_pose = |ctx: &Ctx, pair: (usize, usize), t: [[f64; 2]; 2], best_q: &mut f64,
-                        best: &mut Option<JawGrasp>|
+    let try_pose = |ctx: &Ctx,
+                    pair: (usize, usize),
+                    t: [[f64; 2]; 2],
+                    best_q: &mut f64,
+                    best: &mut Option<JawGrasp>|
      -> Result<()> {
         let (i, j) = pair;
         let p1 = ctx.edges[i].point_at(0.5 * (t[0][0] + t[0][1]));
@@ -371,6 +391,7 @@ pub fn synthesize_jaw(poly: &Polygon, rules: &JawRules) -> Result<JawSynthesis> 
         Ok(())
     };
     let mut best: Option<JawGrasp> = None;
+    let mut popped = 0usize;
     while let Some(item) = heap.pop() {
         if item.bound * (1.0 - tol) <= best_q {
             kept = kept.max(item.bound);
@@ -383,6 +404,10 @@ pub fn synthesize_jaw(poly: &Polygon, rules: &JawRules) -> Result<JawSynthesis> 
             answer.stopped = true;
             kept = kept.max(item.bound);
             break;
+        }
+        popped += 1;
+        if popped % 256 == 0 {
+            crate::cancel::check(cancel)?;
         }
         let pair = pairs[item.pair];
         try_pose(&ctx, pair, item.t, &mut best_q, &mut best)?;
@@ -445,4 +470,3 @@ pub fn synthesize_jaw(poly: &Polygon, rules: &JawRules) -> Result<JawSynthesis> 
     answer.seconds = start.elapsed().as_secs_f64();
     Ok(answer)
 }
-

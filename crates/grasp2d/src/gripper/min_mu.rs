@@ -67,17 +67,28 @@ pub fn min_mu(p1: Point, n1: Point, p2: Point, n2: Point) -> Result<Option<f64>>
         return Ok(None);
     }
     let m = [-d[0], -d[1]];
-    let squeeze = tan_angle(n1, d).zip(tan_angle(n2, m)).map(|(a, b)| a.max(b));
-    let expand = tan_angle(n1, m).zip(tan_angle(n2, d)).map(|(a, b)| a.max(b));
+    let squeeze = tan_angle(n1, d)
+        .zip(tan_angle(n2, m))
+        .map(|(a, b)| a.max(b));
+    let expand = tan_angle(n1, m)
+        .zip(tan_angle(n2, d))
+        .map(|(a, b)| a.max(b));
     Ok(match (squeeze, expand) {
         (Some(a), Some(b)) => Some(a.min(b)),
         (a, b) => a.or(b),
     })
 }
 
-/// The inward unit normal of an edge.
+/// The inward normal of an edge, of the edge's length: its direction rotated a quarter turn
+/// towards the material, exactly (no trigonometry, so a right angle stays one).
 pub fn inward_normal(e: &Edge) -> Point {
-    [e.alpha.cos(), e.alpha.sin()]
+    let d = sub(e.end, e.start);
+    let left = [-d[1], d[0]];
+    if left[0] * e.alpha.cos() + left[1] * e.alpha.sin() > 0.0 {
+        left
+    } else {
+        [d[1], -d[0]]
+    }
 }
 
 /// [`min_mu`] of contacts at parameters `t1` on `e1` and `t2` on `e2`, each with its edge's
@@ -163,15 +174,30 @@ mod tests {
     #[test]
     fn degenerate_cases() {
         // Coincident points: never.
-        assert_eq!(min_mu([1.0, 1.0], [1.0, 0.0], [1.0, 1.0], [-1.0, 0.0]).unwrap(), None);
+        assert_eq!(
+            min_mu([1.0, 1.0], [1.0, 0.0], [1.0, 1.0], [-1.0, 0.0]).unwrap(),
+            None
+        );
         // A pinch of parallel edges: 0 (an infimum).
-        assert_eq!(min_mu([0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [-1.0, 0.0]).unwrap(), Some(0.0));
+        assert_eq!(
+            min_mu([0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [-1.0, 0.0]).unwrap(),
+            Some(0.0)
+        );
         // A normal at exactly π/2 to the segment: never.
-        assert_eq!(min_mu([0.0, 0.0], [0.0, 1.0], [2.0, 0.0], [-1.0, 0.0]).unwrap(), None);
+        assert_eq!(
+            min_mu([0.0, 0.0], [0.0, 1.0], [2.0, 0.0], [-1.0, 0.0]).unwrap(),
+            None
+        );
         // One facing the other, one away: neither sense.
-        assert_eq!(min_mu([0.0, 0.0], [-1.0, 0.0], [2.0, 0.0], [-1.0, 0.0]).unwrap(), None);
+        assert_eq!(
+            min_mu([0.0, 0.0], [-1.0, 0.0], [2.0, 0.0], [-1.0, 0.0]).unwrap(),
+            None
+        );
         // Both away (pins in a hole pushing out): the expanding sense, μ* = 0.
-        assert_eq!(min_mu([0.0, 0.0], [-1.0, 0.0], [2.0, 0.0], [1.0, 0.0]).unwrap(), Some(0.0));
+        assert_eq!(
+            min_mu([0.0, 0.0], [-1.0, 0.0], [2.0, 0.0], [1.0, 0.0]).unwrap(),
+            Some(0.0)
+        );
         assert!(min_mu([0.0, 0.0], [0.0, 0.0], [2.0, 0.0], [-1.0, 0.0]).is_err());
         assert!(min_mu([f64::NAN, 0.0], [1.0, 0.0], [2.0, 0.0], [-1.0, 0.0]).is_err());
     }

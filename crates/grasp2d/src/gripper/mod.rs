@@ -14,5 +14,5 @@ pub mod min_mu;
 
 pub use jaw::{jaw_grasp, JawGrasp, JawPose, ParallelJaw};
 
-pub use jaw_search::{synthesize_jaw, JawRules, JawSynthesis};
+pub use jaw_search::{synthesize_jaw, synthesize_jaw_cancellable, JawRules, JawSynthesis};
 pub use min_mu::{min_mu, min_mu_on_edges};

@@ -1,0 +1,212 @@
+//! The gripper in the documents (issue 22): `min_mu` of two polygon contacts in `check`, a
+//! parallel-jaw pose in `check`, the jaw synthesis in `synthesize`, and the errors naming
+//! their field.
+
+use grasp2d_json::run;
+use serde_json::{json, Value};
+
+fn answer(command: &str, doc: &Value) -> Value {
+    serde_json::from_str(&run(command, &doc.to_string()).unwrap()).unwrap()
+}
+
+fn error(command: &str, doc: &Value) -> String {
+    run(command, &doc.to_string()).unwrap_err().to_string()
+}
+
+fn square() -> Value {
+    json!([[0, 0], [1, 0], [1, 1], [0, 1]])
+}
+
+fn close(a: &Value, want: f64, tol: f64) -> bool {
+    a.as_f64().is_some_and(|x| (x - want).abs() <= tol)
+}
+
+#[test]
+fn check_reports_the_least_friction_of_two_contacts() {
+    // (0.5, 0) and (0.75, 1) on a unit square: tan β = 0.25 at both.
+    let doc = |mu: f64| {
+        json!({"polygon": square(), "mu": mu,
+               "contacts": [{"edge": 0, "t": 0.5}, {"edge": 2, "t": 0.25}]})
+    };
+    let a = answer("check", &doc(0.3));
+    assert!(close(&a["min_mu"], 0.25, 1e-15), "{a}");
+    assert_eq!(a["force_closure"], true);
+    // The infimum: just above it holds, just below it does not.
+    assert_eq!(
+        answer("check", &doc(0.25 * (1.0 + 1e-9)))["force_closure"],
+        true
+    );
+    assert_eq!(
+        answer("check", &doc(0.25 * (1.0 - 1e-9)))["force_closure"],
+        false
+    );
+    // A contact whose normal never faces the other: null.
+    let a = answer(
+        "check",
+        &json!({"polygon": square(), "mu": 0.5, "contacts": [{"edge": 0, "t": 0.5}, {"edge": 1, "t": 0.0}]}),
+    );
+    assert_eq!(a["min_mu"], Value::Null, "{a}");
+    // (0.5, 0) and (1, 0.5): 45° at both, μ* = 1.
+    let a = answer(
+        "check",
+        &json!({"polygon": square(), "mu": 0.5, "contacts": [{"edge": 0, "t": 0.5}, {"edge": 1, "t": 0.5}]}),
+    );
+    assert!(close(&a["min_mu"], 1.0, 1e-12), "{a}");
+    // Three contacts: no min_mu.
+    let a = answer(
+        "check",
+        &json!({"polygon": square(), "mu": 0.5, "contacts": [{"edge": 0, "t": 0.5}, {"edge": 1, "t": 0.5}, {"edge": 2, "t": 0.5}]}),
+    );
+    assert!(a.get("min_mu").is_none());
+}
+
+fn jaw_doc(angle: f64, offset: f64, max_opening: f64) -> Value {
+    json!({"polygon": square(), "mu": 0.5,
+           "gripper": {"type": "parallel-jaw", "max_opening": max_opening},
+           "jaw": {"angle": angle, "offset": offset}})
+}
+
+#[test]
+fn check_a_jaw_pose() {
+    // Along x through y = 0.3: jaw 1 on the left side (edge 3), jaw 2 on the right (edge 1).
+    let a = answer("check", &jaw_doc(0.0, 0.3, 2.0));
+    assert_eq!(a["force_closure"], true, "{a}");
+    assert_eq!(a["contacts"][0]["edge"], 3);
+    assert_eq!(a["contacts"][1]["edge"], 1);
+    assert!(close(&a["contacts"][0]["point"][1], 0.3, 1e-15));
+    assert!(close(&a["opening"], 1.0, 1e-15) && close(&a["jaw"]["opening"], 1.0, 1e-15));
+    assert!(close(&a["min_mu"], 0.0, 1e-15), "{a}");
+    assert!(a["quality"].as_f64().unwrap() > 0.0);
+    assert_eq!(a["wrenches"].as_array().unwrap().len(), 4);
+    // The same contacts given as contacts: the same Q.
+    let b = answer(
+        "check",
+        &json!({"polygon": square(), "mu": 0.5, "contacts": [{"edge": 3, "t": 0.7}, {"edge": 1, "t": 0.3}]}),
+    );
+    assert!(
+        close(&b["quality"], a["quality"].as_f64().unwrap(), 1e-12),
+        "{a} {b}"
+    );
+    // The diagonal through two corners: opening √2, μ* = tan 45° = 1 > 0.5.
+    let a = answer("check", &jaw_doc(std::f64::consts::FRAC_PI_4, 0.0, 2.0));
+    assert!(close(&a["opening"], 2f64.sqrt(), 1e-12), "{a}");
+    assert!(close(&a["min_mu"], 1.0, 1e-12), "{a}");
+    assert_eq!(a["quality"], 0.0);
+    assert!(
+        a["reason"]
+            .as_str()
+            .unwrap()
+            .contains("the contacts need mu > 0.99"),
+        "{a}"
+    );
+    // Too narrow a gripper: quality 0, the reason, the contacts still reported.
+    let a = answer("check", &jaw_doc(0.0, 0.3, 0.8));
+    assert_eq!(a["quality"], 0.0);
+    assert_eq!(a["force_closure"], false);
+    assert!(a["contact_quality"].as_f64().unwrap() > 0.0);
+    assert!(a["reason"].as_str().unwrap().contains("max_opening"), "{a}");
+    assert_eq!(a["contacts"].as_array().unwrap().len(), 2);
+    // A line missing the object.
+    let a = answer("check", &jaw_doc(0.0, 3.0, 2.0));
+    assert_eq!(a["quality"], 0.0);
+    assert_eq!(a["contacts"], json!([]));
+    assert!(a["reason"].as_str().unwrap().contains("misses"), "{a}");
+}
+
+#[test]
+fn a_hole_does_not_stop_the_jaws() {
+    let plate = json!({"exterior": [[-2, -2], [2, -2], [2, 2], [-2, 2]],
+                       "holes": [[[-1, -1], [1, -1], [1, 1], [-1, 1]]]});
+    let a = answer(
+        "check",
+        &json!({"polygon": plate, "mu": 0.5,
+                "gripper": {"type": "parallel-jaw", "max_opening": 5},
+                "jaw": {"angle": 0, "offset": 0}}),
+    );
+    assert!(close(&a["opening"], 4.0, 1e-15), "{a}");
+    assert_eq!(a["force_closure"], true);
+}
+
+#[test]
+fn synthesize_with_a_gripper() {
+    let doc = |w: f64| {
+        json!({"polygon": [[0, 0], [2, 0], [2, 1], [0, 1]], "mu": 0.4,
+               "gripper": {"type": "parallel-jaw", "max_opening": w}})
+    };
+    // Wide enough for the 1-wide side only.
+    let a = answer("synthesize", &doc(1.5));
+    assert_eq!(a["certified"], true, "{a}");
+    let q = a["quality"].as_f64().unwrap();
+    assert!(q > 0.0 && a["upper_bound"].as_f64().unwrap() >= q);
+    assert!(a["jaw"]["opening"].as_f64().unwrap() <= 1.5, "{a}");
+    assert!(a["jaw"]["min_mu"].as_f64().unwrap() < 0.4);
+    assert_eq!(a["contacts"].as_array().unwrap().len(), 2);
+    // check at the answered pose gives the same grasp back.
+    let c = answer(
+        "check",
+        &json!({"polygon": [[0, 0], [2, 0], [2, 1], [0, 1]], "mu": 0.4,
+                "gripper": {"type": "parallel-jaw", "max_opening": 1.5},
+                "jaw": {"angle": a["jaw"]["angle"], "offset": a["jaw"]["offset"]}}),
+    );
+    assert!(close(&c["quality"], q, 1e-12 * q), "{a} {c}");
+    assert_eq!(c["contacts"], a["contacts"]);
+    // Too narrow for any grasp: an answer, quality 0, the reason.
+    let a = answer("synthesize", &doc(0.9));
+    assert_eq!(a["quality"], 0.0);
+    assert_eq!(a["certified"], true);
+    assert!(a["reason"].as_str().unwrap().contains("opening"), "{a}");
+    assert_eq!(a["jaw"], Value::Null);
+}
+
+#[test]
+fn gripper_errors_name_the_field() {
+    let g = |extra: Value| {
+        let mut g = json!({"type": "parallel-jaw", "max_opening": 2});
+        for (k, v) in extra.as_object().unwrap() {
+            g[k] = v.clone();
+        }
+        json!({"polygon": square(), "mu": 0.5, "gripper": g, "jaw": {"angle": 0, "offset": 0.5}})
+    };
+    let starts = |e: String, f: &str| assert!(e.starts_with(f), "{e}");
+    starts(
+        error("check", &g(json!({"type": "suction"}))),
+        "gripper.type",
+    );
+    starts(
+        error("check", &g(json!({"pad_width": 0.1}))),
+        "gripper.pad_width",
+    );
+    starts(
+        error("check", &g(json!({"finger_width": 0.1}))),
+        "gripper.finger_width",
+    );
+    starts(
+        error("check", &g(json!({"max_opening": -1}))),
+        "gripper.max_opening",
+    );
+    starts(
+        error("check", &g(json!({"min_opening": 3}))),
+        "gripper.min_opening",
+    );
+    starts(error("check", &g(json!({"extra": 3}))), "gripper.extra");
+    assert!(run("check", &g(json!({"pad_width": 0})).to_string()).is_ok());
+    let mut d = g(json!({}));
+    d["jaw"] = json!({"angle": "x", "offset": 0});
+    starts(error("check", &d), "jaw.angle");
+    d["jaw"] = json!({"angle": 0});
+    starts(error("check", &d), "jaw.offset");
+    d["jaw"] = json!({"angle": 0, "offset": 0.5});
+    d["contacts"] = json!([{"edge": 0, "t": 0.5}]);
+    starts(error("check", &d), "contacts");
+    let no_gripper = json!({"polygon": square(), "jaw": {"angle": 0, "offset": 0.5}});
+    starts(error("check", &no_gripper), "gripper");
+    let no_jaw = json!({"polygon": square(), "contacts": [{"edge": 0, "t": 0.5}],
+                        "gripper": {"type": "parallel-jaw", "max_opening": 2}});
+    starts(error("check", &no_jaw), "gripper");
+    let s = json!({"polygon": square(), "mu": 0.5, "fingers": 2,
+                   "gripper": {"type": "parallel-jaw", "max_opening": 2}});
+    starts(error("synthesize", &s), "fingers");
+    let s = json!({"polygon": square(), "mu": 0.5, "objective": "regions",
+                   "gripper": {"type": "parallel-jaw", "max_opening": 2}});
+    starts(error("synthesize", &s), "objective");
+}
