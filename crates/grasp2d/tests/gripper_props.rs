@@ -417,3 +417,128 @@ fn convex_jaw_optimum_is_the_two_finger_optimum() {
         assert!(two.upper_bound >= jaw.quality * (1.0 - 1e-9));
     }
 }
+
+/// The least μ* over a dense grid of finger pairs on distinct edges (every ring).
+fn dense_least_friction(poly: &Polygon) -> f64 {
+    let n = poly.len();
+    let k = 40;
+    let mut best = f64::INFINITY;
+    for i in 0..n {
+        for j in i + 1..n {
+            let (ei, ej) = (poly.edge(i), poly.edge(j));
+            for a in 0..=k {
+                for b in 0..=k {
+                    let (ta, tb) = (a as f64 / k as f64, b as f64 / k as f64);
+                    let p = [ei.point_at(ta), ej.point_at(tb)];
+                    if let Some(m) = independent_min_mu(p, [ei.alpha, ej.alpha]) {
+                        best = best.min(m);
+                    }
+                }
+            }
+        }
+    }
+    best
+}
+
+/// The least μ* of the jaw grasps over a dense grid of closing lines within the opening.
+fn dense_jaw_least_friction(poly: &Polygon, max_open: f64) -> f64 {
+    let v = poly.vertices();
+    let n = v.len();
+    let ccw = poly.is_counter_clockwise();
+    let mut best = f64::INFINITY;
+    for ia in 0..240 {
+        let angle = PI * (ia as f64 + 0.5) / 240.0;
+        let u = [angle.cos(), angle.sin()];
+        let w = [-u[1], u[0]];
+        let hs: Vec<f64> = v.iter().map(|p| p[0] * w[0] + p[1] * w[1]).collect();
+        let (lo, hi) = hs
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(l, h), &x| (l.min(x), h.max(x)));
+        for io in 0..100 {
+            let offset = lo + (hi - lo) * (io as f64 + 0.5) / 100.0;
+            let mut xs: Vec<(f64, Point, f64)> = Vec::new();
+            for k in 0..n {
+                let (a, b) = (v[k], v[(k + 1) % n]);
+                let ha = a[0] * w[0] + a[1] * w[1] - offset;
+                let hb = b[0] * w[0] + b[1] * w[1] - offset;
+                if (ha < 0.0) != (hb < 0.0) && ha != hb {
+                    let t = ha / (ha - hb);
+                    let p = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+                    let d = [b[0] - a[0], b[1] - a[1]];
+                    let nrm = if ccw { [-d[1], d[0]] } else { [d[1], -d[0]] };
+                    xs.push((p[0] * u[0] + p[1] * u[1], p, nrm[1].atan2(nrm[0])));
+                }
+            }
+            if xs.len() < 2 {
+                continue;
+            }
+            let l = xs
+                .iter()
+                .cloned()
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+                .unwrap();
+            let h = xs
+                .iter()
+                .cloned()
+                .max_by(|a, b| a.0.total_cmp(&b.0))
+                .unwrap();
+            if h.0 - l.0 > max_open {
+                continue;
+            }
+            if let Some(m) = independent_min_mu([l.1, h.1], [l.2, h.2]) {
+                best = best.min(m);
+            }
+        }
+    }
+    best
+}
+
+#[test]
+fn least_friction_at_or_below_a_dense_search() {
+    use grasp2d::gripper::least_friction::{least_friction, LeastFrictionRules};
+    let mut rng = Rng::new(2206);
+    for case in 0..16 {
+        let poly = star(&mut rng, 4 + case % 5, case % 4 == 1, [0.0, 0.5][case % 2]);
+        let max_open = [f64::INFINITY, 1.5][case % 2];
+        for gripper in [None, Some(ParallelJaw::new(max_open))] {
+            let rules = LeastFrictionRules {
+                gripper,
+                mu: 0.5,
+                lambda: 1.0,
+                tolerance: 1e-3,
+                time_limit: None,
+            };
+            let a = least_friction(&poly, &rules, &grasp2d::cancel::NEVER).unwrap();
+            let brute = match gripper {
+                None => dense_least_friction(&poly),
+                Some(_) => dense_jaw_least_friction(&poly, max_open),
+            };
+            assert!(a.certified, "case {case} {gripper:?}: {a:?}");
+            assert!(
+                a.lower_bound <= brute * (1.0 + 1e-9),
+                "case {case}: {} > {brute}",
+                a.lower_bound
+            );
+            let m = a.min_mu.unwrap();
+            assert!(
+                m <= brute / (1.0 - 1e-3) + 1e-12,
+                "case {case} {gripper:?}: {m} > {brute}"
+            );
+            // The contacts really need μ*.
+            let [c1, c2] = [a.contacts[0], a.contacts[1]];
+            let again = grasp2d::gripper::min_mu_on_edges(
+                &poly.edge(c1.edge),
+                c1.t,
+                &poly.edge(c2.edge),
+                c2.t,
+            )
+            .unwrap()
+            .unwrap();
+            assert!((again - m).abs() <= 1e-12 * m.max(1.0), "{again} vs {m}");
+            if let Some(j) = &a.jaw {
+                assert!(j.opening.unwrap() <= max_open);
+                assert_eq!(j.min_mu, Some(m));
+            }
+        }
+    }
+}

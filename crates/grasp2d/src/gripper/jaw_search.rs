@@ -154,11 +154,13 @@ impl Ord for Item {
     }
 }
 
-struct Ctx<'a> {
-    poly: &'a Polygon,
-    rules: &'a JawRules,
-    edges: Vec<Edge>,
-    normals: Vec<Point>,
+/// What a box search over pairs of edges needs of the polygon: the edges searched (the
+/// exterior's with a gripper, every ring's for fingers), their normals, the gripper.
+pub(crate) struct Ctx<'a> {
+    pub(crate) poly: &'a Polygon,
+    pub(crate) gripper: Option<ParallelJaw>,
+    pub(crate) edges: Vec<Edge>,
+    pub(crate) normals: Vec<Point>,
     scale: f64,
 }
 
@@ -194,10 +196,72 @@ fn segment_distance(s1: [Point; 2], s2: [Point; 2]) -> f64 {
         .min(point_segment(s2[1], s1[0], s1[1]))
 }
 
-impl Ctx<'_> {
-    fn segment(&self, e: usize, t: [f64; 2]) -> [Point; 2] {
+impl<'a> Ctx<'a> {
+    pub(crate) fn new(poly: &'a Polygon, gripper: Option<ParallelJaw>) -> Self {
+        let range = if gripper.is_some() {
+            poly.ring_edges(0)
+        } else {
+            0..poly.len()
+        };
+        let edges: Vec<Edge> = range.map(|i| poly.edge(i)).collect();
+        let normals = edges.iter().map(inward_normal).collect();
+        Ctx {
+            poly,
+            gripper,
+            edges,
+            normals,
+            scale: poly.extent(),
+        }
+    }
+
+    /// Every pair of distinct searched edges (indices into `edges`).
+    pub(crate) fn pairs(&self) -> Vec<(usize, usize)> {
+        let n = self.edges.len();
+        (0..n)
+            .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+            .collect()
+    }
+
+    /// The two contacts' points at the box centre.
+    pub(crate) fn centre(&self, (i, j): (usize, usize), t: [[f64; 2]; 2]) -> [Point; 2] {
+        [
+            self.edges[i].point_at(0.5 * (t[0][0] + t[0][1])),
+            self.edges[j].point_at(0.5 * (t[1][0] + t[1][1])),
+        ]
+    }
+
+    /// The box's interval lengths, and the one to halve.
+    pub(crate) fn split_axis(&self, (i, j): (usize, usize), t: [[f64; 2]; 2]) -> (usize, f64) {
+        let len = [
+            (t[0][1] - t[0][0]) * self.edges[i].length,
+            (t[1][1] - t[1][0]) * self.edges[j].length,
+        ];
+        if len[0] >= len[1] {
+            (0, len[0])
+        } else {
+            (1, len[1])
+        }
+    }
+
+    /// 10⁻⁹ of the polygon's extent: boxes narrower than this are not split.
+    pub(crate) fn min_width(&self) -> f64 {
+        1e-9 * self.scale
+    }
+
+    /// The contacts' segment of a box on edge `e`; its ends at t = 0 and 1 exactly the
+    /// edge's vertices (so two edges' segments meet exactly at their shared vertex).
+    pub(crate) fn segment(&self, e: usize, t: [f64; 2]) -> [Point; 2] {
         let edge = &self.edges[e];
-        [edge.point_at(t[0]), edge.point_at(t[1])]
+        let at = |x: f64| {
+            if x == 0.0 {
+                edge.start
+            } else if x == 1.0 {
+                edge.end
+            } else {
+                edge.point_at(x)
+            }
+        };
+        [at(t[0]), at(t[1])]
     }
 
     /// Strictly (by a margin) on the side of line a→b where `sign` points, both points.
@@ -239,10 +303,14 @@ impl Ctx<'_> {
         false
     }
 
-    /// The box's upper bound, or `None` when it provably holds no jaw grasp.
-    fn bound(&self, (i, j): (usize, usize), t: [[f64; 2]; 2]) -> Result<Option<f64>> {
+    /// The box provably holds no jaw grasp of the gripper: its contacts are too far apart or
+    /// too close, or every closing line through them is blocked (module docs). Never with
+    /// fingers.
+    pub(crate) fn holds_no_jaw_grasp(&self, (i, j): (usize, usize), t: [[f64; 2]; 2]) -> bool {
+        let Some(g) = &self.gripper else {
+            return false;
+        };
         let (s1, s2) = (self.segment(i, t[0]), self.segment(j, t[1]));
-        let g = &self.rules.gripper;
         let far = [
             dist(s1[0], s2[0]),
             dist(s1[0], s2[1]),
@@ -254,12 +322,7 @@ impl Ctx<'_> {
         if segment_distance(s1, s2) > g.max_opening * (1.0 + 1e-12)
             || far < g.min_opening * (1.0 - 1e-12)
         {
-            return Ok(None);
-        }
-        if let Some(lb) = min_mu_lower_bound(s1, self.normals[i], s2, self.normals[j]) {
-            if lb > self.rules.mu * (1.0 + 1e-9) {
-                return Ok(None);
-            }
+            return true;
         }
         let corners = [
             sub(s1[0], s2[0]),
@@ -269,16 +332,37 @@ impl Ctx<'_> {
         ];
         if let Some([lo, hi]) = angular_extremes(&corners) {
             if self.blocked(&s1, lo, hi) || self.blocked(&s2, [-lo[0], -lo[1]], [-hi[0], -hi[1]]) {
-                return Ok(None);
+                return true;
             }
+        }
+        false
+    }
+
+    /// A lower bound on μ* over the box (0 when none can be taken).
+    pub(crate) fn min_mu_bound(&self, (i, j): (usize, usize), t: [[f64; 2]; 2]) -> f64 {
+        let (s1, s2) = (self.segment(i, t[0]), self.segment(j, t[1]));
+        min_mu_lower_bound(s1, self.normals[i], s2, self.normals[j]).unwrap_or(0.0)
+    }
+
+    /// The box's upper bound on Q at friction `mu`, or `None` when it provably holds no jaw
+    /// grasp, or no force-closure one.
+    fn bound(
+        &self,
+        (i, j): (usize, usize),
+        t: [[f64; 2]; 2],
+        mu: f64,
+        lambda: f64,
+    ) -> Result<Option<f64>> {
+        if self.holds_no_jaw_grasp((i, j), t) || self.min_mu_bound((i, j), t) > mu * (1.0 + 1e-9) {
+            return Ok(None);
         }
         let c = self.poly.center_of_mass();
         let mut w: Vec<Wrench> = Vec::with_capacity(8);
         for (e, tt) in [(i, t[0]), (j, t[1])] {
             let edge = &self.edges[e];
-            for p in edge_primitives(0, edge, c, self.rules.mu, Convention::Exact)? {
+            for p in edge_primitives(0, edge, c, mu, Convention::Exact)? {
                 for &x in &tt {
-                    w.push(p.wrench(edge.tau_at(x), self.rules.lambda));
+                    w.push(p.wrench(edge.tau_at(x), lambda));
                 }
             }
         }
@@ -319,15 +403,7 @@ pub fn synthesize_jaw_cancellable(
 ) -> Result<JawSynthesis> {
     rules.validate()?;
     let start = Instant::now();
-    let edges: Vec<Edge> = poly.ring_edges(0).map(|i| poly.edge(i)).collect();
-    let normals = edges.iter().map(inward_normal).collect();
-    let ctx = Ctx {
-        poly,
-        rules,
-        edges,
-        normals,
-        scale: poly.extent(),
-    };
+    let ctx = Ctx::new(poly, Some(rules.gripper));
     let mut answer = JawSynthesis {
         quality: 0.0,
         upper_bound: 0.0,
@@ -346,19 +422,13 @@ pub fn synthesize_jaw_cancellable(
             Some("two frictionless contacts are never force closure: give mu > 0".into());
         return Ok(answer);
     }
-    let n = ctx.edges.len();
-    let mut pairs = Vec::new();
-    for i in 0..n {
-        for j in i + 1..n {
-            pairs.push((i, j));
-        }
-    }
+    let pairs = ctx.pairs();
     answer.edge_pairs = pairs.len();
     let mut heap = BinaryHeap::new();
     for (k, &pair) in pairs.iter().enumerate() {
         let t = [[0.0, 1.0], [0.0, 1.0]];
         answer.boxes += 1;
-        match ctx.bound(pair, t)? {
+        match ctx.bound(pair, t, rules.mu, rules.lambda)? {
             Some(b) if b > 0.0 => heap.push(Item {
                 bound: b,
                 pair: k,
@@ -370,7 +440,7 @@ pub fn synthesize_jaw_cancellable(
     }
     let mut best_q = 0.0;
     let mut kept = 0.0f64; // the largest bound set aside (within tolerance, or too small to split)
-    let min_width = 1e-9 * ctx.scale;
+    let min_width = ctx.min_width();
     let tol = rules.tolerance;
     let try_pose = |ctx: &Ctx,
                     pair: (usize, usize),
@@ -378,9 +448,7 @@ pub fn synthesize_jaw_cancellable(
                     best_q: &mut f64,
                     best: &mut Option<JawGrasp>|
      -> Result<()> {
-        let (i, j) = pair;
-        let p1 = ctx.edges[i].point_at(0.5 * (t[0][0] + t[0][1]));
-        let p2 = ctx.edges[j].point_at(0.5 * (t[1][0] + t[1][1]));
+        let [p1, p2] = ctx.centre(pair, t);
         if let Some(pose) = JawPose::through(p1, p2) {
             let g = jaw_grasp(poly, &rules.gripper, &pose, rules.mu, rules.lambda)?;
             if g.quality > *best_q {
@@ -411,12 +479,8 @@ pub fn synthesize_jaw_cancellable(
         }
         let pair = pairs[item.pair];
         try_pose(&ctx, pair, item.t, &mut best_q, &mut best)?;
-        let len = [
-            (item.t[0][1] - item.t[0][0]) * ctx.edges[pair.0].length,
-            (item.t[1][1] - item.t[1][0]) * ctx.edges[pair.1].length,
-        ];
-        let k = if len[0] >= len[1] { 0 } else { 1 };
-        if len[k] < min_width {
+        let (k, len) = ctx.split_axis(pair, item.t);
+        if len < min_width {
             kept = kept.max(item.bound);
             continue;
         }
@@ -425,7 +489,7 @@ pub fn synthesize_jaw_cancellable(
             let mut t = item.t;
             t[k] = half;
             answer.boxes += 1;
-            match ctx.bound(pair, t)? {
+            match ctx.bound(pair, t, rules.mu, rules.lambda)? {
                 Some(b) => {
                     let b = b.min(item.bound);
                     if b <= best_q {

@@ -106,13 +106,14 @@ pub fn min_mu_on_edges(e1: &Edge, t1: f64, e2: &Edge, t2: f64) -> Result<Option<
 }
 
 /// A lower bound on μ* over every pair p₁ ∈ [a₁, b₁], p₂ ∈ [a₂, b₂] (normals fixed), or
-/// `None` when the bound cannot be taken (the segments meet, so p₂ − p₁ may be 0 or point
-/// anywhere). The directions d = p₂ − p₁ fill the parallelogram {a₂, b₂} − {a₁, b₁}; when it
-/// excludes the origin they lie in the cone spanned by its two angularly extreme corners, and
-/// over that cone the angle to n₁ is least at n₁ itself (0) if the cone contains it, else at
-/// the nearer extreme ray. The same for n₂ and −d, and for the expanding sense (−d at p₁, d
-/// at p₂). The bound is tan of the smaller over the two senses of the larger least angle, ∞
-/// when both are ≥ π/2; it is exact when both segments are points.
+/// `None` when the bound cannot be taken (the segments cross, so p₂ − p₁ may point anywhere;
+/// segments sharing an end point are bounded over their other pairs, the shared point itself
+/// needing infinite friction). The directions d = p₂ − p₁ fill the parallelogram
+/// {a₂, b₂} − {a₁, b₁}; when it excludes the origin they lie in the cone spanned by its two
+/// angularly extreme corners, and μ* depends on d's direction only, so the bound is the least
+/// μ* over the directions of that cone, taken exactly ([`least_over_cone`]). It is exact when
+/// both segments are points, and for two segments meeting at a vertex (the directions of
+/// their pairs near the vertex fill the cone).
 pub fn min_mu_lower_bound(s1: [Point; 2], n1: Point, s2: [Point; 2], n2: Point) -> Option<f64> {
     let corners = [
         sub(s2[0], s1[0]),
@@ -121,20 +122,54 @@ pub fn min_mu_lower_bound(s1: [Point; 2], n1: Point, s2: [Point; 2], n2: Point) 
         sub(s2[1], s1[1]),
     ];
     let [lo, hi] = angular_extremes(&corners)?;
-    let (mlo, mhi) = ([-lo[0], -lo[1]], [-hi[0], -hi[1]]);
-    let squeeze = least_tan(n1, lo, hi).max(least_tan(n2, mlo, mhi));
-    let expand = least_tan(n1, mlo, mhi).max(least_tan(n2, lo, hi));
-    Some(squeeze.min(expand))
+    let (m1, m2) = ([-n1[0], -n1[1]], [-n2[0], -n2[1]]);
+    // Squeezing: d within the cone about n₁ and −d about n₂; expanding: the reverse.
+    Some(least_over_cone(n1, m2, lo, hi).min(least_over_cone(m1, n2, lo, hi)))
+}
+
+/// The least over the directions d of the cone from `lo` counter-clockwise to `hi` (angle
+/// < π) of max(tan ∠(d, g₁), tan ∠(d, g₂)), ∞ where an angle is π/2 or more. Each angle is
+/// piecewise linear in d's direction, least at its g, so the maximum of the two is least at
+/// an end of the cone, at g₁ or g₂, or where the angles are equal (the bisectors ±(ĝ₁ + ĝ₂)):
+/// those candidates inside the cone are evaluated.
+pub fn least_over_cone(g1: Point, g2: Point, lo: Point, hi: Point) -> f64 {
+    let unit = |v: Point| {
+        let n = v[0].hypot(v[1]);
+        [v[0] / n, v[1] / n]
+    };
+    let (u1, u2) = (unit(g1), unit(g2));
+    let bis = [u1[0] + u2[0], u1[1] + u2[1]];
+    let inside = |c: Point| {
+        if c == [0.0, 0.0] {
+            return false;
+        }
+        if cross(lo, hi) == 0.0 {
+            return cross(lo, c) == 0.0 && dot(lo, c) > 0.0;
+        }
+        cross(lo, c) >= 0.0 && cross(c, hi) >= 0.0
+    };
+    let f = |d: Point| {
+        let a = tan_angle(d, g1).unwrap_or(f64::INFINITY);
+        let b = tan_angle(d, g2).unwrap_or(f64::INFINITY);
+        a.max(b)
+    };
+    let mut best = f(lo).min(f(hi));
+    for c in [g1, g2, bis, [-bis[0], -bis[1]]] {
+        if inside(c) {
+            best = best.min(f(c));
+        }
+    }
+    best
 }
 
 /// The two vectors of `v` spanning a cone (angle < π, counter-clockwise from the first) that
-/// holds all of them, or `None` when none does (the origin among or between them).
+/// holds all of them, or `None` when none does (the origin between them, or all zero). Zero
+/// vectors are left out: for the corners of a parallelogram, a zero corner is a vertex and
+/// every other point of the parallelogram lies in the cone of the other corners (two
+/// segments sharing an end point).
 pub fn angular_extremes(v: &[Point]) -> Option<[Point; 2]> {
-    for &lo in v {
-        if lo == [0.0, 0.0] {
-            return None;
-        }
-    }
+    let v: Vec<Point> = v.iter().copied().filter(|&w| w != [0.0, 0.0]).collect();
+    let v = v.as_slice();
     for &lo in v {
         'hi: for &hi in v {
             if dot(lo, hi) <= 0.0 && cross(lo, hi) <= 0.0 {
@@ -155,16 +190,6 @@ pub fn angular_extremes(v: &[Point]) -> Option<[Point; 2]> {
         }
     }
     None
-}
-
-/// tan of the least angle between `n` and the cone from `lo` counter-clockwise to `hi`
-/// (angle < π), ∞ when it is π/2 or more.
-fn least_tan(n: Point, lo: Point, hi: Point) -> f64 {
-    if cross(lo, n) >= 0.0 && cross(n, hi) >= 0.0 {
-        return 0.0;
-    }
-    let t = |d: Point| tan_angle(n, d).unwrap_or(f64::INFINITY);
-    t(lo).min(t(hi))
 }
 
 #[cfg(test)]

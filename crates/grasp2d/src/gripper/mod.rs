@@ -10,6 +10,7 @@
 
 pub mod jaw;
 pub mod jaw_search;
+pub mod least_friction;
 pub mod min_mu;
 
 pub use jaw::{jaw_grasp, JawGrasp, JawPose, ParallelJaw};
