@@ -103,7 +103,11 @@ pub fn solve_document_observed(
     let map = crate::fields::object(doc, "")?;
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
-    if let Some(gripper) = crate::gripper::read_gripper(map)? {
+    let gripper = crate::gripper::read_gripper(map)?;
+    if map.get("objective").and_then(Value::as_str) == Some("min_mu") {
+        return least_friction(map, &poly, gripper, cancel);
+    }
+    if let Some(gripper) = gripper {
         return jaw_synthesis(map, &poly, gripper, cancel);
     }
     match map.get("objective") {
@@ -115,7 +119,10 @@ pub fn solve_document_observed(
         Some(v) => {
             return Err(Error::invalid(
                 "objective",
-                format!("must be \"quality\" or \"regions\", got {}", shown(v)),
+                format!(
+                    "must be \"quality\", \"regions\" or \"min_mu\", got {}",
+                    shown(v)
+                ),
             ))
         }
     }
@@ -241,6 +248,69 @@ fn jaw_synthesis(
             "infeasible": a.infeasible,
             "seconds": out(a.seconds),
         },
+        "timed_out": a.stopped,
+        "reason": a.reason,
+        "lambda": rules.lambda,
+    }))
+}
+
+/// `"objective": "min_mu"`: the two-finger (or, with a `gripper`, jaw) grasp needing the least
+/// friction ([`grasp2d::gripper::least_friction`]): `objective`, `min_mu` (`null` when no grasp
+/// is force closure for any friction), `lower_bound` (no grasp needs less), `gap`,
+/// `certified`, `contacts`, `jaw` (with a gripper), `quality` (Q of the contacts at `mu`, 0
+/// when `mu` ≤ μ*), `stats` (`boxes`, `seconds`), `timed_out`, `reason`, `lambda`.
+fn least_friction(
+    map: &Map<String, Value>,
+    poly: &Polygon,
+    gripper: Option<grasp2d::gripper::ParallelJaw>,
+    cancel: &AtomicBool,
+) -> Result<Value> {
+    for key in ["margin", "top", "certify_top", "reachable_only"] {
+        if map.get(key).is_some_and(|v| !v.is_null()) {
+            return Err(Error::invalid(
+                key,
+                "is not used with \"objective\": \"min_mu\"",
+            ));
+        }
+    }
+    if integer(map, "fingers", 2, 4)?.is_some_and(|k| k != 2)
+        || (gripper.is_some() && map.get("fingers").is_some_and(|v| !v.is_null()))
+    {
+        return Err(Error::invalid(
+            "fingers",
+            "\"objective\": \"min_mu\" is for two contacts: fingers 2, or a gripper without fingers",
+        ));
+    }
+    let mut rules = grasp2d::gripper::least_friction::LeastFrictionRules {
+        gripper,
+        mu: read_mu(map)?,
+        lambda: read_lambda(map, Some(poly))?,
+        tolerance: 1e-3,
+        time_limit: optional_number(map, "time_limit", "")?,
+    };
+    if let Some(t) = optional_number(map, "tolerance", "")? {
+        rules.tolerance = t;
+    }
+    let a = grasp2d::gripper::least_friction::least_friction(poly, &rules, cancel)?;
+    let wrenches: Vec<Value> = match &a.jaw {
+        Some(g) => g
+            .wrenches
+            .iter()
+            .map(|w| Value::from(w.map(out).to_vec()))
+            .collect(),
+        None => Vec::new(),
+    };
+    Ok(json!({
+        "objective": "min_mu",
+        "min_mu": crate::gripper::min_mu_value(a.min_mu),
+        "lower_bound": out(a.lower_bound),
+        "gap": out(a.gap),
+        "certified": a.certified,
+        "contacts": a.contacts.iter().map(contact).collect::<Vec<_>>(),
+        "jaw": a.jaw.as_ref().map_or(Value::Null, crate::gripper::jaw_value),
+        "wrenches": wrenches,
+        "quality": out(a.quality),
+        "stats": {"boxes": a.boxes, "seconds": out(a.seconds)},
         "timed_out": a.stopped,
         "reason": a.reason,
         "lambda": rules.lambda,

@@ -210,3 +210,67 @@ fn gripper_errors_name_the_field() {
                    "gripper": {"type": "parallel-jaw", "max_opening": 2}});
     starts(error("synthesize", &s), "objective");
 }
+
+#[test]
+fn synthesize_the_least_friction() {
+    // An equilateral triangle: any two sides' normals are 120° apart, so the best line makes
+    // 30° with both: μ* = tan 30°, fingers or jaws alike.
+    let h = 3f64.sqrt() / 2.0;
+    let tri = json!([[0, 0], [1, 0], [0.5, h]]);
+    let want = (std::f64::consts::PI / 6.0).tan();
+    for extra in [
+        json!({}),
+        json!({"gripper": {"type": "parallel-jaw", "max_opening": 2}}),
+    ] {
+        let mut doc = json!({"polygon": tri, "objective": "min_mu", "mu": 0.7});
+        for (k, v) in extra.as_object().unwrap() {
+            doc[k] = v.clone();
+        }
+        let a = answer("synthesize", &doc);
+        assert_eq!(a["certified"], true, "{a}");
+        let m = a["min_mu"].as_f64().unwrap();
+        assert!(m >= want * (1.0 - 1e-9) && m <= want * (1.0 + 2e-3), "{a}");
+        assert!(a["lower_bound"].as_f64().unwrap() <= want * (1.0 + 1e-9));
+        assert!(a["quality"].as_f64().unwrap() > 0.0, "{a}");
+        assert_eq!(a["contacts"].as_array().unwrap().len(), 2);
+        // check agrees on the contacts' μ*.
+        let c = answer(
+            "check",
+            &json!({"polygon": tri, "mu": 0.7, "contacts": [
+                {"edge": a["contacts"][0]["edge"], "t": a["contacts"][0]["t"]},
+                {"edge": a["contacts"][1]["edge"], "t": a["contacts"][1]["t"]}]}),
+        );
+        assert!(close(&c["min_mu"], m, 1e-12), "{c}");
+        if extra.get("gripper").is_some() {
+            assert!(close(&a["jaw"]["min_mu"], m, 0.0));
+        }
+    }
+    // A rectangle's opposite sides: no friction needed.
+    let a = answer(
+        "synthesize",
+        &json!({"polygon": [[0, 0], [2, 0], [2, 1], [0, 1]], "objective": "min_mu"}),
+    );
+    assert!(a["min_mu"].as_f64().unwrap() < 1e-12, "{a}");
+    assert_eq!(a["quality"], 0.0); // mu 0: no quality
+                                   // A jaw 0.001 wide still pinches a corner (point pads), within its opening.
+    let a = answer(
+        "synthesize",
+        &json!({"polygon": tri, "objective": "min_mu",
+                "gripper": {"type": "parallel-jaw", "max_opening": 0.001}}),
+    );
+    assert_eq!(a["certified"], true);
+    assert!(a["jaw"]["opening"].as_f64().unwrap() <= 0.001, "{a}");
+    // A minimum opening above the triangle's size: no jaw grasp at all.
+    let a = answer(
+        "synthesize",
+        &json!({"polygon": tri, "objective": "min_mu",
+                "gripper": {"type": "parallel-jaw", "max_opening": 5, "min_opening": 2}}),
+    );
+    assert!(a["min_mu"].is_null() && a["certified"] == true, "{a}");
+    assert!(a["reason"].is_string());
+    let e = error(
+        "synthesize",
+        &json!({"polygon": tri, "objective": "min_mu", "fingers": 3}),
+    );
+    assert!(e.starts_with("fingers"), "{e}");
+}
