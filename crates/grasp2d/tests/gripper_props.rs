@@ -542,3 +542,97 @@ fn least_friction_at_or_below_a_dense_search() {
         }
     }
 }
+
+#[test]
+fn jaw_synthesis_on_cavities_is_certified_and_above_the_dense_search() {
+    // A "C" (the cavity's floor and ceiling face each other: expanding pairs, no jaw grasp),
+    // an "L", a "U" with a hole in its base, and a comb.
+    let shapes: Vec<Polygon> = vec![
+        Polygon::new(
+            vec![
+                [0., 0.],
+                [4., 0.],
+                [4., 1.],
+                [1., 1.],
+                [1., 3.],
+                [4., 3.],
+                [4., 4.],
+                [0., 4.],
+            ],
+            None,
+        )
+        .unwrap(),
+        Polygon::new(
+            vec![[0., 0.], [3., 0.], [3., 1.], [1., 1.], [1., 2.5], [0., 2.5]],
+            None,
+        )
+        .unwrap(),
+        Polygon::with_holes(
+            vec![
+                [0., 0.],
+                [3., 0.],
+                [3., 3.],
+                [2., 3.],
+                [2., 1.2],
+                [1., 1.2],
+                [1., 3.],
+                [0., 3.],
+            ],
+            vec![vec![[1.2, 0.3], [1.8, 0.3], [1.8, 0.7], [1.2, 0.7]]],
+            None,
+        )
+        .unwrap(),
+        Polygon::new(
+            vec![
+                [0., 0.],
+                [5., 0.],
+                [5., 2.],
+                [4., 2.],
+                [4., 1.],
+                [3., 1.],
+                [3., 2.],
+                [2., 2.],
+                [2., 1.],
+                [1., 1.],
+                [1., 2.],
+                [0., 2.],
+            ],
+            None,
+        )
+        .unwrap(),
+        // A hook: a bar inside the outer arm. Squeezing the bar across is the relaxation's
+        // best, but every such line crosses the outer wall too (blocked): without the
+        // blocked test the search does not certify (534 493 boxes in 5 s, gap 0.31).
+        Polygon::new(
+            vec![
+                [0., 0.],
+                [4., 0.],
+                [4., 2.],
+                [3., 2.],
+                [3., 0.5],
+                [1., 0.5],
+                [1., 1.5],
+                [2.5, 1.5],
+                [2.5, 2.],
+                [0., 2.],
+            ],
+            None,
+        )
+        .unwrap(),
+    ];
+    for (k, poly) in shapes.iter().enumerate() {
+        for (mu, max_open) in [(0.4, 3.5), (0.8, 2.2), (0.8, 1.2)] {
+            let rules = JawRules::new(ParallelJaw::new(max_open), mu);
+            let a = synthesize_jaw(poly, &rules).unwrap();
+            let brute = dense_jaw_optimum(poly, mu, max_open);
+            assert!(a.certified, "shape {k}: {a:?}");
+            assert!(
+                a.upper_bound >= brute * (1.0 - 1e-9),
+                "shape {k}: {} < {brute}",
+                a.upper_bound
+            );
+            assert!(a.quality >= brute * (1.0 - 1e-3) - 1e-12, "shape {k}");
+            assert!(a.infeasible > 0, "shape {k}: the jaw tests dropped nothing");
+        }
+    }
+}

@@ -24,7 +24,7 @@ use crate::error::{finite, Error, Result};
 use crate::geometry::point::{cross, sub};
 use crate::geometry::polygon::{Edge, Point, Polygon};
 use crate::geometry::wrench::{check_lambda, Wrench};
-use crate::gripper::min_mu::min_mu_on_edges;
+use crate::gripper::min_mu::{inward_normal, min_mu_on_edges};
 use crate::metrics::quality::quality;
 use crate::regions::friction::{edge_primitives, half_angle, Convention};
 use crate::synthesis::Contact;
@@ -270,12 +270,30 @@ pub fn jaw_grasp(
         });
     };
     let opening = t2.s - t1.s;
+    // Jaws squeeze: a contact's normal must face its jaw (⟨n₁, u⟩ > 0, ⟨n₂, u⟩ < 0). Inside an
+    // edge that holds at an extreme crossing; at a reflex vertex one adjacent edge may not.
+    let (u, _) = pose.axes();
+    let facing = |edges: &[(usize, f64)], sign: f64| {
+        let ok: Vec<(usize, f64)> = edges
+            .iter()
+            .copied()
+            .filter(|&(e, _)| sign * dot(inward_normal(&poly.edge(e)), u) > 0.0)
+            .collect();
+        if ok.is_empty() {
+            (edges.to_vec(), false)
+        } else {
+            (ok, true)
+        }
+    };
+    let (e1s, f1) = facing(&t1.edges, 1.0);
+    let (e2s, f2) = facing(&t2.edges, -1.0);
     // The best pair of normals at vertices: larger Q, then smaller μ*.
     let mut best: Option<(f64, f64, usize, f64, usize, f64, Vec<Wrench>, Option<f64>)> = None;
-    for &(i, ti) in &t1.edges {
-        for &(j, tj) in &t2.edges {
+    for &(i, ti) in &e1s {
+        for &(j, tj) in &e2s {
             let (ei, ej) = (poly.edge(i), poly.edge(j));
             let (q, w) = pair_quality(poly, (&ei, ti), (&ej, tj), mu, lambda)?;
+            let q = if f1 && f2 { q } else { 0.0 };
             let m = if opening > 0.0 {
                 min_mu_on_edges(&ei, ti, &ej, tj)?
             } else {
@@ -305,6 +323,9 @@ pub fn jaw_grasp(
         }
     };
     let mut reason = gripper.refuses(opening);
+    if reason.is_none() && !(f1 && f2) {
+        reason = Some("a contact normal does not face its jaw (the line grazes the object)".into());
+    }
     if reason.is_none() && q == 0.0 {
         reason = Some(match m {
             _ if mu == 0.0 => "two frictionless contacts are never force closure".to_string(),

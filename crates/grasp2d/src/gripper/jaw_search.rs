@@ -15,6 +15,10 @@
 //!
 //! **The jaw constraints only drop boxes that provably hold no jaw grasp** — the bound stays a
 //! bound on every jaw grasp left:
+//! * jaws squeeze: a jaw grasp has ⟨n₁, p₂ − p₁⟩ > 0 and ⟨n₂, p₁ − p₂⟩ > 0
+//!   ([`crate::gripper::jaw`]); both are linear in p₂ − p₁, so a box whose four corner
+//!   differences all fail one of them holds none (this drops the expanding grasps of two
+//!   faces across a cavity);
 //! * the least distance between the two segments exceeds `max_opening`, or the largest is
 //!   below `min_opening` (the opening of a jaw grasp is |p₂ − p₁|);
 //! * the least friction over the box ([`crate::gripper::min_mu::min_mu_lower_bound`]) is at
@@ -330,6 +334,17 @@ impl<'a> Ctx<'a> {
             sub(s1[1], s2[0]),
             sub(s1[1], s2[1]),
         ];
+        // Jaws squeeze: ⟨n₁, p₂ − p₁⟩ > 0 and ⟨n₂, p₁ − p₂⟩ > 0 at a jaw grasp; each is
+        // linear in p₂ − p₁, so its largest value over the box is at a corner.
+        let most = |n: Point, sign: f64| {
+            corners
+                .iter()
+                .map(|c| sign * (n[0] * c[0] + n[1] * c[1]))
+                .fold(f64::NEG_INFINITY, f64::max)
+        };
+        if most(self.normals[i], -1.0) <= 0.0 || most(self.normals[j], 1.0) <= 0.0 {
+            return true;
+        }
         if let Some([lo, hi]) = angular_extremes(&corners) {
             if self.blocked(&s1, lo, hi) || self.blocked(&s2, [-lo[0], -lo[1]], [-hi[0], -hi[1]]) {
                 return true;
@@ -533,4 +548,90 @@ pub fn synthesize_jaw_cancellable(
     answer.best = best;
     answer.seconds = start.elapsed().as_secs_f64();
     Ok(answer)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gripper::jaw::{touches, TOUCH_TOLERANCE};
+    use crate::test_rng::Rng;
+
+    /// Is (p1 on e1, p2 on e2) a jaw grasp: both extreme crossings of their line, normals
+    /// facing the jaws? (The opening is checked apart.)
+    fn is_jaw_grasp(poly: &Polygon, p1: Point, p2: Point, n1: Point, n2: Point) -> bool {
+        let Some(pose) = JawPose::through(p1, p2) else {
+            return false;
+        };
+        let (u, _) = pose.axes();
+        let Some([a, b]) = touches(poly, &pose).unwrap() else {
+            return false;
+        };
+        let s = |p: Point| p[0] * u[0] + p[1] * u[1];
+        let tol = 1e3 * TOUCH_TOLERANCE * poly.extent();
+        (s(p1) - a.s).abs() <= tol
+            && (s(p2) - b.s).abs() <= tol
+            && n1[0] * u[0] + n1[1] * u[1] > 0.0
+            && n2[0] * u[0] + n2[1] * u[1] < 0.0
+    }
+
+    #[test]
+    fn dropped_boxes_hold_no_jaw_grasp() {
+        // Random outlines with notches, random boxes: wherever the box is dropped (squeeze
+        // sense, blocked lines, opening), no sampled pair of it is a jaw grasp in range.
+        let mut rng = Rng::new(2207);
+        let (mut dropped, mut blocked_only) = (0, 0);
+        for case in 0..200 {
+            let n = 5 + case % 8;
+            let v: Vec<Point> = (0..n)
+                .map(|k| {
+                    let a = (k as f64 + rng.range(0.2, 0.8)) * std::f64::consts::TAU / n as f64;
+                    let r = rng.range(0.3, 1.0);
+                    [r * a.cos(), r * a.sin()]
+                })
+                .collect();
+            let poly = Polygon::new(v, None).unwrap();
+            let gripper = ParallelJaw::new(rng.range(0.5, 2.5));
+            let ctx = Ctx::new(&poly, Some(gripper));
+            let pairs = ctx.pairs();
+            for _ in 0..40 {
+                let (i, j) = pairs[rng.below(pairs.len())];
+                let mut t = [[0.0; 2]; 2];
+                for side in &mut t {
+                    let (a, b) = (rng.next(), rng.next());
+                    let w = rng.log_range(1e-3, 1.0);
+                    *side = [a.min(b) * (1.0 - w), a.min(b) * (1.0 - w) + w];
+                }
+                if !ctx.holds_no_jaw_grasp((i, j), t) {
+                    continue;
+                }
+                dropped += 1;
+                let mut squeeze_or_range = false;
+                for a in 0..=6 {
+                    for b in 0..=6 {
+                        let ta = t[0][0] + (t[0][1] - t[0][0]) * a as f64 / 6.0;
+                        let tb = t[1][0] + (t[1][1] - t[1][0]) * b as f64 / 6.0;
+                        let (p1, p2) = (ctx.edges[i].point_at(ta), ctx.edges[j].point_at(tb));
+                        let (n1, n2) = (ctx.normals[i], ctx.normals[j]);
+                        let d = ((p1[0] - p2[0]).powi(2) + (p1[1] - p2[1]).powi(2)).sqrt();
+                        let facing = (n1[0] * (p2[0] - p1[0]) + n1[1] * (p2[1] - p1[1])) > 0.0
+                            && (n2[0] * (p1[0] - p2[0]) + n2[1] * (p1[1] - p2[1])) > 0.0;
+                        if !facing || d > gripper.max_opening {
+                            squeeze_or_range = true;
+                        }
+                        let ok = is_jaw_grasp(&poly, p1, p2, n1, n2) && d <= gripper.max_opening;
+                        assert!(
+                            !ok,
+                            "case {case}: a jaw grasp in a dropped box {t:?} of {:?}",
+                            (i, j)
+                        );
+                    }
+                }
+                blocked_only += !squeeze_or_range as usize;
+            }
+        }
+        assert!(
+            dropped > 500 && blocked_only > 50,
+            "{dropped} {blocked_only}"
+        );
+    }
 }
