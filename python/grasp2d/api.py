@@ -235,6 +235,8 @@ def check(
     convention: str | None = None,
     metrics: Sequence[str] | None = None,
     task_wrench: Sequence[float] | None = None,
+    gripper: Mapping[str, Any] | None = None,
+    jaw: Mapping[str, float] | Sequence[float] | None = None,
 ) -> Answer:
     """Force-closure test and Ferrari-Canny quality of a grasp, as ``grasp2d check``.
 
@@ -263,7 +265,32 @@ def check(
     >>> cube = [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
     >>> check(wrenches=cube, metrics=["l1", "volume"]).metrics.to_dict()
     {'l1': 1.0, 'volume': 8.0}
+
+    With a polygon and two contacts the answer adds ``min_mu``, the exact least friction that
+    holds them (an infimum; None when none does). Instead of contacts, a parallel-jaw
+    ``gripper`` (``{"type": "parallel-jaw", "max_opening": w, "min_opening": 0}``) and a
+    ``jaw`` pose ``{"angle": a, "offset": o}`` (or ``(a, o)``: closing along (cos a, sin a) on
+    the line ⟨p, (−sin a, cos a)⟩ = o) put the contacts where the jaws touch; the answer adds
+    ``jaw``, ``opening``, ``min_mu``, ``contact_quality`` and ``reason`` (docs/gripper.md).
+
+    >>> j = check(polygon=[[0, 0], [1, 0], [1, 1], [0, 1]], mu=0.5, jaw=(0.0, 0.3),
+    ...           gripper={"type": "parallel-jaw", "max_opening": 2})
+    >>> j.force_closure, j.opening, [c.edge for c in j.contacts]
+    (True, 1.0, [3, 1])
     """
+    if jaw is not None:
+        if contacts is not None or wrenches is not None:
+            raise invalid("jaw", "give either contacts or a jaw pose")
+        if polygon is None:
+            raise invalid("polygon", "is required with a jaw pose")
+        pose = dict(jaw) if isinstance(jaw, Mapping) else dict(zip(("angle", "offset"), jaw))
+        document = {"polygon": polygon, "jaw": pose}
+        if gripper is not None:
+            document["gripper"] = dict(gripper)
+        return cast(
+            Answer,
+            run("check", _friction_options(document, mu, lambda_, convention, center_of_mass)),
+        )
     document: dict[str, Any]
     if wrenches is not None:
         if contacts is not None:
@@ -283,6 +310,8 @@ def check(
         document = {"contacts": records(contacts, "contacts", ("theta", "tau", "tau_t"), 2)}
     else:
         document = {"polygon": polygon, "contacts": records(contacts, "contacts", ("edge", "t"))}
+        if gripper is not None:
+            document["gripper"] = dict(gripper)
     if metrics is not None:
         document["metrics"] = list(metrics) if not isinstance(metrics, str) else metrics
     if task_wrench is not None:
@@ -392,6 +421,7 @@ def synthesize(
     reachable_only: bool = False,
     progress: Callable[[SearchProgress], Any] | bool | None = None,
     objective: str = "quality",
+    gripper: Mapping[str, Any] | None = None,
 ) -> Answer:
     """The certified best grasp of a polygon, as ``grasp2d synthesize`` (docs/synthesis.md).
 
@@ -430,10 +460,35 @@ def synthesize(
     ``upper_bound`` (no edge set has a longer L), ``gap``, ``certified`` (false only when
     ``time_limit`` stopped the search), ``timed_out``, ``top`` and ``stats``; ``progress``
     reads edge sets solved as ``boxes`` and L as the bounds (``tolerance`` does not apply).
+
+    ``gripper={"type": "parallel-jaw", "max_opening": w, "min_opening": 0}``: the certified
+    best parallel-jaw grasp instead (point pads, friction ``mu``; docs/gripper.md), with
+    ``jaw`` (``angle``, ``offset``, ``opening``, ``min_mu``); ``fingers``, ``margin``, ``top``
+    do not apply. ``objective="min_mu"``: the two-finger (or jaw) grasp needing the least
+    friction, certified: ``min_mu``, ``lower_bound``, ``contacts``, ``quality`` at ``mu``.
+
+    >>> j = synthesize([[0, 0], [2, 0], [2, 1], [0, 1]], mu=0.4,
+    ...                gripper={"type": "parallel-jaw", "max_opening": 1.5})
+    >>> j.certified, j.jaw.opening <= 1.5
+    (True, True)
     """
-    document: dict[str, Any] = {"polygon": polygon, "fingers": fingers, "mu": mu}
-    document |= {"margin": margin, "top": top, "objective": objective}
-    if objective != "regions":
+    document: dict[str, Any]
+    if gripper is not None or objective == "min_mu":
+        # Two contacts: the finger fields are sent only when set, to be refused by name.
+        document = {"polygon": polygon, "mu": mu, "objective": objective}
+        document["tolerance"] = tolerance
+        if gripper is not None:
+            document["gripper"] = dict(gripper)
+        if fingers not in (2, 4) or (gripper is None and fingers == 2):
+            document["fingers"] = fingers
+        if margin != 0.0:
+            document["margin"] = margin
+        if top != 1:
+            document["top"] = top
+    else:
+        document = {"polygon": polygon, "fingers": fingers, "mu": mu}
+        document |= {"margin": margin, "top": top, "objective": objective}
+    if objective not in ("regions", "min_mu") and gripper is None:
         document["tolerance"] = tolerance
     if reachable_only is not False:
         document["reachable_only"] = reachable_only

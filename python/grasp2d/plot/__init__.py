@@ -25,6 +25,9 @@ Paper 001 (independent regions; :mod:`grasp2d.plot.paper001`):
 * :func:`plot_primitive_wrenches` — the primitive forces of the friction contacts, those of
   the best non-redundant grasp highlighted.
 
+:func:`plot_jaw` draws a parallel-jaw grasp (``check`` with ``jaw``, ``synthesize`` with
+``gripper``): the jaws at their pose, the closing line, the opening (docs/gripper.md).
+
 :func:`plot_check` draws the contacts of a polygon ``check`` answer, their forces and
 friction cones (the figure of ``grasp2d check --plot``, :func:`check_figure`).
 
@@ -65,6 +68,7 @@ from grasp2d.plot._object import (
     tau_to_point,
 )
 from grasp2d.plot.check import check_figure, plot_check
+from grasp2d.plot.gripper import plot_jaw
 from grasp2d.plot.paper000 import (
     feasible_range,
     fourth_finger_figure,
@@ -95,6 +99,7 @@ __all__ = [
     "inward_normal",
     "plot_bounds",
     "plot_check",
+    "plot_jaw",
     "plot_face_distances",
     "plot_force_space",
     "plot_fourth_finger_object",

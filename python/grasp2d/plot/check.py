@@ -63,6 +63,22 @@ def check_figure(document: Mapping, answer: Any) -> Figure:
     fig = Figure(figsize=(6.4, 5.6), layout="constrained")
     ax = fig.add_subplot()
     mu = document.get("mu")
+    if "jaw" in document:
+        from grasp2d.plot.gripper import plot_jaw
+
+        plot_jaw(
+            document["polygon"],
+            answer,
+            ax=ax,
+            center_of_mass=document.get("center_of_mass"),
+            mu=float(mu) if mu else None,
+        )
+        fig.suptitle(
+            f"check: parallel jaw, μ {document.get('mu', 0)}, "
+            f"λ {_fmt(_get(answer, 'lambda'), 4)}",
+            fontsize=10,
+        )
+        return fig
     plot_check(
         document["polygon"],
         answer,

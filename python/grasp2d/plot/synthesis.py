@@ -106,6 +106,30 @@ def synthesis_figure(document: Mapping, answer: Any) -> Figure:
             f"{s.get('edge_sets', 0)} edge sets solved ({s.get('pruned_by_bound', 0)} pruned "
             "by the bound on L)",
         )
+    if "gripper" in document or _get(answer, "objective") == "min_mu":
+        from grasp2d.plot.gripper import plot_jaw
+
+        fig = Figure(figsize=(6.8, 5.8), layout="constrained")
+        ax = fig.add_subplot()
+        polygon = _shape(document["polygon"])
+        com = document.get("center_of_mass")
+        if _get(answer, "jaw") is not None or "gripper" in document:
+            plot_jaw(polygon, answer, ax=ax, center_of_mass=com, mu=document.get("mu"))
+        else:
+            plot_synthesis(polygon, answer, ax=ax, center_of_mass=com, mu=document.get("mu"))
+            ax.set_title(
+                f"least friction: μ* {_fmt(_get(answer, 'min_mu'), 4)} ≥ bound "
+                f"{_fmt(_get(answer, 'lower_bound'), 4)}",
+                fontsize=9,
+            )
+        s = _get(answer, "stats") or {}
+        what = "least friction" if _get(answer, "objective") == "min_mu" else "best Q"
+        fig.suptitle(
+            f"synthesize, {what}: μ {document.get('mu', 0)}, {s.get('boxes', 0)} boxes, "
+            f"{_fmt(s.get('seconds'), 3)} s",
+            fontsize=10,
+        )
+        return fig
     fig = Figure(figsize=(12, 5.2), layout="constrained")
     left, right = fig.subplots(1, 2, width_ratios=[1.1, 1])
     polygon = _shape(document["polygon"])
