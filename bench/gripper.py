@@ -40,7 +40,8 @@ FACES = [(1, 2, 3, 0), (0, 2, 3, 1), (0, 1, 3, 2), (0, 1, 2, 3)]
 def glyph(ch: str) -> grasp2d.CleanPolygon:
     """The glyph's outline, its largest ring the exterior and the rings inside it holes."""
     path = TextPath((0, 0), ch, size=1, prop=FontProperties(family="DejaVu Sans"))
-    rings = [np.asarray(r[:-1], dtype=float) for r in path.to_polygons() if len(r) > 3]
+    rings = [np.asarray(r, dtype=float)[:-1] for r in path.to_polygons()]
+    rings = [r for r in rings if len(r) >= 3]
 
     def area(r: np.ndarray) -> float:
         x, y = r[:, 0], r[:, 1]
@@ -151,7 +152,7 @@ def main() -> None:
         p = glyph(ch)
         size = float(np.max(np.ptp(p.vertices, axis=0)))
         gripper = {"type": "parallel-jaw", "max_opening": 0.8 * size}
-        times, a = [], None
+        times = []
         for _ in range(3):
             t0 = time.perf_counter()
             a = grasp2d.synthesize(p, mu=MU, gripper=gripper)

@@ -283,14 +283,17 @@ def check(
             raise invalid("jaw", "give either contacts or a jaw pose")
         if polygon is None:
             raise invalid("polygon", "is required with a jaw pose")
-        pose = dict(jaw) if isinstance(jaw, Mapping) else dict(zip(("angle", "offset"), jaw))
-        document = {"polygon": polygon, "jaw": pose}
+        if isinstance(jaw, Mapping):
+            pose = dict(jaw)
+        else:
+            if len(jaw) != 2:
+                raise invalid("jaw", f"must be (angle, offset) or a mapping, got {jaw!r}")
+            pose = {"angle": jaw[0], "offset": jaw[1]}
+        jaw_document: dict[str, Any] = {"polygon": polygon, "jaw": pose}
         if gripper is not None:
-            document["gripper"] = dict(gripper)
-        return cast(
-            Answer,
-            run("check", _friction_options(document, mu, lambda_, convention, center_of_mass)),
-        )
+            jaw_document["gripper"] = dict(gripper)
+        options = _friction_options(jaw_document, mu, lambda_, convention, center_of_mass)
+        return cast(Answer, run("check", options))
     document: dict[str, Any]
     if wrenches is not None:
         if contacts is not None:

@@ -51,7 +51,7 @@ def plot_jaw(
     ax.plot(*np.transpose(line), "--", color="0.35", lw=1, zorder=2, label="closing line")
     if len(contacts) == 2:
         thick = 0.04 * size
-        for k, (c, sign) in enumerate(zip(contacts, (-1.0, 1.0))):
+        for k, (c, sign) in enumerate(zip(contacts, (-1.0, 1.0), strict=True)):
             p = np.asarray(c["point"], dtype=float)
             # The plate's face through the contact, its body on the outside.
             face = [p - 0.5 * pad * w, p + 0.5 * pad * w]
