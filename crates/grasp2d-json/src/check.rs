@@ -16,7 +16,7 @@
 //! even in the wrenches' affine hull or the LP solver fails — it is informative only).
 //!
 //! A polygon document with two contacts also answers `"min_mu"`: the exact least friction
-//! that holds them (physical convention; `null` when none does; [`grasp2d::gripper::min_mu`]).
+//! that holds them (physical convention; `null` when none does; [`grasp2d::gripper::min_mu()`]).
 //! Instead of contacts, a polygon document may give a parallel-jaw `"gripper"` and a `"jaw"`
 //! pose `{"angle", "offset"}` ([`crate::gripper`]): the contacts are where the jaws touch, and
 //! the answer adds `jaw` (`angle`, `offset`, `opening`, `min_mu`), `opening`, `min_mu`,

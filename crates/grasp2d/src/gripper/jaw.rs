@@ -209,6 +209,10 @@ pub fn pair_quality(
     Ok((q, w))
 }
 
+/// One pair of contacts a jaw pose may make: (Q, μ* or ∞, edge 1, t 1, edge 2, t 2, wrenches,
+/// μ*).
+type Candidate = (f64, f64, usize, f64, usize, f64, Vec<Wrench>, Option<f64>);
+
 /// A jaw grasp: the pose, the two contacts, the opening and the grasp's quality.
 #[derive(Debug, Clone, PartialEq)]
 pub struct JawGrasp {
@@ -224,7 +228,7 @@ pub struct JawGrasp {
     pub quality: f64,
     /// The contacts' own Q, whatever the gripper's range.
     pub contact_quality: f64,
-    /// The exact least friction of the two contacts ([`crate::gripper::min_mu`]): the
+    /// The exact least friction of the two contacts ([`crate::gripper::min_mu()`]): the
     /// grasp is force closure for every μ above it and not at it; `None`: no μ.
     pub min_mu: Option<f64>,
     /// Why `quality` is 0, when it is.
@@ -288,7 +292,7 @@ pub fn jaw_grasp(
     let (e1s, f1) = facing(&t1.edges, 1.0);
     let (e2s, f2) = facing(&t2.edges, -1.0);
     // The best pair of normals at vertices: larger Q, then smaller μ*.
-    let mut best: Option<(f64, f64, usize, f64, usize, f64, Vec<Wrench>, Option<f64>)> = None;
+    let mut best: Option<Candidate> = None;
     for &(i, ti) in &e1s {
         for &(j, tj) in &e2s {
             let (ei, ej) = (poly.edge(i), poly.edge(j));

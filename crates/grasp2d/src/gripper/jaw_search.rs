@@ -489,7 +489,7 @@ pub fn synthesize_jaw_cancellable(
             break;
         }
         popped += 1;
-        if popped % 256 == 0 {
+        if popped.is_multiple_of(256) {
             crate::cancel::check(cancel)?;
         }
         let pair = pairs[item.pair];

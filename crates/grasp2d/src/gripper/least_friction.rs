@@ -2,7 +2,7 @@
 //! least friction, certified (docs/gripper.md, "The grasp needing least friction").
 //!
 //! A branch and bound over pairs of edges × boxes of contact positions that **minimises** μ*
-//! ([`crate::gripper::min_mu`]). A box's lower bound is
+//! ([`crate::gripper::min_mu()`]). A box's lower bound is
 //! [`crate::gripper::min_mu::min_mu_lower_bound`]: the directions p₂ − p₁ of its pairs fill
 //! the parallelogram S₂ − S₁, which lies in the cone of its two angularly extreme corners when
 //! it excludes the origin, and over that cone the least angle to each normal is exact
@@ -188,7 +188,7 @@ pub fn least_friction(
             break;
         }
         popped += 1;
-        if popped % 256 == 0 {
+        if popped.is_multiple_of(256) {
             crate::cancel::check(cancel)?;
         }
         if rules

@@ -1,7 +1,7 @@
 //! Real hands (issue 22): the exact least friction of a two-contact grasp, and parallel-jaw
 //! grippers — the contacts of a closing line, and the certified best jaw grasp of a polygon.
 //!
-//! * [`min_mu`] — μ* of two point contacts, exact (Nguyen's two-finger condition), and its
+//! * [`mod@min_mu`] — μ* of two point contacts, exact (Nguyen's two-finger condition), and its
 //!   lower bound over two segments of contact positions;
 //! * [`jaw`] — the gripper's description, a jaw pose (angle, offset), where its jaws touch
 //!   the object (the extreme crossings of the closing line), and the grasp there;
