@@ -274,3 +274,22 @@ fn synthesize_the_least_friction() {
     );
     assert!(e.starts_with("fingers"), "{e}");
 }
+
+#[test]
+fn too_many_edges_for_a_pair_search_is_refused_by_name() {
+    let n = 2001;
+    let circle: Vec<Value> = (0..n)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / n as f64;
+            json!([a.cos(), a.sin()])
+        })
+        .collect();
+    let doc = json!({"polygon": circle, "mu": 0.5,
+                     "gripper": {"type": "parallel-jaw", "max_opening": 3}});
+    assert!(error("synthesize", &doc).starts_with("polygon: has 2001 edges"));
+    // check at a pose has no such limit (one pass over the edges).
+    let mut c = doc.clone();
+    c["jaw"] = json!({"angle": 0, "offset": 0});
+    let a = answer("check", &c);
+    assert!(close(&a["opening"], 2.0, 1e-5), "{a}");
+}

@@ -60,6 +60,10 @@ use std::time::Instant;
 /// Most boxes one search evaluates.
 pub const MAX_JAW_BOXES: usize = 2_000_000;
 
+/// Most edges a pair search takes (about 2·10⁶ edge pairs, each a box in the queue before
+/// the first split); a larger outline is refused, naming `polygon`: simplify it.
+pub const MAX_PAIR_EDGES: usize = 2000;
+
 /// The rules of a jaw synthesis.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct JawRules {
@@ -201,21 +205,33 @@ fn segment_distance(s1: [Point; 2], s2: [Point; 2]) -> f64 {
 }
 
 impl<'a> Ctx<'a> {
-    pub(crate) fn new(poly: &'a Polygon, gripper: Option<ParallelJaw>) -> Self {
+    /// # Errors
+    /// More than [`MAX_PAIR_EDGES`] edges to search, naming `polygon`.
+    pub(crate) fn new(poly: &'a Polygon, gripper: Option<ParallelJaw>) -> Result<Self> {
         let range = if gripper.is_some() {
             poly.ring_edges(0)
         } else {
             0..poly.len()
         };
+        if range.len() > MAX_PAIR_EDGES {
+            return Err(Error::invalid(
+                "polygon",
+                format!(
+                    "has {} edges to search, above the limit of {MAX_PAIR_EDGES} for two-contact \
+                     searches: simplify it",
+                    range.len()
+                ),
+            ));
+        }
         let edges: Vec<Edge> = range.map(|i| poly.edge(i)).collect();
         let normals = edges.iter().map(inward_normal).collect();
-        Ctx {
+        Ok(Ctx {
             poly,
             gripper,
             edges,
             normals,
             scale: poly.extent(),
-        }
+        })
     }
 
     /// Every pair of distinct searched edges (indices into `edges`).
@@ -418,7 +434,7 @@ pub fn synthesize_jaw_cancellable(
 ) -> Result<JawSynthesis> {
     rules.validate()?;
     let start = Instant::now();
-    let ctx = Ctx::new(poly, Some(rules.gripper));
+    let ctx = Ctx::new(poly, Some(rules.gripper))?;
     let mut answer = JawSynthesis {
         quality: 0.0,
         upper_bound: 0.0,
@@ -441,6 +457,9 @@ pub fn synthesize_jaw_cancellable(
     answer.edge_pairs = pairs.len();
     let mut heap = BinaryHeap::new();
     for (k, &pair) in pairs.iter().enumerate() {
+        if k % 4096 == 4095 {
+            crate::cancel::check(cancel)?;
+        }
         let t = [[0.0, 1.0], [0.0, 1.0]];
         answer.boxes += 1;
         match ctx.bound(pair, t, rules.mu, rules.lambda)? {
@@ -591,7 +610,7 @@ mod tests {
                 .collect();
             let poly = Polygon::new(v, None).unwrap();
             let gripper = ParallelJaw::new(rng.range(0.5, 2.5));
-            let ctx = Ctx::new(&poly, Some(gripper));
+            let ctx = Ctx::new(&poly, Some(gripper)).unwrap();
             let pairs = ctx.pairs();
             for _ in 0..40 {
                 let (i, j) = pairs[rng.below(pairs.len())];

@@ -145,7 +145,7 @@ pub fn least_friction(
         }
     }
     let start = Instant::now();
-    let ctx = Ctx::new(poly, rules.gripper);
+    let ctx = Ctx::new(poly, rules.gripper)?;
     let pairs = ctx.pairs();
     let mut heap = BinaryHeap::new();
     let mut boxes = 0usize;
@@ -166,6 +166,9 @@ pub fn least_friction(
             }
         };
     for k in 0..pairs.len() {
+        if k % 4096 == 4095 {
+            crate::cancel::check(cancel)?;
+        }
         push(
             &mut heap,
             &mut boxes,
