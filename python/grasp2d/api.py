@@ -237,6 +237,7 @@ def check(
     task_wrench: Sequence[float] | None = None,
     gripper: Mapping[str, Any] | None = None,
     jaw: Mapping[str, float] | Sequence[float] | None = None,
+    obstacles: Sequence[Any] | None = None,
 ) -> Answer:
     """Force-closure test and Ferrari-Canny quality of a grasp, as ``grasp2d check``.
 
@@ -272,6 +273,8 @@ def check(
     ``jaw`` pose ``{"angle": a, "offset": o}`` (or ``(a, o)``: closing along (cos a, sin a) on
     the line ⟨p, (−sin a, cos a)⟩ = o) put the contacts where the jaws touch; the answer adds
     ``jaw``, ``opening``, ``min_mu``, ``contact_quality`` and ``reason`` (docs/gripper.md).
+    ``obstacles`` (rings ``[[x, y], …]`` of at least two points: a table line, a wall, the
+    neighbouring parts) must not meet the jaws' approach along the closing line.
 
     >>> j = check(polygon=[[0, 0], [1, 0], [1, 1], [0, 1]], mu=0.5, jaw=(0.0, 0.3),
     ...           gripper={"type": "parallel-jaw", "max_opening": 2})
@@ -292,6 +295,8 @@ def check(
         jaw_document: dict[str, Any] = {"polygon": polygon, "jaw": pose}
         if gripper is not None:
             jaw_document["gripper"] = dict(gripper)
+        if obstacles is not None:
+            jaw_document["obstacles"] = [np.asarray(r, dtype=float).tolist() for r in obstacles]
         options = _friction_options(jaw_document, mu, lambda_, convention, center_of_mass)
         return cast(Answer, run("check", options))
     document: dict[str, Any]
@@ -425,6 +430,7 @@ def synthesize(
     progress: Callable[[SearchProgress], Any] | bool | None = None,
     objective: str = "quality",
     gripper: Mapping[str, Any] | None = None,
+    obstacles: Sequence[Any] | None = None,
 ) -> Answer:
     """The certified best grasp of a polygon, as ``grasp2d synthesize`` (docs/synthesis.md).
 
@@ -467,7 +473,8 @@ def synthesize(
     ``gripper={"type": "parallel-jaw", "max_opening": w, "min_opening": 0}``: the certified
     best parallel-jaw grasp instead (point pads, friction ``mu``; docs/gripper.md), with
     ``jaw`` (``angle``, ``offset``, ``opening``, ``min_mu``); ``fingers``, ``margin``, ``top``
-    do not apply. ``objective="min_mu"``: the two-finger (or jaw) grasp needing the least
+    do not apply; ``obstacles`` (rings of points) must not meet the jaws' approach.
+    ``objective="min_mu"``: the two-finger (or jaw) grasp needing the least
     friction, certified: ``min_mu``, ``lower_bound``, ``contacts``, ``quality`` at ``mu``.
 
     >>> j = synthesize([[0, 0], [2, 0], [2, 1], [0, 1]], mu=0.4,
@@ -482,6 +489,8 @@ def synthesize(
         document["tolerance"] = tolerance
         if gripper is not None:
             document["gripper"] = dict(gripper)
+        if obstacles is not None:
+            document["obstacles"] = [np.asarray(r, dtype=float).tolist() for r in obstacles]
         if fingers not in (2, 4) or (gripper is None and fingers == 2):
             document["fingers"] = fingers
         if margin != 0.0:

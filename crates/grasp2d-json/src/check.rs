@@ -34,7 +34,7 @@ use crate::fields::{array, as_number, number, object, only_keys, out};
 use crate::units::read_lambda;
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::wrench::Wrench;
-use grasp2d::gripper::{jaw_grasp, min_mu_on_edges};
+use grasp2d::gripper::{jaw_grasp_among, min_mu_on_edges};
 use grasp2d::metrics::check::{check, metrics, Metric};
 use grasp2d::regions::friction::Convention;
 use serde_json::{json, Map, Value};
@@ -60,6 +60,7 @@ const POLYGON_KEYS: &[&str] = &[
     "task_wrench",
     "gripper",
     "jaw",
+    "obstacles",
 ];
 const RAW_KEYS: &[&str] = &["wrenches", "metrics", "task_wrench"];
 
@@ -209,6 +210,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     if map.contains_key("jaw") {
         return solve_jaw(map, poly, gripper, mu, lambda, convention);
     }
+    crate::gripper::read_obstacles(map, gripper.is_some())?;
     if gripper.is_some() {
         return Err(Error::invalid(
             "gripper",
@@ -242,7 +244,8 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     Ok(v)
 }
 
-/// A jaw pose on a polygon: where the jaws touch, and that grasp's verdict.
+/// A jaw pose on a polygon: where the jaws touch, and that grasp's verdict (quality 0 with the
+/// reason when a jaw's approach meets one of the `obstacles`).
 fn solve_jaw(
     map: &Map<String, Value>,
     poly: &grasp2d::Polygon,
@@ -270,7 +273,8 @@ fn solve_jaw(
         ));
     }
     let pose = crate::gripper::read_jaw(map)?;
-    let g = jaw_grasp(poly, &gripper, &pose, mu, lambda)?;
+    let obstacles = crate::gripper::read_obstacles(map, true)?;
+    let g = jaw_grasp_among(poly, &gripper, &pose, mu, lambda, &obstacles)?;
     let mut v = if g.wrenches.is_empty() {
         json!({"force_closure": false, "quality": 0.0, "margin": null, "uncertain": false,
                "rank": 0, "wrenches": []})
@@ -280,7 +284,9 @@ fn solve_jaw(
         answer(&grouped, map)?
     };
     if let Value::Object(m) = &mut v {
-        if gripper.refuses(g.opening.unwrap_or(0.0)).is_some() {
+        // The gripper cannot take the pose (opening, obstacles, normals not facing the jaws),
+        // or the contacts are not force closure: quality 0 (the contacts' own Q is reported).
+        if g.quality == 0.0 {
             m.insert("force_closure".into(), json!(false));
             m.insert("quality".into(), json!(0.0));
         }

@@ -4,11 +4,12 @@
 //! (point pads; a finite pad, `finger_width` and `finger_length` are refused: not modelled
 //! yet), `"jaw": {"angle": a, "offset": o}` for `check` (the closing direction
 //! u = (cos a, sin a) and the closing line {p : ⟨p, u⊥⟩ = o}, u⊥ = (−sin a, cos a), in the
-//! polygon's coordinates), and the answers' `jaw`, `opening` and `min_mu` fields.
+//! polygon's coordinates), `"obstacles": [[[x, y], …], …]` (rings the jaws' approach must
+//! not meet; [`grasp2d::gripper::obstacles`]), and the answers' `jaw`, `opening` and `min_mu` fields.
 
-use crate::fields::{number, object, only_keys, optional_number, out, shown};
+use crate::fields::{number, object, only_keys, optional_number, out, point, shown};
 use grasp2d::error::{Error, Result};
-use grasp2d::gripper::{JawGrasp, JawPose, ParallelJaw};
+use grasp2d::gripper::{JawGrasp, JawPose, Obstacles, ParallelJaw};
 use grasp2d::synthesis::Contact;
 use serde_json::{json, Map, Value};
 
@@ -68,6 +69,43 @@ pub fn read_gripper(map: &Map<String, Value>) -> Result<Option<ParallelJaw>> {
     }
     jaw.validate()?;
     Ok(Some(jaw))
+}
+
+/// The optional `obstacles`: `[[[x, y], …], …]`, rings of at least two points (read with a
+/// gripper only: the jaws' approach must not meet them).
+pub fn read_obstacles(map: &Map<String, Value>, gripper: bool) -> Result<Obstacles> {
+    let Some(v) = map.get("obstacles").filter(|v| !v.is_null()) else {
+        return Ok(Obstacles::none());
+    };
+    if !gripper {
+        return Err(Error::invalid(
+            "obstacles",
+            "are read with a gripper only (the jaws' approach must not meet them)",
+        ));
+    }
+    let list = v.as_array().ok_or_else(|| {
+        Error::invalid(
+            "obstacles",
+            format!("must be a list of rings, got {}", shown(v)),
+        )
+    })?;
+    let mut rings = Vec::with_capacity(list.len());
+    for (k, r) in list.iter().enumerate() {
+        let path = format!("obstacles[{k}]");
+        let pts = r.as_array().ok_or_else(|| {
+            Error::invalid(
+                &path,
+                format!("must be a ring [[x, y], …], got {}", shown(r)),
+            )
+        })?;
+        rings.push(
+            pts.iter()
+                .enumerate()
+                .map(|(j, p)| point(p, &format!("{path}[{j}]")))
+                .collect::<Result<Vec<_>>>()?,
+        );
+    }
+    Obstacles::new(rings)
 }
 
 /// The `jaw` pose of a `check` document.

@@ -49,6 +49,7 @@ const KEYS: &[&str] = &[
     "reachable_only",
     "objective",
     "gripper",
+    "obstacles",
 ];
 
 /// Largest `top` accepted.
@@ -104,11 +105,12 @@ pub fn solve_document_observed(
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
     let gripper = crate::gripper::read_gripper(map)?;
+    let obstacles = crate::gripper::read_obstacles(map, gripper.is_some())?;
     if map.get("objective").and_then(Value::as_str) == Some("min_mu") {
-        return least_friction(map, &poly, gripper, cancel);
+        return least_friction(map, &poly, gripper, obstacles, cancel);
     }
     if let Some(gripper) = gripper {
-        return jaw_synthesis(map, &poly, gripper, cancel);
+        return jaw_synthesis(map, &poly, gripper, obstacles, cancel);
     }
     match map.get("objective") {
         None | Some(Value::Null) => {}
@@ -187,7 +189,8 @@ pub fn solve_document_observed(
     }))
 }
 
-/// `"gripper"`: the certified best parallel-jaw grasp ([`grasp2d::gripper::synthesize_jaw`]):
+/// `"gripper"` (and `"obstacles"`, which the jaws' approach must not meet): the certified best
+/// parallel-jaw grasp ([`grasp2d::gripper::synthesize_jaw`]):
 /// `quality`, `upper_bound`, `gap`, `certified`, `contacts` (2), `wrenches`, `jaw` (`angle`,
 /// `offset`, `opening`, `min_mu`), `stats` (`edge_pairs`, `boxes`, `infeasible`, `seconds`),
 /// `timed_out`, `reason`, `lambda`. `mu`, `lambda`, `tolerance` and `time_limit` apply; the
@@ -196,6 +199,7 @@ fn jaw_synthesis(
     map: &Map<String, Value>,
     poly: &Polygon,
     gripper: grasp2d::gripper::ParallelJaw,
+    obstacles: grasp2d::gripper::Obstacles,
     cancel: &AtomicBool,
 ) -> Result<Value> {
     for key in ["fingers", "margin", "top", "certify_top", "reachable_only"] {
@@ -217,6 +221,7 @@ fn jaw_synthesis(
         }
     }
     let mut rules = grasp2d::gripper::JawRules::new(gripper, read_mu(map)?);
+    rules.obstacles = obstacles;
     rules.lambda = read_lambda(map, Some(poly))?;
     if let Some(t) = optional_number(map, "tolerance", "")? {
         rules.tolerance = t;
@@ -263,6 +268,7 @@ fn least_friction(
     map: &Map<String, Value>,
     poly: &Polygon,
     gripper: Option<grasp2d::gripper::ParallelJaw>,
+    obstacles: grasp2d::gripper::Obstacles,
     cancel: &AtomicBool,
 ) -> Result<Value> {
     for key in ["margin", "top", "certify_top", "reachable_only"] {
@@ -283,6 +289,7 @@ fn least_friction(
     }
     let mut rules = grasp2d::gripper::least_friction::LeastFrictionRules {
         gripper,
+        obstacles,
         mu: read_mu(map)?,
         lambda: read_lambda(map, Some(poly))?,
         tolerance: 1e-3,

@@ -293,3 +293,72 @@ fn too_many_edges_for_a_pair_search_is_refused_by_name() {
     let a = answer("check", &c);
     assert!(close(&a["opening"], 2.0, 1e-5), "{a}");
 }
+
+#[test]
+fn obstacles_block_the_jaws_approach() {
+    // A unit square on a table (y = −0.01) with a wall at x = 1.2 on its right: closing
+    // vertically crosses the table, horizontally the wall.
+    let scene = json!([[[-5, -0.01], [5, -0.01]], [[1.2, -1], [1.2, 3]]]);
+    let doc = |angle: f64, offset: f64| {
+        json!({"polygon": square(), "mu": 0.5, "obstacles": scene,
+               "gripper": {"type": "parallel-jaw", "max_opening": 2},
+               "jaw": {"angle": angle, "offset": offset}})
+    };
+    let a = answer("check", &doc(std::f64::consts::FRAC_PI_2, -0.5));
+    assert_eq!(a["quality"], 0.0);
+    assert!(
+        a["reason"]
+            .as_str()
+            .unwrap()
+            .contains("jaw 1's approach meets obstacle 0"),
+        "{a}"
+    );
+    let a = answer("check", &doc(0.0, 0.5));
+    assert!(
+        a["reason"]
+            .as_str()
+            .unwrap()
+            .contains("jaw 2's approach meets obstacle 1"),
+        "{a}"
+    );
+    // The best jaw grasp among them closes diagonally, above the table and left of the wall's
+    // reach... or is none: whatever it is, its approach is free.
+    let s = answer(
+        "synthesize",
+        &json!({"polygon": square(), "mu": 0.5, "obstacles": scene,
+                "gripper": {"type": "parallel-jaw", "max_opening": 2}}),
+    );
+    let free = answer(
+        "synthesize",
+        &json!({"polygon": square(), "mu": 0.5, "gripper": {"type": "parallel-jaw", "max_opening": 2}}),
+    );
+    assert!(
+        s["quality"].as_f64().unwrap() < free["quality"].as_f64().unwrap(),
+        "{s}"
+    );
+    if !s["jaw"].is_null() {
+        let c = answer(
+            "check",
+            &doc(
+                s["jaw"]["angle"].as_f64().unwrap(),
+                s["jaw"]["offset"].as_f64().unwrap(),
+            ),
+        );
+        assert!(
+            c["reason"].is_null() || c["quality"].as_f64().unwrap() > 0.0,
+            "{c}"
+        );
+        assert!(
+            close(&c["quality"], s["quality"].as_f64().unwrap(), 1e-9),
+            "{c} {s}"
+        );
+    }
+    // Errors name the obstacle.
+    let mut d = doc(0.0, 0.5);
+    d["obstacles"] = json!([[[0, 0]]]);
+    assert!(error("check", &d).starts_with("obstacles[0]"));
+    d["obstacles"] = json!([[[0, 0], [1, "x"]]]);
+    assert!(error("check", &d).starts_with("obstacles[0][1]"));
+    let no_gripper = json!({"polygon": square(), "obstacles": scene, "fingers": 2, "mu": 0.5});
+    assert!(error("synthesize", &no_gripper).starts_with("obstacles"));
+}

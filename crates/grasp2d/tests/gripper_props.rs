@@ -265,6 +265,30 @@ fn jaws_touch_at_the_extreme_crossings() {
 /// Q of the jaw grasp on the line (angle, offset), from the test's own crossings and wrenches;
 /// 0 outside the opening range.
 fn brute_jaw_q(poly: &Polygon, angle: f64, offset: f64, mu: f64, max_open: f64) -> f64 {
+    brute_jaw_q_among(poly, angle, offset, mu, max_open, &[])
+}
+
+/// Does the ray p + s·d (s ≥ 0) meet the segment [a, b]? (Solved as a 2 × 2 system.)
+fn ray_hits(p: Point, d: Point, a: Point, b: Point) -> bool {
+    let e = [b[0] - a[0], b[1] - a[1]];
+    let det = d[0] * (-e[1]) - d[1] * (-e[0]);
+    if det.abs() < 1e-15 {
+        return false;
+    }
+    let r = [a[0] - p[0], a[1] - p[1]];
+    let s = (r[0] * (-e[1]) - r[1] * (-e[0])) / det;
+    let l = (d[0] * r[1] - d[1] * r[0]) / det;
+    s >= 0.0 && (0.0..=1.0).contains(&l)
+}
+
+fn brute_jaw_q_among(
+    poly: &Polygon,
+    angle: f64,
+    offset: f64,
+    mu: f64,
+    max_open: f64,
+    obstacles: &[Vec<Point>],
+) -> f64 {
     let u = [angle.cos(), angle.sin()];
     let w = [-u[1], u[0]];
     let v = poly.vertices();
@@ -300,11 +324,28 @@ fn brute_jaw_q(poly: &Polygon, angle: f64, offset: f64, mu: f64, max_open: f64) 
     if hi.0 - lo.0 > max_open {
         return 0.0;
     }
+    for r in obstacles {
+        for k in 0..r.len() {
+            let (a, b) = (r[k], r[(k + 1) % r.len()]);
+            if ray_hits(lo.1, [-u[0], -u[1]], a, b) || ray_hits(hi.1, u, a, b) {
+                return 0.0;
+            }
+        }
+    }
     let c = poly.center_of_mass();
     quality(&physical_wrenches([lo.1, hi.1], [lo.2, hi.2], c, mu)).unwrap()
 }
 
 fn dense_jaw_optimum(poly: &Polygon, mu: f64, max_open: f64) -> f64 {
+    dense_jaw_optimum_among(poly, mu, max_open, &[])
+}
+
+fn dense_jaw_optimum_among(
+    poly: &Polygon,
+    mu: f64,
+    max_open: f64,
+    obstacles: &[Vec<Point>],
+) -> f64 {
     let mut best: f64 = 0.0;
     let mut arg = (0.0, 0.0);
     let (na, no) = (240, 100);
@@ -321,7 +362,7 @@ fn dense_jaw_optimum(poly: &Polygon, mu: f64, max_open: f64) -> f64 {
             .fold((f64::MAX, f64::MIN), |(l, h), &x| (l.min(x), h.max(x)));
         for j in 0..no {
             let offset = lo + (hi - lo) * (j as f64 + 0.5) / no as f64;
-            let q = brute_jaw_q(poly, angle, offset, mu, max_open);
+            let q = brute_jaw_q_among(poly, angle, offset, mu, max_open, obstacles);
             if q > best {
                 best = q;
                 arg = (angle, offset);
@@ -503,6 +544,7 @@ fn least_friction_at_or_below_a_dense_search() {
         for gripper in [None, Some(ParallelJaw::new(max_open))] {
             let rules = LeastFrictionRules {
                 gripper,
+                obstacles: Default::default(),
                 mu: 0.5,
                 lambda: 1.0,
                 tolerance: 1e-3,
@@ -635,4 +677,62 @@ fn jaw_synthesis_on_cavities_is_certified_and_above_the_dense_search() {
             assert!(a.infeasible > 0, "shape {k}: the jaw tests dropped nothing");
         }
     }
+}
+
+#[test]
+fn jaw_synthesis_among_obstacles_at_or_above_a_dense_search() {
+    use grasp2d::gripper::{jaw_grasp_among, Obstacles};
+    let mut rng = Rng::new(2208);
+    let mut blocked_some = 0;
+    for case in 0..12 {
+        let poly = star(&mut rng, 4 + case % 5, false, [0.0, 0.4][case % 2]);
+        // A table under the object, a wall on one side, and a box-shaped neighbour.
+        let mut rings = vec![vec![[-3.0, -1.05], [3.0, -1.05]]];
+        if case % 3 != 0 {
+            let x = rng.range(1.05, 1.4);
+            rings.push(vec![[x, -1.0], [x, 1.5]]);
+        }
+        if case % 2 == 1 {
+            let y = rng.range(1.05, 1.3);
+            rings.push(vec![[-0.6, y], [0.2, y], [0.2, y + 0.4], [-0.6, y + 0.4]]);
+        }
+        let mu = [0.3, 0.7][case % 2];
+        let mut rules = JawRules::new(ParallelJaw::new(f64::INFINITY), mu);
+        rules.obstacles = Obstacles::new(rings.clone()).unwrap();
+        let a = synthesize_jaw(&poly, &rules).unwrap();
+        let brute = dense_jaw_optimum_among(&poly, mu, f64::INFINITY, &rings);
+        let free = dense_jaw_optimum(&poly, mu, f64::INFINITY);
+        blocked_some += (brute < free * (1.0 - 1e-3)) as usize;
+        // Every jaw blocked: Q 0, and the boxes left about vertices (corner pinches of Q
+        // about their width) bound it by little more than rounding.
+        let none = a.quality == 0.0 && brute == 0.0 && a.upper_bound < 1e-8;
+        assert!(a.certified || none, "case {case}: {a:?}");
+        assert!(
+            a.upper_bound >= brute * (1.0 - 1e-9),
+            "case {case}: {} < {brute}",
+            a.upper_bound
+        );
+        assert!(a.quality >= brute * (1.0 - 1e-3) - 1e-12, "case {case}");
+        if let Some(g) = &a.best {
+            // Its approach is free: the test's own rays miss every obstacle.
+            let u = [g.pose.angle.cos(), g.pose.angle.sin()];
+            for r in &rings {
+                for k in 0..r.len() {
+                    let (p, q) = (r[k], r[(k + 1) % r.len()]);
+                    assert!(
+                        !ray_hits(g.contacts[0].point, [-u[0], -u[1]], p, q),
+                        "case {case}"
+                    );
+                    assert!(!ray_hits(g.contacts[1].point, u, p, q), "case {case}");
+                }
+            }
+            let again =
+                jaw_grasp_among(&poly, &rules.gripper, &g.pose, mu, 1.0, &rules.obstacles).unwrap();
+            assert_eq!(again.quality, g.quality);
+        }
+    }
+    assert!(
+        blocked_some >= 4,
+        "the obstacles changed only {blocked_some} optima"
+    );
 }

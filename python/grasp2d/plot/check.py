@@ -72,6 +72,7 @@ def check_figure(document: Mapping, answer: Any) -> Figure:
             ax=ax,
             center_of_mass=document.get("center_of_mass"),
             mu=float(mu) if mu else None,
+            obstacles=document.get("obstacles"),
         )
         fig.suptitle(
             f"check: parallel jaw, μ {document.get('mu', 0)}, "

@@ -21,11 +21,13 @@ def plot_jaw(
     center_of_mass: Any | None = None,
     mu: float | None = None,
     pad: float | None = None,
+    obstacles: Any | None = None,
 ) -> Axes:
     """A jaw grasp of a ``check`` (with ``jaw``) or ``synthesize`` (with ``gripper``) answer
     on ``polygon``: the closing line (dashed) at ``jaw.angle``, ``jaw.offset``, the jaws as two
     plates ``pad`` wide (default 15 % of the object) touching the contacts from outside, the
-    opening between them, and the contacts' forces and friction cones (with ``mu``)."""
+    opening between them, the contacts' forces and friction cones (with ``mu``), and the
+    ``obstacles`` (rings of points, hatched) the jaws' approach must miss."""
     contacts = _get(answer, "contacts") or []
     ax = plot_object(
         polygon,
@@ -34,6 +36,22 @@ def plot_jaw(
         contacts=[{"edge": c["edge"], "t": c["t"]} for c in contacts],
         mu=mu if mu else None,
     )
+    extra = []
+    for k, ring in enumerate(obstacles or []):
+        r = np.asarray(ring, dtype=float)
+        extra.append(r)
+        ax.add_patch(
+            PolygonPatch(
+                r,
+                closed=len(r) > 2,
+                fc="0.85",
+                ec="0.3",
+                hatch="///",
+                lw=1.5,
+                zorder=1,
+                label="obstacles" if k == 0 else None,
+            )
+        )
     jaw = _get(answer, "jaw")
     if jaw is None:
         ax.set_title(f"no jaw grasp: {_get(answer, 'reason', '')}", fontsize=9, wrap=True)
@@ -98,7 +116,7 @@ def plot_jaw(
         title += f"\n{_get(answer, 'reason')}"
     ax.set_title(title, fontsize=9, wrap=True)
     ax.legend(fontsize=7, loc="best")
-    pts = np.vstack([v, np.asarray(line)])
+    pts = np.vstack([v, np.asarray(line), *extra])
     margin = 0.08 * size
     ax.set_xlim(pts[:, 0].min() - margin, pts[:, 0].max() + margin)
     ax.set_ylim(pts[:, 1].min() - margin, pts[:, 1].max() + margin)

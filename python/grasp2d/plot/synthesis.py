@@ -114,7 +114,14 @@ def synthesis_figure(document: Mapping, answer: Any) -> Figure:
         polygon = _shape(document["polygon"])
         com = document.get("center_of_mass")
         if _get(answer, "jaw") is not None or "gripper" in document:
-            plot_jaw(polygon, answer, ax=ax, center_of_mass=com, mu=document.get("mu"))
+            plot_jaw(
+                polygon,
+                answer,
+                ax=ax,
+                center_of_mass=com,
+                mu=document.get("mu"),
+                obstacles=document.get("obstacles"),
+            )
         else:
             plot_synthesis(polygon, answer, ax=ax, center_of_mass=com, mu=document.get("mu"))
             ax.set_title(

@@ -25,6 +25,7 @@ use crate::geometry::point::{cross, sub};
 use crate::geometry::polygon::{Edge, Point, Polygon};
 use crate::geometry::wrench::{check_lambda, Wrench};
 use crate::gripper::min_mu::{inward_normal, min_mu_on_edges};
+use crate::gripper::obstacles::Obstacles;
 use crate::metrics::quality::quality;
 use crate::regions::friction::{edge_primitives, half_angle, Convention};
 use crate::synthesis::Contact;
@@ -258,6 +259,22 @@ pub fn jaw_grasp(
     mu: f64,
     lambda: f64,
 ) -> Result<JawGrasp> {
+    jaw_grasp_among(poly, gripper, pose, mu, lambda, &Obstacles::none())
+}
+
+/// [`jaw_grasp`] among `obstacles`: a jaw whose approach meets one
+/// ([`Obstacles::ray_meets`]) gives quality 0 and the reason.
+///
+/// # Errors
+/// As [`jaw_grasp`].
+pub fn jaw_grasp_among(
+    poly: &Polygon,
+    gripper: &ParallelJaw,
+    pose: &JawPose,
+    mu: f64,
+    lambda: f64,
+    obstacles: &Obstacles,
+) -> Result<JawGrasp> {
     gripper.validate()?;
     half_angle(mu)?;
     check_lambda(lambda)?;
@@ -327,6 +344,15 @@ pub fn jaw_grasp(
         }
     };
     let mut reason = gripper.refuses(opening);
+    if reason.is_none() && !obstacles.is_empty() {
+        let scale = poly.extent();
+        for (k, p, d) in [(1, t1.point, [-u[0], -u[1]]), (2, t2.point, u)] {
+            if let Some(o) = obstacles.ray_meets(p, d, scale) {
+                reason = Some(format!("jaw {k}'s approach meets obstacle {o}"));
+                break;
+            }
+        }
+    }
     if reason.is_none() && !(f1 && f2) {
         reason = Some("a contact normal does not face its jaw (the line grazes the object)".into());
     }

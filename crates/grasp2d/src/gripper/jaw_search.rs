@@ -37,6 +37,10 @@
 //!   the line a b and that side is not v's, or strictly beyond the line a v (away from b) or
 //!   the line v b (away from a). The tests keep a 10⁻⁹ margin, rounding towards "not blocked".
 //!
+//! With obstacles ([`crate::gripper::obstacles`]) the same blocked test runs over their edges
+//! and vertex chords too: a ray from p₁ away from p₂ that crosses an obstacle is a jaw
+//! approach that meets it.
+//!
 //! **Incumbents** are real jaw grasps: at each box the jaws are closed on the line through the
 //! box's centre contacts ([`crate::gripper::jaw::jaw_grasp`]), whatever they touch.
 //!
@@ -48,8 +52,9 @@ use crate::error::{finite, non_negative, Error, Result};
 use crate::geometry::point::{cross, sub};
 use crate::geometry::polygon::{Edge, Point, Polygon};
 use crate::geometry::wrench::{check_lambda, Wrench};
-use crate::gripper::jaw::{jaw_grasp, ray_crosses, JawGrasp, JawPose, ParallelJaw};
+use crate::gripper::jaw::{jaw_grasp_among, ray_crosses, JawGrasp, JawPose, ParallelJaw};
 use crate::gripper::min_mu::{angular_extremes, inward_normal, min_mu_lower_bound};
+use crate::gripper::obstacles::Obstacles;
 use crate::metrics::quality::quality;
 use crate::regions::friction::{edge_primitives, half_angle, Convention};
 use std::cmp::Ordering;
@@ -65,10 +70,12 @@ pub const MAX_JAW_BOXES: usize = 2_000_000;
 pub const MAX_PAIR_EDGES: usize = 2000;
 
 /// The rules of a jaw synthesis.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct JawRules {
     /// The gripper.
     pub gripper: ParallelJaw,
+    /// What the jaws' approach must not meet ([`crate::gripper::obstacles`]).
+    pub obstacles: Obstacles,
     /// Coulomb friction at both contacts.
     pub mu: f64,
     /// Metric factor λ.
@@ -84,6 +91,7 @@ impl JawRules {
     pub fn new(gripper: ParallelJaw, mu: f64) -> Self {
         JawRules {
             gripper,
+            obstacles: Obstacles::none(),
             mu,
             lambda: 1.0,
             tolerance: 1e-3,
@@ -167,6 +175,7 @@ impl Ord for Item {
 pub(crate) struct Ctx<'a> {
     pub(crate) poly: &'a Polygon,
     pub(crate) gripper: Option<ParallelJaw>,
+    pub(crate) obstacles: &'a Obstacles,
     pub(crate) edges: Vec<Edge>,
     pub(crate) normals: Vec<Point>,
     scale: f64,
@@ -207,7 +216,11 @@ fn segment_distance(s1: [Point; 2], s2: [Point; 2]) -> f64 {
 impl<'a> Ctx<'a> {
     /// # Errors
     /// More than [`MAX_PAIR_EDGES`] edges to search, naming `polygon`.
-    pub(crate) fn new(poly: &'a Polygon, gripper: Option<ParallelJaw>) -> Result<Self> {
+    pub(crate) fn new(
+        poly: &'a Polygon,
+        gripper: Option<ParallelJaw>,
+        obstacles: &'a Obstacles,
+    ) -> Result<Self> {
         let range = if gripper.is_some() {
             poly.ring_edges(0)
         } else {
@@ -228,6 +241,7 @@ impl<'a> Ctx<'a> {
         Ok(Ctx {
             poly,
             gripper,
+            obstacles,
             edges,
             normals,
             scale: poly.extent(),
@@ -300,24 +314,27 @@ impl<'a> Ctx<'a> {
                 ray_crosses(p, lo, a, b, self.scale) && ray_crosses(p, hi, a, b, self.scale)
             })
         };
-        let ring = self.poly.ring(0);
-        let n = ring.len();
-        for k in 0..n {
-            let (a, v, b) = (ring[k], ring[(k + 1) % n], ring[(k + 2) % n]);
-            if crosses(a, v) {
-                return true;
-            }
-            let o = cross(sub(v, a), sub(b, a));
-            if o.abs() <= 1e-9 * dist(v, a) * dist(b, a) {
-                continue;
-            }
-            let sv = cross(sub(b, a), sub(v, a)).signum(); // v's side of the line a→b
-            let outside = self.strictly(a, b, s, -sv)
-                || (self.strictly(a, b, s, sv)
-                    && (self.strictly(a, v, s, -cross(sub(v, a), sub(b, a)).signum())
-                        || self.strictly(v, b, s, -cross(sub(b, v), sub(a, v)).signum())));
-            if outside && crosses(a, b) {
-                return true;
+        let rings = std::iter::once(self.poly.ring(0))
+            .chain(self.obstacles.rings().iter().map(|r| r.as_slice()));
+        for ring in rings {
+            let n = ring.len();
+            for k in 0..n {
+                let (a, v, b) = (ring[k], ring[(k + 1) % n], ring[(k + 2) % n]);
+                if crosses(a, v) {
+                    return true;
+                }
+                let o = cross(sub(v, a), sub(b, a));
+                if o.abs() <= 1e-9 * dist(v, a) * dist(b, a) {
+                    continue;
+                }
+                let sv = cross(sub(b, a), sub(v, a)).signum(); // v's side of the line a→b
+                let outside = self.strictly(a, b, s, -sv)
+                    || (self.strictly(a, b, s, sv)
+                        && (self.strictly(a, v, s, -cross(sub(v, a), sub(b, a)).signum())
+                            || self.strictly(v, b, s, -cross(sub(b, v), sub(a, v)).signum())));
+                if outside && crosses(a, b) {
+                    return true;
+                }
             }
         }
         false
@@ -434,7 +451,7 @@ pub fn synthesize_jaw_cancellable(
 ) -> Result<JawSynthesis> {
     rules.validate()?;
     let start = Instant::now();
-    let ctx = Ctx::new(poly, Some(rules.gripper))?;
+    let ctx = Ctx::new(poly, Some(rules.gripper), &rules.obstacles)?;
     let mut answer = JawSynthesis {
         quality: 0.0,
         upper_bound: 0.0,
@@ -484,7 +501,14 @@ pub fn synthesize_jaw_cancellable(
      -> Result<()> {
         let [p1, p2] = ctx.centre(pair, t);
         if let Some(pose) = JawPose::through(p1, p2) {
-            let g = jaw_grasp(poly, &rules.gripper, &pose, rules.mu, rules.lambda)?;
+            let g = jaw_grasp_among(
+                poly,
+                &rules.gripper,
+                &pose,
+                rules.mu,
+                rules.lambda,
+                &rules.obstacles,
+            )?;
             if g.quality > *best_q {
                 *best_q = g.quality;
                 *best = Some(g);
@@ -561,7 +585,16 @@ pub fn synthesize_jaw_cancellable(
                 rules.mu
             )
         } else {
-            "no force-closure jaw grasp found before the search stopped".into()
+            format!(
+                "no force-closure jaw grasp found; none has Q above {:e} (the upper bound of \
+                 the boxes left{})",
+                answer.upper_bound,
+                if answer.stopped {
+                    " when the search stopped"
+                } else {
+                    ", narrower than 1e-9 of the extent: not split again"
+                }
+            )
         });
     }
     answer.best = best;
@@ -577,10 +610,38 @@ mod tests {
 
     /// Is (p1 on e1, p2 on e2) a jaw grasp: both extreme crossings of their line, normals
     /// facing the jaws? (The opening is checked apart.)
-    fn is_jaw_grasp(poly: &Polygon, p1: Point, p2: Point, n1: Point, n2: Point) -> bool {
+    fn is_jaw_grasp(
+        poly: &Polygon,
+        obstacles: &[Vec<Point>],
+        p1: Point,
+        p2: Point,
+        n1: Point,
+        n2: Point,
+    ) -> bool {
         let Some(pose) = JawPose::through(p1, p2) else {
             return false;
         };
+        // The approaches: p1 − s·u and p2 + s·u against every obstacle edge (a 2 × 2 solve).
+        let d = [p2[0] - p1[0], p2[1] - p1[1]];
+        let hits = |p: Point, d: Point, a: Point, b: Point| {
+            let e = [b[0] - a[0], b[1] - a[1]];
+            let det = -d[0] * e[1] + d[1] * e[0];
+            if det == 0.0 {
+                return false;
+            }
+            let r = [a[0] - p[0], a[1] - p[1]];
+            let s = (-r[0] * e[1] + r[1] * e[0]) / det;
+            let l = (d[0] * r[1] - d[1] * r[0]) / det;
+            s >= 0.0 && (0.0..=1.0).contains(&l)
+        };
+        for r in obstacles {
+            for k in 0..r.len() {
+                let (a, b) = (r[k], r[(k + 1) % r.len()]);
+                if hits(p1, [-d[0], -d[1]], a, b) || hits(p2, d, a, b) {
+                    return false;
+                }
+            }
+        }
         let (u, _) = pose.axes();
         let Some([a, b]) = touches(poly, &pose).unwrap() else {
             return false;
@@ -610,7 +671,21 @@ mod tests {
                 .collect();
             let poly = Polygon::new(v, None).unwrap();
             let gripper = ParallelJaw::new(rng.range(0.5, 2.5));
-            let ctx = Ctx::new(&poly, Some(gripper)).unwrap();
+            // Half the cases among random segments and triangles about the object.
+            let mut rings = Vec::new();
+            if case % 2 == 1 {
+                for _ in 0..1 + case % 3 {
+                    let c = [rng.range(-1.6, 1.6), rng.range(-1.6, 1.6)];
+                    let k = 2 + rng.below(2);
+                    rings.push(
+                        (0..k)
+                            .map(|_| [c[0] + rng.range(-0.5, 0.5), c[1] + rng.range(-0.5, 0.5)])
+                            .collect::<Vec<Point>>(),
+                    );
+                }
+            }
+            let obstacles = Obstacles::new(rings.clone()).unwrap();
+            let ctx = Ctx::new(&poly, Some(gripper), &obstacles).unwrap();
             let pairs = ctx.pairs();
             for _ in 0..40 {
                 let (i, j) = pairs[rng.below(pairs.len())];
@@ -637,7 +712,8 @@ mod tests {
                         if !facing || d > gripper.max_opening {
                             squeeze_or_range = true;
                         }
-                        let ok = is_jaw_grasp(&poly, p1, p2, n1, n2) && d <= gripper.max_opening;
+                        let ok =
+                            is_jaw_grasp(&poly, &rings, p1, p2, n1, n2) && d <= gripper.max_opening;
                         assert!(
                             !ok,
                             "case {case}: a jaw grasp in a dropped box {t:?} of {:?}",

@@ -20,9 +20,10 @@
 use crate::error::{finite, Error, Result};
 use crate::geometry::polygon::Polygon;
 use crate::geometry::wrench::check_lambda;
-use crate::gripper::jaw::{jaw_grasp, pair_quality, JawGrasp, JawPose, ParallelJaw};
+use crate::gripper::jaw::{jaw_grasp_among, pair_quality, JawGrasp, JawPose, ParallelJaw};
 use crate::gripper::jaw_search::Ctx;
 use crate::gripper::min_mu::min_mu_on_edges;
+use crate::gripper::obstacles::Obstacles;
 use crate::regions::friction::half_angle;
 use crate::synthesis::Contact;
 use std::cmp::Ordering;
@@ -34,10 +35,12 @@ use std::time::Instant;
 pub const MAX_BOXES: usize = 2_000_000;
 
 /// The rules of a least-friction search.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct LeastFrictionRules {
     /// A parallel-jaw gripper, or `None` for two point fingers anywhere on the boundary.
     pub gripper: Option<ParallelJaw>,
+    /// What the jaws' approach must not meet (read with a gripper only).
+    pub obstacles: Obstacles,
     /// The friction at which the answer's `quality` is reported (0: none reported).
     pub mu: f64,
     /// Metric factor λ of that quality.
@@ -110,7 +113,7 @@ fn within(best: f64, lower: f64, tol: f64) -> bool {
 /// use grasp2d::Polygon;
 /// // A rectangle: opposite sides are parallel, so no friction is needed at all (μ* = 0).
 /// let r = Polygon::new(vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], None)?;
-/// let rules = LeastFrictionRules { gripper: None, mu: 0.0, lambda: 1.0, tolerance: 1e-3, time_limit: None };
+/// let rules = LeastFrictionRules { gripper: None, obstacles: Default::default(), mu: 0.0, lambda: 1.0, tolerance: 1e-3, time_limit: None };
 /// let a = least_friction(&r, &rules, &grasp2d::cancel::NEVER)?;
 /// assert!(a.certified && a.min_mu.unwrap() < 1e-12);
 /// # Ok::<(), grasp2d::Error>(())
@@ -145,7 +148,7 @@ pub fn least_friction(
         }
     }
     let start = Instant::now();
-    let ctx = Ctx::new(poly, rules.gripper)?;
+    let ctx = Ctx::new(poly, rules.gripper, &rules.obstacles)?;
     let pairs = ctx.pairs();
     let mut heap = BinaryHeap::new();
     let mut boxes = 0usize;
@@ -218,7 +221,8 @@ pub fn least_friction(
             }
             Some(g) => {
                 if let Some(pose) = JawPose::through(p1, p2) {
-                    let jg = jaw_grasp(poly, g, &pose, rules.mu, rules.lambda)?;
+                    let jg =
+                        jaw_grasp_among(poly, g, &pose, rules.mu, rules.lambda, &rules.obstacles)?;
                     let fits = jg.opening.is_some_and(|o| g.refuses(o).is_none());
                     if let Some(m) = jg.min_mu.filter(|&m| fits && m < best) {
                         best = m;
