@@ -123,3 +123,27 @@ def test_plot_jaw_draws_the_jaws_and_the_line():
     w = np.array([-math.sin(a.jaw.angle), math.cos(a.jaw.angle)])
     assert xy @ w == pytest.approx([a.jaw.offset] * len(xy), abs=1e-12)
     assert "certified" in ax.get_title()
+
+
+def test_obstacles_block_the_approach():
+    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    table = [[-5, -0.01], [5, -0.01]]
+    gripper = {"type": "parallel-jaw", "max_opening": 2}
+    c = grasp2d.check(
+        polygon=square, mu=0.5, gripper=gripper, jaw=(math.pi / 2, -0.5), obstacles=[table]
+    )
+    assert c.quality == 0.0 and "obstacle 0" in c.reason
+    free = grasp2d.synthesize(square, mu=0.5, gripper=gripper)
+    a = grasp2d.synthesize(square, mu=0.5, gripper=gripper, obstacles=[np.array(table)])
+    assert a.certified and 0 < a.quality <= free.quality
+    # Its approach is free: checked again at its pose among the same obstacles.
+    again = grasp2d.check(
+        polygon=square,
+        mu=0.5,
+        gripper=gripper,
+        jaw=(a.jaw.angle, a.jaw.offset),
+        obstacles=[table],
+    )
+    assert again.quality == pytest.approx(a.quality, rel=1e-9)
+    ax = plot_jaw(square, a, mu=0.5, obstacles=[table])
+    assert any(p.get_label() == "obstacles" for p in ax.patches)
