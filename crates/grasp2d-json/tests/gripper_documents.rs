@@ -362,3 +362,76 @@ fn obstacles_block_the_jaws_approach() {
     let no_gripper = json!({"polygon": square(), "obstacles": scene, "fingers": 2, "mu": 0.5});
     assert!(error("synthesize", &no_gripper).starts_with("obstacles"));
 }
+
+/// Every number of the gripper documents replaced in turn by extreme values: each answer is
+/// an answer or an error naming a field, never a solver error or a panic, and its numbers
+/// finite (a short, deterministic form of the fuzzer's property).
+#[test]
+fn extreme_numbers_in_gripper_documents() {
+    let docs = [
+        json!({"polygon": [[0, 0], [2, 0], [2, 1], [0, 1]], "mu": 0.4,
+               "gripper": {"type": "parallel-jaw", "max_opening": 1.5, "min_opening": 0.1},
+               "jaw": {"angle": 0.2, "offset": 0.5}, "obstacles": [[[-1, -0.1], [3, -0.1]]]}),
+        json!({"polygon": [[0, 0], [2, 0], [2, 1], [0, 1]], "mu": 0.4, "tolerance": 0.01,
+               "time_limit": 0.1, "gripper": {"type": "parallel-jaw", "max_opening": 1.5},
+               "obstacles": [[[-1, -0.1], [3, -0.1]]]}),
+        json!({"polygon": [[0, 0], [1, 0], [0.5, 0.8]], "mu": 0.4, "objective": "min_mu",
+               "tolerance": 0.01, "time_limit": 0.1, "gripper": {"type": "parallel-jaw", "max_opening": 1.5}}),
+    ];
+    let extremes = [0.0, -0.0, 1e308, -1e308, 1e-320, 1e-300, -1.0, 1e12, 3.0];
+    fn numbers(v: &Value, path: &mut Vec<String>, out: &mut Vec<Vec<String>>) {
+        match v {
+            Value::Number(_) => out.push(path.clone()),
+            Value::Array(a) => a.iter().enumerate().for_each(|(i, x)| {
+                path.push(i.to_string());
+                numbers(x, path, out);
+                path.pop();
+            }),
+            Value::Object(m) => m.iter().for_each(|(k, x)| {
+                path.push(k.clone());
+                numbers(x, path, out);
+                path.pop();
+            }),
+            _ => {}
+        }
+    }
+    fn finite(v: &Value) {
+        match v {
+            Value::Number(n) => assert!(n.as_f64().unwrap().is_finite()),
+            Value::Array(a) => a.iter().for_each(finite),
+            Value::Object(m) => m.values().for_each(finite),
+            _ => {}
+        }
+    }
+    let mut runs = 0;
+    for doc in &docs {
+        let mut paths = Vec::new();
+        numbers(doc, &mut Vec::new(), &mut paths);
+        for path in &paths {
+            for &x in &extremes {
+                let mut d = doc.clone();
+                let mut at = &mut d;
+                for key in path {
+                    at = match at {
+                        Value::Array(a) => &mut a[key.parse::<usize>().unwrap()],
+                        Value::Object(m) => m.get_mut(key).unwrap(),
+                        _ => unreachable!(),
+                    };
+                }
+                *at = json!(x);
+                let command = if d.get("jaw").is_some() {
+                    "check"
+                } else {
+                    "synthesize"
+                };
+                match run(command, &d.to_string()) {
+                    Ok(text) => finite(&serde_json::from_str(&text).unwrap()),
+                    Err(grasp2d::Error::InvalidInput { .. }) => {}
+                    Err(e) => panic!("{e} on {d}"),
+                }
+                runs += 1;
+            }
+        }
+    }
+    assert!(runs > 200);
+}
