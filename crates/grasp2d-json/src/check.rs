@@ -19,7 +19,9 @@
 //! that holds them (physical convention; `null` when none does; [`grasp2d::gripper::min_mu()`]).
 //! Instead of contacts, a polygon document may give a parallel-jaw `"gripper"` and a `"jaw"`
 //! pose `{"angle", "offset"}` ([`crate::gripper`]): the contacts are where the jaws touch, and
-//! the answer adds `jaw` (`angle`, `offset`, `opening`, `min_mu`), `opening`, `min_mu`,
+//! with `"pad_width"` > 0 the pads touch at the extreme points within their span (2 to 4
+//! contacts, each with its `normal`; [`grasp2d::gripper::pads`]); the answer adds `jaw`
+//! (`angle`, `offset`, `opening`, `min_mu`), `opening`, `min_mu`,
 //! `contact_quality` (the contacts' Q whatever the gripper's range) and, when the quality is
 //! 0, `reason` (the line misses the object, the opening is out of range, or no force closure).
 //!
@@ -274,13 +276,26 @@ fn solve_jaw(
     }
     let pose = crate::gripper::read_jaw(map)?;
     let obstacles = crate::gripper::read_obstacles(map, true)?;
-    let g = jaw_grasp_among(poly, &gripper, &pose, mu, lambda, &obstacles)?;
+    let (g, normals) = if gripper.pad_width > 0.0 {
+        if !obstacles.is_empty() {
+            return Err(Error::invalid(
+                "obstacles",
+                "are not modelled with finite pads (the pads' swept strip): give pad_width 0",
+            ));
+        }
+        grasp2d::gripper::pads::pad_grasp(poly, &gripper, &pose, mu, lambda)?
+    } else {
+        (
+            jaw_grasp_among(poly, &gripper, &pose, mu, lambda, &obstacles)?,
+            Vec::new(),
+        )
+    };
     let mut v = if g.wrenches.is_empty() {
         json!({"force_closure": false, "quality": 0.0, "margin": null, "uncertain": false,
                "rank": 0, "wrenches": []})
     } else {
-        let per = g.wrenches.len() / 2;
-        let grouped = vec![g.wrenches[..per].to_vec(), g.wrenches[per..].to_vec()];
+        let per = (g.wrenches.len() / g.contacts.len().max(1)).max(1);
+        let grouped: Vec<Vec<Wrench>> = g.wrenches.chunks(per).map(<[Wrench]>::to_vec).collect();
         answer(&grouped, map)?
     };
     if let Value::Object(m) = &mut v {
@@ -291,10 +306,12 @@ fn solve_jaw(
             m.insert("quality".into(), json!(0.0));
         }
         m.insert("contact_quality".into(), out(g.contact_quality));
-        m.insert(
-            "contacts".into(),
-            Value::Array(g.contacts.iter().map(crate::gripper::contact).collect()),
-        );
+        let mut contacts: Vec<Value> = g.contacts.iter().map(crate::gripper::contact).collect();
+        // With finite pads each contact's normal (a vertex on a pad has the pad's).
+        for (c, a) in contacts.iter_mut().zip(&normals) {
+            c["normal"] = json!([out(a.cos()), out(a.sin())]);
+        }
+        m.insert("contacts".into(), Value::Array(contacts));
         m.insert("jaw".into(), crate::gripper::jaw_value(&g));
         m.insert("opening".into(), g.opening.map_or(Value::Null, out));
         m.insert("min_mu".into(), crate::gripper::min_mu_value(g.min_mu));

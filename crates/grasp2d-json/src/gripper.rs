@@ -1,8 +1,8 @@
 //! The gripper fields of `check` and `synthesize` (issue 22, docs/gripper.md).
 //!
 //! `"gripper": {"type": "parallel-jaw", "max_opening": w, "min_opening"?: 0, "pad_width"?: 0}`
-//! (point pads; a finite pad, `finger_width` and `finger_length` are refused: not modelled
-//! yet), `"jaw": {"angle": a, "offset": o}` for `check` (the closing direction
+//! (0: point pads; a finite pad is evaluated by `check` at a pose and refused by the searches;
+//! `finger_width` and `finger_length` are refused: not modelled yet), `"jaw": {"angle": a, "offset": o}` for `check` (the closing direction
 //! u = (cos a, sin a) and the closing line {p : ⟨p, u⊥⟩ = o}, u⊥ = (−sin a, cos a), in the
 //! polygon's coordinates), `"obstacles": [[[x, y], …], …]` (rings the jaws' approach must
 //! not meet; [`grasp2d::gripper::obstacles`]), and the answers' `jaw`, `opening` and `min_mu` fields.
@@ -50,15 +50,8 @@ pub fn read_gripper(map: &Map<String, Value>) -> Result<Option<ParallelJaw>> {
     let jaw = ParallelJaw {
         max_opening: number(g, "max_opening", "gripper")?,
         min_opening: optional_number(g, "min_opening", "gripper")?.unwrap_or(0.0),
+        pad_width: optional_number(g, "pad_width", "gripper")?.unwrap_or(0.0),
     };
-    if let Some(w) = optional_number(g, "pad_width", "gripper")? {
-        if w != 0.0 {
-            return Err(Error::invalid(
-                "gripper.pad_width",
-                format!("only point pads (0) are modelled so far, got {w}"),
-            ));
-        }
-    }
     for key in ["finger_width", "finger_length"] {
         if g.get(key).is_some_and(|v| !v.is_null()) {
             return Err(Error::invalid(

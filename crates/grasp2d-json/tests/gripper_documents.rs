@@ -173,7 +173,7 @@ fn gripper_errors_name_the_field() {
         "gripper.type",
     );
     starts(
-        error("check", &g(json!({"pad_width": 0.1}))),
+        error("check", &g(json!({"pad_width": -0.1}))),
         "gripper.pad_width",
     );
     starts(
@@ -434,4 +434,32 @@ fn extreme_numbers_in_gripper_documents() {
         }
     }
     assert!(runs > 200);
+}
+
+#[test]
+fn finite_pads_in_check_and_refused_by_the_searches() {
+    // Pads 2 wide flat on a unit square's sides: four contacts (the corners), each with its
+    // normal; no friction needed.
+    let doc = json!({"polygon": square(), "mu": 0.2,
+                     "gripper": {"type": "parallel-jaw", "max_opening": 2, "pad_width": 2},
+                     "jaw": {"angle": 0, "offset": 0.5}});
+    let a = answer("check", &doc);
+    assert_eq!(a["force_closure"], true, "{a}");
+    let c = a["contacts"].as_array().unwrap();
+    assert_eq!(c.len(), 4);
+    assert_eq!(c[0]["point"], json!([0.0, 0.0]));
+    assert!(close(&c[0]["normal"][0], 1.0, 1e-15) && close(&c[3]["normal"][0], -1.0, 1e-15));
+    assert_eq!(a["wrenches"].as_array().unwrap().len(), 8);
+    assert!(a["min_mu"].as_f64().unwrap() < 1e-12);
+    // With obstacles: refused (not modelled with pads).
+    let mut d = doc.clone();
+    d["obstacles"] = json!([[[-1, -0.1], [2, -0.1]]]);
+    assert!(error("check", &d).starts_with("obstacles"));
+    // The searches take point pads.
+    let s = json!({"polygon": square(), "mu": 0.2,
+                   "gripper": {"type": "parallel-jaw", "max_opening": 2, "pad_width": 0.5}});
+    assert!(error("synthesize", &s).starts_with("gripper.pad_width"));
+    let mut m = s.clone();
+    m["objective"] = json!("min_mu");
+    assert!(error("synthesize", &m).starts_with("gripper.pad_width"));
 }

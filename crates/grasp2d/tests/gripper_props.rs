@@ -262,12 +262,6 @@ fn jaws_touch_at_the_extreme_crossings() {
     assert!(g.contacts.is_empty() && g.quality == 0.0 && g.reason.is_some());
 }
 
-/// Q of the jaw grasp on the line (angle, offset), from the test's own crossings and wrenches;
-/// 0 outside the opening range.
-fn brute_jaw_q(poly: &Polygon, angle: f64, offset: f64, mu: f64, max_open: f64) -> f64 {
-    brute_jaw_q_among(poly, angle, offset, mu, max_open, &[])
-}
-
 /// Does the ray p + s·d (s ≥ 0) meet the segment [a, b]? (Solved as a 2 × 2 system.)
 fn ray_hits(p: Point, d: Point, a: Point, b: Point) -> bool {
     let e = [b[0] - a[0], b[1] - a[1]];
@@ -281,6 +275,8 @@ fn ray_hits(p: Point, d: Point, a: Point, b: Point) -> bool {
     s >= 0.0 && (0.0..=1.0).contains(&l)
 }
 
+/// Q of the jaw grasp on the line (angle, offset), from the test's own crossings and wrenches;
+/// 0 outside the opening range or when an approach meets an obstacle.
 fn brute_jaw_q_among(
     poly: &Polygon,
     angle: f64,
@@ -398,6 +394,7 @@ fn jaw_synthesis_at_or_above_a_dense_search() {
             ParallelJaw {
                 max_opening: max_open,
                 min_opening: 0.0,
+                pad_width: 0.0,
             },
             mu,
         );
@@ -735,4 +732,141 @@ fn jaw_synthesis_among_obstacles_at_or_above_a_dense_search() {
         blocked_some >= 4,
         "the obstacles changed only {blocked_some} optima"
     );
+}
+
+#[test]
+fn pads_touch_at_the_extreme_points_within_their_span() {
+    use grasp2d::gripper::pads::{pad_grasp, pad_touches};
+    let mut rng = Rng::new(2210);
+    let mut checked = 0;
+    for case in 0..60 {
+        let poly = star(&mut rng, 5 + case % 8, case % 3 == 0, 0.5);
+        let v = poly.vertices();
+        for _ in 0..8 {
+            let angle = rng.range(-PI, PI);
+            let offset = rng.range(-0.9, 0.9);
+            let width = rng.log_range(1e-3, 1.5);
+            let pose = JawPose { angle, offset };
+            let Some([c1, c2]) = pad_touches(&poly, &pose, width).unwrap() else {
+                continue;
+            };
+            let u = [angle.cos(), angle.sin()];
+            let w = [-u[1], u[0]];
+            let s = |p: Point| p[0] * u[0] + p[1] * u[1];
+            let h = |p: Point| p[0] * w[0] + p[1] * w[1] - offset;
+            // Every contact on the boundary, within the span, at the jaw's s.
+            for (cs, k) in [(&c1, 0), (&c2, 1)] {
+                assert!(!cs.is_empty() && cs.len() <= 2);
+                for c in cs.iter() {
+                    assert!(h(c.point).abs() <= 0.5 * width + 1e-12);
+                    let on = (0..v.len()).any(|i| {
+                        let (a, b) = (v[i], v[(i + 1) % v.len()]);
+                        let cr = (b[0] - a[0]) * (c.point[1] - a[1])
+                            - (b[1] - a[1]) * (c.point[0] - a[0]);
+                        cr.abs() <= 1e-12
+                            && (c.point[0] - a[0]) * (c.point[0] - b[0]) <= 1e-12
+                            && (c.point[1] - a[1]) * (c.point[1] - b[1]) <= 1e-12
+                    });
+                    assert!(on, "not on the boundary: {c:?}");
+                    assert!((s(c.point) - cs[0].s).abs() <= 1e-12);
+                    let _ = k;
+                }
+            }
+            // No boundary point of the strip lies beyond either jaw: 301 lines across it.
+            for j in 0..=300 {
+                let o = offset - 0.5 * width + width * j as f64 / 300.0;
+                for (sx, _) in brute_crossings_exterior(&poly, angle, o) {
+                    assert!(
+                        sx >= c1[0].s - 1e-12 && sx <= c2[0].s + 1e-12,
+                        "case {case}"
+                    );
+                }
+            }
+            // The grasp: Q of the contacts' primitive wrenches, from the test's physics.
+            let g = ParallelJaw {
+                max_opening: 10.0,
+                min_opening: 0.0,
+                pad_width: width,
+            };
+            let (grasp, normals) = pad_grasp(&poly, &g, &pose, 0.5, 1.0).unwrap();
+            let pts: Vec<Point> = grasp.contacts.iter().map(|c| c.point).collect();
+            let mut wr = Vec::new();
+            for (p, &a) in pts.iter().zip(&normals) {
+                for sg in [-1.0, 1.0] {
+                    let f = a + sg * 0.5f64.atan();
+                    let r = [
+                        p[0] - poly.center_of_mass()[0],
+                        p[1] - poly.center_of_mass()[1],
+                    ];
+                    wr.push([f.cos(), f.sin(), r[0] * f.sin() - r[1] * f.cos()]);
+                }
+            }
+            let q = quality(&wr).unwrap();
+            assert!(
+                (q - grasp.contact_quality).abs() <= 1e-12,
+                "{q} vs {}",
+                grasp.contact_quality
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 300, "{checked}");
+}
+
+/// Crossings of the line with the exterior only, as (s, point).
+fn brute_crossings_exterior(poly: &Polygon, angle: f64, offset: f64) -> Vec<(f64, Point)> {
+    let holes_free = Polygon::new(poly.vertices().to_vec(), None).unwrap();
+    brute_crossings(&holes_free, angle, offset)
+}
+
+#[test]
+fn flat_pads_on_flat_sides_are_line_contacts() {
+    use grasp2d::gripper::pads::pad_grasp;
+    // A unit square squeezed along x by pads 2 wide: each pad lies flat on a whole side, two
+    // contacts at its corners with the side's normal; force closure for every μ > 0.
+    let sq = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None).unwrap();
+    let g = ParallelJaw {
+        max_opening: 2.0,
+        min_opening: 0.0,
+        pad_width: 2.0,
+    };
+    let pose = JawPose {
+        angle: 0.0,
+        offset: 0.5,
+    };
+    let (grasp, normals) = pad_grasp(&sq, &g, &pose, 0.1, 1.0).unwrap();
+    let pts: Vec<Point> = grasp.contacts.iter().map(|c| c.point).collect();
+    assert_eq!(pts, vec![[0.0, 0.0], [0.0, 1.0], [1.0, 0.0], [1.0, 1.0]]);
+    for (k, a) in normals.iter().enumerate() {
+        let want = if k < 2 { 0.0 } else { PI };
+        assert!(wrap(a - want).abs() < 1e-12, "{normals:?}");
+    }
+    assert!(grasp.quality > 0.0);
+    assert!(grasp.min_mu.unwrap() < 1e-12, "{:?}", grasp.min_mu);
+    // A point pad there needs friction to hold the same line.
+    let point = jaw_grasp(&sq, &ParallelJaw::new(2.0), &pose, 0.1, 1.0).unwrap();
+    assert!(grasp.quality > point.quality);
+    // A vertex on a pad takes the pad's normal: a wedge's tip pointing at jaw 1.
+    let wedge = Polygon::new(vec![[0.0, 0.0], [2.0, -1.0], [2.0, 1.0]], None).unwrap();
+    let g = ParallelJaw {
+        max_opening: 3.0,
+        min_opening: 0.0,
+        pad_width: 0.5,
+    };
+    let (grasp, normals) = pad_grasp(
+        &wedge,
+        &g,
+        &JawPose {
+            angle: 0.0,
+            offset: 0.0,
+        },
+        0.3,
+        1.0,
+    )
+    .unwrap();
+    let pts: Vec<Point> = grasp.contacts.iter().map(|c| c.point).collect();
+    assert_eq!(pts[0], [0.0, 0.0]);
+    assert!(normals[0].abs() < 1e-15, "{normals:?}");
+    assert_eq!(&pts[1..], &[[2.0, -0.25], [2.0, 0.25]]);
+    assert!(grasp.quality > 0.0 && grasp.opening == Some(2.0));
 }

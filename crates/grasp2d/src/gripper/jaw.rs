@@ -41,6 +41,9 @@ pub struct ParallelJaw {
     pub max_opening: f64,
     /// The narrowest opening (0 by default).
     pub min_opening: f64,
+    /// The pads' width across the closing line: 0 (the default) for point pads; a finite
+    /// pad is evaluated by `check` at a pose ([`crate::gripper::pads`]).
+    pub pad_width: f64,
 }
 
 impl ParallelJaw {
@@ -49,6 +52,7 @@ impl ParallelJaw {
         ParallelJaw {
             max_opening,
             min_opening: 0.0,
+            pad_width: 0.0,
         }
     }
 
@@ -61,6 +65,7 @@ impl ParallelJaw {
             ));
         }
         finite("gripper.min_opening", self.min_opening)?;
+        crate::error::non_negative("gripper.pad_width", self.pad_width)?;
         if self.min_opening < 0.0 || self.min_opening > self.max_opening {
             return Err(Error::invalid(
                 "gripper.min_opening",
@@ -276,6 +281,12 @@ pub fn jaw_grasp_among(
     obstacles: &Obstacles,
 ) -> Result<JawGrasp> {
     gripper.validate()?;
+    if gripper.pad_width != 0.0 {
+        return Err(Error::invalid(
+            "gripper.pad_width",
+            "finite pads are evaluated by crate::gripper::pads::pad_grasp",
+        ));
+    }
     half_angle(mu)?;
     check_lambda(lambda)?;
     let Some([t1, t2]) = touches(poly, pose)? else {

@@ -101,6 +101,7 @@ impl JawRules {
 
     fn validate(&self) -> Result<()> {
         self.gripper.validate()?;
+        point_pads(&self.gripper)?;
         half_angle(self.mu)?;
         check_lambda(self.lambda)?;
         finite("tolerance", self.tolerance)?;
@@ -118,6 +119,20 @@ impl JawRules {
         }
         Ok(())
     }
+}
+
+/// The searches take point pads: a finite pad is refused, naming `gripper.pad_width`.
+pub(crate) fn point_pads(g: &ParallelJaw) -> Result<()> {
+    if g.pad_width != 0.0 {
+        return Err(Error::invalid(
+            "gripper.pad_width",
+            format!(
+                "the searches take point pads (0); a finite pad ({}) is evaluated by check at a jaw pose",
+                g.pad_width
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// The answer of [`synthesize_jaw`].

@@ -128,6 +128,7 @@ pub fn least_friction(
 ) -> Result<LeastFriction> {
     if let Some(g) = &rules.gripper {
         g.validate()?;
+        crate::gripper::jaw_search::point_pads(g)?;
     }
     half_angle(rules.mu)?;
     check_lambda(rules.lambda)?;
