@@ -73,7 +73,8 @@ def test_errors_name_the_field():
         grasp2d.synthesize(RECT, mu=0.4, gripper=dict(JAW, pad_width=0.1))
     assert e.value.field == "gripper.pad_width"
     # check takes a finite pad: flat on the rectangle's short sides, two contacts each.
-    c = grasp2d.check(polygon=RECT, mu=0.4, gripper=dict(JAW, max_opening=3, pad_width=2), jaw=(0, 0.5))
+    pads = dict(JAW, max_opening=3, pad_width=2)
+    c = grasp2d.check(polygon=RECT, mu=0.4, gripper=pads, jaw=(0, 0.5))
     assert len(c.contacts) == 4 and c.force_closure
     assert [round(x.normal[0]) for x in c.contacts] == [1, 1, -1, -1]
     with pytest.raises(grasp2d.Grasp2dError) as e:

@@ -73,6 +73,7 @@ def check_figure(document: Mapping, answer: Any) -> Figure:
             center_of_mass=document.get("center_of_mass"),
             mu=float(mu) if mu else None,
             obstacles=document.get("obstacles"),
+            pad=(document.get("gripper") or {}).get("pad_width") or None,
         )
         fig.suptitle(
             f"check: parallel jaw, μ {document.get('mu', 0)}, "

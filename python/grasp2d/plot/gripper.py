@@ -14,6 +14,15 @@ from grasp2d.plot._common import _fmt, _get
 from grasp2d.plot._object import _size, _vertices, plot_object
 
 
+def _drawn(c: Any) -> dict:
+    """A contact for plot_object: its edge and t, and with finite pads its own normal."""
+    d = {"edge": c["edge"], "t": c["t"]}
+    n = c.get("normal") if hasattr(c, "get") else None
+    if n is not None:
+        d["alpha"] = float(np.arctan2(n[1], n[0]))
+    return d
+
+
 def plot_jaw(
     polygon: Any,
     answer: Any,
@@ -25,7 +34,8 @@ def plot_jaw(
 ) -> Axes:
     """A jaw grasp of a ``check`` (with ``jaw``) or ``synthesize`` (with ``gripper``) answer
     on ``polygon``: the closing line (dashed) at ``jaw.angle``, ``jaw.offset``, the jaws as two
-    plates ``pad`` wide (default 15 % of the object) touching the contacts from outside, the
+    plates ``pad`` wide (default the document's ``pad_width`` when given, else 15 % of the
+    object) centred on the line and touching the object from outside, the
     opening between them, the contacts' forces and friction cones (with ``mu``), and the
     ``obstacles`` (rings of points, hatched) the jaws' approach must miss."""
     contacts = _get(answer, "contacts") or []
@@ -33,7 +43,7 @@ def plot_jaw(
         polygon,
         ax=ax,
         center_of_mass=center_of_mass,
-        contacts=[{"edge": c["edge"], "t": c["t"]} for c in contacts],
+        contacts=[_drawn(c) for c in contacts],
         mu=mu if mu else None,
     )
     extra = []
@@ -67,11 +77,12 @@ def plot_jaw(
     reach = 0.25 * size
     line = [offset * w + (lo - reach) * u, offset * w + (hi + reach) * u]
     ax.plot(*np.transpose(line), "--", color="0.35", lw=1, zorder=2, label="closing line")
-    if len(contacts) == 2:
+    if len(contacts) >= 2:
         thick = 0.04 * size
-        for k, (c, sign) in enumerate(zip(contacts, (-1.0, 1.0), strict=True)):
-            p = np.asarray(c["point"], dtype=float)
-            # The plate's face through the contact, its body on the outside.
+        sc = [float(np.dot(np.asarray(c["point"], dtype=float), u)) for c in contacts]
+        for k, (s_jaw, sign) in enumerate(((min(sc), -1.0), (max(sc), 1.0))):
+            # The plate centred on the closing line, its face at the jaw's s, its body outside.
+            p = offset * w + s_jaw * u
             face = [p - 0.5 * pad * w, p + 0.5 * pad * w]
             back = [q + sign * thick * u for q in face[::-1]]
             ax.add_patch(
@@ -92,8 +103,7 @@ def plot_jaw(
                 arrowprops={"arrowstyle": "->", "color": "0.2", "lw": 1.2},
                 zorder=6,
             )
-        p1, p2 = (np.asarray(c["point"], dtype=float) for c in contacts)
-        mid = 0.5 * (p1 + p2) + 0.06 * size * w
+        mid = offset * w + 0.5 * (min(sc) + max(sc)) * u + 0.06 * size * w
         ax.annotate(
             f"opening {_fmt(jaw.get('opening'), 4)}",
             mid,
