@@ -49,6 +49,8 @@ const KEYS: &[&str] = &[
     "time_limit",
     "reachable_only",
     "objective",
+    "gripper",
+    "obstacles",
 ];
 
 /// Largest `top` accepted.
@@ -103,6 +105,14 @@ pub fn solve_document_observed(
     let map = crate::fields::object(doc, "")?;
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
+    let gripper = crate::gripper::read_gripper(map)?;
+    let obstacles = crate::gripper::read_obstacles(map, gripper.is_some())?;
+    if map.get("objective").and_then(Value::as_str) == Some("min_mu") {
+        return least_friction(map, &poly, gripper, obstacles, cancel);
+    }
+    if let Some(gripper) = gripper {
+        return jaw_synthesis(map, &poly, gripper, obstacles, cancel);
+    }
     match map.get("objective") {
         None | Some(Value::Null) => {}
         Some(Value::String(s)) if s == "quality" => {}
@@ -112,7 +122,10 @@ pub fn solve_document_observed(
         Some(v) => {
             return Err(Error::invalid(
                 "objective",
-                format!("must be \"quality\" or \"regions\", got {}", shown(v)),
+                format!(
+                    "must be \"quality\", \"regions\" or \"min_mu\", got {}",
+                    shown(v)
+                ),
             ))
         }
     }
@@ -173,6 +186,141 @@ pub fn solve_document_observed(
             .collect::<Vec<_>>(),
         "timed_out": a.timed_out,
         "box_limit_reached": a.box_limit_reached,
+        "reason": a.reason,
+        "lambda": rules.lambda,
+    }))
+}
+
+/// `"gripper"` (and `"obstacles"`, which the jaws' approach must not meet): the certified best
+/// parallel-jaw grasp ([`grasp2d::gripper::synthesize_jaw`]):
+/// `quality`, `upper_bound`, `gap`, `certified`, `contacts` (2), `wrenches`, `jaw` (`angle`,
+/// `offset`, `opening`, `min_mu`), `stats` (`edge_pairs`, `boxes`, `infeasible`, `seconds`),
+/// `timed_out`, `reason`, `lambda`. `mu`, `lambda`, `tolerance` and `time_limit` apply; the
+/// finger fields are refused.
+fn jaw_synthesis(
+    map: &Map<String, Value>,
+    poly: &Polygon,
+    gripper: grasp2d::gripper::ParallelJaw,
+    obstacles: grasp2d::gripper::Obstacles,
+    cancel: &AtomicBool,
+) -> Result<Value> {
+    for key in ["fingers", "margin", "top", "certify_top", "reachable_only"] {
+        if map.get(key).is_some_and(|v| !v.is_null()) {
+            return Err(Error::invalid(
+                key,
+                "is not used with a gripper (two jaws, point pads, anywhere their closing line puts them)",
+            ));
+        }
+    }
+    match map.get("objective") {
+        None | Some(Value::Null) => {}
+        Some(Value::String(s)) if s == "quality" => {}
+        Some(v) => {
+            return Err(Error::invalid(
+                "objective",
+                format!("must be \"quality\" with a gripper, got {}", shown(v)),
+            ))
+        }
+    }
+    let mut rules = grasp2d::gripper::JawRules::new(gripper, read_mu(map)?);
+    rules.obstacles = obstacles;
+    rules.lambda = read_lambda(map, Some(poly))?;
+    if let Some(t) = optional_number(map, "tolerance", "")? {
+        rules.tolerance = t;
+    }
+    rules.time_limit = optional_number(map, "time_limit", "")?;
+    let a = grasp2d::gripper::synthesize_jaw_cancellable(poly, &rules, cancel)?;
+    let (contacts, wrenches, jaw) = match &a.best {
+        Some(g) => (
+            g.contacts.iter().map(contact).collect::<Vec<_>>(),
+            g.wrenches
+                .iter()
+                .map(|w| Value::from(w.map(out).to_vec()))
+                .collect::<Vec<_>>(),
+            crate::gripper::jaw_value(g),
+        ),
+        None => (Vec::new(), Vec::new(), Value::Null),
+    };
+    Ok(json!({
+        "quality": out(a.quality),
+        "upper_bound": out(a.upper_bound),
+        "gap": out(a.gap),
+        "certified": a.certified,
+        "contacts": contacts,
+        "wrenches": wrenches,
+        "jaw": jaw,
+        "stats": {
+            "edge_pairs": a.edge_pairs,
+            "boxes": a.boxes,
+            "infeasible": a.infeasible,
+            "seconds": out(a.seconds),
+        },
+        "timed_out": a.stopped,
+        "reason": a.reason,
+        "lambda": rules.lambda,
+    }))
+}
+
+/// `"objective": "min_mu"`: the two-finger (or, with a `gripper`, jaw) grasp needing the least
+/// friction ([`grasp2d::gripper::least_friction`]): `objective`, `min_mu` (`null` when no grasp
+/// is force closure for any friction), `lower_bound` (no grasp needs less), `gap`,
+/// `certified`, `contacts`, `jaw` (with a gripper), `quality` (Q of the contacts at `mu`, 0
+/// when `mu` ≤ μ*), `stats` (`boxes`, `seconds`), `timed_out`, `reason`, `lambda`.
+fn least_friction(
+    map: &Map<String, Value>,
+    poly: &Polygon,
+    gripper: Option<grasp2d::gripper::ParallelJaw>,
+    obstacles: grasp2d::gripper::Obstacles,
+    cancel: &AtomicBool,
+) -> Result<Value> {
+    for key in ["margin", "top", "certify_top", "reachable_only"] {
+        if map.get(key).is_some_and(|v| !v.is_null()) {
+            return Err(Error::invalid(
+                key,
+                "is not used with \"objective\": \"min_mu\"",
+            ));
+        }
+    }
+    if integer(map, "fingers", 2, 4)?.is_some_and(|k| k != 2)
+        || (gripper.is_some() && map.get("fingers").is_some_and(|v| !v.is_null()))
+    {
+        return Err(Error::invalid(
+            "fingers",
+            "\"objective\": \"min_mu\" is for two contacts: fingers 2, or a gripper without fingers",
+        ));
+    }
+    let mut rules = grasp2d::gripper::least_friction::LeastFrictionRules {
+        gripper,
+        obstacles,
+        mu: read_mu(map)?,
+        lambda: read_lambda(map, Some(poly))?,
+        tolerance: 1e-3,
+        time_limit: optional_number(map, "time_limit", "")?,
+    };
+    if let Some(t) = optional_number(map, "tolerance", "")? {
+        rules.tolerance = t;
+    }
+    let a = grasp2d::gripper::least_friction::least_friction(poly, &rules, cancel)?;
+    let wrenches: Vec<Value> = match &a.jaw {
+        Some(g) => g
+            .wrenches
+            .iter()
+            .map(|w| Value::from(w.map(out).to_vec()))
+            .collect(),
+        None => Vec::new(),
+    };
+    Ok(json!({
+        "objective": "min_mu",
+        "min_mu": crate::gripper::min_mu_value(a.min_mu),
+        "lower_bound": out(a.lower_bound),
+        "gap": out(a.gap),
+        "certified": a.certified,
+        "contacts": a.contacts.iter().map(contact).collect::<Vec<_>>(),
+        "jaw": a.jaw.as_ref().map_or(Value::Null, crate::gripper::jaw_value),
+        "wrenches": wrenches,
+        "quality": out(a.quality),
+        "stats": {"boxes": a.boxes, "seconds": out(a.seconds)},
+        "timed_out": a.stopped,
         "reason": a.reason,
         "lambda": rules.lambda,
     }))
