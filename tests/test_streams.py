@@ -53,6 +53,24 @@ def test_closed_stdout_is_an_output_error_not_a_bug(tmp_path: Path):
     assert "please report" not in line and "internal error" not in line
 
 
+def test_closed_stderr_still_answers(tmp_path: Path):
+    """`2>&-`: the answer is printed and the status kept; errors go nowhere, quietly."""
+    (tmp_path / "d.json").write_text(json.dumps({"polygon": SQUARE["polygon"], "fingers": 3}))
+    r = shell('"$G" synthesize d.json 2>&-', tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["reason"]
+    r = shell('"$G" synthesize missing.json 2>&-', tmp_path)
+    assert r.returncode == 2 and r.stdout == b""
+
+
+def test_a_plot_without_a_search_warns_of_nothing(tmp_path: Path):
+    """Three frictionless fingers: an answer without a trace, drawn without a warning."""
+    (tmp_path / "d.json").write_text(json.dumps({"polygon": SQUARE["polygon"], "fingers": 3}))
+    r = shell('"$G" synthesize d.json --plot f.png', tmp_path)
+    assert r.returncode == 0 and r.stderr == b"", r.stderr
+    assert (tmp_path / "f.png").stat().st_size > 0
+
+
 def test_full_stdout_is_an_output_error_not_a_bug(tmp_path: Path):
     if not os.path.exists("/dev/full"):
         pytest.skip("no /dev/full")

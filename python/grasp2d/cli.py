@@ -351,6 +351,10 @@ def _utf8(text: str) -> bytes:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the console script; returns the exit status."""
+    if sys.stderr is None:
+        # Standard error closed (`2>&-`): errors, warnings and the progress bar have nowhere to
+        # go, but the answer does; every later write to stderr goes nowhere instead of failing.
+        sys.stderr = open(os.devnull, "w", encoding="utf-8")  # noqa: SIM115 (for the process)
     parser = build_parser()
     args = parser.parse_args(argv)
     handler: Callable[[argparse.Namespace], int] = args.handler

@@ -87,7 +87,9 @@ def plot_bounds(answer: Any, ax: Axes | None = None) -> Axes:
     ax.set_ylabel("Q (wrench-space distance)")
     ax.set_title(f"bounds against time: gap {_fmt(_get(answer, 'gap', 0.0), 6)}", fontsize=9)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="lower right")
+    # No trace (no search ran: e.g. too few frictionless fingers) leaves nothing to name.
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(fontsize=8, loc="lower right")
     return ax
 
 
