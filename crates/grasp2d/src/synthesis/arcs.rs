@@ -19,6 +19,10 @@ use std::f64::consts::{PI, TAU};
 /// which the covers cannot see).
 const CONTIGUITY: f64 = 0.5;
 
+/// The wrench families of a contact on one edge: per family, a force direction and the
+/// interval of its torques.
+pub(crate) type Families = Vec<(f64, [f64; 2])>;
+
 /// The cover of one family of wrenches of an arc (frictionless: the contacts' wrenches; with
 /// friction: the right, or the left, primitives): their force directions lie in
 /// `[start, start + width]` (radians, `start` in [0, 2π); `width` ≥ 2π: any direction) and
@@ -105,7 +109,7 @@ fn cover(a: &mut [f64]) -> (f64, f64) {
 }
 
 /// The covers of the wrenches of `group`'s edges, family by family, and how many families.
-fn covers_of(group: &[u32], prims: &[Vec<(f64, [f64; 2])>]) -> ([Cover; 2], usize) {
+fn covers_of(group: &[u32], prims: &[Families]) -> ([Cover; 2], usize) {
     let families = prims[group[0] as usize].len().min(2);
     let mut out = [Cover {
         start: 0.0,
@@ -144,7 +148,7 @@ impl ArcTree {
     /// group is its covers' largest width plus λ times torque span. On a smooth outline the
     /// groups are its contiguous arcs; on a toothed or pixel-traced one, edges of one
     /// direction are grouped across the teeth.
-    pub fn new(prims: &[Vec<(f64, [f64; 2])>], lambda: f64) -> Self {
+    pub fn new(prims: &[Families], lambda: f64) -> Self {
         let n = prims.len();
         let mut tree = ArcTree {
             arcs: Vec::with_capacity(2 * n),
@@ -167,13 +171,7 @@ impl ArcTree {
         self.order[self.arcs[arc as usize].middle() as usize]
     }
 
-    fn build(
-        &mut self,
-        group: &mut [u32],
-        lo: u32,
-        prims: &[Vec<(f64, [f64; 2])>],
-        lambda: f64,
-    ) -> u32 {
+    fn build(&mut self, group: &mut [u32], lo: u32, prims: &[Families], lambda: f64) -> u32 {
         let hi = lo + group.len() as u32;
         let (covers, families) = covers_of(group, prims);
         let kids = (group.len() > 1).then(|| {
@@ -346,10 +344,10 @@ mod tests {
     use crate::test_rng::Rng;
 
     /// A tree over `n` random edges (one family: direction and torque interval).
-    fn random_tree(rng: &mut Rng, n: usize) -> (ArcTree, Vec<Vec<(f64, [f64; 2])>>) {
+    fn random_tree(rng: &mut Rng, n: usize) -> (ArcTree, Vec<Families>) {
         // Torques from 10⁻² to 1 of the forces: Q limited by the torques or by Q_f.
         let scale = rng.log_range(0.01, 1.0);
-        let prims: Vec<Vec<(f64, [f64; 2])>> = (0..n)
+        let prims: Vec<Families> = (0..n)
             .map(|_| {
                 let t = scale * rng.range(-1.0, 1.0);
                 vec![(rng.range(-7.0, 7.0), [t, t + scale * rng.range(0.0, 0.05)])]
@@ -462,7 +460,7 @@ mod tests {
         let mut checked = 0;
         for _ in 0..1000 {
             let scale = rng.log_range(0.01, 1.0);
-            let prims: Vec<Vec<(f64, [f64; 2])>> = (0..4)
+            let prims: Vec<Families> = (0..4)
                 .map(|_| {
                     let t = scale * rng.range(-1.0, 1.0);
                     vec![(rng.range(-7.0, 7.0), [t, t])]

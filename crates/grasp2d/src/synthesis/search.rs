@@ -4,7 +4,7 @@
 
 use crate::error::{Error, Result};
 use crate::geometry::polygon::{Edge, Polygon};
-use crate::synthesis::arcs::{multichoose, ArcTree};
+use crate::synthesis::arcs::{multichoose, ArcTree, Families};
 use crate::synthesis::edge_sets::{edge_sets, friction_sets, EdgeSets};
 use crate::synthesis::friction::{Friction, FrictionEdge};
 use crate::synthesis::frictionless::Frictionless;
@@ -218,14 +218,21 @@ fn search(
                 (search, outcome, spanning, unbalanced)
             }
             Front::Arcs => {
-                let prims: Vec<Vec<(f64, [f64; 2])>> = alphas
+                let prims: Vec<Families> = alphas
                     .iter()
                     .zip(&rooms)
                     .map(|(&a, &r)| vec![(a, r)])
                     .collect();
                 let tree = ArcTree::new(&prims, rules.lambda);
-                let (t, outcome) =
-                    by_arcs(search, tree, &alphas, rules, start, scale, cancel, progress)?;
+                let (t, outcome) = by_arcs(
+                    search,
+                    (tree, &alphas),
+                    rules,
+                    start,
+                    scale,
+                    cancel,
+                    progress,
+                )?;
                 (t.inner, outcome, t.spanning, t.unbalanced)
             }
         };
@@ -270,7 +277,7 @@ fn search(
             Front::Arcs => {
                 // Per edge, the right and the left primitive: direction and torque range
                 // (a·τ_n ± b is monotone in τ_n: its values at the room's ends).
-                let prims: Vec<Vec<(f64, [f64; 2])>> = fedges
+                let prims: Vec<Families> = fedges
                     .iter()
                     .map(|f| {
                         f.prims
@@ -287,8 +294,15 @@ fn search(
                 let mut search = Friction::new(fedges, Vec::new(), k, rules.lambda);
                 search.skip_dominated = rules.top == 1;
                 search.found = Incumbents::new(0).grouped(grouped, rules.top);
-                let (t, outcome) =
-                    by_arcs(search, tree, &alphas, rules, start, scale, cancel, progress)?;
+                let (t, outcome) = by_arcs(
+                    search,
+                    (tree, &alphas),
+                    rules,
+                    start,
+                    scale,
+                    cancel,
+                    progress,
+                )?;
                 (t.inner, outcome, t.spanning, t.unbalanced)
             }
         };
@@ -321,11 +335,11 @@ fn search(
     }
 }
 
-/// The queue from the hierarchy's root node over `tree`.
+/// The queue from the hierarchy's root node over `tree`, seeded along the edges' inward
+/// normals `directions`.
 fn by_arcs<S: Leaves>(
     inner: S,
-    tree: ArcTree,
-    directions: &[f64],
+    (tree, directions): (ArcTree, &[f64]),
     rules: &Rules,
     start: Instant,
     scale: f64,
