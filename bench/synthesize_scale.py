@@ -37,7 +37,7 @@ a = grasp2d.synthesize(polygon, **doc)
 s = time.perf_counter() - t
 print(json.dumps({"seconds": s, "quality": a.quality, "upper_bound": a.upper_bound,
     "certified": a.certified, "timed_out": a.timed_out, "box_limit": a.box_limit_reached,
-    "stats": a.stats, "rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
+    "stats": a.stats.to_dict(), "rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
 """
 
 
@@ -168,14 +168,21 @@ def main() -> None:
             edges = len(polygon)
         for fingers, mu in ((4, 0.0), (3, 0.4)):
             a = synthesize_in_child(
-                polygon, {"fingers": fingers, "mu": mu, "time_limit": args.time_limit}
+                polygon,
+                {"fingers": fingers, "mu": mu, "lambda_": 1.0, "time_limit": args.time_limit},
             )
             s = a["stats"]
             mark = "yes" if a["certified"] else ("time" if a["timed_out"] else "box limit")
             pq, pt = float("nan"), 0.0
             if not args.no_peer and not (args.quick and edges > 256):
                 pq, pt = peer(polygon, fingers, mu, rng)
-            ratio = f"{pt / a['seconds']:.0f}" if pt > 0 else "-"
+            # The ratio at an equal or better Q only (else the peer's Q is marked higher).
+            if pt <= 0:
+                ratio = "-"
+            elif a["quality"] >= pq:
+                ratio = f"{pt / a['seconds']:.1f}"
+            else:
+                ratio = "peer's Q higher"
             print(
                 f"| {name} | {edges} | {fingers}, {mu:g} | {a['seconds']:.3f} | {s['nodes']} "
                 f"| {s['boxes']} | {a['rss_mb']:.0f} | {a['quality']:.6f} "
