@@ -521,6 +521,42 @@ impl crate::synthesis::hierarchy::Leaves for Friction {
         Ok(())
     }
 
+    fn sample(&self, s: [u32; 4], at: [f64; 4]) -> Result<f64> {
+        let mut w = Vec::with_capacity(8);
+        for (i, &e) in s.iter().enumerate().take(self.fingers) {
+            let fe = &self.edges[e as usize];
+            let tau = fe.room[0] + at[i] * (fe.room[1] - fe.room[0]);
+            for (p, d) in fe.prims.iter().zip(&fe.dirs) {
+                w.push([d[0], d[1], self.lambda * p.torque(tau)]);
+            }
+        }
+        // A ranking only: a failed hull ranks last.
+        Ok(match crate::metrics::exact_small::fast_verdict(&w) {
+            Some(v) => v.quality,
+            None => quality(&w).unwrap_or(0.0),
+        })
+    }
+
+    fn try_grasp(&mut self, set: u32, at: [f64; 4]) -> Result<()> {
+        let s = self.sets[set as usize];
+        let tau: [f64; 4] = std::array::from_fn(|i| {
+            let r = self.edges[s[i] as usize].room;
+            r[0] + at[i] * (r[1] - r[0])
+        });
+        let mut w = Vec::with_capacity(8);
+        self.fill_wrenches(set, &tau, &mut w);
+        let q = quality(&w)?;
+        if q > 0.0 {
+            let (tau, q) = if q > self.found.best {
+                self.ascend(set, tau, q, &mut w)?
+            } else {
+                (tau, q)
+            };
+            self.found.record(set, tau, q);
+        }
+        Ok(())
+    }
+
     fn best_normals(&self, out: &mut Vec<Wrench>) -> Result<()> {
         if let Some((set, tau)) = self.found.best_at {
             let mut w = Vec::with_capacity(8);

@@ -231,6 +231,45 @@ impl crate::synthesis::hierarchy::Leaves for Frictionless {
         Frictionless::try_corners(self, set)
     }
 
+    fn sample(&self, s: [u32; 4], at: [f64; 4]) -> Result<f64> {
+        let rooms = s.map(|e| self.room(e));
+        let t3: [f64; 3] =
+            std::array::from_fn(|i| rooms[i][0] + at[i] * (rooms[i][1] - rooms[i][0]));
+        let e4 = &self.edges[s[3] as usize];
+        let problem = Problem {
+            fingers: std::array::from_fn(|i| Finger {
+                alpha: self.edges[s[i] as usize].alpha,
+                tau: t3[i],
+            }),
+            alpha4: e4.alpha,
+            tau_range: e4.tau_range(),
+            lambda: self.lambda,
+            margin: self.margin,
+        };
+        // The solve's own Q (face distances): a ranking only (a failed solve ranks last).
+        if q_f_cap(&s.map(|e| self.edges[e as usize].alpha)) <= 0.0 {
+            return Ok(0.0);
+        }
+        Ok(solve_brief(&problem).map_or(0.0, |x| x.quality))
+    }
+
+    fn try_grasp(&mut self, set: u32, at: [f64; 4]) -> Result<()> {
+        let rooms = self.sets[set as usize].map(|e| self.room(e));
+        let t3: [f64; 3] =
+            std::array::from_fn(|i| rooms[i][0] + at[i] * (rooms[i][1] - rooms[i][0]));
+        if let Some((tau, q)) = self.solved(set, t3)? {
+            if q > 0.0 {
+                let (tau, q) = if q > self.found.best {
+                    self.ascend(set, tau, q)?
+                } else {
+                    (tau, q)
+                };
+                self.found.record(set, tau, q);
+            }
+        }
+        Ok(())
+    }
+
     fn best_normals(&self, out: &mut Vec<Wrench>) -> Result<()> {
         if let Some((set, tau)) = self.found.best_at {
             face_normals(&self.wrenches(set, &tau), out);

@@ -42,6 +42,11 @@ pub(crate) trait Leaves: BoxSearch {
     /// Try the corners of the box of added set `set` as grasps (recorded; a new incumbent
     /// climbed to a local optimum).
     fn try_corners(&mut self, set: u32) -> Result<()>;
+    /// Q of the grasp at torques `at` (each in `[0, 1]`: the fraction of its room) on the
+    /// edge multiset `edges`, not added (frictionless: the fourth finger solved).
+    fn sample(&self, edges: [u32; 4], at: [f64; 4]) -> Result<f64>;
+    /// Record the grasp at fractions `at` of added set `set` (a new incumbent climbed).
+    fn try_grasp(&mut self, set: u32, at: [f64; 4]) -> Result<()>;
     /// The facet normals of the hull at the incumbent grasp (nothing when none).
     fn best_normals(&self, out: &mut Vec<Wrench>) -> Result<()>;
 }
@@ -144,6 +149,10 @@ const REPRESENTATIVE_GAIN: f64 = 0.02;
 /// Rotations of the evenly spread edge sets [`Tiered::seed`] opens.
 const SEEDS: usize = 16;
 
+/// Random grasps [`Tiered::seed`] samples, and how many of the best it opens.
+const SAMPLES: usize = 2000;
+const SAMPLED_SEEDS: usize = 8;
+
 impl<S: Leaves> Tiered<S> {
     /// Open a few edge sets ahead of the hierarchy, for an incumbent from the start: for
     /// [`SEEDS`] rotations θ₀, the edges whose inward normals (`directions`) are nearest
@@ -190,15 +199,59 @@ impl<S: Leaves> Tiered<S> {
                 continue;
             };
             self.inner.try_corners(root.set)?;
-            let b = self.inner.evaluate(root.set, root.lo, root.hi, root.ub)?;
-            self.seeded += 1;
-            out.push(Node {
-                ub: b,
-                fresh: false,
-                lower: self.inner.last_quality() as f32,
-                ..root
-            });
+            self.open_seed(root, out)?;
         }
+        // Random grasps (a fixed xorshift sequence): the best few edge sets are opened from
+        // their sampled grasp, climbed when it beats the incumbent.
+        let n = directions.len();
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut best: Vec<(f64, [u32; 4], [f64; 4])> = Vec::new();
+        for _ in 0..SAMPLES {
+            let mut edges = [0u32; 4];
+            for e in edges.iter_mut().take(k) {
+                *e = ((uniform() * n as f64) as usize).min(n - 1) as u32;
+            }
+            edges[..k].sort_unstable();
+            for j in k..4 {
+                edges[j] = edges[k - 1];
+            }
+            let at: [f64; 4] = std::array::from_fn(|_| uniform());
+            let q = self.inner.sample(edges, at)?;
+            if q > 0.0 && !best.iter().any(|b| b.1 == edges) {
+                best.push((q, edges, at));
+                best.sort_by(|a, b| b.0.total_cmp(&a.0));
+                best.truncate(SAMPLED_SEEDS);
+            }
+        }
+        for (_, edges, at) in best {
+            if !self.seen.insert(edges) {
+                continue;
+            }
+            let Some(root) = self.leaf(edges, f64::INFINITY)? else {
+                continue;
+            };
+            self.inner.try_grasp(root.set, at)?;
+            self.open_seed(root, out)?;
+        }
+        Ok(())
+    }
+
+    /// Evaluate a seed's root box and push it, opened.
+    fn open_seed(&mut self, root: Node, out: &mut Vec<Node>) -> Result<()> {
+        let b = self.inner.evaluate(root.set, root.lo, root.hi, root.ub)?;
+        self.seeded += 1;
+        out.push(Node {
+            ub: b,
+            fresh: false,
+            lower: self.inner.last_quality() as f32,
+            ..root
+        });
         Ok(())
     }
 }
