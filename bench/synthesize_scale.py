@@ -20,6 +20,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from typing import Any
 
 import numpy as np
 
@@ -35,9 +36,10 @@ polygon = doc.pop("polygon")
 t = time.perf_counter()
 a = grasp2d.synthesize(polygon, **doc)
 s = time.perf_counter() - t
+rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 print(json.dumps({"seconds": s, "quality": a.quality, "upper_bound": a.upper_bound,
     "certified": a.certified, "timed_out": a.timed_out, "box_limit": a.box_limit_reached,
-    "stats": a.stats.to_dict(), "rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
+    "stats": a.stats.to_dict(), "rss_mb": rss}))
 """
 
 
@@ -68,7 +70,8 @@ def glyph(ch: str, per_curve: int = 8):
     tp = TextPath((0, 0), ch, size=10, prop=FontProperties(family="DejaVu Sans"))
     rings: list[np.ndarray] = []
     cur: list = []
-    for seg, code in tp.iter_bezier():
+    segments: Any = tp.iter_bezier()
+    for seg, code in segments:
         if code in (Path.MOVETO, Path.CLOSEPOLY):
             if len(cur) > 2:
                 rings.append(np.array(cur))
@@ -149,7 +152,7 @@ def main() -> None:
     print(f"grasp2d {grasp2d.__version__}; margin 0, λ 1, tolerance 1e-3, time limit "
           f"{args.time_limit:g} s; interpreter + grasp2d alone: {floor_rss():.0f} MB\n")
     sizes = [16, 64, 256, 1024] if args.quick else [16, 64, 256, 1024, 4096]
-    cases: list[tuple[str, object]] = []
+    cases: list[tuple[str, Any]] = []
     for n in sizes:
         cases += [(f"regular {n}", regular(n)), (f"star {n}", star(n)), (f"blob {n}", blob(n))]
     with tempfile.TemporaryDirectory() as folder:
