@@ -87,8 +87,7 @@ impl Arc {
 }
 
 /// The smallest interval `[start, start + width]` of the circle holding every angle of `a`
-/// (the complement of their largest gap); width 2π when `a` is empty of gaps ≥ … (never:
-/// a finite set has a gap).
+/// (non-empty): the complement of their largest gap (a lone angle: width 0).
 fn cover(a: &mut [f64]) -> (f64, f64) {
     for x in a.iter_mut() {
         *x = x.rem_euclid(TAU);
