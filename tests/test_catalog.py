@@ -81,7 +81,7 @@ def corpus(folder: Path) -> Path:
     (folder / "broken.svg").write_text("<svg")
     (folder / "bow.wkt").write_text("POLYGON ((0 0, 1 1, 1 0, 0 1, 0 0))")
     (folder / "garbage.png").write_bytes(b"not an image")
-    (folder / "many.wkt").write_text(_wkt(_star(60, 0.05)))  # 120 edges: refused today
+    (folder / "many.wkt").write_text(_wkt(_star(60, 0.05)))  # 120 edges: no edge wall
     (folder / "feature.json").write_text('{"type": "Point", "coordinates": [0, 0]}')
     return folder
 
@@ -156,14 +156,15 @@ def test_every_row_is_the_single_document_answer(parts, local, capsys):
     by_id = local.set_index("id")
     # Every kind of part is there: answers and bad inputs, with the errors the CLI prints.
     assert (
-        by_id.loc[["square.wkt", "house.geojson", "sub/star.svg", "ell.dxf"], "status"] == 0
+        by_id.loc[["square.wkt", "house.geojson", "sub/star.svg", "ell.dxf", "many.wkt"], "status"]
+        == 0
     ).all()
     assert by_id.loc["square.wkt", "certified"]
-    assert by_id.loc["square.wkt", "quality"] == pytest.approx(0.408115, abs=1e-6)
-    for bad in ("broken.svg", "bow.wkt", "garbage.png", "many.wkt", "feature.json"):
+    assert by_id.loc["square.wkt", "quality"] == pytest.approx(0.408248, abs=1e-6)
+    for bad in ("broken.svg", "bow.wkt", "garbage.png", "feature.json"):
         assert by_id.loc[bad, "status"] == 2, bad
     assert "is not simple" in by_id.loc["bow.wkt", "error"]
-    assert "at most 100" in by_id.loc["many.wkt", "error"]
+    assert by_id.loc["many.wkt", "certified"]
     assert list(local.columns[:4]) == ["id", "status", "error", "seconds"]
     assert (local["seconds"] >= 0).all()
 
@@ -256,7 +257,7 @@ def test_jsonl_and_tables(tmp_path, capsys):
     )
     # A plain sequence of polygons, and objects with __geo_interface__.
     s = grasp2d.catalog([geoms[0], [[0, 0], [1, 0], [1, 1], [0, 1]]], workers=1)
-    assert list(s["id"]) == ["0", "1"] and s.quality[1] == pytest.approx(0.408115, abs=1e-6)
+    assert list(s["id"]) == ["0", "1"] and s.quality[1] == pytest.approx(0.408248, abs=1e-6)
 
 
 def test_resume_reads_and_does_nothing_new(parts, local, tmp_path):
@@ -282,8 +283,8 @@ def test_resume_reads_and_does_nothing_new(parts, local, tmp_path):
     )
     assert {p.name: p.stat().st_mtime_ns for p in out.iterdir()} == stamps
     assert lines == [
-        "catalog: 10 parts (0 computed now, 10 earlier): 5 answered (5 certified), "
-        f"5 failed (5 bad input, 0 grasp2d failures); rows in {out}"
+        "catalog: 10 parts (0 computed now, 10 earlier): 6 answered (6 certified), "
+        f"4 failed (4 bad input, 0 grasp2d failures); rows in {out}"
     ]
     pd.testing.assert_frame_equal(again, first)
     # pandas reads the folder as one table.
@@ -581,7 +582,7 @@ def test_report_page(local, parts, tmp_path):
     assert answered.id.iloc[-1] in page[best:worst] and answered.id.iloc[0] in page[worst:]
     for row in local[local.status != 0].itertuples():
         assert row.id in page[page.index("Failed parts") :]
-    assert "5 (100.0 % of answered)" in page
+    assert "6 (100.0 % of answered)" in page
 
 
 def test_the_commands_have_their_columns_and_the_cli_loads_no_dask():

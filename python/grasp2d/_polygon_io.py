@@ -51,6 +51,20 @@ def _invalid(field: str, reason: str) -> Grasp2dError:
     return err
 
 
+def _need(module: str, field: str, what: str) -> Any:
+    """Import ``module`` (an optional dependency) or say which extra to install (the
+    catalog's WKB geometries need shapely)."""
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise _invalid(
+            field,
+            f"reading {what} needs the optional dependency {module}: pip install 'grasp2d[io]'",
+        ) from None
+
+
 # --- objects with __geo_interface__ ------------------------------------------------------
 
 
