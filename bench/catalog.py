@@ -11,8 +11,8 @@ its 16-unit view box to the em of 100 so that one ``--simplify`` fits both.
 
 The question: ``synthesize`` with its defaults (four frictionless fingers, certified to 1e-3),
 ``--time-limit`` seconds a part, each outline first simplified by ``--simplify`` units (the
-curves are read to 1e-4 of the glyph, hundreds of edges, and synthesize accepts at most 100
-today: a part still over that is a status-2 row, counted as such).
+curves are read to 1e-4 of the glyph, hundreds of edges; an older synthesize refused more than
+100, and such refusals are still counted if a build has them).
 
 Reported, in one run: the counts by status, the certified rate, the Q and seconds distributions,
 the wall time on 1 and on 2 worker processes (LocalCluster, cluster start included) and their
