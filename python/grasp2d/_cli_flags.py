@@ -20,7 +20,6 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-
 #: The commands whose document is a polygon and nothing else required: a geometry file may
 #: be given in place of the document.
 GEOMETRY_COMMANDS = ("polygon", "synthesize")
