@@ -33,6 +33,8 @@ from typing import NoReturn
 
 from grasp2d import _cli_flags, _core
 from grasp2d._core import MAX_DOCUMENT_BYTES, Grasp2dError, SolverError
+from grasp2d._messages import MAX_ERROR_CHARS as MAX_ERROR_CHARS  # re-exported: cli.MAX_ERROR_CHARS
+from grasp2d._messages import InputError, OutputError, printable
 
 EXIT_OK = 0
 EXIT_FAILURE = 1
@@ -40,9 +42,6 @@ EXIT_BAD_INPUT = 2
 EXIT_BROKEN_PIPE = 128 + 13  # SIGPIPE
 EXIT_INTERRUPTED = 130
 
-#: Longest error message printed, in characters (the JSON front end already cuts each key
-#: and value it quotes to 64 characters); a longer one ends in ``…``.
-MAX_ERROR_CHARS = 1000
 
 # The commands that take a JSON document, with their one-line help.
 DOCUMENT_COMMANDS = {
@@ -57,14 +56,6 @@ DOCUMENT_COMMANDS = {
 
 # The commands with a figure (``--plot FILE``, drawn by grasp2d.plot).
 PLOT_COMMANDS = ("fourth-finger", "regions", "check", "polygon", "synthesize")
-
-
-class InputError(Exception):
-    """Bad input found by the CLI itself (e.g. an unreadable file); message is 'field: problem'."""
-
-
-class OutputError(Exception):
-    """An output that cannot be written (standard output closed or full); 'field: problem'."""
 
 
 class ArgumentParser(argparse.ArgumentParser):
@@ -300,27 +291,6 @@ def build_parser() -> argparse.ArgumentParser:
 
     catalog_cli.add_parser(sub)
     return parser
-
-
-# Characters that must not reach a terminal raw: the C0 and C1 controls and DEL (escape
-# sequences, BEL, NUL) and the bidirectional controls (which reorder what is shown).
-_UNSAFE = {
-    *range(0x00, 0x20),
-    *range(0x7F, 0xA0),
-    0x200E,
-    0x200F,
-    *range(0x202A, 0x202F),
-    *range(0x2066, 0x206A),
-}
-
-
-def printable(text: str, limit: int = MAX_ERROR_CHARS) -> str:
-    """``text`` on one line and safe to print: runs of whitespace become one space, the
-    other control characters are escaped as in JSON (``\\u001b``), and it is cut after
-    ``limit`` characters with ``…``."""
-    text = " ".join(text[: 4 * limit].split())
-    out = "".join(f"\\u{ord(c):04x}" if ord(c) in _UNSAFE else c for c in text[:limit])
-    return out + "…" if len(text) > limit else out
 
 
 def _error(message: str) -> None:

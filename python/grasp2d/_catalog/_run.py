@@ -165,7 +165,7 @@ def run_part(
 ) -> dict:
     """The row of ``part``: ``id``, ``status``, ``error``, ``seconds``, the answer's main
     fields (:data:`FIELDS`), ``document`` and ``answer`` (JSON texts). Never raises."""
-    from grasp2d.cli import printable
+    from grasp2d._messages import printable
 
     start = time.perf_counter()
     row: dict[str, Any] = {"id": part.id, "status": OK, "error": None}

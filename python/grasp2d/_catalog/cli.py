@@ -101,7 +101,7 @@ def add_parser(sub: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     """The subcommand: the catalog, its summary on stderr, the report if asked."""
     from grasp2d._catalog import CatalogError, catalog
-    from grasp2d.cli import InputError, printable
+    from grasp2d._messages import InputError, printable
 
     def say(line: str) -> None:
         print(f"grasp2d: {printable(line)}", file=sys.stderr, flush=True)
