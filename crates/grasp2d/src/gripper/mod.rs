@@ -8,7 +8,10 @@
 //! * [`pads`] — finite pads: the extreme points within the pad's span, line contacts;
 //! * [`obstacles`] — the scene around the object, and whether a jaw's approach meets it;
 //! * [`jaw_search`] — the certified best jaw grasp of a polygon: a branch and bound over
-//!   pairs of exterior edges and boxes of contact positions (docs/gripper.md).
+//!   pairs of exterior edges and boxes of contact positions (docs/gripper.md);
+//! * `pair_boxes` — those boxes: their segments, the tests that drop a box holding no jaw
+//!   grasp (opening, squeeze, friction, blocked), and their bounds;
+//! * [`least_friction`] — `"objective": "min_mu"`: the certified least μ* over the boxes.
 
 pub mod jaw;
 pub mod jaw_search;
@@ -16,6 +19,7 @@ pub mod least_friction;
 pub mod min_mu;
 pub mod obstacles;
 pub mod pads;
+mod pair_boxes;
 
 pub use jaw::{jaw_grasp, jaw_grasp_among, JawGrasp, JawPose, ParallelJaw};
 pub use obstacles::Obstacles;

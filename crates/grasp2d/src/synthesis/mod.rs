@@ -7,6 +7,7 @@
 //!   across the ridge of a pinch;
 //! * `facets` — three and four friction contacts: the facet bound, planes through three
 //!   primitive wrenches whose offsets are affine in the torques, certified by a small LP;
+//! * `facet_lp` — that small LP: weights on the triples by a dense primal simplex;
 //! * [`mod@best_regions`] — `"objective": "regions"`: the edge set whose independent regions
 //!   (paper 001) have the largest L, pruned by a bound on L per edge set;
 //! * `arcs` — the tree of arcs of the boundary (contiguous runs of edges) and bounds on Q
@@ -45,6 +46,7 @@ mod balance;
 pub mod best_regions;
 pub mod bound;
 mod edge_sets;
+mod facet_lp;
 mod facets;
 mod friction;
 mod frictionless;
