@@ -38,9 +38,7 @@ use std::time::Instant;
 /// Most boxes one search evaluates.
 pub const MAX_JAW_BOXES: usize = 2_000_000;
 
-/// Most edges a pair search takes (about 2·10⁶ edge pairs, each a box in the queue before
-/// the first split); a larger outline is refused, naming `polygon`: simplify it.
-pub const MAX_PAIR_EDGES: usize = 2000;
+pub use crate::gripper::pair_boxes::MAX_PAIR_EDGES;
 
 /// The rules of a jaw synthesis.
 #[derive(Debug, Clone, PartialEq)]

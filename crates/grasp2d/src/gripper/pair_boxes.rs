@@ -35,11 +35,14 @@ use crate::geometry::point::{cross, sub};
 use crate::geometry::polygon::{Edge, Point, Polygon};
 use crate::geometry::wrench::Wrench;
 use crate::gripper::jaw::{ray_crosses, ParallelJaw};
-use crate::gripper::jaw_search::MAX_PAIR_EDGES;
 use crate::gripper::min_mu::{angular_extremes, inward_normal, min_mu_lower_bound};
 use crate::gripper::obstacles::Obstacles;
 use crate::metrics::quality::quality;
 use crate::regions::friction::{edge_primitives, Convention};
+
+/// Most edges a pair search takes (about 2·10⁶ edge pairs, each a box in the queue before
+/// the first split); a larger outline is refused, naming `polygon`: simplify it.
+pub const MAX_PAIR_EDGES: usize = 2000;
 
 /// What a box search over pairs of edges needs of the polygon: the edges searched (the
 /// exterior's with a gripper, every ring's for fingers), their normals, the gripper.

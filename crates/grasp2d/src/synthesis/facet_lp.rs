@@ -4,7 +4,11 @@
 //! weights certify a bound, so the solver's rounding costs only tightness; the caller checks
 //! that the weights it returns are a certificate at all.
 
-use crate::synthesis::facets::{K, MAX_TRIPLES};
+/// Most contacts of a box (its torque dimensions).
+pub(crate) const K: usize = 4;
+
+/// Most triples used (a hull of eight points has at most twelve faces).
+pub(crate) const MAX_TRIPLES: usize = 12;
 
 /// The LP min over w ≥ 0 with Σ w = 1 of a·w + Σ_r h_r |g_r·w|: `m` weights, `d` rows.
 pub(crate) struct Dual {

@@ -7,11 +7,8 @@
 //! bounds their minimum over the whole box. Exact to first order in the box's size, so a
 //! ridge of equal Q is closed by boxes far wider than the support bound needs.
 
-use crate::synthesis::facet_lp::{simplex, Dual};
+use crate::synthesis::facet_lp::{simplex, Dual, K, MAX_TRIPLES};
 use crate::tolerances::FACE_SLACK;
-
-/// Most contacts of a box.
-pub(crate) const K: usize = 4;
 
 /// A primitive wrench over a box: force direction, torque coordinate at the box centre, its
 /// slope in its contact's normal torque and the contact.
@@ -214,9 +211,6 @@ fn root(ts: &[Triple], y: &[f64], half: &[f64; K]) -> f64 {
     }
     f64::INFINITY
 }
-
-/// Most triples used (a hull of eight points has at most twelve faces).
-pub(crate) const MAX_TRIPLES: usize = 12;
 
 /// No grasp of the box `half` (about the centre where `prims` are evaluated) has Q above the
 /// result: the facet bound over the triples `faces` (indices into `prims`; past
