@@ -60,7 +60,16 @@ function assertClose(a, b, where = "answer") {
     assert.ok(Math.abs(a - b) <= TOL * scale, `${where}: ${a} (browser) vs ${b} (native)`);
   } else if (Array.isArray(a) && Array.isArray(b)) {
     assert.equal(a.length, b.length, `${where}: lengths`);
-    a.forEach((x, i) => assertClose(x, b[i], `${where}[${i}]`));
+    a.forEach((x, i) => {
+      // A later grasp of synthesize's `grasps` that is not certified is the best found so far
+      // on its edges when the search stopped: the search's path again, not what it proved.
+      if (where.endsWith(".grasps") && i > 0 && x && "certified" in x && !(x.certified && b[i].certified)) {
+        assert.deepEqual(Object.keys(x).sort(), Object.keys(b[i]).sort(), `${where}[${i}]: keys`);
+        for (const g of [x, b[i]]) assert.ok(g.quality <= g.upper_bound * (1 + 1e-12), `${where}[${i}]: Q above its bound`);
+        return;
+      }
+      assertClose(x, b[i], `${where}[${i}]`);
+    });
   } else if (a && b && typeof a === "object" && typeof b === "object") {
     assert.deepEqual(Object.keys(a).sort(), Object.keys(b).sort(), `${where}: keys`);
     for (const k of Object.keys(a)) {
@@ -566,7 +575,8 @@ test("synthesize runs in a worker: a drag meanwhile updates Q; Cancel stops it",
     dragEvents: Number(s.busyEventCount), dragMedianMs: Number(s.busyEventMedianMs), dragMaxMs: Number(s.busyEventMaxMs),
     frames: gaps.length, maxFrameGapMs: Number(Math.max(...gaps).toFixed(1)),
   };
-  assert.match(await page.textContent("#status"), /synthesizing \(4 frictionless fingers\)… \d+\.\d s/);
+  // The drag's own update clears the status line until the search's next tick (100 ms).
+  await page.waitForFunction(() => /synthesizing \(4 frictionless fingers\)… \d+\.\d s/.test(document.getElementById("status").textContent));
   await page.click("#cancel");
   assert.match(await page.textContent("#status"), /synthesize cancelled after \d+\.\d s/);
   assert.equal((await shown()).synthesizing, undefined);
