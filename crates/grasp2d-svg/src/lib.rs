@@ -136,6 +136,7 @@ pub fn outline(text: &str, options: &Options) -> Result<Outline, Refusal> {
         )));
     }
     limits::check_use(&doc)?;
+    limits::check_numbers(&doc)?;
     let mut warnings = limits::unread_elements(&doc);
     let usvg_options = usvg::Options::default();
     let resolvers = usvg::Resolvers {

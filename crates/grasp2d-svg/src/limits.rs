@@ -54,6 +54,103 @@ pub(crate) fn parse_xml(text: &str) -> Result<Document<'_>, Refusal> {
     })
 }
 
+/// Largest magnitude of a number in a geometry attribute: grasp2d's own limit on input numbers
+/// (`grasp2d::error::MAX_MAGNITUDE`). Past it usvg, which works in single precision, turns
+/// coordinates infinite, and its path parser then spins on an arc (a 284-byte file ran for
+/// minutes and gigabytes, found by the `svg_outline` fuzz target).
+pub const MAX_NUMBER: f64 = 1e12;
+
+/// The attributes whose numbers are geometry (coordinates, sizes, transforms).
+const GEOMETRY_ATTRIBUTES: &[&str] = &[
+    "d",
+    "points",
+    "x",
+    "y",
+    "x1",
+    "y1",
+    "x2",
+    "y2",
+    "cx",
+    "cy",
+    "r",
+    "rx",
+    "ry",
+    "width",
+    "height",
+    "transform",
+    "viewBox",
+    "stroke-width",
+    "font-size",
+    "transform-origin",
+];
+
+/// Refuses a geometry attribute holding a number beyond [`MAX_NUMBER`], naming it.
+pub(crate) fn check_numbers(doc: &Document<'_>) -> Result<(), Refusal> {
+    for node in doc.descendants().filter(|n| n.is_element()) {
+        for a in node.attributes() {
+            if !GEOMETRY_ATTRIBUTES.contains(&a.name()) {
+                continue;
+            }
+            if let Some(v) = largest_number(a.value()) {
+                if v > MAX_NUMBER {
+                    return Err(Refusal::file(format!(
+                        "the {} of a <{}> holds a number of magnitude {v:.3e}, above the limit \
+                         of {MAX_NUMBER:e} (MAX_NUMBER): use smaller units",
+                        a.name(),
+                        node.tag_name().name()
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The largest magnitude among the decimal numbers of `text` (path data, lists, transforms),
+/// infinity for one too long for a double; None when it has none.
+fn largest_number(text: &str) -> Option<f64> {
+    let b = text.as_bytes();
+    let mut most: Option<f64> = None;
+    let mut i = 0;
+    while i < b.len() {
+        if b[i].is_ascii_digit() || (b[i] == b'.' && b.get(i + 1).is_some_and(u8::is_ascii_digit)) {
+            let start = i;
+            while i < b.len() && (b[i].is_ascii_digit() || b[i] == b'.') {
+                i += 1;
+            }
+            if i < b.len() && (b[i] == b'e' || b[i] == b'E') {
+                let mut j = i + 1;
+                if j < b.len() && (b[j] == b'+' || b[j] == b'-') {
+                    j += 1;
+                }
+                if j < b.len() && b[j].is_ascii_digit() {
+                    i = j;
+                    while i < b.len() && b[i].is_ascii_digit() {
+                        i += 1;
+                    }
+                }
+            }
+            // A second '.' starts the next number in path data ("1.5.5" is 1.5 and .5).
+            let token = &text[start..i];
+            let first = match token.find('.') {
+                Some(d) => match token[d + 1..].find('.') {
+                    Some(e) => &token[..d + 1 + e],
+                    None => token,
+                },
+                None => token,
+            };
+            let v = first.parse::<f64>().map_or(f64::INFINITY, f64::abs);
+            most = Some(most.map_or(v, |m: f64| m.max(v)));
+            if first.len() < token.len() {
+                i = start + first.len();
+            }
+        } else {
+            i += 1;
+        }
+    }
+    most
+}
+
 fn href<'a>(node: &Node<'a, '_>) -> Option<&'a str> {
     node.attribute(("http://www.w3.org/1999/xlink", "href"))
         .or_else(|| node.attribute("href"))

@@ -217,7 +217,7 @@ fn bad_and_huge_inputs_are_refused_or_bounded() {
     let d = Options::default();
     assert!(refused(r#"<path d="M 0 0 C 0 0 0 0 0 0 Z"/>"#, &d).contains("no filled area"));
     assert!(refused(r#"<circle r="1e-300"/>"#, &d).contains("no filled area"));
-    assert!(refused(r#"<circle r="1e400"/>"#, &d).contains("no filled area"));
+    assert!(refused(r#"<circle r="1e400"/>"#, &d).contains("above the limit of 1e12"));
     let _ = outline(
         &svg(r#"<path d="M 0 0 C 1e308 0 -1e308 0 0 1 Z"/>"#, WH),
         &d,
@@ -263,4 +263,41 @@ fn disjoint_parts_keep_the_largest_with_a_warning() {
     assert_eq!(o.parts, 2);
     assert!((o.total_area - 500.0).abs() < 1e-9);
     assert!(o.warnings.iter().any(|w| w.contains("2 disjoint parts")));
+}
+
+/// The fuzz target's out-of-memory input (usvg's path parser spun on an arc after a point at
+/// 10⁴⁹) and numbers past the limit in other geometry attributes are refused at once, naming
+/// the attribute; numbers within it, ids with digits and "1.5.5" path data are not.
+#[test]
+fn numbers_beyond_the_limit_are_refused() {
+    let oom = r#"<svg Xmlns="http:?/www.w1.org/2000/svgth fill-ru00" hehght="200"><g transform="rotate(30 50 50)"><ellipse cx="50" cd="50" rx="83" ry="10" stroke="black" s4roke-width="4"/><path d="M10 10 Q 50 90 90 10999999999999999999999999999999999999999999999999 A 20 30 0 1 1 10 10 z"/></g></svg>"#;
+    let d = Options::default();
+    let e = outline(oom, &d).unwrap_err();
+    assert!(
+        e.reason.contains("the d of a <path>") && e.reason.contains("MAX_NUMBER"),
+        "{e}"
+    );
+    for (body, what) in [
+        (
+            r#"<rect width="1e13" height="1"/>"#,
+            "the width of a <rect>",
+        ),
+        (
+            r#"<g transform="scale(2e12)"><rect width="1" height="1"/></g>"#,
+            "the transform of a <g>",
+        ),
+        (
+            r#"<polygon points="0,0 1,0 0,5e20"/>"#,
+            "the points of a <polygon>",
+        ),
+    ] {
+        let e = outline(&svg(body, ""), &d).unwrap_err();
+        assert!(e.reason.contains(what), "{e}");
+    }
+    let ok = svg(
+        r#"<path id="p123456789012345678" d="M0 0 L1e3 0 L1.5.5 Z"/>"#,
+        "",
+    );
+    let o = outline(&ok, &d).unwrap_or_else(|e| panic!("{e}"));
+    assert!((area(&o) - 250.0).abs() < 1e-3, "{}", area(&o));
 }
