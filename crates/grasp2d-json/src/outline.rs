@@ -319,21 +319,7 @@ pub fn vertices(v: &Value, path: &str) -> Result<Rings> {
                     ));
                 }
             }
-            let field = join(path, "holes");
-            let holes = match map.get("holes") {
-                None | Some(Value::Null) => Vec::new(),
-                Some(Value::Array(a)) => a
-                    .iter()
-                    .enumerate()
-                    .map(|(k, r)| points(r, &format!("{field}[{k}]"), false))
-                    .collect::<Result<_>>()?,
-                Some(other) => {
-                    return Err(Error::invalid(
-                        field,
-                        format!("must be an array of rings (arrays of [x, y]), got {}", kind(other)),
-                    ))
-                }
-            };
+            let holes = hole_rings(map, path)?;
             let ext = map
                 .get("exterior")
                 .ok_or_else(|| Error::invalid(join(path, "exterior"), "is missing"))?;
@@ -360,25 +346,28 @@ pub fn polygon_answer(map: &Map<String, Value>) -> Option<&Map<String, Value>> {
 /// again changes nothing, so the edge numbers stay the answer's).
 fn answer_rings(answer: &Map<String, Value>, path: &str) -> Result<Rings> {
     let ext = points(&answer["polygon"], &join(path, "polygon"), false)?;
+    Ok((ext, hole_rings(answer, path)?))
+}
+
+/// The `holes` of `{"exterior", "holes"}` or of a `grasp2d polygon` answer: an array of rings,
+/// each named `holes[k]` in its errors; none when absent or null.
+fn hole_rings(map: &Map<String, Value>, path: &str) -> Result<Vec<Vec<Point>>> {
     let field = join(path, "holes");
-    let holes = match answer.get("holes") {
-        None | Some(Value::Null) => Vec::new(),
+    match map.get("holes") {
+        None | Some(Value::Null) => Ok(Vec::new()),
         Some(Value::Array(a)) => a
             .iter()
             .enumerate()
             .map(|(k, r)| points(r, &format!("{field}[{k}]"), false))
-            .collect::<Result<_>>()?,
-        Some(other) => {
-            return Err(Error::invalid(
-                field,
-                format!(
-                    "must be an array of rings (arrays of [x, y]), got {}",
-                    kind(other)
-                ),
-            ))
-        }
-    };
-    Ok((ext, holes))
+            .collect(),
+        Some(other) => Err(Error::invalid(
+            field,
+            format!(
+                "must be an array of rings (arrays of [x, y]), got {}",
+                kind(other)
+            ),
+        )),
+    }
 }
 
 /// The polygon of a document (`polygon`, `center_of_mass`, `simplify`, and
