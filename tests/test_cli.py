@@ -84,10 +84,16 @@ def test_script_bad_input_exit_2_nothing_on_stdout(stdin: bytes):
 
 
 @pytest.mark.parametrize("encoding", ["ascii", "latin-1"])
-def test_output_is_utf8_whatever_the_locale(paper_document: Path, encoding: str):
+def test_output_is_utf8_whatever_the_locale(paper_document: Path, encoding: str, tmp_path: Path):
     env = dict(os.environ, PYTHONIOENCODING=encoding, LC_ALL="C", PYTHONUTF8="0")
+    # --out in the test's folder: without it the demo writes a temporary folder it leaves for
+    # the user to open, and every test run left two behind in /tmp.
     r = subprocess.run(
-        [str(GRASP2D), "demo"], capture_output=True, timeout=120, check=False, env=env
+        [str(GRASP2D), "demo", "--out", str(tmp_path / "demo")],
+        capture_output=True,
+        timeout=120,
+        check=False,
+        env=env,
     )
     assert r.returncode == 0, r.stderr
     assert "✓" in r.stdout.decode("utf-8")
