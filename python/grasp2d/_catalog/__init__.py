@@ -178,10 +178,13 @@ class _Progress:
         self.bar.close()
 
 
-def _died(part: Part, error: BaseException, tries: Any) -> dict:
+def _died(part: Part, error: BaseException | None, tries: Any) -> dict:
     from grasp2d._catalog._run import WORKER_DIED
 
-    reason = " ".join(str(error).split())[:300] or type(error).__name__
+    if error is None:
+        reason = "its worker was lost"
+    else:
+        reason = " ".join(str(error).split())[:300] or type(error).__name__
     return {
         "id": part.id,
         "status": FAILURE,
@@ -360,7 +363,10 @@ def _compute(
                 row = f.result()
             else:
                 error = f.exception()
-                if not isinstance(error, KilledWorker):
+                # A future of a dead worker's task can also come back with no exception
+                # (distributed 2026.11 under load: status not "finished", exception None, seen
+                # in CI), which is the death again, not the part's nor the cluster's fault.
+                if error is not None and not isinstance(error, KilledWorker):
                     # Not the part's doing (its runner never raises): the cluster's.
                     where = "a worker" if scheduler or client else "a local worker"
                     raise CatalogError(
