@@ -64,6 +64,7 @@ const POLYGON_KEYS: &[&str] = &[
     "gripper",
     "jaw",
     "obstacles",
+    "finger",
 ];
 const RAW_KEYS: &[&str] = &["wrenches", "metrics", "task_wrench"];
 
@@ -220,6 +221,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
         return solve_jaw(map, poly, gripper, mu, lambda, convention);
     }
     crate::gripper::read_obstacles(map, gripper.is_some())?;
+    let tip = crate::gripper::read_fingertip(map)?.unwrap_or_default();
     if gripper.is_some() {
         return Err(Error::invalid(
             "gripper",
@@ -236,7 +238,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     {
         // {"edge", "t"} or {"point"} (crate::outline::contact).
         let (e, t) = crate::outline::contact(&outline, item, &format!("contacts[{c}]"))?;
-        contacts.push(crate::outline::contact_answer(poly, &e, t));
+        contacts.push(crate::outline::contact_answer_for(poly, &tip, &e, t));
         placed.push((e.index, t));
         points.push((e, t));
         let tau_n = e.tau_at(t);

@@ -5,10 +5,13 @@
 //! `finger_width` and `finger_length` are refused: not modelled yet), `"jaw": {"angle": a, "offset": o}` for `check` (the closing direction
 //! u = (cos a, sin a) and the closing line {p : ⟨p, u⊥⟩ = o}, u⊥ = (−sin a, cos a), in the
 //! polygon's coordinates), `"obstacles": [[[x, y], …], …]` (rings the jaws' approach must
-//! not meet; [`grasp2d::gripper::obstacles`]), and the answers' `jaw`, `opening` and `min_mu` fields.
+//! not meet; [`grasp2d::gripper::obstacles`]), `"finger": {"radius": r}` (a round fingertip for
+//! the point-finger contacts of `check` and `synthesize`: [`grasp2d::geometry::fingertip`]), and
+//! the answers' `jaw`, `opening` and `min_mu` fields.
 
 use crate::fields::{number, object, only_keys, optional_number, out, point, shown};
 use grasp2d::error::{Error, Result};
+use grasp2d::geometry::fingertip::Fingertip;
 use grasp2d::gripper::{JawGrasp, JawPose, Obstacles, ParallelJaw};
 use grasp2d::synthesis::Contact;
 use serde_json::{json, Map, Value};
@@ -99,6 +102,23 @@ pub fn read_obstacles(map: &Map<String, Value>, gripper: bool) -> Result<Obstacl
         );
     }
     Obstacles::new(rings)
+}
+
+/// The optional `finger`: `{"radius": r}`, a round fingertip of radius r ≥ 0 in the polygon's
+/// units (0: a point finger). Refused beside a `gripper`, whose jaws have pads instead.
+pub fn read_fingertip(map: &Map<String, Value>) -> Result<Option<Fingertip>> {
+    let Some(v) = map.get("finger").filter(|v| !v.is_null()) else {
+        return Ok(None);
+    };
+    if map.get("gripper").is_some_and(|g| !g.is_null()) {
+        return Err(Error::invalid(
+            "finger",
+            "is a fingertip for point-finger contacts; a gripper's jaws have pads instead (gripper.pad_width)",
+        ));
+    }
+    let f = object(v, "finger")?;
+    only_keys(f, &["radius"], "finger")?;
+    Fingertip::new(number(f, "radius", "finger")?).map(Some)
 }
 
 /// The `jaw` pose of a `check` document.

@@ -26,6 +26,7 @@
 
 use crate::fields::{as_number, join, number, object, only_keys, optional_number, point, shown};
 use grasp2d::error::{Error, Result};
+use grasp2d::geometry::fingertip::Fingertip;
 use grasp2d::geometry::outline::{clean, Cleaned};
 use grasp2d::geometry::polygon::{Edge, Point};
 use grasp2d::Polygon;
@@ -541,10 +542,16 @@ pub fn edge_ref(outline: &Outline, item: &Value, path: &str) -> Result<Edge> {
 /// from outside along the inward normal meets the object first there,
 /// [`grasp2d::geometry::reach`]).
 pub fn contact_answer(poly: &Polygon, edge: &Edge, t: f64) -> Value {
+    contact_answer_for(poly, &Fingertip::point(), edge, t)
+}
+
+/// [`contact_answer`] for a fingertip `tip`: `reachable` says whether it reaches the contact
+/// ([`grasp2d::geometry::fingertip`]; a point finger's is [`grasp2d::geometry::reach`]'s).
+pub fn contact_answer_for(poly: &Polygon, tip: &Fingertip, edge: &Edge, t: f64) -> Value {
     json!({
         "edge": edge.index,
         "t": t,
         "point": edge.point_at(t),
-        "reachable": grasp2d::geometry::reach::reachable(poly, edge.index, t),
+        "reachable": grasp2d::geometry::fingertip::reachable(poly, tip, edge.index, t),
     })
 }

@@ -2,8 +2,9 @@
 //!
 //! `{"polygon": [[x, y], …], "center_of_mass"?: [x, y], "simplify"?: tol, "fingers": 2|3|4 (4), "mu": 0,
 //! "lambda"?: 1, "margin": 0, "tolerance": 1e-3, "top": 1, "certify_top": false,
-//! "time_limit"?: seconds, "reachable_only": false}` (true: only the reachable parts of the
-//! edges are searched; `certify_top` true: search on until every one of the `top` grasps is
+//! "time_limit"?: seconds, "reachable_only": false, "finger"?: {"radius": r}}` (true: only the
+//! reachable parts of the edges are searched, the default with a round `finger`, whose disc
+//! reaches fewer contacts: [`grasp2d::geometry::fingertip`]; `certify_top` true: search on until every one of the `top` grasps is
 //! certified, not only the best). With
 //! `mu` > 0 each contact gives two primitive wrenches (the physical convention); two or three
 //! frictionless fingers are an answer with quality 0 and the reason.
@@ -51,6 +52,7 @@ const KEYS: &[&str] = &[
     "objective",
     "gripper",
     "obstacles",
+    "finger",
 ];
 
 /// Largest `top` accepted.
@@ -107,6 +109,14 @@ pub fn solve_document_observed(
     let poly = crate::outline::read(map, "")?.polygon;
     let gripper = crate::gripper::read_gripper(map)?;
     let obstacles = crate::gripper::read_obstacles(map, gripper.is_some())?;
+    let tip = crate::gripper::read_fingertip(map)?;
+    let objective = map.get("objective").filter(|v| !v.is_null());
+    if tip.is_some() && objective.is_some_and(|o| o.as_str() != Some("quality")) {
+        return Err(Error::invalid(
+            "finger",
+            "is read with the quality objective only (the regions and min_mu searches take point fingers)",
+        ));
+    }
     if map.get("objective").and_then(Value::as_str) == Some("min_mu") {
         return least_friction(map, &poly, gripper, obstacles, cancel);
     }
@@ -148,7 +158,12 @@ pub fn solve_document_observed(
     }
     rules.certify_top = crate::regions::read_bool(map, "certify_top")?;
     rules.time_limit = optional_number(map, "time_limit", "")?;
-    rules.reachable_only = crate::regions::read_bool(map, "reachable_only")?;
+    // A round fingertip searches only what it reaches unless told otherwise (issue 22).
+    rules.reachable_only = match map.get("reachable_only") {
+        None | Some(Value::Null) if tip.is_some() => true,
+        _ => crate::regions::read_bool(map, "reachable_only")?,
+    };
+    rules.fingertip = tip.unwrap_or_default();
     let a = synthesize_observed(&poly, &rules, cancel, progress)?;
     let (contacts, wrenches) = match &a.best {
         Some(g) => (

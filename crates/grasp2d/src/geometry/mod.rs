@@ -13,9 +13,11 @@
 //! * [`roots`] — real roots of polynomials up to degree 4, none lost to scale;
 //! * [`outline`] — cleaning an outline (closing repeats, collinear edges, simplification);
 //! * [`reach`] — which contacts a finger can reach from outside (non-convex outlines);
+//! * [`fingertip`] — the same for a round fingertip, a disc that cannot enter narrow slots;
 //! * [`units`] — the metric factor λ, fixed or 1/r_max (the unit of length drops out);
 
 pub(crate) mod columns;
+pub mod fingertip;
 pub mod holes;
 pub mod hull;
 pub(crate) mod nearest_facet;

@@ -1,11 +1,12 @@
 //! The pieces of boundary a synthesis searches (docs/synthesis.md, "Reachable contacts"):
 //! the polygon's edges, or with `reachable_only` each reachable interval of each edge
-//! ([`crate::geometry::reach::reachable_intervals`]) as an edge of its own, and the contacts
-//! found on a piece put back on the polygon's edge (its parameter t, and whether a finger
+//! ([`crate::geometry::reach::reachable_intervals`], or for a round fingertip
+//! [`crate::geometry::fingertip::reachable_intervals`]) as an edge of its own, and the contacts
+//! found on a piece put back on the polygon's edge (its parameter t, and whether the finger
 //! reaches it).
 
+use crate::geometry::fingertip::{self, Fingertip};
 use crate::geometry::polygon::{Edge, Polygon};
-use crate::geometry::reach;
 use crate::synthesis::problem::Grasp;
 
 /// The part `[t0, t1]` of `e` as an edge: same index and direction, its own ends, length and
@@ -25,17 +26,22 @@ fn piece(e: &Edge, t0: f64, t1: f64) -> Edge {
     }
 }
 
-/// The edges of `polygon`, or with `reachable_only` their reachable intervals (in the
+/// The edges of `polygon`, or with `reachable_only` their intervals that `tip` reaches (in the
 /// polygon's edge order, each edge's pieces by t), each longer than `2 · margin`.
-pub(crate) fn searched(polygon: &Polygon, reachable_only: bool, margin: f64) -> Vec<Edge> {
+pub(crate) fn searched(
+    polygon: &Polygon,
+    tip: &Fingertip,
+    reachable_only: bool,
+    margin: f64,
+) -> Vec<Edge> {
     let edges = polygon.edges();
     let all: Vec<Edge> = if reachable_only {
         edges
             .iter()
             .flat_map(|e| {
-                reach::reachable_intervals(polygon, e.index)
+                fingertip::reachable_intervals(polygon, tip, e.index)
                     .into_iter()
-                    .filter_map(move |span| inset(polygon, e, span))
+                    .filter_map(move |span| inset(polygon, tip, e, span))
                     .map(move |[t0, t1]| piece(e, t0, t1))
             })
             .collect()
@@ -49,15 +55,15 @@ pub(crate) fn searched(polygon: &Polygon, reachable_only: bool, margin: f64) -> 
 
 /// The reachable interval `[t0, t1]` of `e` with each end whose contact is blocked (it
 /// borders a blocked part, or is a vertex blocked alone) moved inwards until the contacts
-/// there are reachable too, by [`reach::reachable`], after the
+/// there are reachable too, by [`fingertip::reachable`], after the
 /// round trip t → τ → t that [`on_polygon`] makes (an interval's ends are limits of reachable
 /// contacts, and the search puts contacts at the ends of its pieces: a hole's corner gave a
 /// contact 2·10⁻⁹ from its blocked end, marked unreachable, issue 20). None when nothing of
 /// the interval is left.
-fn inset(polygon: &Polygon, e: &Edge, [t0, t1]: [f64; 2]) -> Option<[f64; 2]> {
+fn inset(polygon: &Polygon, tip: &Fingertip, e: &Edge, [t0, t1]: [f64; 2]) -> Option<[f64; 2]> {
     // The rounding of t_at_tau(tau_at(t)), in t: a few ulps of the torques over the length.
     let step = 8.0 * f64::EPSILON * (1.0 + (e.tau_start.abs() + e.tau_end.abs()) / e.length);
-    let reachable = |t: f64| reach::reachable(polygon, e.index, t);
+    let reachable = |t: f64| fingertip::reachable(polygon, tip, e.index, t);
     let end = |from: f64, towards: f64| -> Option<f64> {
         let sign = (towards - from).signum();
         // A free end (most often 0 or 1 of an unblocked edge) stays bit for bit; a vertex
@@ -85,13 +91,13 @@ fn inset(polygon: &Polygon, e: &Edge, [t0, t1]: [f64; 2]) -> Option<[f64; 2]> {
 }
 
 /// `g` with each contact's `t` and point on its polygon edge (the same values when the
-/// piece is the whole edge) and its `reachable` flag.
-pub(crate) fn on_polygon(polygon: &Polygon, mut g: Grasp) -> Grasp {
+/// piece is the whole edge) and its `reachable` flag (by `tip`).
+pub(crate) fn on_polygon(polygon: &Polygon, tip: &Fingertip, mut g: Grasp) -> Grasp {
     for c in &mut g.contacts {
         let e = polygon.edge(c.edge);
         c.t = e.t_at_tau(c.tau).clamp(0.0, 1.0);
         c.point = e.point_at(c.t);
-        c.reachable = reach::reachable(polygon, c.edge, c.t);
+        c.reachable = fingertip::reachable(polygon, tip, c.edge, c.t);
     }
     g
 }

@@ -2,6 +2,7 @@
 //! tolerance, top k, time limit), validated once, and everything the search reports.
 
 use crate::error::{finite, non_negative, Error, Result};
+use crate::geometry::fingertip::Fingertip;
 use crate::geometry::polygon::Point;
 use crate::geometry::wrench::{check_lambda, Wrench};
 
@@ -36,6 +37,11 @@ pub struct Rules {
     /// interval of an edge is searched as an edge of its own, the `margin` kept from its
     /// ends too (docs/synthesis.md, "Reachable contacts").
     pub reachable_only: bool,
+    /// The fingertip: a point (the default) or a disc, which reaches fewer contacts
+    /// ([`crate::geometry::fingertip`]): it decides the pieces searched with `reachable_only`
+    /// and every contact's `reachable` flag. Contacts keep their edge's normal (a disc rolling
+    /// over a convex vertex is not modelled yet).
+    pub fingertip: Fingertip,
 }
 
 impl Default for Rules {
@@ -50,6 +56,7 @@ impl Default for Rules {
             certify_top: false,
             time_limit: None,
             reachable_only: false,
+            fingertip: Fingertip::point(),
         }
     }
 }

@@ -153,7 +153,12 @@ fn search(
             ),
         ));
     }
-    let edges: Vec<Edge> = pieces::searched(polygon, rules.reachable_only, rules.margin);
+    let edges: Vec<Edge> = pieces::searched(
+        polygon,
+        &rules.fingertip,
+        rules.reachable_only,
+        rules.margin,
+    );
     let n = edges.len();
     if n == 0 {
         let what = if rules.reachable_only {
@@ -236,7 +241,13 @@ fn search(
                 (t.inner, outcome, t.spanning, t.unbalanced)
             }
         };
-        let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
+        let grasp = |set, tau| {
+            Ok(pieces::on_polygon(
+                polygon,
+                &rules.fingertip,
+                search.grasp(set, tau),
+            ))
+        };
         let key = |set: u32| {
             let s = search.sets[set as usize];
             padded(&s.map(|i| edges[i as usize].index))
@@ -309,7 +320,7 @@ fn search(
         let grasp = |set, tau| {
             search
                 .grasp(set, tau)
-                .map(|g| pieces::on_polygon(polygon, g))
+                .map(|g| pieces::on_polygon(polygon, &rules.fingertip, g))
         };
         let key = |set: u32| {
             let s = search.sets[set as usize];

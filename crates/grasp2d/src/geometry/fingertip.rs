@@ -1,0 +1,313 @@
+//! Which contacts a round fingertip can reach (issue 22, item 3; docs/gripper.md, "Round
+//! fingertips").
+//!
+//! A fingertip is a disc of radius r. Touching the boundary at p on an edge, its centre sits
+//! at c = p + r·n (n the edge's outward unit normal) and it touches the edge tangentially.
+//! Coming from outside along −n, it sweeps the half-stadium S(p): every point within r of the
+//! ray {c + s·n : s ≥ 0}. The contact is reachable when no other edge of the object (and no
+//! obstacle segment) comes closer than r to that ray. Inside a hole the finger is put down
+//! where it touches and needs only the disc itself to be free (the ray is the point c), as
+//! [`crate::geometry::reach`] does for point fingers.
+//!
+//! Along an edge the swept regions are translates of one convex set, so for any other segment
+//! the distance d(t) from it to the ray of the contact at parameter t is convex in t (the
+//! distance between two convex sets is convex under translation). The contacts a segment
+//! blocks, {t : d(t) < r}, are therefore one interval, found here by golden-section search
+//! for the minimum of d and bisection for its two crossings of r, each to about 10⁻¹⁵ in t.
+//!
+//! Tolerance as for point fingers: a part of the boundary blocks only where it comes closer
+//! than r − [`REACH`] × the extent (so the edges that meet a contact's edge at a convex
+//! vertex, tangent to the disc there, do not block it, and a concave corner narrower than the
+//! disc does). A radius at most `REACH` × the extent is a point finger: the answers are
+//! [`crate::geometry::reach`]'s, bit for bit.
+
+use crate::error::{finite, non_negative, Result};
+use crate::geometry::point::{cross, sub, Point};
+use crate::geometry::polygon::{Edge, Polygon};
+use crate::geometry::reach;
+use crate::tolerances::REACH;
+
+/// A fingertip: a point (radius 0, the default) or a disc of the given radius, in the
+/// polygon's units.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Fingertip {
+    radius: f64,
+}
+
+impl Fingertip {
+    /// A point finger (today's contact model: every point of the boundary is a contact).
+    pub fn point() -> Self {
+        Fingertip { radius: 0.0 }
+    }
+
+    /// A round fingertip of radius `radius` (finite, ≥ 0); the error names `finger.radius`.
+    pub fn new(radius: f64) -> Result<Self> {
+        finite("finger.radius", radius)?;
+        non_negative("finger.radius", radius)?;
+        Ok(Fingertip { radius })
+    }
+
+    /// The radius (0 for a point finger).
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// The radius that counts on `poly`: less the tolerance, or None for a point finger.
+    fn effective(&self, poly: &Polygon) -> Option<f64> {
+        let r = self.radius - REACH * poly.extent();
+        (r > 0.0).then_some(r)
+    }
+}
+
+/// Whether the contact at parameter `t` of edge `index` is reachable by `tip` (for a point
+/// finger, [`reach::reachable`]).
+pub fn reachable(poly: &Polygon, tip: &Fingertip, index: usize, t: f64) -> bool {
+    let Some(r) = tip.effective(poly) else {
+        return reach::reachable(poly, index, t);
+    };
+    let sweep = Sweep::new(poly, index, tip.radius);
+    (0..poly.len())
+        .filter(|&j| j != index)
+        .all(|j| sweep.distance(poly.segment(j), t) >= r)
+}
+
+/// The contacts of edge `index` that `tip` cannot reach, as sorted disjoint intervals of t in
+/// [0, 1] (for a point finger, [`reach::blocked`]).
+pub fn blocked(poly: &Polygon, tip: &Fingertip, index: usize) -> Vec<[f64; 2]> {
+    let Some(r) = tip.effective(poly) else {
+        return reach::blocked(poly, index);
+    };
+    let sweep = Sweep::new(poly, index, tip.radius);
+    let mut spans: Vec<[f64; 2]> = (0..poly.len())
+        .filter(|&j| j != index)
+        .filter_map(|j| sweep.blocked_by(poly.segment(j), r))
+        .collect();
+    spans.sort_by(|x, y| x[0].total_cmp(&y[0]));
+    let mut merged: Vec<[f64; 2]> = Vec::new();
+    for s in spans {
+        match merged.last_mut() {
+            Some(m) if s[0] <= m[1] => m[1] = m[1].max(s[1]),
+            _ => merged.push(s),
+        }
+    }
+    merged
+}
+
+/// The parts of edge `index` that `tip` reaches, as sorted disjoint intervals of t (the whole
+/// `[0, 1]` when nothing blocks; for a point finger, [`reach::reachable_intervals`]).
+pub fn reachable_intervals(poly: &Polygon, tip: &Fingertip, index: usize) -> Vec<[f64; 2]> {
+    if tip.effective(poly).is_none() {
+        return reach::reachable_intervals(poly, index);
+    }
+    let mut out = Vec::new();
+    let mut start = 0.0;
+    for [lo, hi] in blocked(poly, tip, index) {
+        if lo > start {
+            out.push([start, lo]);
+        }
+        start = start.max(hi);
+    }
+    if start < 1.0 {
+        out.push([start, 1.0]);
+    }
+    out
+}
+
+/// The region a disc fingertip sweeps to the contacts of one edge: the centre c(t) on the
+/// edge's line moved out by r, and the ray from it (its far end well past the polygon).
+struct Sweep {
+    edge: Edge,
+    out: Point,
+    length: f64,
+}
+
+impl Sweep {
+    fn new(poly: &Polygon, index: usize, radius: f64) -> Self {
+        let edge = poly.edge(index);
+        let out = [-edge.alpha.cos(), -edge.alpha.sin()];
+        // A hole's finger needs only the disc (put down in the hole); the exterior's comes from
+        // beyond the polygon: 2·(extent + r) is past every vertex from any contact.
+        let length = if edge.ring == 0 {
+            2.0 * (poly.extent() + radius)
+        } else {
+            0.0
+        };
+        Sweep {
+            edge,
+            out: [out[0] * radius, out[1] * radius],
+            length,
+        }
+    }
+
+    /// The distance from segment `(a, b)` to the ray of the contact at `t`.
+    fn distance(&self, (a, b): (Point, Point), t: f64) -> f64 {
+        let p = self.edge.point_at(t);
+        let c = [p[0] + self.out[0], p[1] + self.out[1]];
+        let unit = norm_to(self.out, self.length);
+        let far = [c[0] + unit[0], c[1] + unit[1]];
+        segment_distance(a, b, c, far)
+    }
+
+    /// The interval of t whose rays come closer than `r` to segment `s`, if any (one
+    /// interval: the distance is convex in t).
+    fn blocked_by(&self, s: (Point, Point), r: f64) -> Option<[f64; 2]> {
+        let d = |t: f64| self.distance(s, t);
+        // Golden-section search for the minimum of the convex d on [0, 1].
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut lo, mut hi) = (0.0f64, 1.0f64);
+        let (mut x1, mut x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        let (mut f1, mut f2) = (d(x1), d(x2));
+        for _ in 0..80 {
+            if f1 <= f2 {
+                hi = x2;
+                x2 = x1;
+                f2 = f1;
+                x1 = hi - g * (hi - lo);
+                f1 = d(x1);
+            } else {
+                lo = x1;
+                x1 = x2;
+                f1 = f2;
+                x2 = lo + g * (hi - lo);
+                f2 = d(x2);
+            }
+        }
+        // The best of the bracket and the ends (a minimum at an end is common).
+        let (mut tmin, mut fmin) = (0.5 * (lo + hi), d(0.5 * (lo + hi)));
+        for t in [0.0, 1.0, x1, x2] {
+            let f = d(t);
+            if f < fmin {
+                (tmin, fmin) = (t, f);
+            }
+        }
+        if fmin >= r {
+            return None;
+        }
+        // The crossings of r on each side of the minimum (d decreases to it, then increases),
+        // at their blocked side: as for point fingers, the ends of a blocked interval are
+        // blocked, so the search's pieces, moved inwards from them until their ends are
+        // reachable, keep contacts rounded at an end on the reachable side.
+        let crossing = |mut inside: f64, mut outside: f64| {
+            for _ in 0..64 {
+                let m = 0.5 * (inside + outside);
+                if d(m) < r {
+                    inside = m;
+                } else {
+                    outside = m;
+                }
+            }
+            inside
+        };
+        let t0 = if d(0.0) < r { 0.0 } else { crossing(tmin, 0.0) };
+        let t1 = if d(1.0) < r { 1.0 } else { crossing(tmin, 1.0) };
+        Some([t0, t1])
+    }
+}
+
+/// `v` scaled to length `length` (the zero vector for a zero `v`).
+fn norm_to(v: Point, length: f64) -> Point {
+    let n = v[0].hypot(v[1]);
+    if n == 0.0 {
+        return [0.0, 0.0];
+    }
+    [v[0] / n * length, v[1] / n * length]
+}
+
+/// The distance from point `p` to segment `(a, b)`.
+fn point_segment(p: Point, a: Point, b: Point) -> f64 {
+    let d = sub(b, a);
+    let len2 = d[0] * d[0] + d[1] * d[1];
+    let s = if len2 > 0.0 {
+        (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p[0] - a[0] - s * d[0]).hypot(p[1] - a[1] - s * d[1])
+}
+
+/// The distance between segments `(a, b)` and `(c, d)`: zero when they cross, else the least
+/// of the four end-to-segment distances.
+fn segment_distance(a: Point, b: Point, c: Point, d: Point) -> f64 {
+    let side = |p: Point, q: Point, r: Point| cross(sub(q, p), sub(r, p));
+    let (d1, d2) = (side(c, d, a), side(c, d, b));
+    let (d3, d4) = (side(a, b, c), side(a, b, d));
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return 0.0;
+    }
+    point_segment(a, c, d)
+        .min(point_segment(b, c, d))
+        .min(point_segment(c, a, b))
+        .min(point_segment(d, a, b))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn poly(v: &[[f64; 2]]) -> Polygon {
+        Polygon::new(v.to_vec(), None).unwrap()
+    }
+
+    /// A U: a slot 2 wide and 8 deep in a 10 × 10 block (the slot's floor is edge 4).
+    fn u_shape() -> Polygon {
+        poly(&[
+            [0.0, 0.0],
+            [10.0, 0.0],
+            [10.0, 10.0],
+            [6.0, 10.0],
+            [6.0, 2.0],
+            [4.0, 2.0],
+            [4.0, 10.0],
+            [0.0, 10.0],
+        ])
+    }
+
+    #[test]
+    fn a_disc_wider_than_the_slot_reaches_none_of_its_floor() {
+        let u = u_shape();
+        // The floor (6,2)→(4,2) is edge 4: a point finger reaches all of it, a disc of
+        // radius 0.9 the part more than 0.9 from the walls, a disc of radius 1.1 nothing.
+        assert_eq!(reach::reachable_intervals(&u, 4), vec![[0.0, 1.0]]);
+        let mid = reachable_intervals(&u, &Fingertip::new(0.9).unwrap(), 4);
+        assert_eq!(mid.len(), 1);
+        assert!(
+            (mid[0][0] - 0.45).abs() < 1e-7 && (mid[0][1] - 0.55).abs() < 1e-7,
+            "{mid:?}"
+        );
+        assert!(reachable_intervals(&u, &Fingertip::new(1.1).unwrap(), 4).is_empty());
+        assert!(!reachable(&u, &Fingertip::new(1.1).unwrap(), 4, 0.5));
+    }
+
+    #[test]
+    fn on_a_convex_polygon_every_contact_is_reachable() {
+        let sq = poly(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
+        let tip = Fingertip::new(5.0).unwrap();
+        for e in 0..4 {
+            assert_eq!(reachable_intervals(&sq, &tip, e), vec![[0.0, 1.0]]);
+            for t in [0.0, 0.3, 1.0] {
+                assert!(reachable(&sq, &tip, e, t));
+            }
+        }
+    }
+
+    #[test]
+    fn a_point_finger_is_the_point_reach_bit_for_bit() {
+        let u = u_shape();
+        for e in 0..u.len() {
+            assert_eq!(
+                reachable_intervals(&u, &Fingertip::point(), e),
+                reach::reachable_intervals(&u, e)
+            );
+        }
+    }
+
+    #[test]
+    fn bad_radii_are_refused_by_name() {
+        for r in [-1.0, f64::NAN, f64::INFINITY] {
+            let e = Fingertip::new(r).unwrap_err().to_string();
+            assert!(e.contains("finger.radius"), "{e}");
+        }
+    }
+}
