@@ -59,6 +59,13 @@ def _positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
 
 
+def _finger(text: str) -> dict:
+    try:
+        return {"radius": float(text)}
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+
+
 SYNTHESIZE_FLAGS = (
     Flag("--fingers", "fingers", _positive_int, "number of fingers, 2-4", "N"),
     Flag("--mu", "mu", float, "Coulomb friction coefficient (0: frictionless)", "MU"),
@@ -70,6 +77,8 @@ SYNTHESIZE_FLAGS = (
     Flag("--lambda", "lambda", _lambda, "the metric factor: a number or auto (1/r_max)", "L"),
     Flag("--reachable-only", "reachable_only", None, "search only reachable contacts"),
     Flag("--certify-top", "certify_top", None, "certify every one of the top grasps"),
+    Flag("--finger-radius", "finger", _finger, "round fingertips of radius R: only contacts "
+         "such a disc reaches", "R"),
 )
 
 IMPORT_FLAGS = (

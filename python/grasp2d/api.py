@@ -239,6 +239,7 @@ def check(
     gripper: Mapping[str, Any] | None = None,
     jaw: Mapping[str, float] | Sequence[float] | None = None,
     obstacles: Sequence[Any] | None = None,
+    finger: Mapping[str, float] | None = None,
 ) -> Answer:
     """Force-closure test and Ferrari-Canny quality of a grasp, as ``grasp2d check``.
 
@@ -283,6 +284,8 @@ def check(
     ``jaw``, ``opening``, ``min_mu``, ``contact_quality`` and ``reason`` (docs/gripper.md).
     ``obstacles`` (rings ``[[x, y], …]`` of at least two points: a table line, a wall, the
     neighbouring parts) must not meet the jaws' approach along the closing line.
+    ``finger={"radius": r}`` (polygon contacts): each contact's ``reachable`` says whether a
+    round fingertip of radius r reaches it (docs/gripper.md).
 
     >>> j = check(polygon=[[0, 0], [1, 0], [1, 1], [0, 1]], mu=0.5, jaw=(0.0, 0.3),
     ...           gripper={"type": "parallel-jaw", "max_opening": 2})
@@ -303,6 +306,8 @@ def check(
         jaw_document: dict[str, Any] = {"polygon": polygon, "jaw": pose}
         if gripper is not None:
             jaw_document["gripper"] = dict(gripper)
+        if finger is not None:
+            jaw_document["finger"] = dict(finger)
         if obstacles is not None:
             jaw_document["obstacles"] = [np.asarray(r, dtype=float).tolist() for r in obstacles]
         options = _friction_options(jaw_document, mu, lambda_, convention, center_of_mass)
@@ -317,17 +322,20 @@ def check(
             center_of_mass=center_of_mass,
             lambda_=lambda_,
             convention=convention,
+            finger=finger,
         )
         document = {"wrenches": wrenches}
     elif contacts is None:
         raise invalid("contacts", "is required (or give wrenches)")
     elif polygon is None:
-        _no_polygon_options(center_of_mass=center_of_mass)
+        _no_polygon_options(center_of_mass=center_of_mass, finger=finger)
         document = {"contacts": records(contacts, "contacts", ("theta", "tau", "tau_t"), 2)}
     else:
         document = {"polygon": polygon, "contacts": records(contacts, "contacts", ("edge", "t"))}
         if gripper is not None:
             document["gripper"] = dict(gripper)
+        if finger is not None:
+            document["finger"] = dict(finger)
     if metrics is not None:
         document["metrics"] = list(metrics) if not isinstance(metrics, str) else metrics
     if task_wrench is not None:
@@ -437,12 +445,13 @@ def synthesize(
     top: int = 1,
     certify_top: bool = False,
     time_limit: float | None = None,
-    reachable_only: bool = False,
+    reachable_only: bool | None = None,
     progress: Callable[[SearchProgress], Any] | bool | None = None,
     objective: str = "quality",
     simplify: float | None = None,
     gripper: Mapping[str, Any] | None = None,
     obstacles: Sequence[Any] | None = None,
+    finger: Mapping[str, float] | None = None,
 ) -> Answer:
     """The certified best grasp of a polygon, as ``grasp2d synthesize`` (docs/synthesis.md).
 
@@ -467,6 +476,9 @@ def synthesize(
     ``reachable_only=True`` searches only the parts of the edges a finger coming along the
     normal reaches (the certificate then holds over those contacts; ``margin`` is kept from
     the ends of each reachable part too).
+    ``finger={"radius": r}``: round fingertips, discs of radius r that touch only where they
+    fit (not into slots narrower than 2r) and come from outside along the normal without
+    meeting the object; ``reachable_only`` is then true unless set (docs/gripper.md).
     ``progress``: a callable, called about every 50 ms while the search runs with a
     :class:`grasp2d.SearchProgress` (``boxes``, ``lower``, ``upper``, ``gap``, ``seconds``;
     an exception it raises stops the search), or ``True`` for the command line's one-line
@@ -517,8 +529,10 @@ def synthesize(
         document |= {"margin": margin, "top": top, "objective": objective}
     if objective not in ("regions", "min_mu") and gripper is None:
         document["tolerance"] = tolerance
-    if reachable_only is not False:
+    if reachable_only is not None:
         document["reachable_only"] = reachable_only
+    if finger is not None:
+        document["finger"] = dict(finger)
     if certify_top is not False:
         document["certify_top"] = certify_top
     if lambda_ is not None:
