@@ -68,7 +68,8 @@ pub fn reachable(poly: &Polygon, tip: &Fingertip, index: usize, t: f64) -> bool 
     let sweep = Sweep::new(poly, index, tip.radius);
     (0..poly.len())
         .filter(|&j| j != index)
-        .all(|j| sweep.distance(poly.segment(j), t) >= r)
+        .map(|j| poly.segment(j))
+        .all(|s| sweep.far_from(s, r) || sweep.distance(s, t) >= r)
 }
 
 /// The contacts of edge `index` that `tip` cannot reach, as sorted disjoint intervals of t in
@@ -148,9 +149,41 @@ impl Sweep {
         segment_distance(a, b, c, far)
     }
 
+    /// Whether segment `(a, b)` lies wholly where no contact's swept region can come within
+    /// `r` of it: behind the edge's line, beside the strip the rays of its contacts sweep, or
+    /// (a hole's finger) beyond the disc's top. A cheap rejection before the search for its
+    /// interval; most segments of a large outline are rejected here.
+    fn far_from(&self, (a, b): (Point, Point), r: f64) -> bool {
+        let e = &self.edge;
+        let n = norm_to(self.out, 1.0);
+        let u = [
+            (e.end[0] - e.start[0]) / e.length,
+            (e.end[1] - e.start[1]) / e.length,
+        ];
+        let h = |p: Point| (p[0] - e.start[0]) * n[0] + (p[1] - e.start[1]) * n[1];
+        let w = |p: Point| (p[0] - e.start[0]) * u[0] + (p[1] - e.start[1]) * u[1];
+        let radius = self.out[0].hypot(self.out[1]);
+        let (ha, hb, wa, wb) = (h(a), h(b), w(a), w(b));
+        // Every point of the swept regions has height ≥ 0 (the disc touches the line) and
+        // lateral position within [−radius, length + radius]; within r of them means within
+        // r of that band (r < radius).
+        let top = if self.length > 0.0 {
+            f64::INFINITY
+        } else {
+            2.0 * radius
+        };
+        ha.max(hb) < -r
+            || ha.min(hb) > top + r
+            || wa.max(wb) < -radius - r
+            || wa.min(wb) > e.length + radius + r
+    }
+
     /// The interval of t whose rays come closer than `r` to segment `s`, if any (one
     /// interval: the distance is convex in t).
     fn blocked_by(&self, s: (Point, Point), r: f64) -> Option<[f64; 2]> {
+        if self.far_from(s, r) {
+            return None;
+        }
         let d = |t: f64| self.distance(s, t);
         // Golden-section search for the minimum of the convex d on [0, 1].
         let g = 0.5 * (5f64.sqrt() - 1.0);

@@ -160,6 +160,21 @@ fn search(
         rules.margin,
     );
     let n = edges.len();
+    if n == 0
+        && rules.reachable_only
+        && pieces::searched(polygon, &rules.fingertip, true, 0.0).is_empty()
+    {
+        let by = if rules.fingertip.radius() > 0.0 {
+            format!("a round fingertip of radius {}", rules.fingertip.radius())
+        } else {
+            "a finger".to_string()
+        };
+        return Ok(empty(
+            start,
+            0,
+            format!("no contact on the outline is reachable by {by} coming from outside along the normal (reachable_only)"),
+        ));
+    }
     if n == 0 {
         let what = if rules.reachable_only {
             "reachable part of an edge"
