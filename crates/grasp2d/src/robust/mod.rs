@@ -9,7 +9,8 @@
 //! * [`worst`] — the branch and bound: quality_lower (proved) and quality_upper (found);
 //! * [`pose`] — object pose uncertainty after Dex-Net (approach lines kept): sampled only;
 //! * [`radius`] — the tolerance radius: the largest δ keeping force closure or a Q floor;
-//! * [`sampling`] — Monte Carlo under a stated distribution, with exact confidence intervals.
+//! * [`sampling`] — Monte Carlo under a stated distribution, with exact confidence intervals;
+//! * [`mod@synthesis`] — robust synthesis: the grasp of largest certified worst-case Q.
 
 pub mod arc;
 pub mod bound;
@@ -17,4 +18,5 @@ pub mod grasp;
 pub mod pose;
 pub mod radius;
 pub mod sampling;
+pub mod synthesis;
 pub mod worst;
