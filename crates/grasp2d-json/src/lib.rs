@@ -18,6 +18,7 @@ pub mod parse;
 pub mod polygon;
 pub mod regions;
 pub mod robust;
+pub mod robust_synthesis;
 pub mod synthesize;
 pub mod units;
 

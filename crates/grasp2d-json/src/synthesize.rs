@@ -51,6 +51,7 @@ const KEYS: &[&str] = &[
     "objective",
     "gripper",
     "obstacles",
+    "uncertainty",
 ];
 
 /// Largest `top` accepted.
@@ -69,7 +70,7 @@ fn integer(map: &Map<String, Value>, key: &str, lo: u64, hi: u64) -> Result<Opti
     }
 }
 
-fn contact(c: &Contact) -> Value {
+pub(crate) fn contact(c: &Contact) -> Value {
     json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau), "reachable": c.reachable})
 }
 
@@ -107,6 +108,16 @@ pub fn solve_document_observed(
     let poly = crate::outline::read(map, "")?.polygon;
     let gripper = crate::gripper::read_gripper(map)?;
     let obstacles = crate::gripper::read_obstacles(map, gripper.is_some())?;
+    let uncertainty = map.get("uncertainty").filter(|v| !v.is_null());
+    if uncertainty.is_some() {
+        let objective = map.get("objective").and_then(Value::as_str);
+        if gripper.is_some() || objective.is_some_and(|o| o != "quality") {
+            return Err(Error::invalid(
+                "uncertainty",
+                "robust synthesis is for the Q objective with fingers: not with a gripper, \"regions\" or \"min_mu\"",
+            ));
+        }
+    }
     if map.get("objective").and_then(Value::as_str) == Some("min_mu") {
         return least_friction(map, &poly, gripper, obstacles, cancel);
     }
@@ -149,6 +160,9 @@ pub fn solve_document_observed(
     rules.certify_top = crate::regions::read_bool(map, "certify_top")?;
     rules.time_limit = optional_number(map, "time_limit", "")?;
     rules.reachable_only = crate::regions::read_bool(map, "reachable_only")?;
+    if let Some(u) = uncertainty {
+        return crate::robust_synthesis::answer(&poly, &rules, u, cancel);
+    }
     let a = synthesize_observed(&poly, &rules, cancel, progress)?;
     let (contacts, wrenches) = match &a.best {
         Some(g) => (
