@@ -443,6 +443,7 @@ def synthesize(
     simplify: float | None = None,
     gripper: Mapping[str, Any] | None = None,
     obstacles: Sequence[Any] | None = None,
+    uncertainty: Mapping[str, Any] | None = None,
 ) -> Answer:
     """The certified best grasp of a polygon, as ``grasp2d synthesize`` (docs/synthesis.md).
 
@@ -496,6 +497,18 @@ def synthesize(
     ...                gripper={"type": "parallel-jaw", "max_opening": 1.5})
     >>> j.certified, j.jaw.opening <= 1.5
     (True, True)
+
+    ``uncertainty={"contact": δ, "mu": [lo, hi]}``: robust synthesis (docs/robust.md), the
+    grasp whose worst-case Q over every contact within arc length δ of its nominal point
+    (and μ over the interval) is largest: ``quality`` is that grasp's proved worst case,
+    ``upper_bound`` bounds every grasp's worst case, and ``robust`` adds
+    ``nominal_quality``, ``nominal_optimum`` and ``given_up`` (the nominal Q given up).
+    ``progress`` is not reported for it.
+
+    >>> r = synthesize([[0, 0], [2, 0], [2, 1], [0, 1]], fingers=2, mu=0.5,
+    ...                uncertainty={"contact": 0.2})
+    >>> r.certified, r.quality <= r.robust.nominal_quality
+    (True, True)
     """
     document: dict[str, Any]
     if gripper is not None or objective == "min_mu":
@@ -529,6 +542,8 @@ def synthesize(
         document["time_limit"] = time_limit
     if simplify is not None:
         document["simplify"] = simplify
+    if uncertainty is not None:
+        document["uncertainty"] = dict(uncertainty)
     if progress is None or progress is False:
         return cast(Answer, run("synthesize", document))
     bar = SearchBar() if progress is True else None

@@ -19,6 +19,9 @@
 //! `reachable_only`, `top` and `time_limit` apply; `tolerance` is refused), plus
 //! `objective`, `edges`, `min_length`, `upper_bound`, `gap`, `certified`, `timed_out`, `top`
 //! and `stats` (docs/synthesis.md).
+//!
+//! `"uncertainty": {"contact": δ, "mu"?: [lo, hi]}` asks for robust synthesis instead: the
+//! grasp of largest certified worst-case Q ([`crate::robust_synthesis`], docs/robust.md).
 
 use crate::contacts::read_mu;
 use crate::fields::{only_keys, optional_number, out, shown};
