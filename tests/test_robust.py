@@ -3,6 +3,9 @@ its worst grasp recomputed by a plain check, the tolerance radius, and the figur
 
 from __future__ import annotations
 
+import json
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -71,3 +74,27 @@ def test_figures(tmp_path: Path):
     assert len(curves) == 3
     for ln in curves:
         assert np.min(ln.get_ydata()) >= lower - 1e-12
+
+
+def test_robust_synthesis_python_and_cli():
+    rect = [[0, 0], [2, 0], [2, 1], [0, 1]]
+    a = grasp2d.synthesize(rect, fingers=2, mu=0.5, uncertainty={"contact": 0.2})
+    r = a.robust
+    assert a.certified and a.quality == r["quality_lower"] > 0
+    assert r["upper_bound"] >= r["quality_lower"] and r["quality_upper"] >= r["quality_lower"]
+    plain = grasp2d.synthesize(rect, fingers=2, mu=0.5)
+    assert r["nominal_optimum"] == plain.quality
+    assert r["given_up"] == pytest.approx(plain.quality - r["nominal_quality"], abs=1e-15)
+    # The worst grasp of the chosen set, checked plainly, has quality_upper.
+    worst = [(c["edge"], c["t"]) for c in r["worst"]["contacts"]]
+    w = grasp2d.check(polygon=rect, mu=r["worst"]["mu"], contacts=worst, lambda_=a["lambda"])
+    assert w.quality == r["quality_upper"]
+    with pytest.raises(grasp2d.Grasp2dError, match="uncertainty.contact"):
+        grasp2d.synthesize(rect, fingers=2, mu=0.5, uncertainty={"contact": -1})
+    with pytest.raises(grasp2d.Grasp2dError, match="top"):
+        grasp2d.synthesize(rect, fingers=2, mu=0.5, top=2, uncertainty={"contact": 0.1})
+    cli = Path(sys.executable).with_name("grasp2d")
+    doc = json.dumps({"polygon": rect, "fingers": 2, "mu": 0.5, "uncertainty": {"contact": -1}})
+    p = subprocess.run([str(cli), "synthesize", "-"], input=doc, capture_output=True, text=True)
+    assert p.returncode == 2 and p.stdout == ""
+    assert p.stderr.startswith("grasp2d: error: uncertainty.contact:")
