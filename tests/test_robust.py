@@ -89,7 +89,7 @@ def test_robust_synthesis_python_and_cli():
     worst = [(c["edge"], c["t"]) for c in r["worst"]["contacts"]]
     w = grasp2d.check(polygon=rect, mu=r["worst"]["mu"], contacts=worst, lambda_=a["lambda"])
     assert w.quality == r["quality_upper"]
-    with pytest.raises(grasp2d.Grasp2dError, match="uncertainty.contact"):
+    with pytest.raises(grasp2d.Grasp2dError, match=r"uncertainty\.contact"):
         grasp2d.synthesize(rect, fingers=2, mu=0.5, uncertainty={"contact": -1})
     with pytest.raises(grasp2d.Grasp2dError, match="top"):
         grasp2d.synthesize(rect, fingers=2, mu=0.5, top=2, uncertainty={"contact": 0.1})
