@@ -16,13 +16,15 @@
 //!   x* any grasp of the set with those radii about the centre (its worst one found, a real
 //!   grasp: `quality_upper`). When every h_i ≤ δ this is the exact least Q over the common
 //!   part C(B) = ∩ N(g) of the box (the corner theorem), and it tends to R(centre) as the
-//!   boxes shrink; wider boxes pay the Lipschitz term of the nominal Q (Lemma 2).
+//!   boxes shrink; wider boxes pay the Lipschitz term of the nominal Q (Lemma 2), or, finger by
+//!   finger, λ|u_z|ρ_i along the facet normals u of the hull at x* (the support form).
 
 use crate::error::{Error, Result};
 use crate::fourth_finger::force_space::q_f;
 use crate::geometry::polygon::Polygon;
+use crate::metrics::quality::quality_and_normals;
 use crate::regions::friction::Convention;
-use crate::robust::grasp::{quality, Grasp as RobustGrasp};
+use crate::robust::grasp::{quality, wrenches, Grasp as RobustGrasp};
 use crate::robust::worst::{worst_case, Goal, Limits, Stop, Uncertainty, Worst};
 use crate::synthesis::problem::{Contact, Rules, TracePoint};
 use crate::synthesis::progress::IGNORED;
@@ -208,6 +210,29 @@ impl Search<'_> {
     }
 }
 
+impl Search<'_> {
+    /// The support bound of Theorem 2 (docs/robust.md): for each facet normal u of the hull at
+    /// the worst grasp `x` found, max(0, max_j ⟨u, w_j⟩ + λ|u_z|·ρ_i(j)), ρ_i = max(0, h_i − δ)
+    /// the room finger i's own edge leaves; the least over u (infinity without facets).
+    fn support_bound(&self, x: &Worst, half: &[f64]) -> Result<f64> {
+        let w = wrenches(self.poly, &x.contacts, x.mu, self.lambda, Convention::Exact)?;
+        let mut normals = Vec::new();
+        quality_and_normals(&w, &mut normals)?;
+        let per = w.len() / self.k.max(1);
+        let rho: Vec<f64> = half
+            .iter()
+            .map(|&h| (h - self.unc.contact).max(0.0))
+            .collect();
+        Ok(normals.iter().fold(f64::INFINITY, |best, u| {
+            let m = w.iter().enumerate().fold(f64::NEG_INFINITY, |m, (j, wj)| {
+                let d = u[0] * wj[0] + u[1] * wj[1] + u[2] * wj[2];
+                m.max(d + self.lambda * u[2].abs() * rho[j / per.max(1)])
+            });
+            best.min(m.max(0.0))
+        }))
+    }
+}
+
 impl BoxSearch for Search<'_> {
     fn dims(&self) -> usize {
         self.k
@@ -231,12 +256,15 @@ impl BoxSearch for Search<'_> {
         let rho = half[..k]
             .iter()
             .fold(0.0_f64, |m, &h| m.max((h - delta).max(0.0)));
-        let common = if half[..k].iter().all(|&h| h == 0.0) {
-            own.quality_upper
-        } else {
-            self.worst(set, &centre, radii)?.quality_upper
-        };
-        Ok((common + self.lambda * rho + self.slack).min(cap))
+        if half[..k].iter().all(|&h| h == 0.0) {
+            return Ok((own.quality_upper + self.slack).min(cap));
+        }
+        let x = self.worst(set, &centre, radii)?;
+        let mut ub = x.quality_upper + self.lambda * rho;
+        if rho > 0.0 {
+            ub = ub.min(self.support_bound(&x, &half[..k])?);
+        }
+        Ok((ub + self.slack).min(cap))
     }
     fn last_quality(&self) -> f64 {
         self.last
