@@ -297,3 +297,37 @@ fn robust_synthesis_beats_the_brute_force_grid() {
         );
     }
 }
+
+#[test]
+fn a_time_limit_stops_uncertified_with_a_proved_worst_case() {
+    let star: Vec<P> = (0..12)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / 12.0;
+            let r = if i % 2 == 0 { 1.0 } else { 0.6 };
+            [r * a.cos(), r * a.sin()]
+        })
+        .collect();
+    let o = outline(star, vec![]);
+    let rules = Rules {
+        fingers: 3,
+        mu: 0.5,
+        time_limit: Some(0.05),
+        ..Rules::default()
+    };
+    let unc = SetUncertainty {
+        contact: 0.05,
+        mu: None,
+    };
+    let a = robust_synthesize(&o.poly, &rules, &unc, &grasp2d::cancel::NEVER).unwrap();
+    assert!(a.timed_out && !a.certified, "{a:?}");
+    assert!(a.upper_bound >= a.quality_lower);
+    if !a.contacts.is_empty() {
+        let own: Vec<(usize, f64)> = a.contacts.iter().map(|x| (x.edge, x.t)).collect();
+        let w = sampled_worst(&o, &own, unc.contact, &[0.5], 9);
+        assert!(
+            w >= a.quality_lower - 1e-9,
+            "sampled {w} < proved {}",
+            a.quality_lower
+        );
+    }
+}
