@@ -5,8 +5,10 @@
 //! For a nominal grasp g (one arc-length position per finger on an edge), N(g) is the set
 //! [`crate::robust::worst`] bounds: every contact within arc length δ of its nominal point
 //! along its ring (crossing vertices), μ over its interval; R(g) = min over N(g) of Q. The
-//! search is the synthesis' best-first branch and bound ([`crate::synthesis::queue`]) over
-//! boxes of nominal positions, one edge per finger, with its own bound:
+//! search is the synthesis' best-first branch and bound ([`crate::synthesis::queue`]), its edge
+//! sets reached through the hierarchy of arcs (`synthesis::hierarchy`, whose nominal bounds at
+//! the least μ of the set bound R too), over boxes of nominal positions, one edge per finger,
+//! with its own bound:
 //!
 //! * **lower**: R(centre), `quality_lower` of [`worst_case`] at the box centre (proved), the
 //!   incumbent;
@@ -23,9 +25,11 @@ use crate::error::{Error, Result};
 use crate::fourth_finger::force_space::q_f;
 use crate::geometry::polygon::Polygon;
 use crate::metrics::quality::quality_and_normals;
-use crate::regions::friction::Convention;
+use crate::regions::friction::{edge_primitives, Convention};
 use crate::robust::grasp::{quality, wrenches, Grasp as RobustGrasp};
 use crate::robust::worst::{worst_case, Goal, Limits, Stop, Uncertainty, Worst};
+use crate::synthesis::arcs::{multichoose, ArcTree, Families};
+use crate::synthesis::hierarchy::{Leaf, Leaves, Tiered};
 use crate::synthesis::problem::{Contact, Rules, TracePoint};
 use crate::synthesis::progress::IGNORED;
 use crate::synthesis::queue::{run, BoxSearch, Incumbents, Node};
@@ -33,10 +37,6 @@ use crate::tolerances::BOUND_SLACK;
 use std::collections::BinaryHeap;
 use std::sync::atomic::AtomicBool;
 use web_time::Instant;
-
-/// Most edges with room for a contact a robust synthesis accepts: every edge multiset is
-/// listed up front (C(n + 3, 4), about 250 000 for 48 edges, four fingers).
-pub const MAX_ROBUST_EDGES: usize = 48;
 
 /// The uncertainty of every grasp the synthesis considers: the same arc-length radius δ for
 /// every finger (fingers are interchangeable) and an optional friction interval.
@@ -74,7 +74,7 @@ pub struct RobustSynthesis {
     /// nominal_optimum − nominal_quality: the nominal Q given up for robustness (within the
     /// tolerance of the nominal search, so it may be slightly negative).
     pub given_up: f64,
-    /// Edge multisets listed.
+    /// Edge multisets of `fingers` edges with room for a contact (most never opened).
     pub edge_sets: usize,
     /// Boxes evaluated (each two worst-case searches).
     pub boxes: usize,
@@ -91,7 +91,7 @@ pub struct RobustSynthesis {
 }
 
 /// Check `u` and the rules the robust search supports.
-fn validate(poly: &Polygon, rules: &Rules, u: &SetUncertainty) -> Result<()> {
+fn validate(rules: &Rules, u: &SetUncertainty) -> Result<()> {
     rules.validate()?;
     if !(u.contact.is_finite() && u.contact >= 0.0) {
         return Err(Error::invalid(
@@ -125,15 +125,6 @@ fn validate(poly: &Polygon, rules: &Rules, u: &SetUncertainty) -> Result<()> {
             "is not supported with \"uncertainty\" (perturbed contacts leave the reachable pieces)",
         ));
     }
-    let usable = usable_edges(poly, rules.margin).len();
-    if usable > MAX_ROBUST_EDGES {
-        return Err(Error::invalid(
-            "polygon",
-            format!(
-                "has {usable} edges with room for a contact; robust synthesis accepts at most {MAX_ROBUST_EDGES} (simplify the outline)"
-            ),
-        ));
-    }
     Ok(())
 }
 
@@ -142,28 +133,6 @@ fn usable_edges(poly: &Polygon, margin: f64) -> Vec<usize> {
     (0..poly.len())
         .filter(|&i| poly.edge(i).length > 2.0 * margin)
         .collect()
-}
-
-/// Every multiset of `k` of `0..n`, non-decreasing, padded with the last.
-fn multisets(n: usize, k: usize) -> Vec<[u32; 4]> {
-    let mut out = Vec::new();
-    let mut cur = [0u32; 4];
-    fn rec(n: usize, k: usize, i: usize, from: usize, cur: &mut [u32; 4], out: &mut Vec<[u32; 4]>) {
-        if i == k {
-            let mut s = *cur;
-            for j in k..4 {
-                s[j] = s[k - 1];
-            }
-            out.push(s);
-            return;
-        }
-        for e in from..n {
-            cur[i] = e as u32;
-            rec(n, k, i + 1, e, cur, out);
-        }
-    }
-    rec(n, k, 0, 0, &mut cur, &mut out);
-    out
 }
 
 /// The box search: nominal positions are arc lengths s along each finger's edge.
@@ -181,6 +150,9 @@ struct Search<'a> {
     slack: f64,
     found: Incumbents,
     last: f64,
+    /// atan μ_lo: the roots' Q_f and the arcs' bounds are at the least μ of the set.
+    phi: f64,
+    margin: f64,
 }
 
 impl Search<'_> {
@@ -280,6 +252,77 @@ impl BoxSearch for Search<'_> {
     }
 }
 
+impl Search<'_> {
+    /// Q_f of the primitive directions of edge set `s` (usable-edge indices) at μ_lo.
+    fn cap(&self, s: &[u32; 4]) -> f64 {
+        let mut alphas = Vec::with_capacity(2 * self.k);
+        for &i in &s[..self.k] {
+            let a = self.poly.edge(self.edges[i as usize]).alpha;
+            if self.phi > 0.0 {
+                alphas.push((a - self.phi).rem_euclid(std::f64::consts::TAU));
+                alphas.push((a + self.phi).rem_euclid(std::f64::consts::TAU));
+            } else {
+                alphas.push(a);
+            }
+        }
+        q_f(&alphas)
+    }
+}
+
+/// The hierarchy of arcs feeds edge sets; its nominal bounds (at μ_lo) bound R too
+/// (R(g) ≤ Q(g, μ_lo)). No corners or samples are tried ahead: the seeds' roots are
+/// evaluated as any box.
+impl Leaves for Search<'_> {
+    fn fingers(&self) -> usize {
+        self.k
+    }
+    fn lambda(&self) -> f64 {
+        self.lambda
+    }
+    fn add_set(&mut self, edges: [u32; 4]) -> Result<Leaf> {
+        let cap = self.cap(&edges);
+        if cap <= 0.0 {
+            return Ok(Leaf::NoSpan);
+        }
+        let (mut lo, mut hi) = ([0.0; 4], [0.0; 4]);
+        for j in 0..self.k {
+            lo[j] = self.margin;
+            hi[j] = self.poly.edge(self.edges[edges[j] as usize]).length - self.margin;
+        }
+        self.sets.push(edges);
+        self.found.push_set(edges.map(|i| self.edges[i as usize]));
+        Ok(Leaf::Root(Node {
+            ub: cap + BOUND_SLACK,
+            set: (self.sets.len() - 1) as u32,
+            lo,
+            hi,
+            fresh: true,
+            depth: 0,
+            lower: 0.0,
+            arcs: false,
+        }))
+    }
+    fn set_normals(
+        &self,
+        _edges: [u32; 4],
+        _out: &mut Vec<crate::geometry::wrench::Wrench>,
+    ) -> Result<()> {
+        Ok(())
+    }
+    fn try_corners(&mut self, _set: u32) -> Result<()> {
+        Ok(())
+    }
+    fn sample(&self, _edges: [u32; 4], _at: [f64; 4]) -> Result<f64> {
+        Ok(0.0)
+    }
+    fn try_grasp(&mut self, _set: u32, _at: [f64; 4]) -> Result<()> {
+        Ok(())
+    }
+    fn best_normals(&self, _out: &mut Vec<crate::geometry::wrench::Wrench>) -> Result<()> {
+        Ok(())
+    }
+}
+
 /// The contact of `poly` at parameter `t` of edge `e`, as the synthesis reports it.
 fn contact(poly: &Polygon, (e, t): (usize, f64)) -> Contact {
     let edge = poly.edge(e);
@@ -299,15 +342,14 @@ fn contact(poly: &Polygon, (e, t): (usize, f64)) -> Contact {
 ///
 /// # Errors
 /// [`Error::InvalidInput`] naming the field: invalid rules, δ negative or not finite, a bad μ
-/// interval, `top` > 1, `certify_top`, `reachable_only`, more than [`MAX_ROBUST_EDGES`]
-/// usable edges; [`Error::Interrupted`] once `cancel` is set.
+/// interval, `top` > 1, `certify_top`, `reachable_only`; [`Error::Interrupted`] once `cancel` is set.
 pub fn robust_synthesize(
     poly: &Polygon,
     rules: &Rules,
     u: &SetUncertainty,
     cancel: &AtomicBool,
 ) -> Result<RobustSynthesis> {
-    validate(poly, rules, u)?;
+    validate(rules, u)?;
     let start = Instant::now();
     let nominal = crate::synthesis::synthesize_cancellable(poly, rules, cancel)?;
     let k = rules.fingers;
@@ -348,50 +390,43 @@ pub fn robust_synthesize(
         answer.seconds = start.elapsed().as_secs_f64();
         return Ok(answer);
     }
-    let sets = multisets(edges.len(), k);
-    answer.edge_sets = sets.len();
-    // Roots keyed by Q_f of the primitive directions at μ_lo: R(g) ≤ Q(g, μ_lo) ≤ Q_f.
+    answer.edge_sets =
+        usize::try_from(multichoose(edges.len() as u64, k as u64)).unwrap_or(usize::MAX);
     let phi = mu_lo.atan();
-    let mut heap = BinaryHeap::new();
+    let c = poly.center_of_mass();
+    // The arcs' families at μ_lo, as the plain search builds them: per edge its inward normal
+    // (frictionless) or its two cone edges, with their torque ranges over the margin's room.
+    let mut prims: Vec<Families> = Vec::with_capacity(edges.len());
     let mut scale = 1.0_f64;
-    for (i, s) in sets.iter().enumerate() {
-        let mut alphas = Vec::with_capacity(2 * k);
-        let (mut lo, mut hi) = ([0.0; 4], [0.0; 4]);
-        for j in 0..k {
-            let e = poly.edge(edges[s[j] as usize]);
-            scale = scale.max(e.length);
-            if phi > 0.0 {
-                alphas.push((e.alpha - phi).rem_euclid(std::f64::consts::TAU));
-                alphas.push((e.alpha + phi).rem_euclid(std::f64::consts::TAU));
-            } else {
-                alphas.push(e.alpha);
-            }
-            lo[j] = rules.margin;
-            hi[j] = e.length - rules.margin;
-        }
-        let cap = q_f(&alphas);
-        if cap > 0.0 {
-            heap.push(Node {
-                ub: cap + BOUND_SLACK,
-                set: i as u32,
-                lo,
-                hi,
-                fresh: true,
-                depth: 0,
-                lower: 0.0,
-                arcs: false,
-            });
+    for &i in &edges {
+        let e = poly.edge(i);
+        scale = scale.max(e.length);
+        let [lo, hi] = e.tau_range();
+        let room = [lo + rules.margin, hi - rules.margin];
+        if phi > 0.0 {
+            prims.push(
+                edge_primitives(0, &e, c, mu_lo, Convention::Exact)?
+                    .iter()
+                    .map(|p| {
+                        let (a, b) = (p.torque(room[0]), p.torque(room[1]));
+                        (p.theta, [a.min(b), a.max(b)])
+                    })
+                    .collect(),
+            );
+        } else {
+            prims.push(vec![(e.alpha, room)]);
         }
     }
-    let c = poly.center_of_mass();
+    let tree = ArcTree::new(&prims, rules.lambda);
+    let directions: Vec<f64> = edges.iter().map(|&i| poly.edge(i).alpha).collect();
     let r_max = (0..poly.len())
         .map(|i| crate::geometry::point::norm(crate::geometry::point::sub(poly.edge(i).start, c)))
         .fold(0.0, f64::max);
-    let mut search = Search {
+    let search = Search {
         poly,
         edges,
-        found: Incumbents::new(sets.len()),
-        sets,
+        found: Incumbents::new(0),
+        sets: Vec::new(),
         k,
         mu: rules.mu,
         unc: *u,
@@ -402,9 +437,27 @@ pub fn robust_synthesize(
         },
         slack: BOUND_SLACK * (1.0 + (rules.lambda * r_max).powi(2)).sqrt(),
         last: 0.0,
+        phi,
+        margin: rules.margin,
     };
-    let spanning = heap.len();
-    let outcome = run(&mut search, heap, rules, start, scale, cancel, &IGNORED)?;
+    let (mut t, root) = Tiered::new(search, tree);
+    let mut heap = Vec::new();
+    if root.ub > 0.0 {
+        heap.push(root);
+        t.seed(&directions, &mut heap)?;
+    }
+    let mut outcome = run(
+        &mut t,
+        BinaryHeap::from(heap),
+        rules,
+        start,
+        scale,
+        cancel,
+        &IGNORED,
+    )?;
+    outcome.boxes += t.seeded;
+    let spanning = t.spanning + t.inner.sets.len();
+    let search = t.inner;
     answer.boxes = outcome.boxes;
     answer.timed_out = outcome.timed_out;
     answer.box_limit_reached = outcome.box_limit;
@@ -456,15 +509,6 @@ pub fn stop_name(s: Stop) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn multisets_are_counted() {
-        assert_eq!(multisets(5, 2).len(), 15);
-        assert_eq!(multisets(4, 4).len(), 35);
-        assert!(multisets(6, 3)
-            .iter()
-            .all(|s| s[0] <= s[1] && s[1] <= s[2] && s[3] == s[2]));
-    }
 
     #[test]
     fn bad_uncertainty_is_named() {

@@ -41,7 +41,7 @@
 //! ```
 
 mod antipodal;
-mod arcs;
+pub(crate) mod arcs;
 mod balance;
 pub mod best_regions;
 pub mod bound;
@@ -50,7 +50,7 @@ mod facet_lp;
 mod facets;
 mod friction;
 mod frictionless;
-mod hierarchy;
+pub(crate) mod hierarchy;
 mod pieces;
 pub mod problem;
 pub mod progress;
