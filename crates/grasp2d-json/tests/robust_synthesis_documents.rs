@@ -152,3 +152,61 @@ fn frictionless_three_fingers_and_zero_friction_are_answers() {
     assert_eq!(f(&a["quality"]), 0.0);
     assert!(a["reason"].as_str().unwrap().contains("frictionless"));
 }
+
+/// Random documents, sensible and not (δ 0 to beyond the perimeter, inverted or wide μ
+/// intervals, margins eating the edges, holes, 2–4 fingers, short time limits): an answer or
+/// an error naming a field, never a panic; an answer's bounds are ordered.
+#[test]
+fn random_documents_answer_or_name_a_field() {
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let outlines = [
+        json!([[0, 0], [2, 0], [2, 1], [0, 1]]),
+        json!([[0, 0], [2, 0], [0.6, 1.4]]),
+        json!({"exterior": [[0, 0], [3, 0], [3, 2], [0, 2]],
+               "holes": [[[1, 0.6], [1, 1.4], [2, 1.4], [2, 0.6]]]}),
+    ];
+    for i in 0..24 {
+        let poly = &outlines[i % outlines.len()];
+        let fingers = 2 + (next() * 3.0) as u64;
+        let mu = if next() < 0.3 { 0.0 } else { next() };
+        let delta = [0.0, 0.05, 0.3, 5.0, -0.1][(next() * 5.0) as usize];
+        let mut unc = json!({"contact": delta});
+        if next() < 0.4 {
+            let (a, b) = (next(), next());
+            unc["mu"] = json!([a, b]);
+        }
+        let mut doc = json!({"polygon": poly, "fingers": fingers, "mu": mu,
+                             "uncertainty": unc, "time_limit": 0.1});
+        if next() < 0.2 {
+            doc["margin"] = json!(next() * 1.2);
+        }
+        match run("synthesize", &doc.to_string()) {
+            Ok(text) => {
+                let a: Value = serde_json::from_str(&text).unwrap();
+                let r = &a["robust"];
+                assert!(f(&a["quality"]) >= 0.0, "{doc}");
+                assert!(f(&r["upper_bound"]) >= f(&r["quality_lower"]), "{doc} {a}");
+                assert!(
+                    f(&r["quality_upper"]) >= f(&r["quality_lower"]),
+                    "{doc} {a}"
+                );
+                if f(&a["quality"]) == 0.0 {
+                    assert!(a["reason"].is_string(), "{doc} {a}");
+                }
+            }
+            Err(e) => {
+                let e = e.to_string();
+                assert!(
+                    e.starts_with("uncertainty.contact:") || e.starts_with("uncertainty.mu:"),
+                    "{doc}: {e}"
+                );
+            }
+        }
+    }
+}

@@ -331,3 +331,40 @@ fn a_time_limit_stops_uncertified_with_a_proved_worst_case() {
         );
     }
 }
+
+/// With δ = 0 and μ fixed, every set is its nominal grasp: the robust optimum is the plain
+/// synthesis' optimum (both certified to 10⁻³), found by an independent search.
+#[test]
+fn zero_uncertainty_is_the_plain_synthesis() {
+    for c in cases().into_iter().filter(|c| c.unc.mu.is_none()) {
+        let rules = Rules {
+            fingers: c.k,
+            mu: c.mu,
+            ..Rules::default()
+        };
+        let zero = SetUncertainty {
+            contact: 0.0,
+            mu: None,
+        };
+        let a = robust_synthesize(&c.o.poly, &rules, &zero, &grasp2d::cancel::NEVER).unwrap();
+        let plain = grasp2d::synthesis::synthesize(&c.o.poly, &rules).unwrap();
+        assert!(a.certified && plain.certified, "{}", c.name);
+        assert!(
+            a.quality_lower >= plain.quality * (1.0 - 2e-3) && a.quality_lower <= plain.upper_bound,
+            "{}: robust {} plain {} ({})",
+            c.name,
+            a.quality_lower,
+            plain.quality,
+            plain.upper_bound
+        );
+        assert!(a.upper_bound >= plain.quality, "{}", c.name);
+        // δ = 0: the worst case is the nominal Q itself (less the bound's rounding allowance).
+        assert!(a.quality_lower <= a.nominal_quality, "{}", c.name);
+        assert!(
+            a.quality_lower >= a.nominal_quality * (1.0 - 1e-9),
+            "{}",
+            c.name
+        );
+        assert_eq!(a.quality_upper, a.nominal_quality, "{}", c.name);
+    }
+}
