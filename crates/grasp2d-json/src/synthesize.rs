@@ -20,6 +20,9 @@
 //! `reachable_only`, `top` and `time_limit` apply; `tolerance` is refused), plus
 //! `objective`, `edges`, `min_length`, `upper_bound`, `gap`, `certified`, `timed_out`, `top`
 //! and `stats` (docs/synthesis.md).
+//!
+//! `"uncertainty": {"contact": δ, "mu"?: [lo, hi]}` asks for robust synthesis instead: the
+//! grasp of largest certified worst-case Q ([`crate::robust_synthesis`], docs/robust.md).
 
 use crate::contacts::read_mu;
 use crate::fields::{only_keys, optional_number, out, shown};
@@ -53,6 +56,7 @@ const KEYS: &[&str] = &[
     "gripper",
     "obstacles",
     "finger",
+    "uncertainty",
 ];
 
 /// Largest `top` accepted.
@@ -71,7 +75,7 @@ fn integer(map: &Map<String, Value>, key: &str, lo: u64, hi: u64) -> Result<Opti
     }
 }
 
-fn contact(c: &Contact) -> Value {
+pub(crate) fn contact(c: &Contact) -> Value {
     json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau), "reachable": c.reachable})
 }
 
@@ -116,6 +120,16 @@ pub fn solve_document_observed(
             "finger",
             "is read with the quality objective only (the regions and min_mu searches take point fingers)",
         ));
+    }
+    let uncertainty = map.get("uncertainty").filter(|v| !v.is_null());
+    if uncertainty.is_some() {
+        let objective = map.get("objective").and_then(Value::as_str);
+        if gripper.is_some() || objective.is_some_and(|o| o != "quality") {
+            return Err(Error::invalid(
+                "uncertainty",
+                "robust synthesis is for the Q objective with fingers: not with a gripper, \"regions\" or \"min_mu\"",
+            ));
+        }
     }
     if map.get("objective").and_then(Value::as_str) == Some("min_mu") {
         return least_friction(map, &poly, gripper, obstacles, cancel);
@@ -164,6 +178,15 @@ pub fn solve_document_observed(
         _ => crate::regions::read_bool(map, "reachable_only")?,
     };
     rules.fingertip = tip.unwrap_or_default();
+    if let Some(u) = uncertainty {
+        if tip.is_some() {
+            return Err(Error::invalid(
+                "finger",
+                "robust synthesis (uncertainty) takes point fingers for now",
+            ));
+        }
+        return crate::robust_synthesis::answer(&poly, &rules, u, cancel);
+    }
     let a = synthesize_observed(&poly, &rules, cancel, progress)?;
     let (contacts, wrenches) = match &a.best {
         Some(g) => (
