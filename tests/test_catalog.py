@@ -34,6 +34,7 @@ pytest.importorskip("pyarrow")
 import grasp2d  # noqa: E402
 from grasp2d import cli  # noqa: E402
 from grasp2d._catalog import CatalogError  # noqa: E402
+from grasp2d._catalog._process import DIED_ERROR, TIME_ERROR, wall  # noqa: E402
 from grasp2d._catalog._run import WORKER_DIED, run_part  # noqa: E402
 
 BIN = Path(sys.executable).parent
@@ -147,8 +148,9 @@ def parts(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="module")
 def local(parts) -> object:
-    """The catalog of the corpus on the local default (two worker processes)."""
-    return grasp2d.catalog(str(parts), workers=2)
+    """The catalog of the corpus on the local default (two worker processes), three parts a
+    task: every comparison with the single documents below runs on batched rows."""
+    return grasp2d.catalog(str(parts), workers=2, batch=3)
 
 
 def test_every_row_is_the_single_document_answer(parts, local, capsys):
@@ -355,7 +357,13 @@ def _session(proc: subprocess.Popen) -> Iterator[subprocess.Popen]:
 def test_interrupted_runs_complete_on_rerun(tmp_path, capsys):
     folder = slow_parts(tmp_path / "slow")
     out = tmp_path / "R.parquet"
-    args = ["catalog", str(folder), "--out", str(out), "--workers", "1", "--partition-rows", "1"]
+    # Two parts a task: a run stopped mid-batch loses the batch's rows (computed again on the
+    # re-run), never keeps half of it, never writes a row twice.
+    args = [
+        "catalog",
+        *(str(folder), "--out", str(out), "--workers", "1", "--partition-rows", "1"),
+        *("--batch", "2"),
+    ]
     # Ctrl-C: exit 130, the finished rows readable, the message says how to go on.
     with _session(_start(args, tmp_path)) as proc:
         _wait_for_files(out, 2, proc)
@@ -368,7 +376,7 @@ def test_interrupted_runs_complete_on_rerun(tmp_path, capsys):
     assert 2 <= len(after_ctrl_c) < 12 and (after_ctrl_c.status == 0).all()
     # kill -9 of the whole run, later on: what was written stays.
     with _session(_start(args, tmp_path)) as proc:
-        _wait_for_files(out, len(after_ctrl_c) + 2, proc)
+        _wait_for_files(out, len(list(out.glob("part-*.parquet"))) + 1, proc)
         os.killpg(proc.pid, signal.SIGKILL)
     killed = pd.read_parquet(out)
     assert len(after_ctrl_c) < len(killed) < 12
@@ -386,6 +394,7 @@ def test_interrupted_runs_complete_on_rerun(tmp_path, capsys):
     assert f"({12 - len(killed)} computed now, {len(killed)} earlier)" in r.stderr
     full = pd.read_parquet(out)
     assert sorted(full.id) == [f"p{k:02d}.wkt" for k in range(12)] and (full.status == 0).all()
+    assert len(after_ctrl_c) % 2 == 0 and len(killed) % 2 == 0  # whole batches only
     # Every row, whichever run wrote it, is the single document's answer.
     docs = {p.name: {"polygon": {"file": p.name}, "time_limit": 60.0} for p in folder.iterdir()}
     assert_rows_are_single_answers(full, "synthesize", docs, folder, capsys)
@@ -508,9 +517,11 @@ def test_on_a_real_scheduler_and_two_workers(parts, local, cluster, tmp_path, ca
 
 
 def kill_worker_on_crash(part, *args, **kwargs):
-    """The per-part function of the test below: the part named crash.wkt kills its worker."""
+    """The per-part function of the test below (run in the part's process, a child of the
+    worker): the part named crash.wkt kills its worker."""
     if part.id == "crash.wkt":
-        os._exit(3)
+        os.kill(os.getppid(), signal.SIGKILL)
+        time.sleep(60)
     return run_part(part, *args, **kwargs)
 
 
@@ -518,19 +529,24 @@ def test_a_part_that_kills_its_worker_is_retried_and_reported(cluster, tmp_path)
     folder = tmp_path / "parts"
     folder.mkdir()
     # Dask counts a death against every task on that worker: a part that shared it with the
-    # crash is tried again alone, and answered.
+    # crash is tried again alone, and answered. Three parts a task: the crash's batch
+    # (a, b, crash) brings no row back, and a and b are run again alone.
     names = ["a.wkt", "b.wkt", "crash.wkt", "d.wkt", "e.wkt", "f.wkt"]
     for name in names:
         (folder / name).write_text("POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))")
     table = grasp2d.catalog(
-        str(folder), scheduler=cluster, runner=kill_worker_on_crash, out=tmp_path / "R.parquet"
+        str(folder),
+        scheduler=cluster,
+        runner=kill_worker_on_crash,
+        out=tmp_path / "R.parquet",
+        batch=3,
     )
     by_id = table.set_index("id")
     assert list(by_id.loc[[n for n in names if n != "crash.wkt"], "status"]) == [0] * 5
     assert by_id.loc["crash.wkt", "status"] == 1
     error = by_id.loc["crash.wkt", "error"]
     assert error.startswith(WORKER_DIED.split("(")[0]) and error.endswith("tried 4 times")
-    assert sorted(pd.read_parquet(tmp_path / "R.parquet").id) == names
+    assert sorted(pd.read_parquet(tmp_path / "R.parquet").id) == names  # each row once
 
 
 # --- the command line --------------------------------------------------------------------
@@ -601,7 +617,8 @@ def test_the_commands_have_their_columns_and_the_cli_loads_no_dask():
 
 
 def hog_memory(part, *args, **kwargs):
-    """The per-part function of the test below: the part named hog.wkt takes 400 MB."""
+    """The per-part function of the test below (in the part's process): the part named hog.wkt
+    takes 400 MB."""
     if part.id == "hog.wkt":
         hog = np.ones(50_000_000)
         time.sleep(20)
@@ -610,15 +627,71 @@ def hog_memory(part, *args, **kwargs):
 
 
 def test_a_part_over_the_worker_memory_limit_is_stopped_and_reported(tmp_path):
-    """The local workers' memory limit holds: the nanny ends a worker past it, and the part is
-    a status-1 row while the others are answered (one try with the others, one alone)."""
-    import dask
-
+    """The local workers' memory limit holds for the part's process: past it the worker
+    stops it, and the part is a status-1 row while the others of its batch are answered."""
     for name in ("a.wkt", "hog.wkt", "b.wkt"):
         (tmp_path / name).write_text("POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))")
-    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
-        table = grasp2d.catalog(str(tmp_path), workers=1, memory_limit="250MB", runner=hog_memory)
+    table = grasp2d.catalog(
+        str(tmp_path), workers=1, memory_limit="250MB", runner=hog_memory, batch=3
+    )
     by_id = table.set_index("id")
     assert list(by_id.loc[["a.wkt", "b.wkt"], "status"]) == [0, 0]
     assert by_id.loc["hog.wkt", "status"] == 1
-    assert by_id.loc["hog.wkt", "error"].endswith("the part was tried 2 times")
+    error = by_id.loc["hog.wkt", "error"]
+    assert re.fullmatch(
+        r"memory: the part used \d+ MB, past the 250 MB memory limit of its worker "
+        r"\(--memory-limit\), and was stopped",
+        error,
+    ), error
+    assert by_id.loc["hog.wkt", "seconds"] < 20  # stopped, not waited for (it sleeps 20 s)
+
+
+def die_on_crash(part, *args, **kwargs):
+    """The per-part function of the test below: the part named crash.wkt ends its process."""
+    if part.id == "crash.wkt":
+        os._exit(3)
+    return run_part(part, *args, **kwargs)
+
+
+def test_a_part_whose_process_dies_is_a_row_and_its_batch_goes_on(tmp_path):
+    for name in ("a.wkt", "crash.wkt", "b.wkt"):
+        (tmp_path / name).write_text("POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))")
+    table = grasp2d.catalog(str(tmp_path), workers=1, runner=die_on_crash, batch=3)
+    by_id = table.set_index("id")
+    assert list(by_id.loc[["a.wkt", "b.wkt"], "status"]) == [0, 0]
+    assert by_id.loc["crash.wkt", "status"] == 1
+    assert by_id.loc["crash.wkt", "error"] == DIED_ERROR.format("exit status 3")
+
+
+def test_every_command_is_stopped_at_its_time_limit(tmp_path, capsys):
+    """A part that really takes seconds (``polygon`` on a 200 000-vertex outline) and a limit
+    far below: a status-1 row naming the limit; the parts beside it, in its batch, answered
+    as their single documents. No time is asserted but that it was stopped before its end."""
+    (tmp_path / "big.wkt").write_text(_wkt(_star(100_000, 0.05)))
+    (tmp_path / "a.wkt").write_text("POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))")
+    (tmp_path / "b.wkt").write_text(_wkt(_star(5, 0.3)))
+    table = grasp2d.catalog(
+        str(tmp_path), command="polygon", time_limit=0.5, workers=1, batch=3
+    )
+    by_id = table.set_index("id")
+    assert by_id.loc["big.wkt", "status"] == 1
+    assert by_id.loc["big.wkt", "error"] == TIME_ERROR.format(0.5, "--time-limit")
+    assert pd.isna(by_id.loc["big.wkt", "answer"])
+    docs = {n: {"polygon": {"file": n}} for n in ("a.wkt", "b.wkt")}
+    assert_rows_are_single_answers(table[table.id != "big.wkt"], "polygon", docs, tmp_path, capsys)
+
+
+def test_the_wall_of_a_part():
+    """The seconds a part may run: the catalog's limit for every command; for synthesize the
+    search's own time_limit (the part's, else the template's, else the catalog's) + 10 % + 5 s."""
+    from grasp2d._catalog._parts import Part
+
+    doc = Part("d", "document", {"time_limit": 20})
+    plain = Part("p", "polygon", [[0, 0], [1, 0], [0, 1]])
+    assert wall("check", {}, plain, 3.0) == (3.0, "--time-limit")
+    assert wall("polygon", {"time_limit": 9}, doc, 3.0)[0] == 3.0
+    assert wall("synthesize", {}, plain, 3.0)[0] == pytest.approx(3.3 + 5)
+    assert wall("synthesize", {"time_limit": 10}, plain, 3.0)[0] == pytest.approx(11 + 5)
+    assert wall("synthesize", {"time_limit": 10}, doc, 3.0)[0] == pytest.approx(22 + 5)
+    assert wall("synthesize", {"time_limit": "x"}, plain, 3.0)[0] == pytest.approx(8.3)
+    assert wall("synthesize", {}, plain, None) == (None, "")

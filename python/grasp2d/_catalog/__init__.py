@@ -5,6 +5,8 @@ written as it finishes and resumed after an interruption (docs/catalog.md).
 
 * :mod:`._parts`: INPUT to parts (ids, where each polygon comes from);
 * :mod:`._run`: one part on a worker: its document, ``_core.run``, its row (never raises);
+* :mod:`._process`: the Dask task, a batch of parts, each run in the worker's child process,
+  stopped past its time limit or the worker's memory limit (a status-1 row);
 * :mod:`._store`: the folder of Parquet part files, what is done, resuming;
 * :mod:`.cli`: the subcommand's arguments; :mod:`.report`: the HTML page of a catalog.
 
@@ -40,6 +42,9 @@ __all__ = ["BAD_INPUT", "COMMANDS", "DEFAULT_TIME_LIMIT", "FAILURE", "OK", "cata
 #: Rows per part file, and the longest wait before finished rows are written.
 PARTITION_ROWS = 1000
 FLUSH_SECONDS = 10.0
+
+#: The default batching of parts into Dask tasks (:func:`default_batch`).
+BATCH_MAX, TASKS_PER_WORKER = 16, 8
 
 EXTRA = "pip install 'grasp2d[catalog]'"
 
@@ -205,6 +210,7 @@ def catalog(
     geometry: str | None = None,
     id: str | None = None,
     partition_rows: int = PARTITION_ROWS,
+    batch: int | None = None,
     progress: bool | None = None,
     summary: Callable[[str], Any] | None = None,
     runner: Callable[..., dict] | None = None,
@@ -227,8 +233,11 @@ def catalog(
 
     Runs on ``client`` (a ``distributed.Client``), else on the cluster at ``scheduler``,
     else on a local cluster of ``workers`` processes (all cores), each bounded by
-    ``memory_limit`` (Dask's: ``"auto"`` shares the memory, ``"2GB"``, …). A synthesize
-    document without ``time_limit`` gets ``time_limit`` seconds. ``simplify`` = tol replaces each
+    ``memory_limit`` (Dask's: ``"auto"`` shares the memory, ``"2GB"``, …), ``batch`` parts a
+    task (default :func:`default_batch`). Each part runs in a child process of its worker,
+    stopped (a status-1 row) past its worker's memory limit or its time: ``time_limit``
+    seconds, or for synthesize, whose document gets ``time_limit`` when it has none and whose
+    search stops itself there, that limit plus a grace. ``simplify`` = tol replaces each
     polygon by ``grasp2d polygon``'s with ``"simplify": tol`` first. With ``out`` (a folder,
     e.g. ``"R.parquet"``) the rows are written as they finish, ``partition_rows`` a file, and a
     run with the same ``out`` computes only the parts with no row yet. ``progress``: a bar on
@@ -241,7 +250,11 @@ def catalog(
 
     if command not in COMMANDS:
         raise CatalogError(f"--command: must be one of {', '.join(COMMANDS)}, got {command!r}")
-    for name, n in (("--partition-rows", partition_rows), ("--workers", workers)):
+    for name, n in (
+        ("--partition-rows", partition_rows),
+        ("--workers", workers),
+        ("--batch", batch),
+    ):
         if n is not None and (isinstance(n, bool) or not isinstance(n, int) or n < 1):
             raise CatalogError(f"{name}: must be a positive integer, got {n!r}")
     for name, v in (("--time-limit", time_limit), ("--simplify", simplify)):
@@ -296,6 +309,7 @@ def catalog(
             workers,
             memory_limit,
             partition_rows,
+            batch,
             progress,
             runner or run_part,
             dict(command=command, template=template, time_limit=time_limit, simplify=simplify),
@@ -321,6 +335,7 @@ def _compute(
     workers: int | None,
     memory_limit: Any,
     partition_rows: int,
+    batch: int | None,
     progress: bool | None,
     runner: Callable[..., dict],
     kwargs: dict,
@@ -328,6 +343,8 @@ def _compute(
     """Run ``todo`` on the cluster, rows into ``rows`` and the store as they finish."""
     from distributed import as_completed
     from distributed.scheduler import KilledWorker
+
+    from grasp2d._catalog._process import run_batch
 
     pending: list[dict] = []
     last = time.monotonic()
@@ -342,57 +359,68 @@ def _compute(
     bar = _Progress(total, earlier, progress)
     with _client(client, scheduler, workers, memory_limit) as c:
         tries = c.run_on_scheduler(_allowed_failures)
+        size = batch or default_batch(len(todo), len(c.scheduler_info().get("workers", {})))
+        batches = [todo[i : i + size] for i in range(0, len(todo), size)]
+        stamp = f"{os.getpid()}-{time.time_ns()}"
         futures = c.map(
-            runner,
-            todo,
-            key=[f"grasp2d-part-{os.getpid()}-{time.time_ns()}-{i}" for i in range(len(todo))],
+            run_batch,
+            batches,
+            key=[f"grasp2d-parts-{stamp}-{i}" for i in range(len(batches))],
             pure=False,
+            runner=runner,
             **kwargs,
         )
-        part_of = {f.key: p for f, p in zip(futures, todo, strict=True)}
-        stamp = f"{os.getpid()}-{time.time_ns()}"
+        batch_of = {f.key: b for f, b in zip(futures, batches, strict=True)}
 
-        def take(f: Any, alone: bool) -> Part | None:
-            """The row of a finished future (None: its worker died, and the part runs again
-            alone, since Dask blames every task of a dead worker, not only the one that
-            killed it; died alone too, it is a row)."""
+        def take(f: Any, alone: bool) -> list[Part]:
+            """Take the rows of a finished batch; the parts to run again alone when its worker
+            died (Dask blames every task of a dead worker, not only the one that killed it, and
+            no row of the batch came back); a part that died alone too is a row."""
             if f.status == "finished":
-                row = f.result()
+                new = f.result()
             else:
                 error = f.exception()
                 if not isinstance(error, KilledWorker):
                     # Not the part's doing (its runner never raises): the cluster's.
                     where = "a worker" if scheduler or client else "a local worker"
                     raise CatalogError(
-                        f"--scheduler: {where} could not run part {part_of[f.key].id!r}: "
+                        f"--scheduler: {where} could not run part {batch_of[f.key][0].id!r}: "
                         f"{type(error).__name__}: {error} (every worker needs "
                         "grasp2d[catalog], the same version as here)"
                     ) from None
                 if not alone:
                     f.release()
-                    return part_of[f.key]
-                row = _died(part_of[f.key], error, 2 * tries)
+                    return batch_of[f.key]
+                new = [_died(p, error, 2 * tries) for p in batch_of[f.key]]
             f.release()
-            rows.append(row)
-            pending.append(row)
-            counts[row["status"]] = counts.get(row["status"], 0) + 1
-            bar.update(row)
+            for row in new:
+                rows.append(row)
+                pending.append(row)
+                counts[row["status"]] = counts.get(row["status"], 0) + 1
+                bar.update(row)
             if len(pending) >= partition_rows or time.monotonic() - last >= FLUSH_SECONDS:
                 flush()
-            return None
+            return []
 
         try:
-            killed = [p for f in as_completed(futures) if (p := take(f, False)) is not None]
+            killed = [p for f in as_completed(futures) for p in take(f, False)]
             for k, p in enumerate(killed):
                 key = f"grasp2d-alone-{stamp}-{k}"
-                futures = [c.submit(runner, p, key=key, pure=False, **kwargs)]
-                part_of[futures[0].key] = p
+                futures = [c.submit(run_batch, [p], key=key, pure=False, runner=runner, **kwargs)]
+                batch_of[futures[0].key] = [p]
                 take(_wait(futures[0]), True)
         finally:
             # Ctrl-C, a lost scheduler, or the end: what finished is written either way.
             bar.close()
             flush()
             c.cancel([f for f in futures if not f.done()])
+
+
+def default_batch(parts: int, workers: int) -> int:
+    """Parts per task when ``batch`` is not given: enough tasks for every worker to get
+    :data:`TASKS_PER_WORKER` of them (the last ones balance the load), at most
+    :data:`BATCH_MAX` parts a task (what a worker that dies takes with it)."""
+    return max(1, min(BATCH_MAX, parts // (max(1, workers) * TASKS_PER_WORKER)))
 
 
 def _wait(future: Any) -> Any:

@@ -66,8 +66,10 @@ def add_parser(sub: Any) -> None:
         type=float,
         default=DEFAULT_TIME_LIMIT,
         metavar="S",
-        help="seconds of a synthesize part whose document sets no time_limit "
-        f"(default {DEFAULT_TIME_LIMIT:g})",
+        help="seconds a part may run, every command (default "
+        f"{DEFAULT_TIME_LIMIT:g}); a part past it is stopped, a status-1 row. Synthesize: "
+        "the time_limit of a document that sets none (its search stops there with its best "
+        "grasp), stopped only past that plus 10%% + 5 s",
     )
     p.add_argument(
         "--simplify",
@@ -88,6 +90,12 @@ def add_parser(sub: Any) -> None:
         default=1000,
         metavar="N",
         help="rows per part file (default 1000; also written every 10 s)",
+    )
+    p.add_argument(
+        "--batch",
+        type=int,
+        metavar="N",
+        help="parts per Dask task (default: up to 16, enough for 8 tasks a worker)",
     )
     p.add_argument(
         "--report",
@@ -120,6 +128,7 @@ def run(args: argparse.Namespace) -> int:
             geometry=args.geometry,
             id=args.id,
             partition_rows=args.partition_rows,
+            batch=args.batch,
             summary=say,
         )
         if args.report:
