@@ -695,3 +695,56 @@ def test_the_wall_of_a_part():
     assert wall("synthesize", {"time_limit": 10}, doc, 3.0)[0] == pytest.approx(22 + 5)
     assert wall("synthesize", {"time_limit": "x"}, plain, 3.0)[0] == pytest.approx(8.3)
     assert wall("synthesize", {}, plain, None) == (None, "")
+
+
+# --- GeoPandas and the progress bar -----------------------------------------------------
+
+
+def test_geopandas_frames_and_the_geoparquet_they_write(tmp_path, capsys):
+    """A GeoDataFrame (its geometry column under another name) as ``parts``, and the
+    GeoParquet file GeoPandas writes of it as INPUT: the same rows, each the single document's
+    answer; a missing and a self-crossing geometry are status-2 rows."""
+    gpd = pytest.importorskip("geopandas")
+    shapely = pytest.importorskip("shapely")
+    ring = shapely.Polygon([(0, 0), (4, 0), (4, 3), (0, 3)], [[(1, 1), (2, 1), (2, 2), (1, 2)]])
+    geoms = [
+        shapely.Polygon(_star(5, 0.3)),
+        shapely.box(0, 0, 1, 3),
+        ring,
+        shapely.Polygon([(0, 0), (1, 1), (1, 0), (0, 1)]),
+        None,
+    ]
+    names = ["star", "box", "ring", "bow", "none"]
+    frame = gpd.GeoDataFrame({"name": names, "shape": geoms}, geometry="shape")
+    assert frame.geometry.name == "shape"
+    table = grasp2d.catalog(frame, id="name", workers=1)
+    frame.to_parquet(tmp_path / "g.parquet")
+    from_file = grasp2d.catalog(str(tmp_path / "g.parquet"), id="name", workers=1)
+    assert list(table.id) == names and list(from_file.id) == names
+    assert list(table.status) == [0, 0, 0, 2, 2]
+    assert_same_rows(from_file, table)
+    docs = {
+        n: {"polygon": json.loads(json.dumps(g.__geo_interface__)), "time_limit": 60.0}
+        for n, g in zip(names, geoms, strict=True)
+        if g is not None
+    }
+    ok = table[table.id != "none"]
+    assert_rows_are_single_answers(ok, "synthesize", docs, tmp_path, capsys)
+    assert table.error[4] == "shape: is missing"
+    assert len(json.loads(table.document[2])["polygon"]["coordinates"]) == 2  # with its hole
+
+
+def test_the_progress_bar_is_on_stderr_and_only_on_a_terminal(capsys):
+    parts = [[[0, 0], [1, 0], [1, 1], [0, 1]], [[0, 0], [1, 1], [1, 0], [0, 1]]]
+    grasp2d.catalog(parts, workers=1, progress=True)
+    out, err = capsys.readouterr()
+    assert out == ""
+    # Parts done of all, the rate, the time left (after <), the failed parts.
+    bar = err.replace("\r", "\n").strip().splitlines()[-1]
+    assert re.search(
+        r"^grasp2d catalog: 100%.* 2/2 \[\d\d:\d\d<\d\d:\d\d, +[\d.]+(part/s|s/part), failed 1\]$",
+        bar,
+    ), bar
+    # Captured (no terminal): no bar by default.
+    grasp2d.catalog(parts, workers=1)
+    assert capsys.readouterr() == ("", "")

@@ -7,8 +7,9 @@ polygon (or whole document) comes from.
 * a JSON Lines file (``.jsonl``, ``.ndjson``): one document per line, merged over the
   template; ``id`` the line's own ``"id"`` (removed from the document) or ``line N``;
 * a (Geo)Parquet file or a pandas / GeoPandas table with a geometry column (WKB bytes, WKT
-  or GeoJSON text, or geometry objects with ``__geo_interface__``); ``id`` its ``id`` column
-  if it has one, else the row index;
+  or GeoJSON text, or geometry objects with ``__geo_interface__``; by default a GeoDataFrame's
+  active geometry, a GeoParquet file's primary column, else ``geometry``); ``id`` its ``id``
+  column if it has one, else the row index;
 * in Python also a mapping ``{id: polygon}`` or a sequence of polygons (ids ``0``, ``1``, …).
 
 Nothing is read here but the list of files and the table's rows: each file is read where
@@ -97,7 +98,7 @@ def _path_parts(path: str, geometry: str | None, id_column: str | None, field: s
             table = pd.read_parquet(path)
         except Exception as e:  # pyarrow raises ArrowInvalid, OSError, … on a bad file
             raise PartsError(f"{field}: {path}: is not a readable Parquet table ({e})") from None
-        return _table_parts(table, geometry, id_column, field)
+        return _table_parts(table, geometry or _geoparquet_column(path), id_column, field)
     if ext in JSONL_TYPES and os.path.isfile(path):
         return _jsonl_parts(path, field)
     if os.path.isdir(path):
@@ -132,6 +133,19 @@ def _path_parts(path: str, geometry: str | None, id_column: str | None, field: s
     if os.path.isfile(path):
         return [Part(path, "file", path, os.getcwd())]
     raise PartsError(f"{field}: {path}: no such file or directory")
+
+
+def _geoparquet_column(path: str) -> str | None:
+    """The primary geometry column a GeoParquet file names in its ``geo`` metadata (GeoPandas
+    writes the GeoDataFrame's active geometry there, whatever its name); None if it has none."""
+    import pyarrow.parquet as pq
+
+    try:
+        meta = pq.read_schema(path).metadata or {}
+        column = json.loads(meta[b"geo"])["primary_column"]
+    except Exception:  # a folder, no `geo` key, other JSON: the column named geometry
+        return None
+    return column if isinstance(column, str) else None
 
 
 def _jsonl_parts(path: str, field: str) -> list[Part]:
