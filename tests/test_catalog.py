@@ -670,9 +670,7 @@ def test_every_command_is_stopped_at_its_time_limit(tmp_path, capsys):
     (tmp_path / "big.wkt").write_text(_wkt(_star(100_000, 0.05)))
     (tmp_path / "a.wkt").write_text("POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))")
     (tmp_path / "b.wkt").write_text(_wkt(_star(5, 0.3)))
-    table = grasp2d.catalog(
-        str(tmp_path), command="polygon", time_limit=0.5, workers=1, batch=3
-    )
+    table = grasp2d.catalog(str(tmp_path), command="polygon", time_limit=0.5, workers=1, batch=3)
     by_id = table.set_index("id")
     assert by_id.loc["big.wkt", "status"] == 1
     assert by_id.loc["big.wkt", "error"] == TIME_ERROR.format(0.5, "--time-limit")

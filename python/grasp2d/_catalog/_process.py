@@ -36,9 +36,7 @@ GRACE_SECONDS, GRACE_SHARE = 5.0, 0.1
 #: How often the worker looks at its child's memory while it waits (seconds).
 WATCH_SECONDS = 0.05
 
-TIME_ERROR = (
-    "time_limit: the part was still running after {:g} s, its limit ({}), and was stopped"
-)
+TIME_ERROR = "time_limit: the part was still running after {:g} s, its limit ({}), and was stopped"
 MEMORY_ERROR = (
     "memory: the part used {:.0f} MB, past the {:.0f} MB memory limit of its worker "
     "(--memory-limit), and was stopped"
