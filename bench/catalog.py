@@ -14,16 +14,24 @@ The question: ``synthesize`` with its defaults (four frictionless fingers, certi
 curves are read to 1e-4 of the glyph, hundreds of edges; an older synthesize refused more than
 100, and such refusals are still counted if a build has them).
 
-Reported, in one run: the counts by status, the certified rate, the Q and seconds distributions,
-the wall time on 1 and on 2 worker processes (LocalCluster, cluster start included) and their
-ratio, the re-run of the finished catalog (reads, computes nothing), the peer a user would write
-on a sample of the parts (uniform random four-contact grasps, their Q by
+Reported, in one run: the machine's load average before and after, the counts by status, the
+certified rate, the Q and seconds distributions, the wall time on 1 and on 2 worker processes
+side by side on the same parts (LocalCluster, cluster start included; ``--repeat N`` runs the
+pair N times, alternating, and keeps each one's best) and their ratio, the re-run of the
+finished catalog (reads, computes nothing), the per-task cost that batching removes (the cheap
+``polygon`` question on the same parts, one part a task against the default batches), the peer
+a user would write on a sample of the parts (uniform random four-contact grasps, their Q by
 ``grasp2d.check_polygon_batch``, the best kept) against the certified Q, and the plan for 10⁵
 parts on a cluster from the measured cost per part. Not a test:
 
     .venv/bin/python bench/catalog.py [--chars latin|all] [--time-limit 2] [--simplify 1]
         [--no-horse] [--icons DIR] [--icons-max 100] [--sample 20] [--samples 5000]
-        [--report catalog.html] [--out table.md]
+        [--repeat 1] [--report catalog.html] [--out table.md]
+
+The scaling alone (1 against 2 workers, twice each, the load before and after; under 3 minutes
+on 2 cores), for a quiet machine:
+
+    .venv/bin/python bench/catalog.py --scaling
 """
 
 from __future__ import annotations
@@ -146,8 +154,17 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--report", help="write the HTML report of the 2-worker run here")
     ap.add_argument("--out", help="also write the table (markdown) here")
+    ap.add_argument(
+        "--repeat", type=int, help="runs of each worker count (default 1; 2 with --scaling)"
+    )
+    ap.add_argument(
+        "--scaling",
+        action="store_true",
+        help="only the wall times of 1 and 2 workers (--repeat 2), the load before and after",
+    )
     args = ap.parse_args()
-    lines = [f"machine: {describe()}; load: {os.getloadavg()[0]:.2f} (1 min)"]
+    repeat = args.repeat or (2 if args.scaling else 1)
+    lines = [f"machine: {describe()}", f"load average before (1, 5, 15 min): {load()}"]
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp) / "corpus"
         folder.mkdir()
@@ -160,29 +177,43 @@ def main() -> None:
             + f"); synthesize defaults, time_limit {args.time_limit:g} s, simplify "
             f"{args.simplify:g} (em = {EM:g})"
         )
-        walls, tables = {}, {}
-        for workers in (1, 2):
-            out = Path(tmp) / f"R{workers}.parquet"
-            start = time.perf_counter()
-            tables[workers] = grasp2d.catalog(
-                str(folder),
-                out=out,
-                workers=workers,
-                time_limit=args.time_limit,
-                simplify=args.simplify,
-            )
-            walls[workers] = time.perf_counter() - start
+        walls: dict[int, list[float]] = {1: [], 2: []}
+        tables = {}
+        for k in range(repeat):
+            for workers in (1, 2):  # alternating, so that a change of load hits both
+                out = Path(tmp) / f"R{workers}-{k}.parquet"
+                start = time.perf_counter()
+                tables[workers] = grasp2d.catalog(
+                    str(folder),
+                    out=out,
+                    workers=workers,
+                    time_limit=args.time_limit,
+                    simplify=args.simplify,
+                )
+                walls[workers].append(time.perf_counter() - start)
+        if args.scaling:
+            scaling(lines, walls, tables, args.time_limit)
+            return
         start = time.perf_counter()
         grasp2d.catalog(
             str(folder),
-            out=Path(tmp) / "R2.parquet",
+            out=Path(tmp) / f"R2-{repeat - 1}.parquet",
             workers=2,
             time_limit=args.time_limit,
             simplify=args.simplify,
         )
         rerun = time.perf_counter() - start
-        size = sum(p.stat().st_size for p in (Path(tmp) / "R2.parquet").glob("part-*"))
+        size = sum(
+            p.stat().st_size for p in (Path(tmp) / f"R2-{repeat - 1}.parquet").glob("part-*")
+        )
         t = tables[2]
+        # What batching saves: the cheap polygon question (milliseconds a part), one part a
+        # task against the default batches, on 2 workers.
+        cheap = {}
+        for batch in (1, None):
+            start = time.perf_counter()
+            grasp2d.catalog(str(folder), command="polygon", workers=2, batch=batch)
+            cheap[batch] = time.perf_counter() - start
         if args.report:
             from grasp2d._catalog.report import write_report
 
@@ -206,10 +237,10 @@ def main() -> None:
         f"| Q, min / 10 % / median / 90 % / max | {quantiles(ok.quality, 4)} |",
         f"| seconds a part (worker), same quantiles | {quantiles(t.seconds.dropna(), 3)} |",
         f"| worker seconds, total | {t.seconds.sum():.1f} |",
-        f"| wall, 1 worker | {walls[1]:.1f} s ({len(t) / walls[1]:.1f} parts/s) |",
-        f"| wall, 2 workers | {walls[2]:.1f} s ({len(t) / walls[2]:.1f} parts/s) |",
-        f"| speed-up 2 workers / 1 | {walls[1] / walls[2]:.2f}x |",
+        *wall_rows(walls, len(t)),
         f"| re-run of the finished catalog (2 workers) | {rerun:.2f} s, nothing computed |",
+        f"| `polygon` on the same parts, 2 workers: one part a task / default batches | "
+        f"{cheap[1]:.1f} s / {cheap[None]:.1f} s ({cheap[1] / cheap[None]:.2f}x) |",
         f"| result size | {size / 1e3:.0f} kB ({size / len(t):.0f} B a row, zstd Parquet) |",
     ]
     for prefix, name in (("glyph-", "glyphs"), ("icon-", "icons"), ("horse", "horse")):
@@ -269,15 +300,57 @@ def main() -> None:
         f"Plan for 10⁵ parts like these: {per_part:.3f} worker-seconds a part measured here "
         f"(mean, time limit {args.time_limit:g} s), {1e5 * per_part / 3600:.1f} core-hours in "
         f"all: {plan}. Dask's scheduler spends about 1 ms a task, serially: ≈ 100 s for 10⁵ "
-        "tasks, so past about 64 cores on parts this cheap the scheduler, not the parts, sets "
-        "the wall time (one task per part; batching parts per task is not done). Result ≈ "
+        "tasks, but the parts go up to 16 a task (--batch), ≈ 6 s of scheduling for 10⁵ parts, "
+        "so the parts, not the scheduler, set the wall time. Result ≈ "
         f"{1e5 * size / len(t) / 1e6:.0f} MB. The worst case is the time limit on every part: "
         f"{1e5 * args.time_limit / 3600:.0f} core-hours.",
     ]
+    lines.append(f"\nload average after (1, 5, 15 min): {load()}")
     text = "\n".join(lines)
     print(text)
     if args.out:
         Path(args.out).write_text(text + "\n", encoding="utf-8")
+
+
+def load() -> str:
+    return " / ".join(f"{v:.2f}" for v in os.getloadavg())
+
+
+def wall_rows(walls: dict[int, list[float]], n: int) -> list[str]:
+    """The table's rows of the wall times: every run, the best, the ratio of the best."""
+    rows = []
+    for w in (1, 2):
+        runs = ", ".join(f"{x:.1f}" for x in walls[w])
+        best = min(walls[w])
+        rows.append(
+            f"| wall, {w} worker{'s' if w > 1 else ''} (runs: {runs} s) | best {best:.1f} s "
+            f"({n / best:.1f} parts/s) |"
+        )
+    rows.append(f"| speed-up 2 workers / 1 (best runs) | {min(walls[1]) / min(walls[2]):.2f}x |")
+    return rows
+
+
+def scaling(lines: list[str], walls: dict[int, list[float]], tables: dict, limit: float) -> None:
+    """--scaling: the walls, whether the rows agree, the load after."""
+    a, b = tables[1], tables[2]
+    same = (a.status.tolist() == b.status.tolist()) and all(
+        x == y or (pd.isna(x) and pd.isna(y)) or bool(s1) or bool(s2)
+        for x, y, s1, s2 in zip(
+            a.quality, b.quality, a.timed_out.fillna(False), b.timed_out.fillna(False), strict=True
+        )
+    )
+    lines += [
+        "",
+        "| quantity | value |",
+        "|---|---|",
+        f"| parts | {len(a)} (time limit {limit:g} s) |",
+        *wall_rows(walls, len(a)),
+        f"| rows of 1 and 2 workers equal (status, Q; parts stopped by the time limit apart) | "
+        f"{same} |",
+        "",
+        f"load average after (1, 5, 15 min): {load()}",
+    ]
+    print("\n".join(lines))
 
 
 if __name__ == "__main__":

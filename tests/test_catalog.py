@@ -746,3 +746,18 @@ def test_the_progress_bar_is_on_stderr_and_only_on_a_terminal(capsys):
     # Captured (no terminal): no bar by default.
     grasp2d.catalog(parts, workers=1)
     assert capsys.readouterr() == ("", "")
+
+
+def test_the_python_example_of_the_docs_runs(tmp_path, monkeypatch):
+    """docs/catalog.md's Python example, as written, on the corpus in ./parts/."""
+    text = (Path(__file__).resolve().parents[1] / "docs" / "catalog.md").read_text()
+    code = re.search(r"```python\n(.*?)```", text, re.S)
+    assert code
+    corpus(tmp_path / "parts")
+    monkeypatch.chdir(tmp_path)
+    scope: dict = {}
+    exec(code.group(1), scope)
+    table = scope["table"]
+    assert len(table) == 10 and (table.status == 0).sum() == 6
+    assert json.loads(table.document[0])["margin"] == 0.02
+    assert sorted(pd.read_parquet(tmp_path / "R.parquet").id) == sorted(table.id)
