@@ -569,6 +569,7 @@ def test_cli_bad_arguments_are_one_line_and_exit_2(tmp_path, capsys):
             "--time-limit: must be a positive number",
         ),
         ([str(tmp_path), "--out", out, "--workers", "0"], "--workers: must be a positive integer"),
+        ([str(tmp_path), "--out", out, "--batch", "0"], "--batch: must be a positive integer"),
         ([str(tmp_path), "--out", out, "--memory-limit", "2XB"], "--memory-limit: must be bytes"),
     ]
     for args, message in cases:
@@ -651,6 +652,16 @@ def die_on_crash(part, *args, **kwargs):
     if part.id == "crash.wkt":
         os._exit(3)
     return run_part(part, *args, **kwargs)
+
+
+def test_a_runner_given_by_value_reaches_the_part_process():
+    """A lambda (pickled by value) as the per-part function: cloudpickle carries it on."""
+    table = grasp2d.catalog(
+        [[[0, 0], [1, 0], [1, 1], [0, 1]]],
+        workers=1,
+        runner=lambda part, **kw: {**run_part(part, **kw), "error": f"pid {os.getpid()}"},
+    )
+    assert table.status[0] == 0 and table.error[0] != f"pid {os.getpid()}"
 
 
 def test_a_part_whose_process_dies_is_a_row_and_its_batch_goes_on(tmp_path):

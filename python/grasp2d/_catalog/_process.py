@@ -47,6 +47,17 @@ _HEADER = 8
 READY = b"R"
 
 
+def _dumps(value: Any) -> bytes:
+    """Pickled for the child: by cloudpickle (a dependency of Dask) when there, so that a
+    runner that came to the worker by value (a lambda, a function of ``__main__``) goes on to
+    the child as it came; plain pickle reads it back."""
+    try:
+        import cloudpickle  # type: ignore[import-untyped]  # (no stubs)
+    except ImportError:
+        return pickle.dumps(value)
+    return cloudpickle.dumps(value)
+
+
 def _frame(data: bytes) -> bytes:
     return len(data).to_bytes(_HEADER, "little") + data
 
@@ -122,7 +133,7 @@ class PartProcess:
         assert proc.stdin is not None and proc.stdout is not None
         start = time.monotonic()
         try:
-            proc.stdin.write(_frame(pickle.dumps((runner, part, dict(kwargs)))))
+            proc.stdin.write(_frame(_dumps((runner, part, dict(kwargs)))))
             proc.stdin.flush()
         except BrokenPipeError:
             return self._died(part, start)
