@@ -640,8 +640,8 @@ def test_a_part_over_the_worker_memory_limit_is_stopped_and_reported(tmp_path):
     assert by_id.loc["hog.wkt", "status"] == 1
     error = by_id.loc["hog.wkt", "error"]
     assert re.fullmatch(
-        r"memory: the part used \d+ MB, past the 250 MB memory limit of its worker "
-        r"\(--memory-limit\), and was stopped",
+        r"memory: the part used \d+ MB, past the 250 MB its worker's memory limit allows a "
+        r"part \(--memory-limit\), and was stopped",
         error,
     ), error
     assert by_id.loc["hog.wkt", "seconds"] < 20  # stopped, not waited for (it sleeps 20 s)
@@ -772,3 +772,21 @@ def test_the_python_example_of_the_docs_runs(tmp_path, monkeypatch):
     assert len(table) == 10 and (table.status == 0).sum() == 6
     assert json.loads(table.document[0])["margin"] == 0.02
     assert sorted(pd.read_parquet(tmp_path / "R.parquet").id) == sorted(table.id)
+
+
+def test_a_worker_of_two_threads_shares_its_memory_limit_between_their_parts():
+    from distributed import Client, LocalCluster
+
+    from grasp2d._catalog._process import worker_memory_limit
+
+    assert worker_memory_limit() is None  # not on a worker
+    with (
+        LocalCluster(
+            n_workers=1, threads_per_worker=2, memory_limit="500MB", dashboard_address=":0"
+        ) as cluster,
+        Client(cluster) as c,
+    ):
+        assert c.submit(worker_memory_limit, pure=False).result() == 250_000_000
+        # And a catalog on it: each thread's own part process.
+        table = grasp2d.catalog([_star(5), _star(6), _star(7), _star(8)], client=c, batch=1)
+        assert list(table.status) == [0, 0, 0, 0]

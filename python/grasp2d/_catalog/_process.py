@@ -38,8 +38,8 @@ WATCH_SECONDS = 0.05
 
 TIME_ERROR = "time_limit: the part was still running after {:g} s, its limit ({}), and was stopped"
 MEMORY_ERROR = (
-    "memory: the part used {:.0f} MB, past the {:.0f} MB memory limit of its worker "
-    "(--memory-limit), and was stopped"
+    "memory: the part used {:.0f} MB, past the {:.0f} MB its worker's memory limit allows a "
+    "part (--memory-limit), and was stopped"
 )
 DIED_ERROR = "worker: the part's process died ({}) (please report this with the input)"
 
@@ -202,14 +202,17 @@ _local = threading.local()
 
 
 def worker_memory_limit() -> int | None:
-    """The memory limit of the Dask worker this runs on (bytes), None outside one or unlimited."""
+    """The memory a part's process may use: the memory limit of the Dask worker this runs on
+    (bytes) shared by its threads (each has a child), None outside one or unlimited."""
     try:
         from distributed import get_worker
 
-        limit = get_worker().memory_manager.memory_limit
+        worker = get_worker()
+        limit = worker.memory_manager.memory_limit
+        threads = max(1, int(worker.state.nthreads))
     except Exception:  # not on a worker (ValueError), or another distributed: no limit known
         return None
-    return int(limit) if limit else None
+    return int(limit) // threads if limit else None
 
 
 def run_batch(
