@@ -681,7 +681,19 @@ def test_every_command_is_stopped_at_its_time_limit(tmp_path, capsys):
     (tmp_path / "big.wkt").write_text(_wkt(_star(100_000, 0.05)))
     (tmp_path / "a.wkt").write_text("POLYGON ((0 0, 1 0, 1 1, 0 1, 0 0))")
     (tmp_path / "b.wkt").write_text(_wkt(_star(5, 0.3)))
-    table = grasp2d.catalog(str(tmp_path), command="polygon", time_limit=0.5, workers=1, batch=3)
+    lines: list[str] = []
+    table = grasp2d.catalog(
+        str(tmp_path),
+        command="polygon",
+        time_limit=0.5,
+        workers=1,
+        batch=3,
+        summary=lines.append,
+    )
+    assert lines == [
+        "catalog: 3 parts (3 computed now, 0 earlier): 2 answered, 1 failed (0 bad input, "
+        "0 grasp2d failures, 1 stopped by the time limit)"
+    ]
     by_id = table.set_index("id")
     assert by_id.loc["big.wkt", "status"] == 1
     assert by_id.loc["big.wkt", "error"] == TIME_ERROR.format(0.5, "--time-limit")

@@ -447,5 +447,13 @@ def _summary(table: Any, computed: int, out: Any) -> str:
     line = f"catalog: {n} parts ({computed} computed now, {n - computed} earlier): {ok} answered"
     if "certified" in table.columns:
         line += f" ({int((table['certified'] == True).sum())} certified)"  # noqa: E712 (nullable)
-    line += f", {bad + failed} failed ({bad} bad input, {failed} grasp2d failures)"
+    # Parts the run's bounds stopped are status 1 too, but not grasp2d's failures: said apart.
+    errors = table.loc[status == FAILURE, "error"].fillna("")
+    stopped = [
+        (int(errors.str.startswith(prefix).sum()), what)
+        for prefix, what in (("time_limit:", "time"), ("memory:", "memory"))
+    ]
+    line += f", {bad + failed} failed ({bad} bad input, "
+    line += f"{failed - sum(n for n, _ in stopped)} grasp2d failures"
+    line += "".join(f", {n} stopped by the {what} limit" for n, what in stopped if n) + ")"
     return line + (f"; rows in {os.fspath(out)}" if out is not None else "")
