@@ -111,3 +111,21 @@ def test_bad_fingers_are_refused_by_name(tmp_path, extra: dict, field: str):
     err = r.stderr.decode()
     assert r.returncode == 2 and r.stdout == b"", err
     assert err.startswith(f"grasp2d: error: {field}: ") and err.count("\n") == 1, err
+
+
+def test_the_figure_draws_each_fingertip_touching_its_contact(tmp_path):
+    from matplotlib.patches import Circle
+
+    from grasp2d.plot import synthesis_figure
+
+    vertices, finger = glyph("k"), {"radius": 0.06}
+    doc = {"polygon": vertices, "fingers": 3, "mu": 0.4, "finger": finger}
+    answer = grasp2d.synthesize(vertices, fingers=3, mu=0.4, finger=finger)
+    fig = synthesis_figure(doc, answer)
+    discs = [p for p in fig.axes[0].patches if isinstance(p, Circle)]
+    assert len(discs) == 3
+    for disc, c in zip(discs, answer.contacts, strict=True):
+        # Each disc touches its contact: its centre is one radius from the point.
+        gap = np.hypot(*(np.asarray(disc.center) - np.asarray(c["point"])))
+        assert abs(gap - 0.06) < 1e-12 and disc.radius == 0.06
+    fig.savefig(tmp_path / "k.png")

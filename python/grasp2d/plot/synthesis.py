@@ -28,10 +28,12 @@ def plot_synthesis(
     center_of_mass: Any | None = None,
     mu: float | None = None,
     others: int = MAX_OTHER_GRASPS,
+    finger_radius: float | None = None,
 ) -> Axes:
     """The best grasp of a ``synthesize`` answer on ``polygon``: its contacts with their
     forces (and friction cones with ``mu``), and the contact points of up to ``others`` of
-    the next grasps of ``grasps`` as small numbered markers (grasp 2, 3, …)."""
+    the next grasps of ``grasps`` as small numbered markers (grasp 2, 3, …). With
+    ``finger_radius`` each fingertip is drawn as its disc, touching the contact from outside."""
     contacts = _get(answer, "contacts") or []
     ax = plot_object(
         polygon,
@@ -40,6 +42,8 @@ def plot_synthesis(
         contacts=[{"edge": c["edge"], "t": c["t"]} for c in contacts],
         mu=mu if mu else None,
     )
+    if finger_radius and contacts:
+        _fingertips(ax, polygon, contacts, float(finger_radius), center_of_mass)
     grasps = _get(answer, "grasps") or []
     for k, g in enumerate(grasps[1 : 1 + others], start=2):
         pts = np.asarray([c["point"] for c in g["contacts"]], dtype=float)
@@ -66,9 +70,36 @@ def plot_synthesis(
     if not contacts:
         title = f"no force-closure grasp: {_get(answer, 'reason', '')}"
     ax.set_title(title, fontsize=9, wrap=True)
-    if len(grasps) > 1:
+    if len(grasps) > 1 or (finger_radius and contacts):
         ax.legend(fontsize=7, loc="best")
     return ax
+
+
+def _fingertips(
+    ax: Axes, polygon: Any, contacts: list, radius: float, center_of_mass: Any | None
+) -> None:
+    """Each contact's round fingertip: the disc of ``radius`` centred on the outward normal."""
+    from matplotlib.patches import Circle
+
+    from grasp2d.plot._object import _edges
+
+    normals = np.asarray(_edges(polygon, center_of_mass)["normal"], dtype=float)
+    for k, c in enumerate(contacts):
+        p = np.asarray(c["point"], dtype=float)
+        # The core's normal points into the material: the disc sits on the other side.
+        centre = p - radius * normals[c["edge"]]
+        ax.add_patch(
+            Circle(
+                tuple(centre),
+                radius,
+                fill=False,
+                ec="0.35",
+                lw=1.0,
+                ls="--",
+                zorder=4,
+                label=f"fingertip, radius {_fmt(radius, 4)}" if k == 0 else None,
+            )
+        )
 
 
 def plot_bounds(answer: Any, ax: Axes | None = None) -> Axes:
@@ -148,6 +179,7 @@ def synthesis_figure(document: Mapping, answer: Any) -> Figure:
         ax=left,
         center_of_mass=document.get("center_of_mass"),
         mu=document.get("mu"),
+        finger_radius=(document.get("finger") or {}).get("radius"),
     )
     plot_bounds(answer, ax=right)
     s = _get(answer, "stats") or {}
