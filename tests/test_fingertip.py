@@ -129,3 +129,32 @@ def test_the_figure_draws_each_fingertip_touching_its_contact(tmp_path):
         gap = np.hypot(*(np.asarray(disc.center) - np.asarray(c["point"])))
         assert abs(gap - 0.06) < 1e-12 and disc.radius == 0.06
     fig.savefig(tmp_path / "k.png")
+
+
+# The slot block resting on a table: the line y = 0 under it, wider than the block.
+TABLE = [[[-5.0, 0.0], [15.0, 0.0]]]
+
+
+def test_a_table_under_the_object_blocks_the_fingers_from_below():
+    bottom = [{"edge": 0, "t": 0.5}, {"edge": 2, "t": 0.5}]
+    for finger in (None, {"radius": 0.5}):
+        a = grasp2d.check(polygon=SLOT, contacts=bottom, mu=0.3, finger=finger, obstacles=TABLE)
+        assert [c["reachable"] for c in a.contacts] == [False, True]
+        free = grasp2d.check(polygon=SLOT, contacts=bottom, mu=0.3, finger=finger)
+        assert [c["reachable"] for c in free.contacts] == [True, True]
+
+
+def test_a_synthesis_among_obstacles_keeps_its_fingers_off_them():
+    # A wall against the block's right side (edge 1), which the free optimum uses.
+    wall = [[[10.0, -5.0], [10.0, 15.0]]]
+    plain = grasp2d.synthesize(SLOT, fingers=3, mu=0.3)
+    assert any(c["edge"] == 1 for c in plain.contacts)
+    for finger in (None, {"radius": 0.5}):
+        a = grasp2d.synthesize(SLOT, fingers=3, mu=0.3, finger=finger, obstacles=wall)
+        assert a.certified and a.quality > 0
+        assert all(c["edge"] != 1 and c["reachable"] for c in a.contacts), a.contacts
+        assert a.quality <= plain.upper_bound * (1 + 1e-9)
+    # With the table too no finger pushes from the right or from below: no force closure,
+    # an answer with its reason.
+    boxed = grasp2d.synthesize(SLOT, fingers=3, mu=0.3, obstacles=wall + TABLE)
+    assert boxed.quality == 0 and boxed.contacts == [] and "span" in boxed.reason

@@ -285,7 +285,8 @@ def check(
     ``obstacles`` (rings ``[[x, y], …]`` of at least two points: a table line, a wall, the
     neighbouring parts) must not meet the jaws' approach along the closing line.
     ``finger={"radius": r}`` (polygon contacts): each contact's ``reachable`` says whether a
-    round fingertip of radius r reaches it (docs/gripper.md).
+    round fingertip of radius r reaches it (docs/gripper.md), and with ``obstacles`` whether
+    its approach along the normal misses them too.
 
     >>> j = check(polygon=[[0, 0], [1, 0], [1, 1], [0, 1]], mu=0.5, jaw=(0.0, 0.3),
     ...           gripper={"type": "parallel-jaw", "max_opening": 2})
@@ -323,12 +324,13 @@ def check(
             lambda_=lambda_,
             convention=convention,
             finger=finger,
+            obstacles=obstacles,
         )
         document = {"wrenches": wrenches}
     elif contacts is None:
         raise invalid("contacts", "is required (or give wrenches)")
     elif polygon is None:
-        _no_polygon_options(center_of_mass=center_of_mass, finger=finger)
+        _no_polygon_options(center_of_mass=center_of_mass, finger=finger, obstacles=obstacles)
         document = {"contacts": records(contacts, "contacts", ("theta", "tau", "tau_t"), 2)}
     else:
         document = {"polygon": polygon, "contacts": records(contacts, "contacts", ("edge", "t"))}
@@ -336,6 +338,8 @@ def check(
             document["gripper"] = dict(gripper)
         if finger is not None:
             document["finger"] = dict(finger)
+        if obstacles is not None:
+            document["obstacles"] = [np.asarray(r, dtype=float).tolist() for r in obstacles]
     if metrics is not None:
         document["metrics"] = list(metrics) if not isinstance(metrics, str) else metrics
     if task_wrench is not None:
@@ -480,6 +484,8 @@ def synthesize(
     ``finger={"radius": r}``: round fingertips, discs of radius r that touch only where they
     fit (not into slots narrower than 2r) and come from outside along the normal without
     meeting the object; ``reachable_only`` is then true unless set (docs/gripper.md).
+    ``obstacles`` (rings of points) without a gripper: the fingers' approach along the normal
+    must not meet them either (``reachable_only`` true unless set).
     ``progress``: a callable, called about every 50 ms while the search runs with a
     :class:`grasp2d.SearchProgress` (``boxes``, ``lower``, ``upper``, ``gap``, ``seconds``;
     an exception it raises stops the search), or ``True`` for the command line's one-line
@@ -540,6 +546,8 @@ def synthesize(
     else:
         document = {"polygon": polygon, "fingers": fingers, "mu": mu}
         document |= {"margin": margin, "top": top, "objective": objective}
+        if obstacles is not None:
+            document["obstacles"] = [np.asarray(r, dtype=float).tolist() for r in obstacles]
     if objective not in ("regions", "min_mu") and gripper is None:
         document["tolerance"] = tolerance
     if reachable_only is not None:

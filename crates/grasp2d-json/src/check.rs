@@ -220,7 +220,8 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     if map.contains_key("jaw") {
         return solve_jaw(map, poly, gripper, mu, lambda, convention);
     }
-    crate::gripper::read_obstacles(map, gripper.is_some())?;
+    // With contacts, obstacles (like a fingertip) decide each contact's `reachable`.
+    let obstacles = crate::gripper::read_obstacles(map)?;
     let tip = crate::gripper::read_fingertip(map)?.unwrap_or_default();
     if gripper.is_some() {
         return Err(Error::invalid(
@@ -238,7 +239,9 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     {
         // {"edge", "t"} or {"point"} (crate::outline::contact).
         let (e, t) = crate::outline::contact(&outline, item, &format!("contacts[{c}]"))?;
-        contacts.push(crate::outline::contact_answer_for(poly, &tip, &e, t));
+        contacts.push(crate::outline::contact_answer_for(
+            poly, &tip, &obstacles, &e, t,
+        ));
         placed.push((e.index, t));
         points.push((e, t));
         let tau_n = e.tau_at(t);
@@ -291,7 +294,7 @@ fn solve_jaw(
         ));
     }
     let pose = crate::gripper::read_jaw(map)?;
-    let obstacles = crate::gripper::read_obstacles(map, true)?;
+    let obstacles = crate::gripper::read_obstacles(map)?;
     let (g, normals) = if gripper.pad_width > 0.0 {
         if !obstacles.is_empty() {
             return Err(Error::invalid(

@@ -5,7 +5,7 @@
 //! `finger_width` and `finger_length` are refused: not modelled yet), `"jaw": {"angle": a, "offset": o}` for `check` (the closing direction
 //! u = (cos a, sin a) and the closing line {p : ⟨p, u⊥⟩ = o}, u⊥ = (−sin a, cos a), in the
 //! polygon's coordinates), `"obstacles": [[[x, y], …], …]` (rings the jaws' approach must
-//! not meet; [`grasp2d::gripper::obstacles`]), `"finger": {"radius": r}` (a round fingertip for
+//! not meet, nor the fingers' coming along the contact normal; [`grasp2d::geometry::obstacles`]), `"finger": {"radius": r}` (a round fingertip for
 //! the point-finger contacts of `check` and `synthesize`: [`grasp2d::geometry::fingertip`]), and
 //! the answers' `jaw`, `opening` and `min_mu` fields.
 
@@ -67,18 +67,12 @@ pub fn read_gripper(map: &Map<String, Value>) -> Result<Option<ParallelJaw>> {
     Ok(Some(jaw))
 }
 
-/// The optional `obstacles`: `[[[x, y], …], …]`, rings of at least two points (read with a
-/// gripper only: the jaws' approach must not meet them).
-pub fn read_obstacles(map: &Map<String, Value>, gripper: bool) -> Result<Obstacles> {
+/// The optional `obstacles`: `[[[x, y], …], …]`, rings of at least two points that the jaws'
+/// approach, or the fingers' along the contact normal, must not meet.
+pub fn read_obstacles(map: &Map<String, Value>) -> Result<Obstacles> {
     let Some(v) = map.get("obstacles").filter(|v| !v.is_null()) else {
         return Ok(Obstacles::none());
     };
-    if !gripper {
-        return Err(Error::invalid(
-            "obstacles",
-            "are read with a gripper only (the jaws' approach must not meet them)",
-        ));
-    }
     let list = v.as_array().ok_or_else(|| {
         Error::invalid(
             "obstacles",

@@ -27,6 +27,7 @@
 use crate::fields::{as_number, join, number, object, only_keys, optional_number, point, shown};
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::fingertip::Fingertip;
+use grasp2d::geometry::obstacles::Obstacles;
 use grasp2d::geometry::outline::{clean, Cleaned};
 use grasp2d::geometry::polygon::{Edge, Point};
 use grasp2d::Polygon;
@@ -542,16 +543,25 @@ pub fn edge_ref(outline: &Outline, item: &Value, path: &str) -> Result<Edge> {
 /// from outside along the inward normal meets the object first there,
 /// [`grasp2d::geometry::reach`]).
 pub fn contact_answer(poly: &Polygon, edge: &Edge, t: f64) -> Value {
-    contact_answer_for(poly, &Fingertip::point(), edge, t)
+    contact_answer_for(poly, &Fingertip::point(), &Obstacles::none(), edge, t)
 }
 
-/// [`contact_answer`] for a fingertip `tip`: `reachable` says whether it reaches the contact
-/// ([`grasp2d::geometry::fingertip`]; a point finger's is [`grasp2d::geometry::reach`]'s).
-pub fn contact_answer_for(poly: &Polygon, tip: &Fingertip, edge: &Edge, t: f64) -> Value {
+/// [`contact_answer`] for a fingertip `tip` among `obstacles`: `reachable` says whether it
+/// reaches the contact without meeting them ([`grasp2d::geometry::fingertip`]; a point
+/// finger's with no obstacles is [`grasp2d::geometry::reach`]'s).
+pub fn contact_answer_for(
+    poly: &Polygon,
+    tip: &Fingertip,
+    obstacles: &Obstacles,
+    edge: &Edge,
+    t: f64,
+) -> Value {
+    let reachable =
+        grasp2d::geometry::fingertip::reachable_among(poly, tip, obstacles, edge.index, t);
     json!({
         "edge": edge.index,
         "t": t,
         "point": edge.point_at(t),
-        "reachable": grasp2d::geometry::fingertip::reachable(poly, tip, edge.index, t),
+        "reachable": reachable,
     })
 }

@@ -112,9 +112,19 @@ pub fn solve_document_observed(
     only_keys(map, KEYS, "")?;
     let poly = crate::outline::read(map, "")?.polygon;
     let gripper = crate::gripper::read_gripper(map)?;
-    let obstacles = crate::gripper::read_obstacles(map, gripper.is_some())?;
+    // Obstacles: for the jaws' approach, or the fingers' (quality objective) along the normal.
+    let obstacles = crate::gripper::read_obstacles(map)?;
     let tip = crate::gripper::read_fingertip(map)?;
     let objective = map.get("objective").filter(|v| !v.is_null());
+    if gripper.is_none()
+        && !obstacles.is_empty()
+        && objective.is_some_and(|o| o.as_str() != Some("quality"))
+    {
+        return Err(Error::invalid(
+            "obstacles",
+            "are read with a gripper, or with fingers for the quality objective (the regions and min_mu searches of fingers do not take them)",
+        ));
+    }
     if tip.is_some() && objective.is_some_and(|o| o.as_str() != Some("quality")) {
         return Err(Error::invalid(
             "finger",
@@ -172,21 +182,24 @@ pub fn solve_document_observed(
     }
     rules.certify_top = crate::regions::read_bool(map, "certify_top")?;
     rules.time_limit = optional_number(map, "time_limit", "")?;
-    // A round fingertip searches only what it reaches unless told otherwise (issue 22).
+    // A round fingertip, or obstacles, search only what the fingers reach unless told
+    // otherwise (issue 22).
     rules.reachable_only = match map.get("reachable_only") {
-        None | Some(Value::Null) if tip.is_some() => true,
+        None | Some(Value::Null) if tip.is_some() || !obstacles.is_empty() => true,
         _ => crate::regions::read_bool(map, "reachable_only")?,
     };
     rules.fingertip = tip.unwrap_or_default();
     if let Some(u) = uncertainty {
-        if tip.is_some() {
+        if tip.is_some() || !obstacles.is_empty() {
+            let field = if tip.is_some() { "finger" } else { "obstacles" };
             return Err(Error::invalid(
-                "finger",
-                "robust synthesis (uncertainty) takes point fingers for now",
+                field,
+                "robust synthesis (uncertainty) takes point fingers with no obstacles for now",
             ));
         }
         return crate::robust_synthesis::answer(&poly, &rules, u, cancel);
     }
+    rules.obstacles = obstacles;
     let a = synthesize_observed(&poly, &rules, cancel, progress)?;
     let (contacts, wrenches) = match &a.best {
         Some(g) => (

@@ -359,8 +359,20 @@ fn obstacles_block_the_jaws_approach() {
     assert!(error("check", &d).starts_with("obstacles[0]"));
     d["obstacles"] = json!([[[0, 0], [1, "x"]]]);
     assert!(error("check", &d).starts_with("obstacles[0][1]"));
-    let no_gripper = json!({"polygon": square(), "obstacles": scene, "fingers": 2, "mu": 0.5});
-    assert!(error("synthesize", &no_gripper).starts_with("obstacles"));
+    // Without a gripper the fingers' approach along the normal must miss them (issue 22), for
+    // the quality objective; the regions and min_mu searches of fingers refuse them.
+    let fingers = answer(
+        "synthesize",
+        &json!({"polygon": square(), "obstacles": scene, "fingers": 2, "mu": 0.5}),
+    );
+    for c in fingers["contacts"].as_array().unwrap() {
+        assert_eq!(c["reachable"], json!(true), "{fingers}");
+    }
+    for objective in ["regions", "min_mu"] {
+        let d = json!({"polygon": square(), "obstacles": scene, "fingers": 2, "mu": 0.5,
+                       "objective": objective});
+        assert!(error("synthesize", &d).starts_with("obstacles: "));
+    }
 }
 
 /// Every number of the gripper documents replaced in turn by extreme values: each answer is

@@ -10,9 +10,13 @@
 //! 1.05 r. Contacts within 10⁻² (in t) of the end of a blocked interval are left out. On
 //! stars, "C"s, "G"s and combs with random radii; fixed seeds. The library's own search
 //! through the reachable parts is then checked: every contact of a synthesis with a fingertip
-//! is reachable by it.
+//! is reachable by it. Obstacle segments are checked the same way, for point fingers and
+//! discs: the distance from the ray to points sampled along the segment, with a margin.
 
-use grasp2d::geometry::fingertip::{blocked, reachable, reachable_intervals, Fingertip};
+use grasp2d::geometry::fingertip::{
+    blocked, blocked_among, reachable, reachable_among, reachable_intervals, Fingertip,
+};
+use grasp2d::geometry::obstacles::Obstacles;
 use grasp2d::geometry::reach;
 use grasp2d::synthesis::{synthesize, Rules};
 use grasp2d::{Point, Polygon};
@@ -154,4 +158,103 @@ fn a_synthesis_with_a_fingertip_touches_only_where_it_reaches() {
         }
         checked += 1;
     }
+}
+
+/// The distance from point `q` to the segment from `a` to `b` (written here, apart from the
+/// library's).
+fn to_segment(q: Point, a: Point, b: Point) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let s = (((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+    (q[0] - a[0] - s * dx).hypot(q[1] - a[1] - s * dy)
+}
+
+#[test]
+fn obstacles_block_where_the_swept_region_meets_them() {
+    let mut rng = Rng(0xf1a9_0003);
+    let (mut free, mut shadowed, mut cases, mut shapes) = (0, 0, 0, 0);
+    while cases < 1500 {
+        let v = shape(&mut rng, shapes);
+        shapes += 1;
+        let Ok(poly) = Polygon::new(v.clone(), None) else {
+            continue;
+        };
+        let extent = poly.extent();
+        // Point fingers half the time, discs up to a fifth of the extent otherwise.
+        let r = if shapes % 2 == 0 {
+            0.0
+        } else {
+            extent * rng.range(0.01, 0.2)
+        };
+        let tip = Fingertip::new(r).unwrap();
+        // A few segments around the object (they may cross it: only the approach matters).
+        let segments: Vec<Vec<Point>> = (0..3)
+            .map(|_| {
+                let c = [rng.range(-2.0, 2.0) * extent, rng.range(-2.0, 2.0) * extent];
+                let a = rng.range(0.0, 2.0 * PI);
+                let l = extent * rng.range(0.2, 1.5);
+                vec![c, [c[0] + l * a.cos(), c[1] + l * a.sin()]]
+            })
+            .collect();
+        let obstacles = Obstacles::new(segments.clone()).unwrap();
+        for _ in 0..10 {
+            let i = rng.below(poly.len());
+            let t = rng.range(0.0, 1.0);
+            if !reachable(&poly, &tip, i, t) {
+                // The object's own blocking is the test above's.
+                assert!(!reachable_among(&poly, &tip, &obstacles, i, t));
+                continue;
+            }
+            let b = blocked_among(&poly, &tip, &obstacles, i);
+            if b.iter()
+                .any(|&[lo, hi]| (t - lo).abs() < 1e-3 || (t - hi).abs() < 1e-3)
+            {
+                continue;
+            }
+            let e = poly.edge(i);
+            let n = [-e.alpha.cos(), -e.alpha.sin()];
+            let p = e.point_at(t);
+            let c = [p[0] + r * n[0], p[1] + r * n[1]];
+            let far = [c[0] + 20.0 * extent * n[0], c[1] + 20.0 * extent * n[1]];
+            // The closest sampled point of any obstacle to the ray, and the sampling's step.
+            let (mut closest, mut step) = (f64::INFINITY, 0.0f64);
+            for seg in &segments {
+                let k = 4000;
+                let length = (seg[1][0] - seg[0][0]).hypot(seg[1][1] - seg[0][1]);
+                step = step.max(length / k as f64);
+                for j in 0..=k {
+                    let s = j as f64 / k as f64;
+                    let q = [
+                        seg[0][0] + s * (seg[1][0] - seg[0][0]),
+                        seg[0][1] + s * (seg[1][1] - seg[0][1]),
+                    ];
+                    closest = closest.min(to_segment(q, c, far));
+                }
+            }
+            let lib = reachable_among(&poly, &tip, &obstacles, i, t);
+            let slack = step + 1e-6 * extent;
+            if closest < r - slack {
+                assert!(
+                    !lib,
+                    "edge {i} t {t} r {r}: obstacle at {closest}, {segments:?} {v:?}"
+                );
+            } else if closest > r + slack {
+                assert!(
+                    lib,
+                    "edge {i} t {t} r {r}: obstacles {closest} away, {segments:?} {v:?}"
+                );
+            } else {
+                continue;
+            }
+            cases += 1;
+            if lib {
+                free += 1;
+            } else {
+                shadowed += 1;
+            }
+        }
+    }
+    assert!(
+        free > 300 && shadowed > 150,
+        "free {free}, shadowed {shadowed}"
+    );
 }

@@ -78,7 +78,7 @@ fn same_answers_as_the_multiset_search() {
         for (j, r) in rule_sets.iter().enumerate() {
             let rules = Rules {
                 tolerance: 1e-4,
-                ..*r
+                ..r.clone()
             };
             let new = synthesize(p, &rules).unwrap();
             let old = synthesize_by_multisets(p, &rules).unwrap();

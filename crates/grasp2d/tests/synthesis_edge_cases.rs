@@ -19,20 +19,44 @@ fn field_of(r: Rules) -> String {
 fn bad_rules_name_their_field() {
     let d = Rules::default();
     for t in [0.0, 1.0, -0.1, 2.0, f64::NAN, f64::INFINITY] {
-        assert_eq!(field_of(Rules { tolerance: t, ..d }), "tolerance");
+        assert_eq!(
+            field_of(Rules {
+                tolerance: t,
+                ..d.clone()
+            }),
+            "tolerance"
+        );
     }
     for m in [-1e-3, f64::NAN, f64::INFINITY] {
-        assert_eq!(field_of(Rules { margin: m, ..d }), "margin");
+        assert_eq!(
+            field_of(Rules {
+                margin: m,
+                ..d.clone()
+            }),
+            "margin"
+        );
     }
     for l in [0.0, -1.0, f64::NAN, 1e10] {
-        assert_eq!(field_of(Rules { lambda: l, ..d }), "lambda");
+        assert_eq!(
+            field_of(Rules {
+                lambda: l,
+                ..d.clone()
+            }),
+            "lambda"
+        );
     }
-    assert_eq!(field_of(Rules { top: 0, ..d }), "top");
+    assert_eq!(
+        field_of(Rules {
+            top: 0,
+            ..d.clone()
+        }),
+        "top"
+    );
     for t in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         assert_eq!(
             field_of(Rules {
                 time_limit: Some(t),
-                ..d
+                ..d.clone()
             }),
             "time_limit"
         );
@@ -122,10 +146,16 @@ fn top_k_on_distinct_edge_sets() {
 fn fingers_and_mu_are_checked() {
     let d = Rules::default();
     for f in [0, 1, 5, 100] {
-        assert_eq!(field_of(Rules { fingers: f, ..d }), "fingers");
+        assert_eq!(
+            field_of(Rules {
+                fingers: f,
+                ..d.clone()
+            }),
+            "fingers"
+        );
     }
     for mu in [-0.1, f64::NAN, f64::INFINITY] {
-        assert_eq!(field_of(Rules { mu, ..d }), "mu");
+        assert_eq!(field_of(Rules { mu, ..d.clone() }), "mu");
     }
 }
 

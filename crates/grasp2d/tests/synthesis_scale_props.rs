@@ -27,7 +27,14 @@ fn check_scales(outline: &[[f64; 2]], rules: Rules, what: &str) -> Option<f64> {
     let mut answers = Vec::new();
     for (s, poly) in polys {
         let lambda = auto_lambda(&poly).expect("lambda");
-        let a = synthesize(&poly, &Rules { lambda, ..rules }).expect("synthesis");
+        let a = synthesize(
+            &poly,
+            &Rules {
+                lambda,
+                ..rules.clone()
+            },
+        )
+        .expect("synthesis");
         answers.push((s, a));
     }
     let best = answers.iter().map(|(_, a)| a.quality).fold(0.0, f64::max);

@@ -15,6 +15,11 @@
 //! blocks, {t : d(t) < r}, are therefore one interval, found here by golden-section search
 //! for the minimum of d and bisection for its two crossings of r, each to about 10⁻¹⁵ in t.
 //!
+//! Obstacles (neighbouring parts, walls, a table line: [`Obstacles`]) block the same way, for
+//! point fingers too (the ray from the contact itself): an obstacle segment blocks the
+//! contacts whose swept region it comes within r of, touching included (within 10⁻⁹ × the
+//! scene's extent, so rounding errs towards "blocked", as for the jaws' obstacles).
+//!
 //! Tolerance as for point fingers: a part of the boundary blocks only where it comes closer
 //! than r − [`REACH`] × the extent (so the edges that meet a contact's edge at a convex
 //! vertex, tangent to the disc there, do not block it, and a concave corner narrower than the
@@ -22,6 +27,7 @@
 //! [`crate::geometry::reach`]'s, bit for bit.
 
 use crate::error::{finite, non_negative, Result};
+use crate::geometry::obstacles::Obstacles;
 use crate::geometry::point::{cross, sub, Point};
 use crate::geometry::polygon::{Edge, Polygon};
 use crate::geometry::reach;
@@ -62,27 +68,70 @@ impl Fingertip {
 /// Whether the contact at parameter `t` of edge `index` is reachable by `tip` (for a point
 /// finger, [`reach::reachable`]).
 pub fn reachable(poly: &Polygon, tip: &Fingertip, index: usize, t: f64) -> bool {
-    let Some(r) = tip.effective(poly) else {
-        return reach::reachable(poly, index, t);
-    };
-    let sweep = Sweep::new(poly, index, tip.radius);
-    (0..poly.len())
-        .filter(|&j| j != index)
-        .map(|j| poly.segment(j))
-        .all(|s| sweep.far_from(s, r) || sweep.distance(s, t) >= r)
+    reachable_among(poly, tip, &Obstacles::none(), index, t)
 }
 
 /// The contacts of edge `index` that `tip` cannot reach, as sorted disjoint intervals of t in
 /// [0, 1] (for a point finger, [`reach::blocked`]).
 pub fn blocked(poly: &Polygon, tip: &Fingertip, index: usize) -> Vec<[f64; 2]> {
-    let Some(r) = tip.effective(poly) else {
-        return reach::blocked(poly, index);
+    blocked_among(poly, tip, &Obstacles::none(), index)
+}
+
+/// The parts of edge `index` that `tip` reaches, as sorted disjoint intervals of t (the whole
+/// `[0, 1]` when nothing blocks; for a point finger, [`reach::reachable_intervals`]).
+pub fn reachable_intervals(poly: &Polygon, tip: &Fingertip, index: usize) -> Vec<[f64; 2]> {
+    reachable_intervals_among(poly, tip, &Obstacles::none(), index)
+}
+
+/// [`reachable`] with `obstacles` around the object: the finger's approach may not meet them
+/// either. Touching an obstacle blocks (within 10⁻⁹ × the scene's extent, as for the jaws'
+/// obstacles): rounding errs towards "blocked", so a contact reported reachable is.
+pub fn reachable_among(
+    poly: &Polygon,
+    tip: &Fingertip,
+    obstacles: &Obstacles,
+    index: usize,
+    t: f64,
+) -> bool {
+    let sweep = Sweep::new(poly, obstacles, index, tip.radius);
+    let free = |s: (Point, Point), r: f64| sweep.far_from(s, r) || sweep.distance(s, t) >= r;
+    let own = match tip.effective(poly) {
+        None => reach::reachable(poly, index, t),
+        Some(r) => (0..poly.len())
+            .filter(|&j| j != index)
+            .all(|j| free(poly.segment(j), r)),
     };
-    let sweep = Sweep::new(poly, index, tip.radius);
-    let mut spans: Vec<[f64; 2]> = (0..poly.len())
-        .filter(|&j| j != index)
-        .filter_map(|j| sweep.blocked_by(poly.segment(j), r))
-        .collect();
+    let touch = sweep.touching(tip.radius);
+    own && obstacles.segments().all(|s| free(s, touch))
+}
+
+/// [`blocked`] with `obstacles` around the object ([`reachable_among`]).
+pub fn blocked_among(
+    poly: &Polygon,
+    tip: &Fingertip,
+    obstacles: &Obstacles,
+    index: usize,
+) -> Vec<[f64; 2]> {
+    let mut spans: Vec<[f64; 2]> = match tip.effective(poly) {
+        None if obstacles.is_empty() => return reach::blocked(poly, index),
+        None => reach::blocked(poly, index),
+        Some(r) => {
+            let sweep = Sweep::new(poly, obstacles, index, tip.radius);
+            (0..poly.len())
+                .filter(|&j| j != index)
+                .filter_map(|j| sweep.blocked_by(poly.segment(j), r))
+                .collect()
+        }
+    };
+    if !obstacles.is_empty() {
+        let sweep = Sweep::new(poly, obstacles, index, tip.radius);
+        let touch = sweep.touching(tip.radius);
+        spans.extend(
+            obstacles
+                .segments()
+                .filter_map(|s| sweep.blocked_by(s, touch)),
+        );
+    }
     spans.sort_by(|x, y| x[0].total_cmp(&y[0]));
     let mut merged: Vec<[f64; 2]> = Vec::new();
     for s in spans {
@@ -94,15 +143,19 @@ pub fn blocked(poly: &Polygon, tip: &Fingertip, index: usize) -> Vec<[f64; 2]> {
     merged
 }
 
-/// The parts of edge `index` that `tip` reaches, as sorted disjoint intervals of t (the whole
-/// `[0, 1]` when nothing blocks; for a point finger, [`reach::reachable_intervals`]).
-pub fn reachable_intervals(poly: &Polygon, tip: &Fingertip, index: usize) -> Vec<[f64; 2]> {
-    if tip.effective(poly).is_none() {
+/// [`reachable_intervals`] with `obstacles` around the object ([`reachable_among`]).
+pub fn reachable_intervals_among(
+    poly: &Polygon,
+    tip: &Fingertip,
+    obstacles: &Obstacles,
+    index: usize,
+) -> Vec<[f64; 2]> {
+    if tip.effective(poly).is_none() && obstacles.is_empty() {
         return reach::reachable_intervals(poly, index);
     }
     let mut out = Vec::new();
     let mut start = 0.0;
-    for [lo, hi] in blocked(poly, tip, index) {
+    for [lo, hi] in blocked_among(poly, tip, obstacles, index) {
         if lo > start {
             out.push([start, lo]);
         }
@@ -114,38 +167,68 @@ pub fn reachable_intervals(poly: &Polygon, tip: &Fingertip, index: usize) -> Vec
     out
 }
 
-/// The region a disc fingertip sweeps to the contacts of one edge: the centre c(t) on the
-/// edge's line moved out by r, and the ray from it (its far end well past the polygon).
+/// The region a fingertip sweeps to the contacts of one edge: the centre c(t) on the edge's
+/// line moved out by r (the contact itself for a point finger), and the ray from it (its far
+/// end past the polygon and every obstacle).
 struct Sweep {
     edge: Edge,
-    out: Point,
+    /// The outward unit normal.
+    n: Point,
+    radius: f64,
     length: f64,
+    /// The scene's extent (the polygon's and the obstacles' bounding box), for the slack.
+    scene: f64,
 }
 
 impl Sweep {
-    fn new(poly: &Polygon, index: usize, radius: f64) -> Self {
+    fn new(poly: &Polygon, obstacles: &Obstacles, index: usize, radius: f64) -> Self {
         let edge = poly.edge(index);
-        let out = [-edge.alpha.cos(), -edge.alpha.sin()];
+        let n = [-edge.alpha.cos(), -edge.alpha.sin()];
+        let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
+        let points = poly
+            .vertices()
+            .iter()
+            .chain(obstacles.rings().iter().flatten());
+        for p in points {
+            for a in 0..2 {
+                lo[a] = lo[a].min(p[a]);
+                hi[a] = hi[a].max(p[a]);
+            }
+        }
+        let scene = (hi[0] - lo[0]).max(hi[1] - lo[1]);
         // A hole's finger needs only the disc (put down in the hole); the exterior's comes from
-        // beyond the polygon: 2·(extent + r) is past every vertex from any contact.
+        // beyond the scene: 2·(scene + r) is past every vertex from any contact.
         let length = if edge.ring == 0 {
-            2.0 * (poly.extent() + radius)
+            2.0 * (scene + radius)
         } else {
             0.0
         };
         Sweep {
             edge,
-            out: [out[0] * radius, out[1] * radius],
+            n,
+            radius,
             length,
+            scene,
         }
+    }
+
+    /// The distance below which an obstacle blocks: the radius, plus the slack that counts a
+    /// touch as a hit.
+    fn touching(&self, radius: f64) -> f64 {
+        radius + REACH * self.scene
     }
 
     /// The distance from segment `(a, b)` to the ray of the contact at `t`.
     fn distance(&self, (a, b): (Point, Point), t: f64) -> f64 {
         let p = self.edge.point_at(t);
-        let c = [p[0] + self.out[0], p[1] + self.out[1]];
-        let unit = norm_to(self.out, self.length);
-        let far = [c[0] + unit[0], c[1] + unit[1]];
+        let c = [
+            p[0] + self.radius * self.n[0],
+            p[1] + self.radius * self.n[1],
+        ];
+        let far = [
+            c[0] + self.length * self.n[0],
+            c[1] + self.length * self.n[1],
+        ];
         segment_distance(a, b, c, far)
     }
 
@@ -155,18 +238,18 @@ impl Sweep {
     /// interval; most segments of a large outline are rejected here.
     fn far_from(&self, (a, b): (Point, Point), r: f64) -> bool {
         let e = &self.edge;
-        let n = norm_to(self.out, 1.0);
+        let n = self.n;
         let u = [
             (e.end[0] - e.start[0]) / e.length,
             (e.end[1] - e.start[1]) / e.length,
         ];
         let h = |p: Point| (p[0] - e.start[0]) * n[0] + (p[1] - e.start[1]) * n[1];
         let w = |p: Point| (p[0] - e.start[0]) * u[0] + (p[1] - e.start[1]) * u[1];
-        let radius = self.out[0].hypot(self.out[1]);
+        let radius = self.radius;
         let (ha, hb, wa, wb) = (h(a), h(b), w(a), w(b));
         // Every point of the swept regions has height ≥ 0 (the disc touches the line) and
         // lateral position within [−radius, length + radius]; within r of them means within
-        // r of that band (r < radius).
+        // r of that band.
         let top = if self.length > 0.0 {
             f64::INFINITY
         } else {
@@ -235,15 +318,6 @@ impl Sweep {
         let t1 = if d(1.0) < r { 1.0 } else { crossing(tmin, 1.0) };
         Some([t0, t1])
     }
-}
-
-/// `v` scaled to length `length` (the zero vector for a zero `v`).
-fn norm_to(v: Point, length: f64) -> Point {
-    let n = v[0].hypot(v[1]);
-    if n == 0.0 {
-        return [0.0, 0.0];
-    }
-    [v[0] / n * length, v[1] / n * length]
 }
 
 /// The distance from point `p` to segment `(a, b)`.

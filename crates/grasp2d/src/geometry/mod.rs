@@ -14,6 +14,7 @@
 //! * [`outline`] — cleaning an outline (closing repeats, collinear edges, simplification);
 //! * [`reach`] — which contacts a finger can reach from outside (non-convex outlines);
 //! * [`fingertip`] — the same for a round fingertip, a disc that cannot enter narrow slots;
+//! * [`obstacles`] — the scene around the object that fingers and jaws must not meet;
 //! * [`units`] — the metric factor λ, fixed or 1/r_max (the unit of length drops out);
 
 pub(crate) mod columns;
@@ -21,6 +22,7 @@ pub mod fingertip;
 pub mod holes;
 pub mod hull;
 pub(crate) mod nearest_facet;
+pub mod obstacles;
 pub mod outline;
 pub mod point;
 pub mod polygon;

@@ -6,7 +6,7 @@
 //! * [`jaw`] — the gripper's description, a jaw pose (angle, offset), where its jaws touch
 //!   the object (the extreme crossings of the closing line), and the grasp there;
 //! * [`pads`] — finite pads: the extreme points within the pad's span, line contacts;
-//! * [`obstacles`] — the scene around the object, and whether a jaw's approach meets it;
+//! * [`obstacles`] — the scene around the object (in `geometry`, shared with the fingers);
 //! * [`jaw_search`] — the certified best jaw grasp of a polygon: a branch and bound over
 //!   pairs of exterior edges and boxes of contact positions (docs/gripper.md);
 //! * `pair_boxes` — those boxes: their segments, the tests that drop a box holding no jaw
@@ -17,10 +17,10 @@ pub mod jaw;
 pub mod jaw_search;
 pub mod least_friction;
 pub mod min_mu;
-pub mod obstacles;
 pub mod pads;
 mod pair_boxes;
 
+pub use crate::geometry::obstacles;
 pub use jaw::{jaw_grasp, jaw_grasp_among, JawGrasp, JawPose, ParallelJaw};
 pub use obstacles::Obstacles;
 

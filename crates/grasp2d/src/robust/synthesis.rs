@@ -546,7 +546,16 @@ mod tests {
             contact: 0.1,
             mu: None,
         };
-        assert_eq!(bad(u, &Rules { top: 2, ..rules }), "top");
+        assert_eq!(
+            bad(
+                u,
+                &Rules {
+                    top: 2,
+                    ..rules.clone()
+                }
+            ),
+            "top"
+        );
         assert_eq!(
             bad(
                 u,

@@ -6,6 +6,7 @@
 //! reaches it).
 
 use crate::geometry::fingertip::{self, Fingertip};
+use crate::geometry::obstacles::Obstacles;
 use crate::geometry::polygon::{Edge, Polygon};
 use crate::synthesis::problem::Grasp;
 
@@ -31,6 +32,7 @@ fn piece(e: &Edge, t0: f64, t1: f64) -> Edge {
 pub(crate) fn searched(
     polygon: &Polygon,
     tip: &Fingertip,
+    obstacles: &Obstacles,
     reachable_only: bool,
     margin: f64,
 ) -> Vec<Edge> {
@@ -39,9 +41,9 @@ pub(crate) fn searched(
         edges
             .iter()
             .flat_map(|e| {
-                fingertip::reachable_intervals(polygon, tip, e.index)
+                fingertip::reachable_intervals_among(polygon, tip, obstacles, e.index)
                     .into_iter()
-                    .filter_map(move |span| inset(polygon, tip, e, span))
+                    .filter_map(move |span| inset(polygon, tip, obstacles, e, span))
                     .map(move |[t0, t1]| piece(e, t0, t1))
             })
             .collect()
@@ -60,10 +62,16 @@ pub(crate) fn searched(
 /// contacts, and the search puts contacts at the ends of its pieces: a hole's corner gave a
 /// contact 2·10⁻⁹ from its blocked end, marked unreachable, issue 20). None when nothing of
 /// the interval is left.
-fn inset(polygon: &Polygon, tip: &Fingertip, e: &Edge, [t0, t1]: [f64; 2]) -> Option<[f64; 2]> {
+fn inset(
+    polygon: &Polygon,
+    tip: &Fingertip,
+    obstacles: &Obstacles,
+    e: &Edge,
+    [t0, t1]: [f64; 2],
+) -> Option<[f64; 2]> {
     // The rounding of t_at_tau(tau_at(t)), in t: a few ulps of the torques over the length.
     let step = 8.0 * f64::EPSILON * (1.0 + (e.tau_start.abs() + e.tau_end.abs()) / e.length);
-    let reachable = |t: f64| fingertip::reachable(polygon, tip, e.index, t);
+    let reachable = |t: f64| fingertip::reachable_among(polygon, tip, obstacles, e.index, t);
     let end = |from: f64, towards: f64| -> Option<f64> {
         let sign = (towards - from).signum();
         // A free end (most often 0 or 1 of an unblocked edge) stays bit for bit; a vertex
@@ -91,13 +99,18 @@ fn inset(polygon: &Polygon, tip: &Fingertip, e: &Edge, [t0, t1]: [f64; 2]) -> Op
 }
 
 /// `g` with each contact's `t` and point on its polygon edge (the same values when the
-/// piece is the whole edge) and its `reachable` flag (by `tip`).
-pub(crate) fn on_polygon(polygon: &Polygon, tip: &Fingertip, mut g: Grasp) -> Grasp {
+/// piece is the whole edge) and its `reachable` flag (by `tip`, among `obstacles`).
+pub(crate) fn on_polygon(
+    polygon: &Polygon,
+    tip: &Fingertip,
+    obstacles: &Obstacles,
+    mut g: Grasp,
+) -> Grasp {
     for c in &mut g.contacts {
         let e = polygon.edge(c.edge);
         c.t = e.t_at_tau(c.tau).clamp(0.0, 1.0);
         c.point = e.point_at(c.t);
-        c.reachable = fingertip::reachable(polygon, tip, c.edge, c.t);
+        c.reachable = fingertip::reachable_among(polygon, tip, obstacles, c.edge, c.t);
     }
     g
 }

@@ -3,6 +3,7 @@
 
 use crate::error::{finite, non_negative, Error, Result};
 use crate::geometry::fingertip::Fingertip;
+use crate::geometry::obstacles::Obstacles;
 use crate::geometry::polygon::Point;
 use crate::geometry::wrench::{check_lambda, Wrench};
 
@@ -10,7 +11,7 @@ use crate::geometry::wrench::{check_lambda, Wrench};
 pub const MAX_FINGERS: usize = 4;
 
 /// The rules of a synthesis: how many fingers, their friction, objective Q.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Rules {
     /// Number of fingers, 2 to 4 (4 by default).
     pub fingers: usize,
@@ -42,6 +43,10 @@ pub struct Rules {
     /// and every contact's `reachable` flag. Contacts keep their edge's normal (a disc rolling
     /// over a convex vertex is not modelled yet).
     pub fingertip: Fingertip,
+    /// What the fingers' approach must not meet besides the object (none by default): with
+    /// `reachable_only`, contacts whose approach meets one are not searched, and every
+    /// contact's `reachable` flag accounts for them ([`crate::geometry::fingertip`]).
+    pub obstacles: Obstacles,
 }
 
 impl Default for Rules {
@@ -57,6 +62,7 @@ impl Default for Rules {
             time_limit: None,
             reachable_only: false,
             fingertip: Fingertip::point(),
+            obstacles: Obstacles::none(),
         }
     }
 }

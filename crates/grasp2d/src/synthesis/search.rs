@@ -156,13 +156,14 @@ fn search(
     let edges: Vec<Edge> = pieces::searched(
         polygon,
         &rules.fingertip,
+        &rules.obstacles,
         rules.reachable_only,
         rules.margin,
     );
     let n = edges.len();
     if n == 0
         && rules.reachable_only
-        && pieces::searched(polygon, &rules.fingertip, true, 0.0).is_empty()
+        && pieces::searched(polygon, &rules.fingertip, &rules.obstacles, true, 0.0).is_empty()
     {
         let by = if rules.fingertip.radius() > 0.0 {
             format!("a round fingertip of radius {}", rules.fingertip.radius())
@@ -260,6 +261,7 @@ fn search(
             Ok(pieces::on_polygon(
                 polygon,
                 &rules.fingertip,
+                &rules.obstacles,
                 search.grasp(set, tau),
             ))
         };
@@ -335,7 +337,7 @@ fn search(
         let grasp = |set, tau| {
             search
                 .grasp(set, tau)
-                .map(|g| pieces::on_polygon(polygon, &rules.fingertip, g))
+                .map(|g| pieces::on_polygon(polygon, &rules.fingertip, &rules.obstacles, g))
         };
         let key = |set: u32| {
             let s = search.sets[set as usize];

@@ -1,6 +1,7 @@
 //! Obstacles around the object — the neighbouring parts, bin walls, a table — and the test a
 //! jaw's approach must pass: coming from outside along the closing line to its contact, it
-//! may not meet any of them.
+//! may not meet any of them. Fingers coming along a contact's normal pass the same kind of
+//! test in [`crate::geometry::fingertip`], over [`Obstacles::segments`].
 //!
 //! An obstacle is a closed ring of at least two points (two: one segment, such as a finite
 //! table line); only its boundary is used (a jaw coming from outside that would end inside an
@@ -51,6 +52,16 @@ impl Obstacles {
     /// No obstacle at all.
     pub fn is_empty(&self) -> bool {
         self.rings.is_empty()
+    }
+
+    /// Every edge of every ring as a segment `(a, b)` (a ring of two points is one segment,
+    /// a longer ring is closed).
+    pub fn segments(&self) -> impl Iterator<Item = (Point, Point)> + '_ {
+        self.rings.iter().flat_map(|r| {
+            let n = r.len();
+            let edges = if n == 2 { 1 } else { n };
+            (0..edges).map(move |i| (r[i], r[(i + 1) % n]))
+        })
     }
 
     /// The first obstacle the ray p + s·d (s ≥ 0) meets, if any; `scale` sets the slack
