@@ -36,6 +36,22 @@ def run(
     ``progress(boxes, lower, upper, seconds)`` is called about every 50 ms while a
     ``synthesize`` search runs."""
 
+def solve(
+    command: str,
+    document: Any,
+    progress: Callable[[int, float, float, float], Any] | None = None,
+) -> Any:
+    """:func:`run` with the document and the answer as Python values, no JSON text between:
+    ``document`` a dict or a list of dicts of plain values (dict, list, tuple, str, bool, int,
+    float, None, numpy arrays of float64, int64 or bool) or the JSON text; the answer as
+    ``json.loads(run(command, text))`` gives it, bit for bit. ``NotImplemented`` for a
+    document of other values (the caller passes its JSON text instead)."""
+
+def _time_solve(command: str, document: str, repeat: int = 100, rounds: int = 5) -> float:
+    """Seconds per solve of the one problem in the JSON text ``document`` by the front end
+    and the core alone (no text, no Python), the fastest of ``rounds`` rounds of ``repeat``
+    (bench/python_boundary.py)."""
+
 def paper_examples() -> dict[str, Any]:
     """The papers' data: ``edges``, ``vertices``, ``center_of_mass``, ``examples`` (paper 000's
     five worked examples with the printed values) and ``regions_example`` (paper 001's)."""

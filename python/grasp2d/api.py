@@ -1,14 +1,17 @@
 """The Python API: functions over simple objects (lists, dicts, numpy arrays).
 
-Every function builds the same JSON document the command line reads and runs it through
-the Rust core (``grasp2d._core.run``), so the Python API and the CLI give the same answer.
+Every function builds the same document the command line reads and runs it through the
+JSON front end of the Rust core, so the Python API and the CLI give the same answer. A
+document of plain values goes to the front end as values and the answer comes back as
+Python objects, with no JSON text between (``grasp2d._core.solve``); any other (numpy
+scalars, shapely objects, files to read) is first turned into JSON text by
+:func:`grasp2d._document.dumps`, which names the field of a value JSON cannot hold.
 Invalid input raises :class:`grasp2d.Grasp2dError` (a ``ValueError``) whose message starts
 with the offending field, e.g. ``fingers[1].alpha: must be a finite number, got nan``.
 """
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -52,11 +55,18 @@ def run(command: str, document: Document) -> Answer | list:
     >>> round(run("fourth-finger", doc).tau_opt, 3)
     -0.938
     """
+    return wrap(_solve(command, document))
+
+
+def _solve(command: str, document: Document, progress: Callable | None = None) -> Any:
+    """The answer of ``command`` on ``document`` as plain Python data, the values' direct
+    path when it takes them, else through the JSON text."""
     if isinstance(document, str):
-        text = _polygon_io.resolve_text(document, None)
-    else:
-        text = dumps(document)
-    return wrap(json.loads(_core.run(command, text)))
+        return _core.solve(command, _polygon_io.resolve_text(document, None), progress)
+    answer = _core.solve(command, document, progress)
+    if answer is NotImplemented:
+        answer = _core.solve(command, dumps(document), progress)
+    return answer
 
 
 def _options(lambda_: Any, margin: Any, samples: Any = None) -> dict:
@@ -537,11 +547,11 @@ def synthesize(
         kind = type(progress).__name__
         raise invalid("progress", f"must be a callable, True or None, got {kind}")
     try:
-        text = _core.run("synthesize", dumps(document), adapter(callback))
+        answer = _solve("synthesize", document, adapter(callback))
     finally:
         if bar is not None:
             bar.close()
-    return cast(Answer, wrap(json.loads(text)))
+    return cast(Answer, wrap(answer))
 
 
 def paper_object() -> np.ndarray:

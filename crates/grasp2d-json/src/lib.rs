@@ -103,6 +103,43 @@ fn printable_error(e: Error) -> Error {
 
 type Solve = fn(&Value, &AtomicBool, &Progress) -> Result<Value>;
 
+/// The solver of one problem of `command`, or the error naming an unknown command.
+fn solver(command: &str) -> Result<Solve> {
+    Ok(match command {
+        "fourth-finger" => |v, _, _| fourth_finger::solve_document(v),
+        "regions" => |v, c, _| regions::solve_document_cancellable(v, c),
+        "check" => |v, _, _| check::solve_document(v),
+        "polygon" => |v, _, _| polygon::solve_document(v),
+        "synthesize" => synthesize::solve_document_observed,
+        other => {
+            return Err(Error::invalid(
+                "command",
+                format!(
+                    "unknown command {:?}; expected one of {COMMANDS:?}",
+                    fields::printable(other, fields::SHOWN_CHARS)
+                ),
+            ))
+        }
+    })
+}
+
+/// The answer of one problem (`problem` an object, not an array) of `command`, with no answer
+/// budget and no cancellation: what [`run_value`] does for each problem, for benchmarks that
+/// time the front end and the core without the document's text or Python.
+pub fn solve_problem(command: &str, problem: &Value) -> Result<Value> {
+    solver(command)?(problem, &cancel::NEVER, &IGNORED).map_err(printable_error)
+}
+
+/// Where the answers of a document go: the JSON text ([`Answer`]) or the answers themselves
+/// ([`Values`]); both refuse a document whose answer text would pass the budget.
+trait Sink {
+    fn push(&mut self, answer: Value, array: bool) -> Result<()>;
+}
+
+/// The problems of a document: each one, with its index when the document is an array, to
+/// `each`; the number of problems.
+type Problems<'a> =
+    dyn FnMut(&mut dyn FnMut(Option<usize>, &Value) -> Result<()>) -> Result<usize> + 'a;
 fn run_unchecked(
     command: &str,
     input: &str,
@@ -110,6 +147,37 @@ fn run_unchecked(
     progress: &Progress,
     max_answer_bytes: usize,
 ) -> Result<String> {
+    check_size(input)?;
+    let solve = match solver(command) {
+        Ok(solve) => solve,
+        Err(e) => {
+            // The document's own errors come first, as they always have.
+            parse::each_problem(input, |_, _| Ok(()))?;
+            return Err(e);
+        }
+    };
+    // The samples of the whole document are counted before anything is solved (one more
+    // reading of the text, only when it mentions them); the solving pass counts again, for
+    // a key written with escapes.
+    let recount = command == "fourth-finger" && input.contains("\"samples\"");
+    let mut out = Answer {
+        limit: max_answer_bytes,
+        ..Answer::default()
+    };
+    solve_problems(
+        command,
+        solve,
+        &mut |each| parse::each_problem(input, |i, v| each(i, &v)),
+        recount,
+        cancel,
+        progress,
+        &mut out,
+    )?;
+    Ok(out.finish())
+}
+
+/// The document refused when its text is above [`MAX_DOCUMENT_BYTES`].
+fn check_size(input: &str) -> Result<()> {
     if input.len() > MAX_DOCUMENT_BYTES {
         return Err(Error::invalid(
             "document",
@@ -120,62 +188,119 @@ fn run_unchecked(
             ),
         ));
     }
-    let solve: Solve = match command {
-        "fourth-finger" => |v, _, _| fourth_finger::solve_document(v),
-        "regions" => |v, c, _| regions::solve_document_cancellable(v, c),
-        "check" => |v, _, _| check::solve_document(v),
-        "polygon" => |v, _, _| polygon::solve_document(v),
-        "synthesize" => synthesize::solve_document_observed,
-        other => {
-            // The document's own errors come first, as they always have.
-            parse::each_problem(input, |_, _| Ok(()))?;
-            return Err(Error::invalid(
-                "command",
-                format!(
-                    "unknown command {:?}; expected one of {COMMANDS:?}",
-                    fields::printable(other, fields::SHOWN_CHARS)
-                ),
-            ));
-        }
-    };
+    Ok(())
+}
+
+/// Every problem of a document solved in turn, its answer given to `out`: the one loop of
+/// [`run`] and [`run_value`]. `recount`: count the fourth-finger samples of the whole
+/// document first.
+fn solve_problems(
+    command: &str,
+    solve: Solve,
+    problems: &mut Problems<'_>,
+    recount: bool,
+    cancel: &AtomicBool,
+    progress: &Progress,
+    out: &mut dyn Sink,
+) -> Result<()> {
     let within = |index: Option<usize>, e: Error| match index {
         Some(i) => e.within(format!("[{i}]")),
         None => e,
     };
-    // The samples of the whole document are counted before anything is solved (one more
-    // reading of the text, only when it mentions them); the solving pass counts again, for
-    // a key written with escapes.
     let is_fourth_finger = command == "fourth-finger";
-    if is_fourth_finger && input.contains("\"samples\"") {
+    if recount {
         let mut samples = 0u64;
-        parse::each_problem(input, |index, item| {
-            samples += fourth_finger::requested_samples(&item);
+        problems(&mut |index, item| {
+            samples += fourth_finger::requested_samples(item);
             sample_budget(samples).map_err(|e| within(index, e))
         })?;
     }
-    let mut out = Answer {
-        limit: max_answer_bytes,
-        ..Answer::default()
-    };
     let mut samples = 0u64;
-    let n = parse::each_problem(input, |index, item| {
+    let n = problems(&mut |index, item| {
         cancel::check(cancel)?;
         let within = |e: Error| within(index, e);
         if is_fourth_finger {
-            samples += fourth_finger::requested_samples(&item);
+            samples += fourth_finger::requested_samples(item);
             sample_budget(samples).map_err(within)?;
         }
-        let answer = solve(&item, cancel, progress).map_err(within)?;
-        drop(item);
-        let text =
-            serde_json::to_string_pretty(&answer).map_err(|e| Error::Solver(e.to_string()))?;
-        drop(answer);
-        out.push(&text, index.is_some()).map_err(within)
+        let answer = solve(item, cancel, progress).map_err(within)?;
+        out.push(answer, index.is_some()).map_err(within)
     })?;
     if n == 0 {
         return Err(Error::invalid("document", "is an empty array of problems"));
     }
+    Ok(())
+}
+
+/// [`run_observed`] for a front end that holds the document as data already (the Python
+/// bindings: a dict built by the caller, not text): `document` is one problem, or an array of
+/// problems (answered by an array). The same checks, errors and answers as [`run`] on the
+/// document's JSON text, without writing or reading any text; the size limit of the text
+/// ([`MAX_DOCUMENT_BYTES`]) is the caller's to apply, the answer budget
+/// ([`MAX_ANSWER_BYTES`], counted as the text would be) is applied here.
+pub fn run_value(
+    command: &str,
+    document: Value,
+    cancel: &AtomicBool,
+    progress: &Progress,
+) -> Result<Value> {
+    let solve = solver(command).map_err(printable_error)?;
+    let recount = command == "fourth-finger" && document.is_array();
+    let mut problems = |each: &mut dyn FnMut(Option<usize>, &Value) -> Result<()>| match &document {
+        Value::Array(items) => {
+            for (i, item) in items.iter().enumerate() {
+                each(Some(i), item)?;
+            }
+            Ok(items.len())
+        }
+        one => each(None, one).map(|()| 1),
+    };
+    let mut out = Values::new(MAX_ANSWER_BYTES);
+    solve_problems(
+        command,
+        solve,
+        &mut problems,
+        recount,
+        cancel,
+        progress,
+        &mut out,
+    )
+    .map_err(printable_error)?;
     Ok(out.finish())
+}
+
+/// [`run_observed`] with the answers given back as data rather than text (the Python
+/// bindings on a JSON text document): the same reading of the text, problem by problem, the
+/// same checks, errors and answers.
+pub fn run_text_value(
+    command: &str,
+    input: &str,
+    cancel: &AtomicBool,
+    progress: &Progress,
+) -> Result<Value> {
+    let run = || {
+        check_size(input)?;
+        let solve = match solver(command) {
+            Ok(solve) => solve,
+            Err(e) => {
+                parse::each_problem(input, |_, _| Ok(()))?;
+                return Err(e);
+            }
+        };
+        let recount = command == "fourth-finger" && input.contains("\"samples\"");
+        let mut out = Values::new(MAX_ANSWER_BYTES);
+        solve_problems(
+            command,
+            solve,
+            &mut |each| parse::each_problem(input, |i, v| each(i, &v)),
+            recount,
+            cancel,
+            progress,
+            &mut out,
+        )?;
+        Ok(out.finish())
+    };
+    run().map_err(printable_error)
 }
 
 /// The running total of `samples` of a fourth-finger document within
@@ -205,25 +330,36 @@ struct Answer {
     limit: usize,
 }
 
-impl Answer {
-    fn push(&mut self, text: &str, array: bool) -> Result<()> {
+/// The bytes the answer text `text` (of `lines` lines) takes in the document's answer: itself
+/// alone, or indented as an item of the array; refused beyond `limit` with `written` already.
+fn answer_budget(
+    written: usize,
+    len: usize,
+    lines: usize,
+    array: bool,
+    limit: usize,
+) -> Result<usize> {
+    let needed = if array { len + 2 * lines + 4 } else { len };
+    if written + needed > limit {
+        return Err(Error::invalid(
+            "document",
+            format!(
+                "its answer exceeds the limit of {limit} bytes (grasp2d_json::MAX_ANSWER_BYTES) \
+                 at this problem; split the document"
+            ),
+        ));
+    }
+    Ok(needed)
+}
+
+impl Sink for Answer {
+    fn push(&mut self, answer: Value, array: bool) -> Result<()> {
+        let text =
+            serde_json::to_string_pretty(&answer).map_err(|e| Error::Solver(e.to_string()))?;
+        drop(answer);
         let lines = text.bytes().filter(|&b| b == b'\n').count() + 1;
-        let needed = if array {
-            text.len() + 2 * lines + 4
-        } else {
-            text.len()
-        };
+        let needed = answer_budget(self.text.len(), text.len(), lines, array, self.limit)?;
         self.array = array;
-        if self.text.len() + needed > self.limit {
-            return Err(Error::invalid(
-                "document",
-                format!(
-                    "its answer exceeds the limit of {} bytes (grasp2d_json::MAX_ANSWER_BYTES) \
-                     at this problem; split the document",
-                    self.limit
-                ),
-            ));
-        }
         self.text.try_reserve(needed).map_err(|_| {
             Error::invalid(
                 "document",
@@ -234,7 +370,7 @@ impl Answer {
             )
         })?;
         if !array {
-            self.text.push_str(text);
+            self.text.push_str(&text);
             return Ok(());
         }
         self.text
@@ -248,11 +384,85 @@ impl Answer {
         }
         Ok(())
     }
+}
 
+impl Answer {
     fn finish(mut self) -> String {
         if self.array {
             self.text.push_str("\n]");
         }
         self.text
+    }
+}
+
+/// The answers of [`run_value`], with the bytes their text would take counted (an array's
+/// answers only: a single answer the other limits allow is always within the budget, see
+/// [`MAX_ANSWER_BYTES`]).
+struct Values {
+    answers: Vec<Value>,
+    array: bool,
+    text_bytes: usize,
+    limit: usize,
+}
+
+impl Values {
+    fn new(limit: usize) -> Self {
+        Values {
+            answers: Vec::new(),
+            array: false,
+            text_bytes: 0,
+            limit,
+        }
+    }
+
+    /// The answer, or the array of answers.
+    fn finish(mut self) -> Value {
+        if self.array {
+            Value::Array(self.answers)
+        } else {
+            self.answers.pop().unwrap_or(Value::Null)
+        }
+    }
+}
+
+/// A writer that only counts the bytes and lines written.
+#[derive(Default)]
+struct Count {
+    bytes: usize,
+    lines: usize,
+}
+
+impl std::io::Write for Count {
+    fn write(&mut self, bytes: &[u8]) -> std::io::Result<usize> {
+        self.bytes += bytes.len();
+        self.lines += bytes.iter().filter(|&&b| b == b'\n').count();
+        Ok(bytes.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
+impl Sink for Values {
+    fn push(&mut self, answer: Value, array: bool) -> Result<()> {
+        self.array = array;
+        if array {
+            let mut count = Count::default();
+            serde_json::to_writer_pretty(&mut count, &answer)
+                .map_err(|e| Error::Solver(e.to_string()))?;
+            let lines = count.lines + 1;
+            answer_budget(self.text_bytes, count.bytes, lines, array, self.limit)?;
+            // What `Answer` writes of it: "[\n" or ",\n", the text, two spaces per line.
+            self.text_bytes += 2 + count.bytes + 2 * lines;
+        }
+        self.answers.try_reserve(1).map_err(|_| {
+            Error::invalid(
+                "document",
+                "its answers cannot be allocated; split the document",
+            )
+        })?;
+        self.answers.push(answer);
+        Ok(())
     }
 }

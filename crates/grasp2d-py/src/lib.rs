@@ -26,6 +26,7 @@ mod geometry;
 mod interrupt;
 mod polygon_batch;
 mod svg;
+mod values;
 
 pub(crate) use errors::{to_py_err, Grasp2dError, SolverError};
 use pyo3::prelude::*;
@@ -52,12 +53,125 @@ fn run(
 ) -> PyResult<String> {
     let command = text_argument(py, "command", command)?;
     let document = text_argument(py, "document", document)?;
+    observed(py, progress, |cancel, record| {
+        grasp2d_json::run_observed(&command, &document, cancel, record)
+    })?
+    .map_err(|e| to_py_err(py, e))
+}
+
+/// Run `command` on `document` and return the answer as Python objects (dicts, lists,
+/// numbers, strs, bools, None: what `json.loads` makes of `run`'s answer text, equal to it bit
+/// for bit). `document` is a dict (one problem) or a list of dicts, plain values only
+/// (`values`), or the JSON text itself (read as `run` reads it). For a document of other
+/// values (numpy scalars, shapely objects, NaN, `{"file": …}` polygons, …) it returns
+/// `NotImplemented`: the caller converts it with `grasp2d._document.dumps`, whose errors name
+/// the field, and passes the text. `progress` is as in `run`.
+///
+/// A short problem (`quick`) is solved on the calling thread with the GIL released (a thread
+/// costs more than the solve: 15-120 µs against 2-50 µs); a Ctrl-C then arrives as soon as it
+/// returns. Any other runs as `run` does, on a worker thread that Ctrl-C stops.
+#[pyfunction]
+#[pyo3(signature = (command, document, progress=None))]
+fn solve<'py>(
+    py: Python<'py>,
+    command: &Bound<'py, PyAny>,
+    document: &Bound<'py, PyAny>,
+    progress: Option<&Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let command = text_argument(py, "command", command)?;
+    let answer = if document.cast::<PyString>().is_ok() {
+        let text = text_argument(py, "document", document)?;
+        observed(py, progress, |cancel, record| {
+            grasp2d_json::run_text_value(&command, &text, cancel, record)
+        })?
+    } else {
+        let Some(value) = values::read(document)? else {
+            return Ok(py.NotImplemented().into_bound(py));
+        };
+        if progress.is_none() && quick(&command, &value) {
+            py.detach(|| {
+                grasp2d_json::run_value(
+                    &command,
+                    value,
+                    &grasp2d::cancel::NEVER,
+                    &grasp2d::synthesis::progress::IGNORED,
+                )
+            })
+        } else {
+            observed(py, progress, |cancel, record| {
+                grasp2d_json::run_value(&command, value, cancel, record)
+            })?
+        }
+    };
+    let answer = answer.map_err(|e| to_py_err(py, e))?;
+    values::write(py, &answer)
+}
+
+/// Most contacts of a `regions` problem solved on the calling thread: with friction 16
+/// primitive wrenches, at most a few milliseconds (paper 001's example: 3 contacts, 13 µs).
+const QUICK_REGION_CONTACTS: usize = 8;
+
+/// Most values (numbers, strings, …) in a problem solved on the calling thread: a polygon of
+/// some thousand vertices is cleaned in well under a millisecond.
+const QUICK_VALUES: usize = 10_000;
+
+/// Whether one problem of `command` is surely short (well under the 50 ms in which a Ctrl-C
+/// is answered): not an array of problems, not a synthesis nor a robust check (searches), a
+/// `regions` problem of at most [`QUICK_REGION_CONTACTS`] contacts, a fourth finger without
+/// samples, at most [`QUICK_VALUES`] values in all. Scheduling only: the answer is the same.
+fn quick(command: &str, doc: &serde_json::Value) -> bool {
+    let Some(map) = doc.as_object() else {
+        return false;
+    };
+    let count = |v: &serde_json::Value| v.as_array().map_or(0, Vec::len);
+    let fits = match command {
+        "regions" => {
+            count(map.get("contacts").unwrap_or(&serde_json::Value::Null))
+                + count(map.get("edges").unwrap_or(&serde_json::Value::Null))
+                <= QUICK_REGION_CONTACTS
+        }
+        "check" => !map.contains_key("uncertainty"),
+        "fourth-finger" => !map.contains_key("samples"),
+        "polygon" => true,
+        _ => false,
+    };
+    fits && leaves(doc, QUICK_VALUES + 1) <= QUICK_VALUES
+}
+
+/// The number of scalar values in `v`, counted up to `most`.
+fn leaves(v: &serde_json::Value, most: usize) -> usize {
+    match v {
+        serde_json::Value::Array(items) => items.iter().fold(0, |n, item| {
+            if n >= most {
+                n
+            } else {
+                n + leaves(item, most - n)
+            }
+        }),
+        serde_json::Value::Object(map) => map.values().fold(0, |n, item| {
+            if n >= most {
+                n
+            } else {
+                n + leaves(item, most - n)
+            }
+        }),
+        _ => 1,
+    }
+}
+
+/// `work` on a worker thread that Ctrl-C stops, `progress` called with the state of a
+/// `synthesize` search about every 50 ms (as in `run`).
+fn observed<T: Send>(
+    py: Python<'_>,
+    progress: Option<&Bound<'_, PyAny>>,
+    work: impl FnOnce(&std::sync::atomic::AtomicBool, &grasp2d::synthesis::Progress) -> T + Send,
+) -> PyResult<T> {
     let record = grasp2d::synthesis::Progress::new();
     let record = &record;
     let mut last = None;
     interrupt::run(
         py,
-        |cancel| grasp2d_json::run_observed(&command, &document, cancel, record),
+        |cancel| work(cancel, record),
         |_| {
             let (Some(callback), Some(s)) = (progress, record.snapshot()) else {
                 return Ok(());
@@ -69,8 +183,34 @@ fn run(
             callback.call1((s.boxes, s.lower, s.upper, s.seconds))?;
             Ok(())
         },
-    )?
-    .map_err(|e| to_py_err(py, e))
+    )
+}
+
+/// Seconds per solve of the one problem in the JSON text `document` by the front end and the
+/// core alone (`grasp2d_json::solve_problem` on the parsed document: no text, no Python), the
+/// fastest of `rounds` rounds of `repeat` solves; for bench/python_boundary.py, which sets it
+/// against the Python API's time for the same problem.
+#[pyfunction]
+#[pyo3(signature = (command, document, repeat = 100, rounds = 5))]
+fn _time_solve(
+    py: Python<'_>,
+    command: &str,
+    document: &str,
+    repeat: usize,
+    rounds: usize,
+) -> PyResult<f64> {
+    let problem = grasp2d_json::parse::document(document).map_err(|e| to_py_err(py, e))?;
+    let mut best = f64::INFINITY;
+    for _ in 0..rounds.max(1) {
+        let start = std::time::Instant::now();
+        for _ in 0..repeat.max(1) {
+            let answer =
+                grasp2d_json::solve_problem(command, &problem).map_err(|e| to_py_err(py, e))?;
+            drop(std::hint::black_box(answer));
+        }
+        best = best.min(start.elapsed().as_secs_f64() / repeat.max(1) as f64);
+    }
+    Ok(best)
 }
 
 /// A str argument as UTF-8, or a `Grasp2dError` naming it.
@@ -105,6 +245,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("Grasp2dError", py.get_type::<Grasp2dError>())?;
     m.add("SolverError", py.get_type::<SolverError>())?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
+    m.add_function(wrap_pyfunction!(solve, m)?)?;
+    m.add_function(wrap_pyfunction!(_time_solve, m)?)?;
     m.add_function(wrap_pyfunction!(examples::paper_examples, m)?)?;
     m.add_function(wrap_pyfunction!(examples::paper_object, m)?)?;
     m.add_function(wrap_pyfunction!(batch::fourth_finger_batch, m)?)?;
