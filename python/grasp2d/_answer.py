@@ -10,7 +10,7 @@ from typing import Any
 def wrap(value: Any) -> Any:
     """Wrap JSON objects (dicts) in :class:`Answer`, recursively through lists."""
     if isinstance(value, dict):
-        return Answer(value)
+        return Answer._of(value)
     if isinstance(value, list):
         return [wrap(v) for v in value]
     return value
@@ -34,6 +34,13 @@ class Answer(Mapping):
 
     def __init__(self, data: Mapping[str, Any]):
         object.__setattr__(self, "_data", dict(data))
+
+    @classmethod
+    def _of(cls, data: dict[str, Any]) -> Answer:
+        """An Answer holding ``data`` itself (no copy): an answer's own, fresh dict."""
+        answer = cls.__new__(cls)
+        object.__setattr__(answer, "_data", data)
+        return answer
 
     def __getattr__(self, name: str) -> Any:
         try:

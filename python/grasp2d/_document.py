@@ -124,6 +124,8 @@ def dumps(document: Any, base: str | None = None) -> str:
 
 def records(items: Any, field: str, keys: Sequence[str], required: int | None = None) -> list:
     """Normalise a list of records given as mappings or as sequences in ``keys`` order."""
+    if type(items) is list or type(items) is tuple:  # the common case, without the ABCs
+        return [record(item, f"{field}[{i}]", keys, required) for i, item in enumerate(items)]
     if isinstance(items, np.ndarray):
         items = items.tolist()
     if isinstance(items, (str, bytes, Mapping)) or not isinstance(items, Sequence):
@@ -136,6 +138,8 @@ def record(item: Any, field: str, keys: Sequence[str], required: int | None = No
 
     A sequence has all the keys' values, or at least the first ``required`` of them.
     """
+    if type(item) is dict:  # the common case, without the ABCs
+        return dict(item)
     if isinstance(item, np.ndarray):
         item = item.tolist()
     if isinstance(item, Mapping):
