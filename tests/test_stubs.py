@@ -49,7 +49,20 @@ def test_each_function_has_the_stubbed_parameters_and_defaults(name: str):
 def test_each_class_has_the_stubbed_base(name: str):
     bases = [ast.unparse(b) for b in CLASSES[name].bases]
     real = getattr(_core, name)
-    assert [b.__name__ for b in real.__bases__] == bases
+    assert [b.__name__ for b in real.__bases__] == (bases or ["object"])
+
+
+@pytest.mark.parametrize(
+    ("name", "member"),
+    [
+        (c, n.name)
+        for c, node in CLASSES.items()
+        for n in node.body
+        if isinstance(n, ast.FunctionDef) and not n.name.startswith("__")
+    ],
+)
+def test_each_class_has_the_stubbed_methods_and_properties(name: str, member: str):
+    assert hasattr(getattr(_core, name), member), (name, member)
 
 
 def test_the_constants():

@@ -123,6 +123,47 @@ def polygon_edges(
     int64: 0 the exterior, k + 1 hole k), and center_of_mass (2,), area (float) and
     counter_clockwise (bool, of the exterior)."""
 
+class Polygon:
+    """The core's polygon: ``exterior`` ((n, 2) float64) and ``holes`` (a sequence of (m, 2)
+    float64 arrays), validated as the documents' polygons are (errors name ``polygon[i]``,
+    ``polygon.holes[k]``), about ``center_of_mass`` (default the region's centroid). Immutable."""
+
+    def __init__(
+        self,
+        exterior: npt.NDArray[np.float64],
+        holes: Sequence[npt.NDArray[np.float64]] | None = None,
+        center_of_mass: tuple[float, float] | list[float] | None = None,
+    ) -> None: ...
+    @property
+    def exterior(self) -> npt.NDArray[np.float64]:
+        """The exterior's vertices, (n, 2), in the order given."""
+    @property
+    def holes(self) -> list[npt.NDArray[np.float64]]:
+        """The holes' vertices, each (m, 2)."""
+    @property
+    def area(self) -> float:
+        """The area of the region (the exterior's minus the holes')."""
+    @property
+    def center_of_mass(self) -> npt.NDArray[np.float64]:
+        """The centre of mass, (2,)."""
+    @property
+    def counter_clockwise(self) -> bool:
+        """Whether the exterior runs counter-clockwise."""
+    def locate(self, points: npt.NDArray[np.float64]) -> npt.NDArray[np.int8]:
+        """Where each of ``points`` ((m, 2) float64) lies, decided exactly: 1 inside the
+        region, 0 on the boundary of the exterior or of a hole, -1 outside or in a hole."""
+    def contains(self, points: npt.NDArray[np.float64]) -> npt.NDArray[np.bool_]:
+        """Whether each point is strictly inside the region: ``locate(points) == 1``."""
+    def simplify(self, tolerance: float) -> Polygon:
+        """Each ring simplified as a document's ``"simplify": tolerance`` (repeats dropped,
+        collinear vertices merged, Douglas-Peucker), the result validated again."""
+    def edges(self) -> dict[str, Any]:
+        """The core's edges, as :func:`polygon_edges` gives them."""
+
+def signed_area(ring: npt.NDArray[np.float64]) -> float:
+    """The signed area of the ring ((n, 2) float64; positive counter-clockwise, 0 for fewer
+    than three points) by the core's shoelace; the ring need not be a valid polygon."""
+
 def svg_outline(text: str, tolerance: float | None = None, stroke: bool = False) -> dict[str, Any]:
     """The filled area of the SVG document ``text`` as resvg draws it (crates/grasp2d-svg):
     ``exterior``, ``holes``, ``viewport_transform``, ``tolerance``, ``parts``, ``area``,

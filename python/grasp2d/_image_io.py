@@ -49,6 +49,8 @@ from typing import Any
 
 import numpy as np
 
+from grasp2d import _core
+
 #: Image file types read as masks, by extension.
 IMAGE_TYPES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
 
@@ -234,7 +236,7 @@ def read_mask(path: str, spec: Any, field: str, invalid: Any) -> Any:
     contours = measure.find_contours(fine, 0.5, fully_connected="low")
     # Sub-pixel u's centre is at u/2 − 1/4 in the padded crop's pixel coordinates.
     rings = [_pixel_corners(c[:, ::-1] / 2.0 - 0.25 - 1.0 + [c0, r0]) for c in contours]
-    areas = [abs(_shoelace(r)) for r in rings]
+    areas = [abs(_core.signed_area(np.ascontiguousarray(r, dtype=float))) for r in rings]
     # The exterior is the contour enclosing the most area; every other one bounds a hole.
     k = int(np.argmax(areas))
     holes = [r for i, r in enumerate(rings) if i != k and areas[i] >= max(min_hole, 1e-9)]
@@ -289,8 +291,3 @@ def _pixel_corners(xy: np.ndarray) -> np.ndarray:
     # point, which must not be one a side passes through.
     corners = np.flatnonzero(np.isclose(np.abs((ring + 0.5) % 1.0 - 0.5), 0.5).all(axis=1))
     return np.roll(ring, -int(corners[0]), axis=0) if len(corners) else ring
-
-
-def _shoelace(r: np.ndarray) -> float:
-    x, y = r[:, 0], r[:, 1]
-    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))

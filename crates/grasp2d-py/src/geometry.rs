@@ -76,6 +76,11 @@ pub fn polygon_edges<'py>(
     holes: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let polygon = read_polygon(py, vertices, holes, center_of_mass, "vertices")?;
+    edges_dict(py, &polygon)
+}
+
+/// The dict of [`polygon_edges`] for `polygon`.
+pub(crate) fn edges_dict<'py>(py: Python<'py>, polygon: &Polygon) -> PyResult<Bound<'py, PyDict>> {
     let edges = polygon.edges();
     let out = PyDict::new(py);
     out.set_item("starts", points(py, &edges, |e| e.start)?)?;

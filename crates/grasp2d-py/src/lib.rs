@@ -10,11 +10,15 @@
 //!   grasps or fourth-finger problems on one polygon, contacts as arrays;
 //! * `geometry::polygon_edges` — the core's edges, normals and torques of a polygon, for the figures;
 //! * `examples::paper_examples` — the worked examples of paper 000 and the papers' object, for the demo.
+//! * `polygon::Polygon` — the core's polygon: area, centre of mass, where points lie (exact),
+//!   simplification, edges; `polygon::signed_area` — the shoelace of a bare ring;
+//! * `solve` — `run` with the document and the answer as Python values, no JSON text
+//!   (`values`);
 //! * `svg::svg_outline` — an SVG drawing's filled area as resvg draws it (crates/grasp2d-svg), for
 //!   the file importer of `grasp2d._polygon_io`.
 //!
 //! One module per job: `errors` (the exception types), `batch` (numpy batches),
-//! `check_batch`, `polygon_batch`, `geometry`, `examples` (the papers' data), `interrupt`
+//! `check_batch`, `polygon_batch`, `geometry`, `polygon`, `values`, `examples` (the papers' data), `interrupt`
 //! (Ctrl-C while the core works); this file registers them. Their signatures are stubbed in
 //! python/grasp2d/_core.pyi (tests/test_stubs.py compares the two).
 
@@ -24,6 +28,7 @@ mod errors;
 mod examples;
 mod geometry;
 mod interrupt;
+mod polygon;
 mod polygon_batch;
 mod svg;
 mod values;
@@ -258,5 +263,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m
     )?)?;
     m.add_function(wrap_pyfunction!(svg::svg_outline, m)?)?;
+    m.add_class::<polygon::Polygon>()?;
+    m.add_function(wrap_pyfunction!(polygon::signed_area, m)?)?;
     Ok(())
 }

@@ -13,6 +13,7 @@
 //! * [`roots`] — real roots of polynomials up to degree 4, none lost to scale;
 //! * [`outline`] — cleaning an outline (closing repeats, collinear edges, simplification);
 //! * [`reach`] — which contacts a finger can reach from outside (non-convex outlines);
+//! * [`ring`] — a bare ring's signed area, and where a point lies (inside, on, outside), exactly;
 //! * [`units`] — the metric factor λ, fixed or 1/r_max (the unit of length drops out);
 
 pub(crate) mod columns;
@@ -23,6 +24,7 @@ pub mod outline;
 pub mod point;
 pub mod polygon;
 pub mod reach;
+pub mod ring;
 pub mod roots;
 pub mod simplicity;
 pub mod small_hull;
