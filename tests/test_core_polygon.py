@@ -157,3 +157,37 @@ def test_bad_input_names_the_argument():
         _core.Polygon(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [0.0, 1.0]]))
     with pytest.raises(Grasp2dError, match=r"^ring\[1\]\[0\]: "):
         _core.signed_area(np.array([[0.0, 0.0], [math.inf, 0.0], [0.0, 1.0]]))
+
+
+@pytest.mark.parametrize(
+    "form",
+    [
+        [[0, 0], [2, 0], [4, 0], [4, 3], [0, 3], [0, 0]],
+        np.array([[0.0, 0.0], [4.0, 0.0], [4.0, 3.0], [0.0, 3.0]]),
+        "POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 1 2, 2 2, 2 1, 1 1))",
+        {"type": "Polygon", "coordinates": [[[0, 0], [3, 0], [0, 3], [0, 0]]]},
+        {"exterior": [[0, 0], [4, 0], [4, 4], [0, 4]], "holes": [[[1, 1], [2, 1], [2, 2]]]},
+    ],
+)
+def test_from_document_is_the_polygon_command_s_polygon(form):
+    doc = {"polygon": form, "center_of_mass": [1.0, 1.5]}
+    p = _core.Polygon.from_document(doc)
+    assert p is not NotImplemented
+    answer = grasp2d.polygon(form, center_of_mass=[1.0, 1.5])
+    assert p.exterior.tolist() == answer.polygon
+    assert [h.tolist() for h in p.holes] == answer.holes
+    assert (p.area, p.center_of_mass.tolist(), p.auto_lambda) == (
+        answer.area,
+        answer.center_of_mass,
+        answer["lambda"],
+    )
+
+
+def test_from_document_refuses_as_the_polygon_command():
+    for doc in ({"polygon": [[0, 0], [1, 0]]}, {"polygon": "POLYGON (("}, {"polygn": []}):
+        with pytest.raises(Grasp2dError) as mine:
+            _core.Polygon.from_document(doc)
+        with pytest.raises(Grasp2dError) as theirs:
+            grasp2d.run("polygon", doc)
+        assert str(mine.value) == str(theirs.value)
+    assert _core.Polygon.from_document({"polygon": {"file": "part.svg"}}) is NotImplemented

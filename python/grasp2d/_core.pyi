@@ -134,6 +134,14 @@ class Polygon:
         holes: Sequence[npt.NDArray[np.float64]] | None = None,
         center_of_mass: tuple[float, float] | list[float] | None = None,
     ) -> None: ...
+    @staticmethod
+    def from_document(document: Any) -> Polygon:
+        """The cleaned polygon of a ``polygon`` document (``{"polygon": …, "center_of_mass"?,
+        "simplify"?}``, plain values or the JSON text), read as ``grasp2d polygon`` reads
+        it, without its answer; ``NotImplemented`` for values that need the text path."""
+    @property
+    def auto_lambda(self) -> float | None:
+        """λ = 1/r_max, the documents' ``"lambda": "auto"``; None when outside λ's range."""
     @property
     def exterior(self) -> npt.NDArray[np.float64]:
         """The exterior's vertices, (n, 2), in the order given."""

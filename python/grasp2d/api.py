@@ -400,6 +400,17 @@ class CleanPolygon:
         return {"type": "Polygon", "coordinates": [[*r.tolist(), r[0].tolist()] for r in rings]}
 
 
+def polygon_source(source: Any) -> Any:
+    """The ``polygon`` form of :func:`load_polygon`'s ``source``: a file name (a str that is not
+    WKT, or a path) becomes ``{"file": name}``; anything else is itself."""
+    if isinstance(source, os.PathLike) or (
+        isinstance(source, str)
+        and not source.lstrip().upper().startswith(("POLYGON", "MULTIPOLYGON"))
+    ):
+        return {"file": os.fspath(source)}
+    return source
+
+
 def load_polygon(
     source: Any, simplify: float | None = None, center_of_mass: Sequence[float] | None = None
 ) -> CleanPolygon:
@@ -413,12 +424,7 @@ def load_polygon(
     >>> sq.vertices.tolist(), sq.area, [e.from_vertices for e in sq.edges][2]
     ([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], 1.0, [2, 3, 4])
     """
-    if isinstance(source, os.PathLike) or (
-        isinstance(source, str)
-        and not source.lstrip().upper().startswith(("POLYGON", "MULTIPOLYGON"))
-    ):
-        source = {"file": os.fspath(source)}
-    a = polygon(source, center_of_mass=center_of_mass, simplify=simplify)
+    a = polygon(polygon_source(source), center_of_mass=center_of_mass, simplify=simplify)
     vertices = np.asarray(a.polygon, dtype=float)
     vertices.flags.writeable = False
     holes = tuple(np.array(h, dtype=float) for h in a.holes)

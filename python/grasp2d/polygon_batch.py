@@ -23,8 +23,8 @@ from typing import Any
 import numpy as np
 
 from grasp2d import _core
-from grasp2d._document import invalid
-from grasp2d.api import load_polygon
+from grasp2d._document import dumps, invalid
+from grasp2d.api import polygon_source
 from grasp2d.batch import BatchResult, _float, _float_array, _reasons
 
 
@@ -75,15 +75,22 @@ def _vertices(
     polygon: Any, center_of_mass: Sequence[float] | None, lambda_: Any
 ) -> tuple[np.ndarray, list[np.ndarray], Any, Any]:
     """The cleaned exterior and holes, the centre of mass as given and λ: ``None`` is the
-    documents' default, 1/r_max of the cleaned polygon (docs/conventions.md, "Units")."""
-    clean = load_polygon(polygon, center_of_mass=center_of_mass)
+    documents' default, 1/r_max of the cleaned polygon (docs/conventions.md, "Units"). The
+    polygon is read and cleaned as :func:`grasp2d.load_polygon` does, by the JSON front end's
+    reading of a ``polygon`` document (``_core.Polygon.from_document``), without building
+    its answer (every edge's record)."""
+    document: dict[str, Any] = {"polygon": polygon_source(polygon)}
+    if center_of_mass is not None:
+        document["center_of_mass"] = center_of_mass
+    clean = _core.Polygon.from_document(document)
+    if clean is NotImplemented:
+        clean = _core.Polygon.from_document(dumps(document))
     com = None if center_of_mass is None else [float(x) for x in center_of_mass]
     if lambda_ is None:
-        lambda_ = clean.answer["lambda"]
+        lambda_ = clean.auto_lambda
         if lambda_ is None:
             raise invalid("lambda_", "1/r_max of this polygon is outside [1e-9, 1e9]: give lambda_")
-    holes = [np.ascontiguousarray(h, dtype=float) for h in clean.holes]
-    return np.ascontiguousarray(clean.vertices), holes, com, lambda_
+    return clean.exterior, clean.holes, com, lambda_
 
 
 def _mu(value: Any, n: int) -> float | np.ndarray:

@@ -15,16 +15,22 @@
 //! polygon-form document uses: the exterior's, then each hole's (docs/conventions.md, "Holes").
 
 use crate::fields::{object, only_keys};
-use crate::outline::{read, POLYGON_KEYS};
+use crate::outline::{read, Outline, POLYGON_KEYS};
 use grasp2d::error::Result;
 use grasp2d::geometry::units::{auto_lambda, max_radius};
 use serde_json::{json, Value};
 
-/// Solve one `polygon` document.
-pub fn solve_document(doc: &Value) -> Result<Value> {
+/// The cleaned polygon of one `polygon` document, as [`solve_document`] reads it (for the
+/// Python bindings' `Polygon.from_document`, which needs the polygon, not the answer).
+pub fn read_document(doc: &Value) -> Result<Outline> {
     let map = object(doc, "")?;
     only_keys(map, POLYGON_KEYS, "")?;
-    let outline = read(map, "")?;
+    read(map, "")
+}
+
+/// Solve one `polygon` document.
+pub fn solve_document(doc: &Value) -> Result<Value> {
+    let outline = read_document(doc)?;
     let poly = &outline.polygon;
     let mut inputs = outline.cleaned.edge_inputs();
     for h in &outline.holes {

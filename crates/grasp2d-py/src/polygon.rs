@@ -49,6 +49,60 @@ impl Polygon {
         })
     }
 
+    /// The polygon of a `polygon` document (`{"polygon": …, "center_of_mass"?, "simplify"?}`,
+    /// every polygon form: vertices, WKT, GeoJSON, `{"exterior", "holes"}`), read and cleaned
+    /// exactly as `grasp2d polygon` reads it (the same errors), without its answer: given as
+    /// plain Python values (as `solve` takes them) or as the JSON text. `NotImplemented` for
+    /// other values (numpy scalars, shapely objects, `{"file": …}`): pass the text of
+    /// `grasp2d._document.dumps` instead.
+    #[staticmethod]
+    fn from_document<'py>(
+        py: Python<'py>,
+        document: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let value = if let Ok(text) = document.cast::<pyo3::types::PyString>() {
+            let text = text.to_str()?;
+            if text.len() > grasp2d_json::MAX_DOCUMENT_BYTES {
+                return Err(crate::errors::invalid(
+                    py,
+                    "document",
+                    format!(
+                        "is {} bytes, above the limit of {} bytes",
+                        text.len(),
+                        grasp2d_json::MAX_DOCUMENT_BYTES
+                    ),
+                ));
+            }
+            grasp2d_json::parse::document(text).map_err(|e| to_py_err(py, e))?
+        } else {
+            match crate::values::read(document)? {
+                Some(v) => v,
+                None => return Ok(py.NotImplemented().into_bound(py)),
+            }
+        };
+        let given_center = value
+            .get("center_of_mass")
+            .and_then(|c| Some([c.get(0)?.as_f64()?, c.get(1)?.as_f64()?]));
+        let outline = py
+            .detach(|| grasp2d_json::polygon::read_document(&value))
+            .map_err(|e| to_py_err(py, e))?;
+        Ok(Bound::new(
+            py,
+            Polygon {
+                polygon: outline.polygon,
+                given_center,
+            },
+        )?
+        .into_any())
+    }
+
+    /// The metric factor λ = 1/r_max of the documents' `"lambda": "auto"` (r_max the largest
+    /// distance from the centre of mass to a vertex), None when outside λ's range.
+    #[getter]
+    fn auto_lambda(&self) -> Option<f64> {
+        grasp2d::geometry::units::auto_lambda(&self.polygon).ok()
+    }
+
     /// The exterior's vertices, (n, 2), in the order given.
     #[getter]
     fn exterior<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
