@@ -57,9 +57,7 @@ def region(exterior: np.ndarray, holes: list[np.ndarray], p: np.ndarray) -> int:
 def star(rng: np.random.Generator, n: int, center: tuple, rmin: float, rmax: float) -> np.ndarray:
     angles = np.sort(rng.uniform(0, 2 * math.pi, n))
     radii = rng.uniform(rmin, rmax, n)
-    return np.column_stack(
-        [center[0] + radii * np.cos(angles), center[1] + radii * np.sin(angles)]
-    )
+    return np.column_stack([center[0] + radii * np.cos(angles), center[1] + radii * np.sin(angles)])
 
 
 def probes(rng: np.random.Generator, rings: list[np.ndarray], m: int) -> np.ndarray:
@@ -99,8 +97,18 @@ def test_locate_on_an_axis_aligned_ring_with_a_hole():
     p = _core.Polygon(outer, [hole])
     pts = np.array(
         [
-            [0.5, 0.5], [2.0, 2.0], [1.0, 2.0], [0.0, 0.0], [4.0, 2.0], [2.0, 4.0],
-            [5.0, 2.0], [2.0, -1e-300], [0.5, 4.0], [3.5, 3.5], [1.0, 1.0], [-0.0, 2.0],
+            [0.5, 0.5],
+            [2.0, 2.0],
+            [1.0, 2.0],
+            [0.0, 0.0],
+            [4.0, 2.0],
+            [2.0, 4.0],
+            [5.0, 2.0],
+            [2.0, -1e-300],
+            [0.5, 4.0],
+            [3.5, 3.5],
+            [1.0, 1.0],
+            [-0.0, 2.0],
         ]
     )
     assert p.locate(pts).tolist() == [region(outer, [hole], q) for q in pts]
@@ -141,9 +149,9 @@ def test_simplify_is_the_documents_simplify():
         assert mine.exterior.tolist() == doc.polygon
         assert [h.tolist() for h in mine.holes] == doc.holes
         assert mine.area == doc.area
-    with pytest.raises(Grasp2dError, match="^simplify: "):
+    with pytest.raises(Grasp2dError, match=r"^simplify: "):
         _core.Polygon(ring).simplify(-1.0)
-    with pytest.raises(Grasp2dError, match="^simplify: "):
+    with pytest.raises(Grasp2dError, match=r"^simplify: "):
         _core.Polygon(ring).simplify(100.0)
 
 
@@ -151,7 +159,7 @@ def test_bad_input_names_the_argument():
     square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
     with pytest.raises(Grasp2dError, match=r"^points\[1, 0\]: must be finite"):
         _core.Polygon(square).locate(np.array([[0.5, 0.5], [math.nan, 0.0]]))
-    with pytest.raises(Grasp2dError, match="^points: must have shape"):
+    with pytest.raises(Grasp2dError, match=r"^points: must have shape"):
         _core.Polygon(square).contains(np.zeros((3, 3)))
     with pytest.raises(Grasp2dError, match=r"^polygon\[2\]"):
         _core.Polygon(np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [0.0, 1.0]]))
@@ -184,7 +192,8 @@ def test_from_document_is_the_polygon_command_s_polygon(form):
 
 
 def test_from_document_refuses_as_the_polygon_command():
-    for doc in ({"polygon": [[0, 0], [1, 0]]}, {"polygon": "POLYGON (("}, {"polygn": []}):
+    docs: list[dict] = [{"polygon": [[0, 0], [1, 0]]}, {"polygon": "POLYGON (("}, {"polygn": []}]
+    for doc in docs:
         with pytest.raises(Grasp2dError) as mine:
             _core.Polygon.from_document(doc)
         with pytest.raises(Grasp2dError) as theirs:

@@ -70,7 +70,11 @@ def examples() -> list[tuple[str, Any]]:
         ("check", {"wrenches": [[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]}),
         (
             "check",
-            {"polygon": SQUARE, "mu": 0.5, "contacts": [{"edge": 0, "t": 0.5}, {"edge": 2, "t": 0.5}]},
+            {
+                "polygon": SQUARE,
+                "mu": 0.5,
+                "contacts": [{"edge": 0, "t": 0.5}, {"edge": 2, "t": 0.5}],
+            },
         ),
         (
             "check",
@@ -198,17 +202,17 @@ def mutate(doc: Any, rnd: random.Random, depth: int = 0) -> Any:
         return out
     if isinstance(doc, list) and doc and rnd.random() < 0.8:
         i = rnd.randrange(len(doc))
-        out = list(doc)
+        items = list(doc)
         roll = rnd.random()
         if roll < 0.15:
-            del out[i]
+            del items[i]
         elif roll < 0.25:
-            out.append(copy.deepcopy(out[i]))
+            items.append(copy.deepcopy(items[i]))
         elif roll < 0.45:
-            out[i] = copy.deepcopy(rnd.choice(ODD))
+            items[i] = copy.deepcopy(rnd.choice(ODD))
         else:
-            out[i] = mutate(doc[i], rnd, depth + 1)
-        return out
+            items[i] = mutate(doc[i], rnd, depth + 1)
+        return items
     if isinstance(doc, float) and rnd.random() < 0.7:
         return doc * rnd.choice([-1.0, 0.5, 2.0, 1e6, 1e-6]) + rnd.uniform(-1, 1)
     return copy.deepcopy(rnd.choice(ODD))
@@ -234,6 +238,7 @@ def test_random_documents_give_the_same_answer_or_error(seed: int):
         except Grasp2dError:
             taken += 1  # refused by the front end, on the direct path
     assert taken > 100  # most went the direct way
+
 
 # --- what the direct path leaves to the JSON text --------------------------------------
 
@@ -281,7 +286,13 @@ def test_the_api_names_the_field_as_before():
 def test_numpy_values_are_read_as_their_tolist():
     rng = np.random.default_rng(5)
     ring = 100.0 * np.array(L_SHAPE, dtype=float) + rng.normal(0, 1.0, (6, 2))
-    for polygon in (ring, ring.astype(np.int64), ring[::-1], ring.T.copy().T, np.asfortranarray(ring)):
+    for polygon in (
+        ring,
+        ring.astype(np.int64),
+        ring[::-1],
+        ring.T.copy().T,
+        np.asfortranarray(ring),
+    ):
         doc = {"polygon": polygon}
         assert json.dumps(_core.solve("polygon", doc)) == json.dumps(
             json.loads(_core.run("polygon", dumps(doc)))
@@ -303,3 +314,25 @@ def test_a_polygon_file_is_still_read(tmp_path):
     path.write_text("POLYGON ((0 0, 2 0, 2 1, 0 1, 0 0))")
     a = grasp2d.polygon({"file": str(path)})
     assert a.area == 2.0
+
+
+def test_a_large_answer_is_the_same_and_leaves_the_collector_as_it_was():
+    import gc
+
+    contacts = [
+        {
+            "theta": 2 * math.pi * k / 12 + 0.1 * math.sin(k),
+            "tau_min": -1.0 + 0.1 * k,
+            "tau_max": 0.5 + 0.1 * k,
+        }
+        for k in range(12)
+    ]
+    doc = {"contacts": contacts}  # 315 grasps: beyond the collector's pause threshold
+    assert timeless(direct("regions", doc)) == timeless(via_text("regions", doc))
+    assert gc.isenabled()
+    gc.disable()
+    try:
+        assert _core.solve("regions", doc)["grasps"]
+        assert not gc.isenabled()
+    finally:
+        gc.enable()

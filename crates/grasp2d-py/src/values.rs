@@ -16,6 +16,7 @@
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use serde_json::{Map, Number, Value};
+use std::collections::HashMap;
 
 /// As `grasp2d._document.MAX_DEPTH`: deeper values go the text path, which names them.
 const MAX_DEPTH: usize = 100;
@@ -192,34 +193,95 @@ fn nest(flat: &mut impl Iterator<Item = Value>, shape: &[usize]) -> Value {
     }
 }
 
-/// The answer `v` as Python objects: what `json.loads` makes of its JSON text.
+/// The answer `v` as Python objects: what `json.loads` makes of its JSON text. Like
+/// `json.loads`, each distinct key is made once and shared by every dict that has it (an
+/// answer of thousands of grasps repeats a dozen keys).
+///
+/// A large answer (more than [`GC_PAUSE_NODES`] values) is built with Python's cyclic garbage
+/// collector paused: its objects form a tree, which the collector would otherwise traverse
+/// again and again as they are made (half the time of an answer of 2805 grasps). The GIL is
+/// held throughout, so no other Python code runs meanwhile; the collector's state is restored
+/// whatever happens.
 pub(crate) fn write<'py>(py: Python<'py>, v: &Value) -> PyResult<Bound<'py, PyAny>> {
-    Ok(match v {
-        Value::Null => py.None().into_bound(py),
-        Value::Bool(b) => PyBool::new(py, *b).to_owned().into_any(),
-        Value::Number(n) => {
-            if let Some(i) = n.as_i64() {
-                i.into_pyobject(py)?.into_any()
-            } else if let Some(u) = n.as_u64() {
-                u.into_pyobject(py)?.into_any()
-            } else {
-                PyFloat::new(py, n.as_f64().unwrap_or(f64::NAN)).into_any()
+    let mut writer = Writer {
+        py,
+        keys: HashMap::new(),
+    };
+    if nodes(v, GC_PAUSE_NODES + 1) <= GC_PAUSE_NODES {
+        return writer.value(v);
+    }
+    let gc = py.import("gc")?;
+    if !gc.call_method0("isenabled")?.is_truthy()? {
+        return writer.value(v);
+    }
+    gc.call_method0("disable")?;
+    let out = writer.value(v);
+    gc.call_method0("enable")?;
+    out
+}
+
+/// Values in an answer above which [`write`] pauses the garbage collector.
+const GC_PAUSE_NODES: usize = 20_000;
+
+/// The number of values in `v` (containers included), counted up to `most`.
+fn nodes(v: &Value, most: usize) -> usize {
+    let inner = |items: &mut dyn Iterator<Item = &Value>| {
+        let mut n = 1;
+        for item in items {
+            if n >= most {
+                break;
             }
+            n += nodes(item, most - n);
         }
-        Value::String(s) => PyString::new(py, s).into_any(),
-        Value::Array(items) => {
-            let list = PyList::empty(py);
-            for item in items {
-                list.append(write(py, item)?)?;
+        n
+    };
+    match v {
+        Value::Array(items) => inner(&mut items.iter()),
+        Value::Object(map) => inner(&mut map.values()),
+        _ => 1,
+    }
+}
+
+struct Writer<'py, 'a> {
+    py: Python<'py>,
+    keys: HashMap<&'a str, Bound<'py, PyString>>,
+}
+
+impl<'py, 'a> Writer<'py, 'a> {
+    fn value(&mut self, v: &'a Value) -> PyResult<Bound<'py, PyAny>> {
+        let py = self.py;
+        Ok(match v {
+            Value::Null => py.None().into_bound(py),
+            Value::Bool(b) => PyBool::new(py, *b).to_owned().into_any(),
+            Value::Number(n) => {
+                if let Some(i) = n.as_i64() {
+                    i.into_pyobject(py)?.into_any()
+                } else if let Some(u) = n.as_u64() {
+                    u.into_pyobject(py)?.into_any()
+                } else {
+                    PyFloat::new(py, n.as_f64().unwrap_or(f64::NAN)).into_any()
+                }
             }
-            list.into_any()
-        }
-        Value::Object(map) => {
-            let dict = PyDict::new(py);
-            for (k, item) in map {
-                dict.set_item(PyString::new(py, k), write(py, item)?)?;
+            Value::String(s) => PyString::new(py, s).into_any(),
+            Value::Array(items) => {
+                let items = items
+                    .iter()
+                    .map(|item| self.value(item))
+                    .collect::<PyResult<Vec<_>>>()?;
+                PyList::new(py, items)?.into_any()
             }
-            dict.into_any()
-        }
-    })
+            Value::Object(map) => {
+                let dict = PyDict::new(py);
+                for (k, item) in map {
+                    let key = self
+                        .keys
+                        .entry(k.as_str())
+                        .or_insert_with(|| PyString::new(py, k))
+                        .clone();
+                    dict.set_item(key, self.value(item)?)?;
+                }
+                dict.into_any()
+            }
+        })
+    }
 }
