@@ -244,6 +244,17 @@ pub fn run_value(
     cancel: &AtomicBool,
     progress: &Progress,
 ) -> Result<Value> {
+    run_value_limited(command, document, cancel, progress, MAX_ANSWER_BYTES)
+}
+
+/// [`run_value`] with another answer budget than [`MAX_ANSWER_BYTES`] (as [`run_limited`]).
+pub fn run_value_limited(
+    command: &str,
+    document: Value,
+    cancel: &AtomicBool,
+    progress: &Progress,
+    max_answer_bytes: usize,
+) -> Result<Value> {
     let solve = solver(command).map_err(printable_error)?;
     let recount = command == "fourth-finger" && document.is_array();
     let mut problems = |each: &mut dyn FnMut(Option<usize>, &Value) -> Result<()>| match &document {
@@ -255,7 +266,7 @@ pub fn run_value(
         }
         one => each(None, one).map(|()| 1),
     };
-    let mut out = Values::new(MAX_ANSWER_BYTES);
+    let mut out = Values::new(max_answer_bytes);
     solve_problems(
         command,
         solve,
