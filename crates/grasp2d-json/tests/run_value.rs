@@ -11,7 +11,7 @@ fn documents() -> Vec<(&'static str, Value)> {
     let square = json!([[0, 0], [1, 0], [1, 1], [0, 1]]);
     let case3 = json!({
         "fingers": [{"alpha": 0.0, "tau": 0.2}, {"alpha": 2.774, "tau": 1.0},
-                    {"alpha": 1.5708, "tau": 0.4}],
+                    {"alpha": 1.570, "tau": 0.4}],
         "fourth": {"alpha": 4.112, "tau_min": -2.463, "tau_max": -0.160}
     });
     let regions = json!({"mu": 0.3, "contacts": [
