@@ -112,13 +112,14 @@ fn solve<'py>(
     values::write(py, &answer)
 }
 
-/// Most contacts of a `regions` problem solved on the calling thread: with friction 16
-/// primitive wrenches, at most a few milliseconds (paper 001's example: 3 contacts, 13 µs).
-const QUICK_REGION_CONTACTS: usize = 8;
+/// Most contacts of a `regions` problem solved on the calling thread: with friction 12
+/// primitive wrenches, a few milliseconds (paper 001's example: 3 contacts, 13 µs; 8 friction
+/// contacts took up to 30 ms on a loaded machine, so they go to the worker).
+const QUICK_REGION_CONTACTS: usize = 6;
 
 /// Most values (numbers, strings, …) in a problem solved on the calling thread: a polygon of
-/// some thousand vertices is cleaned in well under a millisecond.
-const QUICK_VALUES: usize = 10_000;
+/// 2000 vertices is cleaned in about 15 ms on a loaded machine (5000 in 37 ms).
+const QUICK_VALUES: usize = 4_000;
 
 /// Whether one problem of `command` is surely short (well under the 50 ms in which a Ctrl-C
 /// is answered): not an array of problems, not a synthesis nor a robust check (searches), a
