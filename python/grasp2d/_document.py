@@ -125,7 +125,10 @@ def dumps(document: Any, base: str | None = None) -> str:
 def records(items: Any, field: str, keys: Sequence[str], required: int | None = None) -> list:
     """Normalise a list of records given as mappings or as sequences in ``keys`` order."""
     if type(items) is list or type(items) is tuple:  # the common case, without the ABCs
-        return [record(item, f"{field}[{i}]", keys, required) for i, item in enumerate(items)]
+        return [
+            dict(item) if type(item) is dict else record(item, f"{field}[{i}]", keys, required)
+            for i, item in enumerate(items)
+        ]
     if isinstance(items, np.ndarray):
         items = items.tolist()
     if isinstance(items, (str, bytes, Mapping)) or not isinstance(items, Sequence):

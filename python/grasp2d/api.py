@@ -124,7 +124,8 @@ def fourth_finger(
     if polygon is None:
         if fourth is None:
             raise invalid("fourth", "is required (or give polygon and fourth_edge)")
-        _no_polygon_options(fourth_edge=fourth_edge, center_of_mass=center_of_mass)
+        if fourth_edge is not None or center_of_mass is not None:
+            _no_polygon_options(fourth_edge=fourth_edge, center_of_mass=center_of_mass)
         document = {
             "fingers": records(fingers, "fingers", ("alpha", "tau")),
             "fourth": record(fourth, "fourth", ("alpha", "tau_min", "tau_max")),

@@ -193,9 +193,9 @@ fn nest(flat: &mut impl Iterator<Item = Value>, shape: &[usize]) -> Value {
     }
 }
 
-/// The answer `v` as Python objects: what `json.loads` makes of its JSON text. Like
-/// `json.loads`, each distinct key is made once and shared by every dict that has it (an
-/// answer of thousands of grasps repeats a dozen keys).
+/// The answer `v` as Python objects: what `json.loads` makes of its JSON text. In a large
+/// answer, as in `json.loads`, each distinct key is made once and shared by every dict that
+/// has it (an answer of thousands of grasps repeats a dozen keys).
 ///
 /// A large answer (more than [`GC_PAUSE_NODES`] values) is built with Python's cyclic garbage
 /// collector paused: its objects form a tree, which the collector would otherwise traverse
@@ -203,11 +203,13 @@ fn nest(flat: &mut impl Iterator<Item = Value>, shape: &[usize]) -> Value {
 /// held throughout, so no other Python code runs meanwhile; the collector's state is restored
 /// whatever happens.
 pub(crate) fn write<'py>(py: Python<'py>, v: &Value) -> PyResult<Bound<'py, PyAny>> {
+    let large = nodes(v, GC_PAUSE_NODES + 1) > GC_PAUSE_NODES;
     let mut writer = Writer {
         py,
-        keys: HashMap::new(),
+        // A small answer's keys are made as they come (a map costs more than it saves).
+        keys: large.then(HashMap::new),
     };
-    if nodes(v, GC_PAUSE_NODES + 1) <= GC_PAUSE_NODES {
+    if !large {
         return writer.value(v);
     }
     let gc = py.import("gc")?;
@@ -244,7 +246,7 @@ fn nodes(v: &Value, most: usize) -> usize {
 
 struct Writer<'py, 'a> {
     py: Python<'py>,
-    keys: HashMap<&'a str, Bound<'py, PyString>>,
+    keys: Option<HashMap<&'a str, Bound<'py, PyString>>>,
 }
 
 impl<'py, 'a> Writer<'py, 'a> {
@@ -273,11 +275,13 @@ impl<'py, 'a> Writer<'py, 'a> {
             Value::Object(map) => {
                 let dict = PyDict::new(py);
                 for (k, item) in map {
-                    let key = self
-                        .keys
-                        .entry(k.as_str())
-                        .or_insert_with(|| PyString::new(py, k))
-                        .clone();
+                    let key = match &mut self.keys {
+                        Some(keys) => keys
+                            .entry(k.as_str())
+                            .or_insert_with(|| PyString::new(py, k))
+                            .clone(),
+                        None => PyString::new(py, k),
+                    };
                     dict.set_item(key, self.value(item)?)?;
                 }
                 dict.into_any()
