@@ -36,6 +36,22 @@ def run(
     ``progress(boxes, lower, upper, seconds)`` is called about every 50 ms while a
     ``synthesize`` search runs."""
 
+def solve(
+    command: str,
+    document: Any,
+    progress: Callable[[int, float, float, float], Any] | None = None,
+) -> Any:
+    """:func:`run` with the document and the answer as Python values, no JSON text between:
+    ``document`` a dict or a list of dicts of plain values (dict, list, tuple, str, bool, int,
+    float, None, numpy arrays of float64, int64 or bool) or the JSON text; the answer as
+    ``json.loads(run(command, text))`` gives it, bit for bit. ``NotImplemented`` for a
+    document of other values (the caller passes its JSON text instead)."""
+
+def _time_solve(command: str, document: str, repeat: int = 100, rounds: int = 5) -> float:
+    """Seconds per solve of the one problem in the JSON text ``document`` by the front end
+    and the core alone (no text, no Python), the fastest of ``rounds`` rounds of ``repeat``
+    (bench/python_boundary.py)."""
+
 def paper_examples() -> dict[str, Any]:
     """The papers' data: ``edges``, ``vertices``, ``center_of_mass``, ``examples`` (paper 000's
     five worked examples with the printed values) and ``regions_example`` (paper 001's)."""
@@ -106,6 +122,55 @@ def polygon_edges(
     starts, ends (N, 2), length, alpha, tau_start, tau_end (N,), normal (N, 2), ring (N,
     int64: 0 the exterior, k + 1 hole k), and center_of_mass (2,), area (float) and
     counter_clockwise (bool, of the exterior)."""
+
+class Polygon:
+    """The core's polygon: ``exterior`` ((n, 2) float64) and ``holes`` (a sequence of (m, 2)
+    float64 arrays), validated as the documents' polygons are (errors name ``polygon[i]``,
+    ``polygon.holes[k]``), about ``center_of_mass`` (default the region's centroid). Immutable."""
+
+    def __init__(
+        self,
+        exterior: npt.NDArray[np.float64],
+        holes: Sequence[npt.NDArray[np.float64]] | None = None,
+        center_of_mass: tuple[float, float] | list[float] | None = None,
+    ) -> None: ...
+    @staticmethod
+    def from_document(document: Any) -> Polygon:
+        """The cleaned polygon of a ``polygon`` document (``{"polygon": …, "center_of_mass"?,
+        "simplify"?}``, plain values or the JSON text), read as ``grasp2d polygon`` reads
+        it, without its answer; ``NotImplemented`` for values that need the text path."""
+    @property
+    def auto_lambda(self) -> float | None:
+        """λ = 1/r_max, the documents' ``"lambda": "auto"``; None when outside λ's range."""
+    @property
+    def exterior(self) -> npt.NDArray[np.float64]:
+        """The exterior's vertices, (n, 2), in the order given."""
+    @property
+    def holes(self) -> list[npt.NDArray[np.float64]]:
+        """The holes' vertices, each (m, 2)."""
+    @property
+    def area(self) -> float:
+        """The area of the region (the exterior's minus the holes')."""
+    @property
+    def center_of_mass(self) -> npt.NDArray[np.float64]:
+        """The centre of mass, (2,)."""
+    @property
+    def counter_clockwise(self) -> bool:
+        """Whether the exterior runs counter-clockwise."""
+    def locate(self, points: npt.NDArray[np.float64]) -> npt.NDArray[np.int8]:
+        """Where each of ``points`` ((m, 2) float64) lies, decided exactly: 1 inside the
+        region, 0 on the boundary of the exterior or of a hole, -1 outside or in a hole."""
+    def contains(self, points: npt.NDArray[np.float64]) -> npt.NDArray[np.bool_]:
+        """Whether each point is strictly inside the region: ``locate(points) == 1``."""
+    def simplify(self, tolerance: float) -> Polygon:
+        """Each ring simplified as a document's ``"simplify": tolerance`` (repeats dropped,
+        collinear vertices merged, Douglas-Peucker), the result validated again."""
+    def edges(self) -> dict[str, Any]:
+        """The core's edges, as :func:`polygon_edges` gives them."""
+
+def signed_area(ring: npt.NDArray[np.float64]) -> float:
+    """The signed area of the ring ((n, 2) float64; positive counter-clockwise, 0 for fewer
+    than three points) by the core's shoelace; the ring need not be a valid polygon."""
 
 def svg_outline(text: str, tolerance: float | None = None, stroke: bool = False) -> dict[str, Any]:
     """The filled area of the SVG document ``text`` as resvg draws it (crates/grasp2d-svg):

@@ -15,6 +15,7 @@
 //! * [`reach`] — which contacts a finger can reach from outside (non-convex outlines);
 //! * [`fingertip`] — the same for a round fingertip, a disc that cannot enter narrow slots;
 //! * [`obstacles`] — the scene around the object that fingers and jaws must not meet;
+//! * [`ring`] — a bare ring's signed area, and where a point lies (inside, on, outside), exactly;
 //! * [`units`] — the metric factor λ, fixed or 1/r_max (the unit of length drops out);
 
 pub(crate) mod columns;
@@ -27,6 +28,7 @@ pub mod outline;
 pub mod point;
 pub mod polygon;
 pub mod reach;
+pub mod ring;
 pub mod roots;
 pub mod simplicity;
 pub mod small_hull;
