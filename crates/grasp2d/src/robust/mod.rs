@@ -7,7 +7,9 @@
 //! * [`grasp`] — the grasp and its Q, built exactly as `check` builds them;
 //! * [`bound`] — the exact corner bound over pieces and the Lipschitz bound in friction;
 //! * [`worst`] — the branch and bound: quality_lower (proved) and quality_upper (found);
-//! * [`pose`] — object pose uncertainty after Dex-Net (approach lines kept): sampled only;
+//! * [`pose`] — object pose uncertainty after Dex-Net (approach lines kept): the model, sampled;
+//! * [`sweep`] — where a contact can be over a box of poses: pieces of edges (an enclosure);
+//! * [`pose_worst`] — the certified worst case over poses, for fingers and for parallel jaws;
 //! * [`radius`] — the tolerance radius: the largest δ keeping force closure or a Q floor;
 //! * [`sampling`] — Monte Carlo under a stated distribution, with exact confidence intervals.
 
@@ -15,6 +17,8 @@ pub mod arc;
 pub mod bound;
 pub mod grasp;
 pub mod pose;
+pub mod pose_worst;
 pub mod radius;
 pub mod sampling;
+pub mod sweep;
 pub mod worst;

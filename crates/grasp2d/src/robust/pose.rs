@@ -59,7 +59,7 @@ fn first_entry(poly: &Polygon, o: Point, d: Point, s_min: f64) -> Option<(f64, u
 
 /// The approach lines of contacts `nominal`: (start point, direction), world frame = the
 /// nominal object's frame.
-fn approach_lines(poly: &Polygon, nominal: &[Contact]) -> Vec<(Point, Point)> {
+pub(crate) fn approach_lines(poly: &Polygon, nominal: &[Contact]) -> Vec<(Point, Point)> {
     let far = 2.0 * poly.extent();
     nominal
         .iter()
@@ -97,7 +97,11 @@ pub fn posed_contacts(
     Ok(contacts_on_lines(poly, &lines, pose))
 }
 
-fn contacts_on_lines(poly: &Polygon, lines: &[(Point, Point)], pose: Pose) -> Option<Vec<Contact>> {
+pub(crate) fn contacts_on_lines(
+    poly: &Polygon,
+    lines: &[(Point, Point)],
+    pose: Pose,
+) -> Option<Vec<Contact>> {
     let c = poly.center_of_mass();
     let (s, co) = (-pose[2]).sin_cos();
     let rot = |v: Point| [co * v[0] - s * v[1], s * v[0] + co * v[1]];

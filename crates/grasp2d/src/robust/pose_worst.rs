@@ -1,0 +1,580 @@
+//! The certified worst case of a grasp under object pose uncertainty (issue 23, item 1;
+//! `docs/robust.md`, "Pose: the proof"): fingers that keep their approach lines
+//! ([`crate::robust::pose`]) or parallel jaws that keep their closing line
+//! ([`crate::gripper::jaw`]), the object displaced by any pose of the box [−dx, dx] ×
+//! [−dy, dy] × [−dθ, dθ], μ anywhere in an interval.
+//!
+//! Branch and bound over boxes of poses × intervals of μ. A box's bound: each finger's (jaw's)
+//! contact lies in the pieces of [`crate::robust::sweep::enclosure`], so the least Q over the
+//! box is at least the least, over the products of those pieces, of the exact corner bound
+//! with the friction slack ([`crate::robust::bound::box_bound`]); a finger that may miss, a
+//! jaw opening that may leave the gripper's range, or too many products give the bound 0. The
+//! incumbent is the Q of actual poses: the box's centre, its corners and seeded uniform
+//! samples, then every box's centre. The box of least bound is halved along its widest side
+//! (relative to the root's) until that bound is within the tolerance of the incumbent.
+
+use crate::error::{Error, Result};
+use crate::geometry::point::{norm, sub, Point};
+use crate::geometry::polygon::Polygon;
+use crate::gripper::jaw::{jaw_grasp, JawPose, ParallelJaw};
+use crate::regions::friction::Convention;
+use crate::robust::arc::Piece;
+use crate::robust::bound::box_bound;
+use crate::robust::grasp::{quality, Contact, Grasp};
+use crate::robust::pose::{approach_lines, contacts_on_lines, Pose};
+use crate::robust::sweep::{band, enclosure, Touch};
+use crate::robust::worst::{Limits, Stop};
+use rand_chacha::rand_core::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution as _, Uniform};
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use web_time::Instant;
+
+/// What holds the object.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Hand {
+    /// The grasp's fingers, each on its nominal contact's approach line.
+    Fingers,
+    /// A parallel-jaw gripper with point pads at a jaw pose (the grasp's contacts unused).
+    Jaw {
+        /// The gripper (its opening range is kept).
+        gripper: ParallelJaw,
+        /// The nominal jaw pose.
+        pose: JawPose,
+    },
+}
+
+/// The answer of [`worst_pose`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoseWorst {
+    /// Proved: every pose of the box (and μ of the interval) has Q ≥ this.
+    pub quality_lower: f64,
+    /// The Q at [`PoseWorst::pose`] and [`PoseWorst::mu`]: the worst found.
+    pub quality_upper: f64,
+    /// quality_upper − quality_lower ≤ tolerance × quality_upper (or within the rounding
+    /// allowance).
+    pub certified: bool,
+    /// Why the search stopped.
+    pub stop: Stop,
+    /// Boxes evaluated by the branch and bound.
+    pub boxes: usize,
+    /// The worst pose found.
+    pub pose: Pose,
+    /// Its μ.
+    pub mu: f64,
+    /// Its contacts in the object's frame (`None`: a finger missed, or a jaw line).
+    pub contacts: Option<Vec<Contact>>,
+    /// For a jaw: the jaw pose in the object's frame that has this Q (a `check` of it).
+    pub jaw: Option<JawPose>,
+    /// Poses sampled before the search (centre, 8 corners, uniform).
+    pub samples: usize,
+    /// The least sampled Q (an upper bound on the worst case).
+    pub sampled_min: f64,
+    /// The mean sampled Q.
+    pub sampled_mean: f64,
+    /// Sampled poses where a finger missed (or the jaw line missed the object).
+    pub misses: usize,
+}
+
+/// Most products of pieces one box may open before its bound is taken as 0 (and split).
+const MAX_PRODUCTS: usize = 4096;
+
+/// Relative rounding allowance (as [`crate::robust::worst`]).
+const SLACK: f64 = 1e-12;
+
+/// The jaw pose, in the object's frame, of the nominal `pose` when the object is displaced by
+/// `p` (rotation p[2] about `c`, then translation).
+pub fn moved_jaw(pose: &JawPose, c: Point, p: Pose) -> JawPose {
+    let (_, w) = pose.axes();
+    let p0 = [pose.offset * w[0], pose.offset * w[1]];
+    let (s, co) = (-p[2]).sin_cos();
+    let v = sub(p0, [c[0] + p[0], c[1] + p[1]]);
+    let q = [co * v[0] - s * v[1] + c[0], s * v[0] + co * v[1] + c[1]];
+    let angle = pose.angle - p[2];
+    let moved = JawPose { angle, offset: 0.0 };
+    let (_, w2) = moved.axes();
+    JawPose {
+        angle,
+        offset: q[0] * w2[0] + q[1] * w2[1],
+    }
+}
+
+/// The two jaws as lines (a point near the jaw's nominal contact, direction, −∞): jaw 1 along
+/// +u, jaw 2 along −u.
+fn jaw_lines(poly: &Polygon, pose: &JawPose) -> Result<Vec<Line>> {
+    let (u, w) = pose.axes();
+    let c = poly.center_of_mass();
+    let foot = {
+        let s = c[0] * u[0] + c[1] * u[1];
+        [pose.offset * w[0] + s * u[0], pose.offset * w[1] + s * u[1]]
+    };
+    let (p1, p2) = match crate::gripper::jaw::touches(poly, pose)? {
+        Some([a, b]) => (a.point, b.point),
+        None => (foot, foot),
+    };
+    let inf = f64::NEG_INFINITY;
+    Ok(vec![(p1, u, inf), (p2, [-u[0], -u[1]], inf)])
+}
+
+/// A line: a point on it, its direction, where a finger starts (−∞ for a jaw).
+type Line = (Point, Point, f64);
+
+/// The fingers' lines, through their nominal contacts, each finger starting where
+/// [`approach_lines`] puts it.
+fn finger_lines(poly: &Polygon, contacts: &[Contact]) -> Vec<Line> {
+    approach_lines(poly, contacts)
+        .into_iter()
+        .zip(contacts)
+        .map(|((o, d), &(e, t))| {
+            let p = poly.edge(e).point_at(t);
+            (p, d, -norm(sub(p, o)))
+        })
+        .collect()
+}
+
+/// Least distance between segments [a, b] and [p, q] (0 when they cross).
+fn segment_distance(a: Point, b: Point, p: Point, q: Point) -> f64 {
+    let point_seg = |x: Point, s0: Point, s1: Point| {
+        let d = sub(s1, s0);
+        let l2 = d[0] * d[0] + d[1] * d[1];
+        let t = if l2 > 0.0 {
+            (((x[0] - s0[0]) * d[0] + (x[1] - s0[1]) * d[1]) / l2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        norm(sub(x, [s0[0] + t * d[0], s0[1] + t * d[1]]))
+    };
+    let c = crate::geometry::point::cross;
+    let o = |x: Point, y: Point, z: Point| c(sub(y, x), sub(z, x));
+    let (d1, d2, d3, d4) = (o(a, b, p), o(a, b, q), o(p, q, a), o(p, q, b));
+    if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
+        return 0.0;
+    }
+    point_seg(a, p, q)
+        .min(point_seg(b, p, q))
+        .min(point_seg(p, a, b))
+        .min(point_seg(q, a, b))
+}
+
+struct Entry {
+    bound: f64,
+    centre: Pose,
+    half: Pose,
+    mu: [f64; 2],
+}
+
+impl PartialEq for Entry {
+    fn eq(&self, o: &Self) -> bool {
+        self.bound.total_cmp(&o.bound) == Ordering::Equal
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.bound.total_cmp(&self.bound)
+    }
+}
+
+/// The problem: polygon, hand, rays, and the grasp's μ, λ and convention.
+struct Problem<'a> {
+    poly: &'a Polygon,
+    hand: Hand,
+    rays: Vec<(Point, Point)>,
+    lines: Vec<Line>,
+    touch: Touch,
+    g: &'a Grasp,
+    slack: f64,
+}
+
+/// One evaluated pose: Q, contacts (object frame), the jaw pose, whether a finger missed.
+type Eval = (f64, Option<Vec<Contact>>, Option<JawPose>, bool);
+
+impl Problem<'_> {
+    fn eval(&self, p: Pose, mu: f64) -> Result<Eval> {
+        let c = self.poly.center_of_mass();
+        match self.hand {
+            Hand::Fingers => match contacts_on_lines(self.poly, &self.rays, p) {
+                None => Ok((0.0, None, None, true)),
+                Some(cs) => {
+                    let q = quality(self.poly, &cs, mu, self.g.lambda, self.g.convention)?;
+                    Ok((q, Some(cs), None, false))
+                }
+            },
+            Hand::Jaw { gripper, pose } => {
+                let jp = moved_jaw(&pose, c, p);
+                let jg = jaw_grasp(self.poly, &gripper, &jp, mu, self.g.lambda)?;
+                let miss = jg.contacts.is_empty();
+                let cs = (!miss).then(|| jg.contacts.iter().map(|k| (k.edge, k.t)).collect());
+                Ok((jg.quality, cs, Some(jp), miss))
+            }
+        }
+    }
+
+    /// A lower bound on Q over the box (module docs).
+    fn bound(&self, centre: Pose, half: Pose, mu: [f64; 2]) -> Result<f64> {
+        let c = self.poly.center_of_mass();
+        let eps = 1e-9 * self.poly.extent();
+        let mut lists: Vec<Vec<Piece>> = Vec::with_capacity(self.rays.len());
+        for &l in &self.lines {
+            let b = band(l, c, centre, half, eps + 1e-9 * norm(sub(l.0, c)));
+            match enclosure(self.poly, &b, self.touch) {
+                Some(l) if !l.is_empty() => lists.push(l),
+                _ => return Ok(0.0),
+            }
+        }
+        let Some(count) = lists
+            .iter()
+            .try_fold(1usize, |acc, l| acc.checked_mul(l.len()))
+            .filter(|&n| n <= MAX_PRODUCTS)
+        else {
+            return Ok(0.0);
+        };
+        let mut least = f64::INFINITY;
+        for mut k in 0..count {
+            let product: Vec<Piece> = lists
+                .iter()
+                .map(|l| {
+                    let p = l[k % l.len()];
+                    k /= l.len();
+                    p
+                })
+                .collect();
+            if let Hand::Jaw { gripper, .. } = self.hand {
+                let seg = |p: &Piece| {
+                    let e = self.poly.edge(p.edge);
+                    (e.point_at(p.t0), e.point_at(p.t1))
+                };
+                let ((a, b), (p, q)) = (seg(&product[0]), seg(&product[1]));
+                let widest = [
+                    norm(sub(a, p)),
+                    norm(sub(a, q)),
+                    norm(sub(b, p)),
+                    norm(sub(b, q)),
+                ]
+                .into_iter()
+                .fold(0.0, f64::max);
+                let narrowest = segment_distance(a, b, p, q);
+                let tol = 1e-9 * self.poly.extent();
+                // The opening |p₂ − p₁| of any pose of the box lies in [narrowest, widest].
+                let too_narrow = gripper.min_opening > 0.0 && narrowest - tol < gripper.min_opening;
+                if widest + tol > gripper.max_opening || too_narrow {
+                    return Ok(0.0);
+                }
+            }
+            let (b, _, _) = box_bound(
+                self.poly,
+                &product,
+                mu,
+                self.g.lambda,
+                self.g.convention,
+                self.slack,
+            )?;
+            least = least.min(b);
+        }
+        Ok(least.max(0.0))
+    }
+}
+
+/// The worst case of `hand` holding `poly` (grasp `g`'s contacts for fingers; its μ, λ and
+/// convention) over the pose box ±`half` and μ ∈ `mu` (or the grasp's), after `samples`
+/// seeded uniform poses (module docs).
+///
+/// # Errors
+/// A bad grasp, half-width, μ interval or limit, `samples` above 10⁶, a jaw pose with the
+/// paper convention or finite pads ([`Error::InvalidInput`] naming `uncertainty.…`).
+#[allow(clippy::too_many_arguments)]
+pub fn worst_pose(
+    poly: &Polygon,
+    hand: &Hand,
+    g: &Grasp,
+    half: Pose,
+    mu: Option<[f64; 2]>,
+    lim: &Limits,
+    samples: usize,
+    seed: u64,
+) -> Result<PoseWorst> {
+    if !half.iter().all(|x| x.is_finite() && *x >= 0.0) {
+        return Err(Error::invalid(
+            "uncertainty.pose",
+            format!("must be [dx, dy, dtheta], each finite and non-negative, got {half:?}"),
+        ));
+    }
+    let [lo, hi] = mu.unwrap_or([g.mu, g.mu]);
+    if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && lo <= hi) {
+        return Err(Error::invalid(
+            "uncertainty.mu",
+            "must be [lo, hi], 0 <= lo <= hi, finite",
+        ));
+    }
+    if samples > 1_000_000 {
+        return Err(Error::invalid(
+            "uncertainty.pose_samples",
+            format!("must be at most 10^6, got {samples}"),
+        ));
+    }
+    if !(lim.tolerance.is_finite() && lim.tolerance > 0.0 && lim.tolerance < 1.0) {
+        return Err(Error::invalid(
+            "uncertainty.tolerance",
+            format!("must lie in (0, 1), got {}", lim.tolerance),
+        ));
+    }
+    if let Some(t) = lim.time_limit {
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(Error::invalid(
+                "uncertainty.time_limit",
+                format!("must be finite and non-negative, got {t}"),
+            ));
+        }
+    }
+    let (rays, lines, touch) = match hand {
+        Hand::Fingers => {
+            g.validate(poly)?;
+            (
+                approach_lines(poly, &g.contacts),
+                finger_lines(poly, &g.contacts),
+                Touch::Finger,
+            )
+        }
+        Hand::Jaw { gripper, pose } => {
+            gripper.validate()?;
+            if gripper.pad_width != 0.0 {
+                return Err(Error::invalid(
+                    "uncertainty.pose",
+                    "is modelled for point pads only: give gripper.pad_width 0",
+                ));
+            }
+            if g.convention != Convention::Exact {
+                return Err(Error::invalid(
+                    "convention",
+                    "jaw grasps use the physical convention \"exact\"",
+                ));
+            }
+            crate::error::finite("jaw.angle", pose.angle)?;
+            crate::error::finite("jaw.offset", pose.offset)?;
+            (Vec::new(), jaw_lines(poly, pose)?, Touch::Jaw)
+        }
+    };
+    let c = poly.center_of_mass();
+    let r_all = (0..poly.len())
+        .map(|i| norm(sub(poly.edge(i).start, c)))
+        .fold(0.0, f64::max);
+    let slack = SLACK * (1.0 + (g.lambda * r_all).powi(2)).sqrt();
+    let pb = Problem {
+        poly,
+        hand: *hand,
+        rays,
+        lines,
+        touch,
+        g,
+        slack,
+    };
+    let start = Instant::now();
+    let mut best = PoseWorst {
+        quality_lower: 0.0,
+        quality_upper: f64::INFINITY,
+        certified: false,
+        stop: Stop::Done,
+        boxes: 0,
+        pose: [0.0; 3],
+        mu: lo,
+        contacts: None,
+        jaw: None,
+        samples: 0,
+        sampled_min: f64::INFINITY,
+        sampled_mean: 0.0,
+        misses: 0,
+    };
+    let consider = |best: &mut PoseWorst, p: Pose, m: f64, e: Eval| {
+        if e.0 < best.quality_upper {
+            best.quality_upper = e.0;
+            best.pose = p;
+            best.mu = m;
+            best.contacts = e.1;
+            best.jaw = e.2;
+        }
+    };
+    // Samples: the centre, the eight corners at μ_lo, then uniform poses and μ (seeded).
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let unit = Uniform::new_inclusive(-1.0, 1.0)
+        .map_err(|_| Error::invalid("uncertainty.pose", "bad range"))?;
+    let mut fixed: Vec<(Pose, f64)> = vec![([0.0; 3], lo)];
+    for k in 0..8 {
+        let sgn = |b: usize| if k >> b & 1 == 1 { 1.0 } else { -1.0 };
+        fixed.push(([sgn(0) * half[0], sgn(1) * half[1], sgn(2) * half[2]], lo));
+    }
+    let mut sum = 0.0;
+    let total = fixed.len() + samples;
+    for i in 0..total {
+        let (p, m) = if i < fixed.len() {
+            fixed[i]
+        } else {
+            let p = [
+                half[0] * unit.sample(&mut rng),
+                half[1] * unit.sample(&mut rng),
+                half[2] * unit.sample(&mut rng),
+            ];
+            (p, lo + (hi - lo) * 0.5 * (1.0 + unit.sample(&mut rng)))
+        };
+        let e = pb.eval(p, m)?;
+        best.samples += 1;
+        best.misses += usize::from(e.3);
+        sum += e.0;
+        best.sampled_min = best.sampled_min.min(e.0);
+        consider(&mut best, p, m, e);
+    }
+    best.sampled_mean = sum / best.samples as f64;
+    // Branch and bound.
+    let root_half = [half[0], half[1], half[2], 0.5 * (hi - lo)];
+    let mut heap = BinaryHeap::new();
+    let b = pb.bound([0.0; 3], half, [lo, hi])?;
+    best.boxes = 1;
+    heap.push(Entry {
+        bound: b,
+        centre: [0.0; 3],
+        half,
+        mu: [lo, hi],
+    });
+    let scale = poly.extent() + r_all;
+    while let Some(bound) = heap.peek().map(|e| e.bound) {
+        let inc = best.quality_upper;
+        if bound >= inc - (lim.tolerance * inc).max(slack) {
+            best.stop = Stop::Done;
+            break;
+        }
+        if best.boxes >= lim.max_boxes {
+            best.stop = Stop::Boxes;
+            break;
+        }
+        if (best.boxes / 2).is_multiple_of(8)
+            && lim
+                .time_limit
+                .is_some_and(|t| start.elapsed().as_secs_f64() >= t)
+        {
+            best.stop = Stop::Time;
+            break;
+        }
+        let Some(top) = heap.pop() else { break };
+        let widths = [
+            top.half[0],
+            top.half[1],
+            top.half[2],
+            0.5 * (top.mu[1] - top.mu[0]),
+        ];
+        let dim = (0..4)
+            .filter(|&i| root_half[i] > 0.0)
+            .max_by(|&a, &b| (widths[a] / root_half[a]).total_cmp(&(widths[b] / root_half[b])));
+        let tiny = |i: usize| {
+            let unit = if i == 2 {
+                1.0
+            } else if i == 3 {
+                1.0 + top.mu[1]
+            } else {
+                scale
+            };
+            widths[i] <= crate::tolerances::MIN_BOX * unit
+        };
+        let Some(dim) = dim.filter(|&i| !tiny(i)) else {
+            heap.push(top);
+            best.stop = Stop::Resolution;
+            break;
+        };
+        for sign in [-1.0, 1.0] {
+            let (mut centre, mut h, mut mu) = (top.centre, top.half, top.mu);
+            if dim < 3 {
+                h[dim] *= 0.5;
+                centre[dim] += sign * h[dim];
+            } else {
+                let mid = 0.5 * (mu[0] + mu[1]);
+                mu = if sign < 0.0 {
+                    [mu[0], mid]
+                } else {
+                    [mid, mu[1]]
+                };
+            }
+            let mc = 0.5 * (mu[0] + mu[1]);
+            let e = pb.eval(centre, mc)?;
+            consider(&mut best, centre, mc, e);
+            let b = pb.bound(centre, h, mu)?;
+            best.boxes += 1;
+            heap.push(Entry {
+                bound: b.max(top.bound),
+                centre,
+                half: h,
+                mu,
+            });
+        }
+    }
+    let least = heap.peek().map_or(best.quality_upper, |e| e.bound);
+    best.quality_lower = least.max(0.0).min(best.quality_upper);
+    let gap = best.quality_upper - best.quality_lower;
+    best.certified = gap <= lim.tolerance * best.quality_upper || gap <= slack;
+    Ok(best)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_square_pinch_under_pose_is_bracketed() {
+        let lim = Limits {
+            tolerance: 1e-2,
+            ..Limits::default()
+        };
+        let sq = Polygon::new(vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], None).unwrap();
+        let g = Grasp {
+            contacts: vec![(0, 0.3), (2, 0.6), (1, 0.5)],
+            mu: 0.5,
+            lambda: 1.0,
+            convention: Convention::Exact,
+        };
+        let w = worst_pose(
+            &sq,
+            &Hand::Fingers,
+            &g,
+            [0.02, 0.02, 0.02],
+            None,
+            &lim,
+            100,
+            0,
+        )
+        .unwrap();
+        assert!(w.certified, "{w:?}");
+        assert!(w.quality_lower > 0.0 && w.quality_lower <= w.sampled_min);
+        let cs = w.contacts.clone().unwrap();
+        assert_eq!(
+            quality(&sq, &cs, w.mu, 1.0, Convention::Exact).unwrap(),
+            w.quality_upper
+        );
+        // The jaw through y = 0.5 across the square.
+        let hand = Hand::Jaw {
+            gripper: ParallelJaw::new(3.0),
+            pose: JawPose {
+                angle: 0.0,
+                offset: 0.5,
+            },
+        };
+        let w = worst_pose(&sq, &hand, &g, [0.02, 0.02, 0.02], None, &lim, 100, 0).unwrap();
+        assert!(w.certified && w.quality_lower > 0.0, "{w:?}");
+        let jp = w.jaw.unwrap();
+        let jg = jaw_grasp(&sq, &ParallelJaw::new(3.0), &jp, w.mu, 1.0).unwrap();
+        assert_eq!(jg.quality, w.quality_upper);
+        // Too narrow a gripper for some pose: the bound is 0 there.
+        let tight = Hand::Jaw {
+            gripper: ParallelJaw::new(2.0 + 1e-6),
+            pose: JawPose {
+                angle: 0.0,
+                offset: 0.5,
+            },
+        };
+        let w = worst_pose(&sq, &tight, &g, [0.0, 0.0, 0.05], None, &lim, 0, 0).unwrap();
+        assert_eq!(w.quality_upper, 0.0);
+        assert_eq!(w.quality_lower, 0.0);
+    }
+}
