@@ -217,7 +217,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
     let convention = read_convention(map, Convention::Exact)?;
     let gripper = crate::gripper::read_gripper(map)?;
     if map.contains_key("jaw") {
-        return solve_jaw(map, poly, gripper, mu, lambda, convention);
+        return solve_jaw(map, &outline, gripper, mu, lambda, convention);
     }
     crate::gripper::read_obstacles(map, gripper.is_some())?;
     if gripper.is_some() {
@@ -253,7 +253,8 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
         m.insert("lambda".into(), json!(lambda));
         // Issue 23: the certified worst case over the uncertainty set (src/robust.rs).
         if let Some(u) = map.get("uncertainty") {
-            let r = crate::robust::answer(&outline, u, placed, mu, lambda, convention)?;
+            let hand = grasp2d::robust::pose_worst::Hand::Fingers;
+            let r = crate::robust::answer(&outline, u, placed, (mu, lambda, convention), &hand)?;
             m.insert("robust".into(), r);
         }
     }
@@ -264,7 +265,7 @@ fn solve_polygon(map: &Map<String, Value>) -> Result<Value> {
 /// reason when a jaw's approach meets one of the `obstacles`).
 fn solve_jaw(
     map: &Map<String, Value>,
-    poly: &grasp2d::Polygon,
+    outline: &crate::outline::Outline,
     gripper: Option<grasp2d::gripper::ParallelJaw>,
     mu: f64,
     lambda: f64,
@@ -288,8 +289,24 @@ fn solve_jaw(
             "jaw grasps use the physical convention \"exact\"",
         ));
     }
+    let poly = &outline.polygon;
     let pose = crate::gripper::read_jaw(map)?;
     let obstacles = crate::gripper::read_obstacles(map, true)?;
+    if map.contains_key("uncertainty") {
+        // Issue 23 for a jaw pose: point pads in free space only (src/robust.rs).
+        if gripper.pad_width > 0.0 {
+            return Err(Error::invalid(
+                "uncertainty",
+                "is modelled for point pads: give gripper.pad_width 0",
+            ));
+        }
+        if !obstacles.is_empty() {
+            return Err(Error::invalid(
+                "uncertainty",
+                "is not modelled among obstacles: give no obstacles",
+            ));
+        }
+    }
     let (g, normals) = if gripper.pad_width > 0.0 {
         if !obstacles.is_empty() {
             return Err(Error::invalid(
@@ -333,6 +350,14 @@ fn solve_jaw(
             m.insert("reason".into(), json!(r));
         }
         m.insert("lambda".into(), json!(lambda));
+        // Issue 23: the jaw's contacts within δ along the boundary and μ in its interval,
+        // and the object's pose moving under the jaws' closing line.
+        if let Some(u) = map.get("uncertainty") {
+            let placed = g.contacts.iter().map(|c| (c.edge, c.t)).collect();
+            let hand = grasp2d::robust::pose_worst::Hand::Jaw { gripper, pose };
+            let r = crate::robust::answer(outline, u, placed, (mu, lambda, convention), &hand)?;
+            m.insert("robust".into(), r);
+        }
     }
     Ok(v)
 }

@@ -16,7 +16,7 @@ use grasp2d::geometry::wrench::Wrench;
 use grasp2d::metrics::check::check;
 use grasp2d::regions::friction::Convention;
 use grasp2d::robust::grasp::{Contact, Grasp};
-use grasp2d::robust::pose::sample as sample_pose;
+use grasp2d::robust::pose_worst::{worst_pose, Hand};
 use grasp2d::robust::radius::{radius, Radius};
 use grasp2d::robust::sampling::{estimate, samples_for, Distribution};
 use grasp2d::robust::worst::{worst_case, Goal, Limits, Stop, Uncertainty};
@@ -33,6 +33,7 @@ const KEYS: &[&str] = &[
     "pose",
     "pose_samples",
     "pose_seed",
+    "pose_max_boxes",
 ];
 
 const PROBABILITY_KEYS: &[&str] = &[
@@ -262,13 +263,20 @@ fn probability(outline: &Outline, v: &Value, g: &Grasp, unc: &Uncertainty) -> Re
     }))
 }
 
-/// `uncertainty.pose`: sampled estimates only (`grasp2d::robust::pose`), marked unproved.
+/// Default most boxes of the pose search: its boxes are three- or four-dimensional and their
+/// bound loses the coupling of the contacts, so certifying 10⁻³ can take 10⁵–10⁶ boxes.
+pub const POSE_MAX_BOXES: u64 = 20_000;
+
+/// `uncertainty.pose`: the proved worst case over the pose box (`grasp2d::robust::pose_worst`),
+/// with the sampled estimates.
 fn pose(
     outline: &Outline,
     v: &Value,
     umap: &Map<String, Value>,
     g: &Grasp,
     unc: &Uncertainty,
+    lim: &Limits,
+    hand: &Hand,
 ) -> Result<Value> {
     let p = "uncertainty.pose";
     let half = match v.as_array() {
@@ -286,28 +294,80 @@ fn pose(
     };
     let n = count(umap, "pose_samples", "uncertainty")?.unwrap_or(1000);
     let seed = count(umap, "pose_seed", "uncertainty")?.unwrap_or(0);
+    let boxes = match count(umap, "pose_max_boxes", "uncertainty")? {
+        Some(0) => {
+            return Err(Error::invalid(
+                "uncertainty.pose_max_boxes",
+                "must be at least 1",
+            ))
+        }
+        Some(b) => b,
+        None => POSE_MAX_BOXES,
+    };
+    let lim = Limits {
+        max_boxes: boxes.min(1 << 40) as usize,
+        ..*lim
+    };
     let poly = &outline.polygon;
-    let e = sample_pose(
+    let e = worst_pose(
         poly,
+        hand,
         g,
         half,
         unc.mu,
+        &lim,
         n.min(u64::from(u32::MAX)) as usize,
         seed,
     )?;
+    // quality_upper as the ordinary check answers the worst pose's grasp, to the last bit.
+    let upper = match (&e.jaw, &e.contacts, hand) {
+        (Some(jp), _, Hand::Jaw { gripper, .. }) => {
+            let jg = grasp2d::gripper::jaw_grasp(poly, gripper, jp, e.mu, g.lambda)?;
+            if jg.quality == 0.0 {
+                0.0
+            } else {
+                check(&jg.wrenches)?.quality
+            }
+        }
+        (_, Some(cs), _) => checked_quality(outline, cs, e.mu, g.lambda, g.convention)?,
+        _ => e.quality_upper,
+    };
+    let lower = e.quality_lower.min(upper);
+    let mut worst = Map::new();
+    worst.insert(
+        "contacts".into(),
+        e.contacts.map_or(Value::Null, |cs| {
+            cs.iter()
+                .map(|&(i, t)| contact_answer(poly, &poly.edge(i), t))
+                .collect()
+        }),
+    );
+    worst.insert("mu".into(), out(e.mu));
+    worst.insert(
+        "pose".into(),
+        json!([out(e.pose[0]), out(e.pose[1]), out(e.pose[2])]),
+    );
+    if let Some(j) = e.jaw {
+        worst.insert(
+            "jaw".into(),
+            json!({"angle": out(j.angle), "offset": out(j.offset)}),
+        );
+    }
     Ok(json!({
-        "proved": false,
-        "method": "sampled: the box's centre and corners, then uniform poses; no bound",
+        "proved": true,
+        "method": "branch and bound over boxes of poses: each contact enclosed in pieces of edges, the corner bound over their products (docs/robust.md)",
+        "quality_lower": out(lower),
+        "quality_upper": out(upper),
+        "certified": e.certified,
+        "stop": stop_name(e.stop),
+        "boxes": e.boxes,
+        "max_boxes": boxes,
         "samples": e.samples,
         "seed": seed,
-        "min_quality": out(e.min_quality),
-        "mean_quality": out(e.mean_quality),
+        "min_quality": out(e.sampled_min),
+        "mean_quality": out(e.sampled_mean),
         "misses": e.misses,
-        "worst": {
-            "contacts": e.worst_contacts.map_or(Value::Null, |cs| cs.iter().map(|&(i, t)| contact_answer(poly, &poly.edge(i), t)).collect()),
-            "mu": out(e.worst_mu),
-            "pose": [out(e.worst_pose[0]), out(e.worst_pose[1]), out(e.worst_pose[2])],
-        },
+        "worst": Value::Object(worst),
     }))
 }
 
@@ -330,14 +390,15 @@ fn checked_quality(
     Ok(check(&w)?.quality)
 }
 
-/// The `robust` answer of a polygon grasp with contacts `contacts`, nominal μ, λ and convention.
+/// The `robust` answer of a polygon grasp with contacts `contacts`, nominal μ, λ and
+/// convention, held by `hand` (fingers on the contacts, or a jaw pose whose contacts they are;
+/// empty when the jaw line misses the object).
 pub fn answer(
     outline: &Outline,
     value: &Value,
     contacts: Vec<Contact>,
-    mu: f64,
-    lambda: f64,
-    convention: Convention,
+    (mu, lambda, convention): (f64, f64, Convention),
+    hand: &Hand,
 ) -> Result<Value> {
     let poly = &outline.polygon;
     if contacts.len() > MAX_UNCERTAIN_CONTACTS {
@@ -350,12 +411,41 @@ pub fn answer(
         ));
     }
     let req = read(value, contacts.len())?;
+    let umap = object(value, "uncertainty")?;
     let g = Grasp {
         contacts,
         mu,
         lambda,
         convention,
     };
+    if g.contacts.is_empty() {
+        // A jaw line that misses the object: no contacts to perturb; the pose may still bring
+        // the object onto the line.
+        let mut m = Map::new();
+        m.insert("quality_lower".into(), json!(0.0));
+        m.insert("quality_upper".into(), json!(0.0));
+        m.insert("certified".into(), json!(true));
+        m.insert("stop".into(), json!("done"));
+        m.insert("reason".into(), json!("the closing line misses the object"));
+        for key in ["radius", "probability"] {
+            if umap
+                .get(key)
+                .is_some_and(|v| !v.is_null() && *v != json!(false))
+            {
+                return Err(Error::invalid(
+                    format!("uncertainty.{key}"),
+                    "needs contacts: the closing line misses the object",
+                ));
+            }
+        }
+        if let Some(p) = umap.get("pose") {
+            m.insert(
+                "pose".into(),
+                pose(outline, p, umap, &g, &req.unc, &req.lim, hand)?,
+            );
+        }
+        return Ok(Value::Object(m));
+    }
     let w = worst_case(poly, &g, &req.unc, &req.lim, Goal::Worst)?;
     let q = checked_quality(outline, &w.contacts, w.mu, lambda, convention)?;
     let mut m = Map::new();
@@ -395,12 +485,14 @@ pub fn answer(
         r.insert("fingers".into(), Value::Array(fingers));
         m.insert("radius".into(), Value::Object(r));
     }
-    let umap = object(value, "uncertainty")?;
     if let Some(p) = umap.get("probability") {
         m.insert("probability".into(), probability(outline, p, &g, &req.unc)?);
     }
     if let Some(p) = umap.get("pose") {
-        m.insert("pose".into(), pose(outline, p, umap, &g, &req.unc)?);
+        m.insert(
+            "pose".into(),
+            pose(outline, p, umap, &g, &req.unc, &req.lim, hand)?,
+        );
     }
     Ok(Value::Object(m))
 }

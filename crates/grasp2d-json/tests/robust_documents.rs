@@ -301,15 +301,19 @@ fn probability_beside_the_worst_case() {
 }
 
 #[test]
-fn pose_is_sampled_and_says_so() {
+fn pose_is_proved_and_its_worst_recomputed_by_check() {
     let contacts = json!([{"edge":0,"t":0.5},{"edge":3,"t":0.5},{"edge":7,"t":0.5}]);
     let doc = json!({"polygon": plate(), "mu": 0.5, "contacts": contacts,
-        "uncertainty": {"pose": [0.02, 0.02, 0.01], "pose_samples": 100}});
+        "uncertainty": {"pose": [0.02, 0.02, 0.01], "pose_samples": 100, "tolerance": 0.01}});
     let a = answer("check", &doc);
     let p = &a["robust"]["pose"];
-    assert_eq!(p["proved"], false);
+    assert_eq!(p["proved"], true);
     assert_eq!(p["samples"], 109);
+    assert_eq!(p["max_boxes"], 20000);
     assert!(f(&p["min_quality"]) <= f(&a["quality"]));
+    let (lo, hi) = (f(&p["quality_lower"]), f(&p["quality_upper"]));
+    assert!(lo > 0.0 && lo <= hi && hi <= f(&p["min_quality"]), "{p}");
+    assert_eq!(p["certified"], hi - lo <= 0.01 * hi, "{p}");
     // Its worst grasp, recomputed by check.
     let worst: Vec<Value> = p["worst"]["contacts"]
         .as_array()
@@ -321,7 +325,71 @@ fn pose_is_sampled_and_says_so() {
         "check",
         &json!({"polygon": plate(), "mu": p["worst"]["mu"], "contacts": worst}),
     );
-    assert_eq!(again["quality"], p["min_quality"]);
+    assert_eq!(again["quality"], p["quality_upper"]);
+    let mut d = doc.clone();
+    d["uncertainty"]["pose_max_boxes"] = json!(0);
+    assert!(err(&d).starts_with("uncertainty.pose_max_boxes"));
+    d["uncertainty"]["pose_max_boxes"] = json!(-2);
+    assert!(err(&d).starts_with("uncertainty.pose_max_boxes"));
+    // Stopped at a limit, the bound stays proved, only wider.
+    d["uncertainty"]["pose_max_boxes"] = json!(3);
+    let b = answer("check", &d);
+    let q = &b["robust"]["pose"];
+    assert_eq!(q["stop"], "max_boxes");
+    assert!(f(&q["quality_lower"]) <= lo);
+}
+
+/// A jaw pose reads `uncertainty` (contact δ, μ interval, pose) instead of ignoring it.
+#[test]
+fn jaw_pose_reads_uncertainty() {
+    let base = json!({"polygon": plate(), "mu": 0.5,
+        "gripper": {"type": "parallel-jaw", "max_opening": 6},
+        "jaw": {"angle": 0.3, "offset": 1.2}});
+    let plain = answer("check", &base);
+    assert!(plain.get("robust").is_none());
+    let mut doc = base.clone();
+    doc["uncertainty"] = json!({"contact": 0.05, "mu": [0.4, 0.6],
+        "pose": [0.02, 0.02, 0.02], "pose_samples": 50, "tolerance": 0.01});
+    let a = answer("check", &doc);
+    assert_eq!(a["quality"], plain["quality"]);
+    let r = &a["robust"];
+    assert!(f(&r["quality_lower"]) > 0.0, "{r}");
+    assert!(f(&r["quality_lower"]) <= f(&r["quality_upper"]));
+    // The contact part: the jaw's two contacts moved along the boundary.
+    let worst: Vec<Value> = r["worst"]["contacts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| json!({"edge": c["edge"], "t": c["t"]}))
+        .collect();
+    assert_eq!(worst.len(), 2);
+    let again = answer(
+        "check",
+        &json!({"polygon": plate(), "mu": r["worst"]["mu"], "contacts": worst}),
+    );
+    assert_eq!(again["quality"], r["quality_upper"]);
+    // The pose part: the worst jaw pose in the object's frame, recomputed by a jaw check.
+    let p = &r["pose"];
+    assert_eq!(p["proved"], true);
+    assert!(f(&p["quality_lower"]) > 0.0 && f(&p["quality_lower"]) <= f(&p["quality_upper"]));
+    let mut d = base.clone();
+    d["jaw"] = p["worst"]["jaw"].clone();
+    d["mu"] = p["worst"]["mu"].clone();
+    assert_eq!(answer("check", &d)["quality"], p["quality_upper"], "{p}");
+    // Finite pads and obstacles are not modelled: refused, naming the field.
+    let mut d = doc.clone();
+    d["gripper"]["pad_width"] = json!(0.2);
+    assert!(err(&d).starts_with("uncertainty"), "{}", err(&d));
+    let mut d = doc.clone();
+    d["obstacles"] = json!([[[10, 10], [11, 10], [11, 11]]]);
+    assert!(err(&d).starts_with("uncertainty"), "{}", err(&d));
+    // A closing line that misses the object: bound 0 with the reason.
+    let mut d = doc.clone();
+    d["jaw"]["offset"] = json!(50);
+    d["uncertainty"] = json!({"pose": [0.01, 0.01, 0.0], "pose_samples": 5});
+    let m = answer("check", &d);
+    assert_eq!(m["robust"]["quality_lower"], 0.0);
+    assert_eq!(m["robust"]["pose"]["quality_upper"], 0.0);
 }
 
 #[path = "../../grasp2d/src/test_rng.rs"]
@@ -373,6 +441,7 @@ fn random_uncertainty_documents_never_panic() {
                 json!([0.1, pick(&mut rng, &[0.0, 5.0]), 0.3]),
             );
             unc.insert("pose_samples".into(), json!(rng.below(10)));
+            unc.insert("pose_max_boxes".into(), json!(1 + rng.below(200)));
         }
         let doc = json!({"polygon": plate(), "mu": pick(&mut rng, &[0.0, 0.4]),
             "contacts": contacts, "uncertainty": Value::Object(unc)});
