@@ -181,8 +181,8 @@ impl Ord for Entry {
     }
 }
 
-/// The problem: polygon, hand, rays, and the grasp's μ, λ and convention.
-struct Problem<'a> {
+/// One pose problem: the polygon, the hand, its lines, and the grasp's μ, λ and convention.
+pub struct PoseProblem<'a> {
     poly: &'a Polygon,
     hand: Hand,
     rays: Vec<(Point, Point)>,
@@ -190,12 +190,62 @@ struct Problem<'a> {
     touch: Touch,
     g: &'a Grasp,
     slack: f64,
+    r_all: f64,
 }
 
 /// One evaluated pose: Q, contacts (object frame), the jaw pose, whether a finger missed.
 type Eval = (f64, Option<Vec<Contact>>, Option<JawPose>, bool);
 
-impl Problem<'_> {
+impl<'a> PoseProblem<'a> {
+    /// The problem of `hand` holding `poly` with grasp `g` (its contacts for fingers).
+    ///
+    /// # Errors
+    /// A bad grasp or gripper, finite pads, the paper convention with a jaw.
+    pub fn new(poly: &'a Polygon, hand: &Hand, g: &'a Grasp) -> Result<Self> {
+        let (rays, lines, touch) = match hand {
+            Hand::Fingers => {
+                g.validate(poly)?;
+                (
+                    approach_lines(poly, &g.contacts),
+                    finger_lines(poly, &g.contacts),
+                    Touch::Finger,
+                )
+            }
+            Hand::Jaw { gripper, pose } => {
+                gripper.validate()?;
+                if gripper.pad_width != 0.0 {
+                    return Err(Error::invalid(
+                        "uncertainty.pose",
+                        "is modelled for point pads only: give gripper.pad_width 0",
+                    ));
+                }
+                if g.convention != Convention::Exact {
+                    return Err(Error::invalid(
+                        "convention",
+                        "jaw grasps use the physical convention \"exact\"",
+                    ));
+                }
+                crate::error::finite("jaw.angle", pose.angle)?;
+                crate::error::finite("jaw.offset", pose.offset)?;
+                (Vec::new(), jaw_lines(poly, pose)?, Touch::Jaw)
+            }
+        };
+        let r_all = (0..poly.len())
+            .map(|i| norm(sub(poly.edge(i).start, poly.center_of_mass())))
+            .fold(0.0, f64::max);
+        let slack = SLACK * (1.0 + (g.lambda * r_all).powi(2)).sqrt();
+        Ok(PoseProblem {
+            poly,
+            hand: *hand,
+            rays,
+            lines,
+            touch,
+            g,
+            slack,
+            r_all,
+        })
+    }
+
     fn eval(&self, p: Pose, mu: f64) -> Result<Eval> {
         let c = self.poly.center_of_mass();
         match self.hand {
@@ -216,8 +266,12 @@ impl Problem<'_> {
         }
     }
 
-    /// A lower bound on Q over the box (module docs).
-    fn bound(&self, centre: Pose, half: Pose, mu: [f64; 2]) -> Result<f64> {
+    /// A lower bound (≥ 0) on Q over every pose of the box `centre` ± `half` and μ ∈ `mu`
+    /// (module docs).
+    ///
+    /// # Errors
+    /// As [`quality`].
+    pub fn bound(&self, centre: Pose, half: Pose, mu: [f64; 2]) -> Result<f64> {
         let c = self.poly.center_of_mass();
         let eps = 1e-9 * self.poly.extent();
         let mut lists: Vec<Vec<Piece>> = Vec::with_capacity(self.rays.len());
@@ -332,48 +386,9 @@ pub fn worst_pose(
             ));
         }
     }
-    let (rays, lines, touch) = match hand {
-        Hand::Fingers => {
-            g.validate(poly)?;
-            (
-                approach_lines(poly, &g.contacts),
-                finger_lines(poly, &g.contacts),
-                Touch::Finger,
-            )
-        }
-        Hand::Jaw { gripper, pose } => {
-            gripper.validate()?;
-            if gripper.pad_width != 0.0 {
-                return Err(Error::invalid(
-                    "uncertainty.pose",
-                    "is modelled for point pads only: give gripper.pad_width 0",
-                ));
-            }
-            if g.convention != Convention::Exact {
-                return Err(Error::invalid(
-                    "convention",
-                    "jaw grasps use the physical convention \"exact\"",
-                ));
-            }
-            crate::error::finite("jaw.angle", pose.angle)?;
-            crate::error::finite("jaw.offset", pose.offset)?;
-            (Vec::new(), jaw_lines(poly, pose)?, Touch::Jaw)
-        }
-    };
-    let c = poly.center_of_mass();
-    let r_all = (0..poly.len())
-        .map(|i| norm(sub(poly.edge(i).start, c)))
-        .fold(0.0, f64::max);
-    let slack = SLACK * (1.0 + (g.lambda * r_all).powi(2)).sqrt();
-    let pb = Problem {
-        poly,
-        hand: *hand,
-        rays,
-        lines,
-        touch,
-        g,
-        slack,
-    };
+    let pb = PoseProblem::new(poly, hand, g)?;
+    let slack = pb.slack;
+    let r_all = pb.r_all;
     let start = Instant::now();
     let mut best = PoseWorst {
         quality_lower: 0.0,
