@@ -71,3 +71,34 @@ def test_figures(tmp_path: Path):
     assert len(curves) == 3
     for ln in curves:
         assert np.min(ln.get_ydata()) >= lower - 1e-12
+
+
+def test_pose_is_proved_for_fingers_and_jaws():
+    unc = {"pose": [0.02, 0.02, 0.01], "pose_samples": 50, "tolerance": 0.01}
+    a = grasp2d.check(polygon=PLATE, mu=0.5, contacts=CONTACTS, uncertainty=unc)
+    p = a.robust["pose"]
+    assert p["proved"] is True
+    assert 0 < p["quality_lower"] <= p["quality_upper"] <= p["min_quality"] <= a.quality
+    worst = [(c["edge"], c["t"]) for c in p["worst"]["contacts"]]
+    again = grasp2d.check(polygon=PLATE, mu=p["worst"]["mu"], contacts=worst)
+    assert again.quality == p["quality_upper"]
+    gripper = {"type": "parallel-jaw", "max_opening": 6}
+    j = grasp2d.check(
+        polygon=PLATE,
+        mu=0.5,
+        jaw=(0.3, 1.2),
+        gripper=gripper,
+        uncertainty=dict(unc, contact=0.05),
+    )
+    jp = j.robust["pose"]
+    assert 0 < jp["quality_lower"] <= jp["quality_upper"]
+    w = jp["worst"]["jaw"]
+    again = grasp2d.check(
+        polygon=PLATE, mu=jp["worst"]["mu"], jaw=(w["angle"], w["offset"]), gripper=gripper
+    )
+    assert again.quality == jp["quality_upper"]
+    with pytest.raises(grasp2d.Grasp2dError) as e:
+        grasp2d.check(
+            polygon=PLATE, mu=0.5, jaw=(0.3, 1.2), gripper=gripper, uncertainty={"pose": [1, 2]}
+        )
+    assert str(e.value).startswith("uncertainty.pose")

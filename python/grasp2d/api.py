@@ -264,7 +264,10 @@ def check(
     contact) of its point along the boundary and μ anywhere in ``"mu": [lo, hi]``; the answer
     gains ``robust`` with ``quality_lower`` (proved), ``quality_upper`` (the Q of ``worst``),
     ``certified``, ``worst`` (``contacts``, ``mu``) and ``boxes``. ``"radius": True`` (or
-    ``{"q_min": q}``) adds the tolerance radius, ``"probability": {…}`` sampled estimates.
+    ``{"q_min": q}``) adds the tolerance radius, ``"probability": {…}`` sampled estimates,
+    ``"pose": [dx, dy, dθ]`` the proved worst case over object poses (``robust["pose"]``:
+    ``quality_lower``, ``quality_upper``, ``certified``, ``worst`` with its ``pose``). With a
+    jaw pose, ``uncertainty`` moves the jaws' two contacts and the object under the jaws.
 
     The optimal grasp of example 3 of paper 000, frictionless:
 
@@ -305,6 +308,8 @@ def check(
             jaw_document["gripper"] = dict(gripper)
         if obstacles is not None:
             jaw_document["obstacles"] = [np.asarray(r, dtype=float).tolist() for r in obstacles]
+        if uncertainty is not None:
+            jaw_document["uncertainty"] = uncertainty
         options = _friction_options(jaw_document, mu, lambda_, convention, center_of_mass)
         return cast(Answer, run("check", options))
     document: dict[str, Any]

@@ -29,6 +29,9 @@ const state = {
   fourthEdge: 5,
   mode: "frictionless",
   mu: 0.3,
+  // Issue 23: the robust lower bound beside Q (friction mode): contact δ and μ ± h.
+  delta: 0.05,
+  muHalf: 0,
   answers: {},
   regionsKey: null,
   timings: [],
@@ -69,6 +72,8 @@ function solve() {
     });
   } else {
     state.answers.check = call("check", { ...polygonDoc(), mu: state.mu, contacts: fingers });
+    const doc = JSON.stringify({ ...polygonDoc(), mu: state.mu, contacts: fingers });
+    state.answers.robust = JSON.parse(grasp2d.robust(doc, state.delta, state.muHalf));
     const edges = fingers.map((f) => f.edge);
     const key = JSON.stringify([edges, state.mu]);
     if (key !== state.regionsKey) {
@@ -102,6 +107,7 @@ function drawNumbers() {
     out.dataset.tauOpt = JSON.stringify(a.tau_opt);
     out.dataset.tOpt = JSON.stringify(a.t);
     delete out.dataset.forceClosure;
+    for (const k of ["robustLower", "robustUpper", "delta", "muHalf"]) delete out.dataset[k];
   } else {
     const c = state.answers.check;
     const r = state.answers.regions;
@@ -109,6 +115,15 @@ function drawNumbers() {
     rows.push(row("force closure", c.force_closure ? "yes" : "no", "", "exact decision (check)"));
     rows.push(row("Q", fmt(c.quality), "× F", "quality of the primitive wrenches of the three friction contacts"));
     rows.push(row("μ", state.mu.toFixed(2), ""));
+    const rb = state.answers.robust;
+    rows.push(row("robust Q ≥", fmt(rb.quality_lower), "× F",
+      `proved: every grasp with each contact within δ = ${state.delta} u along the boundary` +
+      `${state.muHalf > 0 ? ` and μ in [${Math.max(0, state.mu - state.muHalf).toFixed(2)}, ${(state.mu + state.muHalf).toFixed(2)}]` : ""} has at least this Q`));
+    rows.push(row("worst found", `${fmt(rb.quality_upper)}${rb.certified ? " (certified)" : ""}`, "× F", "Q of the worst grasp of the set found"));
+    out.dataset.robustLower = JSON.stringify(rb.quality_lower);
+    out.dataset.robustUpper = JSON.stringify(rb.quality_upper);
+    out.dataset.delta = String(state.delta);
+    out.dataset.muHalf = String(state.muHalf);
     if (r && r.best) {
       rows.push(row("best grasp", r.best.grasp.join(" "), "", "primitive wrenches: r/l = right/left edge of a friction cone"));
       rows.push(row("shortest region", fmt(r.best.min_length), "u", "the best grasp's shortest independent region, as τ length"));
@@ -405,6 +420,16 @@ function wire() {
   $("mu").addEventListener("input", (ev) => {
     state.mu = Number(ev.target.value);
     $("mu-value").textContent = state.mu.toFixed(2);
+    update();
+  });
+  $("delta").addEventListener("input", (ev) => {
+    state.delta = Number(ev.target.value);
+    $("delta-value").textContent = state.delta.toFixed(3);
+    update();
+  });
+  $("mu-half").addEventListener("input", (ev) => {
+    state.muHalf = Number(ev.target.value);
+    $("mu-half-value").textContent = state.muHalf.toFixed(2);
     update();
   });
   $("synthesize").addEventListener("click", synthesize);

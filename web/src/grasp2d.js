@@ -20,8 +20,16 @@ function run(command, documentText) {
   return core.run(command, documentText);
 }
 
+/** The `robust` block of check on a polygon document with contact δ and μ ± muHalf (issue 23):
+ * the same Rust code as `grasp2d check` with "uncertainty" (crates/grasp2d-wasm/src/robust.rs). */
+function robust(documentText, delta, muHalf) {
+  if (!started) throw new Error("grasp2d: error: the WebAssembly module is not ready yet (await grasp2d.ready)");
+  return core.robust(documentText, delta, muHalf);
+}
+
 const api = {
   run,
+  robust,
   /** The commands that take a document, as the CLI's. */
   commands: () => (started ? core.commands() : []),
   /** The crate version. */

@@ -295,6 +295,36 @@ test("friction mode: check with μ from the slider, the regions of the fingers' 
   await page.check("#mode-frictionless");
 });
 
+test("friction mode: the robust lower bound, live beside Q, is grasp2d check's", async () => {
+  await page.click("#reset");
+  await page.check("#mode-friction");
+  await page.focus("#delta");
+  for (let i = 0; i < 4; i += 1) await page.keyboard.press("ArrowRight");
+  await page.focus("#mu-half");
+  for (let i = 0; i < 5; i += 1) await page.keyboard.press("ArrowRight");
+  const s = await page.$eval("#readout", (el) => ({ ...el.dataset }));
+  assert.ok(Math.abs(Number(s.delta) - 0.07) < 1e-9, `δ = ${s.delta}`);
+  assert.ok(Math.abs(Number(s.muHalf) - 0.05) < 1e-9, `h = ${s.muHalf}`);
+  const [mu, h, delta] = [Number(s.mu), Number(s.muHalf), Number(s.delta)];
+  const doc = { polygon: OCTAGON, center_of_mass: [0, 0], lambda: JSON.parse(s.lambda), mu, contacts: JSON.parse(s.fingers),
+    uncertainty: { contact: delta, mu: [Math.max(0, mu - h), mu + h] } };
+  const c = nativeAnswer("check", doc);
+  assertClose(JSON.parse(s.robustLower), c.robust.quality_lower, "shown robust Q");
+  assertClose(JSON.parse(s.robustUpper), c.robust.quality_upper, "shown worst Q");
+  assert.ok(JSON.parse(s.robustLower) <= JSON.parse(s.q));
+  // Live: a wider δ moves the bound down (or keeps it), the same as the CLI's again.
+  await page.focus("#delta");
+  for (let i = 0; i < 6; i += 1) await page.keyboard.press("ArrowRight");
+  const s2 = await page.$eval("#readout", (el) => ({ ...el.dataset }));
+  doc.uncertainty.contact = Number(s2.delta);
+  assertClose(JSON.parse(s2.robustLower), nativeAnswer("check", doc).robust.quality_lower, "shown robust Q, wider δ");
+  assert.ok(JSON.parse(s2.robustLower) <= JSON.parse(s.robustLower) + 1e-15);
+  const rows = await page.$$eval("#numbers tr", (trs) => trs.map((tr) => tr.textContent));
+  assert.ok(rows.some((t) => t.startsWith("robust Q ≥")), "the robust row is shown");
+  await screenshot("playground-robust");
+  await page.check("#mode-frictionless");
+});
+
 test("synthesize: the certified best grasp, then finger 4's optimum on its edge", async () => {
   await page.click("#synthesize");
   await page.waitForFunction(() => document.getElementById("readout").dataset.synthesizedQ, null, { timeout: 120_000 });

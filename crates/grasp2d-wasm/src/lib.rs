@@ -10,6 +10,8 @@
 
 use grasp2d::Error;
 
+pub mod robust;
+
 /// Longest error message, in characters, as the CLI cuts it (`MAX_ERROR_CHARS` of
 /// `python/grasp2d/cli.py`).
 pub const MAX_ERROR_CHARS: usize = 1000;
@@ -125,16 +127,19 @@ pub mod wasm {
     /// line as `message`, and `field`, `reason`, `status`.
     #[wasm_bindgen]
     pub fn run(command: &str, document: &str) -> Result<String, JsValue> {
-        crate::answer(command, document).map_err(|f| {
-            let e = js_sys::Error::new(&f.line);
-            e.set_name("Grasp2dError");
-            let obj: &JsValue = e.as_ref();
-            // Setting a property of a fresh Error cannot fail; the message alone is the report.
-            let _ = js_sys::Reflect::set(obj, &"field".into(), &f.field.into());
-            let _ = js_sys::Reflect::set(obj, &"reason".into(), &f.reason.into());
-            let _ = js_sys::Reflect::set(obj, &"status".into(), &f.status.into());
-            e.into()
-        })
+        crate::answer(command, document).map_err(js_error)
+    }
+
+    /// The JavaScript `Error` of a refused document.
+    fn js_error(f: crate::Failure) -> JsValue {
+        let e = js_sys::Error::new(&f.line);
+        e.set_name("Grasp2dError");
+        let obj: &JsValue = e.as_ref();
+        // Setting a property of a fresh Error cannot fail; the message alone is the report.
+        let _ = js_sys::Reflect::set(obj, &"field".into(), &f.field.into());
+        let _ = js_sys::Reflect::set(obj, &"reason".into(), &f.reason.into());
+        let _ = js_sys::Reflect::set(obj, &"status".into(), &f.status.into());
+        e.into()
     }
 
     /// The commands that take a document (those of the CLI).
@@ -144,6 +149,13 @@ pub mod wasm {
             .iter()
             .map(|c| c.to_string())
             .collect()
+    }
+
+    /// `robust(documentText, delta, muHalf)`: the `robust` block of `check` on the document
+    /// with contact uncertainty δ and μ ± muHalf (`crate::robust`); throws as `run` does.
+    #[wasm_bindgen]
+    pub fn robust(document: &str, delta: f64, mu_half: f64) -> Result<String, JsValue> {
+        crate::robust::robust_block(document, delta, mu_half).map_err(js_error)
     }
 
     /// The crate version, as `grasp2d --version` prints it.
