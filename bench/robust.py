@@ -9,7 +9,14 @@ worst case is the least sampled Q; Dex-Net's robust Ferrari-Canny metric is the 
 error of the sampled worst case is reported against the certified value (quality_upper, with
 quality_lower proved within the tolerance): it is never negative (a sample is a grasp of the
 set), and it shows how far 25 or 1000 samples stay above the true worst. grasp2d's own seeded
-sampler (``"probability"``) is timed beside it. Times: median of --rounds runs. Not a test:
+sampler (``"probability"``) is timed beside it.
+
+Pose (``"pose": [dx, dy, dθ]``, Dex-Net's object pose): the proved bound of the pose search
+against the Monte Carlo a user writes: uniform poses of the box, each finger's approach line
+(the nominal contact's inward normal, starting as grasp2d's model starts it) moved by the
+inverse pose and cast against the polygon's edges with numpy, the first entry's normal, Q from
+scipy. The error of its least sampled Q is against the search's quality_upper (a pose of the
+box; the proved quality_lower is shown beside it). Times: median of --rounds runs. Not a test:
 
     .venv/bin/python bench/robust.py [--rounds 5]
 """
@@ -127,6 +134,107 @@ def row(name: str, method: str, seconds: float, q: float, err: str, mean: str) -
     print(f"| {name} | {method} | {seconds:.4f} | {q:.6f} | {err} | {mean} |")
 
 
+SMALL = [0.02, 0.02, 0.02]
+POSE_CASES: list[tuple[str, dict[str, Any], float, list[tuple[int, float]], list[float]]] = [
+    ("rectangle, 3 friction fingers", RECT, 0.5, [(0, 0.3), (2, 0.6), (1, 0.5)], SMALL),
+    ("plate with hole, 3 fingers", PLATE, 0.5, [(0, 0.5), (3, 0.5), (7, 0.5)], [0.05, 0.05, 0.02]),
+    ("star, 4 frictionless", STAR, 0.0, [(0, 0.5), (3, 0.4), (6, 0.5), (9, 0.6)], SMALL),
+]
+
+
+def first_entry(ed: dict[str, Any], o: np.ndarray, d: np.ndarray, s_min: float) -> Any:
+    """(s, edge) of the first entry of o + s·d (s > s_min) into the material, or None."""
+    a, b = ed["starts"], ed["ends"]
+    n = np.stack([np.cos(ed["alpha"]), np.sin(ed["alpha"])], axis=1)
+    ab = b - a
+    den = d[0] * ab[:, 1] - d[1] * ab[:, 0]
+    ao = a - o
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = (ao[:, 0] * ab[:, 1] - ao[:, 1] * ab[:, 0]) / den
+        u = (ao[:, 0] * d[1] - ao[:, 1] * d[0]) / den
+    ok = (n @ d > 0) & (den != 0) & (s > s_min) & (u >= 0) & (u <= 1)
+    if not ok.any():
+        return None
+    k = int(np.flatnonzero(ok)[np.argmin(s[ok])])
+    return float(s[k]), k
+
+
+def pose_monte_carlo(
+    ed: dict[str, Any],
+    extent: float,
+    lam: float,
+    contacts: list[tuple[int, float]],
+    mu: float,
+    half: list[float],
+    n: int,
+    seed: int,
+) -> tuple[float, float]:
+    rng = np.random.default_rng(seed)
+    com = np.asarray(ed["center_of_mass"])
+    far = 2 * extent
+    lines = []
+    for e, t in contacts:
+        p = ed["starts"][e] + t * (ed["ends"][e] - ed["starts"][e])
+        nrm = np.array([np.cos(ed["alpha"][e]), np.sin(ed["alpha"][e])])
+        hit = first_entry(ed, p, -nrm, 1e-12 * far)
+        free = hit[0] if hit else np.inf
+        dd = far if free > far else 0.5 * free
+        lines.append((p - dd * nrm, nrm))
+    phi = np.arctan(mu)
+    qs = []
+    for _ in range(n):
+        dx, dy, th = (rng.uniform(-h, h) for h in half)
+        rot = np.array([[np.cos(-th), -np.sin(-th)], [np.sin(-th), np.cos(-th)]])
+        w: list[list[float]] = []
+        for o, d in lines:
+            hit = first_entry(ed, rot @ (o - com - [dx, dy]) + com, rot @ d, 0.0)
+            if hit is None:
+                w = []
+                break
+            s, k = hit
+            pt = rot @ (o - com - [dx, dy]) + com + s * (rot @ d)
+            a = ed["alpha"][k]
+            for ang in [a] if mu == 0 else [a - phi, a + phi]:
+                f = np.array([np.cos(ang), np.sin(ang)])
+                tau = (pt[0] - com[0]) * f[1] - (pt[1] - com[1]) * f[0]
+                w.append([f[0], f[1], lam * tau])
+        qs.append(q_scipy(np.asarray(w)) if w else 0.0)
+    return min(qs), float(np.mean(qs))
+
+
+def pose_rows(rounds: int) -> None:
+    print(
+        "\n| grasp, pose box | method | seconds | worst Q (or least sampled) "
+        "| error vs found worst | mean Q |"
+    )
+    print("|---|---|---|---|---|---|")
+    for name, poly, mu, contacts, half in POSE_CASES:
+        polygon: Any = poly if poly["holes"] else poly["exterior"]
+        kw = {"polygon": polygon, "mu": mu, "contacts": contacts}
+        label = f"{name}, ±{half}"
+        for tol in (1e-2, 1e-3):
+            unc = {"pose": half, "pose_samples": 25, "tolerance": tol}
+            t, a = timed(rounds, grasp2d.check, uncertainty=unc, **kw)
+            r = a.robust["pose"]
+            up = r["quality_upper"]
+            gap = (up - r["quality_lower"]) / up if up > 0 else 0.0
+            method = (
+                f"proved (tol {tol:g}): lower {r['quality_lower']:.6f}, gap {gap:.2%}, "
+                f"{r['boxes']} boxes, {r['stop']}"
+            )
+            row(label, method, t, up, "0", "")
+        ed = edges_of(poly)
+        ext = np.asarray(poly["exterior"], float)
+        extent = float((ext.max(axis=0) - ext.min(axis=0)).max())
+        lam = float(a["lambda"])
+        for n in (25, 1000):
+            tm, (least, mean) = timed(
+                rounds, pose_monte_carlo, ed, extent, lam, contacts, mu, half, n, 0
+            )
+            method = f"Monte Carlo {n} poses (numpy rays + scipy ConvexHull)"
+            row(label, method, tm, least, error(least, up), f"{mean:.6f}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--rounds", type=int, default=5)
@@ -168,6 +276,7 @@ def main() -> None:
                 error(p["min_quality"], cert),
                 f"{m['value']:.6f} ±{half:.3f}",
             )
+    pose_rows(args.rounds)
 
 
 if __name__ == "__main__":

@@ -24,8 +24,8 @@ use serde_json::{json, Value};
 /// The CLI's line for a document (or δ, h) that `check` refuses.
 pub fn robust_block(document: &str, delta: f64, mu_half: f64) -> Result<String, Failure> {
     let bad = |field: &str, reason: String| failure(&Error::invalid(field, reason));
-    let mut doc: Value = serde_json::from_str(document)
-        .map_err(|e| bad("document", format!("is not JSON: {e}")))?;
+    let mut doc: Value =
+        serde_json::from_str(document).map_err(|e| bad("document", format!("is not JSON: {e}")))?;
     let Some(map) = doc.as_object_mut() else {
         return Err(bad("document", "must be an object".into()));
     };

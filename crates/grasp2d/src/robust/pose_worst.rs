@@ -270,11 +270,28 @@ impl<'a> PoseProblem<'a> {
     /// (module docs).
     ///
     /// # Errors
-    /// As [`quality`].
+    /// A centre or half-width not finite (or a half-width negative), a bad μ interval; as
+    /// [`quality`].
     pub fn bound(&self, centre: Pose, half: Pose, mu: [f64; 2]) -> Result<f64> {
+        if !(centre.iter().all(|x| x.is_finite())
+            && half.iter().all(|x| x.is_finite() && *x >= 0.0))
+        {
+            return Err(Error::invalid(
+                "uncertainty.pose",
+                format!(
+                    "a box must be finite with non-negative half-widths, got {centre:?} ± {half:?}"
+                ),
+            ));
+        }
+        if !(mu[0].is_finite() && mu[1].is_finite() && mu[0] >= 0.0 && mu[0] <= mu[1]) {
+            return Err(Error::invalid(
+                "uncertainty.mu",
+                format!("must be [lo, hi] with 0 <= lo <= hi, finite, got {mu:?}"),
+            ));
+        }
         let c = self.poly.center_of_mass();
         let eps = 1e-9 * self.poly.extent();
-        let mut lists: Vec<Vec<Piece>> = Vec::with_capacity(self.rays.len());
+        let mut lists: Vec<Vec<Piece>> = Vec::with_capacity(self.lines.len());
         for &l in &self.lines {
             let b = band(l, c, centre, half, eps + 1e-9 * norm(sub(l.0, c)));
             match enclosure(self.poly, &b, self.touch) {
