@@ -242,6 +242,9 @@ fn errors_name_the_field() {
     assert!(err(&with(json!({"radius": {"q_min": -1}}))).starts_with("uncertainty.q_min"));
     assert!(err(&with(json!({"pose": [0, 0]}))).starts_with("uncertainty.pose"));
     assert!(err(&with(json!({"pose": [0, 0, -1]}))).starts_with("uncertainty.pose"));
+    assert!(err(&with(json!({"pose": [1e300, 0, 0]}))).starts_with("uncertainty.pose"));
+    assert!(err(&with(json!({"pose": [0, 0, 0], "pose_max_boxes": 0})))
+        .starts_with("uncertainty.pose_max_boxes"));
     assert!(err(&with(json!({"pose": [0, 0, 0], "pose_samples": 1.5})))
         .starts_with("uncertainty.pose_samples"));
     assert!(err(&with(json!(3))).starts_with("uncertainty"));

@@ -376,6 +376,13 @@ pub fn worst_pose(
             format!("must be [dx, dy, dtheta], each finite and non-negative, got {half:?}"),
         ));
     }
+    let far = 1e6 * poly.extent();
+    if half[0] > far || half[1] > far {
+        return Err(Error::invalid(
+            "uncertainty.pose",
+            format!("a translation beyond 10^6 times the polygon's extent ({far}) leaves the fingers nowhere near the object, got {half:?}"),
+        ));
+    }
     let [lo, hi] = mu.unwrap_or([g.mu, g.mu]);
     if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && lo <= hi) {
         return Err(Error::invalid(
