@@ -298,19 +298,25 @@ test("friction mode: check with μ from the slider, the regions of the fingers' 
 test("friction mode: the robust lower bound, live beside Q, is grasp2d check's", async () => {
   await page.click("#reset");
   await page.check("#mode-friction");
+  await page.$eval("#mu", (el) => {
+    el.value = "0.5";
+    el.dispatchEvent(new Event("input"));
+  });
+  await page.click("#into-regions");
   await page.focus("#delta");
   for (let i = 0; i < 4; i += 1) await page.keyboard.press("ArrowRight");
   await page.focus("#mu-half");
-  for (let i = 0; i < 5; i += 1) await page.keyboard.press("ArrowRight");
+  for (let i = 0; i < 2; i += 1) await page.keyboard.press("ArrowRight");
   const s = await page.$eval("#readout", (el) => ({ ...el.dataset }));
   assert.ok(Math.abs(Number(s.delta) - 0.07) < 1e-9, `δ = ${s.delta}`);
-  assert.ok(Math.abs(Number(s.muHalf) - 0.05) < 1e-9, `h = ${s.muHalf}`);
+  assert.ok(Math.abs(Number(s.muHalf) - 0.02) < 1e-9, `h = ${s.muHalf}`);
   const [mu, h, delta] = [Number(s.mu), Number(s.muHalf), Number(s.delta)];
   const doc = { polygon: OCTAGON, center_of_mass: [0, 0], lambda: JSON.parse(s.lambda), mu, contacts: JSON.parse(s.fingers),
     uncertainty: { contact: delta, mu: [Math.max(0, mu - h), mu + h] } };
   const c = nativeAnswer("check", doc);
   assertClose(JSON.parse(s.robustLower), c.robust.quality_lower, "shown robust Q");
   assertClose(JSON.parse(s.robustUpper), c.robust.quality_upper, "shown worst Q");
+  assert.ok(JSON.parse(s.robustLower) > 0, `a force-closure grasp keeps Q > 0 within δ = ${delta}: ${s.fingers} ${s.mu} ${s.q}`);
   assert.ok(JSON.parse(s.robustLower) <= JSON.parse(s.q));
   // Live: a wider δ moves the bound down (or keeps it), the same as the CLI's again.
   await page.focus("#delta");
@@ -319,6 +325,8 @@ test("friction mode: the robust lower bound, live beside Q, is grasp2d check's",
   doc.uncertainty.contact = Number(s2.delta);
   assertClose(JSON.parse(s2.robustLower), nativeAnswer("check", doc).robust.quality_lower, "shown robust Q, wider δ");
   assert.ok(JSON.parse(s2.robustLower) <= JSON.parse(s.robustLower) + 1e-15);
+  // The screenshot at δ = 0.07 (the wider δ back off).
+  for (let i = 0; i < 6; i += 1) await page.keyboard.press("ArrowLeft");
   const rows = await page.$$eval("#numbers tr", (trs) => trs.map((tr) => tr.textContent));
   assert.ok(rows.some((t) => t.startsWith("robust Q ≥")), "the robust row is shown");
   await screenshot("playground-robust");
