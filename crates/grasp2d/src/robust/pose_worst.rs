@@ -84,7 +84,7 @@ const MAX_PRODUCTS: usize = 4096;
 const SLACK: f64 = 1e-12;
 
 /// The jaw pose, in the object's frame, of the nominal `pose` when the object is displaced by
-/// `p` (rotation p[2] about `c`, then translation).
+/// `p` (rotation `p[2]` about `c`, then translation).
 pub fn moved_jaw(pose: &JawPose, c: Point, p: Pose) -> JawPose {
     let (_, w) = pose.axes();
     let p0 = [pose.offset * w[0], pose.offset * w[1]];
