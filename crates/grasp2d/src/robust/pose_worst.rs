@@ -77,8 +77,10 @@ pub struct PoseWorst {
     pub misses: usize,
 }
 
-/// Most products of pieces one box may open before its bound is taken as 0 (and split).
-const MAX_PRODUCTS: usize = 4096;
+/// Most products of pieces one box may open before its bound is taken as 0 (and split): each
+/// costs two hulls, so a wide box over a many-edged outline stays cheap, and its halves have
+/// fewer pieces.
+const MAX_PRODUCTS: usize = 256;
 
 /// Relative rounding allowance (as [`crate::robust::worst`]).
 const SLACK: f64 = 1e-12;
