@@ -1,5 +1,6 @@
 //! Object pose uncertainty after Dex-Net's model (issue 23, item 4): the object is displaced
-//! relative to fingers that keep their approach lines. **Sampled only: no proof.**
+//! relative to fingers that keep their approach lines: the model, and its sampled estimate
+//! ([`sample`]); the proved bound is [`crate::robust::pose_worst`].
 //!
 //! Each finger approaches along its nominal contact's inward normal n: its line is p₀ + s·n,
 //! p₀ the nominal contact point, and it starts in free space in front of the contact, at
@@ -12,10 +13,11 @@
 //! (the finger does not turn with the object), and Q is taken in the object's frame, as Dex-Net
 //! does. A finger whose line meets no such edge misses: the grasp fails (Q = 0).
 //!
-//! No sound bound is offered for pose: the contacts move discontinuously when a line leaves an
-//! edge and lands on another, beyond what the arc-length set of [`crate::robust::worst`]
-//! covers. [`sample`] reports the least Q over the box's centre, its eight corners and
-//! uniform samples, an estimate that a denser search can only lower.
+//! The contacts move discontinuously when a line leaves an edge and lands on another, beyond
+//! what the arc-length set of [`crate::robust::worst`] covers; [`crate::robust::sweep`]
+//! encloses them over a box of poses instead. [`sample`] reports the least Q over the box's
+//! centre, its eight corners and uniform samples, an estimate that a denser search can only
+//! lower.
 
 use crate::error::{Error, Result};
 use crate::geometry::point::{cross, sub, Point};
