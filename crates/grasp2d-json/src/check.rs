@@ -35,10 +35,10 @@ use crate::contacts::{
 use crate::fields::{array, as_number, number, object, only_keys, out};
 use crate::units::read_lambda;
 use grasp2d::error::{Error, Result};
+use grasp2d::geometry::contact::Convention;
 use grasp2d::geometry::wrench::Wrench;
 use grasp2d::gripper::{jaw_grasp_among, min_mu_on_edges};
 use grasp2d::metrics::check::{check, metrics, Metric};
-use grasp2d::regions::friction::Convention;
 use serde_json::{json, Map, Value};
 
 const WRENCH_KEYS: &[&str] = &[

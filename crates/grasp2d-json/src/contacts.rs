@@ -4,14 +4,14 @@
 
 use crate::fields::{array, number, optional_number};
 use grasp2d::error::{Error, Result};
+use grasp2d::geometry::contact::{self, Convention, Primitive};
 use grasp2d::geometry::polygon::Edge;
-use grasp2d::regions::friction::{self, Convention, Primitive};
 use serde_json::{Map, Value};
 
 /// `mu` (absent: 0), checked non-negative.
 pub fn read_mu(map: &Map<String, Value>) -> Result<f64> {
     let mu = optional_number(map, "mu", "")?.unwrap_or(0.0);
-    friction::half_angle(mu)?;
+    contact::half_angle(mu)?;
     Ok(mu)
 }
 
@@ -61,7 +61,7 @@ pub fn wrench_level_primitives(
         return Ok(vec![Primitive::frictionless(c, theta)]);
     }
     let tau_t = number(cm, "tau_t", path)?;
-    Ok(friction::primitives(c, theta, tau_t, mu, convention)
+    Ok(contact::primitives(c, theta, tau_t, mu, convention)
         .map_err(|e| e.within(path))?
         .to_vec())
 }
@@ -74,5 +74,5 @@ pub fn polygon_primitives(
     mu: f64,
     convention: Convention,
 ) -> Result<Vec<Primitive>> {
-    friction::edge_primitives(c, edge, center, mu, convention)
+    contact::edge_primitives(c, edge, center, mu, convention)
 }

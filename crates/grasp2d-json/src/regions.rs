@@ -32,10 +32,10 @@ use crate::contacts::{
 use crate::fields::{join, number, object, only_keys, out};
 use crate::units::{lambda_field, read_lambda};
 use grasp2d::error::{Error, Result};
+use grasp2d::geometry::contact::Convention;
 use grasp2d::geometry::polygon::Edge;
 use grasp2d::geometry::units::auto_lambda;
 use grasp2d::regions::decomposition::Affine;
-use grasp2d::regions::friction::Convention;
 use grasp2d::regions::{solve_cancellable, GraspRegions, RegionProblem, MAX_CONTACTS};
 use serde_json::{json, Map, Value};
 use std::sync::atomic::AtomicBool;

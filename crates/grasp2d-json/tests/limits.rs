@@ -17,8 +17,8 @@
 //! budget ([`run_limited`]).
 
 use grasp2d::cancel::NEVER;
+use grasp2d::geometry::contact::Primitive;
 use grasp2d::regions::decomposition::{decompose, decompose_at_most};
-use grasp2d::regions::friction::Primitive;
 use grasp2d::regions::{solve_cancellable, RegionProblem, MAX_GRASPS};
 use grasp2d::Error;
 use grasp2d_json::fourth_finger::MAX_DOCUMENT_SAMPLES;

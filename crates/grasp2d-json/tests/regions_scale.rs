@@ -16,8 +16,8 @@
 //! 10⁻⁹ leaves margin.
 
 use grasp2d::examples::{PAPER_VERTICES, REGIONS_CONTACTS, REGIONS_EDGES, REGIONS_MU};
+use grasp2d::geometry::contact::{Convention, Primitive};
 use grasp2d::regions::decomposition::decompose;
-use grasp2d::regions::friction::{Convention, Primitive};
 use grasp2d::regions::{solve, RegionProblem};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};

@@ -11,10 +11,10 @@ use crate::batch::{shape_text, vec_with_capacity, Outputs, CHUNK};
 use crate::errors::{invalid, to_py_err};
 use grasp2d::error::ordered;
 use grasp2d::fourth_finger::{self, Finger, Problem, Solution};
+use grasp2d::geometry::contact::{edge_primitives, Convention, Primitive};
 use grasp2d::geometry::polygon::{Edge, Polygon};
 use grasp2d::geometry::wrench::{check_lambda, Wrench};
 use grasp2d::metrics::exact_small::verdict;
-use grasp2d::regions::friction::{edge_primitives, Convention, Primitive};
 use grasp2d::{Error, Result};
 use numpy::{Element, PyArray1, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
@@ -229,7 +229,7 @@ enum Friction {
 fn check_row(rows: &Rows, friction: &Friction, i: usize, lambda: f64) -> Result<(bool, f64, bool)> {
     check_lambda(lambda).map_err(|e| Error::invalid(format!("lambda_[{i}]"), reason(e)))?;
     if let Friction::PerRow(mu, _) = friction {
-        grasp2d::regions::friction::half_angle(mu[i])
+        grasp2d::geometry::contact::half_angle(mu[i])
             .map_err(|e| Error::invalid(format!("mu[{i}]"), reason(e)))?;
     }
     let mut stack = [[0.0; 3]; STACK_WRENCHES];
@@ -325,7 +325,7 @@ pub(crate) fn check_polygon_batch<'py>(
                     "must be a number or a float64 numpy array of shape (n,)",
                 )
             })?;
-            grasp2d::regions::friction::half_angle(mu).map_err(|e| to_py_err(py, e))?;
+            grasp2d::geometry::contact::half_angle(mu).map_err(|e| to_py_err(py, e))?;
             Friction::One(
                 edge_primitive_table(&rows, mu, convention).map_err(|e| to_py_err(py, e))?,
             )

@@ -13,8 +13,8 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use grasp2d::examples::{REGIONS_CONTACTS, REGIONS_MU};
+use grasp2d::geometry::contact::Convention;
 use grasp2d::regions::decomposition::{decompose, Grasp};
-use grasp2d::regions::friction::Convention;
 use grasp2d::regions::{
     max_min_box_with, milp_max_min_length, solve, solve_with, BoxSolver, Branch, RegionProblem,
 };

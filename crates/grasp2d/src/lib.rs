@@ -7,8 +7,9 @@
 //! * [`geometry`] — the plain data and the machinery every paper shares: [`Polygon`] and its
 //!   [`Edge`]s (with holes, [`geometry::holes`]), outline cleaning ([`geometry::outline`]:
 //!   closing repeats, collinear merging, Douglas–Peucker), [`Wrench`] and the 3-vector
-//!   helpers, λ ([`geometry::units`]), reachable contacts ([`geometry::reach`]), the exact
-//!   convex hull and the small hull on stack arrays, the ring sweep and the root finder;
+//!   helpers, the contact model (friction cones as primitive wrenches, [`geometry::contact`]),
+//!   λ ([`geometry::units`]), reachable contacts ([`geometry::reach`]), the exact convex hull
+//!   and the small hull on stack arrays, the ring sweep and the root finder;
 //! * [`metrics`] — what is measured on a set of wrenches: the Ferrari–Canny quality Q
 //!   (paper 000, eq. 1–2), the exact force-closure decision ([`metrics::exact`]), the
 //!   force-closure tests (cofactors, rank, LP), the other metrics (l1, l∞, volume, singular
@@ -19,11 +20,16 @@
 //!   sections 3.3–3.4);
 //! * [`regions`] — paper 001, *Computation of force-closure independent regions through
 //!   grasp decomposition*: nominal ranges (Definition 2, eq. 10–16), the force-closure
-//!   condition sign(δ) ≠ sign(ε) (eq. 17–19), friction primitives (eq. 2–7, 21–22), the
-//!   decomposition (section 4) and the maximal independent regions (section 3.4, eq. 23–29);
+//!   condition sign(δ) ≠ sign(ε) (eq. 17–19), the decomposition (section 4) and the maximal
+//!   independent regions (section 3.4, eq. 23–29);
 //! * [`synthesis`] — the certified best grasp of a polygon with nothing fixed: two to four
 //!   fingers, frictionless or with friction, by branch and bound over edge sets and boxes of
 //!   contact positions (docs/synthesis.md), and paper 001's regions over every choice of edges;
+//! * [`robust`] — the certified worst case of a grasp under contact and friction
+//!   uncertainty, its tolerance radius, Monte Carlo estimates and the object's pose
+//!   (docs/robust.md);
+//! * [`gripper`] — real hands: the parallel jaw, its certified best grasp and the grasp
+//!   needing least friction (docs/gripper.md);
 //! * [`examples`] — the papers' worked examples, as data;
 //! * [`tolerances`] — every numerical tolerance, named once;
 //! * [`cancel`] — the cancellation hook (an `AtomicBool` polled between problems), so that

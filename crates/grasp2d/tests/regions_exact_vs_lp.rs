@@ -5,9 +5,9 @@
 //! independently of both solvers: δ/ε at all 2^m vertices (eq. 23) and force closure of its
 //! centre by Cramer's rule on the four wrenches.
 
+use grasp2d::geometry::contact::{Convention, Primitive};
 use grasp2d::geometry::wrench::Wrench;
 use grasp2d::regions::decomposition::{decompose, Grasp};
-use grasp2d::regions::friction::{Convention, Primitive};
 use grasp2d::regions::{
     max_min_box_with, milp_max_min_length, solve_grasp_with, solve_with, BoxSolver, Branch,
     GraspRegions, RegionProblem,

@@ -71,7 +71,7 @@ fn no_window_has_room_to_slide() {
             RegionProblem::with_friction(
                 &contacts,
                 0.4,
-                grasp2d::regions::friction::Convention::Exact,
+                grasp2d::geometry::contact::Convention::Exact,
             )
         };
         let Ok(p) = p else { continue };

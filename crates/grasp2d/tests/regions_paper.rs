@@ -4,8 +4,8 @@ use grasp2d::examples::{
     COMBINATION_4_DELTA, COMBINATION_4_DELTA_TORQUES, COMBINATION_4_EPSILON,
     COMBINATION_4_EPSILON_TORQUES, REGIONS_CONTACTS, REGIONS_MU, REGIONS_TABLE,
 };
+use grasp2d::geometry::contact::Convention;
 use grasp2d::regions::decomposition::decompose;
-use grasp2d::regions::friction::Convention;
 use grasp2d::regions::{solve, RegionProblem};
 
 fn problem() -> RegionProblem {

@@ -4,10 +4,10 @@
 //! length (checked with the paper's big-M MILP, eq. 24–29, which enumerates the box vertices and
 //! shares no code path with the shipped two-LP formulation beyond the δ/ε rows).
 
+use grasp2d::geometry::contact::{Convention, Primitive};
 use grasp2d::geometry::wrench::Wrench;
 use grasp2d::metrics::closure::{closure_lp, cofactor_sign};
 use grasp2d::regions::decomposition::decompose;
-use grasp2d::regions::friction::{Convention, Primitive};
 use grasp2d::regions::{milp_max_min_length, solve, GraspRegions, RegionProblem};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngSeed};

@@ -9,7 +9,7 @@
 #[path = "../src/test_rng.rs"]
 mod test_rng;
 
-use grasp2d::regions::friction::Convention;
+use grasp2d::geometry::contact::Convention;
 use grasp2d::robust::grasp::{quality, Grasp};
 use grasp2d::robust::radius::radius;
 use grasp2d::robust::worst::{worst_case, Goal, Limits, Uncertainty};

@@ -9,7 +9,7 @@ mod brute;
 mod common;
 
 use common::Rng;
-use grasp2d::regions::friction::{edge_primitives, Convention};
+use grasp2d::geometry::contact::{edge_primitives, Convention};
 use grasp2d::regions::reachable::solve_reachable;
 use grasp2d::regions::{solve, RegionProblem};
 use grasp2d::synthesis::progress::Progress;

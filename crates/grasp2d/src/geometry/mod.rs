@@ -4,6 +4,8 @@
 //! * [`holes`] — holes of a polygon: the checks, the region's area and centre of mass;
 //! * [`point`] — points and vectors of the plane;
 //! * [`polygon`] — the object: vertices, edges, inward normals, torques (paper 000 §2.1);
+//! * [`contact`] — a contact with or without friction as primitive wrenches (paper 001, eq. 2–7),
+//!   the two torque conventions;
 //! * [`wrench`] — points of wrench space (f_x, f_y, λτ) and the only 3-vector helpers;
 //! * [`hull`] — the exact convex hull of wrenches (Quickhull with exact predicates);
 //! * [`small_hull`] — the same for at most 32 wrenches: stack arrays, filtered predicates;
@@ -16,6 +18,7 @@
 //! * [`units`] — the metric factor λ, fixed or 1/r_max (the unit of length drops out);
 
 pub(crate) mod columns;
+pub mod contact;
 pub mod holes;
 pub mod hull;
 pub(crate) mod nearest_facet;

@@ -14,20 +14,20 @@
 //! direction of the vertex's normal cone); grasp2d takes either adjacent edge's normal, as
 //! the finger synthesis does (a contact at t = 0 or 1), and keeps the pair with the larger
 //! Q (then the smaller μ*). Each contact has Coulomb friction μ, its two primitive wrenches in
-//! the physical convention ([`crate::regions::friction::Convention::Exact`]), and the grasp's
+//! the physical convention ([`crate::geometry::contact::Convention::Exact`]), and the grasp's
 //! Q is the hull's Q of the four ([`crate::metrics::quality::quality`]).
 //!
 //! A line missing the object, or an object wider than `max_opening` (narrower than
 //! `min_opening`) along it, is an answer with quality 0 and the reason, never an error.
 
 use crate::error::{finite, Error, Result};
+use crate::geometry::contact::{edge_primitives, half_angle, Convention};
 use crate::geometry::point::{cross, sub};
 use crate::geometry::polygon::{Edge, Point, Polygon};
 use crate::geometry::wrench::{check_lambda, Wrench};
 use crate::gripper::min_mu::{inward_normal, min_mu_on_edges};
 use crate::gripper::obstacles::Obstacles;
 use crate::metrics::quality::quality;
-use crate::regions::friction::{edge_primitives, half_angle, Convention};
 use crate::synthesis::Contact;
 
 /// Crossings within this fraction of the polygon's extent of the extreme one touch the jaw

@@ -24,12 +24,12 @@
 //! upper bound; boxes narrower than 10⁻⁹ × the extent are not split again.
 
 use crate::error::{finite, non_negative, Error, Result};
+use crate::geometry::contact::half_angle;
 use crate::geometry::polygon::Polygon;
 use crate::geometry::wrench::check_lambda;
 use crate::gripper::jaw::{jaw_grasp_among, JawGrasp, JawPose, ParallelJaw};
 use crate::gripper::obstacles::Obstacles;
 pub(crate) use crate::gripper::pair_boxes::Ctx;
-use crate::regions::friction::half_angle;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::sync::atomic::AtomicBool;

@@ -18,13 +18,13 @@
 //! of rounding).
 
 use crate::error::{finite, Error, Result};
+use crate::geometry::contact::half_angle;
 use crate::geometry::polygon::Polygon;
 use crate::geometry::wrench::check_lambda;
 use crate::gripper::jaw::{jaw_grasp_among, pair_quality, JawGrasp, JawPose, ParallelJaw};
 use crate::gripper::jaw_search::Ctx;
 use crate::gripper::min_mu::min_mu_on_edges;
 use crate::gripper::obstacles::Obstacles;
-use crate::regions::friction::half_angle;
 use crate::synthesis::Contact;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;

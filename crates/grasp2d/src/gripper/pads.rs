@@ -23,12 +23,12 @@
 //! monotone in μ (the cones grow), 64 halvings of φ, the upper end reported.
 
 use crate::error::{finite, Result};
+use crate::geometry::contact::half_angle;
 use crate::geometry::polygon::{torque, Point, Polygon};
 use crate::geometry::wrench::{wrench, Wrench};
 use crate::gripper::jaw::{JawGrasp, JawPose, ParallelJaw, TOUCH_TOLERANCE};
 use crate::gripper::min_mu::{inward_normal, min_mu};
 use crate::metrics::quality::quality;
-use crate::regions::friction::half_angle;
 use crate::synthesis::Contact;
 
 /// Where a pad touches: the point, its contact normal's angle, and the exterior edge and t

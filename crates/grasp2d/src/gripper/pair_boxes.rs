@@ -31,6 +31,7 @@
 //! approach that meets it.
 
 use crate::error::{Error, Result};
+use crate::geometry::contact::{edge_primitives, Convention};
 use crate::geometry::point::{cross, sub};
 use crate::geometry::polygon::{Edge, Point, Polygon};
 use crate::geometry::wrench::Wrench;
@@ -38,7 +39,6 @@ use crate::gripper::jaw::{ray_crosses, ParallelJaw};
 use crate::gripper::min_mu::{angular_extremes, inward_normal, min_mu_lower_bound};
 use crate::gripper::obstacles::Obstacles;
 use crate::metrics::quality::quality;
-use crate::regions::friction::{edge_primitives, Convention};
 
 /// Most edges a pair search takes (about 2·10⁶ edge pairs, each a box in the queue before
 /// the first split); a larger outline is refused, naming `polygon`: simplify it.

@@ -1,6 +1,6 @@
 //! Decomposition of an N-contact grasp into non-redundant grasps (paper 001, section 4).
 //!
-//! Every contact contributes primitive wrenches ([`crate::regions::friction::Primitive`]: one for a
+//! Every contact contributes primitive wrenches ([`crate::geometry::contact::Primitive`]: one for a
 //! frictionless contact, two for a friction contact) whose torques are affine in that contact's
 //! normal torque τ_n. As in the paper, the primitive wrenches are first taken as independent:
 //!
@@ -27,7 +27,7 @@
 
 use crate::error::{finite_lazy, Error, Result};
 use crate::fourth_finger::force_space::largest_gap;
-use crate::regions::friction::Primitive;
+use crate::geometry::contact::Primitive;
 use crate::regions::nominal::{self, ConePosition};
 use smallvec::SmallVec;
 use std::collections::BTreeSet;
@@ -376,9 +376,9 @@ pub fn positively_spans(thetas: &[f64]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::contact::{primitives, Convention};
     use crate::geometry::wrench::Wrench;
     use crate::metrics::closure::cofactor_sign;
-    use crate::regions::friction::{primitives, Convention};
 
     use crate::test_rng::Rng;
 

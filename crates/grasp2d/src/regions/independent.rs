@@ -347,7 +347,7 @@ fn solve_inner(problem: &RegionProblem, cancel: &AtomicBool, solver: BoxSolver) 
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::regions::friction::Convention;
+    use crate::geometry::contact::Convention;
 
     pub(crate) fn paper() -> RegionProblem {
         RegionProblem::with_friction(

@@ -17,16 +17,16 @@
 //! size in L).
 
 use crate::error::{finite, Error, Result};
+use crate::geometry::contact::{self, Convention, Primitive};
 use crate::regions::box_exact::{Quadbox, MAX_INVOLVED};
 use crate::regions::decomposition::{self, Grasp, PerContact};
-use crate::regions::friction::{self, Convention, Primitive};
 
 /// Largest number of contacts accepted by [`RegionProblem::new`] (also at most
 /// [`decomposition::MAX_PRIMITIVES`] primitive wrenches).
 pub const MAX_CONTACTS: usize = 64;
 
 // Every accepted contact has a static label (`GraspRegions::labels`).
-const _: () = assert!(MAX_CONTACTS <= friction::STATIC_LABELS);
+const _: () = assert!(MAX_CONTACTS <= contact::STATIC_LABELS);
 
 /// Largest number of non-redundant grasps [`crate::regions::solve`] enumerates and solves
 /// (issue 8, item 4). They are counted before solving
@@ -96,7 +96,7 @@ impl RegionProblem {
         let mut prims = Vec::with_capacity(2 * contacts.len());
         for (c, &(th, _, tt)) in contacts.iter().enumerate() {
             prims.extend(
-                friction::primitives(c, th, tt, mu, convention)
+                contact::primitives(c, th, tt, mu, convention)
                     .map_err(|e| e.within(format!("contacts[{c}]")))?,
             );
         }

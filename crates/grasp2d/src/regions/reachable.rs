@@ -11,9 +11,9 @@
 
 use crate::cancel;
 use crate::error::{Error, Result};
+use crate::geometry::contact::Primitive;
 use crate::geometry::polygon::{Edge, Polygon};
 use crate::geometry::reach::reachable_intervals;
-use crate::regions::friction::Primitive;
 use crate::regions::{solve_cancellable, RegionProblem, Regions};
 use std::sync::atomic::AtomicBool;
 

@@ -13,9 +13,9 @@
 //!   wrench to wrench ([`friction_slack`] bounds that displacement when φ = atan μ moves).
 
 use crate::error::Result;
+use crate::geometry::contact::Convention;
 use crate::geometry::point::{norm, sub};
 use crate::geometry::polygon::Polygon;
-use crate::regions::friction::Convention;
 use crate::robust::arc::Piece;
 use crate::robust::grasp::{quality, Contact};
 

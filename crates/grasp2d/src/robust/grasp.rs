@@ -1,13 +1,13 @@
 //! A grasp of a polygon given by its contacts (edge, t), its friction and λ, and its quality:
-//! the wrenches exactly as `grasp2d check` builds them ([`crate::regions::friction::edge_primitives`]
+//! the wrenches exactly as `grasp2d check` builds them ([`crate::geometry::contact::edge_primitives`]
 //! at the contact's normal torque, then [`crate::metrics::exact_small::verdict`]), so a Q this
 //! module reports is the Q `check` gives the same contacts, bit for bit.
 
 use crate::error::{Error, Result};
+use crate::geometry::contact::{edge_primitives, Convention};
 use crate::geometry::polygon::Polygon;
 use crate::geometry::wrench::Wrench;
 use crate::metrics::exact_small::verdict;
-use crate::regions::friction::{edge_primitives, Convention};
 
 /// A contact: edge index and parameter t ∈ [0, 1] along it.
 pub type Contact = (usize, f64);
@@ -38,7 +38,7 @@ impl Grasp {
             poly.edge_checked(e as i64, &format!("contacts[{i}].edge"))?;
             poly.edge(e).check_t(t, &format!("contacts[{i}].t"))?;
         }
-        crate::regions::friction::half_angle(self.mu)?;
+        crate::geometry::contact::half_angle(self.mu)?;
         if !(self.lambda.is_finite() && self.lambda > 0.0) {
             return Err(Error::invalid(
                 "lambda",

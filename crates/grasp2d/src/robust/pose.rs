@@ -227,7 +227,7 @@ pub fn sample(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::regions::friction::Convention;
+    use crate::geometry::contact::Convention;
 
     #[test]
     fn zero_pose_is_the_nominal_grasp_and_translation_slides_contacts() {

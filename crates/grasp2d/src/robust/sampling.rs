@@ -248,7 +248,7 @@ mod tests {
             contacts: vec![(0, 0.3), (2, 0.4), (1, 0.5)],
             mu: 0.5,
             lambda: 1.0,
-            convention: crate::regions::friction::Convention::Exact,
+            convention: crate::geometry::contact::Convention::Exact,
         };
         let d = Distribution::Uniform {
             contact: vec![0.2; 3],

@@ -7,7 +7,7 @@
 //! primal a grasp in the box to evaluate. Exact in the direction across the ridge of a pinch,
 //! so a sliver's long ridge τ₁ + τ₂ ≈ const needs no boxes as thin as the sliver.
 
-use crate::regions::friction::Primitive;
+use crate::geometry::contact::Primitive;
 use crate::tolerances::FACE_SLACK;
 
 /// The contact (0 or 1) of each of the four primitive wrenches w₀…w₃.
@@ -74,7 +74,7 @@ fn segment_min(g0: [f64; 2], g1: [f64; 2], lo: f64, hi: f64) -> f64 {
 }
 
 impl Pair {
-    /// From the two contacts' primitives ([`crate::regions::friction`], one slope a) and
+    /// From the two contacts' primitives ([`crate::geometry::contact`], one slope a) and
     /// their force directions.
     pub fn new(prims: [&[Primitive; 2]; 2], dirs: [&[[f64; 2]; 2]; 2], lambda: f64) -> Self {
         Pair {

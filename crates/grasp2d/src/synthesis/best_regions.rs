@@ -23,9 +23,9 @@
 
 use crate::cancel;
 use crate::error::{Error, Result};
+use crate::geometry::contact::{edge_primitives, Convention, Primitive};
 use crate::geometry::polygon::{Edge, Polygon};
 use crate::regions::decomposition::positively_spans;
-use crate::regions::friction::{edge_primitives, Convention, Primitive};
 use crate::regions::reachable::{reachable_tau_ranges, solve_reachable};
 use crate::regions::{solve_cancellable, RegionProblem, Regions};
 use crate::synthesis::progress::{Progress, Snapshot};
@@ -229,7 +229,7 @@ pub fn best_regions_observed(
             format!("must be 2, 3 or 4, got {}", rules.fingers),
         ));
     }
-    crate::regions::friction::half_angle(rules.mu)?;
+    crate::geometry::contact::half_angle(rules.mu)?;
     crate::error::non_negative("margin", rules.margin)?;
     if rules.top == 0 {
         return Err(Error::invalid("top", "must be at least 1"));

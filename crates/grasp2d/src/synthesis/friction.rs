@@ -1,15 +1,15 @@
 //! Boxes of two to four friction contacts (docs/synthesis.md, "With friction"): each contact is
-//! its two primitive wrenches ([`crate::regions::friction`], the physical convention), whose
+//! its two primitive wrenches ([`crate::geometry::contact`], the physical convention), whose
 //! torques are affine in the contact's normal torque τ_n. A box of τ_n's is evaluated at its
 //! centre (Q of the 2k primitives, the lower bound) and bounded by the support function along
 //! the hull's facet normals there (the upper bound).
 
 use crate::error::Result;
+use crate::geometry::contact::{edge_primitives, Convention, Primitive};
 use crate::geometry::polygon::Edge;
 use crate::geometry::wrench::Wrench;
 use crate::metrics::exact_small::fast_verdict_normals_and_faces;
 use crate::metrics::quality::{quality, quality_and_normals};
-use crate::regions::friction::{edge_primitives, Convention, Primitive};
 use crate::synthesis::antipodal::Pair;
 use crate::synthesis::facets;
 use crate::synthesis::hierarchy::Leaf;

@@ -25,7 +25,7 @@
 //! * [`search`] — the answer: the edge sets reached through the arcs, each capped by Q_f
 //!   (eq. 12, Lemma 1 of paper 000). Four frictionless fingers evaluate a box with the analytic fourth finger
 //!   ([`crate::fourth_finger::solve`]); friction contacts (two primitive wrenches each,
-//!   [`crate::regions::friction`]) at the box centre, bounded along the hull's facet normals.
+//!   [`crate::geometry::contact`]) at the box centre, bounded along the hull's facet normals.
 //!
 //! The algorithm and the proofs of its bounds are in docs/synthesis.md.
 //!

@@ -15,7 +15,7 @@ pub struct Rules {
     pub fingers: usize,
     /// Coulomb friction μ ≥ 0 (0: frictionless, the default). With μ > 0 each contact is its
     /// two primitive wrenches in the physical convention
-    /// ([`crate::regions::friction::Convention::Exact`]).
+    /// ([`crate::geometry::contact::Convention::Exact`]).
     pub mu: f64,
     /// Metric factor λ of section 2.1 (1 in the papers).
     pub lambda: f64,
@@ -64,7 +64,7 @@ impl Rules {
                 format!("must be 2, 3 or 4, got {}", self.fingers),
             ));
         }
-        crate::regions::friction::half_angle(self.mu)?;
+        crate::geometry::contact::half_angle(self.mu)?;
         check_lambda(self.lambda)?;
         non_negative("margin", self.margin)?;
         finite("tolerance", self.tolerance)?;

@@ -1,4 +1,6 @@
-//! Friction contacts as primitive wrenches (paper 001, eq. 2–7 and section 3.3, eq. 21–22).
+//! The contact model: a contact with or without friction as primitive wrenches (paper 001,
+//! eq. 2–7 and section 3.3, eq. 21–22). Every paper's code builds its contacts here (the
+//! regions, the synthesis, the robust worst case, the grippers), and so do the front ends.
 //!
 //! A contact with Coulomb friction μ can push along any direction of its friction cone, of half
 //! angle φ = atan μ about the inward normal θ; every such force is a positive combination of the
@@ -83,7 +85,7 @@ impl Side {
 }
 
 /// Contacts whose labels exist as static text ([`Primitive::static_label`]): indices 0–98, the
-/// labels `"1"` to `"99l"` (every contact a [`crate::regions::RegionProblem`] accepts).
+/// labels `"1"` to `"99l"` (every contact paper 001's region problems accept, asserted there).
 pub const STATIC_LABELS: usize = 99;
 
 /// The text of every static label: `LABEL_TEXT[c][s]` holds the digits of c + 1 and the suffix
