@@ -7,8 +7,9 @@
 
 use std::f64::consts::{PI, TAU};
 
-/// `a` in `[0, 2π)`; the fmod of `rem_euclid` only for angles outside it.
-fn normalized(a: f64) -> f64 {
+/// `a` in `[0, 2π)`; the fmod of `rem_euclid` only for angles outside it. The key by which
+/// every force direction is ordered ([`angular_order`], [`q_f_sorted`]).
+pub fn normalized(a: f64) -> f64 {
     if (0.0..TAU).contains(&a) {
         a
     } else {
@@ -84,7 +85,28 @@ pub fn q_f(alphas: &[f64]) -> f64 {
     if alphas.len() < 3 || !alphas.iter().all(|a| a.is_finite()) {
         return 0.0;
     }
-    let largest = largest_gap(alphas);
+    of_largest_gap(largest_gap(alphas))
+}
+
+/// [`q_f`] of directions already in angular order: `keys` are [`normalized`] angles,
+/// non-decreasing (the synthesis sorts them on stack arrays as it lists edge sets). The same
+/// gaps of the same keys as [`q_f`], so the same value bit for bit.
+pub fn q_f_sorted(keys: &[f64]) -> f64 {
+    let (Some(&first), Some(&last)) = (keys.first(), keys.last()) else {
+        return 0.0;
+    };
+    if keys.len() < 3 || !keys.iter().all(|a| a.is_finite()) {
+        return 0.0;
+    }
+    // The gap that wraps around the circle, then the consecutive ones.
+    let largest = keys
+        .windows(2)
+        .fold(first - last + TAU, |m: f64, w| m.max(w[1] - w[0]));
+    of_largest_gap(largest)
+}
+
+/// Q_f from the largest angular gap: the chord across it, 0 from a gap of π on.
+fn of_largest_gap(largest: f64) -> f64 {
     // The nearest edge of P_f is the chord across the largest gap.
     if largest >= PI {
         0.0
@@ -222,5 +244,27 @@ mod tests {
         assert_eq!(q_f(&[0.0, 1.0, f64::NAN]), 0.0);
         let q = q_f(&[0.0, 2.1, 4.2, 4.2, -2.0 * TAU, 2.1 + TAU]);
         assert!((q - 1.05f64.cos()).abs() < 1e-14, "{q}");
+    }
+
+    #[test]
+    fn q_f_sorted_is_q_f_of_the_sorted_keys() {
+        let mut rng = crate::test_rng::Rng::new(7);
+        for case in 0..2000 {
+            let n = case % 9;
+            // Wide angles (wrap-around), and repeats drawn from a few directions.
+            let a: Vec<f64> = (0..n)
+                .map(|_| {
+                    if case % 3 == 0 {
+                        (rng.below(4) as f64) * PI / 2.0
+                    } else {
+                        rng.range(-20.0, 20.0)
+                    }
+                })
+                .collect();
+            let mut keys: Vec<f64> = a.iter().map(|&x| normalized(x)).collect();
+            keys.sort_by(f64::total_cmp);
+            assert_eq!(q_f_sorted(&keys).to_bits(), q_f(&a).to_bits(), "{a:?}");
+        }
+        assert_eq!(q_f_sorted(&[0.0, 1.0, f64::NAN]), 0.0);
     }
 }

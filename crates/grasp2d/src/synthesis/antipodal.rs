@@ -8,6 +8,7 @@
 //! so a sliver's long ridge τ₁ + τ₂ ≈ const needs no boxes as thin as the sliver.
 
 use crate::geometry::contact::Primitive;
+use crate::geometry::point::cross;
 use crate::tolerances::FACE_SLACK;
 
 /// The contact (0 or 1) of each of the four primitive wrenches w₀…w₃.
@@ -51,10 +52,6 @@ struct Face {
     grad: [f64; 2],
     slack: f64,
     norm_min: f64,
-}
-
-fn cross(p: [f64; 2], q: [f64; 2]) -> f64 {
-    p[0] * q[1] - p[1] * q[0]
 }
 
 /// min over δ ∈ [lo, hi] of |g0 + δ·g1| (a point to a segment, robust when the segment

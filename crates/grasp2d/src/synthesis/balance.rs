@@ -11,10 +11,11 @@
 //! has Σr_i lo_i > 0 (or every ray Σr_i hi_i < 0), every β ∈ C \ {0} has Σβ_i τ_i ≠ 0 throughout
 //! the box, and no grasp in it is force closure: Q = 0 there.
 
+use crate::geometry::point::cross;
+
 /// The extreme rays of the force-balance cone of the four directions `f` (at most four,
 /// each with one zero weight), as weights; `n` of them are set.
 pub(crate) fn balance_rays(f: &[[f64; 2]; 4]) -> ([[f64; 4]; 4], usize) {
-    let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
     let mut x = [[0.0; 4]; 4];
     for i in 0..4 {
         for j in i + 1..4 {
@@ -80,7 +81,6 @@ pub(crate) fn cannot_balance(rays: &[[f64; 4]], lo: &[f64; 4], hi: &[f64; 4]) ->
 /// (weights the 2-D cross products, all of one sign); both are enumerated, and the test stops
 /// at the first ray that neither side excludes.
 pub(crate) fn cannot_balance_any(f: &[[f64; 2]], tmin: &[f64], tmax: &[f64]) -> bool {
-    let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
     let n = f.len();
     let (mut above, mut below, mut rays) = (true, true, 0usize);
     let mut ray = |idx: &[usize], w: &[f64]| {

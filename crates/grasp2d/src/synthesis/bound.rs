@@ -125,12 +125,14 @@ impl TorqueBox {
 /// Q_f of four force directions (eq. 12), inflated by [`BOUND_SLACK`]: the cap of every
 /// box of an edge set. Four equal directions span a ray, not the plane: 0.
 pub fn q_f_cap(alphas: &[f64; 4]) -> f64 {
-    if alphas.iter().all(|&a| a == alphas[0]) {
-        return 0.0;
-    }
-    let q = crate::fourth_finger::force_space::q_f(alphas);
-    if q > 0.0 {
-        q + BOUND_SLACK
+    cap_of_q_f(crate::fourth_finger::force_space::q_f(alphas))
+}
+
+/// A Q_f as the cap of an edge set's boxes: inflated by [`BOUND_SLACK`], and 0 (no positive
+/// span) kept 0, so that the set is pruned.
+pub(crate) fn cap_of_q_f(q_f: f64) -> f64 {
+    if q_f > 0.0 {
+        q_f + BOUND_SLACK
     } else {
         0.0
     }

@@ -11,12 +11,15 @@
 
 use crate::cancel;
 use crate::error::{Error, Result};
+use crate::fourth_finger::force_space::{normalized, q_f_sorted};
+use crate::geometry::point::cross;
 use crate::synthesis::balance::{cannot_balance, rays_from_crosses};
+use crate::synthesis::bound::cap_of_q_f;
 use crate::synthesis::friction::{self, FrictionEdge};
 use crate::synthesis::queue::Node;
-use crate::tolerances::BOUND_SLACK;
+
 use std::collections::BinaryHeap;
-use std::f64::consts::{PI, TAU};
+
 use std::sync::atomic::AtomicBool;
 
 /// The edge multisets and the queue's unopened roots.
@@ -24,19 +27,10 @@ pub(crate) struct EdgeSets {
     /// Every multiset, non-decreasing, in lexicographic order (the set's index is its place).
     pub sets: Vec<[u32; 4]>,
     /// The root box of each set with Q_f > 0 that the torque balance does not rule out,
-    /// keyed by its Q_f (inflated by [`BOUND_SLACK`]).
+    /// keyed by its Q_f (inflated by [`BOUND_SLACK`](crate::tolerances::BOUND_SLACK)).
     pub heap: BinaryHeap<Node>,
     /// The sets with Q_f > 0 the torque balance rules out.
     pub unbalanced: usize,
-}
-
-/// `a` in `[0, 2π)`, as [`crate::fourth_finger::force_space`] orders directions.
-fn normalized(a: f64) -> f64 {
-    if (0.0..TAU).contains(&a) {
-        a
-    } else {
-        a.rem_euclid(TAU)
-    }
 }
 
 /// The pair `[a, b]` in order.
@@ -74,26 +68,6 @@ fn insert4(s: [f64; 3], k: f64) -> [f64; 4] {
     }
 }
 
-/// Q_f of four directions given in angular order (keys in `[0, 2π)`, non-decreasing),
-/// inflated by [`BOUND_SLACK`]; 0 when they do not positively span the plane.
-fn q_f_sorted(k: [f64; 4]) -> f64 {
-    if !k.iter().all(|x| x.is_finite()) {
-        return 0.0;
-    }
-    let gaps = [k[1] - k[0], k[2] - k[1], k[3] - k[2], k[0] - k[3] + TAU];
-    let largest = gaps.into_iter().fold(0.0, f64::max);
-    if largest >= PI {
-        0.0
-    } else {
-        (largest * 0.5).cos() + BOUND_SLACK
-    }
-}
-
-/// The cross product of two directions.
-fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
-    a[0] * b[1] - a[1] * b[0]
-}
-
 /// Every multiset of four of the `n` edges of directions `alphas` ((cos, sin): `dirs`) and
 /// contact intervals `rooms` (the margin applied), with its root box when it has one.
 pub(crate) fn edge_sets(
@@ -125,7 +99,7 @@ pub(crate) fn edge_sets(
                     }
                     let set = sets.len();
                     sets.push([a, b, c, d].map(|i| i as u32));
-                    let qf = q_f_sorted(insert4(abc, keys[d]));
+                    let qf = cap_of_q_f(q_f_sorted(&insert4(abc, keys[d])));
                     if qf <= 0.0 {
                         continue;
                     }
@@ -249,6 +223,7 @@ mod tests {
     use crate::synthesis::balance::balance_rays;
     use crate::synthesis::bound::q_f_cap;
     use crate::test_rng::Rng;
+    use std::f64::consts::TAU;
 
     /// The nested loops give every multiset in order, with q_f_cap's Q_f and balance_rays'
     /// verdict bit for bit, on random directions (repeated and wrapped ones included).

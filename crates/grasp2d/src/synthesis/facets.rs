@@ -7,6 +7,7 @@
 //! bounds their minimum over the whole box. Exact to first order in the box's size, so a
 //! ridge of equal Q is closed by boxes far wider than the support bound needs.
 
+use crate::geometry::point::cross;
 use crate::synthesis::facet_lp::{simplex, Dual, K, MAX_TRIPLES};
 use crate::tolerances::FACE_SLACK;
 
@@ -63,10 +64,6 @@ impl Affine {
 struct Triple {
     num: Affine,
     den: Affine,
-}
-
-fn cross(p: [f64; 2], q: [f64; 2]) -> f64 {
-    p[0] * q[1] - p[1] * q[0]
 }
 
 /// A triple's plane over the box before the other primitives are looked at: N's force part

@@ -5,18 +5,19 @@
 //! the hull's facet normals there (the upper bound).
 
 use crate::error::Result;
+use crate::fourth_finger::force_space::{normalized, q_f_sorted};
 use crate::geometry::contact::{edge_primitives, Convention, Primitive};
 use crate::geometry::polygon::Edge;
 use crate::geometry::wrench::Wrench;
 use crate::metrics::exact_small::fast_verdict_normals_and_faces;
 use crate::metrics::quality::{quality, quality_and_normals};
 use crate::synthesis::antipodal::Pair;
+use crate::synthesis::bound::cap_of_q_f;
 use crate::synthesis::facets;
 use crate::synthesis::hierarchy::Leaf;
 use crate::synthesis::problem::{Contact, Grasp};
 use crate::synthesis::queue::{BoxSearch, Incumbents, Node};
 use crate::tolerances::BOUND_SLACK;
-use std::f64::consts::{PI, TAU};
 
 /// Most grasps one [`Friction::ascend`] tries.
 const ASCENT_STEPS: usize = 400;
@@ -43,13 +44,7 @@ impl FrictionEdge {
             edge,
             prims,
             dirs: prims.map(|p| [p.theta.cos(), p.theta.sin()]),
-            angles: prims.map(|p| {
-                if (0.0..TAU).contains(&p.theta) {
-                    p.theta
-                } else {
-                    p.theta.rem_euclid(TAU)
-                }
-            }),
+            angles: prims.map(|p| normalized(p.theta)),
             room,
         })
     }
@@ -78,8 +73,7 @@ pub(crate) struct Friction {
 
 /// Q_f of the primitive force directions of the edge set `set` (edge indices), inflated by
 /// [`BOUND_SLACK`]: the cap of its boxes (Lemma 1 of paper 000 holds for any number of
-/// wrenches: Q ≤ Q_f). [`crate::fourth_finger::force_space::q_f`]'s value (the same gaps of
-/// the same normalised angles), on stack arrays.
+/// wrenches: Q ≤ Q_f). [`q_f_sorted`] of the normalised angles, sorted on a stack array.
 pub(crate) fn q_f_cap(edges: &[FrictionEdge], set: &[u32]) -> f64 {
     let mut a = [0.0_f64; 8];
     let mut n = 0;
@@ -95,15 +89,7 @@ pub(crate) fn q_f_cap(edges: &[FrictionEdge], set: &[u32]) -> f64 {
             n += 1;
         }
     }
-    if n < 3 {
-        return 0.0;
-    }
-    let largest = (1..n).fold(a[0] - a[n - 1] + TAU, |m: f64, i| m.max(a[i] - a[i - 1]));
-    if largest >= PI {
-        0.0
-    } else {
-        (largest * 0.5).cos() + BOUND_SLACK
-    }
+    cap_of_q_f(q_f_sorted(&a[..n]))
 }
 
 /// Whether no placement of contacts on `set` (edge indices) with normal torques in
