@@ -23,13 +23,14 @@
 //! within the tolerance of the incumbent are dropped but their bound is kept for the answer's
 //! upper bound; boxes narrower than 10⁻⁹ × the extent are not split again.
 
-use crate::error::{finite, non_negative, Error, Result};
+use crate::error::{Error, Result};
 use crate::geometry::contact::half_angle;
 use crate::geometry::polygon::Polygon;
 use crate::geometry::wrench::check_lambda;
 use crate::gripper::jaw::{jaw_grasp_among, JawGrasp, JawPose, ParallelJaw};
 use crate::gripper::obstacles::Obstacles;
 pub(crate) use crate::gripper::pair_boxes::Ctx;
+use crate::synthesis::problem::{check_time_limit, check_tolerance};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::sync::atomic::AtomicBool;
@@ -75,19 +76,8 @@ impl JawRules {
         point_pads(&self.gripper)?;
         half_angle(self.mu)?;
         check_lambda(self.lambda)?;
-        finite("tolerance", self.tolerance)?;
-        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
-            return Err(Error::invalid(
-                "tolerance",
-                format!("must lie strictly between 0 and 1, got {}", self.tolerance),
-            ));
-        }
-        if let Some(t) = self.time_limit {
-            non_negative("time_limit", t)?;
-            if t == 0.0 {
-                return Err(Error::invalid("time_limit", "must be positive, got 0"));
-            }
-        }
+        check_tolerance(self.tolerance)?;
+        check_time_limit(self.time_limit)?;
         Ok(())
     }
 }

@@ -17,7 +17,7 @@
 //! within 10⁻¹² absolutely (μ* = 0, two parallel edges facing, is reached only in the limit
 //! of rounding).
 
-use crate::error::{finite, Error, Result};
+use crate::error::Result;
 use crate::geometry::contact::half_angle;
 use crate::geometry::polygon::Polygon;
 use crate::geometry::wrench::check_lambda;
@@ -25,6 +25,7 @@ use crate::gripper::jaw::{jaw_grasp_among, pair_quality, JawGrasp, JawPose, Para
 use crate::gripper::jaw_search::Ctx;
 use crate::gripper::min_mu::min_mu_on_edges;
 use crate::gripper::obstacles::Obstacles;
+use crate::synthesis::problem::{check_time_limit, check_tolerance};
 use crate::synthesis::Contact;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -132,22 +133,8 @@ pub fn least_friction(
     }
     half_angle(rules.mu)?;
     check_lambda(rules.lambda)?;
-    finite("tolerance", rules.tolerance)?;
-    if !(rules.tolerance > 0.0 && rules.tolerance < 1.0) {
-        return Err(Error::invalid(
-            "tolerance",
-            format!("must lie strictly between 0 and 1, got {}", rules.tolerance),
-        ));
-    }
-    if let Some(t) = rules.time_limit {
-        finite("time_limit", t)?;
-        if t <= 0.0 {
-            return Err(Error::invalid(
-                "time_limit",
-                format!("must be positive, got {t}"),
-            ));
-        }
-    }
+    check_tolerance(rules.tolerance)?;
+    check_time_limit(rules.time_limit)?;
     let start = Instant::now();
     let ctx = Ctx::new(poly, rules.gripper, &rules.obstacles)?;
     let pairs = ctx.pairs();

@@ -28,6 +28,7 @@ use crate::geometry::polygon::{Edge, Polygon};
 use crate::regions::decomposition::positively_spans;
 use crate::regions::reachable::{reachable_tau_ranges, solve_reachable};
 use crate::regions::{solve_cancellable, RegionProblem, Regions};
+use crate::synthesis::problem;
 use crate::synthesis::progress::{Progress, Snapshot};
 use std::sync::atomic::AtomicBool;
 // web_time: std::time natively, performance.now() in WebAssembly.
@@ -58,6 +59,18 @@ pub struct RegionRules {
     /// Stop after this many seconds (finite, > 0; checked between two edge sets, the first
     /// set always solved), with the best found and an honest upper bound on L.
     pub time_limit: Option<f64>,
+}
+
+impl RegionRules {
+    /// Check every field; errors name it (`fingers`, `mu`, `margin`, `top`, `time_limit`), as
+    /// [`crate::synthesis::Rules::validate`] does for the fields they share.
+    pub fn validate(&self) -> Result<()> {
+        problem::check_fingers(self.fingers)?;
+        crate::geometry::contact::half_angle(self.mu)?;
+        crate::error::non_negative("margin", self.margin)?;
+        problem::check_top(self.top)?;
+        problem::check_time_limit(self.time_limit)
+    }
 }
 
 impl Default for RegionRules {
@@ -223,26 +236,7 @@ pub fn best_regions_observed(
 ) -> Result<RegionSynthesis> {
     progress.reset();
     let start = Instant::now();
-    if !(2..=4).contains(&rules.fingers) {
-        return Err(Error::invalid(
-            "fingers",
-            format!("must be 2, 3 or 4, got {}", rules.fingers),
-        ));
-    }
-    crate::geometry::contact::half_angle(rules.mu)?;
-    crate::error::non_negative("margin", rules.margin)?;
-    if rules.top == 0 {
-        return Err(Error::invalid("top", "must be at least 1"));
-    }
-    if let Some(t) = rules.time_limit {
-        crate::error::finite("time_limit", t)?;
-        if t <= 0.0 {
-            return Err(Error::invalid(
-                "time_limit",
-                format!("must be positive (seconds), got {t}"),
-            ));
-        }
-    }
+    rules.validate()?;
     let none = |reason: String, stats: RegionStats| RegionSynthesis {
         choices: Vec::new(),
         reason: Some(reason),

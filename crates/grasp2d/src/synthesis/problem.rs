@@ -1,5 +1,6 @@
 //! The synthesis problem and its answer, as data: the rules (fingers, μ, λ, margin,
-//! tolerance, top k, time limit), validated once, and everything the search reports.
+//! tolerance, top k, time limit), validated once (the checks of the fields every search's
+//! rules share written here), and everything the search reports.
 
 use crate::error::{finite, non_negative, Error, Result};
 use crate::geometry::polygon::Point;
@@ -58,39 +59,64 @@ impl Rules {
     /// Check every field; errors name it (`fingers`, `mu`, `lambda`, `margin`, `tolerance`,
     /// `top`, `time_limit`).
     pub fn validate(&self) -> Result<()> {
-        if !(2..=MAX_FINGERS).contains(&self.fingers) {
-            return Err(Error::invalid(
-                "fingers",
-                format!("must be 2, 3 or 4, got {}", self.fingers),
-            ));
-        }
+        check_fingers(self.fingers)?;
         crate::geometry::contact::half_angle(self.mu)?;
         check_lambda(self.lambda)?;
         non_negative("margin", self.margin)?;
-        finite("tolerance", self.tolerance)?;
-        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
+        check_tolerance(self.tolerance)?;
+        check_top(self.top)?;
+        check_time_limit(self.time_limit)
+    }
+}
+
+// The checks of the fields that the searches' rules share ([`Rules`], the regions objective's
+// rules, the jaw searches'), written once so that a field is refused the same way everywhere.
+
+/// `fingers`: 2, 3 or 4.
+pub(crate) fn check_fingers(fingers: usize) -> Result<()> {
+    if (2..=MAX_FINGERS).contains(&fingers) {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            "fingers",
+            format!("must be 2, 3 or 4, got {fingers}"),
+        ))
+    }
+}
+
+/// `tolerance`: a relative gap, strictly between 0 and 1.
+pub(crate) fn check_tolerance(tolerance: f64) -> Result<()> {
+    finite("tolerance", tolerance)?;
+    if tolerance > 0.0 && tolerance < 1.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(
+            "tolerance",
+            format!("must lie strictly between 0 and 1 (a relative gap), got {tolerance}"),
+        ))
+    }
+}
+
+/// `top`: at least one grasp.
+pub(crate) fn check_top(top: usize) -> Result<()> {
+    if top == 0 {
+        return Err(Error::invalid("top", "must be at least 1, got 0"));
+    }
+    Ok(())
+}
+
+/// `time_limit`: none, or finite seconds above 0.
+pub(crate) fn check_time_limit(time_limit: Option<f64>) -> Result<()> {
+    if let Some(t) = time_limit {
+        finite("time_limit", t)?;
+        if t <= 0.0 {
             return Err(Error::invalid(
-                "tolerance",
-                format!(
-                    "must lie strictly between 0 and 1 (a relative gap), got {}",
-                    self.tolerance
-                ),
+                "time_limit",
+                format!("must be positive (seconds), got {t}"),
             ));
         }
-        if self.top == 0 {
-            return Err(Error::invalid("top", "must be at least 1, got 0"));
-        }
-        if let Some(t) = self.time_limit {
-            finite("time_limit", t)?;
-            if t <= 0.0 {
-                return Err(Error::invalid(
-                    "time_limit",
-                    format!("must be positive (seconds), got {t}"),
-                ));
-            }
-        }
-        Ok(())
     }
+    Ok(())
 }
 
 /// One contact of a synthesized grasp.
@@ -194,4 +220,64 @@ pub struct Synthesis {
     /// The bounds against time (at most [`crate::synthesis::queue::MAX_TRACE`] points, the
     /// last one the final answer).
     pub trace: Vec<TracePoint>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::synthesis::RegionRules;
+
+    /// The field an error names.
+    fn field(r: Result<()>) -> Option<String> {
+        match r {
+            Err(Error::InvalidInput { field, .. }) => Some(field),
+            _ => None,
+        }
+    }
+
+    /// The fields both searches share are refused the same way, by name and by reason.
+    #[test]
+    fn shared_fields_are_refused_alike() {
+        assert_eq!(Rules::default().validate(), Ok(()));
+        assert_eq!(RegionRules::default().validate(), Ok(()));
+        type Case = (fn(&mut Rules), fn(&mut RegionRules), &'static str);
+        let cases: [Case; 8] = [
+            (|r| r.fingers = 1, |r| r.fingers = 1, "fingers"),
+            (|r| r.fingers = 5, |r| r.fingers = 5, "fingers"),
+            (|r| r.mu = -0.1, |r| r.mu = -0.1, "mu"),
+            (|r| r.margin = f64::NAN, |r| r.margin = f64::NAN, "margin"),
+            (|r| r.top = 0, |r| r.top = 0, "top"),
+            (
+                |r| r.time_limit = Some(0.0),
+                |r| r.time_limit = Some(0.0),
+                "time_limit",
+            ),
+            (
+                |r| r.time_limit = Some(f64::INFINITY),
+                |r| r.time_limit = Some(f64::INFINITY),
+                "time_limit",
+            ),
+            (
+                |r| r.time_limit = Some(-1.0),
+                |r| r.time_limit = Some(-1.0),
+                "time_limit",
+            ),
+        ];
+        for (set, set_regions, name) in cases {
+            let mut a = Rules::default();
+            set(&mut a);
+            let mut b = RegionRules::default();
+            set_regions(&mut b);
+            let (ea, eb) = (a.validate(), b.validate());
+            assert_eq!(field(ea.clone()).as_deref(), Some(name));
+            assert_eq!(ea, eb, "{name}");
+        }
+        for t in [0.0, 1.0, -0.5, f64::NAN] {
+            let r = Rules {
+                tolerance: t,
+                ..Rules::default()
+            };
+            assert_eq!(field(r.validate()).as_deref(), Some("tolerance"), "{t}");
+        }
+    }
 }

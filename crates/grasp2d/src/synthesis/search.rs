@@ -183,16 +183,22 @@ fn search(
         + edges.iter().fold(0.0_f64, |m, e| {
             m.max(e.tau_start.abs()).max(e.tau_end.abs())
         });
-    let rooms: Vec<[f64; 2]> = edges.iter().map(|e| room(e, rules.margin)).collect();
-    let grouped = rules.reachable_only && rules.top > 1;
+    let setup = Setup {
+        polygon,
+        edges: &edges,
+        rules,
+        front,
+        start,
+        scale,
+        all_sets,
+    };
     if rules.mu == 0.0 {
         let dirs: Vec<[f64; 2]> = edges
             .iter()
             .map(|e| [e.alpha.cos(), e.alpha.sin()])
             .collect();
-        let alphas: Vec<f64> = edges.iter().map(|e| e.alpha).collect();
-        let mut search = Frictionless {
-            found: Incumbents::new(0).grouped(grouped, rules.top),
+        let search = Frictionless {
+            found: Incumbents::new(0),
             dirs,
             edges: edges.clone(),
             sets: Vec::new(),
@@ -203,136 +209,175 @@ fn search(
             same_solve: None,
             climb: front == Front::Arcs,
         };
-        let (search, outcome, spanning, unbalanced) = match front {
-            Front::Multisets => {
-                let EdgeSets {
-                    sets,
-                    heap,
-                    unbalanced,
-                } = edge_sets(&alphas, &search.dirs, &rooms, cancel)?;
-                let spanning = heap.len() + unbalanced;
-                search.found =
-                    Incumbents::new(sets.len()).ranked(groups(&edges, &sets, rules), rules.top);
-                search.sets = sets;
-                let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
-                (search, outcome, spanning, unbalanced)
-            }
-            Front::Arcs => {
-                let prims: Vec<Families> = alphas
-                    .iter()
-                    .zip(&rooms)
-                    .map(|(&a, &r)| vec![(a, r)])
-                    .collect();
-                let tree = ArcTree::new(&prims, rules.lambda);
-                let (t, outcome) = by_arcs(
-                    search,
-                    (tree, &alphas),
-                    rules,
-                    start,
-                    scale,
-                    cancel,
-                    progress,
-                )?;
-                (t.inner, outcome, t.spanning, t.unbalanced)
-            }
-        };
-        let grasp = |set, tau| Ok(pieces::on_polygon(polygon, search.grasp(set, tau)));
-        let key = |set: u32| {
-            let s = search.sets[set as usize];
-            padded(&s.map(|i| edges[i as usize].index))
-        };
-        let mut a = answer(
-            rules,
-            start,
-            &search.found,
-            (spanning, all_sets),
-            outcome,
-            grasp,
-            key,
-        )?;
-        a.stats.unbalanced = unbalanced;
-        Ok(a)
+        per_set(search, &setup, cancel, progress)
     } else {
         let center = polygon.center_of_mass();
         let fedges = edges
             .iter()
             .map(|e| FrictionEdge::new(*e, center, rules.mu, room(e, rules.margin)))
             .collect::<Result<Vec<_>>>()?;
-        let (search, outcome, spanning, unbalanced) = match front {
-            Front::Multisets => {
-                let EdgeSets {
-                    sets,
-                    heap,
-                    unbalanced,
-                } = friction_sets(&fedges, k, cancel)?;
-                let spanning = heap.len() + unbalanced;
-                let grouped = groups(&edges, &sets, rules);
-                let mut search = Friction::new(fedges, sets, k, rules.lambda);
-                search.skip_dominated = rules.top == 1;
-                search.found = std::mem::replace(&mut search.found, Incumbents::new(0))
-                    .ranked(grouped, rules.top);
-                let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
-                (search, outcome, spanning, unbalanced)
-            }
-            Front::Arcs => {
-                // Per edge, the right and the left primitive: direction and torque range
-                // (a·τ_n ± b is monotone in τ_n: its values at the room's ends).
-                let prims: Vec<Families> = fedges
-                    .iter()
-                    .map(|f| {
-                        f.prims
-                            .iter()
-                            .map(|p| {
-                                let (a, b) = (p.torque(f.room[0]), p.torque(f.room[1]));
-                                (p.theta, [a.min(b), a.max(b)])
-                            })
-                            .collect()
-                    })
-                    .collect();
-                let tree = ArcTree::new(&prims, rules.lambda);
-                let alphas: Vec<f64> = edges.iter().map(|e| e.alpha).collect();
-                let mut search = Friction::new(fedges, Vec::new(), k, rules.lambda);
-                search.skip_dominated = rules.top == 1;
-                search.found = Incumbents::new(0).grouped(grouped, rules.top);
-                let (t, outcome) = by_arcs(
-                    search,
-                    (tree, &alphas),
-                    rules,
-                    start,
-                    scale,
-                    cancel,
-                    progress,
-                )?;
-                (t.inner, outcome, t.spanning, t.unbalanced)
-            }
-        };
-        let grasp = |set, tau| {
-            search
-                .grasp(set, tau)
-                .map(|g| pieces::on_polygon(polygon, g))
-        };
-        let key = |set: u32| {
-            let s = search.sets[set as usize];
-            std::array::from_fn(|j| {
-                if j < k {
-                    edges[s[j] as usize].index
-                } else {
-                    usize::MAX
-                }
-            })
-        };
-        let mut a = answer(
-            rules,
-            start,
-            &search.found,
-            (spanning, all_sets),
-            outcome,
-            grasp,
-            key,
-        )?;
-        a.stats.unbalanced = unbalanced;
-        Ok(a)
+        let mut search = Friction::new(fedges, Vec::new(), k, rules.lambda);
+        search.skip_dominated = rules.top == 1;
+        per_set(search, &setup, cancel, progress)
     }
+}
+
+/// What [`per_set`] needs of a search of the boxes of each edge set, frictionless or with
+/// friction, beyond what the queue and the hierarchy ask.
+trait PerSet: Leaves {
+    /// Every multiset of the searched edges, with the root boxes (the multiset front).
+    fn multisets(&self, cancel: &AtomicBool) -> Result<EdgeSets>;
+    /// Per searched edge, its primitive forces: direction and torque range (the arcs' tree).
+    fn families(&self) -> Vec<Families>;
+    /// Where the edge sets and the incumbents are kept.
+    fn sets_and_found(&mut self) -> (&mut Vec<[u32; 4]>, &mut Incumbents);
+    /// The grasp of edge set `set` at torques `tau`, on the searched edges.
+    fn grasp_at(&self, set: u32, tau: [f64; 4]) -> Result<Grasp>;
+}
+
+impl PerSet for Frictionless {
+    fn multisets(&self, cancel: &AtomicBool) -> Result<EdgeSets> {
+        let alphas: Vec<f64> = self.edges.iter().map(|e| e.alpha).collect();
+        let rooms: Vec<[f64; 2]> = self.edges.iter().map(|e| room(e, self.margin)).collect();
+        edge_sets(&alphas, &self.dirs, &rooms, cancel)
+    }
+
+    fn families(&self) -> Vec<Families> {
+        // One frictionless force per edge: the normal, with the room's torques.
+        self.edges
+            .iter()
+            .map(|e| vec![(e.alpha, room(e, self.margin))])
+            .collect()
+    }
+
+    fn sets_and_found(&mut self) -> (&mut Vec<[u32; 4]>, &mut Incumbents) {
+        (&mut self.sets, &mut self.found)
+    }
+
+    fn grasp_at(&self, set: u32, tau: [f64; 4]) -> Result<Grasp> {
+        Ok(self.grasp(set, tau))
+    }
+}
+
+impl PerSet for Friction {
+    fn multisets(&self, cancel: &AtomicBool) -> Result<EdgeSets> {
+        friction_sets(&self.edges, self.fingers, cancel)
+    }
+
+    fn families(&self) -> Vec<Families> {
+        // Per edge, the right and the left primitive: direction and torque range (a·τ_n ± b
+        // is monotone in τ_n: its values at the room's ends).
+        self.edges
+            .iter()
+            .map(|f| {
+                f.prims
+                    .iter()
+                    .map(|p| {
+                        let (a, b) = (p.torque(f.room[0]), p.torque(f.room[1]));
+                        (p.theta, [a.min(b), a.max(b)])
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    fn sets_and_found(&mut self) -> (&mut Vec<[u32; 4]>, &mut Incumbents) {
+        (&mut self.sets, &mut self.found)
+    }
+
+    fn grasp_at(&self, set: u32, tau: [f64; 4]) -> Result<Grasp> {
+        self.grasp(set, tau)
+    }
+}
+
+/// What the searches of both kinds are set up from.
+struct Setup<'a> {
+    polygon: &'a Polygon,
+    /// The searched edges (the polygon's, or their reachable pieces).
+    edges: &'a [Edge],
+    rules: &'a Rules,
+    front: Front,
+    start: Instant,
+    /// 1 + the largest |τ| of the searched edges (the queue's scale of the slack).
+    scale: f64,
+    /// The number of multisets of `fingers` searched edges.
+    all_sets: usize,
+}
+
+/// The search of every edge set's boxes by `search`, its edge sets reached by `setup.front`,
+/// and the answer.
+fn per_set<S: PerSet>(
+    mut search: S,
+    setup: &Setup,
+    cancel: &AtomicBool,
+    progress: &Progress,
+) -> Result<Synthesis> {
+    let &Setup {
+        polygon,
+        edges,
+        rules,
+        start,
+        scale,
+        ..
+    } = setup;
+    let (search, outcome, spanning, unbalanced) = match setup.front {
+        Front::Multisets => {
+            let EdgeSets {
+                sets,
+                heap,
+                unbalanced,
+            } = search.multisets(cancel)?;
+            let spanning = heap.len() + unbalanced;
+            let (slot, found) = search.sets_and_found();
+            *found = Incumbents::new(sets.len()).ranked(groups(edges, &sets, rules), rules.top);
+            *slot = sets;
+            let outcome = run(&mut search, heap, rules, start, scale, cancel, progress)?;
+            (search, outcome, spanning, unbalanced)
+        }
+        Front::Arcs => {
+            let grouped = rules.reachable_only && rules.top > 1;
+            *search.sets_and_found().1 = Incumbents::new(0).grouped(grouped, rules.top);
+            let tree = ArcTree::new(&search.families(), rules.lambda);
+            let alphas: Vec<f64> = edges.iter().map(|e| e.alpha).collect();
+            let (t, outcome) = by_arcs(
+                search,
+                (tree, &alphas),
+                rules,
+                start,
+                scale,
+                cancel,
+                progress,
+            )?;
+            (t.inner, outcome, t.spanning, t.unbalanced)
+        }
+    };
+    let grasp = |set, tau| {
+        search
+            .grasp_at(set, tau)
+            .map(|g| pieces::on_polygon(polygon, g))
+    };
+    // The polygon edges of a searched set, padded to four with usize::MAX.
+    let key = |set: u32| {
+        let s = search.edge_set(set);
+        std::array::from_fn(|j| {
+            if j < rules.fingers {
+                edges[s[j] as usize].index
+            } else {
+                usize::MAX
+            }
+        })
+    };
+    let mut a = answer(
+        rules,
+        start,
+        search.incumbents(),
+        (spanning, setup.all_sets),
+        outcome,
+        grasp,
+        key,
+    )?;
+    a.stats.unbalanced = unbalanced;
+    Ok(a)
 }
 
 /// The queue from the hierarchy's root node over `tree`, seeded along the edges' inward
