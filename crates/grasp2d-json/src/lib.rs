@@ -9,6 +9,7 @@
 //! safe to print: control characters escaped, keys and values cut ([`fields::printable`]).
 
 pub mod check;
+pub mod commands;
 pub mod contacts;
 pub mod fields;
 pub mod fourth_finger;
@@ -24,7 +25,6 @@ pub mod units;
 use grasp2d::cancel;
 use grasp2d::error::{Error, Result};
 use grasp2d::synthesis::progress::{Progress, IGNORED};
-use serde_json::Value;
 use std::sync::atomic::AtomicBool;
 
 /// Longest field path of an error, in characters (each key in it is already cut to
@@ -37,8 +37,7 @@ pub const MAX_REASON_CHARS: usize = 500;
 /// Largest document accepted, in bytes (documented in the README).
 pub const MAX_DOCUMENT_BYTES: usize = 64 * 1024 * 1024;
 
-/// The commands that take a document.
-pub const COMMANDS: &[&str] = &["fourth-finger", "regions", "check", "polygon", "synthesize"];
+pub use commands::COMMANDS;
 
 /// Largest answer written, in bytes (issue 8, item 4): an array's answers are written one by
 /// one into the answer text (each problem's `Value` dropped once written) and the document
@@ -101,8 +100,6 @@ fn printable_error(e: Error) -> Error {
     }
 }
 
-type Solve = fn(&Value, &AtomicBool, &Progress) -> Result<Value>;
-
 fn run_unchecked(
     command: &str,
     input: &str,
@@ -120,23 +117,16 @@ fn run_unchecked(
             ),
         ));
     }
-    let solve: Solve = match command {
-        "fourth-finger" => |v, _, _| fourth_finger::solve_document(v),
-        "regions" => |v, c, _| regions::solve_document_cancellable(v, c),
-        "check" => |v, _, _| check::solve_document(v),
-        "polygon" => |v, _, _| polygon::solve_document(v),
-        "synthesize" => synthesize::solve_document_observed,
-        other => {
-            // The document's own errors come first, as they always have.
-            parse::each_problem(input, |_, _| Ok(()))?;
-            return Err(Error::invalid(
-                "command",
-                format!(
-                    "unknown command {:?}; expected one of {COMMANDS:?}",
-                    fields::printable(other, fields::SHOWN_CHARS)
-                ),
-            ));
-        }
+    let Some(command) = commands::find(command) else {
+        // The document's own errors come first, as they always have.
+        parse::each_problem(input, |_, _| Ok(()))?;
+        return Err(Error::invalid(
+            "command",
+            format!(
+                "unknown command {:?}; expected one of {COMMANDS:?}",
+                fields::printable(command, fields::SHOWN_CHARS)
+            ),
+        ));
     };
     let within = |index: Option<usize>, e: Error| match index {
         Some(i) => e.within(format!("[{i}]")),
@@ -145,13 +135,14 @@ fn run_unchecked(
     // The samples of the whole document are counted before anything is solved (one more
     // reading of the text, only when it mentions them); the solving pass counts again, for
     // a key written with escapes.
-    let is_fourth_finger = command == "fourth-finger";
-    if is_fourth_finger && input.contains("\"samples\"") {
-        let mut samples = 0u64;
-        parse::each_problem(input, |index, item| {
-            samples += fourth_finger::requested_samples(&item);
-            sample_budget(samples).map_err(|e| within(index, e))
-        })?;
+    if let Some(requested) = command.samples {
+        if input.contains("\"samples\"") {
+            let mut samples = 0u64;
+            parse::each_problem(input, |index, item| {
+                samples += requested(&item);
+                sample_budget(samples).map_err(|e| within(index, e))
+            })?;
+        }
     }
     let mut out = Answer {
         limit: max_answer_bytes,
@@ -161,11 +152,11 @@ fn run_unchecked(
     let n = parse::each_problem(input, |index, item| {
         cancel::check(cancel)?;
         let within = |e: Error| within(index, e);
-        if is_fourth_finger {
-            samples += fourth_finger::requested_samples(&item);
+        if let Some(requested) = command.samples {
+            samples += requested(&item);
             sample_budget(samples).map_err(within)?;
         }
-        let answer = solve(&item, cancel, progress).map_err(within)?;
+        let answer = (command.solve)(&item, cancel, progress).map_err(within)?;
         drop(item);
         let text =
             serde_json::to_string_pretty(&answer).map_err(|e| Error::Solver(e.to_string()))?;
