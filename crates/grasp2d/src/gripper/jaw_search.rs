@@ -27,12 +27,11 @@ use crate::error::{Error, Result};
 use crate::geometry::contact::half_angle;
 use crate::geometry::polygon::Polygon;
 use crate::geometry::wrench::check_lambda;
+use crate::gripper::best_first::{best_first, Limits, Objective, PairBox};
 use crate::gripper::jaw::{jaw_grasp_among, JawGrasp, JawPose, ParallelJaw};
 use crate::gripper::obstacles::Obstacles;
 pub(crate) use crate::gripper::pair_boxes::Ctx;
 use crate::synthesis::problem::{check_time_limit, check_tolerance};
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
@@ -123,26 +122,42 @@ pub struct JawSynthesis {
     pub reason: Option<String>,
 }
 
-struct Item {
-    bound: f64,
-    pair: usize,
-    t: [[f64; 2]; 2],
+/// The objective of the jaw search: the best Q, bounded from above per box.
+struct BestQuality<'a> {
+    ctx: &'a Ctx<'a>,
+    poly: &'a Polygon,
+    rules: &'a JawRules,
+    best_q: f64,
+    best: Option<JawGrasp>,
 }
 
-impl PartialEq for Item {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o) == Ordering::Equal
+impl Objective for BestQuality<'_> {
+    const MAXIMISE: bool = true;
+
+    fn bound(&self, pair: (usize, usize), t: PairBox, parent: Option<f64>) -> Result<Option<f64>> {
+        let b = self.ctx.bound(pair, t, self.rules.mu, self.rules.lambda)?;
+        Ok(b.map(|b| parent.map_or(b, |p| b.min(p))))
     }
-}
-impl Eq for Item {}
-impl PartialOrd for Item {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
+
+    fn try_centre(&mut self, pair: (usize, usize), t: PairBox) -> Result<()> {
+        let [p1, p2] = self.ctx.centre(pair, t);
+        if let Some(pose) = JawPose::through(p1, p2) {
+            let r = self.rules;
+            let g = jaw_grasp_among(self.poly, &r.gripper, &pose, r.mu, r.lambda, &r.obstacles)?;
+            if g.quality > self.best_q {
+                self.best_q = g.quality;
+                self.best = Some(g);
+            }
+        }
+        Ok(())
     }
-}
-impl Ord for Item {
-    fn cmp(&self, o: &Self) -> Ordering {
-        self.bound.total_cmp(&o.bound)
+
+    fn may_improve(&self, b: f64) -> bool {
+        b > self.best_q
+    }
+
+    fn settled(&self, b: f64) -> bool {
+        b * (1.0 - self.rules.tolerance) <= self.best_q
     }
 }
 
@@ -197,112 +212,31 @@ pub fn synthesize_jaw_cancellable(
     }
     let pairs = ctx.pairs();
     answer.edge_pairs = pairs.len();
-    let mut heap = BinaryHeap::new();
-    for (k, &pair) in pairs.iter().enumerate() {
-        if k % 4096 == 4095 {
-            crate::cancel::check(cancel)?;
-        }
-        let t = [[0.0, 1.0], [0.0, 1.0]];
-        answer.boxes += 1;
-        match ctx.bound(pair, t, rules.mu, rules.lambda)? {
-            Some(b) if b > 0.0 => heap.push(Item {
-                bound: b,
-                pair: k,
-                t,
-            }),
-            Some(_) => {}
-            None => answer.infeasible += 1,
-        }
-    }
-    let mut best_q = 0.0;
-    let mut kept = 0.0f64; // the largest bound set aside (within tolerance, or too small to split)
-    let min_width = ctx.min_width();
-    let tol = rules.tolerance;
-    let try_pose = |ctx: &Ctx,
-                    pair: (usize, usize),
-                    t: [[f64; 2]; 2],
-                    best_q: &mut f64,
-                    best: &mut Option<JawGrasp>|
-     -> Result<()> {
-        let [p1, p2] = ctx.centre(pair, t);
-        if let Some(pose) = JawPose::through(p1, p2) {
-            let g = jaw_grasp_among(
-                poly,
-                &rules.gripper,
-                &pose,
-                rules.mu,
-                rules.lambda,
-                &rules.obstacles,
-            )?;
-            if g.quality > *best_q {
-                *best_q = g.quality;
-                *best = Some(g);
-            }
-        }
-        Ok(())
+    let mut objective = BestQuality {
+        ctx: &ctx,
+        poly,
+        rules,
+        best_q: 0.0,
+        best: None,
     };
-    let mut best: Option<JawGrasp> = None;
-    let mut popped = 0usize;
-    while let Some(item) = heap.pop() {
-        if item.bound * (1.0 - tol) <= best_q {
-            kept = kept.max(item.bound);
-            break;
-        }
-        let stop_time = rules
-            .time_limit
-            .is_some_and(|l| start.elapsed().as_secs_f64() > l);
-        if stop_time || answer.boxes >= MAX_JAW_BOXES {
-            answer.stopped = true;
-            kept = kept.max(item.bound);
-            break;
-        }
-        popped += 1;
-        if popped.is_multiple_of(256) {
-            crate::cancel::check(cancel)?;
-        }
-        let pair = pairs[item.pair];
-        try_pose(&ctx, pair, item.t, &mut best_q, &mut best)?;
-        let (k, len) = ctx.split_axis(pair, item.t);
-        if len < min_width {
-            kept = kept.max(item.bound);
-            continue;
-        }
-        let mid = 0.5 * (item.t[k][0] + item.t[k][1]);
-        for half in [[item.t[k][0], mid], [mid, item.t[k][1]]] {
-            let mut t = item.t;
-            t[k] = half;
-            answer.boxes += 1;
-            match ctx.bound(pair, t, rules.mu, rules.lambda)? {
-                Some(b) => {
-                    let b = b.min(item.bound);
-                    if b <= best_q {
-                        continue;
-                    }
-                    if b * (1.0 - tol) <= best_q {
-                        kept = kept.max(b);
-                        continue;
-                    }
-                    heap.push(Item {
-                        bound: b,
-                        pair: item.pair,
-                        t,
-                    });
-                }
-                None => answer.infeasible += 1,
-            }
-        }
-    }
-    if let Some(top) = heap.peek() {
-        kept = kept.max(top.bound);
-    }
+    let limits = Limits {
+        start,
+        time_limit: rules.time_limit,
+        max_boxes: MAX_JAW_BOXES,
+    };
+    let out = best_first(&mut objective, &ctx, &pairs, &limits, cancel)?;
+    let (best_q, best) = (objective.best_q, objective.best);
+    answer.boxes = out.boxes;
+    answer.infeasible = out.infeasible;
+    answer.stopped = out.stopped;
     answer.quality = best_q;
-    answer.upper_bound = kept.max(best_q);
+    answer.upper_bound = out.kept.unwrap_or(0.0).max(best_q);
     answer.gap = if answer.upper_bound > 0.0 {
         (answer.upper_bound - best_q) / answer.upper_bound
     } else {
         0.0
     };
-    answer.certified = answer.gap <= tol;
+    answer.certified = answer.gap <= rules.tolerance;
     if best_q == 0.0 {
         answer.reason = Some(if answer.upper_bound == 0.0 {
             format!(

@@ -21,14 +21,13 @@ use crate::error::Result;
 use crate::geometry::contact::half_angle;
 use crate::geometry::polygon::Polygon;
 use crate::geometry::wrench::check_lambda;
+use crate::gripper::best_first::{best_first, Limits, Objective, PairBox};
 use crate::gripper::jaw::{jaw_grasp_among, pair_quality, JawGrasp, JawPose, ParallelJaw};
 use crate::gripper::jaw_search::Ctx;
 use crate::gripper::min_mu::min_mu_on_edges;
 use crate::gripper::obstacles::Obstacles;
 use crate::synthesis::problem::{check_time_limit, check_tolerance};
 use crate::synthesis::Contact;
-use std::cmp::Ordering;
-use std::collections::BinaryHeap;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
@@ -79,27 +78,68 @@ pub struct LeastFriction {
     pub reason: Option<String>,
 }
 
-struct Item {
-    bound: f64,
-    pair: usize,
-    t: [[f64; 2]; 2],
+/// The objective of the least-friction search: the least μ*, bounded from below per box.
+struct LeastMu<'a> {
+    ctx: &'a Ctx<'a>,
+    poly: &'a Polygon,
+    rules: &'a LeastFrictionRules,
+    /// The incumbent: μ*, the pair (edge, t) twice, the jaw grasp.
+    best: f64,
+    best_pair: Option<[(usize, f64); 2]>,
+    best_jaw: Option<JawGrasp>,
 }
 
-impl PartialEq for Item {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o) == Ordering::Equal
+impl Objective for LeastMu<'_> {
+    const MAXIMISE: bool = false;
+
+    fn bound(&self, pair: (usize, usize), t: PairBox, parent: Option<f64>) -> Result<Option<f64>> {
+        if self.ctx.holds_no_jaw_grasp(pair, t) {
+            return Ok(None);
+        }
+        Ok(Some(
+            self.ctx.min_mu_bound(pair, t).max(parent.unwrap_or(0.0)),
+        ))
     }
-}
-impl Eq for Item {}
-impl PartialOrd for Item {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
+
+    fn try_centre(&mut self, pair: (usize, usize), t: PairBox) -> Result<()> {
+        let ctx = self.ctx;
+        match &self.rules.gripper {
+            None => {
+                let (i, j) = pair;
+                let ti = 0.5 * (t[0][0] + t[0][1]);
+                let tj = 0.5 * (t[1][0] + t[1][1]);
+                let m = min_mu_on_edges(&ctx.edges[i], ti, &ctx.edges[j], tj)?;
+                if let Some(m) = m.filter(|&m| m < self.best) {
+                    self.best = m;
+                    self.best_pair = Some([(ctx.edges[i].index, ti), (ctx.edges[j].index, tj)]);
+                }
+            }
+            Some(g) => {
+                let [p1, p2] = ctx.centre(pair, t);
+                if let Some(pose) = JawPose::through(p1, p2) {
+                    let r = self.rules;
+                    let jg = jaw_grasp_among(self.poly, g, &pose, r.mu, r.lambda, &r.obstacles)?;
+                    let fits = jg.opening.is_some_and(|o| g.refuses(o).is_none());
+                    if let Some(m) = jg.min_mu.filter(|&m| fits && m < self.best) {
+                        self.best = m;
+                        self.best_pair = Some([
+                            (jg.contacts[0].edge, jg.contacts[0].t),
+                            (jg.contacts[1].edge, jg.contacts[1].t),
+                        ]);
+                        self.best_jaw = Some(jg);
+                    }
+                }
+            }
+        }
+        Ok(())
     }
-}
-impl Ord for Item {
-    // A min-heap on the lower bound.
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.bound.total_cmp(&self.bound)
+
+    fn may_improve(&self, b: f64) -> bool {
+        b.is_finite() && b < self.best
+    }
+
+    fn settled(&self, b: f64) -> bool {
+        within(self.best, b, self.rules.tolerance)
     }
 }
 
@@ -138,106 +178,29 @@ pub fn least_friction(
     let start = Instant::now();
     let ctx = Ctx::new(poly, rules.gripper, &rules.obstacles)?;
     let pairs = ctx.pairs();
-    let mut heap = BinaryHeap::new();
-    let mut boxes = 0usize;
-    // A box enters the queue unless it holds no jaw grasp or none better than `best`.
-    let push =
-        |heap: &mut BinaryHeap<Item>, boxes: &mut usize, k: usize, t, cap: f64, best: f64| {
-            *boxes += 1;
-            if ctx.holds_no_jaw_grasp(pairs[k], t) {
-                return;
-            }
-            let b = ctx.min_mu_bound(pairs[k], t).max(cap);
-            if b.is_finite() && b < best {
-                heap.push(Item {
-                    bound: b,
-                    pair: k,
-                    t,
-                });
-            }
-        };
-    for k in 0..pairs.len() {
-        if k % 4096 == 4095 {
-            crate::cancel::check(cancel)?;
-        }
-        push(
-            &mut heap,
-            &mut boxes,
-            k,
-            [[0.0, 1.0], [0.0, 1.0]],
-            0.0,
-            f64::INFINITY,
-        );
-    }
-    // The incumbent: μ*, the pair (edge, t) twice, the jaw grasp.
-    let mut best = f64::INFINITY;
-    let mut best_pair: Option<[(usize, f64); 2]> = None;
-    let mut best_jaw: Option<JawGrasp> = None;
-    let mut lower = f64::INFINITY; // the least bound set aside
-    let mut stopped = false;
-    let mut popped = 0usize;
-    while let Some(item) = heap.pop() {
-        if within(best, item.bound, rules.tolerance) {
-            lower = lower.min(item.bound);
-            break;
-        }
-        popped += 1;
-        if popped.is_multiple_of(256) {
-            crate::cancel::check(cancel)?;
-        }
-        if rules
-            .time_limit
-            .is_some_and(|l| start.elapsed().as_secs_f64() > l)
-            || boxes >= MAX_BOXES
-        {
-            stopped = true;
-            lower = lower.min(item.bound);
-            break;
-        }
-        let pair = pairs[item.pair];
-        let [p1, p2] = ctx.centre(pair, item.t);
-        match &rules.gripper {
-            None => {
-                let (i, j) = pair;
-                let ti = 0.5 * (item.t[0][0] + item.t[0][1]);
-                let tj = 0.5 * (item.t[1][0] + item.t[1][1]);
-                let m = min_mu_on_edges(&ctx.edges[i], ti, &ctx.edges[j], tj)?;
-                if let Some(m) = m.filter(|&m| m < best) {
-                    best = m;
-                    best_pair = Some([(ctx.edges[i].index, ti), (ctx.edges[j].index, tj)]);
-                }
-            }
-            Some(g) => {
-                if let Some(pose) = JawPose::through(p1, p2) {
-                    let jg =
-                        jaw_grasp_among(poly, g, &pose, rules.mu, rules.lambda, &rules.obstacles)?;
-                    let fits = jg.opening.is_some_and(|o| g.refuses(o).is_none());
-                    if let Some(m) = jg.min_mu.filter(|&m| fits && m < best) {
-                        best = m;
-                        best_pair = Some([
-                            (jg.contacts[0].edge, jg.contacts[0].t),
-                            (jg.contacts[1].edge, jg.contacts[1].t),
-                        ]);
-                        best_jaw = Some(jg);
-                    }
-                }
-            }
-        }
-        let (k, len) = ctx.split_axis(pair, item.t);
-        if len < ctx.min_width() {
-            lower = lower.min(item.bound);
-            continue;
-        }
-        let mid = 0.5 * (item.t[k][0] + item.t[k][1]);
-        for half in [[item.t[k][0], mid], [mid, item.t[k][1]]] {
-            let mut t = item.t;
-            t[k] = half;
-            push(&mut heap, &mut boxes, item.pair, t, item.bound, best);
-        }
-    }
-    if let Some(top) = heap.peek() {
-        lower = lower.min(top.bound);
-    }
+    let mut objective = LeastMu {
+        ctx: &ctx,
+        poly,
+        rules,
+        best: f64::INFINITY,
+        best_pair: None,
+        best_jaw: None,
+    };
+    let limits = Limits {
+        start,
+        time_limit: rules.time_limit,
+        max_boxes: MAX_BOXES,
+    };
+    let out = best_first(&mut objective, &ctx, &pairs, &limits, cancel)?;
+    let LeastMu {
+        best,
+        best_pair,
+        best_jaw,
+        ..
+    } = objective;
+    let (boxes, stopped) = (out.boxes, out.stopped);
+    // The least bound set aside or left (∞: none, no grasp can be force closure).
+    let lower = out.kept.unwrap_or(f64::INFINITY);
     let lower_bound = lower.min(best);
     let gap = if best.is_finite() && best > 0.0 {
         (best - lower_bound) / best

@@ -11,8 +11,10 @@
 //!   pairs of exterior edges and boxes of contact positions (docs/gripper.md);
 //! * `pair_boxes` — those boxes: their segments, the tests that drop a box holding no jaw
 //!   grasp (opening, squeeze, friction, blocked), and their bounds;
+//! * `best_first` — the branch and bound over those boxes, one loop for both objectives;
 //! * [`least_friction`] — `"objective": "min_mu"`: the certified least μ* over the boxes.
 
+mod best_first;
 pub mod jaw;
 pub mod jaw_search;
 pub mod least_friction;
