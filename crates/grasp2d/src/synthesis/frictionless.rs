@@ -232,39 +232,19 @@ impl crate::synthesis::hierarchy::Leaves for Frictionless {
     }
 
     fn sample(&self, s: [u32; 4], at: [f64; 4]) -> Result<f64> {
-        let rooms = s.map(|e| self.room(e));
-        let t3: [f64; 3] =
-            std::array::from_fn(|i| rooms[i][0] + at[i] * (rooms[i][1] - rooms[i][0]));
-        let e4 = &self.edges[s[3] as usize];
-        let problem = Problem {
-            fingers: std::array::from_fn(|i| Finger {
-                alpha: self.edges[s[i] as usize].alpha,
-                tau: t3[i],
-            }),
-            alpha4: e4.alpha,
-            tau_range: e4.tau_range(),
-            lambda: self.lambda,
-            margin: self.margin,
-        };
         // The solve's own Q (face distances): a ranking only (a failed solve ranks last).
         if q_f_cap(&s.map(|e| self.edges[e as usize].alpha)) <= 0.0 {
             return Ok(0.0);
         }
+        let problem = self.problem(s, self.at(s, at));
         Ok(solve_brief(&problem).map_or(0.0, |x| x.quality))
     }
 
     fn try_grasp(&mut self, set: u32, at: [f64; 4]) -> Result<()> {
-        let rooms = self.sets[set as usize].map(|e| self.room(e));
-        let t3: [f64; 3] =
-            std::array::from_fn(|i| rooms[i][0] + at[i] * (rooms[i][1] - rooms[i][0]));
+        let t3 = self.at(self.sets[set as usize], at);
         if let Some((tau, q)) = self.solved(set, t3)? {
             if q > 0.0 {
-                let (tau, q) = if q > self.found.best {
-                    self.ascend(set, tau, q)?
-                } else {
-                    (tau, q)
-                };
-                self.found.record(set, tau, q);
+                self.record_climbed(set, tau, q)?;
             }
         }
         Ok(())
@@ -282,19 +262,7 @@ impl Frictionless {
     /// The grasp of `set` with the first three torques `t3` and the fourth placed by the
     /// fourth-finger solve, and its Q (`tetrahedron_quality`); None when it has none.
     fn solved(&self, set: u32, t3: [f64; 3]) -> Result<Option<([f64; 4], f64)>> {
-        let s = self.sets[set as usize];
-        let e4 = &self.edges[s[3] as usize];
-        let problem = Problem {
-            fingers: std::array::from_fn(|i| Finger {
-                alpha: self.edges[s[i] as usize].alpha,
-                tau: t3[i],
-            }),
-            alpha4: e4.alpha,
-            tau_range: e4.tau_range(),
-            lambda: self.lambda,
-            margin: self.margin,
-        };
-        let solution = solve_brief(&problem)?;
+        let solution = solve_brief(&self.problem(self.sets[set as usize], t3))?;
         Ok(solution.tau_opt.map(|t4| {
             let tau = [t3[0], t3[1], t3[2], t4];
             (tau, tetrahedron_quality(&self.wrenches(set, &tau)))
@@ -318,14 +286,42 @@ impl Frictionless {
             }
         }
         if let Some((tau, q)) = best {
-            let (tau, q) = if q > self.found.best {
-                self.ascend(set, tau, q)?
-            } else {
-                (tau, q)
-            };
-            self.found.record(set, tau, q);
+            self.record_climbed(set, tau, q)?;
         }
         Ok(())
+    }
+
+    /// The grasp `tau` of `set` (Q `q`) recorded, climbed first by [`Frictionless::ascend`]
+    /// when it beats the incumbent.
+    fn record_climbed(&mut self, set: u32, tau: [f64; 4], q: f64) -> Result<()> {
+        let (tau, q) = if q > self.found.best {
+            self.ascend(set, tau, q)?
+        } else {
+            (tau, q)
+        };
+        self.found.record(set, tau, q);
+        Ok(())
+    }
+
+    /// The fourth-finger problem of edge set `s` with the first three torques `t3`.
+    fn problem(&self, s: [u32; 4], t3: [f64; 3]) -> Problem {
+        let e4 = &self.edges[s[3] as usize];
+        Problem {
+            fingers: std::array::from_fn(|i| Finger {
+                alpha: self.edges[s[i] as usize].alpha,
+                tau: t3[i],
+            }),
+            alpha4: e4.alpha,
+            tau_range: e4.tau_range(),
+            lambda: self.lambda,
+            margin: self.margin,
+        }
+    }
+
+    /// The first three torques of edge set `s` at fractions `at` of their rooms.
+    fn at(&self, s: [u32; 4], at: [f64; 4]) -> [f64; 3] {
+        let rooms = s.map(|e| self.room(e));
+        std::array::from_fn(|i| rooms[i][0] + at[i] * (rooms[i][1] - rooms[i][0]))
     }
 
     /// A pattern search from the grasp `tau` of `set` (Q `q`): each of the first three
