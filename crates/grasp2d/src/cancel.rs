@@ -17,6 +17,14 @@ use std::sync::atomic::{AtomicBool, Ordering};
 pub static NEVER: AtomicBool = AtomicBool::new(false);
 
 /// `Err(Error::Interrupted)` once `flag` is set.
+///
+/// ```
+/// use std::sync::atomic::{AtomicBool, Ordering};
+/// let flag = AtomicBool::new(false);
+/// assert!(grasp2d::cancel::check(&flag).is_ok());
+/// flag.store(true, Ordering::Relaxed);
+/// assert_eq!(grasp2d::cancel::check(&flag), Err(grasp2d::Error::Interrupted));
+/// ```
 pub fn check(flag: &AtomicBool) -> Result<()> {
     if flag.load(Ordering::Relaxed) {
         Err(Error::Interrupted)

@@ -28,6 +28,11 @@ pub enum Error {
 
 impl Error {
     /// An [`Error::InvalidInput`] for `field`.
+    ///
+    /// ```
+    /// let e = grasp2d::Error::invalid("mu", "must be non-negative, got -1");
+    /// assert_eq!(e.to_string(), "mu: must be non-negative, got -1");
+    /// ```
     pub fn invalid(field: impl fmt::Display, reason: impl fmt::Display) -> Self {
         Error::InvalidInput {
             field: field.to_string(),
@@ -37,6 +42,11 @@ impl Error {
 
     /// Prefix the field path, e.g. `fingers[1]` + `alpha` → `fingers[1].alpha`. The root
     /// name `document` is replaced by the parent (`[3]` rather than `[3].document`).
+    ///
+    /// ```
+    /// let e = grasp2d::Error::invalid("alpha", "is NaN").within("fingers[1]");
+    /// assert_eq!(e, grasp2d::Error::invalid("fingers[1].alpha", "is NaN"));
+    /// ```
     pub fn within(self, parent: impl fmt::Display) -> Self {
         match self {
             Error::InvalidInput { field, reason } => {
@@ -65,6 +75,13 @@ pub const MAX_MAGNITUDE: f64 = 1e12;
 
 /// Check that `value` is finite and at most [`MAX_MAGNITUDE`] in magnitude; the error names
 /// `field`.
+///
+/// ```
+/// use grasp2d::error::finite;
+/// assert_eq!(finite("tau", 0.5), Ok(0.5));
+/// assert!(finite("tau", f64::NAN).is_err());
+/// assert!(finite("tau", 1e300).is_err()); // beyond MAX_MAGNITUDE
+/// ```
 pub fn finite(field: impl fmt::Display, value: f64) -> Result<f64> {
     if value.is_finite() && value.abs() <= MAX_MAGNITUDE {
         Ok(value)
@@ -85,6 +102,12 @@ pub fn finite(field: impl fmt::Display, value: f64) -> Result<f64> {
 }
 
 /// A distance that may be zero but not negative (a margin, a tolerance): [`finite`] and ≥ 0.
+///
+/// ```
+/// use grasp2d::error::non_negative;
+/// assert_eq!(non_negative("margin", 0.0), Ok(0.0));
+/// assert!(non_negative("margin", -1e-9).is_err());
+/// ```
 pub fn non_negative(field: impl fmt::Display, value: f64) -> Result<f64> {
     if value.is_finite() && value < 0.0 {
         return Err(Error::invalid(
@@ -96,6 +119,12 @@ pub fn non_negative(field: impl fmt::Display, value: f64) -> Result<f64> {
 }
 
 /// An interval `[lo, hi]` of finite ends with `lo ≤ hi` (a torque range, an edge).
+///
+/// ```
+/// use grasp2d::error::ordered;
+/// assert_eq!(ordered("tau_range", [-1.0, 2.0]), Ok([-1.0, 2.0]));
+/// assert!(ordered("tau_range", [2.0, -1.0]).is_err());
+/// ```
 pub fn ordered(field: impl fmt::Display, [lo, hi]: [f64; 2]) -> Result<[f64; 2]> {
     if lo > hi {
         return Err(Error::invalid(
@@ -107,6 +136,12 @@ pub fn ordered(field: impl fmt::Display, [lo, hi]: [f64; 2]) -> Result<[f64; 2]>
 }
 
 /// [`finite`] with the field name built only on failure (no allocation on the hot path).
+///
+/// ```
+/// use grasp2d::error::finite_lazy;
+/// assert_eq!(finite_lazy(|| "x", 3.0), Ok(3.0));
+/// assert!(finite_lazy(|| format!("points[{}]", 7), f64::INFINITY).is_err());
+/// ```
 pub fn finite_lazy<F: fmt::Display>(field: impl FnOnce() -> F, value: f64) -> Result<f64> {
     if value.is_finite() && value.abs() <= MAX_MAGNITUDE {
         Ok(value)

@@ -89,6 +89,12 @@ pub const PAPER_EDGES: [EdgeRow; 8] = [
 ];
 
 /// The built-in example object: the octagon of the papers, centre of mass at the origin.
+///
+/// ```
+/// let object = grasp2d::examples::paper_object();
+/// assert_eq!(object.len(), 8);
+/// assert!(object.area() > 0.0);
+/// ```
 pub fn paper_object() -> Polygon {
     Polygon::new(PAPER_VERTICES.to_vec(), Some([0.0, 0.0]))
         .expect("the built-in object is a valid simple polygon")
@@ -122,6 +128,12 @@ pub struct FourthFingerExample {
 }
 
 /// The five examples of paper 000 with the values docs/conventions.md confirms.
+///
+/// ```
+/// let examples = grasp2d::examples::fourth_finger_examples();
+/// assert_eq!(examples.len(), 5);
+/// assert!(examples.iter().all(|e| e.quality > 0.0 && e.quality <= e.q_f + 1e-3));
+/// ```
 pub fn fourth_finger_examples() -> Vec<FourthFingerExample> {
     vec![
         FourthFingerExample {

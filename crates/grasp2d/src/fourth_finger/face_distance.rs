@@ -24,6 +24,12 @@ pub struct FaceDistance {
 
 impl FaceDistance {
     /// The face through the fixed wrenches (α₁, τ₁), (α₂, τ₂) and the free one of direction α₃.
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::face_distance::FaceDistance;
+    /// let d = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 1.5708, 1.0);
+    /// assert!(d.eval(-0.9).is_finite());
+    /// ```
     pub fn new(alpha1: f64, tau1: f64, alpha2: f64, tau2: f64, alpha3: f64, lambda: f64) -> Self {
         Self::from_unit_forces(
             alpha1.sin_cos(),
@@ -38,6 +44,14 @@ impl FaceDistance {
     /// As [`FaceDistance::new`] with each direction given as `(sin α, cos α)`, so a caller
     /// that builds several faces of the same forces computes each sine and cosine once
     /// (sin(a − b) = sin a cos b − cos a sin b).
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::face_distance::FaceDistance;
+    /// let (a1, a2, a3) = (0.0_f64, 2.774_f64, 1.5708_f64);
+    /// let d = FaceDistance::from_unit_forces(a1.sin_cos(), 0.2, a2.sin_cos(), 1.0, a3.sin_cos(), 1.0);
+    /// let e = FaceDistance::new(a1, 0.2, a2, 1.0, a3, 1.0);
+    /// assert!((d.eval(0.3) - e.eval(0.3)).abs() < 1e-12);
+    /// ```
     pub fn from_unit_forces(
         (s1, c1): (f64, f64),
         tau1: f64,
@@ -61,6 +75,13 @@ impl FaceDistance {
     }
 
     /// Signed numerator k₁ + k₂z = det[ω₁ ω₂ ω₃] at torque `tau`.
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::face_distance::FaceDistance;
+    /// let d = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 1.5708, 1.0);
+    /// // |numerator| / √(denominator) is the distance; both vanish together only on degenerate faces.
+    /// assert!(d.numerator(0.1).abs() >= d.eval(0.1) * 1e-3);
+    /// ```
     pub fn numerator(&self, tau: f64) -> f64 {
         self.k[0] + self.k[1] * self.lambda * tau
     }
@@ -79,6 +100,12 @@ impl FaceDistance {
     /// D at torque `tau` (eq. 3). Where the face degenerates (two of its wrenches
     /// coincide, possible only when the free force is parallel to a fixed one) the value
     /// is the continuous extension, which is then the constant [`FaceDistance::limit`].
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::face_distance::FaceDistance;
+    /// let d = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 1.5708, 1.0);
+    /// assert!(d.eval(0.0) >= 0.0);
+    /// ```
     pub fn eval(&self, tau: f64) -> f64 {
         let z = self.lambda * tau;
         let (a, b, c) = self.quadratic();
@@ -92,6 +119,14 @@ impl FaceDistance {
     }
 
     /// The torque where D vanishes, −k₁/k₂ (property 2); `None` when k₂ = 0.
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::face_distance::FaceDistance;
+    /// let d = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 1.5708, 1.0);
+    /// if let Some(z) = d.zero() {
+    ///     assert!(d.eval(z) < 1e-9);
+    /// }
+    /// ```
     pub fn zero(&self) -> Option<f64> {
         if self.k[1] == 0.0 {
             None
@@ -102,6 +137,12 @@ impl FaceDistance {
 
     /// L = lim_{τ→±∞} D(τ) = |k₂| / √(k₄² + k₆²) (property 3). When k₄ = k₆ = 0 the free
     /// force is parallel to both fixed ones and D is the constant |k₁| / √(k₃² + k₅² + k₇²).
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::face_distance::FaceDistance;
+    /// let d = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 1.5708, 1.0);
+    /// assert!((d.eval(1e9) - d.limit()).abs() < 1e-6);
+    /// ```
     pub fn limit(&self) -> f64 {
         let (a, _, c) = self.quadratic();
         if a > 0.0 {
@@ -115,6 +156,11 @@ impl FaceDistance {
 
     /// Whether D does not depend on τ: the face plane contains the τ axis direction
     /// (two of its wrenches have the same force), e.g. two fingers on one edge.
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::face_distance::FaceDistance;
+    /// assert!(!FaceDistance::new(0.0, 0.2, 2.774, 1.0, 1.5708, 1.0).is_constant());
+    /// ```
     pub fn is_constant(&self) -> bool {
         // D constant ⇔ the numerator and the denominator's square root are proportional:
         // the quadratic is a perfect square A(z − z₀)² whose root z₀ is the numerator's zero,
@@ -136,6 +182,14 @@ impl FaceDistance {
     /// The torque τ_M of the single maximum of D (eq. 11):
     /// τ_M = [(k₃² + k₇² + k₅²)k₂ − (k₃k₄ + k₅k₆)k₁] / [−k₂(k₃k₄ + k₅k₆) + k₁(k₄² + k₆²)],
     /// `None` when D has no finite maximum (denominator 0: D monotone or constant).
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::face_distance::FaceDistance;
+    /// let d = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 1.5708, 1.0);
+    /// if let Some(m) = d.maximum() {
+    ///     assert!(d.eval(m) + 1e-12 >= d.eval(m + 0.1) && d.eval(m) + 1e-12 >= d.eval(m - 0.1));
+    /// }
+    /// ```
     pub fn maximum(&self) -> Option<f64> {
         let (a, b, c) = self.quadratic();
         let (k1, k2) = (self.k[0], self.k[1]);

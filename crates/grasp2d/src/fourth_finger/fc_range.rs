@@ -38,6 +38,13 @@ pub struct FcRange {
 
 impl FcRange {
     /// The type of the range.
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::fc_range::{fc_range, RangeType};
+    /// use grasp2d::geometry::wrench::wrench;
+    /// let w = [wrench(0.0, 0.2, 1.0), wrench(2.774, 1.0, 1.0), wrench(1.5708, 0.4, 1.0)];
+    /// assert_eq!(fc_range(&w, 4.112, 1.0).unwrap().range_type(), RangeType::Limited);
+    /// ```
     pub fn range_type(&self) -> RangeType {
         if self.lo >= self.hi || self.lo.is_nan() || self.hi.is_nan() {
             RangeType::Empty
@@ -49,6 +56,14 @@ impl FcRange {
     }
 
     /// Whether τ lies strictly inside R_fc4 (force closure).
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::fc_range::fc_range;
+    /// use grasp2d::geometry::wrench::wrench;
+    /// // Paper 000, example 3: the optimum τ₄ = -0.938 lies inside R_fc4.
+    /// let w = [wrench(0.0, 0.2, 1.0), wrench(2.774, 1.0, 1.0), wrench(1.5708, 0.4, 1.0)];
+    /// assert!(fc_range(&w, 4.112, 1.0).unwrap().contains(-0.938));
+    /// ```
     pub fn contains(&self, tau: f64) -> bool {
         self.lo < tau && tau < self.hi
     }
@@ -56,6 +71,14 @@ impl FcRange {
 
 /// R_fc4 for the known wrenches `w` and the fourth direction `alpha4` (eq. 13–14).
 /// `lambda` converts the wrench coordinate z = λτ back to torque. `None` when empty.
+///
+/// ```
+/// use grasp2d::fourth_finger::fc_range::fc_range;
+/// use grasp2d::geometry::wrench::wrench;
+/// let w = [wrench(0.0, 0.2, 1.0), wrench(2.774, 1.0, 1.0), wrench(1.5708, 0.4, 1.0)];
+/// let r = fc_range(&w, 4.112, 1.0).unwrap();
+/// assert!(r.lo < r.hi);
+/// ```
 pub fn fc_range(w: &[Wrench; 3], alpha4: f64, lambda: f64) -> Option<FcRange> {
     fc_range_unit(w, alpha4.sin_cos(), lambda)
 }
@@ -127,6 +150,12 @@ pub(crate) fn fc_range_unit(w: &[Wrench; 3], (s4, c4): (f64, f64), lambda: f64) 
 /// for that pair although the plane {ω_ν, ω_σ, 0} still bounds R_fc4 through the τ of
 /// the fingers, so the directions alone do not decide (found by the property tests; the
 /// paper's proof assumes it away). [`fc_range`] is exact in every case.
+///
+/// ```
+/// use grasp2d::fourth_finger::fc_range::{range_type_from_directions, RangeType};
+/// let t = range_type_from_directions([0.0, 2.774, 1.5708], 4.112);
+/// assert_eq!(t, Some(RangeType::Limited));
+/// ```
 pub fn range_type_from_directions(alphas: [f64; 3], alpha4: f64) -> Option<RangeType> {
     let all = [alphas[0], alphas[1], alphas[2], alpha4];
     let antiparallel =

@@ -9,6 +9,12 @@ use std::f64::consts::{PI, TAU};
 
 /// `a` in `[0, 2π)`; the fmod of `rem_euclid` only for angles outside it. The key by which
 /// every force direction is ordered ([`angular_order`], [`q_f_sorted`]).
+///
+/// ```
+/// use grasp2d::fourth_finger::force_space::normalized;
+/// assert_eq!(normalized(1.0), 1.0);
+/// assert!((normalized(-1.0) - (std::f64::consts::TAU - 1.0)).abs() < 1e-15);
+/// ```
 pub fn normalized(a: f64) -> f64 {
     if (0.0..TAU).contains(&a) {
         a
@@ -18,11 +24,22 @@ pub fn normalized(a: f64) -> f64 {
 }
 
 /// Distance from the origin to the chord joining the unit forces of directions `a` and `b`.
+///
+/// ```
+/// use grasp2d::fourth_finger::force_space::chord_distance;
+/// // Opposite forces: the chord passes through the origin.
+/// assert!(chord_distance(0.0, std::f64::consts::PI) < 1e-15);
+/// ```
 pub fn chord_distance(a: f64, b: f64) -> f64 {
     ((a - b) * 0.5).cos().abs()
 }
 
 /// Angular order of the forces: indices sorted by direction in `[0, 2π)`, ties by index.
+///
+/// ```
+/// use grasp2d::fourth_finger::force_space::angular_order;
+/// assert_eq!(angular_order(&[3.0, -1.0, 1.0]), vec![2, 0, 1]); // -1 is 2π − 1
+/// ```
 pub fn angular_order(alphas: &[f64]) -> Vec<usize> {
     let mut idx: Vec<usize> = (0..alphas.len()).collect();
     sort_by_angle(alphas, &mut idx);
@@ -81,6 +98,14 @@ fn gap(alphas: &[f64], order: &[usize], m: usize) -> f64 {
 /// origin is not strictly inside P_f). P_f is the projection of P₁ on the force plane, so
 /// Q ≤ Q_f for any torques (Lemma 1). Duplicated directions are harmless; fewer than three
 /// directions or a non-finite one give 0 (no closure can be certified).
+///
+/// ```
+/// use grasp2d::fourth_finger::force_space::q_f;
+/// use std::f64::consts::PI;
+/// // Four forces a quarter turn apart: the square P_f, at cos(π/4) from the origin.
+/// assert!((q_f(&[0.0, PI / 2.0, PI, 1.5 * PI]) - (PI / 4.0).cos()).abs() < 1e-15);
+/// assert_eq!(q_f(&[0.0, 0.5, 1.0, 1.5]), 0.0); // all in a half-plane
+/// ```
 pub fn q_f(alphas: &[f64]) -> f64 {
     if alphas.len() < 3 || !alphas.iter().all(|a| a.is_finite()) {
         return 0.0;
@@ -91,6 +116,12 @@ pub fn q_f(alphas: &[f64]) -> f64 {
 /// [`q_f`] of directions already in angular order: `keys` are [`normalized`] angles,
 /// non-decreasing (the synthesis sorts them on stack arrays as it lists edge sets). The same
 /// gaps of the same keys as [`q_f`], so the same value bit for bit.
+///
+/// ```
+/// use grasp2d::fourth_finger::force_space::{q_f, q_f_sorted};
+/// let keys = [0.5, 2.0, 3.5, 5.0];
+/// assert_eq!(q_f_sorted(&keys), q_f(&[3.5, 0.5, 5.0, 2.0]));
+/// ```
 pub fn q_f_sorted(keys: &[f64]) -> f64 {
     let (Some(&first), Some(&last)) = (keys.first(), keys.last()) else {
         return 0.0;
@@ -118,6 +149,11 @@ fn of_largest_gap(largest: f64) -> f64 {
 /// The largest angular gap between consecutive force directions (2π for one, 0 for none):
 /// the forces positively span the plane iff it is below π. The one implementation of the
 /// test, for Q_f here and for paper 001's decomposition.
+///
+/// ```
+/// use grasp2d::fourth_finger::force_space::largest_gap;
+/// assert!((largest_gap(&[0.0, 1.0, 2.0]) - (std::f64::consts::TAU - 2.0)).abs() < 1e-15);
+/// ```
 pub fn largest_gap(alphas: &[f64]) -> f64 {
     if let Ok(four) = <&[f64; 4]>::try_from(alphas) {
         let order = order4(four);
@@ -129,6 +165,12 @@ pub fn largest_gap(alphas: &[f64]) -> f64 {
 }
 
 /// The pair of forces that realises Q_f (1-based finger numbers), when Q_f > 0.
+///
+/// ```
+/// use grasp2d::fourth_finger::force_space::q_f_edge;
+/// // The largest gap is between forces 1 (α = 0) and 3 (α = 4): fingers (1, 3).
+/// assert_eq!(q_f_edge(&[0.0, 2.0, 4.0]), Some((1, 3)));
+/// ```
 pub fn q_f_edge(alphas: &[f64]) -> Option<(usize, usize)> {
     if q_f(alphas) <= 0.0 {
         return None;
@@ -144,6 +186,14 @@ pub fn q_f_edge(alphas: &[f64]) -> Option<(usize, usize)> {
 /// the two diagonals of P_f, i.e. the segments joining non-consecutive vertices in
 /// angular order. With two parallel forces P_f is a triangle and the diagonals become
 /// two of its sides, as the paper states. Finger numbers are 1-based.
+///
+/// ```
+/// use grasp2d::fourth_finger::force_space::internal_bounds;
+/// use std::f64::consts::PI;
+/// // A square P_f: both diagonals pass through the origin.
+/// let b = internal_bounds(&[0.0, PI / 2.0, PI, 1.5 * PI]);
+/// assert!(b.iter().all(|(_, d)| d.abs() < 1e-15));
+/// ```
 pub fn internal_bounds(alphas: &[f64; 4]) -> [((usize, usize), f64); 2] {
     let o = order4(alphas);
     let pair = |a: usize, b: usize| {
@@ -156,6 +206,13 @@ pub fn internal_bounds(alphas: &[f64; 4]) -> [((usize, usize), f64); 2] {
 /// The two fingers (0-based, among the first three) adjacent to the fourth force in
 /// angular order, and the remaining one: (i, j, k) of Proposition 3, where C_ij is the
 /// internal bound that does not involve f₄.
+///
+/// ```
+/// use grasp2d::fourth_finger::force_space::fourth_neighbours;
+/// use std::f64::consts::PI;
+/// // f₄ at 3π/2 lies between f₂ (π) and f₁ (0); f₃ (π/2) is opposite it.
+/// assert_eq!(fourth_neighbours(&[0.0, PI, PI / 2.0, 1.5 * PI]), (0, 1, 2));
+/// ```
 pub fn fourth_neighbours(alphas: &[f64; 4]) -> (usize, usize, usize) {
     let o = order4(alphas);
     let p = o.iter().position(|&m| m == 3).unwrap_or(3);

@@ -98,6 +98,11 @@ pub const METHOD_FALLBACK: &str = "fallback: all crossings and maxima";
 
 impl Problem {
     /// A problem with λ = 1 and no margin, as in the paper's examples.
+    ///
+    /// ```
+    /// let p = grasp2d::fourth_finger::Problem::new([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112, [-2.463, -0.160]);
+    /// assert_eq!((p.lambda, p.margin), (1.0, 0.0));
+    /// ```
     pub fn new(fingers: [(f64, f64); 3], alpha4: f64, tau_range: [f64; 2]) -> Self {
         Problem {
             fingers: fingers.map(|(alpha, tau)| Finger { alpha, tau }),
@@ -109,6 +114,12 @@ impl Problem {
     }
 
     /// Check every field; errors name it (`fingers[1].alpha`, `fourth.tau_min`, …).
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::Problem;
+    /// assert!(Problem::new([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112, [-2.4, -0.1]).validate().is_ok());
+    /// assert!(Problem::new([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112, [1.0, -1.0]).validate().is_err());
+    /// ```
     pub fn validate(&self) -> Result<()> {
         for (i, f) in self.fingers.iter().enumerate() {
             finite_lazy(|| format!("fingers[{i}].alpha"), f.alpha)?;
@@ -144,6 +155,14 @@ impl Problem {
 impl Finger {
     /// The finger at parameter `t` ∈ [0, 1] of `edge`: the edge's inward normal and the
     /// torque there.
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::Finger;
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let f = Finger::on_edge(&square.edge(0), 0.5);
+    /// assert!(f.tau.abs() < 1e-15 && (f.alpha - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn on_edge(edge: &Edge, t: f64) -> Finger {
         Finger {
             alpha: edge.alpha,
@@ -155,6 +174,15 @@ impl Finger {
 impl Problem {
     /// The problem of three fingers already placed and a fourth on `edge`: α₄ its inward
     /// normal and R₄ its torque range; λ = 1, no margin.
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::{solve, Finger, Problem};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let fingers = [0, 1, 2].map(|e| Finger::on_edge(&square.edge(e), 0.2));
+    /// let best = solve(&Problem::on_edge(fingers, &square.edge(3)))?;
+    /// assert!(best.quality > 0.0); // the three turn the square one way, the fourth the other
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn on_edge(fingers: [Finger; 3], edge: &Edge) -> Problem {
         Problem {
             fingers,

@@ -192,6 +192,13 @@ pub fn solve(problem: &Problem) -> Result<Solution> {
 /// assert_eq!((brief.tau_opt, brief.quality), (full.tau_opt, full.quality));
 /// # Ok::<(), grasp2d::Error>(())
 /// ```
+///
+/// ```
+/// use grasp2d::fourth_finger::{solve, solve_brief, Problem};
+/// let p = Problem::new([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112, [-2.463, -0.160]);
+/// assert_eq!(solve_brief(&p)?.tau_opt, solve(&p)?.tau_opt);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn solve_brief(problem: &Problem) -> Result<Solution> {
     solve_with(problem, false)
 }
@@ -357,6 +364,15 @@ fn solve_with(problem: &Problem, lists: bool) -> Result<Solution> {
 }
 
 /// Q(τ₄) at every τ of `taus` (0 outside R_fc4): for plots and brute-force checks.
+///
+/// ```
+/// use grasp2d::fourth_finger::{quality_profile, solve, Problem};
+/// let p = Problem::new([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112, [-2.463, -0.160]);
+/// let best = solve(&p)?;
+/// let q = quality_profile(&p, &[-2.0, best.tau_opt.unwrap(), -0.5])?;
+/// assert!(q.iter().all(|&x| x <= best.quality + 1e-9));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn quality_profile(problem: &Problem, taus: &[f64]) -> Result<Vec<f64>> {
     problem.validate()?;
     let s = Setup::new(problem);
@@ -367,6 +383,15 @@ pub fn quality_profile(problem: &Problem, taus: &[f64]) -> Result<Vec<f64>> {
 }
 
 /// D₁, D₂, D₃ and the fixed face D₀ at every τ of `taus` (the curves of Figures 4–8).
+///
+/// ```
+/// use grasp2d::fourth_finger::{face_profiles, quality_profile, Problem};
+/// let p = Problem::new([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112, [-2.463, -0.160]);
+/// let (faces, q) = (face_profiles(&p, &[-1.0])?, quality_profile(&p, &[-1.0])?);
+/// // Inside R_fc4, Q is the least face distance.
+/// assert!((faces[0].iter().cloned().fold(f64::INFINITY, f64::min) - q[0]).abs() < 1e-9);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn face_profiles(problem: &Problem, taus: &[f64]) -> Result<Vec<[f64; 4]>> {
     problem.validate()?;
     let s = Setup::new(problem);

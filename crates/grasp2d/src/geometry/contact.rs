@@ -42,6 +42,13 @@ pub enum Convention {
 
 impl Convention {
     /// Parse `"paper"` / `"exact"`; the error names `field`.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Convention;
+    /// assert_eq!(Convention::parse("exact", "convention")?, Convention::Exact);
+    /// assert!(Convention::parse("physical", "convention").is_err());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn parse(s: &str, field: &str) -> Result<Self> {
         match s {
             "paper" => Ok(Convention::Paper),
@@ -54,6 +61,11 @@ impl Convention {
     }
 
     /// The name used in documents.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Convention;
+    /// assert_eq!(Convention::parse(Convention::Paper.name(), "c"), Ok(Convention::Paper));
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Convention::Paper => "paper",
@@ -75,6 +87,10 @@ pub enum Side {
 
 impl Side {
     /// `""`, `"r"` or `"l"`, the suffix of the paper's labels ω_{i,r}, ω_{i,l}.
+    ///
+    /// ```
+    /// assert_eq!(grasp2d::geometry::contact::Side::Left.suffix(), "l");
+    /// ```
     pub fn suffix(self) -> &'static str {
         match self {
             Side::Normal => "",
@@ -140,6 +156,11 @@ pub struct Primitive {
 
 impl Primitive {
     /// A frictionless contact: direction θ, torque τ_n.
+    ///
+    /// ```
+    /// let p = grasp2d::geometry::contact::Primitive::frictionless(2, 0.5);
+    /// assert_eq!((p.torque(0.3), p.label()), (0.3, "3".to_string()));
+    /// ```
     pub fn frictionless(contact: usize, theta: f64) -> Self {
         Primitive {
             contact,
@@ -151,22 +172,49 @@ impl Primitive {
     }
 
     /// The torque for normal torque `tau_n`.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::{primitives, Convention};
+    /// // Paper 001, eq. 6–7: τ_r = τ_n + τ_t and τ_l = τ_n − τ_t.
+    /// let [r, l] = primitives(0, 1.5708, 0.331, 0.3, Convention::Paper)?;
+    /// assert_eq!((r.torque(1.0), l.torque(1.0)), (1.331, 1.0 - 0.331));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn torque(&self, tau_n: f64) -> f64 {
         self.scale * tau_n + self.offset
     }
 
     /// The wrench for normal torque `tau_n` and metric factor λ.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Primitive;
+    /// let w = Primitive::frictionless(0, 0.0).wrench(0.5, 2.0);
+    /// assert_eq!(w, [1.0, 0.0, 1.0]);
+    /// ```
     pub fn wrench(&self, tau_n: f64, lambda: f64) -> Wrench {
         crate::geometry::wrench::wrench(self.theta, self.torque(tau_n), lambda)
     }
 
     /// The paper's label: 1-based contact index plus `r`/`l` (e.g. `"2l"`).
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::{primitives, Convention};
+    /// let [r, l] = primitives(1, 0.0, 0.1, 0.3, Convention::Exact)?;
+    /// assert_eq!((r.label(), l.label()), ("2r".to_string(), "2l".to_string()));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn label(&self) -> String {
         format!("{}{}", self.contact + 1, self.side.suffix())
     }
 
     /// [`Primitive::label`] as static text, without allocating: the same text for every contact
     /// index below [`STATIC_LABELS`], `None` above.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Primitive;
+    /// assert_eq!(Primitive::frictionless(11, 0.0).static_label(), Some("12"));
+    /// assert_eq!(Primitive::frictionless(500, 0.0).static_label(), None);
+    /// ```
     pub fn static_label(&self) -> Option<&'static str> {
         let side = match self.side {
             Side::Normal => 0,
@@ -179,6 +227,13 @@ impl Primitive {
 }
 
 /// φ = atan μ, the half angle of the friction cone (eq. 4–5). μ must be finite and ≥ 0.
+///
+/// ```
+/// use grasp2d::geometry::contact::half_angle;
+/// assert!((half_angle(1.0)? - std::f64::consts::FRAC_PI_4).abs() < 1e-15);
+/// assert!(half_angle(-0.1).is_err());
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn half_angle(mu: f64) -> Result<f64> {
     finite("mu", mu)?;
     if mu < 0.0 {
@@ -192,6 +247,14 @@ pub fn half_angle(mu: f64) -> Result<f64> {
 
 /// The two primitive wrenches (right, left) of a friction contact given at wrench level:
 /// normal direction θ, tangential torque τ_t, friction μ > 0 (eq. 4–7).
+///
+/// ```
+/// use grasp2d::geometry::contact::{primitives, Convention};
+/// // Paper 001's table: θ = 1.570, μ = 0.3 gives θ_r = 1.279 and θ_l = 1.862.
+/// let [r, l] = primitives(0, 1.570, 0.331, 0.3, Convention::Paper)?;
+/// assert!((r.theta - 1.279).abs() < 1e-3 && (l.theta - 1.862).abs() < 1e-3);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn primitives(
     contact: usize,
     theta: f64,
@@ -227,6 +290,15 @@ pub fn primitives(
 /// τ_t of an edge: sin φ times the signed distance from the centre of mass to the edge's line,
 /// signed so that the right primitive (θ − φ) gets +τ_t (eq. 6). It is
 /// −sin φ·((p − c) × u(θ + π/2)) for any point p of the edge, u(θ + π/2) being the tangent.
+///
+/// ```
+/// use grasp2d::geometry::contact::tangential_torque;
+/// // An edge whose line passes through the centre of mass: no tangential torque.
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// assert!(tangential_torque(&square.edge(0), [0.5, 0.0], 0.3)?.abs() < 1e-15);
+/// assert!(tangential_torque(&square.edge(0), [0.5, 0.5], 0.3)?.abs() > 0.1);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn tangential_torque(edge: &Edge, center: Point, mu: f64) -> Result<f64> {
     let phi = half_angle(mu)?;
     let a = edge.alpha + FRAC_PI_2;
@@ -237,6 +309,15 @@ pub fn tangential_torque(edge: &Edge, center: Point, mu: f64) -> Result<f64> {
 /// The primitive wrenches of a contact on a polygon edge: one frictionless wrench when μ = 0,
 /// else (right, left) with τ_t from [`tangential_torque`], in the chosen convention
 /// ([`Convention::Exact`] is the physical one).
+///
+/// ```
+/// use grasp2d::geometry::contact::{edge_primitives, Convention};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let c = square.center_of_mass();
+/// assert_eq!(edge_primitives(0, &square.edge(0), c, 0.0, Convention::Exact)?.len(), 1);
+/// assert_eq!(edge_primitives(0, &square.edge(0), c, 0.5, Convention::Exact)?.len(), 2);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn edge_primitives(
     contact: usize,
     edge: &Edge,

@@ -38,6 +38,12 @@ pub struct Cleaned {
 
 impl Cleaned {
     /// Build the polygon (validated by [`Polygon::new`]).
+    ///
+    /// ```
+    /// let c = grasp2d::geometry::outline::clean(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(c.polygon(Some([0.2, 0.2]))?.center_of_mass(), [0.2, 0.2]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn polygon(&self, center_of_mass: Option<Point>) -> Result<Polygon> {
         Polygon::new(self.vertices.clone(), center_of_mass)
     }
@@ -45,6 +51,13 @@ impl Cleaned {
     /// For each input vertex, the cleaned vertex it became: itself when kept, the kept vertex
     /// it repeats when dropped as a repeat, `None` when merged or simplified away (it then
     /// lies along an edge: see [`Cleaned::edge_inputs`]).
+    ///
+    /// ```
+    /// let c = grasp2d::geometry::outline::clean(&[[0.0, 0.0], [0.5, 0.0], [1.0, 0.0], [0.0, 1.0]], None)?;
+    /// // The collinear middle point is merged away: it maps to no vertex.
+    /// assert_eq!(c.vertex_map().iter().filter(|v| v.is_none()).count(), 1);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn vertex_map(&self) -> Vec<Option<usize>> {
         let mut map = vec![None; self.input_len];
         for (k, &i) in self.kept.iter().enumerate() {
@@ -60,6 +73,12 @@ impl Cleaned {
 
     /// For each cleaned edge `k`, the input vertices from the one it starts at to the one it
     /// ends at, inclusive, in order (cyclically).
+    ///
+    /// ```
+    /// let c = grasp2d::geometry::outline::clean(&[[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(c.edge_inputs().len(), 3);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn edge_inputs(&self) -> Vec<Vec<usize>> {
         let m = self.kept.len();
         (0..m)
@@ -84,6 +103,16 @@ impl Cleaned {
 /// length units (`None` or 0: no simplification). Errors name `polygon[i]` for a
 /// non-finite coordinate and `simplify` for a bad tolerance; what is left is checked by
 /// [`Polygon::new`] (fewer than 3 vertices, crossings, zero area, …).
+///
+/// ```
+/// use grasp2d::geometry::outline::clean;
+/// // A square traced with a repeated closing vertex and a point in the middle of a side.
+/// let c = clean(&[[0.0, 0.0], [0.5, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]], None)?;
+/// let square = c.polygon(None)?;
+/// assert_eq!(square.len(), 4);
+/// assert!((square.area() - 1.0).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn clean(input: &[Point], simplify: Option<f64>) -> Result<Cleaned> {
     for (i, v) in input.iter().enumerate() {
         finite(format!("polygon[{i}][0]"), v[0])?;

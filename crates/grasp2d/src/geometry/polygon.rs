@@ -64,6 +64,12 @@ pub struct Edge {
 
 /// Torque about `center` of the unit force of direction `alpha` applied at `p`:
 /// τ = (p − c)ₓ·f_y − (p − c)_y·f_x (docs/conventions.md, "Conventions").
+///
+/// ```
+/// use grasp2d::geometry::polygon::torque;
+/// // A unit force along +y at (1, 0) about the origin: torque +1 (counter-clockwise).
+/// assert!((torque([1.0, 0.0], [0.0, 0.0], std::f64::consts::FRAC_PI_2) - 1.0).abs() < 1e-15);
+/// ```
 pub fn torque(p: Point, center: Point, alpha: f64) -> f64 {
     cross(sub(p, center), [alpha.cos(), alpha.sin()])
 }
@@ -121,6 +127,15 @@ impl Polygon {
     /// vertex 0 and every tolerance is relative to the polygon's extent, so moving a polygon
     /// away from the origin changes the answers only by the rounding of its coordinates
     /// (docs/robustness.md, "Far from the origin").
+    ///
+    /// ```
+    /// use grasp2d::Polygon;
+    /// let square = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(square.center_of_mass(), [0.5, 0.5]);
+    /// // A bow tie is not a simple polygon: the error names the problem.
+    /// assert!(Polygon::new(vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]], None).is_err());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn new(vertices: Vec<Point>, center_of_mass: Option<Point>) -> Result<Self> {
         Self::with_holes(vertices, Vec::new(), center_of_mass)
     }
@@ -131,6 +146,16 @@ impl Polygon {
     /// outside every other hole, and touching neither the exterior nor another hole
     /// ([`crate::geometry::holes`]). The centre of mass defaults to the centroid of the region
     /// (the exterior's area minus the holes'), computed relative to exterior vertex 0.
+    ///
+    /// ```
+    /// use grasp2d::Polygon;
+    /// let outer = vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]];
+    /// let hole = vec![[1.0, 1.0], [2.0, 1.0], [2.0, 2.0], [1.0, 2.0]];
+    /// let plate = Polygon::with_holes(outer, vec![hole], None)?;
+    /// assert!((plate.area() - 15.0).abs() < 1e-12);
+    /// assert_eq!(plate.len(), 8); // the hole's edges are edges too
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn with_holes(
         vertices: Vec<Point>,
         holes: Vec<Vec<Point>>,
@@ -214,11 +239,32 @@ impl Polygon {
     }
 
     /// The holes, each in the order given (empty for a polygon without holes).
+    ///
+    /// ```
+    /// let plate = grasp2d::Polygon::with_holes(
+    ///     vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]],
+    ///     vec![vec![[1.0, 1.0], [2.0, 1.0], [2.0, 2.0], [1.0, 2.0]]],
+    ///     None,
+    /// )?;
+    /// assert_eq!(plate.holes().len(), 1);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn holes(&self) -> &[Vec<Point>] {
         &self.holes
     }
 
     /// The vertices of ring `r` (0 the exterior, `k + 1` hole `k`).
+    ///
+    /// ```
+    /// let plate = grasp2d::Polygon::with_holes(
+    ///     vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]],
+    ///     vec![vec![[1.0, 1.0], [2.0, 1.0], [2.0, 2.0], [1.0, 2.0]]],
+    ///     None,
+    /// )?;
+    /// assert_eq!(plate.ring(0).len(), 4);
+    /// assert_eq!(plate.ring(1).len(), 4);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn ring(&self, r: usize) -> &[Point] {
         if r == 0 {
             &self.vertices
@@ -228,6 +274,17 @@ impl Polygon {
     }
 
     /// The edge indices of ring `r`: `start..end`.
+    ///
+    /// ```
+    /// let plate = grasp2d::Polygon::with_holes(
+    ///     vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]],
+    ///     vec![vec![[1.0, 1.0], [2.0, 1.0], [2.0, 2.0], [1.0, 2.0]]],
+    ///     None,
+    /// )?;
+    /// assert_eq!(plate.ring_edges(0), 0..4);
+    /// assert_eq!(plate.ring_edges(1), 4..8);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn ring_edges(&self, r: usize) -> std::ops::Range<usize> {
         self.starts[r]..self.starts[r + 1]
     }
@@ -239,6 +296,12 @@ impl Polygon {
     }
 
     /// The end points of edge `index` (taken modulo the number of edges), cheaply.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(square.segment(3), ([0.0, 1.0], [0.0, 0.0]));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn segment(&self, index: usize) -> (Point, Point) {
         let (r, k) = self.locate(index % self.len());
         let ring = self.ring(r);
@@ -246,43 +309,96 @@ impl Polygon {
     }
 
     /// The edge that follows edge `index` on its ring.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(square.next_edge(3), 0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn next_edge(&self, index: usize) -> usize {
         let (r, k) = self.locate(index % self.len());
         self.starts[r] + (k + 1) % self.ring(r).len()
     }
 
     /// The vertices, in the order given.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(square.vertices()[2], [1.0, 1.0]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn vertices(&self) -> &[Point] {
         &self.vertices
     }
 
     /// Number of edges (= of vertices, over all rings).
+    ///
+    /// ```
+    /// let triangle = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(triangle.len(), 3);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn len(&self) -> usize {
         self.starts[self.starts.len() - 1]
     }
 
     /// Always false: a polygon has at least three vertices.
+    ///
+    /// ```
+    /// let triangle = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]], None)?;
+    /// assert!(!triangle.is_empty());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn is_empty(&self) -> bool {
         false
     }
 
     /// The centre of mass torques are taken about.
+    ///
+    /// ```
+    /// let triangle = grasp2d::Polygon::new(vec![[0.0, 0.0], [3.0, 0.0], [0.0, 3.0]], None)?;
+    /// let [x, y] = triangle.center_of_mass();
+    /// assert!((x - 1.0).abs() < 1e-12 && (y - 1.0).abs() < 1e-12);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn center_of_mass(&self) -> Point {
         self.center_of_mass
     }
 
     /// Whether the exterior's vertices were given counter-clockwise.
+    ///
+    /// ```
+    /// // Given clockwise, as here, the vertices are kept as given and the orientation reported.
+    /// let cw = grasp2d::Polygon::new(vec![[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]], None)?;
+    /// let ccw = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// assert!(ccw.is_counter_clockwise() && !cw.is_counter_clockwise());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn is_counter_clockwise(&self) -> bool {
         self.counter_clockwise
     }
 
     /// Unsigned area of the region (the exterior's minus the holes').
+    ///
+    /// ```
+    /// let rectangle = grasp2d::Polygon::new(vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(rectangle.area(), 2.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn area(&self) -> f64 {
         0.5 * crate::geometry::holes::region_moments(&self.vertices, &self.holes, self.vertices[0])
             .0
     }
 
     /// Edge `index` (from vertex `index` to `index + 1`); the error names `field`.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(square.edge_checked(1, "edge")?.index, 1);
+    /// assert!(square.edge_checked(4, "contacts[0].edge").is_err());
+    /// assert!(square.edge_checked(-1, "contacts[0].edge").is_err());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn edge_checked(&self, index: i64, field: &str) -> Result<Edge> {
         let n = self.len();
         if index < 0 || index as usize >= n {
@@ -295,6 +411,16 @@ impl Polygon {
     }
 
     /// Edge `index` (taken modulo the number of edges).
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let bottom = square.edge(0);
+    /// // The inward normal of the bottom side points up; its torques about the centre run -0.5..0.5.
+    /// assert!((bottom.alpha - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+    /// let [lo, hi] = bottom.tau_range();
+    /// assert!((lo + 0.5).abs() < 1e-15 && (hi - 0.5).abs() < 1e-15);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn edge(&self, index: usize) -> Edge {
         let index = index % self.len();
         let (ring, k) = self.locate(index);
@@ -332,12 +458,25 @@ impl Polygon {
     }
 
     /// All edges, in order.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(square.edges().len(), 4);
+    /// assert!(square.edges().iter().all(|e| e.length == 1.0));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn edges(&self) -> Vec<Edge> {
         (0..self.len()).map(|i| self.edge(i)).collect()
     }
 
     /// The larger side of the exterior's bounding box (the holes lie inside it): the length
     /// scale of the polygon's tolerances.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], None)?;
+    /// assert!(square.extent() >= 2.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn extent(&self) -> f64 {
         let (mut lo, mut hi) = ([f64::MAX; 2], [f64::MIN; 2]);
         for v in &self.vertices {
@@ -353,6 +492,14 @@ impl Polygon {
     /// distance: `(edge, t, distance)`. A point nearest to a vertex (t = 1 on the edge ending
     /// there) is given as t = 0 on the edge that starts there, so that a vertex always has one
     /// answer. Ties between edges go to the lower index. O(n).
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let (edge, t, distance) = square.nearest_edge([0.25, -0.1]);
+    /// assert_eq!(edge, 0);
+    /// assert!((t - 0.25).abs() < 1e-12 && (distance - 0.1).abs() < 1e-12);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn nearest_edge(&self, p: Point) -> (usize, f64, f64) {
         let (mut best, mut best_t, mut best_d) = (0, 0.0, f64::INFINITY);
         for i in 0..self.len() {
@@ -375,6 +522,15 @@ impl Polygon {
     /// The contact at point `p`: the nearest edge and the parameter there ([`Self::nearest_edge`]),
     /// if `p` is within `tolerance` of it (`None`: [`crate::tolerances::SNAP`] × the extent);
     /// else an error naming `field`.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let (edge, t) = square.snap([1.0, 0.75], None, "contacts[0].point")?;
+    /// assert_eq!(edge.index, 1);
+    /// assert!((t - 0.75).abs() < 1e-12);
+    /// assert!(square.snap([5.0, 5.0], None, "contacts[0].point").is_err()); // far from the boundary
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn snap(&self, p: Point, tolerance: Option<f64>, field: &str) -> Result<(Edge, f64)> {
         finite(format!("{field}[0]"), p[0])?;
         finite(format!("{field}[1]"), p[1])?;
@@ -428,6 +584,13 @@ fn area_centroid(v: &[Point], twice_area: f64) -> Point {
 
 impl Edge {
     /// The torque range `[τ_min, τ_max]` of the unit inward force along the edge.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let [lo, hi] = square.edge(0).tau_range();
+    /// assert!((lo + 0.5).abs() < 1e-15 && (hi - 0.5).abs() < 1e-15);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn tau_range(&self) -> [f64; 2] {
         [
             self.tau_start.min(self.tau_end),
@@ -436,6 +599,12 @@ impl Edge {
     }
 
     /// The point at parameter `t ∈ [0, 1]` (0 = start vertex, 1 = end vertex).
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(square.edge(1).point_at(0.5), [1.0, 0.5]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn point_at(&self, t: f64) -> Point {
         [
             self.start[0] + t * (self.end[0] - self.start[0]),
@@ -444,21 +613,49 @@ impl Edge {
     }
 
     /// τ at parameter `t`: τ moves linearly from `tau_start` to `tau_end`.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let e = square.edge(0);
+    /// assert!((e.tau_at(0.0) + 0.5).abs() < 1e-15 && e.tau_at(0.5).abs() < 1e-15);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn tau_at(&self, t: f64) -> f64 {
         self.tau_start + t * (self.tau_end - self.tau_start)
     }
 
     /// The parameter `t` of the contact whose torque is `tau` (may fall outside `[0, 1]`).
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let e = square.edge(0);
+    /// assert!((e.t_at_tau(e.tau_at(0.3)) - 0.3).abs() < 1e-15);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn t_at_tau(&self, tau: f64) -> f64 {
         (tau - self.tau_start) / (self.tau_end - self.tau_start)
     }
 
     /// The point of the edge's line whose torque is `tau`.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let [x, y] = square.edge(0).point_at_tau(0.0);
+    /// assert!((x - 0.5).abs() < 1e-12 && y == 0.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn point_at_tau(&self, tau: f64) -> Point {
         self.point_at(self.t_at_tau(tau))
     }
 
     /// Validate a contact parameter given by the user; the error names `field`.
+    ///
+    /// ```
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// assert_eq!(square.edge(0).check_t(0.25, "t")?, 0.25);
+    /// assert!(square.edge(0).check_t(1.5, "t").is_err());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn check_t(&self, t: f64, field: &str) -> Result<f64> {
         finite(field, t)?;
         if !(0.0..=1.0).contains(&t) {

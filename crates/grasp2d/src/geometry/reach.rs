@@ -92,6 +92,14 @@ fn spans(poly: &Polygon, index: usize) -> impl Iterator<Item = [f64; 2]> + '_ {
 
 /// The intervals `[t0, t1]` of edge `index`'s parameter whose outward rays meet another edge
 /// of the polygon: sorted, disjoint, within [0, 1].
+///
+/// ```
+/// use grasp2d::{geometry::reach::blocked, Polygon};
+/// // A convex outline: nothing blocks a finger coming along the inward normal.
+/// let square = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// assert!((0..4).all(|e| blocked(&square, e).is_empty()));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn blocked(poly: &Polygon, index: usize) -> Vec<[f64; 2]> {
     let mut spans: Vec<[f64; 2]> = spans(poly, index).collect();
     spans.sort_by(|x, y| x[0].total_cmp(&y[0]));
@@ -111,6 +119,13 @@ fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
 
 /// Whether the contact at parameter `t` of edge `index` is reachable: its outward ray meets
 /// no other edge.
+///
+/// ```
+/// use grasp2d::{geometry::reach::reachable, Polygon};
+/// let square = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// assert!(reachable(&square, 0, 0.5));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn reachable(poly: &Polygon, index: usize, t: f64) -> bool {
     !spans(poly, index).any(|[lo, hi]| lo <= t && t <= hi)
 }
@@ -119,6 +134,13 @@ pub fn reachable(poly: &Polygon, index: usize, t: f64) -> bool {
 /// disjoint; the whole edge `[0, 1]` when nothing blocks it, empty when all is blocked). An
 /// interval's ends are the limits of the reachable contacts (the end contacts themselves may
 /// be grazed by a blocking edge).
+///
+/// ```
+/// use grasp2d::{geometry::reach::reachable_intervals, Polygon};
+/// let square = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// assert_eq!(reachable_intervals(&square, 2), vec![[0.0, 1.0]]);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn reachable_intervals(poly: &Polygon, index: usize) -> Vec<[f64; 2]> {
     let mut out = Vec::new();
     let mut start = 0.0;

@@ -26,6 +26,13 @@ pub enum Lambda {
 
 /// r_max: the largest distance from the polygon's centre of mass to one of its vertices, the
 /// holes' included (the torque of a unit force about the centre of mass never exceeds it).
+///
+/// ```
+/// use grasp2d::{geometry::units::max_radius, Polygon};
+/// let square = Polygon::new(vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], None)?;
+/// assert!((max_radius(&square) - 2f64.sqrt()).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn max_radius(poly: &Polygon) -> f64 {
     let c = poly.center_of_mass();
     poly.vertices()
@@ -38,6 +45,13 @@ pub fn max_radius(poly: &Polygon) -> f64 {
 /// λ = 1/r_max ([`max_radius`]); an error naming `lambda` when r_max is 0 or when 1/r_max
 /// falls outside [`LAMBDA_RANGE`] (an object more than 10⁹ or less than 10⁻⁹ units across:
 /// give λ explicitly, or change the unit).
+///
+/// ```
+/// use grasp2d::{geometry::units::auto_lambda, Polygon};
+/// let square = Polygon::new(vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]], None)?;
+/// assert!((auto_lambda(&square)? - 2f64.sqrt().recip()).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn auto_lambda(poly: &Polygon) -> Result<f64> {
     let r = max_radius(poly);
     let lambda = 1.0 / r;
@@ -58,6 +72,13 @@ pub fn auto_lambda(poly: &Polygon) -> Result<f64> {
 impl Lambda {
     /// The value of λ for `polygon` (`None`: a wrench-level problem, which has no length
     /// scale, so [`Lambda::Auto`] is an error there).
+    ///
+    /// ```
+    /// use grasp2d::geometry::units::Lambda;
+    /// assert_eq!(Lambda::Value(2.0).resolve(None)?, 2.0);
+    /// assert!(Lambda::Auto.resolve(None).is_err()); // "auto" needs the polygon
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn resolve(self, polygon: Option<&Polygon>) -> Result<f64> {
         match (self, polygon) {
             (Lambda::Value(l), _) => check_lambda(l),

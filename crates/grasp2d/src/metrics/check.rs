@@ -101,6 +101,12 @@ impl Metric {
     ];
 
     /// The name in documents and in Python.
+    ///
+    /// ```
+    /// use grasp2d::metrics::check::Metric;
+    /// assert_eq!(Metric::from_name(Metric::Volume.name(), "metrics[0]")?, Metric::Volume);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Metric::L1 => "l1",
@@ -113,6 +119,12 @@ impl Metric {
     }
 
     /// The metric of a name; the error names `field` and lists the names.
+    ///
+    /// ```
+    /// use grasp2d::metrics::check::Metric;
+    /// assert!(Metric::from_name("l1", "metrics[0]").is_ok());
+    /// assert!(Metric::from_name("l7", "metrics[0]").is_err());
+    /// ```
     pub fn from_name(name: &str, field: &str) -> Result<Metric> {
         Metric::ALL
             .into_iter()
@@ -134,6 +146,15 @@ impl Metric {
 /// # Errors
 /// The metrics' own ([`crate::metrics::exact::validate`]'s, Q∞'s size limit), and
 /// [`Metric::Task`] without a task wrench (field `task_wrench`).
+///
+/// ```
+/// use grasp2d::metrics::check::{metrics, Metric};
+/// let contacts: Vec<Vec<[f64; 3]>> =
+///     [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]].map(|w| vec![w]).to_vec();
+/// let m = metrics(&contacts, &[Metric::L1], None)?;
+/// assert!((m[0].1 - 3f64.sqrt().recip()).abs() < 1e-9);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn metrics(
     contacts: &[Vec<Wrench>],
     selected: &[Metric],

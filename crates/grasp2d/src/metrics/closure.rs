@@ -24,6 +24,14 @@ pub use crate::tolerances::LP_MARGIN as MARGIN_TOL;
 
 /// The four signed cofactors c_m = (−1)^m det(ω without ω_m) (m = 0..3), so that
 /// Σ c_m ω_m = 0. Each is linear in the three torques it involves.
+///
+/// ```
+/// use grasp2d::metrics::closure::cofactors;
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// let c = cofactors(&w);
+/// // Σ c_m ω_m = 0, coordinate by coordinate.
+/// assert!((0..3).all(|k| (0..4).map(|m| c[m] * w[m][k]).sum::<f64>().abs() < 1e-12));
+/// ```
 pub fn cofactors(w: &[Wrench; 4]) -> [f64; 4] {
     [
         det3(w[1], w[2], w[3]),
@@ -41,6 +49,14 @@ pub fn cofactors(w: &[Wrench; 4]) -> [f64; 4] {
 /// units gives the same answer; components below about 2⁻¹⁹⁷ of the largest are rounded to
 /// that grid first). A configuration exactly on ∂P₁ (some cofactor exactly zero)
 /// is not force-closure. Non-finite input gives 0.
+///
+/// ```
+/// use grasp2d::metrics::closure::cofactor_sign;
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// assert_ne!(cofactor_sign(&w), 0);
+/// let flat = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]];
+/// assert_eq!(cofactor_sign(&flat), 0); // no torque: not force closure
+/// ```
 pub fn cofactor_sign(w: &[Wrench; 4]) -> i8 {
     if w.iter().flatten().any(|x| !x.is_finite()) {
         return 0;
@@ -82,6 +98,12 @@ pub fn cofactor_sign(w: &[Wrench; 4]) -> i8 {
 /// less than 6·13η, which is below 10⁻⁷⁰·M³ in the input's units. A computed value beyond
 /// the sum of both bounds therefore has the sign of the exact determinant of the input and of
 /// the snapped one alike.
+///
+/// ```
+/// use grasp2d::metrics::closure::{cofactor_sign, cofactor_sign_filtered};
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// assert_eq!(cofactor_sign_filtered(&w), cofactor_sign(&w));
+/// ```
 pub fn cofactor_sign_filtered(w: &[Wrench; 4]) -> i8 {
     let max_abs = w.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
     // Non-finite, all zero, or so large or small that the bounds' products leave the normal
@@ -117,6 +139,13 @@ pub fn cofactor_sign_filtered(w: &[Wrench; 4]) -> i8 {
 }
 
 /// Cofactor test for four wrenches; errors on non-finite components.
+///
+/// ```
+/// use grasp2d::metrics::closure::is_force_closure_4;
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// assert!(is_force_closure_4(&w)?);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn is_force_closure_4(w: &[Wrench; 4]) -> Result<bool> {
     for (i, x) in w.iter().enumerate() {
         for (c, v) in x.iter().enumerate() {
@@ -128,12 +157,23 @@ pub fn is_force_closure_4(w: &[Wrench; 4]) -> Result<bool> {
 
 /// Numerical rank of a set of wrenches (Gaussian elimination with full pivoting, relative
 /// tolerance 10⁻⁹ of the largest entry).
+///
+/// ```
+/// use grasp2d::metrics::closure::rank;
+/// assert_eq!(rank(&[[1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.0, 1.0, 0.0]]), 2);
+/// ```
 pub fn rank(w: &[Wrench]) -> usize {
     rank_with_tolerance(w, crate::tolerances::RANK)
 }
 
 /// [`rank`] with pivots below `relative` × the largest entry taken as zero. Comparing two
 /// tolerances tells whether rounding decides the rank (a nearly flat set of wrenches).
+///
+/// ```
+/// use grasp2d::metrics::closure::rank_with_tolerance;
+/// let w = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1e-6]];
+/// assert_eq!((rank_with_tolerance(&w, 1e-9), rank_with_tolerance(&w, 1e-3)), (3, 2));
+/// ```
 pub fn rank_with_tolerance(w: &[Wrench], relative: f64) -> usize {
     let mut rows: Vec<Wrench> = w.to_vec();
     let max = rows.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
@@ -185,6 +225,12 @@ pub struct ClosureLp {
 
 /// Check a set of wrenches: non-empty, at most [`MAX_WRENCHES`], finite components (errors
 /// name `wrenches` or `wrenches[i][c]`).
+///
+/// ```
+/// use grasp2d::metrics::closure::validate;
+/// assert!(validate(&[[1.0, 0.0, 0.0]]).is_ok());
+/// assert!(validate(&[[f64::NAN, 0.0, 0.0]]).is_err());
+/// ```
 pub fn validate(w: &[Wrench]) -> Result<()> {
     if w.is_empty() {
         return Err(Error::invalid("wrenches", "is empty"));
@@ -210,6 +256,14 @@ pub fn validate(w: &[Wrench]) -> Result<()> {
 }
 
 /// The general force-closure test by LP, with its margin (module docs).
+///
+/// ```
+/// use grasp2d::metrics::closure::closure_lp;
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// let lp = closure_lp(&w)?;
+/// assert!(lp.force_closure && lp.margin > 0.0 && lp.rank == 3);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn closure_lp(w: &[Wrench]) -> Result<ClosureLp> {
     validate(w)?;
     let rank = rank(w);
@@ -247,11 +301,26 @@ pub fn closure_lp(w: &[Wrench]) -> Result<ClosureLp> {
 }
 
 /// Whether the wrenches are force-closure (origin strictly inside their convex hull).
+///
+/// ```
+/// use grasp2d::metrics::closure::is_force_closure;
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// assert!(is_force_closure(&w)?);
+/// assert!(!is_force_closure(&w[..3])?);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn is_force_closure(wrenches: &[Wrench]) -> Result<bool> {
     Ok(closure_lp(wrenches)?.force_closure)
 }
 
 /// The LP margin t* of [`closure_lp`] (positive for force closure, −∞ if infeasible).
+///
+/// ```
+/// use grasp2d::metrics::closure::force_closure_margin;
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// assert!(force_closure_margin(&w)? > 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn force_closure_margin(wrenches: &[Wrench]) -> Result<f64> {
     Ok(closure_lp(wrenches)?.margin)
 }

@@ -99,6 +99,15 @@ fn pow2(k: i32) -> f64 {
 /// (a component not finite, flat, fewer than 4 or more than [`SMALL`] wrenches, a component below 2⁻¹⁹⁰ of the
 /// largest, the origin within about 2·10⁻¹² of the scale from ∂P1). For tests and for
 /// measuring how often it answers; [`verdict`] is the function to call.
+///
+/// ```
+/// use grasp2d::metrics::exact_small::{fast_verdict, verdict};
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// if let Some(v) = fast_verdict(&w) {
+///     assert_eq!(v.force_closure, verdict(&w)?.force_closure);
+/// }
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn fast_verdict(w: &[Wrench]) -> Option<Verdict> {
     fast_dispatch(w, None)
 }
@@ -106,12 +115,30 @@ pub fn fast_verdict(w: &[Wrench]) -> Option<Verdict> {
 /// [`fast_verdict`], and when it answers, the outward unit normals of the hull's faces
 /// pushed on `normals` (nothing pushed when it does not). The synthesis with friction takes
 /// them as support directions (docs/synthesis.md, "With friction").
+///
+/// ```
+/// use grasp2d::metrics::exact_small::fast_verdict_and_normals;
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// let mut normals = Vec::new();
+/// if let Some(v) = fast_verdict_and_normals(&w, &mut normals) {
+///     assert!(v.force_closure && !normals.is_empty());
+/// }
+/// ```
 pub fn fast_verdict_and_normals(w: &[Wrench], normals: &mut Vec<Wrench>) -> Option<Verdict> {
     fast_dispatch(w, Some((normals, None)))
 }
 
 /// [`fast_verdict_and_normals`], and the faces' vertex triples (indices into `w`, counter-
 /// clockwise seen from outside) pushed on `faces`, one per normal, in the same order.
+///
+/// ```
+/// use grasp2d::metrics::exact_small::fast_verdict_normals_and_faces;
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// let (mut normals, mut faces) = (Vec::new(), Vec::new());
+/// if let Some(v) = fast_verdict_normals_and_faces(&w, &mut normals, &mut faces) {
+///     assert!(v.force_closure && faces.len() == normals.len());
+/// }
+/// ```
 pub fn fast_verdict_normals_and_faces(
     w: &[Wrench],
     normals: &mut Vec<Wrench>,

@@ -30,6 +30,15 @@ use crate::geometry::wrench::Wrench;
 /// A non-finite component gives [`Error::InvalidInput`] naming `wrenches[i]`. An
 /// internal inconsistency of the hull (which exact predicates rule out) would give
 /// [`Error::Solver`] rather than a panic.
+///
+/// ```
+/// use grasp2d::metrics::quality::quality;
+/// // A regular tetrahedron about the origin: Q is its inradius, 1/√3.
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// assert!((quality(&w)? - 3f64.sqrt().recip()).abs() < 1e-12);
+/// assert_eq!(quality(&w[..3])?, 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn quality(wrenches: &[Wrench]) -> Result<f64> {
     quality_inner(wrenches, None)
 }
@@ -40,6 +49,15 @@ pub fn quality(wrenches: &[Wrench]) -> Result<f64> {
 ///
 /// # Errors
 /// As [`quality`].
+///
+/// ```
+/// use grasp2d::metrics::quality::{quality, quality_and_normals};
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// let mut normals = Vec::new();
+/// assert_eq!(quality_and_normals(&w, &mut normals)?, quality(&w)?);
+/// assert_eq!(normals.len(), 4);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn quality_and_normals(wrenches: &[Wrench], normals: &mut Vec<Wrench>) -> Result<f64> {
     quality_inner(wrenches, Some(normals))
 }
@@ -104,6 +122,12 @@ fn push_facet_normals(pts: &[Wrench], facets: &[[usize; 3]], out: &mut Vec<Wrenc
 /// (three collinear or coincident points, no plane) gets the distance to the line or
 /// point they span instead, so every input finite gives a finite answer; a non-finite
 /// component gives NaN entries.
+///
+/// ```
+/// use grasp2d::metrics::quality::tetrahedron_faces;
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// assert!(tetrahedron_faces(&w).iter().all(|d| (d - 3f64.sqrt().recip()).abs() < 1e-12));
+/// ```
 pub fn tetrahedron_faces(w: &[Wrench; 4]) -> [f64; 4] {
     if !w.iter().flatten().all(|x| x.is_finite()) {
         return [f64::NAN; 4];
@@ -130,6 +154,13 @@ pub fn tetrahedron_faces(w: &[Wrench; 4]) -> [f64; 4] {
 /// inside the tetrahedron (decided exactly), 0 otherwise (flat tetrahedron, origin
 /// outside or on its boundary, or a non-finite component). Equal to [`quality`] on the
 /// same four wrenches, bit for bit.
+///
+/// ```
+/// use grasp2d::metrics::quality::{quality, tetrahedron_quality};
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// assert_eq!(tetrahedron_quality(&w), quality(&w)?);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn tetrahedron_quality(w: &[Wrench; 4]) -> f64 {
     if !w.iter().flatten().all(|x| x.is_finite()) {
         return 0.0;

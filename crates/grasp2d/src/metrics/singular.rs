@@ -17,6 +17,15 @@ use crate::metrics::exact::validate;
 ///
 /// # Errors
 /// [`crate::metrics::exact::validate`]'s.
+///
+/// ```
+/// use grasp2d::metrics::singular::singular_values;
+/// let s = singular_values(&[[2.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 3.0]])?;
+/// let mut s = s.to_vec();
+/// s.sort_by(f64::total_cmp);
+/// assert!((s[0] - 1.0).abs() < 1e-12 && (s[2] - 3.0).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn singular_values(wrenches: &[Wrench]) -> Result<[f64; 3]> {
     validate(wrenches)?;
     // Scale by the largest |component| so that squares neither overflow nor underflow.
@@ -60,6 +69,13 @@ pub fn min_singular(wrenches: &[Wrench]) -> Result<f64> {
 ///
 /// # Errors
 /// [`crate::metrics::exact::validate`]'s.
+///
+/// ```
+/// use grasp2d::metrics::singular::isotropy;
+/// let e = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+/// assert!((isotropy(&e)? - 1.0).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn isotropy(wrenches: &[Wrench]) -> Result<f64> {
     let s = singular_values(wrenches)?;
     Ok(if s[0] > 0.0 { s[2] / s[0] } else { 0.0 })
