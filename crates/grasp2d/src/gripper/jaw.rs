@@ -48,6 +48,11 @@ pub struct ParallelJaw {
 
 impl ParallelJaw {
     /// A gripper opening up to `max_opening`.
+    ///
+    /// ```
+    /// let g = grasp2d::gripper::ParallelJaw::new(0.08);
+    /// assert!(g.validate().is_ok() && g.refuses(0.05).is_none() && g.refuses(0.1).is_some());
+    /// ```
     pub fn new(max_opening: f64) -> Self {
         ParallelJaw {
             max_opening,
@@ -57,6 +62,11 @@ impl ParallelJaw {
     }
 
     /// Check the fields; errors name `gripper.max_opening` or `gripper.min_opening`.
+    ///
+    /// ```
+    /// use grasp2d::gripper::ParallelJaw;
+    /// assert!(ParallelJaw::new(-1.0).validate().is_err());
+    /// ```
     pub fn validate(&self) -> Result<()> {
         if self.max_opening.is_nan() || self.max_opening <= 0.0 {
             return Err(Error::invalid(
@@ -79,6 +89,11 @@ impl ParallelJaw {
     }
 
     /// Why an opening is outside the gripper's range, if it is.
+    ///
+    /// ```
+    /// use grasp2d::gripper::ParallelJaw;
+    /// assert!(ParallelJaw::new(1.0).refuses(1.5).unwrap().contains("max_opening"));
+    /// ```
     pub fn refuses(&self, opening: f64) -> Option<String> {
         if opening > self.max_opening {
             Some(format!(
@@ -114,6 +129,13 @@ impl JawPose {
 
     /// The pose whose closing line runs from `p1` (jaw 1) to `p2` (jaw 2); `None` when they
     /// coincide.
+    ///
+    /// ```
+    /// use grasp2d::gripper::JawPose;
+    /// let pose = JawPose::through([0.0, 0.5], [1.0, 0.5]).unwrap();
+    /// assert!(pose.angle.abs() < 1e-15);
+    /// assert!(JawPose::through([1.0, 1.0], [1.0, 1.0]).is_none());
+    /// ```
     pub fn through(p1: Point, p2: Point) -> Option<Self> {
         let d = sub(p2, p1);
         if d == [0.0, 0.0] {
@@ -257,6 +279,15 @@ pub struct JawGrasp {
 ///
 /// # Errors
 /// Invalid gripper fields, μ, λ or pose, naming them.
+///
+/// ```
+/// use grasp2d::gripper::{jaw_grasp, JawPose, ParallelJaw};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let pose = JawPose::through([0.0, 0.3], [1.0, 0.3]).unwrap();
+/// let g = jaw_grasp(&square, &ParallelJaw::new(2.0), &pose, 0.5, 1.0)?;
+/// assert!(g.quality > 0.0 && (g.opening.unwrap() - 1.0).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn jaw_grasp(
     poly: &Polygon,
     gripper: &ParallelJaw,

@@ -81,6 +81,14 @@ pub fn min_mu(p1: Point, n1: Point, p2: Point, n2: Point) -> Result<Option<f64>>
 
 /// The inward normal of an edge, of the edge's length: its direction rotated a quarter turn
 /// towards the material, exactly (no trigonometry, so a right angle stays one).
+///
+/// ```
+/// use grasp2d::gripper::min_mu::inward_normal;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let [x, y] = inward_normal(&square.edge(0));
+/// assert!(x.abs() < 1e-15 && (y - 1.0).abs() < 1e-15);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn inward_normal(e: &Edge) -> Point {
     let d = sub(e.end, e.start);
     let left = [-d[1], d[0]];
@@ -96,6 +104,14 @@ pub fn inward_normal(e: &Edge) -> Point {
 ///
 /// # Errors
 /// As [`min_mu`] (only for non-finite `t`).
+///
+/// ```
+/// use grasp2d::gripper::min_mu_on_edges;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// // Opposite sides straight across: no friction needed.
+/// assert!(min_mu_on_edges(&square.edge(3), 0.5, &square.edge(1), 0.5)?.unwrap() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn min_mu_on_edges(e1: &Edge, t1: f64, e2: &Edge, t2: f64) -> Result<Option<f64>> {
     min_mu(
         e1.point_at(t1),

@@ -21,12 +21,25 @@ pub struct Obstacles {
 
 impl Obstacles {
     /// No obstacles.
+    ///
+    /// ```
+    /// let o = grasp2d::gripper::Obstacles::none();
+    /// assert!(o.is_empty() && o.rings().is_empty());
+    /// ```
     pub fn none() -> Self {
         Obstacles::default()
     }
 
     /// Obstacles from rings of points (each at least two, finite); errors name
     /// `obstacles[k]` or `obstacles[k][j]`.
+    ///
+    /// ```
+    /// use grasp2d::gripper::Obstacles;
+    /// let table = Obstacles::new(vec![vec![[-5.0, -1.0], [5.0, -1.0]]])?;
+    /// assert_eq!(table.rings().len(), 1);
+    /// assert!(Obstacles::new(vec![vec![[f64::NAN, 0.0]]]).is_err());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn new(rings: Vec<Vec<Point>>) -> Result<Self> {
         for (k, r) in rings.iter().enumerate() {
             if r.len() < 2 {
@@ -55,6 +68,14 @@ impl Obstacles {
 
     /// The first obstacle the ray p + s·d (s ≥ 0) meets, if any; `scale` sets the slack
     /// (10⁻⁹ of it), which counts near misses as hits.
+    ///
+    /// ```
+    /// use grasp2d::gripper::Obstacles;
+    /// let table = Obstacles::new(vec![vec![[-5.0, -1.0], [5.0, -1.0]]])?;
+    /// assert_eq!(table.ray_meets([0.0, 0.0], [0.0, -1.0], 1.0), Some(0));
+    /// assert_eq!(table.ray_meets([0.0, 0.0], [0.0, 1.0], 1.0), None);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn ray_meets(&self, p: Point, d: Point, scale: f64) -> Option<usize> {
         let slack = 1e-9 * scale;
         for (k, r) in self.rings.iter().enumerate() {

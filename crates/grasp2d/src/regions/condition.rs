@@ -29,6 +29,15 @@ pub struct Condition {
 impl Condition {
     /// Build the condition from the directions; `Ok(None)` when the forces do not positively
     /// span the plane (no torques give force closure).
+    ///
+    /// ```
+    /// use grasp2d::regions::condition::Condition;
+    /// use std::f64::consts::PI;
+    /// let c = Condition::new(&[0.0, PI / 2.0, PI, 1.5 * PI])?.unwrap();
+    /// // The four normals of a square at its sides' middles: no torque, on the boundary.
+    /// assert!(!c.holds(&[0.0; 4]));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn new(thetas: &[f64; 4]) -> Result<Option<Self>> {
         let Some(split) = nominal::split(thetas)? else {
             return Ok(None);

@@ -111,6 +111,14 @@ impl Grasp {
 /// The one check of a list of primitive wrenches, shared by [`decompose`] and
 /// [`crate::regions::RegionProblem::new`]: at most [`MAX_PRIMITIVES`], each naming one of the
 /// `n_contacts` contacts, with finite direction, scale and offset (errors name the contact).
+///
+/// ```
+/// use grasp2d::geometry::contact::Primitive;
+/// use grasp2d::regions::decomposition::validate_primitives;
+/// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64)).collect();
+/// assert!(validate_primitives(&p, 4).is_ok());
+/// assert!(validate_primitives(&p, 3).is_err()); // a primitive of a fourth contact
+/// ```
 pub fn validate_primitives(primitives: &[Primitive], n_contacts: usize) -> Result<()> {
     if primitives.len() > MAX_PRIMITIVES {
         return Err(Error::invalid(
@@ -256,6 +264,16 @@ pub(crate) fn make_grasp(
 /// (section 4, steps 1–4 in the module docs), in ascending order of their wrench indices.
 /// No limit on their number (up to C(N, 4)); [`crate::regions::solve`] uses
 /// [`decompose_at_most`] with [`crate::regions::MAX_GRASPS`].
+///
+/// ```
+/// use grasp2d::geometry::contact::{primitives, Convention};
+/// use grasp2d::regions::decomposition::decompose;
+/// // Two friction contacts face to face: their four primitive wrenches are one grasp.
+/// let mut p = primitives(0, 0.0, 0.1, 0.5, Convention::Exact)?.to_vec();
+/// p.extend(primitives(1, std::f64::consts::PI, 0.1, 0.5, Convention::Exact)?);
+/// assert_eq!(decompose(&p, 2)?.len(), 1);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn decompose(primitives: &[Primitive], n_contacts: usize) -> Result<Vec<Grasp>> {
     decompose_at_most(primitives, n_contacts, usize::MAX)
 }
@@ -367,6 +385,12 @@ pub fn spanning_subsets(primitives: &[Primitive]) -> Vec<[usize; 4]> {
 }
 
 /// Whether unit vectors of these directions positively span the plane (largest gap < π).
+///
+/// ```
+/// use grasp2d::regions::decomposition::positively_spans;
+/// assert!(positively_spans(&[0.0, 2.1, 4.2]));
+/// assert!(!positively_spans(&[0.0, 1.0, 2.0]));
+/// ```
 pub fn positively_spans(thetas: &[f64]) -> bool {
     thetas.len() >= 3
         && thetas.iter().all(|x| x.is_finite())

@@ -83,6 +83,16 @@ pub fn max_min_box_with(
 /// The maximal independent regions of one non-redundant grasp: max L over both branches, then
 /// the lexicographic growth. `Ok(None)` when the grasp admits no force-closure box. Solved in
 /// the internal unit (module docs, "Scale invariance"); the answer is in the problem's unit.
+///
+/// ```
+/// use grasp2d::regions::{decomposition::decompose, solve_grasp, RegionProblem};
+/// let square = [(1.5708, [-0.5, 0.5]), (3.1416, [-0.5, 0.5]), (4.7124, [-0.5, 0.5]), (0.0, [-0.5, 0.5])];
+/// let p = RegionProblem::frictionless(&square)?;
+/// let grasp = &decompose(p.primitives(), 4)?[0];
+/// let r = solve_grasp(&p, grasp)?.unwrap();
+/// assert!(r.min_length > 0.0 && r.min_length <= 1.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<GraspRegions>> {
     solve_grasp_with(problem, grasp, BoxSolver::default())
 }
@@ -208,17 +218,49 @@ fn best_box(
 /// Decompose (section 4) and solve every non-redundant grasp; rank by L (section 4, last
 /// paragraph: the best set of independent regions is the one with the largest L).
 /// At most [`MAX_GRASPS`] non-redundant grasps: more is an error naming `contacts`.
+///
+/// ```
+/// use grasp2d::examples::{REGIONS_CONTACTS, REGIONS_MU};
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::regions::{solve, RegionProblem};
+/// // Paper 001, section 5: three friction contacts, twelve non-redundant grasps.
+/// let contacts: Vec<(f64, [f64; 2], f64)> =
+///     REGIONS_CONTACTS.iter().map(|c| (c.theta, [c.tau_min, c.tau_max], c.tau_t)).collect();
+/// let answer = solve(&RegionProblem::with_friction(&contacts, REGIONS_MU, Convention::Paper)?)?;
+/// assert_eq!(answer.grasps.len(), 12);
+/// assert!(answer.best.unwrap().min_length > 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn solve(problem: &RegionProblem) -> Result<Regions> {
     solve_cancellable(problem, &cancel::NEVER)
 }
 
 /// [`solve`] with the boxes solved by `solver` ([`BoxSolver::Lp`] is the cross-check).
+///
+/// ```
+/// use grasp2d::regions::{solve, solve_with, BoxSolver, RegionProblem};
+/// let square = [(1.5708, [-0.5, 0.5]), (3.1416, [-0.5, 0.5]), (4.7124, [-0.5, 0.5]), (0.0, [-0.5, 0.5])];
+/// let p = RegionProblem::frictionless(&square)?;
+/// let (exact, lp) = (solve(&p)?, solve_with(&p, BoxSolver::Lp)?);
+/// let l = |r: &grasp2d::regions::Regions| r.best.as_ref().map(|b| b.min_length);
+/// assert!((l(&exact).unwrap() - l(&lp).unwrap()).abs() < 1e-6);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn solve_with(problem: &RegionProblem, solver: BoxSolver) -> Result<Regions> {
     solve_inner(problem, &cancel::NEVER, solver)
 }
 
 /// [`solve`], stopping with [`crate::Error::Interrupted`] once `cancel` is set: it is polled
 /// after the decomposition and before each grasp ([`crate::cancel`]).
+///
+/// ```
+/// use grasp2d::regions::{solve_cancellable, RegionProblem};
+/// use std::sync::atomic::AtomicBool;
+/// let square = [(1.5708, [-0.5, 0.5]), (3.1416, [-0.5, 0.5]), (4.7124, [-0.5, 0.5]), (0.0, [-0.5, 0.5])];
+/// let p = RegionProblem::frictionless(&square)?;
+/// assert_eq!(solve_cancellable(&p, &AtomicBool::new(true)), Err(grasp2d::Error::Interrupted));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn solve_cancellable(problem: &RegionProblem, cancel: &AtomicBool) -> Result<Regions> {
     solve_inner(problem, cancel, BoxSolver::default())
 }

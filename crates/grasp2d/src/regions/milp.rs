@@ -18,6 +18,16 @@ use microlp::{ComparisonOp, OptimizationDirection, Problem as Lp, Variable};
 /// consequent; likewise z_B. Independent of the shipped LPs (vertices enumerated, no sign
 /// picking); used to check them and to time them. Returns L and the box of the involved contacts
 /// (solved in the internal unit like [`crate::regions::solve`], returned in the problem's unit).
+///
+/// ```
+/// use grasp2d::regions::{decomposition::decompose, milp_max_min_length, solve_grasp, RegionProblem};
+/// let square = [(1.5708, [-0.5, 0.5]), (3.1416, [-0.5, 0.5]), (4.7124, [-0.5, 0.5]), (0.0, [-0.5, 0.5])];
+/// let p = RegionProblem::frictionless(&square)?;
+/// let grasp = &decompose(p.primitives(), 4)?[0];
+/// let (l, _) = milp_max_min_length(&p, grasp)?.unwrap();
+/// assert!((l - solve_grasp(&p, grasp)?.unwrap().min_length).abs() < 1e-6);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn milp_max_min_length(
     problem: &RegionProblem,
     grasp: &Grasp,

@@ -164,6 +164,14 @@ impl NominalRange {
 /// test are the zeros and sign conditions of the tetrahedron's signed cofactors, parallel and
 /// antiparallel forces included; see [`candidate`] for a single candidate). `Ok(None)` when no
 /// τ₄ gives force closure.
+///
+/// ```
+/// use grasp2d::regions::nominal::nominal_range;
+/// // Paper 000's example 3, read as paper 001 does: the optimum τ₄ = −0.938 is in the range.
+/// let r = nominal_range([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112)?.unwrap();
+/// assert!(r.contains(-0.938));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn nominal_range(known: [(f64, f64); 3], theta4: f64) -> Result<Option<NominalRange>> {
     for (i, &(t, tau)) in known.iter().enumerate() {
         finite(format!("known[{i}].theta"), t)?;

@@ -77,6 +77,14 @@ impl RegionProblem {
     }
 
     /// Frictionless contacts given as (θ, [τ_min, τ_max]).
+    ///
+    /// ```
+    /// use grasp2d::regions::RegionProblem;
+    /// let p = RegionProblem::frictionless(&[(0.0, [-1.0, 1.0]), (2.0, [0.0, 1.0])])?;
+    /// assert_eq!((p.ranges().len(), p.primitives().len()), (2, 2));
+    /// assert!(RegionProblem::frictionless(&[(0.0, [1.0, -1.0])]).is_err());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn frictionless(contacts: &[(f64, [f64; 2])]) -> Result<Self> {
         let prims = contacts
             .iter()
@@ -88,6 +96,14 @@ impl RegionProblem {
 
     /// Friction contacts given at wrench level as (θ, [τ_min, τ_max], τ_t) with μ > 0, in the
     /// chosen convention ([`Convention::Paper`] reproduces the paper's table).
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Convention;
+    /// use grasp2d::regions::RegionProblem;
+    /// let p = RegionProblem::with_friction(&[(1.57, [-1.0, 1.0], 0.3)], 0.3, Convention::Paper)?;
+    /// assert_eq!(p.primitives().len(), 2); // right and left
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn with_friction(
         contacts: &[(f64, [f64; 2], f64)],
         mu: f64,
@@ -117,6 +133,13 @@ impl RegionProblem {
     /// range (a clearance from the edge's vertices, in τ units = length; issue 10). A contact
     /// given a single point (τ_min = τ_max) is kept. An error naming `margin` when a range is
     /// no longer than 2·margin.
+    ///
+    /// ```
+    /// use grasp2d::regions::RegionProblem;
+    /// let p = RegionProblem::frictionless(&[(0.0, [-1.0, 1.0])])?.with_margin(0.25)?;
+    /// assert_eq!(p.ranges()[0], [-0.75, 0.75]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn with_margin(mut self, margin: f64) -> Result<Self> {
         crate::error::non_negative("margin", margin)?;
         self.ranges = shrink(&self.ranges, margin)?;
@@ -223,6 +246,13 @@ pub struct Regions {
 }
 
 /// `ranges` with each positive range shrunk by `margin` at both ends ([`RegionProblem::with_margin`]).
+///
+/// ```
+/// use grasp2d::regions::problem::shrink;
+/// assert_eq!(shrink(&[[0.0, 1.0]], 0.25)?, vec![[0.25, 0.75]]);
+/// assert!(shrink(&[[0.0, 1.0]], 0.75).is_err()); // no room left
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn shrink(ranges: &[[f64; 2]], margin: f64) -> Result<Vec<[f64; 2]>> {
     ranges
         .iter()

@@ -22,6 +22,14 @@ pub const MAX_REACHABLE_CHOICES: usize = 256;
 
 /// The torque ranges `[τ_lo, τ_hi]` of the reachable parts of `edge` of `poly` (parts of zero
 /// length dropped).
+///
+/// ```
+/// use grasp2d::regions::reachable::reachable_tau_ranges;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let e = square.edge(0);
+/// assert_eq!(reachable_tau_ranges(&square, &e), vec![e.tau_range()]);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn reachable_tau_ranges(poly: &Polygon, edge: &Edge) -> Vec<[f64; 2]> {
     reachable_intervals(poly, edge.index)
         .iter()

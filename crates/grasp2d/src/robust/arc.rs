@@ -26,6 +26,13 @@ pub struct Piece {
 }
 
 /// The edge before edge `e` on its ring.
+///
+/// ```
+/// use grasp2d::robust::arc::previous_edge;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// assert_eq!(previous_edge(&square, 0), 3);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn previous_edge(poly: &Polygon, e: usize) -> usize {
     let ring = poly.edge(e).ring;
     let r = poly.ring_edges(ring);
@@ -37,6 +44,13 @@ pub fn previous_edge(poly: &Polygon, e: usize) -> usize {
 }
 
 /// The perimeter of the ring edge `e` lies on.
+///
+/// ```
+/// use grasp2d::robust::arc::ring_perimeter;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// assert_eq!(ring_perimeter(&square, 2), 4.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn ring_perimeter(poly: &Polygon, e: usize) -> f64 {
     poly.ring_edges(poly.edge(e).ring)
         .map(|i| poly.edge(i).length)
@@ -61,6 +75,18 @@ fn check_contact(poly: &Polygon, edge: usize, t: f64) -> Result<()> {
 ///
 /// # Errors
 /// An edge out of range, t outside [0, 1], or δ negative or not finite.
+///
+/// ```
+/// use grasp2d::robust::arc::pieces;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// // 0.1 either side of the middle of the bottom side: one piece, t in [0.4, 0.6].
+/// let p = pieces(&square, 0, 0.5, 0.1)?;
+/// assert_eq!(p.len(), 1);
+/// assert!((p[0].t0 - 0.4).abs() < 1e-12 && (p[0].t1 - 0.6).abs() < 1e-12);
+/// // Near a corner the set goes round it onto the next side.
+/// assert_eq!(pieces(&square, 0, 0.95, 0.1)?.len(), 2);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn pieces(poly: &Polygon, edge: usize, t: f64, delta: f64) -> Result<Vec<Piece>> {
     check_contact(poly, edge, t)?;
     if !(delta.is_finite() && delta >= 0.0) {
@@ -140,6 +166,15 @@ pub fn pieces(poly: &Polygon, edge: usize, t: f64, delta: f64) -> Result<Vec<Pie
 ///
 /// # Errors
 /// As [`pieces`], and s not finite.
+///
+/// ```
+/// use grasp2d::robust::arc::displaced;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let (edge, t) = displaced(&square, 0, 0.9, 0.3)?; // 0.3 along the ring from t = 0.9
+/// assert_eq!(edge, 1);
+/// assert!((t - 0.2).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn displaced(poly: &Polygon, edge: usize, t: f64, s: f64) -> Result<(usize, f64)> {
     check_contact(poly, edge, t)?;
     if !s.is_finite() {

@@ -30,6 +30,15 @@ impl Grasp {
     ///
     /// # Errors
     /// [`Error::InvalidInput`] naming `contacts[i].edge`, `contacts[i].t`, `mu` or `lambda`.
+    ///
+    /// ```
+    /// use grasp2d::robust::grasp::Grasp;
+    /// use grasp2d::geometry::contact::Convention;
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let g = Grasp { contacts: vec![(3, 0.5), (9, 0.5)], mu: 0.5, lambda: 1.0, convention: Convention::Exact };
+    /// assert!(g.validate(&square).is_err()); // no edge 9
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn validate(&self, poly: &Polygon) -> Result<()> {
         if self.contacts.is_empty() {
             return Err(Error::invalid("contacts", "is empty"));

@@ -78,6 +78,14 @@ pub struct Estimate {
 ///
 /// # Errors
 /// `half_width` not in (0, 1] or `confidence` not in (0, 1).
+///
+/// ```
+/// use grasp2d::robust::sampling::samples_for;
+/// // Hoeffding: n ≥ ln(2/(1 − c)) / (2 h²).
+/// let n = samples_for(0.05, 0.95)?;
+/// assert_eq!(n, ((2.0f64 / 0.05).ln() / (2.0 * 0.05 * 0.05)).ceil() as usize);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn samples_for(half_width: f64, confidence: f64) -> Result<usize> {
     check_confidence(confidence)?;
     if !(half_width > 0.0 && half_width <= 1.0) {
@@ -101,6 +109,13 @@ fn check_confidence(c: f64) -> Result<()> {
 }
 
 /// The Clopper–Pearson interval of k successes in n trials at confidence 1 − α.
+///
+/// ```
+/// use grasp2d::robust::sampling::clopper_pearson;
+/// let [lo, hi] = clopper_pearson(50, 100, 0.95)?;
+/// assert!(lo < 0.5 && 0.5 < hi && hi - lo < 0.25);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn clopper_pearson(k: usize, n: usize, confidence: f64) -> Result<[f64; 2]> {
     check_confidence(confidence)?;
     if n == 0 || k > n {

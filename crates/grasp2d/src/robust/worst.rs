@@ -183,6 +183,18 @@ fn validate(g: &Grasp, u: &Uncertainty, lim: &Limits) -> Result<()> {
 /// # Errors
 /// A contact off the polygon, a negative or non-finite radius, a bad μ interval or limit
 /// ([`Error::InvalidInput`] naming `uncertainty.…`).
+///
+/// ```
+/// use grasp2d::robust::{grasp::Grasp, worst::{worst_case, Goal, Limits, Uncertainty}};
+/// use grasp2d::geometry::contact::Convention;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// // Two friction fingers face to face, each free to slide 0.05 along its side.
+/// let g = Grasp { contacts: vec![(3, 0.5), (1, 0.5)], mu: 0.5, lambda: 1.0, convention: Convention::Exact };
+/// let u = Uncertainty { contact: vec![0.05, 0.05], mu: None };
+/// let w = worst_case(&square, &g, &u, &Limits::default(), Goal::Worst)?;
+/// assert!(w.quality_lower <= w.quality_upper && w.quality_lower > 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn worst_case(
     poly: &Polygon,
     g: &Grasp,

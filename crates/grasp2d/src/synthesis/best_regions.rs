@@ -64,6 +64,12 @@ pub struct RegionRules {
 impl RegionRules {
     /// Check every field; errors name it (`fingers`, `mu`, `margin`, `top`, `time_limit`), as
     /// [`crate::synthesis::Rules::validate`] does for the fields they share.
+    ///
+    /// ```
+    /// use grasp2d::synthesis::RegionRules;
+    /// assert!(RegionRules::default().validate().is_ok());
+    /// assert!(RegionRules { fingers: 5, ..RegionRules::default() }.validate().is_err());
+    /// ```
     pub fn validate(&self) -> Result<()> {
         problem::check_fingers(self.fingers)?;
         crate::geometry::contact::half_angle(self.mu)?;
@@ -211,12 +217,31 @@ fn solve_set(
 }
 
 /// The edge sets of `poly` with the longest independent regions under `rules` (module docs).
+///
+/// ```
+/// use grasp2d::synthesis::{best_regions, RegionRules};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let a = best_regions(&square, &RegionRules::default())?;
+/// // One finger per side: the regions are at most the sides' length.
+/// let l = a.choices[0].regions.best.as_ref().unwrap().min_length;
+/// assert!(l > 0.0 && l <= 1.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn best_regions(poly: &Polygon, rules: &RegionRules) -> Result<RegionSynthesis> {
     best_regions_cancellable(poly, rules, &cancel::NEVER)
 }
 
 /// [`best_regions`], stopping with [`crate::Error::Interrupted`] once `cancel` is set (polled
 /// before each edge set is solved and inside each solve).
+///
+/// ```
+/// use grasp2d::synthesis::{best_regions_cancellable, RegionRules};
+/// use std::sync::atomic::AtomicBool;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let r = best_regions_cancellable(&square, &RegionRules::default(), &AtomicBool::new(true));
+/// assert_eq!(r, Err(grasp2d::Error::Interrupted));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn best_regions_cancellable(
     poly: &Polygon,
     rules: &RegionRules,

@@ -124,6 +124,13 @@ impl TorqueBox {
 
 /// Q_f of four force directions (eq. 12), inflated by [`BOUND_SLACK`]: the cap of every
 /// box of an edge set. Four equal directions span a ray, not the plane: 0.
+///
+/// ```
+/// use grasp2d::synthesis::bound::q_f_cap;
+/// use std::f64::consts::PI;
+/// assert!(q_f_cap(&[0.0, PI / 2.0, PI, 1.5 * PI]) > (PI / 4.0).cos());
+/// assert_eq!(q_f_cap(&[1.0; 4]), 0.0);
+/// ```
 pub fn q_f_cap(alphas: &[f64; 4]) -> f64 {
     cap_of_q_f(crate::fourth_finger::force_space::q_f(alphas))
 }

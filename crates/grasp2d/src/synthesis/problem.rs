@@ -58,6 +58,12 @@ impl Default for Rules {
 impl Rules {
     /// Check every field; errors name it (`fingers`, `mu`, `lambda`, `margin`, `tolerance`,
     /// `top`, `time_limit`).
+    ///
+    /// ```
+    /// use grasp2d::synthesis::Rules;
+    /// assert!(Rules::default().validate().is_ok());
+    /// assert!(Rules { tolerance: 1.0, ..Rules::default() }.validate().is_err());
+    /// ```
     pub fn validate(&self) -> Result<()> {
         check_fingers(self.fingers)?;
         crate::geometry::contact::half_angle(self.mu)?;

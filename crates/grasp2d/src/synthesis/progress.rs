@@ -58,6 +58,11 @@ impl Default for Progress {
 
 impl Progress {
     /// A record with nothing written yet.
+    ///
+    /// ```
+    /// let p = grasp2d::synthesis::Progress::new();
+    /// assert!(p.snapshot().is_none()); // nothing recorded yet
+    /// ```
     pub const fn new() -> Self {
         Progress {
             started: AtomicBool::new(false),

@@ -74,6 +74,18 @@ fn empty(start: Instant, edge_sets: usize, reason: String) -> Synthesis {
 /// # Errors
 /// [`Error::InvalidInput`] naming the field for invalid rules; [`Error::Solver`] if an
 /// inner solve fails on valid input.
+///
+/// ```
+/// use grasp2d::synthesis::{synthesize, Rules};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let two = Rules { fingers: 2, mu: 0.5, ..Rules::default() };
+/// let a = synthesize(&square, &two)?;
+/// assert!(a.certified && a.quality > 0.0 && a.best.unwrap().contacts.len() == 2);
+/// // Three frictionless fingers never reach force closure: an answer with its reason.
+/// let a = synthesize(&square, &Rules { fingers: 3, ..Rules::default() })?;
+/// assert!(a.quality == 0.0 && a.reason.is_some());
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
     synthesize_cancellable(polygon, rules, &crate::cancel::NEVER)
 }
@@ -83,6 +95,15 @@ pub fn synthesize(polygon: &Polygon, rules: &Rules) -> Result<Synthesis> {
 ///
 /// # Errors
 /// As [`synthesize`], and [`Error::Interrupted`].
+///
+/// ```
+/// use grasp2d::synthesis::{synthesize_cancellable, Rules};
+/// use std::sync::atomic::AtomicBool;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let r = synthesize_cancellable(&square, &Rules::default(), &AtomicBool::new(true));
+/// assert_eq!(r, Err(grasp2d::Error::Interrupted));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn synthesize_cancellable(
     polygon: &Polygon,
     rules: &Rules,
@@ -98,6 +119,15 @@ pub fn synthesize_cancellable(
 ///
 /// # Errors
 /// As [`synthesize_cancellable`].
+///
+/// ```
+/// use grasp2d::synthesis::{synthesize_observed, Progress, Rules};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let progress = Progress::new();
+/// let a = synthesize_observed(&square, &Rules::default(), &grasp2d::cancel::NEVER, &progress)?;
+/// assert_eq!(progress.snapshot().unwrap().lower, a.quality);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn synthesize_observed(
     polygon: &Polygon,
     rules: &Rules,
