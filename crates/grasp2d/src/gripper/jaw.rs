@@ -122,6 +122,12 @@ pub struct JawPose {
 
 impl JawPose {
     /// u and u⊥.
+    ///
+    /// ```
+    /// use grasp2d::gripper::JawPose;
+    /// let (u, v) = JawPose::through([0.0, 0.0], [0.0, 2.0]).unwrap().axes();
+    /// assert!((u[0] * v[0] + u[1] * v[1]).abs() < 1e-15); // u and u⊥
+    /// ```
     pub fn axes(&self) -> (Point, Point) {
         let (s, c) = self.angle.sin_cos();
         ([c, s], [-s, c])
@@ -171,6 +177,15 @@ pub struct Touch {
 ///
 /// # Errors
 /// A non-finite angle or offset names `jaw.angle` / `jaw.offset`.
+///
+/// ```
+/// use grasp2d::gripper::{jaw::touches, JawPose};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let pose = JawPose::through([0.0, 0.3], [1.0, 0.3]).unwrap();
+/// let [a, b] = touches(&square, &pose)?.unwrap();
+/// assert!((b.s - a.s - 1.0).abs() < 1e-12); // the opening: the square's width
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn touches(poly: &Polygon, pose: &JawPose) -> Result<Option<[Touch; 2]>> {
     finite("jaw.angle", pose.angle)?;
     finite("jaw.offset", pose.offset)?;
@@ -303,6 +318,19 @@ pub fn jaw_grasp(
 ///
 /// # Errors
 /// As [`jaw_grasp`].
+///
+/// ```
+/// use grasp2d::gripper::{jaw_grasp, jaw_grasp_among, JawPose, Obstacles, ParallelJaw};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let pose = JawPose::through([0.0, 0.3], [1.0, 0.3]).unwrap();
+/// let g = ParallelJaw::new(2.0);
+/// let free = jaw_grasp_among(&square, &g, &pose, 0.5, 1.0, &Obstacles::none())?;
+/// assert_eq!(free, jaw_grasp(&square, &g, &pose, 0.5, 1.0)?);
+/// // A wall in the way of the right jaw's approach: no grasp.
+/// let wall = Obstacles::new(vec![vec![[1.5, -1.0], [1.5, 2.0]]])?;
+/// assert_eq!(jaw_grasp_among(&square, &g, &pose, 0.5, 1.0, &wall)?.quality, 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn jaw_grasp_among(
     poly: &Polygon,
     gripper: &ParallelJaw,

@@ -59,6 +59,12 @@ pub struct JawRules {
 
 impl JawRules {
     /// Rules for `gripper` with friction `mu`, λ = 1, tolerance 10⁻³.
+    ///
+    /// ```
+    /// use grasp2d::gripper::{JawRules, ParallelJaw};
+    /// let r = JawRules::new(ParallelJaw::new(1.0), 0.4);
+    /// assert_eq!((r.mu, r.lambda), (0.4, 1.0));
+    /// ```
     pub fn new(gripper: ParallelJaw, mu: f64) -> Self {
         JawRules {
             gripper,
@@ -184,6 +190,16 @@ pub fn synthesize_jaw(poly: &Polygon, rules: &JawRules) -> Result<JawSynthesis> 
 ///
 /// # Errors
 /// As [`synthesize_jaw`], and `Interrupted`.
+///
+/// ```
+/// use grasp2d::gripper::{synthesize_jaw_cancellable, JawRules, ParallelJaw};
+/// use std::sync::atomic::AtomicBool;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let rules = JawRules::new(ParallelJaw::new(1.2), 0.5);
+/// let r = synthesize_jaw_cancellable(&square, &rules, &AtomicBool::new(false))?;
+/// assert!(r.certified);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn synthesize_jaw_cancellable(
     poly: &Polygon,
     rules: &JawRules,

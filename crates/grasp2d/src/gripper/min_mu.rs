@@ -130,6 +130,16 @@ pub fn min_mu_on_edges(e1: &Edge, t1: f64, e2: &Edge, t2: f64) -> Result<Option<
 /// μ* over the directions of that cone, taken exactly ([`least_over_cone`]). It is exact when
 /// both segments are points, and for two segments meeting at a vertex (the directions of
 /// their pairs near the vertex fill the cone).
+///
+/// ```
+/// use grasp2d::gripper::min_mu::{min_mu, min_mu_lower_bound};
+/// // Two segments; the bound is below μ* of any pair of their points.
+/// let (s1, n1) = ([[0.0, 0.0], [0.0, 1.0]], [1.0, 0.0]);
+/// let (s2, n2) = ([[2.0, 0.2], [2.0, 0.6]], [-1.0, 0.0]);
+/// let b = min_mu_lower_bound(s1, n1, s2, n2).unwrap();
+/// assert!(b <= min_mu([0.0, 0.9], n1, [2.0, 0.2], n2)?.unwrap() + 1e-15);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn min_mu_lower_bound(s1: [Point; 2], n1: Point, s2: [Point; 2], n2: Point) -> Option<f64> {
     let corners = [
         sub(s2[0], s1[0]),
@@ -148,6 +158,12 @@ pub fn min_mu_lower_bound(s1: [Point; 2], n1: Point, s2: [Point; 2], n2: Point) 
 /// piecewise linear in d's direction, least at its g, so the maximum of the two is least at
 /// an end of the cone, at g₁ or g₂, or where the angles are equal (the bisectors ±(ĝ₁ + ĝ₂)):
 /// those candidates inside the cone are evaluated.
+///
+/// ```
+/// use grasp2d::gripper::min_mu::least_over_cone;
+/// // A cone holding g₁ = g₂: no friction needed.
+/// assert_eq!(least_over_cone([1.0, 0.0], [1.0, 0.0], [1.0, -1.0], [1.0, 1.0]), 0.0);
+/// ```
 pub fn least_over_cone(g1: Point, g2: Point, lo: Point, hi: Point) -> f64 {
     let unit = |v: Point| {
         let n = v[0].hypot(v[1]);
@@ -183,6 +199,13 @@ pub fn least_over_cone(g1: Point, g2: Point, lo: Point, hi: Point) -> f64 {
 /// vectors are left out: for the corners of a parallelogram, a zero corner is a vertex and
 /// every other point of the parallelogram lies in the cone of the other corners (two
 /// segments sharing an end point).
+///
+/// ```
+/// use grasp2d::gripper::min_mu::angular_extremes;
+/// let cone = angular_extremes(&[[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// assert_eq!(cone, [[1.0, 0.0], [0.0, 1.0]]);
+/// assert!(angular_extremes(&[[1.0, 0.0], [-1.0, 0.0]]).is_none()); // the origin between them
+/// ```
 pub fn angular_extremes(v: &[Point]) -> Option<[Point; 2]> {
     let v: Vec<Point> = v.iter().copied().filter(|&w| w != [0.0, 0.0]).collect();
     let v = v.as_slice();

@@ -57,11 +57,25 @@ impl Obstacles {
     }
 
     /// The rings.
+    ///
+    /// ```
+    /// use grasp2d::gripper::Obstacles;
+    /// let o = Obstacles::new(vec![vec![[0.0, -2.0], [1.0, -2.0], [0.5, -3.0]]])?;
+    /// assert_eq!(o.rings()[0].len(), 3);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn rings(&self) -> &[Vec<Point>] {
         &self.rings
     }
 
     /// No obstacle at all.
+    ///
+    /// ```
+    /// use grasp2d::gripper::Obstacles;
+    /// assert!(Obstacles::none().is_empty());
+    /// assert!(!Obstacles::new(vec![vec![[0.0, -2.0], [1.0, -2.0]]])?.is_empty());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn is_empty(&self) -> bool {
         self.rings.is_empty()
     }

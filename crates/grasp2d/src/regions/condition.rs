@@ -70,6 +70,16 @@ impl Condition {
     }
 
     /// sign(δ) ≠ sign(ε) with both nonzero (eq. 17): force closure.
+    ///
+    /// ```
+    /// use grasp2d::regions::condition::Condition;
+    /// use std::f64::consts::PI;
+    /// let c = Condition::new(&[0.0, PI / 2.0, PI, 1.5 * PI])?.unwrap();
+    /// // sign(δ) ≠ sign(ε) is the test, δ and ε linear in the torques.
+    /// let tau = [0.1, -0.2, 0.3, 0.05];
+    /// assert_eq!(c.holds(&tau), c.delta_at(&tau).signum() * c.epsilon_at(&tau).signum() < 0.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn holds(&self, tau: &[f64; 4]) -> bool {
         self.delta_at(tau) * self.epsilon_at(tau) < 0.0
     }

@@ -282,6 +282,15 @@ pub fn decompose(primitives: &[Primitive], n_contacts: usize) -> Result<Vec<Gras
 /// than `max_grasps` non-redundant grasps. They are counted (as sets of four wrench indices,
 /// O(N³) work and at most `max_grasps` of them in memory) before any grasp and its δ, ε are
 /// built: a grasp costs O(N) memory and its LPs, and their number grows as N⁴.
+///
+/// ```
+/// use grasp2d::geometry::contact::Primitive;
+/// use grasp2d::regions::decomposition::decompose_at_most;
+/// use std::f64::consts::PI;
+/// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64 * PI / 2.0)).collect();
+/// assert_eq!(decompose_at_most(&p, 4, 10)?.len(), 1);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn decompose_at_most(
     primitives: &[Primitive],
     n_contacts: usize,
@@ -366,6 +375,14 @@ fn too_many_grasps(max_grasps: usize, n_primitives: usize) -> Error {
 /// Brute force: every 4-subset (ascending indices) whose force directions positively span the
 /// plane, i.e. whose largest angular gap is below π − [`crate::tolerances::CONE`]. O(N⁴); used to check
 /// [`decompose`].
+///
+/// ```
+/// use grasp2d::geometry::contact::Primitive;
+/// use grasp2d::regions::decomposition::spanning_subsets;
+/// use std::f64::consts::PI;
+/// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64 * PI / 2.0)).collect();
+/// assert_eq!(spanning_subsets(&p), vec![[0, 1, 2, 3]]);
+/// ```
 pub fn spanning_subsets(primitives: &[Primitive]) -> Vec<[usize; 4]> {
     let n = primitives.len();
     let mut out = Vec::new();

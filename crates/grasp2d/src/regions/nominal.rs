@@ -220,6 +220,14 @@ fn triple_equation(thetas: &[f64; 4], t: [usize; 3]) -> [f64; 4] {
 /// the same equation τ_a + τ_b = 0 (one coefficient of eq. 11 vanishes), so there are five
 /// extremes: three Infinite and one Limited; two pairs give four extremes: all Infinite.
 /// `Ok(None)` when the forces do not positively span the plane (no force closure possible).
+///
+/// ```
+/// use grasp2d::regions::nominal::range_types;
+/// use std::f64::consts::PI;
+/// let t = range_types(&[0.0, PI / 2.0, PI, 1.5 * PI])?;
+/// assert!(t.is_some());
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn range_types(thetas: &[f64; 4]) -> Result<Option<[RangeType; 4]>> {
     for (i, t) in thetas.iter().enumerate() {
         finite(format!("theta[{i}]"), *t)?;

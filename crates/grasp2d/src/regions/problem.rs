@@ -46,6 +46,15 @@ pub struct RegionProblem {
 impl RegionProblem {
     /// Validate and build. `ranges[c] = [τ_min, τ_max]` of contact c (finite, τ_min ≤ τ_max);
     /// every primitive must name a contact in range. Errors name `contacts[c].tau_min` etc.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Primitive;
+    /// use grasp2d::regions::RegionProblem;
+    /// let p = RegionProblem::new(vec![[-1.0, 1.0]], vec![Primitive::frictionless(0, 0.0)])?;
+    /// assert_eq!(p.ranges(), &[[-1.0, 1.0]]);
+    /// assert!(RegionProblem::new(vec![], vec![]).is_err());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn new(ranges: Vec<[f64; 2]>, primitives: Vec<Primitive>) -> Result<Self> {
         if ranges.is_empty() {
             return Err(Error::invalid("contacts", "is empty"));

@@ -150,6 +150,14 @@ impl RegionSynthesis {
     }
 
     /// The answer is the exhaustive one (the search was not stopped by the time limit).
+    ///
+    /// ```
+    /// use grasp2d::synthesis::{best_regions, RegionRules};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let a = best_regions(&square, &RegionRules::default())?;
+    /// assert!(a.certified() && a.gap() <= 1e-12);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn certified(&self) -> bool {
         !self.timed_out
     }
@@ -253,6 +261,15 @@ pub fn best_regions_cancellable(
 /// [`best_regions_cancellable`], writing the search's state to `progress` after every edge set
 /// solved (`boxes`: the sets solved; `lower`: the best L; `upper`: the bound on L). The record
 /// is reset first; an answer found without a search writes nothing.
+///
+/// ```
+/// use grasp2d::synthesis::{best_regions_observed, Progress, RegionRules};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let progress = Progress::new();
+/// let a = best_regions_observed(&square, &RegionRules::default(), &grasp2d::cancel::NEVER, &progress)?;
+/// assert_eq!(progress.snapshot().unwrap().lower, a.min_length());
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn best_regions_observed(
     poly: &Polygon,
     rules: &RegionRules,

@@ -14,6 +14,14 @@ use crate::tolerances::BOUND_SLACK;
 
 /// The four faces' outward unit normals of the tetrahedron `w` (outward: away from the
 /// opposite vertex); faces too flat to have a normal are skipped.
+///
+/// ```
+/// use grasp2d::synthesis::bound::face_normals;
+/// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// let mut out = Vec::new();
+/// face_normals(&w, &mut out);
+/// assert_eq!(out.len(), 4);
+/// ```
 pub fn face_normals(w: &[Wrench; 4], out: &mut Vec<Wrench>) {
     const FACES: [[usize; 4]; 4] = [[1, 2, 3, 0], [0, 2, 3, 1], [0, 1, 3, 2], [0, 1, 2, 3]];
     for [a, b, c, opp] in FACES {
@@ -49,6 +57,13 @@ pub struct TorqueBox {
 
 impl TorqueBox {
     /// max over the box of ⟨u, ω_i⟩, for each finger i (exact for the box).
+    ///
+    /// ```
+    /// use grasp2d::synthesis::bound::TorqueBox;
+    /// let b = TorqueBox { forces: [[1.0, 0.0]; 4], centre: [0.0; 4], half: [0.5; 4], lambda: 1.0 };
+    /// // Along (0, 0, 1) the highest torque of each interval: 0.5.
+    /// assert_eq!(b.supports([0.0, 0.0, 1.0]), [0.5; 4]);
+    /// ```
     pub fn supports(&self, u: Wrench) -> [f64; 4] {
         std::array::from_fn(|i| {
             let [fx, fy] = self.forces[i];
@@ -63,6 +78,14 @@ impl TorqueBox {
     /// down: with Q_f, every facet of the hull of the four segments the box sweeps, so that
     /// [`TorqueBox::bound`] with them is the least support bound of the box
     /// (docs/synthesis.md, "Over a box"). Vertical or degenerate planes are skipped.
+    ///
+    /// ```
+    /// use grasp2d::synthesis::bound::TorqueBox;
+    /// let b = TorqueBox { forces: [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]], centre: [0.0; 4], half: [0.1; 4], lambda: 1.0 };
+    /// let (normals, n) = b.hull_normals();
+    /// // Unit normals, pointing up (torque component ≥ 0) or down.
+    /// assert!(normals[..n].iter().all(|u| (grasp2d::geometry::wrench::norm3(*u) - 1.0).abs() < 1e-12));
+    /// ```
     pub fn hull_normals(&self) -> ([Wrench; 8], usize) {
         const TRIANGLES: [[usize; 3]; 4] = [[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]];
         let mut out = [[0.0; 3]; 8];
@@ -96,6 +119,12 @@ impl TorqueBox {
     }
 
     /// max over the box of max_i ⟨u, ω_i⟩ (exact for the box).
+    ///
+    /// ```
+    /// use grasp2d::synthesis::bound::TorqueBox;
+    /// let b = TorqueBox { forces: [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]], centre: [0.0; 4], half: [0.0; 4], lambda: 1.0 };
+    /// assert_eq!(b.support([1.0, 0.0, 0.0]), 1.0);
+    /// ```
     pub fn support(&self, u: Wrench) -> f64 {
         self.supports(u)
             .into_iter()
@@ -105,6 +134,18 @@ impl TorqueBox {
     /// Upper bound on Q over the box: min over `normals` of [`TorqueBox::support`], never
     /// below 0, inflated by [`BOUND_SLACK`], then capped by `cap` (Q_f or the bound of a box
     /// containing this one, already inflated).
+    ///
+    /// ```
+    /// use grasp2d::metrics::quality::tetrahedron_quality;
+    /// use grasp2d::synthesis::bound::TorqueBox;
+    /// // A box of width 0 is one grasp: its bound is at least the grasp's Q.
+    /// let forces = [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]];
+    /// let centre = [0.3, -0.2, 0.3, -0.2];
+    /// let b = TorqueBox { forces, centre, half: [0.0; 4], lambda: 1.0 };
+    /// let (normals, n) = b.hull_normals();
+    /// let w: [[f64; 3]; 4] = std::array::from_fn(|i| [forces[i][0], forces[i][1], centre[i]]);
+    /// assert!(b.bound(&normals[..n], f64::INFINITY) >= tetrahedron_quality(&w));
+    /// ```
     pub fn bound(&self, normals: &[Wrench], cap: f64) -> f64 {
         let b = normals
             .iter()

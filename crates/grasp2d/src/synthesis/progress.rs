@@ -38,6 +38,11 @@ pub struct Snapshot {
 impl Snapshot {
     /// (upper − lower) / upper, 0 when the upper bound is 0: the search stops once this is
     /// within the tolerance.
+    ///
+    /// ```
+    /// let s = grasp2d::synthesis::Snapshot { boxes: 10, lower: 0.9, upper: 1.0, seconds: 0.1 };
+    /// assert!((s.gap() - 0.1).abs() < 1e-12);
+    /// ```
     pub fn gap(&self) -> f64 {
         if self.upper > 0.0 {
             (self.upper - self.lower) / self.upper
@@ -75,6 +80,16 @@ impl Progress {
 
     /// The latest values, or `None` before the search has written any (the edge sets are
     /// still being listed, or the work is not a search).
+    ///
+    /// ```
+    /// use grasp2d::synthesis::{synthesize_observed, Progress, Rules};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let progress = Progress::new();
+    /// synthesize_observed(&square, &Rules::default(), &grasp2d::cancel::NEVER, &progress)?;
+    /// let s = progress.snapshot().unwrap();
+    /// assert!(s.boxes > 0 && s.lower <= s.upper);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn snapshot(&self) -> Option<Snapshot> {
         if !self.started.load(Ordering::Acquire) {
             return None;
