@@ -234,6 +234,16 @@ pub fn touches(poly: &Polygon, pose: &JawPose) -> Result<Option<[Touch; 2]>> {
 
 /// The Q and the four primitive wrenches (right, left of contact 1, then of contact 2) of
 /// two friction contacts (t₁ on e₁, t₂ on e₂), physical convention; Q = 0 when μ = 0.
+///
+/// ```
+/// use grasp2d::gripper::jaw::pair_quality;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let (e3, e1) = (square.edge(3), square.edge(1));
+/// let (q, w) = pair_quality(&square, (&e3, 0.5), (&e1, 0.5), 0.5, 1.0)?;
+/// assert!(q > 0.0 && w.len() == 4);
+/// assert_eq!(pair_quality(&square, (&e3, 0.5), (&e1, 0.5), 0.0, 1.0)?.0, 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn pair_quality(
     poly: &Polygon,
     (e1, t1): (&Edge, f64),

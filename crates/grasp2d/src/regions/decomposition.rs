@@ -83,6 +83,15 @@ pub struct Grasp {
 
 impl Grasp {
     /// The contacts the grasp involves, ascending, without repeats.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::{primitives, Convention};
+    /// use grasp2d::regions::decomposition::decompose;
+    /// let mut p = primitives(0, 0.0, 0.1, 0.5, Convention::Exact)?.to_vec();
+    /// p.extend(primitives(1, std::f64::consts::PI, 0.1, 0.5, Convention::Exact)?);
+    /// assert_eq!(decompose(&p, 2)?[0].contacts(&p), [0, 1]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn contacts(&self, primitives: &[Primitive]) -> Vec<usize> {
         let mut c: Vec<usize> = self
             .wrenches
@@ -95,6 +104,17 @@ impl Grasp {
     }
 
     /// The paper's labels of its wrenches, e.g. `["1r", "1l", "2l", "3r"]`.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Primitive;
+    /// use grasp2d::regions::decomposition::decompose;
+    /// use std::f64::consts::PI;
+    /// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64 * PI / 2.0)).collect();
+    /// let g = &decompose(&p, 4)?[0];
+    /// assert_eq!(g.labels(&p), ["1", "2", "3", "4"]);
+    /// assert_eq!(g.contacts(&p), [0, 1, 2, 3]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn labels(&self, primitives: &[Primitive]) -> Vec<String> {
         self.wrenches
             .iter()

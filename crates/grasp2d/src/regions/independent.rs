@@ -55,6 +55,20 @@ const PARALLEL_FROM: usize = 256;
 /// Stage one for one branch: the largest L and a box reaching it (involved contacts, in the
 /// order of [`Grasp::contacts`]), in the problem's unit. `Ok(None)` when the branch admits no
 /// box.
+///
+/// ```
+/// use grasp2d::regions::{decomposition::decompose, max_min_box, solve_grasp, Branch, RegionProblem};
+/// let square = [(1.5708, [-0.5, 0.5]), (3.1416, [-0.5, 0.5]), (4.7124, [-0.5, 0.5]), (0.0, [-0.5, 0.5])];
+/// let p = RegionProblem::frictionless(&square)?;
+/// let g = &decompose(p.primitives(), 4)?[0];
+/// let best = [Branch::DeltaPositive, Branch::DeltaNegative]
+///     .iter()
+///     .filter_map(|&b| max_min_box(&p, g, b).unwrap().map(|(l, _)| l))
+///     .fold(0.0, f64::max);
+/// // One finger per side of a square: a branch admits a box, as the whole solve finds.
+/// assert!(best > 0.0 && solve_grasp(&p, g)?.unwrap().min_length > 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn max_min_box(
     problem: &RegionProblem,
     grasp: &Grasp,
@@ -98,6 +112,16 @@ pub fn solve_grasp(problem: &RegionProblem, grasp: &Grasp) -> Result<Option<Gras
 }
 
 /// [`solve_grasp`] with the boxes solved by `solver`.
+///
+/// ```
+/// use grasp2d::regions::{decomposition::decompose, solve_grasp, solve_grasp_with, BoxSolver, RegionProblem};
+/// let square = [(1.5708, [-0.5, 0.5]), (3.1416, [-0.5, 0.5]), (4.7124, [-0.5, 0.5]), (0.0, [-0.5, 0.5])];
+/// let p = RegionProblem::frictionless(&square)?;
+/// let g = &decompose(p.primitives(), 4)?[0];
+/// let (a, b) = (solve_grasp(&p, g)?.unwrap(), solve_grasp_with(&p, g, BoxSolver::Lp)?.unwrap());
+/// assert!((a.min_length - b.min_length).abs() < 1e-6);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn solve_grasp_with(
     problem: &RegionProblem,
     grasp: &Grasp,

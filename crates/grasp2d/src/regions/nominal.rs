@@ -142,6 +142,14 @@ pub struct NominalRange {
 
 impl NominalRange {
     /// Its type: Limited when both ends are finite.
+    ///
+    /// ```
+    /// use grasp2d::fourth_finger::fc_range::RangeType;
+    /// use grasp2d::regions::nominal::nominal_range;
+    /// let r = nominal_range([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112)?.unwrap();
+    /// assert_eq!(r.kind(), RangeType::Limited); // paper 000's example 3: a limited range
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn kind(&self) -> RangeType {
         if self.lo.is_some() && self.hi.is_some() {
             RangeType::Limited
@@ -151,6 +159,13 @@ impl NominalRange {
     }
 
     /// Whether `tau` lies strictly inside.
+    ///
+    /// ```
+    /// use grasp2d::regions::nominal::nominal_range;
+    /// let r = nominal_range([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112)?.unwrap();
+    /// assert!(r.contains(-0.938) && !r.contains(100.0));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn contains(&self, tau: f64) -> bool {
         self.lo.is_none_or(|lo| tau > lo) && self.hi.is_none_or(|hi| tau < hi)
     }

@@ -129,11 +129,23 @@ impl RegionProblem {
     }
 
     /// The contacts' normal-torque ranges.
+    ///
+    /// ```
+    /// let p = grasp2d::regions::RegionProblem::frictionless(&[(0.0, [-1.0, 1.0])])?;
+    /// assert_eq!(p.ranges(), &[[-1.0, 1.0]]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn ranges(&self) -> &[[f64; 2]] {
         &self.ranges
     }
 
     /// The primitive wrenches.
+    ///
+    /// ```
+    /// let p = grasp2d::regions::RegionProblem::frictionless(&[(0.5, [-1.0, 1.0])])?;
+    /// assert_eq!(p.primitives()[0].theta, 0.5);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn primitives(&self) -> &[Primitive] {
         &self.primitives
     }

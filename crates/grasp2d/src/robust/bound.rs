@@ -21,6 +21,15 @@ use crate::robust::grasp::{quality, Contact};
 
 /// The two corners of a product of pieces (one per contact): every contact at its piece's end
 /// of lower normal torque, and every one at its end of higher torque.
+///
+/// ```
+/// use grasp2d::robust::{arc::Piece, bound::corners};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let [low, high] = corners(&square, &[Piece { edge: 0, t0: 0.2, t1: 0.4 }]);
+/// // On the bottom side the torque rises with t: the low corner is at t0.
+/// assert_eq!((low[0], high[0]), ((0, 0.2), (0, 0.4)));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn corners(poly: &Polygon, product: &[Piece]) -> [Vec<Contact>; 2] {
     let mut low = Vec::with_capacity(product.len());
     let mut high = Vec::with_capacity(product.len());
@@ -42,6 +51,18 @@ pub fn corners(poly: &Polygon, product: &[Piece]) -> [Vec<Contact>; 2] {
 ///
 /// # Errors
 /// As [`quality`].
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::{arc::Piece, bound::corner_minimum, grasp::quality};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let product = [Piece { edge: 3, t0: 0.4, t1: 0.6 }, Piece { edge: 1, t0: 0.4, t1: 0.6 }];
+/// let (q, at) = corner_minimum(&square, &product, 0.5, 1.0, Convention::Exact)?;
+/// assert_eq!(q, quality(&square, &at, 0.5, 1.0, Convention::Exact)?);
+/// // The least: no worse than the middle of the box.
+/// assert!(q <= quality(&square, &[(3, 0.5), (1, 0.5)], 0.5, 1.0, Convention::Exact)?);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn corner_minimum(
     poly: &Polygon,
     product: &[Piece],
@@ -57,6 +78,14 @@ pub fn corner_minimum(
 
 /// The largest distance from the centre of mass to a contact of the product (at a piece's end:
 /// the distance is convex along a segment).
+///
+/// ```
+/// use grasp2d::robust::{arc::Piece, bound::max_radius};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let r = max_radius(&square, &[Piece { edge: 0, t0: 0.0, t1: 0.5 }]);
+/// assert!((r - 0.5f64.hypot(0.5)).abs() < 1e-12); // at the corner (0, 0)
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn max_radius(poly: &Polygon, product: &[Piece]) -> f64 {
     let c = poly.center_of_mass();
     product
@@ -72,6 +101,12 @@ pub fn max_radius(poly: &Polygon, product: &[Piece]) -> f64 {
 /// contact at distance at most `r` from the centre of mass, the contact point fixed: the force
 /// turns by |Δφ| (a chord ≤ its arc) and the torque, (p − c) × u (exact convention) or
 /// τ_n ± sin φ·d (paper; |d| ≤ |p − c|), by at most r·|Δφ|, so |Δw| ≤ |Δφ|·√(1 + λ²r²).
+///
+/// ```
+/// use grasp2d::robust::bound::friction_slack;
+/// assert!((friction_slack(0.1, 1.0, 1.0) - 0.1 * 2f64.sqrt()).abs() < 1e-15);
+/// assert_eq!(friction_slack(0.0, 1.0, 1.0), 0.0);
+/// ```
 pub fn friction_slack(dphi: f64, r: f64, lambda: f64) -> f64 {
     dphi * (1.0 + (lambda * r).powi(2)).sqrt()
 }
@@ -84,6 +119,16 @@ pub fn friction_slack(dphi: f64, r: f64, lambda: f64) -> f64 {
 ///
 /// # Errors
 /// As [`quality`].
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::{arc::Piece, bound::box_bound};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let product = [Piece { edge: 3, t0: 0.4, t1: 0.6 }, Piece { edge: 1, t0: 0.4, t1: 0.6 }];
+/// let (bound, q, _) = box_bound(&square, &product, [0.4, 0.6], 1.0, Convention::Exact, 0.0)?;
+/// assert!(0.0 <= bound && bound <= q);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn box_bound(
     poly: &Polygon,
     product: &[Piece],

@@ -63,6 +63,15 @@ impl Grasp {
 ///
 /// # Errors
 /// μ negative or not finite.
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::grasp::wrenches;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// // Two friction contacts: two primitive wrenches each.
+/// assert_eq!(wrenches(&square, &[(3, 0.5), (1, 0.5)], 0.5, 1.0, Convention::Exact)?.len(), 4);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn wrenches(
     poly: &Polygon,
     contacts: &[Contact],
@@ -87,6 +96,17 @@ pub fn wrenches(
 ///
 /// # Errors
 /// As [`wrenches`] and [`verdict`].
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::grasp::{quality, wrenches};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let c = [(3, 0.5), (1, 0.5)];
+/// let w = wrenches(&square, &c, 0.5, 1.0, Convention::Exact)?;
+/// let q = quality(&square, &c, 0.5, 1.0, Convention::Exact)?;
+/// assert!(q > 0.0 && (q - grasp2d::metrics::quality::quality(&w)?).abs() < 1e-9);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn quality(
     poly: &Polygon,
     contacts: &[Contact],

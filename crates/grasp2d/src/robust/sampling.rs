@@ -150,6 +150,19 @@ pub const MAX_SAMPLES: usize = 1_000_000;
 /// # Errors
 /// A negative or non-finite δ, σ or μ bound, a count of radii unlike the contacts, `samples`
 /// 0 or above [`MAX_SAMPLES`], `confidence` not in (0, 1), and the grasp's own errors.
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::{grasp::Grasp, sampling::{estimate, Distribution}};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let g = Grasp { contacts: vec![(3, 0.5), (1, 0.5)], mu: 0.5, lambda: 1.0, convention: Convention::Exact };
+/// let d = Distribution::Uniform { contact: vec![0.05, 0.05], mu: [0.5, 0.5] };
+/// let e = estimate(&square, &g, &d, 200, 0.95, 7)?;
+/// // Sliding 0.05 along opposite sides keeps the pinch well inside its cones: always closure.
+/// assert_eq!(e.force_closure, 200);
+/// assert!(e.p_interval[0] > 0.9 && e.min_quality > 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn estimate(
     poly: &Polygon,
     g: &Grasp,

@@ -163,6 +163,14 @@ impl RegionSynthesis {
     }
 
     /// (upper_bound − L) / upper_bound, 0 when the bound is 0.
+    ///
+    /// ```
+    /// use grasp2d::synthesis::{best_regions, RegionRules};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let a = best_regions(&square, &RegionRules::default())?;
+    /// assert!(a.gap() >= 0.0 && a.upper_bound >= a.min_length());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn gap(&self) -> f64 {
         if self.upper_bound > 0.0 {
             (self.upper_bound - self.min_length()) / self.upper_bound
