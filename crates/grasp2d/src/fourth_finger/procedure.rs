@@ -174,6 +174,14 @@ fn value_at(s: &Setup, tau: f64) -> f64 {
 }
 
 /// Solve one problem (paper 000, section 3). Errors only for invalid input.
+///
+/// ```
+/// use grasp2d::fourth_finger::{solve, Problem};
+/// // Paper 000, example 3: τ_opt = -0.938 and Q = 0.167 as printed.
+/// let best = solve(&Problem::new([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112, [-2.463, -0.160]))?;
+/// assert!((best.tau_opt.unwrap() + 0.938).abs() < 1e-3 && (best.quality - 0.167).abs() < 1e-3);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn solve(problem: &Problem) -> Result<Solution> {
     solve_with(problem, true)
 }

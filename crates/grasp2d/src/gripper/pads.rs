@@ -103,6 +103,16 @@ fn candidates(poly: &Polygon, pose: &JawPose, half: f64) -> Vec<(PadContact, boo
 ///
 /// # Errors
 /// A non-finite angle, offset or width.
+///
+/// ```
+/// use grasp2d::gripper::{pads::pad_touches, JawPose};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let pose = JawPose::through([0.0, 0.5], [1.0, 0.5]).unwrap();
+/// // Pads 0.2 wide on flat sides: line contacts, their two ends each.
+/// let [a, b] = pad_touches(&square, &pose, 0.2)?.unwrap();
+/// assert!(!a.is_empty() && !b.is_empty());
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn pad_touches(
     poly: &Polygon,
     pose: &JawPose,
@@ -174,6 +184,16 @@ fn wrenches_of(contacts: &[PadContact], c: Point, phi: f64, lambda: f64) -> Vec<
 ///
 /// # Errors
 /// Invalid fields, naming them.
+///
+/// ```
+/// use grasp2d::gripper::{pads::pad_grasp, JawPose, ParallelJaw};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let pose = JawPose::through([0.0, 0.5], [1.0, 0.5]).unwrap();
+/// let gripper = ParallelJaw { pad_width: 0.2, ..ParallelJaw::new(2.0) };
+/// let (g, _) = pad_grasp(&square, &gripper, &pose, 0.3, 1.0)?;
+/// assert!(g.quality > 0.0 && (g.opening.unwrap() - 1.0).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn pad_grasp(
     poly: &Polygon,
     gripper: &ParallelJaw,

@@ -54,6 +54,13 @@ pub fn singular_values(wrenches: &[Wrench]) -> Result<[f64; 3]> {
 ///
 /// # Errors
 /// [`crate::metrics::exact::validate`]'s.
+///
+/// ```
+/// use grasp2d::metrics::singular::min_singular;
+/// let w = [[2.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 3.0]];
+/// assert!((min_singular(&w)? - 1.0).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn min_singular(wrenches: &[Wrench]) -> Result<f64> {
     Ok(singular_values(wrenches)?[2])
 }

@@ -60,11 +60,28 @@ impl Condition {
     }
 
     /// δ at the torques `tau` (eq. 18).
+    ///
+    /// ```
+    /// use grasp2d::regions::condition::Condition;
+    /// use std::f64::consts::PI;
+    /// let c = Condition::new(&[0.0, PI / 2.0, PI, 1.5 * PI])?.unwrap();
+    /// let (a, b) = ([0.1, 0.0, 0.0, 0.0], [0.2, 0.0, 0.0, 0.0]);
+    /// assert!((2.0 * c.delta_at(&a) - c.delta_at(&b)).abs() < 1e-12); // linear in the torques
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn delta_at(&self, tau: &[f64; 4]) -> f64 {
         dot4(&self.delta, tau)
     }
 
     /// ε at the torques `tau` (eq. 19).
+    ///
+    /// ```
+    /// use grasp2d::regions::condition::Condition;
+    /// use std::f64::consts::PI;
+    /// let c = Condition::new(&[0.0, PI / 2.0, PI, 1.5 * PI])?.unwrap();
+    /// assert_eq!(c.epsilon_at(&[0.0; 4]), 0.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn epsilon_at(&self, tau: &[f64; 4]) -> f64 {
         dot4(&self.epsilon, tau)
     }

@@ -57,6 +57,17 @@ pub struct Affine {
 
 impl Affine {
     /// Value at the normal torques `tau_n` (one per contact; missing ones count as 0).
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Primitive;
+    /// use grasp2d::regions::decomposition::decompose;
+    /// use std::f64::consts::PI;
+    /// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64 * PI / 2.0)).collect();
+    /// let g = &decompose(&p, 4)?[0];
+    /// // δ and ε are linear: 0 at zero torques.
+    /// assert_eq!(g.delta.eval(&[0.0; 4]), 0.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn eval(&self, tau_n: &[f64]) -> f64 {
         self.constant + self.coef.iter().zip(tau_n).map(|(c, t)| c * t).sum::<f64>()
     }
@@ -123,6 +134,19 @@ impl Grasp {
     }
 
     /// Whether the condition sign(δ) ≠ sign(ε) (eq. 17) holds at the normal torques `tau_n`.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Primitive;
+    /// use grasp2d::regions::decomposition::decompose;
+    /// use std::f64::consts::PI;
+    /// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64 * PI / 2.0)).collect();
+    /// let g = &decompose(&p, 4)?[0];
+    /// // Zero torques: every force through one point, no torque to resist; the fingers turning
+    /// // the square both ways (τ = ±0.3 in turn) are force closure one way round.
+    /// assert!(!g.holds(&[0.0; 4]));
+    /// assert!(g.holds(&[0.3, 0.3, 0.3, 0.3]) || g.holds(&[0.3, -0.3, 0.3, -0.3]) || g.holds(&[-0.3, 0.3, -0.3, 0.3]));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn holds(&self, tau_n: &[f64]) -> bool {
         self.delta.eval(tau_n) * self.epsilon.eval(tau_n) < 0.0
     }

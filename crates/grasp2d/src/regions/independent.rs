@@ -78,6 +78,19 @@ pub fn max_min_box(
 }
 
 /// [`max_min_box`] with the box solved by `solver` (the LP path is the cross-check).
+///
+/// ```
+/// use grasp2d::regions::{decomposition::decompose, max_min_box, max_min_box_with, BoxSolver, Branch, RegionProblem};
+/// let square = [(1.5708, [-0.5, 0.5]), (3.1416, [-0.5, 0.5]), (4.7124, [-0.5, 0.5]), (0.0, [-0.5, 0.5])];
+/// let p = RegionProblem::frictionless(&square)?;
+/// let g = &decompose(p.primitives(), 4)?[0];
+/// for b in [Branch::DeltaPositive, Branch::DeltaNegative] {
+///     let l = |r: Option<(f64, Vec<[f64; 2]>)>| r.map_or(0.0, |x| x.0);
+///     let (exact, lp) = (l(max_min_box(&p, g, b)?), l(max_min_box_with(&p, g, b, BoxSolver::Lp)?));
+///     assert!((exact - lp).abs() < 1e-6);
+/// }
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn max_min_box_with(
     problem: &RegionProblem,
     grasp: &Grasp,

@@ -29,6 +29,16 @@ use crate::tolerances::{CONE as CONE_TOL, PARALLEL as PARALLEL_TOL};
 ///
 /// Errors if a direction is not finite or if f_j and f_k are parallel (then no plane through
 /// {ω_j, ω_k, 0} meets the line of ω_i in one point).
+///
+/// ```
+/// use grasp2d::regions::nominal::beta;
+/// use std::f64::consts::PI;
+/// // f_i = (1, 1)/√2 = β_j (1, 0) + β_k (0, 1).
+/// let [bj, bk] = beta(PI / 4.0, 0.0, PI / 2.0)?;
+/// assert!((bj - 0.5f64.sqrt()).abs() < 1e-12 && (bk - 0.5f64.sqrt()).abs() < 1e-12);
+/// assert!(beta(1.0, 0.0, PI).is_err()); // f_j ∥ f_k
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn beta(theta_i: f64, theta_j: f64, theta_k: f64) -> Result<[f64; 2]> {
     finite("theta_i", theta_i)?;
     finite("theta_j", theta_j)?;
@@ -74,6 +84,14 @@ pub enum ConePosition {
 /// `None` when it lies outside or when f_j ∥ f_k. This is the paper's test "β_{j,i_m},
 /// β_{k,i_m} ≤ 0" and, read the other way, the test of section 3.2 / Fig. 2 that f_h "lies
 /// between the negated other two".
+///
+/// ```
+/// use grasp2d::regions::nominal::{cone_position, ConePosition};
+/// use std::f64::consts::PI;
+/// // f_h = (-1, -1)/√2 lies between -f_j = (-1, 0) and -f_k = (0, -1).
+/// assert_eq!(cone_position(1.25 * PI, 0.0, PI / 2.0), Some(ConePosition::Inside));
+/// assert_eq!(cone_position(PI / 4.0, 0.0, PI / 2.0), None);
+/// ```
 pub fn cone_position(theta_h: f64, theta_j: f64, theta_k: f64) -> Option<ConePosition> {
     cone_position_from_sines(
         (theta_h - theta_k).sin(),
@@ -115,6 +133,19 @@ pub struct Extreme {
 }
 
 /// The candidate extreme of τ_i from the plane through {ω_j, ω_k, 0} (eq. 11), with its validity.
+///
+/// ```
+/// use grasp2d::regions::nominal::{candidate, nominal_range};
+/// // Paper 000's example 3: each end of the range is a candidate of one pair of fingers.
+/// let r = nominal_range([(0.0, 0.2), (2.774, 1.0), (1.5708, 0.4)], 4.112)?.unwrap();
+/// let (lo, hi) = (r.lo.unwrap(), r.hi.unwrap());
+/// let c: Vec<f64> = [((2.774, 1.0), (1.5708, 0.4)), ((0.0, 0.2), (1.5708, 0.4)), ((0.0, 0.2), (2.774, 1.0))]
+///     .iter()
+///     .filter_map(|&(j, k)| candidate(4.112, j, k).ok().map(|x| x.tau))
+///     .collect();
+/// assert!(c.iter().any(|x| (x - lo).abs() < 1e-9) && c.iter().any(|x| (x - hi).abs() < 1e-9));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn candidate(
     theta_i: f64,
     (theta_j, tau_j): (f64, f64),
@@ -300,6 +331,17 @@ pub struct Split {
 /// With this test sign(δ) ≠ sign(ε) is necessary and sufficient (eq. 17): δε < 0 makes the
 /// signed cofactors of h and i agree, and then c_j f_j + c_k f_k = −(c_h f_h + c_i f_i) lies
 /// strictly inside cone(f_j, f_k), so c_j and c_k agree too.
+///
+/// ```
+/// use grasp2d::regions::nominal::{is_infinite_pair, split};
+/// use std::f64::consts::PI;
+/// let t = [0.1, PI / 2.0 + 0.2, PI - 0.1, 1.5 * PI + 0.3];
+/// let s = split(&t)?.unwrap();
+/// let [h, i] = s.infinite;
+/// let [j, k] = s.limited;
+/// assert!(is_infinite_pair(t[h], t[i], t[j], t[k]));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn is_infinite_pair(theta_h: f64, theta_i: f64, theta_j: f64, theta_k: f64) -> bool {
     match (
         cone_position(theta_h, theta_j, theta_k),
@@ -317,6 +359,17 @@ pub fn is_infinite_pair(theta_h: f64, theta_i: f64, theta_j: f64, theta_k: f64) 
 /// edges several pairs qualify (all giving equivalent conditions) and the first in lexicographic
 /// order of (j, k) is returned; then one of j, k may have an Infinite nominal range. `Ok(None)`
 /// when the forces do not positively span the plane.
+///
+/// ```
+/// use grasp2d::regions::nominal::split;
+/// use std::f64::consts::PI;
+/// let s = split(&[0.1, PI / 2.0 + 0.2, PI - 0.1, 1.5 * PI + 0.3])?.unwrap();
+/// let mut all = [s.limited, s.infinite].concat();
+/// all.sort();
+/// assert_eq!(all, [0, 1, 2, 3]);
+/// assert_eq!(split(&[0.0, 0.1, 0.2, 0.3])?, None); // no positive span
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn split(thetas: &[f64; 4]) -> Result<Option<Split>> {
     for (i, t) in thetas.iter().enumerate() {
         finite(format!("theta[{i}]"), *t)?;

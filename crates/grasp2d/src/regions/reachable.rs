@@ -45,6 +45,17 @@ pub fn reachable_tau_ranges(poly: &Polygon, edge: &Edge) -> Vec<[f64; 2]> {
 /// a reachable part of its edge, `margin` from its ends; and the torque range each contact was
 /// held to. When an edge
 /// has no reachable part, the answer is no grasp, with the reason.
+///
+/// ```
+/// use grasp2d::geometry::contact::Primitive;
+/// use grasp2d::regions::reachable::solve_reachable;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let edges = square.edges();
+/// let p: Vec<Primitive> = edges.iter().enumerate().map(|(c, e)| Primitive::frictionless(c, e.alpha)).collect();
+/// let (regions, held) = solve_reachable(&square, &edges, p, 0.0, &grasp2d::cancel::NEVER)?;
+/// assert!(regions.best.is_some() && held.len() == 4); // a convex square: every edge reachable
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn solve_reachable(
     poly: &Polygon,
     edges: &[Edge],

@@ -82,6 +82,15 @@ fn approach_lines(poly: &Polygon, nominal: &[Contact]) -> Vec<(Point, Point)> {
 ///
 /// # Errors
 /// A pose component not finite.
+///
+/// ```
+/// use grasp2d::robust::pose::posed_contacts;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// // No displacement: the fingers land where they were.
+/// let c = posed_contacts(&square, &[(3, 0.5), (1, 0.5)], [0.0, 0.0, 0.0])?.unwrap();
+/// assert!((c[0].1 - 0.5).abs() < 1e-12 && (c[1].1 - 0.5).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn posed_contacts(
     poly: &Polygon,
     nominal: &[Contact],
@@ -138,6 +147,17 @@ pub struct PoseEstimate {
 ///
 /// # Errors
 /// A half-width negative or not finite, a bad μ interval, `samples` above 10⁶.
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::{grasp::{quality, Grasp}, pose::sample};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let g = Grasp { contacts: vec![(3, 0.5), (1, 0.5)], mu: 0.5, lambda: 1.0, convention: Convention::Exact };
+/// let e = sample(&square, &g, [0.02, 0.02, 0.01], None, 50, 3)?;
+/// // The centre pose is among those sampled: the worst is no better than the nominal grasp.
+/// assert!(e.min_quality <= quality(&square, &g.contacts, 0.5, 1.0, Convention::Exact)? + 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn sample(
     poly: &Polygon,
     g: &Grasp,

@@ -37,6 +37,17 @@ pub struct Radius {
 /// # Errors
 /// As [`worst_case`]; `perturbed` empty or out of range, a `q_min` negative or not finite,
 /// `rel` not in (0, 1).
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::{grasp::Grasp, radius::radius, worst::Limits};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let g = Grasp { contacts: vec![(3, 0.5), (1, 0.5)], mu: 0.5, lambda: 1.0, convention: Convention::Exact };
+/// let r = radius(&square, &g, &[0, 1], None, None, 0.05, &Limits::default())?;
+/// // The pinch stays force closure while each finger moves less than the proved radius.
+/// assert!(r.proved > 0.0 && r.refuted.is_none_or(|x| x >= r.proved));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 #[allow(clippy::too_many_arguments)]
 pub fn radius(
     poly: &Polygon,

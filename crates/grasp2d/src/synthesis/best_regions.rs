@@ -105,6 +105,14 @@ pub struct RegionChoice {
 
 impl RegionChoice {
     /// L of its best grasp (0 when none).
+    ///
+    /// ```
+    /// use grasp2d::synthesis::{best_regions, RegionRules};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let a = best_regions(&square, &RegionRules::default())?;
+    /// assert_eq!(a.choices[0].min_length(), a.min_length());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn min_length(&self) -> f64 {
         self.regions.best.as_ref().map_or(0.0, |b| b.min_length)
     }
@@ -145,6 +153,14 @@ pub struct RegionSynthesis {
 
 impl RegionSynthesis {
     /// L of the best edge set (0 when none).
+    ///
+    /// ```
+    /// use grasp2d::synthesis::{best_regions, RegionRules};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let a = best_regions(&square, &RegionRules::default())?;
+    /// assert_eq!(a.choices[0].min_length(), a.min_length());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn min_length(&self) -> f64 {
         self.choices.first().map_or(0.0, RegionChoice::min_length)
     }
