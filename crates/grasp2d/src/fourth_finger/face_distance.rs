@@ -123,9 +123,8 @@ impl FaceDistance {
     /// ```
     /// use grasp2d::fourth_finger::face_distance::FaceDistance;
     /// let d = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 1.5708, 1.0);
-    /// if let Some(z) = d.zero() {
-    ///     assert!(d.eval(z) < 1e-9);
-    /// }
+    /// let z = d.zero().unwrap();
+    /// assert!(d.eval(z) < 1e-9);
     /// ```
     pub fn zero(&self) -> Option<f64> {
         if self.k[1] == 0.0 {
@@ -186,9 +185,8 @@ impl FaceDistance {
     /// ```
     /// use grasp2d::fourth_finger::face_distance::FaceDistance;
     /// let d = FaceDistance::new(0.0, 0.2, 2.774, 1.0, 1.5708, 1.0);
-    /// if let Some(m) = d.maximum() {
-    ///     assert!(d.eval(m) + 1e-12 >= d.eval(m + 0.1) && d.eval(m) + 1e-12 >= d.eval(m - 0.1));
-    /// }
+    /// let m = d.maximum().unwrap();
+    /// assert!(d.eval(m) + 1e-12 >= d.eval(m + 0.1) && d.eval(m) + 1e-12 >= d.eval(m - 0.1));
     /// ```
     pub fn maximum(&self) -> Option<f64> {
         let (a, b, c) = self.quadratic();

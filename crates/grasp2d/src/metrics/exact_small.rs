@@ -103,9 +103,8 @@ fn pow2(k: i32) -> f64 {
 /// ```
 /// use grasp2d::metrics::exact_small::{fast_verdict, verdict};
 /// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
-/// if let Some(v) = fast_verdict(&w) {
-///     assert_eq!(v.force_closure, verdict(&w)?.force_closure);
-/// }
+/// let v = fast_verdict(&w).unwrap();
+/// assert_eq!(v.force_closure, verdict(&w)?.force_closure);
 /// # Ok::<(), grasp2d::Error>(())
 /// ```
 pub fn fast_verdict(w: &[Wrench]) -> Option<Verdict> {
@@ -120,9 +119,8 @@ pub fn fast_verdict(w: &[Wrench]) -> Option<Verdict> {
 /// use grasp2d::metrics::exact_small::fast_verdict_and_normals;
 /// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
 /// let mut normals = Vec::new();
-/// if let Some(v) = fast_verdict_and_normals(&w, &mut normals) {
-///     assert!(v.force_closure && !normals.is_empty());
-/// }
+/// let v = fast_verdict_and_normals(&w, &mut normals).unwrap();
+/// assert!(v.force_closure && !normals.is_empty());
 /// ```
 pub fn fast_verdict_and_normals(w: &[Wrench], normals: &mut Vec<Wrench>) -> Option<Verdict> {
     fast_dispatch(w, Some((normals, None)))
@@ -135,9 +133,8 @@ pub fn fast_verdict_and_normals(w: &[Wrench], normals: &mut Vec<Wrench>) -> Opti
 /// use grasp2d::metrics::exact_small::fast_verdict_normals_and_faces;
 /// let w = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
 /// let (mut normals, mut faces) = (Vec::new(), Vec::new());
-/// if let Some(v) = fast_verdict_normals_and_faces(&w, &mut normals, &mut faces) {
-///     assert!(v.force_closure && faces.len() == normals.len());
-/// }
+/// let v = fast_verdict_normals_and_faces(&w, &mut normals, &mut faces).unwrap();
+/// assert!(v.force_closure && faces.len() == normals.len());
 /// ```
 pub fn fast_verdict_normals_and_faces(
     w: &[Wrench],
