@@ -9,6 +9,7 @@
 //! safe to print: control characters escaped, keys and values cut ([`fields::printable`]).
 
 pub mod check;
+pub mod commands;
 pub mod contacts;
 pub mod fields;
 pub mod fourth_finger;
@@ -38,8 +39,7 @@ pub const MAX_REASON_CHARS: usize = 500;
 /// Largest document accepted, in bytes (documented in the README).
 pub const MAX_DOCUMENT_BYTES: usize = 64 * 1024 * 1024;
 
-/// The commands that take a document.
-pub const COMMANDS: &[&str] = &["fourth-finger", "regions", "check", "polygon", "synthesize"];
+pub use commands::COMMANDS;
 
 /// Largest answer written, in bytes (issue 8, item 4): an array's answers are written one by
 /// one into the answer text (each problem's `Value` dropped once written) and the document
@@ -102,25 +102,17 @@ fn printable_error(e: Error) -> Error {
     }
 }
 
-type Solve = fn(&Value, &AtomicBool, &Progress) -> Result<Value>;
-
-/// The solver of one problem of `command`, or the error naming an unknown command.
-fn solver(command: &str) -> Result<Solve> {
-    Ok(match command {
-        "fourth-finger" => |v, _, _| fourth_finger::solve_document(v),
-        "regions" => |v, c, _| regions::solve_document_cancellable(v, c),
-        "check" => |v, _, _| check::solve_document(v),
-        "polygon" => |v, _, _| polygon::solve_document(v),
-        "synthesize" => synthesize::solve_document_observed,
-        other => {
-            return Err(Error::invalid(
-                "command",
-                format!(
-                    "unknown command {:?}; expected one of {COMMANDS:?}",
-                    fields::printable(other, fields::SHOWN_CHARS)
-                ),
-            ))
-        }
+/// The row of `command` in the command table ([`commands::TABLE`]), or the error naming an
+/// unknown command.
+fn solver(command: &str) -> Result<&'static commands::Command> {
+    commands::find(command).ok_or_else(|| {
+        Error::invalid(
+            "command",
+            format!(
+                "unknown command {:?}; expected one of {COMMANDS:?}",
+                fields::printable(command, fields::SHOWN_CHARS)
+            ),
+        )
     })
 }
 
@@ -128,7 +120,7 @@ fn solver(command: &str) -> Result<Solve> {
 /// budget and no cancellation: what [`run_value`] does for each problem, for benchmarks that
 /// time the front end and the core without the document's text or Python.
 pub fn solve_problem(command: &str, problem: &Value) -> Result<Value> {
-    solver(command)?(problem, &cancel::NEVER, &IGNORED).map_err(printable_error)
+    (solver(command)?.solve)(problem, &cancel::NEVER, &IGNORED).map_err(printable_error)
 }
 
 /// Where the answers of a document go: the JSON text ([`Answer`]) or the answers themselves
@@ -149,8 +141,8 @@ fn run_unchecked(
     max_answer_bytes: usize,
 ) -> Result<String> {
     check_size(input)?;
-    let solve = match solver(command) {
-        Ok(solve) => solve,
+    let command = match solver(command) {
+        Ok(command) => command,
         Err(e) => {
             // The document's own errors come first, as they always have.
             parse::each_problem(input, |_, _| Ok(()))?;
@@ -160,14 +152,13 @@ fn run_unchecked(
     // The samples of the whole document are counted before anything is solved (one more
     // reading of the text, only when it mentions them); the solving pass counts again, for
     // a key written with escapes.
-    let recount = command == "fourth-finger" && input.contains("\"samples\"");
+    let recount = command.samples.is_some() && input.contains("\"samples\"");
     let mut out = Answer {
         limit: max_answer_bytes,
         ..Answer::default()
     };
     solve_problems(
         command,
-        solve,
         &mut |each| parse::each_problem(input, |i, v| each(i, &v)),
         recount,
         cancel,
@@ -193,11 +184,10 @@ fn check_size(input: &str) -> Result<()> {
 }
 
 /// Every problem of a document solved in turn, its answer given to `out`: the one loop of
-/// [`run`] and [`run_value`]. `recount`: count the fourth-finger samples of the whole
-/// document first.
+/// [`run`] and [`run_value`]. `recount`: count the samples of the whole document first (for
+/// the commands that count them: [`commands::Command::samples`]).
 fn solve_problems(
-    command: &str,
-    solve: Solve,
+    command: &commands::Command,
     problems: &mut Problems<'_>,
     recount: bool,
     cancel: &AtomicBool,
@@ -208,11 +198,10 @@ fn solve_problems(
         Some(i) => e.within(format!("[{i}]")),
         None => e,
     };
-    let is_fourth_finger = command == "fourth-finger";
-    if recount {
+    if let (true, Some(requested)) = (recount, command.samples) {
         let mut samples = 0u64;
         problems(&mut |index, item| {
-            samples += fourth_finger::requested_samples(item);
+            samples += requested(item);
             sample_budget(samples).map_err(|e| within(index, e))
         })?;
     }
@@ -220,11 +209,11 @@ fn solve_problems(
     let n = problems(&mut |index, item| {
         cancel::check(cancel)?;
         let within = |e: Error| within(index, e);
-        if is_fourth_finger {
-            samples += fourth_finger::requested_samples(item);
+        if let Some(requested) = command.samples {
+            samples += requested(item);
             sample_budget(samples).map_err(within)?;
         }
-        let answer = solve(item, cancel, progress).map_err(within)?;
+        let answer = (command.solve)(item, cancel, progress).map_err(within)?;
         out.push(answer, index.is_some()).map_err(within)
     })?;
     if n == 0 {
@@ -256,8 +245,8 @@ pub fn run_value_limited(
     progress: &Progress,
     max_answer_bytes: usize,
 ) -> Result<Value> {
-    let solve = solver(command).map_err(printable_error)?;
-    let recount = command == "fourth-finger" && document.is_array();
+    let command = solver(command).map_err(printable_error)?;
+    let recount = command.samples.is_some() && document.is_array();
     let mut problems = |each: &mut dyn FnMut(Option<usize>, &Value) -> Result<()>| match &document {
         Value::Array(items) => {
             for (i, item) in items.iter().enumerate() {
@@ -268,16 +257,8 @@ pub fn run_value_limited(
         one => each(None, one).map(|()| 1),
     };
     let mut out = Values::new(max_answer_bytes);
-    solve_problems(
-        command,
-        solve,
-        &mut problems,
-        recount,
-        cancel,
-        progress,
-        &mut out,
-    )
-    .map_err(printable_error)?;
+    solve_problems(command, &mut problems, recount, cancel, progress, &mut out)
+        .map_err(printable_error)?;
     Ok(out.finish())
 }
 
@@ -292,18 +273,17 @@ pub fn run_text_value(
 ) -> Result<Value> {
     let run = || {
         check_size(input)?;
-        let solve = match solver(command) {
-            Ok(solve) => solve,
+        let command = match solver(command) {
+            Ok(command) => command,
             Err(e) => {
                 parse::each_problem(input, |_, _| Ok(()))?;
                 return Err(e);
             }
         };
-        let recount = command == "fourth-finger" && input.contains("\"samples\"");
+        let recount = command.samples.is_some() && input.contains("\"samples\"");
         let mut out = Values::new(MAX_ANSWER_BYTES);
         solve_problems(
             command,
-            solve,
             &mut |each| parse::each_problem(input, |i, v| each(i, &v)),
             recount,
             cancel,

@@ -14,20 +14,20 @@
 //! direction of the vertex's normal cone); grasp2d takes either adjacent edge's normal, as
 //! the finger synthesis does (a contact at t = 0 or 1), and keeps the pair with the larger
 //! Q (then the smaller μ*). Each contact has Coulomb friction μ, its two primitive wrenches in
-//! the physical convention ([`crate::regions::friction::Convention::Exact`]), and the grasp's
+//! the physical convention ([`crate::geometry::contact::Convention::Exact`]), and the grasp's
 //! Q is the hull's Q of the four ([`crate::metrics::quality::quality`]).
 //!
 //! A line missing the object, or an object wider than `max_opening` (narrower than
 //! `min_opening`) along it, is an answer with quality 0 and the reason, never an error.
 
 use crate::error::{finite, Error, Result};
+use crate::geometry::contact::{edge_primitives, half_angle, Convention};
 use crate::geometry::point::{cross, sub};
 use crate::geometry::polygon::{Edge, Point, Polygon};
 use crate::geometry::wrench::{check_lambda, Wrench};
 use crate::gripper::min_mu::{inward_normal, min_mu_on_edges};
 use crate::gripper::obstacles::Obstacles;
 use crate::metrics::quality::quality;
-use crate::regions::friction::{edge_primitives, half_angle, Convention};
 use crate::synthesis::Contact;
 
 /// Crossings within this fraction of the polygon's extent of the extreme one touch the jaw
@@ -48,6 +48,11 @@ pub struct ParallelJaw {
 
 impl ParallelJaw {
     /// A gripper opening up to `max_opening`.
+    ///
+    /// ```
+    /// let g = grasp2d::gripper::ParallelJaw::new(0.08);
+    /// assert!(g.validate().is_ok() && g.refuses(0.05).is_none() && g.refuses(0.1).is_some());
+    /// ```
     pub fn new(max_opening: f64) -> Self {
         ParallelJaw {
             max_opening,
@@ -57,6 +62,11 @@ impl ParallelJaw {
     }
 
     /// Check the fields; errors name `gripper.max_opening` or `gripper.min_opening`.
+    ///
+    /// ```
+    /// use grasp2d::gripper::ParallelJaw;
+    /// assert!(ParallelJaw::new(-1.0).validate().is_err());
+    /// ```
     pub fn validate(&self) -> Result<()> {
         if self.max_opening.is_nan() || self.max_opening <= 0.0 {
             return Err(Error::invalid(
@@ -79,6 +89,11 @@ impl ParallelJaw {
     }
 
     /// Why an opening is outside the gripper's range, if it is.
+    ///
+    /// ```
+    /// use grasp2d::gripper::ParallelJaw;
+    /// assert!(ParallelJaw::new(1.0).refuses(1.5).unwrap().contains("max_opening"));
+    /// ```
     pub fn refuses(&self, opening: f64) -> Option<String> {
         if opening > self.max_opening {
             Some(format!(
@@ -107,6 +122,12 @@ pub struct JawPose {
 
 impl JawPose {
     /// u and u⊥.
+    ///
+    /// ```
+    /// use grasp2d::gripper::JawPose;
+    /// let (u, v) = JawPose::through([0.0, 0.0], [0.0, 2.0]).unwrap().axes();
+    /// assert!((u[0] * v[0] + u[1] * v[1]).abs() < 1e-15); // u and u⊥
+    /// ```
     pub fn axes(&self) -> (Point, Point) {
         let (s, c) = self.angle.sin_cos();
         ([c, s], [-s, c])
@@ -114,6 +135,13 @@ impl JawPose {
 
     /// The pose whose closing line runs from `p1` (jaw 1) to `p2` (jaw 2); `None` when they
     /// coincide.
+    ///
+    /// ```
+    /// use grasp2d::gripper::JawPose;
+    /// let pose = JawPose::through([0.0, 0.5], [1.0, 0.5]).unwrap();
+    /// assert!(pose.angle.abs() < 1e-15);
+    /// assert!(JawPose::through([1.0, 1.0], [1.0, 1.0]).is_none());
+    /// ```
     pub fn through(p1: Point, p2: Point) -> Option<Self> {
         let d = sub(p2, p1);
         if d == [0.0, 0.0] {
@@ -149,6 +177,15 @@ pub struct Touch {
 ///
 /// # Errors
 /// A non-finite angle or offset names `jaw.angle` / `jaw.offset`.
+///
+/// ```
+/// use grasp2d::gripper::{jaw::touches, JawPose};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let pose = JawPose::through([0.0, 0.3], [1.0, 0.3]).unwrap();
+/// let [a, b] = touches(&square, &pose)?.unwrap();
+/// assert!((b.s - a.s - 1.0).abs() < 1e-12); // the opening: the square's width
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn touches(poly: &Polygon, pose: &JawPose) -> Result<Option<[Touch; 2]>> {
     finite("jaw.angle", pose.angle)?;
     finite("jaw.offset", pose.offset)?;
@@ -197,6 +234,16 @@ pub fn touches(poly: &Polygon, pose: &JawPose) -> Result<Option<[Touch; 2]>> {
 
 /// The Q and the four primitive wrenches (right, left of contact 1, then of contact 2) of
 /// two friction contacts (t₁ on e₁, t₂ on e₂), physical convention; Q = 0 when μ = 0.
+///
+/// ```
+/// use grasp2d::gripper::jaw::pair_quality;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let (e3, e1) = (square.edge(3), square.edge(1));
+/// let (q, w) = pair_quality(&square, (&e3, 0.5), (&e1, 0.5), 0.5, 1.0)?;
+/// assert!(q > 0.0 && w.len() == 4);
+/// assert_eq!(pair_quality(&square, (&e3, 0.5), (&e1, 0.5), 0.0, 1.0)?.0, 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn pair_quality(
     poly: &Polygon,
     (e1, t1): (&Edge, f64),
@@ -257,6 +304,15 @@ pub struct JawGrasp {
 ///
 /// # Errors
 /// Invalid gripper fields, μ, λ or pose, naming them.
+///
+/// ```
+/// use grasp2d::gripper::{jaw_grasp, JawPose, ParallelJaw};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let pose = JawPose::through([0.0, 0.3], [1.0, 0.3]).unwrap();
+/// let g = jaw_grasp(&square, &ParallelJaw::new(2.0), &pose, 0.5, 1.0)?;
+/// assert!(g.quality > 0.0 && (g.opening.unwrap() - 1.0).abs() < 1e-12);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn jaw_grasp(
     poly: &Polygon,
     gripper: &ParallelJaw,
@@ -272,6 +328,19 @@ pub fn jaw_grasp(
 ///
 /// # Errors
 /// As [`jaw_grasp`].
+///
+/// ```
+/// use grasp2d::gripper::{jaw_grasp, jaw_grasp_among, JawPose, Obstacles, ParallelJaw};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let pose = JawPose::through([0.0, 0.3], [1.0, 0.3]).unwrap();
+/// let g = ParallelJaw::new(2.0);
+/// let free = jaw_grasp_among(&square, &g, &pose, 0.5, 1.0, &Obstacles::none())?;
+/// assert_eq!(free, jaw_grasp(&square, &g, &pose, 0.5, 1.0)?);
+/// // A wall in the way of the right jaw's approach: no grasp.
+/// let wall = Obstacles::new(vec![vec![[1.5, -1.0], [1.5, 2.0]]])?;
+/// assert_eq!(jaw_grasp_among(&square, &g, &pose, 0.5, 1.0, &wall)?.quality, 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn jaw_grasp_among(
     poly: &Polygon,
     gripper: &ParallelJaw,

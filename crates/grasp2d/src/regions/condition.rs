@@ -29,6 +29,15 @@ pub struct Condition {
 impl Condition {
     /// Build the condition from the directions; `Ok(None)` when the forces do not positively
     /// span the plane (no torques give force closure).
+    ///
+    /// ```
+    /// use grasp2d::regions::condition::Condition;
+    /// use std::f64::consts::PI;
+    /// let c = Condition::new(&[0.0, PI / 2.0, PI, 1.5 * PI])?.unwrap();
+    /// // The four normals of a square at its sides' middles: no torque, on the boundary.
+    /// assert!(!c.holds(&[0.0; 4]));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn new(thetas: &[f64; 4]) -> Result<Option<Self>> {
         let Some(split) = nominal::split(thetas)? else {
             return Ok(None);
@@ -51,16 +60,43 @@ impl Condition {
     }
 
     /// δ at the torques `tau` (eq. 18).
+    ///
+    /// ```
+    /// use grasp2d::regions::condition::Condition;
+    /// use std::f64::consts::PI;
+    /// let c = Condition::new(&[0.0, PI / 2.0, PI, 1.5 * PI])?.unwrap();
+    /// let (a, b) = ([0.1, 0.0, 0.0, 0.0], [0.2, 0.0, 0.0, 0.0]);
+    /// assert!((2.0 * c.delta_at(&a) - c.delta_at(&b)).abs() < 1e-12); // linear in the torques
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn delta_at(&self, tau: &[f64; 4]) -> f64 {
         dot4(&self.delta, tau)
     }
 
     /// ε at the torques `tau` (eq. 19).
+    ///
+    /// ```
+    /// use grasp2d::regions::condition::Condition;
+    /// use std::f64::consts::PI;
+    /// let c = Condition::new(&[0.0, PI / 2.0, PI, 1.5 * PI])?.unwrap();
+    /// assert_eq!(c.epsilon_at(&[0.0; 4]), 0.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn epsilon_at(&self, tau: &[f64; 4]) -> f64 {
         dot4(&self.epsilon, tau)
     }
 
     /// sign(δ) ≠ sign(ε) with both nonzero (eq. 17): force closure.
+    ///
+    /// ```
+    /// use grasp2d::regions::condition::Condition;
+    /// use std::f64::consts::PI;
+    /// let c = Condition::new(&[0.0, PI / 2.0, PI, 1.5 * PI])?.unwrap();
+    /// // sign(δ) ≠ sign(ε) is the test, δ and ε linear in the torques.
+    /// let tau = [0.1, -0.2, 0.3, 0.05];
+    /// assert_eq!(c.holds(&tau), c.delta_at(&tau).signum() * c.epsilon_at(&tau).signum() < 0.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn holds(&self, tau: &[f64; 4]) -> bool {
         self.delta_at(tau) * self.epsilon_at(tau) < 0.0
     }

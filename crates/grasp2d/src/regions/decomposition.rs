@@ -1,6 +1,6 @@
 //! Decomposition of an N-contact grasp into non-redundant grasps (paper 001, section 4).
 //!
-//! Every contact contributes primitive wrenches ([`crate::regions::friction::Primitive`]: one for a
+//! Every contact contributes primitive wrenches ([`crate::geometry::contact::Primitive`]: one for a
 //! frictionless contact, two for a friction contact) whose torques are affine in that contact's
 //! normal torque τ_n. As in the paper, the primitive wrenches are first taken as independent:
 //!
@@ -27,7 +27,7 @@
 
 use crate::error::{finite_lazy, Error, Result};
 use crate::fourth_finger::force_space::largest_gap;
-use crate::regions::friction::Primitive;
+use crate::geometry::contact::Primitive;
 use crate::regions::nominal::{self, ConePosition};
 use smallvec::SmallVec;
 use std::collections::BTreeSet;
@@ -57,6 +57,17 @@ pub struct Affine {
 
 impl Affine {
     /// Value at the normal torques `tau_n` (one per contact; missing ones count as 0).
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Primitive;
+    /// use grasp2d::regions::decomposition::decompose;
+    /// use std::f64::consts::PI;
+    /// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64 * PI / 2.0)).collect();
+    /// let g = &decompose(&p, 4)?[0];
+    /// // δ and ε are linear: 0 at zero torques.
+    /// assert_eq!(g.delta.eval(&[0.0; 4]), 0.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn eval(&self, tau_n: &[f64]) -> f64 {
         self.constant + self.coef.iter().zip(tau_n).map(|(c, t)| c * t).sum::<f64>()
     }
@@ -83,6 +94,15 @@ pub struct Grasp {
 
 impl Grasp {
     /// The contacts the grasp involves, ascending, without repeats.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::{primitives, Convention};
+    /// use grasp2d::regions::decomposition::decompose;
+    /// let mut p = primitives(0, 0.0, 0.1, 0.5, Convention::Exact)?.to_vec();
+    /// p.extend(primitives(1, std::f64::consts::PI, 0.1, 0.5, Convention::Exact)?);
+    /// assert_eq!(decompose(&p, 2)?[0].contacts(&p), [0, 1]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn contacts(&self, primitives: &[Primitive]) -> Vec<usize> {
         let mut c: Vec<usize> = self
             .wrenches
@@ -95,6 +115,17 @@ impl Grasp {
     }
 
     /// The paper's labels of its wrenches, e.g. `["1r", "1l", "2l", "3r"]`.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Primitive;
+    /// use grasp2d::regions::decomposition::decompose;
+    /// use std::f64::consts::PI;
+    /// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64 * PI / 2.0)).collect();
+    /// let g = &decompose(&p, 4)?[0];
+    /// assert_eq!(g.labels(&p), ["1", "2", "3", "4"]);
+    /// assert_eq!(g.contacts(&p), [0, 1, 2, 3]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn labels(&self, primitives: &[Primitive]) -> Vec<String> {
         self.wrenches
             .iter()
@@ -103,6 +134,19 @@ impl Grasp {
     }
 
     /// Whether the condition sign(δ) ≠ sign(ε) (eq. 17) holds at the normal torques `tau_n`.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Primitive;
+    /// use grasp2d::regions::decomposition::decompose;
+    /// use std::f64::consts::PI;
+    /// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64 * PI / 2.0)).collect();
+    /// let g = &decompose(&p, 4)?[0];
+    /// // Zero torques: every force through one point, no torque to resist; the fingers turning
+    /// // the square both ways (τ = ±0.3 in turn) are force closure one way round.
+    /// assert!(!g.holds(&[0.0; 4]));
+    /// assert!(g.holds(&[0.3, 0.3, 0.3, 0.3]) || g.holds(&[0.3, -0.3, 0.3, -0.3]) || g.holds(&[-0.3, 0.3, -0.3, 0.3]));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn holds(&self, tau_n: &[f64]) -> bool {
         self.delta.eval(tau_n) * self.epsilon.eval(tau_n) < 0.0
     }
@@ -111,6 +155,14 @@ impl Grasp {
 /// The one check of a list of primitive wrenches, shared by [`decompose`] and
 /// [`crate::regions::RegionProblem::new`]: at most [`MAX_PRIMITIVES`], each naming one of the
 /// `n_contacts` contacts, with finite direction, scale and offset (errors name the contact).
+///
+/// ```
+/// use grasp2d::geometry::contact::Primitive;
+/// use grasp2d::regions::decomposition::validate_primitives;
+/// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64)).collect();
+/// assert!(validate_primitives(&p, 4).is_ok());
+/// assert!(validate_primitives(&p, 3).is_err()); // a primitive of a fourth contact
+/// ```
 pub fn validate_primitives(primitives: &[Primitive], n_contacts: usize) -> Result<()> {
     if primitives.len() > MAX_PRIMITIVES {
         return Err(Error::invalid(
@@ -256,6 +308,16 @@ pub(crate) fn make_grasp(
 /// (section 4, steps 1–4 in the module docs), in ascending order of their wrench indices.
 /// No limit on their number (up to C(N, 4)); [`crate::regions::solve`] uses
 /// [`decompose_at_most`] with [`crate::regions::MAX_GRASPS`].
+///
+/// ```
+/// use grasp2d::geometry::contact::{primitives, Convention};
+/// use grasp2d::regions::decomposition::decompose;
+/// // Two friction contacts face to face: their four primitive wrenches are one grasp.
+/// let mut p = primitives(0, 0.0, 0.1, 0.5, Convention::Exact)?.to_vec();
+/// p.extend(primitives(1, std::f64::consts::PI, 0.1, 0.5, Convention::Exact)?);
+/// assert_eq!(decompose(&p, 2)?.len(), 1);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn decompose(primitives: &[Primitive], n_contacts: usize) -> Result<Vec<Grasp>> {
     decompose_at_most(primitives, n_contacts, usize::MAX)
 }
@@ -264,6 +326,15 @@ pub fn decompose(primitives: &[Primitive], n_contacts: usize) -> Result<Vec<Gras
 /// than `max_grasps` non-redundant grasps. They are counted (as sets of four wrench indices,
 /// O(N³) work and at most `max_grasps` of them in memory) before any grasp and its δ, ε are
 /// built: a grasp costs O(N) memory and its LPs, and their number grows as N⁴.
+///
+/// ```
+/// use grasp2d::geometry::contact::Primitive;
+/// use grasp2d::regions::decomposition::decompose_at_most;
+/// use std::f64::consts::PI;
+/// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64 * PI / 2.0)).collect();
+/// assert_eq!(decompose_at_most(&p, 4, 10)?.len(), 1);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn decompose_at_most(
     primitives: &[Primitive],
     n_contacts: usize,
@@ -348,6 +419,14 @@ fn too_many_grasps(max_grasps: usize, n_primitives: usize) -> Error {
 /// Brute force: every 4-subset (ascending indices) whose force directions positively span the
 /// plane, i.e. whose largest angular gap is below π − [`crate::tolerances::CONE`]. O(N⁴); used to check
 /// [`decompose`].
+///
+/// ```
+/// use grasp2d::geometry::contact::Primitive;
+/// use grasp2d::regions::decomposition::spanning_subsets;
+/// use std::f64::consts::PI;
+/// let p: Vec<Primitive> = (0..4).map(|c| Primitive::frictionless(c, c as f64 * PI / 2.0)).collect();
+/// assert_eq!(spanning_subsets(&p), vec![[0, 1, 2, 3]]);
+/// ```
 pub fn spanning_subsets(primitives: &[Primitive]) -> Vec<[usize; 4]> {
     let n = primitives.len();
     let mut out = Vec::new();
@@ -367,6 +446,12 @@ pub fn spanning_subsets(primitives: &[Primitive]) -> Vec<[usize; 4]> {
 }
 
 /// Whether unit vectors of these directions positively span the plane (largest gap < π).
+///
+/// ```
+/// use grasp2d::regions::decomposition::positively_spans;
+/// assert!(positively_spans(&[0.0, 2.1, 4.2]));
+/// assert!(!positively_spans(&[0.0, 1.0, 2.0]));
+/// ```
 pub fn positively_spans(thetas: &[f64]) -> bool {
     thetas.len() >= 3
         && thetas.iter().all(|x| x.is_finite())
@@ -376,9 +461,9 @@ pub fn positively_spans(thetas: &[f64]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::contact::{primitives, Convention};
     use crate::geometry::wrench::Wrench;
     use crate::metrics::closure::cofactor_sign;
-    use crate::regions::friction::{primitives, Convention};
 
     use crate::test_rng::Rng;
 

@@ -17,16 +17,16 @@
 //! size in L).
 
 use crate::error::{finite, Error, Result};
+use crate::geometry::contact::{self, Convention, Primitive};
 use crate::regions::box_exact::{Quadbox, MAX_INVOLVED};
 use crate::regions::decomposition::{self, Grasp, PerContact};
-use crate::regions::friction::{self, Convention, Primitive};
 
 /// Largest number of contacts accepted by [`RegionProblem::new`] (also at most
 /// [`decomposition::MAX_PRIMITIVES`] primitive wrenches).
 pub const MAX_CONTACTS: usize = 64;
 
 // Every accepted contact has a static label (`GraspRegions::labels`).
-const _: () = assert!(MAX_CONTACTS <= friction::STATIC_LABELS);
+const _: () = assert!(MAX_CONTACTS <= contact::STATIC_LABELS);
 
 /// Largest number of non-redundant grasps [`crate::regions::solve`] enumerates and solves
 /// (issue 8, item 4). They are counted before solving
@@ -46,6 +46,15 @@ pub struct RegionProblem {
 impl RegionProblem {
     /// Validate and build. `ranges[c] = [τ_min, τ_max]` of contact c (finite, τ_min ≤ τ_max);
     /// every primitive must name a contact in range. Errors name `contacts[c].tau_min` etc.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Primitive;
+    /// use grasp2d::regions::RegionProblem;
+    /// let p = RegionProblem::new(vec![[-1.0, 1.0]], vec![Primitive::frictionless(0, 0.0)])?;
+    /// assert_eq!(p.ranges(), &[[-1.0, 1.0]]);
+    /// assert!(RegionProblem::new(vec![], vec![]).is_err());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn new(ranges: Vec<[f64; 2]>, primitives: Vec<Primitive>) -> Result<Self> {
         if ranges.is_empty() {
             return Err(Error::invalid("contacts", "is empty"));
@@ -77,6 +86,14 @@ impl RegionProblem {
     }
 
     /// Frictionless contacts given as (θ, [τ_min, τ_max]).
+    ///
+    /// ```
+    /// use grasp2d::regions::RegionProblem;
+    /// let p = RegionProblem::frictionless(&[(0.0, [-1.0, 1.0]), (2.0, [0.0, 1.0])])?;
+    /// assert_eq!((p.ranges().len(), p.primitives().len()), (2, 2));
+    /// assert!(RegionProblem::frictionless(&[(0.0, [1.0, -1.0])]).is_err());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn frictionless(contacts: &[(f64, [f64; 2])]) -> Result<Self> {
         let prims = contacts
             .iter()
@@ -88,6 +105,14 @@ impl RegionProblem {
 
     /// Friction contacts given at wrench level as (θ, [τ_min, τ_max], τ_t) with μ > 0, in the
     /// chosen convention ([`Convention::Paper`] reproduces the paper's table).
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Convention;
+    /// use grasp2d::regions::RegionProblem;
+    /// let p = RegionProblem::with_friction(&[(1.57, [-1.0, 1.0], 0.3)], 0.3, Convention::Paper)?;
+    /// assert_eq!(p.primitives().len(), 2); // right and left
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn with_friction(
         contacts: &[(f64, [f64; 2], f64)],
         mu: f64,
@@ -96,7 +121,7 @@ impl RegionProblem {
         let mut prims = Vec::with_capacity(2 * contacts.len());
         for (c, &(th, _, tt)) in contacts.iter().enumerate() {
             prims.extend(
-                friction::primitives(c, th, tt, mu, convention)
+                contact::primitives(c, th, tt, mu, convention)
                     .map_err(|e| e.within(format!("contacts[{c}]")))?,
             );
         }
@@ -104,11 +129,23 @@ impl RegionProblem {
     }
 
     /// The contacts' normal-torque ranges.
+    ///
+    /// ```
+    /// let p = grasp2d::regions::RegionProblem::frictionless(&[(0.0, [-1.0, 1.0])])?;
+    /// assert_eq!(p.ranges(), &[[-1.0, 1.0]]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn ranges(&self) -> &[[f64; 2]] {
         &self.ranges
     }
 
     /// The primitive wrenches.
+    ///
+    /// ```
+    /// let p = grasp2d::regions::RegionProblem::frictionless(&[(0.5, [-1.0, 1.0])])?;
+    /// assert_eq!(p.primitives()[0].theta, 0.5);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn primitives(&self) -> &[Primitive] {
         &self.primitives
     }
@@ -117,6 +154,13 @@ impl RegionProblem {
     /// range (a clearance from the edge's vertices, in τ units = length; issue 10). A contact
     /// given a single point (τ_min = τ_max) is kept. An error naming `margin` when a range is
     /// no longer than 2·margin.
+    ///
+    /// ```
+    /// use grasp2d::regions::RegionProblem;
+    /// let p = RegionProblem::frictionless(&[(0.0, [-1.0, 1.0])])?.with_margin(0.25)?;
+    /// assert_eq!(p.ranges()[0], [-0.75, 0.75]);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn with_margin(mut self, margin: f64) -> Result<Self> {
         crate::error::non_negative("margin", margin)?;
         self.ranges = shrink(&self.ranges, margin)?;
@@ -223,6 +267,13 @@ pub struct Regions {
 }
 
 /// `ranges` with each positive range shrunk by `margin` at both ends ([`RegionProblem::with_margin`]).
+///
+/// ```
+/// use grasp2d::regions::problem::shrink;
+/// assert_eq!(shrink(&[[0.0, 1.0]], 0.25)?, vec![[0.25, 0.75]]);
+/// assert!(shrink(&[[0.0, 1.0]], 0.75).is_err()); // no room left
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn shrink(ranges: &[[f64; 2]], margin: f64) -> Result<Vec<[f64; 2]>> {
     ranges
         .iter()

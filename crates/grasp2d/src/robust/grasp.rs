@@ -1,13 +1,13 @@
 //! A grasp of a polygon given by its contacts (edge, t), its friction and λ, and its quality:
-//! the wrenches exactly as `grasp2d check` builds them ([`crate::regions::friction::edge_primitives`]
+//! the wrenches exactly as `grasp2d check` builds them ([`crate::geometry::contact::edge_primitives`]
 //! at the contact's normal torque, then [`crate::metrics::exact_small::verdict`]), so a Q this
 //! module reports is the Q `check` gives the same contacts, bit for bit.
 
 use crate::error::{Error, Result};
+use crate::geometry::contact::{edge_primitives, Convention};
 use crate::geometry::polygon::Polygon;
 use crate::geometry::wrench::Wrench;
 use crate::metrics::exact_small::verdict;
-use crate::regions::friction::{edge_primitives, Convention};
 
 /// A contact: edge index and parameter t ∈ [0, 1] along it.
 pub type Contact = (usize, f64);
@@ -30,6 +30,15 @@ impl Grasp {
     ///
     /// # Errors
     /// [`Error::InvalidInput`] naming `contacts[i].edge`, `contacts[i].t`, `mu` or `lambda`.
+    ///
+    /// ```
+    /// use grasp2d::robust::grasp::Grasp;
+    /// use grasp2d::geometry::contact::Convention;
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let g = Grasp { contacts: vec![(3, 0.5), (9, 0.5)], mu: 0.5, lambda: 1.0, convention: Convention::Exact };
+    /// assert!(g.validate(&square).is_err()); // no edge 9
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn validate(&self, poly: &Polygon) -> Result<()> {
         if self.contacts.is_empty() {
             return Err(Error::invalid("contacts", "is empty"));
@@ -38,7 +47,7 @@ impl Grasp {
             poly.edge_checked(e as i64, &format!("contacts[{i}].edge"))?;
             poly.edge(e).check_t(t, &format!("contacts[{i}].t"))?;
         }
-        crate::regions::friction::half_angle(self.mu)?;
+        crate::geometry::contact::half_angle(self.mu)?;
         if !(self.lambda.is_finite() && self.lambda > 0.0) {
             return Err(Error::invalid(
                 "lambda",
@@ -54,6 +63,15 @@ impl Grasp {
 ///
 /// # Errors
 /// μ negative or not finite.
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::grasp::wrenches;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// // Two friction contacts: two primitive wrenches each.
+/// assert_eq!(wrenches(&square, &[(3, 0.5), (1, 0.5)], 0.5, 1.0, Convention::Exact)?.len(), 4);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn wrenches(
     poly: &Polygon,
     contacts: &[Contact],
@@ -78,6 +96,17 @@ pub fn wrenches(
 ///
 /// # Errors
 /// As [`wrenches`] and [`verdict`].
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::grasp::{quality, wrenches};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let c = [(3, 0.5), (1, 0.5)];
+/// let w = wrenches(&square, &c, 0.5, 1.0, Convention::Exact)?;
+/// let q = quality(&square, &c, 0.5, 1.0, Convention::Exact)?;
+/// assert!(q > 0.0 && (q - grasp2d::metrics::quality::quality(&w)?).abs() < 1e-9);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn quality(
     poly: &Polygon,
     contacts: &[Contact],

@@ -78,6 +78,14 @@ pub struct Estimate {
 ///
 /// # Errors
 /// `half_width` not in (0, 1] or `confidence` not in (0, 1).
+///
+/// ```
+/// use grasp2d::robust::sampling::samples_for;
+/// // Hoeffding: n ≥ ln(2/(1 − c)) / (2 h²).
+/// let n = samples_for(0.05, 0.95)?;
+/// assert_eq!(n, ((2.0f64 / 0.05).ln() / (2.0 * 0.05 * 0.05)).ceil() as usize);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn samples_for(half_width: f64, confidence: f64) -> Result<usize> {
     check_confidence(confidence)?;
     if !(half_width > 0.0 && half_width <= 1.0) {
@@ -101,6 +109,13 @@ fn check_confidence(c: f64) -> Result<()> {
 }
 
 /// The Clopper–Pearson interval of k successes in n trials at confidence 1 − α.
+///
+/// ```
+/// use grasp2d::robust::sampling::clopper_pearson;
+/// let [lo, hi] = clopper_pearson(50, 100, 0.95)?;
+/// assert!(lo < 0.5 && 0.5 < hi && hi - lo < 0.25);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn clopper_pearson(k: usize, n: usize, confidence: f64) -> Result<[f64; 2]> {
     check_confidence(confidence)?;
     if n == 0 || k > n {
@@ -135,6 +150,19 @@ pub const MAX_SAMPLES: usize = 1_000_000;
 /// # Errors
 /// A negative or non-finite δ, σ or μ bound, a count of radii unlike the contacts, `samples`
 /// 0 or above [`MAX_SAMPLES`], `confidence` not in (0, 1), and the grasp's own errors.
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::{grasp::Grasp, sampling::{estimate, Distribution}};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let g = Grasp { contacts: vec![(3, 0.5), (1, 0.5)], mu: 0.5, lambda: 1.0, convention: Convention::Exact };
+/// let d = Distribution::Uniform { contact: vec![0.05, 0.05], mu: [0.5, 0.5] };
+/// let e = estimate(&square, &g, &d, 200, 0.95, 7)?;
+/// // Sliding 0.05 along opposite sides keeps the pinch well inside its cones: always closure.
+/// assert_eq!(e.force_closure, 200);
+/// assert!(e.p_interval[0] > 0.9 && e.min_quality > 0.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn estimate(
     poly: &Polygon,
     g: &Grasp,
@@ -248,7 +276,7 @@ mod tests {
             contacts: vec![(0, 0.3), (2, 0.4), (1, 0.5)],
             mu: 0.5,
             lambda: 1.0,
-            convention: crate::regions::friction::Convention::Exact,
+            convention: crate::geometry::contact::Convention::Exact,
         };
         let d = Distribution::Uniform {
             contact: vec![0.2; 3],

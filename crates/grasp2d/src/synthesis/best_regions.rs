@@ -23,11 +23,12 @@
 
 use crate::cancel;
 use crate::error::{Error, Result};
+use crate::geometry::contact::{edge_primitives, Convention, Primitive};
 use crate::geometry::polygon::{Edge, Polygon};
 use crate::regions::decomposition::positively_spans;
-use crate::regions::friction::{edge_primitives, Convention, Primitive};
 use crate::regions::reachable::{reachable_tau_ranges, solve_reachable};
 use crate::regions::{solve_cancellable, RegionProblem, Regions};
+use crate::synthesis::problem;
 use crate::synthesis::progress::{Progress, Snapshot};
 use std::sync::atomic::AtomicBool;
 // web_time: std::time natively, performance.now() in WebAssembly.
@@ -60,6 +61,24 @@ pub struct RegionRules {
     pub time_limit: Option<f64>,
 }
 
+impl RegionRules {
+    /// Check every field; errors name it (`fingers`, `mu`, `margin`, `top`, `time_limit`), as
+    /// [`crate::synthesis::Rules::validate`] does for the fields they share.
+    ///
+    /// ```
+    /// use grasp2d::synthesis::RegionRules;
+    /// assert!(RegionRules::default().validate().is_ok());
+    /// assert!(RegionRules { fingers: 5, ..RegionRules::default() }.validate().is_err());
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        problem::check_fingers(self.fingers)?;
+        crate::geometry::contact::half_angle(self.mu)?;
+        crate::error::non_negative("margin", self.margin)?;
+        problem::check_top(self.top)?;
+        problem::check_time_limit(self.time_limit)
+    }
+}
+
 impl Default for RegionRules {
     fn default() -> Self {
         RegionRules {
@@ -86,6 +105,14 @@ pub struct RegionChoice {
 
 impl RegionChoice {
     /// L of its best grasp (0 when none).
+    ///
+    /// ```
+    /// use grasp2d::synthesis::{best_regions, RegionRules};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let a = best_regions(&square, &RegionRules::default())?;
+    /// assert_eq!(a.choices[0].min_length(), a.min_length());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn min_length(&self) -> f64 {
         self.regions.best.as_ref().map_or(0.0, |b| b.min_length)
     }
@@ -126,16 +153,40 @@ pub struct RegionSynthesis {
 
 impl RegionSynthesis {
     /// L of the best edge set (0 when none).
+    ///
+    /// ```
+    /// use grasp2d::synthesis::{best_regions, RegionRules};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let a = best_regions(&square, &RegionRules::default())?;
+    /// assert_eq!(a.choices[0].min_length(), a.min_length());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn min_length(&self) -> f64 {
         self.choices.first().map_or(0.0, RegionChoice::min_length)
     }
 
     /// The answer is the exhaustive one (the search was not stopped by the time limit).
+    ///
+    /// ```
+    /// use grasp2d::synthesis::{best_regions, RegionRules};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let a = best_regions(&square, &RegionRules::default())?;
+    /// assert!(a.certified() && a.gap() <= 1e-12);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn certified(&self) -> bool {
         !self.timed_out
     }
 
     /// (upper_bound − L) / upper_bound, 0 when the bound is 0.
+    ///
+    /// ```
+    /// use grasp2d::synthesis::{best_regions, RegionRules};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// let a = best_regions(&square, &RegionRules::default())?;
+    /// assert!(a.gap() >= 0.0 && a.upper_bound >= a.min_length());
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn gap(&self) -> f64 {
         if self.upper_bound > 0.0 {
             (self.upper_bound - self.min_length()) / self.upper_bound
@@ -198,12 +249,31 @@ fn solve_set(
 }
 
 /// The edge sets of `poly` with the longest independent regions under `rules` (module docs).
+///
+/// ```
+/// use grasp2d::synthesis::{best_regions, RegionRules};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let a = best_regions(&square, &RegionRules::default())?;
+/// // One finger per side: the regions are at most the sides' length.
+/// let l = a.choices[0].regions.best.as_ref().unwrap().min_length;
+/// assert!(l > 0.0 && l <= 1.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn best_regions(poly: &Polygon, rules: &RegionRules) -> Result<RegionSynthesis> {
     best_regions_cancellable(poly, rules, &cancel::NEVER)
 }
 
 /// [`best_regions`], stopping with [`crate::Error::Interrupted`] once `cancel` is set (polled
 /// before each edge set is solved and inside each solve).
+///
+/// ```
+/// use grasp2d::synthesis::{best_regions_cancellable, RegionRules};
+/// use std::sync::atomic::AtomicBool;
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let r = best_regions_cancellable(&square, &RegionRules::default(), &AtomicBool::new(true));
+/// assert_eq!(r, Err(grasp2d::Error::Interrupted));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn best_regions_cancellable(
     poly: &Polygon,
     rules: &RegionRules,
@@ -215,6 +285,15 @@ pub fn best_regions_cancellable(
 /// [`best_regions_cancellable`], writing the search's state to `progress` after every edge set
 /// solved (`boxes`: the sets solved; `lower`: the best L; `upper`: the bound on L). The record
 /// is reset first; an answer found without a search writes nothing.
+///
+/// ```
+/// use grasp2d::synthesis::{best_regions_observed, Progress, RegionRules};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let progress = Progress::new();
+/// let a = best_regions_observed(&square, &RegionRules::default(), &grasp2d::cancel::NEVER, &progress)?;
+/// assert_eq!(progress.snapshot().unwrap().lower, a.min_length());
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn best_regions_observed(
     poly: &Polygon,
     rules: &RegionRules,
@@ -223,26 +302,7 @@ pub fn best_regions_observed(
 ) -> Result<RegionSynthesis> {
     progress.reset();
     let start = Instant::now();
-    if !(2..=4).contains(&rules.fingers) {
-        return Err(Error::invalid(
-            "fingers",
-            format!("must be 2, 3 or 4, got {}", rules.fingers),
-        ));
-    }
-    crate::regions::friction::half_angle(rules.mu)?;
-    crate::error::non_negative("margin", rules.margin)?;
-    if rules.top == 0 {
-        return Err(Error::invalid("top", "must be at least 1"));
-    }
-    if let Some(t) = rules.time_limit {
-        crate::error::finite("time_limit", t)?;
-        if t <= 0.0 {
-            return Err(Error::invalid(
-                "time_limit",
-                format!("must be positive (seconds), got {t}"),
-            ));
-        }
-    }
+    rules.validate()?;
     let none = |reason: String, stats: RegionStats| RegionSynthesis {
         choices: Vec::new(),
         reason: Some(reason),
