@@ -42,11 +42,25 @@ pub struct Fingertip {
 
 impl Fingertip {
     /// A point finger (today's contact model: every point of the boundary is a contact).
+    ///
+    /// ```
+    /// use grasp2d::geometry::fingertip::Fingertip;
+    /// assert_eq!(Fingertip::point().radius(), 0.0);
+    /// assert_eq!(Fingertip::point(), Fingertip::default());
+    /// ```
     pub fn point() -> Self {
         Fingertip { radius: 0.0 }
     }
 
     /// A round fingertip of radius `radius` (finite, ≥ 0); the error names `finger.radius`.
+    ///
+    /// ```
+    /// use grasp2d::geometry::fingertip::Fingertip;
+    /// assert_eq!(Fingertip::new(0.5)?.radius(), 0.5);
+    /// let e = Fingertip::new(-1.0).unwrap_err().to_string();
+    /// assert!(e.contains("finger.radius"));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn new(radius: f64) -> Result<Self> {
         finite("finger.radius", radius)?;
         non_negative("finger.radius", radius)?;
@@ -54,6 +68,12 @@ impl Fingertip {
     }
 
     /// The radius (0 for a point finger).
+    ///
+    /// ```
+    /// use grasp2d::geometry::fingertip::Fingertip;
+    /// assert_eq!(Fingertip::new(2.0)?.radius(), 2.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn radius(&self) -> f64 {
         self.radius
     }
@@ -67,18 +87,64 @@ impl Fingertip {
 
 /// Whether the contact at parameter `t` of edge `index` is reachable by `tip` (for a point
 /// finger, [`reach::reachable`]).
+///
+/// ```
+/// use grasp2d::geometry::fingertip::{self, Fingertip};
+/// use grasp2d::Polygon;
+/// // A block with a slot 2 wide; edge 4 is the slot's floor, from (6, 2) to (4, 2).
+/// let v = vec![
+///     [0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [6.0, 10.0],
+///     [6.0, 2.0], [4.0, 2.0], [4.0, 10.0], [0.0, 10.0],
+/// ];
+/// let slot = Polygon::new(v, None)?;
+/// assert!(fingertip::reachable(&slot, &Fingertip::new(0.9)?, 4, 0.5));
+/// assert!(!fingertip::reachable(&slot, &Fingertip::new(1.1)?, 4, 0.5));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn reachable(poly: &Polygon, tip: &Fingertip, index: usize, t: f64) -> bool {
     reachable_among(poly, tip, &Obstacles::none(), index, t)
 }
 
 /// The contacts of edge `index` that `tip` cannot reach, as sorted disjoint intervals of t in
 /// [0, 1] (for a point finger, [`reach::blocked`]).
+///
+/// ```
+/// use grasp2d::geometry::fingertip::{self, Fingertip};
+/// use grasp2d::Polygon;
+/// // A block with a slot 2 wide; edge 4 is the slot's floor, from (6, 2) to (4, 2).
+/// let v = vec![
+///     [0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [6.0, 10.0],
+///     [6.0, 2.0], [4.0, 2.0], [4.0, 10.0], [0.0, 10.0],
+/// ];
+/// let slot = Polygon::new(v, None)?;
+/// // A point finger is blocked at the floor's two concave corners only.
+/// assert_eq!(fingertip::blocked(&slot, &Fingertip::point(), 4), vec![[0.0, 0.0], [1.0, 1.0]]);
+/// // Wider than the slot: the walls' blocked parts meet over the whole floor.
+/// assert_eq!(fingertip::blocked(&slot, &Fingertip::new(1.1)?, 4), vec![[0.0, 1.0]]);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn blocked(poly: &Polygon, tip: &Fingertip, index: usize) -> Vec<[f64; 2]> {
     blocked_among(poly, tip, &Obstacles::none(), index)
 }
 
 /// The parts of edge `index` that `tip` reaches, as sorted disjoint intervals of t (the whole
 /// `[0, 1]` when nothing blocks; for a point finger, [`reach::reachable_intervals`]).
+///
+/// ```
+/// use grasp2d::geometry::fingertip::{self, Fingertip};
+/// use grasp2d::Polygon;
+/// // A block with a slot 2 wide; edge 4 is the slot's floor, from (6, 2) to (4, 2).
+/// let v = vec![
+///     [0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [6.0, 10.0],
+///     [6.0, 2.0], [4.0, 2.0], [4.0, 10.0], [0.0, 10.0],
+/// ];
+/// let slot = Polygon::new(v, None)?;
+/// // A disc of radius 0.9 keeps 0.9 from the walls: t in [0.45, 0.55] of the 2-long floor.
+/// let free = fingertip::reachable_intervals(&slot, &Fingertip::new(0.9)?, 4);
+/// assert_eq!(free.len(), 1);
+/// assert!((free[0][0] - 0.45).abs() < 1e-6 && (free[0][1] - 0.55).abs() < 1e-6);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn reachable_intervals(poly: &Polygon, tip: &Fingertip, index: usize) -> Vec<[f64; 2]> {
     reachable_intervals_among(poly, tip, &Obstacles::none(), index)
 }
@@ -86,6 +152,19 @@ pub fn reachable_intervals(poly: &Polygon, tip: &Fingertip, index: usize) -> Vec
 /// [`reachable`] with `obstacles` around the object: the finger's approach may not meet them
 /// either. Touching an obstacle blocks (within 10⁻⁹ × the scene's extent, as for the jaws'
 /// obstacles): rounding errs towards "blocked", so a contact reported reachable is.
+///
+/// ```
+/// use grasp2d::geometry::fingertip::{self, Fingertip};
+/// use grasp2d::geometry::obstacles::Obstacles;
+/// use grasp2d::Polygon;
+/// let square = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// // A table under the square: its bottom (edge 0) is out of reach, its top (edge 2) is not.
+/// let table = Obstacles::new(vec![vec![[-5.0, 0.0], [5.0, 0.0]]])?;
+/// let tip = Fingertip::point();
+/// assert!(!fingertip::reachable_among(&square, &tip, &table, 0, 0.5));
+/// assert!(fingertip::reachable_among(&square, &tip, &table, 2, 0.5));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn reachable_among(
     poly: &Polygon,
     tip: &Fingertip,
@@ -106,6 +185,18 @@ pub fn reachable_among(
 }
 
 /// [`blocked`] with `obstacles` around the object ([`reachable_among`]).
+///
+/// ```
+/// use grasp2d::geometry::fingertip::{self, Fingertip};
+/// use grasp2d::geometry::obstacles::Obstacles;
+/// use grasp2d::Polygon;
+/// let square = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// // A table under the square: its bottom (edge 0) is out of reach, its top (edge 2) is not.
+/// let table = Obstacles::new(vec![vec![[-5.0, 0.0], [5.0, 0.0]]])?;
+/// let tip = Fingertip::new(0.1)?;
+/// assert_eq!(fingertip::blocked_among(&square, &tip, &table, 0), vec![[0.0, 1.0]]);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn blocked_among(
     poly: &Polygon,
     tip: &Fingertip,
@@ -144,6 +235,21 @@ pub fn blocked_among(
 }
 
 /// [`reachable_intervals`] with `obstacles` around the object ([`reachable_among`]).
+///
+/// ```
+/// use grasp2d::geometry::fingertip::{self, Fingertip};
+/// use grasp2d::geometry::obstacles::Obstacles;
+/// use grasp2d::Polygon;
+/// let square = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// // A table under the square: its bottom (edge 0) is out of reach, its top (edge 2) is not.
+/// let table = Obstacles::new(vec![vec![[-5.0, 0.0], [5.0, 0.0]]])?;
+/// let tip = Fingertip::new(0.1)?;
+/// assert!(fingertip::reachable_intervals_among(&square, &tip, &table, 0).is_empty());
+/// // On the right side (edge 1, upwards) the disc clears the table from 0.1 up.
+/// let side = fingertip::reachable_intervals_among(&square, &tip, &table, 1);
+/// assert!(side.len() == 1 && (side[0][0] - 0.1).abs() < 1e-6 && side[0][1] == 1.0);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn reachable_intervals_among(
     poly: &Polygon,
     tip: &Fingertip,

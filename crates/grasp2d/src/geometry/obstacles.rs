@@ -83,6 +83,14 @@ impl Obstacles {
 
     /// Every edge of every ring as a segment `(a, b)` (a ring of two points is one segment,
     /// a longer ring is closed).
+    ///
+    /// ```
+    /// use grasp2d::gripper::Obstacles;
+    /// let table = vec![[0.0, -1.0], [1.0, -1.0]];
+    /// let triangle = vec![[0.0, 2.0], [1.0, 2.0], [0.5, 3.0]];
+    /// assert_eq!(Obstacles::new(vec![table, triangle])?.segments().count(), 1 + 3);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn segments(&self) -> impl Iterator<Item = (Point, Point)> + '_ {
         self.rings.iter().flat_map(|r| {
             let n = r.len();
