@@ -87,6 +87,15 @@ const SLACK: f64 = 1e-12;
 
 /// The jaw pose, in the object's frame, of the nominal `pose` when the object is displaced by
 /// `p` (rotation `p[2]` about `c`, then translation).
+///
+/// ```
+/// use grasp2d::gripper::JawPose;
+/// use grasp2d::robust::pose_worst::moved_jaw;
+/// let pose = JawPose { angle: 0.0, offset: 0.3 };
+/// // The object moved up by 0.1 under a horizontal closing line: the line is 0.1 lower on it.
+/// let m = moved_jaw(&pose, [0.5, 0.5], [0.0, 0.1, 0.0]);
+/// assert!(m.angle == 0.0 && (m.offset - 0.2).abs() < 1e-15);
+/// ```
 pub fn moved_jaw(pose: &JawPose, c: Point, p: Pose) -> JawPose {
     let (_, w) = pose.axes();
     let p0 = [pose.offset * w[0], pose.offset * w[1]];
@@ -203,6 +212,18 @@ impl<'a> PoseProblem<'a> {
     ///
     /// # Errors
     /// A bad grasp or gripper, finite pads, the paper convention with a jaw.
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Convention;
+    /// use grasp2d::robust::{grasp::Grasp, pose_worst::{Hand, PoseProblem}};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// // Three friction fingers: left, right and bottom.
+    /// let contacts = vec![(3, 0.5), (1, 0.5), (0, 0.5)];
+    /// let g = Grasp { contacts, mu: 0.5, lambda: 1.0, convention: Convention::Exact };
+    /// let problem = PoseProblem::new(&square, &Hand::Fingers, &g)?;
+    /// assert!(problem.bound([0.0; 3], [0.0; 3], [0.5, 0.5])? > 0.0);
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn new(poly: &'a Polygon, hand: &Hand, g: &'a Grasp) -> Result<Self> {
         let (rays, lines, touch) = match hand {
             Hand::Fingers => {
@@ -274,6 +295,22 @@ impl<'a> PoseProblem<'a> {
     /// # Errors
     /// A centre or half-width not finite (or a half-width negative), a bad μ interval; as
     /// [`quality`].
+    ///
+    /// ```
+    /// use grasp2d::geometry::contact::Convention;
+    /// use grasp2d::robust::{grasp::Grasp, pose_worst::{Hand, PoseProblem}};
+    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+    /// // Three friction fingers: left, right and bottom.
+    /// let contacts = vec![(3, 0.5), (1, 0.5), (0, 0.5)];
+    /// let g = Grasp { contacts, mu: 0.5, lambda: 1.0, convention: Convention::Exact };
+    /// let problem = PoseProblem::new(&square, &Hand::Fingers, &g)?;
+    /// let q = grasp2d::robust::grasp::quality(&square, &g.contacts, 0.5, 1.0, Convention::Exact)?;
+    /// // At the nominal pose the bound is the grasp's Q; over a box of poses it is lower.
+    /// let at_nominal = problem.bound([0.0; 3], [0.0; 3], [0.5, 0.5])?;
+    /// let over_box = problem.bound([0.0; 3], [0.02, 0.02, 0.02], [0.5, 0.5])?;
+    /// assert!(over_box <= at_nominal && at_nominal <= q * (1.0 + 1e-9));
+    /// # Ok::<(), grasp2d::Error>(())
+    /// ```
     pub fn bound(&self, centre: Pose, half: Pose, mu: [f64; 2]) -> Result<f64> {
         if !(centre.iter().all(|x| x.is_finite())
             && half.iter().all(|x| x.is_finite() && *x >= 0.0))
@@ -362,6 +399,21 @@ impl<'a> PoseProblem<'a> {
 /// A bad grasp, half-width, μ interval or limit, `samples` above 10⁶, a jaw pose with the
 /// paper convention or finite pads ([`Error::InvalidInput`] naming `uncertainty.…`).
 #[allow(clippy::too_many_arguments)]
+///
+/// ```
+/// use grasp2d::geometry::contact::Convention;
+/// use grasp2d::robust::{grasp::Grasp, pose_worst::{worst_pose, Hand}, worst::Limits};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// let contacts = vec![(3, 0.5), (1, 0.5), (0, 0.5)];
+/// let g = Grasp { contacts, mu: 0.5, lambda: 1.0, convention: Convention::Exact };
+/// let lim = Limits { tolerance: 0.05, ..Limits::default() };
+/// let w = worst_pose(&square, &Hand::Fingers, &g, [0.02, 0.02, 0.02], None, &lim, 25, 1)?;
+/// // A proved bound under the worst pose found, itself no better than the nominal grasp.
+/// let q = grasp2d::robust::grasp::quality(&square, &g.contacts, 0.5, 1.0, Convention::Exact)?;
+/// assert!(0.0 < w.quality_lower && w.quality_lower <= w.quality_upper);
+/// assert!(w.quality_upper <= q * (1.0 + 1e-9));
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn worst_pose(
     poly: &Polygon,
     hand: &Hand,

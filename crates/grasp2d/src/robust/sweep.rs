@@ -54,6 +54,17 @@ pub enum Touch {
 /// The band of the line through `o` along `d` (world frame = the nominal object's frame; a
 /// finger starting at s_min) when the object's pose [dx, dy, dθ] (rotation dθ about `c`, then
 /// translation) ranges over the box `centre` ± `half`.
+///
+/// ```
+/// use grasp2d::robust::sweep::band;
+/// let line = ([0.5, -1.0], [0.0, 1.0], -1.0);
+/// // No pose error: the band is the line itself.
+/// let b = band(line, [0.5, 0.5], [0.0; 3], [0.0; 3], 0.0);
+/// assert_eq!((b.o, b.d, b.r, b.h), ([0.5, -1.0], [0.0, 1.0], 0.0, 0.0));
+/// // A translation error of ±(0.03, 0.04) widens the origins' disc to 0.05.
+/// let b = band(line, [0.5, 0.5], [0.0; 3], [0.03, 0.04, 0.0], 0.0);
+/// assert!((b.r - 0.05).abs() < 1e-15 && b.h == 0.0);
+/// ```
 pub fn band(
     (o, d, s_min): (Point, Point, f64),
     c: Point,
@@ -96,6 +107,19 @@ fn affine_within(f0: f64, f1: f64, a: f64, b: f64, lo: f64, hi: f64) -> Option<(
 
 /// The pieces of edges that may hold the contact of some line of `band` (module docs), or
 /// `None` when a line of the band may miss the object (no edge is crossed by all of them).
+///
+/// ```
+/// use grasp2d::robust::sweep::{enclosure, Band, Touch};
+/// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
+/// // A finger coming up at x = 0.5, its line's origin and start below the square.
+/// let b = Band { o: [0.5, -0.5], d: [0.0, 1.0], r: 0.01, h: 0.0, s_min: -0.4 };
+/// let pieces = enclosure(&square, &b, Touch::Finger).expect("every line enters the bottom");
+/// // Only the bottom edge, around the middle.
+/// assert!(pieces.iter().all(|p| p.edge == 0 && p.t0 <= 0.5 && 0.5 <= p.t1));
+/// // Lines that may pass beside the square enclose nothing.
+/// assert!(enclosure(&square, &Band { o: [1.0, -0.5], ..b }, Touch::Finger).is_none());
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn enclosure(poly: &Polygon, band: &Band, touch: Touch) -> Option<Vec<Piece>> {
     let edges: Vec<usize> = match touch {
         Touch::Finger => (0..poly.len()).collect(),

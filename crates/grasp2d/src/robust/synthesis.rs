@@ -343,6 +343,20 @@ fn contact(poly: &Polygon, (e, t): (usize, f64)) -> Contact {
 /// # Errors
 /// [`Error::InvalidInput`] naming the field: invalid rules, δ negative or not finite, a bad μ
 /// interval, `top` > 1, `certify_top`, `reachable_only`; [`Error::Interrupted`] once `cancel` is set.
+///
+/// ```
+/// use grasp2d::robust::synthesis::{robust_synthesize, SetUncertainty};
+/// use grasp2d::synthesis::Rules;
+/// let rect = grasp2d::Polygon::new(vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]], None)?;
+/// let rules = Rules { fingers: 2, mu: 0.5, ..Rules::default() };
+/// let u = SetUncertainty { contact: 0.2, mu: None };
+/// let a = robust_synthesize(&rect, &rules, &u, &grasp2d::cancel::NEVER)?;
+/// // A proved worst case within its bound, bought with some nominal Q.
+/// assert!(a.certified && 0.0 < a.quality_lower && a.quality_lower <= a.upper_bound);
+/// assert!(a.quality_lower <= a.nominal_quality);
+/// assert!(a.nominal_quality <= a.nominal_upper_bound);
+/// # Ok::<(), grasp2d::Error>(())
+/// ```
 pub fn robust_synthesize(
     poly: &Polygon,
     rules: &Rules,
@@ -497,6 +511,12 @@ pub fn robust_synthesize(
 }
 
 /// The name of a worst-case search's stop, as the JSON answers write it.
+///
+/// ```
+/// use grasp2d::robust::{synthesis::stop_name, worst::Stop};
+/// assert_eq!(stop_name(Stop::Done), "done");
+/// assert_eq!(stop_name(Stop::Boxes), "max_boxes");
+/// ```
 pub fn stop_name(s: Stop) -> &'static str {
     match s {
         Stop::Done => "done",
