@@ -109,6 +109,6 @@ def polygon_edges(
 
 def svg_outline(text: str, tolerance: float | None = None, stroke: bool = False) -> dict[str, Any]:
     """The filled area of the SVG document ``text`` as resvg draws it (crates/grasp2d-svg):
-    ``exterior``, ``holes``, ``viewport_transform``, ``tolerance``, ``parts``, ``area``,
+    ``exterior``, ``holes``, ``units``, ``viewport_transform``, ``tolerance``, ``parts``, ``area``,
     ``total_area``, ``warnings``. A refusal raises :class:`Grasp2dError` (``field``
     ``"tolerance"`` when the tolerance is at fault, else empty)."""

@@ -32,8 +32,6 @@ SVG_KEYS = ("file", "tolerance", "stroke")
 #: Largest SVG file read, in bytes (the Rust reader's own limit, checked before reading).
 MAX_SVG_BYTES = 32 << 20
 
-UNITS = "the root's user units (its viewBox), y down"
-
 
 def read_svg(path: str, spec: Any, field: str, tol: float | None, invalid: Any) -> Any:
     """The ``polygon`` form of the SVG file at ``path`` (``field`` names ``polygon.file``)."""
@@ -58,7 +56,7 @@ def read_svg(path: str, spec: Any, field: str, tol: float | None, invalid: Any) 
     source = {
         "format": "svg",
         "file": name,
-        "units": UNITS,
+        "units": o["units"],
         "viewport_transform": o["viewport_transform"],
         "tolerance": o["tolerance"],
         "stroke": stroke,

@@ -5,7 +5,6 @@ import grasp2d from "./grasp2d.js";
 import { boundary, nearest, along, polygonOf } from "./geometry.js";
 import { ObjectView } from "./view.js";
 import { drawChart } from "./chart.js";
-import { polygonFromSvg } from "./svg.js";
 import { runInWorker, warm } from "./background.js";
 
 // The papers' octagon (crates/grasp2d/src/examples.rs, PAPER_VERTICES; centre of mass at the
@@ -194,11 +193,13 @@ function loadPolygon(doc, fingers = null, fourthEdge = null) {
   const used = new Set(state.fingers.map((f) => f.edge));
   state.fourthEdge = fourthEdge ?? [...Array(n).keys()].find((e) => !used.has(e)) ?? 0;
   state.regionsKey = null;
-  view.setBoundary(state.b);
+  // An SVG file's coordinates run down the page, as it draws them (source.units).
+  view.setBoundary(state.b, answer.source?.format === "svg");
   fillEdgeSelect();
   const out = $("readout");
   out.dataset.polygon = JSON.stringify({ polygon: polygonOf(state.b), center_of_mass: state.b.com });
   out.dataset.holes = String(state.b.holes.length);
+  out.dataset.source = JSON.stringify(answer.source ?? null);
   out.dataset.area = String(answer.area);
   update();
 }
@@ -239,12 +240,17 @@ async function loadFile(file) {
     return;
   }
   try {
-    const svg = polygonFromSvg(text);
-    loadPolygon({ polygon: svg.polygon });
-    setStatus(`${file.name}: the largest of ${svg.shapes} closed shape(s), a <${svg.shape}>, flattened to ` +
-      `${fmt(svg.tolerance, 2)} u, y flipped (SVG's y runs down): ${state.b.edges.length} edges${holesText()}`);
+    // The CLI's reader in WebAssembly: the filled area as resvg draws it, in the file's user
+    // units (y down, so the view draws it y down too), the same polygon as `grasp2d polygon`.
+    const form = JSON.parse(grasp2d.svgPolygon(text, file.name));
+    loadPolygon({ polygon: form });
+    const s = form.source;
+    const parts = s.parts > 1 ? `the largest of ${s.parts} filled parts` : "the filled area";
+    const warned = s.warnings.length ? `; ${s.warnings.join(" ")}` : "";
+    setStatus(`${file.name}: ${parts}, curves within ${fmt(s.tolerance, 2)} u, in its user units (y down): ` +
+      `${state.b.edges.length} edges${holesText()}${warned}`);
   } catch (e) {
-    setStatus(`${file.name}: ${e.message}`, true);
+    setStatus(e.message, true);
   }
 }
 
@@ -337,7 +343,8 @@ function stopDrawing() {
 }
 
 function finishDrawing() {
-  const points = state.sketch.map((p) => view.toWorld(p));
+  // Drawn over an SVG file (y down), the new polygon is y up, as every polygon without a file.
+  const points = state.sketch.map((p) => view.toWorld(p)).map(([x, y]) => (view.yDown ? [x, -y] : [x, y]));
   stopDrawing();
   if (points.length < 3) {
     setStatus(`draw: a polygon needs at least 3 vertices (${points.length} clicked)`, true);

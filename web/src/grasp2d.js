@@ -2,6 +2,7 @@
 //
 //   await grasp2d.ready;                       // the WebAssembly module is compiled and started
 //   const answer = grasp2d.run("fourth-finger", documentText);   // answer text, as the CLI prints
+//   const form = grasp2d.svgPolygon(svgText, "part.svg");   // the CLI's reading of an SVG file
 //
 // A document the front end refuses throws an Error whose message is the CLI's line
 // ("grasp2d: error: <field>: <problem>"), with `field`, `reason` and `status` (2: bad input,
@@ -20,8 +21,16 @@ function run(command, documentText) {
   return core.run(command, documentText);
 }
 
+/** An SVG file's `polygon` form (`{exterior, holes, source}`) as JSON text, read by the CLI's
+ * own reader (crates/grasp2d-svg): what `grasp2d polygon FILE` reads. Throws as `run`. */
+function svgPolygon(text, fileName) {
+  if (!started) run("", "");
+  return core.svgPolygon(text, String(fileName));
+}
+
 const api = {
   run,
+  svgPolygon,
   /** The commands that take a document, as the CLI's. */
   commands: () => (started ? core.commands() : []),
   /** The crate version. */

@@ -29,9 +29,11 @@ export class ObjectView {
     this.fingers = [];
   }
 
-  /** Fit the view to a new boundary and draw what does not move. */
-  setBoundary(b) {
+  /** Fit the view to a new boundary and draw what does not move; `yDown`: its y runs down
+   * the screen (an SVG file's user units), else up. */
+  setBoundary(b, yDown = false) {
     this.b = b;
+    this.yDown = yDown;
     const xs = b.vertices.map((v) => v[0]);
     const ys = b.vertices.map((v) => v[1]);
     const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
@@ -39,8 +41,12 @@ export class ObjectView {
     const ox = (SIZE - s * (x1 - x0)) / 2;
     const oy = (SIZE - s * (y1 - y0)) / 2;
     this.scale = s;
-    this.toScreen = (p) => [ox + (p[0] - x0) * s, SIZE - oy - (p[1] - y0) * s];
-    this.toWorld = (q) => [x0 + (q[0] - ox) / s, y0 + (SIZE - oy - q[1]) / s];
+    this.toScreen = yDown ? (p) => [ox + (p[0] - x0) * s, oy + (p[1] - y0) * s]
+      : (p) => [ox + (p[0] - x0) * s, SIZE - oy - (p[1] - y0) * s];
+    this.toWorld = yDown ? (q) => [x0 + (q[0] - ox) / s, y0 + (q[1] - oy) / s]
+      : (q) => [x0 + (q[0] - ox) / s, y0 + (SIZE - oy - q[1]) / s];
+    /** A direction (a normal) on the screen. */
+    this.dir = (n) => [n[0], yDown ? n[1] : -n[1]];
     this.base.replaceChildren();
     // Every ring in one path, filled even-odd: the holes stay blank.
     const ring = (vs) => `M${vs.map((v) => this.toScreen(v).map(f3).join(",")).join("L")}Z`;
@@ -50,7 +56,7 @@ export class ObjectView {
       // Inside the object, along the inward normal (screen y points down): outside are the
       // fingers' force arrows.
       const lx = m[0] + 24 * e.normal[0];
-      const ly = m[1] - 24 * e.normal[1];
+      const ly = m[1] + 24 * this.dir(e.normal)[1];
       const t = el("text", { x: f3(lx), y: f3(ly), class: "edge-label" }, this.base);
       t.textContent = `E${e.index}`;
     }
@@ -85,7 +91,7 @@ export class ObjectView {
     g.setAttribute("transform", `translate(${f3(p[0])},${f3(p[1])})`);
     const line = g.querySelector("line");
     line.setAttribute("x1", f3(-40 * e.normal[0]));
-    line.setAttribute("y1", f3(40 * e.normal[1]));
+    line.setAttribute("y1", f3(-40 * this.dir(e.normal)[1]));
     line.setAttribute("x2", "0");
     line.setAttribute("y2", "0");
     g.setAttribute("aria-valuetext", `edge ${contact.edge}, t = ${contact.t.toFixed(3)}`);
@@ -130,7 +136,7 @@ export class ObjectView {
       if (ff && ff.point) {
         const p = this.toScreen(ff.point);
         const g = el("g", { class: "fourth", transform: `translate(${f3(p[0])},${f3(p[1])})` }, L);
-        el("line", { x1: f3(-40 * e4.normal[0]), y1: f3(40 * e4.normal[1]), x2: 0, y2: 0, class: "force", stroke: FOURTH_COLOR }, g);
+        el("line", { x1: f3(-40 * e4.normal[0]), y1: f3(-40 * this.dir(e4.normal)[1]), x2: 0, y2: 0, class: "force", stroke: FOURTH_COLOR }, g);
         el("rect", { x: -9, y: -9, width: 18, height: 18, fill: FOURTH_COLOR, transform: "rotate(45)" }, g);
         const t = el("text", { class: "finger-label", "text-anchor": "middle", dy: "0.35em" }, g);
         t.textContent = "4";
@@ -149,7 +155,7 @@ export class ObjectView {
       state.fingers.forEach((c, k) => {
         const e = b.edges[c.edge];
         const p = this.toScreen(pointAt(e, c.t));
-        const a = Math.atan2(-e.normal[1], e.normal[0]); // screen angle of the inward normal
+        const a = Math.atan2(this.dir(e.normal)[1], e.normal[0]); // screen angle of the inward normal
         const u = [Math.cos(a - half), Math.sin(a - half)];
         const v = [Math.cos(a + half), Math.sin(a + half)];
         const d = `M${f3(p[0])},${f3(p[1])}L${f3(p[0] + R * u[0])},${f3(p[1] + R * u[1])}` +

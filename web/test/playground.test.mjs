@@ -8,7 +8,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { spawnSync } from "node:child_process";
-import { mkdtempSync, rmSync, mkdirSync } from "node:fs";
+import { mkdtempSync, rmSync, mkdirSync, writeFileSync } from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
@@ -139,6 +139,7 @@ after(async () => {
   await context?.close();
   server?.close();
   if (profile) rmSync(profile, { recursive: true, force: true });
+  if (svgDir) rmSync(svgDir, { recursive: true, force: true });
 });
 
 test("grasp2d.run answers every command as the native CLI does", async () => {
@@ -397,41 +398,65 @@ test("friction mode: synthesize three fingers with μ from the slider, cones on 
 });
 
 // A rectangle 60 × 60 with one corner rounded (radius 20, an arc), scaled by 2 and moved by
-// nested transforms, beside a smaller rect, an open path and a larger rect in <defs> (none of
-// them is taken: too small, not closed, not rendered).
+// nested transforms, beside a smaller rect, an open stroked path and a larger rect in <defs>
+// (the smaller rect is a second part, the stroke and the template are not drawn fills).
 const SVG_SHAPE = `<?xml version="1.0"?>
 <svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200" width="200" height="200">
   <defs><rect id="unused" width="500" height="500"/></defs>
   <rect x="150" y="150" width="10" height="10"/>
-  <path d="M0 0 L100 100" stroke="black"/>
+  <path d="M0 0 L100 100" stroke="black" fill="none"/>
   <g transform="translate(20 30)"><path transform="scale(2)" d="M0 0 H60 V40 A20 20 0 0 1 40 60 H0 Z"/></g>
 </svg>`;
 const SVG_AREA = 4 * (60 * 60 - 20 * 20 + Math.PI * 20 * 20 / 4);
-const SVG_PERIMETER = 2 * (60 + 40 + Math.PI * 20 / 2 + 40 + 60);
 
-/** The loaded polygon against the SVG shape: area within the flattening tolerance, y flipped. */
-async function assertSvgLoaded(where) {
+let svgDir;
+/** `grasp2d polygon FILE` on `text` written as FILE (named `name`): its answer or error line. */
+function nativeFile(name, text) {
+  svgDir ??= mkdtempSync(path.join(os.tmpdir(), "grasp2d-web-svg-"));
+  const file = path.join(svgDir, name);
+  writeFileSync(file, text);
+  const r = spawnSync(CLI, ["polygon", file], { encoding: "utf8" });
+  if (r.error) throw r.error;
+  return { status: r.status, answer: r.status === 0 ? JSON.parse(r.stdout) : null, stderr: r.stderr.trim() };
+}
+
+/** The rings of a `polygon` answer's edges, each the `from` of its edges in order. */
+function ringsOf(answer) {
+  const rings = [];
+  for (const e of answer.edges) (rings[e.ring ?? 0] ??= []).push(e.from);
+  return rings;
+}
+
+/**
+ * An SVG file chosen (or dropped) on the page, against `grasp2d polygon FILE` of the native CLI:
+ * the same refusal line, or the same polygon, vertex for vertex (area, edges, holes, every
+ * vertex to TOL), the same `source`. The page's polygon answer and the native one.
+ */
+async function assertSvgAsCli(name, text, drop = false) {
+  if (drop) await dropFile(name, "image/svg+xml", text);
+  else await page.setInputFiles("#file", { name, mimeType: "image/svg+xml", buffer: Buffer.from(text) });
+  await page.waitForFunction((n) => document.getElementById("status").textContent.includes(n), name);
+  const nat = nativeFile(name, text);
+  const status = await page.textContent("#status");
+  if (nat.status !== 0) {
+    assert.equal(nat.status, 2, `${name}: native ${nat.stderr}`);
+    assert.equal(status, nat.stderr, `${name}: the page's error line is the CLI's`);
+    return { native: nat };
+  }
   const s = await shown();
   const doc = JSON.parse(s.polygon);
-  const area = Number(s.area);
-  // Chords of a convex outline cut inside it, each by at most the tolerance: the polygon's
-  // area is below the exact one by at most perimeter × tolerance.
-  const tol = 1e-3 * Math.hypot(60, 60) * 2;
-  assert.ok(area <= SVG_AREA + 1e-9 && area >= SVG_AREA - SVG_PERIMETER * tol,
-    `${where}: area ${area} vs exact ${SVG_AREA} (tolerance ${tol})`);
-  assert.ok(doc.polygon.length > 8, `${where}: the arc is flattened (${doc.polygon.length} vertices)`);
-  // x = 20 + 2x', y = −(30 + 2y'): the transforms applied, y flipped (to the browser's SVG
-  // geometry, which is single precision: 1e-3 here).
-  const e = 1e-3;
-  for (const [x, y] of doc.polygon) {
-    assert.ok(x >= 20 - e && x <= 140 + e && y <= -30 + e && y >= -150 - e, `${where}: vertex ${x}, ${y}`);
-  }
-  assert.match(await page.textContent("#status"), /a <path>, flattened to .* y flipped/);
-  // The polygon command answered the area; the shown Q is the native Q on the cleaned polygon.
-  const p = nativeAnswer("polygon", { polygon: doc.polygon, center_of_mass: doc.center_of_mass });
-  assertClose(area, p.area, `${where}: area`);
-  await assertShownQuality(doc.polygon, doc.center_of_mass);
-  report.svgArea = { browser: area, exact: SVG_AREA, vertices: doc.polygon.length };
+  const rings = doc.polygon.exterior ? [doc.polygon.exterior, ...doc.polygon.holes] : [doc.polygon];
+  const want = ringsOf(nat.answer);
+  assert.equal(rings.length, want.length, `${name}: rings (exterior and holes)`);
+  assert.equal(Number(s.holes), want.length - 1, `${name}: holes`);
+  assert.equal(rings.flat().length, nat.answer.edges.length, `${name}: vertices`);
+  assertClose(rings, want, `${name}: vertices`);
+  assertClose(Number(s.area), nat.answer.area, `${name}: area`);
+  assertClose(JSON.parse(s.source), nat.answer.source, `${name}: source`);
+  assert.match(status, new RegExp(`^${name.replace(".", "\\.")}: .*user units \\(y down\\): ${nat.answer.edges.length} edges`));
+  report.svg ??= {};
+  report.svg[name] = { area: nat.answer.area, edges: nat.answer.edges.length, holes: want.length - 1 };
+  return { native: nat, shown: s, doc };
 }
 
 async function dropFile(name, type, text) {
@@ -442,57 +467,108 @@ async function dropFile(name, type, text) {
   }, [name, type, text]);
 }
 
-test("an SVG file (chosen or dropped) is flattened by the browser's SVG engine and loaded", async () => {
-  await page.setInputFiles("#file", { name: "rounded.svg", mimeType: "image/svg+xml", buffer: Buffer.from(SVG_SHAPE) });
-  await page.waitForFunction(() => /rounded\.svg/.test(document.getElementById("status").textContent));
-  await assertSvgLoaded("chosen");
-  await page.click("#reset");
-  await dropFile("rounded.svg", "image/svg+xml", SVG_SHAPE);
-  await page.waitForFunction(() => /rounded\.svg/.test(document.getElementById("status").textContent));
-  await assertSvgLoaded("dropped");
-  // The fourth finger on the last edge (the left side), where this grasp closes.
+test("an SVG file (chosen or dropped) is read by the CLI's reader in WebAssembly and loaded", async () => {
+  for (const [name, drop] of [["rounded.svg", false], ["rounded-dropped.svg", true]]) {
+    const { native: nat, doc } = await assertSvgAsCli(name, SVG_SHAPE, drop);
+    // Within the flattening tolerance below the exact area (chords cut inside a convex arc);
+    // y down, as in the file: x = 20 + 2x', y = 30 + 2y'.
+    const { area, source } = nat.answer;
+    assert.ok(area <= SVG_AREA + 1e-6 && area >= SVG_AREA - 1e-3 * SVG_AREA, `${name}: area ${area} vs ${SVG_AREA}`);
+    assert.equal(source.parts, 2, "the small rect is a second part");
+    for (const [x, y] of doc.polygon) {
+      assert.ok(x >= 20 - 1e-4 && x <= 140 + 1e-4 && y >= 30 - 1e-4 && y <= 150 + 1e-4, `${name}: vertex ${x}, ${y}`);
+    }
+    await assertShownQuality(doc.polygon, doc.center_of_mass);
+    await page.click("#reset");
+  }
+  await assertSvgAsCli("rounded.svg", SVG_SHAPE);
+  // The fourth finger on the first edge from the last where this grasp closes (Q > 10⁻³).
   const edges = await page.$$eval("#fourth-edge option", (os) => os.map((o) => o.value));
-  await page.selectOption("#fourth-edge", edges[edges.length - 1]);
+  for (const e of edges.reverse()) {
+    await page.selectOption("#fourth-edge", e);
+    if (JSON.parse((await shown()).q) > 1e-3) break;
+  }
+  assert.ok(JSON.parse((await shown()).q) > 1e-3, "some fourth edge closes the grasp");
   await screenshot("playground-svg");
-  // A polygon JSON file dropped; an SVG with no closed shape refused.
+  // A polygon JSON file dropped; an SVG with no filled area refused with the CLI's line.
   await dropFile("l.json", "application/json", JSON.stringify({ polygon: [[0, 0], [3, 0], [3, 1], [0, 1]], center_of_mass: [1, 0.5] }));
   await page.waitForFunction(() => /loaded a polygon of 4 edges/.test(document.getElementById("status").textContent));
   const s = await shown();
   assert.equal(Number(s.area), 3);
   assert.deepEqual(JSON.parse(s.polygon).center_of_mass, [1, 0.5]);
   await assertShownQuality([[0, 0], [3, 0], [3, 1], [0, 1]], [1, 0.5]);
-  await page.setInputFiles("#file", { name: "open.svg", mimeType: "image/svg+xml",
-    buffer: Buffer.from('<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0 L10 10 L0 10"/></svg>') });
-  await page.waitForFunction(() => /open\.svg/.test(document.getElementById("status").textContent));
-  assert.match(await page.textContent("#status"), /open\.svg: svg: no closed shape/);
+  const open = '<svg xmlns="http://www.w3.org/2000/svg"><path d="M0 0 L10 10 L0 10" fill="none" stroke="black"/></svg>';
+  const refused = await assertSvgAsCli("open.svg", open);
+  assert.match(refused.native.stderr, /^grasp2d: error: polygon\.file: open\.svg: /);
   assert.equal((await shown()).polygon, s.polygon, "a refused file leaves the polygon");
   await page.click("#reset");
 });
 
-// A 40 × 40 square with a 20 × 20 square hole, as one path of two subpaths: absolute, and
-// relative (`m` after `z` starts from the first subpath's start).
-const SVG_HOLE = (d) => `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path fill-rule="evenodd" d="${d}"/></svg>`;
+// Issue 21's SVG reproducers, each with the area resvg fills, and holes by the fill rule.
+const SVG = (body, attrs = 'width="100" height="100"') => `<svg xmlns="http://www.w3.org/2000/svg" ${attrs}>${body}</svg>`;
+const REPRODUCERS = [
+  ["stacked.svg", SVG('<rect width="100" height="100"/><circle cx="50" cy="50" r="20"/>'), 10000, 0],
+  ["nonzero.svg", SVG('<path fill-rule="nonzero" d="M0 0 H100 V100 H0 Z M30 30 H70 V70 H30 Z"/>'), 10000, 0],
+  ["evenodd.svg", SVG('<path fill-rule="evenodd" d="M0 0 H100 V100 H0 Z M30 30 H70 V70 H30 Z"/>'), 8400, 1],
+  ["clip.svg", SVG('<clipPath id="c"><circle cx="100" cy="100" r="50"/></clipPath><rect width="200" height="200" clip-path="url(#c)"/>',
+    'width="200" height="200"'), Math.PI * 2500, 0],
+  ["symbol.svg", SVG('<symbol id="s"><rect width="100" height="100"/></symbol><circle cx="50" cy="50" r="20"/>'), Math.PI * 400, 0],
+  ["symbol-viewbox.svg", SVG('<symbol id="s" viewBox="0 0 10 10"><rect width="10" height="10"/></symbol><use href="#s" width="80" height="80"/>',
+    'width="160" height="160"'), 6400, 0],
+  ["em.svg", SVG('<rect width="8em" height="1em"/>', 'width="400" height="400" font-size="20"'), 3200, 0],
+  ["viewbox.svg", SVG('<path d="M 0,0 L 1,0 L 1,1 L 0,1 Z"/>', 'viewBox="-1 -1 3 3"'), 1, 0],
+  ["plate.svg", SVG('<path fill-rule="evenodd" d="m0 0 h40 v40 h-40 z m10 10 v20 h20 v-20 z"/>', 'viewBox="0 0 100 100"'), 1200, 1],
+];
 
-test("an SVG path's closed subpaths inside its first are its holes", async () => {
-  for (const d of ["M0 0 H40 V40 H0 Z M10 10 V30 H30 V10 Z", "m0 0 h40 v40 h-40 z m10 10 v20 h20 v-20 z", "M0 0 40 0 40 40 0 40Z M10 10 10 30 30 30 30 10Z M60 60 H70 V70 H60 Z"]) {
-    await page.setInputFiles("#file", { name: "plate.svg", mimeType: "image/svg+xml", buffer: Buffer.from(SVG_HOLE(d)) });
-    await page.waitForFunction(() => /plate\.svg/.test(document.getElementById("status").textContent));
-    // A path is flattened (not read by its corners): a corner may be cut by up to the
-    // tolerance, 1e-3 of the diagonal, which leaves short extra edges and a little less area.
-    const tol = 1e-3 * Math.hypot(40, 40);
-    assert.match(await page.textContent("#status"), /edges \(1 hole: edges E\d+… are on it\)/, d);
-    const s = await shown();
-    assert.equal(s.holes, "1", d);
-    assert.ok(Math.abs(Number(s.area) - 1200) <= 240 * tol, `${d}: area ${s.area}`);
-    const doc = JSON.parse(s.polygon);
-    // y flipped: every vertex of the hole is on the square of corners (10, −10), (30, −30).
-    for (const [x, y] of doc.polygon.holes[0]) {
-      const r = Math.max(Math.abs(x - 20), Math.abs(y + 20));
-      assert.ok(Math.abs(r - 10) <= tol, `${d}: hole vertex ${x}, ${y}`);
+test("SVG files: the page's outline is `grasp2d polygon FILE`'s (issue 21's reproducers)", async () => {
+  for (const [name, text, area, holes] of REPRODUCERS) {
+    const { native: nat, doc } = await assertSvgAsCli(name, text);
+    assert.equal(nat.status, 0, `${name}: ${nat.stderr}`);
+    assert.ok(Math.abs(nat.answer.area - area) <= 5e-3 * area, `${name}: area ${nat.answer.area} vs ${area}`);
+    assert.equal(ringsOf(nat.answer).length - 1, holes, `${name}: holes`);
+    if (name === "viewbox.svg") {
+      // viewBox="-1 -1 3 3" with no size: the square stays at (0, 0)–(1, 1), the file's
+      // units; the transform to the renderer's pixels is in source.
+      const xs = doc.polygon.flat();
+      assert.deepEqual([Math.min(...xs), Math.max(...xs)], [0, 1]);
+      const m = nat.answer.source.viewport_transform.map((v) => Math.round(v * 1e6) / 1e6);
+      assert.deepEqual(m, [1, 0, 0, 1, 1, 1]);
     }
-    await assertShownQuality(doc.polygon, doc.center_of_mass);
-    await page.click("#reset");
   }
+  await page.click("#reset");
+});
+
+/** DejaVu Sans's '&' as matplotlib writes it (a glyph path in <defs>, drawn by a <use>; its
+ * counters come first in the path), made by the .venv's matplotlib. */
+function glyphSvg(ch) {
+  const py = path.join(ROOT, ".venv/bin/python");
+  const code = `import io, sys, matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+plt.rcParams["svg.fonttype"] = "path"
+fig = plt.figure(figsize=(1, 1))
+fig.text(0.5, 0.5, sys.argv[1], fontsize=60, ha="center", va="center", family="DejaVu Sans")
+buf = io.StringIO()
+fig.savefig(buf, format="svg", transparent=True)
+sys.stdout.write(buf.getvalue())`;
+  const r = spawnSync(py, ["-c", code, ch], { encoding: "utf8" });
+  assert.equal(r.status, 0, r.stderr);
+  return r.stdout;
+}
+
+test("a real glyph: DejaVu '&' from matplotlib loads with its counters as holes, as the CLI reads it", async () => {
+  const text = glyphSvg("&");
+  const { native: nat } = await assertSvgAsCli("ampersand.svg", text);
+  assert.equal(nat.status, 0, nat.stderr);
+  const rings = ringsOf(nat.answer);
+  assert.ok(rings.length >= 2, `the counters are holes (${rings.length - 1})`);
+  // The outline is the glyph, not its counter: larger than every hole together.
+  assert.ok(nat.answer.area > 0 && nat.answer.source.total_area >= nat.answer.area);
+  report.ampersand = { area: nat.answer.area, edges: nat.answer.edges.length, holes: rings.length - 1 };
+  const doc = JSON.parse((await shown()).polygon);
+  await assertShownQuality(doc.polygon, doc.center_of_mass);
+  await screenshot("playground-svg-glyph");
+  await page.click("#reset");
 });
 
 test("draw mode: clicks add vertices; double-click, Enter or the first vertex closes; Escape cancels", async () => {

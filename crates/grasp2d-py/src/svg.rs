@@ -5,7 +5,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 /// The filled area of the SVG document `text` (see crates/grasp2d-svg): a dict with
-/// `exterior` (a list of [x, y]), `holes` (a list of rings), `viewport_transform` ([a, b, c,
+/// `exterior` (a list of [x, y]), `holes` (a list of rings), `units` (what the coordinates
+/// are), `viewport_transform` ([a, b, c,
 /// d, e, f]: user units to the renderer's pixels), `tolerance`, `parts`, `area`,
 /// `total_area`, `others` (the other parts, `(exterior, holes)` each) and `warnings` (a list
 /// of sentences). A refusal raises `Grasp2dError` whose
@@ -25,6 +26,7 @@ pub fn svg_outline<'py>(
     let out = PyDict::new(py);
     out.set_item("exterior", o.exterior)?;
     out.set_item("holes", o.holes)?;
+    out.set_item("units", grasp2d_svg::UNITS)?;
     out.set_item("viewport_transform", o.viewport_transform)?;
     out.set_item("tolerance", o.tolerance)?;
     out.set_item("parts", o.parts)?;

@@ -40,6 +40,9 @@ pub use limits::{
     FLATTEN_RELATIVE, MAX_BYTES, MAX_NODES, MAX_USE_EXPANSION, MAX_VERTICES, MIN_TOLERANCE_RELATIVE,
 };
 
+/// What the coordinates of an [`Outline`] are, as the `polygon` form's `source.units` says it.
+pub const UNITS: &str = "the root's user units (its viewBox), y down";
+
 /// A ring of points (no repeated closing vertex).
 pub type Ring = Vec<[f64; 2]>;
 

@@ -7,8 +7,13 @@
 //! properties `field`, `reason` and `status` (the CLI's exit status: 2 for bad input, 1 for a
 //! solver failure). What the line holds is decided here, natively testable; only the thin
 //! `wasm` module is built for `wasm32` alone.
+//!
+//! It also exports `svgPolygon(text, fileName)` ([`svg`]): an SVG file read by the CLI's
+//! reader (crates/grasp2d-svg), so the page imports a drawing as `grasp2d polygon FILE` does.
 
 use grasp2d::Error;
+
+pub mod svg;
 
 /// Longest error message, in characters, as the CLI cuts it (`MAX_ERROR_CHARS` of
 /// `python/grasp2d/cli.py`).
@@ -125,16 +130,20 @@ pub mod wasm {
     /// line as `message`, and `field`, `reason`, `status`.
     #[wasm_bindgen]
     pub fn run(command: &str, document: &str) -> Result<String, JsValue> {
-        crate::answer(command, document).map_err(|f| {
-            let e = js_sys::Error::new(&f.line);
-            e.set_name("Grasp2dError");
-            let obj: &JsValue = e.as_ref();
-            // Setting a property of a fresh Error cannot fail; the message alone is the report.
-            let _ = js_sys::Reflect::set(obj, &"field".into(), &f.field.into());
-            let _ = js_sys::Reflect::set(obj, &"reason".into(), &f.reason.into());
-            let _ = js_sys::Reflect::set(obj, &"status".into(), &f.status.into());
-            e.into()
-        })
+        crate::answer(command, document).map_err(js_error)
+    }
+
+    /// The `Error` thrown for a refusal: the CLI's line as `message`, and `field`, `reason`,
+    /// `status`.
+    pub(crate) fn js_error(f: crate::Failure) -> JsValue {
+        let e = js_sys::Error::new(&f.line);
+        e.set_name("Grasp2dError");
+        let obj: &JsValue = e.as_ref();
+        // Setting a property of a fresh Error cannot fail; the message alone is the report.
+        let _ = js_sys::Reflect::set(obj, &"field".into(), &f.field.into());
+        let _ = js_sys::Reflect::set(obj, &"reason".into(), &f.reason.into());
+        let _ = js_sys::Reflect::set(obj, &"status".into(), &f.status.into());
+        e.into()
     }
 
     /// The commands that take a document (those of the CLI).
