@@ -171,7 +171,36 @@ def test_cli_ends_with_130_soon_after_sigint(tmp_path: Path, command: str, body:
         pytest.fail(f"no exit within {INTERRUPT_BOUND} s of SIGINT")
     assert proc.returncode == 130, stderr
     assert stdout == b""
-    assert b"Traceback" not in stderr
+    assert stderr == b"grasp2d: error: interrupted\n"  # one line, no traceback
+
+
+def test_cli_ctrl_c_while_a_large_mask_is_traced(tmp_path: Path):
+    # A 4000 × 4000 disc (the largest image accepted) takes seconds to label and trace;
+    # Ctrl-C then stops it within the bound with one line (issue 21: 28-35 s and a traceback).
+    pytest.importorskip("skimage")
+    from PIL import Image
+
+    y, x = np.ogrid[:4000, :4000]
+    disc = ((x - 1999.5) ** 2 + (y - 1999.5) ** 2 < 1600.0**2).astype(np.uint8) * 255
+    Image.fromarray(disc).save(tmp_path / "disc.png")
+    proc = subprocess.Popen(
+        [str(GRASP2D), "polygon", str(tmp_path / "disc.png")],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
+    time.sleep(1.5)
+    if proc.poll() is not None:
+        pytest.skip("the mask was traced within 1.5 s on this machine: nothing to interrupt")
+    proc.send_signal(signal.SIGINT)
+    try:
+        stdout, stderr = proc.communicate(timeout=INTERRUPT_BOUND)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.communicate()
+        pytest.fail(f"no exit within {INTERRUPT_BOUND} s of SIGINT")
+    assert proc.returncode == 130, stderr
+    assert stdout == b""
+    assert stderr == b"grasp2d: error: interrupted\n"
 
 
 def _writing_a_big_answer(tmp_path: Path, n: int, lobes: float) -> subprocess.Popen:

@@ -344,6 +344,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         _discard_stdout()
         return EXIT_BROKEN_PIPE
     except KeyboardInterrupt:
+        # Ctrl-C: one line, no traceback (the catalog says its own and returns 130).
+        _error("interrupted")
         return EXIT_INTERRUPTED
     except (SystemExit, GeneratorExit):
         raise

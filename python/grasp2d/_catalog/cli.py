@@ -134,5 +134,5 @@ def run(args: argparse.Namespace) -> int:
             f"catalog: interrupted; the finished rows are in {args.out}: run the same command "
             "again to complete it"
         )
-        raise
+        return 130  # the command line's EXIT_INTERRUPTED, said in the line above
     return 0
