@@ -508,6 +508,16 @@ def test_dxf_bad_inputs_are_one_line_refusals(tmp_path: Path) -> None:
     circ = _dxf(tmp_path, lambda d, m: m.add_circle((0, 0), 1), "c.dxf")
     with pytest.raises(grasp2d.Grasp2dError, match=r"polygon\.tolerance: .* below the floor"):
         _load(circ, tolerance=1e-14)
+    # Coordinates past grasp2d's limit on numbers: refused by name, not an infinite area
+    # (which the command line could not write: exit 1 before).
+    for big in (1e13, 1e300):
+        huge = _dxf(
+            tmp_path,
+            lambda d, m, v=big: m.add_lwpolyline([(0, 0), (v, 0), (v, v), (0, v)], close=True),
+            "huge.dxf",
+        )
+        with pytest.raises(grasp2d.Grasp2dError, match=r"huge\.dxf: LWPOLYLINE .*\(MAX_NUMBER\)"):
+            _load(huge)
 
 
 def test_dxf_warnings_are_captured_not_printed(tmp_path: Path) -> None:
@@ -525,6 +535,85 @@ def test_dxf_warnings_are_captured_not_printed(tmp_path: Path) -> None:
     assert all(line.startswith("grasp2d: warning: polygon.file: ") for line in lines), lines
     assert any("TEXT" in line for line in lines) and any("open piece" in line for line in lines)
     assert json.loads(r.stdout)["source"]["format"] == "dxf"
+
+
+def _ezdxf_hatch_areas(path: Path) -> list[float]:
+    """The areas of the boundary paths the file's one HATCH renders (its hatch style's
+    ``rendering_paths``), by ezdxf alone: flattened by ezdxf at 1e-6, measured by
+    ``ezdxf.math.area``."""
+    import ezdxf.path as ezpath
+    from ezdxf.math import area
+
+    (h,) = ezdxf.readfile(path).modelspace().query("HATCH")
+    out = []
+    for boundary in h.paths.rendering_paths(h.dxf.hatch_style):  # type: ignore[attr-defined]
+        p = ezpath.from_hatch_boundary_path(boundary, h.ocs(), h.dxf.elevation.z)  # type: ignore[attr-defined]
+        out.append(area(list(p.flattening(1e-6, segments=64))))
+    return out
+
+
+def test_dxf_hatch_is_the_region_it_fills(tmp_path: Path) -> None:
+    from ezdxf import const
+
+    external, outermost = const.BOUNDARY_PATH_EXTERNAL, const.BOUNDARY_PATH_OUTERMOST
+
+    def plate(style: int):
+        def build(doc, msp):
+            h = msp.add_hatch(color=1, dxfattribs={"hatch_style": style})
+            h.paths.add_polyline_path([(0, 0), (100, 0), (100, 50), (0, 50)], flags=external)
+            # A drilled hole (an edge path: one full circle arc), and an island in it.
+            hole = h.paths.add_edge_path(flags=outermost)
+            hole.add_arc((30, 25), 15, 0, 360)
+            h.paths.add_polyline_path(
+                [(25, 20), (35, 20, 0.5), (35, 30), (25, 30)], flags=const.BOUNDARY_PATH_DEFAULT
+            )
+
+        return build
+
+    # Nested (odd parity): the island is material (a second part: the object is the plate
+    # with its hole, and source.total_area counts both); outermost: the island is not drawn;
+    # ignore: only the external boundary is filled.
+    from grasp2d._polygon_io import read_file
+
+    for style, rendered in ((0, 3), (1, 2), (2, 1)):
+        path = _dxf(tmp_path, plate(style), f"hatch{style}.dxf")
+        areas = _ezdxf_hatch_areas(path)
+        assert len(areas) == rendered, style
+        source = read_file({"file": str(path)}, "polygon")["source"]
+        # outer − hole + island, as many as the style renders.
+        assert source["total_area"] == pytest.approx(np.dot(areas, [1, -1, 1][:rendered]), rel=1e-4)
+        assert source["parts"] == (2 if style == 0 else 1), style
+        p = _load(path)
+        assert p.area == pytest.approx(np.dot(areas[:2], [1, -1][:rendered]), rel=1e-4), style
+        assert len(p.holes) == (1 if style < 2 else 0)
+
+    # A slot of edges (lines and half-circle arcs), and the same hatch inside a block
+    # reference scaled by 2 × 3 (its area by 6).
+    def slot(doc, msp):
+        block = doc.blocks.new("SLOT")
+        edges = block.add_hatch(color=1).paths.add_edge_path(flags=external)
+        edges.add_line((0, 0), (40, 0))
+        edges.add_arc((40, 5), 5, -90, 90)
+        edges.add_line((40, 10), (0, 10))
+        edges.add_arc((0, 5), 5, 90, 270)
+        msp.add_blockref("SLOT", (10, 10), dxfattribs={"xscale": 2, "yscale": 3})
+
+    path = _dxf(tmp_path, slot, "slot.dxf")
+    assert _load(path).area == pytest.approx(6 * (400 + math.pi * 25), rel=1e-4)
+
+    # An outline drawn round its own hatch (the usual CAD drawing) is one object, not a hole;
+    # lines inside a solid hatch do not cut it.
+    def outlined(doc, msp):
+        msp.add_lwpolyline([(0, 0), (10, 0), (10, 10), (0, 10)], close=True)
+        msp.add_circle((5, 5), 2)
+        msp.add_hatch(color=1).paths.add_polyline_path(
+            [(0, 0), (10, 0), (10, 10), (0, 10)], flags=external
+        )
+
+    path = _dxf(tmp_path, outlined, "outlined.dxf")
+    p = _load(path)
+    assert p.area == pytest.approx(100, rel=1e-9) and not p.holes
+    assert "HATCH" not in " ".join(read_file({"file": str(path)}, "polygon")["source"]["warnings"])
 
 
 # --- WKT -----------------------------------------------------------------------------------

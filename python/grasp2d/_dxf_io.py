@@ -19,7 +19,14 @@ the flattening tolerance of curves in drawing units), read by
   material again. Loops that cross each other are combined the same way (their symmetric
   difference). When the area has several disjoint parts the largest is the object and a
   warning says so.
-* Other entities (TEXT, DIMENSION, HATCH, POINT, …) are not read; a warning names them.
+* HATCH: the region it fills, as ezdxf's drawing add-on renders it: the boundary paths its
+  hatch style uses (``rendering_paths``: all of them when nested, the external and outermost
+  ones, or the external only), each made a closed path by ezdxf
+  (``ezdxf.path.from_hatch_boundary_path``) and flattened as above, filled by the even-odd rule
+  (a boundary inside the outer one is a hole, an island inside it material again). Each
+  hatch's region is united with the area of the outlines (an outline drawn round its own
+  hatch is the same object, not a hole).
+* Other entities (TEXT, DIMENSION, POINT, …) are not read; a warning names them.
   ezdxf's own log messages are collected as warnings instead of being printed.
 
 The polygon form carries ``"source"`` (``format``, ``file``, ``units`` from ``$INSUNITS``,
@@ -55,6 +62,9 @@ MAX_ENTITIES = 200_000
 MAX_INSERT_DEPTH = 16
 #: Largest DXF file read, in bytes.
 MAX_DXF_BYTES = 64 << 20
+#: Largest magnitude of a coordinate (grasp2d's limit on input numbers, the core's
+#: ``MAX_MAGNITUDE``; the SVG reader's ``MAX_NUMBER``): past it areas overflow to infinity.
+MAX_NUMBER = 1e12
 
 #: Cubic Béziers a full turn of an arc, circle, ellipse or bulge is made of before flattening.
 ARC_SEGMENTS = 32
@@ -190,8 +200,17 @@ def _outline(
     warnings: list[str] = []
     skipped: dict[str, int] = {}
     paths: list[tuple[Any, Any]] = []
+    hatches: list[tuple[Any, list[Any]]] = []
     for e in _entities(doc.modelspace(), 0, [0]):
         kind = e.dxftype()
+        if kind == "HATCH":
+            try:
+                boundary = _hatch_loops(ezpath, e)
+            except (ValueError, ZeroDivisionError, ArithmeticError, TypeError) as err:
+                raise _Refused(f"{_name(e)}: cannot be read ({err})") from None
+            if boundary:
+                hatches.append((e, boundary))
+            continue
         if kind not in READ_TYPES or (kind == "POLYLINE" and not e.is_2d_polyline):
             skipped[kind] = skipped.get(kind, 0) + 1
             continue
@@ -212,16 +231,23 @@ def _outline(
     if skipped:
         listed = ", ".join(f"{n} {k}" for k, n in sorted(skipped.items()))
         warnings.append(f"entities not read (not outlines): {listed}")
-    if not paths:
+    if not paths and not hatches:
         raise _Refused(
-            "has no outline entity (LINE, ARC, CIRCLE, ELLIPSE, SPLINE, LWPOLYLINE, POLYLINE)"
+            "has no outline entity (LINE, ARC, CIRCLE, ELLIPSE, SPLINE, LWPOLYLINE, POLYLINE, "
+            "HATCH)"
         )
     cvs = []
-    for e, p in paths:
+    for e, p in paths + [(e, sub) for e, subs in hatches for sub in subs]:
         cv = p.control_points if e.dxftype() == "SPLINE" else p.control_vertices()
         v = np.array([(q.x, q.y) for q in cv], dtype=float).reshape(-1, 2)
         if not np.isfinite(v).all():
             raise _Refused(f"{_name(e)}: has a coordinate that is not a finite number")
+        big = float(np.abs(v).max()) if v.size else 0.0
+        if big > MAX_NUMBER:
+            raise _Refused(
+                f"{_name(e)}: has a coordinate of magnitude {big:.3e}, above the limit of "
+                f"{MAX_NUMBER:g} (MAX_NUMBER): use smaller units"
+            )
         cvs.append(v)
     allv = np.concatenate(cvs)
     extent = float(np.max(np.ptp(allv, axis=0)))
@@ -239,28 +265,34 @@ def _outline(
     budget = MAX_VERTICES
     loops: list[np.ndarray] = []
     pieces: list[np.ndarray] = []
+
+    def flatten(e: Any, sub: Any, spline: bool) -> np.ndarray:
+        nonlocal budget
+        pts = []
+        flat = _spline_points(sub, tol) if spline else sub.flattening(tol, segments=1)
+        try:
+            for q in flat:
+                pts.append((q.x, q.y))
+                if len(pts) > budget:
+                    raise _Refused(
+                        f"its curves flatten to more than {MAX_VERTICES} vertices at "
+                        f"tolerance {tol:.3e} (the limit MAX_VERTICES); give a larger "
+                        '"tolerance"'
+                    )
+        except (ValueError, ZeroDivisionError, ArithmeticError) as err:
+            raise _Refused(f"{_name(e)}: cannot be flattened ({err})") from None
+        budget -= len(pts)
+        xy = np.asarray(pts, dtype=float).reshape(-1, 2)
+        if not np.isfinite(xy).all():
+            raise _Refused(f"{_name(e)}: has a coordinate that is not a finite number")
+        return xy
+
     for e, p in paths:
         spline = e.dxftype() == "SPLINE"
         for sub in [p] if spline or not p.has_sub_paths else p.sub_paths():
-            pts = []
-            flat = _spline_points(sub, tol) if spline else sub.flattening(tol, segments=1)
-            try:
-                for q in flat:
-                    pts.append((q.x, q.y))
-                    if len(pts) > budget:
-                        raise _Refused(
-                            f"its curves flatten to more than {MAX_VERTICES} vertices at "
-                            f"tolerance {tol:.3e} (the limit MAX_VERTICES); give a larger "
-                            '"tolerance"'
-                        )
-            except (ValueError, ZeroDivisionError, ArithmeticError) as err:
-                raise _Refused(f"{_name(e)}: cannot be flattened ({err})") from None
-            budget -= len(pts)
-            xy = np.asarray(pts, dtype=float).reshape(-1, 2)
+            xy = flatten(e, sub, spline)
             if len(xy) < 2:
                 continue
-            if not np.isfinite(xy).all():
-                raise _Refused(f"{_name(e)}: has a coordinate that is not a finite number")
             if (not spline and sub.is_closed) or np.hypot(*(xy[-1] - xy[0])) <= join:
                 loops.append(xy[:-1] if np.hypot(*(xy[-1] - xy[0])) <= join else xy)
             else:
@@ -273,6 +305,15 @@ def _outline(
             "and were left out"
         )
     region = _even_odd([r for r in loops if len(r) >= 3], shapely)
+    if hatches:
+        # Each hatch fills its boundary loops by the even-odd rule; what it fills is
+        # material whatever the outlines around it are.
+        filled = []
+        for e, subs in hatches:
+            rings = [flatten(e, sub, False) for sub in subs]
+            rings = [r[:-1] if np.hypot(*(r[-1] - r[0])) <= join else r for r in rings]
+            filled.append(_even_odd([r for r in rings if len(r) >= 3], shapely))
+        region = shapely.union_all([region, *filled])
     parts = [g for g in getattr(region, "geoms", [region]) if not g.is_empty and g.area > 0]
     if not parts:
         raise _Refused("its closed loops enclose no area")
@@ -301,6 +342,20 @@ def _outline(
     exterior = np.asarray(best.exterior.coords, dtype=float)[:-1].tolist()
     holes = [np.asarray(h.coords, dtype=float)[:-1].tolist() for h in best.interiors]
     return {"exterior": exterior, "holes": holes, "source": source}
+
+
+def _hatch_loops(ezpath: Any, hatch: Any) -> list[Any]:
+    """The closed loops a HATCH fills, as ezdxf's drawing add-on draws it: the boundary
+    paths its hatch style uses (``rendering_paths``), each in world coordinates
+    (``from_hatch_boundary_path``), every non-empty sub-path closed."""
+    loops = []
+    for boundary in hatch.paths.rendering_paths(hatch.dxf.hatch_style):
+        path = ezpath.from_hatch_boundary_path(boundary, hatch.ocs(), hatch.dxf.elevation.z)
+        for sub in path.sub_paths():
+            if len(sub):
+                sub.close()
+                loops.append(sub)
+    return loops
 
 
 def _spline_points(spline: Any, tol: float) -> Iterator[Any]:
