@@ -56,7 +56,8 @@ IMAGE_TYPES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
 IMAGE_TOLERANCE = 1.0
 
 #: Largest image read, in pixels (4000 × 4000): the contour is traced on the largest region's
-#: bounding box split 2 × 2, as floats, so this bounds that work to about 0.5 GB.
+#: bounding box split 2 × 2, so this bounds that work (a white 4000 × 4000 image peaks at
+#: 0.93 GB for the whole command, bench/import_limits.py).
 MAX_IMAGE_PIXELS = 16_000_000
 
 #: The most pixel edges the chosen region's boundary may have (its tracing's time and
