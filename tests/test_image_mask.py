@@ -18,7 +18,8 @@ import pytest
 from PIL import Image
 
 import grasp2d
-from grasp2d import _image_io, _polygon_io
+from grasp2d.io import files as _polygon_io
+from grasp2d.io import image as _image_io
 
 
 def _save(mask: np.ndarray, path: Path, bright: bool = True) -> Path:

@@ -18,7 +18,7 @@ from scipy import ndimage
 from shapely.geometry import Polygon as ShapelyPolygon
 
 import grasp2d
-from grasp2d import _image_io
+from grasp2d.io import image as _image_io
 
 
 def _save(mask: np.ndarray, path: Path) -> Path:

@@ -34,7 +34,8 @@ import shapely
 from PIL import Image
 
 import grasp2d
-from grasp2d import _core, _polygon_io
+from grasp2d import _core
+from grasp2d.io import files as _polygon_io
 
 RSVG = shutil.which("rsvg-convert")
 needs_rsvg = pytest.mark.skipif(
@@ -573,7 +574,7 @@ def test_dxf_hatch_is_the_region_it_fills(tmp_path: Path) -> None:
     # Nested (odd parity): the island is material (a second part: the object is the plate
     # with its hole, and source.total_area counts both); outermost: the island is not drawn;
     # ignore: only the external boundary is filled.
-    from grasp2d._polygon_io import read_file
+    from grasp2d.io.files import read_file
 
     for style, rendered in ((0, 3), (1, 2), (2, 1)):
         path = _dxf(tmp_path, plate(style), f"hatch{style}.dxf")

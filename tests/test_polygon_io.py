@@ -22,7 +22,7 @@ from shapely.geometry import Polygon as ShapelyPolygon
 
 import baseline
 import grasp2d
-from grasp2d import _polygon_io
+from grasp2d.io import files as _polygon_io
 
 # Three outlines: the papers' octagon (clockwise), an L-bracket in mm with a collinear vertex
 # (30, 0) on its bottom edge, a convex pentagon far from the origin.

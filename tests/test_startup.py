@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-HEAVY = ("numpy", "matplotlib", "tqdm", "shapely", "grasp2d.api", "grasp2d._polygon_io")
+HEAVY = ("numpy", "matplotlib", "tqdm", "shapely", "grasp2d.api", "grasp2d.io.files")
 
 CHECK = {"contacts": [[0.0, 0.2], [2.774, 1.0], [1.5708, 0.4], [4.112, -0.9384]]}
 
@@ -50,7 +50,7 @@ def test_a_file_polygon_still_reads_its_file(tmp_path: Path):
     doc = tmp_path / "doc.json"
     doc.write_text(json.dumps({"polygon": {"file": "square.wkt"}}))
     r = imported_after(f"from grasp2d.cli import main\nassert main(['polygon', {str(doc)!r}]) == 0")
-    assert "grasp2d._polygon_io" in r["imported"]
+    assert "grasp2d.io.files" in r["imported"]
     assert json.loads(r["out"])["area"] == 1.0
     doc.write_text(json.dumps({"polygon": {"file": "square.wkt"}, "edges": [0, 1, 2, 3]}))
     r = imported_after(f"from grasp2d.cli import main\nassert main(['regions', {str(doc)!r}]) == 0")

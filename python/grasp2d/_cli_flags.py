@@ -143,7 +143,7 @@ def _apply(problem: Any, given: list[tuple[Flag, Any]], where: str) -> Any:
                 f"{f.name}: applies to a polygon read from a file; {where}polygon is not "
                 '{"file": …}'
             )
-        from grasp2d._image_io import IMAGE_TYPES
+        from grasp2d.io import IMAGE_TYPES
 
         ext = os.path.splitext(str(poly["file"]))[1].lower()
         if f.image and ext not in IMAGE_TYPES:
@@ -160,7 +160,7 @@ def _is_geometry(command: str, path: str) -> bool:
     ext = os.path.splitext(path)[1].lower()
     if command not in GEOMETRY_COMMANDS or path == "-" or ext in ("", ".json"):
         return False
-    from grasp2d._polygon_io import GEOMETRY_FILES
+    from grasp2d.io import GEOMETRY_FILES
 
     return ext in GEOMETRY_FILES
 
@@ -169,7 +169,7 @@ def _resolved(text: str, base: str | None) -> str:
     """``text`` with its ``{"file": …}`` polygons read (itself when it has none)."""
     if '"file"' not in text:
         return text
-    from grasp2d._polygon_io import resolve_text
+    from grasp2d.io.files import resolve_text
 
     return resolve_text(text, base)
 
@@ -180,7 +180,7 @@ def document_text(args: argparse.Namespace, read_document: Callable[[str], str])
     given = _given(args)
     geometry = _is_geometry(args.command, path)
     if geometry and not given and args.command == "polygon":
-        from grasp2d._polygon_io import cli_text
+        from grasp2d.io.files import cli_text
 
         return cli_text(args.command, path, read_document)
     base = None if path == "-" else os.path.dirname(path)

@@ -9,8 +9,8 @@ from typing import Any
 
 import numpy as np
 
-from grasp2d import _polygon_io
 from grasp2d._core import Grasp2dError
+from grasp2d.io import files as _polygon_io
 
 
 def invalid(field: str, reason: str) -> Grasp2dError:
@@ -117,7 +117,7 @@ def to_json_value(value: Any, field: str, _depth: int = 0, _open: frozenset = fr
 def dumps(document: Any, base: str | None = None) -> str:
     """The JSON text of ``document`` (a dict, or a list of dicts for several problems), with
     each ``"polygon": {"file": PATH}`` read (PATH relative to ``base``, default the working
-    directory; :mod:`grasp2d._polygon_io`)."""
+    directory; :mod:`grasp2d.io.files`)."""
     doc = _polygon_io.resolve_document(to_json_value(document, ""), base)
     return json.dumps(doc, allow_nan=False)
 

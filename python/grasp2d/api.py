@@ -16,10 +16,11 @@ from typing import Any, cast
 
 import numpy as np
 
-from grasp2d import _core, _polygon_io
+from grasp2d import _core
 from grasp2d._answer import Answer, wrap
 from grasp2d._document import dumps, invalid, record, records
 from grasp2d._progress import SearchBar, SearchProgress, adapter
+from grasp2d.io import files as _polygon_io
 
 __all__ = [
     "Answer",

@@ -101,7 +101,7 @@ def read_document(path: str) -> str:
 
 def run_document(args: argparse.Namespace) -> int:
     """``grasp2d COMMAND FILE``: the answer of the Rust front end, printed as it comes."""
-    # With "polygon": {"file": PATH} read (grasp2d._polygon_io), a geometry file or a saved
+    # With "polygon": {"file": PATH} read (grasp2d.io.files), a geometry file or a saved
     # polygon answer as the document and the flags over its fields (grasp2d._cli_flags).
     try:
         text = _cli_flags.document_text(args, read_document)

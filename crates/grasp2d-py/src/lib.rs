@@ -11,7 +11,7 @@
 //! * `geometry::polygon_edges` — the core's edges, normals and torques of a polygon, for the figures;
 //! * `examples::paper_examples` — the worked examples of paper 000 and the papers' object, for the demo.
 //! * `svg::svg_outline` — an SVG drawing's filled area as resvg draws it (crates/grasp2d-svg), for
-//!   the file importer of `grasp2d._polygon_io`.
+//!   the file importer of `grasp2d.io`.
 //!
 //! One module per job: `errors` (the exception types), `batch` (numpy batches),
 //! `check_batch`, `polygon_batch`, `geometry`, `examples` (the papers' data), `interrupt`

@@ -1,4 +1,4 @@
-//! The SVG importer (crates/grasp2d-svg) for `grasp2d._polygon_io`: the drawing's filled
+//! The SVG importer (crates/grasp2d-svg) for `grasp2d.io`: the drawing's filled
 //! area as the renderer draws it, with what the reading left out.
 
 use pyo3::prelude::*;

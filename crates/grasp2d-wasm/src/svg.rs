@@ -3,7 +3,7 @@
 //! is the object `grasp2d polygon FILE` answers for, vertex for vertex.
 //!
 //! The answer is the `polygon` form the Python package builds for an SVG file
-//! (`read_svg` of `python/grasp2d/_svg_io.py`): `{"exterior", "holes", "source"}`, `source`
+//! (`read_svg` of `python/grasp2d/io/svg.py`): `{"exterior", "holes", "source"}`, `source`
 //! saying what the reading did (units, the transform to the renderer's pixels, the
 //! tolerance, the parts and the warnings). A refusal is the CLI's error line for
 //! `polygon.file` (or `polygon.tolerance`).

@@ -77,7 +77,7 @@ def _template(doc: Any) -> dict:
             raise CatalogError(f"--doc: {path}: is not valid JSON ({e})") from None
         if isinstance(doc, dict):
             # Files named in the template are relative to it, as for `grasp2d COMMAND FILE`.
-            from grasp2d import _polygon_io
+            from grasp2d.io import files as _polygon_io
 
             doc = _polygon_io.resolve_problem(doc, "", os.path.dirname(os.path.abspath(path)))
     if not isinstance(doc, Mapping):

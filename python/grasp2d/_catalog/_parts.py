@@ -24,7 +24,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from grasp2d import _polygon_io
+from grasp2d.io import files as _polygon_io
 
 #: JSON Lines inputs, by extension.
 JSONL_TYPES = (".jsonl", ".ndjson")

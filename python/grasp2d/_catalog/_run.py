@@ -16,10 +16,11 @@ import time
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from grasp2d import _core, _polygon_io
+from grasp2d import _core
 from grasp2d._catalog._constants import BAD_INPUT, DEFAULT_TIME_LIMIT, FAILURE, OK
 from grasp2d._catalog._parts import Part
 from grasp2d._core import Grasp2dError, SolverError
+from grasp2d.io import files as _polygon_io
 
 #: The error of a part whose worker died every time it was tried (with the others, then alone).
 WORKER_DIED = "worker: the Dask worker running this part died ({}); the part was tried {} times"

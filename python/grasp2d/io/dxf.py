@@ -128,7 +128,7 @@ def _name(e: Any) -> str:
     return f"{e.dxftype()} #{handle}" if handle else e.dxftype()
 
 
-def read_dxf(path: str, field: str, tol: float | None, invalid: Any) -> Any:
+def read_dxf(path: str, spec: Any, field: str, tol: float | None, invalid: Any) -> Any:
     """The ``polygon`` form of the DXF file at ``path`` (``field`` names ``polygon.file``)."""
     ezdxf = _need("ezdxf", field, invalid)
     shapely = _need("shapely", field, invalid)

@@ -3,12 +3,13 @@ JSON front end reads (an array of [x, y], WKT text, a GeoJSON object, ``{"exteri
 "source"}``).
 
 * ``{"file": PATH, …}`` is read here, in Python, before the document reaches ``_core.run``
-  (the core and the JSON crate do no file I/O). By extension (docs/formats.md says what each
-  reads and refuses): ``.svg`` (:mod:`grasp2d._svg_io`: the filled area as resvg draws it,
-  read in Rust by usvg), ``.dxf`` (:mod:`grasp2d._dxf_io`: ezdxf's entities, blocks exploded,
+  (the core and the JSON crate do no file I/O), by the reader :mod:`grasp2d.io`'s table gives
+  its extension (docs/formats.md says what each
+  reads and refuses): ``.svg`` (:mod:`grasp2d.io.svg`: the filled area as resvg draws it,
+  read in Rust by usvg), ``.dxf`` (:mod:`grasp2d.io.dxf`: ezdxf's entities, blocks exploded,
   loops by the even-odd rule), ``.wkt`` (the text, parsed by the JSON front end),
   ``.geojson``/``.json`` (a Polygon, a Feature of one, or a FeatureCollection of one
-  feature), and image masks ``.png``, ``.jpg``, … (:mod:`grasp2d._image_io`). A relative
+  feature), and image masks ``.png``, ``.jpg``, … (:mod:`grasp2d.io.image`). A relative
   PATH is relative to the directory of the document file on the command line, else to the
   working directory.
 * SVG, DXF and image files give ``{"exterior", "holes", "source"}``; ``source`` says what
@@ -33,15 +34,8 @@ import sys
 from collections.abc import Callable, Mapping
 from typing import Any
 
-from grasp2d import _dxf_io, _image_io, _svg_io
 from grasp2d._core import Grasp2dError
-
-#: The default flattening tolerance of curves, relative to the drawing's extent.
-FLATTEN_RELATIVE = _dxf_io.FLATTEN_RELATIVE
-
-#: The file types read, by extension.
-FILE_TYPES = (".svg", ".dxf", ".wkt", ".geojson", ".json", *_image_io.IMAGE_TYPES)
-
+from grasp2d.io import FILE_TYPES, GEOMETRY_FILES, READERS
 
 
 def _invalid(field: str, reason: str) -> Grasp2dError:
@@ -111,13 +105,14 @@ def read_file(spec: Mapping, field: str, base: str | None = None) -> Any:
     if not isinstance(path, (str, os.PathLike)) or not str(path):
         raise _invalid(ffield, f"must be a file name, got {path!r}")
     ext = os.path.splitext(os.fspath(path))[1].lower()
-    keys = (
-        _image_io.IMAGE_KEYS
-        if ext in _image_io.IMAGE_TYPES
-        else _svg_io.SVG_KEYS
-        if ext == ".svg"
-        else ("file", "tolerance")
-    )
+    fmt = READERS.get(ext)
+    if fmt is None:
+        raise _invalid(
+            ffield,
+            f"{path}: unknown file type {ext or '(none)'!r}; expected one of "
+            f"{', '.join(FILE_TYPES)}",
+        )
+    keys = fmt.keys
     extra = set(spec) - set(keys)
     if extra:
         key = sorted(extra)[0]
@@ -132,31 +127,12 @@ def read_file(spec: Mapping, field: str, base: str | None = None) -> Any:
         raise _invalid(f"{field}.tolerance", f"must be a positive number, got {tol!r}")
     path = os.fspath(path)
     full = path if base is None or os.path.isabs(path) else os.path.join(base, path)
-    if ext in _image_io.IMAGE_TYPES:
-        _image_io.options(spec, field, _invalid)
-    readers: dict[str, Callable[[str, str, float | None], Any]] = {
-        ".wkt": _read_wkt,
-        ".geojson": _read_geojson,
-        ".json": _read_geojson,
-        ".svg": lambda p, f, t: _svg_io.read_svg(p, spec, f, t, _invalid),
-        ".dxf": lambda p, f, t: _dxf_io.read_dxf(p, f, t, _invalid),
-    }
-
-    def read_image(p: str, f: str, t: float | None) -> Any:
-        return _image_io.read_mask(p, spec, f, _invalid)
-
-    readers.update(dict.fromkeys(_image_io.IMAGE_TYPES, read_image))
-    if ext not in readers:
-        raise _invalid(
-            ffield,
-            f"{path}: unknown file type {ext or '(none)'!r}; expected one of "
-            f"{', '.join(FILE_TYPES)}",
-        )
+    fmt.check_options(spec, field, _invalid)
     if not os.path.isfile(full):
         reason = "is a directory" if os.path.isdir(full) else "no such file"
         raise _invalid(ffield, f"cannot read {path}: {reason}")
     try:
-        form = readers[ext](full, ffield, None if tol is None else float(tol))
+        form = fmt.reader()(full, spec, ffield, None if tol is None else float(tol), _invalid)
     except OSError as e:
         raise _invalid(ffield, f"cannot read {path}: {e.strerror or e}") from None
     except UnicodeDecodeError as e:
@@ -173,12 +149,14 @@ def read_file(spec: Mapping, field: str, base: str | None = None) -> Any:
 _ECHO: list[tuple[str, str]] = []
 
 
-def _read_wkt(path: str, field: str, tol: float | None) -> Any:
+def read_wkt(path: str, spec: Any, field: str, tol: float | None, invalid: Any) -> Any:
+    """A ``.wkt`` file's text (the JSON front end parses it, as strict as GEOS)."""
     with open(path, encoding="utf-8-sig") as f:
         return f.read().strip()
 
 
-def _read_geojson(path: str, field: str, tol: float | None) -> Any:
+def read_geojson(path: str, spec: Any, field: str, tol: float | None, invalid: Any) -> Any:
+    """A ``.geojson``/``.json`` file's Polygon, Feature, or FeatureCollection's one feature."""
     name = os.path.basename(path)
     with open(path, encoding="utf-8-sig") as f:
         text = f.read()
@@ -275,9 +253,6 @@ def resolve_text(text: str, base: str | None) -> str:
         return text
     return json.dumps(resolved, allow_nan=False)
 
-
-#: What ``grasp2d polygon FILE`` reads as a geometry file rather than a JSON document.
-GEOMETRY_FILES = (".svg", ".dxf", ".wkt", ".geojson", *_image_io.IMAGE_TYPES)
 
 
 def cli_text(command: str, path: str, read_document: Callable[[str], str]) -> str:

@@ -49,8 +49,8 @@ from typing import Any
 
 import numpy as np
 
-#: Image file types read as masks, by extension.
-IMAGE_TYPES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
+# IMAGE_TYPES: the image file types read as masks, by extension (grasp2d.io's table).
+from grasp2d.io import IMAGE_TYPES, READERS
 
 #: The default simplification tolerance of a traced contour, in pixels.
 IMAGE_TOLERANCE = 1.0
@@ -68,7 +68,7 @@ MAX_BOUNDARY_EDGES = 1_000_000
 MIN_HOLE_PIXELS = 4
 
 #: The keys a ``{"file": …}`` of an image may have.
-IMAGE_KEYS = ("file", "tolerance", "threshold", "invert", "min_hole")
+IMAGE_KEYS = READERS[IMAGE_TYPES[0]].keys
 
 IMAGE_EXTRA = "grasp2d[image]"
 
@@ -165,7 +165,7 @@ def _levels(im: Any) -> np.ndarray:
     return np.asarray(im.convert("L"), dtype=float) / 255.0
 
 
-def read_mask(path: str, spec: Any, field: str, invalid: Any) -> Any:
+def read_mask(path: str, spec: Any, field: str, tol: float | None, invalid: Any) -> Any:
     """The ``polygon`` form of the largest foreground region of the image at ``path``: its
     exterior's vertices, or ``{"exterior", "holes"}`` (see the module documentation);
     ``field`` names ``polygon.file``."""

@@ -25,9 +25,10 @@ from typing import Any
 
 from grasp2d import _core
 from grasp2d._core import Grasp2dError
+from grasp2d.io import READERS
 
 #: The keys a ``{"file": …}`` of an SVG file may have.
-SVG_KEYS = ("file", "tolerance", "stroke")
+SVG_KEYS = READERS[".svg"].keys
 
 #: Largest SVG file read, in bytes (the Rust reader's own limit, checked before reading).
 MAX_SVG_BYTES = 32 << 20
