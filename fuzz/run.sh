@@ -44,7 +44,7 @@ flags=(--release --debug-assertions --sanitizer "$sanitizer")
 
 status=0
 summary=()
-for target in ${FUZZ_TARGETS:-json_front_end quality fourth_finger synthesis_scale}; do
+for target in ${FUZZ_TARGETS:-json_front_end quality fourth_finger synthesis_scale svg_outline}; do
     mkdir -p "work/$target"
     cargo "${toolchain[@]}" fuzz build "${flags[@]}" "$target"
     log="work/$target.log"
