@@ -501,7 +501,7 @@ def test_dxf_bad_inputs_are_one_line_refusals(tmp_path: Path) -> None:
         msp.add_lwpolyline([(0, 0, 0, 0, float("nan")), (10, 0), (10, 10)], close=True)
 
     path = _dxf(tmp_path, nan_bulge)
-    with pytest.raises(grasp2d.Grasp2dError, match=r"polygon\.file: .*d\.dxf: "):
+    with pytest.raises(grasp2d.Grasp2dError, match=r"d\.dxf: .* bulge that is not a finite"):
         _load(path)
     tiny = _dxf(tmp_path, lambda d, m: m.add_arc((0, 0), 1, 0, 180), "arc.dxf")
     with pytest.raises(grasp2d.Grasp2dError, match=r"close no loop|enclose no area|no outline"):

@@ -214,6 +214,10 @@ def _outline(
         if kind not in READ_TYPES or (kind == "POLYLINE" and not e.is_2d_polyline):
             skipped[kind] = skipped.get(kind, 0) + 1
             continue
+        if kind == "LWPOLYLINE" and not all(
+            math.isfinite(v) for q in e.get_points("xyb") for v in q
+        ):
+            raise _Refused(f"{_name(e)}: has a vertex or bulge that is not a finite number")
         try:
             # A SPLINE as ezdxf's B-spline (make_path misplaces a closed, periodic one).
             # Arcs as at least 32 cubic Béziers a full turn: each within 1e-9 × its radius of
