@@ -497,6 +497,16 @@ def cases() -> list[Case]:
             want="either",
         )
     )
+    nested = '<g transform="scale(1e11)">' * 3 + '<rect width="1e11" height="1e11"/>' + "</g>" * 3
+    add(
+        Case(
+            "svg nested scales to 1e33",
+            {"in.svg": svg(nested)},
+            ["polygon", "in.svg"],
+            want="refuse",
+            match="MAX_NUMBER",
+        )
+    )
     add(
         Case(
             "svg scale(1e400)",

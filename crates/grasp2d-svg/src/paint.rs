@@ -10,7 +10,7 @@ use i_overlay::core::solver::Solver;
 use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
 
 use crate::flatten;
-use crate::limits::{FLATTEN_RELATIVE, MAX_VERTICES, MIN_TOLERANCE_RELATIVE};
+use crate::limits::{FLATTEN_RELATIVE, MAX_NUMBER, MAX_VERTICES, MIN_TOLERANCE_RELATIVE};
 use crate::viewport::Affine;
 use crate::{Options, Outline, Refusal};
 
@@ -155,15 +155,22 @@ impl Walk<'_> {
 }
 
 /// The bounding box of the control points of the visible filled (and, with strokes read,
-/// stroked) paths: the drawing's extent, for the default tolerance.
-fn extent(g: &usvg::Group, parent: &Affine, stroke: bool, bbox: &mut [f64; 4]) {
+/// stroked) paths: the drawing's extent, for the default tolerance; and in `far` the largest
+/// magnitude of their coordinates (infinite for a point the transforms sent to infinity).
+fn extent(g: &usvg::Group, parent: &Affine, stroke: bool, bbox: &mut [f64; 4], far: &mut f64) {
     let map = parent.then_after(&Affine::from_usvg(g.transform()));
     for child in g.children() {
         match child {
-            usvg::Node::Group(c) => extent(c, &map, stroke, bbox),
+            usvg::Node::Group(c) => extent(c, &map, stroke, bbox, far),
             usvg::Node::Path(p) if p.is_visible() && (p.fill().is_some() || stroke) => {
                 for q in p.data().points() {
                     let [x, y] = map.apply([f64::from(q.x), f64::from(q.y)]);
+                    let m = x.abs().max(y.abs());
+                    *far = if m.is_nan() {
+                        f64::INFINITY
+                    } else {
+                        far.max(m)
+                    };
                     if x.is_finite() && y.is_finite() {
                         *bbox = [
                             bbox[0].min(x),
@@ -194,7 +201,22 @@ pub(crate) fn filled_area(
         f64::NEG_INFINITY,
         f64::NEG_INFINITY,
     ];
-    extent(tree.root(), from_viewport, options.stroke, &mut bbox);
+    let mut far = 0.0_f64;
+    extent(
+        tree.root(),
+        from_viewport,
+        options.stroke,
+        &mut bbox,
+        &mut far,
+    );
+    if far > MAX_NUMBER {
+        // Each attribute is within MAX_NUMBER, but nested transforms multiply: past it the
+        // boolean operations' integer grid cannot hold the drawing (and usvg's single
+        // precision overflows at 3.4e38).
+        return Err(Refusal::file(format!(
+            "its transforms place shapes at coordinates of magnitude {far:.3e} (user units),              above the limit of {MAX_NUMBER:e} (MAX_NUMBER): use smaller units or scales"
+        )));
+    }
     let size = (bbox[2] - bbox[0]).max(bbox[3] - bbox[1]);
     let no_fill = "draws no filled area (no visible shape with a fill)";
     if !(size.is_finite() && size > 0.0) {

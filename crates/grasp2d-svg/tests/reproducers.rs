@@ -301,3 +301,30 @@ fn numbers_beyond_the_limit_are_refused() {
     let o = outline(&ok, &d).unwrap_or_else(|e| panic!("{e}"));
     assert!((area(&o) - 250.0).abs() < 1e-3, "{}", area(&o));
 }
+
+/// Nested transforms multiply numbers each within the limit past it (1e11 three times is
+/// 1e33, beyond what the boolean operations' integer grid can hold, so a viewport-sized
+/// drawing came out as "no filled area"): refused naming the limit, whether or not a viewport
+/// would clip it; a product within the limit is read.
+#[test]
+fn transforms_beyond_the_limit_are_refused() {
+    let d = Options::default();
+    for (depth, attrs) in [(3, WH), (3, ""), (4, WH), (40, WH)] {
+        let open = r#"<g transform="scale(1e11)">"#.repeat(depth);
+        let close = "</g>".repeat(depth);
+        let text = svg(
+            &format!(r#"{open}<rect width="1e11" height="1e11"/>{close}"#),
+            attrs,
+        );
+        let e = outline(&text, &d).unwrap_err();
+        assert!(
+            e.reason.contains("its transforms place shapes") && e.reason.contains("MAX_NUMBER"),
+            "{depth}: {e}"
+        );
+    }
+    let near = svg(
+        r#"<g transform="scale(1e5)"><g transform="scale(1e5)"><rect width="10" height="10"/></g></g>"#,
+        "",
+    );
+    close(&read(&near), 1e22, 1e-5);
+}
