@@ -703,7 +703,7 @@ def cases() -> list[Case]:
             ["polygon", "in.png"],
             want="interrupt",
             heavy=True,
-            interrupt_after=2.0,
+            interrupt_after=0.5,
         )
     )
     return c
@@ -775,23 +775,23 @@ def lines(err: bytes | None) -> list[str]:
 
 def interrupted(case: Case, folder: str) -> Row:
     """SIGINT after `interrupt_after` seconds, straight to grasp2d (GNU time would start it
-    with SIGINT ignored): the time from the signal to the exit, the peak RSS by wait4."""
-    proc = subprocess.Popen(
-        [CLI, *case.argv],
-        cwd=folder,
-        stdin=subprocess.DEVNULL,
-        stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE,
-    )
-    time.sleep(case.interrupt_after)
-    running = proc.poll() is None
-    proc.send_signal(signal.SIGINT)
-    t0 = time.perf_counter()
-    assert proc.stdout is not None and proc.stderr is not None
-    _, wstatus, usage = os.wait4(proc.pid, 0)
-    seconds = time.perf_counter() - t0
-    out, err = proc.stdout.read(), proc.stderr.read()
+    with SIGINT ignored): the time from the signal to the exit, the peak RSS by wait4. The
+    output goes to files, so an answer being written cannot block on a pipe nobody reads."""
+    out_path, err_path = os.path.join(folder, "out.txt"), os.path.join(folder, "err.txt")
+    with open(out_path, "wb") as out_f, open(err_path, "wb") as err_f:
+        proc = subprocess.Popen(
+            [CLI, *case.argv], cwd=folder, stdin=subprocess.DEVNULL, stdout=out_f, stderr=err_f
+        )
+        time.sleep(case.interrupt_after)
+        os.kill(proc.pid, signal.SIGINT)
+        t0 = time.perf_counter()
+        _, wstatus, usage = os.wait4(proc.pid, 0)
+        seconds = time.perf_counter() - t0
     proc.returncode = os.waitstatus_to_exitcode(wstatus)
+    with open(out_path, "rb") as f:
+        out = f.read()
+    with open(err_path, "rb") as f:
+        err = f.read()
     row = judge(
         case,
         proc.returncode,
@@ -800,8 +800,8 @@ def interrupted(case: Case, folder: str) -> Row:
         lines(err),
         out.decode(errors="replace"),
     )
-    if not running:
-        row.verdict = "finished before the signal: give it a larger input"
+    if proc.returncode == 0:
+        row.verdict = "finished before the signal: give it a larger input or an earlier signal"
     return row
 
 
@@ -843,7 +843,9 @@ def judge(
             problems.append(f"no match for {case.match!r}")
     elif status == 130 and case.want == "interrupt":
         summary = err[0][:110] if err else "(no stderr)"
-        if len(err) != 1 or out:
+        # Nothing on stdout, or the whole answer (a Ctrl-C during the final write).
+        whole = not out or json.loads(out).get("area") is not None
+        if len(err) != 1 or not whole:
             problems.append(f"{len(err)} stderr lines, {len(out)} bytes on stdout")
     else:
         summary = " | ".join(err[-2:])[:110] if err else "(no stderr)"

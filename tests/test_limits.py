@@ -188,9 +188,9 @@ def test_cli_ctrl_c_while_a_large_mask_is_traced(tmp_path: Path):
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
     )
-    time.sleep(1.5)
+    time.sleep(0.5)  # main() runs by then (its imports are inside the handler of Ctrl-C)
     if proc.poll() is not None:
-        pytest.skip("the mask was traced within 1.5 s on this machine: nothing to interrupt")
+        pytest.skip("the mask was traced within 0.5 s on this machine: nothing to interrupt")
     proc.send_signal(signal.SIGINT)
     try:
         stdout, stderr = proc.communicate(timeout=INTERRUPT_BOUND)
@@ -199,7 +199,8 @@ def test_cli_ctrl_c_while_a_large_mask_is_traced(tmp_path: Path):
         proc.communicate()
         pytest.fail(f"no exit within {INTERRUPT_BOUND} s of SIGINT")
     assert proc.returncode == 130, stderr
-    assert stdout == b""
+    # Nothing, or (a Ctrl-C during the final write) the whole answer.
+    assert stdout == b"" or json.loads(stdout)["area"] > 0
     assert stderr == b"grasp2d: error: interrupted\n"
 
 
