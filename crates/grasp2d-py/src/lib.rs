@@ -15,7 +15,7 @@
 //! * `solve` — `run` with the document and the answer as Python values, no JSON text
 //!   (`values`);
 //! * `svg::svg_outline` — an SVG drawing's filled area as resvg draws it (crates/grasp2d-svg), for
-//!   the file importer of `grasp2d._polygon_io`.
+//!   the file importer of `grasp2d.io`.
 //!
 //! One module per job: `errors` (the exception types), `batch` (numpy batches),
 //! `check_batch`, `polygon_batch`, `geometry`, `polygon`, `values`, `examples` (the papers' data), `interrupt`

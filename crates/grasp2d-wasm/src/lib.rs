@@ -7,10 +7,14 @@
 //! properties `field`, `reason` and `status` (the CLI's exit status: 2 for bad input, 1 for a
 //! solver failure). What the line holds is decided here, natively testable; only the thin
 //! `wasm` module is built for `wasm32` alone.
+//!
+//! It also exports `svgPolygon(text, fileName)` ([`svg`]): an SVG file read by the CLI's
+//! reader (crates/grasp2d-svg), so the page imports a drawing as `grasp2d polygon FILE` does.
 
 use grasp2d::Error;
 
 pub mod robust;
+pub mod svg;
 
 /// Longest error message, in characters, as the CLI cuts it (`MAX_ERROR_CHARS` of
 /// `python/grasp2d/cli.py`).
@@ -130,8 +134,9 @@ pub mod wasm {
         crate::answer(command, document).map_err(js_error)
     }
 
-    /// The JavaScript `Error` of a refused document.
-    fn js_error(f: crate::Failure) -> JsValue {
+    /// The `Error` thrown for a refusal: the CLI's line as `message`, and `field`, `reason`,
+    /// `status`.
+    pub(crate) fn js_error(f: crate::Failure) -> JsValue {
         let e = js_sys::Error::new(&f.line);
         e.set_name("Grasp2dError");
         let obj: &JsValue = e.as_ref();

@@ -1,5 +1,5 @@
 """Polygons from image masks: ``{"file": "part.png"}`` (or ``.jpg``, ``.jpeg``, ``.bmp``,
-``.tif``, ``.tiff``), read by :func:`grasp2d._polygon_io.read_file` before the document reaches
+``.tif``, ``.tiff``), read by :func:`grasp2d.io.files.read_file` before the document reaches
 the core.
 
 The polygon is the image's largest foreground region, with its holes:
@@ -50,15 +50,15 @@ from typing import Any
 import numpy as np
 
 from grasp2d import _core
-
-#: Image file types read as masks, by extension.
-IMAGE_TYPES = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
+# IMAGE_TYPES: the image file types read as masks, by extension (grasp2d.io's table).
+from grasp2d.io import IMAGE_TYPES, READERS
 
 #: The default simplification tolerance of a traced contour, in pixels.
 IMAGE_TOLERANCE = 1.0
 
 #: Largest image read, in pixels (4000 × 4000): the contour is traced on the largest region's
-#: bounding box split 2 × 2, as floats, so this bounds that work to about 0.5 GB.
+#: bounding box split 2 × 2, so this bounds that work (a white 4000 × 4000 image peaks at
+#: 0.93 GB for the whole command, bench/import_limits.py).
 MAX_IMAGE_PIXELS = 16_000_000
 
 #: The most pixel edges the chosen region's boundary may have (its tracing's time and
@@ -69,7 +69,7 @@ MAX_BOUNDARY_EDGES = 1_000_000
 MIN_HOLE_PIXELS = 4
 
 #: The keys a ``{"file": …}`` of an image may have.
-IMAGE_KEYS = ("file", "tolerance", "threshold", "invert", "min_hole")
+IMAGE_KEYS = READERS[IMAGE_TYPES[0]].keys
 
 IMAGE_EXTRA = "grasp2d[image]"
 
@@ -166,7 +166,7 @@ def _levels(im: Any) -> np.ndarray:
     return np.asarray(im.convert("L"), dtype=float) / 255.0
 
 
-def read_mask(path: str, spec: Any, field: str, invalid: Any) -> Any:
+def read_mask(path: str, spec: Any, field: str, tol: float | None, invalid: Any) -> Any:
     """The ``polygon`` form of the largest foreground region of the image at ``path``: its
     exterior's vertices, or ``{"exterior", "holes"}`` (see the module documentation);
     ``field`` names ``polygon.file``."""

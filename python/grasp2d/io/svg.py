@@ -1,6 +1,6 @@
 """SVG files read as a renderer draws them: ``{"file": "part.svg"}`` (options ``"tolerance"``,
 the flattening tolerance of curves in the file's user units, and ``"stroke"``: strokes are
-part of the object too), read by :func:`grasp2d._polygon_io.read_file`.
+part of the object too), read by :func:`grasp2d.io.files.read_file`.
 
 The reading is the Rust crate ``grasp2d-svg`` (``_core.svg_outline``): usvg, the tree resvg
 renders from, resolves the SVG rules (CSS, ``<use>``/``<symbol>`` with their viewBox, nested
@@ -25,14 +25,13 @@ from typing import Any
 
 from grasp2d import _core
 from grasp2d._core import Grasp2dError
+from grasp2d.io import READERS
 
 #: The keys a ``{"file": …}`` of an SVG file may have.
-SVG_KEYS = ("file", "tolerance", "stroke")
+SVG_KEYS = READERS[".svg"].keys
 
 #: Largest SVG file read, in bytes (the Rust reader's own limit, checked before reading).
 MAX_SVG_BYTES = 32 << 20
-
-UNITS = "the root's user units (its viewBox), y down"
 
 
 def read_svg(path: str, spec: Any, field: str, tol: float | None, invalid: Any) -> Any:
@@ -58,7 +57,7 @@ def read_svg(path: str, spec: Any, field: str, tol: float | None, invalid: Any) 
     source = {
         "format": "svg",
         "file": name,
-        "units": UNITS,
+        "units": o["units"],
         "viewport_transform": o["viewport_transform"],
         "tolerance": o["tolerance"],
         "stroke": stroke,
