@@ -1,12 +1,14 @@
 //! Readers shared by the commands that take contacts (`regions`, `check`): friction μ, the
 //! friction convention, the contact list and the primitive wrenches of a
-//! contact given at wrench level or on a polygon edge.
+//! contact given at wrench level or on a polygon edge; and the answer form of a contact a
+//! search placed (`synthesize`, robust synthesis).
 
-use crate::fields::{array, number, optional_number};
+use crate::fields::{array, number, optional_number, out};
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::contact::{self, Convention, Primitive};
 use grasp2d::geometry::polygon::Edge;
-use serde_json::{Map, Value};
+use grasp2d::synthesis::Contact;
+use serde_json::{json, Map, Value};
 
 /// `mu` (absent: 0), checked non-negative.
 pub fn read_mu(map: &Map<String, Value>) -> Result<f64> {
@@ -75,4 +77,16 @@ pub fn polygon_primitives(
     convention: Convention,
 ) -> Result<Vec<Primitive>> {
     contact::edge_primitives(c, edge, center, mu, convention)
+}
+
+/// A contact a search placed, as its answers write it: `{"edge", "t", "point", "tau",
+/// "reachable"}`.
+pub(crate) fn contact_value(c: &Contact) -> Value {
+    json!({
+        "edge": c.edge,
+        "t": out(c.t),
+        "point": [out(c.point[0]), out(c.point[1])],
+        "tau": out(c.tau),
+        "reachable": c.reachable,
+    })
 }

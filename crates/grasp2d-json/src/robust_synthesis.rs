@@ -10,8 +10,8 @@
 //! `fingers`, `mu` (nominal), `lambda`, `margin`, `tolerance` and `time_limit` apply; `top`
 //! above 1, `certify_top`, `reachable_only`, a `gripper` and the other objectives are refused.
 
+use crate::contacts::contact_value;
 use crate::fields::{as_number, object, only_keys, out};
-use crate::synthesize::contact as contact_value;
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::polygon::Polygon;
 use grasp2d::regions::friction::Convention;

@@ -24,7 +24,7 @@
 //! `"uncertainty": {"contact": δ, "mu"?: [lo, hi]}` asks for robust synthesis instead: the
 //! grasp of largest certified worst-case Q ([`crate::robust_synthesis`], docs/robust.md).
 
-use crate::contacts::read_mu;
+use crate::contacts::{contact_value as contact, read_mu};
 use crate::fields::{only_keys, optional_number, out, shown};
 use crate::units::lambda_field;
 use crate::units::read_lambda;
@@ -35,7 +35,7 @@ use grasp2d::geometry::units::auto_lambda;
 use grasp2d::regions::Regions;
 use grasp2d::synthesis::best_regions::best_regions_observed;
 use grasp2d::synthesis::progress::{Progress, IGNORED};
-use grasp2d::synthesis::{synthesize_observed, Contact, Grasp, RegionRules, Rules};
+use grasp2d::synthesis::{synthesize_observed, Grasp, RegionRules, Rules};
 use serde_json::{json, Map, Value};
 use std::sync::atomic::AtomicBool;
 
@@ -73,10 +73,6 @@ fn integer(map: &Map<String, Value>, key: &str, lo: u64, hi: u64) -> Result<Opti
             )),
         },
     }
-}
-
-pub(crate) fn contact(c: &Contact) -> Value {
-    json!({"edge": c.edge, "t": out(c.t), "point": [out(c.point[0]), out(c.point[1])], "tau": out(c.tau), "reachable": c.reachable})
 }
 
 /// One of `grasps`: its edge set, its Q, its set's own upper bound, `certified` (Q within the
