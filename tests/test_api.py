@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 import grasp2d
+import grasp2d.synthesis
 from conftest import paper_problems, run_script
 from grasp2d import Grasp2dError, api
 
@@ -194,7 +195,7 @@ def test_paper_object():
     assert math.hypot(cx, cy) < 0.02
 
 
-@pytest.mark.parametrize("module", [api, grasp2d._answer])
+@pytest.mark.parametrize("module", [api, grasp2d.synthesis, grasp2d._answer])
 def test_docstring_examples(module):
     result = doctest.testmod(module, optionflags=doctest.NORMALIZE_WHITESPACE)
     assert result.attempted > 0

@@ -15,7 +15,15 @@ from pathlib import Path
 
 import pytest
 
-HEAVY = ("numpy", "matplotlib", "tqdm", "shapely", "grasp2d.api", "grasp2d.io.files")
+HEAVY = (
+    "numpy",
+    "matplotlib",
+    "tqdm",
+    "shapely",
+    "grasp2d.api",
+    "grasp2d.synthesis",
+    "grasp2d.io.files",
+)
 
 CHECK = {"contacts": [[0.0, 0.2], [2.774, 1.0], [1.5708, 0.4], [4.112, -0.9384]]}
 

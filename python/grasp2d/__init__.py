@@ -42,7 +42,6 @@ if TYPE_CHECKING:
         polygon,
         regions,
         run,
-        synthesize,
     )
     from grasp2d.batch import BatchResult, check_batch, fourth_finger_batch
     from grasp2d.polygon_batch import (
@@ -50,6 +49,7 @@ if TYPE_CHECKING:
         check_polygon_batch,
         fourth_finger_polygon_batch,
     )
+    from grasp2d.synthesis import synthesize
 
 # The functions live in modules that import numpy (about 40 ms); they are imported on first
 # use (PEP 562), so that `import grasp2d` and the command line start fast. The names and
@@ -67,10 +67,10 @@ _LAZY = {
             "polygon",
             "regions",
             "run",
-            "synthesize",
         ),
         "grasp2d.api",
     ),
+    "synthesize": "grasp2d.synthesis",
     **dict.fromkeys(("BatchResult", "check_batch", "fourth_finger_batch"), "grasp2d.batch"),
     "catalog": "grasp2d._catalog",
     **dict.fromkeys(

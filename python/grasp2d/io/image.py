@@ -50,6 +50,7 @@ from typing import Any
 import numpy as np
 
 from grasp2d import _core
+
 # IMAGE_TYPES: the image file types read as masks, by extension (grasp2d.io's table).
 from grasp2d.io import IMAGE_TYPES, READERS
 

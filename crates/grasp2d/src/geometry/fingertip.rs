@@ -28,9 +28,10 @@
 
 use crate::error::{finite, non_negative, Result};
 use crate::geometry::obstacles::Obstacles;
-use crate::geometry::point::{cross, sub, Point};
+use crate::geometry::point::Point;
 use crate::geometry::polygon::{Edge, Polygon};
 use crate::geometry::reach;
+use crate::geometry::segment::segment_distance;
 use crate::tolerances::REACH;
 
 /// A fingertip: a point (radius 0, the default) or a disc of the given radius, in the
@@ -424,35 +425,6 @@ impl Sweep {
         let t1 = if d(1.0) < r { 1.0 } else { crossing(tmin, 1.0) };
         Some([t0, t1])
     }
-}
-
-/// The distance from point `p` to segment `(a, b)`.
-fn point_segment(p: Point, a: Point, b: Point) -> f64 {
-    let d = sub(b, a);
-    let len2 = d[0] * d[0] + d[1] * d[1];
-    let s = if len2 > 0.0 {
-        (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    (p[0] - a[0] - s * d[0]).hypot(p[1] - a[1] - s * d[1])
-}
-
-/// The distance between segments `(a, b)` and `(c, d)`: zero when they cross, else the least
-/// of the four end-to-segment distances.
-fn segment_distance(a: Point, b: Point, c: Point, d: Point) -> f64 {
-    let side = |p: Point, q: Point, r: Point| cross(sub(q, p), sub(r, p));
-    let (d1, d2) = (side(c, d, a), side(c, d, b));
-    let (d3, d4) = (side(a, b, c), side(a, b, d));
-    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
-        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
-    {
-        return 0.0;
-    }
-    point_segment(a, c, d)
-        .min(point_segment(b, c, d))
-        .min(point_segment(c, a, b))
-        .min(point_segment(d, a, b))
 }
 
 #[cfg(test)]

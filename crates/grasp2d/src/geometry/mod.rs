@@ -4,6 +4,7 @@
 //! * [`holes`] — holes of a polygon: the checks, the region's area and centre of mass;
 //! * [`point`] — points and vectors of the plane;
 //! * [`polygon`] — the object: vertices, edges, inward normals, torques (paper 000 §2.1);
+//! * [`edge`] — one edge: its normal, its torques, t ↔ point ↔ τ;
 //! * [`contact`] — a contact with or without friction as primitive wrenches (paper 001, eq. 2–7),
 //!   the two torque conventions;
 //! * [`wrench`] — points of wrench space (f_x, f_y, λτ) and the only 3-vector helpers;
@@ -12,6 +13,7 @@
 //! * `nearest_facet` — the small hull's facet nearest the origin, without the rest (EPA);
 //! * [`simplicity`] — is a vertex list a simple polygon, in O(n log n);
 //! * `sweep` — do rings meet, and how do they nest: a Shamos–Hoey sweep, O(n log n);
+//! * [`segment`] — distances between points and segments;
 //! * [`roots`] — real roots of polynomials up to degree 4, none lost to scale;
 //! * [`outline`] — cleaning an outline (closing repeats, collinear edges, simplification);
 //! * [`reach`] — which contacts a finger can reach from outside (non-convex outlines);
@@ -22,6 +24,7 @@
 
 pub(crate) mod columns;
 pub mod contact;
+pub mod edge;
 pub mod fingertip;
 pub mod holes;
 pub mod hull;
@@ -33,6 +36,7 @@ pub mod polygon;
 pub mod reach;
 pub mod ring;
 pub mod roots;
+pub mod segment;
 pub mod simplicity;
 pub mod small_hull;
 pub(crate) mod sweep;

@@ -7,16 +7,17 @@
 //!
 //! Along an edge the torque τ = (p − c) × f of the unit inward force changes by exactly
 //! the distance travelled, so τ is the natural arc coordinate of a contact point
-//! (docs/conventions.md, "Conventions"): [`Edge`] converts between the edge parameter `t ∈ [0, 1]`,
-//! the point and τ.
+//! (docs/conventions.md, "Conventions"): [`Edge`] (in `geometry::edge`) converts between the
+//! edge parameter `t ∈ [0, 1]`, the point and τ.
 
 use crate::error::{finite, Error, Result};
-use crate::geometry::simplicity::{
-    first_intersecting_edges, first_repeated_vertex, sweep_flags_an_intersection,
-};
-use crate::tolerances::{COLLINEAR, TOUCH, VERTEX};
+#[cfg(test)]
+use crate::geometry::simplicity::area_centroid;
+pub(crate) use crate::geometry::simplicity::{check_ring, twice_signed_area};
+use crate::tolerances::VERTEX;
 use std::f64::consts::TAU;
 
+pub use crate::geometry::edge::{torque, Edge};
 pub use crate::geometry::point::Point;
 use crate::geometry::point::{cross, norm, sub};
 
@@ -37,83 +38,6 @@ pub struct Polygon {
     /// `starts[r]`: the index of ring `r`'s first edge (ring 0 the exterior); one more entry,
     /// the number of edges.
     starts: Vec<usize>,
-}
-
-/// One edge of a [`Polygon`], from vertex `index` to vertex `index + 1` of its ring.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Edge {
-    /// Index of the edge (and, on the exterior, of its first vertex).
-    pub index: usize,
-    /// The ring the edge lies on: 0 for the exterior, `k + 1` for hole `k`.
-    pub ring: usize,
-    /// First vertex.
-    pub start: Point,
-    /// Second vertex.
-    pub end: Point,
-    /// Length of the edge.
-    pub length: f64,
-    /// Direction of the inward normal, in `[0, 2π)`: the force direction of a frictionless contact.
-    pub alpha: f64,
-    /// Torque of the unit inward force applied at `start`, about the centre of mass.
-    pub tau_start: f64,
-    /// Torque of the unit inward force applied at `end`.
-    pub tau_end: f64,
-    /// Distance from the centre of mass to the edge's supporting line.
-    pub line_distance: f64,
-}
-
-/// Torque about `center` of the unit force of direction `alpha` applied at `p`:
-/// τ = (p − c)ₓ·f_y − (p − c)_y·f_x (docs/conventions.md, "Conventions").
-///
-/// ```
-/// use grasp2d::geometry::polygon::torque;
-/// // A unit force along +y at (1, 0) about the origin: torque +1 (counter-clockwise).
-/// assert!((torque([1.0, 0.0], [0.0, 0.0], std::f64::consts::FRAC_PI_2) - 1.0).abs() < 1e-15);
-/// ```
-pub fn torque(p: Point, center: Point, alpha: f64) -> f64 {
-    cross(sub(p, center), [alpha.cos(), alpha.sin()])
-}
-
-/// Check one ring (`name` is `polygon` or `polygon.holes[k]`; vertex fields `{name}[i]`) with
-/// tolerances from `extent` (the exterior's) and `min` (the corner its vertex grid starts at).
-pub(crate) fn check_ring(vertices: &[Point], name: &str, extent: f64, min: Point) -> Result<()> {
-    let n = vertices.len();
-    let len_tol = extent * VERTEX;
-    if let Some((i, j)) = first_repeated_vertex(vertices, len_tol, min) {
-        return Err(Error::invalid(
-            format!("{name}[{j}]"),
-            format!("repeats vertex {i} ({:?})", vertices[i]),
-        ));
-    }
-    for i in 0..n {
-        let prev = vertices[(i + n - 1) % n];
-        let cur = vertices[i];
-        let next = vertices[(i + 1) % n];
-        let a = sub(cur, prev);
-        let b = sub(next, cur);
-        if cross(a, b).abs() <= COLLINEAR * norm(a) * norm(b) {
-            return Err(Error::invalid(
-                format!("{name}[{i}]"),
-                "is collinear with its two neighbours (a folded-back corner: the boundary turns back on itself)",
-            ));
-        }
-    }
-    let area_eps = extent * extent * TOUCH;
-    // Boxes padded well beyond what `segments_intersect` counts as touching (√area_eps).
-    // The sweep clears simple polygons in O(n log n); when it flags a pair, the box sweep
-    // names the first pair of all.
-    if sweep_flags_an_intersection(vertices, area_eps) {
-        if let Some((i, j)) = first_intersecting_edges(vertices, area_eps, extent * 1e-10) {
-            return Err(Error::invalid(
-                name,
-                format!("is not simple: edge {i} intersects edge {j}"),
-            ));
-        }
-    }
-    if twice_signed_area(vertices).abs() <= extent * extent * VERTEX {
-        return Err(Error::invalid(name, "has zero area"));
-    }
-    Ok(())
 }
 
 impl Polygon {
@@ -550,124 +474,6 @@ impl Polygon {
     }
 }
 
-/// Twice the signed area (positive counter-clockwise), by the shoelace formula on the
-/// vertices minus vertex 0: the products are of the polygon's size, not of its coordinates',
-/// so nothing cancels when the polygon lies far from the origin.
-pub(crate) fn twice_signed_area(v: &[Point]) -> f64 {
-    let o = v[0];
-    let n = v.len();
-    (0..n)
-        .map(|i| cross(sub(v[i], o), sub(v[(i + 1) % n], o)))
-        .sum()
-}
-
-/// The area centroid; `twice_area` is [`twice_signed_area`] of `v`.
-#[cfg(test)]
-fn area_centroid(v: &[Point], twice_area: f64) -> Point {
-    let n = v.len();
-    // Relative to the first vertex, like `twice_signed_area`: the moments are of the
-    // polygon's size and only the final sum `o + …` rounds to the coordinates' resolution.
-    let o = v[0];
-    let (mut cx, mut cy) = (0.0, 0.0);
-    for i in 0..n {
-        let p = sub(v[i], o);
-        let q = sub(v[(i + 1) % n], o);
-        let w = cross(p, q);
-        cx += (p[0] + q[0]) * w;
-        cy += (p[1] + q[1]) * w;
-    }
-    [
-        o[0] + cx / (3.0 * twice_area),
-        o[1] + cy / (3.0 * twice_area),
-    ]
-}
-
-impl Edge {
-    /// The torque range `[τ_min, τ_max]` of the unit inward force along the edge.
-    ///
-    /// ```
-    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
-    /// let [lo, hi] = square.edge(0).tau_range();
-    /// assert!((lo + 0.5).abs() < 1e-15 && (hi - 0.5).abs() < 1e-15);
-    /// # Ok::<(), grasp2d::Error>(())
-    /// ```
-    pub fn tau_range(&self) -> [f64; 2] {
-        [
-            self.tau_start.min(self.tau_end),
-            self.tau_start.max(self.tau_end),
-        ]
-    }
-
-    /// The point at parameter `t ∈ [0, 1]` (0 = start vertex, 1 = end vertex).
-    ///
-    /// ```
-    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
-    /// assert_eq!(square.edge(1).point_at(0.5), [1.0, 0.5]);
-    /// # Ok::<(), grasp2d::Error>(())
-    /// ```
-    pub fn point_at(&self, t: f64) -> Point {
-        [
-            self.start[0] + t * (self.end[0] - self.start[0]),
-            self.start[1] + t * (self.end[1] - self.start[1]),
-        ]
-    }
-
-    /// τ at parameter `t`: τ moves linearly from `tau_start` to `tau_end`.
-    ///
-    /// ```
-    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
-    /// let e = square.edge(0);
-    /// assert!((e.tau_at(0.0) + 0.5).abs() < 1e-15 && e.tau_at(0.5).abs() < 1e-15);
-    /// # Ok::<(), grasp2d::Error>(())
-    /// ```
-    pub fn tau_at(&self, t: f64) -> f64 {
-        self.tau_start + t * (self.tau_end - self.tau_start)
-    }
-
-    /// The parameter `t` of the contact whose torque is `tau` (may fall outside `[0, 1]`).
-    ///
-    /// ```
-    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
-    /// let e = square.edge(0);
-    /// assert!((e.t_at_tau(e.tau_at(0.3)) - 0.3).abs() < 1e-15);
-    /// # Ok::<(), grasp2d::Error>(())
-    /// ```
-    pub fn t_at_tau(&self, tau: f64) -> f64 {
-        (tau - self.tau_start) / (self.tau_end - self.tau_start)
-    }
-
-    /// The point of the edge's line whose torque is `tau`.
-    ///
-    /// ```
-    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
-    /// let [x, y] = square.edge(0).point_at_tau(0.0);
-    /// assert!((x - 0.5).abs() < 1e-12 && y == 0.0);
-    /// # Ok::<(), grasp2d::Error>(())
-    /// ```
-    pub fn point_at_tau(&self, tau: f64) -> Point {
-        self.point_at(self.t_at_tau(tau))
-    }
-
-    /// Validate a contact parameter given by the user; the error names `field`.
-    ///
-    /// ```
-    /// let square = grasp2d::Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None)?;
-    /// assert_eq!(square.edge(0).check_t(0.25, "t")?, 0.25);
-    /// assert!(square.edge(0).check_t(1.5, "t").is_err());
-    /// # Ok::<(), grasp2d::Error>(())
-    /// ```
-    pub fn check_t(&self, t: f64, field: &str) -> Result<f64> {
-        finite(field, t)?;
-        if !(0.0..=1.0).contains(&t) {
-            return Err(Error::invalid(
-                field,
-                format!("contact parameter must lie in [0, 1] (0 = vertex {}, 1 = the next vertex), got {t}", self.index),
-            ));
-        }
-        Ok(t)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -726,19 +532,6 @@ mod tests {
         // Edge 0 of the reversed square runs from (0,1) to (1,1): the top edge, normal −y.
         assert!((cw.edge(0).alpha - 1.5 * std::f64::consts::PI).abs() < 1e-12);
         assert_eq!(ccw.center_of_mass(), [0.5, 0.5]);
-    }
-
-    #[test]
-    fn conversions_round_trip() {
-        let poly = paper_object();
-        for e in poly.edges() {
-            for &t in &[0.0, 0.3, 1.0] {
-                let tau = e.tau_at(t);
-                assert!((e.t_at_tau(tau) - t).abs() < 1e-12);
-                let p = e.point_at(t);
-                assert!((torque(p, poly.center_of_mass(), e.alpha) - tau).abs() < 1e-12);
-            }
-        }
     }
 
     #[test]

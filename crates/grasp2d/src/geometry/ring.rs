@@ -17,7 +17,8 @@
 
 use crate::error::{finite, Result};
 use crate::geometry::point::Point;
-use crate::geometry::polygon::{twice_signed_area, Polygon};
+use crate::geometry::polygon::Polygon;
+use crate::geometry::simplicity::twice_signed_area;
 use robust::{orient2d, Coord};
 
 /// Where a point lies against a ring or a region.

@@ -1,8 +1,12 @@
 //! Is a list of vertices a simple polygon? Repeated vertices and crossing edges, found in
 //! O(n log n) (a grid hash and a Shamos–Hoey sweep), reporting the same first offending
-//! pair as the double loops over all pairs would, so that errors name the same vertices.
+//! pair as the double loops over all pairs would, so that errors name the same vertices;
+//! and the whole check of one ring of a polygon ([`check_ring`]: repeats, folds, crossings,
+//! zero area).
 
+use crate::error::{Error, Result};
 use crate::geometry::point::{cross, norm, sub, Point};
+use crate::tolerances::{COLLINEAR, TOUCH, VERTEX};
 
 /// Whether the closed segments `ab` and `cd` intersect (touching counts).
 pub(crate) fn segments_intersect(a: Point, b: Point, c: Point, d: Point, eps: f64) -> bool {
@@ -205,6 +209,80 @@ pub(crate) fn first_intersecting_edges(v: &[Point], eps: f64, pad: f64) -> Optio
         active.push(k);
     }
     best
+}
+
+/// Check one ring (`name` is `polygon` or `polygon.holes[k]`; vertex fields `{name}[i]`) with
+/// tolerances from `extent` (the exterior's) and `min` (the corner its vertex grid starts at).
+pub(crate) fn check_ring(vertices: &[Point], name: &str, extent: f64, min: Point) -> Result<()> {
+    let n = vertices.len();
+    let len_tol = extent * VERTEX;
+    if let Some((i, j)) = first_repeated_vertex(vertices, len_tol, min) {
+        return Err(Error::invalid(
+            format!("{name}[{j}]"),
+            format!("repeats vertex {i} ({:?})", vertices[i]),
+        ));
+    }
+    for i in 0..n {
+        let prev = vertices[(i + n - 1) % n];
+        let cur = vertices[i];
+        let next = vertices[(i + 1) % n];
+        let a = sub(cur, prev);
+        let b = sub(next, cur);
+        if cross(a, b).abs() <= COLLINEAR * norm(a) * norm(b) {
+            return Err(Error::invalid(
+                format!("{name}[{i}]"),
+                "is collinear with its two neighbours (a folded-back corner: the boundary turns back on itself)",
+            ));
+        }
+    }
+    let area_eps = extent * extent * TOUCH;
+    // Boxes padded well beyond what `segments_intersect` counts as touching (√area_eps).
+    // The sweep clears simple polygons in O(n log n); when it flags a pair, the box sweep
+    // names the first pair of all.
+    if sweep_flags_an_intersection(vertices, area_eps) {
+        if let Some((i, j)) = first_intersecting_edges(vertices, area_eps, extent * 1e-10) {
+            return Err(Error::invalid(
+                name,
+                format!("is not simple: edge {i} intersects edge {j}"),
+            ));
+        }
+    }
+    if twice_signed_area(vertices).abs() <= extent * extent * VERTEX {
+        return Err(Error::invalid(name, "has zero area"));
+    }
+    Ok(())
+}
+
+/// Twice the signed area (positive counter-clockwise), by the shoelace formula on the
+/// vertices minus vertex 0: the products are of the polygon's size, not of its coordinates',
+/// so nothing cancels when the polygon lies far from the origin.
+pub(crate) fn twice_signed_area(v: &[Point]) -> f64 {
+    let o = v[0];
+    let n = v.len();
+    (0..n)
+        .map(|i| cross(sub(v[i], o), sub(v[(i + 1) % n], o)))
+        .sum()
+}
+
+/// The area centroid; `twice_area` is [`twice_signed_area`] of `v`.
+#[cfg(test)]
+pub(crate) fn area_centroid(v: &[Point], twice_area: f64) -> Point {
+    let n = v.len();
+    // Relative to the first vertex, like `twice_signed_area`: the moments are of the
+    // polygon's size and only the final sum `o + …` rounds to the coordinates' resolution.
+    let o = v[0];
+    let (mut cx, mut cy) = (0.0, 0.0);
+    for i in 0..n {
+        let p = sub(v[i], o);
+        let q = sub(v[(i + 1) % n], o);
+        let w = cross(p, q);
+        cx += (p[0] + q[0]) * w;
+        cy += (p[1] + q[1]) * w;
+    }
+    [
+        o[0] + cx / (3.0 * twice_area),
+        o[1] + cy / (3.0 * twice_area),
+    ]
 }
 
 #[cfg(test)]

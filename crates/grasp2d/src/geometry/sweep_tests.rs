@@ -8,7 +8,7 @@
 use crate::error::Result;
 use crate::geometry::holes::check_holes;
 use crate::geometry::point::Point;
-use crate::geometry::polygon::check_ring;
+use crate::geometry::simplicity::check_ring;
 use crate::geometry::simplicity::segments_intersect;
 use crate::test_rng::Rng;
 use crate::tolerances::TOUCH;

@@ -16,13 +16,15 @@
 use crate::error::{Error, Result};
 use crate::geometry::point::{norm, sub, Point};
 use crate::geometry::polygon::Polygon;
+use crate::geometry::segment::segment_distance;
 use crate::gripper::jaw::{jaw_grasp, JawPose, ParallelJaw};
 use crate::regions::friction::Convention;
 use crate::robust::arc::Piece;
 use crate::robust::bound::box_bound;
 use crate::robust::grasp::{quality, Contact, Grasp};
 use crate::robust::pose::{approach_lines, contacts_on_lines, Pose};
-use crate::robust::sweep::{band, enclosure, Touch};
+pub use crate::robust::sweep::moved_jaw;
+use crate::robust::sweep::{band, enclosure, finger_lines, jaw_lines, Line, Touch};
 use crate::robust::worst::{Limits, Stop};
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -84,89 +86,6 @@ const MAX_PRODUCTS: usize = 256;
 
 /// Relative rounding allowance (as [`crate::robust::worst`]).
 const SLACK: f64 = 1e-12;
-
-/// The jaw pose, in the object's frame, of the nominal `pose` when the object is displaced by
-/// `p` (rotation `p[2]` about `c`, then translation).
-///
-/// ```
-/// use grasp2d::gripper::JawPose;
-/// use grasp2d::robust::pose_worst::moved_jaw;
-/// let pose = JawPose { angle: 0.0, offset: 0.3 };
-/// // The object moved up by 0.1 under a horizontal closing line: the line is 0.1 lower on it.
-/// let m = moved_jaw(&pose, [0.5, 0.5], [0.0, 0.1, 0.0]);
-/// assert!(m.angle == 0.0 && (m.offset - 0.2).abs() < 1e-15);
-/// ```
-pub fn moved_jaw(pose: &JawPose, c: Point, p: Pose) -> JawPose {
-    let (_, w) = pose.axes();
-    let p0 = [pose.offset * w[0], pose.offset * w[1]];
-    let (s, co) = (-p[2]).sin_cos();
-    let v = sub(p0, [c[0] + p[0], c[1] + p[1]]);
-    let q = [co * v[0] - s * v[1] + c[0], s * v[0] + co * v[1] + c[1]];
-    let angle = pose.angle - p[2];
-    let moved = JawPose { angle, offset: 0.0 };
-    let (_, w2) = moved.axes();
-    JawPose {
-        angle,
-        offset: q[0] * w2[0] + q[1] * w2[1],
-    }
-}
-
-/// The two jaws as lines (a point near the jaw's nominal contact, direction, −∞): jaw 1 along
-/// +u, jaw 2 along −u.
-fn jaw_lines(poly: &Polygon, pose: &JawPose) -> Result<Vec<Line>> {
-    let (u, w) = pose.axes();
-    let c = poly.center_of_mass();
-    let foot = {
-        let s = c[0] * u[0] + c[1] * u[1];
-        [pose.offset * w[0] + s * u[0], pose.offset * w[1] + s * u[1]]
-    };
-    let (p1, p2) = match crate::gripper::jaw::touches(poly, pose)? {
-        Some([a, b]) => (a.point, b.point),
-        None => (foot, foot),
-    };
-    let inf = f64::NEG_INFINITY;
-    Ok(vec![(p1, u, inf), (p2, [-u[0], -u[1]], inf)])
-}
-
-/// A line: a point on it, its direction, where a finger starts (−∞ for a jaw).
-type Line = (Point, Point, f64);
-
-/// The fingers' lines, through their nominal contacts, each finger starting where
-/// [`approach_lines`] puts it.
-fn finger_lines(poly: &Polygon, contacts: &[Contact]) -> Vec<Line> {
-    approach_lines(poly, contacts)
-        .into_iter()
-        .zip(contacts)
-        .map(|((o, d), &(e, t))| {
-            let p = poly.edge(e).point_at(t);
-            (p, d, -norm(sub(p, o)))
-        })
-        .collect()
-}
-
-/// Least distance between segments [a, b] and [p, q] (0 when they cross).
-fn segment_distance(a: Point, b: Point, p: Point, q: Point) -> f64 {
-    let point_seg = |x: Point, s0: Point, s1: Point| {
-        let d = sub(s1, s0);
-        let l2 = d[0] * d[0] + d[1] * d[1];
-        let t = if l2 > 0.0 {
-            (((x[0] - s0[0]) * d[0] + (x[1] - s0[1]) * d[1]) / l2).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        norm(sub(x, [s0[0] + t * d[0], s0[1] + t * d[1]]))
-    };
-    let c = crate::geometry::point::cross;
-    let o = |x: Point, y: Point, z: Point| c(sub(y, x), sub(z, x));
-    let (d1, d2, d3, d4) = (o(a, b, p), o(a, b, q), o(p, q, a), o(p, q, b));
-    if d1 * d2 < 0.0 && d3 * d4 < 0.0 {
-        return 0.0;
-    }
-    point_seg(a, p, q)
-        .min(point_seg(b, p, q))
-        .min(point_seg(p, a, b))
-        .min(point_seg(q, a, b))
-}
 
 struct Entry {
     bound: f64,

@@ -15,9 +15,13 @@
 //! its largest value on the edge, each condition is an interval of t. No such edge: a line of
 //! the family may miss the object, and the enclosure is refused (`None`).
 
+use crate::error::Result;
 use crate::geometry::point::{cross, norm, sub, Point};
 use crate::geometry::polygon::Polygon;
+use crate::gripper::jaw::JawPose;
 use crate::robust::arc::Piece;
+use crate::robust::grasp::Contact;
+use crate::robust::pose::{approach_lines, Pose};
 
 fn dot(a: Point, b: Point) -> f64 {
     a[0] * b[0] + a[1] * b[1]
@@ -181,6 +185,65 @@ pub fn enclosure(poly: &Polygon, band: &Band, touch: Touch) -> Option<Vec<Piece>
         });
     }
     Some(out)
+}
+
+/// The jaw pose, in the object's frame, of the nominal `pose` when the object is displaced by
+/// `p` (rotation `p[2]` about `c`, then translation).
+///
+/// ```
+/// use grasp2d::gripper::JawPose;
+/// use grasp2d::robust::sweep::moved_jaw;
+/// let pose = JawPose { angle: 0.0, offset: 0.3 };
+/// // The object moved up by 0.1 under a horizontal closing line: the line is 0.1 lower on it.
+/// let m = moved_jaw(&pose, [0.5, 0.5], [0.0, 0.1, 0.0]);
+/// assert!(m.angle == 0.0 && (m.offset - 0.2).abs() < 1e-15);
+/// ```
+pub fn moved_jaw(pose: &JawPose, c: Point, p: Pose) -> JawPose {
+    let (_, w) = pose.axes();
+    let p0 = [pose.offset * w[0], pose.offset * w[1]];
+    let (s, co) = (-p[2]).sin_cos();
+    let v = sub(p0, [c[0] + p[0], c[1] + p[1]]);
+    let q = [co * v[0] - s * v[1] + c[0], s * v[0] + co * v[1] + c[1]];
+    let angle = pose.angle - p[2];
+    let moved = JawPose { angle, offset: 0.0 };
+    let (_, w2) = moved.axes();
+    JawPose {
+        angle,
+        offset: q[0] * w2[0] + q[1] * w2[1],
+    }
+}
+
+/// The two jaws as lines (a point near the jaw's nominal contact, direction, −∞): jaw 1 along
+/// +u, jaw 2 along −u.
+pub(crate) fn jaw_lines(poly: &Polygon, pose: &JawPose) -> Result<Vec<Line>> {
+    let (u, w) = pose.axes();
+    let c = poly.center_of_mass();
+    let foot = {
+        let s = c[0] * u[0] + c[1] * u[1];
+        [pose.offset * w[0] + s * u[0], pose.offset * w[1] + s * u[1]]
+    };
+    let (p1, p2) = match crate::gripper::jaw::touches(poly, pose)? {
+        Some([a, b]) => (a.point, b.point),
+        None => (foot, foot),
+    };
+    let inf = f64::NEG_INFINITY;
+    Ok(vec![(p1, u, inf), (p2, [-u[0], -u[1]], inf)])
+}
+
+/// A line: a point on it, its direction, where a finger starts (−∞ for a jaw).
+pub(crate) type Line = (Point, Point, f64);
+
+/// The fingers' lines, through their nominal contacts, each finger starting where
+/// [`approach_lines`] puts it.
+pub(crate) fn finger_lines(poly: &Polygon, contacts: &[Contact]) -> Vec<Line> {
+    approach_lines(poly, contacts)
+        .into_iter()
+        .zip(contacts)
+        .map(|((o, d), &(e, t))| {
+            let p = poly.edge(e).point_at(t);
+            (p, d, -norm(sub(p, o)))
+        })
+        .collect()
 }
 
 #[cfg(test)]

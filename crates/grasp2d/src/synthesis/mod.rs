@@ -17,6 +17,7 @@
 //! * [`bound`] — upper bounds on Q over a box of torques, from support functions;
 //! * `edge_sets` — the edge multisets of four frictionless fingers, with Q_f and the torque
 //!   balance, in nested loops that share what the first edges fix;
+//! * `per_set` — the frictionless and friction box searches, seen alike by the set-up;
 //! * `pieces` — the boundary searched: the edges, or their reachable parts
 //!   (`reachable_only`, [`crate::geometry::reach`]);
 //! * [`progress`] — a live record of a running search (boxes, bounds, seconds) for
@@ -51,6 +52,7 @@ mod facets;
 mod friction;
 mod frictionless;
 pub(crate) mod hierarchy;
+mod per_set;
 mod pieces;
 pub mod problem;
 pub mod progress;

@@ -4,11 +4,12 @@
 
 use crate::error::{Error, Result};
 use crate::geometry::polygon::{Edge, Polygon};
-use crate::synthesis::arcs::{multichoose, ArcTree, Families};
-use crate::synthesis::edge_sets::{edge_sets, friction_sets, EdgeSets};
+use crate::synthesis::arcs::{multichoose, ArcTree};
+use crate::synthesis::edge_sets::EdgeSets;
 use crate::synthesis::friction::{Friction, FrictionEdge};
 use crate::synthesis::frictionless::Frictionless;
 use crate::synthesis::hierarchy::{Leaves, Tiered};
+use crate::synthesis::per_set::PerSet;
 use crate::synthesis::pieces;
 use crate::synthesis::problem::{Grasp, Rules, Stats, Synthesis};
 use crate::synthesis::progress::Progress;
@@ -27,7 +28,7 @@ pub use crate::synthesis::queue::MAX_BOXES;
 pub const MAX_EDGES: usize = 100;
 
 /// The contact-torque interval of an edge with the margin applied.
-fn room(e: &Edge, margin: f64) -> [f64; 2] {
+pub(crate) fn room(e: &Edge, margin: f64) -> [f64; 2] {
     let [lo, hi] = e.tau_range();
     [lo + margin, hi - margin]
 }
@@ -270,74 +271,6 @@ fn search(
         let mut search = Friction::new(fedges, Vec::new(), k, rules.lambda);
         search.skip_dominated = rules.top == 1;
         per_set(search, &setup, cancel, progress)
-    }
-}
-
-/// What [`per_set`] needs of a search of the boxes of each edge set, frictionless or with
-/// friction, beyond what the queue and the hierarchy ask.
-trait PerSet: Leaves {
-    /// Every multiset of the searched edges, with the root boxes (the multiset front).
-    fn multisets(&self, cancel: &AtomicBool) -> Result<EdgeSets>;
-    /// Per searched edge, its primitive forces: direction and torque range (the arcs' tree).
-    fn families(&self) -> Vec<Families>;
-    /// Where the edge sets and the incumbents are kept.
-    fn sets_and_found(&mut self) -> (&mut Vec<[u32; 4]>, &mut Incumbents);
-    /// The grasp of edge set `set` at torques `tau`, on the searched edges.
-    fn grasp_at(&self, set: u32, tau: [f64; 4]) -> Result<Grasp>;
-}
-
-impl PerSet for Frictionless {
-    fn multisets(&self, cancel: &AtomicBool) -> Result<EdgeSets> {
-        let alphas: Vec<f64> = self.edges.iter().map(|e| e.alpha).collect();
-        let rooms: Vec<[f64; 2]> = self.edges.iter().map(|e| room(e, self.margin)).collect();
-        edge_sets(&alphas, &self.dirs, &rooms, cancel)
-    }
-
-    fn families(&self) -> Vec<Families> {
-        // One frictionless force per edge: the normal, with the room's torques.
-        self.edges
-            .iter()
-            .map(|e| vec![(e.alpha, room(e, self.margin))])
-            .collect()
-    }
-
-    fn sets_and_found(&mut self) -> (&mut Vec<[u32; 4]>, &mut Incumbents) {
-        (&mut self.sets, &mut self.found)
-    }
-
-    fn grasp_at(&self, set: u32, tau: [f64; 4]) -> Result<Grasp> {
-        Ok(self.grasp(set, tau))
-    }
-}
-
-impl PerSet for Friction {
-    fn multisets(&self, cancel: &AtomicBool) -> Result<EdgeSets> {
-        friction_sets(&self.edges, self.fingers, cancel)
-    }
-
-    fn families(&self) -> Vec<Families> {
-        // Per edge, the right and the left primitive: direction and torque range (a·τ_n ± b
-        // is monotone in τ_n: its values at the room's ends).
-        self.edges
-            .iter()
-            .map(|f| {
-                f.prims
-                    .iter()
-                    .map(|p| {
-                        let (a, b) = (p.torque(f.room[0]), p.torque(f.room[1]));
-                        (p.theta, [a.min(b), a.max(b)])
-                    })
-                    .collect()
-            })
-            .collect()
-    }
-
-    fn sets_and_found(&mut self) -> (&mut Vec<[u32; 4]>, &mut Incumbents) {
-        (&mut self.sets, &mut self.found)
-    }
-
-    fn grasp_at(&self, set: u32, tau: [f64; 4]) -> Result<Grasp> {
-        self.grasp(set, tau)
     }
 }
 
