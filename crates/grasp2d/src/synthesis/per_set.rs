@@ -3,6 +3,7 @@
 //! (`search::per_set`, docs/synthesis.md, "The search").
 
 use crate::error::Result;
+use crate::geometry::polygon::Edge;
 use crate::synthesis::arcs::Families;
 use crate::synthesis::edge_sets::{edge_sets, friction_sets, EdgeSets};
 use crate::synthesis::friction::Friction;
@@ -10,8 +11,13 @@ use crate::synthesis::frictionless::Frictionless;
 use crate::synthesis::hierarchy::Leaves;
 use crate::synthesis::problem::Grasp;
 use crate::synthesis::queue::Incumbents;
-use crate::synthesis::search::room;
 use std::sync::atomic::AtomicBool;
+
+/// The contact-torque interval of an edge with the margin applied.
+pub(crate) fn room(e: &Edge, margin: f64) -> [f64; 2] {
+    let [lo, hi] = e.tau_range();
+    [lo + margin, hi - margin]
+}
 
 /// What `search::per_set` needs of a search of the boxes of each edge set, frictionless or with
 /// friction, beyond what the queue and the hierarchy ask.

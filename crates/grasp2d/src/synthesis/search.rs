@@ -9,7 +9,7 @@ use crate::synthesis::edge_sets::EdgeSets;
 use crate::synthesis::friction::{Friction, FrictionEdge};
 use crate::synthesis::frictionless::Frictionless;
 use crate::synthesis::hierarchy::{Leaves, Tiered};
-use crate::synthesis::per_set::PerSet;
+use crate::synthesis::per_set::{room, PerSet};
 use crate::synthesis::pieces;
 use crate::synthesis::problem::{Grasp, Rules, Stats, Synthesis};
 use crate::synthesis::progress::Progress;
@@ -26,12 +26,6 @@ pub use crate::synthesis::queue::MAX_BOXES;
 /// every multiset of four edges (C(n + 3, 4), about 4.4 million for 100 edges) in memory.
 /// [`synthesize`] has no such limit.
 pub const MAX_EDGES: usize = 100;
-
-/// The contact-torque interval of an edge with the margin applied.
-pub(crate) fn room(e: &Edge, margin: f64) -> [f64; 2] {
-    let [lo, hi] = e.tau_range();
-    [lo + margin, hi - margin]
-}
 
 /// How the edge sets reach the queue.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
