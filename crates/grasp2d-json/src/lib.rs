@@ -140,19 +140,7 @@ fn run_unchecked(
     progress: &Progress,
     max_answer_bytes: usize,
 ) -> Result<String> {
-    check_size(input)?;
-    let command = match solver(command) {
-        Ok(command) => command,
-        Err(e) => {
-            // The document's own errors come first, as they always have.
-            parse::each_problem(input, |_, _| Ok(()))?;
-            return Err(e);
-        }
-    };
-    // The samples of the whole document are counted before anything is solved (one more
-    // reading of the text, only when it mentions them); the solving pass counts again, for
-    // a key written with escapes.
-    let recount = command.samples.is_some() && input.contains("\"samples\"");
+    let (command, recount) = text_command(command, input)?;
     let mut out = Answer {
         limit: max_answer_bytes,
         ..Answer::default()
@@ -166,6 +154,23 @@ fn run_unchecked(
         &mut out,
     )?;
     Ok(out.finish())
+}
+
+/// The command of a document given as text, its size checked, and whether its samples are
+/// counted before anything is solved (one more reading of the text, only when it mentions
+/// them; the solving pass counts again, for a key written with escapes). The document's own
+/// errors come before an unknown command's, as they always have.
+fn text_command(command: &str, input: &str) -> Result<(&'static commands::Command, bool)> {
+    check_size(input)?;
+    let command = match solver(command) {
+        Ok(command) => command,
+        Err(e) => {
+            parse::each_problem(input, |_, _| Ok(()))?;
+            return Err(e);
+        }
+    };
+    let recount = command.samples.is_some() && input.contains("\"samples\"");
+    Ok((command, recount))
 }
 
 /// The document refused when its text is above [`MAX_DOCUMENT_BYTES`].
@@ -272,15 +277,7 @@ pub fn run_text_value(
     progress: &Progress,
 ) -> Result<Value> {
     let run = || {
-        check_size(input)?;
-        let command = match solver(command) {
-            Ok(command) => command,
-            Err(e) => {
-                parse::each_problem(input, |_, _| Ok(()))?;
-                return Err(e);
-            }
-        };
-        let recount = command.samples.is_some() && input.contains("\"samples\"");
+        let (command, recount) = text_command(command, input)?;
         let mut out = Values::new(MAX_ANSWER_BYTES);
         solve_problems(
             command,

@@ -91,26 +91,7 @@ fn read(v: &Value, k: usize) -> Result<Request> {
             return Err(Error::invalid(f, format!("must be non-negative, got {d}")));
         }
     }
-    let mu = match map.get("mu") {
-        None | Some(Value::Null) => None,
-        Some(Value::Array(a)) if a.len() == 2 => {
-            let lo = as_number(&a[0], "uncertainty.mu[0]")?;
-            let hi = as_number(&a[1], "uncertainty.mu[1]")?;
-            if !(lo >= 0.0 && lo <= hi) {
-                return Err(Error::invalid(
-                    "uncertainty.mu",
-                    format!("must be [lo, hi] with 0 <= lo <= hi, got [{lo}, {hi}]"),
-                ));
-            }
-            Some([lo, hi])
-        }
-        Some(x) => {
-            return Err(Error::invalid(
-                "uncertainty.mu",
-                format!("must be an interval [lo, hi], got {x}"),
-            ))
-        }
-    };
+    let mu = read_mu_interval(map)?;
     let mut lim = Limits::default();
     if let Some(t) = optional_number(map, "tolerance", p)? {
         lim.tolerance = t;
@@ -495,4 +476,29 @@ pub fn answer(
         );
     }
     Ok(Value::Object(m))
+}
+
+/// The optional `uncertainty.mu`: an interval `[lo, hi]` with 0 ≤ lo ≤ hi (check's and robust
+/// synthesis' alike).
+pub(crate) fn read_mu_interval(map: &Map<String, Value>) -> Result<Option<[f64; 2]>> {
+    Ok(match map.get("mu") {
+        None | Some(Value::Null) => None,
+        Some(Value::Array(a)) if a.len() == 2 => {
+            let lo = as_number(&a[0], "uncertainty.mu[0]")?;
+            let hi = as_number(&a[1], "uncertainty.mu[1]")?;
+            if !(lo >= 0.0 && lo <= hi) {
+                return Err(Error::invalid(
+                    "uncertainty.mu",
+                    format!("must be [lo, hi] with 0 <= lo <= hi, got [{lo}, {hi}]"),
+                ));
+            }
+            Some([lo, hi])
+        }
+        Some(x) => {
+            return Err(Error::invalid(
+                "uncertainty.mu",
+                format!("must be an interval [lo, hi], got {x}"),
+            ))
+        }
+    })
 }

@@ -61,26 +61,7 @@ pub fn read(v: &Value) -> Result<SetUncertainty> {
             format!("must be non-negative, got {contact}"),
         ));
     }
-    let mu = match map.get("mu") {
-        None | Some(Value::Null) => None,
-        Some(Value::Array(a)) if a.len() == 2 => {
-            let lo = as_number(&a[0], "uncertainty.mu[0]")?;
-            let hi = as_number(&a[1], "uncertainty.mu[1]")?;
-            if !(lo >= 0.0 && lo <= hi) {
-                return Err(Error::invalid(
-                    "uncertainty.mu",
-                    format!("must be [lo, hi] with 0 <= lo <= hi, got [{lo}, {hi}]"),
-                ));
-            }
-            Some([lo, hi])
-        }
-        Some(x) => {
-            return Err(Error::invalid(
-                "uncertainty.mu",
-                format!("must be an interval [lo, hi], got {x}"),
-            ))
-        }
-    };
+    let mu = crate::robust::read_mu_interval(map)?;
     Ok(SetUncertainty { contact, mu })
 }
 

@@ -224,15 +224,7 @@ pub fn blocked_among(
                 .filter_map(|s| sweep.blocked_by(s, touch)),
         );
     }
-    spans.sort_by(|x, y| x[0].total_cmp(&y[0]));
-    let mut merged: Vec<[f64; 2]> = Vec::new();
-    for s in spans {
-        match merged.last_mut() {
-            Some(m) if s[0] <= m[1] => m[1] = m[1].max(s[1]),
-            _ => merged.push(s),
-        }
-    }
-    merged
+    reach::merged(spans)
 }
 
 /// [`reachable_intervals`] with `obstacles` around the object ([`reachable_among`]).

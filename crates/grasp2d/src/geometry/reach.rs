@@ -101,7 +101,11 @@ fn spans(poly: &Polygon, index: usize) -> impl Iterator<Item = [f64; 2]> + '_ {
 /// # Ok::<(), grasp2d::Error>(())
 /// ```
 pub fn blocked(poly: &Polygon, index: usize) -> Vec<[f64; 2]> {
-    let mut spans: Vec<[f64; 2]> = spans(poly, index).collect();
+    merged(spans(poly, index).collect())
+}
+
+/// `spans` sorted by their start and merged where they meet: sorted, disjoint intervals.
+pub(crate) fn merged(mut spans: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
     spans.sort_by(|x, y| x[0].total_cmp(&y[0]));
     let mut merged: Vec<[f64; 2]> = Vec::new();
     for s in spans {
