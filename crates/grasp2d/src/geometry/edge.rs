@@ -7,7 +7,7 @@
 use crate::error::{finite, Error, Result};
 use crate::geometry::point::{cross, sub, Point};
 
-/// One edge of a [`Polygon`], from vertex `index` to vertex `index + 1` of its ring.
+/// One edge of a [`Polygon`](crate::geometry::polygon::Polygon), from vertex `index` to vertex `index + 1` of its ring.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Edge {
     /// Index of the edge (and, on the exterior, of its first vertex).

@@ -1,7 +1,7 @@
 //! Is a list of vertices a simple polygon? Repeated vertices and crossing edges, found in
 //! O(n log n) (a grid hash and a Shamos–Hoey sweep), reporting the same first offending
 //! pair as the double loops over all pairs would, so that errors name the same vertices;
-//! and the whole check of one ring of a polygon ([`check_ring`]: repeats, folds, crossings,
+//! and the whole check of one ring of a polygon (`check_ring`: repeats, folds, crossings,
 //! zero area).
 
 use crate::error::{Error, Result};
