@@ -173,9 +173,15 @@ pub fn reachable_among(
     index: usize,
     t: f64,
 ) -> bool {
+    let effective = tip.effective(poly);
+    if effective.is_none() && obstacles.is_empty() {
+        // A point finger in free space: the point rule, without the sweep's scan of the scene
+        // (every contact of every point-finger answer comes here).
+        return reach::reachable(poly, index, t);
+    }
     let sweep = Sweep::new(poly, obstacles, index, tip.radius);
     let free = |s: (Point, Point), r: f64| sweep.far_from(s, r) || sweep.distance(s, t) >= r;
-    let own = match tip.effective(poly) {
+    let own = match effective {
         None => reach::reachable(poly, index, t),
         Some(r) => (0..poly.len())
             .filter(|&j| j != index)
@@ -204,26 +210,24 @@ pub fn blocked_among(
     obstacles: &Obstacles,
     index: usize,
 ) -> Vec<[f64; 2]> {
-    let mut spans: Vec<[f64; 2]> = match tip.effective(poly) {
-        None if obstacles.is_empty() => return reach::blocked(poly, index),
-        None => reach::blocked(poly, index),
-        Some(r) => {
-            let sweep = Sweep::new(poly, obstacles, index, tip.radius);
-            (0..poly.len())
-                .filter(|&j| j != index)
-                .filter_map(|j| sweep.blocked_by(poly.segment(j), r))
-                .collect()
-        }
-    };
-    if !obstacles.is_empty() {
-        let sweep = Sweep::new(poly, obstacles, index, tip.radius);
-        let touch = sweep.touching(tip.radius);
-        spans.extend(
-            obstacles
-                .segments()
-                .filter_map(|s| sweep.blocked_by(s, touch)),
-        );
+    let effective = tip.effective(poly);
+    if effective.is_none() && obstacles.is_empty() {
+        return reach::blocked(poly, index);
     }
+    let sweep = Sweep::new(poly, obstacles, index, tip.radius);
+    let mut spans: Vec<[f64; 2]> = match effective {
+        None => reach::blocked(poly, index),
+        Some(r) => (0..poly.len())
+            .filter(|&j| j != index)
+            .filter_map(|j| sweep.blocked_by(poly.segment(j), r))
+            .collect(),
+    };
+    let touch = sweep.touching(tip.radius);
+    spans.extend(
+        obstacles
+            .segments()
+            .filter_map(|s| sweep.blocked_by(s, touch)),
+    );
     reach::merged(spans)
 }
 
