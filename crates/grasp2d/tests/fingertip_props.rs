@@ -62,12 +62,20 @@ fn sweep_enters(v: &[Point], p: Point, n: Point, r: f64, extent: f64) -> bool {
     false
 }
 
-fn shape(rng: &mut Rng, k: usize) -> Vec<Point> {
-    match k % 4 {
-        0 => star(rng),
-        1 => c_or_g(rng, false),
-        2 => c_or_g(rng, true),
-        _ => comb(rng),
+/// The next outline of the rotation star, C, G, comb that is a valid polygon (its vertices
+/// too, for the brute force); `shapes` counts every outline drawn.
+fn next_polygon(rng: &mut Rng, shapes: &mut usize) -> (Vec<Point>, Polygon) {
+    loop {
+        let v = match *shapes % 4 {
+            0 => star(rng),
+            1 => c_or_g(rng, false),
+            2 => c_or_g(rng, true),
+            _ => comb(rng),
+        };
+        *shapes += 1;
+        if let Ok(poly) = Polygon::new(v.clone(), None) {
+            return (v, poly);
+        }
     }
 }
 
@@ -76,11 +84,7 @@ fn reachability_matches_the_swept_disc() {
     let mut rng = Rng(0xf1a9_0001);
     let (mut free, mut shadowed, mut cases, mut shapes) = (0, 0, 0, 0);
     while cases < 400 {
-        let v = shape(&mut rng, shapes);
-        shapes += 1;
-        let Ok(poly) = Polygon::new(v.clone(), None) else {
-            continue;
-        };
+        let (v, poly) = next_polygon(&mut rng, &mut shapes);
         let extent = poly.extent();
         let r = extent * rng.range(0.01, 0.25);
         let tip = Fingertip::new(r).unwrap();
@@ -135,11 +139,7 @@ fn a_synthesis_with_a_fingertip_touches_only_where_it_reaches() {
     let mut checked = 0;
     let mut shapes = 0;
     while checked < 12 {
-        let v = shape(&mut rng, shapes);
-        shapes += 1;
-        let Ok(poly) = Polygon::new(v, None) else {
-            continue;
-        };
+        let (_, poly) = next_polygon(&mut rng, &mut shapes);
         let tip = Fingertip::new(poly.extent() * rng.range(0.02, 0.15)).unwrap();
         let rules = Rules {
             fingers: 3,
@@ -173,11 +173,7 @@ fn obstacles_block_where_the_swept_region_meets_them() {
     let mut rng = Rng(0xf1a9_0003);
     let (mut free, mut shadowed, mut cases, mut shapes) = (0, 0, 0, 0);
     while cases < 1500 {
-        let v = shape(&mut rng, shapes);
-        shapes += 1;
-        let Ok(poly) = Polygon::new(v.clone(), None) else {
-            continue;
-        };
+        let (v, poly) = next_polygon(&mut rng, &mut shapes);
         let extent = poly.extent();
         // Point fingers half the time, discs up to a fifth of the extent otherwise.
         let r = if shapes % 2 == 0 {
