@@ -25,11 +25,10 @@ use crate::robust::grasp::{quality, Contact, Grasp};
 use crate::robust::pose::{approach_lines, contacts_on_lines, Pose};
 pub use crate::robust::sweep::moved_jaw;
 use crate::robust::sweep::{band, enclosure, finger_lines, jaw_lines, Line, Touch};
-use crate::robust::worst::{Limits, Stop};
+use crate::robust::worst::{LeastFirst, Limits, Stop};
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution as _, Uniform};
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use web_time::Instant;
 
@@ -87,28 +86,12 @@ const MAX_PRODUCTS: usize = 256;
 /// Relative rounding allowance (as [`crate::robust::worst`]).
 const SLACK: f64 = 1e-12;
 
-struct Entry {
-    bound: f64,
+/// A box of poses and μ, as the heap holds it ([`LeastFirst`], least bound first).
+#[derive(Clone, Copy)]
+struct PoseBox {
     centre: Pose,
     half: Pose,
     mu: [f64; 2],
-}
-
-impl PartialEq for Entry {
-    fn eq(&self, o: &Self) -> bool {
-        self.bound.total_cmp(&o.bound) == Ordering::Equal
-    }
-}
-impl Eq for Entry {}
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Entry {
-    fn cmp(&self, o: &Self) -> Ordering {
-        o.bound.total_cmp(&self.bound)
-    }
 }
 
 /// One pose problem: the polygon, the hand, its lines, and the grasp's μ, λ and convention.
@@ -446,11 +429,13 @@ pub fn worst_pose(
     let mut heap = BinaryHeap::new();
     let b = pb.bound([0.0; 3], half, [lo, hi])?;
     best.boxes = 1;
-    heap.push(Entry {
+    heap.push(LeastFirst {
         bound: b,
-        centre: [0.0; 3],
-        half,
-        mu: [lo, hi],
+        item: PoseBox {
+            centre: [0.0; 3],
+            half,
+            mu: [lo, hi],
+        },
     });
     let scale = poly.extent() + r_all;
     while let Some(bound) = heap.peek().map(|e| e.bound) {
@@ -472,11 +457,12 @@ pub fn worst_pose(
             break;
         }
         let Some(top) = heap.pop() else { break };
+        let bx = top.item;
         let widths = [
-            top.half[0],
-            top.half[1],
-            top.half[2],
-            0.5 * (top.mu[1] - top.mu[0]),
+            bx.half[0],
+            bx.half[1],
+            bx.half[2],
+            0.5 * (bx.mu[1] - bx.mu[0]),
         ];
         let dim = (0..4)
             .filter(|&i| root_half[i] > 0.0)
@@ -485,7 +471,7 @@ pub fn worst_pose(
             let unit = if i == 2 {
                 1.0
             } else if i == 3 {
-                1.0 + top.mu[1]
+                1.0 + bx.mu[1]
             } else {
                 scale
             };
@@ -497,7 +483,7 @@ pub fn worst_pose(
             break;
         };
         for sign in [-1.0, 1.0] {
-            let (mut centre, mut h, mut mu) = (top.centre, top.half, top.mu);
+            let (mut centre, mut h, mut mu) = (bx.centre, bx.half, bx.mu);
             if dim < 3 {
                 h[dim] *= 0.5;
                 centre[dim] += sign * h[dim];
@@ -514,11 +500,13 @@ pub fn worst_pose(
             consider(&mut best, centre, mc, e);
             let b = pb.bound(centre, h, mu)?;
             best.boxes += 1;
-            heap.push(Entry {
+            heap.push(LeastFirst {
                 bound: b.max(top.bound),
-                centre,
-                half: h,
-                mu,
+                item: PoseBox {
+                    centre,
+                    half: h,
+                    mu,
+                },
             });
         }
     }

@@ -103,28 +103,36 @@ pub struct Worst {
 /// Relative rounding allowance of a bound (Q's own rounding is ~10⁻¹⁶ of the wrenches).
 const SLACK: f64 = 1e-12;
 
-struct Entry {
-    bound: f64,
-    product: usize,
-    mu: [f64; 2],
+/// A box of a worst-case search with its proved lower bound, in a `BinaryHeap` least bound
+/// first (the heap is a max-heap): the order of this search and of the pose search
+/// ([`crate::robust::pose_worst`]).
+pub(crate) struct LeastFirst<T> {
+    pub(crate) bound: f64,
+    pub(crate) item: T,
 }
 
-impl PartialEq for Entry {
+impl<T> PartialEq for LeastFirst<T> {
     fn eq(&self, o: &Self) -> bool {
         self.bound.total_cmp(&o.bound) == Ordering::Equal
     }
 }
-impl Eq for Entry {}
-impl PartialOrd for Entry {
+impl<T> Eq for LeastFirst<T> {}
+impl<T> PartialOrd for LeastFirst<T> {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
     }
 }
-impl Ord for Entry {
-    // Least bound first (BinaryHeap is a max-heap).
+impl<T> Ord for LeastFirst<T> {
     fn cmp(&self, o: &Self) -> Ordering {
         o.bound.total_cmp(&self.bound)
     }
+}
+
+/// An opened product of pieces and its μ interval.
+#[derive(Clone, Copy)]
+struct Opened {
+    product: usize,
+    mu: [f64; 2],
 }
 
 /// Validate the uncertainty against the grasp.
@@ -305,10 +313,12 @@ pub fn worst_case(
                 consider(&mut best, q, c, m);
             }
         }
-        heap.push(Entry {
+        heap.push(LeastFirst {
             bound: b,
-            product: k,
-            mu: mu_range,
+            item: Opened {
+                product: k,
+                mu: mu_range,
+            },
         });
         if below_floor(best.quality_upper) {
             // Refuted: the products not yet opened bound nothing.
@@ -353,7 +363,7 @@ pub fn worst_case(
             break;
         }
         let Some(top) = heap.pop() else { break };
-        let [lo, hi] = top.mu;
+        let [lo, hi] = top.item.mu;
         let mid = 0.5 * (lo + hi);
         if !(mid > lo && mid < hi) || hi - lo <= crate::tolerances::MIN_BOX * (1.0 + hi) {
             // Cannot split: its bound is all there is.
@@ -361,14 +371,16 @@ pub fn worst_case(
             best.stop = Stop::Resolution;
             break;
         }
-        let product = product_of(top.product);
+        let product = product_of(top.item.product);
         for mu in [[lo, mid], [mid, hi]] {
             let b = eval(&mut best, &product, mu)?;
             best.boxes += 1;
-            heap.push(Entry {
+            heap.push(LeastFirst {
                 bound: b.max(top.bound),
-                product: top.product,
-                mu,
+                item: Opened {
+                    product: top.item.product,
+                    mu,
+                },
             });
         }
     }
