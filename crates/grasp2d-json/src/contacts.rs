@@ -1,12 +1,13 @@
 //! Readers shared by the commands that take contacts (`regions`, `check`): friction μ, the
 //! friction convention, the contact list and the primitive wrenches of a
-//! contact given at wrench level or on a polygon edge; and the answer form of a contact a
-//! search placed (`synthesize`, robust synthesis).
+//! contact given at wrench level or on a polygon edge; and the answer forms a search writes
+//! (`synthesize`, robust synthesis): a contact it placed, its bounds against time.
 
 use crate::fields::{array, number, optional_number, out};
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::contact::{self, Convention, Primitive};
 use grasp2d::geometry::polygon::Edge;
+use grasp2d::synthesis::problem::TracePoint;
 use grasp2d::synthesis::Contact;
 use serde_json::{json, Map, Value};
 
@@ -89,4 +90,12 @@ pub(crate) fn contact_value(c: &Contact) -> Value {
         "tau": out(c.tau),
         "reachable": c.reachable,
     })
+}
+
+/// A search's `trace`: its `[seconds, lower, upper]` rows, the bounds against time.
+pub(crate) fn trace_value(trace: &[TracePoint]) -> Value {
+    trace
+        .iter()
+        .map(|p| json!([out(p.seconds), out(p.lower), out(p.upper)]))
+        .collect()
 }

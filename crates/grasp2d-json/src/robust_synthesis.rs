@@ -10,7 +10,7 @@
 //! `fingers`, `mu` (nominal), `lambda`, `margin`, `tolerance` and `time_limit` apply; `top`
 //! above 1, `certify_top`, `reachable_only`, a `gripper` and the other objectives are refused.
 
-use crate::contacts::contact_value;
+use crate::contacts::{contact_value, trace_value};
 use crate::fields::{as_number, object, only_keys, out};
 use grasp2d::error::{Error, Result};
 use grasp2d::geometry::polygon::Polygon;
@@ -123,11 +123,7 @@ pub fn answer(
             "boxes": a.boxes,
             "seconds": out(a.seconds),
         },
-        "trace": a
-            .trace
-            .iter()
-            .map(|p| json!([out(p.seconds), out(p.lower), out(p.upper)]))
-            .collect::<Vec<_>>(),
+        "trace": trace_value(&a.trace),
         "timed_out": a.timed_out,
         "box_limit_reached": a.box_limit_reached,
         "reason": a.reason,

@@ -24,7 +24,7 @@
 //! `"uncertainty": {"contact": δ, "mu"?: [lo, hi]}` asks for robust synthesis instead: the
 //! grasp of largest certified worst-case Q ([`crate::robust_synthesis`], docs/robust.md).
 
-use crate::contacts::{contact_value as contact, read_mu};
+use crate::contacts::{contact_value as contact, read_mu, trace_value};
 use crate::fields::{only_keys, optional_number, out, shown};
 use crate::units::lambda_field;
 use crate::units::read_lambda;
@@ -226,11 +226,7 @@ pub fn solve_document_observed(
             "unbalanced": s.unbalanced,
             "seconds": out(s.seconds),
         },
-        "trace": a
-            .trace
-            .iter()
-            .map(|p| json!([out(p.seconds), out(p.lower), out(p.upper)]))
-            .collect::<Vec<_>>(),
+        "trace": trace_value(&a.trace),
         "timed_out": a.timed_out,
         "box_limit_reached": a.box_limit_reached,
         "reason": a.reason,
